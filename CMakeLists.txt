@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.22)
+# C is needed by PCL's and VTK's CMake (MPI/VTK probes), see the issue's pitfalls.
+project(rgbd_bench VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# Release is -O2 everywhere (timings are only ever taken in Release).
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
+find_package(OpenMP REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Where the shared real datasets live unless RGBD_BENCH_DATA or --data-root says otherwise:
+# ../shared/datasets seen from the repository root.
+add_compile_definitions(RGBD_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_subdirectory(harness)
+add_subdirectory(algorithms)
+
+add_executable(rgbd-bench harness/cli/main.cpp)
+target_link_libraries(rgbd-bench PRIVATE rgbd_runner rgbd_methods CLI11::CLI11)
+set_target_properties(rgbd-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,12 @@
+// The registry list: every method rgbd-bench ships, one line each. Adding a method = a folder under
+// algorithms/ and one line here (see README, "Adding a method").
+#include "algorithms/sift_projection/sift_projection.hpp"
+#include "harness/runner/registry.hpp"
+
+namespace rgbd {
+
+void register_builtin_methods(Registry& registry) {
+  registry.add<SiftProjection>();
+}
+
+}  // namespace rgbd

@@ -1,0 +1,145 @@
+#include "algorithms/sift_projection/sift_projection.hpp"
+
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "harness/core/backproject.hpp"
+#include "harness/core/error.hpp"
+
+namespace rgbd {
+namespace {
+
+struct SiftFrame : PreparedFrame {
+  blocks::Features2D features;
+  std::vector<Eigen::Vector3d> points;  ///< per keypoint, camera frame; NaN without valid depth
+};
+
+}  // namespace
+
+std::vector<ParamSpec> SiftProjection::param_specs() {
+  using T = ParamSpec::Type;
+  return {
+      {"delta", T::Double, "100",
+       "max Euclidean distance between matched 128-d SIFT descriptors (paper eq 6 gives no value). OpenCV's SIFT "
+       "descriptors have norm 512; checked against ground truth on fr1/xyz frames 10-11, 92% of nearest-neighbour "
+       "matches below 100 are correct vs 79% below 200 (synthetic: 99%), and the paper's estimator has no outlier "
+       "rejection, so 100"},
+      {"estimator", T::String, "affine",
+       "affine: all 12 entries of the 3x4 matrix by least squares (paper eq 12, the default); rigid: Umeyama/Kabsch",
+       {"affine", "rigid"}},
+      {"min_pairs", T::Int, "12", "minimum 3D pairs for the estimate (paper sec. 3.4: at least 12)"},
+      {"mutual", T::Bool, "false", "require mutual nearest neighbours (not in the paper)"},
+      {"undistort", T::Bool, "false", "undistort keypoints with the camera's distortion before back-projection "
+                                      "(the paper does not)"},
+      {"max_features", T::Int, "0", "keep the strongest N SIFT keypoints per frame; 0 = all (OpenCV default)"},
+      {"contrast_threshold", T::Double, "0.04", "SIFT contrast threshold (OpenCV default, Lowe 2004 sec. 4)"},
+      {"inlier_threshold_m", T::Double, "0.05",
+       "residual below which a pair counts as an inlier in the results (reporting only)"},
+  };
+}
+
+SiftProjection::SiftProjection(const Params& p) {
+  setting_.delta = p.get_double("delta");
+  setting_.estimator = p.get_string("estimator");
+  setting_.min_pairs = p.get_int("min_pairs");
+  setting_.mutual = p.get_bool("mutual");
+  setting_.undistort = p.get_bool("undistort");
+  setting_.sift.max_features = p.get_int("max_features");
+  setting_.sift.contrast_threshold = p.get_double("contrast_threshold");
+  setting_.inlier_threshold_m = p.get_double("inlier_threshold_m");
+}
+
+std::unique_ptr<PreparedFrame> SiftProjection::prepare(const RgbdFrame& frame, const Intrinsics& K,
+                                                       StageTimes& times) const {
+  auto out = std::make_unique<SiftFrame>();
+  {
+    ScopedStage stage(times, "sift");
+    cv::Mat grey;
+    cv::cvtColor(frame.bgr, grey, cv::COLOR_BGR2GRAY);
+    out->features = blocks::SiftDetector{setting_.sift}.detect_and_describe(grey);
+  }
+  {
+    ScopedStage stage(times, "backproject");
+    std::vector<cv::Point2f> pixels;
+    pixels.reserve(out->features.keypoints.size());
+    for (const auto& kp : out->features.keypoints) pixels.push_back(kp.pt);
+    out->points = backproject_pixels(K, frame.depth, pixels, setting_.undistort);
+  }
+  out->keypoints = out->features.keypoints.size();
+  return out;
+}
+
+PairResult SiftProjection::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
+                                         const PairContext&) const {
+  const auto& target = static_cast<const SiftFrame&>(target_base);
+  const auto& source = static_cast<const SiftFrame&>(source_base);
+  PairResult r;
+
+  // Sec. 3.3: each keypoint of the second image (source) is matched to the first image (target).
+  std::vector<cv::DMatch> matches;
+  {
+    ScopedStage stage(r.times, "match");
+    blocks::ThresholdMatcher matcher{{setting_.delta, setting_.mutual, cv::NORM_L2}};
+    matches = matcher.match(source.features.descriptors, target.features.descriptors);
+  }
+  std::vector<Eigen::Vector3d> src, dst;
+  {
+    ScopedStage stage(r.times, "depth_check");
+    for (const auto& m : matches) {
+      const Eigen::Vector3d& p = source.points[m.queryIdx];
+      const Eigen::Vector3d& q = target.points[m.trainIdx];
+      if (std::isnan(p.x()) || std::isnan(q.x())) continue;  // sec. 3.3: no depth, no 3D pair
+      src.push_back(p);
+      dst.push_back(q);
+    }
+  }
+  r.counts = {{"keypoints_source", double(source.keypoints)},
+              {"keypoints_target", double(target.keypoints)},
+              {"matches_descriptor", double(matches.size())},
+              {"matches_with_depth", double(src.size())}};
+  r.matches = int(src.size());
+  if (matches.empty()) {
+    r.failure = "no descriptor matches below delta";
+    return r;
+  }
+
+  ScopedStage stage(r.times, "estimate");
+  r.counts.emplace_back("thinness", blocks::thinness(src));
+  Eigen::Matrix<double, 3, 4> M;
+  std::string why;
+  if (int(src.size()) < setting_.min_pairs) {
+    r.failure = "only " + std::to_string(src.size()) + " matches with depth, need " + std::to_string(setting_.min_pairs);
+    return r;
+  }
+  if (setting_.estimator == "affine") {
+    auto A = blocks::estimate_affine(src, dst, size_t(setting_.min_pairs), &why);
+    if (!A) {
+      r.failure = why;
+      return r;
+    }
+    M = *A;
+    // The paper chains the full affine matrices; a pose must be rigid, so the linear part is replaced
+    // by its nearest rotation (polar decomposition). The non-rigid part is reported as a diagnostic.
+    const Eigen::Matrix3d R = nearest_rotation(M.leftCols<3>());
+    r.counts.emplace_back("affine_nonrigidity", (M.leftCols<3>() - R).norm());
+    r.T_target_source.linear() = R;
+    r.T_target_source.translation() = M.col(3);
+  } else {
+    auto T = blocks::estimate_rigid(src, dst, &why);
+    if (!T) {
+      r.failure = why;
+      return r;
+    }
+    r.T_target_source = *T;
+  }
+  M = r.T_target_source.matrix().topRows<3>();
+  double sq = 0;
+  for (double e : blocks::residuals(M, src, dst))
+    if (e < setting_.inlier_threshold_m) ++r.inliers, sq += e * e;
+  r.fitness = r.inliers ? std::sqrt(sq / r.inliers) : std::numeric_limits<double>::quiet_NaN();
+  r.ok = true;
+  return r;
+}
+
+}  // namespace rgbd

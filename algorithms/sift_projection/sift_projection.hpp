@@ -1,0 +1,45 @@
+#pragma once
+// Method `sift_projection`: paper 002, "3D Indoor Mapping Using a RGB-D Camera System".
+//   2D SIFT on the grey image (sec. 2.2) -> 128-d descriptors matched by Euclidean distance below
+//   delta (sec. 2.3, eq 6) -> matches without valid depth dropped (sec. 3.3) -> back-projection
+//   (sec. 2.4, eqs 7-9) -> the 3x4 transform by least squares from >= 12 pairs (sec. 2.5 / 3.4,
+//   eqs 10-12) -> chained by the runner (sec. 2.6, eqs 13-17).
+#include <vector>
+
+#include "algorithms/blocks/estimate/rigid_transform.hpp"
+#include "algorithms/blocks/features/sift_features.hpp"
+#include "algorithms/blocks/matching/descriptor_matching.hpp"
+#include "harness/method/method.hpp"
+#include "harness/method/params.hpp"
+
+namespace rgbd {
+
+class SiftProjection final : public RegistrationMethod {
+ public:
+  static constexpr const char* kKey = "sift_projection";
+  static constexpr const char* kSummary = "2D SIFT matches back-projected to 3D, least-squares transform (no RANSAC)";
+  static constexpr const char* kPaper = "paper 002 (3D Indoor Mapping Using a RGB-D Camera System), sec. 2-3";
+
+  struct Setting {
+    blocks::SiftDetector::Setting sift;
+    double delta = 200.0;            ///< descriptor distance threshold (eq 6); see param_specs for the choice
+    bool mutual = false;             ///< not in the paper: require mutual nearest neighbours
+    std::string estimator = "affine";  ///< "affine": the paper's 12-unknown least squares; "rigid": Umeyama
+    int min_pairs = 12;              ///< sec. 3.4: "at least 12 pairs"
+    bool undistort = false;          ///< undistort keypoints before back-projection (paper: no)
+    double inlier_threshold_m = 0.05;  ///< only for reporting inliers / fitness; the estimate uses all pairs
+  };
+
+  static std::vector<ParamSpec> param_specs();
+  explicit SiftProjection(const Params& params);
+  explicit SiftProjection(Setting setting) : setting_(std::move(setting)) {}
+
+  std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
+  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,
+                           const PairContext& ctx) const override;
+
+ private:
+  Setting setting_;
+};
+
+}  // namespace rgbd

@@ -1,0 +1,149 @@
+// rgbd-bench: the command line (DESIGN.md, "The command line, as users will type it").
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "harness/core/error.hpp"
+#include "harness/io/data_root.hpp"
+#include "harness/runner/experiment.hpp"
+#include "harness/runner/registry.hpp"
+#include "harness/runner/report.hpp"
+#include "harness/runner/run_experiment.hpp"
+#include "harness/synth/generator.hpp"
+
+namespace {
+
+std::string join_args(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
+  return s;
+}
+
+/// The YAML of a one-off experiment built from `run --method ... --dataset ...`.
+std::string adhoc_experiment(const std::string& method, const std::vector<std::string>& params,
+                             const std::string& dataset, size_t stride, const std::string& frames, uint64_t seed) {
+  std::ostringstream y;
+  y << "name: " << method << "_adhoc\nseed: " << seed << "\ndatasets:\n  - path: \"" << dataset << "\"\n"
+    << "    stride: " << stride << "\n";
+  if (!frames.empty()) y << "    frames: \"" << frames << "\"\n";
+  y << "methods:\n  - method: " << method << "\n";
+  if (!params.empty()) {
+    y << "    params:\n";
+    for (const auto& p : params) {
+      const auto eq = p.find('=');
+      if (eq == std::string::npos) throw rgbd::ConfigError("--param '" + p + "': expected NAME=VALUE");
+      y << "      " << p.substr(0, eq) << ": \"" << p.substr(eq + 1) << "\"\n";
+    }
+  }
+  return y.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"rgbd-bench: reproducible benchmarking of RGB-D registration and reconstruction methods"};
+  app.require_subcommand(1);
+  std::string data_root_flag;
+  app.add_option("--data-root", data_root_flag,
+                 "folder of the shared real datasets (default: $RGBD_BENCH_DATA, else ../shared/datasets)");
+
+  auto* gen = app.add_subcommand("generate", "write a synthetic RGB-D sequence (TUM layout) with exact ground truth");
+  rgbd::synth::SequenceConfig sc;
+  std::string gen_out;
+  bool no_noise = false;
+  gen->add_option("--output", gen_out, "output folder")->required();
+  gen->add_option("--scene", sc.scene, "room-WxL or room-WxLxH in metres")->capture_default_str();
+  gen->add_option("--trajectory", sc.trajectory, "handheld | robot | rotate")->capture_default_str();
+  gen->add_option("--frames", sc.frames, "number of frames")->capture_default_str();
+  gen->add_option("--seed", sc.seed, "random seed")->capture_default_str();
+  gen->add_option("--lighting", sc.lighting, "1 = standard light, e.g. 0.35 = low light")->capture_default_str();
+  gen->add_flag("--no-noise", no_noise, "exact depth and colour (no Kinect noise model)");
+
+  auto* run = app.add_subcommand("run", "run an experiment config, or one method on one dataset");
+  std::string exp_path, out_dir, method, dataset, frames;
+  std::vector<std::string> params;
+  int threads = 0;
+  size_t stride = 1;
+  uint64_t seed = 1;
+  bool quiet = false;
+  run->add_option("experiment", exp_path, "experiment YAML (experiments/*.yaml)");
+  run->add_option("--output", out_dir, "results folder (default: results/<experiment name>)");
+  run->add_option("--threads", threads, "override the config's thread counts with this one");
+  run->add_option("--method", method, "registry key (instead of an experiment)");
+  run->add_option("--param", params, "NAME=VALUE method parameter (repeatable)");
+  run->add_option("--dataset", dataset, "dataset folder (TUM, Redwood or 7-Scenes layout)");
+  run->add_option("--stride", stride, "use every K-th frame")->capture_default_str();
+  run->add_option("--frames", frames, "frame range A:B");
+  run->add_option("--seed", seed, "seed (with --method)")->capture_default_str();
+  run->add_flag("--quiet", quiet, "no progress bar");
+
+  app.add_subcommand("methods", "list registered methods and their parameters");
+  auto* rep = app.add_subcommand("report", "rebuild report.md of a results folder");
+  std::string rep_dir;
+  rep->add_option("results", rep_dir, "results folder")->required();
+
+  CLI11_PARSE(app, argc, argv);
+  const std::string data_root = rgbd::resolve_data_root(data_root_flag);
+  rgbd::Registry registry;
+  rgbd::register_builtin_methods(registry);
+
+  try {
+    if (gen->parsed()) {
+      sc.noise = !no_noise;
+      const auto st = rgbd::synth::generate_sequence(sc, gen_out);
+      std::cout << (st.reused ? "up to date: " : "wrote ") << gen_out << " (" << sc.frames << " frames";
+      if (!st.reused) std::cout << ", rendering " << st.render_ms_per_frame << " ms/frame, " << st.total_s << " s total";
+      std::cout << ")\n";
+      return 0;
+    }
+    if (app.got_subcommand("methods")) {
+      for (const auto& key : registry.keys()) {
+        const auto& info = registry.find(key);
+        std::cout << key << "\n  " << info.summary << "\n  implements: " << info.paper << "\n  parameters:\n";
+        for (const auto& p : info.params)
+          std::cout << "    " << p.name << " (" << rgbd::type_name(p.type) << ", default " << p.default_value
+                    << "): " << p.help << "\n";
+      }
+      return 0;
+    }
+    if (rep->parsed()) {
+      rgbd::write_report(rep_dir);
+      std::cout << "wrote " << (std::filesystem::path(rep_dir) / "report.md").string() << "\n";
+      return 0;
+    }
+    // run
+    if (exp_path.empty() == method.empty())
+      throw rgbd::ConfigError("run: give an experiment YAML, or --method with --dataset");
+    std::string yaml, origin = exp_path;
+    if (!method.empty()) {
+      if (dataset.empty()) throw rgbd::ConfigError("run --method: --dataset is required");
+      yaml = adhoc_experiment(method, params, dataset, stride, frames, seed);
+      origin = "command line";
+    }
+    // Synthetic datasets are generated into the results folder, so it is self-contained.
+    auto provisional = method.empty() ? rgbd::load_experiment(exp_path, data_root, "")
+                                      : rgbd::parse_experiment(yaml, origin, data_root, "");
+    if (out_dir.empty()) out_dir = (std::filesystem::path("results") / provisional.name).string();
+    const std::string synth_dir = (std::filesystem::path(out_dir) / "data").string();
+    auto ex = method.empty() ? rgbd::load_experiment(exp_path, data_root, synth_dir)
+                             : rgbd::parse_experiment(yaml, origin, data_root, synth_dir);
+    rgbd::ExperimentFlags flags;
+    if (threads > 0) flags.threads = threads;
+    flags.progress = !quiet;
+    flags.command_line = join_args(argc, argv);
+    flags.data_root = data_root;
+    const size_t failed = rgbd::run_experiment(ex, registry, out_dir, flags);
+    std::cout << "results: " << out_dir << " (report.md, runs.csv, pairs.csv, trajectories/)";
+    if (failed) std::cout << "; " << failed << " run(s) failed, see report.md";
+    std::cout << "\n";
+    return failed ? 2 : 0;
+  } catch (const rgbd::ConfigError& e) {
+    std::cerr << "config error: " << e.what() << "\n";
+    return 1;
+  } catch (const rgbd::InputError& e) {
+    std::cerr << "input error: " << e.what() << "\n";
+    return 1;
+  }
+}

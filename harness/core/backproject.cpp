@@ -1,0 +1,34 @@
+#include "harness/core/backproject.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <opencv2/calib3d.hpp>
+
+namespace rgbd {
+
+float depth_at(const cv::Mat& depth_m, double u, double v) {
+  const int x = static_cast<int>(std::lround(u)), y = static_cast<int>(std::lround(v));
+  if (x < 0 || y < 0 || x >= depth_m.cols || y >= depth_m.rows) return 0.f;
+  const float z = depth_m.at<float>(y, x);
+  return std::isfinite(z) && z > 0.f ? z : 0.f;
+}
+
+std::vector<Eigen::Vector3d> backproject_pixels(const Intrinsics& K, const cv::Mat& depth_m,
+                                                const std::vector<cv::Point2f>& pixels, bool undistort) {
+  std::vector<cv::Point2f> ideal = pixels;
+  if (undistort && K.has_distortion() && !pixels.empty()) {
+    const cv::Matx33d Km(K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1);
+    const cv::Mat dist(1, 5, CV_64F, const_cast<double*>(K.distortion.data()));
+    cv::undistortPoints(pixels, ideal, Km, dist, cv::noArray(), Km);
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Eigen::Vector3d> points(pixels.size(), Eigen::Vector3d::Constant(nan));
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    const float z = depth_at(depth_m, pixels[i].x, pixels[i].y);
+    if (z > 0.f) points[i] = backproject(K, ideal[i].x, ideal[i].y, z);
+  }
+  return points;
+}
+
+}  // namespace rgbd

@@ -1,0 +1,65 @@
+#pragma once
+// The one interface a registration method implements (DESIGN.md, "method interface").
+//
+// The runner calls prepare() once per frame (frames in parallel: filtering, keypoints, descriptors)
+// and register_pair() once per consecutive pair (pairs in parallel: matching, robust estimation,
+// refinement). Both are const and must be safe to call from several threads at once. A method that
+// needs state across frames (frame-to-map, pose graph) says so with sequential() and gets its pairs in
+// order on one thread, then finish() to revise the chained poses.
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "harness/core/frame.hpp"
+#include "harness/core/intrinsics.hpp"
+#include "harness/core/pose.hpp"
+#include "harness/core/timing.hpp"
+
+namespace rgbd {
+
+/// Whatever a method keeps of a frame after prepare(): keypoints, descriptors, clouds.
+struct PreparedFrame {
+  virtual ~PreparedFrame() = default;
+  size_t keypoints = 0;  ///< reported in the per-frame results
+};
+
+struct PairContext {
+  size_t target_index = 0;  ///< earlier frame
+  size_t source_index = 0;  ///< later frame
+  uint64_t seed = 0;        ///< derived from the experiment seed and the pair, never from the thread
+  const Intrinsics* intrinsics = nullptr;
+};
+
+struct PairResult {
+  /// Maps points of the source (later) frame into the target (earlier) frame: paper 002's M_10.
+  Pose T_target_source = Pose::Identity();
+  bool ok = false;             ///< the method produced an estimate (judged against ground truth separately)
+  std::string failure;         ///< why not, when !ok
+  int matches = 0;             ///< correspondences entering estimation
+  int inliers = 0;             ///< correspondences the final estimate explains
+  double fitness = std::numeric_limits<double>::quiet_NaN();  ///< inlier RMSE in metres
+  std::vector<std::pair<std::string, double>> counts;  ///< method-specific diagnostics, e.g. raw matches
+  StageTimes times;
+};
+
+class RegistrationMethod {
+ public:
+  virtual ~RegistrationMethod() = default;
+
+  /// Per-frame step. Adds its stage times to `times`. Throws InputError / returns a frame with no
+  /// features as it sees fit; the runner records either.
+  virtual std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K,
+                                                 StageTimes& times) const = 0;
+
+  /// Per-pair step between consecutive prepared frames.
+  virtual PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,
+                                   const PairContext& ctx) const = 0;
+
+  /// True if register_pair must see pairs in order on one thread.
+  virtual bool sequential() const { return false; }
+};
+
+}  // namespace rgbd

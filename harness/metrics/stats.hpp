@@ -1,0 +1,15 @@
+#pragma once
+// Summary statistics with numpy's conventions (population std, median = mean of the middle two).
+#include <cstddef>
+#include <vector>
+
+namespace rgbd {
+
+struct ErrorStats {
+  size_t count = 0;
+  double rmse = 0, mean = 0, median = 0, std = 0, min = 0, max = 0;
+};
+
+ErrorStats summarize(std::vector<double> values);
+
+}  // namespace rgbd

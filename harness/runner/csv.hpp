@@ -1,0 +1,26 @@
+#pragma once
+// Minimal RFC 4180 CSV: fields with commas, quotes or newlines are quoted.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace rgbd {
+
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+
+  /// Column index by name, or -1.
+  int column(const std::string& name) const;
+};
+
+std::string to_csv(const CsvTable& table);
+/// InputError naming the file on a missing file or a row with a different column count.
+CsvTable read_csv(const std::string& path);
+
+/// Builds a table from rows given as name -> value, with the `first` columns first and the rest sorted
+/// by name.
+CsvTable table_from_rows(const std::vector<std::map<std::string, std::string>>& rows,
+                         const std::vector<std::string>& first);
+
+}  // namespace rgbd

@@ -1,0 +1,181 @@
+#include "harness/runner/experiment.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "harness/core/error.hpp"
+
+namespace rgbd {
+namespace {
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+void check_keys(const YAML::Node& node, const std::string& where, const std::vector<std::string>& allowed) {
+  if (!node.IsMap()) throw ConfigError(where + ": expected a mapping");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      throw ConfigError(where + ": unknown key '" + key + "'; accepted: " + join(allowed));
+  }
+}
+
+template <class T>
+T get(const YAML::Node& node, const std::string& key, const std::string& where, T fallback) {
+  if (!node[key]) return fallback;
+  try {
+    return node[key].as<T>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(where + ": '" + key + "' has the wrong type");
+  }
+}
+
+DatasetSpec parse_dataset(const YAML::Node& d, const std::string& where, const std::string& data_root,
+                          const std::string& synthetic_dir) {
+  check_keys(d, where, {"name", "data", "path", "synthetic", "stride", "frames", "intrinsics"});
+  DatasetSpec spec;
+  const int sources = int(bool(d["data"])) + int(bool(d["path"])) + int(bool(d["synthetic"]));
+  if (sources != 1) throw ConfigError(where + ": give exactly one of 'data', 'path' or 'synthetic'");
+  if (d["data"]) {
+    const auto rel = get<std::string>(d, "data", where, "");
+    spec.path = (std::filesystem::path(data_root) / rel).string();
+    spec.name = get<std::string>(d, "name", where, std::filesystem::path(rel).filename().string());
+  } else if (d["path"]) {
+    spec.path = get<std::string>(d, "path", where, "");
+    spec.name = get<std::string>(d, "name", where, std::filesystem::path(spec.path).filename().string());
+  } else {
+    const YAML::Node s = d["synthetic"];
+    const std::string sw = where + ".synthetic";
+    check_keys(s, sw, {"scene", "trajectory", "frames", "fps", "seed", "lighting", "noise", "boxes", "landmarks"});
+    synth::SequenceConfig c;
+    c.scene = get<std::string>(s, "scene", sw, c.scene);
+    c.trajectory = get<std::string>(s, "trajectory", sw, c.trajectory);
+    c.frames = get<size_t>(s, "frames", sw, c.frames);
+    c.fps = get<double>(s, "fps", sw, c.fps);
+    c.seed = get<uint64_t>(s, "seed", sw, c.seed);
+    c.lighting = get<double>(s, "lighting", sw, c.lighting);
+    c.noise = get<bool>(s, "noise", sw, c.noise);
+    c.boxes = get<int>(s, "boxes", sw, c.boxes);
+    c.landmarks = get<int>(s, "landmarks", sw, c.landmarks);
+    spec.synthetic = c;
+    spec.name = get<std::string>(d, "name", where, "synthetic_" + c.trajectory);
+    spec.path = (std::filesystem::path(synthetic_dir) / spec.name).string();
+  }
+  spec.options.stride = get<size_t>(d, "stride", where, 1);
+  if (spec.options.stride == 0) throw ConfigError(where + ": 'stride' must be >= 1");
+  if (d["frames"]) parse_frame_range(get<std::string>(d, "frames", where, ""), spec.options);
+  if (d["intrinsics"]) {
+    const auto name = get<std::string>(d, "intrinsics", where, "");
+    spec.options.intrinsics = intrinsics_preset(name);
+    if (!spec.options.intrinsics)
+      throw ConfigError(where + ": unknown intrinsics '" + name + "'; accepted: fr1, fr2, fr3, primesense, 7scenes");
+  }
+  return spec;
+}
+
+}  // namespace
+
+void parse_frame_range(const std::string& text, DatasetOptions& options) {
+  const auto colon = text.find(':');
+  auto parse = [&](const std::string& s, size_t fallback) -> size_t {
+    if (s.empty()) return fallback;
+    size_t used = 0;
+    long long v = -1;
+    try {
+      v = std::stoll(s, &used);
+    } catch (const std::exception&) {
+    }
+    if (used != s.size() || v < 0) throw ConfigError("frame range '" + text + "': expected A:B with A, B >= 0");
+    return size_t(v);
+  };
+  if (colon == std::string::npos) throw ConfigError("frame range '" + text + "': expected A:B");
+  options.first = parse(text.substr(0, colon), 0);
+  options.last = parse(text.substr(colon + 1), static_cast<size_t>(-1));
+  if (options.last <= options.first) throw ConfigError("frame range '" + text + "' is empty");
+}
+
+Experiment parse_experiment(const std::string& yaml_text, const std::string& origin, const std::string& data_root,
+                            const std::string& synthetic_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(origin + ": not valid YAML: " + e.what());
+  }
+  check_keys(root, origin, {"name", "seed", "threads", "repeats", "success", "allocator", "datasets", "methods"});
+  Experiment ex;
+  ex.source_text = yaml_text;
+  ex.name = get<std::string>(root, "name", origin, std::filesystem::path(origin).stem().string());
+  ex.seed = get<uint64_t>(root, "seed", origin, 1);
+  ex.repeats = get<int>(root, "repeats", origin, 1);
+  if (ex.repeats < 1) throw ConfigError(origin + ": 'repeats' must be >= 1");
+  if (root["threads"]) {
+    ex.threads = root["threads"].IsSequence() ? get<std::vector<int>>(root, "threads", origin, {})
+                                               : std::vector<int>{get<int>(root, "threads", origin, 1)};
+    for (int t : ex.threads)
+      if (t < 1) throw ConfigError(origin + ": thread counts must be >= 1");
+  }
+  if (root["success"]) {
+    const std::string w = origin + ".success";
+    check_keys(root["success"], w, {"max_trans_cm", "max_rot_deg"});
+    ex.success.max_trans_cm = get<double>(root["success"], "max_trans_cm", w, ex.success.max_trans_cm);
+    ex.success.max_rot_deg = get<double>(root["success"], "max_rot_deg", w, ex.success.max_rot_deg);
+  }
+  if (root["allocator"]) {
+    const std::string w = origin + ".allocator";
+    check_keys(root["allocator"], w, {"trim_threshold", "mmap_threshold"});
+    if (root["allocator"]["trim_threshold"]) ex.allocator.trim_threshold = get<long>(root["allocator"], "trim_threshold", w, 0);
+    if (root["allocator"]["mmap_threshold"]) ex.allocator.mmap_threshold = get<long>(root["allocator"], "mmap_threshold", w, 0);
+  }
+  if (!root["datasets"] || !root["datasets"].IsSequence() || root["datasets"].size() == 0)
+    throw ConfigError(origin + ": 'datasets' must be a non-empty list");
+  if (!root["methods"] || !root["methods"].IsSequence() || root["methods"].size() == 0)
+    throw ConfigError(origin + ": 'methods' must be a non-empty list");
+  for (size_t i = 0; i < root["datasets"].size(); ++i)
+    ex.datasets.push_back(parse_dataset(root["datasets"][i], origin + ".datasets[" + std::to_string(i) + "]",
+                                        data_root, synthetic_dir));
+  for (size_t i = 0; i < root["methods"].size(); ++i) {
+    const YAML::Node m = root["methods"][i];
+    const std::string w = origin + ".methods[" + std::to_string(i) + "]";
+    check_keys(m, w, {"method", "label", "params"});
+    MethodSpec spec;
+    spec.key = get<std::string>(m, "method", w, "");
+    if (spec.key.empty()) throw ConfigError(w + ": 'method' (the registry key) is required");
+    spec.label = get<std::string>(m, "label", w, spec.key);
+    if (m["params"]) {
+      if (!m["params"].IsMap()) throw ConfigError(w + ".params: expected a mapping");
+      for (const auto& kv : m["params"]) {
+        if (!kv.second.IsScalar()) throw ConfigError(w + ".params." + kv.first.as<std::string>() + ": expected a scalar");
+        spec.params[kv.first.as<std::string>()] = kv.second.as<std::string>();
+      }
+    }
+    ex.methods.push_back(spec);
+  }
+  // Labels and dataset names become file names and table keys: they must be unique.
+  for (size_t i = 0; i < ex.methods.size(); ++i)
+    for (size_t j = i + 1; j < ex.methods.size(); ++j)
+      if (ex.methods[i].label == ex.methods[j].label)
+        throw ConfigError(origin + ": two methods are labelled '" + ex.methods[i].label + "'; give each a 'label'");
+  for (size_t i = 0; i < ex.datasets.size(); ++i)
+    for (size_t j = i + 1; j < ex.datasets.size(); ++j)
+      if (ex.datasets[i].name == ex.datasets[j].name)
+        throw ConfigError(origin + ": two datasets are named '" + ex.datasets[i].name + "'; give each a 'name'");
+  return ex;
+}
+
+Experiment load_experiment(const std::string& path, const std::string& data_root, const std::string& synthetic_dir) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open experiment config");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_experiment(text.str(), path, data_root, synthetic_dir);
+}
+
+}  // namespace rgbd

@@ -1,0 +1,56 @@
+#pragma once
+// Experiment configs (YAML): which methods with which parameters on which datasets, thread counts,
+// repeats and the seed. See experiments/*.yaml.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/io/dataset.hpp"
+#include "harness/metrics/pair_error.hpp"
+#include "harness/synth/generator.hpp"
+
+namespace rgbd {
+
+struct DatasetSpec {
+  std::string name;
+  std::string path;  ///< folder (resolved); for synthetic data, where it is generated
+  std::optional<synth::SequenceConfig> synthetic;
+  DatasetOptions options;
+};
+
+struct MethodSpec {
+  std::string label;  ///< name in results; defaults to the key
+  std::string key;    ///< registry key
+  std::map<std::string, std::string> params;
+};
+
+/// glibc malloc tuning applied with mallopt before any run and recorded in meta.json; both sides of a
+/// comparison run in one process, hence under the same settings. Unset = glibc defaults.
+struct AllocatorSettings {
+  std::optional<long> trim_threshold, mmap_threshold;
+};
+
+struct Experiment {
+  std::string name;
+  uint64_t seed = 1;
+  std::vector<int> threads{1};
+  int repeats = 1;
+  SuccessThresholds success;
+  AllocatorSettings allocator;
+  std::vector<DatasetSpec> datasets;
+  std::vector<MethodSpec> methods;
+  std::string source_text;  ///< the config as given, copied into the results
+};
+
+/// Parses YAML text. `data_root` resolves `data:` paths; synthetic datasets are generated under
+/// `synthetic_dir`. ConfigError names the file, the key and the accepted keys for anything unknown.
+Experiment parse_experiment(const std::string& yaml_text, const std::string& origin, const std::string& data_root,
+                            const std::string& synthetic_dir);
+Experiment load_experiment(const std::string& path, const std::string& data_root, const std::string& synthetic_dir);
+
+/// "A:B" (either side may be empty) -> [A, B).
+void parse_frame_range(const std::string& text, DatasetOptions& options);
+
+}  // namespace rgbd

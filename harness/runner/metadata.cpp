@@ -1,0 +1,104 @@
+#include "harness/runner/metadata.hpp"
+
+#include <malloc.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <thread>
+
+#include <Eigen/Core>
+#include <opencv2/core/version.hpp>
+#include <yaml-cpp/yaml.h>
+
+namespace rgbd {
+namespace {
+
+std::string run_command(const std::string& cmd) {
+  std::string out;
+  if (FILE* p = ::popen(cmd.c_str(), "r")) {
+    std::array<char, 256> buf;
+    while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+    ::pclose(p);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown";
+}
+
+std::string env_or_empty(const char* name) {
+  const char* v = std::getenv(name);
+  return v ? v : "";
+}
+
+}  // namespace
+
+nlohmann::json apply_allocator_settings(const AllocatorSettings& s) {
+  nlohmann::json j;
+  if (s.trim_threshold) mallopt(M_TRIM_THRESHOLD, int(*s.trim_threshold));
+  if (s.mmap_threshold) mallopt(M_MMAP_THRESHOLD, int(*s.mmap_threshold));
+  j["allocator"] = "glibc malloc";
+  j["trim_threshold"] = s.trim_threshold ? nlohmann::json(*s.trim_threshold) : nlohmann::json("glibc default (dynamic)");
+  j["mmap_threshold"] = s.mmap_threshold ? nlohmann::json(*s.mmap_threshold) : nlohmann::json("glibc default (dynamic)");
+  for (const char* e : {"MALLOC_TRIM_THRESHOLD_", "MALLOC_MMAP_THRESHOLD_", "MALLOC_ARENA_MAX", "GLIBC_TUNABLES", "LD_PRELOAD"})
+    j["env"][e] = env_or_empty(e);
+  j["note"] = "every method of an experiment runs in the same process under these settings";
+  return j;
+}
+
+nlohmann::json build_metadata(const Experiment& ex, const nlohmann::json& allocator, const std::string& command_line,
+                              const std::string& data_root) {
+  nlohmann::json m;
+  const std::string src = RGBD_BENCH_SOURCE_DIR;
+  m["experiment"] = ex.name;
+  m["git"]["revision"] = run_command("git -C '" + src + "' rev-parse HEAD 2>/dev/null");
+  m["git"]["dirty"] = !run_command("git -C '" + src + "' status --porcelain --untracked-files=no 2>/dev/null").empty();
+  m["compiler"] = std::string(__VERSION__);
+#ifdef NDEBUG
+  m["build_type"] = "Release (NDEBUG)";
+#else
+  m["build_type"] = "Debug (asserts on)";
+#endif
+  m["libraries"]["opencv"] = CV_VERSION;
+  m["libraries"]["eigen"] = std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                            std::to_string(EIGEN_MINOR_VERSION);
+  m["libraries"]["openmp"] = _OPENMP;
+  m["libraries"]["nlohmann_json"] = std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
+                                    std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
+                                    std::to_string(NLOHMANN_JSON_VERSION_PATCH);
+  m["libraries"]["debian_packages"] =
+      run_command("dpkg-query -W -f='${Package}=${Version} ' libopencv-dev libpcl-dev libopen3d-dev libcgal-dev "
+                  "libeigen3-dev libyaml-cpp-dev 2>/dev/null");
+  m["cpu"]["model"] = cpu_model();
+  m["cpu"]["hardware_threads"] = std::thread::hardware_concurrency();
+  m["threads"] = ex.threads;
+  m["opencv_internal_threads"] = 1;
+  m["repeats"] = ex.repeats;
+  m["seed"] = ex.seed;
+  m["allocator"] = allocator;
+  m["data_root"] = data_root;
+  m["command_line"] = command_line;
+  char host[256] = {0};
+  ::gethostname(host, sizeof host - 1);
+  m["host"] = host;
+  const std::time_t now = std::time(nullptr);
+  char when[64];
+  std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  m["started_utc"] = when;
+  m["config"] = ex.source_text;
+  return m;
+}
+
+}  // namespace rgbd

@@ -1,0 +1,49 @@
+#pragma once
+// Method registry: key -> factory(params). The built-in list is algorithms/methods.cpp, one line per
+// method; tests and users can add their own to any Registry.
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "harness/method/method.hpp"
+#include "harness/method/params.hpp"
+
+namespace rgbd {
+
+struct MethodInfo {
+  std::string key;      ///< stable name used in configs and results
+  std::string summary;  ///< one line: what it is
+  std::string paper;    ///< what it implements (paper, section)
+  std::vector<ParamSpec> params;
+  std::function<std::unique_ptr<RegistrationMethod>(const Params&)> make;
+};
+
+class Registry {
+ public:
+  void add(MethodInfo info);
+
+  /// Registers a method type M that provides static kKey, kSummary, kPaper, param_specs() and a
+  /// constructor from const Params&: `registry.add<MyMethod>();` is the one line a method needs.
+  template <class M>
+  void add() {
+    add(MethodInfo{M::kKey, M::kSummary, M::kPaper, M::param_specs(),
+                   [](const Params& p) { return std::make_unique<M>(p); }});
+  }
+
+  /// ConfigError naming the key and the registered ones if unknown.
+  const MethodInfo& find(const std::string& key) const;
+  /// Validates `params` against the method's specs (ConfigError) and builds the method.
+  std::unique_ptr<RegistrationMethod> create(const std::string& key,
+                                             const std::map<std::string, std::string>& params) const;
+  std::vector<std::string> keys() const;
+
+ private:
+  std::map<std::string, MethodInfo> methods_;
+};
+
+/// Defined in algorithms/methods.cpp: registers every method shipped with rgbd-bench.
+void register_builtin_methods(Registry& registry);
+
+}  // namespace rgbd

@@ -1,0 +1,195 @@
+#include "harness/runner/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/io/atomic_file.hpp"
+#include "harness/runner/csv.hpp"
+
+namespace rgbd {
+namespace {
+
+double to_num(const std::string& s) {
+  if (s.empty()) return NAN;
+  try {
+    return std::stod(s);
+  } catch (const std::exception&) {
+    return NAN;
+  }
+}
+
+double median(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string fmt(double v, int digits) {
+  if (!std::isfinite(v)) return "–";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+/// One (method, dataset, threads) group: its repeats' rows.
+struct Group {
+  std::string method, dataset;
+  int threads = 1;
+  std::vector<const std::vector<std::string>*> rows;
+};
+
+}  // namespace
+
+std::string make_report(const std::string& dir) {
+  namespace fs = std::filesystem;
+  const CsvTable runs = read_csv((fs::path(dir) / "runs.csv").string());
+  auto col = [&](const std::vector<std::string>& row, const std::string& name) -> std::string {
+    const int c = runs.column(name);
+    return c < 0 ? std::string() : row[c];
+  };
+
+  std::string title = fs::path(dir).filename().string(), provenance;
+  std::ifstream meta_in(fs::path(dir) / "meta.json");
+  if (meta_in) {
+    try {
+      const auto meta = nlohmann::json::parse(meta_in);
+      title = meta.value("experiment", title);
+      provenance = "Revision `" + meta["git"].value("revision", std::string("?")) + "`" +
+                   (meta["git"].value("dirty", false) ? " (uncommitted changes)" : "") + ", " +
+                   meta["cpu"].value("model", std::string("?")) + ", " + meta.value("compiler", std::string("?")) +
+                   ", started " + meta.value("started_utc", std::string("?")) + ". Full provenance: `meta.json`.\n";
+    } catch (const std::exception&) {
+      provenance = "meta.json could not be parsed.\n";
+    }
+  }
+
+  std::vector<Group> groups;
+  std::vector<const std::vector<std::string>*> failed;
+  for (const auto& row : runs.rows) {
+    if (col(row, "status") != "ok") {
+      failed.push_back(&row);
+      continue;
+    }
+    const std::string m = col(row, "method"), d = col(row, "dataset");
+    const int t = int(to_num(col(row, "threads")));
+    auto it = std::find_if(groups.begin(), groups.end(),
+                           [&](const Group& g) { return g.method == m && g.dataset == d && g.threads == t; });
+    if (it == groups.end()) it = groups.insert(groups.end(), Group{m, d, t, {}});
+    it->rows.push_back(&row);
+  }
+  auto med = [&](const Group& g, const std::string& name) {
+    std::vector<double> v;
+    for (auto* r : g.rows) v.push_back(to_num(col(*r, name)));
+    return median(v);
+  };
+  auto stage_sum = [&](const Group& g, const std::string& prefix) {
+    std::vector<double> v;
+    for (auto* r : g.rows) {
+      double s = 0;
+      bool any = false;
+      for (size_t c = 0; c < runs.header.size(); ++c)
+        if (runs.header[c].rfind(prefix, 0) == 0 && !(*r)[c].empty()) s += to_num((*r)[c]), any = true;
+      v.push_back(any ? s : NAN);
+    }
+    return median(v);
+  };
+
+  std::string md = "# rgbd-bench report: " + title + "\n\n" + provenance + "\n";
+  md += "## Accuracy and time (median over repeats)\n\n";
+  md += "| method | dataset | threads | frames | pairs ok / with GT | ATE RMSE [cm] | RPE 1 frame: trans mean [cm] | "
+        "rot mean [deg] | RPE 1 s: trans RMSE [cm] | rot RMSE [deg] | matches / pair | ms / frame | ms / pair | "
+        "total [s] |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& g : groups) {
+    md += "| " + g.method + " | " + g.dataset + " | " + std::to_string(g.threads) + " | " + fmt(med(g, "frames"), 0) +
+          " | " + fmt(med(g, "pairs_gt_ok"), 0) + " / " + fmt(med(g, "pairs_with_gt"), 0) + " | " +
+          fmt(100 * med(g, "ate_rmse_m"), 2) + " | " + fmt(100 * med(g, "rpe_f_trans_mean_m"), 2) + " | " +
+          fmt(med(g, "rpe_f_rot_mean_deg"), 3) + " | " + fmt(100 * med(g, "rpe_s_trans_rmse_m"), 2) + " | " +
+          fmt(med(g, "rpe_s_rot_rmse_deg"), 3) + " | " + fmt(med(g, "matches_mean"), 0) + " | " +
+          fmt(stage_sum(g, "ms_per_frame."), 1) + " | " + fmt(stage_sum(g, "ms_per_pair."), 1) + " | " +
+          fmt(med(g, "total_s"), 2) + " |\n";
+  }
+
+  // Per-stage breakdown (thread time per frame / pair).
+  std::set<std::string> stages;
+  for (const auto& h : runs.header)
+    if (h.rfind("ms_per_frame.", 0) == 0 || h.rfind("ms_per_pair.", 0) == 0) stages.insert(h);
+  if (!stages.empty()) {
+    md += "\n## Stage times [ms per frame / per pair, thread time]\n\n| method | dataset | threads |";
+    std::string rule = "|---|---|---:|";
+    for (const auto& s : stages) {
+      md += " " + s.substr(s.find("per_") + 4) + " |";
+      rule += "---:|";
+    }
+    md += "\n" + rule + "\n";
+    for (const auto& g : groups) {
+      md += "| " + g.method + " | " + g.dataset + " | " + std::to_string(g.threads) + " |";
+      for (const auto& s : stages) md += " " + fmt(med(g, s), 2) + " |";
+      md += "\n";
+    }
+  }
+
+  // Speedup = serial wall time / parallel wall time of the same method and dataset, same process.
+  std::string speed;
+  for (const auto& g : groups) {
+    if (g.threads == 1) continue;
+    auto serial = std::find_if(groups.begin(), groups.end(), [&](const Group& s) {
+      return s.method == g.method && s.dataset == g.dataset && s.threads == 1;
+    });
+    if (serial == groups.end()) continue;
+    const double t1 = med(*serial, "total_s"), tn = med(g, "total_s");
+    const double f1 = med(*serial, "frame_phase_s"), fn = med(g, "frame_phase_s");
+    const double p1 = med(*serial, "pair_phase_s"), pn = med(g, "pair_phase_s");
+    speed += "| " + g.method + " | " + g.dataset + " | " + std::to_string(g.threads) + " | " + fmt(t1, 2) + " | " +
+             fmt(tn, 2) + " | " + fmt(t1 / tn, 2) + " | " + fmt(100 * t1 / tn / g.threads, 0) + "% | " +
+             fmt(f1 / fn, 2) + " | " + fmt(p1 / pn, 2) + " |\n";
+  }
+  if (!speed.empty())
+    md += "\n## Parallel speedup (serial / parallel wall time, same process)\n\n| method | dataset | threads | "
+          "serial [s] | parallel [s] | speedup | efficiency | frame step speedup | pair step speedup |\n"
+          "|---|---|---:|---:|---:|---:|---:|---:|---:|\n" + speed;
+
+  md += "\n## Failures\n\n";
+  size_t failures = 0;
+  for (auto* r : failed) {
+    md += "- run " + col(*r, "method") + " on " + col(*r, "dataset") + " failed: " + col(*r, "note") + "\n";
+    ++failures;
+  }
+  for (const auto& g : groups) {
+    const double bad = med(g, "frames_failed");
+    if (bad > 0) md += "- " + g.method + " on " + g.dataset + ": " + fmt(bad, 0) + " frame(s) failed (see frames.csv)\n";
+    const double pairs = med(g, "pairs"), ok = med(g, "pairs_method_ok");
+    if (pairs > ok)
+      md += "- " + g.method + " on " + g.dataset + ": " + fmt(pairs - ok, 0) + " pair(s) failed in the method (see pairs.csv)\n";
+    failures += (bad > 0) + (pairs > ok);
+  }
+  for (const auto& row : runs.rows)
+    if (!col(row, "note").empty() && col(row, "status") == "ok")
+      md += "- " + col(row, "method") + " on " + col(row, "dataset") + ": " + col(row, "note") + "\n", ++failures;
+  if (!failures) md += "None.\n";
+
+  md += "\n## Definitions\n\n"
+        "- ATE: TUM `evaluate_ate.py` semantics: stamps associated greedily (|Δt| < 0.02 s), positions aligned "
+        "with Horn's method (SE(3), no scale); RMSE of the residuals (the script's default output).\n"
+        "- RPE: TUM `evaluate_rpe.py --fixed_delta` semantics, E = (P_i⁻¹P_j)(Q_i⁻¹Q_j)⁻¹, over 1 frame and "
+        "over 1 s. The script's default output is the *mean* translational error (column \"RPE 1 frame: trans "
+        "mean\" for delta 1 frame); RMSE and mean of both are in runs.csv.\n"
+        "- pairs ok: pairs whose relative pose is within the experiment's thresholds of ground truth "
+        "(judged against ground truth, never by the method's own flag).\n"
+        "- ms / frame, ms / pair: sums of the per-stage thread times; speedup uses wall time.\n";
+  return md;
+}
+
+void write_report(const std::string& dir) {
+  write_file_atomic((std::filesystem::path(dir) / "report.md").string(), make_report(dir));
+}
+
+}  // namespace rgbd

@@ -1,0 +1,188 @@
+#include "harness/runner/results.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "harness/io/atomic_file.hpp"
+#include "harness/io/trajectory_io.hpp"
+#include "harness/runner/csv.hpp"
+
+namespace rgbd {
+namespace {
+
+std::string num(double v, int digits = 6) {
+  if (!std::isfinite(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+/// Shortest round-trip-safe form for diagnostics of any magnitude.
+std::string general(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::map<std::string, std::string> key_columns(const CellKey& k) {
+  return {{"method", k.method}, {"method_key", k.method_key}, {"dataset", k.dataset},
+          {"threads", std::to_string(k.threads)}, {"repeat", std::to_string(k.repeat)}};
+}
+
+void put_stats(std::map<std::string, std::string>& row, const std::string& prefix, const ErrorStats& s,
+               const std::string& unit) {
+  row[prefix + "rmse" + unit] = num(s.rmse);
+  row[prefix + "mean" + unit] = num(s.mean);
+  row[prefix + "median" + unit] = num(s.median);
+  row[prefix + "std" + unit] = num(s.std);
+  row[prefix + "min" + unit] = num(s.min);
+  row[prefix + "max" + unit] = num(s.max);
+}
+
+}  // namespace
+
+const std::vector<std::string>& run_columns() {
+  static const std::vector<std::string> cols = {
+      "method", "method_key", "dataset", "threads", "repeat", "status", "frames", "frames_failed", "pairs",
+      "pairs_method_ok", "pairs_with_gt", "pairs_gt_ok", "success_rate",
+      "ate_pairs", "ate_rmse_m", "ate_mean_m", "ate_median_m", "ate_std_m", "ate_min_m", "ate_max_m",
+      "rpe_f_pairs", "rpe_f_trans_rmse_m", "rpe_f_trans_mean_m", "rpe_f_rot_rmse_deg", "rpe_f_rot_mean_deg",
+      "rpe_s_pairs", "rpe_s_trans_rmse_m", "rpe_s_trans_mean_m", "rpe_s_rot_rmse_deg", "rpe_s_rot_mean_deg",
+      "pair_trans_err_median_cm", "pair_rot_err_median_deg", "matches_mean", "inliers_mean",
+      "frame_phase_s", "pair_phase_s", "total_s", "trajectory", "note"};
+  return cols;
+}
+
+ResultsFolder::ResultsFolder(std::string dir) : dir_(std::move(dir)) {
+  std::filesystem::create_directories(std::filesystem::path(dir_) / "trajectories");
+}
+
+std::string ResultsFolder::trajectory_name(const CellKey& k) {
+  return "trajectories/" + k.method + "__" + k.dataset + "__t" + std::to_string(k.threads) + "_r" +
+         std::to_string(k.repeat) + ".txt";
+}
+
+void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dataset_frames) {
+  const std::string traj = trajectory_name(key);
+  write_file_atomic((std::filesystem::path(dir_) / traj).string(), format_tum_trajectory(c.trajectory));
+
+  auto row = key_columns(key);
+  size_t frames_failed = 0;
+  StageTimes frame_times, pair_times;
+  for (const auto& f : c.frames) {
+    frames_failed += f.ok ? 0 : 1;
+    frame_times.merge(f.times);
+    auto fr = key_columns(key);
+    fr["frame"] = std::to_string(f.index);
+    fr["stamp"] = num(f.stamp);
+    fr["ok"] = f.ok ? "1" : "0";
+    fr["failure"] = f.failure;
+    fr["keypoints"] = std::to_string(f.keypoints);
+    for (const auto& [stage, ms] : f.times.ms) fr["ms." + stage] = num(ms, 3);
+    frames_.push_back(fr);
+  }
+  size_t method_ok = 0, with_gt = 0, gt_ok = 0;
+  double matches = 0, inliers = 0;
+  std::vector<double> terr, rerr;
+  for (const auto& p : c.pairs) {
+    method_ok += p.result.ok;
+    with_gt += p.has_gt;
+    gt_ok += p.gt_success;
+    matches += p.result.matches;
+    inliers += p.result.inliers;
+    pair_times.merge(p.result.times);
+    if (p.has_gt) {
+      terr.push_back(p.error.trans_cm);
+      rerr.push_back(p.error.rot_deg);
+    }
+    auto pr = key_columns(key);
+    pr["target"] = std::to_string(p.target);
+    pr["source"] = std::to_string(p.source);
+    pr["target_stamp"] = num(p.target_stamp);
+    pr["source_stamp"] = num(p.source_stamp);
+    pr["method_ok"] = p.result.ok ? "1" : "0";
+    pr["failure"] = p.result.failure;
+    pr["matches"] = std::to_string(p.result.matches);
+    pr["inliers"] = std::to_string(p.result.inliers);
+    pr["fitness_m"] = num(p.result.fitness);
+    pr["has_gt"] = p.has_gt ? "1" : "0";
+    pr["trans_err_cm"] = p.has_gt ? num(p.error.trans_cm, 4) : "";
+    pr["rot_err_deg"] = p.has_gt ? num(p.error.rot_deg, 4) : "";
+    pr["gt_ok"] = p.gt_success ? "1" : "0";
+    for (const auto& [name, value] : p.result.counts) pr["count." + name] = general(value);
+    for (const auto& [stage, ms] : p.result.times.ms) pr["ms." + stage] = num(ms, 3);
+    pairs_.push_back(pr);
+  }
+  row["status"] = "ok";
+  row["frames"] = std::to_string(dataset_frames);
+  row["frames_failed"] = std::to_string(frames_failed);
+  row["pairs"] = std::to_string(c.pairs.size());
+  row["pairs_method_ok"] = std::to_string(method_ok);
+  row["pairs_with_gt"] = std::to_string(with_gt);
+  row["pairs_gt_ok"] = std::to_string(gt_ok);
+  row["success_rate"] = with_gt ? num(double(gt_ok) / double(with_gt), 4) : "";
+  if (c.ate) {
+    row["ate_pairs"] = std::to_string(c.ate->error.count);
+    put_stats(row, "ate_", c.ate->error, "_m");
+  }
+  auto put_rpe = [&](const std::string& p, const std::optional<RpeResult>& r) {
+    if (!r) return;
+    row[p + "pairs"] = std::to_string(r->trans.count);
+    row[p + "trans_rmse_m"] = num(r->trans.rmse);
+    row[p + "trans_mean_m"] = num(r->trans.mean);
+    row[p + "rot_rmse_deg"] = num(r->rot.rmse * 180.0 / M_PI);
+    row[p + "rot_mean_deg"] = num(r->rot.mean * 180.0 / M_PI);
+  };
+  put_rpe("rpe_f_", c.rpe_frame);
+  put_rpe("rpe_s_", c.rpe_second);
+  if (!terr.empty()) {
+    row["pair_trans_err_median_cm"] = num(summarize(terr).median, 4);
+    row["pair_rot_err_median_deg"] = num(summarize(rerr).median, 4);
+  }
+  if (!c.pairs.empty()) {
+    row["matches_mean"] = num(matches / c.pairs.size(), 1);
+    row["inliers_mean"] = num(inliers / c.pairs.size(), 1);
+  }
+  row["frame_phase_s"] = num(c.frame_phase_s, 4);
+  row["pair_phase_s"] = num(c.pair_phase_s, 4);
+  row["total_s"] = num(c.total_s, 4);
+  // Stage times: thread time summed over frames / pairs, divided by their count.
+  for (const auto& [stage, ms] : frame_times.ms)
+    row["ms_per_frame." + stage] = num(ms / std::max<size_t>(1, c.frames.size()), 3);
+  for (const auto& [stage, ms] : pair_times.ms)
+    row["ms_per_pair." + stage] = num(ms / std::max<size_t>(1, c.pairs.size()), 3);
+  row["trajectory"] = traj;
+  row["note"] = c.metrics_note;
+  runs_.push_back(row);
+  flush();
+}
+
+void ResultsFolder::add_failed_run(const CellKey& key, const std::string& reason) {
+  auto row = key_columns(key);
+  row["status"] = "failed";
+  row["note"] = reason;
+  runs_.push_back(row);
+  ++failed_runs_;
+  flush();
+}
+
+void ResultsFolder::flush() const {
+  const std::filesystem::path d(dir_);
+  write_file_atomic((d / "runs.csv").string(), to_csv(table_from_rows(runs_, run_columns())));
+  const std::vector<std::string> keys = {"method", "method_key", "dataset", "threads", "repeat"};
+  auto with = [&](std::vector<std::string> extra) {
+    auto cols = keys;
+    cols.insert(cols.end(), extra.begin(), extra.end());
+    return cols;
+  };
+  write_file_atomic((d / "pairs.csv").string(),
+                    to_csv(table_from_rows(pairs_, with({"target", "source", "target_stamp", "source_stamp", "method_ok",
+                                                         "failure", "matches", "inliers", "fitness_m", "has_gt",
+                                                         "trans_err_cm", "rot_err_deg", "gt_ok"}))));
+  write_file_atomic((d / "frames.csv").string(),
+                    to_csv(table_from_rows(frames_, with({"frame", "stamp", "ok", "failure", "keypoints"}))));
+}
+
+}  // namespace rgbd

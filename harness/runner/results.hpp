@@ -1,0 +1,46 @@
+#pragma once
+// The results folder of an experiment (DESIGN.md): runs.csv (one row per method x dataset x threads x
+// repeat), pairs.csv, frames.csv, trajectories/*.txt (TUM format), meta.json, config.yaml, report.md.
+// Every file is rewritten atomically after each finished cell, so an interrupted experiment leaves
+// complete tables of the cells that finished.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "harness/runner/runner.hpp"
+
+namespace rgbd {
+
+struct CellKey {
+  std::string method;      ///< label
+  std::string method_key;  ///< registry key
+  std::string dataset;
+  int threads = 1;
+  int repeat = 0;
+};
+
+/// Columns every runs.csv starts with (later columns: per-stage times, sorted by name).
+const std::vector<std::string>& run_columns();
+
+class ResultsFolder {
+ public:
+  explicit ResultsFolder(std::string dir);
+
+  /// Writes the cell's trajectory and adds its rows; rewrites the CSVs.
+  void add_cell(const CellKey& key, const CellResult& cell, size_t dataset_frames);
+  /// A run that could not start (dataset unreadable, method failed to build): a row with status failed.
+  void add_failed_run(const CellKey& key, const std::string& reason);
+
+  const std::string& dir() const { return dir_; }
+  size_t failed_runs() const { return failed_runs_; }
+
+  static std::string trajectory_name(const CellKey& key);
+
+ private:
+  void flush() const;
+  std::string dir_;
+  std::vector<std::map<std::string, std::string>> runs_, pairs_, frames_;
+  size_t failed_runs_ = 0;
+};
+
+}  // namespace rgbd

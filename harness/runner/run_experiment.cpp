@@ -1,0 +1,79 @@
+#include "harness/runner/run_experiment.hpp"
+
+#include <filesystem>
+#include <iostream>
+
+#include "harness/core/error.hpp"
+#include "harness/io/atomic_file.hpp"
+#include "harness/runner/metadata.hpp"
+#include "harness/runner/report.hpp"
+#include "harness/runner/results.hpp"
+#include "harness/runner/runner.hpp"
+
+namespace rgbd {
+
+size_t run_experiment(const Experiment& ex, const Registry& registry, const std::string& out_dir,
+                      const ExperimentFlags& flags) {
+  namespace fs = std::filesystem;
+  // Fail fast on configuration errors, before hours of computation.
+  std::vector<std::unique_ptr<RegistrationMethod>> methods;
+  for (const auto& m : ex.methods) methods.push_back(registry.create(m.key, m.params));
+
+  const std::vector<int> threads = flags.threads ? std::vector<int>{*flags.threads} : ex.threads;
+  Experiment effective = ex;
+  effective.threads = threads;
+  const auto allocator = apply_allocator_settings(ex.allocator);
+  fs::create_directories(out_dir);
+  write_file_atomic((fs::path(out_dir) / "config.yaml").string(), ex.source_text);
+  write_file_atomic((fs::path(out_dir) / "meta.json").string(),
+                    build_metadata(effective, allocator, flags.command_line, flags.data_root).dump(2) + "\n");
+
+  ResultsFolder results(out_dir);
+  for (const auto& ds : ex.datasets) {
+    Sequence seq;
+    std::string failure;
+    try {
+      if (ds.synthetic) {
+        const auto st = synth::generate_sequence(*ds.synthetic, ds.path);
+        if (!st.reused)
+          std::cerr << "generated " << ds.name << " (" << ds.synthetic->frames << " frames, "
+                    << st.render_ms_per_frame << " ms/frame rendering) in " << ds.path << "\n";
+      }
+      seq = open_dataset(ds.path, ds.options);
+    } catch (const std::exception& e) {
+      failure = e.what();
+      std::cerr << "error: dataset " << ds.name << ": " << failure << "\n";
+    }
+    for (size_t mi = 0; mi < ex.methods.size(); ++mi) {
+      for (int t : threads) {
+        for (int rep = 0; rep < ex.repeats; ++rep) {
+          const CellKey key{ex.methods[mi].label, ex.methods[mi].key, ds.name, t, rep};
+          if (!failure.empty()) {
+            results.add_failed_run(key, "dataset: " + failure);
+            continue;
+          }
+          RunOptions opt;
+          opt.threads = t;
+          opt.seed = ex.seed;
+          opt.success = ex.success;
+          opt.progress = flags.progress;
+          opt.label = key.method + " @ " + key.dataset + " t" + std::to_string(t);
+          try {
+            const CellResult cell = run_cell(*methods[mi], seq, opt);
+            results.add_cell(key, cell, seq.frames.size());
+            std::cerr << opt.label << ": ATE RMSE "
+                      << (cell.ate ? std::to_string(cell.ate->error.rmse * 100) + " cm" : "n/a (" + cell.metrics_note + ")")
+                      << ", " << cell.total_s << " s\n";
+          } catch (const std::exception& e) {
+            results.add_failed_run(key, e.what());
+            std::cerr << "error: " << opt.label << ": " << e.what() << "\n";
+          }
+        }
+      }
+    }
+    write_report(out_dir);
+  }
+  return results.failed_runs();
+}
+
+}  // namespace rgbd

@@ -1,0 +1,131 @@
+#include "harness/runner/runner.hpp"
+
+#include <exception>
+#include <memory>
+
+#include <omp.h>
+#include <opencv2/core.hpp>
+
+#include "harness/core/error.hpp"
+#include "harness/io/trajectory_io.hpp"
+#include "harness/runner/progress.hpp"
+
+namespace rgbd {
+
+uint64_t pair_seed(uint64_t experiment_seed, size_t source_index) {
+  uint64_t x = experiment_seed * 0x9e3779b97f4a7c15ULL + source_index + 1;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+namespace {
+
+void compute_metrics(const Sequence& seq, CellResult& r) {
+  if (seq.groundtruth.empty()) {
+    r.metrics_note = "no ground truth";
+    return;
+  }
+  auto attempt = [&](const char* what, auto&& fn) {
+    try {
+      fn();
+    } catch (const std::exception& e) {
+      r.metrics_note += std::string(r.metrics_note.empty() ? "" : "; ") + what + ": " + e.what();
+    }
+  };
+  attempt("ATE", [&] { r.ate = compute_ate(seq.groundtruth, r.trajectory); });
+  attempt("RPE 1 frame", [&] { r.rpe_frame = compute_rpe(seq.groundtruth, r.trajectory, 1.0, DeltaUnit::Frames); });
+  attempt("RPE 1 s", [&] { r.rpe_second = compute_rpe(seq.groundtruth, r.trajectory, 1.0, DeltaUnit::Seconds); });
+}
+
+}  // namespace
+
+CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const RunOptions& opt) {
+  // Parallelism is ours alone: OpenCV's internal thread pool is switched off so that `threads` is the
+  // number of cores a run uses (threads = 1 is a true serial baseline).
+  cv::setNumThreads(1);
+  const int threads = std::max(1, opt.threads);
+  const size_t n = seq.frames.size();
+  CellResult r;
+  r.frames.resize(n);
+  std::vector<std::unique_ptr<PreparedFrame>> prepared(n);
+  Stopwatch total;
+
+  {  // Per-frame step: load + prepare, frames independent.
+    ProgressBar bar(opt.label + " frames", n, opt.progress);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (long i = 0; i < long(n); ++i) {
+      FrameRecord& rec = r.frames[i];
+      rec.index = size_t(i);
+      rec.stamp = seq.frames[i].stamp;
+      try {
+        Stopwatch load;
+        const RgbdFrame frame = load_frame(seq, size_t(i));
+        rec.times.add("load", load.elapsed_ms());
+        prepared[i] = method.prepare(frame, seq.intrinsics, rec.times);
+        if (!prepared[i]) throw InputError("method returned no prepared frame");
+        rec.keypoints = prepared[i]->keypoints;
+        rec.ok = true;
+      } catch (const std::exception& e) {
+        rec.failure = e.what();
+        prepared[i].reset();
+      }
+      bar.tick();
+    }
+  }
+  r.frame_phase_s = total.elapsed_ms() / 1000.0;
+
+  // Pairs join consecutive frames that prepared: a missing or corrupt frame is skipped, not fatal.
+  std::vector<size_t> valid;
+  for (size_t i = 0; i < n; ++i)
+    if (prepared[i]) valid.push_back(i);
+  const size_t pairs = valid.size() > 1 ? valid.size() - 1 : 0;
+  r.pairs.resize(pairs);
+  Stopwatch pair_watch;
+  {
+    ProgressBar bar(opt.label + " pairs", pairs, opt.progress);
+    const int pair_threads = method.sequential() ? 1 : threads;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(pair_threads)
+    for (long k = 0; k < long(pairs); ++k) {
+      PairRecord& p = r.pairs[k];
+      p.target = valid[k];
+      p.source = valid[k + 1];
+      p.target_stamp = seq.frames[p.target].stamp;
+      p.source_stamp = seq.frames[p.source].stamp;
+      PairContext ctx{p.target, p.source, pair_seed(opt.seed, p.source), &seq.intrinsics};
+      try {
+        p.result = method.register_pair(*prepared[p.target], *prepared[p.source], ctx);
+        if (!p.result.ok && p.result.failure.empty()) p.result.failure = "method reported failure";
+      } catch (const std::exception& e) {
+        p.result = PairResult{};
+        p.result.failure = e.what();
+      }
+      const auto& gt_t = seq.frames[p.target].gt_pose;
+      const auto& gt_s = seq.frames[p.source].gt_pose;
+      if (gt_t && gt_s) {
+        p.has_gt = true;
+        p.error = pair_error(p.result.ok ? p.result.T_target_source : Pose::Identity(), gt_t->inverse() * *gt_s);
+        p.gt_success = p.result.ok && pair_succeeded(p.error, opt.success);
+      }
+      bar.tick();
+    }
+  }
+  r.pair_phase_s = pair_watch.elapsed_ms() / 1000.0;
+
+  // Chain (paper 002 eqs 13-17). A failed pair contributes no motion (identity) and stays marked failed.
+  Trajectory traj;
+  if (!valid.empty()) {
+    Pose pose = Pose::Identity();
+    traj.push_back({seq.frames[valid[0]].stamp, pose});
+    for (const PairRecord& p : r.pairs) {
+      if (p.result.ok) pose = pose * p.result.T_target_source;
+      traj.push_back({p.source_stamp, pose});
+    }
+  }
+  r.trajectory = as_written(traj);
+  r.total_s = total.elapsed_ms() / 1000.0;
+  compute_metrics(seq, r);
+  return r;
+}
+
+}  // namespace rgbd

@@ -1,0 +1,59 @@
+#pragma once
+// Runs one method on one sequence (a "cell"): per-frame step for all frames in parallel, per-pair step
+// for consecutive frames in parallel, chaining of relative transforms into global poses (paper 002,
+// eqs 13-17: M_k0 = M_k,k-1 ... M_10), then ATE / RPE / per-pair errors against ground truth.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/io/dataset.hpp"
+#include "harness/method/method.hpp"
+#include "harness/metrics/ate.hpp"
+#include "harness/metrics/pair_error.hpp"
+#include "harness/metrics/rpe.hpp"
+
+namespace rgbd {
+
+struct RunOptions {
+  int threads = 1;  ///< 1 is the serial baseline
+  uint64_t seed = 1;
+  SuccessThresholds success;
+  bool progress = false;  ///< progress bar on stderr
+  std::string label;      ///< shown in the progress bar
+};
+
+struct FrameRecord {
+  size_t index = 0;
+  double stamp = 0;
+  bool ok = false;
+  std::string failure;
+  size_t keypoints = 0;
+  StageTimes times;  ///< includes "load"
+};
+
+struct PairRecord {
+  size_t target = 0, source = 0;  ///< frame indices (consecutive among frames that prepared)
+  double target_stamp = 0, source_stamp = 0;
+  PairResult result;
+  bool has_gt = false;
+  PairError error;         ///< vs ground truth, when has_gt
+  bool gt_success = false;  ///< has_gt and error within the thresholds
+};
+
+struct CellResult {
+  std::vector<FrameRecord> frames;
+  std::vector<PairRecord> pairs;
+  Trajectory trajectory;  ///< estimated poses of the frames that prepared, exactly as written to file
+  std::optional<AteResult> ate;
+  std::optional<RpeResult> rpe_frame, rpe_second;  ///< delta 1 frame, delta 1 s
+  std::string metrics_note;                        ///< why a metric is missing
+  double frame_phase_s = 0, pair_phase_s = 0, total_s = 0;  ///< wall clock
+};
+
+/// Seed of pair k: a hash of the experiment seed and the pair, the same for any thread count.
+uint64_t pair_seed(uint64_t experiment_seed, size_t source_index);
+
+/// Never throws for bad frames or pairs: they are recorded as failed with the reason, and the rest run.
+CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const RunOptions& options);
+
+}  // namespace rgbd

@@ -1,0 +1,26 @@
+#pragma once
+// Camera trajectories through a synthetic room (poses T_world_cam, optical frame x right, y down, z fwd).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "harness/core/pose.hpp"
+#include "harness/synth/scene.hpp"
+
+namespace rgbd::synth {
+
+/// "handheld": a person walking slowly in the middle of the room, ~1.4 m high, turning ~20 deg/s with
+///             small pitch and roll wobble;
+/// "robot":    a robot-mounted camera 0.5 m above the floor driving an ellipse, level (planar motion,
+///             heading along the path) as in paper 001;
+/// "rotate":   a camera turning in place at the room centre, 1.2 m high, one full turn over the
+///             sequence (paper 002's room measurement).
+bool is_camera_path(const std::string& name);
+
+std::vector<Pose> make_camera_path(const std::string& name, const SceneConfig& room, size_t frames, double fps,
+                                   uint64_t seed);
+
+/// Camera looking along `forward` (world), level with the floor apart from `roll` about forward.
+Pose look_along(const Eigen::Vector3d& eye, const Eigen::Vector3d& forward, double roll = 0.0);
+
+}  // namespace rgbd::synth

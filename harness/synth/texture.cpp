@@ -1,0 +1,81 @@
+#include "harness/synth/texture.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+namespace rgbd::synth {
+namespace {
+
+cv::Scalar random_colour(cv::RNG& rng) {
+  return cv::Scalar(rng.uniform(0, 256), rng.uniform(0, 256), rng.uniform(0, 256));
+}
+
+void draw_random_shape(cv::Mat& img, cv::RNG& rng, double min_px, double max_px) {
+  const cv::Point2f c(rng.uniform(0.f, float(img.cols)), rng.uniform(0.f, float(img.rows)));
+  const float r = float(min_px + (max_px - min_px) * std::pow(rng.uniform(0.0, 1.0), 2.0)) / 2.f;
+  const cv::Scalar colour = random_colour(rng);
+  const int shift = 4, scale = 1 << shift;  // sub-pixel vertex positions
+  switch (rng.uniform(0, 5)) {
+    case 0:
+      cv::circle(img, c * scale, int(r * scale), colour, cv::FILLED, cv::LINE_AA, shift);
+      break;
+    case 1: {
+      cv::RotatedRect rect(c, cv::Size2f(2 * r, r * rng.uniform(0.5f, 2.f)), rng.uniform(0.f, 180.f));
+      cv::Point2f v[4];
+      rect.points(v);
+      std::vector<cv::Point> pts;
+      for (auto& p : v) pts.emplace_back(p * scale);
+      cv::fillConvexPoly(img, pts, colour, cv::LINE_AA, shift);
+      break;
+    }
+    case 2: {
+      std::vector<cv::Point> pts;
+      for (int k = 0; k < 3; ++k) {
+        const double a = rng.uniform(0.0, 2 * CV_PI);
+        pts.emplace_back((c + cv::Point2f(float(r * std::cos(a)), float(r * std::sin(a)))) * scale);
+      }
+      cv::fillConvexPoly(img, pts, colour, cv::LINE_AA, shift);
+      break;
+    }
+    case 3:
+      cv::circle(img, c * scale, int(r * scale), colour, std::max(2, int(r / 3)), cv::LINE_AA, shift);
+      break;
+    default: {
+      const double a = rng.uniform(0.0, CV_PI);
+      const cv::Point2f d(float(r * std::cos(a)), float(r * std::sin(a)));
+      cv::line(img, (c - d) * scale, (c + d) * scale, colour, std::max(2, int(r / 4)), cv::LINE_AA, shift);
+    }
+  }
+}
+
+}  // namespace
+
+cv::Mat make_surface_texture(int w, int h, double texel_m, uint64_t seed, double density) {
+  cv::RNG rng(seed);
+  // Smooth colour variation: a coarse random image (one value per ~40 cm) upsampled bicubically.
+  const int cw = std::max(2, int(w * texel_m / 0.4)), ch = std::max(2, int(h * texel_m / 0.4));
+  cv::Mat coarse(ch, cw, CV_8UC3);
+  rng.fill(coarse, cv::RNG::UNIFORM, cv::Scalar::all(60), cv::Scalar::all(200));
+  cv::Mat img;
+  cv::resize(coarse, img, cv::Size(w, h), 0, 0, cv::INTER_CUBIC);
+  const double area_m2 = w * texel_m * h * texel_m;
+  const int shapes = int(area_m2 * density);
+  for (int i = 0; i < shapes; ++i) draw_random_shape(img, rng, 0.02 / texel_m, 0.25 / texel_m);
+  return img;
+}
+
+cv::Mat make_poster(int id, int size_px, uint64_t seed) {
+  cv::RNG rng(seed * 7919 + id);
+  cv::Mat img(size_px, size_px, CV_8UC3, cv::Scalar(245, 245, 245));
+  for (int i = 0; i < 60; ++i) draw_random_shape(img, rng, size_px * 0.04, size_px * 0.3);
+  const int border = size_px / 20;
+  cv::rectangle(img, cv::Rect(0, 0, size_px, size_px), cv::Scalar(20, 20, 20), border);
+  const std::string label = "L" + std::to_string(id);
+  cv::putText(img, label, cv::Point(size_px / 8, size_px * 3 / 4), cv::FONT_HERSHEY_DUPLEX, size_px / 80.0,
+              cv::Scalar(0, 0, 0), size_px / 25, cv::LINE_AA);
+  return img;
+}
+
+}  // namespace rgbd::synth
