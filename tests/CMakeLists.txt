@@ -1,1 +1,34 @@
+include(GoogleTest)
 
+add_executable(rgbd_tests
+  test_associate.cpp
+  test_intrinsics.cpp
+  test_image_io.cpp
+  test_estimate.cpp
+  test_metrics.cpp
+  test_generator.cpp
+  test_registry.cpp
+  test_experiment.cpp
+  test_runner.cpp
+  test_readers.cpp
+  test_bad_input.cpp
+  test_sift_projection.cpp
+)
+target_link_libraries(rgbd_tests PRIVATE rgbd_methods rgbd_runner GTest::gtest_main)
+# Each TEST is its own CTest test, so `ctest -j` spreads them over the cores.
+gtest_discover_tests(rgbd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The command line as a user types it.
+add_test(NAME cli.methods COMMAND rgbd-bench methods)
+set_tests_properties(cli.methods PROPERTIES PASS_REGULAR_EXPRESSION "sift_projection")
+add_test(NAME cli.unknown_method COMMAND rgbd-bench run --method no_such_method --dataset . --output ${CMAKE_BINARY_DIR}/cli_tmp)
+set_tests_properties(cli.unknown_method PROPERTIES PASS_REGULAR_EXPRESSION "unknown method 'no_such_method'; registered: ")
+add_test(NAME cli.missing_dataset COMMAND rgbd-bench run --quiet --method sift_projection --dataset /nonexistent/seq
+         --output ${CMAKE_BINARY_DIR}/cli_missing)
+set_tests_properties(cli.missing_dataset PROPERTIES PASS_REGULAR_EXPRESSION "/nonexistent/seq: not found")
+add_test(NAME cli.generate_and_run COMMAND sh -c
+  "$<TARGET_FILE:rgbd-bench> generate --output ${CMAKE_BINARY_DIR}/cli_gen --scene room-4x5 --frames 4 --seed 2 && \
+   $<TARGET_FILE:rgbd-bench> run --quiet --method sift_projection --param estimator=rigid --dataset ${CMAKE_BINARY_DIR}/cli_gen \
+     --output ${CMAKE_BINARY_DIR}/cli_run && test -s ${CMAKE_BINARY_DIR}/cli_run/report.md && \
+   $<TARGET_FILE:rgbd-bench> report ${CMAKE_BINARY_DIR}/cli_run")
+set_tests_properties(cli.generate_and_run PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*report.md")

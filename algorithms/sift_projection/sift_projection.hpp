@@ -22,7 +22,7 @@ class SiftProjection final : public RegistrationMethod {
 
   struct Setting {
     blocks::SiftDetector::Setting sift;
-    double delta = 200.0;            ///< descriptor distance threshold (eq 6); see param_specs for the choice
+    double delta = 100.0;            ///< descriptor distance threshold (eq 6); see param_specs for the choice
     bool mutual = false;             ///< not in the paper: require mutual nearest neighbours
     std::string estimator = "affine";  ///< "affine": the paper's 12-unknown least squares; "rigid": Umeyama
     int min_pairs = 12;              ///< sec. 3.4: "at least 12 pairs"

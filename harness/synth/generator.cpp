@@ -120,9 +120,21 @@ GenerateStats generate_sequence(const SequenceConfig& c, const std::string& out_
   write_file_atomic((tmp / "landmarks.txt").string(), lm);
   write_file_atomic((tmp / "scene.txt").string(), description + "\n");
 
-  fs::remove_all(out_dir);
   if (fs::path(out_dir).has_parent_path()) fs::create_directories(fs::path(out_dir).parent_path());
-  fs::rename(tmp, out_dir);
+  std::error_code ec;
+  fs::remove_all(out_dir, ec);
+  fs::rename(tmp, out_dir, ec);
+  if (ec) {
+    // Another process generated the same folder meanwhile: keep its copy if it is this config.
+    std::ifstream other(fs::path(out_dir) / "scene.txt");
+    std::string line;
+    fs::remove_all(tmp);
+    if (other && std::getline(other, line) && line == description) {
+      stats.reused = true;
+      return stats;
+    }
+    throw InputError(out_dir + ": cannot replace it with the generated sequence: " + ec.message());
+  }
   stats.total_s = total.elapsed_ms() / 1000.0;
   return stats;
 }

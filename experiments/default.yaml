@@ -1,0 +1,19 @@
+# The main job (README): the embedded default, no download. A synthetic 7 m x 10 m room (the size of
+# paper 002's Table 1 room) seen hand-held and by a camera rotating in place, registered with
+# sift_projection as the paper describes it (affine least squares) and with the rigid variant, at 1 and
+# 2 threads (the serial baseline and the parallel run, same process, same allocator settings).
+name: default
+seed: 1
+threads: [1, 2]
+repeats: 1
+success: {max_trans_cm: 5, max_rot_deg: 2}
+datasets:
+  - name: synthetic_handheld
+    synthetic: {scene: room-7x10, trajectory: handheld, frames: 90, seed: 1}
+  - name: synthetic_rotate
+    synthetic: {scene: room-7x10, trajectory: rotate, frames: 60, seed: 2}
+methods:
+  - method: sift_projection            # paper 002 as published: 12-unknown least squares (eq 12)
+  - method: sift_projection
+    label: sift_projection_rigid       # the same matches, rigid Umeyama/Kabsch estimate
+    params: {estimator: rigid}

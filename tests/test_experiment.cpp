@@ -1,0 +1,88 @@
+// Experiment config parsing: datasets, methods, threads, and clear errors for anything unknown.
+#include <gtest/gtest.h>
+
+#include "harness/core/error.hpp"
+#include "harness/runner/experiment.hpp"
+
+using namespace rgbd;
+
+namespace {
+std::string config_error(const std::string& yaml) {
+  try {
+    parse_experiment(yaml, "test.yaml", "/data", "/synth");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Experiment, ParsesEverySection) {
+  const Experiment ex = parse_experiment(R"(
+name: demo
+seed: 7
+threads: [1, 2]
+repeats: 3
+success: {max_trans_cm: 3, max_rot_deg: 1.5}
+allocator: {trim_threshold: 1000000, mmap_threshold: 2000000}
+datasets:
+  - data: tum_fr1_xyz
+    stride: 5
+    frames: "10:100"
+  - name: synth
+    synthetic: {scene: room-7x10, trajectory: rotate, frames: 30, seed: 4, lighting: 0.35, noise: false}
+  - path: ./my_recording
+    intrinsics: fr3
+methods:
+  - method: sift_projection
+  - method: sift_projection
+    label: sift_projection_rigid
+    params: {estimator: rigid, delta: 90}
+)", "demo.yaml", "/data", "/synth");
+  EXPECT_EQ(ex.name, "demo");
+  EXPECT_EQ(ex.seed, 7u);
+  EXPECT_EQ(ex.threads, (std::vector<int>{1, 2}));
+  EXPECT_EQ(ex.repeats, 3);
+  EXPECT_DOUBLE_EQ(ex.success.max_trans_cm, 3.0);
+  EXPECT_EQ(*ex.allocator.mmap_threshold, 2000000);
+  ASSERT_EQ(ex.datasets.size(), 3u);
+  EXPECT_EQ(ex.datasets[0].path, "/data/tum_fr1_xyz");
+  EXPECT_EQ(ex.datasets[0].name, "tum_fr1_xyz");
+  EXPECT_EQ(ex.datasets[0].options.stride, 5u);
+  EXPECT_EQ(ex.datasets[0].options.first, 10u);
+  EXPECT_EQ(ex.datasets[0].options.last, 100u);
+  ASSERT_TRUE(ex.datasets[1].synthetic);
+  EXPECT_EQ(ex.datasets[1].synthetic->trajectory, "rotate");
+  EXPECT_FALSE(ex.datasets[1].synthetic->noise);
+  EXPECT_EQ(ex.datasets[1].path, "/synth/synth");
+  EXPECT_EQ(ex.datasets[2].options.intrinsics->name, "fr3");
+  ASSERT_EQ(ex.methods.size(), 2u);
+  EXPECT_EQ(ex.methods[1].label, "sift_projection_rigid");
+  EXPECT_EQ(ex.methods[1].params.at("delta"), "90");
+}
+
+TEST(Experiment, UnknownKeysNameWhereAndWhatIsAccepted) {
+  std::string msg = config_error("name: x\nthread: 2\ndatasets: [{data: a}]\nmethods: [{method: m}]\n");
+  EXPECT_NE(msg.find("test.yaml: unknown key 'thread'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("accepted:"), std::string::npos) << msg;
+  msg = config_error("datasets: [{data: a, strid: 2}]\nmethods: [{method: m}]\n");
+  EXPECT_NE(msg.find("test.yaml.datasets[0]: unknown key 'strid'"), std::string::npos) << msg;
+  msg = config_error("datasets: [{synthetic: {scene: room-7x10, frame: 3}}]\nmethods: [{method: m}]\n");
+  EXPECT_NE(msg.find("datasets[0].synthetic: unknown key 'frame'"), std::string::npos) << msg;
+  msg = config_error("datasets: [{data: a}]\nmethods: [{method: m, param: {}}]\n");
+  EXPECT_NE(msg.find("methods[0]: unknown key 'param'"), std::string::npos) << msg;
+}
+
+TEST(Experiment, InvalidValuesAreErrors) {
+  EXPECT_NE(config_error("datasets: [{data: a, path: b}]\nmethods: [{method: m}]\n").find("exactly one"), std::string::npos);
+  EXPECT_NE(config_error("datasets: [{data: a, frames: '9:3'}]\nmethods: [{method: m}]\n").find("empty"), std::string::npos);
+  EXPECT_NE(config_error("datasets: [{data: a, intrinsics: fr7}]\nmethods: [{method: m}]\n").find("unknown intrinsics"),
+            std::string::npos);
+  EXPECT_NE(config_error("datasets: [{data: a}]\nmethods: [{method: m}, {method: m}]\n").find("labelled 'm'"),
+            std::string::npos);
+  EXPECT_NE(config_error("threads: [0]\ndatasets: [{data: a}]\nmethods: [{method: m}]\n").find(">= 1"), std::string::npos);
+  EXPECT_NE(config_error("datasets: []\nmethods: [{method: m}]\n").find("non-empty"), std::string::npos);
+  EXPECT_NE(config_error("seed: [1\n").find("not valid YAML"), std::string::npos);
+  EXPECT_NE(config_error("seed: abc\ndatasets: [{data: a}]\nmethods: [{method: m}]\n").find("'seed' has the wrong type"),
+            std::string::npos);
+}

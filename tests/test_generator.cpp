@@ -1,0 +1,142 @@
+// The synthetic generator: geometry (a known scene point lands at the right pixel and depth), the
+// Kinect noise model, determinism across seeds and thread counts, and the TUM folder it writes.
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "harness/io/dataset.hpp"
+#include "harness/synth/camera_paths.hpp"
+#include "harness/synth/generator.hpp"
+#include "harness/synth/renderer.hpp"
+#include "test_support.hpp"
+
+using namespace rgbd;
+using namespace rgbd::synth;
+
+namespace {
+const Scene& room() {
+  static const Scene scene = [] {
+    SceneConfig c;
+    c.width = 4; c.length = 5; c.height = 3; c.seed = 3;
+    return build_scene(c);
+  }();
+  return scene;
+}
+}  // namespace
+
+TEST(Generator, KnownScenePointLandsAtTheRightPixelAndDepth) {
+  const Scene& s = room();
+  const Intrinsics K = synthetic_intrinsics();
+  const Landmark& L = s.landmarks[0];
+  // A camera 2 m in front of the poster, turned 10 degrees, so the centre is off the image centre.
+  const Eigen::Vector3d eye = L.center + 2.0 * L.normal;
+  const Eigen::Vector3d fwd = Eigen::AngleAxisd(0.17, Eigen::Vector3d::UnitZ()) * (-L.normal);
+  const Pose T = look_along(eye, fwd);
+  RenderOptions opt;
+  opt.noise = false;
+  cv::Mat bgr, depth;
+  render_view(s, K, T, opt, 1, bgr, depth);
+
+  const Eigen::Vector3d c = T.inverse() * L.center;  // the poster centre in the camera frame
+  const double u = K.fx * c.x() / c.z() + K.cx, v = K.fy * c.y() / c.z() + K.cy;
+  ASSERT_GT(u, 0); ASSERT_LT(u, K.width); ASSERT_GT(v, 0); ASSERT_LT(v, K.height);
+  const int ui = int(std::lround(u)), vi = int(std::lround(v));
+  // Depth at that pixel: the ray through the pixel centre meets the poster plane (1 mm off the wall).
+  const Eigen::Vector3d ray = T.linear() * Eigen::Vector3d((ui - K.cx) / K.fx, (vi - K.cy) / K.fy, 1.0);
+  const int axis = L.normal.x() != 0 ? 0 : 1;
+  const double t = (L.center[axis] - eye[axis]) / ray[axis];
+  EXPECT_NEAR(depth.at<float>(vi, ui), t, 1e-5);
+  EXPECT_NEAR(depth.at<float>(vi, ui), c.z(), 0.01);  // and it is the centre's depth to within a pixel
+  // Back-projecting the pixel lands on the poster, within a pixel footprint of its centre.
+  const Eigen::Vector3d X = T * Eigen::Vector3d((ui - K.cx) * t / K.fx, (vi - K.cy) * t / K.fy, t);
+  EXPECT_LT((X - L.center).norm(), 2.0 * t / K.fx);
+}
+
+TEST(Generator, DepthNoiseFollowsTheKinectModelAndRangeLimits) {
+  const Scene& s = room();
+  const Intrinsics K = synthetic_intrinsics();
+  // Face the x = 0 wall from 3 m, straight on: true depth is 3 m for every pixel hitting that wall.
+  const Pose T = look_along({3.0, 2.5, 1.5}, {-1, 0, 0});
+  RenderOptions exact, noisy;
+  exact.noise = false;
+  cv::Mat c0, d0, c1, d1;
+  render_view(s, K, T, exact, 1, c0, d0);
+  render_view(s, K, T, noisy, 1, c1, d1);
+  double sum = 0, sq = 0;
+  int n = 0;
+  for (int v = 200; v < 280; ++v)
+    for (int u = 280; u < 360; ++u) {
+      if (std::abs(d0.at<float>(v, u) - 3.0f) > 1e-4f || d1.at<float>(v, u) == 0.f) continue;
+      const double e = d1.at<float>(v, u) - d0.at<float>(v, u);
+      sum += e; sq += e * e; ++n;
+    }
+  ASSERT_GT(n, 5000);
+  const double sigma = std::sqrt(sq / n - (sum / n) * (sum / n));
+  EXPECT_NEAR(sigma, kinect_axial_sigma(3.0), 0.1 * kinect_axial_sigma(3.0));  // 0.01404 m
+  EXPECT_NEAR(sum / n, 0.0, 0.001);
+  EXPECT_NEAR(kinect_axial_sigma(3.0), 0.0012 + 0.0019 * 2.6 * 2.6, 1e-15);
+
+  // Nothing outside 0.5-6 m: a camera at one end of a 12 m room sees the far wall as invalid.
+  SceneConfig big;
+  big.width = 4; big.length = 12; big.boxes = 0; big.landmarks = 0;
+  const Scene far = build_scene(big);
+  cv::Mat cf, df;
+  render_view(far, K, look_along({2.0, 0.3, 1.5}, {0, 1, 0}), exact, 1, cf, df);
+  EXPECT_EQ(df.at<float>(240, 320), 0.f);
+}
+
+TEST(Generator, SameSeedSameImagesForAnyThreadCount) {
+  const Scene& s = room();
+  const Intrinsics K = synthetic_intrinsics();
+  const Pose T = look_along({2.0, 2.5, 1.4}, {0.3, 1, -0.1});
+  RenderOptions opt;
+  cv::Mat a_rgb, a_d, b_rgb, b_d, c_rgb, c_d;
+  omp_set_num_threads(1);
+  render_view(s, K, T, opt, 42, a_rgb, a_d);
+  omp_set_num_threads(2);
+  render_view(s, K, T, opt, 42, b_rgb, b_d);
+  render_view(s, K, T, opt, 43, c_rgb, c_d);
+  EXPECT_EQ(cv::norm(a_rgb, b_rgb, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(a_d, b_d, cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(a_d, c_d, cv::NORM_INF), 0.0);  // another noise seed, other noise
+}
+
+TEST(Generator, LowLightDarkensTheImage) {
+  const Scene& s = room();
+  const Intrinsics K = synthetic_intrinsics();
+  const Pose T = look_along({2.0, 2.5, 1.4}, {0, 1, 0});
+  RenderOptions standard, low;
+  standard.noise = low.noise = false;
+  low.lighting = 0.35;
+  cv::Mat a, ad, b, bd;
+  render_view(s, K, T, standard, 1, a, ad);
+  render_view(s, K, T, low, 1, b, bd);
+  EXPECT_NEAR(cv::mean(b)[0] / cv::mean(a)[0], 0.35, 0.02);
+}
+
+TEST(Generator, WritesATumFolderTheReaderOpens) {
+  SequenceConfig c;
+  c.scene = "room-4x5";
+  c.frames = 5;
+  c.seed = 9;
+  const std::string dir = test::scratch_dir("seq") + "/synthetic";
+  const auto stats = generate_sequence(c, dir);
+  EXPECT_FALSE(stats.reused);
+  EXPECT_TRUE(generate_sequence(c, dir).reused);  // same config: reused
+  for (const char* f : {"rgb.txt", "depth.txt", "groundtruth.txt", "intrinsics.txt", "landmarks.txt", "scene.txt"})
+    EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(dir) / f)) << f;
+  const Sequence seq = open_dataset(dir);
+  EXPECT_EQ(seq.format, "tum");
+  ASSERT_EQ(seq.frames.size(), 5u);
+  EXPECT_EQ(seq.groundtruth.size(), 5u);
+  EXPECT_DOUBLE_EQ(seq.intrinsics.fx, 525.0);
+  const RgbdFrame f = load_frame(seq, 2);
+  ASSERT_TRUE(f.gt_pose);
+  EXPECT_EQ(f.depth.type(), CV_32FC1);
+  EXPECT_GT(cv::countNonZero(f.depth), 0.9 * 640 * 480);
+  // The stored ground truth is the path the generator rendered from.
+  const auto path = make_camera_path(c.trajectory, SceneConfig{4, 5, 3}, c.frames, c.fps, c.seed);
+  EXPECT_LT((f.gt_pose->matrix() - path[2].matrix()).norm(), 1e-6);
+}

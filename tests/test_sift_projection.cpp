@@ -1,0 +1,80 @@
+// Method sift_projection (paper 002) end to end: synthetic accuracy and the real fr1/xyz sequence.
+#include <iostream>
+
+#include <gtest/gtest.h>
+
+#include "harness/runner/registry.hpp"
+#include "harness/runner/runner.hpp"
+#include "test_support.hpp"
+
+using namespace rgbd;
+
+namespace {
+CellResult run(const std::string& dir, const std::map<std::string, std::string>& params, int threads = 2) {
+  Registry reg;
+  register_builtin_methods(reg);
+  const auto m = reg.create("sift_projection", params);
+  RunOptions opt;
+  opt.threads = threads;
+  return run_cell(*m, open_dataset(dir), opt);
+}
+
+std::string synthetic60(const std::string& name) {
+  synth::SequenceConfig c;  // room-7x10 (paper 002's room), hand-held, Kinect noise
+  c.frames = 60;
+  c.seed = 1;
+  return test::synthetic_sequence(c, "sift_projection_60_" + name);
+}
+
+void print(const char* what, const CellResult& r) {
+  std::cout << what << ": ATE RMSE " << (r.ate ? r.ate->error.rmse * 100 : -1) << " cm, RPE/frame trans mean "
+            << (r.rpe_frame ? r.rpe_frame->trans.mean * 100 : -1) << " cm, RPE/s trans RMSE "
+            << (r.rpe_second ? r.rpe_second->trans.rmse * 100 : -1) << " cm, " << r.total_s << " s\n";
+}
+}  // namespace
+
+TEST(SiftProjection, RigidVariantOnSixtySyntheticFramesIsUnderOneCentimetre) {
+  const CellResult r = run(synthetic60("rigid"), {{"estimator", "rigid"}});
+  print("synthetic 60, rigid", r);
+  ASSERT_TRUE(r.ate) << r.metrics_note;
+  EXPECT_EQ(r.ate->error.count, 60u);
+  EXPECT_LT(r.ate->error.rmse, 0.01);
+  for (const auto& p : r.pairs) {
+    EXPECT_TRUE(p.result.ok) << p.result.failure;
+    EXPECT_GT(p.result.matches, 100);
+  }
+}
+
+TEST(SiftProjection, PaperAffineVariantRunsAndReportsItsConditioning) {
+  // The paper's 12-unknown least squares is ill-conditioned when the matched points are nearly
+  // coplanar (a wall filling the view): it runs on every pair, and its error is reported, not hidden.
+  const CellResult r = run(synthetic60("affine"), {});
+  print("synthetic 60, affine (paper)", r);
+  ASSERT_TRUE(r.ate);
+  size_t ok = 0;
+  for (const auto& p : r.pairs) {
+    ok += p.result.ok;
+    bool has_nonrigidity = false;
+    for (const auto& [name, v] : p.result.counts) has_nonrigidity |= name == "affine_nonrigidity";
+    if (p.result.ok) EXPECT_TRUE(has_nonrigidity);
+  }
+  EXPECT_EQ(ok, r.pairs.size());
+  // Well-conditioned pairs are accurate: the median pair is within 3 cm of ground truth.
+  std::vector<double> e;
+  for (const auto& p : r.pairs) e.push_back(p.error.trans_cm);
+  std::nth_element(e.begin(), e.begin() + e.size() / 2, e.end());
+  EXPECT_LT(e[e.size() / 2], 3.0);
+}
+
+TEST(SiftProjection, TumFr1XyzAllFramesEndToEnd) {
+  REQUIRE_SHARED_DATASET(dir, "tum_fr1_xyz");
+  const CellResult r = run(dir, {{"estimator", "rigid"}});
+  print("fr1/xyz 240 frames, rigid", r);
+  ASSERT_TRUE(r.ate) << r.metrics_note;
+  EXPECT_EQ(r.frames.size(), 234u);
+  EXPECT_GE(r.ate->error.count, 232u);
+  EXPECT_LT(r.ate->error.rmse, 0.05);
+  size_t ok = 0;
+  for (const auto& p : r.pairs) ok += p.gt_success;
+  EXPECT_GT(double(ok) / r.pairs.size(), 0.9);
+}

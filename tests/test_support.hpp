@@ -1,0 +1,53 @@
+#pragma once
+// Helpers shared by the tests: locating ../shared/datasets (skip with a message on a user's machine,
+// fail under CI=true), scratch folders, and small synthetic sequences.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "harness/io/data_root.hpp"
+#include "harness/synth/generator.hpp"
+
+namespace rgbd::test {
+
+inline bool running_in_ci() {
+  const char* ci = std::getenv("CI");
+  return ci && std::string(ci) == "true";
+}
+
+/// Path of a shared dataset folder, or "" if it is missing.
+inline std::string shared_dataset(const std::string& name) {
+  const auto path = std::filesystem::path(resolve_data_root()) / name;
+  return std::filesystem::is_directory(path) ? path.string() : std::string();
+}
+
+/// A fresh, empty scratch folder under the build tree's temp dir, unique per test.
+inline std::string scratch_dir(const std::string& name) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const auto dir = std::filesystem::temp_directory_path() / "rgbd_bench_tests" /
+                   (std::string(info->test_suite_name()) + "." + info->name()) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+/// A small synthetic sequence, generated once per config into the temp dir and reused.
+inline std::string synthetic_sequence(const synth::SequenceConfig& c, const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "rgbd_bench_tests" / "synthetic" / name;
+  synth::generate_sequence(c, dir.string());
+  return dir.string();
+}
+
+}  // namespace rgbd::test
+
+/// Skips the test (with the reason) when the dataset is missing, unless CI=true, where it fails.
+#define REQUIRE_SHARED_DATASET(var, name)                                                              \
+  const std::string var = ::rgbd::test::shared_dataset(name);                                          \
+  if (var.empty()) {                                                                                   \
+    const std::string why = std::string("shared dataset '") + name + "' not found under " +            \
+                            ::rgbd::resolve_data_root() + " (set RGBD_BENCH_DATA)";                     \
+    if (::rgbd::test::running_in_ci()) FAIL() << why << "; CI=true requires it";                       \
+    GTEST_SKIP() << why;                                                                               \
+  }
