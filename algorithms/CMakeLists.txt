@@ -3,6 +3,7 @@ add_library(rgbd_blocks STATIC
   blocks/features/sift_features.cpp
   blocks/matching/descriptor_matching.cpp
   blocks/estimate/rigid_transform.cpp
+  blocks/robust/ransac.cpp
 )
 target_link_libraries(rgbd_blocks PUBLIC rgbd_harness)
 

@@ -17,3 +17,6 @@ methods:
   - method: sift_projection
     label: sift_projection_rigid       # the same matches, rigid Umeyama/Kabsch estimate
     params: {estimator: rigid}
+  - method: sift_projection
+    label: sift_projection_rigid_ransac  # not in the paper: RANSAC outlier rejection before the rigid estimate
+    params: {estimator: rigid, ransac: true}

@@ -14,3 +14,6 @@ methods:
   - method: sift_projection
     label: sift_projection_rigid
     params: {estimator: rigid}
+  - method: sift_projection
+    label: sift_projection_rigid_ransac  # not in the paper: RANSAC outlier rejection before the rigid estimate
+    params: {estimator: rigid, ransac: true}

@@ -5,6 +5,7 @@ add_executable(rgbd_tests
   test_intrinsics.cpp
   test_image_io.cpp
   test_estimate.cpp
+  test_ransac.cpp
   test_metrics.cpp
   test_generator.cpp
   test_registry.cpp

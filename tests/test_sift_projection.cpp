@@ -66,15 +66,30 @@ TEST(SiftProjection, PaperAffineVariantRunsAndReportsItsConditioning) {
   EXPECT_LT(e[e.size() / 2], 3.0);
 }
 
-TEST(SiftProjection, TumFr1XyzAllFramesEndToEnd) {
+TEST(SiftProjection, TumFr1XyzAllFramesWithRansacUnderFiveCentimetres) {
   REQUIRE_SHARED_DATASET(dir, "tum_fr1_xyz");
-  const CellResult r = run(dir, {{"estimator", "rigid"}});
-  print("fr1/xyz 240 frames, rigid", r);
+  const CellResult r = run(dir, {{"estimator", "rigid"}, {"ransac", "true"}});
+  print("fr1/xyz 240 frames, rigid + RANSAC", r);
   ASSERT_TRUE(r.ate) << r.metrics_note;
   EXPECT_EQ(r.frames.size(), 234u);
   EXPECT_GE(r.ate->error.count, 232u);
   EXPECT_LT(r.ate->error.rmse, 0.05);
   size_t ok = 0;
   for (const auto& p : r.pairs) ok += p.gt_success;
-  EXPECT_GT(double(ok) / r.pairs.size(), 0.9);
+  EXPECT_GT(double(ok) / r.pairs.size(), 0.97);
+}
+
+TEST(SiftProjection, TumFr1XyzAllFramesPaperPipelineEndToEnd) {
+  // The published pipeline (no outlier rejection, affine least squares) on all 240 frames: every
+  // frame prepares, every pair produces an estimate, and the metrics are computed. Its accuracy is
+  // reported (closing note, experiments/fr1_xyz.yaml), not bounded here.
+  REQUIRE_SHARED_DATASET(dir, "tum_fr1_xyz");
+  const CellResult r = run(dir, {});
+  print("fr1/xyz 240 frames, paper (affine, no RANSAC)", r);
+  ASSERT_TRUE(r.ate) << r.metrics_note;
+  ASSERT_TRUE(r.rpe_frame && r.rpe_second);
+  EXPECT_EQ(r.frames.size(), 234u);
+  for (const auto& f : r.frames) EXPECT_TRUE(f.ok) << f.failure;
+  for (const auto& p : r.pairs) EXPECT_TRUE(p.result.ok) << p.result.failure;
+  EXPECT_EQ(r.trajectory.size(), 234u);
 }

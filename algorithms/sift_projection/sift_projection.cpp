@@ -37,6 +37,10 @@ std::vector<ParamSpec> SiftProjection::param_specs() {
                                       "(the paper does not)"},
       {"max_features", T::Int, str(d.sift.max_features), "keep the strongest N SIFT keypoints per frame; 0 = all (OpenCV default)"},
       {"contrast_threshold", T::Double, str(d.sift.contrast_threshold), "SIFT contrast threshold (OpenCV default, Lowe 2004 sec. 4)"},
+      {"ransac", T::Bool, d.ransac ? "true" : "false",
+       "not in the paper: reject outlier matches with RANSAC (rigid, 3-point samples) before the estimate"},
+      {"ransac_threshold_m", T::Double, str(d.ransac_setting.inlier_threshold), "RANSAC inlier distance"},
+      {"ransac_iterations", T::Int, str(d.ransac_setting.max_iterations), "RANSAC iteration cap (adaptive below it)"},
       {"inlier_threshold_m", T::Double, str(d.inlier_threshold_m),
        "residual below which a pair counts as an inlier in the results (reporting only)"},
   };
@@ -51,6 +55,9 @@ SiftProjection::SiftProjection(const Params& p) {
   setting_.sift.max_features = p.get_int("max_features");
   setting_.sift.contrast_threshold = p.get_double("contrast_threshold");
   setting_.inlier_threshold_m = p.get_double("inlier_threshold_m");
+  setting_.ransac = p.get_bool("ransac");
+  setting_.ransac_setting.inlier_threshold = p.get_double("ransac_threshold_m");
+  setting_.ransac_setting.max_iterations = p.get_int("ransac_iterations");
 }
 
 std::unique_ptr<PreparedFrame> SiftProjection::prepare(const RgbdFrame& frame, const Intrinsics& K,
@@ -74,7 +81,7 @@ std::unique_ptr<PreparedFrame> SiftProjection::prepare(const RgbdFrame& frame, c
 }
 
 PairResult SiftProjection::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
-                                         const PairContext&) const {
+                                         const PairContext& ctx) const {
   const auto& target = static_cast<const SiftFrame&>(target_base);
   const auto& source = static_cast<const SiftFrame&>(source_base);
   PairResult r;
@@ -107,42 +114,58 @@ PairResult SiftProjection::register_pair(const PreparedFrame& target_base, const
     return r;
   }
 
-  ScopedStage stage(r.times, "estimate");
-  r.counts.emplace_back("thinness", blocks::thinness(src));
-  Eigen::Matrix<double, 3, 4> M;
-  std::string why;
-  if (int(src.size()) < setting_.min_pairs) {
-    r.failure = "only " + std::to_string(src.size()) + " matches with depth, need " + std::to_string(setting_.min_pairs);
-    return r;
-  }
-  if (setting_.estimator == "affine") {
-    auto A = blocks::estimate_affine(src, dst, size_t(setting_.min_pairs), &why);
-    if (!A) {
-      r.failure = why;
-      return r;
-    }
-    M = *A;
-    // The paper chains the full affine matrices; a pose must be rigid, so the linear part is replaced
-    // by its nearest rotation (polar decomposition). The non-rigid part is reported as a diagnostic.
-    const Eigen::Matrix3d R = nearest_rotation(M.leftCols<3>());
-    r.counts.emplace_back("affine_nonrigidity", (M.leftCols<3>() - R).norm());
-    r.T_target_source.linear() = R;
-    r.T_target_source.translation() = M.col(3);
+  // Optional (not in the paper): the estimate sees only RANSAC's inliers.
+  std::vector<Eigen::Vector3d> fit_src, fit_dst;
+  if (setting_.ransac) {
+    ScopedStage stage(r.times, "ransac");
+    const auto rs = blocks::RansacRigid{setting_.ransac_setting}.estimate(src, dst, ctx.seed);
+    for (int i : rs.inliers) fit_src.push_back(src[i]), fit_dst.push_back(dst[i]);
+    r.counts.emplace_back("ransac_iterations", rs.iterations);
+    r.counts.emplace_back("ransac_inliers", double(fit_src.size()));
   } else {
-    auto T = blocks::estimate_rigid(src, dst, &why);
-    if (!T) {
-      r.failure = why;
-      return r;
-    }
-    r.T_target_source = *T;
+    fit_src = src;
+    fit_dst = dst;
   }
-  M = r.T_target_source.matrix().topRows<3>();
+  {
+    ScopedStage stage(r.times, "estimate");
+    if (!estimate(fit_src, fit_dst, r)) return r;
+  }
+  // Inliers and fitness over every match with depth, whatever the estimate was fitted to.
   double sq = 0;
-  for (double e : blocks::residuals(M, src, dst))
+  for (double e : blocks::residuals(r.T_target_source.matrix().topRows<3>(), src, dst))
     if (e < setting_.inlier_threshold_m) ++r.inliers, sq += e * e;
   r.fitness = r.inliers ? std::sqrt(sq / r.inliers) : std::numeric_limits<double>::quiet_NaN();
   r.ok = true;
   return r;
+}
+
+bool SiftProjection::estimate(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst,
+                              PairResult& r) const {
+  r.counts.emplace_back("thinness", blocks::thinness(src));
+  if (int(src.size()) < setting_.min_pairs) {
+    r.failure = "only " + std::to_string(src.size()) + (setting_.ransac ? " RANSAC inliers" : " matches with depth") +
+                ", need " + std::to_string(setting_.min_pairs);
+    return false;
+  }
+  std::string why;
+  if (setting_.estimator == "rigid") {
+    const auto T = blocks::estimate_rigid(src, dst, &why);
+    if (T) r.T_target_source = *T;
+    r.failure = why;
+    return bool(T);
+  }
+  const auto M = blocks::estimate_affine(src, dst, size_t(setting_.min_pairs), &why);
+  if (!M) {
+    r.failure = why;
+    return false;
+  }
+  // The paper chains the full affine matrices; a pose must be rigid, so the linear part is replaced by
+  // its nearest rotation (polar decomposition). The non-rigid remainder is reported as a diagnostic.
+  const Eigen::Matrix3d R = nearest_rotation(M->leftCols<3>());
+  r.counts.emplace_back("affine_nonrigidity", (M->leftCols<3>() - R).norm());
+  r.T_target_source.linear() = R;
+  r.T_target_source.translation() = M->col(3);
+  return true;
 }
 
 }  // namespace rgbd

@@ -9,6 +9,7 @@
 #include "algorithms/blocks/estimate/rigid_transform.hpp"
 #include "algorithms/blocks/features/sift_features.hpp"
 #include "algorithms/blocks/matching/descriptor_matching.hpp"
+#include "algorithms/blocks/robust/ransac.hpp"
 #include "harness/method/method.hpp"
 #include "harness/method/params.hpp"
 
@@ -28,6 +29,8 @@ class SiftProjection final : public RegistrationMethod {
     int min_pairs = 12;              ///< sec. 3.4: "at least 12 pairs"
     bool undistort = false;          ///< undistort keypoints before back-projection (paper: no)
     double inlier_threshold_m = 0.05;  ///< only for reporting inliers / fitness; the estimate uses all pairs
+    bool ransac = false;             ///< not in the paper: keep only RANSAC inliers before the estimate
+    blocks::RansacRigid::Setting ransac_setting;
   };
 
   static std::vector<ParamSpec> param_specs();
@@ -39,6 +42,9 @@ class SiftProjection final : public RegistrationMethod {
                            const PairContext& ctx) const override;
 
  private:
+  /// The transform from 3D pairs with the configured estimator (paper eq 12 or Umeyama); false and
+  /// r.failure set when there are too few pairs or they are degenerate.
+  bool estimate(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst, PairResult& r) const;
   Setting setting_;
 };
 

@@ -1,0 +1,65 @@
+// RANSAC (rigid, 3-point samples) on synthetic correspondences with known outlier ratios.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "algorithms/blocks/robust/ransac.hpp"
+
+using namespace rgbd;
+
+namespace {
+struct Problem {
+  std::vector<Eigen::Vector3d> src, dst;
+  Pose truth;
+  size_t inliers = 0;
+};
+
+Problem make_problem(size_t n, double outlier_ratio, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  std::normal_distribution<double> noise(0.0, 0.005);
+  Problem p;
+  p.truth = Pose::Identity();
+  p.truth.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.2, 1, 0.1).normalized()).toRotationMatrix();
+  p.truth.translation() = Eigen::Vector3d(0.3, 0.1, -0.2);
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d s(u(rng), u(rng), 2.5 + u(rng));
+    p.src.push_back(s);
+    if (i < size_t(n * (1 - outlier_ratio))) {
+      p.dst.push_back(p.truth * s + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+      ++p.inliers;
+    } else {
+      p.dst.emplace_back(u(rng), u(rng), 2.5 + u(rng));  // a wrong match anywhere in the scene
+    }
+  }
+  return p;
+}
+}  // namespace
+
+class RansacOutliers : public ::testing::TestWithParam<double> {};
+
+TEST_P(RansacOutliers, RecoversTheTransform) {
+  const Problem p = make_problem(400, GetParam(), 7);
+  blocks::RansacRigid ransac;
+  ransac.setting.inlier_threshold = 0.03;
+  ransac.setting.max_iterations = 5000;
+  const auto r = ransac.estimate(p.src, p.dst, 1234);
+  ASSERT_TRUE(r.ok);
+  EXPECT_LT((r.transform.translation() - p.truth.translation()).norm(), 0.01);
+  EXPECT_LT(rotation_angle(r.transform.inverse() * p.truth), 0.01);
+  // Nearly every true inlier is found, and few of the random matches pass by chance.
+  EXPECT_GE(r.inliers.size(), size_t(0.95 * p.inliers));
+  EXPECT_LE(r.inliers.size(), p.inliers + size_t(0.02 * (p.src.size() - p.inliers)) + 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(OutlierRatios, RansacOutliers, ::testing::Values(0.1, 0.3, 0.5, 0.7, 0.9));
+
+TEST(Ransac, SameSeedSameResultAndTooFewPairsFail) {
+  const Problem p = make_problem(100, 0.5, 3);
+  blocks::RansacRigid ransac;
+  const auto a = ransac.estimate(p.src, p.dst, 99), b = ransac.estimate(p.src, p.dst, 99);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.inliers, b.inliers);
+  EXPECT_EQ(a.transform.matrix(), b.transform.matrix());
+  EXPECT_FALSE(ransac.estimate({p.src[0], p.src[1]}, {p.dst[0], p.dst[1]}, 1).ok);
+}
