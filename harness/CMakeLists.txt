@@ -20,6 +20,7 @@ add_library(rgbd_harness STATIC
   metrics/ate.cpp
   metrics/rpe.cpp
   metrics/pair_error.cpp
+  metrics/evaluate.cpp
   method/params.cpp
 )
 target_include_directories(rgbd_harness PUBLIC ${CMAKE_SOURCE_DIR})

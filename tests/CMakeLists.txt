@@ -33,3 +33,8 @@ add_test(NAME cli.generate_and_run COMMAND sh -c
      --output ${CMAKE_BINARY_DIR}/cli_run && test -s ${CMAKE_BINARY_DIR}/cli_run/report.md && \
    $<TARGET_FILE:rgbd-bench> report ${CMAKE_BINARY_DIR}/cli_run")
 set_tests_properties(cli.generate_and_run PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*report.md")
+
+# ATE / RPE digit for digit against an independent numpy implementation of ../shared/METRICS.md.
+add_test(NAME metrics.cross_check_numpy
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reference/cross_check.sh $<TARGET_FILE:rgbd-bench> ${CMAKE_BINARY_DIR}/cross_check)
+set_tests_properties(metrics.cross_check_numpy PROPERTIES SKIP_RETURN_CODE 77)

@@ -7,6 +7,7 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/data_root.hpp"
+#include "harness/metrics/evaluate.hpp"
 #include "harness/runner/experiment.hpp"
 #include "harness/runner/registry.hpp"
 #include "harness/runner/report.hpp"
@@ -80,6 +81,10 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet", quiet, "no progress bar");
 
   app.add_subcommand("methods", "list registered methods and their parameters");
+  auto* eval = app.add_subcommand("evaluate", "ATE and RPE (1 frame, 1 s) of a TUM trajectory, as the TUM scripts print them");
+  std::string eval_gt, eval_est;
+  eval->add_option("groundtruth", eval_gt, "ground-truth trajectory (TUM format)")->required();
+  eval->add_option("estimate", eval_est, "estimated trajectory (TUM format)")->required();
   auto* rep = app.add_subcommand("report", "rebuild report.md of a results folder");
   std::string rep_dir;
   rep->add_option("results", rep_dir, "results folder")->required();
@@ -106,6 +111,10 @@ int main(int argc, char** argv) {
           std::cout << "    " << p.name << " (" << rgbd::type_name(p.type) << ", default " << p.default_value
                     << "): " << p.help << "\n";
       }
+      return 0;
+    }
+    if (eval->parsed()) {
+      std::cout << rgbd::evaluate_files(eval_gt, eval_est);
       return 0;
     }
     if (rep->parsed()) {
