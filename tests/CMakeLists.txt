@@ -6,6 +6,8 @@ add_executable(rgbd_tests
   test_image_io.cpp
   test_estimate.cpp
   test_ransac.cpp
+  test_icp.cpp
+  test_adding_a_method.cpp
   test_metrics.cpp
   test_generator.cpp
   test_registry.cpp

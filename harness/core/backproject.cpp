@@ -1,5 +1,6 @@
 #include "harness/core/backproject.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -29,6 +30,19 @@ std::vector<Eigen::Vector3d> backproject_pixels(const Intrinsics& K, const cv::M
     if (z > 0.f) points[i] = backproject(K, ideal[i].x, ideal[i].y, z);
   }
   return points;
+}
+
+std::vector<Eigen::Vector3f> depth_to_points(const Intrinsics& K, const cv::Mat& depth_m, int stride, double max_depth) {
+  std::vector<Eigen::Vector3f> pts;
+  stride = std::max(1, stride);
+  pts.reserve(size_t(depth_m.rows / stride + 1) * size_t(depth_m.cols / stride + 1));
+  for (int v = 0; v < depth_m.rows; v += stride) {
+    const float* row = depth_m.ptr<float>(v);
+    for (int u = 0; u < depth_m.cols; u += stride)
+      if (const float z = row[u]; std::isfinite(z) && z > 0.f && z <= max_depth)
+        pts.push_back(backproject(K, u, v, z).cast<float>());
+  }
+  return pts;
 }
 
 }  // namespace rgbd

@@ -25,4 +25,7 @@ float depth_at(const cv::Mat& depth_m, double u, double v);
 std::vector<Eigen::Vector3d> backproject_pixels(const Intrinsics& K, const cv::Mat& depth_m,
                                                 const std::vector<cv::Point2f>& pixels, bool undistort);
 
+/// Every `stride`-th pixel (both directions) with valid depth up to max_depth, back-projected.
+std::vector<Eigen::Vector3f> depth_to_points(const Intrinsics& K, const cv::Mat& depth_m, int stride, double max_depth);
+
 }  // namespace rgbd

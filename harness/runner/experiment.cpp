@@ -53,7 +53,7 @@ DatasetSpec parse_dataset(const YAML::Node& d, const std::string& where, const s
   } else {
     const YAML::Node s = d["synthetic"];
     const std::string sw = where + ".synthetic";
-    check_keys(s, sw, {"scene", "trajectory", "frames", "fps", "seed", "lighting", "noise", "boxes", "landmarks"});
+    check_keys(s, sw, {"scene", "trajectory", "frames", "fps", "seed", "lighting", "noise", "boxes", "free_boxes", "landmarks"});
     synth::SequenceConfig c;
     c.scene = get<std::string>(s, "scene", sw, c.scene);
     c.trajectory = get<std::string>(s, "trajectory", sw, c.trajectory);
@@ -63,6 +63,7 @@ DatasetSpec parse_dataset(const YAML::Node& d, const std::string& where, const s
     c.lighting = get<double>(s, "lighting", sw, c.lighting);
     c.noise = get<bool>(s, "noise", sw, c.noise);
     c.boxes = get<int>(s, "boxes", sw, c.boxes);
+    c.free_boxes = get<int>(s, "free_boxes", sw, c.free_boxes);
     c.landmarks = get<int>(s, "landmarks", sw, c.landmarks);
     spec.synthetic = c;
     spec.name = get<std::string>(d, "name", where, "synthetic_" + c.trajectory);

@@ -31,7 +31,7 @@ std::string describe(const SequenceConfig& c) {
   std::ostringstream s;
   s << "scene=" << c.scene << " trajectory=" << c.trajectory << " frames=" << c.frames << " fps=" << c.fps
     << " seed=" << c.seed << " lighting=" << c.lighting << " noise=" << (c.noise ? 1 : 0) << " boxes=" << c.boxes
-    << " landmarks=" << c.landmarks << " generator=1";
+    << " landmarks=" << c.landmarks << " free_boxes=" << c.free_boxes << " generator=2";
   return s.str();
 }
 
@@ -55,6 +55,7 @@ GenerateStats generate_sequence(const SequenceConfig& c, const std::string& out_
   if (c.frames < 2) throw ConfigError("synthetic sequence: need at least 2 frames");
   sc.seed = c.seed;
   sc.boxes = c.boxes;
+  sc.free_boxes = c.free_boxes;
   sc.landmarks = c.landmarks;
   const Scene scene = build_scene(sc);
   const Intrinsics K = synthetic_intrinsics();

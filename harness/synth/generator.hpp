@@ -20,6 +20,7 @@ struct SequenceConfig {
   double lighting = 1.0;  ///< 1 standard, < 1 low light
   bool noise = true;
   int boxes = 8;
+  int free_boxes = 4;
   int landmarks = 6;
 };
 

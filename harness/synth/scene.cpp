@@ -26,6 +26,18 @@ Face make_face(int axis, double coord, double u0, double v0, double u1, double v
   return f;
 }
 
+void add_box(Scene& s, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double texel_m, uint64_t& seed) {
+  Box box{lo, hi, int(s.faces.size())};
+  const float shades[6] = {0.75f, 0.8f, 0.85f, 0.9f, 0.6f, 1.0f};
+  for (int k = 0; k < 6; ++k) {
+    const int axis = k / 2;
+    const double coord = k % 2 ? hi[axis] : lo[axis];
+    s.faces.push_back(make_face(axis, coord, lo[u_axis(axis)], lo[v_axis(axis)], hi[u_axis(axis)], hi[v_axis(axis)],
+                                texel_m, ++seed, shades[k]));
+  }
+  s.boxes.push_back(box);
+}
+
 }  // namespace
 
 bool parse_scene_name(const std::string& name, SceneConfig& config) {
@@ -102,15 +114,15 @@ Scene build_scene(const SceneConfig& c) {
       const double y = wall == 2 ? 0.02 : c.length - 0.02 - sy;
       lo = {x, y, 0}; hi = {x + sx, y + sy, sz};
     }
-    Box box{lo, hi, int(s.faces.size())};
-    const float shades[6] = {0.75f, 0.8f, 0.85f, 0.9f, 0.6f, 1.0f};
-    for (int k = 0; k < 6; ++k) {
-      const int axis = k / 2;
-      const double coord = k % 2 ? hi[axis] : lo[axis];
-      s.faces.push_back(make_face(axis, coord, lo[u_axis(axis)], lo[v_axis(axis)], hi[u_axis(axis)],
-                                  hi[v_axis(axis)], t, ++seed, shades[k]));
-    }
-    s.boxes.push_back(box);
+    add_box(s, lo, hi, t, seed);
+  }
+  // Free-standing furniture towards the four corners (0.6 of the way from the centre), clear of every
+  // camera path (camera_paths.cpp keeps hand-held and robot motion nearer the centre).
+  for (int b = 0; b < c.free_boxes; ++b) {
+    const double sx = rng.uniform(0.3, 0.6), sy = rng.uniform(0.3, 0.6), sz = rng.uniform(0.6, 1.8);
+    const double dx = (b % 2 ? 1 : -1) * 0.3 * c.width, dy = ((b / 2) % 2 ? 1 : -1) * 0.3 * c.length;
+    const Eigen::Vector3d centre(c.width / 2 + dx + rng.uniform(-0.1, 0.1), c.length / 2 + dy + rng.uniform(-0.1, 0.1), 0);
+    add_box(s, centre - Eigen::Vector3d(sx / 2, sy / 2, 0), centre + Eigen::Vector3d(sx / 2, sy / 2, sz), t, seed);
   }
   return s;
 }

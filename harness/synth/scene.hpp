@@ -1,6 +1,6 @@
 #pragma once
 // An indoor room for the synthetic generator: an axis-aligned box room (walls, floor, ceiling),
-// furniture boxes standing against the walls, and poster landmarks at known positions on the walls.
+// furniture boxes against the walls and free-standing ones, and poster landmarks at known positions on the walls.
 // World frame: x along the width, y along the length, z up; floor at z = 0.
 #include <cstdint>
 #include <string>
@@ -38,7 +38,10 @@ struct Landmark {
 
 struct SceneConfig {
   double width = 7.0, length = 10.0, height = 3.0;  ///< paper 002's rooms are 7 m and 10 m wide
-  int boxes = 8;
+  int boxes = 8;       ///< furniture against the walls
+  int free_boxes = 4;  ///< free-standing furniture between the camera area and the corners: without it
+                       ///< a view of one wall and the floor leaves geometric registration (ICP) a free
+                       ///< direction along their intersection
   int landmarks = 6;
   uint64_t seed = 1;
   double texel_m = 0.008;

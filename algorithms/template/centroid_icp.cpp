@@ -1,0 +1,85 @@
+#include "algorithms/template/centroid_icp.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "harness/core/backproject.hpp"
+#include "harness/core/error.hpp"
+
+namespace rgbd {
+namespace {
+
+// What the per-frame step keeps: the cloud (with its kd-tree) and its centroid.
+struct CloudFrame : PreparedFrame {
+  std::unique_ptr<blocks::IcpCloud> cloud;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+};
+
+std::string str(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<ParamSpec> CentroidIcp::param_specs() {
+  using T = ParamSpec::Type;
+  const Setting d;  // defaults live in Setting only
+  return {
+      {"pixel_stride", T::Int, str(d.pixel_stride), "use every n-th depth pixel in both directions"},
+      {"max_depth", T::Double, str(d.max_depth), "ignore depth beyond this (metres)"},
+      {"max_correspondence_distance", T::Double, str(d.icp.max_correspondence_distance), "ICP pairing distance (m)"},
+      {"max_iterations", T::Int, str(d.icp.max_iterations), "ICP iterations"},
+  };
+}
+
+CentroidIcp::CentroidIcp(const Params& p) {
+  setting_.pixel_stride = p.get_int("pixel_stride");
+  setting_.max_depth = p.get_double("max_depth");
+  setting_.icp.max_correspondence_distance = p.get_double("max_correspondence_distance");
+  setting_.icp.max_iterations = p.get_int("max_iterations");
+  if (setting_.pixel_stride < 1) throw ConfigError("method 'template_centroid_icp': pixel_stride must be >= 1");
+}
+
+std::unique_ptr<PreparedFrame> CentroidIcp::prepare(const RgbdFrame& frame, const Intrinsics& K,
+                                                    StageTimes& times) const {
+  auto out = std::make_unique<CloudFrame>();
+  std::vector<Eigen::Vector3f> points;
+  {
+    ScopedStage stage(times, "cloud");
+    points = depth_to_points(K, frame.depth, setting_.pixel_stride, setting_.max_depth);
+    for (const auto& p : points) out->centroid += p.cast<double>();
+    if (!points.empty()) out->centroid /= double(points.size());
+  }
+  {
+    ScopedStage stage(times, "kdtree");
+    out->cloud = std::make_unique<blocks::IcpCloud>(points);
+  }
+  out->keypoints = points.size();
+  return out;
+}
+
+PairResult CentroidIcp::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
+                                      const PairContext&) const {
+  const auto& target = static_cast<const CloudFrame&>(target_base);
+  const auto& source = static_cast<const CloudFrame&>(source_base);
+  PairResult r;
+  if (source.cloud->size() < 3 || target.cloud->size() < 3) {
+    r.failure = "too few points with valid depth (" + std::to_string(source.cloud->size()) + ", " +
+                std::to_string(target.cloud->size()) + ")";
+    return r;
+  }
+  Pose guess = Pose::Identity();
+  guess.translation() = target.centroid - source.centroid;  // centroid alignment
+  ScopedStage stage(r.times, "icp");
+  const auto icp = blocks::IcpPointToPoint{setting_.icp}.align(*source.cloud, *target.cloud, guess);
+  r.T_target_source = icp.transform;
+  r.fitness = std::sqrt(icp.fitness);
+  r.matches = int(source.cloud->size());
+  r.ok = icp.converged;
+  if (!r.ok) r.failure = "ICP did not converge";
+  return r;
+}
+
+}  // namespace rgbd
