@@ -5,6 +5,10 @@
 name: default
 seed: 1
 threads: [1, 2]
+# glibc malloc: keep freed memory instead of returning it to the kernel after every large frame buffer
+# (mmap threshold at its 32 MiB maximum, trim at 1 GiB). Measured here: without it the serial run paid
+# ~40% more time in page faults than the parallel one that follows it, inflating "speedup" to 2.4x.
+allocator: {trim_threshold: 1073741824, mmap_threshold: 33554432}
 repeats: 1
 success: {max_trans_cm: 5, max_rot_deg: 2}
 datasets:

@@ -3,6 +3,10 @@
 name: fr1_xyz
 seed: 1
 threads: [1, 2]
+# glibc malloc: keep freed memory instead of returning it to the kernel after every large frame buffer
+# (mmap threshold at its 32 MiB maximum, trim at 1 GiB). Measured here: without it the serial run paid
+# ~40% more time in page faults than the parallel one that follows it, inflating "speedup" to 2.4x.
+allocator: {trim_threshold: 1073741824, mmap_threshold: 33554432}
 datasets:
   - name: fr1_xyz
     data: tum_fr1_xyz

@@ -38,5 +38,6 @@ add_library(rgbd_runner STATIC
   runner/report.cpp
   runner/metadata.cpp
   runner/progress.cpp
+  runner/check.cpp
 )
 target_link_libraries(rgbd_runner PUBLIC rgbd_harness yaml-cpp nlohmann_json::nlohmann_json)

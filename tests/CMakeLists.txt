@@ -8,6 +8,7 @@ add_executable(rgbd_tests
   test_ransac.cpp
   test_icp.cpp
   test_adding_a_method.cpp
+  test_check.cpp
   test_metrics.cpp
   test_generator.cpp
   test_registry.cpp

@@ -141,6 +141,6 @@ methods:
   std::ifstream meta(out + "/meta.json");
   const std::string m((std::istreambuf_iterator<char>(meta)), std::istreambuf_iterator<char>());
   for (const char* key : {"\"revision\"", "\"compiler\"", "\"opencv\"", "\"model\"", "\"threads\"", "\"seed\"",
-                          "\"config\"", "\"mmap_threshold\""})
+                          "\"config\"", "\"mmap_threshold\"", "\"omp_wait_policy\""})
     EXPECT_NE(m.find(key), std::string::npos) << key;
 }

@@ -17,7 +17,7 @@ class CentroidIcp final : public RegistrationMethod {
   static constexpr const char* kPaper = "Besl & McKay, PAMI 1992 (ICP); the template of docs/adding-a-method.md";
 
   struct Setting {
-    int pixel_stride = 4;   ///< use every n-th pixel in both directions
+    int pixel_stride = 8;   ///< use every n-th pixel in both directions (4800 points at 640x480)
     double max_depth = 4.0; ///< metres; farther depth is noisier (sigma grows with z^2)
     blocks::IcpPointToPoint::Setting icp;
   };

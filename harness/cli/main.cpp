@@ -1,4 +1,7 @@
 // rgbd-bench: the command line (DESIGN.md, "The command line, as users will type it").
+#include <unistd.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -6,8 +9,10 @@
 #include <CLI/CLI.hpp>
 
 #include "harness/core/error.hpp"
+#include "harness/io/atomic_file.hpp"
 #include "harness/io/data_root.hpp"
 #include "harness/metrics/evaluate.hpp"
+#include "harness/runner/check.hpp"
 #include "harness/runner/experiment.hpp"
 #include "harness/runner/registry.hpp"
 #include "harness/runner/report.hpp"
@@ -44,6 +49,14 @@ std::string adhoc_experiment(const std::string& method, const std::vector<std::s
 }  // namespace
 
 int main(int argc, char** argv) {
+  // libgomp's idle workers spin after a parallel region by default; on this 2-core machine a spinning
+  // worker left by a 2-thread run slowed the next serial run by ~35% (5.7 s vs 4.2 s, sift_projection,
+  // 40 frames), which would inflate every speedup. The policy is read when libgomp loads, before main,
+  // so the program re-executes itself once with OMP_WAIT_POLICY=PASSIVE unless the user chose a policy.
+  if (!std::getenv("OMP_WAIT_POLICY")) {
+    ::setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    ::execv("/proc/self/exe", argv);  // only returns on failure: then carry on with the default policy
+  }
   CLI::App app{"rgbd-bench: reproducible benchmarking of RGB-D registration and reconstruction methods"};
   app.require_subcommand(1);
   std::string data_root_flag;
@@ -85,6 +98,12 @@ int main(int argc, char** argv) {
   std::string eval_gt, eval_est;
   eval->add_option("groundtruth", eval_gt, "ground-truth trajectory (TUM format)")->required();
   eval->add_option("estimate", eval_est, "estimated trajectory (TUM format)")->required();
+  auto* chk = app.add_subcommand("check", "CI gate: compare a results folder with recorded expectations");
+  std::string chk_results, chk_expect;
+  bool chk_update = false;
+  chk->add_option("results", chk_results, "results folder (runs.csv)")->required();
+  chk->add_option("expectations", chk_expect, "expectations YAML (results/baseline/*.yaml)")->required();
+  chk->add_flag("--update", chk_update, "rewrite the expectations from these results (deliberately)");
   auto* rep = app.add_subcommand("report", "rebuild report.md of a results folder");
   std::string rep_dir;
   rep->add_option("results", rep_dir, "results folder")->required();
@@ -116,6 +135,19 @@ int main(int argc, char** argv) {
     if (eval->parsed()) {
       std::cout << rgbd::evaluate_files(eval_gt, eval_est);
       return 0;
+    }
+    if (chk->parsed()) {
+      if (chk_update) {
+        rgbd::update_expectations(chk_results, chk_expect);
+        std::cout << "recorded " << chk_expect << " from " << chk_results << "\n";
+        return 0;
+      }
+      const auto outcome = rgbd::check_results(chk_results, chk_expect);
+      rgbd::write_file_atomic((std::filesystem::path(chk_results) / "check.md").string(),
+                              "# CI gate: " + chk_results + " vs " + chk_expect + "\n\n" + outcome.table);
+      std::cout << outcome.table << "\n" << (outcome.failures ? "REGRESSION: " : "gate passed: ") << outcome.failures
+                << " failing check(s)\n";
+      return outcome.failures ? 1 : 0;
     }
     if (rep->parsed()) {
       rgbd::write_report(rep_dir);

@@ -85,6 +85,7 @@ nlohmann::json build_metadata(const Experiment& ex, const nlohmann::json& alloca
   m["cpu"]["hardware_threads"] = std::thread::hardware_concurrency();
   m["threads"] = ex.threads;
   m["opencv_internal_threads"] = 1;
+  m["omp_wait_policy"] = env_or_empty("OMP_WAIT_POLICY");
   m["repeats"] = ex.repeats;
   m["seed"] = ex.seed;
   m["allocator"] = allocator;

@@ -1,0 +1,59 @@
+# Expectations of the CI regression gate, recorded with `rgbd-bench check RESULTS THIS_FILE --update`.
+# Runs are deterministic: accuracy reproduces exactly; tolerances absorb library-version differences.
+# min_speedup: serial / 2-thread wall time of the same run (frame-parallel methods).
+experiment: ci_gate
+tolerance:
+  relative: 0.02
+  absolute:
+    ate_rmse_m: 0.001
+    rpe_f_rot_mean_deg: 0.02
+    rpe_f_trans_mean_m: 0.00050000000000000001
+    rpe_s_trans_rmse_m: 0.001
+    success_rate: 0.02
+min_speedup: 1.6000000000000001
+cells:
+  - method: sift_projection
+    dataset: synthetic_room
+    ate_rmse_m: 0.036942
+    rpe_f_trans_mean_m: 0.008555
+    rpe_f_rot_mean_deg: 0.065614
+    success_rate: 1.000000
+    min_speedup: 1.6000000000000001
+  - method: sift_projection_rigid_ransac
+    dataset: synthetic_room
+    ate_rmse_m: 0.002510
+    rpe_f_trans_mean_m: 0.001669
+    rpe_f_rot_mean_deg: 0.036597
+    success_rate: 1.000000
+    min_speedup: 1.6000000000000001
+  - method: template_centroid_icp
+    dataset: synthetic_room
+    ate_rmse_m: 0.121675
+    rpe_f_trans_mean_m: 0.024615
+    rpe_f_rot_mean_deg: 1.118015
+    success_rate: 1.000000
+    min_speedup: 1.6000000000000001
+  - method: sift_projection
+    dataset: fr1_xyz_0_45
+    ate_rmse_m: 0.816713
+    rpe_f_trans_mean_m: 0.092499
+    rpe_f_rot_mean_deg: 3.574171
+    rpe_s_trans_rmse_m: 1.769501
+    success_rate: 0.272700
+    min_speedup: 1.6000000000000001
+  - method: sift_projection_rigid_ransac
+    dataset: fr1_xyz_0_45
+    ate_rmse_m: 0.014884
+    rpe_f_trans_mean_m: 0.006911
+    rpe_f_rot_mean_deg: 0.371220
+    rpe_s_trans_rmse_m: 0.029682
+    success_rate: 1.000000
+    min_speedup: 1.6000000000000001
+  - method: template_centroid_icp
+    dataset: fr1_xyz_0_45
+    ate_rmse_m: 0.022156
+    rpe_f_trans_mean_m: 0.006662
+    rpe_f_rot_mean_deg: 0.617743
+    rpe_s_trans_rmse_m: 0.055051
+    success_rate: 1.000000
+    min_speedup: 1.6000000000000001

@@ -1,0 +1,113 @@
+// The CI regression gate can fail: a deliberately corrupted method is caught, as are thread-dependent
+// accuracy, a missing run, a run without expectations and a speedup below the minimum.
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "harness/runner/check.hpp"
+#include "harness/runner/registry.hpp"
+#include "harness/runner/run_experiment.hpp"
+#include "test_support.hpp"
+
+using namespace rgbd;
+
+namespace {
+
+/// sift_projection (rigid), optionally with every estimated translation pushed 2 cm off.
+class MaybeCorrupted final : public RegistrationMethod {
+ public:
+  static constexpr const char* kKey = "gated";
+  static constexpr const char* kSummary = "sift_projection, optionally corrupted";
+  static constexpr const char* kPaper = "test";
+  static std::vector<ParamSpec> param_specs() { return {{"corrupt", ParamSpec::Type::Bool, "false", "add 2 cm"}}; }
+  explicit MaybeCorrupted(const Params& p) : corrupt_(p.get_bool("corrupt")) {
+    Registry r;
+    register_builtin_methods(r);
+    inner_ = r.create("sift_projection", {{"estimator", "rigid"}});
+  }
+  std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& f, const Intrinsics& K, StageTimes& t) const override {
+    return inner_->prepare(f, K, t);
+  }
+  PairResult register_pair(const PreparedFrame& a, const PreparedFrame& b, const PairContext& c) const override {
+    PairResult r = inner_->register_pair(a, b, c);
+    if (corrupt_) r.T_target_source.translation() += Eigen::Vector3d(0.02, 0, 0);
+    return r;
+  }
+
+ private:
+  bool corrupt_;
+  std::unique_ptr<RegistrationMethod> inner_;
+};
+
+std::string run_tiny(const std::string& out, bool corrupt) {
+  Registry reg;
+  reg.add<MaybeCorrupted>();
+  const Experiment ex = parse_experiment(std::string(R"(
+name: gate_test
+threads: [1, 2]
+datasets:
+  - name: tiny
+    synthetic: {scene: room-4x5, frames: 8, seed: 31}
+methods:
+  - method: gated
+    params: {corrupt: )") + (corrupt ? "true" : "false") + "}\n",
+                                         "gate_test.yaml", "", out + "/data");
+  ExperimentFlags flags;
+  flags.progress = false;
+  run_experiment(ex, reg, out, flags);
+  return out;
+}
+
+/// Records expectations from `results` with the speedup requirement set to `min_speedup`.
+std::string record(const std::string& results, const std::string& path, double min_speedup) {
+  update_expectations(results, path);
+  YAML::Node y = YAML::LoadFile(path);
+  for (auto cell : y["cells"]) cell["min_speedup"] = min_speedup;
+  std::ofstream(path) << y;
+  return path;
+}
+
+}  // namespace
+
+TEST(CiGate, PassesOnItselfAndCatchesACorruptedTransform) {
+  const std::string dir = test::scratch_dir("gate");
+  const std::string good = run_tiny(dir + "/good", false);
+  // Under a parallel test run the speedup is not measurable; it is checked by scripts/test.sh alone.
+  const std::string exp = record(good, dir + "/expect.yaml", 0.0);
+  const CheckOutcome self = check_results(good, exp);
+  EXPECT_EQ(self.failures, 0u) << self.table;
+  EXPECT_NE(self.table.find("| gated | tiny | ate_rmse_m |"), std::string::npos) << self.table;
+
+  const std::string bad = run_tiny(dir + "/bad", true);
+  const CheckOutcome caught = check_results(bad, exp);
+  EXPECT_GT(caught.failures, 0u);
+  std::cout << caught.table;
+  EXPECT_NE(caught.table.find("| gated | tiny | ate_rmse_m |"), std::string::npos);
+  EXPECT_NE(caught.table.find("FAIL: regressed"), std::string::npos) << caught.table;
+}
+
+TEST(CiGate, ThreadDependenceMissingRunsUnrecordedRunsAndSlowParallelRunsFail) {
+  const std::string dir = test::scratch_dir("fake");
+  // A hand-made runs.csv: 'a' differs between 1 and 2 threads and has speedup 1.2; 'c' has no expectation.
+  std::ofstream(dir + "/runs.csv") << "method,dataset,threads,repeat,status,ate_rmse_m,success_rate,total_s\n"
+                                      "a,d,1,0,ok,0.010000,1.0,12.0\n"
+                                      "a,d,2,0,ok,0.010100,1.0,10.0\n"
+                                      "c,d,1,0,ok,0.5,0.5,1.0\n";
+  std::ofstream(dir + "/expect.yaml") << "tolerance: {relative: 0.5, absolute: {ate_rmse_m: 0.1}}\n"
+                                         "cells:\n"
+                                         "  - {method: a, dataset: d, ate_rmse_m: 0.01, success_rate: 1.0, min_speedup: 1.6}\n"
+                                         "  - {method: b, dataset: d, ate_rmse_m: 0.01}\n";
+  const CheckOutcome o = check_results(dir, dir + "/expect.yaml");
+  EXPECT_NE(o.table.find("| a | d | ate_rmse_m @ 2 threads |"), std::string::npos) << o.table;
+  EXPECT_NE(o.table.find("FAIL: differs from the serial run"), std::string::npos);
+  EXPECT_NE(o.table.find("| b | d | run |"), std::string::npos);
+  EXPECT_NE(o.table.find("FAIL: no successful serial run"), std::string::npos);
+  EXPECT_NE(o.table.find("| c | d | run |"), std::string::npos);
+  EXPECT_NE(o.table.find("FAIL: no expectation recorded"), std::string::npos);
+  if (std::thread::hardware_concurrency() >= 2)
+    EXPECT_NE(o.table.find("| 1.200000 |"), std::string::npos) << o.table;  // 12 / 10
+  EXPECT_EQ(o.failures, 4u + (std::thread::hardware_concurrency() >= 2 ? 1u : 0u)) << o.table;
+}
