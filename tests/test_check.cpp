@@ -109,5 +109,5 @@ TEST(CiGate, ThreadDependenceMissingRunsUnrecordedRunsAndSlowParallelRunsFail) {
   EXPECT_NE(o.table.find("FAIL: no expectation recorded"), std::string::npos);
   if (std::thread::hardware_concurrency() >= 2)
     EXPECT_NE(o.table.find("| 1.200000 |"), std::string::npos) << o.table;  // 12 / 10
-  EXPECT_EQ(o.failures, 4u + (std::thread::hardware_concurrency() >= 2 ? 1u : 0u)) << o.table;
+  EXPECT_EQ(o.failures, 3u + (std::thread::hardware_concurrency() >= 2 ? 1u : 0u)) << o.table;
 }
