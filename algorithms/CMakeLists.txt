@@ -5,17 +5,24 @@ add_library(rgbd_blocks STATIC
   blocks/estimate/rigid_transform.cpp
   blocks/robust/ransac.cpp
   blocks/refine/icp_point_to_point.cpp
+  blocks/points/pcl_cloud.cpp
+  blocks/filters/voxel_grid.cpp
+  blocks/features/normals.cpp
+  blocks/features/sift3d.cpp
+  blocks/features/fpfh.cpp
+  blocks/matching/nearest_neighbour.cpp
 )
 target_link_libraries(rgbd_blocks PUBLIC rgbd_harness)
 # PCL only where a block wraps it (one algorithm per translation unit).
-target_include_directories(rgbd_blocks PRIVATE ${PCL_INCLUDE_DIRS})
-target_compile_definitions(rgbd_blocks PRIVATE ${PCL_DEFINITIONS})
+target_include_directories(rgbd_blocks PUBLIC ${PCL_INCLUDE_DIRS})
+target_compile_definitions(rgbd_blocks PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(rgbd_blocks PRIVATE ${PCL_LIBRARIES})
 
 # Layer 4: one folder per paper method; methods.cpp is the registry list (one line per method).
 add_library(rgbd_methods STATIC
   sift_projection/sift_projection.cpp
   template/centroid_icp.cpp
+  sift_fpfh_icp/sift_fpfh_icp.cpp
   methods.cpp
 )
 target_link_libraries(rgbd_methods PUBLIC rgbd_blocks rgbd_runner)

@@ -1,5 +1,6 @@
 // The registry list: every method rgbd-bench ships, one line each. Adding a method = a folder under
 // algorithms/ and one line here (see README, "Adding a method").
+#include "algorithms/sift_fpfh_icp/sift_fpfh_icp.hpp"
 #include "algorithms/sift_projection/sift_projection.hpp"
 #include "algorithms/template/centroid_icp.hpp"
 #include "harness/runner/registry.hpp"
@@ -8,6 +9,7 @@ namespace rgbd {
 
 void register_builtin_methods(Registry& registry) {
   registry.add<SiftProjection>();
+  registry.add<SiftFpfhIcp>();
   registry.add<CentroidIcp>();
 }
 

@@ -54,7 +54,7 @@ methods:
   ASSERT_TRUE(ex.datasets[1].synthetic);
   EXPECT_EQ(ex.datasets[1].synthetic->trajectory, "rotate");
   EXPECT_FALSE(ex.datasets[1].synthetic->noise);
-  EXPECT_EQ(ex.datasets[1].path, "/synth/synth");
+  EXPECT_EQ(ex.datasets[1].path.rfind("/synth/scene_room-7x10_trajectory_rotate_frames_30", 0), 0u) << ex.datasets[1].path;
   EXPECT_EQ(ex.datasets[2].options.intrinsics->name, "fr3");
   ASSERT_EQ(ex.methods.size(), 2u);
   EXPECT_EQ(ex.methods[1].label, "sift_projection_rigid");

@@ -1,6 +1,7 @@
 #include "harness/runner/experiment.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -67,7 +68,12 @@ DatasetSpec parse_dataset(const YAML::Node& d, const std::string& where, const s
     c.landmarks = get<int>(s, "landmarks", sw, c.landmarks);
     spec.synthetic = c;
     spec.name = get<std::string>(d, "name", where, "synthetic_" + c.trajectory);
-    spec.path = (std::filesystem::path(synthetic_dir) / spec.name).string();
+    // Folder named by the generator config, so datasets that share a synthetic sequence (e.g. different
+    // frame ranges of it) generate it once.
+    std::string folder = synth::describe(c);
+    for (char& ch : folder)
+      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '-') ch = '_';
+    spec.path = (std::filesystem::path(synthetic_dir) / folder).string();
   }
   spec.options.stride = get<size_t>(d, "stride", where, 1);
   if (spec.options.stride == 0) throw ConfigError(where + ": 'stride' must be >= 1");

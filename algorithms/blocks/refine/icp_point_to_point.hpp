@@ -28,7 +28,7 @@ struct IcpPointToPoint {
   struct Setting {
     double max_correspondence_distance = 0.05;  ///< metres
     int max_iterations = 30;
-    double transformation_epsilon = 1e-8;
+    double transformation_epsilon = 1e-6;  ///< PCL: squared change of the transform between iterations
     double euclidean_fitness_epsilon = 1e-8;
   };
   struct Result {

@@ -1,0 +1,175 @@
+#include "algorithms/sift_fpfh_icp/sift_fpfh_icp.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+
+#include "algorithms/blocks/features/fpfh.hpp"
+#include "algorithms/blocks/features/normals.hpp"
+#include "algorithms/blocks/filters/voxel_grid.hpp"
+#include "algorithms/blocks/matching/nearest_neighbour.hpp"
+#include "algorithms/blocks/points/pcl_cloud.hpp"
+#include "harness/core/error.hpp"
+
+namespace rgbd {
+namespace {
+
+struct FeatureFrame : PreparedFrame {
+  double normal_spread = 0;  ///< middle eigenvalue of the normals' scatter: ~0 when the view is one plane
+  blocks::ColorCloud::Ptr keypoint_cloud;
+  blocks::FpfhCloud::Ptr descriptors;
+  std::unique_ptr<blocks::IcpCloud> surface;  ///< filtered cloud with its kd-tree, the ICP input
+};
+
+std::string str(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<ParamSpec> SiftFpfhIcp::param_specs() {
+  using T = ParamSpec::Type;
+  const Setting d;
+  return {
+      {"pixel_stride", T::Int, str(d.pixel_stride), "cloud from every n-th pixel (paper: all, ~300k points)"},
+      {"max_depth", T::Double, str(d.max_depth), "drop depth beyond this (m)"},
+      {"voxel_leaf", T::Double, str(d.voxel_leaf), "module 1: voxel-grid leaf (m); not given in the paper"},
+      {"normal_radius", T::Double, str(d.normal_radius), "module 2: normal estimation radius (m)"},
+      {"sift_min_scale", T::Double, str(d.sift.min_scale), "module 3: smallest 3D SIFT scale (m)"},
+      {"sift_octaves", T::Int, str(d.sift.octaves), "module 3: octaves"},
+      {"sift_scales_per_octave", T::Int, str(d.sift.scales_per_octave), "module 3: scales per octave"},
+      {"sift_min_contrast", T::Double, str(d.sift.min_contrast), "module 3: minimum DoG contrast (intensity 0-255)"},
+      {"fpfh_radius", T::Double, str(d.fpfh_radius), "module 4: FPFH radius (m), > normal radius"},
+      {"correspondences", T::String, d.correspondences, "fpfh: FPFH descriptor matching (the paper's method); "
+       "sift_xyz: nearest keypoint by position (the paper's Fig. 4 comparison)", {"fpfh", "sift_xyz"}},
+      {"mutual", T::Bool, d.mutual ? "true" : "false", "FPFH matches must be mutual nearest neighbours"},
+      {"xyz_max_distance", T::Double, str(d.xyz_max_distance), "sift_xyz: max keypoint distance (m)"},
+      {"ransac_threshold", T::Double, str(d.ransac.inlier_threshold), "module 5: RANSAC inlier distance (m)"},
+      {"ransac_iterations", T::Int, str(d.ransac.max_iterations), "module 5: RANSAC iteration cap"},
+      {"icp_max_distance", T::Double, str(d.icp.max_correspondence_distance), "module 6: ICP pairing distance (m)"},
+      {"icp_iterations", T::Int, str(d.icp.max_iterations), "module 6: ICP iterations"},
+      {"min_inliers", T::Int, str(d.min_inliers), "fewer RANSAC inliers fail the pair"},
+  };
+}
+
+SiftFpfhIcp::SiftFpfhIcp(const Params& p) {
+  setting_.pixel_stride = p.get_int("pixel_stride");
+  setting_.max_depth = p.get_double("max_depth");
+  setting_.voxel_leaf = p.get_double("voxel_leaf");
+  setting_.normal_radius = p.get_double("normal_radius");
+  setting_.sift.min_scale = p.get_double("sift_min_scale");
+  setting_.sift.octaves = p.get_int("sift_octaves");
+  setting_.sift.scales_per_octave = p.get_int("sift_scales_per_octave");
+  setting_.sift.min_contrast = p.get_double("sift_min_contrast");
+  setting_.fpfh_radius = p.get_double("fpfh_radius");
+  setting_.correspondences = p.get_string("correspondences");
+  setting_.mutual = p.get_bool("mutual");
+  setting_.xyz_max_distance = p.get_double("xyz_max_distance");
+  setting_.ransac.inlier_threshold = p.get_double("ransac_threshold");
+  setting_.ransac.max_iterations = p.get_int("ransac_iterations");
+  setting_.icp.max_correspondence_distance = p.get_double("icp_max_distance");
+  setting_.icp.max_iterations = p.get_int("icp_iterations");
+  setting_.min_inliers = p.get_int("min_inliers");
+  if (setting_.voxel_leaf <= 0 || setting_.normal_radius <= 0 || setting_.fpfh_radius <= setting_.normal_radius)
+    throw ConfigError("method 'sift_fpfh_icp': need voxel_leaf > 0 and fpfh_radius > normal_radius > 0");
+}
+
+std::unique_ptr<PreparedFrame> SiftFpfhIcp::prepare(const RgbdFrame& frame, const Intrinsics& K,
+                                                    StageTimes& times) const {
+  auto out = std::make_unique<FeatureFrame>();
+  blocks::ColorCloud::Ptr filtered;
+  {
+    ScopedStage stage(times, "filter");  // module 1
+    filtered = blocks::voxel_downsample(blocks::rgbd_to_cloud(frame, K, setting_.pixel_stride, setting_.max_depth),
+                                        setting_.voxel_leaf);
+  }
+  blocks::NormalCloud::Ptr normals;
+  {
+    ScopedStage stage(times, "normals");  // module 2
+    normals = blocks::estimate_normals(filtered, setting_.normal_radius);
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    size_t n = 0;
+    for (const auto& nm : *normals)
+      if (std::isfinite(nm.normal_x)) {
+        const Eigen::Vector3d v(nm.normal_x, nm.normal_y, nm.normal_z);
+        scatter += v * v.transpose();
+        ++n;
+      }
+    if (n) out->normal_spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter / double(n)).eigenvalues()(1);
+  }
+  {
+    ScopedStage stage(times, "sift3d");  // module 3
+    out->keypoint_cloud = blocks::Sift3D{setting_.sift}.detect(filtered);
+  }
+  if (setting_.correspondences == "fpfh") {
+    ScopedStage stage(times, "fpfh");  // module 4
+    out->descriptors = blocks::compute_fpfh(out->keypoint_cloud, filtered, normals, setting_.fpfh_radius);
+  }
+  {
+    ScopedStage stage(times, "kdtree");
+    out->surface = std::make_unique<blocks::IcpCloud>(blocks::xyz_of(*filtered));
+  }
+  out->keypoints = out->keypoint_cloud->size();
+  return out;
+}
+
+PairResult SiftFpfhIcp::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
+                                      const PairContext& ctx) const {
+  const auto& target = static_cast<const FeatureFrame&>(target_base);
+  const auto& source = static_cast<const FeatureFrame&>(source_base);
+  PairResult r;
+  // One plane in view leaves ICP two free translations and a free rotation: refuse rather than return
+  // an arbitrary slide along the wall.
+  constexpr double kMinNormalSpread = 0.01;
+  if (std::min(source.normal_spread, target.normal_spread) < kMinNormalSpread) {
+    r.failure = "degenerate geometry: the view is a single plane (normal spread " +
+                std::to_string(std::min(source.normal_spread, target.normal_spread)) + ")";
+    return r;
+  }
+  std::vector<blocks::Correspondence> corr;
+  {
+    ScopedStage stage(r.times, "match");  // module 5: correspondences
+    corr = setting_.correspondences == "fpfh"
+               ? blocks::match_fpfh(*source.descriptors, *target.descriptors, setting_.mutual)
+               : blocks::match_xyz(source.keypoint_cloud, target.keypoint_cloud, setting_.xyz_max_distance);
+  }
+  r.matches = int(corr.size());
+  r.counts = {{"keypoints_source", double(source.keypoint_cloud->size())},
+              {"keypoints_target", double(target.keypoint_cloud->size())}};
+  if (corr.size() < 3) {
+    r.failure = "only " + std::to_string(corr.size()) + " correspondences (" + std::to_string(source.keypoint_cloud->size()) +
+                " and " + std::to_string(target.keypoint_cloud->size()) + " keypoints)";
+    return r;
+  }
+  blocks::RansacRigid::Result guess;
+  {
+    ScopedStage stage(r.times, "ransac");  // module 5: inliers and initial guess
+    std::vector<Eigen::Vector3d> src, dst;
+    for (const auto& c : corr) {
+      const auto& s = (*source.keypoint_cloud)[c.source];
+      const auto& t = (*target.keypoint_cloud)[c.target];
+      src.emplace_back(s.x, s.y, s.z);
+      dst.emplace_back(t.x, t.y, t.z);
+    }
+    guess = blocks::RansacRigid{setting_.ransac}.estimate(src, dst, ctx.seed);
+  }
+  r.inliers = int(guess.inliers.size());
+  r.counts.emplace_back("ransac_iterations", guess.iterations);
+  if (!guess.ok || r.inliers < setting_.min_inliers) {
+    r.failure = "RANSAC found " + std::to_string(r.inliers) + " inliers among " + std::to_string(corr.size()) +
+                " correspondences, need " + std::to_string(setting_.min_inliers);
+    return r;
+  }
+  ScopedStage stage(r.times, "icp");  // module 6
+  const auto icp = blocks::IcpPointToPoint{setting_.icp}.align(*source.surface, *target.surface, guess.transform);
+  r.T_target_source = icp.transform;
+  r.fitness = std::sqrt(icp.fitness);
+  r.ok = icp.converged;
+  if (!r.ok) r.failure = "ICP did not converge";
+  return r;
+}
+
+}  // namespace rgbd

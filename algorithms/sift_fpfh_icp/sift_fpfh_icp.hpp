@@ -1,0 +1,60 @@
+#pragma once
+// Method `sift_fpfh_icp`: paper 000, "Parallel Implementation of 3D Modelling of Indoor Environment Using
+// Microsoft Kinect Sensor". Per frame (sec. III-V, the paper's parallel modules 1-4): cloud from RGB-D ->
+// voxel-grid filtering -> surface normals -> 3D SIFT keypoints on intensity -> FPFH at the keypoints over
+// the filtered cloud. Per pair (modules 5-6): correspondences (FPFH, or keypoint xyz as in Fig. 4) ->
+// RANSAC inliers -> initial guess -> point-to-point ICP (kd-tree) -> local transform; the runner chains
+// local to global (module 7's transforms). The paper gives no numeric parameters except the 10 cm fusion
+// rule and every 5th frame: the values below are Kinect-scale choices, recorded in param_specs(), tuned on
+// fr1/xyz (every 5th frame) so that 40 frames run serially in <= 10 s here (the issue's target: 100x the
+// paper's 1009 s) at ATE < 5 cm; see the closing note of issue 3 for the trade-off measured.
+#include <vector>
+
+#include "algorithms/blocks/features/sift3d.hpp"
+#include "algorithms/blocks/refine/icp_point_to_point.hpp"
+#include "algorithms/blocks/robust/ransac.hpp"
+#include "harness/method/method.hpp"
+#include "harness/method/params.hpp"
+
+namespace rgbd {
+
+class SiftFpfhIcp final : public RegistrationMethod {
+ public:
+  static constexpr const char* kKey = "sift_fpfh_icp";
+  static constexpr const char* kSummary = "3D SIFT keypoints + FPFH, RANSAC initial guess, point-to-point ICP";
+  static constexpr const char* kPaper = "paper 000 (Parallel Implementation of 3D Modelling of Indoor Environment), sec. III-V";
+
+  struct Setting {
+    int pixel_stride = 4;          ///< cloud from every 4th pixel (the paper: all ~300k points; this: ~19k)
+    double max_depth = 4.0;        ///< Kinect depth beyond ~4 m is too noisy for normals
+    double voxel_leaf = 0.03;      ///< module 1, cloud filtering (m)
+    double normal_radius = 0.05;   ///< module 2 (m)
+    blocks::Sift3D::Setting sift;  ///< module 3
+    double fpfh_radius = 0.10;     ///< module 4 (m); larger than the normal radius (Rusu 2009)
+    std::string correspondences = "fpfh";  ///< "fpfh" or "sift_xyz" (Fig. 4's two variants)
+    bool mutual = false;           ///< FPFH matches kept only if mutual nearest neighbours (RANSAC copes better with more)
+    double xyz_max_distance = 0.1; ///< sift_xyz: keypoints farther apart are not paired (m)
+    blocks::RansacRigid::Setting ransac;   ///< module 5: inliers and initial guess
+    blocks::IcpPointToPoint::Setting icp;  ///< module 6
+    int min_inliers = 6;
+    Setting() {
+      sift.octaves = 3;            // 0.03-0.24 m: keypoint scales from one voxel to a hand's width
+      sift.scales_per_octave = 4;
+      sift.min_scale = 0.03;
+      icp.max_iterations = 20;     // from RANSAC's guess ICP converges in a few; 20 bounds the bad cases
+      ransac.inlier_threshold = 0.05;  // keypoints sit on a 3 cm voxel grid: 3 cm lost true matches
+    }
+  };
+
+  static std::vector<ParamSpec> param_specs();
+  explicit SiftFpfhIcp(const Params& params);
+
+  std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
+  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,
+                           const PairContext& ctx) const override;
+
+ private:
+  Setting setting_;
+};
+
+}  // namespace rgbd
