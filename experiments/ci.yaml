@@ -21,4 +21,5 @@ methods:
   - method: sift_projection
     label: sift_projection_rigid_ransac
     params: {estimator: rigid, ransac: true}
+  - method: sift_fpfh_icp
   - method: template_centroid_icp

@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""Paper 000's Table I and Figs 6-8 from a results folder of experiments/paper000_table1.yaml.
+
+Writes RESULTS/table1.md (the paper's columns, our medians beside the published values) and
+RESULTS/plots/fig{6,7,8}_*.{png,svg} (time, speedup and efficiency vs frames). Speedup = serial /
+parallel wall time of the same run (paper eq 2); efficiency = speedup / cores (eq 3), with cores = the
+parallel run's thread count. Numeric results never depend on the plots: table1.md is written first.
+usage: /usr/bin/python3 scripts/paper000_table1.py results/paper000_table1
+"""
+import csv
+import os
+import statistics
+import sys
+
+# Paper 000, Table I (8-core i7): frames -> (serial s, parallel s, speedup, efficiency %).
+PAPER = {2: (16, 18, 0.89, 11.11), 3: (53, 29, 1.83, 22.84), 4: (73, 31, 2.35, 29.44), 5: (112, 38, 2.95, 36.84),
+         6: (127, 35, 3.63, 45.36), 7: (150, 41, 3.66, 45.73), 8: (198, 54, 3.67, 45.83), 9: (209, 60, 3.48, 43.54),
+         10: (216, 64, 3.38, 42.19), 16: (387, 109, 3.55, 44.38), 24: (595, 165, 3.61, 45.08),
+         32: (802, 214, 3.75, 46.85), 40: (1009, 272, 3.71, 46.37)}
+
+
+def main(results):
+    rows = [r for r in csv.DictReader(open(os.path.join(results, "runs.csv"))) if r["status"] == "ok"]
+    series = {}  # sequence -> frames -> threads -> [total_s]
+    for r in rows:
+        seq, n = r["dataset"].rsplit("_n", 1)
+        series.setdefault(seq, {}).setdefault(int(n), {}).setdefault(int(r["threads"]), []).append(float(r["total_s"]))
+    out = ["# Paper 000, Table I: serial vs parallel frame registration (sift_fpfh_icp)", "",
+           "Ours: medians of the repeats in `runs.csv`, serial = 1 thread, parallel = 2 threads (this machine's "
+           "cores), same process. Paper: 8-core i7 (its Table I).", ""]
+    table = {}
+    for seq, by_n in sorted(series.items()):
+        out += ["## " + seq, "", "| # frames | serial [s] | parallel [s] | speedup | efficiency [%] | paper serial [s] | "
+                "paper parallel [s] | paper speedup | paper efficiency [%] |", "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+        for n in sorted(by_n):
+            threads = sorted(t for t in by_n[n] if t > 1)
+            if 1 not in by_n[n] or not threads:
+                continue
+            t = threads[-1]
+            s, p = statistics.median(by_n[n][1]), statistics.median(by_n[n][t])
+            sp, eff = s / p, 100 * s / p / t
+            table.setdefault(seq, []).append((n, s, p, sp, eff))
+            ps = PAPER.get(n, ("–",) * 4)
+            out.append("| %d | %.2f | %.2f | %.2f | %.1f | %s | %s | %s | %s |" % (n, s, p, sp, eff, *ps))
+        out.append("")
+    with open(os.path.join(results, "table1.md.tmp"), "w") as f:
+        f.write("\n".join(out) + "\n")
+    os.replace(os.path.join(results, "table1.md.tmp"), os.path.join(results, "table1.md"))
+    print("\n".join(out))
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as e:
+        print("plots skipped (matplotlib unavailable: %s); table1.md is complete" % e)
+        return
+    os.makedirs(os.path.join(results, "plots"), exist_ok=True)
+    pn = sorted(PAPER)
+    figs = [("fig6_time", "time [s]", lambda r: (r[1], r[2]), ([PAPER[n][0] for n in pn], [PAPER[n][1] for n in pn])),
+            ("fig7_speedup", "speedup (serial / parallel)", lambda r: (r[3],), ([PAPER[n][2] for n in pn],)),
+            ("fig8_efficiency", "efficiency [%]", lambda r: (r[4],), ([PAPER[n][3] for n in pn],))]
+    for name, ylabel, pick, paper in figs:
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        for seq, rows_ in table.items():
+            ns = [r[0] for r in rows_]
+            values = list(zip(*[pick(r) for r in rows_]))
+            labels = ["serial", "parallel (2 threads)"] if len(values) == 2 else [""]
+            for v, lab in zip(values, labels):
+                ax.plot(ns, v, marker="o", label=("%s %s" % (seq, lab)).strip())
+        for v, lab in zip(paper, ["paper serial", "paper parallel (8 cores)"] if len(paper) == 2 else ["paper (8 cores)"]):
+            ax.plot(pn, v, linestyle="--", marker="x", label=lab)
+        if name == "fig6_time":
+            ax.set_yscale("log")
+        ax.set_xlabel("number of frames (every 5th frame)")
+        ax.set_ylabel(ylabel)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        for ext in ("png", "svg"):
+            fig.savefig(os.path.join(results, "plots", name + "." + ext), dpi=110)
+        plt.close(fig)
+    print("plots: " + os.path.join(results, "plots"))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else "results/paper000_table1")
