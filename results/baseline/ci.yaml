@@ -14,23 +14,30 @@ min_speedup: 1.6000000000000001
 cells:
   - method: sift_projection
     dataset: synthetic_room
-    ate_rmse_m: 0.036942
-    rpe_f_trans_mean_m: 0.008555
-    rpe_f_rot_mean_deg: 0.065614
+    ate_rmse_m: 0.016030
+    rpe_f_trans_mean_m: 0.008317
+    rpe_f_rot_mean_deg: 0.082299
     success_rate: 1.000000
     min_speedup: 1.6000000000000001
   - method: sift_projection_rigid_ransac
     dataset: synthetic_room
-    ate_rmse_m: 0.002510
-    rpe_f_trans_mean_m: 0.001669
-    rpe_f_rot_mean_deg: 0.036597
+    ate_rmse_m: 0.002508
+    rpe_f_trans_mean_m: 0.002231
+    rpe_f_rot_mean_deg: 0.047707
     success_rate: 1.000000
+    min_speedup: 1.6000000000000001
+  - method: sift_fpfh_icp
+    dataset: synthetic_room
+    ate_rmse_m: 0.129838
+    rpe_f_trans_mean_m: 0.028000
+    rpe_f_rot_mean_deg: 1.877530
+    success_rate: 0.413800
     min_speedup: 1.6000000000000001
   - method: template_centroid_icp
     dataset: synthetic_room
-    ate_rmse_m: 0.121675
-    rpe_f_trans_mean_m: 0.024615
-    rpe_f_rot_mean_deg: 1.118015
+    ate_rmse_m: 0.130635
+    rpe_f_trans_mean_m: 0.026147
+    rpe_f_rot_mean_deg: 1.192067
     success_rate: 1.000000
     min_speedup: 1.6000000000000001
   - method: sift_projection
@@ -49,11 +56,19 @@ cells:
     rpe_s_trans_rmse_m: 0.029682
     success_rate: 1.000000
     min_speedup: 1.6000000000000001
+  - method: sift_fpfh_icp
+    dataset: fr1_xyz_0_45
+    ate_rmse_m: 0.017820
+    rpe_f_trans_mean_m: 0.006458
+    rpe_f_rot_mean_deg: 0.527414
+    rpe_s_trans_rmse_m: 0.048331
+    success_rate: 1.000000
+    min_speedup: 1.6000000000000001
   - method: template_centroid_icp
     dataset: fr1_xyz_0_45
-    ate_rmse_m: 0.022156
-    rpe_f_trans_mean_m: 0.006662
-    rpe_f_rot_mean_deg: 0.617743
-    rpe_s_trans_rmse_m: 0.055051
+    ate_rmse_m: 0.021632
+    rpe_f_trans_mean_m: 0.006877
+    rpe_f_rot_mean_deg: 0.556542
+    rpe_s_trans_rmse_m: 0.055369
     success_rate: 1.000000
     min_speedup: 1.6000000000000001
