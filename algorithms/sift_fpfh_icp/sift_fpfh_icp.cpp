@@ -1,7 +1,6 @@
 #include "algorithms/sift_fpfh_icp/sift_fpfh_icp.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include <Eigen/Eigenvalues>
 
@@ -22,36 +21,30 @@ struct FeatureFrame : PreparedFrame {
   std::unique_ptr<blocks::IcpCloud> surface;  ///< filtered cloud with its kd-tree, the ICP input
 };
 
-std::string str(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 }  // namespace
 
 std::vector<ParamSpec> SiftFpfhIcp::param_specs() {
   using T = ParamSpec::Type;
   const Setting d;
   return {
-      {"pixel_stride", T::Int, str(d.pixel_stride), "cloud from every n-th pixel (paper: all, ~300k points)"},
-      {"max_depth", T::Double, str(d.max_depth), "drop depth beyond this (m)"},
-      {"voxel_leaf", T::Double, str(d.voxel_leaf), "module 1: voxel-grid leaf (m); not given in the paper"},
-      {"normal_radius", T::Double, str(d.normal_radius), "module 2: normal estimation radius (m)"},
-      {"sift_min_scale", T::Double, str(d.sift.min_scale), "module 3: smallest 3D SIFT scale (m)"},
-      {"sift_octaves", T::Int, str(d.sift.octaves), "module 3: octaves"},
-      {"sift_scales_per_octave", T::Int, str(d.sift.scales_per_octave), "module 3: scales per octave"},
-      {"sift_min_contrast", T::Double, str(d.sift.min_contrast), "module 3: minimum DoG contrast (intensity 0-255)"},
-      {"fpfh_radius", T::Double, str(d.fpfh_radius), "module 4: FPFH radius (m), > normal radius"},
+      {"pixel_stride", T::Int, default_string(d.pixel_stride), "cloud from every n-th pixel (paper: all, ~300k points)"},
+      {"max_depth", T::Double, default_string(d.max_depth), "drop depth beyond this (m)"},
+      {"voxel_leaf", T::Double, default_string(d.voxel_leaf), "module 1: voxel-grid leaf (m); not given in the paper"},
+      {"normal_radius", T::Double, default_string(d.normal_radius), "module 2: normal estimation radius (m)"},
+      {"sift_min_scale", T::Double, default_string(d.sift.min_scale), "module 3: smallest 3D SIFT scale (m)"},
+      {"sift_octaves", T::Int, default_string(d.sift.octaves), "module 3: octaves"},
+      {"sift_scales_per_octave", T::Int, default_string(d.sift.scales_per_octave), "module 3: scales per octave"},
+      {"sift_min_contrast", T::Double, default_string(d.sift.min_contrast), "module 3: minimum DoG contrast (intensity 0-255)"},
+      {"fpfh_radius", T::Double, default_string(d.fpfh_radius), "module 4: FPFH radius (m), > normal radius"},
       {"correspondences", T::String, d.correspondences, "fpfh: FPFH descriptor matching (the paper's method); "
        "sift_xyz: nearest keypoint by position (the paper's Fig. 4 comparison)", {"fpfh", "sift_xyz"}},
       {"mutual", T::Bool, d.mutual ? "true" : "false", "FPFH matches must be mutual nearest neighbours"},
-      {"xyz_max_distance", T::Double, str(d.xyz_max_distance), "sift_xyz: max keypoint distance (m)"},
-      {"ransac_threshold", T::Double, str(d.ransac.inlier_threshold), "module 5: RANSAC inlier distance (m)"},
-      {"ransac_iterations", T::Int, str(d.ransac.max_iterations), "module 5: RANSAC iteration cap"},
-      {"icp_max_distance", T::Double, str(d.icp.max_correspondence_distance), "module 6: ICP pairing distance (m)"},
-      {"icp_iterations", T::Int, str(d.icp.max_iterations), "module 6: ICP iterations"},
-      {"min_inliers", T::Int, str(d.min_inliers), "fewer RANSAC inliers fail the pair"},
+      {"xyz_max_distance", T::Double, default_string(d.xyz_max_distance), "sift_xyz: max keypoint distance (m)"},
+      {"ransac_threshold", T::Double, default_string(d.ransac.inlier_threshold), "module 5: RANSAC inlier distance (m)"},
+      {"ransac_iterations", T::Int, default_string(d.ransac.max_iterations), "module 5: RANSAC iteration cap"},
+      {"icp_max_distance", T::Double, default_string(d.icp.max_correspondence_distance), "module 6: ICP pairing distance (m)"},
+      {"icp_iterations", T::Int, default_string(d.icp.max_iterations), "module 6: ICP iterations"},
+      {"min_inliers", T::Int, default_string(d.min_inliers), "fewer RANSAC inliers fail the pair"},
   };
 }
 

@@ -1,7 +1,6 @@
 #include "algorithms/sift_projection/sift_projection.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include <opencv2/imgproc.hpp>
 
@@ -21,9 +20,8 @@ struct SiftFrame : PreparedFrame {
 std::vector<ParamSpec> SiftProjection::param_specs() {
   using T = ParamSpec::Type;
   const Setting d;  // the defaults live in Setting only
-  auto str = [](double v) { std::ostringstream s; s << v; return s.str(); };
   return {
-      {"delta", T::Double, str(d.delta),
+      {"delta", T::Double, default_string(d.delta),
        "max Euclidean distance between matched 128-d SIFT descriptors (paper eq 6 gives no value). OpenCV's SIFT "
        "descriptors have norm 512; checked against ground truth on fr1/xyz frames 10-11, 92% of nearest-neighbour "
        "matches below 100 are correct vs 79% below 200 (synthetic: 99%), and the paper's estimator has no outlier "
@@ -31,17 +29,17 @@ std::vector<ParamSpec> SiftProjection::param_specs() {
       {"estimator", T::String, d.estimator,
        "affine: all 12 entries of the 3x4 matrix by least squares (paper eq 12, the default); rigid: Umeyama/Kabsch",
        {"affine", "rigid"}},
-      {"min_pairs", T::Int, str(d.min_pairs), "minimum 3D pairs for the estimate (paper sec. 3.4: at least 12)"},
+      {"min_pairs", T::Int, default_string(d.min_pairs), "minimum 3D pairs for the estimate (paper sec. 3.4: at least 12)"},
       {"mutual", T::Bool, d.mutual ? "true" : "false", "require mutual nearest neighbours (not in the paper)"},
       {"undistort", T::Bool, d.undistort ? "true" : "false", "undistort keypoints with the camera's distortion before back-projection "
                                       "(the paper does not)"},
-      {"max_features", T::Int, str(d.sift.max_features), "keep the strongest N SIFT keypoints per frame; 0 = all (OpenCV default)"},
-      {"contrast_threshold", T::Double, str(d.sift.contrast_threshold), "SIFT contrast threshold (OpenCV default, Lowe 2004 sec. 4)"},
+      {"max_features", T::Int, default_string(d.sift.max_features), "keep the strongest N SIFT keypoints per frame; 0 = all (OpenCV default)"},
+      {"contrast_threshold", T::Double, default_string(d.sift.contrast_threshold), "SIFT contrast threshold (OpenCV default, Lowe 2004 sec. 4)"},
       {"ransac", T::Bool, d.ransac ? "true" : "false",
        "not in the paper: reject outlier matches with RANSAC (rigid, 3-point samples) before the estimate"},
-      {"ransac_threshold_m", T::Double, str(d.ransac_setting.inlier_threshold), "RANSAC inlier distance"},
-      {"ransac_iterations", T::Int, str(d.ransac_setting.max_iterations), "RANSAC iteration cap (adaptive below it)"},
-      {"inlier_threshold_m", T::Double, str(d.inlier_threshold_m),
+      {"ransac_threshold_m", T::Double, default_string(d.ransac_setting.inlier_threshold), "RANSAC inlier distance"},
+      {"ransac_iterations", T::Int, default_string(d.ransac_setting.max_iterations), "RANSAC iteration cap (adaptive below it)"},
+      {"inlier_threshold_m", T::Double, default_string(d.inlier_threshold_m),
        "residual below which a pair counts as an inlier in the results (reporting only)"},
   };
 }

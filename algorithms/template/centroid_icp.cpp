@@ -1,7 +1,6 @@
 #include "algorithms/template/centroid_icp.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "harness/core/backproject.hpp"
 #include "harness/core/error.hpp"
@@ -15,22 +14,16 @@ struct CloudFrame : PreparedFrame {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
 };
 
-std::string str(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 }  // namespace
 
 std::vector<ParamSpec> CentroidIcp::param_specs() {
   using T = ParamSpec::Type;
   const Setting d;  // defaults live in Setting only
   return {
-      {"pixel_stride", T::Int, str(d.pixel_stride), "use every n-th depth pixel in both directions"},
-      {"max_depth", T::Double, str(d.max_depth), "ignore depth beyond this (metres)"},
-      {"max_correspondence_distance", T::Double, str(d.icp.max_correspondence_distance), "ICP pairing distance (m)"},
-      {"max_iterations", T::Int, str(d.icp.max_iterations), "ICP iterations"},
+      {"pixel_stride", T::Int, default_string(d.pixel_stride), "use every n-th depth pixel in both directions"},
+      {"max_depth", T::Double, default_string(d.max_depth), "ignore depth beyond this (metres)"},
+      {"max_correspondence_distance", T::Double, default_string(d.icp.max_correspondence_distance), "ICP pairing distance (m)"},
+      {"max_iterations", T::Int, default_string(d.icp.max_iterations), "ICP iterations"},
   };
 }
 

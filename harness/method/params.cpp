@@ -1,6 +1,7 @@
 #include "harness/method/params.hpp"
 
 #include <algorithm>
+#include <sstream>
 
 #include "harness/core/error.hpp"
 
@@ -35,6 +36,12 @@ std::string join(const std::vector<std::string>& v) {
 }
 
 }  // namespace
+
+std::string default_string(double value) {
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
 
 const char* type_name(ParamSpec::Type t) {
   switch (t) {

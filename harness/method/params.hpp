@@ -18,6 +18,9 @@ struct ParamSpec {
 
 const char* type_name(ParamSpec::Type t);
 
+/// A default value as a ParamSpec string ("0.05", "12"): methods build their specs from a default Setting.
+std::string default_string(double value);
+
 /// Validated parameter values of one method instance.
 class Params {
  public:

@@ -38,15 +38,6 @@ std::string fmt(double v, int digits = 6) {
   return buf;
 }
 
-double num(const std::string& s) {
-  if (s.empty()) return NAN;
-  try {
-    return std::stod(s);
-  } catch (const std::exception&) {
-    return NAN;
-  }
-}
-
 struct Cell {
   std::string method, dataset;
   std::map<int, std::vector<const std::vector<std::string>*>> by_threads;  ///< ok rows per thread count
@@ -59,17 +50,15 @@ std::vector<Cell> cells_of(const CsvTable& runs) {
     auto it = std::find_if(cells.begin(), cells.end(),
                            [&](const Cell& c) { return c.method == row[m] && c.dataset == row[d]; });
     if (it == cells.end()) it = cells.insert(cells.end(), Cell{row[m], row[d], {}});
-    if (row[s] == "ok") it->by_threads[int(num(row[t]))].push_back(&row);
+    if (row[s] == "ok") it->by_threads[int(parse_number(row[t]))].push_back(&row);
   }
   return cells;
 }
 
 double median_of(const CsvTable& runs, const std::vector<const std::vector<std::string>*>& rows, const std::string& col) {
   std::vector<double> v;
-  for (auto* r : rows) v.push_back(num((*r)[runs.column(col)]));
-  std::sort(v.begin(), v.end());
-  if (v.empty()) return NAN;
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  for (auto* r : rows) v.push_back(parse_number((*r)[runs.column(col)]));
+  return median_of_finite(v);
 }
 
 Tolerance read_tolerance(const YAML::Node& root) {

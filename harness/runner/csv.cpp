@@ -1,6 +1,7 @@
 #include "harness/runner/csv.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -86,6 +87,23 @@ CsvTable read_csv(const std::string& path) {
     t.rows.push_back(records[r]);
   }
   return t;
+}
+
+double parse_number(const std::string& s) {
+  if (s.empty()) return NAN;
+  try {
+    return std::stod(s);
+  } catch (const std::exception&) {
+    return NAN;
+  }
+}
+
+double median_of_finite(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 CsvTable table_from_rows(const std::vector<std::map<std::string, std::string>>& rows,

@@ -18,6 +18,12 @@ std::string to_csv(const CsvTable& table);
 /// InputError naming the file on a missing file or a row with a different column count.
 CsvTable read_csv(const std::string& path);
 
+/// A CSV field as a number; NaN for an empty or non-numeric field.
+double parse_number(const std::string& field);
+
+/// Median of the finite values (numpy's rule for an even count); NaN if there are none.
+double median_of_finite(std::vector<double> values);
+
 /// Builds a table from rows given as name -> value, with the `first` columns first and the rest sorted
 /// by name.
 CsvTable table_from_rows(const std::vector<std::map<std::string, std::string>>& rows,

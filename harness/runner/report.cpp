@@ -16,23 +16,6 @@
 namespace rgbd {
 namespace {
 
-double to_num(const std::string& s) {
-  if (s.empty()) return NAN;
-  try {
-    return std::stod(s);
-  } catch (const std::exception&) {
-    return NAN;
-  }
-}
-
-double median(std::vector<double> v) {
-  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 std::string fmt(double v, int digits) {
   if (!std::isfinite(v)) return "–";
   char buf[64];
@@ -80,7 +63,7 @@ std::string make_report(const std::string& dir) {
       continue;
     }
     const std::string m = col(row, "method"), d = col(row, "dataset");
-    const int t = int(to_num(col(row, "threads")));
+    const int t = int(parse_number(col(row, "threads")));
     auto it = std::find_if(groups.begin(), groups.end(),
                            [&](const Group& g) { return g.method == m && g.dataset == d && g.threads == t; });
     if (it == groups.end()) it = groups.insert(groups.end(), Group{m, d, t, {}});
@@ -88,8 +71,8 @@ std::string make_report(const std::string& dir) {
   }
   auto med = [&](const Group& g, const std::string& name) {
     std::vector<double> v;
-    for (auto* r : g.rows) v.push_back(to_num(col(*r, name)));
-    return median(v);
+    for (auto* r : g.rows) v.push_back(parse_number(col(*r, name)));
+    return median_of_finite(v);
   };
   auto stage_sum = [&](const Group& g, const std::string& prefix) {
     std::vector<double> v;
@@ -97,10 +80,10 @@ std::string make_report(const std::string& dir) {
       double s = 0;
       bool any = false;
       for (size_t c = 0; c < runs.header.size(); ++c)
-        if (runs.header[c].rfind(prefix, 0) == 0 && !(*r)[c].empty()) s += to_num((*r)[c]), any = true;
+        if (runs.header[c].rfind(prefix, 0) == 0 && !(*r)[c].empty()) s += parse_number((*r)[c]), any = true;
       v.push_back(any ? s : NAN);
     }
-    return median(v);
+    return median_of_finite(v);
   };
 
   std::string md = "# rgbd-bench report: " + title + "\n\n" + provenance + "\n";
