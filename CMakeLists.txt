@@ -33,5 +33,7 @@ set_target_properties(rgbd-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BIN
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
   add_subdirectory(tests)
+  add_subdirectory(tests/benchmarks)
 endif()

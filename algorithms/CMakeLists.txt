@@ -11,6 +11,7 @@ add_library(rgbd_blocks STATIC
   blocks/features/sift3d.cpp
   blocks/features/fpfh.cpp
   blocks/matching/nearest_neighbour.cpp
+  blocks/mapping/fuse_map.cpp
 )
 target_link_libraries(rgbd_blocks PUBLIC rgbd_harness)
 # PCL only where a block wraps it (one algorithm per translation unit).

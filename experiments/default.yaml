@@ -11,6 +11,9 @@ threads: [1, 2]
 allocator: {trim_threshold: 1073741824, mmap_threshold: 33554432}
 repeats: 1
 success: {max_trans_cm: 5, max_rot_deg: 2}
+# Fused map per run (maps/*.ply, for review in MeshLab / Open3D): a frame is inserted when it moved more
+# than 10 cm since the last inserted one (paper 000, sec. G), then the model is voxel-downsampled.
+map: {min_translation: 0.10, voxel: 0.02}
 datasets:
   - name: synthetic_handheld
     synthetic: {scene: room-7x10, trajectory: handheld, frames: 90, seed: 1}

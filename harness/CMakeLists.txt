@@ -7,6 +7,7 @@ add_library(rgbd_harness STATIC
   io/image_io.cpp
   io/trajectory_io.cpp
   io/atomic_file.cpp
+  io/ply_writer.cpp
   io/tum_dataset.cpp
   io/redwood_dataset.cpp
   io/dataset.cpp
@@ -40,4 +41,4 @@ add_library(rgbd_runner STATIC
   runner/progress.cpp
   runner/check.cpp
 )
-target_link_libraries(rgbd_runner PUBLIC rgbd_harness yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(rgbd_runner PUBLIC rgbd_harness rgbd_blocks yaml-cpp nlohmann_json::nlohmann_json)

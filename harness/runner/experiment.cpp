@@ -116,7 +116,7 @@ Experiment parse_experiment(const std::string& yaml_text, const std::string& ori
   } catch (const YAML::Exception& e) {
     throw ConfigError(origin + ": not valid YAML: " + e.what());
   }
-  check_keys(root, origin, {"name", "seed", "threads", "repeats", "success", "allocator", "datasets", "methods"});
+  check_keys(root, origin, {"name", "seed", "threads", "repeats", "success", "allocator", "map", "datasets", "methods"});
   Experiment ex;
   ex.source_text = yaml_text;
   ex.name = get<std::string>(root, "name", origin, std::filesystem::path(origin).stem().string());
@@ -140,6 +140,17 @@ Experiment parse_experiment(const std::string& yaml_text, const std::string& ori
     check_keys(root["allocator"], w, {"trim_threshold", "mmap_threshold"});
     if (root["allocator"]["trim_threshold"]) ex.allocator.trim_threshold = get<long>(root["allocator"], "trim_threshold", w, 0);
     if (root["allocator"]["mmap_threshold"]) ex.allocator.mmap_threshold = get<long>(root["allocator"], "mmap_threshold", w, 0);
+  }
+  if (root["map"]) {
+    const std::string w = origin + ".map";
+    check_keys(root["map"], w, {"min_translation", "voxel", "pixel_stride", "max_depth"});
+    MapSettings m;
+    m.min_translation = get<double>(root["map"], "min_translation", w, m.min_translation);
+    m.voxel = get<double>(root["map"], "voxel", w, m.voxel);
+    m.pixel_stride = get<int>(root["map"], "pixel_stride", w, m.pixel_stride);
+    m.max_depth = get<double>(root["map"], "max_depth", w, m.max_depth);
+    if (m.voxel <= 0 || m.pixel_stride < 1) throw ConfigError(w + ": need voxel > 0 and pixel_stride >= 1");
+    ex.map = m;
   }
   if (!root["datasets"] || !root["datasets"].IsSequence() || root["datasets"].size() == 0)
     throw ConfigError(origin + ": 'datasets' must be a non-empty list");

@@ -32,6 +32,12 @@ struct AllocatorSettings {
   std::optional<long> trim_threshold, mmap_threshold;
 };
 
+/// Optional fused map per run (maps/*.ply): see algorithms/blocks/mapping/fuse_map.hpp.
+struct MapSettings {
+  double min_translation = 0.10, voxel = 0.02, max_depth = 4.0;
+  int pixel_stride = 4;
+};
+
 struct Experiment {
   std::string name;
   uint64_t seed = 1;
@@ -39,6 +45,7 @@ struct Experiment {
   int repeats = 1;
   SuccessThresholds success;
   AllocatorSettings allocator;
+  std::optional<MapSettings> map;
   std::vector<DatasetSpec> datasets;
   std::vector<MethodSpec> methods;
   std::string source_text;  ///< the config as given, copied into the results

@@ -64,6 +64,10 @@ std::string ResultsFolder::trajectory_name(const CellKey& k) {
          std::to_string(k.repeat) + ".txt";
 }
 
+std::string ResultsFolder::map_name(const CellKey& k) {
+  return "maps/" + k.method + "__" + k.dataset + "__t" + std::to_string(k.threads) + "_r" + std::to_string(k.repeat) + ".ply";
+}
+
 void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dataset_frames) {
   const std::string traj = trajectory_name(key);
   write_file_atomic((std::filesystem::path(dir_) / traj).string(), format_tum_trajectory(c.trajectory));
@@ -154,6 +158,11 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
   for (const auto& [stage, ms] : pair_times.ms)
     row["ms_per_pair." + stage] = num(ms / std::max<size_t>(1, c.pairs.size()), 3);
   row["trajectory"] = traj;
+  if (c.map_frames) {
+    row["map"] = map_name(key);
+    row["map_points"] = std::to_string(c.map_points);
+    row["map_frames"] = std::to_string(c.map_frames);
+  }
   row["note"] = c.metrics_note;
   runs_.push_back(row);
   flush();

@@ -35,6 +35,7 @@ class ResultsFolder {
   size_t failed_runs() const { return failed_runs_; }
 
   static std::string trajectory_name(const CellKey& key);
+  static std::string map_name(const CellKey& key);
 
  private:
   void flush() const;

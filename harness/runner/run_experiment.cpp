@@ -3,7 +3,9 @@
 #include <filesystem>
 #include <iostream>
 
+#include "algorithms/blocks/mapping/fuse_map.hpp"
 #include "harness/core/error.hpp"
+#include "harness/io/ply_writer.hpp"
 #include "harness/io/atomic_file.hpp"
 #include "harness/runner/metadata.hpp"
 #include "harness/runner/report.hpp"
@@ -11,6 +13,24 @@
 #include "harness/runner/runner.hpp"
 
 namespace rgbd {
+
+namespace {
+
+/// The run's fused map (paper 000's 10 cm rule, voxel-downsampled) as a PLY; its size goes into runs.csv.
+void fuse_and_write_map(const MapSettings& m, const Sequence& seq, CellResult& cell, const std::string& path) {
+  std::vector<size_t> frame_of_pose;  // trajectory entries are the frames that prepared, in order
+  for (const auto& f : cell.frames)
+    if (f.ok) frame_of_pose.push_back(f.index);
+  std::vector<Pose> poses;
+  for (const auto& p : cell.trajectory) poses.push_back(p.pose);
+  blocks::MapFusion fusion{{m.min_translation, m.voxel, m.pixel_stride, m.max_depth}};
+  const auto r = fusion.fuse(poses, [&](size_t i) { return load_frame(seq, frame_of_pose.at(i)); }, seq.intrinsics);
+  write_ply(path, r.points);
+  cell.map_points = r.points.size();
+  cell.map_frames = r.frames_fused;
+}
+
+}  // namespace
 
 size_t run_experiment(const Experiment& ex, const Registry& registry, const std::string& out_dir,
                       const ExperimentFlags& flags) {
@@ -59,7 +79,8 @@ size_t run_experiment(const Experiment& ex, const Registry& registry, const std:
           opt.progress = flags.progress;
           opt.label = key.method + " @ " + key.dataset + " t" + std::to_string(t);
           try {
-            const CellResult cell = run_cell(*methods[mi], seq, opt);
+            CellResult cell = run_cell(*methods[mi], seq, opt);
+            if (ex.map) fuse_and_write_map(*ex.map, seq, cell, out_dir + "/" + ResultsFolder::map_name(key));
             results.add_cell(key, cell, seq.frames.size());
             std::cerr << opt.label << ": ATE RMSE "
                       << (cell.ate ? std::to_string(cell.ate->error.rmse * 100) + " cm" : "n/a (" + cell.metrics_note + ")")
