@@ -31,12 +31,8 @@ struct Tolerance {
   double min_speedup = 1.6;
 };
 
-std::string fmt(double v, int digits = 6) {
-  if (!std::isfinite(v)) return "–";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+
+std::string fmt(double v, int digits = 6) { return format_fixed(v, digits, "–"); }
 
 struct Cell {
   std::string method, dataset;

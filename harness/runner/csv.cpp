@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -87,6 +88,13 @@ CsvTable read_csv(const std::string& path) {
     t.rows.push_back(records[r]);
   }
   return t;
+}
+
+std::string format_fixed(double v, int digits, const char* if_not_finite) {
+  if (!std::isfinite(v)) return if_not_finite;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
 }
 
 double parse_number(const std::string& s) {

@@ -18,6 +18,9 @@ std::string to_csv(const CsvTable& table);
 /// InputError naming the file on a missing file or a row with a different column count.
 CsvTable read_csv(const std::string& path);
 
+/// v with `digits` decimals; `if_not_finite` for NaN / infinity (an empty CSV field, a dash in a table).
+std::string format_fixed(double v, int digits, const char* if_not_finite = "");
+
 /// A CSV field as a number; NaN for an empty or non-numeric field.
 double parse_number(const std::string& field);
 

@@ -16,12 +16,8 @@
 namespace rgbd {
 namespace {
 
-std::string fmt(double v, int digits) {
-  if (!std::isfinite(v)) return "–";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+
+std::string fmt(double v, int digits) { return format_fixed(v, digits, "–"); }
 
 /// One (method, dataset, threads) group: its repeats' rows.
 struct Group {

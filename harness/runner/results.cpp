@@ -11,14 +11,9 @@
 namespace rgbd {
 namespace {
 
-std::string num(double v, int digits = 6) {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+std::string num(double v, int digits = 6) { return format_fixed(v, digits); }
 
-/// Shortest round-trip-safe form for diagnostics of any magnitude.
+/// Six significant digits, for diagnostics of any magnitude.
 std::string general(double v) {
   if (!std::isfinite(v)) return "";
   char buf[64];
