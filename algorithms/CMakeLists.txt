@@ -1,6 +1,8 @@
 # Layer 3: building blocks shared by every method.
 add_library(rgbd_blocks STATIC
   blocks/features/sift_features.cpp
+  blocks/features/surf_hessian.cpp
+  blocks/features/surf_descriptor.cpp
   blocks/matching/descriptor_matching.cpp
   blocks/estimate/rigid_transform.cpp
   blocks/robust/ransac.cpp

@@ -1,3 +1,5 @@
 # Google Benchmark targets (built, not run by ctest: speed is measured, never asserted in tests).
 add_executable(bench_sift_fpfh_icp bench_sift_fpfh_icp.cpp)
 target_link_libraries(bench_sift_fpfh_icp PRIVATE rgbd_methods benchmark::benchmark)
+add_executable(bench_surf bench_surf.cpp)
+target_link_libraries(bench_surf PRIVATE rgbd_methods benchmark::benchmark)
