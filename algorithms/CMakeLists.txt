@@ -14,6 +14,9 @@ add_library(rgbd_blocks STATIC
   blocks/features/fpfh.cpp
   blocks/matching/nearest_neighbour.cpp
   blocks/mapping/fuse_map.cpp
+  blocks/matching/flann_matching.cpp
+  blocks/robust/homography_filter.cpp
+  blocks/refine/ndt.cpp
 )
 target_link_libraries(rgbd_blocks PUBLIC rgbd_harness)
 # PCL only where a block wraps it (one algorithm per translation unit).
@@ -26,6 +29,7 @@ add_library(rgbd_methods STATIC
   sift_projection/sift_projection.cpp
   template/centroid_icp.cpp
   sift_fpfh_icp/sift_fpfh_icp.cpp
+  surf_ndt/surf_ndt.cpp
   methods.cpp
 )
 target_link_libraries(rgbd_methods PUBLIC rgbd_blocks rgbd_runner)

@@ -2,6 +2,7 @@
 // algorithms/ and one line here (see README, "Adding a method").
 #include "algorithms/sift_fpfh_icp/sift_fpfh_icp.hpp"
 #include "algorithms/sift_projection/sift_projection.hpp"
+#include "algorithms/surf_ndt/surf_ndt.hpp"
 #include "algorithms/template/centroid_icp.hpp"
 #include "harness/runner/registry.hpp"
 
@@ -10,6 +11,7 @@ namespace rgbd {
 void register_builtin_methods(Registry& registry) {
   registry.add<SiftProjection>();
   registry.add<SiftFpfhIcp>();
+  registry.add<SurfNdt>();
   registry.add<CentroidIcp>();
 }
 

@@ -1,0 +1,68 @@
+#pragma once
+// Method `surf_ndt`: paper 003, "CPSC601.58 Project: 3D Reconstruction" (sec. 3.2).
+//   2D SURF keypoints (Bay et al. 2008; our own block, Debian's OpenCV has none) -> 3D positions from
+//   the depth image (the organised cloud) -> FLANN matching -> RANSAC homography to discard bad matches
+//   (kept although it is a 2D model, as in the paper) -> least-squares 3D rigid transform from the
+//   surviving pairs -> NDT refinement (Magnusson 2009) from that guess -> pose; the runner chains.
+// The paper gives no numeric parameter: every value below is ours, recorded in param_specs().
+// `initial_guess: identity` runs NDT without the feature guess (the paper's Fig. 7 failure case).
+#include <string>
+#include <vector>
+
+#include "algorithms/blocks/features/surf.hpp"
+#include "algorithms/blocks/matching/flann_matching.hpp"
+#include "algorithms/blocks/refine/ndt.hpp"
+#include "algorithms/blocks/robust/homography_filter.hpp"
+#include "algorithms/blocks/robust/ransac.hpp"
+#include "harness/method/method.hpp"
+#include "harness/method/params.hpp"
+
+namespace rgbd {
+
+class SurfNdt final : public RegistrationMethod {
+ public:
+  static constexpr const char* kKey = "surf_ndt";
+  static constexpr const char* kSummary = "2D SURF matches, RANSAC homography filter, least-squares 3D guess, NDT refinement";
+  static constexpr const char* kPaper = "paper 003 (CPSC601.58 Project: 3D Reconstruction), sec. 3.2";
+
+  struct Setting {
+    blocks::Surf::Setting surf;
+    blocks::FlannRatioMatcher::Setting matching;
+    std::string match_filter = "homography";  ///< "homography" (paper), "rigid3d" (its sec. 5 suggestion), "none"
+    blocks::HomographyFilter::Setting homography;
+    blocks::RansacRigid::Setting ransac3d;     ///< only for match_filter = rigid3d
+    int min_pairs = 6;                ///< 3D pairs needed for the least-squares guess
+    double trim_m = 0.05;             ///< not in the paper: refit without pairs farther than this; 0 = off
+    int trim_rounds = 3;
+    std::string initial_guess = "features";  ///< "features" (Fig. 6) or "identity" (Fig. 7)
+    int pixel_stride = 2;             ///< NDT clouds from every 2nd pixel
+    double max_depth = 4.0;           ///< m; Kinect depth beyond is too noisy
+    double source_voxel = 0.05;       ///< m; the moving cloud, thinned for speed
+    double target_voxel = 0.02;       ///< m; the fixed cloud, dense enough for >= 6 points per NDT cell
+    blocks::NdtRefine::Setting ndt;
+    Setting() {
+      // Measured on fr1/xyz every 5th frame (issue 4's closing note): 20 cm cells and short line-search
+      // steps halve the ATE of PCL's defaults-like 10 cm / 0.1 m / 1e-4, which stop after one iteration.
+      ndt.resolution = 0.20;
+      ndt.step_size = 0.02;
+      ndt.transformation_epsilon = 1e-5;
+    }
+    double inlier_threshold_m = 0.05; ///< reporting: 3D pairs within this after NDT count as inliers
+  };
+
+  static std::vector<ParamSpec> param_specs();
+  explicit SurfNdt(const Params& params);
+  explicit SurfNdt(Setting setting) : setting_(std::move(setting)) {}
+
+  std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
+  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,
+                           const PairContext& ctx) const override;
+
+ private:
+  /// FLANN matches -> filter -> 3D pairs -> least squares; false with r.failure set when it cannot.
+  bool feature_guess(const PreparedFrame& target, const PreparedFrame& source, const PairContext& ctx,
+                     PairResult& r, std::vector<Eigen::Vector3d>& src, std::vector<Eigen::Vector3d>& dst) const;
+  Setting setting_;
+};
+
+}  // namespace rgbd

@@ -1,0 +1,46 @@
+#!/usr/bin/env python3
+"""Paper 003's Figs. 6 vs 7 as a table, from a results folder of experiments/paper003_ndt_init.yaml.
+
+For every dataset (increasing frame baseline) and variant (NDT from the feature guess, NDT from identity,
+the guess alone, 3D RANSAC instead of the homography): pairs within the success thresholds of ground
+truth, median translation / rotation error of the pairs, ATE, and median NDT time per pair. The numbers
+come from runs.csv and pairs.csv unchanged; written to RESULTS/ndt_init.md (atomically).
+usage: /usr/bin/python3 scripts/paper003_ndt_init.py results/paper003_ndt_init
+"""
+import csv
+import os
+import statistics
+import sys
+
+
+def median(values):
+    values = [v for v in values if v == v]
+    return statistics.median(values) if values else float("nan")
+
+
+def main(results):
+    runs = [r for r in csv.DictReader(open(os.path.join(results, "runs.csv"))) if r["status"] == "ok"]
+    pairs = list(csv.DictReader(open(os.path.join(results, "pairs.csv"))))
+    out = ["# Paper 003, Figs. 6-7: NDT with vs without the SURF feature guess (surf_ndt)", "",
+           "Success: the pair's relative pose within the experiment's thresholds of ground truth. Errors: medians "
+           "over the pairs with ground truth. NDT ms: median thread time of the ndt stage per pair.", "",
+           "| dataset | variant | pairs ok / with GT | success [%] | median trans err [cm] | median rot err [deg] "
+           "| ATE RMSE [cm] | NDT ms / pair |", "|---|---|---:|---:|---:|---:|---:|---:|"]
+    for r in runs:
+        mine = [p for p in pairs if p["method"] == r["method"] and p["dataset"] == r["dataset"]
+                and p["threads"] == r["threads"] and p["repeat"] == r["repeat"]]
+        ndt = median([float(p["ms.ndt"]) for p in mine if p.get("ms.ndt")])
+        ok, gt = int(r["pairs_gt_ok"]), int(r["pairs_with_gt"])
+        ate = float(r["ate_rmse_m"]) * 100 if r["ate_rmse_m"] else float("nan")
+        out.append(f"| {r['dataset']} | {r['method']} | {ok} / {gt} | {100.0 * ok / gt if gt else float('nan'):.1f} "
+                   f"| {float(r['pair_trans_err_median_cm']):.2f} | {float(r['pair_rot_err_median_deg']):.2f} "
+                   f"| {ate:.2f} | {'-' if ndt != ndt else f'{ndt:.1f}'} |")
+    path = os.path.join(results, "ndt_init.md")
+    with open(path + ".tmp", "w") as f:
+        f.write("\n".join(out) + "\n")
+    os.replace(path + ".tmp", path)
+    print("wrote " + path)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else "results/paper003_ndt_init")
