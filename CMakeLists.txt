@@ -17,7 +17,7 @@ find_package(OpenMP REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search registration filters features keypoints)
+find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search registration filters features keypoints surface)
 
 # Where the shared real datasets live unless RGBD_BENCH_DATA or --data-root says otherwise:
 # ../shared/datasets seen from the repository root.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "algorithms/blocks/mapping/fuse_map.hpp"
+#include "algorithms/blocks/mapping/greedy_triangulation.hpp"
 #include "test_support.hpp"
 
 using namespace rgbd;
@@ -40,4 +41,28 @@ TEST(MapFusion, InsertsAFrameOnlyAfterTenCentimetresAndDownsamples) {
   std::getline(in, header);
   EXPECT_EQ(header, "ply");
   EXPECT_EQ(std::filesystem::file_size(path) > r.points.size() * 15, true);
+}
+
+TEST(GreedyTriangulation, MeshesAFlatGridWithTwoTrianglesPerCellAndWritesPly) {
+  // A 1 m x 1 m grid every 2 cm: 49 x 49 cells, ideally 2 triangles each.
+  std::vector<ColoredPoint> grid;
+  for (int i = 0; i < 50; ++i)
+    for (int j = 0; j < 50; ++j) grid.push_back({Eigen::Vector3f(0.02f * i, 0.02f * j, 1.0f), 200, 100, 50});
+  blocks::GreedyTriangulation mesher;
+  mesher.setting.search_radius = 0.05;
+  const auto faces = mesher.triangulate(grid);
+  EXPECT_GT(faces.size(), size_t(0.9 * 2 * 49 * 49));
+  EXPECT_LT(faces.size(), size_t(1.1 * 2 * 49 * 49));
+  for (const auto& f : faces)
+    for (uint32_t v : f.v) ASSERT_LT(v, grid.size());
+  EXPECT_TRUE(mesher.triangulate({grid[0], grid[1]}).empty());
+  const std::string path = test::scratch_dir("mesh") + "/grid_mesh.ply";
+  write_ply_mesh(path, grid, faces);
+  std::ifstream in(path, std::ios::binary);
+  std::string header, line;
+  while (std::getline(in, line) && line != "end_header") header += line + "\n";
+  EXPECT_NE(header.find("element vertex 2500"), std::string::npos);
+  EXPECT_NE(header.find("element face " + std::to_string(faces.size())), std::string::npos);
+  const auto expected = header.size() + std::string("end_header\n").size() + 2500 * 15 + faces.size() * 13;
+  EXPECT_EQ(std::filesystem::file_size(path), expected);
 }

@@ -1,6 +1,7 @@
 #pragma once
-// Binary little-endian PLY of coloured points (readable by MeshLab, Open3D, CloudCompare, PCL). Written
+// Binary little-endian PLY of coloured points and triangle meshes (readable by MeshLab, Open3D, CloudCompare, PCL). Written
 // by hand because PCL's PLY writer lives in pcl_io, which drags VTK into the build for 30 lines of format.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,7 +15,15 @@ struct ColoredPoint {
   uint8_t r = 0, g = 0, b = 0;
 };
 
+/// Three indices into a vertex list.
+struct Triangle {
+  std::array<uint32_t, 3> v;
+};
+
 /// Atomic (temporary file + rename).
 void write_ply(const std::string& path, const std::vector<ColoredPoint>& points);
+
+/// A coloured triangle mesh (vertex list + face list), atomic as above.
+void write_ply_mesh(const std::string& path, const std::vector<ColoredPoint>& vertices, const std::vector<Triangle>& faces);
 
 }  // namespace rgbd

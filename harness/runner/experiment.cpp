@@ -143,13 +143,17 @@ Experiment parse_experiment(const std::string& yaml_text, const std::string& ori
   }
   if (root["map"]) {
     const std::string w = origin + ".map";
-    check_keys(root["map"], w, {"min_translation", "voxel", "pixel_stride", "max_depth"});
+    check_keys(root["map"], w, {"min_translation", "voxel", "pixel_stride", "max_depth", "mesh", "mesh_radius"});
     MapSettings m;
     m.min_translation = get<double>(root["map"], "min_translation", w, m.min_translation);
     m.voxel = get<double>(root["map"], "voxel", w, m.voxel);
     m.pixel_stride = get<int>(root["map"], "pixel_stride", w, m.pixel_stride);
     m.max_depth = get<double>(root["map"], "max_depth", w, m.max_depth);
+    m.mesh = get<std::string>(root["map"], "mesh", w, m.mesh);
+    m.mesh_radius = get<double>(root["map"], "mesh_radius", w, m.mesh_radius);
     if (m.voxel <= 0 || m.pixel_stride < 1) throw ConfigError(w + ": need voxel > 0 and pixel_stride >= 1");
+    if (!m.mesh.empty() && m.mesh != "greedy_projection")
+      throw ConfigError(w + ".mesh: unknown mesher '" + m.mesh + "'; known: greedy_projection");
     ex.map = m;
   }
   if (!root["datasets"] || !root["datasets"].IsSequence() || root["datasets"].size() == 0)

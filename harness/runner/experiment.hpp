@@ -36,6 +36,8 @@ struct AllocatorSettings {
 struct MapSettings {
   double min_translation = 0.10, voxel = 0.02, max_depth = 4.0;
   int pixel_stride = 4;
+  std::string mesh;          ///< "" (none) or "greedy_projection" (paper 003 Fig. 8): maps/*_mesh.ply
+  double mesh_radius = 0.06; ///< m, greedy projection's longest edge
 };
 
 struct Experiment {

@@ -157,6 +157,7 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
     row["map"] = map_name(key);
     row["map_points"] = std::to_string(c.map_points);
     row["map_frames"] = std::to_string(c.map_frames);
+    row["map_triangles"] = std::to_string(c.map_triangles);
   }
   row["note"] = c.metrics_note;
   runs_.push_back(row);

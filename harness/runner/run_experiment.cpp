@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "algorithms/blocks/mapping/fuse_map.hpp"
+#include "algorithms/blocks/mapping/greedy_triangulation.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/ply_writer.hpp"
 #include "harness/io/atomic_file.hpp"
@@ -28,6 +29,13 @@ void fuse_and_write_map(const MapSettings& m, const Sequence& seq, CellResult& c
   write_ply(path, r.points);
   cell.map_points = r.points.size();
   cell.map_frames = r.frames_fused;
+  if (m.mesh == "greedy_projection") {
+    blocks::GreedyTriangulation mesher;
+    mesher.setting.search_radius = m.mesh_radius;
+    const auto faces = mesher.triangulate(r.points);
+    write_ply_mesh(path.substr(0, path.size() - 4) + "_mesh.ply", r.points, faces);
+    cell.map_triangles = faces.size();
+  }
 }
 
 }  // namespace

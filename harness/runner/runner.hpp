@@ -49,6 +49,7 @@ struct CellResult {
   std::string metrics_note;                        ///< why a metric is missing
   double frame_phase_s = 0, pair_phase_s = 0, total_s = 0;  ///< wall clock
   size_t map_points = 0, map_frames = 0;  ///< fused map, when the experiment asks for one
+  size_t map_triangles = 0;               ///< its mesh, when the experiment asks for one
 };
 
 /// Seed of pair k: a hash of the experiment seed and the pair, the same for any thread count.
