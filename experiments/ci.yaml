@@ -22,4 +22,5 @@ methods:
     label: sift_projection_rigid_ransac
     params: {estimator: rigid, ransac: true}
   - method: sift_fpfh_icp
+  - method: surf_ndt
   - method: template_centroid_icp

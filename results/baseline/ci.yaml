@@ -33,6 +33,13 @@ cells:
     rpe_f_rot_mean_deg: 1.877530
     success_rate: 0.413800
     min_speedup: 1.6000000000000001
+  - method: surf_ndt
+    dataset: synthetic_room
+    ate_rmse_m: 0.001702
+    rpe_f_trans_mean_m: 0.000864
+    rpe_f_rot_mean_deg: 0.040521
+    success_rate: 1.000000
+    min_speedup: 1.6000000000000001
   - method: template_centroid_icp
     dataset: synthetic_room
     ate_rmse_m: 0.130635
@@ -62,6 +69,14 @@ cells:
     rpe_f_trans_mean_m: 0.006458
     rpe_f_rot_mean_deg: 0.527414
     rpe_s_trans_rmse_m: 0.048331
+    success_rate: 1.000000
+    min_speedup: 1.6000000000000001
+  - method: surf_ndt
+    dataset: fr1_xyz_0_45
+    ate_rmse_m: 0.017618
+    rpe_f_trans_mean_m: 0.005601
+    rpe_f_rot_mean_deg: 0.535781
+    rpe_s_trans_rmse_m: 0.037649
     success_rate: 1.000000
     min_speedup: 1.6000000000000001
   - method: template_centroid_icp
