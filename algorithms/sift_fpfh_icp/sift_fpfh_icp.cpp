@@ -18,7 +18,8 @@ struct FeatureFrame : PreparedFrame {
   double normal_spread = 0;  ///< middle eigenvalue of the normals' scatter: ~0 when the view is one plane
   blocks::ColorCloud::Ptr keypoint_cloud;
   blocks::FpfhCloud::Ptr descriptors;
-  std::unique_ptr<blocks::IcpCloud> surface;  ///< filtered cloud with its kd-tree, the ICP input
+  std::unique_ptr<blocks::IcpCloud> surface;  ///< filtered cloud with its kd-tree, the ICP target
+  std::unique_ptr<blocks::IcpCloud> moving;   ///< the same thinned to icp_source_voxel, the ICP source
 };
 
 }  // namespace
@@ -44,6 +45,8 @@ std::vector<ParamSpec> SiftFpfhIcp::param_specs() {
       {"ransac_iterations", T::Int, default_string(d.ransac.max_iterations), "module 5: RANSAC iteration cap"},
       {"icp_max_distance", T::Double, default_string(d.icp.max_correspondence_distance), "module 6: ICP pairing distance (m)"},
       {"icp_iterations", T::Int, default_string(d.icp.max_iterations), "module 6: ICP iterations"},
+      {"icp_source_voxel", T::Double, default_string(d.icp_source_voxel),
+       "module 6: the ICP source cloud thinned to this voxel (m; <= voxel_leaf: the filtered cloud itself); not in the paper"},
       {"min_inliers", T::Int, default_string(d.min_inliers), "fewer RANSAC inliers fail the pair"},
   };
 }
@@ -65,6 +68,7 @@ SiftFpfhIcp::SiftFpfhIcp(const Params& p) {
   setting_.ransac.max_iterations = p.get_int("ransac_iterations");
   setting_.icp.max_correspondence_distance = p.get_double("icp_max_distance");
   setting_.icp.max_iterations = p.get_int("icp_iterations");
+  setting_.icp_source_voxel = p.get_double("icp_source_voxel");
   setting_.min_inliers = p.get_int("min_inliers");
   if (setting_.voxel_leaf <= 0 || setting_.normal_radius <= 0 || setting_.fpfh_radius <= setting_.normal_radius)
     throw ConfigError("method 'sift_fpfh_icp': need voxel_leaf > 0 and fpfh_radius > normal_radius > 0");
@@ -104,6 +108,10 @@ std::unique_ptr<PreparedFrame> SiftFpfhIcp::prepare(const RgbdFrame& frame, cons
   {
     ScopedStage stage(times, "kdtree");
     out->surface = std::make_unique<blocks::IcpCloud>(blocks::xyz_of(*filtered));
+    // ICP's cost is one nearest-neighbour query per source point per iteration: a sparser source
+    // (the target keeps every filtered point) buys speed at little accuracy.
+    if (setting_.icp_source_voxel > setting_.voxel_leaf)
+      out->moving = std::make_unique<blocks::IcpCloud>(blocks::xyz_of(*blocks::voxel_downsample(filtered, setting_.icp_source_voxel)));
   }
   out->keypoints = out->keypoint_cloud->size();
   return out;
@@ -157,7 +165,8 @@ PairResult SiftFpfhIcp::register_pair(const PreparedFrame& target_base, const Pr
     return r;
   }
   ScopedStage stage(r.times, "icp");  // module 6
-  const auto icp = blocks::IcpPointToPoint{setting_.icp}.align(*source.surface, *target.surface, guess.transform);
+  const blocks::IcpCloud& moving = source.moving ? *source.moving : *source.surface;
+  const auto icp = blocks::IcpPointToPoint{setting_.icp}.align(moving, *target.surface, guess.transform);
   r.T_target_source = icp.transform;
   r.fitness = std::sqrt(icp.fitness);
   r.ok = icp.converged;

@@ -36,6 +36,7 @@ class SiftFpfhIcp final : public RegistrationMethod {
     double xyz_max_distance = 0.1; ///< sift_xyz: keypoints farther apart are not paired (m)
     blocks::RansacRigid::Setting ransac;   ///< module 5: inliers and initial guess
     blocks::IcpPointToPoint::Setting icp;  ///< module 6
+    double icp_source_voxel = 0.04;        ///< thin the ICP source to this voxel (m); <= voxel_leaf = the filtered cloud
     int min_inliers = 6;
     Setting() {
       sift.octaves = 3;            // 0.03-0.24 m: keypoint scales from one voxel to a hand's width
@@ -43,6 +44,8 @@ class SiftFpfhIcp final : public RegistrationMethod {
       sift.min_scale = 0.03;
       icp.max_iterations = 20;     // from RANSAC's guess ICP converges in a few; 20 bounds the bad cases
       ransac.inlier_threshold = 0.05;  // keypoints sit on a 3 cm voxel grid: 3 cm lost true matches
+      // ICP source at 4 cm (the target stays at 3 cm), measured on fr1/xyz every 5th frame: ICP 80 -> 46 ms
+      // per pair, ATE 4.10 -> 3.96 cm; 5 cm gave 35 ms but 4.66 cm.
     }
   };
 

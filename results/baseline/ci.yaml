@@ -28,9 +28,9 @@ cells:
     min_speedup: 1.6000000000000001
   - method: sift_fpfh_icp
     dataset: synthetic_room
-    ate_rmse_m: 0.129838
-    rpe_f_trans_mean_m: 0.028000
-    rpe_f_rot_mean_deg: 1.877530
+    ate_rmse_m: 0.136422
+    rpe_f_trans_mean_m: 0.028050
+    rpe_f_rot_mean_deg: 1.875234
     success_rate: 0.413800
     min_speedup: 1.6000000000000001
   - method: surf_ndt
@@ -65,10 +65,10 @@ cells:
     min_speedup: 1.6000000000000001
   - method: sift_fpfh_icp
     dataset: fr1_xyz_0_45
-    ate_rmse_m: 0.017820
-    rpe_f_trans_mean_m: 0.006458
-    rpe_f_rot_mean_deg: 0.527414
-    rpe_s_trans_rmse_m: 0.048331
+    ate_rmse_m: 0.013913
+    rpe_f_trans_mean_m: 0.006058
+    rpe_f_rot_mean_deg: 0.530283
+    rpe_s_trans_rmse_m: 0.033990
     success_rate: 1.000000
     min_speedup: 1.6000000000000001
   - method: surf_ndt

@@ -28,7 +28,7 @@ struct Fixture {
   blocks::FpfhCloud::Ptr fpfh[2];
   std::vector<Eigen::Vector3d> src, dst;
   blocks::RansacRigid::Result guess;
-  std::unique_ptr<blocks::IcpCloud> surface[2];
+  std::unique_ptr<blocks::IcpCloud> surface[2], moving;  // ICP target clouds; the thinned source (frame 1)
   bool ok = false;
 
   Fixture() {
@@ -43,6 +43,7 @@ struct Fixture {
         fpfh[i] = blocks::compute_fpfh(keypoints[i], filtered[i], normals[i], s.fpfh_radius);
         surface[i] = std::make_unique<blocks::IcpCloud>(blocks::xyz_of(*filtered[i]));
       }
+      moving = std::make_unique<blocks::IcpCloud>(blocks::xyz_of(*blocks::voxel_downsample(filtered[1], s.icp_source_voxel)));
       for (const auto& c : blocks::match_fpfh(*fpfh[1], *fpfh[0], s.mutual)) {
         src.push_back((*keypoints[1])[c.source].getVector3fMap().cast<double>());
         dst.push_back((*keypoints[0])[c.target].getVector3fMap().cast<double>());
@@ -95,7 +96,7 @@ void BM_Ransac(benchmark::State& state) {
 }
 void BM_Icp(benchmark::State& state) {
   REQUIRE_FIXTURE(state);
-  for (auto _ : state) benchmark::DoNotOptimize(blocks::IcpPointToPoint{f.s.icp}.align(*f.surface[1], *f.surface[0], f.guess.transform));
+  for (auto _ : state) benchmark::DoNotOptimize(blocks::IcpPointToPoint{f.s.icp}.align(*f.moving, *f.surface[0], f.guess.transform));
 }
 
 }  // namespace
