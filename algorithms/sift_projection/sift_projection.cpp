@@ -69,10 +69,7 @@ std::unique_ptr<PreparedFrame> SiftProjection::prepare(const RgbdFrame& frame, c
   }
   {
     ScopedStage stage(times, "backproject");
-    std::vector<cv::Point2f> pixels;
-    pixels.reserve(out->features.keypoints.size());
-    for (const auto& kp : out->features.keypoints) pixels.push_back(kp.pt);
-    out->points = backproject_pixels(K, frame.depth, pixels, setting_.undistort);
+    out->points = backproject_keypoints(K, frame.depth, out->features.keypoints, setting_.undistort);
   }
   out->keypoints = out->features.keypoints.size();
   return out;

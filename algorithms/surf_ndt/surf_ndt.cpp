@@ -96,9 +96,7 @@ std::unique_ptr<PreparedFrame> SurfNdt::prepare(const RgbdFrame& frame, const In
   {
     // Sec. 3.2: each 2D keypoint's 3D position is read from the organised (pixel-registered) cloud.
     ScopedStage stage(times, "backproject");
-    std::vector<cv::Point2f> pixels;
-    for (const auto& kp : out->features.keypoints) pixels.push_back(kp.pt);
-    out->points = backproject_pixels(K, frame.depth, pixels, /*undistort=*/false);
+    out->points = backproject_keypoints(K, frame.depth, out->features.keypoints, /*undistort=*/false);
   }
   {
     ScopedStage stage(times, "cloud");

@@ -32,6 +32,14 @@ std::vector<Eigen::Vector3d> backproject_pixels(const Intrinsics& K, const cv::M
   return points;
 }
 
+std::vector<Eigen::Vector3d> backproject_keypoints(const Intrinsics& K, const cv::Mat& depth_m,
+                                                   const std::vector<cv::KeyPoint>& keypoints, bool undistort) {
+  std::vector<cv::Point2f> pixels;
+  pixels.reserve(keypoints.size());
+  for (const auto& kp : keypoints) pixels.push_back(kp.pt);
+  return backproject_pixels(K, depth_m, pixels, undistort);
+}
+
 std::vector<Eigen::Vector3f> depth_to_points(const Intrinsics& K, const cv::Mat& depth_m, int stride, double max_depth) {
   std::vector<Eigen::Vector3f> pts;
   stride = std::max(1, stride);

@@ -25,6 +25,10 @@ float depth_at(const cv::Mat& depth_m, double u, double v);
 std::vector<Eigen::Vector3d> backproject_pixels(const Intrinsics& K, const cv::Mat& depth_m,
                                                 const std::vector<cv::Point2f>& pixels, bool undistort);
 
+/// The same for keypoints (their pt), as the 2D-feature methods need.
+std::vector<Eigen::Vector3d> backproject_keypoints(const Intrinsics& K, const cv::Mat& depth_m,
+                                                   const std::vector<cv::KeyPoint>& keypoints, bool undistort);
+
 /// Every `stride`-th pixel (both directions) with valid depth up to max_depth, back-projected.
 std::vector<Eigen::Vector3f> depth_to_points(const Intrinsics& K, const cv::Mat& depth_m, int stride, double max_depth);
 

@@ -45,7 +45,8 @@ std::vector<Triangle> GreedyTriangulation::triangulate(const std::vector<Colored
   gp3.reconstruct(polygons);
   out.reserve(polygons.size());
   for (const auto& poly : polygons)
-    if (poly.vertices.size() == 3) out.push_back({{poly.vertices[0], poly.vertices[1], poly.vertices[2]}});
+    if (poly.vertices.size() == 3)
+      out.push_back({{uint32_t(poly.vertices[0]), uint32_t(poly.vertices[1]), uint32_t(poly.vertices[2])}});
   return out;
 }
 
