@@ -87,7 +87,7 @@ SurfNdt::SurfNdt(const Params& p) {
 
 std::unique_ptr<PreparedFrame> SurfNdt::prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const {
   auto out = std::make_unique<SurfFrame>();
-  {
+  if (setting_.initial_guess == "features") {  // NDT from identity uses no features: skip their cost
     ScopedStage stage(times, "surf");
     cv::Mat grey;
     cv::cvtColor(frame.bgr, grey, cv::COLOR_BGR2GRAY);
