@@ -17,6 +17,10 @@ find_package(OpenMP REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Open3D REQUIRED)  # its version file accepts only an exact match; 0.16 checked below
+if(Open3D_VERSION VERSION_LESS 0.16 OR Open3D_VERSION VERSION_GREATER_EQUAL 0.17)
+  message(FATAL_ERROR "Open3D 0.16 expected (Debian libopen3d-dev), found ${Open3D_VERSION}")
+endif()
 find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search registration filters features keypoints surface)
 
 # Where the shared real datasets live unless RGBD_BENCH_DATA or --data-root says otherwise:

@@ -18,12 +18,21 @@ add_library(rgbd_blocks STATIC
   blocks/matching/flann_matching.cpp
   blocks/robust/homography_filter.cpp
   blocks/refine/ndt.cpp
+  blocks/refine/icp_point_to_plane.cpp
+  blocks/refine/gicp.cpp
 )
 target_link_libraries(rgbd_blocks PUBLIC rgbd_harness)
 # PCL only where a block wraps it (one algorithm per translation unit).
 target_include_directories(rgbd_blocks PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(rgbd_blocks PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(rgbd_blocks PRIVATE ${PCL_LIBRARIES})
+
+# Comparison methods (issue 5): one file per library; Open3D is linked here only.
+add_library(rgbd_baselines STATIC
+  baselines/pcl_baselines.cpp
+  baselines/open3d_baselines.cpp
+)
+target_link_libraries(rgbd_baselines PUBLIC rgbd_blocks PRIVATE Open3D::Open3D)
 
 # Layer 4: one folder per paper method; methods.cpp is the registry list (one line per method).
 add_library(rgbd_methods STATIC
@@ -33,4 +42,4 @@ add_library(rgbd_methods STATIC
   surf_ndt/surf_ndt.cpp
   methods.cpp
 )
-target_link_libraries(rgbd_methods PUBLIC rgbd_blocks rgbd_runner)
+target_link_libraries(rgbd_methods PUBLIC rgbd_blocks rgbd_runner rgbd_baselines)

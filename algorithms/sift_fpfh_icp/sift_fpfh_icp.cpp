@@ -168,7 +168,7 @@ PairResult SiftFpfhIcp::register_pair(const PreparedFrame& target_base, const Pr
   const blocks::IcpCloud& moving = source.moving ? *source.moving : *source.surface;
   const auto icp = blocks::IcpPointToPoint{setting_.icp}.align(moving, *target.surface, guess.transform);
   r.T_target_source = icp.transform;
-  r.fitness = std::sqrt(icp.fitness);
+  r.fitness = icp.rmse;
   r.ok = icp.converged;
   if (!r.ok) r.failure = "ICP did not converge";
   return r;

@@ -68,7 +68,7 @@ PairResult CentroidIcp::register_pair(const PreparedFrame& target_base, const Pr
   ScopedStage stage(r.times, "icp");
   const auto icp = blocks::IcpPointToPoint{setting_.icp}.align(*source.cloud, *target.cloud, guess);
   r.T_target_source = icp.transform;
-  r.fitness = std::sqrt(icp.fitness);
+  r.fitness = icp.rmse;
   r.matches = int(source.cloud->size());
   r.ok = icp.converged;
   if (!r.ok) r.failure = "ICP did not converge";

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,11 +27,20 @@ struct PreparedFrame {
   size_t keypoints = 0;  ///< reported in the per-frame results
 };
 
+struct PairResult;
+
 struct PairContext {
   size_t target_index = 0;  ///< earlier frame
   size_t source_index = 0;  ///< later frame
   uint64_t seed = 0;        ///< derived from the experiment seed and the pair, never from the thread
   const Intrinsics* intrinsics = nullptr;
+  /// Where a method that refines from a guess should start (T_target_source). Set by the pairwise
+  /// perturbation benchmark (perturbed ground truth); absent in sequence runs, where each method starts
+  /// from its own prior (identity, constant velocity, its feature guess). Global methods ignore it.
+  std::optional<Pose> initial_guess;
+  /// For sequential() methods only: the previous pair's result (a constant-velocity prior); null for
+  /// the first pair and for parallel methods, whose pairs run in no fixed order.
+  const PairResult* previous = nullptr;
 };
 
 struct PairResult {

@@ -55,6 +55,9 @@ CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const
     ProgressBar bar(opt.label + " frames", n, opt.progress);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (long i = 0; i < long(n); ++i) {
+      // Nested parallel regions inside libraries (Open3D, PCL's OMP classes) get one thread: the runner's
+      // `threads` is the only parallelism, so threads = 1 is a true serial run.
+      omp_set_num_threads(1);
       FrameRecord& rec = r.frames[i];
       rec.index = size_t(i);
       rec.stamp = seq.frames[i].stamp;
@@ -87,12 +90,14 @@ CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const
     const int pair_threads = method.sequential() ? 1 : threads;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(pair_threads)
     for (long k = 0; k < long(pairs); ++k) {
+      omp_set_num_threads(1);  // as above
       PairRecord& p = r.pairs[k];
       p.target = valid[k];
       p.source = valid[k + 1];
       p.target_stamp = seq.frames[p.target].stamp;
       p.source_stamp = seq.frames[p.source].stamp;
       PairContext ctx{p.target, p.source, pair_seed(opt.seed, p.source), &seq.intrinsics};
+      if (method.sequential() && k > 0) ctx.previous = &r.pairs[k - 1].result;
       try {
         p.result = method.register_pair(*prepared[p.target], *prepared[p.source], ctx);
         if (!p.result.ok && p.result.failure.empty()) p.result.failure = "method reported failure";

@@ -8,12 +8,10 @@
 #include <pcl/registration/icp.h>
 #include <pcl/search/kdtree.h>
 
-namespace rgbd::blocks {
+#include "algorithms/blocks/refine/icp_cloud_impl.hpp"
+#include "algorithms/blocks/refine/registration_inliers.hpp"
 
-struct IcpCloud::Impl {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud{new pcl::PointCloud<pcl::PointXYZ>};
-  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree{new pcl::search::KdTree<pcl::PointXYZ>};
-};
+namespace rgbd::blocks {
 
 IcpCloud::IcpCloud(const std::vector<Eigen::Vector3f>& points) : impl_(std::make_unique<Impl>()) {
   impl_->cloud->reserve(points.size());
@@ -40,7 +38,10 @@ IcpPointToPoint::Result IcpPointToPoint::align(const IcpCloud& source, const Icp
   Result r;
   r.converged = icp.hasConverged();
   r.transform.matrix() = icp.getFinalTransformation().cast<double>();
-  r.fitness = icp.getFitnessScore(setting.max_correspondence_distance);
+  const auto stats = registration_inliers(*source.impl().cloud, *target.impl().tree, icp.getFinalTransformation(),
+                                          setting.max_correspondence_distance);
+  r.inliers = stats.inliers;
+  r.rmse = stats.rmse;
   return r;
 }
 

@@ -34,7 +34,8 @@ struct IcpPointToPoint {
   struct Result {
     Pose transform = Pose::Identity();  ///< target ~ transform * source
     bool converged = false;
-    double fitness = 0;  ///< PCL's fitness score: mean squared distance of source points to their nearest target point
+    int inliers = 0;     ///< source points within max_correspondence_distance of the target after alignment
+    double rmse = 0;     ///< RMS distance of those inliers (m)
   };
   Setting setting;
 

@@ -1,0 +1,132 @@
+#pragma once
+// Comparison methods from Open3D 0.16 (issue 5), frame to frame through the same harness as the paper
+// methods. Open3D stays inside open3d_baselines.cpp / open3d_frame.cpp.
+//   open3d_rgbd_odometry      ComputeRGBDOdometry: photometric (Steinbruecker et al. 2011, "color") or
+//                             hybrid photometric + geometric (Kerl et al. 2013 style, "hybrid") Jacobian
+//   open3d_icp_point_to_plane RegistrationICP with TransformationEstimationPointToPlane
+//   open3d_colored_icp        RegistrationColoredICP (Park, Zhou & Koltun, ICCV 2017), multi-scale
+//   open3d_fpfh_ransac_icp    FPFH (Rusu 2009) + RegistrationRANSACBasedOnFeatureMatching + point-to-plane ICP
+//   open3d_fgr                FastGlobalRegistrationBasedOnFeatureMatching (Zhou, Park & Koltun, ECCV 2016)
+// Defaults are those of Open3D's own tutorials (rgbd_odometry, icp_registration, colored_pointcloud_
+// registration, global_registration), written out below; the local ones share PCL's 2 cm voxel grid
+// and 5 cm correspondence distance so that the libraries compare on equal terms.
+//
+// Open3D's RANSAC and FGR draw from one process-wide generator (utility::random) behind a mutex, so
+// concurrent pairs would interleave their draws. The two global methods therefore run their pairs in
+// order on one thread, reseeding that generator from the pair's seed: the same config gives the same
+// numbers for any thread count (their per-frame step still runs in parallel).
+#include <string>
+#include <vector>
+
+#include "harness/method/method.hpp"
+#include "harness/method/params.hpp"
+
+namespace rgbd {
+
+class Open3dRgbdOdometry final : public RegistrationMethod {
+ public:
+  static constexpr const char* kKey = "open3d_rgbd_odometry";
+  static constexpr const char* kSummary = "baseline: Open3D RGB-D odometry (hybrid or colour Jacobian), frame to frame";
+  static constexpr const char* kPaper = "Steinbruecker et al. 2011 / Kerl et al. 2013; open3d::pipelines::odometry (0.16)";
+  struct Setting {
+    std::string jacobian = "hybrid";        ///< "hybrid" (Open3D's default) or "color"
+    std::vector<int> iterations{20, 10, 5}; ///< per pyramid level, coarse to fine (OdometryOption default)
+    double depth_diff_max = 0.03;           ///< m, OdometryOption default
+    double min_depth = 0.0, max_depth = 4.0;
+    std::string prior = "identity";
+  };
+  static std::vector<ParamSpec> param_specs();
+  explicit Open3dRgbdOdometry(const Params& params);
+  std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
+  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source, const PairContext& ctx) const override;
+  bool sequential() const override { return setting_.prior == "constant_velocity"; }
+
+ private:
+  Setting setting_;
+};
+
+/// Point-to-plane and coloured ICP share one implementation: a list of scales, each a voxel size, a
+/// correspondence distance and an iteration budget.
+class Open3dIcp : public RegistrationMethod {
+ public:
+  struct Scale {
+    double voxel, max_distance;
+    int iterations;
+  };
+  struct Setting {
+    bool colored = false;
+    std::vector<Scale> scales;
+    double normal_radius_factor = 2.0;  ///< normals over radius = factor x voxel, at most 30 neighbours (tutorials)
+    double lambda_geometric = 0.968;    ///< coloured ICP: weight of the geometric term (Park 2017 eq. 16; Open3D's default)
+    double max_depth = 4.0;
+    std::string prior = "identity";
+  };
+  Open3dIcp(Setting setting, const char* key);
+  std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
+  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source, const PairContext& ctx) const override;
+  bool sequential() const override { return setting_.prior == "constant_velocity"; }
+
+ protected:
+  Setting setting_;
+};
+
+struct Open3dIcpPointToPlane final : Open3dIcp {
+  static constexpr const char* kKey = "open3d_icp_point_to_plane";
+  static constexpr const char* kSummary = "baseline: Open3D point-to-plane ICP, frame to frame";
+  static constexpr const char* kPaper = "Chen & Medioni, IVC 1992; open3d::pipelines::registration::RegistrationICP (0.16)";
+  static std::vector<ParamSpec> param_specs();
+  explicit Open3dIcpPointToPlane(const Params& params);
+};
+
+struct Open3dColoredIcp final : Open3dIcp {
+  static constexpr const char* kKey = "open3d_colored_icp";
+  static constexpr const char* kSummary = "baseline: Open3D coloured ICP, 3 scales (4/2/1 cm), frame to frame";
+  static constexpr const char* kPaper = "Park, Zhou & Koltun, ICCV 2017; RegistrationColoredICP (Open3D 0.16)";
+  static std::vector<ParamSpec> param_specs();
+  explicit Open3dColoredIcp(const Params& params);
+};
+
+/// FPFH + RANSAC + ICP, or FPFH + FGR: global registration, no prior needed.
+class Open3dGlobal : public RegistrationMethod {
+ public:
+  struct Setting {
+    bool fgr = false;
+    double voxel = 0.05;               ///< m, global_registration tutorial
+    double normal_radius = 0.10;       ///< 2 x voxel, 30 neighbours
+    double fpfh_radius = 0.25;         ///< 5 x voxel, 100 neighbours
+    double ransac_distance = 0.075;    ///< 1.5 x voxel
+    double edge_length_ratio = 0.9;    ///< CorrespondenceCheckerBasedOnEdgeLength
+    bool mutual_filter = true;
+    int ransac_iterations = 100000;    ///< RANSACConvergenceCriteria(100000, 0.999)
+    double ransac_confidence = 0.999;
+    double refine_voxel = 0.02;        ///< ICP refinement on the 2 cm cloud (the tutorial refines on the full one)
+    double refine_distance = 0.02;     ///< 0.4 x voxel
+    double fgr_distance = 0.025;       ///< 0.5 x voxel, FGR tutorial
+    double max_depth = 4.0;
+  };
+  Open3dGlobal(Setting setting, const char* key);
+  std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
+  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source, const PairContext& ctx) const override;
+  bool sequential() const override { return true; }  // see the file comment: one shared random generator
+
+ protected:
+  Setting setting_;
+};
+
+struct Open3dFpfhRansacIcp final : Open3dGlobal {
+  static constexpr const char* kKey = "open3d_fpfh_ransac_icp";
+  static constexpr const char* kSummary = "baseline: Open3D FPFH + RANSAC global registration, point-to-plane ICP refinement";
+  static constexpr const char* kPaper = "Rusu et al., ICRA 2009 (FPFH); RegistrationRANSACBasedOnFeatureMatching (Open3D 0.16)";
+  static std::vector<ParamSpec> param_specs();
+  explicit Open3dFpfhRansacIcp(const Params& params);
+};
+
+struct Open3dFgr final : Open3dGlobal {
+  static constexpr const char* kKey = "open3d_fgr";
+  static constexpr const char* kSummary = "baseline: Open3D Fast Global Registration on FPFH matches";
+  static constexpr const char* kPaper = "Zhou, Park & Koltun, ECCV 2016; FastGlobalRegistrationBasedOnFeatureMatching (Open3D 0.16)";
+  static std::vector<ParamSpec> param_specs();
+  explicit Open3dFgr(const Params& params);
+};
+
+}  // namespace rgbd

@@ -1,0 +1,176 @@
+#include "algorithms/baselines/pcl_baselines.hpp"
+
+#include <cmath>
+
+#include "algorithms/baselines/starting_pose.hpp"
+#include "algorithms/blocks/features/normals.hpp"
+#include "algorithms/blocks/filters/voxel_grid.hpp"
+#include "algorithms/blocks/points/pcl_cloud.hpp"
+#include "harness/core/error.hpp"
+
+namespace rgbd {
+namespace {
+
+using Algorithm = PclLocalRegistration::Algorithm;
+
+/// One frame as the chosen PCL block wants it; the kd-trees are built here, once per frame.
+struct PclFrame : PreparedFrame {
+  std::vector<Eigen::Vector3f> points;             ///< NDT
+  std::unique_ptr<blocks::IcpCloud> cloud;          ///< point-to-point ICP, GICP
+  std::unique_ptr<blocks::OrientedCloud> oriented;  ///< point-to-plane ICP
+  size_t size() const { return cloud ? cloud->size() : oriented ? oriented->size() : points.size(); }
+};
+
+const char* key_of(Algorithm a) {
+  switch (a) {
+    case Algorithm::IcpPointToPoint: return PclIcpPointToPoint::kKey;
+    case Algorithm::IcpPointToPlane: return PclIcpPointToPlane::kKey;
+    case Algorithm::Gicp: return PclGicp::kKey;
+    case Algorithm::Ndt: return PclNdt::kKey;
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::vector<ParamSpec> PclLocalRegistration::specs(Algorithm a) {
+  using T = ParamSpec::Type;
+  const Setting d;
+  std::vector<ParamSpec> s = {
+      {"pixel_stride", T::Int, default_string(d.pixel_stride), "every n-th depth pixel before the voxel grid"},
+      {"max_depth", T::Double, default_string(d.max_depth), "drop depth beyond this (m; Open3D OdometryOption's default)"},
+      {"voxel", T::Double, default_string(d.voxel), "voxel-grid leaf of both clouds (m)"},
+      baselines::prior_spec(),
+  };
+  if (a != Algorithm::Ndt) {
+    s.push_back({"max_correspondence_distance", T::Double, default_string(d.max_correspondence_distance),
+                 "ICP pairing distance (m); also the inlier distance reported"});
+    s.push_back({"max_iterations", T::Int, default_string(d.max_iterations), "ICP iterations (PCL's criteria also stop it)"});
+  }
+  if (a == Algorithm::IcpPointToPlane)
+    s.push_back({"normal_radius", T::Double, default_string(d.normal_radius), "PCA normal radius (m)"});
+  if (a == Algorithm::Gicp)
+    s.push_back({"covariance_neighbours", T::Int, default_string(d.covariance_neighbours),
+                 "k nearest neighbours per point covariance (Segal 2009 sec. III.B; PCL's default)"});
+  if (a == Algorithm::Ndt) {
+    s.push_back({"ndt_resolution", T::Double, default_string(d.ndt.resolution), "NDT cell side (m); PCL's tutorial uses 1 m for laser scans"});
+    s.push_back({"ndt_step_size", T::Double, default_string(d.ndt.step_size), "More-Thuente maximum step (m)"});
+    s.push_back({"ndt_epsilon", T::Double, default_string(d.ndt.transformation_epsilon), "convergence: transform change below this"});
+    s.push_back({"ndt_iterations", T::Int, default_string(d.ndt.max_iterations), "iteration cap (PCL's default)"});
+  }
+  return s;
+}
+
+PclLocalRegistration::PclLocalRegistration(Algorithm algorithm, const Params& p) : algorithm_(algorithm) {
+  setting_.pixel_stride = p.get_int("pixel_stride");
+  setting_.max_depth = p.get_double("max_depth");
+  setting_.voxel = p.get_double("voxel");
+  setting_.prior = p.get_string("prior");
+  if (algorithm != Algorithm::Ndt) {
+    setting_.max_correspondence_distance = p.get_double("max_correspondence_distance");
+    setting_.max_iterations = p.get_int("max_iterations");
+  }
+  if (algorithm == Algorithm::IcpPointToPlane) setting_.normal_radius = p.get_double("normal_radius");
+  if (algorithm == Algorithm::Gicp) setting_.covariance_neighbours = p.get_int("covariance_neighbours");
+  if (algorithm == Algorithm::Ndt) {
+    setting_.ndt.resolution = p.get_double("ndt_resolution");
+    setting_.ndt.step_size = p.get_double("ndt_step_size");
+    setting_.ndt.transformation_epsilon = p.get_double("ndt_epsilon");
+    setting_.ndt.max_iterations = p.get_int("ndt_iterations");
+  }
+  if (setting_.pixel_stride < 1 || setting_.voxel <= 0 || setting_.max_correspondence_distance <= 0)
+    throw ConfigError(std::string("method '") + key_of(algorithm) +
+                      "': need pixel_stride >= 1, a positive voxel and a positive correspondence distance");
+}
+
+std::unique_ptr<PreparedFrame> PclLocalRegistration::prepare(const RgbdFrame& frame, const Intrinsics& K,
+                                                             StageTimes& times) const {
+  auto out = std::make_unique<PclFrame>();
+  blocks::ColorCloud::Ptr cloud;
+  {
+    ScopedStage stage(times, "cloud");
+    cloud = blocks::voxel_downsample(blocks::rgbd_to_cloud(frame, K, setting_.pixel_stride, setting_.max_depth),
+                                     setting_.voxel);
+  }
+  std::vector<Eigen::Vector3f> points = blocks::xyz_of(*cloud);
+  if (algorithm_ == Algorithm::IcpPointToPlane) {
+    std::vector<Eigen::Vector3f> kept, normals;
+    {
+      ScopedStage stage(times, "normals");
+      const auto n = blocks::estimate_normals(cloud, setting_.normal_radius);
+      for (size_t i = 0; i < points.size(); ++i) {
+        const auto& q = (*n)[i];
+        if (!std::isfinite(q.normal_x)) continue;  // isolated point: no plane, no residual
+        kept.push_back(points[i]);
+        normals.emplace_back(q.normal_x, q.normal_y, q.normal_z);
+      }
+    }
+    ScopedStage stage(times, "kdtree");
+    out->oriented = std::make_unique<blocks::OrientedCloud>(kept, normals);
+  } else if (algorithm_ == Algorithm::Ndt) {
+    out->points = std::move(points);
+  } else {
+    ScopedStage stage(times, "kdtree");
+    out->cloud = std::make_unique<blocks::IcpCloud>(points);
+  }
+  out->keypoints = out->size();
+  return out;
+}
+
+PairResult PclLocalRegistration::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
+                                               const PairContext& ctx) const {
+  const auto& target = static_cast<const PclFrame&>(target_base);
+  const auto& source = static_cast<const PclFrame&>(source_base);
+  PairResult r;
+  if (source.size() < 3 || target.size() < 3) {
+    r.failure = "too few points with valid depth (" + std::to_string(source.size()) + " source, " +
+                std::to_string(target.size()) + " target)";
+    return r;
+  }
+  const Pose guess = baselines::starting_pose(ctx, setting_.prior);
+  r.matches = int(source.size());
+  bool converged = false;
+  switch (algorithm_) {
+    case Algorithm::IcpPointToPoint: {
+      ScopedStage stage(r.times, "icp");
+      blocks::IcpPointToPoint icp;
+      icp.setting.max_correspondence_distance = setting_.max_correspondence_distance;
+      icp.setting.max_iterations = setting_.max_iterations;
+      const auto a = icp.align(*source.cloud, *target.cloud, guess);
+      r.T_target_source = a.transform, r.inliers = a.inliers, r.fitness = a.rmse, converged = a.converged;
+      break;
+    }
+    case Algorithm::IcpPointToPlane: {
+      ScopedStage stage(r.times, "icp");
+      blocks::IcpPointToPlane icp;
+      icp.setting.max_correspondence_distance = setting_.max_correspondence_distance;
+      icp.setting.max_iterations = setting_.max_iterations;
+      const auto a = icp.align(*source.oriented, *target.oriented, guess);
+      r.T_target_source = a.transform, r.inliers = a.inliers, r.fitness = a.rmse, converged = a.converged;
+      break;
+    }
+    case Algorithm::Gicp: {
+      ScopedStage stage(r.times, "gicp");
+      blocks::Gicp gicp;
+      gicp.setting.max_correspondence_distance = setting_.max_correspondence_distance;
+      gicp.setting.max_iterations = setting_.max_iterations;
+      gicp.setting.covariance_neighbours = setting_.covariance_neighbours;
+      const auto a = gicp.align(*source.cloud, *target.cloud, guess);
+      r.T_target_source = a.transform, r.inliers = a.inliers, r.fitness = a.rmse, converged = a.converged;
+      break;
+    }
+    case Algorithm::Ndt: {
+      ScopedStage stage(r.times, "ndt");
+      const auto a = blocks::NdtRefine{setting_.ndt}.align(source.points, target.points, guess);
+      r.T_target_source = a.transform, r.fitness = std::sqrt(a.fitness), converged = a.converged;
+      r.counts.emplace_back("ndt_iterations", a.iterations);
+      break;
+    }
+  }
+  // PCL's hasConverged() is reported, not trusted: the harness judges every pair against ground truth.
+  r.ok = true;
+  r.counts.emplace_back("library_converged", converged ? 1 : 0);
+  return r;
+}
+
+}  // namespace rgbd
