@@ -3,6 +3,7 @@ add_library(rgbd_harness STATIC
   core/pose.cpp
   core/backproject.cpp
   core/intrinsics.cpp
+  core/memory.cpp
   io/tum_lists.cpp
   io/image_io.cpp
   io/trajectory_io.cpp
@@ -31,6 +32,9 @@ target_include_directories(rgbd_harness PUBLIC ${OpenCV_INCLUDE_DIRS})
 # Layer 5: registry, runner, results, report. Knows methods only through harness/method/method.hpp.
 add_library(rgbd_runner STATIC
   runner/registry.cpp
+  runner/summary.cpp
+  runner/pairwise.cpp
+  runner/published.cpp
   runner/experiment.cpp
   runner/runner.cpp
   runner/run_experiment.cpp

@@ -7,6 +7,7 @@
 #include "harness/metrics/ate.hpp"
 #include "harness/metrics/pair_error.hpp"
 #include "harness/metrics/rpe.hpp"
+#include "harness/metrics/stats.hpp"
 
 using namespace rgbd;
 
@@ -61,6 +62,18 @@ TEST(Stats, FollowNumpyConventions) {
   EXPECT_DOUBLE_EQ(s.min, 1.0);
   EXPECT_DOUBLE_EQ(s.max, 4.0);
   EXPECT_DOUBLE_EQ(summarize({5, 1, 3}).median, 3.0);
+}
+
+TEST(Stats, QuantileInterpolatesLinearlyAsNumpy) {
+  // numpy.quantile([4, 1, 3, 2], q): 0.5 -> 2.5, 0.9 -> 3.7, 0.75 -> 3.25, 0 -> 1, 1 -> 4
+  const std::vector<double> v{4, 1, 3, 2};
+  EXPECT_DOUBLE_EQ(quantile(v, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(quantile(v, 0.9), 3.7);
+  EXPECT_DOUBLE_EQ(quantile(v, 0.75), 3.25);
+  EXPECT_DOUBLE_EQ(quantile(v, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(quantile(v, 1.0), 4.0);
+  EXPECT_DOUBLE_EQ(quantile({7}, 0.95), 7.0);
+  EXPECT_TRUE(std::isnan(quantile({}, 0.5)));
 }
 
 TEST(Ate, AssociationWindowIsTwentyMilliseconds) {

@@ -296,7 +296,7 @@ std::unique_ptr<PreparedFrame> Open3dGlobal::prepare(const RgbdFrame& frame, con
     out->coarse = cloud_of(rgbd, K, setting_.voxel, setting_.normal_radius);
     if (!setting_.fgr) out->fine = cloud_of(rgbd, K, setting_.refine_voxel, 2 * setting_.refine_voxel);
   }
-  {
+  if (out->coarse->points_.size() >= 3) {  // an empty cloud has no normals, and Open3D throws on that
     ScopedStage stage(times, "fpfh");
     out->fpfh = o3r::ComputeFPFHFeature(*out->coarse, o3g::KDTreeSearchParamHybrid(setting_.fpfh_radius, 100));
   }

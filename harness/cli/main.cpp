@@ -14,6 +14,7 @@
 #include "harness/metrics/evaluate.hpp"
 #include "harness/runner/check.hpp"
 #include "harness/runner/experiment.hpp"
+#include "harness/runner/pairwise.hpp"
 #include "harness/runner/registry.hpp"
 #include "harness/runner/report.hpp"
 #include "harness/runner/run_experiment.hpp"
@@ -93,6 +94,13 @@ int main(int argc, char** argv) {
   run->add_option("--seed", seed, "seed (with --method)")->capture_default_str();
   run->add_flag("--quiet", quiet, "no progress bar");
 
+  auto* pair_cmd = app.add_subcommand("pairwise", "pairwise perturbation benchmark: an experiment with a 'pairwise' section");
+  std::string pw_path, pw_out;
+  int pw_threads = 0;
+  pair_cmd->add_option("experiment", pw_path, "experiment YAML (experiments/pairwise_*.yaml)")->required();
+  pair_cmd->add_option("--output", pw_out, "results folder (default: results/<experiment name>)");
+  pair_cmd->add_option("--threads", pw_threads, "threads (default: the config's largest)");
+
   app.add_subcommand("methods", "list registered methods and their parameters");
   auto* eval = app.add_subcommand("evaluate", "ATE and RPE (1 frame, 1 s) of a TUM trajectory, as the TUM scripts print them");
   std::string eval_gt, eval_est;
@@ -152,6 +160,19 @@ int main(int argc, char** argv) {
     if (rep->parsed()) {
       rgbd::write_report(rep_dir);
       std::cout << "wrote " << (std::filesystem::path(rep_dir) / "report.md").string() << "\n";
+      return 0;
+    }
+    if (pair_cmd->parsed()) {
+      const auto provisional = rgbd::load_experiment(pw_path, data_root, "");
+      if (pw_out.empty()) pw_out = (std::filesystem::path("results") / provisional.name).string();
+      const auto ex = rgbd::load_experiment(pw_path, data_root, (std::filesystem::path(pw_out) / "data").string());
+      rgbd::ExperimentFlags flags;
+      if (pw_threads > 0) flags.threads = pw_threads;
+      flags.command_line = join_args(argc, argv);
+      flags.data_root = data_root;
+      const size_t failed = rgbd::run_pairwise(ex, registry, pw_out, flags);
+      std::cout << "results: " << pw_out << " (pairwise.md, pairwise.csv, pairwise_summary.csv); " << failed
+                << " estimate(s) failed\n";
       return 0;
     }
     // run

@@ -12,4 +12,8 @@ struct ErrorStats {
 
 ErrorStats summarize(std::vector<double> values);
 
+/// The q-quantile (0 <= q <= 1) with numpy.quantile's default (linear interpolation between order
+/// statistics at position q (n - 1)); NaN for an empty input.
+double quantile(std::vector<double> values, double q);
+
 }  // namespace rgbd

@@ -116,7 +116,8 @@ Experiment parse_experiment(const std::string& yaml_text, const std::string& ori
   } catch (const YAML::Exception& e) {
     throw ConfigError(origin + ": not valid YAML: " + e.what());
   }
-  check_keys(root, origin, {"name", "seed", "threads", "repeats", "success", "allocator", "map", "datasets", "methods"});
+  check_keys(root, origin, {"name", "seed", "threads", "repeats", "success", "allocator", "map", "pairwise", "published",
+                          "datasets", "methods"});
   Experiment ex;
   ex.source_text = yaml_text;
   ex.name = get<std::string>(root, "name", origin, std::filesystem::path(origin).stem().string());
@@ -155,6 +156,41 @@ Experiment parse_experiment(const std::string& yaml_text, const std::string& ori
     if (!m.mesh.empty() && m.mesh != "greedy_projection")
       throw ConfigError(w + ".mesh: unknown mesher '" + m.mesh + "'; known: greedy_projection");
     ex.map = m;
+  }
+  if (root["published"]) {  // read by the report (harness/runner/published.cpp); validated here
+    const YAML::Node pub = root["published"];
+    if (!pub.IsSequence()) throw ConfigError(origin + ".published: expected a list");
+    for (size_t i = 0; i < pub.size(); ++i) {
+      const std::string w = origin + ".published[" + std::to_string(i) + "]";
+      check_keys(pub[i], w, {"method", "dataset", "metric", "value", "source"});
+      for (const char* k : {"method", "dataset", "metric", "value", "source"})
+        if (!pub[i][k]) throw ConfigError(w + ": '" + k + "' is required");
+      get<double>(pub[i], "value", w, 0.0);
+    }
+  }
+  if (root["pairwise"]) {
+    const std::string w = origin + ".pairwise";
+    const YAML::Node pw = root["pairwise"];
+    check_keys(pw, w, {"pairs", "gap", "draws", "magnitudes"});
+    PairwiseSettings s;
+    s.pairs = get<size_t>(pw, "pairs", w, s.pairs);
+    s.gap = get<size_t>(pw, "gap", w, s.gap);
+    s.draws = get<int>(pw, "draws", w, s.draws);
+    if (pw["magnitudes"]) {
+      if (!pw["magnitudes"].IsSequence() || pw["magnitudes"].size() == 0)
+        throw ConfigError(w + ".magnitudes: expected a non-empty list of {trans_m, rot_deg}");
+      s.magnitudes.clear();
+      for (size_t i = 0; i < pw["magnitudes"].size(); ++i) {
+        const std::string mw = w + ".magnitudes[" + std::to_string(i) + "]";
+        check_keys(pw["magnitudes"][i], mw, {"trans_m", "rot_deg"});
+        s.magnitudes.push_back({get<double>(pw["magnitudes"][i], "trans_m", mw, 0.0),
+                                get<double>(pw["magnitudes"][i], "rot_deg", mw, 0.0)});
+        if (s.magnitudes.back().trans_m < 0 || s.magnitudes.back().rot_deg < 0)
+          throw ConfigError(mw + ": magnitudes must be >= 0");
+      }
+    }
+    if (s.pairs < 1 || s.gap < 1 || s.draws < 1) throw ConfigError(w + ": pairs, gap and draws must be >= 1");
+    ex.pairwise = s;
   }
   if (!root["datasets"] || !root["datasets"].IsSequence() || root["datasets"].size() == 0)
     throw ConfigError(origin + ": 'datasets' must be a non-empty list");

@@ -40,6 +40,19 @@ struct MapSettings {
   double mesh_radius = 0.06; ///< m, greedy projection's longest edge
 };
 
+/// The pairwise perturbation benchmark (libpointmatcher / Pomerleau et al. 2013 style; `rgbd-bench
+/// pairwise`): fixed frame pairs drawn with the seed, the ground-truth relative pose perturbed by each
+/// magnitude in random directions, every method started from the perturbed pose.
+struct PairwiseSettings {
+  struct Magnitude {
+    double trans_m = 0, rot_deg = 0;
+  };
+  size_t pairs = 20;   ///< per dataset
+  size_t gap = 1;      ///< source = target + gap (dataset frames, after stride)
+  int draws = 3;       ///< perturbations per pair and magnitude
+  std::vector<Magnitude> magnitudes{{0, 0}, {0.05, 2}, {0.10, 5}, {0.20, 10}};
+};
+
 struct Experiment {
   std::string name;
   uint64_t seed = 1;
@@ -48,6 +61,7 @@ struct Experiment {
   SuccessThresholds success;
   AllocatorSettings allocator;
   std::optional<MapSettings> map;
+  std::optional<PairwiseSettings> pairwise;
   std::vector<DatasetSpec> datasets;
   std::vector<MethodSpec> methods;
   std::string source_text;  ///< the config as given, copied into the results

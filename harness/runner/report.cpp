@@ -12,6 +12,8 @@
 
 #include "harness/io/atomic_file.hpp"
 #include "harness/runner/csv.hpp"
+#include "harness/runner/published.hpp"
+#include "harness/runner/summary.hpp"
 
 namespace rgbd {
 namespace {
@@ -96,6 +98,11 @@ std::string make_report(const std::string& dir) {
           fmt(stage_sum(g, "ms_per_frame."), 1) + " | " + fmt(stage_sum(g, "ms_per_pair."), 1) + " | " +
           fmt(med(g, "total_s"), 2) + " |\n";
   }
+
+  const std::string summary = comparison_summary(runs);
+  if (!summary.empty()) md += "\n" + summary;
+  const std::string published = published_comparison(dir, runs);
+  if (!published.empty()) md += "\n" + published;
 
   // Per-stage breakdown (thread time per frame / pair).
   std::set<std::string> stages;

@@ -6,6 +6,7 @@
 
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/trajectory_io.hpp"
+#include "harness/metrics/stats.hpp"
 #include "harness/runner/csv.hpp"
 
 namespace rgbd {
@@ -46,7 +47,8 @@ const std::vector<std::string>& run_columns() {
       "rpe_f_pairs", "rpe_f_trans_rmse_m", "rpe_f_trans_mean_m", "rpe_f_rot_rmse_deg", "rpe_f_rot_mean_deg",
       "rpe_s_pairs", "rpe_s_trans_rmse_m", "rpe_s_trans_mean_m", "rpe_s_rot_rmse_deg", "rpe_s_rot_mean_deg",
       "pair_trans_err_median_cm", "pair_rot_err_median_deg", "matches_mean", "inliers_mean",
-      "frame_phase_s", "pair_phase_s", "total_s", "trajectory", "note"};
+      "frame_ms_median", "frame_ms_p90", "pair_ms_median", "pair_ms_p90", "frame_phase_s", "pair_phase_s",
+      "total_s", "frames_per_s", "start_rss_mib", "peak_rss_mib", "trajectory", "note"};
   return cols;
 }
 
@@ -70,9 +72,16 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
   auto row = key_columns(key);
   size_t frames_failed = 0;
   StageTimes frame_times, pair_times;
+  // Per-stage and per-item thread times, for medians and 90th percentiles.
+  std::map<std::string, std::vector<double>> frame_stage_ms, pair_stage_ms;
+  std::vector<double> frame_ms, pair_ms;
   for (const auto& f : c.frames) {
     frames_failed += f.ok ? 0 : 1;
     frame_times.merge(f.times);
+    if (f.ok) {
+      frame_ms.push_back(f.times.total());
+      for (const auto& [stage, ms] : f.times.ms) frame_stage_ms[stage].push_back(ms);
+    }
     auto fr = key_columns(key);
     fr["frame"] = std::to_string(f.index);
     fr["stamp"] = num(f.stamp);
@@ -92,6 +101,8 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
     matches += p.result.matches;
     inliers += p.result.inliers;
     pair_times.merge(p.result.times);
+    pair_ms.push_back(p.result.times.total());
+    for (const auto& [stage, ms] : p.result.times.ms) pair_stage_ms[stage].push_back(ms);
     if (p.has_gt) {
       terr.push_back(p.error.trans_cm);
       rerr.push_back(p.error.rot_deg);
@@ -144,6 +155,22 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
     row["matches_mean"] = num(matches / c.pairs.size(), 1);
     row["inliers_mean"] = num(inliers / c.pairs.size(), 1);
   }
+  row["frame_ms_median"] = num(quantile(frame_ms, 0.5), 3);
+  row["frame_ms_p90"] = num(quantile(frame_ms, 0.9), 3);
+  row["pair_ms_median"] = num(quantile(pair_ms, 0.5), 3);
+  row["pair_ms_p90"] = num(quantile(pair_ms, 0.9), 3);
+  for (const auto& [stage, v] : frame_stage_ms) {
+    row["p50_ms_frame." + stage] = num(quantile(v, 0.5), 3);
+    row["p90_ms_frame." + stage] = num(quantile(v, 0.9), 3);
+  }
+  for (const auto& [stage, v] : pair_stage_ms) {
+    row["p50_ms_pair." + stage] = num(quantile(v, 0.5), 3);
+    row["p90_ms_pair." + stage] = num(quantile(v, 0.9), 3);
+  }
+  row["frames_per_s"] = c.total_s > 0 ? num(double(c.frames.size()) / c.total_s, 3) : "";
+  row["start_rss_mib"] = num(c.start_rss_mib, 1);
+  row["peak_rss_mib"] = c.peak_rss_mib ? num(*c.peak_rss_mib, 1) : "";
+  if (c.peak_rss_mib && !c.peak_is_cell_only) row["peak_rss_scope"] = "process";
   row["frame_phase_s"] = num(c.frame_phase_s, 4);
   row["pair_phase_s"] = num(c.pair_phase_s, 4);
   row["total_s"] = num(c.total_s, 4);

@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "harness/core/error.hpp"
+#include "harness/core/memory.hpp"
 #include "harness/io/trajectory_io.hpp"
 #include "harness/runner/progress.hpp"
 
@@ -46,7 +47,10 @@ CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const
   cv::setNumThreads(1);
   const int threads = std::max(1, opt.threads);
   const size_t n = seq.frames.size();
+  const MemoryProbe memory = MemoryProbe::start();
   CellResult r;
+  r.start_rss_mib = memory.start_rss_mib;
+  r.peak_is_cell_only = memory.peak_reset;
   r.frames.resize(n);
   std::vector<std::unique_ptr<PreparedFrame>> prepared(n);
   Stopwatch total;
@@ -129,6 +133,7 @@ CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const
   }
   r.trajectory = as_written(traj);
   r.total_s = total.elapsed_ms() / 1000.0;
+  r.peak_rss_mib = memory.peak_rss_mib();
   compute_metrics(seq, r);
   return r;
 }

@@ -50,6 +50,9 @@ struct CellResult {
   double frame_phase_s = 0, pair_phase_s = 0, total_s = 0;  ///< wall clock
   size_t map_points = 0, map_frames = 0;  ///< fused map, when the experiment asks for one
   size_t map_triangles = 0;               ///< its mesh, when the experiment asks for one
+  double start_rss_mib = 0;                ///< resident memory when the cell started (after malloc_trim)
+  std::optional<double> peak_rss_mib;      ///< high-water mark during the cell (see harness/core/memory.hpp)
+  bool peak_is_cell_only = false;          ///< false: the mark could not be reset, it is the process's peak
 };
 
 /// Seed of pair k: a hash of the experiment seed and the pair, the same for any thread count.

@@ -1,0 +1,239 @@
+#include "harness/runner/pairwise.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <random>
+
+#include <omp.h>
+
+#include "harness/core/error.hpp"
+#include "harness/io/atomic_file.hpp"
+#include "harness/metrics/pair_error.hpp"
+#include "harness/metrics/stats.hpp"
+#include "harness/runner/csv.hpp"
+#include "harness/runner/metadata.hpp"
+#include "harness/runner/runner.hpp"
+
+namespace rgbd {
+namespace {
+
+/// Uniform double in [0, 1) from the top 53 bits: the same on every standard library (std::
+/// uniform_real_distribution is implementation-defined).
+double unit(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
+
+Eigen::Vector3d random_direction(std::mt19937_64& rng) {
+  for (;;) {  // rejection sampling in the unit ball: uniform on the sphere after normalising
+    const Eigen::Vector3d v(2 * unit(rng) - 1, 2 * unit(rng) - 1, 2 * unit(rng) - 1);
+    const double n = v.norm();
+    if (n > 1e-6 && n <= 1.0) return v / n;
+  }
+}
+
+/// `count` target indices i with ground truth at i and i + gap, drawn without replacement, sorted.
+std::vector<size_t> draw_pairs(const Sequence& seq, size_t count, size_t gap, uint64_t seed) {
+  std::vector<size_t> candidates;
+  for (size_t i = 0; i + gap < seq.frames.size(); ++i)
+    if (seq.frames[i].gt_pose && seq.frames[i + gap].gt_pose) candidates.push_back(i);
+  std::mt19937_64 rng(seed);
+  const size_t k = std::min(count, candidates.size());
+  for (size_t j = 0; j < k; ++j) std::swap(candidates[j], candidates[j + rng() % (candidates.size() - j)]);
+  candidates.resize(k);
+  std::sort(candidates.begin(), candidates.end());
+  return candidates;
+}
+
+std::string fmt(double v, int digits) {
+  if (std::isinf(v)) return "fail";
+  return format_fixed(v, digits, "–");
+}
+
+}  // namespace
+
+Pose perturbation(double trans_m, double rot_deg, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  Pose delta = Pose::Identity();
+  delta.linear() = Eigen::AngleAxisd(rot_deg * M_PI / 180.0, random_direction(rng)).toRotationMatrix();
+  delta.translation() = trans_m * random_direction(rng);
+  return delta;
+}
+
+size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::string& out_dir,
+                    const ExperimentFlags& flags) {
+  namespace fs = std::filesystem;
+  if (!ex.pairwise) throw ConfigError(ex.name + ": no 'pairwise' section; `rgbd-bench pairwise` needs one");
+  const PairwiseSettings& pw = *ex.pairwise;
+  std::vector<std::unique_ptr<RegistrationMethod>> methods;
+  for (const auto& m : ex.methods) methods.push_back(registry.create(m.key, m.params));
+  const int threads = flags.threads ? *flags.threads : ex.threads.back();
+  const auto allocator = apply_allocator_settings(ex.allocator);
+  Experiment effective = ex;
+  effective.threads = {threads};
+  fs::create_directories(out_dir);
+  write_file_atomic((fs::path(out_dir) / "config.yaml").string(), ex.source_text);
+  write_file_atomic((fs::path(out_dir) / "meta.json").string(),
+                    build_metadata(effective, allocator, flags.command_line, flags.data_root).dump(2) + "\n");
+
+  std::vector<std::map<std::string, std::string>> rows;
+  size_t failed = 0;
+  for (size_t di = 0; di < ex.datasets.size(); ++di) {
+    const DatasetSpec& ds = ex.datasets[di];
+    Sequence seq;
+    try {
+      if (ds.synthetic) synth::generate_sequence(*ds.synthetic, ds.path);
+      seq = open_dataset(ds.path, ds.options);
+    } catch (const std::exception& e) {
+      std::cerr << "error: dataset " << ds.name << ": " << e.what() << " (skipped)\n";
+      rows.push_back({{"dataset", ds.name}, {"failure", std::string("dataset: ") + e.what()}, {"ok", "0"}});
+      ++failed;
+      continue;
+    }
+    const auto targets = draw_pairs(seq, pw.pairs, pw.gap, pair_seed(ex.seed, 1000003 * (di + 1)));
+    std::vector<size_t> needed;
+    for (size_t t : targets) needed.push_back(t), needed.push_back(t + pw.gap);
+    std::sort(needed.begin(), needed.end());
+    needed.erase(std::unique(needed.begin(), needed.end()), needed.end());
+
+    for (size_t mi = 0; mi < methods.size(); ++mi) {
+      const RegistrationMethod& method = *methods[mi];
+      std::map<size_t, std::unique_ptr<PreparedFrame>> prepared;
+      std::map<size_t, std::string> frame_failure;
+      for (size_t i : needed) prepared[i], frame_failure[i];  // fixed map shape before the parallel loop
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+      for (long j = 0; j < long(needed.size()); ++j) {
+        omp_set_num_threads(1);  // library-internal regions stay serial, as in run_cell
+        const size_t i = needed[j];
+        try {
+          StageTimes times;
+          prepared.at(i) = method.prepare(load_frame(seq, i), seq.intrinsics, times);
+        } catch (const std::exception& e) {
+          frame_failure.at(i) = e.what();
+        }
+      }
+      // Tasks: pair x magnitude x draw; each one's start depends only on the seed and the task.
+      struct Task {
+        size_t target, magnitude;
+        int draw;
+      };
+      std::vector<Task> tasks;
+      for (size_t t : targets)
+        for (size_t m = 0; m < pw.magnitudes.size(); ++m)
+          for (int d = 0; d < pw.draws; ++d) tasks.push_back({t, m, d});
+      std::vector<std::map<std::string, std::string>> out(tasks.size());
+      const int task_threads = method.sequential() ? 1 : threads;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(task_threads)
+      for (long k = 0; k < long(tasks.size()); ++k) {
+        omp_set_num_threads(1);
+        const Task& task = tasks[k];
+        const size_t s = task.target + pw.gap;
+        const auto& mag = pw.magnitudes[task.magnitude];
+        const Pose truth = seq.frames[task.target].gt_pose->inverse() * *seq.frames[s].gt_pose;
+        const uint64_t task_seed = pair_seed(ex.seed, (s * 64 + task.magnitude) * 1024 + size_t(task.draw));
+        PairContext ctx{task.target, s, task_seed, &seq.intrinsics};
+        ctx.initial_guess = perturbation(mag.trans_m, mag.rot_deg, task_seed) * truth;
+        auto& row = out[k];
+        row = {{"method", ex.methods[mi].label}, {"method_key", ex.methods[mi].key}, {"dataset", ds.name},
+               {"target", std::to_string(task.target)}, {"source", std::to_string(s)},
+               {"magnitude", std::to_string(task.magnitude)}, {"trans_m", format_fixed(mag.trans_m, 3)},
+               {"rot_deg", format_fixed(mag.rot_deg, 2)}, {"draw", std::to_string(task.draw)}};
+        const PairError start = pair_error(*ctx.initial_guess, truth);
+        row["start_trans_cm"] = format_fixed(start.trans_cm, 4);
+        row["start_rot_deg"] = format_fixed(start.rot_deg, 4);
+        PairResult r;
+        if (!prepared.at(task.target) || !prepared.at(s)) {
+          r.failure = "frame failed: " + frame_failure.at(prepared.at(task.target) ? s : task.target);
+        } else {
+          try {
+            Stopwatch watch;
+            r = method.register_pair(*prepared.at(task.target), *prepared.at(s), ctx);
+            row["ms"] = format_fixed(watch.elapsed_ms(), 3);
+          } catch (const std::exception& e) {
+            r = PairResult{};
+            r.failure = e.what();
+          }
+        }
+        row["ok"] = r.ok ? "1" : "0";
+        row["failure"] = r.ok ? "" : (r.failure.empty() ? "method reported failure" : r.failure);
+        if (r.ok) {
+          const PairError e = pair_error(r.T_target_source, truth);
+          row["trans_err_cm"] = format_fixed(e.trans_cm, 4);
+          row["rot_err_deg"] = format_fixed(e.rot_deg, 4);
+          row["success"] = pair_succeeded(e, ex.success) ? "1" : "0";
+        } else {
+          row["success"] = "0";
+        }
+      }
+      for (auto& row : out) failed += row["ok"] != "1", rows.push_back(std::move(row));
+      std::cerr << ex.methods[mi].label << " @ " << ds.name << ": " << tasks.size() << " perturbed pairs\n";
+      write_file_atomic((fs::path(out_dir) / "pairwise.csv").string(),
+                        to_csv(table_from_rows(rows, {"method", "method_key", "dataset", "target", "source", "magnitude",
+                                                      "trans_m", "rot_deg", "draw", "ok", "success"})));
+    }
+  }
+
+  // Summary: per method, dataset and magnitude.
+  struct Key {
+    std::string method, dataset;
+    size_t magnitude;
+    bool operator<(const Key& o) const {
+      return std::tie(method, dataset, magnitude) < std::tie(o.method, o.dataset, o.magnitude);
+    }
+  };
+  std::map<Key, std::vector<const std::map<std::string, std::string>*>> groups;
+  std::vector<Key> order;
+  for (const auto& r : rows) {
+    if (!r.count("magnitude")) continue;
+    const Key k{r.at("method"), r.at("dataset"), size_t(std::stoul(r.at("magnitude")))};
+    if (!groups.count(k)) order.push_back(k);
+    groups[k].push_back(&r);
+  }
+  std::vector<std::map<std::string, std::string>> summary;
+  std::string md = "# Pairwise perturbation benchmark: " + ex.name + "\n\n" + std::to_string(pw.pairs) +
+                   " pairs per dataset (source = target + " + std::to_string(pw.gap) + " frames), " +
+                   std::to_string(pw.draws) + " random perturbation directions per pair and magnitude, seed " +
+                   std::to_string(ex.seed) + ". Error of the estimate against ground truth; a failed estimate "
+                   "counts as an infinite error (\"fail\"). Success: within " +
+                   format_fixed(ex.success.max_trans_cm, 1) + " cm and " + format_fixed(ex.success.max_rot_deg, 1) +
+                   " deg.\n\n| method | dataset | start: trans [cm] / rot [deg] | n | success [%] | trans err 50 / 75 / 95% [cm] "
+                   "| rot err 50 / 75 / 95% [deg] | ms median |\n|---|---|---|---:|---:|---|---|---:|\n";
+  for (const Key& k : order) {
+    const auto& g = groups[k];
+    std::vector<double> te, re, ms;
+    size_t ok = 0;
+    for (auto* r : g) {
+      const bool estimated = r->at("ok") == "1";
+      te.push_back(estimated ? parse_number(r->at("trans_err_cm")) : std::numeric_limits<double>::infinity());
+      re.push_back(estimated ? parse_number(r->at("rot_err_deg")) : std::numeric_limits<double>::infinity());
+      ok += r->at("success") == "1";
+      if (r->count("ms")) ms.push_back(parse_number(r->at("ms")));
+    }
+    const auto& mag = pw.magnitudes[k.magnitude];
+    std::map<std::string, std::string> s{{"method", k.method}, {"dataset", k.dataset},
+                                         {"trans_m", format_fixed(mag.trans_m, 3)}, {"rot_deg", format_fixed(mag.rot_deg, 2)},
+                                         {"n", std::to_string(g.size())},
+                                         {"success_rate", format_fixed(double(ok) / double(g.size()), 4)},
+                                         {"ms_median", format_fixed(quantile(ms, 0.5), 3)}};
+    std::string tq, rq;
+    for (double q : {0.5, 0.75, 0.95}) {
+      const std::string tag = std::to_string(int(q * 100));
+      const double tv = quantile(te, q), rv = quantile(re, q);
+      s["trans_err_p" + tag + "_cm"] = std::isinf(tv) ? "inf" : format_fixed(tv, 4);
+      s["rot_err_p" + tag + "_deg"] = std::isinf(rv) ? "inf" : format_fixed(rv, 4);
+      tq += (tq.empty() ? "" : " / ") + fmt(tv, 2);
+      rq += (rq.empty() ? "" : " / ") + fmt(rv, 2);
+    }
+    summary.push_back(s);
+    md += "| " + k.method + " | " + k.dataset + " | " + format_fixed(100 * mag.trans_m, 0) + " / " +
+          format_fixed(mag.rot_deg, 0) + " | " + std::to_string(g.size()) + " | " +
+          format_fixed(100.0 * double(ok) / double(g.size()), 1) + " | " + tq + " | " + rq + " | " +
+          format_fixed(quantile(ms, 0.5), 1, "–") + " |\n";
+  }
+  write_file_atomic((fs::path(out_dir) / "pairwise_summary.csv").string(),
+                    to_csv(table_from_rows(summary, {"method", "dataset", "trans_m", "rot_deg", "n", "success_rate"})));
+  write_file_atomic((fs::path(out_dir) / "pairwise.md").string(), md);
+  return failed;
+}
+
+}  // namespace rgbd

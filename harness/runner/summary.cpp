@@ -1,0 +1,115 @@
+#include "harness/runner/summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+
+namespace rgbd {
+namespace {
+
+struct Column {
+  std::string title;
+  int digits;
+  bool higher_is_better;
+  std::function<double(const std::vector<const std::vector<std::string>*>&)> value;  ///< NaN = not available
+};
+
+}  // namespace
+
+std::string comparison_summary(const CsvTable& runs) {
+  auto col = [&](const std::vector<std::string>& row, const std::string& name) -> std::string {
+    const int c = runs.column(name);
+    return c < 0 ? std::string() : row[c];
+  };
+  std::vector<std::string> methods, datasets;
+  auto remember = [](std::vector<std::string>& list, const std::string& v) {
+    if (std::find(list.begin(), list.end(), v) == list.end()) list.push_back(v);
+  };
+  // (method, dataset) -> ok rows; failure notes for those without.
+  std::map<std::pair<std::string, std::string>, std::vector<const std::vector<std::string>*>> ok;
+  std::map<std::pair<std::string, std::string>, std::string> why;
+  for (const auto& row : runs.rows) {
+    const std::string m = col(row, "method"), d = col(row, "dataset");
+    remember(methods, m);
+    remember(datasets, d);
+    if (col(row, "status") == "ok") ok[{m, d}].push_back(&row);
+    else why[{m, d}] = col(row, "note");
+  }
+  if (methods.size() < 2) return "";
+
+  using Rows = std::vector<const std::vector<std::string>*>;
+  auto median_where = [&](const Rows& rows, const std::string& name, std::function<bool(int)> threads_ok) {
+    std::vector<double> v;
+    for (auto* r : rows)
+      if (threads_ok(int(parse_number(col(*r, "threads"))))) v.push_back(parse_number(col(*r, name)));
+    return median_of_finite(v);
+  };
+  auto any = [](int) { return true; };
+  auto med = [&](const std::string& name, double scale = 1.0) {
+    return [=](const Rows& rows) { return scale * median_where(rows, name, any); };
+  };
+  auto at_threads = [&](const std::string& name, int t) {
+    return [=](const Rows& rows) { return median_where(rows, name, [t](int x) { return x == t; }); };
+  };
+  const std::vector<Column> columns = {
+      {"ATE RMSE [cm]", 2, false, med("ate_rmse_m", 100)},
+      {"RPE 1 frame trans mean [cm]", 2, false, med("rpe_f_trans_mean_m", 100)},
+      {"RPE 1 frame rot mean [deg]", 3, false, med("rpe_f_rot_mean_deg")},
+      {"RPE 1 s trans RMSE [cm]", 2, false, med("rpe_s_trans_rmse_m", 100)},
+      {"RPE 1 s rot RMSE [deg]", 3, false, med("rpe_s_rot_rmse_deg")},
+      {"pairs ok [%]", 1, true, med("success_rate", 100)},
+      {"ms / frame median", 1, false, at_threads("frame_ms_median", 1)},
+      {"ms / frame p90", 1, false, at_threads("frame_ms_p90", 1)},
+      {"ms / pair median", 1, false, at_threads("pair_ms_median", 1)},
+      {"ms / pair p90", 1, false, at_threads("pair_ms_p90", 1)},
+      {"frames / s, 1 thread", 2, true, at_threads("frames_per_s", 1)},
+      {"frames / s, 2 threads", 2, true, at_threads("frames_per_s", 2)},
+      {"peak RSS [MiB]", 0, false, med("peak_rss_mib")},
+  };
+
+  std::string md = "## Comparison summary (medians over repeats; times single-threaded thread time; best in bold)\n";
+  for (const auto& d : datasets) {
+    md += "\n### " + d + "\n\n| method |";
+    std::string rule = "|---|";
+    for (const auto& c : columns) md += " " + c.title + " |", rule += "---:|";
+    md += "\n" + rule + "\n";
+    std::vector<std::vector<double>> values;  // per method with ok runs
+    std::vector<std::string> shown;
+    for (const auto& m : methods) {
+      auto it = ok.find({m, d});
+      if (it == ok.end()) continue;
+      std::vector<double> v;
+      for (const auto& c : columns) v.push_back(c.value(it->second));
+      values.push_back(v);
+      shown.push_back(m);
+    }
+    std::vector<double> best(columns.size(), NAN);
+    for (size_t c = 0; c < columns.size(); ++c)
+      for (const auto& v : values)
+        if (std::isfinite(v[c]) && (!std::isfinite(best[c]) || (columns[c].higher_is_better ? v[c] > best[c] : v[c] < best[c])))
+          best[c] = v[c];
+    for (size_t i = 0; i < shown.size(); ++i) {
+      md += "| " + shown[i] + " |";
+      for (size_t c = 0; c < columns.size(); ++c) {
+        const std::string cell = format_fixed(values[i][c], columns[c].digits, "–");
+        const bool is_best = std::isfinite(values[i][c]) && values.size() > 1 &&
+                             format_fixed(values[i][c], columns[c].digits) == format_fixed(best[c], columns[c].digits);
+        md += " " + (is_best ? "**" + cell + "**" : cell) + " |";
+      }
+      md += "\n";
+    }
+    for (const auto& m : methods) {
+      if (ok.count({m, d})) continue;
+      const auto w = why.find({m, d});
+      std::string reason = w == why.end() ? std::string("not run") : w->second;
+      std::replace(reason.begin(), reason.end(), '|', '/');
+      md += "| " + m + " | n/a: " + reason + " |";
+      for (size_t c = 1; c < columns.size(); ++c) md += " |";
+      md += "\n";
+    }
+  }
+  return md;
+}
+
+}  // namespace rgbd

@@ -1,0 +1,15 @@
+#pragma once
+// The comparison summary of a results folder (issue 5): per dataset, one table with the methods as
+// rows and accuracy, success, per-item times, frames per second at 1 and 2 threads and peak memory as
+// columns, the best value of each column in bold. A method that did not run on a dataset gets an
+// explicit "n/a: reason" row, never a silent gap.
+#include <string>
+
+#include "harness/runner/csv.hpp"
+
+namespace rgbd {
+
+/// Markdown; empty when the runs hold fewer than two methods.
+std::string comparison_summary(const CsvTable& runs);
+
+}  // namespace rgbd
