@@ -20,12 +20,15 @@ add_library(rgbd_blocks STATIC
   blocks/refine/ndt.cpp
   blocks/refine/icp_point_to_plane.cpp
   blocks/refine/gicp.cpp
+  blocks/matching/constrained_matching.cpp
+  blocks/features/harris.cpp
+  blocks/mapping/pose_graph.cpp
 )
 target_link_libraries(rgbd_blocks PUBLIC rgbd_harness)
 # PCL only where a block wraps it (one algorithm per translation unit).
 target_include_directories(rgbd_blocks PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(rgbd_blocks PUBLIC ${PCL_DEFINITIONS})
-target_link_libraries(rgbd_blocks PRIVATE ${PCL_LIBRARIES})
+target_link_libraries(rgbd_blocks PRIVATE ${PCL_LIBRARIES} Open3D::Open3D)  # Open3D: pose graph only
 
 # Comparison methods (issue 5): one file per library; Open3D is linked here only.
 add_library(rgbd_baselines STATIC
@@ -40,6 +43,7 @@ add_library(rgbd_methods STATIC
   template/centroid_icp.cpp
   sift_fpfh_icp/sift_fpfh_icp.cpp
   surf_ndt/surf_ndt.cpp
+  harris_surf_constrained/harris_surf_constrained.cpp
   methods.cpp
 )
 target_link_libraries(rgbd_methods PUBLIC rgbd_blocks rgbd_runner rgbd_baselines)

@@ -2,6 +2,7 @@
 // algorithms/ and one line here (see README, "Adding a method").
 #include "algorithms/baselines/open3d_baselines.hpp"
 #include "algorithms/baselines/pcl_baselines.hpp"
+#include "algorithms/harris_surf_constrained/harris_surf_constrained.hpp"
 #include "algorithms/sift_fpfh_icp/sift_fpfh_icp.hpp"
 #include "algorithms/sift_projection/sift_projection.hpp"
 #include "algorithms/surf_ndt/surf_ndt.hpp"
@@ -14,6 +15,7 @@ void register_builtin_methods(Registry& registry) {
   registry.add<SiftProjection>();
   registry.add<SiftFpfhIcp>();
   registry.add<SurfNdt>();
+  registry.add<HarrisSurfConstrained>();
   registry.add<CentroidIcp>();
   // Baselines (issue 5): the libraries a researcher would use instead.
   registry.add<Open3dRgbdOdometry>();

@@ -5,7 +5,7 @@
 // and register_pair() once per consecutive pair (pairs in parallel: matching, robust estimation,
 // refinement). Both are const and must be safe to call from several threads at once. A method that
 // needs state across frames (frame-to-map, pose graph) says so with sequential() and gets its pairs in
-// order on one thread, then finish() to revise the chained poses.
+// order on one thread; one that revises all poses at the end (pose graph) implements optimise().
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -53,6 +53,26 @@ struct PairResult {
   double fitness = std::numeric_limits<double>::quiet_NaN();  ///< inlier RMSE in metres
   std::vector<std::pair<std::string, double>> counts;  ///< method-specific diagnostics, e.g. raw matches
   StageTimes times;
+  /// Optional: the 3D correspondences the estimate kept (source point, target point), so the harness can
+  /// count how many are outliers under the ground-truth motion (pairs.csv gt_outliers); cleared after.
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> correspondences;
+};
+
+/// What an optional global step sees once every pair ran: the prepared frames and the pair results in
+/// order (pair k joins frames k and k + 1 of this list) and the chained world poses.
+struct SequenceContext {
+  std::vector<const PreparedFrame*> frames;
+  std::vector<const PairResult*> pairs;
+  std::vector<Pose> chained;  ///< world poses from chaining the pairs (failed pairs: no motion)
+  uint64_t seed = 0;
+  const Intrinsics* intrinsics = nullptr;
+};
+
+/// Revised world poses (one per frame of the context, the first identity) and what the step did.
+struct GlobalResult {
+  std::vector<Pose> poses;
+  std::vector<std::pair<std::string, double>> counts;
+  StageTimes times;
 };
 
 class RegistrationMethod {
@@ -70,6 +90,10 @@ class RegistrationMethod {
 
   /// True if register_pair must see pairs in order on one thread.
   virtual bool sequential() const { return false; }
+
+  /// Optional global step after all pairs (pose-graph optimisation, loop closure): nullopt keeps the
+  /// chained poses. The runner reports the ATE of both.
+  virtual std::optional<GlobalResult> optimise(const SequenceContext&) const { return std::nullopt; }
 };
 
 }  // namespace rgbd

@@ -12,6 +12,7 @@ struct PairError {
 struct SuccessThresholds {
   double max_trans_cm = 5.0;
   double max_rot_deg = 2.0;
+  double outlier_cm = 3.0;  ///< a kept 3D correspondence off by more under the true motion is an outlier
 };
 
 /// T_est and T_gt are relative poses of the same pair (T_target_source).

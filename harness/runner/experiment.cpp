@@ -132,9 +132,10 @@ Experiment parse_experiment(const std::string& yaml_text, const std::string& ori
   }
   if (root["success"]) {
     const std::string w = origin + ".success";
-    check_keys(root["success"], w, {"max_trans_cm", "max_rot_deg"});
+    check_keys(root["success"], w, {"max_trans_cm", "max_rot_deg", "outlier_cm"});
     ex.success.max_trans_cm = get<double>(root["success"], "max_trans_cm", w, ex.success.max_trans_cm);
     ex.success.max_rot_deg = get<double>(root["success"], "max_rot_deg", w, ex.success.max_rot_deg);
+    ex.success.outlier_cm = get<double>(root["success"], "outlier_cm", w, ex.success.outlier_cm);
   }
   if (root["allocator"]) {
     const std::string w = origin + ".allocator";

@@ -161,6 +161,14 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
           row["trans_err_cm"] = format_fixed(e.trans_cm, 4);
           row["rot_err_deg"] = format_fixed(e.rot_deg, 4);
           row["success"] = pair_succeeded(e, ex.success) ? "1" : "0";
+          row["inliers"] = std::to_string(r.inliers);
+          if (!r.correspondences.empty()) {  // kept correspondences wrong under the true motion
+            int outliers = 0;
+            for (const auto& [src, dst] : r.correspondences) outliers += (truth * src - dst).norm() > ex.success.outlier_cm / 100.0;
+            row["kept"] = std::to_string(r.correspondences.size());
+            row["gt_outliers"] = std::to_string(outliers);
+          }
+          for (const auto& [name, value] : r.counts) row["count." + name] = format_fixed(value, 3);
         } else {
           row["success"] = "0";
         }

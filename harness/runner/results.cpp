@@ -121,6 +121,7 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
     pr["trans_err_cm"] = p.has_gt ? num(p.error.trans_cm, 4) : "";
     pr["rot_err_deg"] = p.has_gt ? num(p.error.rot_deg, 4) : "";
     pr["gt_ok"] = p.gt_success ? "1" : "0";
+    pr["gt_outliers"] = p.gt_outliers >= 0 ? std::to_string(p.gt_outliers) : "";
     for (const auto& [name, value] : p.result.counts) pr["count." + name] = general(value);
     for (const auto& [stage, ms] : p.result.times.ms) pr["ms." + stage] = num(ms, 3);
     pairs_.push_back(pr);
@@ -171,6 +172,18 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
   row["start_rss_mib"] = num(c.start_rss_mib, 1);
   row["peak_rss_mib"] = c.peak_rss_mib ? num(*c.peak_rss_mib, 1) : "";
   if (c.peak_rss_mib && !c.peak_is_cell_only) row["peak_rss_scope"] = "process";
+  if (c.ate_chained) row["ate_chained_rmse_m"] = num(c.ate_chained->error.rmse);
+  if (c.global) {
+    row["global_phase_s"] = num(c.global_phase_s, 4);
+    for (const auto& [name, value] : c.global->counts) row["global." + name] = general(value);
+    for (const auto& [stage, ms] : c.global->times.ms) row["ms_global." + stage] = num(ms, 3);
+  }
+  {
+    long outliers = 0, counted = 0;
+    for (const auto& p : c.pairs)
+      if (p.gt_outliers >= 0) outliers += p.gt_outliers, ++counted;
+    if (counted) row["gt_outliers_total"] = std::to_string(outliers);
+  }
   row["frame_phase_s"] = num(c.frame_phase_s, 4);
   row["pair_phase_s"] = num(c.pair_phase_s, 4);
   row["total_s"] = num(c.total_s, 4);
@@ -212,7 +225,7 @@ void ResultsFolder::flush() const {
   write_file_atomic((d / "pairs.csv").string(),
                     to_csv(table_from_rows(pairs_, with({"target", "source", "target_stamp", "source_stamp", "method_ok",
                                                          "failure", "matches", "inliers", "fitness_m", "has_gt",
-                                                         "trans_err_cm", "rot_err_deg", "gt_ok"}))));
+                                                         "trans_err_cm", "rot_err_deg", "gt_ok", "gt_outliers"}))));
   write_file_atomic((d / "frames.csv").string(),
                     to_csv(table_from_rows(frames_, with({"frame", "stamp", "ok", "failure", "keypoints"}))));
 }

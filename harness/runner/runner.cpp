@@ -8,17 +8,13 @@
 
 #include "harness/core/error.hpp"
 #include "harness/core/memory.hpp"
+#include "harness/core/seed.hpp"
 #include "harness/io/trajectory_io.hpp"
 #include "harness/runner/progress.hpp"
 
 namespace rgbd {
 
-uint64_t pair_seed(uint64_t experiment_seed, size_t source_index) {
-  uint64_t x = experiment_seed * 0x9e3779b97f4a7c15ULL + source_index + 1;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
+uint64_t pair_seed(uint64_t experiment_seed, size_t source_index) { return mix_seed(experiment_seed, source_index); }
 
 namespace {
 
@@ -115,6 +111,12 @@ CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const
         p.has_gt = true;
         p.error = pair_error(p.result.ok ? p.result.T_target_source : Pose::Identity(), gt_t->inverse() * *gt_s);
         p.gt_success = p.result.ok && pair_succeeded(p.error, opt.success);
+        if (!p.result.correspondences.empty()) {
+          const Pose truth = gt_t->inverse() * *gt_s;
+          p.gt_outliers = 0;
+          for (const auto& [src, dst] : p.result.correspondences)
+            p.gt_outliers += (truth * src - dst).norm() > opt.success.outlier_cm / 100.0;
+        }
       }
       bar.tick();
     }
@@ -132,6 +134,38 @@ CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const
     }
   }
   r.trajectory = as_written(traj);
+
+  // Optional global step (pose graph): the chained trajectory is kept for its ATE.
+  if (!valid.empty()) {
+    SequenceContext sc;
+    for (size_t i : valid) sc.frames.push_back(prepared[i].get());
+    for (const auto& p : r.pairs) sc.pairs.push_back(&p.result);
+    for (const auto& e : traj) sc.chained.push_back(e.pose);
+    sc.seed = opt.seed;
+    sc.intrinsics = &seq.intrinsics;
+    Stopwatch global_watch;
+    try {
+      r.global = method.optimise(sc);
+    } catch (const std::exception& e) {
+      r.metrics_note += std::string(r.metrics_note.empty() ? "" : "; ") + "global step failed: " + e.what();
+    }
+    r.global_phase_s = global_watch.elapsed_ms() / 1000.0;
+    if (r.global && r.global->poses.size() == traj.size()) {
+      if (!seq.groundtruth.empty()) {
+        try {
+          r.ate_chained = compute_ate(seq.groundtruth, r.trajectory);
+        } catch (const std::exception&) {
+        }
+      }
+      Trajectory revised = traj;
+      for (size_t i = 0; i < revised.size(); ++i) revised[i].pose = r.global->poses[i];
+      r.trajectory = as_written(revised);
+    } else if (r.global) {
+      r.metrics_note += std::string(r.metrics_note.empty() ? "" : "; ") + "global step returned the wrong number of poses";
+      r.global.reset();
+    }
+  }
+  for (auto& p : r.pairs) p.result.correspondences = {};  // counted above, used by optimise(); not kept
   r.total_s = total.elapsed_ms() / 1000.0;
   r.peak_rss_mib = memory.peak_rss_mib();
   compute_metrics(seq, r);

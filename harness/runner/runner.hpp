@@ -37,6 +37,8 @@ struct PairRecord {
   PairResult result;
   bool has_gt = false;
   PairError error;         ///< vs ground truth, when has_gt
+  int gt_outliers = -1;    ///< of result.correspondences, those off by more than the outlier threshold under
+                           ///< the ground-truth motion; -1 when unknown (no ground truth or none reported)
   bool gt_success = false;  ///< has_gt and error within the thresholds
 };
 
@@ -45,6 +47,9 @@ struct CellResult {
   std::vector<PairRecord> pairs;
   Trajectory trajectory;  ///< estimated poses of the frames that prepared, exactly as written to file
   std::optional<AteResult> ate;
+  std::optional<AteResult> ate_chained;  ///< before the method's optimise() step, when it has one
+  std::optional<GlobalResult> global;    ///< what optimise() returned (counts, stage times)
+  double global_phase_s = 0;
   std::optional<RpeResult> rpe_frame, rpe_second;  ///< delta 1 frame, delta 1 s
   std::string metrics_note;                        ///< why a metric is missing
   double frame_phase_s = 0, pair_phase_s = 0, total_s = 0;  ///< wall clock

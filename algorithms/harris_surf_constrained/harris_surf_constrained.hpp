@@ -1,0 +1,68 @@
+#pragma once
+// Method `harris_surf_constrained`: paper 004, "3D indoor reconstruction using Kinect sensor with
+// locality constraint" (secs. 4-6).
+//   grey image -> Harris corners (eq 5) -> 64-d SURF descriptors at the corners (sec. 4; our SURF) ->
+//   mutual best descriptor matches between frames k and k+1 (C and C^-1) -> the local nearest-neighbour
+//   constraint over 3 neighbours in both images (eqs 7-8, delta_N) and the depth constraint (eq 9,
+//   delta_D) -> RANSAC (or MSAC / MLESAC) on the constrained 3D pairs -> camera pose (Fig. 4) ->
+//   pose-graph optimisation of all poses (sec. 6) with loop closures between keyframes that pass the
+//   same constraints -> the dense cloud (the runner's `map:`).
+// The paper gives no numeric threshold: every value below is ours, with its reason in param_specs().
+// `matcher: plain` (mutual nearest neighbours only) and `estimator: msac | mlesac` are the paper's
+// sec. 7.1 comparison.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "algorithms/blocks/features/harris.hpp"
+#include "algorithms/blocks/features/surf.hpp"
+#include "algorithms/blocks/mapping/pose_graph.hpp"
+#include "algorithms/blocks/matching/constrained_matching.hpp"
+#include "algorithms/blocks/robust/ransac.hpp"
+#include "harness/method/method.hpp"
+#include "harness/method/params.hpp"
+
+namespace rgbd {
+
+class HarrisSurfConstrained final : public RegistrationMethod {
+ public:
+  static constexpr const char* kKey = "harris_surf_constrained";
+  static constexpr const char* kSummary =
+      "Harris corners + SURF descriptors, locality- and depth-constrained matching, RANSAC, pose graph";
+  static constexpr const char* kPaper = "paper 004 (3D indoor reconstruction using Kinect sensor with locality constraint), secs. 4-6";
+
+  struct Setting {
+    blocks::HarrisDetector::Setting harris;
+    blocks::Surf::Setting surf;
+    std::string matcher = "constrained";  ///< "constrained" (eqs 7-9) or "plain" (mutual best only)
+    blocks::ConstrainedMatcher::Setting constraints;
+    blocks::RansacRigid::Setting ransac;
+    int min_inliers = 6;
+    bool graph = true;             ///< sec. 6: pose-graph optimisation of all poses
+    int keyframe_interval = 10;    ///< frames between keyframes tried for loop closure
+    int loop_candidates = 5;       ///< earlier keyframes tried per keyframe (at least 2 keyframes back)
+    int loop_min_inliers = 25;     ///< a closure needs this many inliers
+    blocks::PoseGraphOptimiser::Setting pose_graph;
+    Setting() {
+      surf.upright = false;                        // the paper relies on SURF's orientation invariance
+      ransac.inlier_threshold = 0.03;              // the outlier definition of the sec. 7.1 table
+      ransac.max_iterations = 2000;
+    }
+  };
+
+  static std::vector<ParamSpec> param_specs();
+  explicit HarrisSurfConstrained(const Params& params);
+  explicit HarrisSurfConstrained(Setting setting) : setting_(std::move(setting)) {}
+
+  std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
+  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source, const PairContext& ctx) const override;
+  std::optional<GlobalResult> optimise(const SequenceContext& sequence) const override;
+
+ private:
+  /// Matching, constraints and robust estimation between two prepared frames (odometry and loop
+  /// closures alike); r.ok, transform, counts, correspondences and stage times filled in.
+  void match(const PreparedFrame& target, const PreparedFrame& source, uint64_t seed, PairResult& r) const;
+  Setting setting_;
+};
+
+}  // namespace rgbd

@@ -1,0 +1,57 @@
+#!/usr/bin/env python3
+"""Paper 004's sec. 7.1 outlier table from a results folder of experiments/paper004_outliers.yaml.
+
+Per estimator and matcher, summed over the drawn frame pairs: ground-truth outliers left among the kept
+correspondences, inliers kept, pairs estimated, pairs within the success thresholds, median pose error
+and median time per pair. Numbers come from pairwise.csv unchanged; the published counts are printed
+beside. Writes RESULTS/outliers.md (atomically).
+usage: /usr/bin/python3 scripts/paper004_outliers.py results/paper004_outliers
+"""
+import csv
+import os
+import statistics
+import sys
+
+PUBLISHED = {"ransac": "121", "msac": "109", "mlesac": "113"}
+
+
+def median(values):
+    values = [v for v in values if v == v]
+    return statistics.median(values) if values else float("nan")
+
+
+def main(results):
+    rows = [r for r in csv.DictReader(open(os.path.join(results, "pairwise.csv"))) if r.get("magnitude")]
+    pairs = len({(r["dataset"], r["target"]) for r in rows})
+    out = ["# Paper 004, sec. 7.1: outliers left after robust estimation", "",
+           f"{pairs} frame pairs ({', '.join(sorted({r['dataset'] for r in rows}))}). An outlier is a kept correspondence "
+           "whose points are more than the experiment's outlier distance apart under the ground-truth motion.", "",
+           "| matcher | estimator | outliers left | published | correspondences kept | pairs estimated | pairs ok | "
+           "median trans err [cm] | median rot err [deg] | median ms / pair |",
+           "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for method in dict.fromkeys(r["method"] for r in rows):
+        mine = [r for r in rows if r["method"] == method]
+        matcher, estimator = method.split("_", 1)
+        outliers = sum(int(r["gt_outliers"]) for r in mine if r.get("gt_outliers"))
+        kept = sum(int(r["kept"]) for r in mine if r.get("kept"))
+        ok = sum(r["ok"] == "1" for r in mine)
+        success = sum(r["success"] == "1" for r in mine)
+        terr = median([float(r["trans_err_cm"]) for r in mine if r.get("trans_err_cm")])
+        rerr = median([float(r["rot_err_deg"]) for r in mine if r.get("rot_err_deg")])
+        ms = median([float(r["ms"]) for r in mine if r.get("ms")])
+        published = PUBLISHED[estimator] if matcher == "plain" else "0"
+        out.append(f"| {matcher} | {estimator} | {outliers} | {published} | {kept} | {ok} / {len(mine)} | {success} | "
+                   f"{terr:.2f} | {rerr:.3f} | {ms:.1f} |")
+    out += ["", "Published: Lu et al. (paper 004), 80 image pairs of their own Kinect recordings; the constrained "
+            "matcher's 0 is for all three estimators."]
+    path = os.path.join(results, "outliers.md")
+    with open(path + ".tmp", "w") as f:
+        f.write("\n".join(out) + "\n")
+    os.replace(path + ".tmp", path)
+    print(path)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])

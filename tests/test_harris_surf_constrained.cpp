@@ -1,0 +1,152 @@
+// Paper 004's blocks and method: Harris corners, the locality / depth constrained matcher (eqs 7-9),
+// the pose graph (information matrix, loop closure, pruning), and `harris_surf_constrained` end to end.
+#include <iostream>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "algorithms/blocks/features/harris.hpp"
+#include "algorithms/blocks/mapping/pose_graph.hpp"
+#include "algorithms/blocks/matching/constrained_matching.hpp"
+#include "harness/io/dataset.hpp"
+#include "harness/runner/registry.hpp"
+#include "harness/runner/runner.hpp"
+#include "test_support.hpp"
+
+using namespace rgbd;
+
+namespace {
+
+Pose motion(double yaw, Eigen::Vector3d t) {
+  Pose p = Pose::Identity();
+  p.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  p.translation() = t;
+  return p;
+}
+
+CellResult run(const std::map<std::string, std::string>& params, int threads) {
+  synth::SequenceConfig c;
+  c.scene = "room-4x5";
+  c.frames = 24;
+  c.seed = 6;
+  Registry reg;
+  register_builtin_methods(reg);
+  RunOptions opt;
+  opt.threads = threads;
+  return run_cell(*reg.create("harris_surf_constrained", params), open_dataset(test::synthetic_sequence(c, "hsc_24")), opt);
+}
+
+}  // namespace
+
+TEST(Harris, FindsCheckerboardCornersAndNothingOnAFlatImage) {
+  cv::Mat board(200, 200, CV_8UC1, cv::Scalar(0));
+  for (int y = 0; y < 200; y += 40)
+    for (int x = (y / 40) % 2 * 40; x < 200; x += 80) cv::rectangle(board, {x, y, 40, 40}, cv::Scalar(255), cv::FILLED);
+  const auto corners = blocks::HarrisDetector{}.detect(board);
+  ASSERT_GE(corners.size(), 9u);  // the 4 x 4 inner corners, within a pixel or two
+  for (const auto& k : corners) {
+    EXPECT_NEAR(std::fmod(k.pt.x + 20, 40.f), 20.f, 3.f) << k.pt;
+    EXPECT_EQ(k.size, 15.f);
+  }
+  EXPECT_TRUE(blocks::HarrisDetector{}.detect(cv::Mat(100, 100, CV_8UC1, cv::Scalar(128))).empty());
+  EXPECT_TRUE(blocks::HarrisDetector{}.detect(cv::Mat()).empty());
+}
+
+TEST(ConstrainedMatcher, KeepsConsistentMatchesAndDropsNeighbourAndDepthViolations) {
+  // 30 features on a jittered grid 25 px apart; frame k+1 sees them shifted by (6, -4) px. Matches: all
+  // correct, except three pointing at far-away features and one whose depth jumps by 0.5 m.
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<float> jitter(-3, 3);
+  std::vector<cv::KeyPoint> k, k1;
+  std::vector<float> dk, dk1;
+  for (int i = 0; i < 30; ++i) {
+    const cv::Point2f p(100 + 25 * (i % 6) + jitter(rng), 100 + 25 * (i / 6) + jitter(rng));
+    k.emplace_back(p, 15.f);
+    k1.emplace_back(p + cv::Point2f(6, -4), 15.f);
+    dk.push_back(2.0f + 0.01f * i);
+    dk1.push_back(dk.back() + 0.02f);
+  }
+  std::vector<cv::DMatch> matches;
+  for (int i = 0; i < 30; ++i) matches.emplace_back(i, i, 0.f);  // query = k+1, train = k
+  matches[3].trainIdx = 29, matches[17].trainIdx = 0, matches[25].trainIdx = 5;  // wrong: 70-140 px off
+  dk1[10] = dk[10] + 0.5f;
+  const auto r = blocks::ConstrainedMatcher{}.filter(matches, k1, k, dk1, dk);
+  for (const auto& m : r.kept) {
+    EXPECT_EQ(m.queryIdx, m.trainIdx) << "a wrong match survived";
+    EXPECT_NE(m.queryIdx, 10) << "the depth violation survived";
+  }
+  // Wrong matches also fail eqs 7-8 for the correct features they neighbour (the paper requires all
+  // three neighbours to agree): at most 26 (30 - 3 wrong - 1 depth) survive, 12 here.
+  EXPECT_LE(r.kept.size(), 26u);
+  EXPECT_GE(r.kept.size(), 10u);
+  EXPECT_EQ(r.after_neighbour, r.kept.size() + 1) << "only the depth violation fails eq 9 alone";
+  EXPECT_TRUE(blocks::ConstrainedMatcher{}.filter({matches[0], matches[1]}, k1, k, dk1, dk).kept.empty());
+}
+
+TEST(PoseGraph, InformationMatrixOfPointsAsOpen3d) {
+  const std::vector<Eigen::Vector3d> pts{{1, 2, 3}, {-1, 0, 2}, {0.5, -2, 1}};
+  const blocks::Information I = blocks::information_from_points(pts);
+  EXPECT_TRUE(I.isApprox(I.transpose()));
+  const Eigen::Matrix3d t_block = I.bottomRightCorner<3, 3>(), r_block = I.topLeftCorner<3, 3>();
+  EXPECT_TRUE(t_block.isApprox(3 * Eigen::Matrix3d::Identity()));
+  // Rotation block: sum of (|p|^2 I - p p^T), the inertia of the points.
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  for (const auto& p : pts) inertia += p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose();
+  EXPECT_TRUE(r_block.isApprox(inertia)) << I;
+}
+
+TEST(PoseGraph, LoopClosureRemovesDriftAndAWrongClosureIsPruned) {
+  // A square of 8 poses; odometry carries a 2 cm bias per step; one closure from the last to the first.
+  std::vector<Pose> truth{Pose::Identity()};
+  for (int i = 1; i < 8; ++i) truth.push_back(truth.back() * motion(M_PI / 4, {0.5, 0, 0}));
+  std::vector<blocks::PoseGraphEdge> edges;
+  std::vector<Pose> chained{Pose::Identity()};
+  std::vector<Eigen::Vector3d> cloud;
+  for (int i = 0; i < 40; ++i) cloud.emplace_back(std::sin(i) * 2, std::cos(3 * i), 2 + 0.05 * i);
+  const auto info = blocks::information_from_points(cloud);
+  for (int i = 1; i < 8; ++i) {
+    Pose odo = truth[i - 1].inverse() * truth[i];
+    odo.translation() += Eigen::Vector3d(0.02, 0, 0);
+    edges.push_back({size_t(i), size_t(i - 1), odo, info, false});
+    chained.push_back(chained.back() * odo);
+  }
+  auto error = [&](const std::vector<Pose>& p) { return (p[7].translation() - truth[7].translation()).norm(); };
+  const blocks::PoseGraphOptimiser opt;
+  auto good = edges;
+  good.push_back({7, 0, truth[0].inverse() * truth[7], info, true});
+  const auto fixed = opt.optimise(chained, good);
+  EXPECT_LT(error(fixed.poses), 0.5 * error(chained)) << "closure halves the end-point drift at least";
+  EXPECT_EQ(fixed.loop_closures_kept, 1u);
+  auto bad = edges;
+  bad.push_back({7, 0, motion(1.0, {2, 1, 0}), info, true});  // a wrong closure: 2 m, 57 deg off
+  const auto pruned = opt.optimise(chained, bad);
+  EXPECT_EQ(pruned.loop_closures_kept, 0u);
+  EXPECT_LT(std::abs(error(pruned.poses) - error(chained)), 0.02) << "the pruned closure does not bend the chain";
+  EXPECT_THROW(opt.optimise(chained, {{9, 0, Pose::Identity(), info, false}}), std::invalid_argument);
+}
+
+TEST(HarrisSurfConstrained, SyntheticSequenceIsAccurateThreadIndependentAndTheGraphHelps) {
+  const CellResult serial = run({}, 1), parallel = run({}, 2);
+  ASSERT_TRUE(parallel.ate && parallel.ate_chained) << parallel.metrics_note;
+  std::cout << "harris_surf_constrained synthetic 24 frames: ATE RMSE " << parallel.ate->error.rmse * 100
+            << " cm (chain " << parallel.ate_chained->error.rmse * 100 << " cm)\n";
+  EXPECT_LT(parallel.ate->error.rmse, 0.02);
+  EXPECT_LE(parallel.ate->error.rmse, parallel.ate_chained->error.rmse + 0.002);
+  size_t ok = 0;
+  for (const auto& p : parallel.pairs) ok += p.gt_success;
+  EXPECT_EQ(ok, parallel.pairs.size());
+  ASSERT_EQ(serial.trajectory.size(), parallel.trajectory.size());
+  for (size_t i = 0; i < serial.trajectory.size(); ++i)
+    EXPECT_EQ(serial.trajectory[i].pose.matrix(), parallel.trajectory[i].pose.matrix()) << "frame " << i;
+}
+
+TEST(HarrisSurfConstrained, ConstraintsLeaveFewerGroundTruthOutliersThanPlainMatching) {
+  const CellResult constrained = run({{"graph", "false"}}, 2), plain = run({{"graph", "false"}, {"matcher", "plain"}}, 2);
+  long oc = 0, op = 0;
+  for (const auto& p : constrained.pairs) oc += std::max(0, p.gt_outliers);
+  for (const auto& p : plain.pairs) op += std::max(0, p.gt_outliers);
+  std::cout << "ground-truth outliers left after RANSAC: constrained " << oc << ", plain " << op << "\n";
+  EXPECT_LE(oc, op);
+  for (const auto& p : constrained.pairs) EXPECT_GE(p.gt_outliers, 0) << "every pair reports its correspondences";
+}
