@@ -1,4 +1,4 @@
-# The CI regression gate's suite (issue 9): every registered method on a synthetic sequence and a slice of
+# The CI regression gate's suite (issue 9): the paper methods recorded so far on a synthetic sequence and a slice of
 # TUM fr1/xyz, serial and on 2 threads in one process. Expectations: results/baseline/ci.yaml, checked by
 # `rgbd-bench check` (scripts/test.sh runs it after the unit tests). Sized for <= 5 minutes on 2 cores.
 name: ci

@@ -25,6 +25,7 @@ methods:
   - method: sift_fpfh_icp            # paper 000
   - method: sift_projection          # paper 002
   - method: surf_ndt                 # paper 003
+  - method: harris_surf_constrained  # paper 004
   - method: template_centroid_icp    # the template method
   # Open3D 0.16 baselines (tutorial parameters)
   - method: open3d_rgbd_odometry

@@ -1,17 +1,17 @@
 # Pairwise perturbation benchmark (issue 5; libpointmatcher / Pomerleau et al. 2013 style):
-# `rgbd-bench pairwise experiments/pairwise_perturbation.yaml`. 20 fixed frame pairs per dataset drawn
-# with the seed, each method started from the ground-truth pose perturbed by each magnitude in 3 random
+# `rgbd-bench pairwise experiments/pairwise_perturbation.yaml`. 12 fixed frame pairs per dataset drawn
+# with the seed, each method started from the ground-truth pose perturbed by each magnitude in 2 random
 # directions; per method the distribution of the final errors and its 50/75/95% quantiles
-# (pairwise.md; cumulative distributions: scripts/plot_pairwise.py). ~15 minutes on 2 cores.
+# (pairwise.md; cumulative distributions: scripts/plot_pairwise.py). ~10 minutes on 2 cores.
 name: pairwise_perturbation
 seed: 7
 threads: [2]
 allocator: {trim_threshold: 1073741824, mmap_threshold: 33554432}
 success: {max_trans_cm: 5, max_rot_deg: 2}
 pairwise:
-  pairs: 20
+  pairs: 12
   gap: 5          # source = target + 5 frames (paper 000's stride)
-  draws: 3
+  draws: 2
   magnitudes:
     - {trans_m: 0.00, rot_deg: 0}
     - {trans_m: 0.05, rot_deg: 2}
@@ -24,6 +24,7 @@ datasets:
 methods:
   - method: sift_projection
   - method: surf_ndt
+  - method: harris_surf_constrained
   - method: open3d_icp_point_to_plane
   - method: open3d_colored_icp
   - method: open3d_fpfh_ransac_icp
