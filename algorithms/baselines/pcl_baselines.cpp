@@ -129,47 +129,32 @@ PairResult PclLocalRegistration::register_pair(const PreparedFrame& target_base,
   }
   const Pose guess = baselines::starting_pose(ctx, setting_.prior);
   r.matches = int(source.size());
-  bool converged = false;
-  switch (algorithm_) {
-    case Algorithm::IcpPointToPoint: {
-      ScopedStage stage(r.times, "icp");
-      blocks::IcpPointToPoint icp;
-      icp.setting.max_correspondence_distance = setting_.max_correspondence_distance;
-      icp.setting.max_iterations = setting_.max_iterations;
-      const auto a = icp.align(*source.cloud, *target.cloud, guess);
-      r.T_target_source = a.transform, r.inliers = a.inliers, r.fitness = a.rmse, converged = a.converged;
-      break;
-    }
-    case Algorithm::IcpPointToPlane: {
-      ScopedStage stage(r.times, "icp");
-      blocks::IcpPointToPlane icp;
-      icp.setting.max_correspondence_distance = setting_.max_correspondence_distance;
-      icp.setting.max_iterations = setting_.max_iterations;
-      const auto a = icp.align(*source.oriented, *target.oriented, guess);
-      r.T_target_source = a.transform, r.inliers = a.inliers, r.fitness = a.rmse, converged = a.converged;
-      break;
-    }
-    case Algorithm::Gicp: {
-      ScopedStage stage(r.times, "gicp");
-      blocks::Gicp gicp;
-      gicp.setting.max_correspondence_distance = setting_.max_correspondence_distance;
-      gicp.setting.max_iterations = setting_.max_iterations;
-      gicp.setting.covariance_neighbours = setting_.covariance_neighbours;
-      const auto a = gicp.align(*source.cloud, *target.cloud, guess);
-      r.T_target_source = a.transform, r.inliers = a.inliers, r.fitness = a.rmse, converged = a.converged;
-      break;
-    }
-    case Algorithm::Ndt: {
-      ScopedStage stage(r.times, "ndt");
-      const auto a = blocks::NdtRefine{setting_.ndt}.align(source.points, target.points, guess);
-      r.T_target_source = a.transform, r.fitness = std::sqrt(a.fitness), converged = a.converged;
-      r.counts.emplace_back("ndt_iterations", a.iterations);
-      break;
-    }
+  blocks::LocalRegistrationSetting local;
+  local.max_correspondence_distance = setting_.max_correspondence_distance;
+  local.max_iterations = setting_.max_iterations;
+  blocks::LocalRegistrationResult a;
+  if (algorithm_ == Algorithm::Ndt) {
+    ScopedStage stage(r.times, "ndt");
+    const auto n = blocks::NdtRefine{setting_.ndt}.align(source.points, target.points, guess);
+    a.transform = n.transform, a.converged = n.converged, a.rmse = std::sqrt(n.fitness);
+    r.counts.emplace_back("ndt_iterations", n.iterations);
+  } else if (algorithm_ == Algorithm::IcpPointToPlane) {
+    ScopedStage stage(r.times, "icp");
+    a = blocks::IcpPointToPlane{local}.align(*source.oriented, *target.oriented, guess);
+  } else if (algorithm_ == Algorithm::Gicp) {
+    ScopedStage stage(r.times, "gicp");
+    blocks::Gicp gicp;
+    static_cast<blocks::LocalRegistrationSetting&>(gicp.setting) = local;
+    gicp.setting.covariance_neighbours = setting_.covariance_neighbours;
+    a = gicp.align(*source.cloud, *target.cloud, guess);
+  } else {
+    ScopedStage stage(r.times, "icp");
+    a = blocks::IcpPointToPoint{local}.align(*source.cloud, *target.cloud, guess);
   }
+  r.T_target_source = a.transform, r.inliers = a.inliers, r.fitness = a.rmse;
   // PCL's hasConverged() is reported, not trusted: the harness judges every pair against ground truth.
   r.ok = true;
-  r.counts.emplace_back("library_converged", converged ? 1 : 0);
+  r.counts.emplace_back("library_converged", a.converged ? 1 : 0);
   return r;
 }
 

@@ -7,24 +7,16 @@
 #include <Eigen/Core>
 
 #include "algorithms/blocks/refine/icp_point_to_point.hpp"
+#include "algorithms/blocks/refine/local_registration.hpp"
 #include "harness/core/pose.hpp"
 
 namespace rgbd::blocks {
 
 struct Gicp {
-  struct Setting {
-    double max_correspondence_distance = 0.05;  ///< metres
-    int max_iterations = 30;
-    int covariance_neighbours = 20;          ///< PCL's default k for the per-point covariances
-    double transformation_epsilon = 1e-6;    ///< PCL: squared change of the transform between iterations
-    double euclidean_fitness_epsilon = 1e-8;
+  struct Setting : LocalRegistrationSetting {
+    int covariance_neighbours = 20;  ///< PCL's default k for the per-point covariances
   };
-  struct Result {
-    Pose transform = Pose::Identity();  ///< target ~ transform * source
-    bool converged = false;
-    int inliers = 0;     ///< source points within max_correspondence_distance of the target after alignment
-    double rmse = 0;     ///< RMS distance of those inliers (m)
-  };
+  using Result = LocalRegistrationResult;
   Setting setting;
 
   /// Starting from `guess`; the kd-trees of the per-frame IcpClouds are reused, the covariances are

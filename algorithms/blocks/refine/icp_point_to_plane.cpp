@@ -34,24 +34,7 @@ IcpPointToPlane::Result IcpPointToPlane::align(const OrientedCloud& source, cons
                                                const Pose& guess) const {
   if (source.size() == 0 || target.size() == 0) throw std::invalid_argument("point-to-plane ICP: empty source or target cloud");
   pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal> icp;  // point-to-plane LLS
-  icp.setInputSource(source.impl().cloud);
-  icp.setInputTarget(target.impl().cloud);
-  icp.setSearchMethodTarget(target.impl().tree, true);  // kd-trees from the per-frame step
-  icp.setSearchMethodSource(source.impl().tree, true);
-  icp.setMaxCorrespondenceDistance(setting.max_correspondence_distance);
-  icp.setMaximumIterations(setting.max_iterations);
-  icp.setTransformationEpsilon(setting.transformation_epsilon);
-  icp.setEuclideanFitnessEpsilon(setting.euclidean_fitness_epsilon);
-  pcl::PointCloud<pcl::PointNormal> aligned;
-  icp.align(aligned, guess.matrix().cast<float>());
-  Result r;
-  r.converged = icp.hasConverged();
-  r.transform.matrix() = icp.getFinalTransformation().cast<double>();
-  const auto stats = registration_inliers(*source.impl().cloud, *target.impl().tree, icp.getFinalTransformation(),
-                                          setting.max_correspondence_distance);
-  r.inliers = stats.inliers;
-  r.rmse = stats.rmse;
-  return r;
+  return align_local(icp, source.impl().cloud, source.impl().tree, target.impl().cloud, target.impl().tree, setting, guess);
 }
 
 }  // namespace rgbd::blocks

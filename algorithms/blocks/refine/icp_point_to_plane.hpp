@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "algorithms/blocks/refine/local_registration.hpp"
 #include "harness/core/pose.hpp"
 
 namespace rgbd::blocks {
@@ -26,18 +27,8 @@ class OrientedCloud {
 };
 
 struct IcpPointToPlane {
-  struct Setting {
-    double max_correspondence_distance = 0.05;  ///< metres
-    int max_iterations = 30;
-    double transformation_epsilon = 1e-6;  ///< PCL: squared change of the transform between iterations
-    double euclidean_fitness_epsilon = 1e-8;
-  };
-  struct Result {
-    Pose transform = Pose::Identity();  ///< target ~ transform * source
-    bool converged = false;
-    int inliers = 0;     ///< source points within max_correspondence_distance of the target after alignment
-    double rmse = 0;     ///< RMS distance of those inliers (m)
-  };
+  using Setting = LocalRegistrationSetting;
+  using Result = LocalRegistrationResult;
   Setting setting;
 
   /// Starting from `guess`; throws std::invalid_argument on an empty cloud.

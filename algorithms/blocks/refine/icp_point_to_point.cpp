@@ -24,25 +24,7 @@ size_t IcpCloud::size() const { return impl_->cloud->size(); }
 IcpPointToPoint::Result IcpPointToPoint::align(const IcpCloud& source, const IcpCloud& target, const Pose& guess) const {
   if (source.size() == 0 || target.size() == 0) throw std::invalid_argument("ICP: empty source or target cloud");
   pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
-  icp.setInputSource(source.impl().cloud);
-  icp.setInputTarget(target.impl().cloud);
-  // Reuse the kd-trees built in the per-frame step (force_no_recompute).
-  icp.setSearchMethodTarget(target.impl().tree, true);
-  icp.setSearchMethodSource(source.impl().tree, true);
-  icp.setMaxCorrespondenceDistance(setting.max_correspondence_distance);
-  icp.setMaximumIterations(setting.max_iterations);
-  icp.setTransformationEpsilon(setting.transformation_epsilon);
-  icp.setEuclideanFitnessEpsilon(setting.euclidean_fitness_epsilon);
-  pcl::PointCloud<pcl::PointXYZ> aligned;
-  icp.align(aligned, guess.matrix().cast<float>());
-  Result r;
-  r.converged = icp.hasConverged();
-  r.transform.matrix() = icp.getFinalTransformation().cast<double>();
-  const auto stats = registration_inliers(*source.impl().cloud, *target.impl().tree, icp.getFinalTransformation(),
-                                          setting.max_correspondence_distance);
-  r.inliers = stats.inliers;
-  r.rmse = stats.rmse;
-  return r;
+  return align_local(icp, source.impl().cloud, source.impl().tree, target.impl().cloud, target.impl().tree, setting, guess);
 }
 
 }  // namespace rgbd::blocks

@@ -1,8 +1,8 @@
 #pragma once
-// The inlier statistics every registration block reports, computed the same way for each library so
-// that tables compare like with like (Open3D's RegistrationResult semantics): after alignment, the
-// source points whose nearest target point lies within the correspondence distance are inliers;
-// `rmse` is the RMS of their distances. Included only by the PCL block .cpp files.
+// The PCL side of the local registration blocks, included only by their .cpp files: one routine sets
+// the shared criteria, aligns from the guess on the per-frame kd-trees and counts inliers the way
+// Open3D's RegistrationResult does (source points whose nearest target point lies within the
+// correspondence distance; rmse over them), so tables compare like with like.
 #include <cmath>
 #include <vector>
 
@@ -10,33 +10,51 @@
 #include <pcl/point_cloud.h>
 #include <pcl/search/kdtree.h>
 
+#include "algorithms/blocks/refine/local_registration.hpp"
+
 namespace rgbd::blocks {
 
-struct InlierStats {
-  int inliers = 0;
-  double rmse = 0;  ///< metres, over the inliers
-};
-
 template <class PointT>
-InlierStats registration_inliers(const pcl::PointCloud<PointT>& source, const pcl::search::KdTree<PointT>& target_tree,
-                                 const Eigen::Matrix4f& T, double max_distance) {
-  InlierStats s;
+void count_inliers(const pcl::PointCloud<PointT>& source, const pcl::search::KdTree<PointT>& target_tree,
+                   const Eigen::Matrix4f& T, double max_distance, LocalRegistrationResult& r) {
   double sum = 0;
   const double max2 = max_distance * max_distance;
   std::vector<int> index(1);
   std::vector<float> d2(1);
   const Eigen::Matrix3f R = T.topLeftCorner<3, 3>();
   const Eigen::Vector3f t = T.topRightCorner<3, 1>();
+  r.inliers = 0;
   for (const auto& p : source) {
     PointT q = p;
     q.getVector3fMap() = R * p.getVector3fMap() + t;
     if (target_tree.nearestKSearch(q, 1, index, d2) == 1 && d2[0] <= max2) {
-      ++s.inliers;
+      ++r.inliers;
       sum += d2[0];
     }
   }
-  s.rmse = s.inliers ? std::sqrt(sum / s.inliers) : 0.0;
-  return s;
+  r.rmse = r.inliers ? std::sqrt(sum / r.inliers) : 0.0;
+}
+
+/// `reg` is any pcl::Registration; the clouds and kd-trees come from the per-frame step.
+template <class Registration, class CloudPtr, class TreePtr>
+LocalRegistrationResult align_local(Registration& reg, const CloudPtr& source, const TreePtr& source_tree,
+                                    const CloudPtr& target, const TreePtr& target_tree,
+                                    const LocalRegistrationSetting& s, const Pose& guess) {
+  reg.setInputSource(source);
+  reg.setInputTarget(target);
+  reg.setSearchMethodTarget(target_tree, true);  // force_no_recompute: reuse the per-frame trees
+  reg.setSearchMethodSource(source_tree, true);
+  reg.setMaxCorrespondenceDistance(s.max_correspondence_distance);
+  reg.setMaximumIterations(s.max_iterations);
+  reg.setTransformationEpsilon(s.transformation_epsilon);
+  reg.setEuclideanFitnessEpsilon(s.euclidean_fitness_epsilon);
+  typename CloudPtr::element_type aligned;
+  reg.align(aligned, guess.matrix().cast<float>());
+  LocalRegistrationResult r;
+  r.converged = reg.hasConverged();
+  r.transform.matrix() = reg.getFinalTransformation().template cast<double>();
+  count_inliers(*source, *target_tree, reg.getFinalTransformation(), s.max_correspondence_distance, r);
+  return r;
 }
 
 }  // namespace rgbd::blocks
