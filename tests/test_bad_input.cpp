@@ -127,3 +127,11 @@ TEST(BadInput, IdenticalFramesGiveIdentity) {
   ASSERT_TRUE(r.pairs[0].result.ok);
   EXPECT_LT((r.pairs[0].result.T_target_source.matrix() - Eigen::Matrix4d::Identity()).norm(), 1e-9);
 }
+
+TEST(BadInput, LibraryMessagesBecomeOnePlainLine) {
+  // Open3D colours its exception text; results tables get it without terminal codes or line breaks.
+  EXPECT_EQ(plain_message("\x1b[1;31m[Open3D Error] No correspondences found.\n\x1b[0;m"),
+            "[Open3D Error] No correspondences found.");
+  EXPECT_EQ(plain_message("two\nlines"), "two lines");
+  EXPECT_EQ(plain_message(""), "");
+}

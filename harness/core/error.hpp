@@ -16,4 +16,20 @@ struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A library's exception text as one plain line for a results table: terminal colour codes (Open3D
+/// colours its errors) and line breaks removed.
+inline std::string plain_message(const std::string& text) {
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\x1b' && i + 1 < text.size() && text[i + 1] == '[') {
+      i += 2;
+      while (i < text.size() && !(text[i] >= '@' && text[i] <= '~')) ++i;  // up to the final byte
+      continue;
+    }
+    out += (text[i] == '\n' || text[i] == '\r') ? ' ' : text[i];
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
 }  // namespace rgbd

@@ -109,7 +109,7 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
           StageTimes times;
           prepared.at(i) = method.prepare(load_frame(seq, i), seq.intrinsics, times);
         } catch (const std::exception& e) {
-          frame_failure.at(i) = e.what();
+          frame_failure.at(i) = plain_message(e.what());
         }
       }
       // Tasks: pair x magnitude x draw; each one's start depends only on the seed and the task.
@@ -151,7 +151,7 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
             row["ms"] = format_fixed(watch.elapsed_ms(), 3);
           } catch (const std::exception& e) {
             r = PairResult{};
-            r.failure = e.what();
+            r.failure = plain_message(e.what());
           }
         }
         row["ok"] = r.ok ? "1" : "0";

@@ -70,7 +70,7 @@ CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const
         rec.keypoints = prepared[i]->keypoints;
         rec.ok = true;
       } catch (const std::exception& e) {
-        rec.failure = e.what();
+        rec.failure = plain_message(e.what());
         prepared[i].reset();
       }
       bar.tick();
@@ -103,7 +103,7 @@ CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const
         if (!p.result.ok && p.result.failure.empty()) p.result.failure = "method reported failure";
       } catch (const std::exception& e) {
         p.result = PairResult{};
-        p.result.failure = e.what();
+        p.result.failure = plain_message(e.what());
       }
       const auto& gt_t = seq.frames[p.target].gt_pose;
       const auto& gt_s = seq.frames[p.source].gt_pose;
