@@ -1,6 +1,8 @@
 #include "harness/runner/metadata.hpp"
 
 #include <malloc.h>
+#include <filesystem>
+
 #include <omp.h>
 #include <unistd.h>
 
@@ -89,7 +91,13 @@ nlohmann::json build_metadata(const Experiment& ex, const nlohmann::json& alloca
   m["repeats"] = ex.repeats;
   m["seed"] = ex.seed;
   m["allocator"] = allocator;
-  m["data_root"] = data_root;
+  // Relative to the repository root where it can be (../shared/datasets by default), so that committed
+  // reference runs name no path of the machine that made them.
+  {
+    std::error_code ec;
+    const auto rel = std::filesystem::relative(data_root, RGBD_BENCH_SOURCE_DIR, ec);
+    m["data_root"] = !ec && !rel.empty() && rel.string().rfind("../..", 0) != 0 ? rel.string() : data_root;
+  }
   m["command_line"] = command_line;
   char host[256] = {0};
   ::gethostname(host, sizeof host - 1);
