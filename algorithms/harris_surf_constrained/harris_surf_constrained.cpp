@@ -19,8 +19,6 @@ struct HarrisSurfFrame : PreparedFrame {
   std::vector<float> depth;             ///< per corner, metres, 0 = none
 };
 
-const char* flag(bool b) { return b ? "true" : "false"; }
-
 }  // namespace
 
 std::vector<ParamSpec> HarrisSurfConstrained::param_specs() {
@@ -31,7 +29,7 @@ std::vector<ParamSpec> HarrisSurfConstrained::param_specs() {
       {"harris_quality", T::Double, default_string(d.harris.quality), "corner response relative to the strongest"},
       {"corner_size", T::Double, default_string(d.harris.size),
        "SURF filter side given to each corner (Harris has no scale): 15 = SURF scale 2"},
-      {"upright", T::Bool, flag(d.surf.upright), "U-SURF (no orientation); the paper uses SURF's orientation"},
+      {"upright", T::Bool, default_flag(d.surf.upright), "U-SURF (no orientation); the paper uses SURF's orientation"},
       {"matcher", T::String, d.matcher, "constrained: eqs 7-9; plain: mutual best descriptor match only", {"constrained", "plain"}},
       {"neighbour_threshold_px", T::Double, default_string(d.constraints.neighbour_threshold_px),
        "delta_N of eqs 7-8 (px). The paper gives none: 500 corners on 640x480 put the 3 nearest matched "
@@ -47,7 +45,7 @@ std::vector<ParamSpec> HarrisSurfConstrained::param_specs() {
        "estimator threshold T (m), the same 3 cm that defines an outlier in the sec. 7.1 table"},
       {"ransac_iterations", T::Int, default_string(d.ransac.max_iterations), "iteration cap (adaptive stopping at p = 0.999)"},
       {"min_inliers", T::Int, default_string(d.min_inliers), "inliers needed for a pose"},
-      {"graph", T::Bool, flag(d.graph), "sec. 6: optimise all poses in a pose graph (Open3D GlobalOptimization)"},
+      {"graph", T::Bool, default_flag(d.graph), "sec. 6: optimise all poses in a pose graph (Open3D GlobalOptimization)"},
       {"keyframe_interval", T::Int, default_string(d.keyframe_interval), "frames between keyframes tried for loop closure"},
       {"loop_candidates", T::Int, default_string(d.loop_candidates), "earlier keyframes (>= 2 keyframes back) tried per keyframe"},
       {"loop_min_inliers", T::Int, default_string(d.loop_min_inliers), "inliers a loop closure needs"},

@@ -20,8 +20,6 @@ struct SurfFrame : PreparedFrame {
   std::vector<Eigen::Vector3f> ndt_target; ///< this frame as NDT's fixed cloud (target_voxel)
 };
 
-const char* flag(bool b) { return b ? "true" : "false"; }
-
 }  // namespace
 
 std::vector<ParamSpec> SurfNdt::param_specs() {
@@ -30,10 +28,10 @@ std::vector<ParamSpec> SurfNdt::param_specs() {
   return {
       {"hessian_threshold", T::Double, default_string(d.surf.hessian_threshold),
        "SURF det(H) threshold on 0-255 grey (OpenCV's scale); the paper gives none"},
-      {"upright", T::Bool, flag(d.surf.upright), "U-SURF: no orientation (handheld Kinect frames rotate little)"},
+      {"upright", T::Bool, default_flag(d.surf.upright), "U-SURF: no orientation (handheld Kinect frames rotate little)"},
       {"ratio", T::Double, default_string(d.matching.ratio),
        "Lowe's ratio test on FLANN's two nearest neighbours (the paper does not say how FLANN matches were kept); 1 = off"},
-      {"same_laplacian", T::Bool, flag(d.matching.same_laplacian), "match only keypoints with the same Laplacian sign (SURF sec. 4.3)"},
+      {"same_laplacian", T::Bool, default_flag(d.matching.same_laplacian), "match only keypoints with the same Laplacian sign (SURF sec. 4.3)"},
       {"match_filter", T::String, d.match_filter,
        "homography: RANSAC homography inliers (the paper's filter); rigid3d: RANSAC on a rigid 3D model (the paper's "
        "sec. 5 suggestion); none", {"homography", "rigid3d", "none"}},

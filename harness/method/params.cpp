@@ -37,6 +37,8 @@ std::string join(const std::vector<std::string>& v) {
 
 }  // namespace
 
+std::string default_flag(bool value) { return value ? "true" : "false"; }
+
 std::string default_string(double value) {
   std::ostringstream s;
   s << value;

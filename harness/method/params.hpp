@@ -20,6 +20,8 @@ const char* type_name(ParamSpec::Type t);
 
 /// A default value as a ParamSpec string ("0.05", "12"): methods build their specs from a default Setting.
 std::string default_string(double value);
+/// "true" / "false", as a Bool ParamSpec default.
+std::string default_flag(bool value);
 
 /// Validated parameter values of one method instance.
 class Params {

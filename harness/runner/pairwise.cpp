@@ -91,6 +91,13 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
       continue;
     }
     const auto targets = draw_pairs(seq, pw.pairs, pw.gap, pair_seed(ex.seed, 1000003 * (di + 1)));
+    if (targets.empty()) {  // no ground truth, or fewer frames than the gap: say so instead of an empty table
+      const std::string why = "no frame pair " + std::to_string(pw.gap) + " frames apart has ground truth at both ends";
+      std::cerr << "error: dataset " << ds.name << ": " << why << " (skipped)\n";
+      rows.push_back({{"dataset", ds.name}, {"failure", why}, {"ok", "0"}});
+      ++failed;
+      continue;
+    }
     std::vector<size_t> needed;
     for (size_t t : targets) needed.push_back(t), needed.push_back(t + pw.gap);
     std::sort(needed.begin(), needed.end());
@@ -238,6 +245,8 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
           format_fixed(100.0 * double(ok) / double(g.size()), 1) + " | " + tq + " | " + rq + " | " +
           format_fixed(quantile(ms, 0.5), 1, "–") + " |\n";
   }
+  for (const auto& r : rows)  // datasets that gave no pairs at all
+    if (!r.count("magnitude")) md += "\n- " + r.at("dataset") + ": not run: " + r.at("failure") + "\n";
   write_file_atomic((fs::path(out_dir) / "pairwise_summary.csv").string(),
                     to_csv(table_from_rows(summary, {"method", "dataset", "trans_m", "rot_deg", "n", "success_rate"})));
   write_file_atomic((fs::path(out_dir) / "pairwise.md").string(), md);
