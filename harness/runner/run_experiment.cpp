@@ -73,8 +73,12 @@ size_t run_experiment(const Experiment& ex, const Registry& registry, const std:
       std::cerr << "error: dataset " << ds.name << ": " << failure << "\n";
     }
     for (size_t mi = 0; mi < ex.methods.size(); ++mi) {
-      for (int t : threads) {
-        for (int rep = 0; rep < ex.repeats; ++rep) {
+      // Repeats are interleaved across thread counts (t1 t2 t1 t2 ...), never t1 t1 t1 t2 t2 t2: on a shared
+      // machine the load drifts over minutes, and interleaving lets a slow phase hit serial and parallel runs
+      // alike instead of landing on one side of the speedup ratio (CI once measured 10.6, 12.1, 12.6 s for
+      // three consecutive 2-thread runs after 18.5-18.8 s serial ones: 1.55x instead of 1.95x).
+      for (int rep = 0; rep < ex.repeats; ++rep) {
+        for (int t : threads) {
           const CellKey key{ex.methods[mi].label, ex.methods[mi].key, ds.name, t, rep};
           if (!failure.empty()) {
             results.add_failed_run(key, "dataset: " + failure);
