@@ -44,5 +44,6 @@ add_library(rgbd_runner STATIC
   runner/metadata.cpp
   runner/progress.cpp
   runner/check.cpp
+  runner/mesh_results.cpp
 )
-target_link_libraries(rgbd_runner PUBLIC rgbd_harness rgbd_blocks yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(rgbd_runner PUBLIC rgbd_harness rgbd_blocks rgbd_meshing yaml-cpp nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib
+  xvfb xauth   # a headless X display for the mesh previews (Open3D's visualiser): xvfb-run
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

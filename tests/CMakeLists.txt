@@ -23,6 +23,7 @@ add_executable(rgbd_tests
   test_surf_ndt.cpp
   test_baselines.cpp
   test_harris_surf_constrained.cpp
+  test_meshing.cpp
 )
 target_link_libraries(rgbd_tests PRIVATE rgbd_methods rgbd_runner GTest::gtest_main)
 # Each TEST is its own CTest test, so `ctest -j` spreads them over the cores.

@@ -14,6 +14,7 @@
 #include "harness/metrics/evaluate.hpp"
 #include "harness/runner/check.hpp"
 #include "harness/runner/experiment.hpp"
+#include "harness/runner/mesh_results.hpp"
 #include "harness/runner/pairwise.hpp"
 #include "harness/runner/registry.hpp"
 #include "harness/runner/report.hpp"
@@ -112,6 +113,24 @@ int main(int argc, char** argv) {
   chk->add_option("results", chk_results, "results folder (runs.csv)")->required();
   chk->add_option("expectations", chk_expect, "expectations YAML (results/baseline/*.yaml)")->required();
   chk->add_flag("--update", chk_update, "rewrite the expectations from these results (deliberately)");
+  auto* mesh_cmd = app.add_subcommand("mesh", "CGAL meshes of a results folder's fused maps (or of one cloud file), "
+                                                "with statistics and previews (previews need a display: xvfb-run)");
+  std::string mesh_input, mesh_out;
+  rgbd::MeshOptions mesh_opt;
+  bool mesh_no_preview = false;
+  mesh_cmd->add_option("input", mesh_input, "results folder (its maps/*.ply) or a point cloud file")->required();
+  mesh_cmd->add_option("--algorithm", mesh_opt.algorithms, "advancing_front (default), scale_space, poisson; repeatable")
+      ->capture_default_str();
+  mesh_cmd->add_option("--max-edge", mesh_opt.max_edge, "longest triangle edge in metres (advancing front, scale space)")
+      ->capture_default_str();
+  mesh_cmd->add_option("--samples", mesh_opt.distance_samples, "surface samples for the ground-truth distance")
+      ->capture_default_str();
+  mesh_cmd->add_option("--seed", mesh_opt.seed, "seed of the surface sampling and of Poisson's mesher")->capture_default_str();
+  mesh_cmd->add_option("--viewpoint", mesh_opt.viewpoint, "a cloud file's sensor position x y z (orients normals)")
+      ->expected(3);
+  mesh_cmd->add_option("--output", mesh_out, "output folder for a cloud file (default: next to it)");
+  mesh_cmd->add_flag("--no-preview", mesh_no_preview, "skip the PNG previews");
+
   auto* rep = app.add_subcommand("report", "rebuild report.md of a results folder");
   std::string rep_dir;
   rep->add_option("results", rep_dir, "results folder")->required();
@@ -156,6 +175,19 @@ int main(int argc, char** argv) {
       std::cout << outcome.table << "\n" << (outcome.failures ? "REGRESSION: " : "gate passed: ") << outcome.failures
                 << " failing check(s)\n";
       return outcome.failures ? 1 : 0;
+    }
+    if (mesh_cmd->parsed()) {
+      mesh_opt.preview = !mesh_no_preview;
+      const bool folder = std::filesystem::is_directory(mesh_input);
+      const auto summary =
+          folder ? rgbd::mesh_results(mesh_input, mesh_opt, data_root)
+                 : rgbd::mesh_cloud(mesh_input,
+                                    mesh_out.empty() ? std::filesystem::path(mesh_input).parent_path().string() : mesh_out,
+                                    mesh_opt);
+      if (folder && std::filesystem::exists(std::filesystem::path(mesh_input) / "runs.csv")) rgbd::write_report(mesh_input);
+      std::cout << "meshes: " << summary.out_dir << " (mesh_stats.csv, meshes.md, *.ply, *.png); " << summary.meshed
+                << " meshed, " << summary.failed << " failed\n";
+      return summary.failed ? 2 : 0;
     }
     if (rep->parsed()) {
       rgbd::write_report(rep_dir);

@@ -12,6 +12,7 @@
 
 #include "harness/io/atomic_file.hpp"
 #include "harness/runner/csv.hpp"
+#include "harness/runner/mesh_results.hpp"
 #include "harness/runner/published.hpp"
 #include "harness/runner/summary.hpp"
 
@@ -142,6 +143,8 @@ std::string make_report(const std::string& dir) {
     md += "\n## Parallel speedup (serial / parallel wall time, same process)\n\n| method | dataset | threads | "
           "serial [s] | parallel [s] | speedup | efficiency | frame step speedup | pair step speedup |\n"
           "|---|---|---:|---:|---:|---:|---:|---:|---:|\n" + speed;
+
+  md += mesh_report_section(dir);
 
   md += "\n## Failures\n\n";
   size_t failures = 0;

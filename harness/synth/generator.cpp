@@ -35,6 +35,17 @@ std::string describe(const SequenceConfig& c) {
   return s.str();
 }
 
+SceneConfig scene_config(const SequenceConfig& c) {
+  SceneConfig sc;
+  if (!parse_scene_name(c.scene, sc))
+    throw ConfigError("synthetic scene '" + c.scene + "': expected room-WxL or room-WxLxH (metres)");
+  sc.seed = c.seed;
+  sc.boxes = c.boxes;
+  sc.free_boxes = c.free_boxes;
+  sc.landmarks = c.landmarks;
+  return sc;
+}
+
 GenerateStats generate_sequence(const SequenceConfig& c, const std::string& out_dir) {
   GenerateStats stats;
   Stopwatch total;
@@ -47,16 +58,10 @@ GenerateStats generate_sequence(const SequenceConfig& c, const std::string& out_
       return stats;
     }
   }
-  SceneConfig sc;
-  if (!parse_scene_name(c.scene, sc))
-    throw ConfigError("synthetic scene '" + c.scene + "': expected room-WxL or room-WxLxH (metres)");
+  const SceneConfig sc = scene_config(c);
   if (!is_camera_path(c.trajectory))
     throw ConfigError("synthetic trajectory '" + c.trajectory + "': expected handheld, robot or rotate");
   if (c.frames < 2) throw ConfigError("synthetic sequence: need at least 2 frames");
-  sc.seed = c.seed;
-  sc.boxes = c.boxes;
-  sc.free_boxes = c.free_boxes;
-  sc.landmarks = c.landmarks;
   const Scene scene = build_scene(sc);
   const Intrinsics K = synthetic_intrinsics();
   const auto poses = make_camera_path(c.trajectory, sc, c.frames, c.fps, c.seed);

@@ -27,6 +27,10 @@ struct SequenceConfig {
 /// Ideal 640x480 camera of the synthetic data (no distortion, TUM depth scale 5000).
 Intrinsics synthetic_intrinsics();
 
+/// The scene a sequence config renders (room size from the scene name, furniture and posters from the
+/// config, all seeded by config.seed); ConfigError on an unknown scene name.
+SceneConfig scene_config(const SequenceConfig& config);
+
 /// One line describing the config; a folder whose scene.txt holds the same line is reused.
 std::string describe(const SequenceConfig& config);
 

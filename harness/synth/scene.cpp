@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include <opencv2/core.hpp>
 
@@ -125,6 +126,17 @@ Scene build_scene(const SceneConfig& c) {
     add_box(s, centre - Eigen::Vector3d(sx / 2, sy / 2, 0), centre + Eigen::Vector3d(sx / 2, sy / 2, sz), t, seed);
   }
   return s;
+}
+
+double distance_to_surface(const Scene& scene, const Eigen::Vector3d& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& f : scene.faces) {
+    const double d = p[f.axis] - f.coord, u = p[u_axis(f.axis)], v = p[v_axis(f.axis)];
+    const double du = u < f.u0 ? f.u0 - u : (u > f.u1 ? u - f.u1 : 0.0);
+    const double dv = v < f.v0 ? f.v0 - v : (v > f.v1 ? v - f.v1 : 0.0);
+    best = std::min(best, d * d + du * du + dv * dv);
+  }
+  return std::sqrt(best);
 }
 
 }  // namespace rgbd::synth

@@ -60,4 +60,9 @@ bool parse_scene_name(const std::string& name, SceneConfig& config);
 
 Scene build_scene(const SceneConfig& config);
 
+/// Euclidean distance from p to the nearest face of the scene (every face is a closed axis-aligned
+/// rectangle, so this is exact: the distance to the plane combined with the overshoot of the rectangle's
+/// u and v extents). The ground truth of mesh-to-surface distances (harness/runner/mesh_results.cpp).
+double distance_to_surface(const Scene& scene, const Eigen::Vector3d& p);
+
 }  // namespace rgbd::synth

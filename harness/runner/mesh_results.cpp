@@ -1,0 +1,290 @@
+#include "harness/runner/mesh_results.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <regex>
+#include <set>
+
+#include "algorithms/blocks/meshing/advancing_front.hpp"
+#include "algorithms/blocks/meshing/cloud_io.hpp"
+#include "algorithms/blocks/meshing/mesh_preview.hpp"
+#include "algorithms/blocks/meshing/mesh_stats.hpp"
+#include "algorithms/blocks/meshing/oriented_normals.hpp"
+#include "algorithms/blocks/meshing/poisson.hpp"
+#include "algorithms/blocks/meshing/scale_space.hpp"
+#include "harness/core/error.hpp"
+#include "harness/core/memory.hpp"
+#include "harness/core/timing.hpp"
+#include "harness/io/atomic_file.hpp"
+#include "harness/io/dataset.hpp"
+#include "harness/io/trajectory_io.hpp"
+#include "harness/metrics/ate.hpp"
+#include "harness/runner/csv.hpp"
+#include "harness/runner/experiment.hpp"
+#include "harness/synth/generator.hpp"
+
+namespace rgbd {
+namespace {
+
+namespace fs = std::filesystem;
+const std::vector<std::string> kAlgorithms = {"advancing_front", "scale_space", "poisson"};
+const std::vector<std::string> kColumns = {"method", "dataset", "algorithm", "status", "note", "map", "mesh", "preview",
+                                           "points", "vertices", "faces", "boundary_edges", "non_manifold_edges",
+                                           "components", "area_m2", "normals_s", "mesh_s", "peak_rss_mib",
+                                           "gt_samples", "gt_mean_m", "gt_rms_m", "gt_p95_m", "map_gt_mean_m",
+                                           "map_gt_rms_m", "map_gt_p95_m"};
+
+/// One cloud to mesh, with what orients its normals and, on synthetic data, its true surface.
+struct MeshJob {
+  std::string method, dataset, cloud_path;
+  std::vector<Pose> cameras;  ///< in the cloud's frame; empty: orient towards `viewpoint`
+  Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();
+  std::optional<synth::Scene> scene;
+  Eigen::Isometry3d cloud_to_scene = Eigen::Isometry3d::Identity();
+};
+
+std::string num(double v, int digits = 4) { return format_fixed(v, digits); }
+
+blocks::SurfaceMesh reconstruct(const std::string& algorithm, const std::vector<ColoredPoint>& points, const MeshJob& job,
+                                const MeshOptions& o, double& normals_s) {
+  if (algorithm == "advancing_front") {
+    blocks::AdvancingFront afsr;
+    afsr.setting.max_edge = o.max_edge;
+    afsr.setting.seed = o.seed;
+    return afsr.reconstruct(points);
+  }
+  if (algorithm == "scale_space") {
+    blocks::ScaleSpace ss;
+    ss.setting.max_edge = o.max_edge;
+    ss.setting.seed = o.seed;
+    return ss.reconstruct(points);
+  }
+  Stopwatch w;
+  const auto viewpoints = job.cameras.empty() ? std::vector<Eigen::Vector3f>(points.size(), job.viewpoint)
+                                              : blocks::viewpoints_for(points, job.cameras);
+  const auto normals = blocks::JetNormals{}.estimate(points, viewpoints);
+  normals_s = w.elapsed_ms() / 1000.0;
+  blocks::PoissonReconstruction poisson;
+  poisson.setting.seed = o.seed;
+  return poisson.reconstruct(points, normals);
+}
+
+/// Meshes one job with every algorithm; one stats row each (failed rows keep the reason).
+void mesh_job(const MeshJob& job, const MeshOptions& o, const std::string& out_dir,
+              std::vector<std::map<std::string, std::string>>& rows, MeshSummary& summary) {
+  for (const auto& algorithm : o.algorithms) {
+    std::map<std::string, std::string> row{{"method", job.method}, {"dataset", job.dataset}, {"algorithm", algorithm},
+                                           {"map", job.cloud_path}};
+    const std::string stem = job.method + "__" + job.dataset + "__" + algorithm;
+    try {
+      const MemoryProbe memory = MemoryProbe::start();
+      const auto points = blocks::read_colored_cloud(job.cloud_path);
+      Stopwatch watch;
+      double normals_s = 0;
+      const blocks::SurfaceMesh mesh = reconstruct(algorithm, points, job, o, normals_s);
+      const double mesh_s = watch.elapsed_ms() / 1000.0;
+      const auto peak = memory.peak_rss_mib();
+      write_ply_mesh((fs::path(out_dir) / (stem + ".ply")).string(), mesh.vertices, mesh.faces);
+      const blocks::MeshStats s = blocks::mesh_stats(mesh);
+      row.insert({{"status", "ok"}, {"mesh", stem + ".ply"}, {"points", std::to_string(points.size())},
+                  {"vertices", std::to_string(s.vertices)}, {"faces", std::to_string(s.faces)},
+                  {"boundary_edges", std::to_string(s.boundary_edges)},
+                  {"non_manifold_edges", std::to_string(s.non_manifold_edges)},
+                  {"components", std::to_string(s.components)}, {"area_m2", num(s.area_m2, 3)},
+                  {"normals_s", num(normals_s, 3)}, {"mesh_s", num(mesh_s, 3)},
+                  {"peak_rss_mib", peak ? num(*peak, 1) : ""}});
+      if (job.scene) {
+        auto samples = blocks::sample_surface(mesh, o.distance_samples, o.seed);
+        for (auto& p : samples) p = job.cloud_to_scene * p;
+        const auto d = blocks::surface_distance(samples, [&](const Eigen::Vector3d& p) {
+          return synth::distance_to_surface(*job.scene, p);
+        });
+        // The map's own points against the same surface: what the registration left, before meshing.
+        std::vector<Eigen::Vector3d> map_points;
+        for (const auto& p : points) map_points.push_back(job.cloud_to_scene * p.xyz.cast<double>());
+        const auto dm = blocks::surface_distance(map_points, [&](const Eigen::Vector3d& p) {
+          return synth::distance_to_surface(*job.scene, p);
+        });
+        row.insert({{"gt_samples", std::to_string(d.samples)}, {"gt_mean_m", num(d.mean_m, 5)},
+                    {"gt_rms_m", num(d.rms_m, 5)}, {"gt_p95_m", num(d.p95_m, 5)}, {"map_gt_mean_m", num(dm.mean_m, 5)},
+                    {"map_gt_rms_m", num(dm.rms_m, 5)}, {"map_gt_p95_m", num(dm.p95_m, 5)}});
+      }
+      if (o.preview) {
+        blocks::MeshPreview preview;
+        const std::string why = preview.render(mesh, blocks::views_from_cameras(job.cameras),
+                                               (fs::path(out_dir) / (stem + ".png")).string());
+        if (why.empty()) row["preview"] = stem + ".png";
+        else row["note"] = "no preview: " + why;
+      }
+      std::cerr << stem << ": " << s.vertices << " vertices, " << s.faces << " faces, " << s.components
+                << " component(s), " << mesh_s << " s\n";
+      ++summary.meshed;
+    } catch (const std::exception& e) {
+      row["status"] = "failed";
+      row["note"] = plain_message(e.what());
+      std::cerr << "error: " << stem << ": " << row["note"] << "\n";
+      ++summary.failed;
+    }
+    rows.push_back(row);
+  }
+}
+
+void write_outputs(const std::string& out_dir, const std::vector<std::map<std::string, std::string>>& rows,
+                   const std::string& title) {
+  write_file_atomic((fs::path(out_dir) / "mesh_stats.csv").string(), to_csv(table_from_rows(rows, kColumns)));
+    write_file_atomic((fs::path(out_dir) / "meshes.md").string(),
+                    "# Meshes: " + title + "\n" + mesh_report_section(fs::path(out_dir).parent_path().string(), ""));
+}
+
+struct MapFile {
+  std::string method, dataset, map, trajectory;
+};
+
+/// The serial first repeat of each method and dataset among maps/*.ply, by dataset then method.
+std::vector<MapFile> find_maps(const std::string& dir) {
+  const std::regex name(R"((.+)__(.+)__t(\d+)_r(\d+)\.ply)");
+  const fs::path maps = fs::path(dir) / "maps";
+  std::map<std::pair<std::string, std::string>, std::pair<std::pair<int, int>, std::string>> best;  // -> order, stem
+  if (!fs::is_directory(maps)) return {};
+  for (const auto& e : fs::directory_iterator(maps)) {
+    std::smatch m;
+    const std::string file = e.path().filename().string();
+    if (file.size() > 9 && file.substr(file.size() - 9) == "_mesh.ply") continue;  // greedy-projection meshes
+    if (!std::regex_match(file, m, name)) continue;
+    const auto id = std::make_pair(m[2].str(), m[1].str());
+    const std::pair<int, int> order{std::stoi(m[4]), std::stoi(m[3])};  // first repeat, then fewest threads
+    auto it = best.find(id);
+    if (it == best.end() || order < it->second.first) best[id] = {order, e.path().stem().string()};
+  }
+  std::vector<MapFile> out;
+  for (const auto& [id, v] : best)
+    out.push_back({id.second, id.first, (maps / (v.second + ".ply")).string(),
+                   (fs::path(dir) / "trajectories" / (v.second + ".txt")).string()});
+  return out;
+}
+
+}  // namespace
+
+void check_mesh_algorithms(const std::vector<std::string>& names) {
+  if (names.empty()) throw ConfigError("mesh: no algorithm given (advancing_front, scale_space, poisson)");
+  for (const auto& n : names)
+    if (std::find(kAlgorithms.begin(), kAlgorithms.end(), n) == kAlgorithms.end())
+      throw ConfigError("mesh: unknown algorithm '" + n + "' (advancing_front, scale_space, poisson)");
+}
+
+MeshSummary mesh_results(const std::string& results_dir, const MeshOptions& o, const std::string& data_root) {
+  check_mesh_algorithms(o.algorithms);
+  if (!fs::is_directory(results_dir)) throw InputError(results_dir + ": not a results folder");
+  const auto maps = find_maps(results_dir);
+  if (maps.empty())
+    throw InputError(results_dir + ": no fused maps (maps/*.ply); run the experiment with a `map:` section");
+  // The datasets, for ground truth: synthetic scenes and trajectories.
+  std::map<std::string, DatasetSpec> datasets;
+  const fs::path config = fs::path(results_dir) / "config.yaml";
+  if (fs::exists(config)) {
+    try {
+      for (const auto& d : load_experiment(config.string(), data_root, (fs::path(results_dir) / "data").string()).datasets)
+        datasets[d.name] = d;
+    } catch (const std::exception& e) {
+      std::cerr << "warning: " << config.string() << ": " << plain_message(e.what()) << " (no ground truth for the meshes)\n";
+    }
+  }
+  MeshSummary summary;
+  summary.out_dir = (fs::path(results_dir) / "meshes").string();
+  fs::create_directories(summary.out_dir);
+  std::vector<std::map<std::string, std::string>> rows;
+  for (const auto& map : maps) {
+    MeshJob job;
+    job.method = map.method;
+    job.dataset = map.dataset;
+    job.cloud_path = map.map;
+    Trajectory estimate;
+    try {
+      estimate = read_tum_trajectory(map.trajectory);
+      for (const auto& p : estimate) job.cameras.push_back(p.pose);
+    } catch (const std::exception& e) {
+      std::cerr << "warning: " << map.trajectory << ": " << plain_message(e.what()) << "; normals face the origin\n";
+    }
+    const auto ds = datasets.find(map.dataset);
+    if (ds != datasets.end() && ds->second.synthetic && !estimate.empty()) {
+      try {
+        // The map lies in the estimate's frame; the ATE's alignment (Horn, evaluate_ate.py) places it in the
+        // scene's, so the distance measures the map's shape, as the ATE measures the trajectory's.
+        const Sequence seq = open_dataset(ds->second.path, ds->second.options);
+        const AteResult ate = compute_ate(seq.groundtruth, estimate);
+        job.cloud_to_scene.linear() = ate.rotation;
+        job.cloud_to_scene.translation() = ate.translation;
+        job.scene = synth::build_scene(synth::scene_config(*ds->second.synthetic));
+      } catch (const std::exception& e) {
+        std::cerr << "warning: " << map.dataset << ": " << plain_message(e.what()) << " (no ground-truth distance)\n";
+      }
+    }
+    mesh_job(job, o, summary.out_dir, rows, summary);
+    write_outputs(summary.out_dir, rows, results_dir);  // after every map: an interrupted run keeps what it did
+  }
+  return summary;
+}
+
+MeshSummary mesh_cloud(const std::string& cloud_path, const std::string& out_dir, const MeshOptions& o) {
+  check_mesh_algorithms(o.algorithms);
+  if (o.viewpoint.size() != 3) throw ConfigError("mesh --viewpoint: expected three numbers x,y,z");
+  MeshJob job;
+  job.method = fs::path(cloud_path).stem().string();
+  job.dataset = "cloud";
+  job.cloud_path = cloud_path;
+  job.viewpoint = Eigen::Vector3f(float(o.viewpoint[0]), float(o.viewpoint[1]), float(o.viewpoint[2]));
+  MeshSummary summary;
+  summary.out_dir = (fs::path(out_dir) / "meshes").string();
+  fs::create_directories(summary.out_dir);
+  std::vector<std::map<std::string, std::string>> rows;
+  mesh_job(job, o, summary.out_dir, rows, summary);
+  write_outputs(summary.out_dir, rows, cloud_path);
+  return summary;
+}
+
+std::string mesh_report_section(const std::string& results_dir, const std::string& image_prefix) {
+  const fs::path stats = fs::path(results_dir) / "meshes" / "mesh_stats.csv";
+  if (!fs::exists(stats)) return "";
+  const CsvTable t = read_csv(stats.string());
+  auto col = [&](const std::vector<std::string>& r, const std::string& c) {
+    const int i = t.column(c);
+    return i < 0 ? std::string() : r[i];
+  };
+  std::string md = "\n## Meshes (`rgbd-bench mesh`; files in meshes/)\n\n"
+                   "| dataset | method | algorithm | vertices | faces | boundary edges | non-manifold edges | components | "
+                   "area [m²] | time [s] | peak RSS [MiB] | to ground truth: mean / RMS / 95% [cm] |\n"
+                   "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  auto cm = [](const std::string& m) { return m.empty() ? std::string("–") : format_fixed(parse_number(m) * 100, 2); };
+  std::set<std::string> datasets;
+  for (const auto& r : t.rows) {
+    datasets.insert(col(r, "dataset"));
+    if (col(r, "status") != "ok") {
+      md += "| " + col(r, "dataset") + " | " + col(r, "method") + " | " + col(r, "algorithm") + " | failed: " +
+            col(r, "note") + " ||||||||| |\n";
+      continue;
+    }
+    const double secs = parse_number(col(r, "normals_s")) + parse_number(col(r, "mesh_s"));
+    md += "| " + col(r, "dataset") + " | " + col(r, "method") + " | " + col(r, "algorithm") + " | " + col(r, "vertices") +
+          " | " + col(r, "faces") + " | " + col(r, "boundary_edges") + " | " + col(r, "non_manifold_edges") + " | " +
+          col(r, "components") + " | " + col(r, "area_m2") + " | " + format_fixed(secs, 2) + " | " +
+          col(r, "peak_rss_mib") + " | " +
+          (col(r, "gt_mean_m").empty() ? "n/a (no true surface)"
+                                       : cm(col(r, "gt_mean_m")) + " / " + cm(col(r, "gt_rms_m")) + " / " + cm(col(r, "gt_p95_m"))) +
+          " |\n";
+  }
+  md += "\nTime: normals (Poisson only) plus reconstruction, without reading and writing. The ground-truth distance "
+        "samples the mesh uniformly by area and measures each sample's distance to the synthetic scene's surfaces, "
+        "after the ATE's alignment of the trajectory onto the ground truth.\n";
+  for (const auto& d : datasets) {
+    md += "\n### " + d + ": side by side (from behind the cameras, from above, oblique)\n\n";
+    for (const auto& r : t.rows)
+      if (col(r, "dataset") == d && !col(r, "preview").empty())
+        md += "**" + col(r, "method") + "**, " + col(r, "algorithm") + "\n\n![" + col(r, "method") + "](" + image_prefix +
+              col(r, "preview") + ")\n\n";
+  }
+  return md;
+}
+
+}  // namespace rgbd
