@@ -11,6 +11,10 @@ endif()
 # Release is -O2 everywhere (timings are only ever taken in Release).
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 
+# CTest first: CGAL's CMake files declare option(BUILD_TESTING ... OFF), which on a fresh configure would
+# otherwise switch every test off (a clean clone then ran "No tests were found" and passed).
+include(CTest)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d)
 find_package(OpenMP REQUIRED)
@@ -36,7 +40,6 @@ add_executable(rgbd-bench harness/cli/main.cpp)
 target_link_libraries(rgbd-bench PRIVATE rgbd_runner rgbd_methods CLI11::CLI11)
 set_target_properties(rgbd-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
-include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   find_package(benchmark REQUIRED)

@@ -7,9 +7,9 @@ bash scripts/setup.sh
 bash scripts/build.sh
 # Under a virtual X display where there is none, so the mesh preview test renders (Open3D needs OpenGL).
 if [ -z "${DISPLAY:-}" ] && command -v xvfb-run >/dev/null; then
-  xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build --output-on-failure -j"$(nproc)"
+  xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build --output-on-failure --no-tests=error -j"$(nproc)"
 else
-  ctest --test-dir build --output-on-failure -j"$(nproc)"
+  ctest --test-dir build --output-on-failure --no-tests=error -j"$(nproc)"
 fi
 # The CI regression gate (experiments/ci.yaml vs results/baseline/ci.yaml), alone on the machine so its
 # speedups are measured without the test suite competing for the cores.

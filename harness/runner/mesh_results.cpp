@@ -210,12 +210,19 @@ MeshSummary mesh_results(const std::string& results_dir, const MeshOptions& o, c
     const auto ds = datasets.find(map.dataset);
     if (ds != datasets.end() && ds->second.synthetic && !estimate.empty()) {
       try {
-        // The map lies in the estimate's frame; the ATE's alignment (Horn, evaluate_ate.py) places it in the
-        // scene's, so the distance measures the map's shape, as the ATE measures the trajectory's.
+        // The map lies in the estimate's frame, which starts at the first frame's camera. It is placed in the
+        // scene by that first frame's true pose (GT_0 EST_0^-1), so every error the registration accumulated
+        // after it shows. Not by the ATE's alignment: Horn's fit of camera positions leaves the rotation
+        // about a short, nearly straight trajectory ill-determined, which tilted whole maps by degrees.
         const Sequence seq = open_dataset(ds->second.path, ds->second.options);
-        const AteResult ate = compute_ate(seq.groundtruth, estimate);
-        job.cloud_to_scene.linear() = ate.rotation;
-        job.cloud_to_scene.translation() = ate.translation;
+        const AteResult ate = compute_ate(seq.groundtruth, estimate);  // associates the stamps as the TUM tools do
+        const auto [gt_stamp, est_stamp] = ate.matches.front();
+        auto pose_at = [](const Trajectory& t, double stamp) {
+          for (const auto& p : t)
+            if (p.stamp == stamp) return p.pose;
+          throw InputError("no pose at stamp " + std::to_string(stamp));
+        };
+        job.cloud_to_scene = pose_at(seq.groundtruth, gt_stamp) * pose_at(estimate, est_stamp).inverse();
         job.scene = synth::build_scene(synth::scene_config(*ds->second.synthetic));
       } catch (const std::exception& e) {
         std::cerr << "warning: " << map.dataset << ": " << plain_message(e.what()) << " (no ground-truth distance)\n";
@@ -276,7 +283,8 @@ std::string mesh_report_section(const std::string& results_dir, const std::strin
   }
   md += "\nTime: normals (Poisson only) plus reconstruction, without reading and writing. The ground-truth distance "
         "samples the mesh uniformly by area and measures each sample's distance to the synthetic scene's surfaces, "
-        "after the ATE's alignment of the trajectory onto the ground truth.\n";
+        "the map placed in the scene by the first frame's true pose (so drift after it shows); `mesh_stats.csv` "
+        "has the same for the map's own points (`map_gt_*`).\n";
   for (const auto& d : datasets) {
     md += "\n### " + d + ": side by side (from behind the cameras, from above, oblique)\n\n";
     for (const auto& r : t.rows)
