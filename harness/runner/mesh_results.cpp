@@ -288,7 +288,8 @@ std::string mesh_report_section(const std::string& results_dir, const std::strin
   for (const auto& d : datasets) {
     md += "\n### " + d + ": side by side (from behind the cameras, from above, oblique)\n\n";
     for (const auto& r : t.rows)
-      if (col(r, "dataset") == d && !col(r, "preview").empty())
+      if (col(r, "dataset") == d && !col(r, "preview").empty() &&
+          fs::exists(fs::path(results_dir) / "meshes" / col(r, "preview")))  // a committed run keeps only some
         md += "**" + col(r, "method") + "**, " + col(r, "algorithm") + "\n\n![" + col(r, "method") + "](" + image_prefix +
               col(r, "preview") + ")\n\n";
   }
