@@ -11,6 +11,17 @@ endif()
 # Release is -O2 everywhere (timings are only ever taken in Release).
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 
+# The fuzz build (scripts/fuzz.sh, clang) needs only the parsers' dependencies: configure just those.
+option(RGBD_FUZZ "build only the libFuzzer targets of fuzz/ (clang)" OFF)
+if(RGBD_FUZZ)
+  find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+  find_package(yaml-cpp REQUIRED)
+  add_compile_definitions(RGBD_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 # CTest first: CGAL's CMake files declare option(BUILD_TESTING ... OFF), which on a fresh configure would
 # otherwise switch every test off (a clean clone then ran "No tests were found" and passed).
 include(CTest)

@@ -24,6 +24,8 @@ add_executable(rgbd_tests
   test_baselines.cpp
   test_harris_surf_constrained.cpp
   test_meshing.cpp
+  test_resume.cpp
+  test_bad_input_matrix.cpp
 )
 target_link_libraries(rgbd_tests PRIVATE rgbd_methods rgbd_runner GTest::gtest_main)
 # Each TEST is its own CTest test, so `ctest -j` spreads them over the cores.
@@ -48,3 +50,8 @@ set_tests_properties(cli.generate_and_run PROPERTIES PASS_REGULAR_EXPRESSION "wr
 add_test(NAME metrics.cross_check_numpy
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reference/cross_check.sh $<TARGET_FILE:rgbd-bench> ${CMAKE_BINARY_DIR}/cross_check)
 set_tests_properties(metrics.cross_check_numpy PROPERTIES SKIP_RETURN_CODE 77)
+
+# Resumable experiments: a run killed midway and re-run ends with the tables of an uninterrupted one.
+add_test(NAME cli.resume_after_kill
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_after_kill.sh $<TARGET_FILE:rgbd-bench> ${CMAKE_BINARY_DIR}/resume_after_kill)
+set_tests_properties(cli.resume_after_kill PROPERTIES PASS_REGULAR_EXPRESSION "PASS")

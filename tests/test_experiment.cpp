@@ -86,3 +86,16 @@ TEST(Experiment, InvalidValuesAreErrors) {
   EXPECT_NE(config_error("seed: abc\ndatasets: [{data: a}]\nmethods: [{method: m}]\n").find("'seed' has the wrong type"),
             std::string::npos);
 }
+
+// Found by fuzz/fuzz_experiment.cpp: a mapping key that is not a plain word (a list or a map) escaped as
+// yaml-cpp's bad-conversion exception and terminated rgbd-bench; it is a ConfigError naming the file.
+TEST(Experiment, NonScalarKeysAreConfigErrors) {
+  for (const char* yaml : {"? [seed, threads]\n: 1\n", "name: x\ndatasets:\n  - {[a]: 1}\n", "? {a: 1}\n: 2\n"}) {
+    try {
+      rgbd::parse_experiment(yaml, "fuzzed.yaml", "", "");
+      ADD_FAILURE() << "accepted: " << yaml;
+    } catch (const rgbd::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("fuzzed.yaml"), std::string::npos) << e.what();
+    }
+  }
+}

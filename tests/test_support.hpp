@@ -3,6 +3,8 @@
 // fail under CI=true), scratch folders, and small synthetic sequences.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -23,11 +25,12 @@ inline std::string shared_dataset(const std::string& name) {
   return std::filesystem::is_directory(path) ? path.string() : std::string();
 }
 
-/// A fresh, empty scratch folder under the build tree's temp dir, unique per test.
+/// A fresh, empty scratch folder under the temp dir, unique per test and process.
 inline std::string scratch_dir(const std::string& name) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  // The process id keeps two test runs on one machine (two checkouts, CI beside a developer) apart.
   const auto dir = std::filesystem::temp_directory_path() / "rgbd_bench_tests" /
-                   (std::string(info->test_suite_name()) + "." + info->name()) / name;
+                   (std::string(info->test_suite_name()) + "." + info->name() + "." + std::to_string(::getpid())) / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();

@@ -94,6 +94,10 @@ int main(int argc, char** argv) {
   run->add_option("--frames", frames, "frame range A:B");
   run->add_option("--seed", seed, "seed (with --method)")->capture_default_str();
   run->add_flag("--quiet", quiet, "no progress bar");
+  bool force = false;
+  double cell_timeout = -1;
+  run->add_option("--cell-timeout", cell_timeout, "wall-time limit per cell in seconds (0: none; default: the config's cell_timeout_s)");
+  run->add_flag("--force", force, "run every cell again, discarding those an interrupted earlier run finished");
 
   auto* pair_cmd = app.add_subcommand("pairwise", "pairwise perturbation benchmark: an experiment with a 'pairwise' section");
   std::string pw_path, pw_out;
@@ -226,6 +230,8 @@ int main(int argc, char** argv) {
     rgbd::ExperimentFlags flags;
     if (threads > 0) flags.threads = threads;
     flags.progress = !quiet;
+    flags.force = force;
+    if (cell_timeout >= 0) flags.cell_timeout_s = cell_timeout;
     flags.command_line = join_args(argc, argv);
     flags.data_root = data_root;
     const size_t failed = rgbd::run_experiment(ex, registry, out_dir, flags);

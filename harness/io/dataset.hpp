@@ -51,6 +51,9 @@ void attach_groundtruth(std::vector<FrameSource>& frames, const Trajectory& gt, 
 
 Sequence open_tum_dataset(const std::string& dir, const DatasetOptions& options);
 Sequence open_redwood_dataset(const std::string& dir, const DatasetOptions& options);
+/// Redwood / Open3D .log trajectory: per pose a line "id id frame", then 4 rows of the 4x4
+/// camera-to-world matrix. InputError naming the file and line on a truncated matrix or a bad number.
+std::vector<Pose> read_redwood_log(const std::string& path);
 bool looks_like_tum(const std::string& dir);
 bool looks_like_redwood(const std::string& dir);
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -9,6 +10,26 @@
 
 namespace rgbd {
 namespace {
+
+/// libjpeg decodes a JPEG cut short with only a warning ("Premature end of JPEG file") and fills the
+/// missing rows with grey, so OpenCV returns an image; a complete JPEG ends with the EOI marker FF D9
+/// (trailing zero padding allowed).
+bool jpeg_cut_short(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[2] = {0, 0};
+  if (!in.read(reinterpret_cast<char*>(head), 2) || head[0] != 0xFF || head[1] != 0xD8) return false;  // not a JPEG
+  in.seekg(0, std::ios::end);
+  std::streamoff pos = in.tellg();
+  int c = 0;
+  do {  // skip trailing zero padding
+    if (--pos < 1) return true;
+    in.seekg(pos);
+    c = in.get();
+  } while (c == 0);
+  if (c != 0xD9) return true;
+  in.seekg(pos - 1);
+  return in.get() != 0xFF;
+}
 
 cv::Mat read_checked(const std::string& path, int flags, const char* what) {
   std::error_code ec;
@@ -18,6 +39,8 @@ cv::Mat read_checked(const std::string& path, int flags, const char* what) {
   if (img.empty())
     throw InputError(std::string(what) + " image " + path +
                      ": cannot be decoded (corrupt, truncated or not an image)");
+  if (jpeg_cut_short(path))
+    throw InputError(std::string(what) + " image " + path + ": truncated JPEG (no end-of-image marker)");
   return img;
 }
 

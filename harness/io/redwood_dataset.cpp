@@ -41,8 +41,10 @@ std::optional<fs::path> find_log(const fs::path& root) {
   return std::nullopt;
 }
 
-/// Redwood .log: per pose a line "id id frame" then 4 rows of the 4x4 camera-to-world matrix.
-std::vector<Pose> read_redwood_log(const fs::path& path) {
+}  // namespace
+
+std::vector<Pose> read_redwood_log(const std::string& file) {
+  const fs::path path(file);
   std::ifstream in(path);
   if (!in) throw InputError(path.string() + ": cannot open");
   std::vector<Pose> poses;
@@ -67,6 +69,8 @@ std::vector<Pose> read_redwood_log(const fs::path& path) {
   }
   return poses;
 }
+
+namespace {
 
 std::optional<Intrinsics> read_open3d_camera_json(const fs::path& path) {
   // camera_primesense.json holds "intrinsic_matrix": [fx,0,0, 0,fy,0, cx,cy,1] (column major).
@@ -141,7 +145,7 @@ Sequence open_redwood_dataset(const std::string& dir, const DatasetOptions& opti
                        std::to_string(depth.size()) + " depth images");
     for (size_t i = 0; i < colour.size(); ++i) seq.frames.push_back({0.0, colour[i].string(), depth[i].string(), {}});
     if (auto log = find_log(root)) {
-      poses = read_redwood_log(*log);
+      poses = read_redwood_log(log->string());
       if (poses.size() != seq.frames.size())
         throw InputError(log->string() + ": " + std::to_string(poses.size()) + " poses for " +
                          std::to_string(seq.frames.size()) + " frames");

@@ -141,10 +141,16 @@ void update_expectations(const std::string& results_dir, const std::string& expe
   const CsvTable runs = read_csv((std::filesystem::path(results_dir) / "runs.csv").string());
   Tolerance tol;
   std::string experiment = std::filesystem::path(results_dir).filename().string();
+  // A cell's own speedup bound (with the reason it differs) survives re-recording.
+  std::map<std::pair<std::string, std::string>, std::pair<double, std::string>> own_speedup;
   if (std::filesystem::exists(expectations_path)) {
     const YAML::Node old = load(expectations_path);
     tol = read_tolerance(old);
     if (old["experiment"]) experiment = old["experiment"].as<std::string>();
+    for (const auto& cell : old["cells"])
+      if (cell["min_speedup_why"])
+        own_speedup[{cell["method"].as<std::string>(), cell["dataset"].as<std::string>()}] = {
+            cell["min_speedup"].as<double>(), cell["min_speedup_why"].as<std::string>()};
   }
   YAML::Emitter y;
   y << YAML::BeginMap << YAML::Key << "experiment" << YAML::Value << experiment;
@@ -161,13 +167,20 @@ void update_expectations(const std::string& results_dir, const std::string& expe
       const double v = median_of(runs, c.by_threads.at(1), metric);
       if (std::isfinite(v)) y << YAML::Key << metric << YAML::Value << fmt(v);
     }
-    y << YAML::Key << "min_speedup" << YAML::Value << tol.min_speedup << YAML::EndMap;
+    const auto own = own_speedup.find({c.method, c.dataset});
+    if (own == own_speedup.end()) {
+      y << YAML::Key << "min_speedup" << YAML::Value << tol.min_speedup << YAML::EndMap;
+    } else {
+      y << YAML::Key << "min_speedup" << YAML::Value << own->second.first << YAML::Key << "min_speedup_why"
+        << YAML::Value << own->second.second << YAML::EndMap;
+    }
   }
   y << YAML::EndSeq << YAML::EndMap;
   write_file_atomic(expectations_path,
                     "# Expectations of the CI regression gate, recorded with `rgbd-bench check RESULTS THIS_FILE --update`.\n"
                     "# Runs are deterministic: accuracy reproduces exactly; tolerances absorb library-version differences.\n"
-                    "# min_speedup: serial / 2-thread wall time of the same run (frame-parallel methods).\n" +
+                    "# min_speedup: serial / 2-thread wall time of the same run (frame-parallel methods); a cell's own\n"
+                    "# bound, given with min_speedup_why, is kept when re-recording.\n" +
                         std::string(y.c_str()) + "\n");
 }
 

@@ -108,20 +108,24 @@ void parse_frame_range(const std::string& text, DatasetOptions& options) {
   if (options.last <= options.first) throw ConfigError("frame range '" + text + "' is empty");
 }
 
-Experiment parse_experiment(const std::string& yaml_text, const std::string& origin, const std::string& data_root,
-                            const std::string& synthetic_dir) {
+namespace {
+
+Experiment parse_experiment_node(const std::string& yaml_text, const std::string& origin, const std::string& data_root,
+                                 const std::string& synthetic_dir) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(origin + ": not valid YAML: " + e.what());
   }
-  check_keys(root, origin, {"name", "seed", "threads", "repeats", "success", "allocator", "map", "pairwise", "published",
+  check_keys(root, origin, {"name", "seed", "cell_timeout_s", "threads", "repeats", "success", "allocator", "map", "pairwise", "published",
                           "datasets", "methods"});
   Experiment ex;
   ex.source_text = yaml_text;
   ex.name = get<std::string>(root, "name", origin, std::filesystem::path(origin).stem().string());
   ex.seed = get<uint64_t>(root, "seed", origin, 1);
+  ex.cell_timeout_s = get<double>(root, "cell_timeout_s", origin, 0.0);
+  if (ex.cell_timeout_s < 0) throw ConfigError(origin + ": 'cell_timeout_s' must be >= 0 (0: no limit)");
   ex.repeats = get<int>(root, "repeats", origin, 1);
   if (ex.repeats < 1) throw ConfigError(origin + ": 'repeats' must be >= 1");
   if (root["threads"]) {
@@ -227,6 +231,19 @@ Experiment parse_experiment(const std::string& yaml_text, const std::string& ori
       if (ex.datasets[i].name == ex.datasets[j].name)
         throw ConfigError(origin + ": two datasets are named '" + ex.datasets[i].name + "'; give each a 'name'");
   return ex;
+}
+
+}  // namespace
+
+Experiment parse_experiment(const std::string& yaml_text, const std::string& origin, const std::string& data_root,
+                            const std::string& synthetic_dir) {
+  // Any yaml-cpp exception left (a key that is a list, a value of the wrong shape where a get<> is not
+  // involved) becomes a ConfigError naming the file; found by fuzz/fuzz_experiment.cpp.
+  try {
+    return parse_experiment_node(yaml_text, origin, data_root, synthetic_dir);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(origin + ": " + e.what());
+  }
 }
 
 Experiment load_experiment(const std::string& path, const std::string& data_root, const std::string& synthetic_dir) {

@@ -56,6 +56,7 @@ struct PairwiseSettings {
 struct Experiment {
   std::string name;
   uint64_t seed = 1;
+  double cell_timeout_s = 0;  ///< wall-time limit per (method, dataset, threads, repeat) cell; 0 = none
   std::vector<int> threads{1};
   int repeats = 1;
   SuccessThresholds success;

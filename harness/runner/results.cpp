@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/trajectory_io.hpp"
@@ -52,7 +55,7 @@ const std::vector<std::string>& run_columns() {
   return cols;
 }
 
-ResultsFolder::ResultsFolder(std::string dir) : dir_(std::move(dir)) {
+ResultsFolder::ResultsFolder(std::string dir, std::string revision) : dir_(std::move(dir)), revision_(std::move(revision)) {
   std::filesystem::create_directories(std::filesystem::path(dir_) / "trajectories");
 }
 
@@ -61,11 +64,16 @@ std::string ResultsFolder::trajectory_name(const CellKey& k) {
          std::to_string(k.repeat) + ".txt";
 }
 
+std::string ResultsFolder::cell_name(const CellKey& k) {
+  return "cells/" + k.method + "__" + k.dataset + "__t" + std::to_string(k.threads) + "_r" + std::to_string(k.repeat) + ".json";
+}
+
 std::string ResultsFolder::map_name(const CellKey& k) {
   return "maps/" + k.method + "__" + k.dataset + "__t" + std::to_string(k.threads) + "_r" + std::to_string(k.repeat) + ".ply";
 }
 
 void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dataset_frames) {
+  const size_t first_pair = pairs_.size(), first_frame = frames_.size();
   const std::string traj = trajectory_name(key);
   write_file_atomic((std::filesystem::path(dir_) / traj).string(), format_tum_trajectory(c.trajectory));
 
@@ -201,7 +209,33 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
   }
   row["note"] = c.metrics_note;
   runs_.push_back(row);
+  // The cell's own record, written before the tables: a run killed in between restores it from here.
+  nlohmann::json cell{{"revision", revision_}, {"run", row}};
+  cell["pairs"] = std::vector<std::map<std::string, std::string>>(pairs_.begin() + first_pair, pairs_.end());
+  cell["frames"] = std::vector<std::map<std::string, std::string>>(frames_.begin() + first_frame, frames_.end());
+  std::filesystem::create_directories(std::filesystem::path(dir_) / "cells");
+  write_file_atomic((std::filesystem::path(dir_) / cell_name(key)).string(), cell.dump() + "\n");
   flush();
+}
+
+bool ResultsFolder::restore(const CellKey& key, const std::string& map) {
+  namespace fs = std::filesystem;
+  const fs::path d(dir_);
+  std::ifstream in(d / cell_name(key));
+  if (!in || !fs::exists(d / trajectory_name(key)) || (!map.empty() && !fs::exists(d / map))) return false;
+  try {
+    const auto cell = nlohmann::json::parse(in);
+    if (cell.at("revision").get<std::string>() != revision_) return false;
+    auto run = cell.at("run").get<std::map<std::string, std::string>>();
+    if (run["status"] != "ok" || run["method"] != key.method || run["dataset"] != key.dataset) return false;
+    for (const auto& p : cell.at("pairs")) pairs_.push_back(p.get<std::map<std::string, std::string>>());
+    for (const auto& f : cell.at("frames")) frames_.push_back(f.get<std::map<std::string, std::string>>());
+    runs_.push_back(run);
+  } catch (const std::exception&) {
+    return false;  // unreadable record (an older format, a damaged file): the cell runs again
+  }
+  flush();
+  return true;
 }
 
 void ResultsFolder::add_failed_run(const CellKey& key, const std::string& reason) {

@@ -2,7 +2,9 @@
 // The results folder of an experiment (DESIGN.md): runs.csv (one row per method x dataset x threads x
 // repeat), pairs.csv, frames.csv, trajectories/*.txt (TUM format), meta.json, config.yaml, report.md.
 // Every file is rewritten atomically after each finished cell, so an interrupted experiment leaves
-// complete tables of the cells that finished.
+// complete tables of the cells that finished. Each finished cell is also kept as cells/<cell>.json (its
+// runs, pairs and frames rows, and the revision and build that produced it), from which a re-run of the same
+// experiment restores it instead of running it again (resumable experiments, issue 11).
 #include <map>
 #include <string>
 #include <vector>
@@ -24,22 +26,28 @@ const std::vector<std::string>& run_columns();
 
 class ResultsFolder {
  public:
-  explicit ResultsFolder(std::string dir);
+  /// revision: identifies the code (git revision and build); only cells recorded by the same one are restored.
+  explicit ResultsFolder(std::string dir, std::string revision = "");
 
   /// Writes the cell's trajectory and adds its rows; rewrites the CSVs.
   void add_cell(const CellKey& key, const CellResult& cell, size_t dataset_frames);
   /// A run that could not start (dataset unreadable, method failed to build): a row with status failed.
   void add_failed_run(const CellKey& key, const std::string& reason);
 
+  /// Adds a cell finished by an earlier run of the same experiment (cells/<cell>.json, same revision,
+  /// status ok, its trajectory and, if `map` is given, its map on disk); false if there is none.
+  bool restore(const CellKey& key, const std::string& map = "");
+
   const std::string& dir() const { return dir_; }
   size_t failed_runs() const { return failed_runs_; }
 
   static std::string trajectory_name(const CellKey& key);
   static std::string map_name(const CellKey& key);
+  static std::string cell_name(const CellKey& key);
 
  private:
   void flush() const;
-  std::string dir_;
+  std::string dir_, revision_;
   std::vector<std::map<std::string, std::string>> runs_, pairs_, frames_;
   size_t failed_runs_ = 0;
 };

@@ -1,6 +1,9 @@
 #include "harness/runner/run_experiment.hpp"
 
 #include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
 #include <iostream>
 
 #include "algorithms/blocks/mapping/fuse_map.hpp"
@@ -38,6 +41,14 @@ void fuse_and_write_map(const MapSettings& m, const Sequence& seq, CellResult& c
   }
 }
 
+/// The running binary's contents, hashed: cells are restored only into the build that recorded them,
+/// so neither a rebuilt tree with uncommitted edits nor another machine's build mixes its numbers in.
+std::string executable_fingerprint() {
+  std::ifstream in("/proc/self/exe", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return bytes.empty() ? std::string("unknown-binary") : std::to_string(std::hash<std::string>{}(bytes));
+}
+
 }  // namespace
 
 size_t run_experiment(const Experiment& ex, const Registry& registry, const std::string& out_dir,
@@ -52,11 +63,21 @@ size_t run_experiment(const Experiment& ex, const Registry& registry, const std:
   effective.threads = threads;
   const auto allocator = apply_allocator_settings(ex.allocator);
   fs::create_directories(out_dir);
+  const fs::path cells = fs::path(out_dir) / "cells";
+  if (flags.force) fs::remove_all(cells);
+  if (fs::is_directory(cells) && !fs::is_empty(cells)) {  // resuming: only the same experiment
+    std::ifstream in(fs::path(out_dir) / "config.yaml");
+    const std::string previous((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (previous != ex.source_text)
+      throw ConfigError(out_dir + " holds finished cells of a different experiment config; rerun with --force to "
+                                  "replace them, or choose another --output");
+  }
   write_file_atomic((fs::path(out_dir) / "config.yaml").string(), ex.source_text);
-  write_file_atomic((fs::path(out_dir) / "meta.json").string(),
-                    build_metadata(effective, allocator, flags.command_line, flags.data_root).dump(2) + "\n");
+  const auto meta = build_metadata(effective, allocator, flags.command_line, flags.data_root);
+  write_file_atomic((fs::path(out_dir) / "meta.json").string(), meta.dump(2) + "\n");
+  const std::string revision = meta["git"].value("revision", std::string()) + " " + executable_fingerprint();
 
-  ResultsFolder results(out_dir);
+  ResultsFolder results(out_dir, revision);
   for (const auto& ds : ex.datasets) {
     Sequence seq;
     std::string failure;
@@ -84,9 +105,15 @@ size_t run_experiment(const Experiment& ex, const Registry& registry, const std:
             results.add_failed_run(key, "dataset: " + failure);
             continue;
           }
+          if (results.restore(key, ex.map ? ResultsFolder::map_name(key) : "")) {
+            std::cerr << key.method << " @ " << key.dataset << " t" << t << " r" << rep
+                      << ": finished by an earlier run, restored (--force runs it again)\n";
+            continue;
+          }
           RunOptions opt;
           opt.threads = t;
           opt.seed = ex.seed;
+          opt.timeout_s = flags.cell_timeout_s ? *flags.cell_timeout_s : ex.cell_timeout_s;
           opt.success = ex.success;
           opt.progress = flags.progress;
           opt.label = key.method + " @ " + key.dataset + " t" + std::to_string(t);

@@ -1,7 +1,9 @@
 #include "harness/runner/runner.hpp"
 
+#include <atomic>
 #include <exception>
 #include <memory>
+#include <sstream>
 
 #include <omp.h>
 #include <opencv2/core.hpp>
@@ -50,6 +52,14 @@ CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const
   r.frames.resize(n);
   std::vector<std::unique_ptr<PreparedFrame>> prepared(n);
   Stopwatch total;
+  auto past_deadline = [&] { return opt.timeout_s > 0 && total.elapsed_ms() > opt.timeout_s * 1000.0; };
+  std::atomic<size_t> frames_done{0}, pairs_done{0};
+  auto timed_out = [&](const std::string& phase, size_t done, size_t of) {
+    std::ostringstream limit;
+    limit << opt.timeout_s;
+    return CellTimeout("exceeded the per-cell timeout of " + limit.str() + " s after " + std::to_string(done) + " of " +
+                       std::to_string(of) + " " + phase);
+  };
 
   {  // Per-frame step: load + prepare, frames independent.
     ProgressBar bar(opt.label + " frames", n, opt.progress);
@@ -58,6 +68,7 @@ CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const
       // Nested parallel regions inside libraries (Open3D, PCL's OMP classes) get one thread: the runner's
       // `threads` is the only parallelism, so threads = 1 is a true serial run.
       omp_set_num_threads(1);
+      if (past_deadline()) continue;  // the rest of the loop drains without work; reported below
       FrameRecord& rec = r.frames[i];
       rec.index = size_t(i);
       rec.stamp = seq.frames[i].stamp;
@@ -73,9 +84,11 @@ CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const
         rec.failure = plain_message(e.what());
         prepared[i].reset();
       }
+      ++frames_done;
       bar.tick();
     }
   }
+  if (frames_done < n) throw timed_out("frames", frames_done, n);
   r.frame_phase_s = total.elapsed_ms() / 1000.0;
 
   // Pairs join consecutive frames that prepared: a missing or corrupt frame is skipped, not fatal.
@@ -91,6 +104,7 @@ CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const
 #pragma omp parallel for schedule(dynamic, 1) num_threads(pair_threads)
     for (long k = 0; k < long(pairs); ++k) {
       omp_set_num_threads(1);  // as above
+      if (past_deadline()) continue;
       PairRecord& p = r.pairs[k];
       p.target = valid[k];
       p.source = valid[k + 1];
@@ -118,9 +132,11 @@ CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const
             p.gt_outliers += (truth * src - dst).norm() > opt.success.outlier_cm / 100.0;
         }
       }
+      ++pairs_done;
       bar.tick();
     }
   }
+  if (pairs_done < pairs) throw timed_out("pairs", pairs_done, pairs);
   r.pair_phase_s = pair_watch.elapsed_ms() / 1000.0;
 
   // Chain (paper 002 eqs 13-17). A failed pair contributes no motion (identity) and stays marked failed.

@@ -3,6 +3,7 @@
 // for consecutive frames in parallel, chaining of relative transforms into global poses (paper 002,
 // eqs 13-17: M_k0 = M_k,k-1 ... M_10), then ATE / RPE / per-pair errors against ground truth.
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,13 @@ struct RunOptions {
   SuccessThresholds success;
   bool progress = false;  ///< progress bar on stderr
   std::string label;      ///< shown in the progress bar
+  double timeout_s = 0;   ///< per-cell wall-time limit; 0 = none (experiment key cell_timeout_s)
+};
+
+/// A cell that ran past RunOptions::timeout_s. The limit is checked before each frame and each pair, so
+/// one frame or pair already running is finished first (no thread is killed mid-library-call).
+struct CellTimeout : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 struct FrameRecord {

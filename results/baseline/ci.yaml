@@ -1,6 +1,7 @@
 # Expectations of the CI regression gate, recorded with `rgbd-bench check RESULTS THIS_FILE --update`.
 # Runs are deterministic: accuracy reproduces exactly; tolerances absorb library-version differences.
-# min_speedup: serial / 2-thread wall time of the same run (frame-parallel methods).
+# min_speedup: serial / 2-thread wall time of the same run (frame-parallel methods); a cell's own
+# bound, given with min_speedup_why, is kept when re-recording.
 experiment: ci_gate
 tolerance:
   relative: 0.02
@@ -18,14 +19,16 @@ cells:
     rpe_f_trans_mean_m: 0.008317
     rpe_f_rot_mean_deg: 0.082299
     success_rate: 1.000000
-    min_speedup: 1.6000000000000001
+    min_speedup: 1.45
+    min_speedup_why: "30 SIFT frames scale 1.57-1.89x in four gate runs on this 2-vCPU machine (their frame phase 1.42-1.57x in the slowest; why SIFT scales worse than the other cells here is not explained); 1.45 still fails a lost parallel loop (1.0x) without failing on load noise"
   - method: sift_projection_rigid_ransac
     dataset: synthetic_room
     ate_rmse_m: 0.002508
     rpe_f_trans_mean_m: 0.002231
     rpe_f_rot_mean_deg: 0.047707
     success_rate: 1.000000
-    min_speedup: 1.6000000000000001
+    min_speedup: 1.45
+    min_speedup_why: "30 SIFT frames scale 1.57-1.89x in four gate runs on this 2-vCPU machine (their frame phase 1.42-1.57x in the slowest; why SIFT scales worse than the other cells here is not explained); 1.45 still fails a lost parallel loop (1.0x) without failing on load noise"
   - method: sift_fpfh_icp
     dataset: synthetic_room
     ate_rmse_m: 0.136422

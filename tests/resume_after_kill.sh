@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Resumable experiments (issue 11): a run killed (SIGKILL) midway, then run again with the same command,
+# ends with the same tables as an uninterrupted run: the cells it finished are restored from cells/, the
+# rest run. Usage: resume_after_kill.sh RGBD_BENCH SCRATCH_DIR
+set -euo pipefail
+bin=$1
+dir=$2
+rm -rf "$dir"
+mkdir -p "$dir"
+cat > "$dir/exp.yaml" <<'YAML'
+name: resume_after_kill
+seed: 7
+threads: 1
+repeats: 6
+datasets:
+  - name: room
+    synthetic: {scene: room-4x5, trajectory: handheld, frames: 12, seed: 4}
+methods:
+  - method: sift_projection
+    params: {estimator: rigid, ransac: true}
+YAML
+"$bin" run "$dir/exp.yaml" --output "$dir/whole" --quiet 2> "$dir/whole.log"
+
+"$bin" run "$dir/exp.yaml" --output "$dir/cut" --quiet 2> "$dir/cut.log" &
+pid=$!
+while [ "$(ls "$dir/cut/cells" 2>/dev/null | wc -l)" -lt 2 ] && kill -0 "$pid" 2>/dev/null; do sleep 0.1; done
+kill -9 "$pid" 2>/dev/null || { echo "FAIL: the run finished before it could be killed"; exit 1; }
+wait "$pid" 2>/dev/null || true
+done_before=$(ls "$dir/cut/cells" | wc -l)
+echo "killed after $done_before of 6 cells"
+[ "$done_before" -lt 6 ] || { echo "FAIL: nothing left to resume"; exit 1; }
+
+"$bin" run "$dir/exp.yaml" --output "$dir/cut" --quiet 2> "$dir/resume.log"
+restored=$(grep -c "restored" "$dir/resume.log" || true)
+echo "restored $restored cell(s)"
+[ "$restored" -ge 2 ] || { echo "FAIL: no cell was restored"; cat "$dir/resume.log"; exit 1; }
+
+# Everything but timings and memory must match the uninterrupted run.
+/usr/bin/python3 - "$dir/whole" "$dir/cut" <<'PY'
+import csv, re, sys
+timing = re.compile(r"(^|[._])ms([._]|$)|_s$|rss|per_s")
+for name in ("runs.csv", "pairs.csv", "frames.csv"):
+    a = list(csv.DictReader(open(f"{sys.argv[1]}/{name}")))
+    b = list(csv.DictReader(open(f"{sys.argv[2]}/{name}")))
+    assert len(a) == len(b), f"{name}: {len(a)} vs {len(b)} rows"
+    for i, (ra, rb) in enumerate(zip(a, b)):
+        for k in ra:
+            if timing.search(k): continue
+            assert ra[k] == rb.get(k), f"{name} row {i} column {k}: {ra[k]!r} vs {rb.get(k)!r}"
+print("tables identical apart from timings")
+PY
+diff -r "$dir/whole/trajectories" "$dir/cut/trajectories"
+echo "PASS"
