@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (fuzz/, clang + ASan + UBSan) in build-fuzz/ and runs each for a fixed
-# time from its committed corpus (fuzz/corpus/<target>/), printing executions per second. A crash,
+# The sanitizer build (CMake preset `sanitize`: clang + ASan + UBSan, build-fuzz/): runs the harness
+# layers' unit tests under the sanitizers (rgbd_tests_sanitized; fuzz/CMakeLists.txt says which), then
+# each libFuzzer target for a fixed time from its committed corpus (fuzz/corpus/<target>/), printing
+# executions per second. A crash,
 # sanitizer report or foreign exception fails the script; libFuzzer leaves the input as
 # build-fuzz/crash-* (turn it into a regression test). Usage: scripts/fuzz.sh [SECONDS per target, 60]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
-cmake -S . -B build-fuzz -DRGBD_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DCMAKE_C_COMPILER=clang >/dev/null
-cmake --build build-fuzz -j"$(nproc)"
+cmake --preset sanitize >/dev/null
+cmake --build --preset sanitize -j"$(nproc)"
+# The harness layers' unit tests under ASan + UBSan first (any report fails them).
+UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ./build-fuzz/rgbd_tests_sanitized --gtest_brief=1
 for target in tum_list trajectory redwood_log experiment; do
   work=build-fuzz/corpus_$target
   rm -rf "$work"

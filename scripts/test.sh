@@ -11,7 +11,7 @@ if [ -z "${DISPLAY:-}" ] && command -v xvfb-run >/dev/null; then
 else
   ctest --test-dir build --output-on-failure --no-tests=error -j"$(nproc)"
 fi
-# The parsers under libFuzzer with ASan + UBSan, 60 s each from the committed corpus (fuzz/).
+# Under ASan + UBSan: the harness layers' unit tests, then the parsers under libFuzzer, 60 s each (fuzz/).
 bash scripts/fuzz.sh 60
 # The CI regression gate (experiments/ci.yaml vs results/baseline/ci.yaml), alone on the machine so its
 # speedups are measured without the test suite competing for the cores.

@@ -1,6 +1,6 @@
 // The rest of issue 11's bad-input matrix (test_bad_input.cpp has the dataset- and run-level cases):
 // truncated PNG and JPEG, malformed Redwood .log lines, NaN, zero-quaternion, repeated and unordered
-// lines in trajectories, non-finite points in clouds, too few or collinear correspondences. Each input
+// lines in trajectories, non-finite points in clouds, too few or collinear correspondences, a blank wall. Each input
 // gives an error naming it and the problem, or is handled as the TUM tools handle it.
 #include <filesystem>
 #include <fstream>
@@ -16,6 +16,7 @@
 #include "harness/io/image_io.hpp"
 #include "harness/io/ply_writer.hpp"
 #include "harness/io/trajectory_io.hpp"
+#include "harness/runner/registry.hpp"
 #include "harness/synth/generator.hpp"
 #include "test_support.hpp"
 
@@ -28,15 +29,9 @@ std::string write(const std::string& path, const std::string& text) {
   return path;
 }
 
-/// The InputError's message, or "" if none was thrown.
 template <typename F>
 std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::input_error_message(std::forward<F>(f));
 }
 
 }  // namespace
@@ -130,4 +125,31 @@ TEST(BadInputMatrix, TooFewOrCollinearCorrespondencesGiveNoTransformAndAReason) 
   const auto T = blocks::estimate_rigid(wall, moved);
   ASSERT_TRUE(T);
   EXPECT_NEAR(T->translation().x(), 0.1, 1e-9);
+}
+
+// A blank planar wall (uniform colour, constant depth): no method can register it. Feature methods find no
+// keypoints and say so; the pair fails with that reason instead of returning a made-up motion.
+TEST(BadInputMatrix, ABlankPlanarWallFailsThePairWithAReason) {
+  Registry reg;
+  register_builtin_methods(reg);
+  const Intrinsics K = synth::synthetic_intrinsics();
+  RgbdFrame wall;
+  wall.bgr = cv::Mat(K.height, K.width, CV_8UC3, cv::Scalar(128, 128, 128));
+  wall.depth = cv::Mat(K.height, K.width, CV_32FC1, cv::Scalar(2.0f));
+  for (const char* key : {"sift_projection", "surf_ndt", "sift_fpfh_icp"}) {
+    const auto method = reg.create(key, {});
+    StageTimes times;
+    std::unique_ptr<PreparedFrame> a, b;
+    try {
+      a = method->prepare(wall, K, times);
+      b = method->prepare(wall, K, times);
+    } catch (const std::exception& e) {  // refusing the frame is as good: the runner marks it failed
+      EXPECT_FALSE(std::string(e.what()).empty()) << key;
+      continue;
+    }
+    PairContext ctx{0, 1, 1, &K};
+    const PairResult r = method->register_pair(*a, *b, ctx);
+    EXPECT_FALSE(r.ok) << key;
+    EXPECT_FALSE(r.failure.empty()) << key;
+  }
 }

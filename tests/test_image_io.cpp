@@ -11,14 +11,7 @@
 using namespace rgbd;
 
 namespace {
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string message_of(const std::function<void()>& f) { return test::input_error_message(f); }
 }  // namespace
 
 TEST(DepthIo, DecodesTumScaleAndZeroIsInvalid) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "harness/core/error.hpp"
 #include "harness/io/data_root.hpp"
 #include "harness/synth/generator.hpp"
 
@@ -41,6 +42,17 @@ inline std::string synthetic_sequence(const synth::SequenceConfig& c, const std:
   const auto dir = std::filesystem::temp_directory_path() / "rgbd_bench_tests" / "synthetic" / name;
   synth::generate_sequence(c, dir.string());
   return dir.string();
+}
+
+/// The InputError message f throws, or "" if it throws none (other exceptions propagate).
+template <typename F>
+std::string input_error_message(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace rgbd::test

@@ -93,7 +93,12 @@ std::optional<Intrinsics> read_open3d_camera_json(const fs::path& path) {
   K.name = path.string();
   auto read_int = [&](const char* name, int& out) {
     auto k = text.find(name);
-    if (k != std::string::npos) out = std::stoi(text.substr(text.find(':', k) + 1));
+    if (k == std::string::npos) return;
+    try {
+      out = std::stoi(text.substr(text.find(':', k) + 1));
+    } catch (const std::exception&) {  // std::stoi's invalid_argument / out_of_range: name the file instead
+      throw InputError(path.string() + ": " + name + " is not a number");
+    }
   };
   read_int("\"width\"", K.width);
   read_int("\"height\"", K.height);
