@@ -131,11 +131,9 @@ void mesh_job(const MeshJob& job, const MeshOptions& o, const std::string& out_d
   }
 }
 
-void write_outputs(const std::string& out_dir, const std::vector<std::map<std::string, std::string>>& rows,
-                   const std::string& title) {
+void write_outputs(const std::string& out_dir, const std::vector<std::map<std::string, std::string>>& rows) {
   write_file_atomic((fs::path(out_dir) / "mesh_stats.csv").string(), to_csv(table_from_rows(rows, kColumns)));
-    write_file_atomic((fs::path(out_dir) / "meshes.md").string(),
-                    "# Meshes: " + title + "\n" + mesh_report_section(fs::path(out_dir).parent_path().string(), ""));
+  write_mesh_page(fs::path(out_dir).parent_path().string());
 }
 
 struct MapFile {
@@ -229,7 +227,7 @@ MeshSummary mesh_results(const std::string& results_dir, const MeshOptions& o, c
       }
     }
     mesh_job(job, o, summary.out_dir, rows, summary);
-    write_outputs(summary.out_dir, rows, results_dir);  // after every map: an interrupted run keeps what it did
+    write_outputs(summary.out_dir, rows);  // after every map: an interrupted run keeps what it did
   }
   return summary;
 }
@@ -247,7 +245,7 @@ MeshSummary mesh_cloud(const std::string& cloud_path, const std::string& out_dir
   fs::create_directories(summary.out_dir);
   std::vector<std::map<std::string, std::string>> rows;
   mesh_job(job, o, summary.out_dir, rows, summary);
-  write_outputs(summary.out_dir, rows, cloud_path);
+  write_outputs(summary.out_dir, rows);
   return summary;
 }
 
@@ -294,6 +292,12 @@ std::string mesh_report_section(const std::string& results_dir, const std::strin
               col(r, "preview") + ")\n\n";
   }
   return md;
+}
+
+void write_mesh_page(const std::string& results_dir) {
+  const std::string section = mesh_report_section(results_dir, "");
+  if (!section.empty())
+    write_file_atomic((fs::path(results_dir) / "meshes" / "meshes.md").string(), "# Meshes: " + results_dir + "\n" + section);
 }
 
 }  // namespace rgbd

@@ -37,6 +37,9 @@ MeshSummary mesh_cloud(const std::string& cloud_path, const std::string& out_dir
 /// image_prefix: the previews' folder as seen from the report ("meshes/" from report.md).
 std::string mesh_report_section(const std::string& results_dir, const std::string& image_prefix = "meshes/");
 
+/// Writes <results_dir>/meshes/meshes.md (the section above, images beside it) if there are mesh stats.
+void write_mesh_page(const std::string& results_dir);
+
 /// Checks algorithm names (ConfigError listing the accepted ones).
 void check_mesh_algorithms(const std::vector<std::string>& names);
 

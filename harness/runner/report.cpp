@@ -179,9 +179,7 @@ std::string make_report(const std::string& dir) {
 
 void write_report(const std::string& dir) {
   write_file_atomic((std::filesystem::path(dir) / "report.md").string(), make_report(dir));
-  const std::string meshes = mesh_report_section(dir, "");
-  if (!meshes.empty())
-    write_file_atomic((std::filesystem::path(dir) / "meshes" / "meshes.md").string(), "# Meshes: " + dir + "\n" + meshes);
+  write_mesh_page(dir);
 }
 
 }  // namespace rgbd
