@@ -34,6 +34,7 @@ target_link_libraries(rgbd_blocks PRIVATE ${PCL_LIBRARIES} Open3D::Open3D)  # Op
 # algorithm per translation unit, and CGAL stays private to this library.
 add_library(rgbd_meshing STATIC
   blocks/meshing/surface_mesh.cpp
+  blocks/meshing/face_orientation.cpp
   blocks/meshing/cloud_io.cpp
   blocks/meshing/oriented_normals.cpp
   blocks/meshing/advancing_front.cpp

@@ -7,11 +7,13 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <set>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include "algorithms/blocks/meshing/advancing_front.hpp"
 #include "algorithms/blocks/meshing/cloud_io.hpp"
+#include "algorithms/blocks/meshing/face_orientation.hpp"
 #include "algorithms/blocks/meshing/mesh_preview.hpp"
 #include "algorithms/blocks/meshing/mesh_stats.hpp"
 #include "algorithms/blocks/meshing/oriented_normals.hpp"
@@ -72,6 +74,17 @@ blocks::SurfaceDistance distance_to(const SurfaceMesh& m, const std::function<do
   return blocks::surface_distance(blocks::sample_surface(m, 20000, 7), d);
 }
 
+/// Six times the signed volume the faces enclose: positive when they face outwards.
+double signed_volume6(const SurfaceMesh& m) {
+  double v = 0;
+  for (const auto& f : m.faces) {
+    const Eigen::Vector3d a = m.vertices[f.v[0]].xyz.cast<double>(), b = m.vertices[f.v[1]].xyz.cast<double>(),
+                          c = m.vertices[f.v[2]].xyz.cast<double>();
+    v += a.dot(b.cross(c));
+  }
+  return v;
+}
+
 TEST(Meshing, AdvancingFrontClosesASampledSphere) {
   const auto pts = sphere(3000, 0.5);
   const SurfaceMesh m = blocks::AdvancingFront{}.reconstruct(pts);
@@ -125,24 +138,69 @@ TEST(Meshing, PoissonClosesASphereFromNormalsFacingOutsideViewpoints) {
 }
 
 TEST(Meshing, ReconstructionDependsOnTheSurfaceNotOnTheProcessHistory) {
-  // CGAL's advancing front breaks ties between candidates by handle address, so a different allocation
-  // history (here: a scale-space run in between) may pick a few different triangles; the same command
-  // reproduces its mesh exactly (same history), and the statistics agree closely across histories.
+  // CGAL's advancing front returned this sphere inside out in one call of five, depending on what the
+  // process had allocated before (CI failed on it, 2026-12); it also orders equal candidates by address.
+  // orient_faces and deterministic_afsr.hpp take both from the surface instead: between calls, other
+  // meshers and allocations of many sizes churn the heap, and the meshes stay identical face by face.
   auto pts = sphere(3000, 0.5);
   std::mt19937 rng(5);
   std::normal_distribution<float> noise(0.f, 0.001f);
   for (auto& p : pts) p.xyz += Eigen::Vector3f(noise(rng), noise(rng), noise(rng));
+  auto expect_same = [](const SurfaceMesh& x, const SurfaceMesh& y) {
+    ASSERT_EQ(x.faces.size(), y.faces.size());
+    for (size_t i = 0; i < x.faces.size(); ++i) ASSERT_EQ(x.faces[i].v, y.faces[i].v) << i;
+  };
+  // A grid: squares of equal Delaunay radius tie by the thousand (~5% of its triangles changed with the
+  // heap before deterministic_afsr.hpp).
+  const auto grid = cube(15, 0.3);
   const auto a = blocks::AdvancingFront{}.reconstruct(pts);
-  const auto b = blocks::AdvancingFront{}.reconstruct(pts);
-  ASSERT_EQ(a.faces.size(), b.faces.size());
-  for (size_t i = 0; i < a.faces.size(); ++i) ASSERT_EQ(a.faces[i].v, b.faces[i].v) << i;
-  blocks::ScaleSpace{}.reconstruct(cube(15, 0.3));
-  const auto c = blocks::AdvancingFront{}.reconstruct(pts);
-  const auto sa = blocks::mesh_stats(a), sc = blocks::mesh_stats(c);
-  EXPECT_NEAR(double(sc.faces), double(sa.faces), 0.01 * sa.faces);
-  EXPECT_NEAR(sc.area_m2, sa.area_m2, 0.01 * sa.area_m2);
-  auto d = [](const Eigen::Vector3d& p) { return sphere_distance(p, 0.5); };
-  EXPECT_NEAR(distance_to(c, d).mean_m, distance_to(a, d).mean_m, 1e-4);
+  const auto s = blocks::ScaleSpace{}.reconstruct(pts);
+  const auto g = blocks::AdvancingFront{}.reconstruct(grid);
+  for (int round = 0; round < 6; ++round) {
+    std::vector<std::vector<char>> churn;  // allocations of many sizes, some of them freed again
+    for (int i = 0; i < 5000 * (round + 1); ++i) churn.emplace_back(size_t(16 + (i * 37 + round * 11) % 900));
+    for (size_t i = round % 3; i < churn.size(); i += 2 + round % 3) churn[i] = {};
+    if (round % 2) blocks::ScaleSpace{}.reconstruct(cube(15, 0.3));
+    expect_same(a, blocks::AdvancingFront{}.reconstruct(pts));
+    expect_same(g, blocks::AdvancingFront{}.reconstruct(grid));
+    if (round < 2) expect_same(s, blocks::ScaleSpace{}.reconstruct(pts));
+  }
+  EXPECT_GT(signed_volume6(a), 0);
+  EXPECT_GT(signed_volume6(s), 0);
+}
+
+TEST(FaceOrientation, TurnsAnInconsistentPatchTowardsItsCameraAndKeepsTheTriangles) {
+  // A unit square in z = 0 as two triangles of opposite orientation, plus a separate triangle seen from below.
+  SurfaceMesh m;
+  for (auto p : {Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 0, 0), Eigen::Vector3f(1, 1, 0), Eigen::Vector3f(0, 1, 0),
+                 Eigen::Vector3f(3, 0, 0), Eigen::Vector3f(4, 0, 0), Eigen::Vector3f(3, 1, 0)})
+    m.vertices.push_back({p, 0, 0, 0});
+  m.faces = {{{0, 1, 2}}, {{0, 3, 2}}, {{4, 5, 6}}};
+  std::vector<Eigen::Vector3f> viewpoints(7, Eigen::Vector3f(0.5f, 0.5f, 2.f));
+  for (int i = 4; i < 7; ++i) viewpoints[i] = Eigen::Vector3f(3.3f, 0.3f, -1.f);
+  blocks::orient_faces(m, viewpoints);
+  ASSERT_EQ(m.faces.size(), 3u);
+  auto normal_z = [&](const Triangle& f) {
+    const Eigen::Vector3f a = m.vertices[f.v[0]].xyz, b = m.vertices[f.v[1]].xyz, c = m.vertices[f.v[2]].xyz;
+    return (b - a).cross(c - a).z();
+  };
+  std::set<std::array<uint32_t, 3>> triangles;
+  for (const auto& f : m.faces) {
+    auto t = f.v;
+    std::sort(t.begin(), t.end());
+    triangles.insert(t);
+    EXPECT_FLOAT_EQ(normal_z(f), t[0] >= 4 ? -1.f : 1.f) << t[0] << " " << t[1] << " " << t[2];
+  }
+  EXPECT_EQ(triangles, (std::set<std::array<uint32_t, 3>>{{0, 1, 2}, {0, 2, 3}, {4, 5, 6}}));
+  // Without cameras, a closed tetrahedron given with every face inwards comes out facing outwards.
+  SurfaceMesh tet;
+  for (auto p : {Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 0, 0), Eigen::Vector3f(0, 1, 0), Eigen::Vector3f(0, 0, 1)})
+    tet.vertices.push_back({p, 0, 0, 0});
+  tet.faces = {{{0, 1, 2}}, {{0, 3, 1}}, {{0, 2, 3}}, {{1, 3, 2}}};  // outward would be 0 2 1, 0 1 3, ...
+  EXPECT_LT(signed_volume6(tet), 0);
+  blocks::orient_faces(tet, {});
+  EXPECT_NEAR(signed_volume6(tet), 1.0, 1e-12);
+  EXPECT_THROW(blocks::orient_faces(tet, viewpoints), std::invalid_argument);  // 7 viewpoints, 4 vertices
 }
 
 TEST(Meshing, TinyCloudsAreRefusedWithAReason) {

@@ -49,21 +49,21 @@ std::string num(double v, int digits = 4) { return format_fixed(v, digits); }
 
 blocks::SurfaceMesh reconstruct(const std::string& algorithm, const std::vector<ColoredPoint>& points, const MeshJob& job,
                                 const MeshOptions& o, double& normals_s) {
+  // Every mesher turns its surface towards the cameras that saw it; Poisson also orients its normals by them.
+  const auto viewpoints = job.cameras.empty() ? std::vector<Eigen::Vector3f>(points.size(), job.viewpoint)
+                                              : blocks::viewpoints_for(points, job.cameras);
   if (algorithm == "advancing_front") {
     blocks::AdvancingFront afsr;
     afsr.setting.max_edge = o.max_edge;
-    afsr.setting.seed = o.seed;
-    return afsr.reconstruct(points);
+    return afsr.reconstruct(points, viewpoints);
   }
   if (algorithm == "scale_space") {
     blocks::ScaleSpace ss;
     ss.setting.max_edge = o.max_edge;
     ss.setting.seed = o.seed;
-    return ss.reconstruct(points);
+    return ss.reconstruct(points, viewpoints);
   }
   Stopwatch w;
-  const auto viewpoints = job.cameras.empty() ? std::vector<Eigen::Vector3f>(points.size(), job.viewpoint)
-                                              : blocks::viewpoints_for(points, job.cameras);
   const auto normals = blocks::JetNormals{}.estimate(points, viewpoints);
   normals_s = w.elapsed_ms() / 1000.0;
   blocks::PoissonReconstruction poisson;
