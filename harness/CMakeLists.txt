@@ -38,6 +38,7 @@ add_library(rgbd_runner STATIC
   runner/experiment.cpp
   runner/runner.cpp
   runner/run_experiment.cpp
+  runner/cluster.cpp
   runner/csv.cpp
   runner/results.cpp
   runner/report.cpp

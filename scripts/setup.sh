@@ -10,6 +10,7 @@ PACKAGES=(
   python3 python3-numpy python3-matplotlib
   xvfb xauth   # a headless X display for the mesh previews (Open3D's visualiser): xvfb-run
   clang libclang-rt-14-dev   # libFuzzer and the sanitizers of scripts/fuzz.sh
+  slurm-wlm munge   # the single-node Slurm cluster of tests/slurm_array.sh (issue 13)
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

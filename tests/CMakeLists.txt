@@ -25,6 +25,7 @@ add_executable(rgbd_tests
   test_harris_surf_constrained.cpp
   test_meshing.cpp
   test_resume.cpp
+  test_cluster.cpp
   test_bad_input_matrix.cpp
 )
 target_link_libraries(rgbd_tests PRIVATE rgbd_methods rgbd_runner GTest::gtest_main)
@@ -55,3 +56,9 @@ set_tests_properties(metrics.cross_check_numpy PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli.resume_after_kill
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_after_kill.sh $<TARGET_FILE:rgbd-bench> ${CMAKE_BINARY_DIR}/resume_after_kill)
 set_tests_properties(cli.resume_after_kill PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+
+# Slurm job arrays (issue 13): a single-node Slurm on localhost runs an experiment's cells as an array;
+# the merged tables equal a local run's. Skipped (77) without root or slurm-wlm, except under CI=true.
+add_test(NAME cli.slurm_array
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.sh $<TARGET_FILE:rgbd-bench> ${CMAKE_BINARY_DIR}/slurm_array)
+set_tests_properties(cli.slurm_array PROPERTIES PASS_REGULAR_EXPRESSION "PASS" SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -13,6 +13,7 @@
 #include "harness/io/data_root.hpp"
 #include "harness/metrics/evaluate.hpp"
 #include "harness/runner/check.hpp"
+#include "harness/runner/cluster.hpp"
 #include "harness/runner/experiment.hpp"
 #include "harness/runner/mesh_results.hpp"
 #include "harness/runner/pairwise.hpp"
@@ -135,6 +136,28 @@ int main(int argc, char** argv) {
   mesh_cmd->add_option("--output", mesh_out, "output folder for a cloud file (default: next to it)");
   mesh_cmd->add_flag("--no-preview", mesh_no_preview, "skip the PNG previews");
 
+  // Cluster runs (issue 13): the same experiment, cell by cell.
+  std::string cl_exp, cl_out, slurm_partition, slurm_time;
+  int cl_threads = 0;
+  size_t cl_cell = 0;
+  bool slurm_submit = false;
+  auto cluster_command = [&](const std::string& name, const std::string& help) {
+    auto* c = app.add_subcommand(name, help);
+    c->add_option("experiment", cl_exp, "experiment YAML")->required();
+    c->add_option("--output", cl_out, "results folder (default: results/<experiment name>)");
+    c->add_option("--threads", cl_threads, "override the config's thread counts with this one");
+    return c;
+  };
+  auto* plan_cmd = cluster_command("plan", "list an experiment's cells: index, id, finished / failed / missing");
+  auto* cell_cmd = cluster_command("run-cell", "run one cell of an experiment (its index in `plan`) into the results folder");
+  cell_cmd->add_option("--cell", cl_cell, "cell index")->required();
+  cell_cmd->add_flag("--quiet", quiet, "no progress bar");
+  auto* merge_cmd = cluster_command("merge", "build the tables and report from the cells present; names the missing ones");
+  auto* slurm_cmd = cluster_command("slurm", "write an sbatch job array of the missing cells and a dependent merge job");
+  slurm_cmd->add_option("--partition", slurm_partition, "Slurm partition (default: the cluster's)");
+  slurm_cmd->add_option("--time", slurm_time, "sbatch --time per task (default: from cell_timeout_s)");
+  slurm_cmd->add_flag("--submit", slurm_submit, "submit both jobs with sbatch");
+
   auto* rep = app.add_subcommand("report", "rebuild report.md of a results folder");
   std::string rep_dir;
   rep->add_option("results", rep_dir, "results folder")->required();
@@ -192,6 +215,39 @@ int main(int argc, char** argv) {
       std::cout << "meshes: " << summary.out_dir << " (mesh_stats.csv, meshes.md, *.ply, *.png); " << summary.meshed
                 << " meshed, " << summary.failed << " failed\n";
       return summary.failed ? 2 : 0;
+    }
+    if (plan_cmd->parsed() || cell_cmd->parsed() || merge_cmd->parsed() || slurm_cmd->parsed()) {
+      // As `run` does: synthetic data is generated inside the results folder.
+      if (cl_out.empty()) cl_out = (std::filesystem::path("results") / rgbd::load_experiment(cl_exp, data_root, "").name).string();
+      const auto ex = rgbd::load_experiment(cl_exp, data_root, (std::filesystem::path(cl_out) / "data").string());
+      rgbd::ExperimentFlags flags;
+      if (cl_threads > 0) flags.threads = cl_threads;
+      flags.progress = !quiet;
+      flags.command_line = join_args(argc, argv);
+      flags.data_root = data_root;
+      if (plan_cmd->parsed()) {
+        for (const auto& s : rgbd::cell_states(ex, cl_out, flags))
+          std::cout << s.cell.index << "\t" << s.cell.id() << "\t" << s.state << "\n";
+        return 0;
+      }
+      if (cell_cmd->parsed()) return rgbd::run_one_cell(ex, registry, cl_out, cl_cell, flags) ? 0 : 2;
+      if (merge_cmd->parsed()) {
+        const auto m = rgbd::merge_cells(ex, cl_out, flags);
+        std::cout << "merged " << cl_out << ": " << m.finished << " finished, " << m.failed << " failed, "
+                  << m.missing.size() << " missing cell(s)\n";
+        for (const auto& c : m.missing) std::cout << "missing: " << c.index << "\t" << c.id() << "\n";
+        return m.missing.empty() && !m.failed ? 0 : 2;
+      }
+      rgbd::SlurmOptions so{cl_exp, slurm_partition, slurm_time, slurm_submit};
+      const auto job = rgbd::write_slurm_job(ex, cl_out, so, flags);
+      std::cout << "wrote " << job.array_script << " (" << job.tasks.size() << " task(s)) and " << job.merge_script << "\n";
+      if (slurm_submit)
+        std::cout << "submitted: cells " << (job.array_job_id.empty() ? "(none missing)" : job.array_job_id) << ", merge "
+                  << job.merge_job_id << "\n";
+      else
+        std::cout << "submit with: sbatch " << job.array_script << " (then sbatch --dependency=afterany:JOB "
+                  << job.merge_script << ")\n";
+      return 0;
     }
     if (rep->parsed()) {
       rgbd::write_report(rep_dir);

@@ -282,7 +282,9 @@ std::string mesh_report_section(const std::string& results_dir, const std::strin
   md += "\nTime: normals (Poisson only) plus reconstruction, without reading and writing. The ground-truth distance "
         "samples the mesh uniformly by area and measures each sample's distance to the synthetic scene's surfaces, "
         "the map placed in the scene by the first frame's true pose (so drift after it shows); `mesh_stats.csv` "
-        "has the same for the map's own points (`map_gt_*`).\n";
+        "has the same for the map's own points (`map_gt_*`). Advancing front and scale space give the same mesh in every "
+        "run; Poisson does not yet: CGAL's Delaunay refinement and surface mesher order by heap address, and two runs "
+        "of the same maps differed by up to 7% in faces (see algorithms/blocks/meshing/poisson.hpp).\n";
   for (const auto& d : datasets) {
     md += "\n### " + d + ": side by side (from behind the cameras, from above, oblique)\n\n";
     for (const auto& r : t.rows)

@@ -85,6 +85,17 @@ std::string make_report(const std::string& dir) {
     return median_of_finite(v);
   };
 
+  // Where the cells ran: one workstation, or a cluster's nodes (`rgbd-bench slurm`).
+  std::map<std::string, size_t> nodes;
+  for (const auto& row : runs.rows)
+    if (!col(row, "node").empty()) ++nodes[col(row, "node")];
+  if (!nodes.empty()) {
+    provenance += "Cells ran on ";
+    size_t i = 0;
+    for (const auto& [node, n] : nodes)
+      provenance += (i++ ? ", " : "") + std::string("`") + node + "` (" + std::to_string(n) + ")";
+    provenance += "; each run's node is in runs.csv.\n";
+  }
   std::string md = "# rgbd-bench report: " + title + "\n\n" + provenance + "\n";
   md += "## Accuracy and time (median over repeats)\n\n";
   md += "| method | dataset | threads | frames | pairs ok / with GT | ATE RMSE [cm] | RPE 1 frame: trans mean [cm] | "
@@ -149,7 +160,8 @@ std::string make_report(const std::string& dir) {
   md += "\n## Failures\n\n";
   size_t failures = 0;
   for (auto* r : failed) {
-    md += "- run " + col(*r, "method") + " on " + col(*r, "dataset") + " failed: " + col(*r, "note") + "\n";
+    md += "- run " + col(*r, "method") + " on " + col(*r, "dataset") + " (t" + col(*r, "threads") + " r" + col(*r, "repeat") +
+          ") " + col(*r, "status") + ": " + col(*r, "note") + "\n";
     ++failures;
   }
   for (const auto& g : groups) {

@@ -1,5 +1,7 @@
 #include "harness/runner/results.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -30,6 +32,13 @@ std::map<std::string, std::string> key_columns(const CellKey& k) {
           {"threads", std::to_string(k.threads)}, {"repeat", std::to_string(k.repeat)}};
 }
 
+/// The machine a cell ran on (a cluster's node name; the report lists them).
+std::string node_name() {
+  char host[256] = {0};
+  ::gethostname(host, sizeof host - 1);
+  return host;
+}
+
 void put_stats(std::map<std::string, std::string>& row, const std::string& prefix, const ErrorStats& s,
                const std::string& unit) {
   row[prefix + "rmse" + unit] = num(s.rmse);
@@ -51,11 +60,12 @@ const std::vector<std::string>& run_columns() {
       "rpe_s_pairs", "rpe_s_trans_rmse_m", "rpe_s_trans_mean_m", "rpe_s_rot_rmse_deg", "rpe_s_rot_mean_deg",
       "pair_trans_err_median_cm", "pair_rot_err_median_deg", "matches_mean", "inliers_mean",
       "frame_ms_median", "frame_ms_p90", "pair_ms_median", "pair_ms_p90", "frame_phase_s", "pair_phase_s",
-      "total_s", "frames_per_s", "start_rss_mib", "peak_rss_mib", "trajectory", "note"};
+      "total_s", "frames_per_s", "start_rss_mib", "peak_rss_mib", "trajectory", "node", "note"};
   return cols;
 }
 
-ResultsFolder::ResultsFolder(std::string dir, std::string revision) : dir_(std::move(dir)), revision_(std::move(revision)) {
+ResultsFolder::ResultsFolder(std::string dir, std::string revision, bool write_tables)
+    : dir_(std::move(dir)), revision_(std::move(revision)), write_tables_(write_tables) {
   std::filesystem::create_directories(std::filesystem::path(dir_) / "trajectories");
 }
 
@@ -207,6 +217,7 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
     row["map_frames"] = std::to_string(c.map_frames);
     row["map_triangles"] = std::to_string(c.map_triangles);
   }
+  row["node"] = node_name();
   row["note"] = c.metrics_note;
   runs_.push_back(row);
   // The cell's own record, written before the tables: a run killed in between restores it from here.
@@ -218,16 +229,26 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
   flush();
 }
 
-bool ResultsFolder::restore(const CellKey& key, const std::string& map) {
+bool ResultsFolder::restore(const CellKey& key, const std::string& map, bool include_failed) {
   namespace fs = std::filesystem;
   const fs::path d(dir_);
   std::ifstream in(d / cell_name(key));
-  if (!in || !fs::exists(d / trajectory_name(key)) || (!map.empty() && !fs::exists(d / map))) return false;
+  if (!in) return false;
   try {
     const auto cell = nlohmann::json::parse(in);
     if (cell.at("revision").get<std::string>() != revision_) return false;
     auto run = cell.at("run").get<std::map<std::string, std::string>>();
-    if (run["status"] != "ok" || run["method"] != key.method || run["dataset"] != key.dataset) return false;
+    if (run["method"] != key.method || run["dataset"] != key.dataset || run["threads"] != std::to_string(key.threads) ||
+        run["repeat"] != std::to_string(key.repeat))
+      return false;
+    if (run["status"] != "ok") {
+      if (!include_failed) return false;
+      runs_.push_back(run);
+      ++failed_runs_;
+      flush();
+      return true;
+    }
+    if (!fs::exists(d / trajectory_name(key)) || (!map.empty() && !fs::exists(d / map))) return false;
     for (const auto& p : cell.at("pairs")) pairs_.push_back(p.get<std::map<std::string, std::string>>());
     for (const auto& f : cell.at("frames")) frames_.push_back(f.get<std::map<std::string, std::string>>());
     runs_.push_back(run);
@@ -241,13 +262,27 @@ bool ResultsFolder::restore(const CellKey& key, const std::string& map) {
 void ResultsFolder::add_failed_run(const CellKey& key, const std::string& reason) {
   auto row = key_columns(key);
   row["status"] = "failed";
+  row["node"] = node_name();
   row["note"] = reason;
   runs_.push_back(row);
   ++failed_runs_;
+  const nlohmann::json cell{{"revision", revision_}, {"run", row}, {"pairs", nlohmann::json::array()},
+                            {"frames", nlohmann::json::array()}};
+  std::filesystem::create_directories(std::filesystem::path(dir_) / "cells");
+  write_file_atomic((std::filesystem::path(dir_) / cell_name(key)).string(), cell.dump() + "\n");
+  flush();
+}
+
+void ResultsFolder::add_missing_run(const CellKey& key, const std::string& reason) {
+  auto row = key_columns(key);
+  row["status"] = "missing";
+  row["note"] = reason;
+  runs_.push_back(row);
   flush();
 }
 
 void ResultsFolder::flush() const {
+  if (!write_tables_) return;
   const std::filesystem::path d(dir_);
   write_file_atomic((d / "runs.csv").string(), to_csv(table_from_rows(runs_, run_columns())));
   const std::vector<std::string> keys = {"method", "method_key", "dataset", "threads", "repeat"};

@@ -27,16 +27,23 @@ const std::vector<std::string>& run_columns();
 class ResultsFolder {
  public:
   /// revision: identifies the code (git revision and build); only cells recorded by the same one are restored.
-  explicit ResultsFolder(std::string dir, std::string revision = "");
+  /// write_tables false: cells/ records and trajectories only, no runs/pairs/frames.csv (`run-cell`, where
+  /// many processes share the folder and `merge` builds the tables).
+  explicit ResultsFolder(std::string dir, std::string revision = "", bool write_tables = true);
 
   /// Writes the cell's trajectory and adds its rows; rewrites the CSVs.
   void add_cell(const CellKey& key, const CellResult& cell, size_t dataset_frames);
-  /// A run that could not start (dataset unreadable, method failed to build): a row with status failed.
+  /// A run that failed (dataset unreadable, method error, timeout): a row with status failed and the
+  /// reason; its cell record says so too, so that `merge` reports it and a re-run tries it again.
   void add_failed_run(const CellKey& key, const std::string& reason);
+
+  /// A planned cell with no record (`merge`): a row with status missing and the reason; not a failure.
+  void add_missing_run(const CellKey& key, const std::string& reason);
 
   /// Adds a cell finished by an earlier run of the same experiment (cells/<cell>.json, same revision,
   /// status ok, its trajectory and, if `map` is given, its map on disk); false if there is none.
-  bool restore(const CellKey& key, const std::string& map = "");
+  /// include_failed: a failed cell's record is added too, as a failed run (`merge`).
+  bool restore(const CellKey& key, const std::string& map = "", bool include_failed = false);
 
   const std::string& dir() const { return dir_; }
   size_t failed_runs() const { return failed_runs_; }
@@ -48,6 +55,7 @@ class ResultsFolder {
  private:
   void flush() const;
   std::string dir_, revision_;
+  bool write_tables_ = true;
   std::vector<std::map<std::string, std::string>> runs_, pairs_, frames_;
   size_t failed_runs_ = 0;
 };

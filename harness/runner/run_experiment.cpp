@@ -51,16 +51,27 @@ std::string executable_fingerprint() {
 
 }  // namespace
 
-size_t run_experiment(const Experiment& ex, const Registry& registry, const std::string& out_dir,
-                      const ExperimentFlags& flags) {
-  namespace fs = std::filesystem;
-  // Fail fast on configuration errors, before hours of computation.
-  std::vector<std::unique_ptr<RegistrationMethod>> methods;
-  for (const auto& m : ex.methods) methods.push_back(registry.create(m.key, m.params));
+std::vector<PlannedCell> plan_cells(const Experiment& ex, const std::vector<int>& threads) {
+  std::vector<PlannedCell> plan;
+  for (size_t di = 0; di < ex.datasets.size(); ++di)
+    for (size_t mi = 0; mi < ex.methods.size(); ++mi)
+      // Repeats are interleaved across thread counts (t1 t2 t1 t2 ...), never t1 t1 t1 t2 t2 t2: on a shared
+      // machine the load drifts over minutes, and interleaving lets a slow phase hit serial and parallel runs
+      // alike instead of landing on one side of the speedup ratio (CI once measured 10.6, 12.1, 12.6 s for
+      // three consecutive 2-thread runs after 18.5-18.8 s serial ones: 1.55x instead of 1.95x).
+      for (int rep = 0; rep < ex.repeats; ++rep)
+        for (int t : threads)
+          plan.push_back({plan.size(), {ex.methods[mi].label, ex.methods[mi].key, ex.datasets[di].name, t, rep}, di, mi});
+  return plan;
+}
 
-  const std::vector<int> threads = flags.threads ? std::vector<int>{*flags.threads} : ex.threads;
+std::string PlannedCell::id() const { return key.method + "__" + key.dataset + "__t" + std::to_string(key.threads) + "_r" + std::to_string(key.repeat); }
+
+std::string prepare_results_folder(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags,
+                                   bool write_meta) {
+  namespace fs = std::filesystem;
   Experiment effective = ex;
-  effective.threads = threads;
+  effective.threads = effective_threads(ex, flags);
   const auto allocator = apply_allocator_settings(ex.allocator);
   fs::create_directories(out_dir);
   const fs::path cells = fs::path(out_dir) / "cells";
@@ -72,66 +83,82 @@ size_t run_experiment(const Experiment& ex, const Registry& registry, const std:
       throw ConfigError(out_dir + " holds finished cells of a different experiment config; rerun with --force to "
                                   "replace them, or choose another --output");
   }
-  write_file_atomic((fs::path(out_dir) / "config.yaml").string(), ex.source_text);
   const auto meta = build_metadata(effective, allocator, flags.command_line, flags.data_root);
-  write_file_atomic((fs::path(out_dir) / "meta.json").string(), meta.dump(2) + "\n");
-  const std::string revision = meta["git"].value("revision", std::string()) + " " + executable_fingerprint();
+  // Cells are checked against config.yaml; tasks that share the folder write the same text, atomically.
+  if (write_meta || !fs::exists(fs::path(out_dir) / "config.yaml"))
+    write_file_atomic((fs::path(out_dir) / "config.yaml").string(), ex.source_text);
+  if (write_meta) write_file_atomic((fs::path(out_dir) / "meta.json").string(), meta.dump(2) + "\n");
+  return meta["git"].value("revision", std::string()) + " " + executable_fingerprint();
+}
 
-  ResultsFolder results(out_dir, revision);
-  for (const auto& ds : ex.datasets) {
-    Sequence seq;
-    std::string failure;
-    try {
-      if (ds.synthetic) {
-        const auto st = synth::generate_sequence(*ds.synthetic, ds.path);
-        if (!st.reused)
-          std::cerr << "generated " << ds.name << " (" << ds.synthetic->frames << " frames, "
-                    << st.render_ms_per_frame << " ms/frame rendering) in " << ds.path << "\n";
-      }
-      seq = open_dataset(ds.path, ds.options);
-    } catch (const std::exception& e) {
-      failure = e.what();
-      std::cerr << "error: dataset " << ds.name << ": " << failure << "\n";
+std::vector<int> effective_threads(const Experiment& ex, const ExperimentFlags& flags) {
+  return flags.threads ? std::vector<int>{*flags.threads} : ex.threads;
+}
+
+std::string open_experiment_dataset(const DatasetSpec& ds, Sequence& seq) {
+  try {
+    if (ds.synthetic) {
+      const auto st = synth::generate_sequence(*ds.synthetic, ds.path);
+      if (!st.reused)
+        std::cerr << "generated " << ds.name << " (" << ds.synthetic->frames << " frames, "
+                  << st.render_ms_per_frame << " ms/frame rendering) in " << ds.path << "\n";
     }
-    for (size_t mi = 0; mi < ex.methods.size(); ++mi) {
-      // Repeats are interleaved across thread counts (t1 t2 t1 t2 ...), never t1 t1 t1 t2 t2 t2: on a shared
-      // machine the load drifts over minutes, and interleaving lets a slow phase hit serial and parallel runs
-      // alike instead of landing on one side of the speedup ratio (CI once measured 10.6, 12.1, 12.6 s for
-      // three consecutive 2-thread runs after 18.5-18.8 s serial ones: 1.55x instead of 1.95x).
-      for (int rep = 0; rep < ex.repeats; ++rep) {
-        for (int t : threads) {
-          const CellKey key{ex.methods[mi].label, ex.methods[mi].key, ds.name, t, rep};
-          if (!failure.empty()) {
-            results.add_failed_run(key, "dataset: " + failure);
-            continue;
-          }
-          if (results.restore(key, ex.map ? ResultsFolder::map_name(key) : "")) {
-            std::cerr << key.method << " @ " << key.dataset << " t" << t << " r" << rep
-                      << ": finished by an earlier run, restored (--force runs it again)\n";
-            continue;
-          }
-          RunOptions opt;
-          opt.threads = t;
-          opt.seed = ex.seed;
-          opt.timeout_s = flags.cell_timeout_s ? *flags.cell_timeout_s : ex.cell_timeout_s;
-          opt.success = ex.success;
-          opt.progress = flags.progress;
-          opt.label = key.method + " @ " + key.dataset + " t" + std::to_string(t);
-          try {
-            CellResult cell = run_cell(*methods[mi], seq, opt);
-            if (ex.map) fuse_and_write_map(*ex.map, seq, cell, out_dir + "/" + ResultsFolder::map_name(key));
-            results.add_cell(key, cell, seq.frames.size());
-            std::cerr << opt.label << ": ATE RMSE "
-                      << (cell.ate ? std::to_string(cell.ate->error.rmse * 100) + " cm" : "n/a (" + cell.metrics_note + ")")
-                      << ", " << cell.total_s << " s\n";
-          } catch (const std::exception& e) {
-            results.add_failed_run(key, e.what());
-            std::cerr << "error: " << opt.label << ": " << e.what() << "\n";
-          }
-        }
-      }
+    seq = open_dataset(ds.path, ds.options);
+    return "";
+  } catch (const std::exception& e) {
+    std::cerr << "error: dataset " << ds.name << ": " << e.what() << "\n";
+    return e.what();
+  }
+}
+
+bool run_planned_cell(const Experiment& ex, const PlannedCell& c, RegistrationMethod& method, const Sequence& seq,
+                      const std::string& dataset_failure, const ExperimentFlags& flags, ResultsFolder& results) {
+  const CellKey& key = c.key;
+  if (!dataset_failure.empty()) {
+    results.add_failed_run(key, "dataset: " + dataset_failure);
+    return false;
+  }
+  RunOptions opt;
+  opt.threads = key.threads;
+  opt.seed = ex.seed;
+  opt.timeout_s = flags.cell_timeout_s ? *flags.cell_timeout_s : ex.cell_timeout_s;
+  opt.success = ex.success;
+  opt.progress = flags.progress;
+  opt.label = key.method + " @ " + key.dataset + " t" + std::to_string(key.threads);
+  try {
+    CellResult cell = run_cell(method, seq, opt);
+    if (ex.map) fuse_and_write_map(*ex.map, seq, cell, results.dir() + "/" + ResultsFolder::map_name(key));
+    results.add_cell(key, cell, seq.frames.size());
+    std::cerr << opt.label << ": ATE RMSE "
+              << (cell.ate ? std::to_string(cell.ate->error.rmse * 100) + " cm" : "n/a (" + cell.metrics_note + ")")
+              << ", " << cell.total_s << " s\n";
+    return true;
+  } catch (const std::exception& e) {
+    results.add_failed_run(key, e.what());
+    std::cerr << "error: " << opt.label << ": " << e.what() << "\n";
+    return false;
+  }
+}
+
+size_t run_experiment(const Experiment& ex, const Registry& registry, const std::string& out_dir,
+                      const ExperimentFlags& flags) {
+  // Fail fast on configuration errors, before hours of computation.
+  std::vector<std::unique_ptr<RegistrationMethod>> methods;
+  for (const auto& m : ex.methods) methods.push_back(registry.create(m.key, m.params));
+  ResultsFolder results(out_dir, prepare_results_folder(ex, out_dir, flags, true));
+  const auto plan = plan_cells(ex, effective_threads(ex, flags));
+  Sequence seq;
+  std::string failure;
+  for (size_t i = 0; i < plan.size(); ++i) {
+    const PlannedCell& c = plan[i];
+    if (i == 0 || c.dataset != plan[i - 1].dataset) failure = open_experiment_dataset(ex.datasets[c.dataset], seq);
+    if (failure.empty() && results.restore(c.key, ex.map ? ResultsFolder::map_name(c.key) : "")) {
+      std::cerr << c.key.method << " @ " << c.key.dataset << " t" << c.key.threads << " r" << c.key.repeat
+                << ": finished by an earlier run, restored (--force runs it again)\n";
+      continue;
     }
-    write_report(out_dir);
+    run_planned_cell(ex, c, *methods[c.method], seq, failure, flags, results);
+    if (i + 1 == plan.size() || plan[i + 1].dataset != c.dataset) write_report(out_dir);
   }
   return results.failed_runs();
 }

@@ -4,6 +4,7 @@
 
 #include "harness/runner/experiment.hpp"
 #include "harness/runner/registry.hpp"
+#include "harness/runner/results.hpp"
 
 namespace rgbd {
 
@@ -15,6 +16,31 @@ struct ExperimentFlags {
   std::optional<double> cell_timeout_s;  ///< overrides the config's cell_timeout_s (--cell-timeout)
   bool force = false;  ///< run every cell, discarding cells a previous run of out_dir finished (--force)
 };
+
+/// One cell of an experiment's grid: one method on one dataset at one thread count, one repeat.
+struct PlannedCell {
+  size_t index = 0;  ///< position in the plan (`rgbd-bench plan`, `run-cell --cell K`, the Slurm array task id)
+  CellKey key;
+  size_t dataset = 0, method = 0;  ///< indices into Experiment::datasets / methods
+  std::string id() const;          ///< method__dataset__tT_rR, as in cells/ and trajectories/
+};
+
+/// The cells in the order `run` executes them: datasets, methods, repeats, thread counts (innermost, so
+/// that repeats interleave thread counts). The same config gives the same plan.
+std::vector<PlannedCell> plan_cells(const Experiment& ex, const std::vector<int>& threads);
+/// The thread counts the cells use: --threads, else the config's.
+std::vector<int> effective_threads(const Experiment& ex, const ExperimentFlags& flags);
+
+/// Sets the allocator, checks that out_dir holds no cells of another config (ConfigError; --force clears
+/// them), writes config.yaml (if write_meta or absent) and meta.json (if write_meta), and returns the revision that cell records carry
+/// (git revision and a hash of this binary).
+std::string prepare_results_folder(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags,
+                                   bool write_meta);
+/// Generates a synthetic dataset if needed and opens it; "" or why it cannot be opened.
+std::string open_experiment_dataset(const DatasetSpec& ds, Sequence& seq);
+/// Runs one cell into `results` (a failed dataset or method records a failed run); true if it finished.
+bool run_planned_cell(const Experiment& ex, const PlannedCell& cell, RegistrationMethod& method, const Sequence& seq,
+                      const std::string& dataset_failure, const ExperimentFlags& flags, ResultsFolder& results);
 
 /// Runs every (dataset, method, threads, repeat) cell into out_dir and writes the report. A dataset
 /// that cannot be opened or a method that fails marks its runs failed and the rest go on. Method

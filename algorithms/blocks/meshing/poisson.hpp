@@ -4,6 +4,12 @@
 // a refined Delaunay triangulation and its level set is meshed. Needs oriented normals (JetNormals).
 // Poisson closes every surface; the parts it invents far from any point (the open side of a room scan)
 // are trimmed, and vertex colours come from the nearest input point.
+// Not reproducible across processes (known, left open): CGAL's Poisson_reconstruction_function refines
+// its own triangulation and meshes with Surface_mesh_default_triangulation_3, whose handles compare by
+// address, and neither type can be swapped for a time-stamped one through the free function used here;
+// two runs of results/meshes gave 2004 vs 2142 faces on one map (7%), 0.1-1% on most. The advancing
+// front meshers are deterministic (deterministic_afsr.hpp); making this one so means driving
+// Poisson_reconstruction_function and make_surface_mesh with time-stamped triangulation types.
 #include <cstdint>
 #include <vector>
 

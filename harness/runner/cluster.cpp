@@ -1,0 +1,179 @@
+#include "harness/runner/cluster.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/core/error.hpp"
+#include "harness/io/atomic_file.hpp"
+#include "harness/runner/report.hpp"
+
+namespace rgbd {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A cell's record state without loading it into tables: what `restore` would do with it.
+std::string record_state(const fs::path& out_dir, const PlannedCell& c, const std::string& revision) {
+  std::ifstream in(out_dir / ResultsFolder::cell_name(c.key));
+  if (!in) return "missing";
+  try {
+    const auto cell = nlohmann::json::parse(in);
+    if (cell.at("revision").get<std::string>() != revision) return "missing";
+    return cell.at("run").value("status", std::string()) == "ok" ? "finished" : "failed";
+  } catch (const std::exception&) {
+    return "missing";
+  }
+}
+
+/// Output of a command and its exit status (sbatch's job id, or why it refused).
+std::pair<int, std::string> run_command(const std::string& command) {
+  std::string out;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return {-1, "cannot start: " + command};
+  std::array<char, 512> buf;
+  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+/// Single quotes for the shell.
+std::string shell_quoted(const std::string& s) {
+  std::string q = "'";
+  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+/// sbatch --time from the per-cell timeout: the limit plus the setup around the cell, in whole minutes.
+std::string time_limit_for(const Experiment& ex, const SlurmOptions& o) {
+  if (!o.time_limit.empty()) return o.time_limit;
+  if (ex.cell_timeout_s <= 0) return "";
+  return std::to_string(int(ex.cell_timeout_s / 60.0) + 5);
+}
+
+}  // namespace
+
+std::vector<CellState> cell_states(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags) {
+  ExperimentFlags quiet = flags;
+  quiet.force = false;
+  const std::string revision = prepare_results_folder(ex, out_dir, quiet, false);
+  std::vector<CellState> states;
+  for (const auto& c : plan_cells(ex, effective_threads(ex, flags))) states.push_back({c, record_state(out_dir, c, revision)});
+  return states;
+}
+
+bool run_one_cell(const Experiment& ex, const Registry& registry, const std::string& out_dir, size_t index,
+                  const ExperimentFlags& flags) {
+  const auto plan = plan_cells(ex, effective_threads(ex, flags));
+  if (index >= plan.size())
+    throw ConfigError("run-cell --cell " + std::to_string(index) + ": the plan of " + ex.name + " has " +
+                      std::to_string(plan.size()) + " cells (0.." + std::to_string(plan.size() - 1) + ")");
+  const PlannedCell& c = plan[index];
+  auto method = registry.create(ex.methods[c.method].key, ex.methods[c.method].params);
+  ExperimentFlags no_force = flags;
+  no_force.force = false;  // --force would wipe the other tasks' cells
+  const std::string revision = prepare_results_folder(ex, out_dir, no_force, false);
+  ResultsFolder results(out_dir, revision, /*write_tables=*/false);
+  Sequence seq;
+  const std::string failure = open_experiment_dataset(ex.datasets[c.dataset], seq);
+  std::cerr << "cell " << index << " (" << c.id() << ")\n";
+  return run_planned_cell(ex, c, *method, seq, failure, flags, results);
+}
+
+MergeOutcome merge_cells(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags) {
+  ExperimentFlags no_force = flags;
+  no_force.force = false;
+  ResultsFolder results(out_dir, prepare_results_folder(ex, out_dir, no_force, true));
+  MergeOutcome outcome;
+  for (const auto& c : plan_cells(ex, effective_threads(ex, flags))) {
+    const size_t before = results.failed_runs();
+    if (results.restore(c.key, ex.map ? ResultsFolder::map_name(c.key) : "", /*include_failed=*/true)) {
+      (results.failed_runs() > before ? outcome.failed : outcome.finished) += 1;
+      continue;
+    }
+    outcome.missing.push_back(c);
+    results.add_missing_run(c.key, "no record of this build in cells/ (not run yet, or its task died); rgbd-bench run-cell --cell " +
+                                       std::to_string(c.index) + " runs it");
+  }
+  write_report(out_dir);
+  return outcome;
+}
+
+SlurmJob write_slurm_job(const Experiment& ex, const std::string& out_dir_arg, const SlurmOptions& o,
+                         const ExperimentFlags& flags) {
+  const fs::path out_dir = fs::absolute(out_dir_arg);
+  // Datasets first: a synthetic one is generated here once, not by every task at the same moment.
+  for (const auto& ds : ex.datasets) {
+    Sequence seq;
+    const std::string failure = open_experiment_dataset(ds, seq);
+    if (!failure.empty()) std::cerr << "warning: dataset " << ds.name << ": " << failure << " (its cells will fail)\n";
+  }
+  ExperimentFlags no_force = flags;
+  no_force.force = false;
+  prepare_results_folder(ex, out_dir.string(), no_force, true);  // config.yaml, so the tasks check against it
+
+  SlurmJob job;
+  for (const auto& s : cell_states(ex, out_dir.string(), flags))
+    if (s.state != "finished") job.tasks.push_back(s.cell.index);
+  const auto threads = effective_threads(ex, flags);
+  const int cpus = *std::max_element(threads.begin(), threads.end());
+  // Speedup compares thread counts: a neighbour sharing the node would distort either side.
+  const bool exclusive = std::set<int>(threads.begin(), threads.end()).size() > 1;
+  const std::string exe = fs::canonical("/proc/self/exe").string();
+  const std::string exp = fs::absolute(o.experiment_path).string();
+  std::string args = shell_quoted(exp) + " --output " + shell_quoted(out_dir.string());
+  if (flags.threads) args += " --threads " + std::to_string(*flags.threads);
+
+  const fs::path slurm_dir = out_dir / "slurm";
+  fs::create_directories(slurm_dir / "logs");
+  const std::string time = time_limit_for(ex, o);
+  auto header = [&](const std::string& name, int cpus_per_task, const std::string& log) {
+    std::string h = "#!/bin/bash\n# Written by `rgbd-bench slurm` for experiment " + ex.name + " (issue 13).\n";
+    h += "#SBATCH --job-name=" + name + "\n#SBATCH --cpus-per-task=" + std::to_string(cpus_per_task) + "\n";
+    h += "#SBATCH --output=" + (slurm_dir / "logs" / log).string() + "\n";
+    if (!o.partition.empty()) h += "#SBATCH --partition=" + o.partition + "\n";
+    if (!time.empty()) h += "#SBATCH --time=" + time + "\n";
+    return h;
+  };
+  std::ostringstream tasks;
+  for (size_t i = 0; i < job.tasks.size(); ++i) tasks << (i ? "," : "") << job.tasks[i];
+  job.array_script = (slurm_dir / "cells.sbatch").string();
+  job.merge_script = (slurm_dir / "merge.sbatch").string();
+  std::string cells = header("rgbd-" + ex.name, cpus, "cell_%a.log");
+  if (!job.tasks.empty()) cells += "#SBATCH --array=" + tasks.str() + "\n";
+  if (exclusive) cells += "#SBATCH --exclusive\n";
+  cells += "# One task per cell still missing; the task id is the cell's index in `rgbd-bench plan`.\n";
+  cells += "exec " + shell_quoted(exe) + " --data-root " + shell_quoted(flags.data_root) + " run-cell " + args +
+           " --quiet --cell \"$SLURM_ARRAY_TASK_ID\"\n";
+  std::string merge = header("rgbd-" + ex.name + "-merge", 1, "merge.log");
+  merge += "exec " + shell_quoted(exe) + " --data-root " + shell_quoted(flags.data_root) + " merge " + args + "\n";
+  write_file_atomic(job.array_script, cells);
+  write_file_atomic(job.merge_script, merge);
+  fs::permissions(job.array_script, fs::perms::owner_exec, fs::perm_options::add);
+  fs::permissions(job.merge_script, fs::perms::owner_exec, fs::perm_options::add);
+
+  if (o.submit) {
+    auto job_id = [](const std::string& out) { return out.substr(0, out.find_first_of(";\n")); };
+    std::string dependency;
+    if (!job.tasks.empty()) {
+      const auto [rc, out] = run_command("sbatch --parsable " + shell_quoted(job.array_script));
+      if (rc != 0) throw InputError("sbatch " + job.array_script + " failed (exit " + std::to_string(rc) + "): " + out);
+      job.array_job_id = job_id(out);
+      dependency = " --dependency=afterany:" + job.array_job_id;
+    }
+    const auto [rc, out] = run_command("sbatch --parsable" + dependency + " " + shell_quoted(job.merge_script));
+    if (rc != 0) throw InputError("sbatch " + job.merge_script + " failed (exit " + std::to_string(rc) + "): " + out);
+    job.merge_job_id = job_id(out);
+  }
+  return job;
+}
+
+}  // namespace rgbd
