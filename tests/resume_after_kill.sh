@@ -36,18 +36,6 @@ echo "restored $restored cell(s)"
 [ "$restored" -ge 2 ] || { echo "FAIL: no cell was restored"; cat "$dir/resume.log"; exit 1; }
 
 # Everything but timings and memory must match the uninterrupted run.
-/usr/bin/python3 - "$dir/whole" "$dir/cut" <<'PY'
-import csv, re, sys
-timing = re.compile(r"(^|[._])ms([._]|$)|_s$|rss|per_s")
-for name in ("runs.csv", "pairs.csv", "frames.csv"):
-    a = list(csv.DictReader(open(f"{sys.argv[1]}/{name}")))
-    b = list(csv.DictReader(open(f"{sys.argv[2]}/{name}")))
-    assert len(a) == len(b), f"{name}: {len(a)} vs {len(b)} rows"
-    for i, (ra, rb) in enumerate(zip(a, b)):
-        for k in ra:
-            if timing.search(k): continue
-            assert ra[k] == rb.get(k), f"{name} row {i} column {k}: {ra[k]!r} vs {rb.get(k)!r}"
-print("tables identical apart from timings")
-PY
+/usr/bin/python3 "$(dirname "$0")/compare_tables.py" "$dir/whole" "$dir/cut"
 diff -r "$dir/whole/trajectories" "$dir/cut/trajectories"
 echo "PASS"

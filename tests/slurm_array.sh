@@ -108,22 +108,7 @@ grep -q "4 finished, 0 failed, 0 missing" "$dir/cluster/slurm/logs/merge.log" \
 grep -q "Cells ran on \`$host\` (4)" "$dir/cluster/report.md" || { echo "FAIL: report names no nodes"; exit 1; }
 echo "array of 4 cells and merge done after $(( $(date +%s) - started )) s"
 
-compare() {
-/usr/bin/python3 - "$1" "$2" <<'PY'
-import csv, re, sys
-timing = re.compile(r"(^|[._])ms([._]|$)|_s$|rss|per_s")
-for name in ("runs.csv", "pairs.csv", "frames.csv"):
-    a = list(csv.DictReader(open(f"{sys.argv[1]}/{name}")))
-    b = list(csv.DictReader(open(f"{sys.argv[2]}/{name}")))
-    assert len(a) == len(b), f"{name}: {len(a)} vs {len(b)} rows"
-    for i, (ra, rb) in enumerate(zip(a, b)):
-        for k in ra:
-            if timing.search(k): continue
-            assert ra[k] == rb.get(k), f"{name} row {i} column {k}: {ra[k]!r} vs {rb.get(k)!r}"
-print("local and Slurm tables identical apart from timings")
-PY
-}
-compare "$dir/local" "$dir/cluster"
+/usr/bin/python3 "$(dirname "$0")/compare_tables.py" "$dir/local" "$dir/cluster"
 diff -r "$dir/local/trajectories" "$dir/cluster/trajectories"
 
 # A lost cell (a node died): plan and merge name it, and a resubmission asks for it alone.

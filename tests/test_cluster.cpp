@@ -33,11 +33,6 @@ methods:
     params: {estimator: rigid}
 )";
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 Experiment experiment(const std::string& out) {
   return parse_experiment(kConfig, "cluster_test.yaml", resolve_data_root(), out + "/data");
 }
@@ -79,7 +74,7 @@ TEST(Cluster, CellsRunAloneAndMergeIntoTheTablesOfALocalRun) {
   EXPECT_EQ(m.failed, 1u);
   ASSERT_EQ(m.missing.size(), 4u);
   EXPECT_EQ(m.missing[0].id(), "sp_rigid__tiny__t2_r0");
-  EXPECT_NE(slurp(cells + "/report.md").find("sp_rigid on tiny (t2 r0) missing: no record"), std::string::npos);
+  EXPECT_NE(test::read_text(cells + "/report.md").find("sp_rigid on tiny (t2 r0) missing: no record"), std::string::npos);
 
   for (size_t k : {1u, 4u, 6u, 7u}) run_one_cell(ex, reg, cells, k, quiet());
   m = merge_cells(ex, cells, quiet());

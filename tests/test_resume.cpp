@@ -33,11 +33,6 @@ methods:
     params: {estimator: rigid}
 )";
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 size_t run(const std::string& yaml, const std::string& out, bool force = false) {
   const Experiment ex = parse_experiment(yaml, "resume_test.yaml", resolve_data_root(), out + "/data");
   Registry reg;
@@ -53,7 +48,7 @@ size_t run(const std::string& yaml, const std::string& out, bool force = false) 
 TEST(Resume, ARerunRestoresFinishedCellsAndReproducesTheTables) {
   const std::string out = test::scratch_dir("resume");
   ASSERT_EQ(run(kConfig, out), 0u);
-  const std::string runs = slurp(out + "/runs.csv"), pairs = slurp(out + "/pairs.csv");
+  const std::string runs = test::read_text(out + "/runs.csv"), pairs = test::read_text(out + "/pairs.csv");
   ASSERT_TRUE(std::filesystem::exists(out + "/cells/sp_rigid__tiny__t2_r1.json"));
 
   // Interrupted after three of the four cells: the fourth cell's record is gone.
@@ -74,7 +69,7 @@ TEST(Resume, ARerunRestoresFinishedCellsAndReproducesTheTables) {
     for (const char* col : {"method", "threads", "repeat", "status", "ate_rmse_m", "rpe_f_trans_mean_m", "success_rate"})
       EXPECT_EQ(a.rows[r][a.column(col)], b.rows[r][b.column(col)]) << "row " << r << " " << col;
   for (size_t r = 0; r + 1 < a.rows.size(); ++r) EXPECT_EQ(a.rows[r], b.rows[r]) << "restored row " << r;
-  EXPECT_EQ(slurp(out + "/pairs.csv").size(), pairs.size());
+  EXPECT_EQ(test::read_text(out + "/pairs.csv").size(), pairs.size());
 }
 
 TEST(Resume, ADifferentConfigIsRefusedAndForceRunsEverything) {
@@ -109,7 +104,7 @@ TEST(CellTimeout, ACellPastItsLimitFailsWithTheReasonAndTheOthersRun) {
     EXPECT_NE(note.find("exceeded the per-cell timeout of 1e-06 s after "), std::string::npos) << note;
     EXPECT_NE(note.find(" of 5 frames"), std::string::npos) << note;
   }
-  EXPECT_NE(slurp(out + "/report.md").find("per-cell timeout"), std::string::npos);
+  EXPECT_NE(test::read_text(out + "/report.md").find("per-cell timeout"), std::string::npos);
   yaml.replace(yaml.find("cell_timeout_s: 0.000001"), 24, "cell_timeout_s: -1");
   EXPECT_THROW(run(yaml, test::scratch_dir("timeout_bad")), ConfigError);
 }

@@ -7,6 +7,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "harness/core/error.hpp"
@@ -27,6 +29,12 @@ inline std::string shared_dataset(const std::string& name) {
 }
 
 /// A fresh, empty scratch folder under the temp dir, unique per test and process.
+/// A whole text file ("" if it cannot be read).
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 inline std::string scratch_dir(const std::string& name) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   // The process id keeps two test runs on one machine (two checkouts, CI beside a developer) apart.

@@ -7,7 +7,7 @@
 //   plausibility (common: a grid's squares have equal Delaunay radii, and on a fused TUM map 3 candidates
 //   shared one value in places) are taken in the order of their std::list nodes' addresses. Here they are
 //   ordered by the input indices of the candidate's in-facet vertices. The std::less specialisation that
-//   does it is legal because the key holds a program-defined type (the vertex base below). The pointer stays
+//   does it is legal because the key holds a program-defined type (TimeStamped, below). The pointer stays
 //   as the last key, so two entries are equivalent exactly when they were before, and CGAL's erase-by-key
 //   finds what it found before;
 // - the clean-up removes vertices from the triangulation, and the hole filling walks std::maps keyed by
@@ -37,8 +37,13 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 /// Has_timestamp tag compares and hashes by creation order instead of address. The advancing front's
 /// clean-up removes vertices from the triangulation (T.remove), whose hole filling walks std::maps keyed
 /// by handles; by address, the new cells' order, and every later loop over cells, depended on the heap.
+/// It wraps a vertex or a cell base; it is also the program-defined type that makes std::less below legal.
 template <class Base>
 struct TimeStamped : Base {
+  template <class Tds2>
+  struct Rebind_TDS {
+    using Other = TimeStamped<typename Base::template Rebind_TDS<Tds2>::Other>;
+  };
   using Base::Base;
   using Has_timestamp = CGAL::Tag_true;
   std::size_t time_stamp() const { return time_stamp_; }
@@ -46,28 +51,10 @@ struct TimeStamped : Base {
   std::size_t time_stamp_ = std::size_t(-1);
 };
 
-/// CGAL's triangulation vertex base with time stamps; also the program-defined type that makes the
-/// std::less specialisation below legal.
-template <class Vb = CGAL::Triangulation_vertex_base_3<Kernel>>
-struct TimeStampedVertexBase : TimeStamped<Vb> {
-  template <class Tds2>
-  struct Rebind_TDS {
-    using Other = TimeStampedVertexBase<typename Vb::template Rebind_TDS<Tds2>::Other>;
-  };
-  using TimeStamped<Vb>::TimeStamped;
-};
-
-template <class Cb = CGAL::Triangulation_cell_base_3<Kernel>>
-struct TimeStampedCellBase : TimeStamped<Cb> {
-  template <class Tds2>
-  struct Rebind_TDS {
-    using Other = TimeStampedCellBase<typename Cb::template Rebind_TDS<Tds2>::Other>;
-  };
-  using TimeStamped<Cb>::TimeStamped;
-};
-
-using VertexBase = CGAL::Advancing_front_surface_reconstruction_vertex_base_3<Kernel, TimeStampedVertexBase<>>;
-using CellBase = CGAL::Advancing_front_surface_reconstruction_cell_base_3<Kernel, TimeStampedCellBase<>>;
+using VertexBase =
+    CGAL::Advancing_front_surface_reconstruction_vertex_base_3<Kernel, TimeStamped<CGAL::Triangulation_vertex_base_3<Kernel>>>;
+using CellBase =
+    CGAL::Advancing_front_surface_reconstruction_cell_base_3<Kernel, TimeStamped<CGAL::Triangulation_cell_base_3<Kernel>>>;
 using Triangulation = CGAL::Delaunay_triangulation_3<Kernel, CGAL::Triangulation_data_structure_3<VertexBase, CellBase>>;
 using IOEdge = Triangulation::Vertex::IO_edge_type;
 
