@@ -137,7 +137,8 @@ methods:
   const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("| sp_rigid | tiny | 1 |"), std::string::npos) << text;
   EXPECT_NE(text.find("Parallel speedup"), std::string::npos);
-  EXPECT_NE(text.find("missing failed"), std::string::npos);
+  EXPECT_NE(text.find("run sp_rigid on missing (t1 r0) failed: dataset: dataset folder /nonexistent/dataset: not found"),
+            std::string::npos) << text;
   // No temporary files are left behind by the atomic writes.
   for (const auto& e : std::filesystem::recursive_directory_iterator(out))
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();

@@ -91,7 +91,8 @@ bool run_one_cell(const Experiment& ex, const Registry& registry, const std::str
 MergeOutcome merge_cells(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags) {
   ExperimentFlags no_force = flags;
   no_force.force = false;
-  ResultsFolder results(out_dir, prepare_results_folder(ex, out_dir, no_force, true));
+  // Tables once at the end: rewriting them after each of hundreds of restored cells would be quadratic.
+  ResultsFolder results(out_dir, prepare_results_folder(ex, out_dir, no_force, true), /*write_tables=*/false);
   MergeOutcome outcome;
   for (const auto& c : plan_cells(ex, effective_threads(ex, flags))) {
     const size_t before = results.failed_runs();
@@ -103,6 +104,7 @@ MergeOutcome merge_cells(const Experiment& ex, const std::string& out_dir, const
     results.add_missing_run(c.key, "no record of this build in cells/ (not run yet, or its task died); rgbd-bench run-cell --cell " +
                                        std::to_string(c.index) + " runs it");
   }
+  results.write_tables();
   write_report(out_dir);
   return outcome;
 }

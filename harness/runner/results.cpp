@@ -282,7 +282,10 @@ void ResultsFolder::add_missing_run(const CellKey& key, const std::string& reaso
 }
 
 void ResultsFolder::flush() const {
-  if (!write_tables_) return;
+  if (write_tables_) write_tables();
+}
+
+void ResultsFolder::write_tables() const {
   const std::filesystem::path d(dir_);
   write_file_atomic((d / "runs.csv").string(), to_csv(table_from_rows(runs_, run_columns())));
   const std::vector<std::string> keys = {"method", "method_key", "dataset", "threads", "repeat"};

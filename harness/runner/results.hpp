@@ -27,8 +27,8 @@ const std::vector<std::string>& run_columns();
 class ResultsFolder {
  public:
   /// revision: identifies the code (git revision and build); only cells recorded by the same one are restored.
-  /// write_tables false: cells/ records and trajectories only, no runs/pairs/frames.csv (`run-cell`, where
-  /// many processes share the folder and `merge` builds the tables).
+  /// write_tables false: cells/ records and trajectories only, no runs/pairs/frames.csv until write_tables()
+  /// (`run-cell`, where many processes share the folder; `merge`, which writes the tables once at the end).
   explicit ResultsFolder(std::string dir, std::string revision = "", bool write_tables = true);
 
   /// Writes the cell's trajectory and adds its rows; rewrites the CSVs.
@@ -44,6 +44,9 @@ class ResultsFolder {
   /// status ok, its trajectory and, if `map` is given, its map on disk); false if there is none.
   /// include_failed: a failed cell's record is added too, as a failed run (`merge`).
   bool restore(const CellKey& key, const std::string& map = "", bool include_failed = false);
+
+  /// Writes runs/pairs/frames.csv now (atomically), whatever the constructor said.
+  void write_tables() const;
 
   const std::string& dir() const { return dir_; }
   size_t failed_runs() const { return failed_runs_; }
