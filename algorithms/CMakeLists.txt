@@ -14,6 +14,7 @@ add_library(rgbd_blocks STATIC
   blocks/features/fpfh.cpp
   blocks/matching/nearest_neighbour.cpp
   blocks/mapping/fuse_map.cpp
+  blocks/mapping/plane_fit.cpp
   blocks/mapping/greedy_triangulation.cpp
   blocks/matching/flann_matching.cpp
   blocks/robust/homography_filter.cpp

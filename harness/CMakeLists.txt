@@ -46,5 +46,7 @@ add_library(rgbd_runner STATIC
   runner/progress.cpp
   runner/check.cpp
   runner/mesh_results.cpp
+  runner/result_maps.cpp
+  runner/room_width.cpp
 )
 target_link_libraries(rgbd_runner PUBLIC rgbd_harness rgbd_blocks rgbd_meshing yaml-cpp nlohmann_json::nlohmann_json)

@@ -26,6 +26,7 @@ add_executable(rgbd_tests
   test_meshing.cpp
   test_resume.cpp
   test_cluster.cpp
+  test_room_width.cpp
   test_bad_input_matrix.cpp
 )
 target_link_libraries(rgbd_tests PRIVATE rgbd_methods rgbd_runner GTest::gtest_main)
@@ -62,3 +63,5 @@ set_tests_properties(cli.resume_after_kill PROPERTIES PASS_REGULAR_EXPRESSION "P
 add_test(NAME cli.slurm_array
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.sh $<TARGET_FILE:rgbd-bench> ${CMAKE_BINARY_DIR}/slurm_array)
 set_tests_properties(cli.slurm_array PROPERTIES PASS_REGULAR_EXPRESSION "PASS" SKIP_RETURN_CODE 77 TIMEOUT 600)
+add_test(NAME cli.room_width_needs_maps COMMAND rgbd-bench room-width ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.room_width_needs_maps PROPERTIES PASS_REGULAR_EXPRESSION "no fused maps \\(maps/\\*.ply\\)")

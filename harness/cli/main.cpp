@@ -19,6 +19,7 @@
 #include "harness/runner/pairwise.hpp"
 #include "harness/runner/registry.hpp"
 #include "harness/runner/report.hpp"
+#include "harness/runner/room_width.hpp"
 #include "harness/runner/run_experiment.hpp"
 #include "harness/synth/generator.hpp"
 
@@ -158,6 +159,12 @@ int main(int argc, char** argv) {
   slurm_cmd->add_option("--time", slurm_time, "sbatch --time per task (default: from cell_timeout_s)");
   slurm_cmd->add_flag("--submit", slurm_submit, "submit both jobs with sbatch");
 
+  auto* width_cmd = app.add_subcommand("room-width", "paper 002 Table 1: wall-to-wall widths of the synthetic rooms' fused maps");
+  std::string width_dir;
+  int width_places = 10;
+  width_cmd->add_option("results", width_dir, "results folder with maps/ (experiments/paper002_table1.yaml)")->required();
+  width_cmd->add_option("--places", width_places, "measurements per wall pair")->capture_default_str();
+
   auto* rep = app.add_subcommand("report", "rebuild report.md of a results folder");
   std::string rep_dir;
   rep->add_option("results", rep_dir, "results folder")->required();
@@ -248,6 +255,13 @@ int main(int argc, char** argv) {
         std::cout << "submit with: sbatch " << job.array_script << " (then sbatch --dependency=afterany:JOB "
                   << job.merge_script << ")\n";
       return 0;
+    }
+    if (width_cmd->parsed()) {
+      rgbd::RoomWidthSetting ws;
+      ws.places = width_places;
+      const size_t n = rgbd::room_width_report(width_dir, data_root, ws);
+      std::cout << "room widths of " << n << " map(s): " << (std::filesystem::path(width_dir) / "room_width.md").string() << "\n";
+      return n ? 0 : 2;
     }
     if (rep->parsed()) {
       rgbd::write_report(rep_dir);

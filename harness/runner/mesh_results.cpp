@@ -23,6 +23,7 @@
 #include "harness/metrics/ate.hpp"
 #include "harness/runner/csv.hpp"
 #include "harness/runner/experiment.hpp"
+#include "harness/runner/result_maps.hpp"
 #include "harness/synth/generator.hpp"
 
 namespace rgbd {
@@ -136,33 +137,6 @@ void write_outputs(const std::string& out_dir, const std::vector<std::map<std::s
   write_mesh_page(fs::path(out_dir).parent_path().string());
 }
 
-struct MapFile {
-  std::string method, dataset, map, trajectory;
-};
-
-/// The serial first repeat of each method and dataset among maps/*.ply, by dataset then method.
-std::vector<MapFile> find_maps(const std::string& dir) {
-  const std::regex name(R"((.+)__(.+)__t(\d+)_r(\d+)\.ply)");
-  const fs::path maps = fs::path(dir) / "maps";
-  std::map<std::pair<std::string, std::string>, std::pair<std::pair<int, int>, std::string>> best;  // -> order, stem
-  if (!fs::is_directory(maps)) return {};
-  for (const auto& e : fs::directory_iterator(maps)) {
-    std::smatch m;
-    const std::string file = e.path().filename().string();
-    if (file.size() > 9 && file.substr(file.size() - 9) == "_mesh.ply") continue;  // greedy-projection meshes
-    if (!std::regex_match(file, m, name)) continue;
-    const auto id = std::make_pair(m[2].str(), m[1].str());
-    const std::pair<int, int> order{std::stoi(m[4]), std::stoi(m[3])};  // first repeat, then fewest threads
-    auto it = best.find(id);
-    if (it == best.end() || order < it->second.first) best[id] = {order, e.path().stem().string()};
-  }
-  std::vector<MapFile> out;
-  for (const auto& [id, v] : best)
-    out.push_back({id.second, id.first, (maps / (v.second + ".ply")).string(),
-                   (fs::path(dir) / "trajectories" / (v.second + ".txt")).string()});
-  return out;
-}
-
 }  // namespace
 
 void check_mesh_algorithms(const std::vector<std::string>& names) {
@@ -178,17 +152,7 @@ MeshSummary mesh_results(const std::string& results_dir, const MeshOptions& o, c
   const auto maps = find_maps(results_dir);
   if (maps.empty())
     throw InputError(results_dir + ": no fused maps (maps/*.ply); run the experiment with a `map:` section");
-  // The datasets, for ground truth: synthetic scenes and trajectories.
-  std::map<std::string, DatasetSpec> datasets;
-  const fs::path config = fs::path(results_dir) / "config.yaml";
-  if (fs::exists(config)) {
-    try {
-      for (const auto& d : load_experiment(config.string(), data_root, (fs::path(results_dir) / "data").string()).datasets)
-        datasets[d.name] = d;
-    } catch (const std::exception& e) {
-      std::cerr << "warning: " << config.string() << ": " << plain_message(e.what()) << " (no ground truth for the meshes)\n";
-    }
-  }
+  const auto datasets = results_datasets(results_dir, data_root);  // for ground truth
   MeshSummary summary;
   summary.out_dir = (fs::path(results_dir) / "meshes").string();
   fs::create_directories(summary.out_dir);
@@ -208,19 +172,7 @@ MeshSummary mesh_results(const std::string& results_dir, const MeshOptions& o, c
     const auto ds = datasets.find(map.dataset);
     if (ds != datasets.end() && ds->second.synthetic && !estimate.empty()) {
       try {
-        // The map lies in the estimate's frame, which starts at the first frame's camera. It is placed in the
-        // scene by that first frame's true pose (GT_0 EST_0^-1), so every error the registration accumulated
-        // after it shows. Not by the ATE's alignment: Horn's fit of camera positions leaves the rotation
-        // about a short, nearly straight trajectory ill-determined, which tilted whole maps by degrees.
-        const Sequence seq = open_dataset(ds->second.path, ds->second.options);
-        const AteResult ate = compute_ate(seq.groundtruth, estimate);  // associates the stamps as the TUM tools do
-        const auto [gt_stamp, est_stamp] = ate.matches.front();
-        auto pose_at = [](const Trajectory& t, double stamp) {
-          for (const auto& p : t)
-            if (p.stamp == stamp) return p.pose;
-          throw InputError("no pose at stamp " + std::to_string(stamp));
-        };
-        job.cloud_to_scene = pose_at(seq.groundtruth, gt_stamp) * pose_at(estimate, est_stamp).inverse();
+        job.cloud_to_scene = map_to_scene(ds->second, estimate);
         job.scene = synth::build_scene(synth::scene_config(*ds->second.synthetic));
       } catch (const std::exception& e) {
         std::cerr << "warning: " << map.dataset << ": " << plain_message(e.what()) << " (no ground-truth distance)\n";

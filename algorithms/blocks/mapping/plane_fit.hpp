@@ -1,0 +1,29 @@
+#pragma once
+// A plane through the most points: PCL's RANSAC plane segmentation (SACSegmentation, SACMODEL_PLANE,
+// Fischler & Bolles 1981), its coefficients refined by least squares on the inliers. Used to find a
+// reconstructed room's walls (paper 002, Table 1). PCL seeds its sampler with a fixed value, so the
+// result is the same on every run.
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace rgbd::blocks {
+
+struct PlaneFit {
+  struct Setting {
+    double distance_threshold = 0.03;  ///< m, inlier band (the maps' depth noise at 3-5 m is ~1-4 cm)
+    int max_iterations = 1000;
+  };
+  struct Result {
+    bool ok = false;
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< unit; the plane is normal . x + offset = 0
+    double offset = 0;
+    std::vector<int> inliers;
+  };
+  Setting setting;
+
+  /// Fewer than 3 points, or no plane found: ok = false.
+  Result fit(const std::vector<Eigen::Vector3d>& points) const;
+};
+
+}  // namespace rgbd::blocks

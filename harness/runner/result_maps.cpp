@@ -1,0 +1,64 @@
+#include "harness/runner/result_maps.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <regex>
+
+#include "harness/core/error.hpp"
+#include "harness/io/dataset.hpp"
+#include "harness/metrics/ate.hpp"
+
+namespace rgbd {
+
+namespace fs = std::filesystem;
+
+std::vector<MapFile> find_maps(const std::string& dir) {
+  const std::regex name(R"((.+)__(.+)__t(\d+)_r(\d+)\.ply)");
+  const fs::path maps = fs::path(dir) / "maps";
+  std::map<std::pair<std::string, std::string>, std::pair<std::pair<int, int>, std::string>> best;  // -> order, stem
+  if (!fs::is_directory(maps)) return {};
+  for (const auto& e : fs::directory_iterator(maps)) {
+    std::smatch m;
+    const std::string file = e.path().filename().string();
+    if (file.size() > 9 && file.substr(file.size() - 9) == "_mesh.ply") continue;  // greedy-projection meshes
+    if (!std::regex_match(file, m, name)) continue;
+    const auto id = std::make_pair(m[2].str(), m[1].str());
+    const std::pair<int, int> order{std::stoi(m[4]), std::stoi(m[3])};  // first repeat, then fewest threads
+    auto it = best.find(id);
+    if (it == best.end() || order < it->second.first) best[id] = {order, e.path().stem().string()};
+  }
+  std::vector<MapFile> out;
+  for (const auto& [id, v] : best)
+    out.push_back({id.second, id.first, (maps / (v.second + ".ply")).string(),
+                   (fs::path(dir) / "trajectories" / (v.second + ".txt")).string()});
+  return out;
+}
+
+
+std::map<std::string, DatasetSpec> results_datasets(const std::string& results_dir, const std::string& data_root) {
+  std::map<std::string, DatasetSpec> datasets;
+  const fs::path config = fs::path(results_dir) / "config.yaml";
+  if (!fs::exists(config)) return datasets;
+  try {
+    for (const auto& d : load_experiment(config.string(), data_root, (fs::path(results_dir) / "data").string()).datasets)
+      datasets[d.name] = d;
+  } catch (const std::exception& e) {
+    std::cerr << "warning: " << config.string() << ": " << plain_message(e.what()) << " (no ground truth)\n";
+  }
+  return datasets;
+}
+
+Eigen::Isometry3d map_to_scene(const DatasetSpec& dataset, const Trajectory& estimate) {
+  const Sequence seq = open_dataset(dataset.path, dataset.options);
+  const AteResult ate = compute_ate(seq.groundtruth, estimate);  // associates the stamps as the TUM tools do
+  if (ate.matches.empty()) throw InputError(dataset.name + ": no estimated pose matches a ground-truth stamp");
+  const auto [gt_stamp, est_stamp] = ate.matches.front();
+  auto pose_at = [](const Trajectory& t, double stamp) {
+    for (const auto& p : t)
+      if (p.stamp == stamp) return p.pose;
+    throw InputError("no pose at stamp " + std::to_string(stamp));
+  };
+  return pose_at(seq.groundtruth, gt_stamp) * pose_at(estimate, est_stamp).inverse();
+}
+
+}  // namespace rgbd
