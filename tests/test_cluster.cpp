@@ -68,6 +68,11 @@ TEST(Cluster, CellsRunAloneAndMergeIntoTheTablesOfALocalRun) {
   EXPECT_EQ(states[1].state, "missing");
   EXPECT_EQ(states[5].state, "failed");  // its dataset does not exist
   EXPECT_THROW(run_one_cell(ex, reg, cells, 8, quiet()), ConfigError);
+  // A record whose trajectory is gone is missing for plan and slurm, as for merge: it runs again.
+  std::filesystem::remove(cells + "/trajectories/sp_rigid__tiny__t1_r1.txt");
+  EXPECT_EQ(cell_states(ex, cells, quiet())[2].state, "missing");
+  run_one_cell(ex, reg, cells, 2, quiet());
+  EXPECT_EQ(cell_states(ex, cells, quiet())[2].state, "finished");
 
   MergeOutcome m = merge_cells(ex, cells, quiet());
   EXPECT_EQ(m.finished, 3u);

@@ -4,13 +4,10 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <set>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
@@ -20,19 +17,6 @@ namespace rgbd {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// A cell's record state without loading it into tables: what `restore` would do with it.
-std::string record_state(const fs::path& out_dir, const PlannedCell& c, const std::string& revision) {
-  std::ifstream in(out_dir / ResultsFolder::cell_name(c.key));
-  if (!in) return "missing";
-  try {
-    const auto cell = nlohmann::json::parse(in);
-    if (cell.at("revision").get<std::string>() != revision) return "missing";
-    return cell.at("run").value("status", std::string()) == "ok" ? "finished" : "failed";
-  } catch (const std::exception&) {
-    return "missing";
-  }
-}
 
 /// Output of a command and its exit status (sbatch's job id, or why it refused).
 std::pair<int, std::string> run_command(const std::string& command) {
@@ -64,9 +48,10 @@ std::string time_limit_for(const Experiment& ex, const SlurmOptions& o) {
 std::vector<CellState> cell_states(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags) {
   ExperimentFlags quiet = flags;
   quiet.force = false;
-  const std::string revision = prepare_results_folder(ex, out_dir, quiet, false);
+  const ResultsFolder folder(out_dir, prepare_results_folder(ex, out_dir, quiet, false), /*write_tables=*/false);
   std::vector<CellState> states;
-  for (const auto& c : plan_cells(ex, effective_threads(ex, flags))) states.push_back({c, record_state(out_dir, c, revision)});
+  for (const auto& c : plan_cells(ex, effective_threads(ex, flags)))
+    states.push_back({c, folder.record_state(c.key, ex.map ? ResultsFolder::map_name(c.key) : "")});
   return states;
 }
 

@@ -229,31 +229,46 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
   flush();
 }
 
-bool ResultsFolder::restore(const CellKey& key, const std::string& map, bool include_failed) {
+std::string ResultsFolder::record_state(const CellKey& key, const std::string& map, nlohmann::json* record) const {
   namespace fs = std::filesystem;
   const fs::path d(dir_);
   std::ifstream in(d / cell_name(key));
-  if (!in) return false;
+  if (!in) return "missing";
   try {
-    const auto cell = nlohmann::json::parse(in);
-    if (cell.at("revision").get<std::string>() != revision_) return false;
-    auto run = cell.at("run").get<std::map<std::string, std::string>>();
-    if (run["method"] != key.method || run["dataset"] != key.dataset || run["threads"] != std::to_string(key.threads) ||
-        run["repeat"] != std::to_string(key.repeat))
-      return false;
-    if (run["status"] != "ok") {
-      if (!include_failed) return false;
-      runs_.push_back(run);
-      ++failed_runs_;
-      flush();
-      return true;
+    auto cell = nlohmann::json::parse(in);
+    if (cell.at("revision").get<std::string>() != revision_) return "missing";
+    const auto run = cell.at("run").get<std::map<std::string, std::string>>();
+    auto at = [&](const char* k) { const auto it = run.find(k); return it == run.end() ? std::string() : it->second; };
+    if (at("method") != key.method || at("dataset") != key.dataset || at("threads") != std::to_string(key.threads) ||
+        at("repeat") != std::to_string(key.repeat))
+      return "missing";
+    std::string state = "failed";
+    if (at("status") == "ok") {
+      if (!fs::exists(d / trajectory_name(key)) || (!map.empty() && !fs::exists(d / map))) return "missing";
+      state = "finished";
     }
-    if (!fs::exists(d / trajectory_name(key)) || (!map.empty() && !fs::exists(d / map))) return false;
-    for (const auto& p : cell.at("pairs")) pairs_.push_back(p.get<std::map<std::string, std::string>>());
-    for (const auto& f : cell.at("frames")) frames_.push_back(f.get<std::map<std::string, std::string>>());
-    runs_.push_back(run);
+    if (record) *record = std::move(cell);
+    return state;
   } catch (const std::exception&) {
-    return false;  // unreadable record (an older format, a damaged file): the cell runs again
+    return "missing";  // unreadable record (an older format, a damaged file): the cell runs again
+  }
+}
+
+bool ResultsFolder::restore(const CellKey& key, const std::string& map, bool include_failed) {
+  nlohmann::json cell;
+  const std::string state = record_state(key, map, &cell);
+  if (state == "missing" || (state == "failed" && !include_failed)) return false;
+  try {
+    const auto run = cell.at("run").get<std::map<std::string, std::string>>();
+    std::vector<std::map<std::string, std::string>> pairs, frames;
+    for (const auto& p : cell.at("pairs")) pairs.push_back(p.get<std::map<std::string, std::string>>());
+    for (const auto& f : cell.at("frames")) frames.push_back(f.get<std::map<std::string, std::string>>());
+    pairs_.insert(pairs_.end(), pairs.begin(), pairs.end());
+    frames_.insert(frames_.end(), frames.begin(), frames.end());
+    runs_.push_back(run);
+    if (state == "failed") ++failed_runs_;
+  } catch (const std::exception&) {
+    return false;
   }
   flush();
   return true;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "harness/runner/runner.hpp"
 
 namespace rgbd {
@@ -44,6 +46,10 @@ class ResultsFolder {
   /// status ok, its trajectory and, if `map` is given, its map on disk); false if there is none.
   /// include_failed: a failed cell's record is added too, as a failed run (`merge`).
   bool restore(const CellKey& key, const std::string& map = "", bool include_failed = false);
+
+  /// What restore() would find for the cell: "finished" (a record of this revision, status ok, trajectory
+  /// and map on disk), "failed" (a record of a failed run) or "missing". `record`: the parsed record, if any.
+  std::string record_state(const CellKey& key, const std::string& map = "", nlohmann::json* record = nullptr) const;
 
   /// Writes runs/pairs/frames.csv now (atomically), whatever the constructor said.
   void write_tables() const;
