@@ -48,5 +48,6 @@ add_library(rgbd_runner STATIC
   runner/mesh_results.cpp
   runner/result_maps.cpp
   runner/room_width.cpp
+  runner/cloud_error.cpp
 )
 target_link_libraries(rgbd_runner PUBLIC rgbd_harness rgbd_blocks rgbd_meshing yaml-cpp nlohmann_json::nlohmann_json)

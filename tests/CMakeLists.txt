@@ -27,6 +27,7 @@ add_executable(rgbd_tests
   test_resume.cpp
   test_cluster.cpp
   test_room_width.cpp
+  test_cloud_error.cpp
   test_bad_input_matrix.cpp
 )
 target_link_libraries(rgbd_tests PRIVATE rgbd_methods rgbd_runner GTest::gtest_main)
@@ -65,3 +66,5 @@ add_test(NAME cli.slurm_array
 set_tests_properties(cli.slurm_array PROPERTIES PASS_REGULAR_EXPRESSION "PASS" SKIP_RETURN_CODE 77 TIMEOUT 600)
 add_test(NAME cli.room_width_needs_maps COMMAND rgbd-bench room-width ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.room_width_needs_maps PROPERTIES PASS_REGULAR_EXPRESSION "no fused maps \\(maps/\\*.ply\\)")
+add_test(NAME cli.cloud_error_needs_trajectories COMMAND rgbd-bench cloud-error ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.cloud_error_needs_trajectories PROPERTIES PASS_REGULAR_EXPRESSION "no trajectories \\(trajectories/\\*.txt\\)")

@@ -29,6 +29,9 @@ std::vector<ParamSpec> HarrisSurfConstrained::param_specs() {
       {"harris_quality", T::Double, default_string(d.harris.quality), "corner response relative to the strongest"},
       {"corner_size", T::Double, default_string(d.harris.size),
        "SURF filter side given to each corner (Harris has no scale): 15 = SURF scale 2"},
+      {"undistort", T::Bool, default_flag(d.undistort),
+       "undistort corners with the camera's distortion before back-projection (TUM fr1 images are distorted: "
+       "k1 = 0.26 moves points near the image border by several cm at 2 m); the paper does not say"},
       {"upright", T::Bool, default_flag(d.surf.upright), "U-SURF (no orientation); the paper uses SURF's orientation"},
       {"matcher", T::String, d.matcher, "constrained: eqs 7-9; plain: mutual best descriptor match only", {"constrained", "plain"}},
       {"neighbour_threshold_px", T::Double, default_string(d.constraints.neighbour_threshold_px),
@@ -59,6 +62,7 @@ HarrisSurfConstrained::HarrisSurfConstrained(const Params& p) {
   setting_.harris.quality = p.get_double("harris_quality");
   setting_.harris.size = float(p.get_double("corner_size"));
   setting_.surf.upright = p.get_bool("upright");
+  setting_.undistort = p.get_bool("undistort");
   setting_.matcher = p.get_string("matcher");
   setting_.constraints.neighbour_threshold_px = p.get_double("neighbour_threshold_px");
   setting_.constraints.neighbour_test = p.get_string("neighbour_test");
@@ -91,7 +95,7 @@ std::unique_ptr<PreparedFrame> HarrisSurfConstrained::prepare(const RgbdFrame& f
   }
   {
     ScopedStage stage(times, "backproject");
-    out->points = backproject_keypoints(K, frame.depth, out->keys, /*undistort=*/false);
+    out->points = backproject_keypoints(K, frame.depth, out->keys, setting_.undistort);
     for (const auto& k : out->keys) out->depth.push_back(depth_at(frame.depth, k.pt.x, k.pt.y));
   }
   out->keypoints = out->keys.size();

@@ -34,6 +34,7 @@ class HarrisSurfConstrained final : public RegistrationMethod {
   struct Setting {
     blocks::HarrisDetector::Setting harris;
     blocks::Surf::Setting surf;
+    bool undistort = true;         ///< undistort corner pixels before back-projection
     std::string matcher = "constrained";  ///< "constrained" (eqs 7-9) or "plain" (mutual best only)
     blocks::ConstrainedMatcher::Setting constraints;
     blocks::RansacRigid::Setting ransac;
@@ -45,6 +46,10 @@ class HarrisSurfConstrained final : public RegistrationMethod {
     blocks::PoseGraphOptimiser::Setting pose_graph;
     Setting() {
       surf.upright = false;                        // the paper relies on SURF's orientation invariance
+      // The paper gives no Harris threshold. OpenCV's customary 0.01 of the strongest response left a
+      // median of 298 corners on fr1/xyz frames (127 on the synthetic room), fewer than the 500 asked for;
+      // 0.001 fills the 500 and lowered fr1/xyz odometry ATE from 4.8 to 3.8 cm, synthetic from 4.9 to 1.4 cm.
+      harris.quality = 0.001;
       ransac.inlier_threshold = 0.03;              // the outlier definition of the sec. 7.1 table
       ransac.max_iterations = 2000;
     }

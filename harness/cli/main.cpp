@@ -19,6 +19,7 @@
 #include "harness/runner/pairwise.hpp"
 #include "harness/runner/registry.hpp"
 #include "harness/runner/report.hpp"
+#include "harness/runner/cloud_error.hpp"
 #include "harness/runner/room_width.hpp"
 #include "harness/runner/run_experiment.hpp"
 #include "harness/synth/generator.hpp"
@@ -165,6 +166,13 @@ int main(int argc, char** argv) {
   width_cmd->add_option("results", width_dir, "results folder with maps/ (experiments/paper002_table1.yaml)")->required();
   width_cmd->add_option("--places", width_places, "measurements per wall pair")->capture_default_str();
 
+  auto* cloud_cmd = app.add_subcommand("cloud-error", "paper 004 sec. 7.2: displacement of every cloud point between estimated and true placement");
+  std::string cloud_dir;
+  rgbd::CloudErrorSetting cloud_setting;
+  cloud_cmd->add_option("results", cloud_dir, "results folder with trajectories/ (experiments/paper004_sequences.yaml)")->required();
+  cloud_cmd->add_option("--pixel-stride", cloud_setting.pixel_stride, "every k-th pixel in both directions")->capture_default_str();
+  cloud_cmd->add_option("--max-depth", cloud_setting.max_depth, "drop depth beyond this (m)")->capture_default_str();
+
   auto* rep = app.add_subcommand("report", "rebuild report.md of a results folder");
   std::string rep_dir;
   rep->add_option("results", rep_dir, "results folder")->required();
@@ -261,6 +269,11 @@ int main(int argc, char** argv) {
       ws.places = width_places;
       const size_t n = rgbd::room_width_report(width_dir, data_root, ws);
       std::cout << "room widths of " << n << " map(s): " << (std::filesystem::path(width_dir) / "room_width.md").string() << "\n";
+      return n ? 0 : 2;
+    }
+    if (cloud_cmd->parsed()) {
+      const size_t n = rgbd::cloud_error_report(cloud_dir, data_root, cloud_setting);
+      std::cout << "cloud errors of " << n << " run(s): " << (std::filesystem::path(cloud_dir) / "cloud_error.md").string() << "\n";
       return n ? 0 : 2;
     }
     if (rep->parsed()) {

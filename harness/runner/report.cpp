@@ -135,6 +135,22 @@ std::string make_report(const std::string& dir) {
     }
   }
 
+  // Methods with a global step (optimise(): paper 004's pose graph): the ATE of the chained odometry
+  // before it beside the ATE after, and what the step found.
+  std::string global;
+  for (const auto& g : groups) {
+    const double before = med(g, "ate_chained_rmse_m");
+    if (!std::isfinite(before)) continue;
+    global += "| " + g.method + " | " + g.dataset + " | " + std::to_string(g.threads) + " | " + fmt(100 * before, 2) +
+              " | " + fmt(100 * med(g, "ate_rmse_m"), 2) + " | " + fmt(med(g, "global.loop_candidates"), 0) + " | " +
+              fmt(med(g, "global.loop_closures_found"), 0) + " | " + fmt(med(g, "global.loop_closures_kept"), 0) + " | " +
+              fmt(1000 * med(g, "global_phase_s"), 0) + " |\n";
+  }
+  if (!global.empty())
+    md += "\n## Global optimisation (ATE of the chained odometry before, of the optimised poses after)\n\n"
+          "| method | dataset | threads | ATE before [cm] | ATE after [cm] | loop candidates | loop closures found | "
+          "kept | global step [ms] |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n" + global;
+
   // Speedup = serial wall time / parallel wall time of the same method and dataset, same process.
   std::string speed;
   for (const auto& g : groups) {

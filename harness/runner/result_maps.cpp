@@ -12,28 +12,45 @@ namespace rgbd {
 
 namespace fs = std::filesystem;
 
-std::vector<MapFile> find_maps(const std::string& dir) {
-  const std::regex name(R"((.+)__(.+)__t(\d+)_r(\d+)\.ply)");
-  const fs::path maps = fs::path(dir) / "maps";
+namespace {
+
+/// run name "METHOD__DATASET__tT_rR" + ext in dir/sub: the first repeat with the fewest threads per
+/// method and dataset, by dataset then method.
+std::vector<std::pair<std::pair<std::string, std::string>, std::string>> first_serial_runs(const fs::path& folder,
+                                                                                          const std::string& ext) {
+  const std::regex name(R"((.+)__(.+)__t(\d+)_r(\d+))");
   std::map<std::pair<std::string, std::string>, std::pair<std::pair<int, int>, std::string>> best;  // -> order, stem
-  if (!fs::is_directory(maps)) return {};
-  for (const auto& e : fs::directory_iterator(maps)) {
+  if (!fs::is_directory(folder)) return {};
+  for (const auto& e : fs::directory_iterator(folder)) {
     std::smatch m;
-    const std::string file = e.path().filename().string();
-    if (file.size() > 9 && file.substr(file.size() - 9) == "_mesh.ply") continue;  // greedy-projection meshes
-    if (!std::regex_match(file, m, name)) continue;
+    const std::string stem = e.path().stem().string();
+    if (e.path().extension() != ext || !std::regex_match(stem, m, name)) continue;  // also skips *_mesh.ply
     const auto id = std::make_pair(m[2].str(), m[1].str());
     const std::pair<int, int> order{std::stoi(m[4]), std::stoi(m[3])};  // first repeat, then fewest threads
     auto it = best.find(id);
-    if (it == best.end() || order < it->second.first) best[id] = {order, e.path().stem().string()};
+    if (it == best.end() || order < it->second.first) best[id] = {order, stem};
   }
-  std::vector<MapFile> out;
-  for (const auto& [id, v] : best)
-    out.push_back({id.second, id.first, (maps / (v.second + ".ply")).string(),
-                   (fs::path(dir) / "trajectories" / (v.second + ".txt")).string()});
+  std::vector<std::pair<std::pair<std::string, std::string>, std::string>> out;
+  for (const auto& [id, v] : best) out.push_back({id, v.second});
   return out;
 }
 
+}  // namespace
+
+std::vector<MapFile> find_maps(const std::string& dir) {
+  std::vector<MapFile> out;
+  for (const auto& [id, stem] : first_serial_runs(fs::path(dir) / "maps", ".ply"))
+    out.push_back({id.second, id.first, (fs::path(dir) / "maps" / (stem + ".ply")).string(),
+                   (fs::path(dir) / "trajectories" / (stem + ".txt")).string()});
+  return out;
+}
+
+std::vector<MapFile> find_trajectories(const std::string& dir) {
+  std::vector<MapFile> out;
+  for (const auto& [id, stem] : first_serial_runs(fs::path(dir) / "trajectories", ".txt"))
+    out.push_back({id.second, id.first, "", (fs::path(dir) / "trajectories" / (stem + ".txt")).string()});
+  return out;
+}
 
 std::map<std::string, DatasetSpec> results_datasets(const std::string& results_dir, const std::string& data_root) {
   std::map<std::string, DatasetSpec> datasets;

@@ -19,6 +19,9 @@ struct MapFile {
 /// The serial first repeat of each method and dataset among maps/*.ply, by dataset then method.
 std::vector<MapFile> find_maps(const std::string& results_dir);
 
+/// The same among trajectories/*.txt (every run has one; `map` stays empty).
+std::vector<MapFile> find_trajectories(const std::string& results_dir);
+
 /// The folder's datasets by name, from its config.yaml (synthetic ones are regenerated on demand); empty,
 /// with a warning, when the config is missing or no longer loads.
 std::map<std::string, DatasetSpec> results_datasets(const std::string& results_dir, const std::string& data_root);
