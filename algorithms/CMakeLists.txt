@@ -24,6 +24,10 @@ add_library(rgbd_blocks STATIC
   blocks/matching/constrained_matching.cpp
   blocks/features/harris.cpp
   blocks/mapping/pose_graph.cpp
+  blocks/filters/outlier_removal.cpp
+  blocks/filters/mls_smoothing.cpp
+  blocks/estimate/trilateration.cpp
+  blocks/features/landmark_recognition.cpp
 )
 target_link_libraries(rgbd_blocks PUBLIC rgbd_harness)
 # PCL only where a block wraps it (one algorithm per translation unit).
@@ -60,6 +64,8 @@ add_library(rgbd_methods STATIC
   sift_fpfh_icp/sift_fpfh_icp.cpp
   surf_ndt/surf_ndt.cpp
   harris_surf_constrained/harris_surf_constrained.cpp
+  micp/micp.cpp
+  micp/localisation.cpp
   methods.cpp
 )
 target_link_libraries(rgbd_methods PUBLIC rgbd_blocks rgbd_runner rgbd_baselines)

@@ -3,6 +3,7 @@
 #include "algorithms/baselines/open3d_baselines.hpp"
 #include "algorithms/baselines/pcl_baselines.hpp"
 #include "algorithms/harris_surf_constrained/harris_surf_constrained.hpp"
+#include "algorithms/micp/micp.hpp"
 #include "algorithms/sift_fpfh_icp/sift_fpfh_icp.hpp"
 #include "algorithms/sift_projection/sift_projection.hpp"
 #include "algorithms/surf_ndt/surf_ndt.hpp"
@@ -16,6 +17,7 @@ void register_builtin_methods(Registry& registry) {
   registry.add<SiftFpfhIcp>();
   registry.add<SurfNdt>();
   registry.add<HarrisSurfConstrained>();
+  registry.add<Micp>();
   registry.add<CentroidIcp>();
   // Baselines (issue 5): the libraries a researcher would use instead.
   registry.add<Open3dRgbdOdometry>();

@@ -28,6 +28,7 @@ add_executable(rgbd_tests
   test_cluster.cpp
   test_room_width.cpp
   test_cloud_error.cpp
+  test_micp.cpp
   test_bad_input_matrix.cpp
 )
 target_link_libraries(rgbd_tests PRIVATE rgbd_methods rgbd_runner GTest::gtest_main)

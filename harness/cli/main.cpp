@@ -10,6 +10,7 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
+#include "harness/runner/csv.hpp"
 #include "harness/io/data_root.hpp"
 #include "harness/metrics/evaluate.hpp"
 #include "harness/runner/check.hpp"
@@ -19,6 +20,7 @@
 #include "harness/runner/pairwise.hpp"
 #include "harness/runner/registry.hpp"
 #include "harness/runner/report.hpp"
+#include "algorithms/micp/localisation.hpp"
 #include "harness/runner/cloud_error.hpp"
 #include "harness/runner/room_width.hpp"
 #include "harness/runner/run_experiment.hpp"
@@ -78,6 +80,8 @@ int main(int argc, char** argv) {
   gen->add_option("--frames", sc.frames, "number of frames")->capture_default_str();
   gen->add_option("--seed", sc.seed, "random seed")->capture_default_str();
   gen->add_option("--lighting", sc.lighting, "1 = standard light, e.g. 0.35 = low light")->capture_default_str();
+  gen->add_option("--landmarks", sc.landmarks, "poster landmarks on the walls")->capture_default_str();
+  gen->add_option("--landmark-height", sc.landmark_height, "poster centres above the floor (m)")->capture_default_str();
   gen->add_flag("--no-noise", no_noise, "exact depth and colour (no Kinect noise model)");
 
   auto* run = app.add_subcommand("run", "run an experiment config, or one method on one dataset");
@@ -172,6 +176,13 @@ int main(int argc, char** argv) {
   cloud_cmd->add_option("results", cloud_dir, "results folder with trajectories/ (experiments/paper004_sequences.yaml)")->required();
   cloud_cmd->add_option("--pixel-stride", cloud_setting.pixel_stride, "every k-th pixel in both directions")->capture_default_str();
   cloud_cmd->add_option("--max-depth", cloud_setting.max_depth, "drop depth beyond this (m)")->capture_default_str();
+
+  auto* loc_cmd = app.add_subcommand("localise", "paper 001 Tables I/II: robot positions from recognised landmarks, measured vs true");
+  std::string loc_dataset, loc_out;
+  size_t loc_places = 0;
+  loc_cmd->add_option("dataset", loc_dataset, "synthetic dataset folder with landmarks.txt and ground truth")->required();
+  loc_cmd->add_option("--places", loc_places, "table rows: evenly spread localised frames (0: every frame)")->capture_default_str();
+  loc_cmd->add_option("--output", loc_out, "write the Markdown table here (default: standard output)");
 
   auto* rep = app.add_subcommand("report", "rebuild report.md of a results folder");
   std::string rep_dir;
@@ -275,6 +286,35 @@ int main(int argc, char** argv) {
       const size_t n = rgbd::cloud_error_report(cloud_dir, data_root, cloud_setting);
       std::cout << "cloud errors of " << n << " run(s): " << (std::filesystem::path(cloud_dir) / "cloud_error.md").string() << "\n";
       return n ? 0 : 2;
+    }
+    if (loc_cmd->parsed()) {
+      const auto rows = rgbd::localise_frames(rgbd::Micp(rgbd::Micp::Setting{}), rgbd::open_dataset(loc_dataset));
+      std::vector<const rgbd::LocalisationRow*> fixed;
+      for (const auto& r : rows)
+        if (r.calculated) fixed.push_back(&r);
+      std::vector<const rgbd::LocalisationRow*> shown = fixed;
+      if (loc_places > 0 && fixed.size() > loc_places) {
+        shown.clear();
+        for (size_t i = 0; i < loc_places; ++i) shown.push_back(fixed[i * (fixed.size() - 1) / std::max<size_t>(1, loc_places - 1)]);
+      }
+      auto m = [](double v) { return rgbd::format_fixed(v, 3); };
+      std::string md = "| frame | landmark (x, y) [m]: measured / true distance [m] | calculated (x, y) [m] | true (x, y) [m] | error [cm] |\n"
+                       "|---:|---|---|---|---:|\n";
+      double sum = 0;
+      for (const auto* r : shown) {
+        std::string cells;
+        for (size_t i = 0; i < r->landmarks.size(); ++i)
+          cells += (i ? "; " : "") + std::string("L") + std::to_string(r->landmarks[i].id) + " (" + m(r->landmarks[i].landmark_xy.x()) +
+                   ", " + m(r->landmarks[i].landmark_xy.y()) + "): " + m(r->landmarks[i].distance) + " / " + m(r->true_distances[i]);
+        const double err = (*r->calculated - r->truth).norm();
+        sum += err;
+        md += "| " + std::to_string(r->frame) + " | " + cells + " | (" + m(r->calculated->x()) + ", " + m(r->calculated->y()) + ") | (" +
+              m(r->truth.x()) + ", " + m(r->truth.y()) + ") | " + rgbd::format_fixed(100 * err, 1) + " |\n";
+      }
+      md += "\n" + std::to_string(fixed.size()) + " of " + std::to_string(rows.size()) + " frames saw >= 3 landmarks; mean error over the rows shown: " +
+            rgbd::format_fixed(shown.empty() ? NAN : 100 * sum / double(shown.size()), 1) + " cm\n";
+      if (loc_out.empty()) std::cout << md; else rgbd::write_file_atomic(loc_out, md);
+      return fixed.empty() ? 2 : 0;
     }
     if (rep->parsed()) {
       rgbd::write_report(rep_dir);

@@ -25,6 +25,7 @@ namespace rgbd {
 struct PreparedFrame {
   virtual ~PreparedFrame() = default;
   size_t keypoints = 0;  ///< reported in the per-frame results
+  std::vector<std::pair<std::string, double>> counts;  ///< method-specific per-frame diagnostics (frames.csv count.*)
 };
 
 struct PairResult;

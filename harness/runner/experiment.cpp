@@ -54,7 +54,8 @@ DatasetSpec parse_dataset(const YAML::Node& d, const std::string& where, const s
   } else {
     const YAML::Node s = d["synthetic"];
     const std::string sw = where + ".synthetic";
-    check_keys(s, sw, {"scene", "trajectory", "frames", "fps", "seed", "lighting", "noise", "boxes", "free_boxes", "landmarks"});
+    check_keys(s, sw, {"scene", "trajectory", "frames", "fps", "seed", "lighting", "noise", "boxes", "free_boxes", "landmarks",
+                       "landmark_height"});
     synth::SequenceConfig c;
     c.scene = get<std::string>(s, "scene", sw, c.scene);
     c.trajectory = get<std::string>(s, "trajectory", sw, c.trajectory);
@@ -66,6 +67,7 @@ DatasetSpec parse_dataset(const YAML::Node& d, const std::string& where, const s
     c.boxes = get<int>(s, "boxes", sw, c.boxes);
     c.free_boxes = get<int>(s, "free_boxes", sw, c.free_boxes);
     c.landmarks = get<int>(s, "landmarks", sw, c.landmarks);
+    c.landmark_height = get<double>(s, "landmark_height", sw, c.landmark_height);
     spec.synthetic = c;
     spec.name = get<std::string>(d, "name", where, "synthetic_" + c.trajectory);
     // Folder named by the generator config, so datasets that share a synthetic sequence (e.g. different

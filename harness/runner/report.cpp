@@ -141,15 +141,17 @@ std::string make_report(const std::string& dir) {
   for (const auto& g : groups) {
     const double before = med(g, "ate_chained_rmse_m");
     if (!std::isfinite(before)) continue;
+    std::string did;
+    for (const auto& h : runs.header)
+      if (h.rfind("global.", 0) == 0 && std::isfinite(med(g, h)))
+        did += (did.empty() ? "" : ", ") + h.substr(7) + " " + fmt(med(g, h), 0);
     global += "| " + g.method + " | " + g.dataset + " | " + std::to_string(g.threads) + " | " + fmt(100 * before, 2) +
-              " | " + fmt(100 * med(g, "ate_rmse_m"), 2) + " | " + fmt(med(g, "global.loop_candidates"), 0) + " | " +
-              fmt(med(g, "global.loop_closures_found"), 0) + " | " + fmt(med(g, "global.loop_closures_kept"), 0) + " | " +
-              fmt(1000 * med(g, "global_phase_s"), 0) + " |\n";
+              " | " + fmt(100 * med(g, "ate_rmse_m"), 2) + " | " + fmt(1000 * med(g, "global_phase_s"), 0) + " | " + did + " |\n";
   }
   if (!global.empty())
-    md += "\n## Global optimisation (ATE of the chained odometry before, of the optimised poses after)\n\n"
-          "| method | dataset | threads | ATE before [cm] | ATE after [cm] | loop candidates | loop closures found | "
-          "kept | global step [ms] |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n" + global;
+    md += "\n## Global step (ATE of the chained pairs before, of the method's final poses after)\n\n"
+          "| method | dataset | threads | ATE before [cm] | ATE after [cm] | global step [ms] | what it did (medians) |\n"
+          "|---|---|---:|---:|---:|---:|---|\n" + global;
 
   // Speedup = serial wall time / parallel wall time of the same method and dataset, same process.
   std::string speed;

@@ -106,6 +106,7 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
     fr["ok"] = f.ok ? "1" : "0";
     fr["failure"] = f.failure;
     fr["keypoints"] = std::to_string(f.keypoints);
+    for (const auto& [name, v] : f.counts) fr["count." + name] = num(v);
     for (const auto& [stage, ms] : f.times.ms) fr["ms." + stage] = num(ms, 3);
     frames_.push_back(fr);
   }

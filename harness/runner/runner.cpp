@@ -79,6 +79,7 @@ CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const
         prepared[i] = method.prepare(frame, seq.intrinsics, rec.times);
         if (!prepared[i]) throw InputError("method returned no prepared frame");
         rec.keypoints = prepared[i]->keypoints;
+        rec.counts = prepared[i]->counts;
         rec.ok = true;
       } catch (const std::exception& e) {
         rec.failure = plain_message(e.what());

@@ -36,6 +36,7 @@ struct FrameRecord {
   bool ok = false;
   std::string failure;
   size_t keypoints = 0;
+  std::vector<std::pair<std::string, double>> counts;  ///< the prepared frame's own diagnostics
   StageTimes times;  ///< includes "load"
 };
 

@@ -31,7 +31,9 @@ std::string describe(const SequenceConfig& c) {
   std::ostringstream s;
   s << "scene=" << c.scene << " trajectory=" << c.trajectory << " frames=" << c.frames << " fps=" << c.fps
     << " seed=" << c.seed << " lighting=" << c.lighting << " noise=" << (c.noise ? 1 : 0) << " boxes=" << c.boxes
-    << " landmarks=" << c.landmarks << " free_boxes=" << c.free_boxes << " generator=2";
+    << " landmarks=" << c.landmarks << " free_boxes=" << c.free_boxes;
+  if (c.landmark_height != 1.6) s << " landmark_height=" << c.landmark_height;  // older folders keep their names
+  s << " generator=2";
   return s.str();
 }
 
@@ -43,6 +45,7 @@ SceneConfig scene_config(const SequenceConfig& c) {
   sc.boxes = c.boxes;
   sc.free_boxes = c.free_boxes;
   sc.landmarks = c.landmarks;
+  sc.landmark_height = c.landmark_height;
   return sc;
 }
 

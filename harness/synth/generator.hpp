@@ -22,6 +22,7 @@ struct SequenceConfig {
   int boxes = 8;
   int free_boxes = 4;
   int landmarks = 6;
+  double landmark_height = 1.6;  ///< m
 };
 
 /// Ideal 640x480 camera of the synthetic data (no distortion, TUM depth scale 5000).

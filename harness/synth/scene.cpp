@@ -69,7 +69,7 @@ Scene build_scene(const SceneConfig& c) {
   s.faces.push_back(make_face(2, 0.0, 0, 0, c.width, c.length, t, ++seed, 0.8f));
   s.faces.push_back(make_face(2, c.height, 0, 0, c.width, c.length, t, ++seed, 0.7f));
 
-  // Posters at 1.6 m height, spread over the four walls, 1 mm in front of the wall.
+  // Posters at landmark_height (1.6 m unless set), spread over the four walls, 1 mm in front of the wall.
   cv::RNG rng(c.seed * 7 + 3);
   for (int i = 0; i < c.landmarks; ++i) {
     Landmark L;
@@ -77,7 +77,7 @@ Scene build_scene(const SceneConfig& c) {
     L.image = make_poster(L.id, 256, c.seed);
     const int wall = i % 4;
     const double frac = (i / 4 + 1.0) / (c.landmarks / 4 + (wall < c.landmarks % 4 ? 2.0 : 1.0));
-    const double z = 1.6, half = L.size / 2, eps = 0.001;
+    const double z = c.landmark_height, half = L.size / 2, eps = 0.001;
     Face f;
     if (wall < 2) {  // x walls: poster spans y
       const double y = frac * c.length, x = wall == 0 ? eps : c.width - eps;

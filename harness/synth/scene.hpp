@@ -43,6 +43,7 @@ struct SceneConfig {
                        ///< a view of one wall and the floor leaves geometric registration (ICP) a free
                        ///< direction along their intersection
   int landmarks = 6;
+  double landmark_height = 1.6;  ///< poster centres above the floor (m); paper 001's landmarks stand low
   uint64_t seed = 1;
   double texel_m = 0.008;
 };

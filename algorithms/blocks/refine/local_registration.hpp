@@ -17,6 +17,9 @@ struct LocalRegistrationResult {
   bool converged = false;             ///< PCL's own verdict, reported, never trusted
   int inliers = 0;   ///< source points within max_correspondence_distance of the target after alignment
   double rmse = 0;   ///< RMS distance of those inliers (m)
+  /// PCL's getFitnessScore() with its default range: mean squared distance of every source point to its
+  /// nearest target point (m^2), outliers included (paper 001's acceptance test reads this)
+  double fitness_score = 0;
 };
 
 }  // namespace rgbd::blocks

@@ -17,7 +17,8 @@ namespace rgbd::blocks {
 template <class PointT>
 void count_inliers(const pcl::PointCloud<PointT>& source, const pcl::search::KdTree<PointT>& target_tree,
                    const Eigen::Matrix4f& T, double max_distance, LocalRegistrationResult& r) {
-  double sum = 0;
+  double sum = 0, sum_all = 0;
+  size_t found = 0;
   const double max2 = max_distance * max_distance;
   std::vector<int> index(1);
   std::vector<float> d2(1);
@@ -27,12 +28,16 @@ void count_inliers(const pcl::PointCloud<PointT>& source, const pcl::search::KdT
   for (const auto& p : source) {
     PointT q = p;
     q.getVector3fMap() = R * p.getVector3fMap() + t;
-    if (target_tree.nearestKSearch(q, 1, index, d2) == 1 && d2[0] <= max2) {
+    if (target_tree.nearestKSearch(q, 1, index, d2) != 1) continue;
+    sum_all += d2[0];
+    ++found;
+    if (d2[0] <= max2) {
       ++r.inliers;
       sum += d2[0];
     }
   }
   r.rmse = r.inliers ? std::sqrt(sum / r.inliers) : 0.0;
+  r.fitness_score = found ? sum_all / double(found) : 0.0;
 }
 
 /// `reg` is any pcl::Registration; the clouds and kd-trees come from the per-frame step.

@@ -1,0 +1,28 @@
+#pragma once
+// Paper 001 Tables I and II: the robot's position from three (or more) recognised landmarks, measured
+// vs true. For chosen frames of a synthetic sequence with a landmark library: each recognised landmark's
+// floor position, its distance measured from the depth image beside the true distance (from the
+// ground-truth camera position), the position trilateration gives (eqs 3-5) and the true one.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "algorithms/micp/micp.hpp"
+#include "harness/io/dataset.hpp"
+
+namespace rgbd {
+
+struct LocalisationRow {
+  size_t frame = 0;
+  std::vector<Micp::LandmarkRange> landmarks;
+  std::vector<double> true_distances;                ///< m, per landmark
+  std::optional<Eigen::Vector2d> calculated;         ///< nullopt: fewer than 3 landmarks or no fix
+  Eigen::Vector2d truth = Eigen::Vector2d::Zero();  ///< ground-truth camera position on the floor
+};
+
+/// Every frame of the sequence (frames with ground truth), localised by `micp`'s landmark step.
+std::vector<LocalisationRow> localise_frames(const Micp& micp, const Sequence& seq);
+
+}  // namespace rgbd

@@ -1,0 +1,330 @@
+#include "algorithms/micp/micp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <opencv2/imgproc.hpp>
+
+#include "algorithms/blocks/estimate/trilateration.hpp"
+#include "algorithms/blocks/filters/mls_smoothing.hpp"
+#include "algorithms/blocks/filters/outlier_removal.hpp"
+#include "algorithms/blocks/filters/voxel_grid.hpp"
+#include "algorithms/blocks/points/pcl_cloud.hpp"
+#include "harness/core/backproject.hpp"
+#include "harness/core/error.hpp"
+
+namespace rgbd {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct MicpFrame : PreparedFrame {
+  std::vector<Eigen::Vector3f> points;       ///< the filtered cloud, camera frame
+  std::shared_ptr<blocks::IcpCloud> cloud;   ///< with its kd-tree
+  std::vector<Micp::LandmarkRange> landmarks;
+  bool library = false;                      ///< a landmark library was available
+};
+
+/// Median of the valid depths in a (2r+1)^2 window: the landmark centre's depth, robust to one bad pixel.
+float median_depth(const cv::Mat& depth, cv::Point2f c, int r) {
+  std::vector<float> v;
+  for (int y = int(std::lround(c.y)) - r; y <= int(std::lround(c.y)) + r; ++y)
+    for (int x = int(std::lround(c.x)) - r; x <= int(std::lround(c.x)) + r; ++x)
+      if (const float z = depth_at(depth, x, y); z > 0.f) v.push_back(z);
+  if (v.empty()) return 0.f;
+  std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+/// Eq 2: robot pose on the floor plane.
+Pose robot_to_global(double x, double y, double theta) {
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(x, y, 0);
+  return T;
+}
+
+blocks::ColorCloud::Ptr filter_chain(blocks::ColorCloud::Ptr cloud, const Micp::Setting& s, double voxel) {
+  cloud = blocks::voxel_downsample(cloud, voxel);
+  cloud = blocks::remove_statistical_outliers(cloud, s.sor_neighbours, s.sor_std);
+  if (s.mls) cloud = blocks::mls_smooth(cloud, s.mls_radius, s.mls_order);
+  return cloud;
+}
+
+}  // namespace
+
+std::vector<ParamSpec> Micp::param_specs() {
+  using T = ParamSpec::Type;
+  const Setting d;
+  return {
+      {"pass_through_m", T::Double, default_string(d.pass_through_m), "sec. II.B: drop depth beyond this (m)"},
+      {"voxel", T::Double, default_string(d.voxel), "sec. II.B: voxel grid leaf (m)"},
+      {"sor_neighbours", T::Int, default_string(d.sor_neighbours), "sec. II.B: statistical outlier removal, neighbours"},
+      {"sor_std", T::Double, default_string(d.sor_std), "sec. II.B: statistical outlier removal, standard deviations"},
+      {"mls", T::Bool, default_flag(d.mls), "sec. II.B: MLS surface smoothing"},
+      {"mls_radius", T::Double, default_string(d.mls_radius), "MLS search radius (m); the paper gives none: 3 voxels"},
+      {"landmarks", T::String, d.landmarks,
+       "landmark library: auto (the dataset's landmarks.txt if it has one), off (landmark-free), or a landmarks.txt path"},
+      {"camera_height", T::Double, default_string(d.camera_height), "sec. III.A: Kinect height above the floor (m)"},
+      {"min_landmark_inliers", T::Int, default_string(d.recognition.min_inliers),
+       "homography inliers for a landmark to count as recognised; the paper gives none"},
+      {"icp_max_distance", T::Double, default_string(d.icp.max_correspondence_distance),
+       "ICP correspondence distance (m); the paper gives none: two 5 cm voxels"},
+      {"icp_iterations", T::Int, default_string(d.icp.max_iterations), "ICP iterations"},
+      {"fitness_threshold", T::Double, default_string(d.fitness_threshold), "sec. II.C.3: PCL fitness score accepting a cloud (m^2)"},
+      {"fitness_gate", T::Bool, default_flag(d.fitness_gate), "sec. II.C: the acceptance test; false inserts every cloud"},
+      {"force_after", T::Int, default_string(d.force_after), "sec. II.C.3: consecutive rejections before a cloud goes in anyway"},
+      {"map_voxel", T::Double, default_string(d.map_voxel), "sec. II.C.3: map re-sampling voxel (m)"},
+  };
+}
+
+Micp::Micp(const Params& p) {
+  setting_.pass_through_m = p.get_double("pass_through_m");
+  setting_.voxel = p.get_double("voxel");
+  setting_.sor_neighbours = p.get_int("sor_neighbours");
+  setting_.sor_std = p.get_double("sor_std");
+  setting_.mls = p.get_bool("mls");
+  setting_.mls_radius = p.get_double("mls_radius");
+  setting_.landmarks = p.get_string("landmarks");
+  setting_.camera_height = p.get_double("camera_height");
+  setting_.recognition.min_inliers = p.get_int("min_landmark_inliers");
+  setting_.icp.max_correspondence_distance = p.get_double("icp_max_distance");
+  setting_.icp.max_iterations = p.get_int("icp_iterations");
+  setting_.fitness_threshold = p.get_double("fitness_threshold");
+  setting_.fitness_gate = p.get_bool("fitness_gate");
+  setting_.force_after = p.get_int("force_after");
+  setting_.map_voxel = p.get_double("map_voxel");
+  if (setting_.voxel <= 0 || setting_.map_voxel <= 0 || setting_.sor_neighbours < 1 || setting_.force_after < 0)
+    throw ConfigError("method 'micp': need voxel > 0, map_voxel > 0, sor_neighbours >= 1, force_after >= 0");
+}
+
+Pose Micp::kinect_to_robot() const {
+  Pose T = Pose::Identity();
+  T.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // eq 1
+  T.translation() = Eigen::Vector3d(0, 0, setting_.camera_height);
+  return T;
+}
+
+std::shared_ptr<const blocks::LandmarkLibrary> Micp::library_for(const RgbdFrame& frame) const {
+  if (setting_.landmarks == "off") return nullptr;
+  std::string path = setting_.landmarks;
+  if (path == "auto") {
+    // TUM-layout folders: rgb/<stamp>.png, so the dataset folder is two levels up.
+    path = (fs::path(frame.rgb_path).parent_path().parent_path() / "landmarks.txt").string();
+    if (!fs::exists(path)) return nullptr;
+  }
+  std::lock_guard<std::mutex> lock(library_mutex_);
+  auto& lib = libraries_[path];
+  if (!lib) lib = std::make_shared<blocks::LandmarkLibrary>(blocks::load_landmark_library(path, blocks::Surf{setting_.surf}));
+  return lib;
+}
+
+std::vector<Micp::LandmarkRange> Micp::range_landmarks(const RgbdFrame& frame, const Intrinsics& K,
+                                                       StageTimes& times) const {
+  const auto library = library_for(frame);
+  if (!library) return {};
+  ScopedStage stage(times, "landmarks");
+  cv::Mat grey;
+  cv::cvtColor(frame.bgr, grey, cv::COLOR_BGR2GRAY);
+  const auto features = blocks::Surf{setting_.surf}.detect_and_describe(grey);
+  std::vector<LandmarkRange> out;
+  for (const auto& s : blocks::LandmarkRecogniser{setting_.recognition}.recognise(*library, features, grey.size())) {
+    const float z = median_depth(frame.depth, s.centre_px, 2);
+    if (z <= 0.f) continue;  // no depth at the centre: cannot range it
+    const auto& e = *std::find_if(library->entries.begin(), library->entries.end(), [&](const auto& x) { return x.id == s.id; });
+    // Something in front of the poster (furniture) gives the centre pixel its depth, not the poster's:
+    // the poster's vertical edges (upright poster, level camera: not foreshortened by the view angle)
+    // say how far it is, and a depth more than 15% off that is not the landmark's.
+    const double edge_px = 0.5 * (cv::norm(s.corners_px[3] - s.corners_px[0]) + cv::norm(s.corners_px[2] - s.corners_px[1]));
+    const double z_from_size = K.fy * e.size / std::max(edge_px, 1.0);
+    if (std::abs(z - z_from_size) > 0.15 * z_from_size) continue;
+    LandmarkRange r;
+    r.id = s.id;
+    r.landmark_xy = e.center.head<2>(), r.normal_xy = e.normal.head<2>().normalized();
+    r.camera_point = backproject(K, s.centre_px.x, s.centre_px.y, z);
+    r.distance = std::hypot(r.camera_point.x(), r.camera_point.z());
+    r.inliers = s.inliers;
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::optional<Eigen::Vector2d> Micp::locate(const std::vector<LandmarkRange>& landmarks) const {
+  std::vector<Eigen::Vector2d> p;
+  std::vector<double> d;
+  Eigen::Vector2d guess = Eigen::Vector2d::Zero();  // in front of the landmarks: the room side of their wall
+  for (const auto& l : landmarks) {
+    p.push_back(l.landmark_xy), d.push_back(l.distance);
+    guess += (l.landmark_xy + l.distance * l.normal_xy) / double(landmarks.size());
+  }
+  const auto fix = blocks::Trilateration{}.solve(p, d, guess);
+  if (!fix) return std::nullopt;
+  return fix->position;
+}
+
+std::unique_ptr<PreparedFrame> Micp::prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const {
+  auto out = std::make_unique<MicpFrame>();
+  {
+    ScopedStage stage(times, "filter");
+    auto cloud = blocks::rgbd_to_cloud(frame, K, 1, setting_.pass_through_m);  // pass-through at 6 m
+    cloud = filter_chain(cloud, setting_, setting_.voxel);
+    if (cloud->size() > setting_.second_pass_above)  // sec. III.B: filter again, with a coarser grid
+      cloud = filter_chain(cloud, setting_, 2 * setting_.voxel);
+    out->points = blocks::xyz_of(*cloud);
+  }
+  {
+    ScopedStage stage(times, "kdtree");
+    out->cloud = std::make_shared<blocks::IcpCloud>(out->points);
+  }
+  out->library = library_for(frame) != nullptr;
+  out->landmarks = range_landmarks(frame, K, times);
+  out->keypoints = out->points.size();
+  out->counts = {{"landmarks_recognised", double(out->landmarks.size())}};
+  return out;
+}
+
+PairResult Micp::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
+                               const PairContext&) const {
+  const auto& target = static_cast<const MicpFrame&>(target_base);
+  const auto& source = static_cast<const MicpFrame&>(source_base);
+  PairResult r;
+  if (source.points.empty() || target.points.empty()) {
+    r.failure = "empty cloud after filtering";
+    return r;
+  }
+  ScopedStage stage(r.times, "icp");
+  // PCL's point-to-point ICP solves each iteration by the SVD of the matched points' cross-covariance:
+  // eqs 6-8 of the paper.
+  const auto icp = blocks::IcpPointToPoint{setting_.icp}.align(*source.cloud, *target.cloud, Pose::Identity());
+  r.T_target_source = icp.transform;
+  r.matches = int(source.points.size());
+  r.inliers = icp.inliers;
+  r.fitness = icp.rmse;
+  // Eq 9 in the robot frame: theta = atan2(R21, R11) of the rotation about the vertical.
+  const Eigen::Matrix3d R = kinect_to_robot().linear() * icp.transform.linear() * kinect_to_robot().linear().transpose();
+  r.counts = {{"theta_deg", std::atan2(R(1, 0), R(0, 0)) * 180.0 / M_PI}, {"fitness_score", icp.fitness_score}};
+  r.ok = icp.inliers > 0;
+  if (!r.ok) r.failure = "ICP found no correspondence within " + std::to_string(setting_.icp.max_correspondence_distance) + " m";
+  return r;
+}
+
+std::optional<GlobalResult> Micp::optimise(const SequenceContext& sc) const {
+  if (sc.frames.empty()) return std::nullopt;
+  GlobalResult g;
+  const Pose K2R = kinect_to_robot();
+  auto frame = [&](size_t k) -> const MicpFrame& { return static_cast<const MicpFrame&>(*sc.frames[k]); };
+  size_t by_landmarks = 0, fallback = 0, accepted = 0, retried = 0, forced = 0, rejected = 0;
+
+  auto locate = [&](const MicpFrame& f) { return this->locate(f.landmarks); };
+
+  // Map initialisation (sec. II.C.1). In landmark mode the poses live in the landmark map's frame: the
+  // paper localises the robot before it starts; here the first frame with >= 3 landmarks is localised,
+  // its position by trilateration and its heading from the landmarks' bearings (the mean of world
+  // bearing minus robot-frame bearing), and the frames before it are placed by the pairwise chain.
+  std::vector<Pose> poses(sc.frames.size(), Pose::Identity());
+  double theta = 0;
+  const bool landmark_mode = frame(0).library;
+  if (landmark_mode) {
+    Pose chain = Pose::Identity();  // frame k in frame 0's coordinates
+    for (size_t k = 0; k < sc.frames.size(); ++k) {
+      if (k > 0 && sc.pairs[k - 1]->ok) chain = chain * sc.pairs[k - 1]->T_target_source;
+      const auto xy = locate(frame(k));
+      if (!xy) continue;
+      double s = 0, c = 0;
+      for (const auto& l : frame(k).landmarks) {
+        const Eigen::Vector3d pr = K2R * l.camera_point;
+        const double a = std::atan2(l.landmark_xy.y() - xy->y(), l.landmark_xy.x() - xy->x()) - std::atan2(pr.y(), pr.x());
+        s += std::sin(a), c += std::cos(a);
+      }
+      poses[0] = robot_to_global(xy->x(), xy->y(), std::atan2(s, c)) * K2R * chain.inverse();
+      const Eigen::Matrix3d R0 = (poses[0] * K2R.inverse()).linear();
+      theta = std::atan2(R0(1, 0), R0(0, 0));
+      break;
+    }
+    if (locate(frame(0))) ++by_landmarks; else ++fallback;
+  } else {
+    ++fallback;
+  }
+  std::vector<Eigen::Vector3f> map;
+  auto insert = [&](const MicpFrame& f, const Pose& T) {
+    blocks::ColorCloud::Ptr c(new blocks::ColorCloud);
+    for (const auto& p : map) {
+      pcl::PointXYZRGB q;
+      q.getVector3fMap() = p;
+      c->push_back(q);
+    }
+    for (const auto& p : f.points) {
+      pcl::PointXYZRGB q;
+      q.getVector3fMap() = (T.cast<float>() * p);
+      c->push_back(q);
+    }
+    map = blocks::xyz_of(*blocks::voxel_downsample(c, setting_.map_voxel));  // sec. II.C.3: 2 cm re-sampling
+  };
+  insert(frame(0), poses[0]);
+
+  ScopedStage stage(g.times, "map_building");
+  std::unique_ptr<blocks::IcpCloud> map_cloud = std::make_unique<blocks::IcpCloud>(map);
+  const blocks::IcpPointToPoint icp{setting_.icp};
+  int consecutive_rejections = 0;
+  for (size_t k = 1; k < sc.frames.size(); ++k) {
+    const MicpFrame& f = frame(k);
+    const PairResult& pair = *sc.pairs[k - 1];
+    const Pose motion = pair.ok ? pair.T_target_source : Pose::Identity();
+    const Pose from_previous = poses[k - 1] * motion;  // previous pose + the ICP motion
+    Pose prediction = from_previous;
+    if (landmark_mode) {
+      // Eq 10: the heading accumulates the pairs' SVD angles; eq 2 + eq 11 give T_K^G.
+      for (const auto& [name, v] : pair.counts)
+        if (name == "theta_deg" && pair.ok) theta += v * M_PI / 180.0;
+      const Eigen::Vector3d fallback_xyz = (from_previous * K2R.inverse()).translation();
+      const auto xy = locate(f);
+      xy ? ++by_landmarks : ++fallback;
+      const Eigen::Vector2d p = xy ? *xy : Eigen::Vector2d(fallback_xyz.head<2>());
+      prediction = robot_to_global(p.x(), p.y(), theta) * K2R;
+    } else {
+      ++fallback;
+    }
+    if (f.points.empty()) {
+      poses[k] = prediction;
+      ++rejected;
+      continue;
+    }
+    auto best = icp.align(*f.cloud, *map_cloud, prediction);
+    bool accept = !setting_.fitness_gate || best.fitness_score < setting_.fitness_threshold;
+    if (!accept) {
+      // Second MICP pass (Fig. 2) from the other prediction: the pairwise chain when the first came
+      // from the landmarks, otherwise from where the first pass ended.
+      ++retried;
+      const auto second = icp.align(*f.cloud, *map_cloud, landmark_mode ? from_previous : best.transform);
+      if (second.fitness_score < best.fitness_score) best = second;
+      accept = best.fitness_score < setting_.fitness_threshold;
+    }
+    poses[k] = best.transform;
+    if (accept) {
+      ++accepted;
+      consecutive_rejections = 0;
+    } else if (consecutive_rejections >= setting_.force_after) {
+      ++forced;  // sec. II.C.3: the last clouds all failed, insert this one anyway
+      consecutive_rejections = 0;
+      accept = true;
+    } else {
+      ++rejected;
+      ++consecutive_rejections;
+    }
+    if (accept) {
+      insert(f, poses[k]);
+      map_cloud = std::make_unique<blocks::IcpCloud>(map);
+    }
+  }
+  // The runner wants poses relative to the first frame, as the chain is.
+  const Pose first_inv = poses.front().inverse();
+  for (const Pose& p : poses) g.poses.push_back(first_inv * p);
+  g.counts = {{"frames_by_landmarks", double(by_landmarks)}, {"frames_fallback", double(fallback)},
+              {"clouds_accepted", double(accepted)}, {"clouds_retried", double(retried)},
+              {"clouds_forced", double(forced)}, {"clouds_rejected", double(rejected)},
+              {"map_points", double(map.size())}};
+  return g;
+}
+
+}  // namespace rgbd

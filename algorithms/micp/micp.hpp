@@ -1,0 +1,99 @@
+#pragma once
+// Method `micp`: paper 001, "An MICP Algorithm for 3D Map Reconstruction Based on 3D Cloud Information
+// of Landmarks" (Ngo, Nguyen, Vo). A robot-mounted Kinect builds a map frame by frame:
+//   per frame (parallel over frames): the filter chain of sec. II.B (pass-through at 6 m, 5 cm voxel
+//     grid, statistical outlier removal with 50 neighbours and 1 standard deviation, MLS smoothing; a
+//     second pass when more than 50 000 points remain, sec. III.B); SURF landmark recognition in the
+//     colour image (sec. III.C) and each recognised landmark's distance from the depth image;
+//   per pair (parallel over pairs): point-to-point ICP between consecutive filtered clouds, whose SVD
+//     rotation (eqs 6-8) gives the heading change theta (eq 9);
+//   global step (sequential, frame to map): position (x, y) by trilateration from >= 3 landmarks (eqs
+//     3-5), heading accumulated (eq 10), T_K^G = T_R^G T_K^R (eqs 1, 2, 11); ICP of the cloud against
+//     the map from that prediction, accepted if PCL's fitness score < 0.01, else a second pass from the
+//     other prediction; after 3 consecutive rejections the next cloud is inserted anyway; the map is
+//     re-sampled with a 2 cm voxel grid after each insertion (sec. II.C, Fig. 2).
+// Because the frame-to-map step needs every earlier frame, it runs in optimise(): the runner's "ATE
+// before" is the chained pairwise ICP alone, "after" is MICP. With fewer than 3 landmarks recognised the
+// position falls back to the previous pose plus the pair's ICP motion (said in the frame counts); with no
+// landmark library (TUM data) every frame falls back, the "landmark-free" mode, and the prediction is the
+// full 6-DoF previous pose times the ICP motion, since a hand-held camera does not move in a plane.
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "algorithms/blocks/features/landmark_recognition.hpp"
+#include "algorithms/blocks/refine/icp_point_to_point.hpp"
+#include "harness/method/method.hpp"
+#include "harness/method/params.hpp"
+
+namespace rgbd {
+
+class Micp final : public RegistrationMethod {
+ public:
+  static constexpr const char* kKey = "micp";
+  static constexpr const char* kSummary =
+      "filter chain, SURF landmark trilateration + SVD heading, ICP against the map with a fitness gate";
+  static constexpr const char* kPaper = "paper 001 (An MICP Algorithm for 3D Map Reconstruction Based on 3D Cloud Information of Landmarks), secs. II-III";
+
+  struct Setting {
+    double pass_through_m = 6.0;      ///< sec. II.B
+    double voxel = 0.05;              ///< sec. II.B
+    int sor_neighbours = 50;          ///< sec. II.B
+    double sor_std = 1.0;             ///< sec. II.B
+    bool mls = true;                  ///< sec. II.B, "surface reconstruction"
+    double mls_radius = 0.15;         ///< not in the paper: 3 voxels, enough neighbours for a quadratic fit
+    int mls_order = 2;
+    size_t second_pass_above = 50000; ///< sec. III.B
+    std::string landmarks = "auto";   ///< auto: the dataset's landmarks.txt if present; off; or a path
+    double camera_height = 0.5;       ///< sec. III.A: the Kinect 50 cm above the floor (z of T_K^R)
+    blocks::Surf::Setting surf;
+    blocks::LandmarkRecogniser::Setting recognition;
+    blocks::IcpPointToPoint::Setting icp;
+    double fitness_threshold = 0.01;  ///< sec. II.C.3, PCL fitness score (m^2)
+    bool fitness_gate = true;         ///< off: every cloud inserted with its ICP pose (the gate's ablation)
+    int force_after = 3;              ///< sec. II.C.3: consecutive rejections before a cloud is inserted anyway
+    double map_voxel = 0.02;          ///< sec. II.C.3
+    Setting() {
+      icp.max_correspondence_distance = 0.10;  // two 5 cm voxels
+      icp.max_iterations = 30;
+    }
+  };
+
+  static std::vector<ParamSpec> param_specs();
+  explicit Micp(const Params& params);
+  explicit Micp(Setting setting) : setting_(std::move(setting)) {}
+
+  std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
+  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,
+                           const PairContext& ctx) const override;
+  std::optional<GlobalResult> optimise(const SequenceContext& sequence) const override;
+
+  /// A recognised landmark with its measured horizontal distance from the camera.
+  struct LandmarkRange {
+    int id = 0;
+    Eigen::Vector2d landmark_xy = Eigen::Vector2d::Zero();  ///< library position on the floor plane (m)
+    Eigen::Vector2d normal_xy = Eigen::Vector2d::Zero();    ///< the side it faces, into the room
+    Eigen::Vector3d camera_point = Eigen::Vector3d::Zero();  ///< landmark centre in the camera frame (m)
+    double distance = 0;  ///< sqrt(X^2 + Z^2): the floor-plane distance eqs 3-5 take (the camera is level)
+    int inliers = 0;
+  };
+  /// SURF recognition and depth ranging of a frame's landmarks (sec. III.C); empty without a library.
+  std::vector<LandmarkRange> range_landmarks(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const;
+
+  /// Eqs 3-5: the floor position from >= 3 ranged landmarks (nullopt with fewer, or no unique fix).
+  std::optional<Eigen::Vector2d> locate(const std::vector<LandmarkRange>& landmarks) const;
+
+  /// Eq 1: Kinect (x right, y down, z forward) to robot (x forward, y left, z up), raised by camera_height.
+  Pose kinect_to_robot() const;
+
+ private:
+  /// The landmark library for a frame's dataset (cached per folder); null in landmark-free mode.
+  std::shared_ptr<const blocks::LandmarkLibrary> library_for(const RgbdFrame& frame) const;
+
+  Setting setting_;
+  mutable std::mutex library_mutex_;
+  mutable std::map<std::string, std::shared_ptr<const blocks::LandmarkLibrary>> libraries_;
+};
+
+}  // namespace rgbd

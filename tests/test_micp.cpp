@@ -1,0 +1,114 @@
+// Paper 001 (issue 7): trilateration against hand-computed positions (eqs 3-5), the filter chain's
+// outlier removal, landmark recognition and ranging on a synthetic robot sequence against its ground
+// truth, and the whole `micp` method: it runs in landmark and landmark-free mode, says which, and its
+// map building beats nothing worse than a bound on exact synthetic data.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "algorithms/blocks/estimate/trilateration.hpp"
+#include "algorithms/blocks/filters/outlier_removal.hpp"
+#include "algorithms/micp/localisation.hpp"
+#include "harness/runner/registry.hpp"
+#include "harness/runner/runner.hpp"
+#include "harness/synth/generator.hpp"
+#include "test_support.hpp"
+
+namespace rgbd {
+namespace {
+
+TEST(Trilateration, RecoversAPositionFromExactAndNoisyDistances) {
+  // Paper 001 Table I, case 3's landmarks (cm -> m), robot at (4.5, 2.5).
+  const std::vector<Eigen::Vector2d> L = {{6.0, 10.5}, {3.0, 9.0}, {4.5, 12.0}};
+  const Eigen::Vector2d truth(4.5, 2.5);
+  std::vector<double> d;
+  for (const auto& p : L) d.push_back((p - truth).norm());
+  const auto exact = blocks::Trilateration{}.solve(L, d);
+  ASSERT_TRUE(exact);
+  EXPECT_NEAR((exact->position - truth).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(exact->rms_residual, 0.0, 1e-9);
+  // 1 cm on each distance moves the fix by centimetres, not metres.
+  for (auto& v : d) v += 0.01;
+  const auto noisy = blocks::Trilateration{}.solve(L, d);
+  ASSERT_TRUE(noisy);
+  EXPECT_LT((noisy->position - truth).norm(), 0.2);
+}
+
+TEST(Trilateration, CollinearLandmarksNeedAGuessForTheSide) {
+  // Three posters on the wall y = 0; the robot at (1, 2) in the room (y > 0).
+  const std::vector<Eigen::Vector2d> L = {{0.5, 0}, {1.5, 0}, {2.5, 0}};
+  const Eigen::Vector2d truth(1.0, 2.0);
+  std::vector<double> d;
+  for (const auto& p : L) d.push_back((p - truth).norm());
+  EXPECT_FALSE(blocks::Trilateration{}.solve(L, d));
+  const auto fix = blocks::Trilateration{}.solve(L, d, Eigen::Vector2d(1.5, 1.0));
+  ASSERT_TRUE(fix);
+  EXPECT_NEAR((fix->position - truth).norm(), 0.0, 1e-6);
+  EXPECT_FALSE(blocks::Trilateration{}.solve({{0, 0}, {1, 1}}, {1, 1}));  // fewer than 3
+}
+
+TEST(OutlierRemoval, DropsIsolatedPointsAndKeepsASurface) {
+  blocks::ColorCloud::Ptr c(new blocks::ColorCloud);
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j) {
+      pcl::PointXYZRGB p;
+      p.x = float(i) * 0.01f, p.y = float(j) * 0.01f, p.z = 1.0f;
+      c->push_back(p);
+    }
+  for (int k = 0; k < 5; ++k) {
+    pcl::PointXYZRGB p;
+    p.x = 0.2f, p.y = 0.2f, p.z = 2.0f + float(k) * 0.3f;
+    c->push_back(p);
+  }
+  const auto out = blocks::remove_statistical_outliers(c, 50, 1.0);
+  for (const auto& p : *out) EXPECT_LT(p.z, 1.5f);
+  EXPECT_GT(out->size(), 1400u);
+}
+
+synth::SequenceConfig robot_sequence() {
+  synth::SequenceConfig c;  // paper 001's set-up: a robot 0.5 m high, landmarks low on the walls
+  c.scene = "room-4.8x4.8";
+  c.trajectory = "robot";
+  c.frames = 30;
+  c.seed = 1;
+  c.landmarks = 24;
+  c.landmark_height = 0.8;
+  c.boxes = 4;
+  c.free_boxes = 2;
+  return c;
+}
+
+TEST(Micp, LandmarksAreRangedAndTheRobotLocalisedWithinFiveCentimetres) {
+  const Sequence seq = open_dataset(test::synthetic_sequence(robot_sequence(), "micp_robot_30_l24"));
+  const auto rows = localise_frames(Micp(Micp::Setting{}), seq);
+  size_t fixes = 0, ranged = 0;
+  for (const auto& r : rows) {
+    for (size_t i = 0; i < r.landmarks.size(); ++i, ++ranged) EXPECT_NEAR(r.landmarks[i].distance, r.true_distances[i], 0.05);
+    if (!r.calculated) continue;
+    ++fixes;
+    EXPECT_LT((*r.calculated - r.truth).norm(), 0.05) << "frame " << r.frame;
+  }
+  EXPECT_GT(ranged, 30u);
+  EXPECT_GE(fixes, 3u);
+}
+
+TEST(Micp, RunsInLandmarkAndLandmarkFreeModeAndSaysWhich) {
+  const Sequence seq = open_dataset(test::synthetic_sequence(robot_sequence(), "micp_robot_30_l24"));
+  Registry reg;
+  register_builtin_methods(reg);
+  RunOptions opt;
+  opt.threads = 2;
+  for (const std::string mode : {"auto", "off"}) {
+    const CellResult r = run_cell(*reg.create("micp", {{"landmarks", mode}}), seq, opt);
+    ASSERT_TRUE(r.ate.has_value()) << mode;
+    ASSERT_TRUE(r.ate_chained.has_value()) << mode;
+    std::map<std::string, double> g(r.global->counts.begin(), r.global->counts.end());
+    if (mode == "off") EXPECT_EQ(g["frames_by_landmarks"], 0) << "landmark-free mode must not localise";
+    else EXPECT_GT(g["frames_by_landmarks"], 0) << "landmark mode must use the landmarks";
+    EXPECT_EQ(g["clouds_accepted"] + g["clouds_forced"] + g["clouds_rejected"], 29);
+    EXPECT_LT(r.ate->error.rmse, 0.15) << mode;  // 30 frames, 0.3 m of path: a loose bound on a working pipeline
+  }
+}
+
+}  // namespace
+}  // namespace rgbd
