@@ -12,7 +12,7 @@ std::vector<LocalisationRow> localise_frames(const Micp& micp, const Sequence& s
     StageTimes times;
     LocalisationRow row;
     row.frame = i;
-    row.landmarks = micp.range_landmarks(frame, seq.intrinsics, times);
+    row.landmarks = micp.range_landmarks(frame, seq.intrinsics, micp.surf_features(frame), times);
     row.truth = seq.frames[i].gt_pose->translation().head<2>();
     for (const auto& l : row.landmarks) row.true_distances.push_back((l.landmark_xy - row.truth).norm());
     row.calculated = micp.locate(row.landmarks);

@@ -10,6 +10,7 @@
 #include "algorithms/blocks/filters/mls_smoothing.hpp"
 #include "algorithms/blocks/filters/outlier_removal.hpp"
 #include "algorithms/blocks/filters/voxel_grid.hpp"
+#include "algorithms/blocks/matching/flann_matching.hpp"
 #include "algorithms/blocks/points/pcl_cloud.hpp"
 #include "harness/core/backproject.hpp"
 #include "harness/core/error.hpp"
@@ -24,6 +25,8 @@ struct MicpFrame : PreparedFrame {
   std::shared_ptr<blocks::IcpCloud> cloud;   ///< with its kd-tree
   std::vector<Micp::LandmarkRange> landmarks;
   bool library = false;                      ///< a landmark library was available
+  blocks::Features2D surf;                   ///< the frame's SURF features (landmarks and pair matching)
+  std::vector<Eigen::Vector3d> surf_points;  ///< their 3D positions, NaN without depth
 };
 
 /// Median of the valid depths in a (2r+1)^2 window: the landmark centre's depth, robust to one bad pixel.
@@ -72,6 +75,10 @@ std::vector<ParamSpec> Micp::param_specs() {
       {"icp_max_distance", T::Double, default_string(d.icp.max_correspondence_distance),
        "ICP correspondence distance (m); the paper gives none: two 5 cm voxels"},
       {"icp_iterations", T::Int, default_string(d.icp.max_iterations), "ICP iterations"},
+      {"normalise_contrast", T::Bool, default_flag(d.normalise_contrast),
+       "stretch each frame to the full grey range before SURF (low light); not in the paper"},
+      {"pair_icp", T::Bool, default_flag(d.pair_icp),
+       "refine each pair's SURF motion by point-to-point ICP of the filtered clouds (measured: worse, see micp.cpp)"},
       {"fitness_threshold", T::Double, default_string(d.fitness_threshold), "sec. II.C.3: PCL fitness score accepting a cloud (m^2)"},
       {"fitness_gate", T::Bool, default_flag(d.fitness_gate), "sec. II.C: the acceptance test; false inserts every cloud"},
       {"force_after", T::Int, default_string(d.force_after), "sec. II.C.3: consecutive rejections before a cloud goes in anyway"},
@@ -95,6 +102,8 @@ Micp::Micp(const Params& p) {
   setting_.fitness_gate = p.get_bool("fitness_gate");
   setting_.force_after = p.get_int("force_after");
   setting_.map_voxel = p.get_double("map_voxel");
+  setting_.pair_icp = p.get_bool("pair_icp");
+  setting_.normalise_contrast = p.get_bool("normalise_contrast");
   if (setting_.voxel <= 0 || setting_.map_voxel <= 0 || setting_.sor_neighbours < 1 || setting_.force_after < 0)
     throw ConfigError("method 'micp': need voxel > 0, map_voxel > 0, sor_neighbours >= 1, force_after >= 0");
 }
@@ -120,16 +129,23 @@ std::shared_ptr<const blocks::LandmarkLibrary> Micp::library_for(const RgbdFrame
   return lib;
 }
 
+blocks::Features2D Micp::surf_features(const RgbdFrame& frame) const {
+  cv::Mat grey;
+  cv::cvtColor(frame.bgr, grey, cv::COLOR_BGR2GRAY);
+  // SURF's Hessian threshold is on absolute grey values, so a frame at a third of the light loses most
+  // of its blobs (low light: 1 of 60 robot frames saw 3 landmarks, standard light 58). Stretching the
+  // frame to the full grey range first makes the threshold relative to the frame's own contrast.
+  if (setting_.normalise_contrast) cv::normalize(grey, grey, 0, 255, cv::NORM_MINMAX);
+  return blocks::Surf{setting_.surf}.detect_and_describe(grey);
+}
+
 std::vector<Micp::LandmarkRange> Micp::range_landmarks(const RgbdFrame& frame, const Intrinsics& K,
-                                                       StageTimes& times) const {
+                                                       const blocks::Features2D& features, StageTimes& times) const {
   const auto library = library_for(frame);
   if (!library) return {};
   ScopedStage stage(times, "landmarks");
-  cv::Mat grey;
-  cv::cvtColor(frame.bgr, grey, cv::COLOR_BGR2GRAY);
-  const auto features = blocks::Surf{setting_.surf}.detect_and_describe(grey);
   std::vector<LandmarkRange> out;
-  for (const auto& s : blocks::LandmarkRecogniser{setting_.recognition}.recognise(*library, features, grey.size())) {
+  for (const auto& s : blocks::LandmarkRecogniser{setting_.recognition}.recognise(*library, features, frame.bgr.size())) {
     const float z = median_depth(frame.depth, s.centre_px, 2);
     if (z <= 0.f) continue;  // no depth at the centre: cannot range it
     const auto& e = *std::find_if(library->entries.begin(), library->entries.end(), [&](const auto& x) { return x.id == s.id; });
@@ -177,15 +193,20 @@ std::unique_ptr<PreparedFrame> Micp::prepare(const RgbdFrame& frame, const Intri
     ScopedStage stage(times, "kdtree");
     out->cloud = std::make_shared<blocks::IcpCloud>(out->points);
   }
+  {
+    ScopedStage stage(times, "surf");
+    out->surf = surf_features(frame);
+    out->surf_points = backproject_keypoints(K, frame.depth, out->surf.keypoints, /*undistort=*/false);
+  }
   out->library = library_for(frame) != nullptr;
-  out->landmarks = range_landmarks(frame, K, times);
+  out->landmarks = range_landmarks(frame, K, out->surf, times);
   out->keypoints = out->points.size();
   out->counts = {{"landmarks_recognised", double(out->landmarks.size())}};
   return out;
 }
 
 PairResult Micp::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
-                               const PairContext&) const {
+                               const PairContext& ctx) const {
   const auto& target = static_cast<const MicpFrame&>(target_base);
   const auto& source = static_cast<const MicpFrame&>(source_base);
   PairResult r;
@@ -193,19 +214,55 @@ PairResult Micp::register_pair(const PreparedFrame& target_base, const PreparedF
     r.failure = "empty cloud after filtering";
     return r;
   }
-  ScopedStage stage(r.times, "icp");
-  // PCL's point-to-point ICP solves each iteration by the SVD of the matched points' cross-covariance:
-  // eqs 6-8 of the paper.
-  const auto icp = blocks::IcpPointToPoint{setting_.icp}.align(*source.cloud, *target.cloud, Pose::Identity());
-  r.T_target_source = icp.transform;
-  r.matches = int(source.points.size());
-  r.inliers = icp.inliers;
-  r.fitness = icp.rmse;
+  // Eqs 6-9: the rotation between consecutive clouds from the SVD of the cross-covariance of matched
+  // points, here the frames' SURF features in 3D (FLANN, ratio test) with RANSAC against bad matches,
+  // fitted by Umeyama's SVD. That is also the pair's motion. Point-to-point ICP of the filtered clouds
+  // runs only when the features give no estimate, or when pair_icp asks for it: measured on the
+  // synthetic robot sequence (0.54 deg and 1 cm per frame), the SVD of matched features gives a median
+  // yaw of 0.543 deg and 0.75 cm pair error, ICP of the 5 cm clouds from identity 0.38 deg and 1.5 cm
+  // (it trades the turn for sideways motion), and ICP started from the features drifts back to that.
+  bool have_features = false;
+  {
+    ScopedStage stage(r.times, "svd_features");
+    const auto matches = blocks::FlannRatioMatcher{}.match(source.surf.descriptors, source.surf.keypoints,
+                                                          target.surf.descriptors, target.surf.keypoints);
+    std::vector<Eigen::Vector3d> src, dst;
+    for (const auto& m : matches) {
+      const Eigen::Vector3d& p = source.surf_points[size_t(m.queryIdx)];
+      const Eigen::Vector3d& q = target.surf_points[size_t(m.trainIdx)];
+      if (std::isfinite(p.x()) && std::isfinite(q.x())) src.push_back(p), dst.push_back(q);
+    }
+    r.counts.emplace_back("feature_matches", double(src.size()));
+    if (src.size() >= 6) {
+      const auto est = blocks::RansacRigid{setting_.ransac}.estimate(src, dst, ctx.seed);
+      r.counts.emplace_back("feature_inliers", double(est.inliers.size()));
+      if (est.ok && est.inliers.size() >= 6) {
+        have_features = true;
+        r.T_target_source = est.transform;
+        r.matches = int(src.size());
+        r.inliers = int(est.inliers.size());
+      }
+    }
+  }
+  if (!have_features || setting_.pair_icp) {
+    ScopedStage stage(r.times, "icp");
+    const auto icp = blocks::IcpPointToPoint{setting_.icp}.align(*source.cloud, *target.cloud, r.T_target_source);
+    r.counts.emplace_back("icp_fitness_score", icp.fitness_score);
+    if (icp.inliers == 0) {
+      r.failure = "no SURF motion and ICP found no correspondence within " +
+                  std::to_string(setting_.icp.max_correspondence_distance) + " m";
+      return r;
+    }
+    r.T_target_source = icp.transform;
+    r.matches = int(source.points.size());
+    r.inliers = icp.inliers;
+    r.fitness = icp.rmse;
+  }
+  r.counts.emplace_back("motion_from_features", have_features && !setting_.pair_icp ? 1 : 0);
   // Eq 9 in the robot frame: theta = atan2(R21, R11) of the rotation about the vertical.
-  const Eigen::Matrix3d R = kinect_to_robot().linear() * icp.transform.linear() * kinect_to_robot().linear().transpose();
-  r.counts = {{"theta_deg", std::atan2(R(1, 0), R(0, 0)) * 180.0 / M_PI}, {"fitness_score", icp.fitness_score}};
-  r.ok = icp.inliers > 0;
-  if (!r.ok) r.failure = "ICP found no correspondence within " + std::to_string(setting_.icp.max_correspondence_distance) + " m";
+  const Eigen::Matrix3d R = kinect_to_robot().linear() * r.T_target_source.linear() * kinect_to_robot().linear().transpose();
+  r.counts.emplace_back("theta_deg", std::atan2(R(1, 0), R(0, 0)) * 180.0 / M_PI);
+  r.ok = true;
   return r;
 }
 

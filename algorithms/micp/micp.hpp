@@ -5,8 +5,9 @@
 //     grid, statistical outlier removal with 50 neighbours and 1 standard deviation, MLS smoothing; a
 //     second pass when more than 50 000 points remain, sec. III.B); SURF landmark recognition in the
 //     colour image (sec. III.C) and each recognised landmark's distance from the depth image;
-//   per pair (parallel over pairs): point-to-point ICP between consecutive filtered clouds, whose SVD
-//     rotation (eqs 6-8) gives the heading change theta (eq 9);
+//   per pair (parallel over pairs): the SVD rotation (eqs 6-8) of the consecutive frames' matched SURF
+//     points (RANSAC against bad matches), refined by point-to-point ICP of the filtered clouds, gives
+//     the motion and the heading change theta (eq 9);
 //   global step (sequential, frame to map): position (x, y) by trilateration from >= 3 landmarks (eqs
 //     3-5), heading accumulated (eq 10), T_K^G = T_R^G T_K^R (eqs 1, 2, 11); ICP of the cloud against
 //     the map from that prediction, accepted if PCL's fitness score < 0.01, else a second pass from the
@@ -24,6 +25,7 @@
 
 #include "algorithms/blocks/features/landmark_recognition.hpp"
 #include "algorithms/blocks/refine/icp_point_to_point.hpp"
+#include "algorithms/blocks/robust/ransac.hpp"
 #include "harness/method/method.hpp"
 #include "harness/method/params.hpp"
 
@@ -49,7 +51,10 @@ class Micp final : public RegistrationMethod {
     double camera_height = 0.5;       ///< sec. III.A: the Kinect 50 cm above the floor (z of T_K^R)
     blocks::Surf::Setting surf;
     blocks::LandmarkRecogniser::Setting recognition;
+    blocks::RansacRigid::Setting ransac;  ///< on the pairs' matched SURF points
     blocks::IcpPointToPoint::Setting icp;
+    bool normalise_contrast = true;   ///< min-max stretch of the grey image before SURF
+    bool pair_icp = false;            ///< ICP-refine the pairs' feature motion (ICP still runs where features fail)
     double fitness_threshold = 0.01;  ///< sec. II.C.3, PCL fitness score (m^2)
     bool fitness_gate = true;         ///< off: every cloud inserted with its ICP pose (the gate's ablation)
     int force_after = 3;              ///< sec. II.C.3: consecutive rejections before a cloud is inserted anyway
@@ -78,8 +83,11 @@ class Micp final : public RegistrationMethod {
     double distance = 0;  ///< sqrt(X^2 + Z^2): the floor-plane distance eqs 3-5 take (the camera is level)
     int inliers = 0;
   };
+  /// The frame's SURF features (landmark recognition and the pairs' matched points).
+  blocks::Features2D surf_features(const RgbdFrame& frame) const;
   /// SURF recognition and depth ranging of a frame's landmarks (sec. III.C); empty without a library.
-  std::vector<LandmarkRange> range_landmarks(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const;
+  std::vector<LandmarkRange> range_landmarks(const RgbdFrame& frame, const Intrinsics& K,
+                                             const blocks::Features2D& features, StageTimes& times) const;
 
   /// Eqs 3-5: the floor position from >= 3 ranged landmarks (nullopt with fewer, or no unique fix).
   std::optional<Eigen::Vector2d> locate(const std::vector<LandmarkRange>& landmarks) const;
