@@ -3,6 +3,7 @@
 // truth, and the whole `micp` method: it runs in landmark and landmark-free mode, says which, and its
 // map building beats nothing worse than a bound on exact synthetic data.
 #include <cmath>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
@@ -90,6 +91,16 @@ TEST(Micp, LandmarksAreRangedAndTheRobotLocalisedWithinFiveCentimetres) {
   }
   EXPECT_GT(ranged, 30u);
   EXPECT_GE(fixes, 3u);
+}
+
+TEST(Micp, LocalisingADatasetWithoutLandmarksIsAnInputError) {
+  const std::string copy = test::scratch_dir("no_landmarks");
+  std::filesystem::copy(test::synthetic_sequence(robot_sequence(), "micp_robot_30_l24"), copy,
+                        std::filesystem::copy_options::recursive | std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::remove(std::filesystem::path(copy) / "landmarks.txt");
+  const Sequence seq = open_dataset(copy);
+  EXPECT_NE(test::input_error_message([&] { localise_frames(Micp(Micp::Setting{}), seq); }).find("no landmarks.txt"),
+            std::string::npos);
 }
 
 TEST(Micp, RunsInLandmarkAndLandmarkFreeModeAndSaysWhich) {

@@ -25,4 +25,8 @@ struct LocalisationRow {
 /// Every frame of the sequence (frames with ground truth), localised by `micp`'s landmark step.
 std::vector<LocalisationRow> localise_frames(const Micp& micp, const Sequence& seq);
 
+/// Markdown: `places` localised frames evenly spread (0: all), each with its landmarks, measured and
+/// true distances, calculated and true position and the error; then the paper's three cases.
+std::string localisation_table(const std::vector<LocalisationRow>& rows, size_t places);
+
 }  // namespace rgbd

@@ -1,6 +1,7 @@
 // rgbd-bench: the command line (DESIGN.md, "The command line, as users will type it").
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -10,7 +11,6 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
-#include "harness/runner/csv.hpp"
 #include "harness/io/data_root.hpp"
 #include "harness/metrics/evaluate.hpp"
 #include "harness/runner/check.hpp"
@@ -289,32 +289,9 @@ int main(int argc, char** argv) {
     }
     if (loc_cmd->parsed()) {
       const auto rows = rgbd::localise_frames(rgbd::Micp(rgbd::Micp::Setting{}), rgbd::open_dataset(loc_dataset));
-      std::vector<const rgbd::LocalisationRow*> fixed;
-      for (const auto& r : rows)
-        if (r.calculated) fixed.push_back(&r);
-      std::vector<const rgbd::LocalisationRow*> shown = fixed;
-      if (loc_places > 0 && fixed.size() > loc_places) {
-        shown.clear();
-        for (size_t i = 0; i < loc_places; ++i) shown.push_back(fixed[i * (fixed.size() - 1) / std::max<size_t>(1, loc_places - 1)]);
-      }
-      auto m = [](double v) { return rgbd::format_fixed(v, 3); };
-      std::string md = "| frame | landmark (x, y) [m]: measured / true distance [m] | calculated (x, y) [m] | true (x, y) [m] | error [cm] |\n"
-                       "|---:|---|---|---|---:|\n";
-      double sum = 0;
-      for (const auto* r : shown) {
-        std::string cells;
-        for (size_t i = 0; i < r->landmarks.size(); ++i)
-          cells += (i ? "; " : "") + std::string("L") + std::to_string(r->landmarks[i].id) + " (" + m(r->landmarks[i].landmark_xy.x()) +
-                   ", " + m(r->landmarks[i].landmark_xy.y()) + "): " + m(r->landmarks[i].distance) + " / " + m(r->true_distances[i]);
-        const double err = (*r->calculated - r->truth).norm();
-        sum += err;
-        md += "| " + std::to_string(r->frame) + " | " + cells + " | (" + m(r->calculated->x()) + ", " + m(r->calculated->y()) + ") | (" +
-              m(r->truth.x()) + ", " + m(r->truth.y()) + ") | " + rgbd::format_fixed(100 * err, 1) + " |\n";
-      }
-      md += "\n" + std::to_string(fixed.size()) + " of " + std::to_string(rows.size()) + " frames saw >= 3 landmarks; mean error over the rows shown: " +
-            rgbd::format_fixed(shown.empty() ? NAN : 100 * sum / double(shown.size()), 1) + " cm\n";
+      const std::string md = rgbd::localisation_table(rows, loc_places);
       if (loc_out.empty()) std::cout << md; else rgbd::write_file_atomic(loc_out, md);
-      return fixed.empty() ? 2 : 0;
+      return std::any_of(rows.begin(), rows.end(), [](const auto& r) { return r.calculated.has_value(); }) ? 0 : 2;
     }
     if (rep->parsed()) {
       rgbd::write_report(rep_dir);
