@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 
 #include "algorithms/blocks/estimate/trilateration.hpp"
 #include "algorithms/blocks/filters/outlier_removal.hpp"
@@ -101,6 +102,22 @@ TEST(Micp, LocalisingADatasetWithoutLandmarksIsAnInputError) {
   const Sequence seq = open_dataset(copy);
   EXPECT_NE(test::input_error_message([&] { localise_frames(Micp(Micp::Setting{}), seq); }).find("no landmarks.txt"),
             std::string::npos);
+}
+
+TEST(Micp, AFirstFrameWithoutDepthDoesNotStopTheMap) {
+  const std::string copy = test::scratch_dir("no_depth_first");
+  std::filesystem::copy(test::synthetic_sequence(robot_sequence(), "micp_robot_30_l24"), copy,
+                        std::filesystem::copy_options::recursive | std::filesystem::copy_options::overwrite_existing);
+  const Sequence seq = open_dataset(copy, DatasetOptions{1, 0, 8});
+  cv::imwrite(seq.frames[0].depth_path, cv::Mat(480, 640, CV_16UC1, cv::Scalar(0)));
+  Registry reg;
+  register_builtin_methods(reg);
+  const CellResult r = run_cell(*reg.create("micp", {}), seq, RunOptions{});
+  ASSERT_TRUE(r.global.has_value()) << r.metrics_note;
+  EXPECT_EQ(r.global->poses.size(), 8u);
+  std::map<std::string, double> g(r.global->counts.begin(), r.global->counts.end());
+  EXPECT_EQ(g["clouds_accepted"], 7);  // frame 1 starts the map, 2-7 register against it
+  EXPECT_GT(g["map_points"], 1000);
 }
 
 TEST(Micp, RunsInLandmarkAndLandmarkFreeModeAndSaysWhich) {

@@ -328,7 +328,7 @@ std::optional<GlobalResult> Micp::optimise(const SequenceContext& sc) const {
     const MicpFrame& f = frame(k);
     const PairResult& pair = *sc.pairs[k - 1];
     const Pose motion = pair.ok ? pair.T_target_source : Pose::Identity();
-    const Pose from_previous = poses[k - 1] * motion;  // previous pose + the ICP motion
+    const Pose from_previous = poses[k - 1] * motion;  // previous pose + the pair's motion
     Pose prediction = from_previous;
     if (landmark_mode) {
       // Eq 10: the heading accumulates the pairs' SVD angles; eq 2 + eq 11 give T_K^G.
@@ -345,6 +345,13 @@ std::optional<GlobalResult> Micp::optimise(const SequenceContext& sc) const {
     if (f.points.empty()) {
       poses[k] = prediction;
       ++rejected;
+      continue;
+    }
+    if (map.empty()) {  // the clouds before were all empty (no depth): this one starts the map
+      poses[k] = prediction;
+      ++accepted;
+      insert(f, poses[k]);
+      map_cloud = std::make_unique<blocks::IcpCloud>(map);
       continue;
     }
     auto best = icp.align(*f.cloud, *map_cloud, prediction);
