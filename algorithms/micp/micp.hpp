@@ -6,18 +6,19 @@
 //     second pass when more than 50 000 points remain, sec. III.B); SURF landmark recognition in the
 //     colour image (sec. III.C) and each recognised landmark's distance from the depth image;
 //   per pair (parallel over pairs): the SVD rotation (eqs 6-8) of the consecutive frames' matched SURF
-//     points (RANSAC against bad matches), refined by point-to-point ICP of the filtered clouds, gives
-//     the motion and the heading change theta (eq 9);
+//     points (RANSAC against bad matches) gives the motion and the heading change theta (eq 9);
+//     point-to-point ICP of the filtered clouds only where the features give no motion (micp.cpp says
+//     why: ICP of the 5 cm clouds underestimates the turn);
 //   global step (sequential, frame to map): position (x, y) by trilateration from >= 3 landmarks (eqs
 //     3-5), heading accumulated (eq 10), T_K^G = T_R^G T_K^R (eqs 1, 2, 11); ICP of the cloud against
 //     the map from that prediction, accepted if PCL's fitness score < 0.01, else a second pass from the
 //     other prediction; after 3 consecutive rejections the next cloud is inserted anyway; the map is
 //     re-sampled with a 2 cm voxel grid after each insertion (sec. II.C, Fig. 2).
 // Because the frame-to-map step needs every earlier frame, it runs in optimise(): the runner's "ATE
-// before" is the chained pairwise ICP alone, "after" is MICP. With fewer than 3 landmarks recognised the
-// position falls back to the previous pose plus the pair's ICP motion (said in the frame counts); with no
+// before" is the chained pair motions alone, "after" is MICP. With fewer than 3 landmarks recognised the
+// position falls back to the previous pose plus the pair's motion (frames_fallback in the counts); with no
 // landmark library (TUM data) every frame falls back, the "landmark-free" mode, and the prediction is the
-// full 6-DoF previous pose times the ICP motion, since a hand-held camera does not move in a plane.
+// full 6-DoF previous pose times the pair's motion, since a hand-held camera does not move in a plane.
 #include <map>
 #include <memory>
 #include <mutex>
