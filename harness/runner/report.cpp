@@ -150,6 +150,9 @@ std::string make_report(const std::string& dir) {
   }
   if (!global.empty())
     md += "\n## Global step (ATE of the chained pairs before, of the method's final poses after)\n\n"
+          "The global step (`optimise()`: a pose graph, or frame-to-map building) runs once per sequence on one "
+          "thread, after the per-frame and per-pair steps that run in parallel; its time is in total [s] and "
+          "below, not in ms / frame or ms / pair.\n\n"
           "| method | dataset | threads | ATE before [cm] | ATE after [cm] | global step [ms] | what it did (medians) |\n"
           "|---|---|---:|---:|---:|---:|---|\n" + global;
 
