@@ -49,5 +49,7 @@ add_library(rgbd_runner STATIC
   runner/result_maps.cpp
   runner/room_width.cpp
   runner/cloud_error.cpp
+  runner/plots.cpp
 )
+target_compile_definitions(rgbd_runner PRIVATE RGBD_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(rgbd_runner PUBLIC rgbd_harness rgbd_blocks rgbd_meshing yaml-cpp nlohmann_json::nlohmann_json)

@@ -28,6 +28,7 @@ add_executable(rgbd_tests
   test_cluster.cpp
   test_room_width.cpp
   test_cloud_error.cpp
+  test_plots.cpp
   test_micp.cpp
   test_bad_input_matrix.cpp
 )

@@ -20,6 +20,7 @@
 #include "harness/runner/pairwise.hpp"
 #include "harness/runner/registry.hpp"
 #include "harness/runner/report.hpp"
+#include "harness/runner/plots.hpp"
 #include "algorithms/micp/localisation.hpp"
 #include "harness/runner/cloud_error.hpp"
 #include "harness/runner/room_width.hpp"
@@ -187,6 +188,8 @@ int main(int argc, char** argv) {
   auto* rep = app.add_subcommand("report", "rebuild report.md of a results folder");
   std::string rep_dir;
   rep->add_option("results", rep_dir, "results folder")->required();
+  bool rep_no_plots = false;
+  rep->add_flag("--no-plots", rep_no_plots, "only report.md: skip the plots (plots/*.png, *.svg)");
 
   CLI11_PARSE(app, argc, argv);
   const std::string data_root = rgbd::resolve_data_root(data_root_flag);
@@ -294,6 +297,16 @@ int main(int argc, char** argv) {
       return std::any_of(rows.begin(), rows.end(), [](const auto& r) { return r.calculated.has_value(); }) ? 0 : 2;
     }
     if (rep->parsed()) {
+      if (!std::filesystem::is_directory(rep_dir)) throw rgbd::InputError(rep_dir + ": not a results folder");
+      if (!rep_no_plots) {
+        const auto plots = rgbd::draw_plots(rep_dir, data_root);
+        if (plots.ok) std::cout << "plots: " << plots.files.size() << " in " << (std::filesystem::path(rep_dir) / "plots").string() << "\n";
+        else std::cerr << "warning: plots not drawn: " << plots.message << "\n";
+      }
+      if (!std::filesystem::exists(std::filesystem::path(rep_dir) / "runs.csv")) {
+        std::cout << "no runs.csv (a pairwise results folder): plots only\n";
+        return 0;
+      }
       rgbd::write_report(rep_dir);
       std::cout << "wrote " << (std::filesystem::path(rep_dir) / "report.md").string() << "\n";
       return 0;

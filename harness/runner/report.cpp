@@ -13,6 +13,7 @@
 #include "harness/io/atomic_file.hpp"
 #include "harness/runner/csv.hpp"
 #include "harness/runner/mesh_results.hpp"
+#include "harness/runner/plots.hpp"
 #include "harness/runner/published.hpp"
 #include "harness/runner/summary.hpp"
 
@@ -176,6 +177,7 @@ std::string make_report(const std::string& dir) {
           "serial [s] | parallel [s] | speedup | efficiency | frame step speedup | pair step speedup |\n"
           "|---|---|---:|---:|---:|---:|---:|---:|---:|\n" + speed;
 
+  md += plots_report_section(dir);
   md += mesh_report_section(dir);
 
   md += "\n## Failures\n\n";

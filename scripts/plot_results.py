@@ -1,0 +1,319 @@
+#!/usr/bin/env python3
+"""Plots of one results folder (issue 8), drawn by `rgbd-bench report RESULTS` (which first writes
+plots/trajectory_errors.csv: the ATE's aligned positions, computed in C++ with the TUM tools' rules).
+
+Each figure is written as PNG and SVG under RESULTS/plots/, only from numbers in the folder's files:
+  trajectory_<dataset>   top-down view, ground truth and each method's aligned estimate
+                         (trajectory_errors.csv; the two axes along which the true path spreads most)
+  ate_time_<dataset>     translational ATE residual over time per method (trajectory_errors.csv)
+  pair_error_<dataset>   cumulative distribution of per-pair translation and rotation errors; a pair the
+                         method failed counts as an infinite error, so a curve ending below 1 shows them
+                         (pairs.csv, serial first repeat)
+  stage_times_<dataset>  median ms per frame and per pair of each stage, stacked (runs.csv, lowest thread count)
+  speedup_threads        speedup and efficiency vs threads per method and dataset (runs.csv total_s medians)
+  speedup_frames         speedup and efficiency vs frames at the largest thread count, where one method ran on
+                         datasets of several lengths (paper 000's Table I)
+  outliers               outliers left per matcher and estimator (pairwise.csv, paper 004's sec. 7.1)
+  pairwise_<dataset>_*   perturbation CDFs of `rgbd-bench pairwise` folders (scripts/plot_pairwise.py)
+A figure whose data is absent is skipped. Prints the files written.
+usage: /usr/bin/python3 scripts/plot_results.py RESULTS
+"""
+import csv
+import math
+import os
+import re
+import statistics
+import sys
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_pairwise  # noqa: E402
+
+WRITTEN = []
+
+
+def read(path):
+    return list(csv.DictReader(open(path))) if os.path.exists(path) else []
+
+
+def family(dataset):
+    """Datasets named <family>_nNN are one sequence cut to several lengths (paper 000's Table I)."""
+    return re.sub(r"_n\d+$", "", dataset)
+
+
+def shown_datasets(frames_by_dataset):
+    """Per-dataset figures: every dataset, but only the longest cut of each family."""
+    best = {}
+    for d, f in frames_by_dataset.items():
+        if family(d) not in best or f > frames_by_dataset[best[family(d)]]:
+            best[family(d)] = d
+    return set(best.values())
+
+
+def num(text):
+    try:
+        v = float(text)
+        return v if math.isfinite(v) else None
+    except (TypeError, ValueError):
+        return None
+
+
+def save(fig, out, name):
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        path = os.path.join(out, f"{name}.{ext}")
+        fig.savefig(path, dpi=110)
+        WRITTEN.append(path)
+    plt.close(fig)
+
+
+def colours(methods):
+    cmap = plt.get_cmap("tab20" if len(methods) > 10 else "tab10")
+    return {m: cmap(i % cmap.N) for i, m in enumerate(methods)}
+
+
+def trajectories(rows, out):
+    by_dataset = defaultdict(lambda: defaultdict(list))
+    for r in rows:
+        by_dataset[r["dataset"]][r["method"]].append(r)
+    shown = shown_datasets({d: max(len(v) for v in m.values()) for d, m in by_dataset.items()})
+    for dataset, methods in by_dataset.items():
+        if dataset not in shown:
+            continue
+        # The ground truth of the run with the most frames; the two axes it spreads most along.
+        longest = max(methods.values(), key=len)
+        gt = [[float(r[f"gt_{a}"]) for a in "xyz"] for r in longest]
+        spread = [max(p[k] for p in gt) - min(p[k] for p in gt) for k in range(3)]
+        ax_a, ax_b = sorted(sorted(range(3), key=lambda k: -spread[k])[:2])
+        names = "xyz"
+        col = colours(list(methods))
+        fig, ax = plt.subplots(figsize=(7, 6))
+        ax.plot([p[ax_a] for p in gt], [p[ax_b] for p in gt], color="black", lw=2.2, label="ground truth")
+        for m, rs in methods.items():
+            ax.plot([float(r[f"est_{names[ax_a]}"]) for r in rs], [float(r[f"est_{names[ax_b]}"]) for r in rs],
+                    lw=1.0, color=col[m], label=m)
+        ax.set_xlabel(f"{names[ax_a]} [m]")
+        ax.set_ylabel(f"{names[ax_b]} [m]")
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6, loc="best")
+        ax.set_title(f"{dataset}: trajectories after the ATE's alignment (top-down)")
+        save(fig, out, f"trajectory_{dataset}")
+
+        fig, ax = plt.subplots(figsize=(8, 4))
+        for m, rs in methods.items():
+            ax.plot([float(r["t_s"]) for r in rs], [100 * float(r["err_m"]) for r in rs], lw=1.0, color=col[m], label=m)
+        ax.set_xlabel("time since the first frame [s]")
+        ax.set_ylabel("translational ATE residual [cm]")
+        ax.set_yscale("symlog", linthresh=10)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6, loc="upper left", ncol=2)
+        ax.set_title(f"{dataset}: translational error over time")
+        save(fig, out, f"ate_time_{dataset}")
+
+
+def serial_first(rows):
+    """Rows of the serial (lowest thread count) first repeat of each (method, dataset)."""
+    lowest = {}
+    for r in rows:
+        k = (r["method"], r["dataset"])
+        lowest[k] = min(lowest.get(k, 10**9), int(r["threads"]))
+    return [r for r in rows if int(r["threads"]) == lowest[(r["method"], r["dataset"])] and r["repeat"] == "0"]
+
+
+def pair_errors(rows, out):
+    rows = [r for r in serial_first(rows) if r.get("has_gt") == "1"]
+    counts = defaultdict(int)
+    for r in rows:
+        counts[r["dataset"]] += 1
+    shown = shown_datasets(counts)
+    for dataset in dict.fromkeys(r["dataset"] for r in rows):
+        if dataset not in shown:
+            continue
+        mine = [r for r in rows if r["dataset"] == dataset]
+        methods = list(dict.fromkeys(r["method"] for r in mine))
+        if len(mine) < 2:
+            continue
+        col = colours(methods)
+        fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+        for ax, (key, unit, limit) in zip(axes, (("trans_err_cm", "translation error [cm]", 10.0),
+                                                 ("rot_err_deg", "rotation error [deg]", 5.0))):
+            for m in methods:
+                values = sorted(num(r[key]) if r["method_ok"] == "1" and num(r[key]) is not None else math.inf
+                                for r in mine if r["method"] == m)
+                finite = [v for v in values if v != math.inf]
+                ax.step([0.0] + finite, [0.0] + [(i + 1) / len(values) for i in range(len(finite))], where="post",
+                        color=col[m], label=m)
+            ax.set_xlabel(unit)
+            ax.set_xlim(0, limit)
+            ax.set_ylim(0, 1.02)
+            ax.grid(alpha=0.3)
+        axes[0].set_ylabel("fraction of frame pairs")
+        axes[1].legend(fontsize=6, loc="lower right")
+        fig.suptitle(f"{dataset}: cumulative per-pair error against ground truth (failures never reach 1)")
+        save(fig, out, f"pair_error_{dataset}")
+
+
+def median_of(rows, key):
+    values = [num(r.get(key)) for r in rows]
+    values = [v for v in values if v is not None]
+    return statistics.median(values) if values else None
+
+
+def stage_times(runs, out):
+    ok = [r for r in runs if r["status"] == "ok"]
+    stages = [k for k in (ok[0].keys() if ok else []) if k.startswith(("ms_per_frame.", "ms_per_pair."))]
+    shown = shown_datasets({r["dataset"]: num(r["frames"]) or 0 for r in ok})
+    for dataset in dict.fromkeys(r["dataset"] for r in ok):
+        if dataset not in shown:
+            continue
+        mine = [r for r in ok if r["dataset"] == dataset]
+        lowest = min(int(r["threads"]) for r in mine)
+        mine = [r for r in mine if int(r["threads"]) == lowest]
+        methods = list(dict.fromkeys(r["method"] for r in mine))
+        used = [s for s in stages if any(median_of([r for r in mine if r["method"] == m], s) for m in methods)]
+        if not used:
+            continue
+        cmap = plt.get_cmap("tab20")
+        fig, ax = plt.subplots(figsize=(max(6, 0.55 * len(methods) + 3) + 2.5, 4.8))
+        bottom = [0.0] * len(methods)
+        for i, s in enumerate(used):
+            h = [median_of([r for r in mine if r["method"] == m], s) or 0.0 for m in methods]
+            kind, name = s.split(".", 1)
+            ax.bar(range(len(methods)), h, bottom=bottom, color=cmap(i % 20),
+                   label=f"{name} (per {'frame' if kind == 'ms_per_frame' else 'pair'})")
+            bottom = [b + v for b, v in zip(bottom, h)]
+        ax.set_xticks(range(len(methods)))
+        ax.set_xticklabels(methods, rotation=40, ha="right", fontsize=7)
+        ax.set_ylabel("median time [ms per frame + ms per pair]")
+        ax.set_title(f"{dataset}: time per stage ({lowest} thread{'s' if lowest > 1 else ''}, median over repeats)")
+        ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1))
+        ax.grid(axis="y", alpha=0.3)
+        save(fig, out, f"stage_times_{dataset}")
+
+
+def speedups(runs, out):
+    ok = [r for r in runs if r["status"] == "ok" and num(r.get("total_s"))]
+    groups = defaultdict(list)
+    for r in ok:
+        groups[(r["method"], r["dataset"], int(r["threads"]))].append(r)
+    total = {k: median_of(v, "total_s") for k, v in groups.items()}
+    frames = {(m, d): median_of(v, "frames") for (m, d, _), v in groups.items()}
+    series = defaultdict(dict)  # (method, dataset) -> threads -> speedup
+    for (m, d, t), s in total.items():
+        serial = total.get((m, d, 1))
+        if serial and s and t > 1:
+            series[(m, d)][t] = serial / s
+    if not series:
+        return
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.6))
+    thread_counts = sorted({t for v in series.values() for t in v})
+    if len(thread_counts) > 1 and len(series) <= 16:  # several thread counts: lines
+        for (m, d), by_t in sorted(series.items()):
+            ts = [1] + sorted(by_t)
+            sp = [1.0] + [by_t[t] for t in ts[1:]]
+            a.plot(ts, sp, marker="o", label=f"{m} / {d}")
+            b.plot(ts, [s / t for s, t in zip(sp, ts)], marker="o")
+        a.plot([1] + thread_counts, [1] + thread_counts, "k--", lw=0.8, label="ideal")
+        for ax in (a, b):
+            ax.set_xlabel("threads")
+    else:  # one parallel thread count: bars per method, one per dataset
+        tmax = thread_counts[-1]
+        methods = list(dict.fromkeys(m for m, _ in series))
+        datasets = [d for d in dict.fromkeys(d for _, d in series) if family(d) == d or d in shown_datasets(
+            {dd: frames[(m, dd)] or 0 for m, dd in series})]
+        width = 0.8 / max(1, len(datasets))
+        for j, d in enumerate(datasets):
+            xs = [i + (j - (len(datasets) - 1) / 2) * width for i in range(len(methods))]
+            sp = [series.get((m, d), {}).get(tmax, 0.0) for m in methods]
+            a.bar(xs, sp, width=width, label=d)
+            b.bar(xs, [v / tmax for v in sp], width=width)
+        a.axhline(tmax, color="k", ls="--", lw=0.8, label="ideal")
+        for ax in (a, b):
+            ax.set_xticks(range(len(methods)))
+            ax.set_xticklabels(methods, rotation=40, ha="right", fontsize=7)
+        a.set_title(f"{tmax} threads vs 1", fontsize=9)
+    a.set_ylabel("speedup (serial / parallel wall time)")
+    b.set_ylabel("efficiency (speedup / threads)")
+    b.set_ylim(0, 1.3)
+    for ax in (a, b):
+        ax.grid(alpha=0.3)
+    a.legend(fontsize=5, loc="upper left")
+    fig.suptitle("parallel speedup and efficiency vs threads (medians over repeats)")
+    save(fig, out, "speedup_threads")
+
+    # Speedup vs frames: one method on a family of cuts of one sequence (paper 000's Table I).
+    families = defaultdict(list)
+    for (m, d), by_t in series.items():
+        if family(d) != d:
+            families[(m, family(d))].append((frames[(m, d)], d))
+    families = {k: sorted(v) for k, v in families.items() if len(v) >= 3}
+    if not families:
+        return
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
+    for (m, fam), pts in families.items():
+        tmax = max(series[(m, pts[0][1])])
+        xs = [f for f, _ in pts]
+        sp = [series[(m, d)].get(tmax) for _, d in pts]
+        a.plot(xs, sp, marker="o", label=f"{m} / {fam} ({tmax} threads)")
+        b.plot(xs, [v / tmax if v else None for v in sp], marker="o")
+    a.set_xlabel("frames")
+    a.set_ylabel("speedup (serial / parallel wall time)")
+    b.set_xlabel("frames")
+    b.set_ylabel("efficiency (speedup / threads)")
+    b.set_ylim(0, 1.3)
+    for ax in (a, b):
+        ax.grid(alpha=0.3)
+    a.legend(fontsize=6)
+    fig.suptitle("parallel speedup and efficiency vs sequence length")
+    save(fig, out, "speedup_frames")
+
+
+def outliers(pairwise, out):
+    rows = [r for r in pairwise if r.get("gt_outliers") not in (None, "")]
+    if not rows:
+        return
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    datasets = list(dict.fromkeys(r["dataset"] for r in rows))
+    fig, ax = plt.subplots(figsize=(max(6, 1.1 * len(methods) + 2), 4.5))
+    bottom = [0] * len(methods)
+    for i, d in enumerate(datasets):
+        h = [sum(int(r["gt_outliers"]) for r in rows if r["method"] == m and r["dataset"] == d) for m in methods]
+        ax.bar(range(len(methods)), h, bottom=bottom, label=d, color=plt.get_cmap("tab10")(i))
+        bottom = [b + v for b, v in zip(bottom, h)]
+    for i, total in enumerate(bottom):
+        ax.text(i, total, str(total), ha="center", va="bottom", fontsize=8)
+    ax.set_xticks(range(len(methods)))
+    ax.set_xticklabels(methods, rotation=30, ha="right", fontsize=8)
+    pairs = len({(r["dataset"], r["target"], r["source"]) for r in pairwise})
+    ax.set_ylabel(f"outliers left among kept matches (sum over {pairs} pairs)")
+    ax.set_title("ground-truth outliers left per matcher and estimator")
+    ax.legend(fontsize=7)
+    ax.grid(axis="y", alpha=0.3)
+    save(fig, out, "outliers")
+
+
+def main(results):
+    out = os.path.join(results, "plots")
+    os.makedirs(out, exist_ok=True)
+    trajectories(read(os.path.join(out, "trajectory_errors.csv")), out)
+    pair_errors(read(os.path.join(results, "pairs.csv")), out)
+    runs = read(os.path.join(results, "runs.csv"))
+    stage_times(runs, out)
+    speedups(runs, out)
+    pairwise = read(os.path.join(results, "pairwise.csv"))
+    outliers(pairwise, out)
+    if any(r.get("magnitude") for r in pairwise) and len({r["magnitude"] for r in pairwise}) > 1:
+        plot_pairwise.main(results)
+    print("\n".join(WRITTEN))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    main(sys.argv[1])
