@@ -26,6 +26,7 @@ methods:
   - method: sift_projection          # paper 002
   - method: surf_ndt                 # paper 003
   - method: harris_surf_constrained  # paper 004
+  - method: micp                     # paper 001 (landmark-free where a dataset has no landmarks.txt)
   - method: template_centroid_icp    # the template method
   # Open3D 0.16 baselines (tutorial parameters)
   - method: open3d_rgbd_odometry
@@ -52,3 +53,8 @@ published:
     metric: ate_rmse_m
     value: 0.0589
     source: "third-party report: Open3D point-to-plane ICP, frame to frame, full fr1/xyz (issue 5)"
+profiles:
+  # scripts/reproduce.py: the share of this comparison that fits its 30 minutes on 2 cores (every method,
+  # parallel only); the full run (both thread counts, every dataset) takes about 75 minutes.
+  reproduce: {threads: [2], datasets: [fr1_xyz_stride5, fr1_desk_9frames, redwood_5frames]}
+  quick: {threads: [2], datasets: [fr1_desk_9frames, redwood_5frames]}

@@ -17,3 +17,5 @@ methods:
   - method: sift_fpfh_icp
     label: sift_fpfh_icp_sift_xyz
     params: {correspondences: sift_xyz}
+profiles:   # scripts/reproduce.py --quick
+  quick: {max_frames: 10}

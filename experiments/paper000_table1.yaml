@@ -39,3 +39,5 @@ datasets:
   - {name: synthetic_n40, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1}, stride: 5, frames: "0:200"}
 methods:
   - method: sift_fpfh_icp
+profiles:   # scripts/reproduce.py --quick
+  quick: {repeats: 1, datasets: [fr1_xyz_n02, fr1_xyz_n05, fr1_xyz_n10, synthetic_n02, synthetic_n05, synthetic_n10]}

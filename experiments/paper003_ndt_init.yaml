@@ -28,3 +28,5 @@ methods:
   - method: surf_ndt
     label: surf_ndt_rigid3d                # the paper's sec. 5 suggestion: 3D RANSAC instead of the homography
     params: {match_filter: rigid3d}
+profiles:   # scripts/reproduce.py --quick
+  quick: {datasets: [fr1_xyz_s10, synthetic_s5], methods: [surf_ndt_feature_guess, surf_ndt_identity], max_frames: 12}

@@ -13,3 +13,5 @@ datasets:
   - {name: synthetic, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 3}}
 methods:
   - method: surf_ndt
+profiles:   # scripts/reproduce.py --quick
+  quick: {max_frames: 30}

@@ -99,3 +99,48 @@ TEST(Experiment, NonScalarKeysAreConfigErrors) {
     }
   }
 }
+
+namespace rgbd {
+namespace {
+
+TEST(Experiment, AProfileKeepsWhatItNames) {
+  const std::string yaml = R"(
+name: q
+threads: [1, 2]
+repeats: 3
+profiles:
+  quick: {repeats: 1, threads: [2], datasets: [b], methods: [second], max_frames: 4}
+datasets:
+  - {name: a, data: tum_fr1_xyz}
+  - {name: b, data: tum_fr1_xyz, stride: 5, frames: "10:"}
+methods:
+  - {method: sift_projection, label: first}
+  - {method: sift_projection, label: second}
+)";
+  Experiment ex = parse_experiment(yaml, "q.yaml", "/data", "/synth");
+  EXPECT_EQ(ex.datasets.size(), 2u);  // parsing alone changes nothing
+  EXPECT_THROW(apply_profile(ex, "other"), ConfigError);
+  apply_profile(ex, "quick");
+  ASSERT_EQ(ex.datasets.size(), 1u);
+  EXPECT_EQ(ex.datasets[0].name, "b");
+  EXPECT_EQ(ex.datasets[0].options.first, 10u);
+  EXPECT_EQ(ex.datasets[0].options.last, 30u);  // 4 frames at stride 5 from frame 10
+  ASSERT_EQ(ex.methods.size(), 1u);
+  EXPECT_EQ(ex.methods[0].label, "second");
+  EXPECT_EQ(ex.repeats, 1);
+  EXPECT_EQ(ex.threads, std::vector<int>{2});
+
+  Experiment none = parse_experiment("name: n\ndatasets: [{name: a, data: x}]\nmethods: [{method: m}]\n", "n.yaml", "", "");
+  EXPECT_THROW(apply_profile(none, "quick"), ConfigError);
+  Experiment wrong = parse_experiment(
+      "name: w\nprofiles: {quick: {datasets: [zz]}}\ndatasets: [{name: a, data: x}]\nmethods: [{method: m}]\n", "w.yaml", "", "");
+  try {
+    apply_profile(wrong, "quick");
+    FAIL() << "an unknown dataset in a profile must be an error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("no dataset named 'zz'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rgbd

@@ -21,6 +21,7 @@
 #include "harness/runner/registry.hpp"
 #include "harness/runner/report.hpp"
 #include "harness/runner/plots.hpp"
+#include "harness/runner/result_maps.hpp"
 #include "algorithms/micp/localisation.hpp"
 #include "harness/runner/cloud_error.hpp"
 #include "harness/runner/room_width.hpp"
@@ -102,6 +103,9 @@ int main(int argc, char** argv) {
   run->add_option("--frames", frames, "frame range A:B");
   run->add_option("--seed", seed, "seed (with --method)")->capture_default_str();
   run->add_flag("--quiet", quiet, "no progress bar");
+  std::string profile;
+  run->add_option("--profile", profile, "apply this entry of the experiment's profiles: section (fewer datasets, frames, repeats)");
+  run->add_flag_callback("--quick", [&] { profile = "quick"; }, "the same as --profile quick");
   bool force = false;
   double cell_timeout = -1;
   run->add_option("--cell-timeout", cell_timeout, "wall-time limit per cell in seconds (0: none; default: the config's cell_timeout_s)");
@@ -113,6 +117,9 @@ int main(int argc, char** argv) {
   pair_cmd->add_option("experiment", pw_path, "experiment YAML (experiments/pairwise_*.yaml)")->required();
   pair_cmd->add_option("--output", pw_out, "results folder (default: results/<experiment name>)");
   pair_cmd->add_option("--threads", pw_threads, "threads (default: the config's largest)");
+  std::string pw_profile;
+  pair_cmd->add_option("--profile", pw_profile, "apply this entry of the experiment's profiles: section");
+  pair_cmd->add_flag_callback("--quick", [&] { pw_profile = "quick"; }, "the same as --profile quick");
 
   app.add_subcommand("methods", "list registered methods and their parameters");
   auto* eval = app.add_subcommand("evaluate", "ATE and RPE (1 frame, 1 s) of a TUM trajectory, as the TUM scripts print them");
@@ -181,7 +188,9 @@ int main(int argc, char** argv) {
   auto* loc_cmd = app.add_subcommand("localise", "paper 001 Tables I/II: robot positions from recognised landmarks, measured vs true");
   std::string loc_dataset, loc_out;
   size_t loc_places = 0;
-  loc_cmd->add_option("dataset", loc_dataset, "synthetic dataset folder with landmarks.txt and ground truth")->required();
+  loc_cmd->add_option("dataset", loc_dataset, "synthetic dataset folder with landmarks.txt and ground truth, or a results folder with --dataset")->required();
+  std::string loc_name;
+  loc_cmd->add_option("--dataset", loc_name, "the dataset of that name in the results folder's config.yaml");
   loc_cmd->add_option("--places", loc_places, "table rows: evenly spread localised frames (0: every frame)")->capture_default_str();
   loc_cmd->add_option("--output", loc_out, "write the Markdown table here (default: standard output)");
 
@@ -291,6 +300,12 @@ int main(int argc, char** argv) {
       return n ? 0 : 2;
     }
     if (loc_cmd->parsed()) {
+      if (!loc_name.empty()) {
+        const auto datasets = rgbd::results_datasets(loc_dataset, data_root);
+        const auto found = datasets.find(loc_name);
+        if (found == datasets.end()) throw rgbd::InputError(loc_dataset + ": no dataset '" + loc_name + "' in its config.yaml");
+        loc_dataset = found->second.path;
+      }
       const auto rows = rgbd::localise_frames(rgbd::Micp(rgbd::Micp::Setting{}), rgbd::open_dataset(loc_dataset));
       const std::string md = rgbd::localisation_table(rows, loc_places);
       if (loc_out.empty()) std::cout << md; else rgbd::write_file_atomic(loc_out, md);
@@ -314,7 +329,8 @@ int main(int argc, char** argv) {
     if (pair_cmd->parsed()) {
       const auto provisional = rgbd::load_experiment(pw_path, data_root, "");
       if (pw_out.empty()) pw_out = (std::filesystem::path("results") / provisional.name).string();
-      const auto ex = rgbd::load_experiment(pw_path, data_root, (std::filesystem::path(pw_out) / "data").string());
+      auto ex = rgbd::load_experiment(pw_path, data_root, (std::filesystem::path(pw_out) / "data").string());
+      if (!pw_profile.empty()) rgbd::apply_profile(ex, pw_profile);
       rgbd::ExperimentFlags flags;
       if (pw_threads > 0) flags.threads = pw_threads;
       flags.command_line = join_args(argc, argv);
@@ -340,6 +356,7 @@ int main(int argc, char** argv) {
     const std::string synth_dir = (std::filesystem::path(out_dir) / "data").string();
     auto ex = method.empty() ? rgbd::load_experiment(exp_path, data_root, synth_dir)
                              : rgbd::parse_experiment(yaml, origin, data_root, synth_dir);
+    if (!profile.empty()) rgbd::apply_profile(ex, profile);
     rgbd::ExperimentFlags flags;
     if (threads > 0) flags.threads = threads;
     flags.progress = !quiet;

@@ -121,7 +121,7 @@ Experiment parse_experiment_node(const std::string& yaml_text, const std::string
     throw ConfigError(origin + ": not valid YAML: " + e.what());
   }
   check_keys(root, origin, {"name", "seed", "cell_timeout_s", "threads", "repeats", "success", "allocator", "map", "pairwise", "published",
-                          "datasets", "methods"});
+                          "profiles", "datasets", "methods"});
   Experiment ex;
   ex.source_text = yaml_text;
   ex.name = get<std::string>(root, "name", origin, std::filesystem::path(origin).stem().string());
@@ -199,6 +199,24 @@ Experiment parse_experiment_node(const std::string& yaml_text, const std::string
     if (s.pairs < 1 || s.gap < 1 || s.draws < 1) throw ConfigError(w + ": pairs, gap and draws must be >= 1");
     ex.pairwise = s;
   }
+  if (root["profiles"]) {
+    if (!root["profiles"].IsMap()) throw ConfigError(origin + ".profiles: expected a mapping of profile names");
+    for (const auto& kv : root["profiles"]) {
+      const std::string name = kv.first.as<std::string>(), w = origin + ".profiles." + name;
+      const YAML::Node node = kv.second;
+      check_keys(node, w, {"repeats", "threads", "datasets", "methods", "max_frames"});
+      Profile q;
+      q.repeats = get<int>(node, "repeats", w, 0);
+      q.threads = get<std::vector<int>>(node, "threads", w, {});
+      q.datasets = get<std::vector<std::string>>(node, "datasets", w, {});
+      q.methods = get<std::vector<std::string>>(node, "methods", w, {});
+      q.max_frames = get<size_t>(node, "max_frames", w, 0);
+      if (q.repeats < 0) throw ConfigError(w + ".repeats must be >= 1");
+      for (int t : q.threads)
+        if (t < 1) throw ConfigError(w + ": thread counts must be >= 1");
+      ex.profiles[name] = q;
+    }
+  }
   if (!root["datasets"] || !root["datasets"].IsSequence() || root["datasets"].size() == 0)
     throw ConfigError(origin + ": 'datasets' must be a non-empty list");
   if (!root["methods"] || !root["methods"].IsSequence() || root["methods"].size() == 0)
@@ -246,6 +264,27 @@ Experiment parse_experiment(const std::string& yaml_text, const std::string& ori
   } catch (const YAML::Exception& e) {
     throw ConfigError(origin + ": " + e.what());
   }
+}
+
+void apply_profile(Experiment& ex, const std::string& name) {
+  const auto found = ex.profiles.find(name);
+  if (found == ex.profiles.end()) throw ConfigError(ex.name + ": no profile '" + name + "' in its 'profiles:' section");
+  const Profile& q = found->second;
+  auto keep = [&](auto& items, const std::vector<std::string>& names, auto name_of, const char* what) {
+    if (names.empty()) return;
+    for (const auto& n : names)
+      if (std::none_of(items.begin(), items.end(), [&](const auto& i) { return name_of(i) == n; }))
+        throw ConfigError(ex.name + ".profiles." + name + ": no " + what + " named '" + n + "'");
+    items.erase(std::remove_if(items.begin(), items.end(),
+                               [&](const auto& i) { return std::find(names.begin(), names.end(), name_of(i)) == names.end(); }),
+                items.end());
+  };
+  keep(ex.datasets, q.datasets, [](const DatasetSpec& d) { return d.name; }, "dataset");
+  keep(ex.methods, q.methods, [](const MethodSpec& m) { return m.label; }, "method (label)");
+  if (q.repeats > 0) ex.repeats = q.repeats;
+  if (!q.threads.empty()) ex.threads = q.threads;
+  if (q.max_frames > 0)
+    for (auto& d : ex.datasets) d.options.last = std::min(d.options.last, d.options.first + q.max_frames * d.options.stride);
 }
 
 Experiment load_experiment(const std::string& path, const std::string& data_root, const std::string& synthetic_dir) {

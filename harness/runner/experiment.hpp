@@ -53,6 +53,16 @@ struct PairwiseSettings {
   std::vector<Magnitude> magnitudes{{0, 0}, {0.05, 2}, {0.10, 5}, {0.20, 10}};
 };
 
+/// One entry of the `profiles:` section: what `--profile NAME` keeps of an experiment, e.g. `quick` (a
+/// few minutes, `--quick`) or `reproduce` (the share `scripts/reproduce.py` runs within its 30 minutes).
+/// Empty fields keep the full experiment's value.
+struct Profile {
+  int repeats = 0;                    ///< 0: unchanged
+  std::vector<int> threads;
+  std::vector<std::string> datasets;  ///< names kept
+  std::vector<std::string> methods;   ///< labels kept
+  size_t max_frames = 0;              ///< per dataset, after stride; 0: unchanged
+};
 struct Experiment {
   std::string name;
   uint64_t seed = 1;
@@ -63,6 +73,7 @@ struct Experiment {
   AllocatorSettings allocator;
   std::optional<MapSettings> map;
   std::optional<PairwiseSettings> pairwise;
+  std::map<std::string, Profile> profiles;
   std::vector<DatasetSpec> datasets;
   std::vector<MethodSpec> methods;
   std::string source_text;  ///< the config as given, copied into the results
@@ -74,6 +85,9 @@ Experiment parse_experiment(const std::string& yaml_text, const std::string& ori
                             const std::string& synthetic_dir);
 Experiment load_experiment(const std::string& path, const std::string& data_root, const std::string& synthetic_dir);
 
+/// Applies the profile `name` of the experiment's `profiles:` section; ConfigError if it has no such
+/// profile or the profile names an unknown dataset or method.
+void apply_profile(Experiment& ex, const std::string& name);
 /// "A:B" (either side may be empty) -> [A, B).
 void parse_frame_range(const std::string& text, DatasetOptions& options);
 

@@ -37,6 +37,14 @@ std::string comparison_summary(const CsvTable& runs) {
     else why[{m, d}] = col(row, "note");
   }
   if (methods.size() < 2) return "";
+  // Per-frame and per-pair times are thread time, so nearly independent of the thread count: shown at the
+  // lowest count run (1 where the experiment has a serial run).
+  int lowest = 0;
+  for (const auto& row : runs.rows) {
+    const int t = int(parse_number(col(row, "threads")));
+    if (t > 0 && (lowest == 0 || t < lowest)) lowest = t;
+  }
+  if (lowest == 0) lowest = 1;
 
   using Rows = std::vector<const std::vector<std::string>*>;
   auto median_where = [&](const Rows& rows, const std::string& name, std::function<bool(int)> threads_ok) {
@@ -59,16 +67,17 @@ std::string comparison_summary(const CsvTable& runs) {
       {"RPE 1 s trans RMSE [cm]", 2, false, med("rpe_s_trans_rmse_m", 100)},
       {"RPE 1 s rot RMSE [deg]", 3, false, med("rpe_s_rot_rmse_deg")},
       {"pairs ok [%]", 1, true, med("success_rate", 100)},
-      {"ms / frame median", 1, false, at_threads("frame_ms_median", 1)},
-      {"ms / frame p90", 1, false, at_threads("frame_ms_p90", 1)},
-      {"ms / pair median", 1, false, at_threads("pair_ms_median", 1)},
-      {"ms / pair p90", 1, false, at_threads("pair_ms_p90", 1)},
+      {"ms / frame median", 1, false, at_threads("frame_ms_median", lowest)},
+      {"ms / frame p90", 1, false, at_threads("frame_ms_p90", lowest)},
+      {"ms / pair median", 1, false, at_threads("pair_ms_median", lowest)},
+      {"ms / pair p90", 1, false, at_threads("pair_ms_p90", lowest)},
       {"frames / s, 1 thread", 2, true, at_threads("frames_per_s", 1)},
       {"frames / s, 2 threads", 2, true, at_threads("frames_per_s", 2)},
       {"peak RSS [MiB]", 0, false, med("peak_rss_mib")},
   };
 
-  std::string md = "## Comparison summary (medians over repeats; times single-threaded thread time; best in bold)\n";
+  std::string md = "## Comparison summary (medians over repeats; ms: thread time at " + std::to_string(lowest) +
+                   (lowest == 1 ? " thread" : " threads") + "; best in bold)\n";
   for (const auto& d : datasets) {
     md += "\n### " + d + "\n\n| method |";
     std::string rule = "|---|";

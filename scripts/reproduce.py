@@ -1,0 +1,126 @@
+#!/usr/bin/env python3
+"""One command for every paper table and the method comparison (issue 8).
+
+Runs the paper experiments and the comparison from the committed configs (experiments/*.yaml) with
+build/rgbd-bench, their table scripts and `rgbd-bench report` (plots), then writes the reproduction report:
+per paper what it claims, its published table, ours from the same protocol, the plots, and where and why
+the numbers differ. Every number in the report is read from a results file; the prose carries none.
+
+  full:    results/<experiment>/ (the committed reference runs, overwritten) and paper/REPRODUCTION.md;
+           about 30 minutes on 2 cores
+  --quick: each experiment's `quick` profile into results/quick/<experiment>/ and
+           results/quick/REPRODUCTION.md; a few minutes
+
+Step wall times go to <root>/reproduce_times.csv. A failing step is reported and the others still run;
+the exit status is 1 if any step failed.
+usage: /usr/bin/python3 scripts/reproduce.py [--quick] [--only NAME[,NAME]] [--report-only] [--bench PATH]
+"""
+import argparse
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PY = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
+
+# name, experiment, kind ("run" or "pairwise"), commands after it ({out}: results folder, {bench}: binary),
+# full-run profile (None: the whole experiment). --quick always uses the experiment's `quick` profile.
+STEPS = [
+    ("paper000_table1", "run", [[PY, "scripts/paper000_table1.py", "{out}"]], None),
+    ("paper000_fig4", "run", [], None),
+    ("paper001_micp", "run", [["{bench}", "localise", "{out}", "--dataset", "robot_standard_light", "--places", "3",
+                               "--output", "{out}/localisation_standard_light.md"],
+                              ["{bench}", "localise", "{out}", "--dataset", "robot_low_light", "--places", "3",
+                               "--output", "{out}/localisation_low_light.md"],
+                              ["{bench}", "mesh", "{out}", "--no-preview"]], None),
+    ("paper002_table1", "run", [["{bench}", "room-width", "{out}"]], None),
+    ("paper003_ndt_init", "run", [[PY, "scripts/paper003_ndt_init.py", "{out}"]], None),
+    ("paper003_sequences", "run", [], None),
+    ("paper004_outliers", "pairwise", [[PY, "scripts/paper004_outliers.py", "{out}"]], None),
+    ("paper004_sequences", "run", [["{bench}", "cloud-error", "{out}"]], None),
+    ("compare_tum", "run", [], "reproduce"),
+]
+
+
+def output_dir(root, name, profile):
+    return os.path.join(root, name if profile != "reproduce" else name + "_reproduce")
+
+
+def run_step(step, root, bench, quick, log):
+    """Runs one experiment and what follows it; returns (results folder, seconds, ok)."""
+    name, kind, post, full_profile = step
+    profile = "quick" if quick else full_profile
+    out = output_dir(root, name, profile)
+    first = [bench, kind, f"experiments/{name}.yaml", "--output", out] + (["--quiet", "--force"] if kind == "run" else [])
+    first += ["--profile", profile] if profile else []
+    # Exit 2 of run / pairwise / mesh: some runs or meshes failed; they are in the results, the step goes on.
+    commands = [(first, (0, 2))] + [(c, (0, 2) if c[1] == "mesh" else (0,)) for c in post]
+    commands.append(([bench, "report", out], (0,)))
+    start = time.monotonic()
+    for i, (c, accepted) in enumerate(commands):
+        c = [a.format(out=out, bench=bench) for a in c]
+        log.write("$ " + " ".join(c) + "\n")
+        log.flush()
+        rc = subprocess.call(c, cwd=REPO, stdout=log, stderr=subprocess.STDOUT)
+        if rc not in accepted:
+            log.write(f"step {name}: exit {rc} from {c[1] if c[0] == bench else c[1]}\n")
+            return out, time.monotonic() - start, False
+    return out, time.monotonic() - start, True
+
+
+def write_atomic(path, text):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=os.path.dirname(path), prefix=".tmp_")
+    with os.fdopen(fd, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--quick", action="store_true", help="each experiment's quick profile, into results/quick/")
+    ap.add_argument("--only", default="", help="comma-separated experiment names (default: all)")
+    ap.add_argument("--report-only", action="store_true", help="rewrite the report from existing results")
+    ap.add_argument("--bench", default=os.path.join(REPO, "build", "rgbd-bench"))
+    args = ap.parse_args()
+    root = os.path.join("results", "quick") if args.quick else "results"
+    report = os.path.join(root, "REPRODUCTION.md") if args.quick else os.path.join("paper", "REPRODUCTION.md")
+    only = set(filter(None, args.only.split(",")))
+    steps = [s for s in STEPS if not only or s[0] in only]
+    if not args.report_only and not os.path.exists(args.bench):
+        sys.exit(f"{args.bench}: not built (cmake --build build)")
+    os.makedirs(os.path.join(REPO, root), exist_ok=True)
+    times_path = os.path.join(REPO, root, "reproduce_times.csv")
+    times = {r["step"]: r for r in csv.DictReader(open(times_path))} if os.path.exists(times_path) else {}
+    failed = []
+    if not args.report_only:
+        total_start = time.monotonic()
+        with open(os.path.join(REPO, root, "reproduce.log"), "a") as log:
+            for step in steps:
+                print(f"[{time.strftime('%H:%M:%S')}] {step[0]} ...", flush=True)
+                out, seconds, ok = run_step(step, root, args.bench, args.quick, log)
+                times[step[0]] = {"step": step[0], "results": out, "wall_s": f"{seconds:.1f}", "ok": "1" if ok else "0"}
+                print(f"    {seconds:.0f} s{'' if ok else ' FAILED (see ' + root + '/reproduce.log)'}", flush=True)
+                if not ok:
+                    failed.append(step[0])
+        if not only:
+            times["total"] = {"step": "total", "results": root, "wall_s": f"{time.monotonic() - total_start:.1f}",
+                              "ok": "0" if failed else "1"}
+        rows = [times[k] for k in [s[0] for s in STEPS] + ["total"] if k in times]
+        write_atomic(times_path, "step,results,wall_s,ok\n" +
+                     "".join(f"{r['step']},{r['results']},{r['wall_s']},{r['ok']}\n" for r in rows))
+    sys.path.insert(0, os.path.join(REPO, "scripts"))
+    import reproduction_report  # noqa: E402
+
+    os.chdir(REPO)
+    text = reproduction_report.build(root, quick=args.quick, report_path=report)
+    write_atomic(os.path.join(REPO, report), text)
+    print(f"wrote {report}" + (f"; failed steps: {', '.join(failed)}" if failed else ""))
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
