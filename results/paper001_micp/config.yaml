@@ -19,3 +19,5 @@ methods:
   - {method: micp, label: micp}
   - {method: micp, label: micp_no_gate, params: {fitness_gate: false}}
   - {method: micp, label: micp_landmark_free, params: {landmarks: "off"}}
+profiles:   # scripts/reproduce.py --quick
+  quick: {datasets: [robot_standard_light, robot_low_light], methods: [micp], max_frames: 20}

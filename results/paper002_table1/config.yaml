@@ -19,3 +19,8 @@ methods:
   - method: sift_projection
     label: sift_projection_rigid_ransac
     params: {estimator: rigid, ransac: true}
+profiles:   # scripts/reproduce.py --quick
+  quick: {methods: [sift_projection]}
+published:   # the report prints these beside ours; matches_mean is the matches left after the depth check
+  - {method: sift_projection, dataset: room_7x10_rotate, metric: matches_mean, value: 100,
+     source: "paper 002, sec. 4: about 200 descriptor matches per pair, about 100 after the depth check (Kinect, real room)"}

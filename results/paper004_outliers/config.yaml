@@ -27,3 +27,5 @@ methods:
   - {method: harris_surf_constrained, label: constrained_ransac, params: {matcher: constrained, estimator: ransac}}
   - {method: harris_surf_constrained, label: constrained_msac, params: {matcher: constrained, estimator: msac}}
   - {method: harris_surf_constrained, label: constrained_mlesac, params: {matcher: constrained, estimator: mlesac}}
+profiles:   # scripts/reproduce.py --quick
+  quick: {max_frames: 8}

@@ -13,3 +13,5 @@ datasets:
 methods:
   - {method: harris_surf_constrained, label: harris_surf_constrained_graph}
   - {method: harris_surf_constrained, label: harris_surf_constrained_odometry, params: {graph: false}}
+profiles:   # scripts/reproduce.py --quick
+  quick: {max_frames: 60}
