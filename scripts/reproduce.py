@@ -85,9 +85,11 @@ def main():
     ap.add_argument("--only", default="", help="comma-separated experiment names (default: all)")
     ap.add_argument("--report-only", action="store_true", help="rewrite the report from existing results")
     ap.add_argument("--bench", default=os.path.join(REPO, "build", "rgbd-bench"))
+    ap.add_argument("--root", help="results root (default: results/, or results/quick/ with --quick)")
+    ap.add_argument("--output", help="the report (default: paper/REPRODUCTION.md, or ROOT/REPRODUCTION.md with --quick)")
     args = ap.parse_args()
-    root = os.path.join("results", "quick") if args.quick else "results"
-    report = os.path.join(root, "REPRODUCTION.md") if args.quick else os.path.join("paper", "REPRODUCTION.md")
+    root = args.root or (os.path.join("results", "quick") if args.quick else "results")
+    report = args.output or (os.path.join(root, "REPRODUCTION.md") if args.quick else os.path.join("paper", "REPRODUCTION.md"))
     only = set(filter(None, args.only.split(",")))
     steps = [s for s in STEPS if not only or s[0] in only]
     if not args.report_only and not os.path.exists(args.bench):

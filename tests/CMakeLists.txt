@@ -70,3 +70,8 @@ add_test(NAME cli.room_width_needs_maps COMMAND rgbd-bench room-width ${CMAKE_CU
 set_tests_properties(cli.room_width_needs_maps PROPERTIES PASS_REGULAR_EXPRESSION "no fused maps \\(maps/\\*.ply\\)")
 add_test(NAME cli.cloud_error_needs_trajectories COMMAND rgbd-bench cloud-error ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.cloud_error_needs_trajectories PROPERTIES PASS_REGULAR_EXPRESSION "no trajectories \\(trajectories/\\*.txt\\)")
+
+# The reproduction report (issue 8) from a partial results root: tables included with their source,
+# quoted numbers read from the files, missing files reported in the text.
+add_test(NAME reproduce.report_from_partial_results COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduction_report.py)
+set_tests_properties(reproduce.report_from_partial_results PROPERTIES PASS_REGULAR_EXPRESSION "PASS")

@@ -45,7 +45,7 @@ std::vector<ParamSpec> HarrisSurfConstrained::param_specs() {
       {"estimator", T::String, "ransac", "robust estimator on the 3D pairs (T&Z 2000): ransac (the paper), msac, mlesac",
        {"ransac", "msac", "mlesac"}},
       {"inlier_threshold_m", T::Double, default_string(d.ransac.inlier_threshold),
-       "estimator threshold T (m), the same 3 cm that defines an outlier in the sec. 7.1 table"},
+       "estimator threshold T (m), below the 3 cm outlier definition of the sec. 7.1 table (see Setting)"},
       {"ransac_iterations", T::Int, default_string(d.ransac.max_iterations), "iteration cap (adaptive stopping at p = 0.999)"},
       {"min_inliers", T::Int, default_string(d.min_inliers), "inliers needed for a pose"},
       {"graph", T::Bool, default_flag(d.graph), "sec. 6: optimise all poses in a pose graph (Open3D GlobalOptimization)"},

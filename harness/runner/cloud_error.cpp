@@ -65,7 +65,6 @@ size_t cloud_error_report(const std::string& results_dir, const std::string& dat
   if (!fs::is_directory(results_dir)) throw InputError(results_dir + ": not a results folder");
   const auto runs = find_trajectories(results_dir);
   if (runs.empty()) throw InputError(results_dir + ": no trajectories (trajectories/*.txt); run an experiment first");
-  const auto datasets = results_datasets(results_dir, data_root);
   std::vector<std::map<std::string, std::string>> rows;
   std::string md =
       "# Paper 004, sec. 7.2: error of the reconstructed cloud\n\n"
@@ -77,28 +76,24 @@ size_t cloud_error_report(const std::string& results_dir, const std::string& dat
       "| method | dataset | frames | points | mean abs dx [cm] | mean abs dy [cm] | mean abs dz [cm] | mean displacement [cm] | "
       "RMS [cm] | ATE RMSE [cm] |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   size_t measured = 0;
-  for (const auto& run : runs) {
-    const auto ds = datasets.find(run.dataset);
-    if (ds == datasets.end()) continue;
-    try {
-      const Sequence seq = open_dataset(ds->second.path, ds->second.options);
-      if (seq.groundtruth.empty()) continue;
-      const Trajectory estimate = read_tum_trajectory(run.trajectory);
-      const CloudError e = cloud_error(seq, estimate, o);
-      const double ate = compute_ate(seq.groundtruth, estimate).error.rmse;
-      rows.push_back({{"method", run.method}, {"dataset", run.dataset}, {"frames", std::to_string(e.frames)},
-                      {"points", std::to_string(e.points)}, {"mean_abs_dx_m", f(e.mean_abs.x(), 5)},
-                      {"mean_abs_dy_m", f(e.mean_abs.y(), 5)}, {"mean_abs_dz_m", f(e.mean_abs.z(), 5)},
-                      {"mean_norm_m", f(e.mean_norm, 5)}, {"rms_norm_m", f(e.rms_norm, 5)}, {"ate_rmse_m", f(ate, 5)}});
-      md += "| " + run.method + " | " + run.dataset + " | " + std::to_string(e.frames) + " | " + std::to_string(e.points) +
-            " | " + f(e.mean_abs.x() * 100, 2) + " | " + f(e.mean_abs.y() * 100, 2) + " | " + f(e.mean_abs.z() * 100, 2) +
-            " | " + f(e.mean_norm * 100, 2) + " | " + f(e.rms_norm * 100, 2) + " | " + f(ate * 100, 2) + " |\n";
-      ++measured;
-    } catch (const std::exception& e) {
-      std::cerr << "warning: " << run.trajectory << ": " << plain_message(e.what()) << " (not measured)\n";
-      md += "| " + run.method + " | " + run.dataset + " | not measured: " + plain_message(e.what()) + " | | | | | | | |\n";
-    }
-  }
+  for_each_run_with_truth(
+      results_dir, data_root,
+      [&](const MapFile& run, const Sequence& seq, const Trajectory& estimate) {
+        const CloudError e = cloud_error(seq, estimate, o);
+        const double ate = compute_ate(seq.groundtruth, estimate).error.rmse;
+        rows.push_back({{"method", run.method}, {"dataset", run.dataset}, {"frames", std::to_string(e.frames)},
+                        {"points", std::to_string(e.points)}, {"mean_abs_dx_m", f(e.mean_abs.x(), 5)},
+                        {"mean_abs_dy_m", f(e.mean_abs.y(), 5)}, {"mean_abs_dz_m", f(e.mean_abs.z(), 5)},
+                        {"mean_norm_m", f(e.mean_norm, 5)}, {"rms_norm_m", f(e.rms_norm, 5)}, {"ate_rmse_m", f(ate, 5)}});
+        md += "| " + run.method + " | " + run.dataset + " | " + std::to_string(e.frames) + " | " + std::to_string(e.points) +
+              " | " + f(e.mean_abs.x() * 100, 2) + " | " + f(e.mean_abs.y() * 100, 2) + " | " + f(e.mean_abs.z() * 100, 2) +
+              " | " + f(e.mean_norm * 100, 2) + " | " + f(e.rms_norm * 100, 2) + " | " + f(ate * 100, 2) + " |\n";
+        ++measured;
+      },
+      [&](const MapFile& run, const std::string& why) {
+        std::cerr << "warning: " << run.trajectory << ": " << why << " (not measured)\n";
+        md += "| " + run.method + " | " + run.dataset + " | not measured: " + why + " | | | | | | | |\n";
+      });
   md += "| paper 004 (published, hand-held Kinect) | own room | | | 3.75 | 2.77 | | | | |\n"
         "| paper 004 (published, around a car) | own scene | | | 2.13 | 1.85 | | | | |\n";
   write_file_atomic((fs::path(results_dir) / "cloud_error.csv").string(),

@@ -9,7 +9,6 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
-#include "harness/io/trajectory_io.hpp"
 #include "harness/metrics/ate.hpp"
 #include "harness/runner/csv.hpp"
 #include "harness/runner/result_maps.hpp"
@@ -53,39 +52,33 @@ std::vector<std::string> pngs(const fs::path& dir) {
 }  // namespace
 
 size_t write_trajectory_errors(const std::string& results_dir, const std::string& data_root) {
-  const auto runs = find_trajectories(results_dir);
-  const auto datasets = results_datasets(results_dir, data_root);
   std::string csv = "method,dataset,stamp,t_s,gt_x,gt_y,gt_z,est_x,est_y,est_z,err_m\n";
   size_t written = 0;
-  for (const auto& run : runs) {
-    const auto ds = datasets.find(run.dataset);
-    if (ds == datasets.end()) continue;
-    try {
-      const Sequence seq = open_dataset(ds->second.path, ds->second.options);
-      if (seq.groundtruth.empty()) continue;
-      const Trajectory estimate = read_tum_trajectory(run.trajectory);
-      if (estimate.size() < 2) continue;  // a failed run: nothing to draw
-      const AteResult ate = compute_ate(seq.groundtruth, estimate);
-      auto position_at = [](const Trajectory& t, double stamp) {
-        const auto it = std::lower_bound(t.begin(), t.end(), stamp,
-                                         [](const StampedPose& p, double s) { return p.stamp < s; });
-        return Eigen::Vector3d(it->pose.translation());
-      };
-      const double t0 = ate.matches.front().second;
-      for (size_t i = 0; i < ate.matches.size(); ++i) {
-        const auto [gt_stamp, est_stamp] = ate.matches[i];
-        const Eigen::Vector3d g = position_at(seq.groundtruth, gt_stamp);
-        const Eigen::Vector3d e = ate.rotation * position_at(estimate, est_stamp) + ate.translation;
-        csv += run.method + "," + run.dataset + "," + format_fixed(est_stamp, 6) + "," + format_fixed(est_stamp - t0, 4);
-        for (const auto* v : {&g, &e})
-          for (int k = 0; k < 3; ++k) csv += "," + format_fixed((*v)[k], 5);
-        csv += "," + format_fixed(ate.errors[i], 6) + "\n";
-      }
-      ++written;
-    } catch (const std::exception& e) {
-      std::cerr << "warning: " << run.trajectory << ": " << plain_message(e.what()) << " (not plotted)\n";
-    }
-  }
+  for_each_run_with_truth(
+      results_dir, data_root,
+      [&](const MapFile& run, const Sequence& seq, const Trajectory& estimate) {
+        if (estimate.size() < 2) return;  // a failed run: nothing to draw
+        const AteResult ate = compute_ate(seq.groundtruth, estimate);
+        auto position_at = [](const Trajectory& t, double stamp) {
+          const auto it = std::lower_bound(t.begin(), t.end(), stamp,
+                                           [](const StampedPose& p, double s) { return p.stamp < s; });
+          return Eigen::Vector3d(it->pose.translation());
+        };
+        const double t0 = ate.matches.front().second;
+        for (size_t i = 0; i < ate.matches.size(); ++i) {
+          const auto [gt_stamp, est_stamp] = ate.matches[i];
+          const Eigen::Vector3d g = position_at(seq.groundtruth, gt_stamp);
+          const Eigen::Vector3d e = ate.rotation * position_at(estimate, est_stamp) + ate.translation;
+          csv += run.method + "," + run.dataset + "," + format_fixed(est_stamp, 6) + "," + format_fixed(est_stamp - t0, 4);
+          for (const auto* v : {&g, &e})
+            for (int k = 0; k < 3; ++k) csv += "," + format_fixed((*v)[k], 5);
+          csv += "," + format_fixed(ate.errors[i], 6) + "\n";
+        }
+        ++written;
+      },
+      [](const MapFile& run, const std::string& why) {
+        std::cerr << "warning: " << run.trajectory << ": " << why << " (not plotted)\n";
+      });
   fs::create_directories(fs::path(results_dir) / "plots");
   write_file_atomic((fs::path(results_dir) / "plots" / "trajectory_errors.csv").string(), csv);
   return written;

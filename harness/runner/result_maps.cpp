@@ -6,6 +6,7 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/dataset.hpp"
+#include "harness/io/trajectory_io.hpp"
 #include "harness/metrics/ate.hpp"
 
 namespace rgbd {
@@ -63,6 +64,24 @@ std::map<std::string, DatasetSpec> results_datasets(const std::string& results_d
     std::cerr << "warning: " << config.string() << ": " << plain_message(e.what()) << " (no ground truth)\n";
   }
   return datasets;
+}
+
+void for_each_run_with_truth(const std::string& results_dir, const std::string& data_root,
+                             const std::function<void(const MapFile&, const Sequence&, const Trajectory&)>& measure,
+                             const std::function<void(const MapFile&, const std::string&)>& failed) {
+  const auto runs = find_trajectories(results_dir);
+  const auto datasets = results_datasets(results_dir, data_root);
+  for (const auto& run : runs) {
+    const auto ds = datasets.find(run.dataset);
+    if (ds == datasets.end()) continue;
+    try {
+      const Sequence seq = open_dataset(ds->second.path, ds->second.options);
+      if (seq.groundtruth.empty()) continue;
+      measure(run, seq, read_tum_trajectory(run.trajectory));
+    } catch (const std::exception& e) {
+      failed(run, plain_message(e.what()));
+    }
+  }
 }
 
 Eigen::Isometry3d map_to_scene(const DatasetSpec& dataset, const Trajectory& estimate) {

@@ -1,6 +1,7 @@
 #pragma once
 // The fused maps of a results folder (maps/*.ply, written by experiments with a `map:` section) and what
 // places them in a synthetic scene: shared by `rgbd-bench mesh` and `rgbd-bench room-width`.
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -8,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "harness/core/trajectory.hpp"
+#include "harness/io/dataset.hpp"
 #include "harness/runner/experiment.hpp"
 
 namespace rgbd {
@@ -25,6 +27,13 @@ std::vector<MapFile> find_trajectories(const std::string& results_dir);
 /// The folder's datasets by name, from its config.yaml (synthetic ones are regenerated on demand); empty,
 /// with a warning, when the config is missing or no longer loads.
 std::map<std::string, DatasetSpec> results_datasets(const std::string& results_dir, const std::string& data_root);
+
+/// For each run of find_trajectories whose dataset (from the folder's config) has ground truth: opens the
+/// dataset and reads the estimate, then calls `measure`. An error in one run (unreadable trajectory,
+/// missing data, no common stamps) goes to `failed` with its message, and the other runs go on.
+void for_each_run_with_truth(const std::string& results_dir, const std::string& data_root,
+                             const std::function<void(const MapFile&, const Sequence&, const Trajectory&)>& measure,
+                             const std::function<void(const MapFile&, const std::string&)>& failed);
 
 /// Map (estimate) frame -> scene frame: the first frame's true pose times its estimated pose inverse
 /// (GT_0 EST_0^-1), so every error the registration accumulated after the first frame stays visible.

@@ -1,0 +1,40 @@
+"""scripts/reproduce.py --report-only over a partial results root (issue 8): the tables that are there are
+included verbatim with their source named, the numbers quoted in the prose are the files' numbers, and
+every missing file is reported in the text instead of failing the report.
+usage: /usr/bin/python3 tests/test_reproduction_report.py"""
+import os
+import subprocess
+import sys
+import tempfile
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+with tempfile.TemporaryDirectory() as tmp:
+    root = os.path.join(tmp, "results")
+    t1 = os.path.join(root, "paper000_table1")
+    os.makedirs(os.path.join(t1, "plots"))
+    with open(os.path.join(t1, "table1.md"), "w") as f:
+        f.write("# Paper 000, Table I\n\n## fr1_xyz\n\n| # frames | serial [s] | parallel [s] | speedup | efficiency [%] "
+                "| paper serial [s] | paper parallel [s] | paper speedup | paper efficiency [%] |\n|---|---|---|---|---|---|---|---|---|\n"
+                "| 40 | 7.00 | 3.50 | 2.00 | 91.3 | 1009 | 272 | 3.71 | 46.37 |\n")
+    open(os.path.join(t1, "plots", "fig7_speedup.png"), "wb").close()
+    with open(os.path.join(root, "reproduce_times.csv"), "w") as f:
+        f.write("step,results,wall_s,ok\npaper000_table1,%s,12.5,1\n" % t1)
+    out = os.path.join(tmp, "paper", "REPRODUCTION.md")
+    subprocess.check_call([sys.executable, os.path.join(REPO, "scripts", "reproduce.py"), "--report-only",
+                           "--root", root, "--output", out], cwd=REPO)
+    text = open(out).read()
+    checks = {
+        "the table is included": "| 40 | 7.00 | 3.50 | 2.00 | 91.3 |" in text,
+        "its source is named": "From `../results/paper000_table1/table1.md`" in text,
+        "headings are demoted under the paper's": "#### fr1_xyz" in text,
+        "the plot is linked relative to the report": "](../results/paper000_table1/plots/fig7_speedup.png)" in text,
+        "the prose quotes the file's efficiency": "our efficiency is 91.3% on 2 threads against the paper's 46.37%" in text,
+        "the step's wall time is shown": "| 12.5 | yes |" in text,
+        "a missing table is reported": "*Not available: `" + os.path.join(root, "paper002_table1", "room_width.md") in text,
+    }
+    failed = [k for k, ok in checks.items() if not ok]
+    if failed:
+        print(text)
+        sys.exit("FAIL: " + "; ".join(failed))
+print("PASS")
