@@ -66,7 +66,11 @@ nlohmann::json build_metadata(const Experiment& ex, const nlohmann::json& alloca
   const std::string src = RGBD_BENCH_SOURCE_DIR;
   m["experiment"] = ex.name;
   m["git"]["revision"] = run_command("git -C '" + src + "' rev-parse HEAD 2>/dev/null");
-  m["git"]["dirty"] = !run_command("git -C '" + src + "' status --porcelain --untracked-files=no 2>/dev/null").empty();
+  // Uncommitted changes outside the committed reference results: a reproduction run rewrites results/ and
+  // paper/REPRODUCTION.md as it goes, which says nothing about the code that ran.
+  m["git"]["dirty"] = !run_command("git -C '" + src + "' status --porcelain --untracked-files=no -- . ':(exclude)results' "
+                                   "':(exclude)paper/REPRODUCTION.md' 2>/dev/null").empty();
+  m["git"]["dirty_ignores"] = "results/, paper/REPRODUCTION.md";
   m["compiler"] = std::string(__VERSION__);
 #ifdef NDEBUG
   m["build_type"] = "Release (NDEBUG)";
