@@ -84,7 +84,8 @@ def main():
     ap.add_argument("--quick", action="store_true", help="each experiment's quick profile, into results/quick/")
     ap.add_argument("--only", default="", help="comma-separated experiment names (default: all)")
     ap.add_argument("--report-only", action="store_true", help="rewrite the report from existing results")
-    ap.add_argument("--bench", default=os.path.join(REPO, "build", "rgbd-bench"))
+    # Relative to the repository (the steps run there), so meta.json's command line names no machine's path.
+    ap.add_argument("--bench", default=os.path.join("build", "rgbd-bench"))
     ap.add_argument("--root", help="results root (default: results/, or results/quick/ with --quick)")
     ap.add_argument("--output", help="the report (default: paper/REPRODUCTION.md, or ROOT/REPRODUCTION.md with --quick)")
     args = ap.parse_args()
@@ -92,7 +93,7 @@ def main():
     report = args.output or (os.path.join(root, "REPRODUCTION.md") if args.quick else os.path.join("paper", "REPRODUCTION.md"))
     only = set(filter(None, args.only.split(",")))
     steps = [s for s in STEPS if not only or s[0] in only]
-    if not args.report_only and not os.path.exists(args.bench):
+    if not args.report_only and not os.path.exists(os.path.join(REPO, args.bench)):
         sys.exit(f"{args.bench}: not built (cmake --build build)")
     os.makedirs(os.path.join(REPO, root), exist_ok=True)
     times_path = os.path.join(REPO, root, "reproduce_times.csv")
