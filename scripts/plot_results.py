@@ -225,8 +225,8 @@ def speedups(runs, out):
     else:  # one parallel thread count: bars per method, one per dataset
         tmax = thread_counts[-1]
         methods = list(dict.fromkeys(m for m, _ in series))
-        datasets = [d for d in dict.fromkeys(d for _, d in series) if family(d) == d or d in shown_datasets(
-            {dd: frames[(m, dd)] or 0 for m, dd in series})]
+        shown = shown_datasets({d: frames[(m, d)] or 0 for m, d in series})
+        datasets = [d for d in dict.fromkeys(d for _, d in series) if d in shown]
         width = 0.8 / max(1, len(datasets))
         for j, d in enumerate(datasets):
             xs = [i + (j - (len(datasets) - 1) / 2) * width for i in range(len(methods))]

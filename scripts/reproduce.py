@@ -92,6 +92,9 @@ def main():
     root = args.root or (os.path.join("results", "quick") if args.quick else "results")
     report = args.output or (os.path.join(root, "REPRODUCTION.md") if args.quick else os.path.join("paper", "REPRODUCTION.md"))
     only = set(filter(None, args.only.split(",")))
+    unknown = only - {s[0] for s in STEPS}
+    if unknown:
+        sys.exit(f"--only: no step named {', '.join(sorted(unknown))}; steps: {', '.join(s[0] for s in STEPS)}")
     steps = [s for s in STEPS if not only or s[0] in only]
     if not args.report_only and not os.path.exists(os.path.join(REPO, args.bench)):
         sys.exit(f"{args.bench}: not built (cmake --build build)")
