@@ -5,6 +5,7 @@ add_library(rgbd_blocks STATIC
   blocks/features/surf_descriptor.cpp
   blocks/matching/descriptor_matching.cpp
   blocks/estimate/rigid_transform.cpp
+  blocks/estimate/noise_weighted_rigid.cpp
   blocks/robust/ransac.cpp
   blocks/refine/icp_point_to_point.cpp
   blocks/points/pcl_cloud.cpp

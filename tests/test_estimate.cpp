@@ -75,3 +75,95 @@ TEST(AffineEstimate, NeedsTwelvePairsAndNonCoplanarPoints) {
   EXPECT_NEAR(blocks::thinness(wall), 0.0, 1e-9);
   EXPECT_GT(blocks::thinness(random_cloud(200, 4)), 0.5);
 }
+
+// ---- Noise-weighted rigid fit (blocks/estimate/noise_weighted_rigid.hpp) ----
+#include <Eigen/Cholesky>
+
+#include "algorithms/blocks/estimate/noise_weighted_rigid.hpp"
+#include "harness/core/depth_noise.hpp"
+
+namespace {
+
+/// Points 1-4 m deep across a 60-degree view, the depth range where the Kinect's noise varies ~50x.
+std::vector<Eigen::Vector3d> deep_cloud(size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> z(1.0, 4.0), a(-0.5, 0.5);
+  std::vector<Eigen::Vector3d> pts;
+  for (size_t i = 0; i < n; ++i) {
+    const double d = z(rng);
+    pts.emplace_back(a(rng) * d, a(rng) * d * 0.75, d);
+  }
+  return pts;
+}
+
+/// A sample of the model's noise at p: N(0, kinect_point_covariance(p)).
+Eigen::Vector3d sensor_noise(const Eigen::Vector3d& p, double focal, double pixel_sigma, std::mt19937& rng) {
+  std::normal_distribution<double> g;
+  const Eigen::Matrix3d L = kinect_point_covariance(p, focal, pixel_sigma).llt().matrixL();
+  return L * Eigen::Vector3d(g(rng), g(rng), g(rng));
+}
+
+}  // namespace
+
+TEST(DepthNoise, CovarianceIsAxialAlongTheRayAndLateralAcrossIt) {
+  const Eigen::Vector3d p(1.0, -0.5, 3.0);
+  const Eigen::Matrix3d C = kinect_point_covariance(p, 525.0, 1.0);
+  const Eigen::Vector3d ray = p.normalized();
+  EXPECT_NEAR(ray.dot(C * ray), std::pow(0.0012 + 0.0019 * 2.6 * 2.6, 2), 1e-12);  // Nguyen et al. at 3 m
+  const Eigen::Vector3d across = ray.cross(Eigen::Vector3d::UnitX()).normalized();
+  EXPECT_NEAR(across.dot(C * across), std::pow(3.0 / 525.0, 2), 1e-12);           // 1 px at 3 m
+}
+
+TEST(NoiseWeightedRigid, ConvergesToAKnownTransformFromAnOffStart) {
+  const auto src = deep_cloud(40, 3);
+  const Pose T = known_pose();
+  std::vector<Eigen::Vector3d> dst;
+  for (const auto& p : src) dst.push_back(T * p);
+  Pose start = T;
+  start.linear() = Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitY()).toRotationMatrix() * T.linear();
+  start.translation() += Eigen::Vector3d(0.03, -0.02, 0.05);
+  const Pose est = blocks::NoiseWeightedRigid{}.refine(src, dst, start);
+  EXPECT_LT((est.matrix() - T.matrix()).norm(), 1e-9);
+  // Under 3 pairs there is nothing to fit: the start comes back.
+  const Pose same = blocks::NoiseWeightedRigid{}.refine({src[0], src[1]}, {dst[0], dst[1]}, start);
+  EXPECT_LT((same.matrix() - start.matrix()).norm(), 1e-15);
+}
+
+TEST(NoiseWeightedRigid, BeatsUmeyamaUnderDepthDependentNoiseAndItsInformationIsTheCovariance) {
+  // Monte Carlo over 300 noisy copies of one 60-pair scene drawn from the very noise model the fit
+  // assumes: the weighted fit must be more accurate than the unweighted one, and as a maximum-likelihood
+  // estimate its spread must match the inverse of its information matrix.
+  const blocks::NoiseWeightedRigid fit;
+  const auto src = deep_cloud(60, 4);
+  const Pose T = known_pose();
+  std::mt19937 rng(5);
+  const int trials = 300;
+  double err_weighted = 0, err_umeyama = 0;
+  Eigen::Matrix<double, 6, 6> scatter = Eigen::Matrix<double, 6, 6>::Zero();
+  std::vector<Eigen::Vector3d> dst_exact;
+  for (const auto& p : src) dst_exact.push_back(T * p);
+  for (int t = 0; t < trials; ++t) {
+    std::vector<Eigen::Vector3d> s, d;
+    for (size_t i = 0; i < src.size(); ++i) {
+      s.push_back(src[i] + sensor_noise(src[i], fit.setting.focal_px, fit.setting.pixel_sigma, rng));
+      d.push_back(dst_exact[i] + sensor_noise(dst_exact[i], fit.setting.focal_px, fit.setting.pixel_sigma, rng));
+    }
+    const auto u = blocks::estimate_rigid(s, d);
+    ASSERT_TRUE(u);
+    const Pose w = fit.refine(s, d, *u);
+    err_weighted += (w.translation() - T.translation()).norm();
+    err_umeyama += (u->translation() - T.translation()).norm();
+    // The error as a left increment: w = exp(delta) T.
+    const Pose D = w * T.inverse();
+    Eigen::Matrix<double, 6, 1> delta;
+    const Eigen::AngleAxisd aa(D.linear());
+    delta << aa.angle() * aa.axis(), D.translation();
+    scatter += delta * delta.transpose();
+  }
+  EXPECT_LT(err_weighted, 0.7 * err_umeyama) << "weighted " << err_weighted / trials << " m, Umeyama "
+                                             << err_umeyama / trials << " m";
+  const Eigen::Matrix<double, 6, 6> predicted = fit.information(src, dst_exact, T).inverse();
+  const Eigen::Matrix<double, 6, 6> measured = scatter / trials;
+  for (int k = 0; k < 6; ++k)
+    EXPECT_NEAR(std::sqrt(measured(k, k)), std::sqrt(predicted(k, k)), 0.15 * std::sqrt(predicted(k, k))) << "axis " << k;
+}

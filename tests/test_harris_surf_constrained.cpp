@@ -150,3 +150,34 @@ TEST(HarrisSurfConstrained, ConstraintsLeaveFewerGroundTruthOutliersThanPlainMat
   EXPECT_LE(oc, op);
   for (const auto& p : constrained.pairs) EXPECT_GE(p.gt_outliers, 0) << "every pair reports its correspondences";
 }
+
+TEST(Harris, SubpixelRefinementFindsCornersBetweenPixels) {
+  // A checkerboard drawn at 8x and shrunk by area averaging: an edge at big-image column B lands at
+  // B / 8 - 0.5 in the small image (pixel centres at integers). Offsets of 7 and 9 big pixels put the inner
+  // corners at (40 i + 0.375, 40 j + 0.625), at least 0.53 px from every pixel centre.
+  const int up = 8, bx = 7, by = 9;
+  cv::Mat big(200 * up, 200 * up, CV_8UC1, cv::Scalar(40));
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 5; ++x)
+      if ((x + y) % 2 == 0)
+        cv::rectangle(big, cv::Rect(x * 40 * up + bx, y * 40 * up + by, 40 * up, 40 * up), cv::Scalar(220), cv::FILLED);
+  cv::Mat board;
+  cv::resize(big, board, cv::Size(200, 200), 0, 0, cv::INTER_AREA);
+  const double ox = bx / double(up) - 0.5, oy = by / double(up) - 0.5;
+  auto worst_error = [&](int half_window) {
+    blocks::HarrisDetector h;
+    h.setting.subpixel_half_window = half_window;
+    double worst = 0;
+    int inner = 0;
+    for (const auto& k : h.detect(board)) {
+      const double ex = std::round((k.pt.x - ox) / 40) * 40 + ox, ey = std::round((k.pt.y - oy) / 40) * 40 + oy;
+      if (ex < 20 || ey < 20 || ex > 180 || ey > 180) continue;  // the board's outer edge has no corners
+      ++inner;
+      worst = std::max(worst, std::hypot(k.pt.x - ex, k.pt.y - ey));
+    }
+    EXPECT_GE(inner, 16) << "half window " << half_window;
+    return worst;
+  };
+  EXPECT_LT(worst_error(3), 0.1);  // refined
+  EXPECT_GT(worst_error(0), 0.5);  // whole pixels: 0.53 px at best
+}

@@ -17,6 +17,7 @@ struct HarrisSurfFrame : PreparedFrame {
   cv::Mat descriptors;
   std::vector<Eigen::Vector3d> points;  ///< per corner, NaN without depth
   std::vector<float> depth;             ///< per corner, metres, 0 = none
+  double focal = 525.0;                 ///< px, for the noise-weighted fit
 };
 
 }  // namespace
@@ -32,6 +33,8 @@ std::vector<ParamSpec> HarrisSurfConstrained::param_specs() {
       {"undistort", T::Bool, default_flag(d.undistort),
        "undistort corners with the camera's distortion before back-projection (TUM fr1 images are distorted: "
        "k1 = 0.26 moves points near the image border by several cm at 2 m); the paper does not say"},
+      {"subpixel_half_window", T::Int, default_string(d.harris.subpixel_half_window),
+       "cv::cornerSubPix half window (px) refining each corner below the pixel; 0 = whole pixels"},
       {"upright", T::Bool, default_flag(d.surf.upright), "U-SURF (no orientation); the paper uses SURF's orientation"},
       {"matcher", T::String, d.matcher, "constrained: eqs 7-9; plain: mutual best descriptor match only", {"constrained", "plain"}},
       {"neighbour_threshold_px", T::Double, default_string(d.constraints.neighbour_threshold_px),
@@ -46,6 +49,12 @@ std::vector<ParamSpec> HarrisSurfConstrained::param_specs() {
        {"ransac", "msac", "mlesac"}},
       {"inlier_threshold_m", T::Double, default_string(d.ransac.inlier_threshold),
        "estimator threshold T (m), below the 3 cm outlier definition of the sec. 7.1 table (see Setting)"},
+      {"pose_fit", T::String, d.pose_fit,
+       "least squares on the inliers (sec. 6): umeyama (unweighted) or noise_weighted (Kinect noise model)",
+       {"umeyama", "noise_weighted"}},
+      {"pixel_sigma", T::Double, default_string(d.noise_fit.pixel_sigma), "corner location noise (px) for noise_weighted"},
+      {"information_sigma", T::Double, default_string(d.information_sigma),
+       "noise_weighted: graph edge information in units of a point with this noise (m)"},
       {"ransac_iterations", T::Int, default_string(d.ransac.max_iterations), "iteration cap (adaptive stopping at p = 0.999)"},
       {"min_inliers", T::Int, default_string(d.min_inliers), "inliers needed for a pose"},
       {"graph", T::Bool, default_flag(d.graph), "sec. 6: optimise all poses in a pose graph (Open3D GlobalOptimization)"},
@@ -63,6 +72,7 @@ HarrisSurfConstrained::HarrisSurfConstrained(const Params& p) {
   setting_.harris.size = float(p.get_double("corner_size"));
   setting_.surf.upright = p.get_bool("upright");
   setting_.undistort = p.get_bool("undistort");
+  setting_.harris.subpixel_half_window = p.get_int("subpixel_half_window");
   setting_.matcher = p.get_string("matcher");
   setting_.constraints.neighbour_threshold_px = p.get_double("neighbour_threshold_px");
   setting_.constraints.neighbour_test = p.get_string("neighbour_test");
@@ -70,14 +80,20 @@ HarrisSurfConstrained::HarrisSurfConstrained(const Params& p) {
   setting_.ransac.score = blocks::robust_score_from_name(p.get_string("estimator"));
   setting_.ransac.inlier_threshold = p.get_double("inlier_threshold_m");
   setting_.ransac.max_iterations = p.get_int("ransac_iterations");
+  setting_.pose_fit = p.get_string("pose_fit");
+  setting_.noise_fit.pixel_sigma = p.get_double("pixel_sigma");
+  setting_.information_sigma = p.get_double("information_sigma");
   setting_.min_inliers = p.get_int("min_inliers");
   setting_.graph = p.get_bool("graph");
   setting_.keyframe_interval = p.get_int("keyframe_interval");
   setting_.loop_candidates = p.get_int("loop_candidates");
   setting_.loop_min_inliers = p.get_int("loop_min_inliers");
   setting_.pose_graph.edge_prune_threshold = p.get_double("edge_prune_threshold");
-  if (setting_.min_inliers < 3 || setting_.keyframe_interval < 1 || setting_.harris.max_corners < 1)
-    throw ConfigError("method 'harris_surf_constrained': need min_inliers >= 3, keyframe_interval >= 1, max_corners >= 1");
+  if (setting_.min_inliers < 3 || setting_.keyframe_interval < 1 || setting_.harris.max_corners < 1 ||
+      !(setting_.noise_fit.pixel_sigma > 0) || !(setting_.information_sigma > 0) ||
+      setting_.harris.subpixel_half_window < 0)
+    throw ConfigError("method 'harris_surf_constrained': need min_inliers >= 3, keyframe_interval >= 1, max_corners >= 1, "
+                      "pixel_sigma > 0, information_sigma > 0, subpixel_half_window >= 0");
 }
 
 std::unique_ptr<PreparedFrame> HarrisSurfConstrained::prepare(const RgbdFrame& frame, const Intrinsics& K,
@@ -99,6 +115,7 @@ std::unique_ptr<PreparedFrame> HarrisSurfConstrained::prepare(const RgbdFrame& f
     for (const auto& k : out->keys) out->depth.push_back(depth_at(frame.depth, k.pt.x, k.pt.y));
   }
   out->keypoints = out->keys.size();
+  out->focal = 0.5 * (K.fx + K.fy);
   return out;
 }
 
@@ -139,7 +156,7 @@ void HarrisSurfConstrained::match(const PreparedFrame& target_base, const Prepar
     return;
   }
   ScopedStage stage(r.times, blocks::robust_score_name(setting_.ransac.score));
-  const auto est = blocks::RansacRigid{setting_.ransac}.estimate(src, dst, seed);
+  auto est = blocks::RansacRigid{setting_.ransac}.estimate(src, dst, seed);
   r.inliers = int(est.inliers.size());
   r.counts.emplace_back("robust_iterations", est.iterations);
   r.counts.emplace_back("inlier_ratio", est.inlier_ratio);
@@ -147,6 +164,28 @@ void HarrisSurfConstrained::match(const PreparedFrame& target_base, const Prepar
     r.failure = std::string(blocks::robust_score_name(setting_.ransac.score)) + " kept " + std::to_string(r.inliers) +
                 " of " + std::to_string(src.size()) + " pairs, need " + std::to_string(setting_.min_inliers);
     return;
+  }
+  if (setting_.pose_fit == "noise_weighted") {
+    // Refit the robust estimate's inliers with the sensor's noise, then take the inliers of that fit
+    // and refit once more.
+    blocks::NoiseWeightedRigid fit{setting_.noise_fit};
+    fit.setting.focal_px = target.focal;
+    std::vector<int> in = est.inliers;
+    Pose T = est.transform;
+    for (int round = 0; round < 2; ++round) {
+      std::vector<Eigen::Vector3d> s_in, d_in;
+      for (int i : in) s_in.push_back(src[i]), d_in.push_back(dst[i]);
+      T = fit.refine(s_in, d_in, T);
+      std::vector<int> next;
+      const double t2 = setting_.ransac.inlier_threshold * setting_.ransac.inlier_threshold;
+      for (size_t i = 0; i < src.size(); ++i)
+        if ((T * src[i] - dst[i]).squaredNorm() < t2) next.push_back(int(i));
+      if (int(next.size()) < setting_.min_inliers) break;
+      in = std::move(next);
+    }
+    est.transform = T;
+    est.inliers = in;
+    r.inliers = int(in.size());
   }
   double sq = 0;
   for (int i : est.inliers) {
@@ -165,9 +204,22 @@ PairResult HarrisSurfConstrained::register_pair(const PreparedFrame& target, con
   return r;
 }
 
+blocks::Information HarrisSurfConstrained::edge_information(const PairResult& p, double focal) const {
+  std::vector<Eigen::Vector3d> src, dst;
+  for (const auto& c : p.correspondences) src.push_back(c.first), dst.push_back(c.second);
+  if (setting_.pose_fit != "noise_weighted") return blocks::information_from_points(dst);
+  // The fit's own inverse covariance, in the units of information_from_points (a point with noise
+  // information_sigma counts 1), so that the graph's loop-closure pruning keeps its scale.
+  const double s = setting_.information_sigma;
+  blocks::NoiseWeightedRigid fit{setting_.noise_fit};
+  fit.setting.focal_px = focal;
+  return fit.information(src, dst, p.T_target_source) * (s * s);
+}
+
 std::optional<GlobalResult> HarrisSurfConstrained::optimise(const SequenceContext& sc) const {
   if (!setting_.graph || sc.frames.size() < 2) return std::nullopt;
   GlobalResult g;
+  const double focal = static_cast<const HarrisSurfFrame&>(*sc.frames.front()).focal;
   std::vector<blocks::PoseGraphEdge> edges;
   // Odometry edges; a failed pair keeps the chain's "no motion" with a weak information so the graph
   // stays connected.
@@ -178,9 +230,7 @@ std::optional<GlobalResult> HarrisSurfConstrained::optimise(const SequenceContex
     e.target = k;
     if (p.ok) {
       e.T_target_source = p.T_target_source;
-      std::vector<Eigen::Vector3d> pts;
-      for (const auto& c : p.correspondences) pts.push_back(c.second);
-      e.information = blocks::information_from_points(pts);
+      e.information = edge_information(p, focal);
     } else {
       e.T_target_source = Pose::Identity();
       e.information = blocks::Information::Identity() * 1e-3;
@@ -204,9 +254,7 @@ std::optional<GlobalResult> HarrisSurfConstrained::optimise(const SequenceContex
         e.source = j;
         e.target = size_t(i);
         e.T_target_source = r.T_target_source;
-        std::vector<Eigen::Vector3d> pts;
-        for (const auto& c : r.correspondences) pts.push_back(c.second);
-        e.information = blocks::information_from_points(pts);
+        e.information = edge_information(r, focal);
         e.loop_closure = true;
         edges.push_back(e);
       }

@@ -4,6 +4,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "harness/core/depth_noise.hpp"
 #include "harness/core/intrinsics.hpp"
 #include "harness/core/pose.hpp"
 #include "harness/synth/scene.hpp"
@@ -16,9 +17,6 @@ struct RenderOptions {
   double colour_noise = 2.0;  ///< sensor noise, grey levels (std)
   double min_depth = 0.5, max_depth = 6.0;  ///< Kinect v1 valid range; outside is 0 (invalid)
 };
-
-/// Axial depth noise of a Kinect v1 at distance z (Nguyen, Izadi, Lovell 2012): 0.0012 + 0.0019 (z - 0.4)^2 m.
-inline double kinect_axial_sigma(double z) { return 0.0012 + 0.0019 * (z - 0.4) * (z - 0.4); }
 
 /// Renders the view of a camera at T_world_cam (optical frame: x right, y down, z forward). Depth is
 /// z in metres (CV_32F, 0 invalid); colour is BGR. Noise is a pure function of (noise_seed, pixel), so

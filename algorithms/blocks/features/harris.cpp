@@ -9,6 +9,13 @@ std::vector<cv::KeyPoint> HarrisDetector::detect(const cv::Mat& grey) const {
   if (grey.empty()) return {};
   cv::goodFeaturesToTrack(grey, corners, setting.max_corners, setting.quality, setting.min_distance, cv::noArray(),
                           setting.block_size, /*useHarrisDetector=*/true, setting.k);
+  if (setting.subpixel_half_window > 0 && !corners.empty()) {
+    // Foerstner-style refinement: the point where the image gradients around the corner are orthogonal to
+    // the offsets from it (OpenCV's cornerSubPix).
+    const int w = setting.subpixel_half_window;
+    cv::cornerSubPix(grey, corners, cv::Size(w, w), cv::Size(-1, -1),
+                     cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 0.01));
+  }
   std::vector<cv::KeyPoint> out;
   out.reserve(corners.size());
   for (const auto& c : corners) out.emplace_back(c, setting.size);
