@@ -49,6 +49,7 @@ add_library(rgbd_runner STATIC
   runner/result_maps.cpp
   runner/room_width.cpp
   runner/cloud_error.cpp
+  runner/time_offset.cpp
   runner/plots.cpp
 )
 target_compile_definitions(rgbd_runner PRIVATE RGBD_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

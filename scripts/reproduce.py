@@ -37,11 +37,11 @@ STEPS = [
                                "--output", "{out}/localisation_low_light.md"],
                               ["{bench}", "mesh", "{out}", "--no-preview"]], None),
     ("paper002_table1", "run", [["{bench}", "room-width", "{out}"]], None),
-    ("paper003_ndt_init", "run", [[PY, "scripts/paper003_ndt_init.py", "{out}"]], None),
+    ("paper003_ndt_init", "run", [[PY, "scripts/paper003_ndt_init.py", "{out}"], ["{bench}", "time-offset", "{out}"]], None),
     ("paper003_sequences", "run", [], None),
     ("paper004_outliers", "pairwise", [[PY, "scripts/paper004_outliers.py", "{out}"]], None),
     ("paper004_sequences", "run", [["{bench}", "cloud-error", "{out}"]], None),
-    ("compare_tum", "run", [], "reproduce"),
+    ("compare_tum", "run", [["{bench}", "time-offset", "{out}"]], "reproduce"),
 ]
 
 

@@ -20,8 +20,9 @@ configs and table scripts that print them beside ours.
 
 
 class Report:
-    def __init__(self, root, report_path):
+    def __init__(self, root, report_path, quick=False):
         self.root = root
+        self.quick = quick
         self.base = os.path.dirname(report_path) or "."
         self.parts = []
 
@@ -104,6 +105,14 @@ def num(text, scale=1.0, digits=2):
         return f"{float(text) * scale:.{digits}f}"
     except (TypeError, ValueError):
         return "n/a"
+
+
+def consensus_offset(path, dataset):
+    """The consensus offset (ms) of a dataset in a time_offset.md, or None."""
+    if not os.path.exists(path):
+        return None
+    m = re.search(r"^## " + re.escape(dataset) + r": consensus offset (-?[0-9.]+) ms", open(path).read(), flags=re.M)
+    return float(m.group(1)) if m else None
 
 
 def meta(folder):
@@ -244,10 +253,25 @@ def paper003(rep):
     rows = md_rows(os.path.join(f, "ndt_init.md"))
     s5 = [r for r in rows if len(r) > 3 and r[0] == "fr1_xyz_s5" and r[1] == "surf_ndt_feature_guess"]
     rate = s5[0][3] if s5 else "n/a"
+    compare = rep.folder("compare_tum" if rep.quick else "compare_tum_reproduce")
+    consensus = consensus_offset(os.path.join(compare, "time_offset.md"), "fr1_xyz_stride5")
+    shifted = "n/a"
+    if consensus is not None:
+        for r in read_csv(os.path.join(f, "time_offset.csv")):
+            if (r["method"], r["dataset"]) == ("surf_ndt_feature_guess", "fr1_xyz_s5") and \
+                    abs(float(r["offset_s"]) * 1000 - consensus) < 0.01:
+                shifted = f"{r['pairs_ok']} of {r['pairs']}"
     rep.add(f"**Where and why it differs.** The paper shows its figures as images of registered clouds, without "
             f"success rates; our measure is the share of pairs within the success thresholds of ground truth. With the "
-            f"feature guess, {rate}% of the fr1/xyz stride-5 pairs succeed (`ndt_init.md`). The failures are pairs where the 2D homography keeps matches on several depth planes and the "
-            "guess is too far for NDT's basin; the paper's sec. 5 suggests a 3D filter, our `rigid3d` row.\n")
+            f"feature guess, {rate}% of the fr1/xyz stride-5 pairs succeed (`ndt_init.md`), short of the 95% the "
+            "project set itself. Most failures are rotation errors just over the threshold, and most of each one is "
+            "not the registration's: on fr1/xyz every method's trajectory agrees best with the motion capture taken "
+            "tens of milliseconds before the Kinect's stamp (`rgbd-bench time-offset`, a diagnostic that re-evaluates "
+            "the trajectories at shifted ground truth). At the consensus offset of the comparison's methods "
+            f"({consensus if consensus is not None else 'n/a'} ms, `{rep.link(os.path.join(compare, 'time_offset.md'))}`), "
+            f"the same surf_ndt trajectory has {shifted} stride-5 pairs within the thresholds. Every number "
+            "elsewhere is at offset 0, as the TUM tools evaluate by default.\n")
+    rep.include(os.path.join(f, "time_offset.md"))
 
 
 def paper004(rep):
@@ -289,10 +313,12 @@ def comparison(rep, name):
     rep.section(os.path.join(f, "report.md"), "Published figures", demote=2)
     rep.images(f, ["trajectory_fr1_xyz_stride5", "ate_time_fr1_xyz_stride5", "pair_error_fr1_xyz_stride5",
                    "stage_times_fr1_xyz_stride5"])
+    rep.add("### Sensitivity to the ground truth's clock (`rgbd-bench time-offset`)\n")
+    rep.include(os.path.join(f, "time_offset.md"), demote=3)
 
 
 def build(root, quick, report_path):
-    rep = Report(root, report_path)
+    rep = Report(root, report_path, quick)
     compare = "compare_tum" if quick else "compare_tum_reproduce"
     rep.add(HEADER.format(
         command="/usr/bin/python3 scripts/reproduce.py" + (" --quick" if quick else ""),

@@ -28,6 +28,7 @@ add_executable(rgbd_tests
   test_cluster.cpp
   test_room_width.cpp
   test_cloud_error.cpp
+  test_time_offset.cpp
   test_plots.cpp
   test_micp.cpp
   test_bad_input_matrix.cpp
@@ -70,6 +71,8 @@ add_test(NAME cli.room_width_needs_maps COMMAND rgbd-bench room-width ${CMAKE_CU
 set_tests_properties(cli.room_width_needs_maps PROPERTIES PASS_REGULAR_EXPRESSION "no fused maps \\(maps/\\*.ply\\)")
 add_test(NAME cli.cloud_error_needs_trajectories COMMAND rgbd-bench cloud-error ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.cloud_error_needs_trajectories PROPERTIES PASS_REGULAR_EXPRESSION "no trajectories \\(trajectories/\\*.txt\\)")
+add_test(NAME cli.time_offset_needs_trajectories COMMAND rgbd-bench time-offset ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.time_offset_needs_trajectories PROPERTIES PASS_REGULAR_EXPRESSION "no trajectories \\(trajectories/\\*.txt\\)")
 
 # The reproduction report (issue 8) from a partial results root: tables included with their source,
 # quoted numbers read from the files, missing files reported in the text.

@@ -24,6 +24,7 @@
 #include "harness/runner/result_maps.hpp"
 #include "algorithms/micp/localisation.hpp"
 #include "harness/runner/cloud_error.hpp"
+#include "harness/runner/time_offset.hpp"
 #include "harness/runner/room_width.hpp"
 #include "harness/runner/run_experiment.hpp"
 #include "harness/synth/generator.hpp"
@@ -185,6 +186,15 @@ int main(int argc, char** argv) {
   cloud_cmd->add_option("--pixel-stride", cloud_setting.pixel_stride, "every k-th pixel in both directions")->capture_default_str();
   cloud_cmd->add_option("--max-depth", cloud_setting.max_depth, "drop depth beyond this (m)")->capture_default_str();
 
+  auto* offset_cmd = app.add_subcommand(
+      "time-offset", "diagnostic: ATE and pair success against the ground truth's clock offset (TUM --offset)");
+  std::string offset_dir;
+  rgbd::TimeOffsetSetting offset_setting;
+  offset_cmd->add_option("results", offset_dir, "results folder with trajectories/")->required();
+  offset_cmd->add_option("--from", offset_setting.from, "first offset (s)")->capture_default_str();
+  offset_cmd->add_option("--to", offset_setting.to, "last offset (s)")->capture_default_str();
+  offset_cmd->add_option("--step", offset_setting.step, "step (s)")->capture_default_str();
+
   auto* loc_cmd = app.add_subcommand("localise", "paper 001 Tables I/II: robot positions from recognised landmarks, measured vs true");
   std::string loc_dataset, loc_out;
   size_t loc_places = 0;
@@ -297,6 +307,11 @@ int main(int argc, char** argv) {
     if (cloud_cmd->parsed()) {
       const size_t n = rgbd::cloud_error_report(cloud_dir, data_root, cloud_setting);
       std::cout << "cloud errors of " << n << " run(s): " << (std::filesystem::path(cloud_dir) / "cloud_error.md").string() << "\n";
+      return n ? 0 : 2;
+    }
+    if (offset_cmd->parsed()) {
+      const size_t n = rgbd::time_offset_report(offset_dir, data_root, offset_setting);
+      std::cout << "time offsets of " << n << " run(s): " << (std::filesystem::path(offset_dir) / "time_offset.md").string() << "\n";
       return n ? 0 : 2;
     }
     if (loc_cmd->parsed()) {

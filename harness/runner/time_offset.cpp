@@ -1,0 +1,186 @@
+#include "harness/runner/time_offset.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "harness/core/error.hpp"
+#include "harness/io/atomic_file.hpp"
+#include "harness/io/tum_lists.hpp"
+#include "harness/metrics/ate.hpp"
+#include "harness/runner/csv.hpp"
+#include "harness/runner/experiment.hpp"
+#include "harness/runner/result_maps.hpp"
+
+namespace rgbd {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string f(double v, int digits) { return format_fixed(v, digits, "–"); }
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// The ATE-minimising point of a curve (NaN ATEs skipped); the first one on ties.
+const OffsetPoint* best_of(const std::vector<OffsetPoint>& curve) {
+  const OffsetPoint* best = nullptr;
+  for (const auto& p : curve)
+    if (std::isfinite(p.ate_rmse) && (!best || p.ate_rmse < best->ate_rmse)) best = &p;
+  return best;
+}
+
+const OffsetPoint* nearest(const std::vector<OffsetPoint>& curve, double offset) {
+  const OffsetPoint* best = nullptr;
+  for (const auto& p : curve)
+    if (!best || std::abs(p.offset - offset) < std::abs(best->offset - offset)) best = &p;
+  return best;
+}
+
+/// A ground truth sampled at least twice as densely as the trajectory (motion capture at 100 Hz against a
+/// 30 Hz camera) has a clock of its own; one pose per frame (synthetic, Redwood, keyframes) has not.
+bool independent_clock(const Trajectory& gt, const Trajectory& est) {
+  auto median_interval = [](const Trajectory& t) {
+    std::vector<double> d;
+    for (size_t i = 1; i < t.size(); ++i) d.push_back(t[i].stamp - t[i - 1].stamp);
+    return median(d);
+  };
+  const double g = median_interval(gt), e = median_interval(est);
+  return std::isfinite(g) && std::isfinite(e) && g < 0.5 * e;
+}
+
+}  // namespace
+
+std::vector<OffsetPoint> offset_curve(const Trajectory& gt, const Trajectory& est, const SuccessThresholds& success,
+                                      const TimeOffsetSetting& s) {
+  if (!(s.step > 0) || s.to < s.from) throw InputError("time offset: need step > 0 and from <= to");
+  std::vector<double> est_stamps, gt_stamps;
+  for (const auto& p : est) est_stamps.push_back(p.stamp);
+  for (const auto& p : gt) gt_stamps.push_back(p.stamp);
+  // The pairs the harness itself evaluates: both ends with ground truth at offset 0.
+  std::vector<bool> has_truth_at_zero(est.size(), false);
+  for (auto [g, e] : associate(gt_stamps, est_stamps, 0.0, 0.02)) has_truth_at_zero[e] = true;
+  std::vector<OffsetPoint> curve;
+  const long steps = std::lround((s.to - s.from) / s.step);
+  for (long k = 0; k <= steps; ++k) {
+    OffsetPoint pt;
+    pt.offset = s.from + double(k) * s.step;
+    if (std::abs(pt.offset) < 1e-12) pt.offset = 0;
+    try {
+      pt.ate_rmse = compute_ate(gt, est, 0.02, pt.offset).error.rmse;
+    } catch (const InputError&) {
+    }
+    // Ground truth per estimate pose, associated as the ATE does (gt stamp ~ estimate stamp + offset).
+    std::vector<const Pose*> truth(est.size(), nullptr);
+    for (auto [g, e] : associate(gt_stamps, est_stamps, pt.offset, 0.02)) truth[e] = &gt[g].pose;
+    std::vector<double> rot, trans;
+    for (size_t i = 0; i + 1 < est.size(); ++i) {
+      if (!truth[i] || !truth[i + 1] || !has_truth_at_zero[i] || !has_truth_at_zero[i + 1]) continue;
+      const PairError e = pair_error(est[i].pose.inverse() * est[i + 1].pose, truth[i]->inverse() * *truth[i + 1]);
+      rot.push_back(e.rot_deg);
+      trans.push_back(e.trans_cm);
+      ++pt.pairs;
+      pt.pairs_ok += pair_succeeded(e, success);
+    }
+    pt.rot_median_deg = median(rot);
+    pt.trans_median_cm = median(trans);
+    curve.push_back(pt);
+  }
+  return curve;
+}
+
+size_t time_offset_report(const std::string& results_dir, const std::string& data_root, const TimeOffsetSetting& s) {
+  if (!fs::is_directory(results_dir)) throw InputError(results_dir + ": not a results folder");
+  if (find_trajectories(results_dir).empty())
+    throw InputError(results_dir + ": no trajectories (trajectories/*.txt); run an experiment first");
+  const fs::path config = fs::path(results_dir) / "config.yaml";
+  if (!fs::exists(config)) throw InputError(results_dir + ": no config.yaml (its success thresholds are needed)");
+  const SuccessThresholds success =
+      load_experiment(config.string(), data_root, (fs::path(results_dir) / "data").string()).success;
+
+  struct Run {
+    MapFile run;
+    std::vector<OffsetPoint> curve;
+  };
+  std::map<std::string, std::vector<Run>> by_dataset;
+  std::vector<std::string> failures;
+  std::set<std::string> skipped;
+  for_each_run_with_truth(
+      results_dir, data_root,
+      [&](const MapFile& run, const Sequence& seq, const Trajectory& estimate) {
+        if (!independent_clock(seq.groundtruth, estimate)) {
+          skipped.insert(run.dataset);
+          return;
+        }
+        by_dataset[run.dataset].push_back({run, offset_curve(seq.groundtruth, estimate, success, s)});
+      },
+      [&](const MapFile& run, const std::string& why) {
+        std::cerr << "warning: " << run.trajectory << ": " << why << " (not measured)\n";
+        failures.push_back("- " + run.method + " on " + run.dataset + ": not measured: " + why);
+      });
+
+  std::vector<std::map<std::string, std::string>> rows;
+  std::string md =
+      "# Accuracy against the ground truth's clock offset\n\n"
+      "A diagnostic, not a result: every other table of this folder evaluates at offset 0, as the TUM tools do "
+      "by default. Here each trajectory is re-evaluated with the ground truth associated at stamp + offset, "
+      "for offsets from " + f(s.from * 1000, 0) + " to " + f(s.to * 1000, 0) + " ms in steps of " +
+      f(s.step * 1000, 1) + " ms. ATE: TUM rules at that offset. Pairs: consecutive poses of the trajectory "
+      "with ground truth at both ends, ok within " + f(success.max_trans_cm, 1) + " cm and " +
+      f(success.max_rot_deg, 1) + " deg. The consensus offset of a dataset is the median over its runs of "
+      "each run's ATE-minimising offset, so no run is judged at an offset chosen for it alone.\n";
+  size_t measured = 0;
+  for (const auto& [dataset, runs] : by_dataset) {
+    std::vector<double> bests;
+    for (const auto& r : runs)
+      if (const OffsetPoint* b = best_of(r.curve)) bests.push_back(b->offset);
+    const double consensus = median(bests);
+    md += "\n## " + dataset + ": consensus offset " + f(consensus * 1000, 1) + " ms (" + std::to_string(bests.size()) +
+          " runs)\n\n"
+          "| method | ATE at 0 [cm] | own best offset [ms] | ATE there [cm] | ATE at consensus [cm] | pairs ok at 0 | "
+          "pairs ok at consensus | median rot err at 0 [deg] | at consensus [deg] |\n"
+          "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& r : runs) {
+      const OffsetPoint* zero = nearest(r.curve, 0.0);
+      const OffsetPoint* best = best_of(r.curve);
+      const OffsetPoint* cons = std::isfinite(consensus) ? nearest(r.curve, consensus) : nullptr;
+      auto ok = [](const OffsetPoint* p) {
+        return p ? std::to_string(p->pairs_ok) + " / " + std::to_string(p->pairs) : std::string("–");
+      };
+      md += "| " + r.run.method + " | " + f(zero->ate_rmse * 100, 2) + " | " + (best ? f(best->offset * 1000, 1) : "–") +
+            " | " + (best ? f(best->ate_rmse * 100, 2) : "–") + " | " + (cons ? f(cons->ate_rmse * 100, 2) : "–") +
+            " | " + ok(zero) + " | " + ok(cons) + " | " + f(zero->rot_median_deg, 3) + " | " +
+            (cons ? f(cons->rot_median_deg, 3) : "–") + " |\n";
+      for (const auto& p : r.curve)
+        rows.push_back({{"method", r.run.method}, {"dataset", dataset}, {"offset_s", f(p.offset, 4)},
+                        {"ate_rmse_m", f(p.ate_rmse, 6)}, {"pairs", std::to_string(p.pairs)},
+                        {"pairs_ok", std::to_string(p.pairs_ok)}, {"rot_median_deg", f(p.rot_median_deg, 4)},
+                        {"trans_median_cm", f(p.trans_median_cm, 4)}});
+      ++measured;
+    }
+  }
+  if (!skipped.empty()) {
+    md += "\n## Not measured: ground truth per frame\n\n"
+          "No clock of its own to be offset against (a pose per frame, e.g. synthetic, Redwood, keyframes):";
+    for (const auto& d : skipped) md += " " + d;
+    md += ".\n";
+  }
+  if (!failures.empty()) {
+    md += "\n## Not measured\n\n";
+    for (const auto& line : failures) md += line + "\n";
+  }
+  write_file_atomic((fs::path(results_dir) / "time_offset.csv").string(),
+                    to_csv(table_from_rows(rows, {"method", "dataset", "offset_s", "ate_rmse_m", "pairs", "pairs_ok",
+                                                  "rot_median_deg", "trans_median_cm"})));
+  write_file_atomic((fs::path(results_dir) / "time_offset.md").string(), md);
+  return measured;
+}
+
+}  // namespace rgbd

@@ -1,0 +1,56 @@
+// The clock-offset diagnostic (harness/runner/time_offset.hpp) on a trajectory whose stamps lag the
+// ground truth by a known 30 ms.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "harness/core/error.hpp"
+#include "harness/runner/time_offset.hpp"
+
+using namespace rgbd;
+
+namespace {
+
+/// A hand-held-like camera: it sways on a 0.5 m arc with varying speed and bobs up and down, so a shift in
+/// time is no rigid motion of the whole path (the ATE's alignment cannot absorb it).
+Pose sway_pose(double t) {
+  const double a = 0.8 * std::sin(2.0 * t);
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+               Eigen::AngleAxisd(0.2 * std::sin(5.0 * t), Eigen::Vector3d::UnitX()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(0.5 * std::sin(a), 0.1 * std::sin(3.0 * t), 0.5 * std::cos(a));
+  return T;
+}
+
+}  // namespace
+
+TEST(TimeOffset, FindsTheLagOfAPerfectEstimateAndCountsPairsAtTheHarnessOffsetToo) {
+  // Ground truth at 100 Hz; the estimate every 40 ms, stamped 30 ms after the pose it holds (a lagging
+  // camera clock), e.g. stamp 0.0405 holds the true pose of 0.0105.
+  Trajectory gt, est;
+  for (int k = 0; k < 300; ++k) gt.push_back({0.01 * k + 0.0005, sway_pose(0.01 * k + 0.0005)});
+  for (int i = 2; i < 70; ++i) est.push_back({0.04 * i + 0.0005, sway_pose(0.04 * i + 0.0005 - 0.03)});
+  SuccessThresholds success;
+  success.max_rot_deg = 0.2;
+  TimeOffsetSetting s;
+  s.from = -0.05, s.to = 0.01, s.step = 0.01;
+  const auto curve = offset_curve(gt, est, success, s);
+  ASSERT_EQ(curve.size(), 7u);
+  const OffsetPoint* best = &curve[0];
+  for (const auto& p : curve) {
+    EXPECT_EQ(p.pairs, est.size() - 1) << p.offset;
+    if (p.ate_rmse < best->ate_rmse) best = &p;
+  }
+  EXPECT_NEAR(best->offset, -0.03, 1e-9);
+  EXPECT_LT(best->ate_rmse, 1e-9);
+  EXPECT_EQ(best->pairs_ok, best->pairs);
+  EXPECT_LT(best->rot_median_deg, 1e-6);
+  // At 0 (the harness's evaluation) every pose is judged against the truth 30 ms later: errors a perfect
+  // registration cannot remove.
+  const OffsetPoint& zero = curve[5];
+  EXPECT_NEAR(zero.offset, 0.0, 1e-12);
+  EXPECT_GT(zero.ate_rmse, 0.005) << zero.ate_rmse;
+  EXPECT_GT(zero.rot_median_deg, 0.2) << zero.rot_median_deg;
+  EXPECT_LT(zero.pairs_ok, zero.pairs);
+  EXPECT_THROW(offset_curve(gt, est, success, TimeOffsetSetting{0.0, -0.1, 0.01}), InputError);
+}
