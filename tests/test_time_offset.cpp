@@ -53,4 +53,11 @@ TEST(TimeOffset, FindsTheLagOfAPerfectEstimateAndCountsPairsAtTheHarnessOffsetTo
   EXPECT_GT(zero.rot_median_deg, 0.2) << zero.rot_median_deg;
   EXPECT_LT(zero.pairs_ok, zero.pairs);
   EXPECT_THROW(offset_curve(gt, est, success, TimeOffsetSetting{0.0, -0.1, 0.01}), InputError);
+  // Here the ground truth's 10 ms grid contains every estimate stamp, which reads as written per frame;
+  // moved 3.7 ms off that grid it is a clock of its own, as motion capture is.
+  Trajectory mocap;
+  for (const auto& p : gt) mocap.push_back({p.stamp + 0.0037, p.pose});
+  EXPECT_TRUE(ground_truth_has_own_clock(mocap, est));
+  EXPECT_FALSE(ground_truth_has_own_clock(gt, est));
+  EXPECT_FALSE(ground_truth_has_own_clock(est, est));
 }

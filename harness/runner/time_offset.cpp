@@ -44,19 +44,19 @@ const OffsetPoint* nearest(const std::vector<OffsetPoint>& curve, double offset)
   return best;
 }
 
-/// A ground truth sampled at least twice as densely as the trajectory (motion capture at 100 Hz against a
-/// 30 Hz camera) has a clock of its own; one pose per frame (synthetic, Redwood, keyframes) has not.
-bool independent_clock(const Trajectory& gt, const Trajectory& est) {
-  auto median_interval = [](const Trajectory& t) {
-    std::vector<double> d;
-    for (size_t i = 1; i < t.size(); ++i) d.push_back(t[i].stamp - t[i - 1].stamp);
-    return median(d);
-  };
-  const double g = median_interval(gt), e = median_interval(est);
-  return std::isfinite(g) && std::isfinite(e) && g < 0.5 * e;
-}
-
 }  // namespace
+
+bool ground_truth_has_own_clock(const Trajectory& gt, const Trajectory& est) {
+  std::vector<double> g;
+  for (const auto& p : gt) g.push_back(p.stamp);
+  std::sort(g.begin(), g.end());
+  size_t same = 0;
+  for (const auto& p : est) {
+    const auto it = std::lower_bound(g.begin(), g.end(), p.stamp - 1e-6);
+    same += it != g.end() && *it <= p.stamp + 1e-6;
+  }
+  return 2 * same < est.size();
+}
 
 std::vector<OffsetPoint> offset_curve(const Trajectory& gt, const Trajectory& est, const SuccessThresholds& success,
                                       const TimeOffsetSetting& s) {
@@ -115,7 +115,7 @@ size_t time_offset_report(const std::string& results_dir, const std::string& dat
   for_each_run_with_truth(
       results_dir, data_root,
       [&](const MapFile& run, const Sequence& seq, const Trajectory& estimate) {
-        if (!independent_clock(seq.groundtruth, estimate)) {
+        if (!ground_truth_has_own_clock(seq.groundtruth, estimate)) {
           skipped.insert(run.dataset);
           return;
         }

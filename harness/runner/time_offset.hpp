@@ -13,7 +13,8 @@
 // graph-optimised one, its optimised consecutive poses). Per dataset: the consensus offset, the median
 // over its runs of the ATE-minimising offset, so that no method is judged at an offset of its own. Pairs
 // are those with ground truth at offset 0 too (the harness's own pairs). Only datasets whose ground truth
-// has its own, denser clock are measured; a pose per frame (synthetic, Redwood, keyframes) has no offset.
+// has a clock of its own are measured; one written per frame (synthetic, Redwood, keyframes: a pose at
+// the frames' own stamps) has no offset.
 // `rgbd-bench time-offset RESULTS` writes time_offset.md and time_offset.csv there.
 #include <string>
 #include <vector>
@@ -33,6 +34,10 @@ struct OffsetPoint {
   size_t pairs = 0, pairs_ok = 0;  ///< consecutive poses with ground truth at both ends, and within the thresholds
   double rot_median_deg = NAN, trans_median_cm = NAN;
 };
+
+/// Motion capture runs on its own clock: its stamps never coincide with the camera's. A ground truth with a
+/// pose at the very stamp of most of the estimate's frames was written per frame and has no offset to measure.
+bool ground_truth_has_own_clock(const Trajectory& groundtruth, const Trajectory& estimate);
 
 /// The offsets of `setting`, each evaluated as above.
 std::vector<OffsetPoint> offset_curve(const Trajectory& groundtruth, const Trajectory& estimate,
