@@ -43,7 +43,20 @@ def main(results):
         out.append(f"| {matcher} | {estimator} | {outliers} | {published} | {kept} | {ok} / {len(mine)} | {success} | "
                    f"{terr:.2f} | {rerr:.3f} | {ms:.1f} |")
     out += ["", "Published: Lu et al. (paper 004), 80 image pairs of their own Kinect recordings; the constrained "
-            "matcher's 0 is for all three estimators."]
+            "matcher's 0 is for all three estimators.", "",
+            "## Outliers left per dataset", "",
+            "Outliers / correspondences kept, per method and dataset (the synthetic sequence's ground truth is exact; "
+            "TUM's is motion capture on its own clock, see `rgbd-bench time-offset`).", ""]
+    datasets = sorted({r["dataset"] for r in rows})
+    out += ["| method | " + " | ".join(datasets) + " |", "|---|" + "---:|" * len(datasets)]
+    for method in dict.fromkeys(r["method"] for r in rows):
+        cells = []
+        for d in datasets:
+            mine = [r for r in rows if r["method"] == method and r["dataset"] == d]
+            outliers = sum(int(r["gt_outliers"]) for r in mine if r.get("gt_outliers"))
+            kept = sum(int(r["kept"]) for r in mine if r.get("kept"))
+            cells.append(f"{outliers} / {kept}")
+        out.append(f"| {method} | " + " | ".join(cells) + " |")
     path = os.path.join(results, "outliers.md")
     with open(path + ".tmp", "w") as f:
         f.write("\n".join(out) + "\n")

@@ -294,12 +294,18 @@ def paper004(rep):
     rows = md_rows(os.path.join(out, "outliers.md"))
     constrained = [r for r in rows if r and r[0] == "constrained"]
     counts = ", ".join(f"{r[2]} ({r[1]})" for r in constrained) or "n/a"
+    header = next((r for r in rows if r and r[0] == "method"), [])
+    per_dataset = next((r for r in rows if r and r[0] == "constrained_ransac"), [])
+    where = dict(zip(header[1:], per_dataset[1:]))
     rep.add(f"**Where and why it differs.** The constraints cut the outliers left by every estimator, but not to the "
             f"paper's zero: {counts} outliers remain (`outliers.md`). The paper does not say how it judged an outlier; "
-            "we judge by ground truth, which also counts matches that agree with a slightly wrong motion. Most of "
-            "ours sit in a few fr1/xyz pairs whose estimated motion is itself off by a few centimetres: there the "
-            "locality constraint holds for a consistent set of slightly wrong matches. The paper's cloud error was measured on its own hand-held and car scenes against "
-            "an unstated reference.\n")
+            "we judge by ground truth, which also counts matches that agree with a slightly wrong motion. With "
+            f"constrained RANSAC, the fr1/xyz pairs hold {where.get('fr1_xyz_stride5', 'n/a')} (outliers / kept) and "
+            f"the synthetic ones, whose ground truth is exact, {where.get('synthetic_handheld', 'n/a')}; fr1/xyz's motion capture runs on a clock offset from the Kinect's (paper 003 above), so some of "
+            "what is counted there may be correct matches judged against the motion of a slightly different instant. "
+            "The fr3/cabinet keyframes are too far apart for the locality and depth constraints, which leave too few "
+            "matches for a pose there. The paper's cloud error was measured on its own hand-held and car scenes "
+            "against an unstated reference.\n")
 
 
 def comparison(rep, name):
