@@ -1,9 +1,15 @@
-// Rigid (Umeyama) and affine (paper 002 eq 12) least-squares estimates against known transforms.
+// Rigid (Umeyama), noise-weighted rigid and affine (paper 002 eq 12) least-squares estimates against known
+// transforms, and the match-to-3D-pair helpers that feed them.
+#include <limits>
 #include <random>
 
+#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
+#include "algorithms/blocks/estimate/noise_weighted_rigid.hpp"
 #include "algorithms/blocks/estimate/rigid_transform.hpp"
+#include "algorithms/blocks/matching/matched_points.hpp"
+#include "harness/core/depth_noise.hpp"
 
 using namespace rgbd;
 
@@ -77,10 +83,6 @@ TEST(AffineEstimate, NeedsTwelvePairsAndNonCoplanarPoints) {
 }
 
 // ---- Noise-weighted rigid fit (blocks/estimate/noise_weighted_rigid.hpp) ----
-#include <Eigen/Cholesky>
-
-#include "algorithms/blocks/estimate/noise_weighted_rigid.hpp"
-#include "harness/core/depth_noise.hpp"
 
 namespace {
 
@@ -166,4 +168,24 @@ TEST(NoiseWeightedRigid, BeatsUmeyamaUnderDepthDependentNoiseAndItsInformationIs
   const Eigen::Matrix<double, 6, 6> measured = scatter / trials;
   for (int k = 0; k < 6; ++k)
     EXPECT_NEAR(std::sqrt(measured(k, k)), std::sqrt(predicted(k, k)), 0.15 * std::sqrt(predicted(k, k))) << "axis " << k;
+}
+
+// ---- Matches to 3D pairs (blocks/matching/matched_points.hpp) ----
+
+TEST(MatchedPoints, KeepsMatchesWithDepthAtBothEndsInMatchOrderAndSelectsByIndex) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Eigen::Vector3d> source{{0, 0, 1}, {nan, nan, nan}, {2, 0, 1}};
+  const std::vector<Eigen::Vector3d> target{{nan, nan, nan}, {1, 1, 1}, {2, 2, 1}};
+  // query = source index, train = target index
+  const std::vector<cv::DMatch> matches{{2, 2, 0.f}, {1, 1, 0.f}, {0, 0, 0.f}, {0, 1, 0.f}};
+  std::vector<Eigen::Vector3d> src, dst;
+  blocks::matched_points(matches, source, target, src, dst);
+  ASSERT_EQ(src.size(), 2u);  // (1, 1): no source depth; (0, 0): no target depth
+  EXPECT_EQ(src[0], source[2]);
+  EXPECT_EQ(dst[0], target[2]);
+  EXPECT_EQ(src[1], source[0]);
+  EXPECT_EQ(dst[1], target[1]);
+  blocks::select_pairs({1}, src, dst);
+  ASSERT_EQ(src.size(), 1u);
+  EXPECT_EQ(dst[0], target[1]);
 }

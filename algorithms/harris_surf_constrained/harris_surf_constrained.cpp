@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "algorithms/blocks/matching/descriptor_matching.hpp"
+#include "algorithms/blocks/matching/matched_points.hpp"
 #include "harness/core/backproject.hpp"
 #include "harness/core/error.hpp"
 #include "harness/core/seed.hpp"
@@ -142,13 +143,7 @@ void HarrisSurfConstrained::match(const PreparedFrame& target_base, const Prepar
     r.counts.emplace_back("matches_depth", double(matches.size()));
   }
   std::vector<Eigen::Vector3d> src, dst;
-  for (const auto& m : matches) {
-    const Eigen::Vector3d& p = source.points[m.queryIdx];
-    const Eigen::Vector3d& q = target.points[m.trainIdx];
-    if (std::isnan(p.x()) || std::isnan(q.x())) continue;
-    src.push_back(p);
-    dst.push_back(q);
-  }
+  blocks::matched_points(matches, source.points, target.points, src, dst);
   r.matches = int(src.size());
   if (int(src.size()) < setting_.min_inliers) {
     r.failure = std::to_string(src.size()) + " 3D matches after " + setting_.matcher + " matching, need " +
@@ -173,8 +168,8 @@ void HarrisSurfConstrained::match(const PreparedFrame& target_base, const Prepar
     std::vector<int> in = est.inliers;
     Pose T = est.transform;
     for (int round = 0; round < 2; ++round) {
-      std::vector<Eigen::Vector3d> s_in, d_in;
-      for (int i : in) s_in.push_back(src[i]), d_in.push_back(dst[i]);
+      std::vector<Eigen::Vector3d> s_in = src, d_in = dst;
+      blocks::select_pairs(in, s_in, d_in);
       T = fit.refine(s_in, d_in, T);
       std::vector<int> next;
       const double t2 = setting_.ransac.inlier_threshold * setting_.ransac.inlier_threshold;

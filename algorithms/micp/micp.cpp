@@ -11,6 +11,7 @@
 #include "algorithms/blocks/filters/outlier_removal.hpp"
 #include "algorithms/blocks/filters/voxel_grid.hpp"
 #include "algorithms/blocks/matching/flann_matching.hpp"
+#include "algorithms/blocks/matching/matched_points.hpp"
 #include "algorithms/blocks/points/pcl_cloud.hpp"
 #include "harness/core/backproject.hpp"
 #include "harness/core/error.hpp"
@@ -227,11 +228,7 @@ PairResult Micp::register_pair(const PreparedFrame& target_base, const PreparedF
     const auto matches = blocks::FlannRatioMatcher{}.match(source.surf.descriptors, source.surf.keypoints,
                                                           target.surf.descriptors, target.surf.keypoints);
     std::vector<Eigen::Vector3d> src, dst;
-    for (const auto& m : matches) {
-      const Eigen::Vector3d& p = source.surf_points[size_t(m.queryIdx)];
-      const Eigen::Vector3d& q = target.surf_points[size_t(m.trainIdx)];
-      if (std::isfinite(p.x()) && std::isfinite(q.x())) src.push_back(p), dst.push_back(q);
-    }
+    blocks::matched_points(matches, source.surf_points, target.surf_points, src, dst);
     r.counts.emplace_back("feature_matches", double(src.size()));
     if (src.size() >= 6) {
       const auto est = blocks::RansacRigid{setting_.ransac}.estimate(src, dst, ctx.seed);

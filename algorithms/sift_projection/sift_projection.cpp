@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "algorithms/blocks/matching/matched_points.hpp"
 #include "harness/core/backproject.hpp"
 #include "harness/core/error.hpp"
 
@@ -91,13 +92,7 @@ PairResult SiftProjection::register_pair(const PreparedFrame& target_base, const
   std::vector<Eigen::Vector3d> src, dst;
   {
     ScopedStage stage(r.times, "depth_check");
-    for (const auto& m : matches) {
-      const Eigen::Vector3d& p = source.points[m.queryIdx];
-      const Eigen::Vector3d& q = target.points[m.trainIdx];
-      if (std::isnan(p.x()) || std::isnan(q.x())) continue;  // sec. 3.3: no depth, no 3D pair
-      src.push_back(p);
-      dst.push_back(q);
-    }
+    blocks::matched_points(matches, source.points, target.points, src, dst);  // sec. 3.3: no depth, no 3D pair
   }
   r.counts = {{"keypoints_source", double(source.keypoints)},
               {"keypoints_target", double(target.keypoints)},

@@ -6,6 +6,7 @@
 
 #include "algorithms/blocks/estimate/rigid_transform.hpp"
 #include "algorithms/blocks/filters/voxel_grid.hpp"
+#include "algorithms/blocks/matching/matched_points.hpp"
 #include "algorithms/blocks/points/pcl_cloud.hpp"
 #include "harness/core/backproject.hpp"
 #include "harness/core/error.hpp"
@@ -132,20 +133,13 @@ bool SurfNdt::feature_guess(const PreparedFrame& target_base, const PreparedFram
   } else {
     for (int i = 0; i < int(matches.size()); ++i) kept.push_back(i);
   }
-  for (int i : kept) {
-    const Eigen::Vector3d& p = source.points[matches[i].queryIdx];
-    const Eigen::Vector3d& q = target.points[matches[i].trainIdx];
-    if (std::isnan(p.x()) || std::isnan(q.x())) continue;  // no depth, no 3D pair
-    src.push_back(p);
-    dst.push_back(q);
-  }
+  std::vector<cv::DMatch> kept_matches;
+  for (int i : kept) kept_matches.push_back(matches[size_t(i)]);
+  blocks::matched_points(kept_matches, source.points, target.points, src, dst);  // no depth, no 3D pair
   if (setting_.match_filter == "rigid3d") {
     ScopedStage stage(r.times, "ransac3d");
     const auto rs = blocks::RansacRigid{setting_.ransac3d}.estimate(src, dst, ctx.seed);
-    std::vector<Eigen::Vector3d> s2, d2;
-    for (int i : rs.inliers) s2.push_back(src[i]), d2.push_back(dst[i]);
-    src.swap(s2);
-    dst.swap(d2);
+    blocks::select_pairs(rs.inliers, src, dst);
     r.counts.emplace_back("matches_ransac3d", double(src.size()));
   }
   r.matches = int(src.size());
