@@ -171,10 +171,7 @@ void HarrisSurfConstrained::match(const PreparedFrame& target_base, const Prepar
       std::vector<Eigen::Vector3d> s_in = src, d_in = dst;
       blocks::select_pairs(in, s_in, d_in);
       T = fit.refine(s_in, d_in, T);
-      std::vector<int> next;
-      const double t2 = setting_.ransac.inlier_threshold * setting_.ransac.inlier_threshold;
-      for (size_t i = 0; i < src.size(); ++i)
-        if ((T * src[i] - dst[i]).squaredNorm() < t2) next.push_back(int(i));
+      std::vector<int> next = blocks::inliers_within(T, src, dst, setting_.ransac.inlier_threshold);
       if (int(next.size()) < setting_.min_inliers) break;
       in = std::move(next);
     }

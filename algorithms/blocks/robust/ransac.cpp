@@ -13,15 +13,6 @@ namespace {
 
 using Score = RansacRigid::Score;
 
-std::vector<int> inliers_of(const Pose& T, const std::vector<Eigen::Vector3d>& src,
-                            const std::vector<Eigen::Vector3d>& dst, double threshold) {
-  std::vector<int> in;
-  const double t2 = threshold * threshold;
-  for (size_t i = 0; i < src.size(); ++i)
-    if ((T * src[i] - dst[i]).squaredNorm() < t2) in.push_back(int(i));
-  return in;
-}
-
 /// What MLESAC needs besides the residuals: the Gaussian's constants and the outlier density.
 struct Mixture {
   double inv_two_sigma2 = 0, gauss_norm = 0, outlier_density = 0;
@@ -76,6 +67,15 @@ Scored score(const Pose& T, const std::vector<Eigen::Vector3d>& src, const std::
 
 }  // namespace
 
+std::vector<int> inliers_within(const Pose& T, const std::vector<Eigen::Vector3d>& src,
+                                const std::vector<Eigen::Vector3d>& dst, double threshold) {
+  std::vector<int> in;
+  const double t2 = threshold * threshold;
+  for (size_t i = 0; i < src.size(); ++i)
+    if ((T * src[i] - dst[i]).squaredNorm() < t2) in.push_back(int(i));
+  return in;
+}
+
 RansacRigid::Score robust_score_from_name(const std::string& name) {
   if (name == "ransac") return Score::Ransac;
   if (name == "msac") return Score::Msac;
@@ -123,13 +123,13 @@ RansacRigid::Result RansacRigid::estimate(const std::vector<Eigen::Vector3d>& sr
     }
   }
   if (!best.ok) return Result{};
-  best.inliers = inliers_of(best.transform, src, dst, setting.inlier_threshold);
+  best.inliers = inliers_within(best.transform, src, dst, setting.inlier_threshold);
   // Refit on all inliers, then take the inliers of the refined transform.
   std::vector<Eigen::Vector3d> si, di;
   for (int i : best.inliers) si.push_back(src[i]), di.push_back(dst[i]);
   if (const auto T = estimate_rigid(si, di)) {
     best.transform = *T;
-    best.inliers = inliers_of(*T, src, dst, setting.inlier_threshold);
+    best.inliers = inliers_within(*T, src, dst, setting.inlier_threshold);
   }
   if (setting.score != Score::Mlesac) best.inlier_ratio = double(best.inliers.size()) / double(n);
   return best;

@@ -46,6 +46,10 @@ struct RansacRigid {
                   uint64_t seed) const;
 };
 
+/// Indices of the pairs with |T src_i - dst_i| < threshold.
+std::vector<int> inliers_within(const Pose& T, const std::vector<Eigen::Vector3d>& src,
+                                const std::vector<Eigen::Vector3d>& dst, double threshold);
+
 /// "ransac" / "msac" / "mlesac" (for configs); std::invalid_argument otherwise.
 RansacRigid::Score robust_score_from_name(const std::string& name);
 const char* robust_score_name(RansacRigid::Score score);
