@@ -265,7 +265,7 @@ def paper003(rep):
             f"success rates; our measure is the share of pairs within the success thresholds of ground truth. With the "
             f"feature guess, {rate}% of the fr1/xyz stride-5 pairs succeed (`ndt_init.md`), short of the 95% the "
             "project set itself. Most failures are rotation errors just over the threshold, and most of each one is "
-            "not the registration's: on fr1/xyz every method's trajectory agrees best with the motion capture taken "
+            "not the registration's: on fr1/xyz the accurate methods' trajectories agree best with the motion capture taken "
             "tens of milliseconds before the Kinect's stamp (`rgbd-bench time-offset`, a diagnostic that re-evaluates "
             "the trajectories at shifted ground truth). At the consensus offset of the comparison's methods "
             f"({consensus if consensus is not None else 'n/a'} ms, `{rep.link(os.path.join(compare, 'time_offset.md'))}`), "

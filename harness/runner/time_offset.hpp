@@ -2,9 +2,9 @@
 // How a results folder's accuracy depends on the clock offset between the camera's stamps and the ground
 // truth's. The TUM tools take such an offset (associate.py and evaluate_*.py --offset, added to the
 // estimate's stamps before association) and default it to 0; so does the harness, in every number it
-// reports. On TUM fr1/xyz the Kinect's stamps lag the motion capture: every method's trajectory agrees best
-// with the ground truth taken tens of milliseconds before the stamp, and at 0 a pair 5 frames apart carries
-// about a degree of rotation error that no registration can remove. This diagnostic re-evaluates each run
+// reports. On TUM fr1/xyz the Kinect's stamps lag the motion capture: every accurate method's trajectory
+// agrees best with the ground truth taken tens of milliseconds before the stamp, and at 0 a pair 5 frames
+// apart carries about a degree of rotation error that no registration of the depth images can remove. This diagnostic re-evaluates each run
 // over a range of offsets; it changes no result.
 //
 // Per run: the ATE (TUM rules, compute_ate with that offset) and, over consecutive poses of the
