@@ -71,6 +71,8 @@ add_test(NAME cli.room_width_needs_maps COMMAND rgbd-bench room-width ${CMAKE_CU
 set_tests_properties(cli.room_width_needs_maps PROPERTIES PASS_REGULAR_EXPRESSION "no fused maps \\(maps/\\*.ply\\)")
 add_test(NAME cli.cloud_error_needs_trajectories COMMAND rgbd-bench cloud-error ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.cloud_error_needs_trajectories PROPERTIES PASS_REGULAR_EXPRESSION "no trajectories \\(trajectories/\\*.txt\\)")
+add_test(NAME cli.time_offset_rejects_a_bad_range COMMAND rgbd-bench time-offset ${CMAKE_CURRENT_SOURCE_DIR} --step 0)
+set_tests_properties(cli.time_offset_rejects_a_bad_range PROPERTIES PASS_REGULAR_EXPRESSION "need --step > 0 and --from <= --to")
 add_test(NAME cli.time_offset_needs_trajectories COMMAND rgbd-bench time-offset ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.time_offset_needs_trajectories PROPERTIES PASS_REGULAR_EXPRESSION "no trajectories \\(trajectories/\\*.txt\\)")
 

@@ -52,6 +52,12 @@ TEST(TimeOffset, FindsTheLagOfAPerfectEstimateAndCountsPairsAtTheHarnessOffsetTo
   EXPECT_GT(zero.ate_rmse, 0.005) << zero.ate_rmse;
   EXPECT_GT(zero.rot_median_deg, 0.2) << zero.rot_median_deg;
   EXPECT_LT(zero.pairs_ok, zero.pairs);
+  // One offset alone, on or off the grid, is evaluated the same way as the curve's points.
+  const OffsetPoint exact = evaluate_offset(gt, est, success, -0.03);
+  EXPECT_EQ(exact.pairs_ok, best->pairs_ok);
+  EXPECT_DOUBLE_EQ(exact.ate_rmse, best->ate_rmse);
+  const OffsetPoint between = evaluate_offset(gt, est, success, -0.0275);  // still matches the -0.03 samples
+  EXPECT_LT(between.ate_rmse, 1e-9);
   EXPECT_THROW(offset_curve(gt, est, success, TimeOffsetSetting{0.0, -0.1, 0.01}), InputError);
   // Here the ground truth's 10 ms grid contains every estimate stamp, which reads as written per frame;
   // moved 3.7 ms off that grid it is a clock of its own, as motion capture is.

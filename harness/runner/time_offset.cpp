@@ -5,12 +5,14 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/tum_lists.hpp"
 #include "harness/metrics/ate.hpp"
+#include "harness/metrics/stats.hpp"
 #include "harness/runner/csv.hpp"
 #include "harness/runner/experiment.hpp"
 #include "harness/runner/result_maps.hpp"
@@ -22,12 +24,7 @@ namespace fs = std::filesystem;
 
 std::string f(double v, int digits) { return format_fixed(v, digits, "–"); }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+double median(std::vector<double> v) { return quantile(std::move(v), 0.5); }
 
 /// The ATE-minimising point of a curve (NaN ATEs skipped); the first one on ties.
 const OffsetPoint* best_of(const std::vector<OffsetPoint>& curve) {
@@ -37,11 +34,10 @@ const OffsetPoint* best_of(const std::vector<OffsetPoint>& curve) {
   return best;
 }
 
-const OffsetPoint* nearest(const std::vector<OffsetPoint>& curve, double offset) {
-  const OffsetPoint* best = nullptr;
-  for (const auto& p : curve)
-    if (!best || std::abs(p.offset - offset) < std::abs(best->offset - offset)) best = &p;
-  return best;
+void check_setting(const TimeOffsetSetting& s) {
+  if (!(s.step > 0) || !(s.to >= s.from))
+    throw InputError("time offset: need --step > 0 and --from <= --to (got from " + std::to_string(s.from) + ", to " +
+                     std::to_string(s.to) + ", step " + std::to_string(s.step) + ")");
 }
 
 }  // namespace
@@ -58,45 +54,52 @@ bool ground_truth_has_own_clock(const Trajectory& gt, const Trajectory& est) {
   return 2 * same < est.size();
 }
 
-std::vector<OffsetPoint> offset_curve(const Trajectory& gt, const Trajectory& est, const SuccessThresholds& success,
-                                      const TimeOffsetSetting& s) {
-  if (!(s.step > 0) || s.to < s.from) throw InputError("time offset: need step > 0 and from <= to");
+OffsetPoint evaluate_offset(const Trajectory& gt, const Trajectory& est, const SuccessThresholds& success,
+                            double offset) {
   std::vector<double> est_stamps, gt_stamps;
   for (const auto& p : est) est_stamps.push_back(p.stamp);
   for (const auto& p : gt) gt_stamps.push_back(p.stamp);
-  // The pairs the harness itself evaluates: both ends with ground truth at offset 0.
-  std::vector<bool> has_truth_at_zero(est.size(), false);
-  for (auto [g, e] : associate(gt_stamps, est_stamps, 0.0, 0.02)) has_truth_at_zero[e] = true;
+  OffsetPoint pt;
+  pt.offset = offset;
+  try {
+    pt.ate_rmse = compute_ate(gt, est, 0.02, offset).error.rmse;
+  } catch (const InputError&) {  // fewer than 2 stamps associate at this offset: NaN
+  }
+  // Ground truth per estimate pose, associated as the ATE does (gt stamp ~ estimate stamp + offset). The
+  // pairs are those the harness itself evaluates: both ends with ground truth at offset 0 too.
+  std::vector<const Pose*> truth(est.size(), nullptr);
+  std::vector<bool> at_zero(est.size(), false);
+  for (auto [g, e] : associate(gt_stamps, est_stamps, offset, 0.02)) truth[e] = &gt[g].pose;
+  for (auto [g, e] : associate(gt_stamps, est_stamps, 0.0, 0.02)) at_zero[e] = true;
+  std::vector<double> rot, trans;
+  for (size_t i = 0; i + 1 < est.size(); ++i) {
+    if (!truth[i] || !truth[i + 1] || !at_zero[i] || !at_zero[i + 1]) continue;
+    const PairError e = pair_error(est[i].pose.inverse() * est[i + 1].pose, truth[i]->inverse() * *truth[i + 1]);
+    rot.push_back(e.rot_deg);
+    trans.push_back(e.trans_cm);
+    ++pt.pairs;
+    pt.pairs_ok += pair_succeeded(e, success);
+  }
+  pt.rot_median_deg = median(rot);
+  pt.trans_median_cm = median(trans);
+  return pt;
+}
+
+std::vector<OffsetPoint> offset_curve(const Trajectory& gt, const Trajectory& est, const SuccessThresholds& success,
+                                      const TimeOffsetSetting& s) {
+  check_setting(s);
   std::vector<OffsetPoint> curve;
   const long steps = std::lround((s.to - s.from) / s.step);
   for (long k = 0; k <= steps; ++k) {
-    OffsetPoint pt;
-    pt.offset = s.from + double(k) * s.step;
-    if (std::abs(pt.offset) < 1e-12) pt.offset = 0;
-    try {
-      pt.ate_rmse = compute_ate(gt, est, 0.02, pt.offset).error.rmse;
-    } catch (const InputError&) {
-    }
-    // Ground truth per estimate pose, associated as the ATE does (gt stamp ~ estimate stamp + offset).
-    std::vector<const Pose*> truth(est.size(), nullptr);
-    for (auto [g, e] : associate(gt_stamps, est_stamps, pt.offset, 0.02)) truth[e] = &gt[g].pose;
-    std::vector<double> rot, trans;
-    for (size_t i = 0; i + 1 < est.size(); ++i) {
-      if (!truth[i] || !truth[i + 1] || !has_truth_at_zero[i] || !has_truth_at_zero[i + 1]) continue;
-      const PairError e = pair_error(est[i].pose.inverse() * est[i + 1].pose, truth[i]->inverse() * *truth[i + 1]);
-      rot.push_back(e.rot_deg);
-      trans.push_back(e.trans_cm);
-      ++pt.pairs;
-      pt.pairs_ok += pair_succeeded(e, success);
-    }
-    pt.rot_median_deg = median(rot);
-    pt.trans_median_cm = median(trans);
-    curve.push_back(pt);
+    double offset = s.from + double(k) * s.step;
+    if (std::abs(offset) < 1e-12) offset = 0;
+    curve.push_back(evaluate_offset(gt, est, success, offset));
   }
   return curve;
 }
 
 size_t time_offset_report(const std::string& results_dir, const std::string& data_root, const TimeOffsetSetting& s) {
+  check_setting(s);  // before anything is read or written: a bad range must not replace a good table
   if (!fs::is_directory(results_dir)) throw InputError(results_dir + ": not a results folder");
   if (find_trajectories(results_dir).empty())
     throw InputError(results_dir + ": no trajectories (trajectories/*.txt); run an experiment first");
@@ -107,6 +110,7 @@ size_t time_offset_report(const std::string& results_dir, const std::string& dat
 
   struct Run {
     MapFile run;
+    Trajectory groundtruth, estimate;
     std::vector<OffsetPoint> curve;
   };
   std::map<std::string, std::vector<Run>> by_dataset;
@@ -119,7 +123,7 @@ size_t time_offset_report(const std::string& results_dir, const std::string& dat
           skipped.insert(run.dataset);
           return;
         }
-        by_dataset[run.dataset].push_back({run, offset_curve(seq.groundtruth, estimate, success, s)});
+        by_dataset[run.dataset].push_back({run, seq.groundtruth, estimate, offset_curve(seq.groundtruth, estimate, success, s)});
       },
       [&](const MapFile& run, const std::string& why) {
         std::cerr << "warning: " << run.trajectory << ": " << why << " (not measured)\n";
@@ -148,15 +152,15 @@ size_t time_offset_report(const std::string& results_dir, const std::string& dat
           "pairs ok at consensus | median rot err at 0 [deg] | at consensus [deg] |\n"
           "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& r : runs) {
-      const OffsetPoint* zero = nearest(r.curve, 0.0);
+      // At 0 and at the consensus exactly, whether or not the grid holds them (a median may fall between two).
+      const OffsetPoint zero = evaluate_offset(r.groundtruth, r.estimate, success, 0.0);
       const OffsetPoint* best = best_of(r.curve);
-      const OffsetPoint* cons = std::isfinite(consensus) ? nearest(r.curve, consensus) : nullptr;
-      auto ok = [](const OffsetPoint* p) {
-        return p ? std::to_string(p->pairs_ok) + " / " + std::to_string(p->pairs) : std::string("–");
-      };
-      md += "| " + r.run.method + " | " + f(zero->ate_rmse * 100, 2) + " | " + (best ? f(best->offset * 1000, 1) : "–") +
+      std::optional<OffsetPoint> cons;
+      if (std::isfinite(consensus)) cons = evaluate_offset(r.groundtruth, r.estimate, success, consensus);
+      auto ok = [](const OffsetPoint& p) { return std::to_string(p.pairs_ok) + " / " + std::to_string(p.pairs); };
+      md += "| " + r.run.method + " | " + f(zero.ate_rmse * 100, 2) + " | " + (best ? f(best->offset * 1000, 1) : "–") +
             " | " + (best ? f(best->ate_rmse * 100, 2) : "–") + " | " + (cons ? f(cons->ate_rmse * 100, 2) : "–") +
-            " | " + ok(zero) + " | " + ok(cons) + " | " + f(zero->rot_median_deg, 3) + " | " +
+            " | " + ok(zero) + " | " + (cons ? ok(*cons) : "–") + " | " + f(zero.rot_median_deg, 3) + " | " +
             (cons ? f(cons->rot_median_deg, 3) : "–") + " |\n";
       for (const auto& p : r.curve)
         rows.push_back({{"method", r.run.method}, {"dataset", dataset}, {"offset_s", f(p.offset, 4)},

@@ -39,7 +39,11 @@ struct OffsetPoint {
 /// pose at the very stamp of most of the estimate's frames was written per frame and has no offset to measure.
 bool ground_truth_has_own_clock(const Trajectory& groundtruth, const Trajectory& estimate);
 
-/// The offsets of `setting`, each evaluated as above.
+/// One offset evaluated as above.
+OffsetPoint evaluate_offset(const Trajectory& groundtruth, const Trajectory& estimate, const SuccessThresholds& success,
+                            double offset);
+
+/// The offsets of `setting`, each evaluated as above (InputError unless step > 0 and from <= to).
 std::vector<OffsetPoint> offset_curve(const Trajectory& groundtruth, const Trajectory& estimate,
                                       const SuccessThresholds& success, const TimeOffsetSetting& setting = {});
 
