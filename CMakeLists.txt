@@ -13,11 +13,19 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 
 # The fuzz build (scripts/fuzz.sh, clang) needs only the parsers' dependencies: configure just those.
 option(RGBD_FUZZ "build only the libFuzzer targets of fuzz/ (clang)" OFF)
+# The harness and runner targets are the same ones as in the full build, compiled instrumented.
 if(RGBD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RGBD_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
   find_package(Eigen3 3.4 REQUIRED NO_MODULE)
   find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+  find_package(OpenMP REQUIRED)  # clang's: libomp
   find_package(yaml-cpp REQUIRED)
-  add_compile_definitions(RGBD_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  find_package(nlohmann_json 3 REQUIRED)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g -O1)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(harness)
   add_subdirectory(fuzz)
   return()
 endif()
@@ -40,16 +48,20 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search registration filt
 find_package(CGAL 5.5 REQUIRED)   # header-only; surface meshing (algorithms/blocks/meshing)
 include(CGAL_Eigen3_support)      # CGAL::Eigen3_support: the sparse solver of Poisson reconstruction
 
-# Where the shared real datasets live unless RGBD_BENCH_DATA or --data-root says otherwise:
-# ../shared/datasets seen from the repository root.
-add_compile_definitions(RGBD_BENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-
+# Layers as targets, each linking only downward (README, "Architecture"; tests/layering/check_layers.py):
+#   rgbd_harness <- rgbd_blocks, rgbd_meshing <- rgbd_baselines, rgbd_methods
+#   rgbd_harness <- rgbd_runner;  rgbd_runner + rgbd_methods <- rgbd_analysis <- rgbd-bench
+# RGBD_BENCH_SOURCE_DIR (rgbd_harness): where ../shared/datasets is found unless RGBD_BENCH_DATA or
+# --data-root says otherwise.
 add_subdirectory(harness)
 add_subdirectory(algorithms)
+add_subdirectory(harness/analysis)
+add_subdirectory(harness/cli)
 
-add_executable(rgbd-bench harness/cli/main.cpp)
-target_link_libraries(rgbd-bench PRIVATE rgbd_runner rgbd_methods CLI11::CLI11)
-set_target_properties(rgbd-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# Each target's direct links, for the layering test (resolved at generate time).
+foreach(layer rgbd_harness rgbd_runner rgbd_blocks rgbd_meshing rgbd_baselines rgbd_methods rgbd_analysis rgbd-bench)
+  file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/layers/${layer}.txt CONTENT "$<TARGET_PROPERTY:${layer},LINK_LIBRARIES>\n")
+endforeach()
 
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

@@ -66,7 +66,7 @@ add_library(rgbd_methods STATIC
   surf_ndt/surf_ndt.cpp
   harris_surf_constrained/harris_surf_constrained.cpp
   micp/micp.cpp
-  micp/localisation.cpp
   methods.cpp
 )
-target_link_libraries(rgbd_methods PUBLIC rgbd_blocks rgbd_runner rgbd_baselines)
+# Methods link only the blocks and the harness below them, never the runner (tests/layering checks).
+target_link_libraries(rgbd_methods PUBLIC rgbd_blocks rgbd_baselines)

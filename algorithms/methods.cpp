@@ -1,5 +1,7 @@
 // The registry list: every method rgbd-bench ships, one line each. Adding a method = a folder under
 // algorithms/ and one line here (see README, "Adding a method").
+#include "algorithms/methods.hpp"
+
 #include "algorithms/baselines/open3d_baselines.hpp"
 #include "algorithms/baselines/pcl_baselines.hpp"
 #include "algorithms/harris_surf_constrained/harris_surf_constrained.hpp"
@@ -8,7 +10,6 @@
 #include "algorithms/sift_projection/sift_projection.hpp"
 #include "algorithms/surf_ndt/surf_ndt.hpp"
 #include "algorithms/template/centroid_icp.hpp"
-#include "harness/runner/registry.hpp"
 
 namespace rgbd {
 

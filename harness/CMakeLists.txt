@@ -1,4 +1,7 @@
-# Layers 1-2: core types, I/O, synthetic scenes, metrics, the method interface.
+# The harness layers below the methods. Neither target links PCL, Open3D or CGAL (tests/layering checks).
+
+# Layers 1-2 and the method interface: core types, I/O, synthetic scenes, metrics, parameters and the
+# registry (which knows methods only through harness/method/method.hpp).
 add_library(rgbd_harness STATIC
   core/pose.cpp
   core/backproject.cpp
@@ -8,6 +11,7 @@ add_library(rgbd_harness STATIC
   io/image_io.cpp
   io/trajectory_io.cpp
   io/atomic_file.cpp
+  io/csv.cpp
   io/ply_writer.cpp
   io/tum_dataset.cpp
   io/redwood_dataset.cpp
@@ -24,33 +28,31 @@ add_library(rgbd_harness STATIC
   metrics/pair_error.cpp
   metrics/evaluate.cpp
   method/params.cpp
+  method/registry.cpp
 )
-target_include_directories(rgbd_harness PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(rgbd_harness PUBLIC ${CMAKE_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(rgbd_harness PUBLIC Eigen3::Eigen ${OpenCV_LIBS} OpenMP::OpenMP_CXX)
-target_include_directories(rgbd_harness PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(rgbd_harness PUBLIC RGBD_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Layer 5: registry, runner, results, report. Knows methods only through harness/method/method.hpp.
+# Layer 5: runner, execution policy, results, report, CI gate, cluster. Above the methods in the layer
+# order but linked to none of them: methods arrive through the registry.
 add_library(rgbd_runner STATIC
-  runner/registry.cpp
+  runner/execution.cpp
   runner/summary.cpp
   runner/pairwise.cpp
   runner/published.cpp
   runner/experiment.cpp
+  runner/splits.cpp
   runner/runner.cpp
   runner/run_experiment.cpp
   runner/cluster.cpp
-  runner/csv.cpp
   runner/results.cpp
   runner/report.cpp
+  runner/mesh_report.cpp
   runner/metadata.cpp
   runner/progress.cpp
   runner/check.cpp
-  runner/mesh_results.cpp
   runner/result_maps.cpp
-  runner/room_width.cpp
-  runner/cloud_error.cpp
-  runner/time_offset.cpp
   runner/plots.cpp
 )
-target_compile_definitions(rgbd_runner PRIVATE RGBD_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(rgbd_runner PUBLIC rgbd_harness rgbd_blocks rgbd_meshing yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(rgbd_runner PUBLIC rgbd_harness yaml-cpp nlohmann_json::nlohmann_json)

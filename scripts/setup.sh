@@ -9,7 +9,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib
   xvfb xauth   # a headless X display for the mesh previews (Open3D's visualiser): xvfb-run
-  clang libclang-rt-14-dev   # libFuzzer and the sanitizers of scripts/fuzz.sh
+  clang libclang-rt-14-dev libomp-14-dev   # libFuzzer and the sanitizers of scripts/fuzz.sh (libomp: clang's OpenMP)
   slurm-wlm munge   # the single-node Slurm cluster of tests/slurm_array.sh (issue 13)
 )
 missing=()

@@ -1,41 +1,73 @@
 include(GoogleTest)
 
-add_executable(rgbd_tests
-  test_associate.cpp
-  test_intrinsics.cpp
-  test_image_io.cpp
+# One test binary per layer, each linking only its layer: a change to the metrics rebuilds and runs the
+# harness tests in seconds, without linking PCL, Open3D or CGAL.
+include(${CMAKE_CURRENT_SOURCE_DIR}/harness_tests.cmake)
+add_executable(rgbd_tests_harness ${RGBD_HARNESS_TESTS})
+target_link_libraries(rgbd_tests_harness PRIVATE rgbd_runner GTest::gtest_main)
+
+add_executable(rgbd_tests_blocks
   test_estimate.cpp
   test_ransac.cpp
   test_icp.cpp
+  test_fuse_map.cpp
+  test_surf.cpp
+)
+target_link_libraries(rgbd_tests_blocks PRIVATE rgbd_blocks GTest::gtest_main)
+
+add_executable(rgbd_tests_methods
   test_adding_a_method.cpp
   test_check.cpp
-  test_metrics.cpp
-  test_generator.cpp
   test_registry.cpp
-  test_experiment.cpp
   test_runner.cpp
-  test_readers.cpp
   test_bad_input.cpp
   test_sift_projection.cpp
   test_sift_fpfh_icp.cpp
-  test_fuse_map.cpp
-  test_surf.cpp
   test_surf_ndt.cpp
   test_baselines.cpp
   test_harris_surf_constrained.cpp
-  test_meshing.cpp
   test_resume.cpp
   test_cluster.cpp
+  test_bad_input_matrix.cpp
+)
+target_link_libraries(rgbd_tests_methods PRIVATE rgbd_methods rgbd_meshing rgbd_runner GTest::gtest_main)
+
+add_executable(rgbd_tests_analysis
+  test_meshing.cpp
   test_room_width.cpp
   test_cloud_error.cpp
   test_time_offset.cpp
-  test_plots.cpp
   test_micp.cpp
-  test_bad_input_matrix.cpp
 )
-target_link_libraries(rgbd_tests PRIVATE rgbd_methods rgbd_runner GTest::gtest_main)
+target_link_libraries(rgbd_tests_analysis PRIVATE rgbd_analysis GTest::gtest_main)
+
 # Each TEST is its own CTest test, so `ctest -j` spreads them over the cores.
-gtest_discover_tests(rgbd_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+foreach(binary rgbd_tests_harness rgbd_tests_blocks rgbd_tests_methods rgbd_tests_analysis)
+  gtest_discover_tests(${binary} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
+
+# The layers: no upward include, no upward link (and the checker catches a planted violation).
+add_test(NAME layering.includes_and_links
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/layers)
+set_tests_properties(layering.includes_and_links PROPERTIES PASS_REGULAR_EXPRESSION "layering: PASS")
+add_test(NAME layering.catches_a_violation
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py --self-test)
+set_tests_properties(layering.catches_a_violation PROPERTIES PASS_REGULAR_EXPRESSION "self-test: PASS")
+
+# Fair inputs: a method that reads ground truth from its frame does not compile. The file is built on
+# demand; the test passes only on the compiler's "no member" error, so any other failure fails it. Its
+# control (the same file reading only sensor data) must compile.
+add_library(method_reads_truth OBJECT EXCLUDE_FROM_ALL compile_fail/method_reads_truth.cpp)
+target_link_libraries(method_reads_truth PRIVATE rgbd_harness)
+target_compile_definitions(method_reads_truth PRIVATE READ_TRUTH=1)
+add_library(method_reads_sensor OBJECT EXCLUDE_FROM_ALL compile_fail/method_reads_truth.cpp)
+target_link_libraries(method_reads_sensor PRIVATE rgbd_harness)
+add_test(NAME fair_inputs.method_reading_truth_does_not_compile
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target method_reads_truth)
+set_tests_properties(fair_inputs.method_reading_truth_does_not_compile PROPERTIES
+                     PASS_REGULAR_EXPRESSION "has no member named .gt_pose.")
+add_test(NAME fair_inputs.the_same_method_reading_sensor_data_compiles
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target method_reads_sensor)
 
 # The command line as a user types it.
 add_test(NAME cli.methods COMMAND rgbd-bench methods)

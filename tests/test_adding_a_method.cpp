@@ -7,8 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "harness/core/error.hpp"
-#include "harness/runner/csv.hpp"
-#include "harness/runner/registry.hpp"
+#include "harness/io/csv.hpp"
+#include "algorithms/methods.hpp"
+#include "harness/method/registry.hpp"
 #include "harness/runner/run_experiment.hpp"
 #include "test_support.hpp"
 
@@ -23,10 +24,17 @@ class IdentityMotion final : public RegistrationMethod {
   static constexpr const char* kKey = "test_identity_motion";
   static constexpr const char* kSummary = "answers identity for every pair (constant position)";
   static constexpr const char* kPaper = "none (test of the add-a-method path)";
-  static std::vector<ParamSpec> param_specs() {
-    return {{"min_valid_depth", ParamSpec::Type::Double, "0.5", "fraction of valid depth pixels required"}};
+  struct Setting {
+    double min_valid_depth = 0.5;
+  };
+  static const ParamTable<Setting>& parameters() {  // one line per parameter
+    static const auto t = ParamTable<Setting>(kKey).add("min_valid_depth", RGBD_FIELD(min_valid_depth),
+                                                        "fraction of valid depth pixels required", tuned::kDesign,
+                                                        Range::in(0, 1));
+    return t;
   }
-  explicit IdentityMotion(const Params& p) : min_valid_(p.get_double("min_valid_depth")) {}
+  IdentityMotion() : IdentityMotion(Setting{}) {}
+  explicit IdentityMotion(Setting s) : min_valid_(parameters().validated(s).min_valid_depth) {}
 
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics&, StageTimes& times) const override {
     ScopedStage stage(times, "count_depth");

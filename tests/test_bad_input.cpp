@@ -7,7 +7,8 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/dataset.hpp"
-#include "harness/runner/registry.hpp"
+#include "algorithms/methods.hpp"
+#include "harness/method/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "test_support.hpp"
 

@@ -16,7 +16,8 @@
 #include "harness/io/image_io.hpp"
 #include "harness/io/ply_writer.hpp"
 #include "harness/io/trajectory_io.hpp"
-#include "harness/runner/registry.hpp"
+#include "algorithms/methods.hpp"
+#include "harness/method/registry.hpp"
 #include "harness/synth/generator.hpp"
 #include "test_support.hpp"
 

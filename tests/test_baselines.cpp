@@ -11,10 +11,11 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/dataset.hpp"
-#include "harness/runner/csv.hpp"
+#include "harness/io/csv.hpp"
 #include "harness/runner/experiment.hpp"
 #include "harness/runner/pairwise.hpp"
-#include "harness/runner/registry.hpp"
+#include "algorithms/methods.hpp"
+#include "harness/method/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "harness/runner/summary.hpp"
 #include "test_support.hpp"

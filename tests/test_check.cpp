@@ -8,7 +8,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "harness/runner/check.hpp"
-#include "harness/runner/registry.hpp"
+#include "algorithms/methods.hpp"
+#include "harness/method/registry.hpp"
 #include "harness/runner/run_experiment.hpp"
 #include "test_support.hpp"
 
@@ -22,8 +23,15 @@ class MaybeCorrupted final : public RegistrationMethod {
   static constexpr const char* kKey = "gated";
   static constexpr const char* kSummary = "sift_projection, optionally corrupted";
   static constexpr const char* kPaper = "test";
-  static std::vector<ParamSpec> param_specs() { return {{"corrupt", ParamSpec::Type::Bool, "false", "add 2 cm"}}; }
-  explicit MaybeCorrupted(const Params& p) : corrupt_(p.get_bool("corrupt")) {
+  struct Setting {
+    bool corrupt = false;
+  };
+  static const ParamTable<Setting>& parameters() {
+    static const auto t = ParamTable<Setting>(kKey).add("corrupt", RGBD_FIELD(corrupt), "add 2 cm", tuned::kDesign);
+    return t;
+  }
+  MaybeCorrupted() : MaybeCorrupted(Setting{}) {}
+  explicit MaybeCorrupted(Setting s) : corrupt_(s.corrupt) {
     Registry r;
     register_builtin_methods(r);
     inner_ = r.create("sift_projection", {{"estimator", "rigid"}});

@@ -9,8 +9,9 @@
 
 #include "harness/core/error.hpp"
 #include "harness/runner/cluster.hpp"
-#include "harness/runner/csv.hpp"
-#include "harness/runner/registry.hpp"
+#include "harness/io/csv.hpp"
+#include "algorithms/methods.hpp"
+#include "harness/method/registry.hpp"
 #include "test_support.hpp"
 
 using namespace rgbd;
@@ -64,15 +65,15 @@ TEST(Cluster, CellsRunAloneAndMergeIntoTheTablesOfALocalRun) {
   for (size_t k : {3u, 0u, 2u, 5u}) run_one_cell(ex, reg, cells, k, quiet());  // any order, one at a time
   EXPECT_FALSE(std::filesystem::exists(cells + "/runs.csv"));  // tables are merge's job
   auto states = cell_states(ex, cells, quiet());
-  EXPECT_EQ(states[0].state, "finished");
-  EXPECT_EQ(states[1].state, "missing");
-  EXPECT_EQ(states[5].state, "failed");  // its dataset does not exist
+  EXPECT_EQ(states[0].state, CellState::Finished);
+  EXPECT_EQ(states[1].state, CellState::Missing);
+  EXPECT_EQ(states[5].state, CellState::Failed);  // its dataset does not exist
   EXPECT_THROW(run_one_cell(ex, reg, cells, 8, quiet()), ConfigError);
   // A record whose trajectory is gone is missing for plan and slurm, as for merge: it runs again.
   std::filesystem::remove(cells + "/trajectories/sp_rigid__tiny__t1_r1.txt");
-  EXPECT_EQ(cell_states(ex, cells, quiet())[2].state, "missing");
+  EXPECT_EQ(cell_states(ex, cells, quiet())[2].state, CellState::Missing);
   run_one_cell(ex, reg, cells, 2, quiet());
-  EXPECT_EQ(cell_states(ex, cells, quiet())[2].state, "finished");
+  EXPECT_EQ(cell_states(ex, cells, quiet())[2].state, CellState::Finished);
 
   MergeOutcome m = merge_cells(ex, cells, quiet());
   EXPECT_EQ(m.finished, 3u);

@@ -133,10 +133,11 @@ TEST(Generator, WritesATumFolderTheReaderOpens) {
   EXPECT_EQ(seq.groundtruth.size(), 5u);
   EXPECT_DOUBLE_EQ(seq.intrinsics.fx, 525.0);
   const RgbdFrame f = load_frame(seq, 2);
-  ASSERT_TRUE(f.gt_pose);
+  const auto& truth = seq.frames[2].gt_pose;  // the runner's, never the frame's
+  ASSERT_TRUE(truth);
   EXPECT_EQ(f.depth.type(), CV_32FC1);
   EXPECT_GT(cv::countNonZero(f.depth), 0.9 * 640 * 480);
   // The stored ground truth is the path the generator rendered from.
   const auto path = make_camera_path(c.trajectory, SceneConfig{4, 5, 3}, c.frames, c.fps, c.seed);
-  EXPECT_LT((f.gt_pose->matrix() - path[2].matrix()).norm(), 1e-6);
+  EXPECT_LT((truth->matrix() - path[2].matrix()).norm(), 1e-6);
 }

@@ -10,7 +10,8 @@
 #include "algorithms/blocks/mapping/pose_graph.hpp"
 #include "algorithms/blocks/matching/constrained_matching.hpp"
 #include "harness/io/dataset.hpp"
-#include "harness/runner/registry.hpp"
+#include "algorithms/methods.hpp"
+#include "harness/method/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "test_support.hpp"
 

@@ -20,8 +20,8 @@
 #include "algorithms/blocks/meshing/poisson.hpp"
 #include "algorithms/blocks/meshing/scale_space.hpp"
 #include "harness/core/error.hpp"
-#include "harness/runner/csv.hpp"
-#include "harness/runner/mesh_results.hpp"
+#include "harness/io/csv.hpp"
+#include "harness/analysis/mesh_results.hpp"
 #include "harness/synth/scene.hpp"
 #include "tests/test_support.hpp"
 

@@ -10,8 +10,9 @@
 
 #include "algorithms/blocks/estimate/trilateration.hpp"
 #include "algorithms/blocks/filters/outlier_removal.hpp"
-#include "algorithms/micp/localisation.hpp"
-#include "harness/runner/registry.hpp"
+#include "harness/analysis/micp_localisation.hpp"
+#include "algorithms/methods.hpp"
+#include "harness/method/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "harness/synth/generator.hpp"
 #include "test_support.hpp"
@@ -82,7 +83,8 @@ synth::SequenceConfig robot_sequence() {
 
 TEST(Micp, LandmarksAreRangedAndTheRobotLocalisedWithinFiveCentimetres) {
   const Sequence seq = open_dataset(test::synthetic_sequence(robot_sequence(), "micp_robot_30_l24"));
-  const auto rows = localise_frames(Micp(Micp::Setting{}), seq);
+  Micp micp;
+  const auto rows = localise_frames(micp, seq);
   size_t fixes = 0, ranged = 0;
   for (const auto& r : rows) {
     for (size_t i = 0; i < r.landmarks.size(); ++i, ++ranged) EXPECT_NEAR(r.landmarks[i].distance, r.true_distances[i], 0.05);
@@ -100,8 +102,23 @@ TEST(Micp, LocalisingADatasetWithoutLandmarksIsAnInputError) {
                         std::filesystem::copy_options::recursive | std::filesystem::copy_options::overwrite_existing);
   std::filesystem::remove(std::filesystem::path(copy) / "landmarks.txt");
   const Sequence seq = open_dataset(copy);
-  EXPECT_NE(test::input_error_message([&] { localise_frames(Micp(Micp::Setting{}), seq); }).find("no landmarks.txt"),
-            std::string::npos);
+  Micp micp;
+  EXPECT_NE(test::input_error_message([&] { localise_frames(micp, seq); }).find("no landmarks.txt"), std::string::npos);
+}
+
+// `rgbd-bench localise` builds micp through the registry with a results folder's (or --param) values.
+TEST(Micp, LocalisationThroughTheRegistryHonoursItsParameters) {
+  const Sequence seq = open_dataset(test::synthetic_sequence(robot_sequence(), "micp_robot_30_l24"));
+  Registry reg;
+  register_builtin_methods(reg);
+  size_t ranged_default = 0, ranged_strict = 0;
+  for (const auto& r : localise_frames(*make_micp(reg, {}), seq)) ranged_default += r.landmarks.size();
+  // A recognition threshold no poster reaches: nothing is ranged, so the parameter reached the method.
+  for (const auto& r : localise_frames(*make_micp(reg, {{"min_landmark_inliers", "100000"}}), seq))
+    ranged_strict += r.landmarks.size();
+  EXPECT_GT(ranged_default, 30u);
+  EXPECT_EQ(ranged_strict, 0u);
+  EXPECT_THROW(make_micp(reg, {{"voxel", "-1"}}), ConfigError);
 }
 
 TEST(Micp, AFirstFrameWithoutDepthDoesNotStopTheMap) {

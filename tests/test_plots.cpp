@@ -11,7 +11,7 @@
 #include "harness/io/dataset.hpp"
 #include "harness/io/trajectory_io.hpp"
 #include "harness/metrics/ate.hpp"
-#include "harness/runner/csv.hpp"
+#include "harness/io/csv.hpp"
 #include "harness/runner/plots.hpp"
 #include "test_support.hpp"
 

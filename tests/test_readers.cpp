@@ -60,7 +60,7 @@ TEST(Readers, TumFr1DeskAndFr3Cabinet) {
   EXPECT_DOUBLE_EQ(c.intrinsics.fx, 535.4);
   const RgbdFrame f = load_frame(c, 3);  // JPEG colour
   EXPECT_EQ(f.bgr.type(), CV_8UC3);
-  EXPECT_TRUE(f.gt_pose);
+  EXPECT_TRUE(c.frames[3].gt_pose);
 }
 
 TEST(Readers, RedwoodLivingRoom) {
@@ -76,5 +76,5 @@ TEST(Readers, RedwoodLivingRoom) {
   const auto [lo, hi] = depth_range(f.depth);
   EXPECT_GT(lo, 0.1f);
   EXPECT_LT(hi, 10.0f);
-  ASSERT_TRUE(f.gt_pose);
+  ASSERT_TRUE(seq.frames[1].gt_pose);
 }

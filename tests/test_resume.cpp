@@ -9,8 +9,9 @@
 #include <gtest/gtest.h>
 
 #include "harness/core/error.hpp"
-#include "harness/runner/csv.hpp"
-#include "harness/runner/registry.hpp"
+#include "harness/io/csv.hpp"
+#include "algorithms/methods.hpp"
+#include "harness/method/registry.hpp"
 #include "harness/runner/run_experiment.hpp"
 #include "harness/runner/runner.hpp"
 #include "test_support.hpp"

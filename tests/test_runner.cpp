@@ -2,13 +2,15 @@
 // identical results for any thread count, and a full experiment writing its results folder.
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <gtest/gtest.h>
 
 #include "harness/core/error.hpp"
 #include "harness/io/trajectory_io.hpp"
-#include "harness/runner/csv.hpp"
-#include "harness/runner/registry.hpp"
+#include "harness/io/csv.hpp"
+#include "algorithms/methods.hpp"
+#include "harness/method/registry.hpp"
 #include "harness/runner/run_experiment.hpp"
 #include "harness/runner/runner.hpp"
 #include "test_support.hpp"
@@ -18,16 +20,24 @@ using namespace rgbd;
 namespace {
 
 /// Returns the ground-truth relative pose: isolates the runner's chaining and metrics from any method.
+/// Frames carry no truth (tests/test_fair_inputs.cpp), so the test hands the oracle the sequence's poses
+/// by stamp itself: only a test can cheat this way, in the open.
 struct OracleMethod : RegistrationMethod {
+  explicit OracleMethod(const Sequence& seq) {
+    for (const auto& f : seq.frames)
+      if (f.gt_pose) truth.emplace(f.stamp, *f.gt_pose);
+  }
   struct Frame : PreparedFrame {
     Pose gt;
   };
+  std::map<double, Pose> truth;
   size_t fail_source = size_t(-1);  ///< this pair throws, to test failure handling
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& f, const Intrinsics&, StageTimes& times) const override {
     ScopedStage s(times, "oracle");
-    if (!f.gt_pose) throw InputError("oracle needs ground truth");
+    const auto it = truth.find(f.stamp);
+    if (it == truth.end()) throw InputError("oracle needs ground truth");
     auto out = std::make_unique<Frame>();
-    out->gt = *f.gt_pose;
+    out->gt = it->second;
     return out;
   }
   PairResult register_pair(const PreparedFrame& t, const PreparedFrame& s, const PairContext& ctx) const override {
@@ -52,7 +62,7 @@ std::string synthetic(size_t frames, const std::string& name) {
 
 TEST(Runner, OracleMethodGivesZeroErrorThroughChaining) {
   const Sequence seq = open_dataset(synthetic(20, "oracle"));
-  OracleMethod oracle;
+  OracleMethod oracle(seq);
   RunOptions opt;
   opt.threads = 2;
   const CellResult r = run_cell(oracle, seq, opt);
@@ -67,7 +77,7 @@ TEST(Runner, OracleMethodGivesZeroErrorThroughChaining) {
 
 TEST(Runner, AFailingPairIsRecordedAndTheRestRun) {
   const Sequence seq = open_dataset(synthetic(20, "failing"));
-  OracleMethod oracle;
+  OracleMethod oracle(seq);
   oracle.fail_source = 7;
   const CellResult r = run_cell(oracle, seq, RunOptions{});
   ASSERT_EQ(r.pairs.size(), 19u);

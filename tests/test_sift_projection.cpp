@@ -3,7 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/runner/registry.hpp"
+#include "algorithms/methods.hpp"
+#include "harness/method/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "test_support.hpp"
 

@@ -10,7 +10,8 @@
 #include "algorithms/blocks/refine/ndt.hpp"
 #include "algorithms/blocks/robust/homography_filter.hpp"
 #include "algorithms/surf_ndt/surf_ndt.hpp"
-#include "harness/runner/registry.hpp"
+#include "algorithms/methods.hpp"
+#include "harness/method/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "test_support.hpp"
 
@@ -151,7 +152,7 @@ TEST(SurfNdt, FeaturelessOrDepthlessFramesFailThePairWithAReason) {
   EXPECT_NE(r.failure.find("3D pairs"), std::string::npos) << r.failure;
   // NDT alone on frames without depth: refused with a reason, not a made-up pose.
   SurfNdt::Setting s;
-  s.initial_guess = "identity";
+  s.initial_guess = SurfNdt::Setting::InitialGuess::Identity;
   RgbdFrame no_depth = flat;
   no_depth.depth = cv::Mat(480, 640, CV_32F, cv::Scalar(0.0f));
   const SurfNdt identity{s};

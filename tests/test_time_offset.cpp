@@ -1,11 +1,11 @@
-// The clock-offset diagnostic (harness/runner/time_offset.hpp) on a trajectory whose stamps lag the
+// The clock-offset diagnostic (harness/analysis/time_offset.hpp) on a trajectory whose stamps lag the
 // ground truth by a known 30 ms.
 #include <cmath>
 
 #include <gtest/gtest.h>
 
 #include "harness/core/error.hpp"
-#include "harness/runner/time_offset.hpp"
+#include "harness/analysis/time_offset.hpp"
 
 using namespace rgbd;
 

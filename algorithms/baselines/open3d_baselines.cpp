@@ -42,7 +42,8 @@ o3g::RGBDImage to_open3d(const RgbdFrame& frame, double max_depth) {
   o3g::RGBDImage rgbd;
   const int w = frame.bgr.cols, h = frame.bgr.rows;
   if (frame.depth.cols != w || frame.depth.rows != h)
-    throw InputError("colour and depth images differ in size (" + frame.rgb_path + ")");
+    throw InputError("colour and depth images differ in size (" + std::to_string(w) + "x" + std::to_string(h) + " vs " +
+                     std::to_string(frame.depth.cols) + "x" + std::to_string(frame.depth.rows) + ")");
   rgbd.color_.Prepare(w, h, 1, 4);
   rgbd.depth_.Prepare(w, h, 1, 4);
   cv::Mat grey;
@@ -64,21 +65,6 @@ std::shared_ptr<o3g::PointCloud> cloud_of(const o3g::RGBDImage& rgbd, const Intr
   auto down = full->VoxelDownSample(voxel);
   down->EstimateNormals(o3g::KDTreeSearchParamHybrid(normal_radius, 30));
   return down;
-}
-
-std::vector<double> number_list(const std::string& text, const char* what) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    try {
-      v.push_back(std::stod(item));
-    } catch (const std::exception&) {
-      throw ConfigError(std::string(what) + ": '" + text + "' is not a comma-separated list of numbers");
-    }
-  }
-  if (v.empty()) throw ConfigError(std::string(what) + ": empty list");
-  return v;
 }
 
 Pose pose_of(const Eigen::Matrix4d& m) {
@@ -104,27 +90,24 @@ struct GlobalFrame : PreparedFrame {
 
 // ---------------------------------------------------------------------------------------------- odometry
 
-std::vector<ParamSpec> Open3dRgbdOdometry::param_specs() {
-  using T = ParamSpec::Type;
-  const Setting d;
-  return {
-      {"jacobian", T::String, d.jacobian, "RGBDOdometryJacobianFromHybridTerm or ...FromColorTerm", {"hybrid", "color"}},
-      {"iterations", T::String, "20,10,5", "iterations per pyramid level, coarse to fine (OdometryOption's default)"},
-      {"depth_diff_max", T::Double, default_string(d.depth_diff_max), "m; larger depth jumps are not correspondences (default)"},
-      {"max_depth", T::Double, default_string(d.max_depth), "m (OdometryOption's default)"},
-      baselines::prior_spec(),
-  };
+const ParamTable<Open3dRgbdOdometry::Setting>& Open3dRgbdOdometry::parameters() {
+  using J = Setting::Jacobian;
+  static const auto table = [] {
+    ParamTable<Setting> t(kKey);
+    t.choice("jacobian", RGBD_FIELD(jacobian), {{"hybrid", J::Hybrid}, {"color", J::Color}},
+             "RGBDOdometryJacobianFromHybridTerm or ...FromColorTerm", tuned::kLibrary)
+        .add("iterations", RGBD_FIELD(iterations), "iterations per pyramid level, coarse to fine (OdometryOption's default)",
+             tuned::kLibrary, Range::at_least(0))
+        .add("depth_diff_max", RGBD_FIELD(depth_diff_max), "m; larger depth jumps are not correspondences (default)",
+             tuned::kLibrary, Range::above(0))
+        .add("max_depth", RGBD_FIELD(max_depth), "m (OdometryOption's default)", tuned::kLibrary, Range::above(0));
+    return baselines::add_prior(t);
+  }();
+  return table;
 }
 
-Open3dRgbdOdometry::Open3dRgbdOdometry(const Params& p) {
+Open3dRgbdOdometry::Open3dRgbdOdometry(Setting setting) : setting_(parameters().validated(std::move(setting))) {
   quiet_open3d();
-  setting_.jacobian = p.get_string("jacobian");
-  setting_.iterations.clear();
-  for (double v : number_list(p.get_string("iterations"), "open3d_rgbd_odometry: iterations"))
-    setting_.iterations.push_back(int(v));
-  setting_.depth_diff_max = p.get_double("depth_diff_max");
-  setting_.max_depth = p.get_double("max_depth");
-  setting_.prior = p.get_string("prior");
 }
 
 std::unique_ptr<PreparedFrame> Open3dRgbdOdometry::prepare(const RgbdFrame& frame, const Intrinsics&,
@@ -149,7 +132,7 @@ PairResult Open3dRgbdOdometry::register_pair(const PreparedFrame& target_base, c
   Eigen::Matrix4d T;
   Eigen::Matrix6d information;
   // Open3D returns the transform that moves the source frame's points onto the target: T_target_source.
-  if (setting_.jacobian == "color")
+  if (setting_.jacobian == Setting::Jacobian::Color)
     std::tie(success, T, information) = open3d::pipelines::odometry::ComputeRGBDOdometry(
         source.rgbd, target.rgbd, to_open3d(*ctx.intrinsics), init,
         open3d::pipelines::odometry::RGBDOdometryJacobianFromColorTerm(), option);
@@ -170,24 +153,19 @@ PairResult Open3dRgbdOdometry::register_pair(const PreparedFrame& target_base, c
 
 // --------------------------------------------------------------------------------------------------- ICP
 
-Open3dIcp::Open3dIcp(Setting setting, const char* key) : setting_(std::move(setting)) {
-  quiet_open3d();
-  if (setting_.scales.empty()) throw ConfigError(std::string("method '") + key + "': no scales");
-  for (const Scale& s : setting_.scales)
-    if (s.voxel <= 0 || s.max_distance <= 0 || s.iterations < 1)
-      throw ConfigError(std::string("method '") + key + "': voxels and distances must be positive, iterations >= 1");
-}
+// The variants' parameter tables check their Settings; a Config is built only from a checked Setting.
+Open3dIcp::Open3dIcp(Config config) : config_(std::move(config)) { quiet_open3d(); }
 
 std::unique_ptr<PreparedFrame> Open3dIcp::prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const {
   auto out = std::make_unique<IcpFrame>();
   o3g::RGBDImage rgbd;
   {
     ScopedStage stage(times, "convert");
-    rgbd = to_open3d(frame, setting_.max_depth);
+    rgbd = to_open3d(frame, config_.max_depth);
   }
   ScopedStage stage(times, "cloud_normals");
-  for (const Scale& s : setting_.scales)
-    out->scales.push_back(cloud_of(rgbd, K, s.voxel, setting_.normal_radius_factor * s.voxel));
+  for (const Scale& s : config_.scales)
+    out->scales.push_back(cloud_of(rgbd, K, s.voxel, config_.normal_radius_factor * s.voxel));
   out->keypoints = out->scales.back()->points_.size();
   return out;
 }
@@ -197,11 +175,11 @@ PairResult Open3dIcp::register_pair(const PreparedFrame& target_base, const Prep
   const auto& target = static_cast<const IcpFrame&>(target_base);
   const auto& source = static_cast<const IcpFrame&>(source_base);
   PairResult r;
-  Eigen::Matrix4d T = baselines::starting_pose(ctx, setting_.prior).matrix();
-  ScopedStage stage(r.times, setting_.colored ? "colored_icp" : "icp");
+  Eigen::Matrix4d T = baselines::starting_pose(ctx, config_.prior).matrix();
+  ScopedStage stage(r.times, config_.colored ? "colored_icp" : "icp");
   o3r::RegistrationResult res;
-  for (size_t i = 0; i < setting_.scales.size(); ++i) {
-    const Scale& s = setting_.scales[i];
+  for (size_t i = 0; i < config_.scales.size(); ++i) {
+    const Scale& s = config_.scales[i];
     const o3g::PointCloud& src = *source.scales[i];
     const o3g::PointCloud& dst = *target.scales[i];
     if (src.points_.size() < 3 || dst.points_.size() < 3) {
@@ -209,9 +187,9 @@ PairResult Open3dIcp::register_pair(const PreparedFrame& target_base, const Prep
       return r;
     }
     const o3r::ICPConvergenceCriteria criteria(1e-6, 1e-6, s.iterations);
-    res = setting_.colored
+    res = config_.colored
               ? o3r::RegistrationColoredICP(src, dst, s.max_distance, T,
-                                            o3r::TransformationEstimationForColoredICP(setting_.lambda_geometric), criteria)
+                                            o3r::TransformationEstimationForColoredICP(config_.lambda_geometric), criteria)
               : o3r::RegistrationICP(src, dst, s.max_distance, T, o3r::TransformationEstimationPointToPlane(), criteria);
     T = res.transformation_;
   }
@@ -224,81 +202,86 @@ PairResult Open3dIcp::register_pair(const PreparedFrame& target_base, const Prep
   return r;
 }
 
-std::vector<ParamSpec> Open3dIcpPointToPlane::param_specs() {
-  using T = ParamSpec::Type;
-  return {
-      {"voxel", T::Double, "0.02", "voxel down-sampling (m), as the PCL baselines"},
-      {"max_correspondence_distance", T::Double, "0.05", "ICP pairing distance (m), as the PCL baselines"},
-      {"max_iterations", T::Int, "30", "ICPConvergenceCriteria's default"},
-      {"max_depth", T::Double, "4", "drop depth beyond this (m)"},
-      baselines::prior_spec(),
-  };
+const ParamTable<Open3dIcpPointToPlane::Setting>& Open3dIcpPointToPlane::parameters() {
+  static const auto table = [] {
+    ParamTable<Setting> t(kKey);
+    t.add("voxel", RGBD_FIELD(voxel), "voxel down-sampling (m), as the PCL baselines", tuned::kDesign, Range::above(0))
+        .add("max_correspondence_distance", RGBD_FIELD(max_correspondence_distance),
+             "ICP pairing distance (m), as the PCL baselines", tuned::kDesign, Range::above(0))
+        .add("max_iterations", RGBD_FIELD(max_iterations), "ICPConvergenceCriteria's default", tuned::kLibrary,
+             Range::at_least(1))
+        .add("max_depth", RGBD_FIELD(max_depth), "drop depth beyond this (m)", tuned::kLibrary, Range::above(0));
+    return baselines::add_prior(t);
+  }();
+  return table;
 }
 
 namespace {
-Open3dIcp::Setting point_to_plane_setting(const Params& p) {
-  Open3dIcp::Setting s;
-  s.scales = {{p.get_double("voxel"), p.get_double("max_correspondence_distance"), p.get_int("max_iterations")}};
-  s.max_depth = p.get_double("max_depth");
-  s.prior = p.get_string("prior");
-  return s;
+Open3dIcp::Config point_to_plane_config(const Open3dIcpPointToPlane::Setting& s) {
+  Open3dIcp::Config c;
+  c.scales = {{s.voxel, s.max_correspondence_distance, s.max_iterations}};
+  c.max_depth = s.max_depth;
+  c.prior = s.prior;
+  return c;
 }
 
-Open3dIcp::Setting colored_setting(const Params& p) {
-  Open3dIcp::Setting s;
-  s.colored = true;
-  const auto voxels = number_list(p.get_string("voxels"), "open3d_colored_icp: voxels");
-  const auto iterations = number_list(p.get_string("iterations"), "open3d_colored_icp: iterations");
-  if (voxels.size() != iterations.size())
-    throw ConfigError("method 'open3d_colored_icp': voxels and iterations need one entry per scale");
+Open3dIcp::Config colored_config(const Open3dColoredIcp::Setting& s) {
+  Open3dIcp::Config c;
+  c.colored = true;
   // The tutorial pairs each scale's voxel radius with an equal correspondence distance.
-  for (size_t i = 0; i < voxels.size(); ++i) s.scales.push_back({voxels[i], voxels[i], int(iterations[i])});
-  s.lambda_geometric = p.get_double("lambda_geometric");
-  s.max_depth = p.get_double("max_depth");
-  s.prior = p.get_string("prior");
-  return s;
+  for (size_t i = 0; i < s.voxels.size(); ++i) c.scales.push_back({s.voxels[i], s.voxels[i], s.iterations[i]});
+  c.lambda_geometric = s.lambda_geometric;
+  c.max_depth = s.max_depth;
+  c.prior = s.prior;
+  return c;
 }
 }  // namespace
 
-Open3dIcpPointToPlane::Open3dIcpPointToPlane(const Params& p) : Open3dIcp(point_to_plane_setting(p), kKey) {}
+Open3dIcpPointToPlane::Open3dIcpPointToPlane(Setting setting)
+    : Open3dIcp(point_to_plane_config(parameters().validated(std::move(setting)))) {}
 
-std::vector<ParamSpec> Open3dColoredIcp::param_specs() {
-  using T = ParamSpec::Type;
-  return {
-      {"voxels", T::String, "0.04,0.02,0.01", "voxel radius per scale, coarse to fine (m); the correspondence distance "
-                                             "equals it (colored_pointcloud_registration tutorial)"},
-      {"iterations", T::String, "50,30,14", "iterations per scale (the tutorial's)"},
-      {"lambda_geometric", T::Double, "0.968", "weight of the geometric term (Park 2017; Open3D's default)"},
-      {"max_depth", T::Double, "4", "drop depth beyond this (m)"},
-      baselines::prior_spec(),
-  };
+const ParamTable<Open3dColoredIcp::Setting>& Open3dColoredIcp::parameters() {
+  static const auto table = [] {
+    ParamTable<Setting> t(kKey);
+    t.add("voxels", RGBD_FIELD(voxels),
+          "voxel radius per scale, coarse to fine (m); the correspondence distance equals it "
+          "(colored_pointcloud_registration tutorial)",
+          tuned::kLibrary, Range::above(0))
+        .add("iterations", RGBD_FIELD(iterations), "iterations per scale (the tutorial's)", tuned::kLibrary,
+             Range::at_least(1))
+        .add("lambda_geometric", RGBD_FIELD(lambda_geometric), "weight of the geometric term (Park 2017; Open3D's default)",
+             tuned::kLibrary, Range::in(0, 1))
+        .add("max_depth", RGBD_FIELD(max_depth), "drop depth beyond this (m)", tuned::kLibrary, Range::above(0))
+        .rule([](const Setting& s) {
+          return s.voxels.size() == s.iterations.size() ? std::string()
+                                                         : "voxels and iterations need one entry per scale";
+        });
+    return baselines::add_prior(t);
+  }();
+  return table;
 }
 
-Open3dColoredIcp::Open3dColoredIcp(const Params& p) : Open3dIcp(colored_setting(p), kKey) {}
+Open3dColoredIcp::Open3dColoredIcp(Setting setting) : Open3dIcp(colored_config(parameters().validated(std::move(setting)))) {}
 
 // ----------------------------------------------------------------------------------------------- global
 
-Open3dGlobal::Open3dGlobal(Setting setting, const char* key) : setting_(std::move(setting)) {
-  quiet_open3d();
-  if (setting_.voxel <= 0 || setting_.refine_voxel <= 0 || setting_.fpfh_radius <= 0)
-    throw ConfigError(std::string("method '") + key + "': voxel sizes and radii must be positive");
-}
+Open3dGlobal::Open3dGlobal(Config config) : config_(std::move(config)) { quiet_open3d(); }
 
 std::unique_ptr<PreparedFrame> Open3dGlobal::prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const {
   auto out = std::make_unique<GlobalFrame>();
   o3g::RGBDImage rgbd;
   {
     ScopedStage stage(times, "convert");
-    rgbd = to_open3d(frame, setting_.max_depth);
+    rgbd = to_open3d(frame, config_.max_depth);
   }
   {
     ScopedStage stage(times, "cloud_normals");
-    out->coarse = cloud_of(rgbd, K, setting_.voxel, setting_.normal_radius);
-    if (!setting_.fgr) out->fine = cloud_of(rgbd, K, setting_.refine_voxel, 2 * setting_.refine_voxel);
+    out->coarse = cloud_of(rgbd, K, config_.voxel, config_.normal_radius);
+    if (!config_.fgr) out->fine = cloud_of(rgbd, K, config_.refine_voxel, 2 * config_.refine_voxel);
   }
   if (out->coarse->points_.size() >= 3) {  // an empty cloud has no normals, and Open3D throws on that
     ScopedStage stage(times, "fpfh");
-    out->fpfh = o3r::ComputeFPFHFeature(*out->coarse, o3g::KDTreeSearchParamHybrid(setting_.fpfh_radius, 100));
+    out->fpfh = o3r::ComputeFPFHFeature(*out->coarse, o3g::KDTreeSearchParamHybrid(config_.fpfh_radius, 100));
   }
   out->keypoints = out->coarse->points_.size();
   return out;
@@ -317,26 +300,26 @@ PairResult Open3dGlobal::register_pair(const PreparedFrame& target_base, const P
   // Sequential pairs (see the header), so this reseed makes the pair's draws a function of its seed.
   open3d::utility::random::Seed(int(ctx.seed & 0x7fffffff));
   o3r::RegistrationResult res;
-  if (setting_.fgr) {
+  if (config_.fgr) {
     ScopedStage stage(r.times, "fgr");
     o3r::FastGlobalRegistrationOption option;
-    option.maximum_correspondence_distance_ = setting_.fgr_distance;
+    option.maximum_correspondence_distance_ = config_.fgr_distance;
     res = o3r::FastGlobalRegistrationBasedOnFeatureMatching(*source.coarse, *target.coarse, *source.fpfh, *target.fpfh, option);
     // FGR reports no inliers of its own: count them at its correspondence distance, as RANSAC does.
-    res = o3r::EvaluateRegistration(*source.coarse, *target.coarse, setting_.fgr_distance, res.transformation_);
+    res = o3r::EvaluateRegistration(*source.coarse, *target.coarse, config_.fgr_distance, res.transformation_);
   } else {
     {
       ScopedStage stage(r.times, "ransac");
-      const o3r::CorrespondenceCheckerBasedOnEdgeLength edge(setting_.edge_length_ratio);
-      const o3r::CorrespondenceCheckerBasedOnDistance distance(setting_.ransac_distance);
+      const o3r::CorrespondenceCheckerBasedOnEdgeLength edge(config_.edge_length_ratio);
+      const o3r::CorrespondenceCheckerBasedOnDistance distance(config_.ransac_distance);
       res = o3r::RegistrationRANSACBasedOnFeatureMatching(
-          *source.coarse, *target.coarse, *source.fpfh, *target.fpfh, setting_.mutual_filter, setting_.ransac_distance,
+          *source.coarse, *target.coarse, *source.fpfh, *target.fpfh, config_.mutual_filter, config_.ransac_distance,
           o3r::TransformationEstimationPointToPoint(false), 3, {edge, distance},
-          o3r::RANSACConvergenceCriteria(setting_.ransac_iterations, setting_.ransac_confidence));
+          o3r::RANSACConvergenceCriteria(config_.ransac_iterations, config_.ransac_confidence));
     }
     r.counts.emplace_back("ransac_inliers", double(res.correspondence_set_.size()));
     ScopedStage stage(r.times, "icp");
-    res = o3r::RegistrationICP(*source.fine, *target.fine, setting_.refine_distance, res.transformation_,
+    res = o3r::RegistrationICP(*source.fine, *target.fine, config_.refine_distance, res.transformation_,
                                o3r::TransformationEstimationPointToPlane());
   }
   r.T_target_source = pose_of(res.transformation_);
@@ -347,46 +330,62 @@ PairResult Open3dGlobal::register_pair(const PreparedFrame& target_base, const P
   return r;
 }
 
-namespace {
-Open3dGlobal::Setting global_setting(const Params& p, bool fgr) {
-  Open3dGlobal::Setting s;
-  s.fgr = fgr;
-  s.voxel = p.get_double("voxel");
-  s.normal_radius = 2 * s.voxel;
-  s.fpfh_radius = 5 * s.voxel;
-  s.max_depth = p.get_double("max_depth");
-  if (fgr) {
-    s.fgr_distance = 0.5 * s.voxel;
-  } else {
-    s.ransac_distance = 1.5 * s.voxel;
-    s.ransac_iterations = p.get_int("ransac_iterations");
-    s.ransac_confidence = p.get_double("ransac_confidence");
-    s.refine_voxel = p.get_double("refine_voxel");
-    s.refine_distance = 0.4 * s.voxel;
-  }
-  return s;
+// The global_registration / FGR tutorials derive every radius from the one voxel size.
+const ParamTable<Open3dFpfhRansacIcp::Setting>& Open3dFpfhRansacIcp::parameters() {
+  static const auto table =
+      ParamTable<Setting>(kKey)
+          .add("voxel", RGBD_FIELD(voxel),
+               "voxel of the FPFH cloud (m); normals 2x, FPFH 5x, RANSAC distance 1.5x, ICP distance 0.4x it "
+               "(global_registration tutorial)",
+               tuned::kLibrary, Range::above(0))
+          .add("max_depth", RGBD_FIELD(max_depth), "drop depth beyond this (m)", tuned::kLibrary, Range::above(0))
+          .add("ransac_iterations", RGBD_FIELD(ransac_iterations), "RANSACConvergenceCriteria (tutorial)", tuned::kLibrary,
+               Range::at_least(1))
+          .add("ransac_confidence", RGBD_FIELD(ransac_confidence), "RANSACConvergenceCriteria (tutorial)", tuned::kLibrary,
+               Range::in(0, 1))
+          .add("refine_voxel", RGBD_FIELD(refine_voxel), "voxel of the ICP refinement cloud (m)", tuned::kDesign,
+               Range::above(0));
+  return table;
 }
 
-std::vector<ParamSpec> global_specs(bool fgr) {
-  using T = ParamSpec::Type;
-  std::vector<ParamSpec> s = {
-      {"voxel", T::Double, "0.05", fgr ? "voxel of the FPFH cloud (m); normals 2x, FPFH 5x, FGR distance 0.5x it (tutorial)"
-                                       : "voxel of the FPFH cloud (m); normals 2x, FPFH 5x, RANSAC distance 1.5x, ICP "
-                                         "distance 0.4x it (global_registration tutorial)"},
-      {"max_depth", T::Double, "4", "drop depth beyond this (m)"},
-  };
-  if (!fgr) {
-    s.push_back({"ransac_iterations", T::Int, "100000", "RANSACConvergenceCriteria (tutorial)"});
-    s.push_back({"ransac_confidence", T::Double, "0.999", "RANSACConvergenceCriteria (tutorial)"});
-    s.push_back({"refine_voxel", T::Double, "0.02", "voxel of the ICP refinement cloud (m)"});
-  }
-  return s;
+namespace {
+Open3dGlobal::Config ransac_config(const Open3dFpfhRansacIcp::Setting& s) {
+  Open3dGlobal::Config c;
+  c.voxel = s.voxel;
+  c.normal_radius = 2 * s.voxel;
+  c.fpfh_radius = 5 * s.voxel;
+  c.max_depth = s.max_depth;
+  c.ransac_distance = 1.5 * s.voxel;
+  c.ransac_iterations = s.ransac_iterations;
+  c.ransac_confidence = s.ransac_confidence;
+  c.refine_voxel = s.refine_voxel;
+  c.refine_distance = 0.4 * s.voxel;
+  return c;
+}
+
+Open3dGlobal::Config fgr_config(const Open3dFgr::Setting& s) {
+  Open3dGlobal::Config c;
+  c.fgr = true;
+  c.voxel = s.voxel;
+  c.normal_radius = 2 * s.voxel;
+  c.fpfh_radius = 5 * s.voxel;
+  c.max_depth = s.max_depth;
+  c.fgr_distance = 0.5 * s.voxel;
+  return c;
 }
 }  // namespace
 
-std::vector<ParamSpec> Open3dFpfhRansacIcp::param_specs() { return global_specs(false); }
-Open3dFpfhRansacIcp::Open3dFpfhRansacIcp(const Params& p) : Open3dGlobal(global_setting(p, false), kKey) {}
-std::vector<ParamSpec> Open3dFgr::param_specs() { return global_specs(true); }
-Open3dFgr::Open3dFgr(const Params& p) : Open3dGlobal(global_setting(p, true), kKey) {}
+Open3dFpfhRansacIcp::Open3dFpfhRansacIcp(Setting setting) : Open3dGlobal(ransac_config(parameters().validated(std::move(setting)))) {}
+
+const ParamTable<Open3dFgr::Setting>& Open3dFgr::parameters() {
+  static const auto table =
+      ParamTable<Setting>(kKey)
+          .add("voxel", RGBD_FIELD(voxel), "voxel of the FPFH cloud (m); normals 2x, FPFH 5x, FGR distance 0.5x it (tutorial)",
+               tuned::kLibrary, Range::above(0))
+          .add("max_depth", RGBD_FIELD(max_depth), "drop depth beyond this (m)", tuned::kLibrary, Range::above(0));
+  return table;
+}
+
+Open3dFgr::Open3dFgr(Setting setting) : Open3dGlobal(fgr_config(parameters().validated(std::move(setting)))) {}
 
 }  // namespace rgbd

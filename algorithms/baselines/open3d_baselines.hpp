@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/baselines/starting_pose.hpp"
 #include "harness/method/method.hpp"
 #include "harness/method/params.hpp"
 
@@ -29,17 +30,19 @@ class Open3dRgbdOdometry final : public RegistrationMethod {
   static constexpr const char* kSummary = "baseline: Open3D RGB-D odometry (hybrid or colour Jacobian), frame to frame";
   static constexpr const char* kPaper = "Steinbruecker et al. 2011 / Kerl et al. 2013; open3d::pipelines::odometry (0.16)";
   struct Setting {
-    std::string jacobian = "hybrid";        ///< "hybrid" (Open3D's default) or "color"
+    enum class Jacobian { Hybrid, Color };
+    Jacobian jacobian = Jacobian::Hybrid;   ///< Open3D's default, or the photometric term alone
     std::vector<int> iterations{20, 10, 5}; ///< per pyramid level, coarse to fine (OdometryOption default)
     double depth_diff_max = 0.03;           ///< m, OdometryOption default
     double min_depth = 0.0, max_depth = 4.0;
-    std::string prior = "identity";
+    baselines::Prior prior = baselines::Prior::Identity;
   };
-  static std::vector<ParamSpec> param_specs();
-  explicit Open3dRgbdOdometry(const Params& params);
+  static const ParamTable<Setting>& parameters();
+  Open3dRgbdOdometry() : Open3dRgbdOdometry(Setting{}) {}
+  explicit Open3dRgbdOdometry(Setting setting);
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
   PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source, const PairContext& ctx) const override;
-  bool sequential() const override { return setting_.prior == "constant_velocity"; }
+  bool sequential() const override { return setting_.prior == baselines::Prior::ConstantVelocity; }
 
  private:
   Setting setting_;
@@ -53,43 +56,61 @@ class Open3dIcp : public RegistrationMethod {
     double voxel, max_distance;
     int iterations;
   };
-  struct Setting {
+  /// What the two variants' Settings come down to.
+  struct Config {
     bool colored = false;
     std::vector<Scale> scales;
     double normal_radius_factor = 2.0;  ///< normals over radius = factor x voxel, at most 30 neighbours (tutorials)
     double lambda_geometric = 0.968;    ///< coloured ICP: weight of the geometric term (Park 2017 eq. 16; Open3D's default)
     double max_depth = 4.0;
-    std::string prior = "identity";
+    baselines::Prior prior = baselines::Prior::Identity;
   };
-  Open3dIcp(Setting setting, const char* key);
+  explicit Open3dIcp(Config config);
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
   PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source, const PairContext& ctx) const override;
-  bool sequential() const override { return setting_.prior == "constant_velocity"; }
+  bool sequential() const override { return config_.prior == baselines::Prior::ConstantVelocity; }
 
  protected:
-  Setting setting_;
+  Config config_;
 };
 
 struct Open3dIcpPointToPlane final : Open3dIcp {
   static constexpr const char* kKey = "open3d_icp_point_to_plane";
   static constexpr const char* kSummary = "baseline: Open3D point-to-plane ICP, frame to frame";
   static constexpr const char* kPaper = "Chen & Medioni, IVC 1992; open3d::pipelines::registration::RegistrationICP (0.16)";
-  static std::vector<ParamSpec> param_specs();
-  explicit Open3dIcpPointToPlane(const Params& params);
+  struct Setting {
+    double voxel = 0.02;                        ///< m, as the PCL baselines
+    double max_correspondence_distance = 0.05;  ///< m, as the PCL baselines
+    int max_iterations = 30;                    ///< ICPConvergenceCriteria's default
+    double max_depth = 4.0;
+    baselines::Prior prior = baselines::Prior::Identity;
+  };
+  static const ParamTable<Setting>& parameters();
+  Open3dIcpPointToPlane() : Open3dIcpPointToPlane(Setting{}) {}
+  explicit Open3dIcpPointToPlane(Setting setting);
 };
 
 struct Open3dColoredIcp final : Open3dIcp {
   static constexpr const char* kKey = "open3d_colored_icp";
   static constexpr const char* kSummary = "baseline: Open3D coloured ICP, 3 scales (4/2/1 cm), frame to frame";
   static constexpr const char* kPaper = "Park, Zhou & Koltun, ICCV 2017; RegistrationColoredICP (Open3D 0.16)";
-  static std::vector<ParamSpec> param_specs();
-  explicit Open3dColoredIcp(const Params& params);
+  struct Setting {
+    std::vector<double> voxels{0.04, 0.02, 0.01};  ///< m per scale, coarse to fine; the correspondence distance equals it
+    std::vector<int> iterations{50, 30, 14};       ///< per scale (the tutorial's)
+    double lambda_geometric = 0.968;
+    double max_depth = 4.0;
+    baselines::Prior prior = baselines::Prior::Identity;
+  };
+  static const ParamTable<Setting>& parameters();
+  Open3dColoredIcp() : Open3dColoredIcp(Setting{}) {}
+  explicit Open3dColoredIcp(Setting setting);
 };
 
 /// FPFH + RANSAC + ICP, or FPFH + FGR: global registration, no prior needed.
 class Open3dGlobal : public RegistrationMethod {
  public:
-  struct Setting {
+  /// What the two variants' Settings come down to.
+  struct Config {
     bool fgr = false;
     double voxel = 0.05;               ///< m, global_registration tutorial
     double normal_radius = 0.10;       ///< 2 x voxel, 30 neighbours
@@ -104,29 +125,42 @@ class Open3dGlobal : public RegistrationMethod {
     double fgr_distance = 0.025;       ///< 0.5 x voxel, FGR tutorial
     double max_depth = 4.0;
   };
-  Open3dGlobal(Setting setting, const char* key);
+  explicit Open3dGlobal(Config config);
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
   PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source, const PairContext& ctx) const override;
   bool sequential() const override { return true; }  // see the file comment: one shared random generator
 
  protected:
-  Setting setting_;
+  Config config_;
 };
 
 struct Open3dFpfhRansacIcp final : Open3dGlobal {
   static constexpr const char* kKey = "open3d_fpfh_ransac_icp";
   static constexpr const char* kSummary = "baseline: Open3D FPFH + RANSAC global registration, point-to-plane ICP refinement";
   static constexpr const char* kPaper = "Rusu et al., ICRA 2009 (FPFH); RegistrationRANSACBasedOnFeatureMatching (Open3D 0.16)";
-  static std::vector<ParamSpec> param_specs();
-  explicit Open3dFpfhRansacIcp(const Params& params);
+  struct Setting {
+    double voxel = 0.05;  ///< FPFH cloud; normals 2x, FPFH 5x, RANSAC distance 1.5x, ICP distance 0.4x it (tutorial)
+    double max_depth = 4.0;
+    int ransac_iterations = 100000;   ///< RANSACConvergenceCriteria (tutorial)
+    double ransac_confidence = 0.999;
+    double refine_voxel = 0.02;       ///< ICP refinement cloud
+  };
+  static const ParamTable<Setting>& parameters();
+  Open3dFpfhRansacIcp() : Open3dFpfhRansacIcp(Setting{}) {}
+  explicit Open3dFpfhRansacIcp(Setting setting);
 };
 
 struct Open3dFgr final : Open3dGlobal {
   static constexpr const char* kKey = "open3d_fgr";
   static constexpr const char* kSummary = "baseline: Open3D Fast Global Registration on FPFH matches";
   static constexpr const char* kPaper = "Zhou, Park & Koltun, ECCV 2016; FastGlobalRegistrationBasedOnFeatureMatching (Open3D 0.16)";
-  static std::vector<ParamSpec> param_specs();
-  explicit Open3dFgr(const Params& params);
+  struct Setting {
+    double voxel = 0.05;  ///< FPFH cloud; normals 2x, FPFH 5x, FGR distance 0.5x it (tutorial)
+    double max_depth = 4.0;
+  };
+  static const ParamTable<Setting>& parameters();
+  Open3dFgr() : Open3dFgr(Setting{}) {}
+  explicit Open3dFgr(Setting setting);
 };
 
 }  // namespace rgbd

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "algorithms/baselines/starting_pose.hpp"
 #include "algorithms/blocks/features/normals.hpp"
 #include "algorithms/blocks/filters/voxel_grid.hpp"
 #include "algorithms/blocks/points/pcl_cloud.hpp"
@@ -33,55 +32,47 @@ const char* key_of(Algorithm a) {
 
 }  // namespace
 
-std::vector<ParamSpec> PclLocalRegistration::specs(Algorithm a) {
-  using T = ParamSpec::Type;
-  const Setting d;
-  std::vector<ParamSpec> s = {
-      {"pixel_stride", T::Int, default_string(d.pixel_stride), "every n-th depth pixel before the voxel grid"},
-      {"max_depth", T::Double, default_string(d.max_depth), "drop depth beyond this (m; Open3D OdometryOption's default)"},
-      {"voxel", T::Double, default_string(d.voxel), "voxel-grid leaf of both clouds (m)"},
-      baselines::prior_spec(),
+const ParamTable<PclLocalRegistration::Setting>& PclLocalRegistration::parameters_of(Algorithm a) {
+  auto make = [](Algorithm a) {
+    ParamTable<Setting> t(key_of(a));
+    t.add("pixel_stride", RGBD_FIELD(pixel_stride), "every n-th depth pixel before the voxel grid", tuned::kDesign,
+          Range::at_least(1))
+        .add("max_depth", RGBD_FIELD(max_depth), "drop depth beyond this (m; Open3D OdometryOption's default)",
+             tuned::kLibrary, Range::above(0))
+        .add("voxel", RGBD_FIELD(voxel), "voxel-grid leaf of both clouds (m)", tuned::kDesign, Range::above(0));
+    baselines::add_prior(t);
+    if (a != Algorithm::Ndt) {
+      t.add("max_correspondence_distance", RGBD_FIELD(max_correspondence_distance),
+            "ICP pairing distance (m); also the inlier distance reported", tuned::kDesign, Range::above(0))
+          .add("max_iterations", RGBD_FIELD(max_iterations), "ICP iterations (PCL's criteria also stop it)",
+               tuned::kDesign, Range::at_least(0));
+    }
+    if (a == Algorithm::IcpPointToPlane)
+      t.add("normal_radius", RGBD_FIELD(normal_radius), "PCA normal radius (m)", tuned::kDesign, Range::above(0));
+    if (a == Algorithm::Gicp)
+      t.add("covariance_neighbours", RGBD_FIELD(covariance_neighbours),
+            "k nearest neighbours per point covariance (Segal 2009 sec. III.B; PCL's default)", tuned::kLibrary,
+            Range::at_least(3));
+    if (a == Algorithm::Ndt) {
+      t.add("ndt_resolution", RGBD_FIELD(ndt.resolution),
+            "NDT cell side (m); surf_ndt's tuned value (PCL's tutorial uses 1 m for laser scans)", tuned::kTuneSplit,
+            Range::above(0))
+          .add("ndt_step_size", RGBD_FIELD(ndt.step_size), "More-Thuente maximum step (m); surf_ndt's tuned value",
+               tuned::kTuneSplit, Range::above(0))
+          .add("ndt_epsilon", RGBD_FIELD(ndt.transformation_epsilon),
+               "convergence: transform change below this; surf_ndt's tuned value", tuned::kTuneSplit, Range::above(0))
+          .add("ndt_iterations", RGBD_FIELD(ndt.max_iterations), "iteration cap (PCL's default)", tuned::kLibrary,
+               Range::at_least(0));
+    }
+    return t;
   };
-  if (a != Algorithm::Ndt) {
-    s.push_back({"max_correspondence_distance", T::Double, default_string(d.max_correspondence_distance),
-                 "ICP pairing distance (m); also the inlier distance reported"});
-    s.push_back({"max_iterations", T::Int, default_string(d.max_iterations), "ICP iterations (PCL's criteria also stop it)"});
-  }
-  if (a == Algorithm::IcpPointToPlane)
-    s.push_back({"normal_radius", T::Double, default_string(d.normal_radius), "PCA normal radius (m)"});
-  if (a == Algorithm::Gicp)
-    s.push_back({"covariance_neighbours", T::Int, default_string(d.covariance_neighbours),
-                 "k nearest neighbours per point covariance (Segal 2009 sec. III.B; PCL's default)"});
-  if (a == Algorithm::Ndt) {
-    s.push_back({"ndt_resolution", T::Double, default_string(d.ndt.resolution), "NDT cell side (m); PCL's tutorial uses 1 m for laser scans"});
-    s.push_back({"ndt_step_size", T::Double, default_string(d.ndt.step_size), "More-Thuente maximum step (m)"});
-    s.push_back({"ndt_epsilon", T::Double, default_string(d.ndt.transformation_epsilon), "convergence: transform change below this"});
-    s.push_back({"ndt_iterations", T::Int, default_string(d.ndt.max_iterations), "iteration cap (PCL's default)"});
-  }
-  return s;
+  static const ParamTable<Setting> tables[] = {make(Algorithm::IcpPointToPoint), make(Algorithm::IcpPointToPlane),
+                                               make(Algorithm::Gicp), make(Algorithm::Ndt)};
+  return tables[int(a)];
 }
 
-PclLocalRegistration::PclLocalRegistration(Algorithm algorithm, const Params& p) : algorithm_(algorithm) {
-  setting_.pixel_stride = p.get_int("pixel_stride");
-  setting_.max_depth = p.get_double("max_depth");
-  setting_.voxel = p.get_double("voxel");
-  setting_.prior = p.get_string("prior");
-  if (algorithm != Algorithm::Ndt) {
-    setting_.max_correspondence_distance = p.get_double("max_correspondence_distance");
-    setting_.max_iterations = p.get_int("max_iterations");
-  }
-  if (algorithm == Algorithm::IcpPointToPlane) setting_.normal_radius = p.get_double("normal_radius");
-  if (algorithm == Algorithm::Gicp) setting_.covariance_neighbours = p.get_int("covariance_neighbours");
-  if (algorithm == Algorithm::Ndt) {
-    setting_.ndt.resolution = p.get_double("ndt_resolution");
-    setting_.ndt.step_size = p.get_double("ndt_step_size");
-    setting_.ndt.transformation_epsilon = p.get_double("ndt_epsilon");
-    setting_.ndt.max_iterations = p.get_int("ndt_iterations");
-  }
-  if (setting_.pixel_stride < 1 || setting_.voxel <= 0 || setting_.max_correspondence_distance <= 0)
-    throw ConfigError(std::string("method '") + key_of(algorithm) +
-                      "': need pixel_stride >= 1, a positive voxel and a positive correspondence distance");
-}
+PclLocalRegistration::PclLocalRegistration(Algorithm algorithm, Setting setting)
+    : algorithm_(algorithm), setting_(parameters_of(algorithm).validated(std::move(setting))) {}
 
 std::unique_ptr<PreparedFrame> PclLocalRegistration::prepare(const RgbdFrame& frame, const Intrinsics& K,
                                                              StageTimes& times) const {

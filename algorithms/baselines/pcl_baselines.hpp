@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/baselines/starting_pose.hpp"
 #include "algorithms/blocks/refine/gicp.hpp"
 #include "algorithms/blocks/refine/icp_point_to_plane.hpp"
 #include "algorithms/blocks/refine/icp_point_to_point.hpp"
@@ -29,7 +30,7 @@ class PclLocalRegistration : public RegistrationMethod {
     double max_depth = 4.0;      ///< m
     double voxel = 0.02;         ///< m, pcl::VoxelGrid leaf
     double normal_radius = 0.05; ///< m, point-to-plane only: PCA normals over this radius (2.5 voxels)
-    std::string prior = "identity";
+    baselines::Prior prior = baselines::Prior::Identity;
     double max_correspondence_distance = 0.05;  ///< m (ICP variants)
     int max_iterations = 30;
     int covariance_neighbours = 20;  ///< GICP: k of the per-point covariances (PCL's default)
@@ -41,13 +42,14 @@ class PclLocalRegistration : public RegistrationMethod {
     }
   };
 
-  PclLocalRegistration(Algorithm algorithm, const Params& params);
-  static std::vector<ParamSpec> specs(Algorithm algorithm);
+  PclLocalRegistration(Algorithm algorithm, Setting setting);
+  /// The parameters an algorithm exposes: the shared ones, then its own.
+  static const ParamTable<Setting>& parameters_of(Algorithm algorithm);
 
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
   PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,
                            const PairContext& ctx) const override;
-  bool sequential() const override { return setting_.prior == "constant_velocity"; }
+  bool sequential() const override { return setting_.prior == baselines::Prior::ConstantVelocity; }
 
  private:
   Algorithm algorithm_;
@@ -58,32 +60,36 @@ struct PclIcpPointToPoint final : PclLocalRegistration {
   static constexpr const char* kKey = "pcl_icp_point_to_point";
   static constexpr const char* kSummary = "baseline: PCL point-to-point ICP, frame to frame";
   static constexpr const char* kPaper = "Besl & McKay, PAMI 1992; pcl::IterativeClosestPoint (PCL 1.13)";
-  static std::vector<ParamSpec> param_specs() { return specs(Algorithm::IcpPointToPoint); }
-  explicit PclIcpPointToPoint(const Params& p) : PclLocalRegistration(Algorithm::IcpPointToPoint, p) {}
+  static const ParamTable<Setting>& parameters() { return parameters_of(Algorithm::IcpPointToPoint); }
+  PclIcpPointToPoint() : PclIcpPointToPoint(Setting{}) {}
+  explicit PclIcpPointToPoint(Setting s) : PclLocalRegistration(Algorithm::IcpPointToPoint, std::move(s)) {}
 };
 
 struct PclIcpPointToPlane final : PclLocalRegistration {
   static constexpr const char* kKey = "pcl_icp_point_to_plane";
   static constexpr const char* kSummary = "baseline: PCL point-to-plane ICP (linearised least squares), frame to frame";
   static constexpr const char* kPaper = "Chen & Medioni, IVC 1992; Low 2004; pcl::IterativeClosestPointWithNormals (PCL 1.13)";
-  static std::vector<ParamSpec> param_specs() { return specs(Algorithm::IcpPointToPlane); }
-  explicit PclIcpPointToPlane(const Params& p) : PclLocalRegistration(Algorithm::IcpPointToPlane, p) {}
+  static const ParamTable<Setting>& parameters() { return parameters_of(Algorithm::IcpPointToPlane); }
+  PclIcpPointToPlane() : PclIcpPointToPlane(Setting{}) {}
+  explicit PclIcpPointToPlane(Setting s) : PclLocalRegistration(Algorithm::IcpPointToPlane, std::move(s)) {}
 };
 
 struct PclGicp final : PclLocalRegistration {
   static constexpr const char* kKey = "pcl_gicp";
   static constexpr const char* kSummary = "baseline: PCL Generalized-ICP, frame to frame";
   static constexpr const char* kPaper = "Segal, Haehnel & Thrun, RSS 2009; pcl::GeneralizedIterativeClosestPoint (PCL 1.13)";
-  static std::vector<ParamSpec> param_specs() { return specs(Algorithm::Gicp); }
-  explicit PclGicp(const Params& p) : PclLocalRegistration(Algorithm::Gicp, p) {}
+  static const ParamTable<Setting>& parameters() { return parameters_of(Algorithm::Gicp); }
+  PclGicp() : PclGicp(Setting{}) {}
+  explicit PclGicp(Setting s) : PclLocalRegistration(Algorithm::Gicp, std::move(s)) {}
 };
 
 struct PclNdt final : PclLocalRegistration {
   static constexpr const char* kKey = "pcl_ndt";
   static constexpr const char* kSummary = "baseline: PCL 3D NDT, frame to frame from identity or constant velocity";
   static constexpr const char* kPaper = "Magnusson, PhD thesis 2009; pcl::NormalDistributionsTransform (PCL 1.13)";
-  static std::vector<ParamSpec> param_specs() { return specs(Algorithm::Ndt); }
-  explicit PclNdt(const Params& p) : PclLocalRegistration(Algorithm::Ndt, p) {}
+  static const ParamTable<Setting>& parameters() { return parameters_of(Algorithm::Ndt); }
+  PclNdt() : PclNdt(Setting{}) {}
+  explicit PclNdt(Setting s) : PclLocalRegistration(Algorithm::Ndt, std::move(s)) {}
 };
 
 }  // namespace rgbd

@@ -23,78 +23,70 @@ struct HarrisSurfFrame : PreparedFrame {
 
 }  // namespace
 
-std::vector<ParamSpec> HarrisSurfConstrained::param_specs() {
-  using T = ParamSpec::Type;
-  const Setting d;
-  return {
-      {"max_corners", T::Int, default_string(d.harris.max_corners), "Harris corners per frame, strongest first"},
-      {"harris_quality", T::Double, default_string(d.harris.quality), "corner response relative to the strongest"},
-      {"corner_size", T::Double, default_string(d.harris.size),
-       "SURF filter side given to each corner (Harris has no scale): 15 = SURF scale 2"},
-      {"undistort", T::Bool, default_flag(d.undistort),
-       "undistort corners with the camera's distortion before back-projection (TUM fr1 images are distorted: "
-       "k1 = 0.26 moves points near the image border by several cm at 2 m); the paper does not say"},
-      {"subpixel_half_window", T::Int, default_string(d.harris.subpixel_half_window),
-       "cv::cornerSubPix half window (px) refining each corner below the pixel; 0 = whole pixels"},
-      {"upright", T::Bool, default_flag(d.surf.upright), "U-SURF (no orientation); the paper uses SURF's orientation"},
-      {"matcher", T::String, d.matcher, "constrained: eqs 7-9; plain: mutual best descriptor match only", {"constrained", "plain"}},
-      {"neighbour_threshold_px", T::Double, default_string(d.constraints.neighbour_threshold_px),
-       "delta_N of eqs 7-8 (px). The paper gives none: 500 corners on 640x480 put the 3 nearest matched "
-       "neighbours ~20-40 px apart, so 60 px admits them while a wrong match lands anywhere in the image"},
-      {"neighbour_test", T::String, d.constraints.neighbour_test,
-       "position: eqs 7-8 as written; displacement: compare the neighbour's displacement instead", {"position", "displacement"}},
-      {"depth_threshold_m", T::Double, default_string(d.constraints.depth_threshold_m),
-       "delta_D of eq 9 (m). The paper gives none: a hand-held Kinect moves < 5 cm in depth between frames "
-       "at 30 Hz (fr1/xyz every 5th frame: < 6 cm), so 10 cm keeps true matches"},
-      {"estimator", T::String, "ransac", "robust estimator on the 3D pairs (T&Z 2000): ransac (the paper), msac, mlesac",
-       {"ransac", "msac", "mlesac"}},
-      {"inlier_threshold_m", T::Double, default_string(d.ransac.inlier_threshold),
-       "estimator threshold T (m), below the 3 cm outlier definition of the sec. 7.1 table (see Setting)"},
-      {"pose_fit", T::String, d.pose_fit,
-       "least squares on the inliers (sec. 6): umeyama (unweighted) or noise_weighted (Kinect noise model)",
-       {"umeyama", "noise_weighted"}},
-      {"pixel_sigma", T::Double, default_string(d.noise_fit.pixel_sigma), "corner location noise (px) for noise_weighted"},
-      {"information_sigma", T::Double, default_string(d.information_sigma),
-       "noise_weighted: graph edge information in units of a point with this noise (m)"},
-      {"ransac_iterations", T::Int, default_string(d.ransac.max_iterations), "iteration cap (adaptive stopping at p = 0.999)"},
-      {"min_inliers", T::Int, default_string(d.min_inliers), "inliers needed for a pose"},
-      {"graph", T::Bool, default_flag(d.graph), "sec. 6: optimise all poses in a pose graph (Open3D GlobalOptimization)"},
-      {"keyframe_interval", T::Int, default_string(d.keyframe_interval), "frames between keyframes tried for loop closure"},
-      {"loop_candidates", T::Int, default_string(d.loop_candidates), "earlier keyframes (>= 2 keyframes back) tried per keyframe"},
-      {"loop_min_inliers", T::Int, default_string(d.loop_min_inliers), "inliers a loop closure needs"},
-      {"edge_prune_threshold", T::Double, default_string(d.pose_graph.edge_prune_threshold),
-       "loop closures whose line-process weight falls below this are pruned (Choi et al. 2015; Open3D's default)"},
-  };
-}
-
-HarrisSurfConstrained::HarrisSurfConstrained(const Params& p) {
-  setting_.harris.max_corners = p.get_int("max_corners");
-  setting_.harris.quality = p.get_double("harris_quality");
-  setting_.harris.size = float(p.get_double("corner_size"));
-  setting_.surf.upright = p.get_bool("upright");
-  setting_.undistort = p.get_bool("undistort");
-  setting_.harris.subpixel_half_window = p.get_int("subpixel_half_window");
-  setting_.matcher = p.get_string("matcher");
-  setting_.constraints.neighbour_threshold_px = p.get_double("neighbour_threshold_px");
-  setting_.constraints.neighbour_test = p.get_string("neighbour_test");
-  setting_.constraints.depth_threshold_m = p.get_double("depth_threshold_m");
-  setting_.ransac.score = blocks::robust_score_from_name(p.get_string("estimator"));
-  setting_.ransac.inlier_threshold = p.get_double("inlier_threshold_m");
-  setting_.ransac.max_iterations = p.get_int("ransac_iterations");
-  setting_.pose_fit = p.get_string("pose_fit");
-  setting_.noise_fit.pixel_sigma = p.get_double("pixel_sigma");
-  setting_.information_sigma = p.get_double("information_sigma");
-  setting_.min_inliers = p.get_int("min_inliers");
-  setting_.graph = p.get_bool("graph");
-  setting_.keyframe_interval = p.get_int("keyframe_interval");
-  setting_.loop_candidates = p.get_int("loop_candidates");
-  setting_.loop_min_inliers = p.get_int("loop_min_inliers");
-  setting_.pose_graph.edge_prune_threshold = p.get_double("edge_prune_threshold");
-  if (setting_.min_inliers < 3 || setting_.keyframe_interval < 1 || setting_.harris.max_corners < 1 ||
-      !(setting_.noise_fit.pixel_sigma > 0) || !(setting_.information_sigma > 0) ||
-      setting_.harris.subpixel_half_window < 0)
-    throw ConfigError("method 'harris_surf_constrained': need min_inliers >= 3, keyframe_interval >= 1, max_corners >= 1, "
-                      "pixel_sigma > 0, information_sigma > 0, subpixel_half_window >= 0");
+const ParamTable<HarrisSurfConstrained::Setting>& HarrisSurfConstrained::parameters() {
+  using M = Setting::Matcher;
+  using F = Setting::PoseFit;
+  using N = blocks::ConstrainedMatcher::Setting::NeighbourTest;
+  using S = blocks::RansacRigid::Score;
+  static const auto table =
+      ParamTable<Setting>(kKey)
+          .add("max_corners", RGBD_FIELD(harris.max_corners), "Harris corners per frame, strongest first (sec. 7: 500)",
+               tuned::kPaper, Range::at_least(1))
+          .add("harris_quality", RGBD_FIELD(harris.quality), "corner response relative to the strongest (see Setting)",
+               tuned::kTuneSplit, Range::above(0))
+          .add("corner_size", RGBD_FIELD(harris.size),
+               "SURF filter side given to each corner (Harris has no scale): 15 = SURF scale 2", tuned::kDesign,
+               Range::above(0))
+          .add("undistort", RGBD_FIELD(undistort),
+               "undistort corners with the camera's distortion before back-projection (TUM fr1 images are distorted: "
+               "k1 = 0.26 moves points near the image border by several cm at 2 m); the paper does not say",
+               tuned::kDesign)
+          .add("subpixel_half_window", RGBD_FIELD(harris.subpixel_half_window),
+               "cv::cornerSubPix half window (px) refining each corner below the pixel; 0 = whole pixels (the paper)",
+               tuned::kPaper, Range::at_least(0))
+          .add("upright", RGBD_FIELD(surf.upright), "U-SURF (no orientation); the paper uses SURF's orientation",
+               tuned::kPaper)
+          .choice("matcher", RGBD_FIELD(matcher), {{"constrained", M::Constrained}, {"plain", M::Plain}},
+                  "constrained: eqs 7-9; plain: mutual best descriptor match only", tuned::kPaper)
+          .add("neighbour_threshold_px", RGBD_FIELD(constraints.neighbour_threshold_px),
+               "delta_N of eqs 7-8 (px). The paper gives none: 500 corners on 640x480 put the 3 nearest matched "
+               "neighbours ~20-40 px apart, so 60 px admits them while a wrong match lands anywhere in the image",
+               tuned::kDesign, Range::above(0))
+          .choice("neighbour_test", RGBD_FIELD(constraints.neighbour_test),
+                  {{"position", N::Position}, {"displacement", N::Displacement}},
+                  "position: eqs 7-8 as written; displacement: compare the neighbour's displacement instead", tuned::kPaper)
+          .add("depth_threshold_m", RGBD_FIELD(constraints.depth_threshold_m),
+               "delta_D of eq 9 (m). The paper gives none: a hand-held Kinect moves < 5 cm in depth between frames "
+               "at 30 Hz (fr1/xyz every 5th frame: < 6 cm), so 10 cm keeps true matches",
+               tuned::kDesign, Range::above(0))
+          .choice("estimator", RGBD_FIELD(ransac.score), {{"ransac", S::Ransac}, {"msac", S::Msac}, {"mlesac", S::Mlesac}},
+                  "robust estimator on the 3D pairs (T&Z 2000): ransac (the paper), msac, mlesac", tuned::kPaper)
+          .add("inlier_threshold_m", RGBD_FIELD(ransac.inlier_threshold),
+               "estimator threshold T (m), below the 3 cm outlier definition of the sec. 7.1 table (see Setting)",
+               tuned::kTuneSplit, Range::above(0))
+          .choice("pose_fit", RGBD_FIELD(pose_fit), {{"umeyama", F::Umeyama}, {"noise_weighted", F::NoiseWeighted}},
+                  "least squares on the inliers (sec. 6): umeyama (unweighted) or noise_weighted (Kinect noise model)",
+                  tuned::kTuneSplit)
+          .add("pixel_sigma", RGBD_FIELD(noise_fit.pixel_sigma), "corner location noise (px) for noise_weighted",
+               tuned::kTuneSplit, Range::above(0))
+          .add("information_sigma", RGBD_FIELD(information_sigma),
+               "noise_weighted: graph edge information in units of a point with this noise (m)", tuned::kDesign,
+               Range::above(0))
+          .add("ransac_iterations", RGBD_FIELD(ransac.max_iterations), "iteration cap (adaptive stopping at p = 0.999)",
+               tuned::kDesign, Range::at_least(1))
+          .add("min_inliers", RGBD_FIELD(min_inliers), "inliers needed for a pose", tuned::kDesign, Range::at_least(3))
+          .add("graph", RGBD_FIELD(graph), "sec. 6: optimise all poses in a pose graph (Open3D GlobalOptimization)",
+               tuned::kPaper)
+          .add("keyframe_interval", RGBD_FIELD(keyframe_interval), "frames between keyframes tried for loop closure",
+               tuned::kDesign, Range::at_least(1))
+          .add("loop_candidates", RGBD_FIELD(loop_candidates), "earlier keyframes (>= 2 keyframes back) tried per keyframe",
+               tuned::kTuneSplit, Range::at_least(0))
+          .add("loop_min_inliers", RGBD_FIELD(loop_min_inliers), "inliers a loop closure needs", tuned::kTuneSplit,
+               Range::at_least(3))
+          .add("edge_prune_threshold", RGBD_FIELD(pose_graph.edge_prune_threshold),
+               "loop closures whose line-process weight falls below this are pruned (Choi et al. 2015; Open3D's default)",
+               tuned::kLibrary, Range::in(0, 1));
+  return table;
 }
 
 std::unique_ptr<PreparedFrame> HarrisSurfConstrained::prepare(const RgbdFrame& frame, const Intrinsics& K,
@@ -134,7 +126,7 @@ void HarrisSurfConstrained::match(const PreparedFrame& target_base, const Prepar
       matches = m.match(source.descriptors, target.descriptors);
   }
   r.counts.emplace_back("matches_mutual", double(matches.size()));
-  if (setting_.matcher == "constrained") {
+  if (setting_.matcher == Setting::Matcher::Constrained) {
     ScopedStage stage(r.times, "constraints");
     const auto c = blocks::ConstrainedMatcher{setting_.constraints}.filter(matches, source.keys, target.keys,
                                                                            source.depth, target.depth);
@@ -146,7 +138,7 @@ void HarrisSurfConstrained::match(const PreparedFrame& target_base, const Prepar
   blocks::matched_points(matches, source.points, target.points, src, dst);
   r.matches = int(src.size());
   if (int(src.size()) < setting_.min_inliers) {
-    r.failure = std::to_string(src.size()) + " 3D matches after " + setting_.matcher + " matching, need " +
+    r.failure = std::to_string(src.size()) + " 3D matches after " + parameters().values(setting_).at("matcher") + " matching, need " +
                 std::to_string(setting_.min_inliers);
     return;
   }
@@ -160,7 +152,7 @@ void HarrisSurfConstrained::match(const PreparedFrame& target_base, const Prepar
                 " of " + std::to_string(src.size()) + " pairs, need " + std::to_string(setting_.min_inliers);
     return;
   }
-  if (setting_.pose_fit == "noise_weighted") {
+  if (setting_.pose_fit == Setting::PoseFit::NoiseWeighted) {
     // Refit the robust estimate's inliers with the sensor's noise, then take the inliers of that fit
     // and refit once more.
     blocks::NoiseWeightedRigid fit{setting_.noise_fit};
@@ -199,7 +191,7 @@ PairResult HarrisSurfConstrained::register_pair(const PreparedFrame& target, con
 blocks::Information HarrisSurfConstrained::edge_information(const PairResult& p, double focal) const {
   std::vector<Eigen::Vector3d> src, dst;
   for (const auto& c : p.correspondences) src.push_back(c.first), dst.push_back(c.second);
-  if (setting_.pose_fit != "noise_weighted") return blocks::information_from_points(dst);
+  if (setting_.pose_fit != Setting::PoseFit::NoiseWeighted) return blocks::information_from_points(dst);
   // The fit's own inverse covariance, in the units of information_from_points (a point with noise
   // information_sigma counts 1), so that the graph's loop-closure pruning keeps its scale.
   const double s = setting_.information_sigma;

@@ -7,7 +7,7 @@
 //   delta_D) -> RANSAC (or MSAC / MLESAC) on the constrained 3D pairs -> camera pose (Fig. 4) ->
 //   pose-graph optimisation of all poses (sec. 6) with loop closures between keyframes that pass the
 //   same constraints -> the dense cloud (the runner's `map:`).
-// The paper gives no numeric threshold: every value below is ours, with its reason in param_specs().
+// The paper gives no numeric threshold: every value below is ours, with its reason in parameters().
 // `matcher: plain` (mutual nearest neighbours only) and `estimator: msac | mlesac` are the paper's
 // sec. 7.1 comparison.
 #include <optional>
@@ -36,12 +36,14 @@ class HarrisSurfConstrained final : public RegistrationMethod {
     blocks::HarrisDetector::Setting harris;
     blocks::Surf::Setting surf;
     bool undistort = true;         ///< undistort corner pixels before back-projection
-    std::string matcher = "constrained";  ///< "constrained" (eqs 7-9) or "plain" (mutual best only)
+    enum class Matcher { Constrained, Plain };
+    Matcher matcher = Matcher::Constrained;  ///< eqs 7-9, or the mutual best descriptor match only
     blocks::ConstrainedMatcher::Setting constraints;
     blocks::RansacRigid::Setting ransac;
     /// The least-squares fit on the inliers (sec. 6): "umeyama" (unweighted) or "noise_weighted" (each
     /// pair weighted by the Kinect's depth-dependent noise; blocks/estimate/noise_weighted_rigid.hpp).
-    std::string pose_fit = "noise_weighted";
+    enum class PoseFit { Umeyama, NoiseWeighted };
+    PoseFit pose_fit = PoseFit::NoiseWeighted;
     blocks::NoiseWeightedRigid::Setting noise_fit;
     double information_sigma = 0.01;  ///< m: noise_weighted graph edges count a point of this noise as 1
     int min_inliers = 6;
@@ -80,9 +82,9 @@ class HarrisSurfConstrained final : public RegistrationMethod {
     }
   };
 
-  static std::vector<ParamSpec> param_specs();
-  explicit HarrisSurfConstrained(const Params& params);
-  explicit HarrisSurfConstrained(Setting setting) : setting_(std::move(setting)) {}
+  static const ParamTable<Setting>& parameters();
+  HarrisSurfConstrained() : HarrisSurfConstrained(Setting{}) {}
+  explicit HarrisSurfConstrained(Setting setting) : setting_(parameters().validated(std::move(setting))) {}
 
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
   PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source, const PairContext& ctx) const override;

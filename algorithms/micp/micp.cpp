@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include <opencv2/imgproc.hpp>
 
@@ -19,8 +18,6 @@
 namespace rgbd {
 namespace {
 
-namespace fs = std::filesystem;
-
 struct MicpFrame : PreparedFrame {
   std::vector<Eigen::Vector3f> points;       ///< the filtered cloud, camera frame
   std::shared_ptr<blocks::IcpCloud> cloud;   ///< with its kd-tree
@@ -28,6 +25,11 @@ struct MicpFrame : PreparedFrame {
   bool library = false;                      ///< a landmark library was available
   blocks::Features2D surf;                   ///< the frame's SURF features (landmarks and pair matching)
   std::vector<Eigen::Vector3d> surf_points;  ///< their 3D positions, NaN without depth
+};
+
+/// What the global step needs of a pair: its heading change (eq 9), accumulated by eq 10.
+struct MicpPair : PairPayload {
+  double theta_deg = 0;
 };
 
 /// Median of the valid depths in a (2r+1)^2 window: the landmark centre's depth, robust to one bad pixel.
@@ -58,55 +60,45 @@ blocks::ColorCloud::Ptr filter_chain(blocks::ColorCloud::Ptr cloud, const Micp::
 
 }  // namespace
 
-std::vector<ParamSpec> Micp::param_specs() {
-  using T = ParamSpec::Type;
-  const Setting d;
-  return {
-      {"pass_through_m", T::Double, default_string(d.pass_through_m), "sec. II.B: drop depth beyond this (m)"},
-      {"voxel", T::Double, default_string(d.voxel), "sec. II.B: voxel grid leaf (m)"},
-      {"sor_neighbours", T::Int, default_string(d.sor_neighbours), "sec. II.B: statistical outlier removal, neighbours"},
-      {"sor_std", T::Double, default_string(d.sor_std), "sec. II.B: statistical outlier removal, standard deviations"},
-      {"mls", T::Bool, default_flag(d.mls), "sec. II.B: MLS surface smoothing"},
-      {"mls_radius", T::Double, default_string(d.mls_radius), "MLS search radius (m); the paper gives none: 3 voxels"},
-      {"landmarks", T::String, d.landmarks,
-       "landmark library: auto (the dataset's landmarks.txt if it has one), off (landmark-free), or a landmarks.txt path"},
-      {"camera_height", T::Double, default_string(d.camera_height), "sec. III.A: Kinect height above the floor (m)"},
-      {"min_landmark_inliers", T::Int, default_string(d.recognition.min_inliers),
-       "homography inliers for a landmark to count as recognised; the paper gives none"},
-      {"icp_max_distance", T::Double, default_string(d.icp.max_correspondence_distance),
-       "ICP correspondence distance (m); the paper gives none: two 5 cm voxels"},
-      {"icp_iterations", T::Int, default_string(d.icp.max_iterations), "ICP iterations"},
-      {"normalise_contrast", T::Bool, default_flag(d.normalise_contrast),
-       "stretch each frame to the full grey range before SURF (low light); not in the paper"},
-      {"pair_icp", T::Bool, default_flag(d.pair_icp),
-       "refine each pair's SURF motion by point-to-point ICP of the filtered clouds (measured: worse, see micp.cpp)"},
-      {"fitness_threshold", T::Double, default_string(d.fitness_threshold), "sec. II.C.3: PCL fitness score accepting a cloud (m^2)"},
-      {"fitness_gate", T::Bool, default_flag(d.fitness_gate), "sec. II.C: the acceptance test; false inserts every cloud"},
-      {"force_after", T::Int, default_string(d.force_after), "sec. II.C.3: consecutive rejections before a cloud goes in anyway"},
-      {"map_voxel", T::Double, default_string(d.map_voxel), "sec. II.C.3: map re-sampling voxel (m)"},
-  };
-}
-
-Micp::Micp(const Params& p) {
-  setting_.pass_through_m = p.get_double("pass_through_m");
-  setting_.voxel = p.get_double("voxel");
-  setting_.sor_neighbours = p.get_int("sor_neighbours");
-  setting_.sor_std = p.get_double("sor_std");
-  setting_.mls = p.get_bool("mls");
-  setting_.mls_radius = p.get_double("mls_radius");
-  setting_.landmarks = p.get_string("landmarks");
-  setting_.camera_height = p.get_double("camera_height");
-  setting_.recognition.min_inliers = p.get_int("min_landmark_inliers");
-  setting_.icp.max_correspondence_distance = p.get_double("icp_max_distance");
-  setting_.icp.max_iterations = p.get_int("icp_iterations");
-  setting_.fitness_threshold = p.get_double("fitness_threshold");
-  setting_.fitness_gate = p.get_bool("fitness_gate");
-  setting_.force_after = p.get_int("force_after");
-  setting_.map_voxel = p.get_double("map_voxel");
-  setting_.pair_icp = p.get_bool("pair_icp");
-  setting_.normalise_contrast = p.get_bool("normalise_contrast");
-  if (setting_.voxel <= 0 || setting_.map_voxel <= 0 || setting_.sor_neighbours < 1 || setting_.force_after < 0)
-    throw ConfigError("method 'micp': need voxel > 0, map_voxel > 0, sor_neighbours >= 1, force_after >= 0");
+const ParamTable<Micp::Setting>& Micp::parameters() {
+  static const auto table =
+      ParamTable<Setting>(kKey)
+          .add("pass_through_m", RGBD_FIELD(pass_through_m), "sec. II.B: drop depth beyond this (m)", tuned::kPaper,
+               Range::above(0))
+          .add("voxel", RGBD_FIELD(voxel), "sec. II.B: voxel grid leaf (m)", tuned::kPaper, Range::above(0))
+          .add("sor_neighbours", RGBD_FIELD(sor_neighbours), "sec. II.B: statistical outlier removal, neighbours",
+               tuned::kPaper, Range::at_least(1))
+          .add("sor_std", RGBD_FIELD(sor_std), "sec. II.B: statistical outlier removal, standard deviations", tuned::kPaper,
+               Range::above(0))
+          .add("mls", RGBD_FIELD(mls), "sec. II.B: MLS surface smoothing", tuned::kPaper)
+          .add("mls_radius", RGBD_FIELD(mls_radius), "MLS search radius (m); the paper gives none: 3 voxels",
+               tuned::kDesign, Range::above(0))
+          .add("landmarks", RGBD_FIELD(landmarks),
+               "landmark library: auto (the dataset's landmarks.txt if it has one), off (landmark-free), or a "
+               "landmarks.txt path",
+               tuned::kDesign)
+          .add("camera_height", RGBD_FIELD(camera_height), "sec. III.A: Kinect height above the floor (m)", tuned::kPaper)
+          .add("min_landmark_inliers", RGBD_FIELD(recognition.min_inliers),
+               "homography inliers for a landmark to count as recognised; the paper gives none", tuned::kDesign,
+               Range::at_least(4))
+          .add("icp_max_distance", RGBD_FIELD(icp.max_correspondence_distance),
+               "ICP correspondence distance (m); the paper gives none: two 5 cm voxels", tuned::kDesign, Range::above(0))
+          .add("icp_iterations", RGBD_FIELD(icp.max_iterations), "ICP iterations", tuned::kDesign, Range::at_least(0))
+          .add("normalise_contrast", RGBD_FIELD(normalise_contrast),
+               "stretch each frame to the full grey range before SURF (low light); not in the paper", tuned::kDesign)
+          .add("pair_icp", RGBD_FIELD(pair_icp),
+               "refine each pair's SURF motion by point-to-point ICP of the filtered clouds (measured: worse, see "
+               "micp.cpp)",
+               tuned::kDesign)
+          .add("fitness_threshold", RGBD_FIELD(fitness_threshold), "sec. II.C.3: PCL fitness score accepting a cloud (m^2)",
+               tuned::kPaper, Range::above(0))
+          .add("fitness_gate", RGBD_FIELD(fitness_gate), "sec. II.C: the acceptance test; false inserts every cloud",
+               tuned::kPaper)
+          .add("force_after", RGBD_FIELD(force_after),
+               "sec. II.C.3: consecutive rejections before a cloud goes in anyway", tuned::kPaper, Range::at_least(0))
+          .add("map_voxel", RGBD_FIELD(map_voxel), "sec. II.C.3: map re-sampling voxel (m)", tuned::kPaper,
+               Range::above(0));
+  return table;
 }
 
 Pose Micp::kinect_to_robot() const {
@@ -116,18 +108,14 @@ Pose Micp::kinect_to_robot() const {
   return T;
 }
 
-std::shared_ptr<const blocks::LandmarkLibrary> Micp::library_for(const RgbdFrame& frame) const {
-  if (setting_.landmarks == "off") return nullptr;
-  std::string path = setting_.landmarks;
-  if (path == "auto") {
-    // TUM-layout folders: rgb/<stamp>.png, so the dataset folder is two levels up.
-    path = (fs::path(frame.rgb_path).parent_path().parent_path() / "landmarks.txt").string();
-    if (!fs::exists(path)) return nullptr;
-  }
-  std::lock_guard<std::mutex> lock(library_mutex_);
+void Micp::begin_sequence(const SequenceInfo& sequence) {
+  library_.reset();
+  if (setting_.landmarks == "off") return;
+  const std::string path = setting_.landmarks == "auto" ? sequence.landmark_library : setting_.landmarks;
+  if (path.empty()) return;  // auto, and the dataset ships no landmarks.txt: landmark-free
   auto& lib = libraries_[path];
   if (!lib) lib = std::make_shared<blocks::LandmarkLibrary>(blocks::load_landmark_library(path, blocks::Surf{setting_.surf}));
-  return lib;
+  library_ = lib;
 }
 
 blocks::Features2D Micp::surf_features(const RgbdFrame& frame) const {
@@ -142,7 +130,7 @@ blocks::Features2D Micp::surf_features(const RgbdFrame& frame) const {
 
 std::vector<Micp::LandmarkRange> Micp::range_landmarks(const RgbdFrame& frame, const Intrinsics& K,
                                                        const blocks::Features2D& features, StageTimes& times) const {
-  const auto library = library_for(frame);
+  const auto library = library_;
   if (!library) return {};
   ScopedStage stage(times, "landmarks");
   std::vector<LandmarkRange> out;
@@ -199,7 +187,7 @@ std::unique_ptr<PreparedFrame> Micp::prepare(const RgbdFrame& frame, const Intri
     out->surf = surf_features(frame);
     out->surf_points = backproject_keypoints(K, frame.depth, out->surf.keypoints, /*undistort=*/false);
   }
-  out->library = library_for(frame) != nullptr;
+  out->library = library_ != nullptr;
   out->landmarks = range_landmarks(frame, K, out->surf, times);
   out->keypoints = out->points.size();
   out->counts = {{"landmarks_recognised", double(out->landmarks.size())}};
@@ -258,7 +246,11 @@ PairResult Micp::register_pair(const PreparedFrame& target_base, const PreparedF
   r.counts.emplace_back("motion_from_features", have_features && !setting_.pair_icp ? 1 : 0);
   // Eq 9 in the robot frame: theta = atan2(R21, R11) of the rotation about the vertical.
   const Eigen::Matrix3d R = kinect_to_robot().linear() * r.T_target_source.linear() * kinect_to_robot().linear().transpose();
-  r.counts.emplace_back("theta_deg", std::atan2(R(1, 0), R(0, 0)) * 180.0 / M_PI);
+  const double theta_deg = std::atan2(R(1, 0), R(0, 0)) * 180.0 / M_PI;
+  r.counts.emplace_back("theta_deg", theta_deg);
+  auto payload = std::make_shared<MicpPair>();
+  payload->theta_deg = theta_deg;
+  r.payload = std::move(payload);
   r.ok = true;
   return r;
 }
@@ -329,8 +321,7 @@ std::optional<GlobalResult> Micp::optimise(const SequenceContext& sc) const {
     Pose prediction = from_previous;
     if (landmark_mode) {
       // Eq 10: the heading accumulates the pairs' SVD angles; eq 2 + eq 11 give T_K^G.
-      for (const auto& [name, v] : pair.counts)
-        if (name == "theta_deg" && pair.ok) theta += v * M_PI / 180.0;
+      if (pair.ok) theta += static_cast<const MicpPair&>(*pair.payload).theta_deg * M_PI / 180.0;
       const Eigen::Vector3d fallback_xyz = (from_previous * K2R.inverse()).translation();
       const auto xy = locate(f);
       xy ? ++by_landmarks : ++fallback;

@@ -21,7 +21,6 @@
 // full 6-DoF previous pose times the pair's motion, since a hand-held camera does not move in a plane.
 #include <map>
 #include <memory>
-#include <mutex>
 #include <string>
 
 #include "algorithms/blocks/features/landmark_recognition.hpp"
@@ -66,9 +65,13 @@ class Micp final : public RegistrationMethod {
     }
   };
 
-  static std::vector<ParamSpec> param_specs();
-  explicit Micp(const Params& params);
-  explicit Micp(Setting setting) : setting_(std::move(setting)) {}
+  static const ParamTable<Setting>& parameters();
+  Micp() : Micp(Setting{}) {}
+  explicit Micp(Setting setting) : setting_(parameters().validated(std::move(setting))) {}
+
+  /// Loads the sequence's landmark library (`landmarks`: auto = the dataset's landmarks.txt if it ships
+  /// one; off; or a path), cached per file across sequences.
+  void begin_sequence(const SequenceInfo& sequence) override;
 
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
   PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,
@@ -97,12 +100,9 @@ class Micp final : public RegistrationMethod {
   Pose kinect_to_robot() const;
 
  private:
-  /// The landmark library for a frame's dataset (cached per folder); null in landmark-free mode.
-  std::shared_ptr<const blocks::LandmarkLibrary> library_for(const RgbdFrame& frame) const;
-
   Setting setting_;
-  mutable std::mutex library_mutex_;
-  mutable std::map<std::string, std::shared_ptr<const blocks::LandmarkLibrary>> libraries_;
+  std::shared_ptr<const blocks::LandmarkLibrary> library_;  ///< this sequence's; null in landmark-free mode
+  std::map<std::string, std::shared_ptr<const blocks::LandmarkLibrary>> libraries_;  ///< loaded, by path
 };
 
 }  // namespace rgbd

@@ -24,54 +24,51 @@ struct FeatureFrame : PreparedFrame {
 
 }  // namespace
 
-std::vector<ParamSpec> SiftFpfhIcp::param_specs() {
-  using T = ParamSpec::Type;
-  const Setting d;
-  return {
-      {"pixel_stride", T::Int, default_string(d.pixel_stride), "cloud from every n-th pixel (paper: all, ~300k points)"},
-      {"max_depth", T::Double, default_string(d.max_depth), "drop depth beyond this (m)"},
-      {"voxel_leaf", T::Double, default_string(d.voxel_leaf), "module 1: voxel-grid leaf (m); not given in the paper"},
-      {"normal_radius", T::Double, default_string(d.normal_radius), "module 2: normal estimation radius (m)"},
-      {"sift_min_scale", T::Double, default_string(d.sift.min_scale), "module 3: smallest 3D SIFT scale (m)"},
-      {"sift_octaves", T::Int, default_string(d.sift.octaves), "module 3: octaves"},
-      {"sift_scales_per_octave", T::Int, default_string(d.sift.scales_per_octave), "module 3: scales per octave"},
-      {"sift_min_contrast", T::Double, default_string(d.sift.min_contrast), "module 3: minimum DoG contrast (intensity 0-255)"},
-      {"fpfh_radius", T::Double, default_string(d.fpfh_radius), "module 4: FPFH radius (m), > normal radius"},
-      {"correspondences", T::String, d.correspondences, "fpfh: FPFH descriptor matching (the paper's method); "
-       "sift_xyz: nearest keypoint by position (the paper's Fig. 4 comparison)", {"fpfh", "sift_xyz"}},
-      {"mutual", T::Bool, d.mutual ? "true" : "false", "FPFH matches must be mutual nearest neighbours"},
-      {"xyz_max_distance", T::Double, default_string(d.xyz_max_distance), "sift_xyz: max keypoint distance (m)"},
-      {"ransac_threshold", T::Double, default_string(d.ransac.inlier_threshold), "module 5: RANSAC inlier distance (m)"},
-      {"ransac_iterations", T::Int, default_string(d.ransac.max_iterations), "module 5: RANSAC iteration cap"},
-      {"icp_max_distance", T::Double, default_string(d.icp.max_correspondence_distance), "module 6: ICP pairing distance (m)"},
-      {"icp_iterations", T::Int, default_string(d.icp.max_iterations), "module 6: ICP iterations"},
-      {"icp_source_voxel", T::Double, default_string(d.icp_source_voxel),
-       "module 6: the ICP source cloud thinned to this voxel (m; <= voxel_leaf: the filtered cloud itself); not in the paper"},
-      {"min_inliers", T::Int, default_string(d.min_inliers), "fewer RANSAC inliers fail the pair"},
-  };
-}
-
-SiftFpfhIcp::SiftFpfhIcp(const Params& p) {
-  setting_.pixel_stride = p.get_int("pixel_stride");
-  setting_.max_depth = p.get_double("max_depth");
-  setting_.voxel_leaf = p.get_double("voxel_leaf");
-  setting_.normal_radius = p.get_double("normal_radius");
-  setting_.sift.min_scale = p.get_double("sift_min_scale");
-  setting_.sift.octaves = p.get_int("sift_octaves");
-  setting_.sift.scales_per_octave = p.get_int("sift_scales_per_octave");
-  setting_.sift.min_contrast = p.get_double("sift_min_contrast");
-  setting_.fpfh_radius = p.get_double("fpfh_radius");
-  setting_.correspondences = p.get_string("correspondences");
-  setting_.mutual = p.get_bool("mutual");
-  setting_.xyz_max_distance = p.get_double("xyz_max_distance");
-  setting_.ransac.inlier_threshold = p.get_double("ransac_threshold");
-  setting_.ransac.max_iterations = p.get_int("ransac_iterations");
-  setting_.icp.max_correspondence_distance = p.get_double("icp_max_distance");
-  setting_.icp.max_iterations = p.get_int("icp_iterations");
-  setting_.icp_source_voxel = p.get_double("icp_source_voxel");
-  setting_.min_inliers = p.get_int("min_inliers");
-  if (setting_.voxel_leaf <= 0 || setting_.normal_radius <= 0 || setting_.fpfh_radius <= setting_.normal_radius)
-    throw ConfigError("method 'sift_fpfh_icp': need voxel_leaf > 0 and fpfh_radius > normal_radius > 0");
+const ParamTable<SiftFpfhIcp::Setting>& SiftFpfhIcp::parameters() {
+  using C = Setting::Correspondences;
+  static const auto table =
+      ParamTable<Setting>(kKey)
+          .add("pixel_stride", RGBD_FIELD(pixel_stride), "cloud from every n-th pixel (paper: all, ~300k points)",
+               tuned::kDesign, Range::at_least(1))
+          .add("max_depth", RGBD_FIELD(max_depth), "drop depth beyond this (m)", tuned::kDesign, Range::above(0))
+          .add("voxel_leaf", RGBD_FIELD(voxel_leaf), "module 1: voxel-grid leaf (m); not given in the paper",
+               tuned::kTuneSplit, Range::above(0))
+          .add("normal_radius", RGBD_FIELD(normal_radius), "module 2: normal estimation radius (m)", tuned::kDesign,
+               Range::above(0))
+          .add("sift_min_scale", RGBD_FIELD(sift.min_scale), "module 3: smallest 3D SIFT scale (m)", tuned::kDesign,
+               Range::above(0))
+          .add("sift_octaves", RGBD_FIELD(sift.octaves), "module 3: octaves", tuned::kDesign, Range::at_least(1))
+          .add("sift_scales_per_octave", RGBD_FIELD(sift.scales_per_octave), "module 3: scales per octave",
+               tuned::kDesign, Range::at_least(1))
+          .add("sift_min_contrast", RGBD_FIELD(sift.min_contrast), "module 3: minimum DoG contrast (intensity 0-255)",
+               tuned::kLibrary, Range::at_least(0))
+          .add("fpfh_radius", RGBD_FIELD(fpfh_radius), "module 4: FPFH radius (m), > normal radius (Rusu 2009)",
+               tuned::kDesign, Range::above(0))
+          .choice("correspondences", RGBD_FIELD(correspondences), {{"fpfh", C::Fpfh}, {"sift_xyz", C::SiftXyz}},
+                  "fpfh: FPFH descriptor matching (the paper's method); sift_xyz: nearest keypoint by position (the "
+                  "paper's Fig. 4 comparison)",
+                  tuned::kPaper)
+          .add("mutual", RGBD_FIELD(mutual), "FPFH matches must be mutual nearest neighbours", tuned::kDesign)
+          .add("xyz_max_distance", RGBD_FIELD(xyz_max_distance), "sift_xyz: max keypoint distance (m)", tuned::kDesign,
+               Range::above(0))
+          .add("ransac_threshold", RGBD_FIELD(ransac.inlier_threshold), "module 5: RANSAC inlier distance (m)",
+               tuned::kTuneSplit, Range::above(0))
+          .add("ransac_iterations", RGBD_FIELD(ransac.max_iterations), "module 5: RANSAC iteration cap", tuned::kDesign,
+               Range::at_least(1))
+          .add("icp_max_distance", RGBD_FIELD(icp.max_correspondence_distance), "module 6: ICP pairing distance (m)",
+               tuned::kDesign, Range::above(0))
+          .add("icp_iterations", RGBD_FIELD(icp.max_iterations), "module 6: ICP iterations", tuned::kDesign,
+               Range::at_least(0))
+          .add("icp_source_voxel", RGBD_FIELD(icp_source_voxel),
+               "module 6: the ICP source cloud thinned to this voxel (m; <= voxel_leaf: the filtered cloud itself); not "
+               "in the paper",
+               tuned::kTuneSplit, Range::above(0))
+          .add("min_inliers", RGBD_FIELD(min_inliers), "fewer RANSAC inliers fail the pair", tuned::kDesign,
+               Range::at_least(3))
+          .rule([](const Setting& s) {
+            return s.fpfh_radius > s.normal_radius ? "" : std::string("need fpfh_radius > normal_radius");
+          });
+  return table;
 }
 
 std::unique_ptr<PreparedFrame> SiftFpfhIcp::prepare(const RgbdFrame& frame, const Intrinsics& K,
@@ -101,7 +98,7 @@ std::unique_ptr<PreparedFrame> SiftFpfhIcp::prepare(const RgbdFrame& frame, cons
     ScopedStage stage(times, "sift3d");  // module 3
     out->keypoint_cloud = blocks::Sift3D{setting_.sift}.detect(filtered);
   }
-  if (setting_.correspondences == "fpfh") {
+  if (setting_.correspondences == Setting::Correspondences::Fpfh) {
     ScopedStage stage(times, "fpfh");  // module 4
     out->descriptors = blocks::compute_fpfh(out->keypoint_cloud, filtered, normals, setting_.fpfh_radius);
   }
@@ -133,7 +130,7 @@ PairResult SiftFpfhIcp::register_pair(const PreparedFrame& target_base, const Pr
   std::vector<blocks::Correspondence> corr;
   {
     ScopedStage stage(r.times, "match");  // module 5: correspondences
-    corr = setting_.correspondences == "fpfh"
+    corr = setting_.correspondences == Setting::Correspondences::Fpfh
                ? blocks::match_fpfh(*source.descriptors, *target.descriptors, setting_.mutual)
                : blocks::match_xyz(source.keypoint_cloud, target.keypoint_cloud, setting_.xyz_max_distance);
   }

@@ -5,8 +5,8 @@
 // the filtered cloud. Per pair (modules 5-6): correspondences (FPFH, or keypoint xyz as in Fig. 4) ->
 // RANSAC inliers -> initial guess -> point-to-point ICP (kd-tree) -> local transform; the runner chains
 // local to global (module 7's transforms). The paper gives no numeric parameters except the 10 cm fusion
-// rule and every 5th frame: the values below are Kinect-scale choices, recorded in param_specs(), tuned on
-// fr1/xyz (every 5th frame) so that 40 frames run serially in <= 10 s here (the issue's target: 100x the
+// rule and every 5th frame: the values below are Kinect-scale choices, recorded in parameters(), tuned on
+// fr1/xyz's tune split (every 5th frame; experiments/tuning/sift_fpfh_icp.yaml) so that 40 frames run serially in <= 10 s here (the issue's target: 100x the
 // paper's 1009 s) at ATE < 5 cm; see the closing note of issue 3 for the trade-off measured.
 #include <vector>
 
@@ -31,7 +31,8 @@ class SiftFpfhIcp final : public RegistrationMethod {
     double normal_radius = 0.05;   ///< module 2 (m)
     blocks::Sift3D::Setting sift;  ///< module 3
     double fpfh_radius = 0.10;     ///< module 4 (m); larger than the normal radius (Rusu 2009)
-    std::string correspondences = "fpfh";  ///< "fpfh" or "sift_xyz" (Fig. 4's two variants)
+    enum class Correspondences { Fpfh, SiftXyz };  ///< Fig. 4's two variants
+    Correspondences correspondences = Correspondences::Fpfh;
     bool mutual = false;           ///< FPFH matches kept only if mutual nearest neighbours (RANSAC copes better with more)
     double xyz_max_distance = 0.1; ///< sift_xyz: keypoints farther apart are not paired (m)
     blocks::RansacRigid::Setting ransac;   ///< module 5: inliers and initial guess
@@ -49,8 +50,9 @@ class SiftFpfhIcp final : public RegistrationMethod {
     }
   };
 
-  static std::vector<ParamSpec> param_specs();
-  explicit SiftFpfhIcp(const Params& params);
+  static const ParamTable<Setting>& parameters();
+  SiftFpfhIcp() : SiftFpfhIcp(Setting{}) {}
+  explicit SiftFpfhIcp(Setting setting) : setting_(parameters().validated(std::move(setting))) {}
 
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
   PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,

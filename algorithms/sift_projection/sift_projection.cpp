@@ -18,45 +18,40 @@ struct SiftFrame : PreparedFrame {
 
 }  // namespace
 
-std::vector<ParamSpec> SiftProjection::param_specs() {
-  using T = ParamSpec::Type;
-  const Setting d;  // the defaults live in Setting only
-  return {
-      {"delta", T::Double, default_string(d.delta),
-       "max Euclidean distance between matched 128-d SIFT descriptors (paper eq 6 gives no value). OpenCV's SIFT "
-       "descriptors have norm 512; checked against ground truth on fr1/xyz frames 10-11, 92% of nearest-neighbour "
-       "matches below 100 are correct vs 79% below 200 (synthetic: 99%), and the paper's estimator has no outlier "
-       "rejection, so 100"},
-      {"estimator", T::String, d.estimator,
-       "affine: all 12 entries of the 3x4 matrix by least squares (paper eq 12, the default); rigid: Umeyama/Kabsch",
-       {"affine", "rigid"}},
-      {"min_pairs", T::Int, default_string(d.min_pairs), "minimum 3D pairs for the estimate (paper sec. 3.4: at least 12)"},
-      {"mutual", T::Bool, d.mutual ? "true" : "false", "require mutual nearest neighbours (not in the paper)"},
-      {"undistort", T::Bool, d.undistort ? "true" : "false", "undistort keypoints with the camera's distortion before back-projection "
-                                      "(the paper does not)"},
-      {"max_features", T::Int, default_string(d.sift.max_features), "keep the strongest N SIFT keypoints per frame; 0 = all (OpenCV default)"},
-      {"contrast_threshold", T::Double, default_string(d.sift.contrast_threshold), "SIFT contrast threshold (OpenCV default, Lowe 2004 sec. 4)"},
-      {"ransac", T::Bool, d.ransac ? "true" : "false",
-       "not in the paper: reject outlier matches with RANSAC (rigid, 3-point samples) before the estimate"},
-      {"ransac_threshold_m", T::Double, default_string(d.ransac_setting.inlier_threshold), "RANSAC inlier distance"},
-      {"ransac_iterations", T::Int, default_string(d.ransac_setting.max_iterations), "RANSAC iteration cap (adaptive below it)"},
-      {"inlier_threshold_m", T::Double, default_string(d.inlier_threshold_m),
-       "residual below which a pair counts as an inlier in the results (reporting only)"},
-  };
-}
-
-SiftProjection::SiftProjection(const Params& p) {
-  setting_.delta = p.get_double("delta");
-  setting_.estimator = p.get_string("estimator");
-  setting_.min_pairs = p.get_int("min_pairs");
-  setting_.mutual = p.get_bool("mutual");
-  setting_.undistort = p.get_bool("undistort");
-  setting_.sift.max_features = p.get_int("max_features");
-  setting_.sift.contrast_threshold = p.get_double("contrast_threshold");
-  setting_.inlier_threshold_m = p.get_double("inlier_threshold_m");
-  setting_.ransac = p.get_bool("ransac");
-  setting_.ransac_setting.inlier_threshold = p.get_double("ransac_threshold_m");
-  setting_.ransac_setting.max_iterations = p.get_int("ransac_iterations");
+const ParamTable<SiftProjection::Setting>& SiftProjection::parameters() {
+  using E = Setting::Estimator;
+  static const auto table =
+      ParamTable<Setting>(kKey)
+          .add("delta", RGBD_FIELD(delta),
+               "max Euclidean distance between matched 128-d SIFT descriptors (paper eq 6 gives no value). OpenCV's "
+               "SIFT descriptors have norm 512; checked against ground truth on fr1/xyz frames 10-11 (tune split), 92% "
+               "of nearest-neighbour matches below 100 are correct vs 79% below 200 (synthetic: 99%), and the paper's "
+               "estimator has no outlier rejection, so 100",
+               tuned::kTuneSplit, Range::above(0))
+          .choice("estimator", RGBD_FIELD(estimator), {{"affine", E::Affine}, {"rigid", E::Rigid}},
+                  "affine: all 12 entries of the 3x4 matrix by least squares (paper eq 12, the default); rigid: "
+                  "Umeyama/Kabsch",
+                  tuned::kPaper)
+          .add("min_pairs", RGBD_FIELD(min_pairs), "minimum 3D pairs for the estimate (paper sec. 3.4: at least 12)",
+               tuned::kPaper, Range::at_least(3))
+          .add("mutual", RGBD_FIELD(mutual), "require mutual nearest neighbours (not in the paper)", tuned::kDesign)
+          .add("undistort", RGBD_FIELD(undistort),
+               "undistort keypoints with the camera's distortion before back-projection (the paper does not)", tuned::kPaper)
+          .add("max_features", RGBD_FIELD(sift.max_features),
+               "keep the strongest N SIFT keypoints per frame; 0 = all (OpenCV default)", tuned::kLibrary, Range::at_least(0))
+          .add("contrast_threshold", RGBD_FIELD(sift.contrast_threshold),
+               "SIFT contrast threshold (OpenCV default, Lowe 2004 sec. 4)", tuned::kLibrary, Range::above(0))
+          .add("ransac", RGBD_FIELD(ransac),
+               "not in the paper: reject outlier matches with RANSAC (rigid, 3-point samples) before the estimate",
+               tuned::kPaper)
+          .add("ransac_threshold_m", RGBD_FIELD(ransac_setting.inlier_threshold), "RANSAC inlier distance", tuned::kDesign,
+               Range::above(0))
+          .add("ransac_iterations", RGBD_FIELD(ransac_setting.max_iterations), "RANSAC iteration cap (adaptive below it)",
+               tuned::kDesign, Range::at_least(1))
+          .add("inlier_threshold_m", RGBD_FIELD(inlier_threshold_m),
+               "residual below which a pair counts as an inlier in the results (reporting only)", tuned::kDesign,
+               Range::above(0));
+  return table;
 }
 
 std::unique_ptr<PreparedFrame> SiftProjection::prepare(const RgbdFrame& frame, const Intrinsics& K,
@@ -138,7 +133,7 @@ bool SiftProjection::estimate(const std::vector<Eigen::Vector3d>& src, const std
     return false;
   }
   std::string why;
-  if (setting_.estimator == "rigid") {
+  if (setting_.estimator == Setting::Estimator::Rigid) {
     const auto T = blocks::estimate_rigid(src, dst, &why);
     if (T) r.T_target_source = *T;
     r.failure = why;

@@ -23,9 +23,10 @@ class SiftProjection final : public RegistrationMethod {
 
   struct Setting {
     blocks::SiftDetector::Setting sift;
-    double delta = 100.0;            ///< descriptor distance threshold (eq 6); see param_specs for the choice
+    double delta = 100.0;            ///< descriptor distance threshold (eq 6); see parameters() for the choice
     bool mutual = false;             ///< not in the paper: require mutual nearest neighbours
-    std::string estimator = "affine";  ///< "affine": the paper's 12-unknown least squares; "rigid": Umeyama
+    enum class Estimator { Affine, Rigid };
+    Estimator estimator = Estimator::Affine;  ///< "affine": the paper's 12-unknown least squares; "rigid": Umeyama
     int min_pairs = 12;              ///< sec. 3.4: "at least 12 pairs"
     bool undistort = false;          ///< undistort keypoints before back-projection (paper: no)
     double inlier_threshold_m = 0.05;  ///< only for reporting inliers / fitness; the estimate uses all pairs
@@ -33,9 +34,9 @@ class SiftProjection final : public RegistrationMethod {
     blocks::RansacRigid::Setting ransac_setting;
   };
 
-  static std::vector<ParamSpec> param_specs();
-  explicit SiftProjection(const Params& params);
-  explicit SiftProjection(Setting setting) : setting_(std::move(setting)) {}
+  static const ParamTable<Setting>& parameters();
+  SiftProjection() : SiftProjection(Setting{}) {}
+  explicit SiftProjection(Setting setting) : setting_(parameters().validated(std::move(setting))) {}
 
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
   PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,

@@ -23,70 +23,60 @@ struct SurfFrame : PreparedFrame {
 
 }  // namespace
 
-std::vector<ParamSpec> SurfNdt::param_specs() {
-  using T = ParamSpec::Type;
-  const Setting d;
-  return {
-      {"hessian_threshold", T::Double, default_string(d.surf.hessian_threshold),
-       "SURF det(H) threshold on 0-255 grey (OpenCV's scale); the paper gives none"},
-      {"upright", T::Bool, default_flag(d.surf.upright), "U-SURF: no orientation (handheld Kinect frames rotate little)"},
-      {"ratio", T::Double, default_string(d.matching.ratio),
-       "Lowe's ratio test on FLANN's two nearest neighbours (the paper does not say how FLANN matches were kept); 1 = off"},
-      {"same_laplacian", T::Bool, default_flag(d.matching.same_laplacian), "match only keypoints with the same Laplacian sign (SURF sec. 4.3)"},
-      {"match_filter", T::String, d.match_filter,
-       "homography: RANSAC homography inliers (the paper's filter); rigid3d: RANSAC on a rigid 3D model (the paper's "
-       "sec. 5 suggestion); none", {"homography", "rigid3d", "none"}},
-      {"homography_threshold_px", T::Double, default_string(d.homography.reprojection_threshold_px),
-       "RANSAC homography reprojection threshold (OpenCV's default)"},
-      {"ransac3d_threshold_m", T::Double, default_string(d.ransac3d.inlier_threshold), "rigid3d: RANSAC inlier distance (m)"},
-      {"min_pairs", T::Int, default_string(d.min_pairs), "3D pairs needed for the least-squares guess"},
-      {"trim_m", T::Double, default_string(d.trim_m),
-       "not in the paper: refit the least-squares guess without pairs farther than this from it (m); 0 = plain least squares"},
-      {"trim_rounds", T::Int, default_string(d.trim_rounds), "rounds of that trimming"},
-      {"initial_guess", T::String, d.initial_guess,
-       "features: NDT starts from the least-squares guess (paper Fig. 6); identity: NDT alone (Fig. 7)", {"features", "identity"}},
-      {"pixel_stride", T::Int, default_string(d.pixel_stride), "NDT clouds from every n-th pixel"},
-      {"max_depth", T::Double, default_string(d.max_depth), "drop depth beyond this (m)"},
-      {"source_voxel", T::Double, default_string(d.source_voxel), "voxel leaf of NDT's moving cloud (m)"},
-      {"target_voxel", T::Double, default_string(d.target_voxel), "voxel leaf of NDT's fixed cloud (m)"},
-      {"ndt_resolution", T::Double, default_string(d.ndt.resolution), "NDT cell side (m); Magnusson 2009 ch. 6"},
-      {"ndt_step_size", T::Double, default_string(d.ndt.step_size), "NDT More-Thuente maximum step (m)"},
-      {"ndt_epsilon", T::Double, default_string(d.ndt.transformation_epsilon), "NDT convergence: transform change below this"},
-      {"ndt_iterations", T::Int, default_string(d.ndt.max_iterations), "NDT iteration cap (PCL's default 35); 0 skips NDT (the feature guess alone)"},
-      {"inlier_threshold_m", T::Double, default_string(d.inlier_threshold_m),
-       "3D pairs within this of the final transform count as inliers (reporting only)"},
-  };
-}
-
-SurfNdt::SurfNdt(const Params& p) {
-  setting_.surf.hessian_threshold = p.get_double("hessian_threshold");
-  setting_.surf.upright = p.get_bool("upright");
-  setting_.matching.ratio = p.get_double("ratio");
-  setting_.matching.same_laplacian = p.get_bool("same_laplacian");
-  setting_.match_filter = p.get_string("match_filter");
-  setting_.homography.reprojection_threshold_px = p.get_double("homography_threshold_px");
-  setting_.ransac3d.inlier_threshold = p.get_double("ransac3d_threshold_m");
-  setting_.min_pairs = p.get_int("min_pairs");
-  setting_.trim_m = p.get_double("trim_m");
-  setting_.trim_rounds = p.get_int("trim_rounds");
-  setting_.initial_guess = p.get_string("initial_guess");
-  setting_.pixel_stride = p.get_int("pixel_stride");
-  setting_.max_depth = p.get_double("max_depth");
-  setting_.source_voxel = p.get_double("source_voxel");
-  setting_.target_voxel = p.get_double("target_voxel");
-  setting_.ndt.resolution = p.get_double("ndt_resolution");
-  setting_.ndt.step_size = p.get_double("ndt_step_size");
-  setting_.ndt.transformation_epsilon = p.get_double("ndt_epsilon");
-  setting_.ndt.max_iterations = p.get_int("ndt_iterations");
-  setting_.inlier_threshold_m = p.get_double("inlier_threshold_m");
-  if (setting_.min_pairs < 3) throw ConfigError("method 'surf_ndt': min_pairs must be >= 3 (a rigid transform)");
-  if (setting_.pixel_stride < 1 || setting_.source_voxel <= 0 || setting_.target_voxel <= 0 || setting_.ndt.resolution <= 0)
-    throw ConfigError("method 'surf_ndt': need pixel_stride >= 1 and positive voxel sizes and NDT resolution");
+const ParamTable<SurfNdt::Setting>& SurfNdt::parameters() {
+  using MF = Setting::MatchFilter;
+  using IG = Setting::InitialGuess;
+  static const auto table =
+      ParamTable<Setting>(kKey)
+          .add("hessian_threshold", RGBD_FIELD(surf.hessian_threshold),
+               "SURF det(H) threshold on 0-255 grey (OpenCV's scale); the paper gives none", tuned::kLibrary, Range::above(0))
+          .add("upright", RGBD_FIELD(surf.upright), "U-SURF: no orientation (handheld Kinect frames rotate little)", tuned::kDesign)
+          .add("ratio", RGBD_FIELD(matching.ratio),
+               "Lowe's ratio test on FLANN's two nearest neighbours (the paper does not say how FLANN matches were kept); 1 = off. 0.8 is Lowe's (IJCV 2004, sec. 7.1)",
+               tuned::kPaper, Range::in(0, 1))
+          .add("same_laplacian", RGBD_FIELD(matching.same_laplacian),
+               "match only keypoints with the same Laplacian sign (SURF sec. 4.3)", tuned::kPaper)
+          .choice("match_filter", RGBD_FIELD(match_filter),
+                  {{"homography", MF::Homography}, {"rigid3d", MF::Rigid3d}, {"none", MF::None}},
+                  "homography: RANSAC homography inliers (the paper's filter); rigid3d: RANSAC on a rigid 3D model (the "
+                  "paper's sec. 5 suggestion); none",
+                  tuned::kPaper)
+          .add("homography_threshold_px", RGBD_FIELD(homography.reprojection_threshold_px),
+               "RANSAC homography reprojection threshold (OpenCV's default)", tuned::kLibrary, Range::above(0))
+          .add("ransac3d_threshold_m", RGBD_FIELD(ransac3d.inlier_threshold), "rigid3d: RANSAC inlier distance (m)",
+               tuned::kDesign, Range::above(0))
+          .add("min_pairs", RGBD_FIELD(min_pairs), "3D pairs needed for the least-squares guess (3: a rigid transform)",
+               tuned::kDesign, Range::at_least(3))
+          .add("trim_m", RGBD_FIELD(trim_m),
+               "not in the paper: refit the least-squares guess without pairs farther than this from it (m); 0 = plain "
+               "least squares",
+               tuned::kDesign, Range::at_least(0))
+          .add("trim_rounds", RGBD_FIELD(trim_rounds), "rounds of that trimming", tuned::kDesign, Range::at_least(0))
+          .choice("initial_guess", RGBD_FIELD(initial_guess), {{"features", IG::Features}, {"identity", IG::Identity}},
+                  "features: NDT starts from the least-squares guess (paper Fig. 6); identity: NDT alone (Fig. 7)",
+                  tuned::kPaper)
+          .add("pixel_stride", RGBD_FIELD(pixel_stride), "NDT clouds from every n-th pixel", tuned::kDesign, Range::at_least(1))
+          .add("max_depth", RGBD_FIELD(max_depth), "drop depth beyond this (m)", tuned::kDesign, Range::above(0))
+          .add("source_voxel", RGBD_FIELD(source_voxel), "voxel leaf of NDT's moving cloud (m)", tuned::kDesign, Range::above(0))
+          .add("target_voxel", RGBD_FIELD(target_voxel), "voxel leaf of NDT's fixed cloud (m)", tuned::kDesign, Range::above(0))
+          .add("ndt_resolution", RGBD_FIELD(ndt.resolution), "NDT cell side (m); Magnusson 2009 ch. 6",
+               tuned::kTuneSplit, Range::above(0))
+          .add("ndt_step_size", RGBD_FIELD(ndt.step_size), "NDT More-Thuente maximum step (m)", tuned::kTuneSplit,
+               Range::above(0))
+          .add("ndt_epsilon", RGBD_FIELD(ndt.transformation_epsilon), "NDT convergence: transform change below this",
+               tuned::kTuneSplit, Range::above(0))
+          .add("ndt_iterations", RGBD_FIELD(ndt.max_iterations),
+               "NDT iteration cap (PCL's default 35); 0 skips NDT (the feature guess alone)", tuned::kLibrary,
+               Range::at_least(0))
+          .add("inlier_threshold_m", RGBD_FIELD(inlier_threshold_m),
+               "3D pairs within this of the final transform count as inliers (reporting only)", tuned::kDesign,
+               Range::above(0));
+  return table;
 }
 
 std::unique_ptr<PreparedFrame> SurfNdt::prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const {
   auto out = std::make_unique<SurfFrame>();
-  if (setting_.initial_guess == "features") {  // NDT from identity uses no features: skip their cost
+  if (setting_.initial_guess == Setting::InitialGuess::Features) {  // NDT from identity uses no features: skip their cost
     ScopedStage stage(times, "surf");
     cv::Mat grey;
     cv::cvtColor(frame.bgr, grey, cv::COLOR_BGR2GRAY);
@@ -121,7 +111,7 @@ bool SurfNdt::feature_guess(const PreparedFrame& target_base, const PreparedFram
   // Sec. 3.2 / Fig. 4: the homography's RANSAC inliers are the matches kept; the homography itself is
   // discarded. The optional rigid3d filter runs RANSAC on the 3D pairs instead.
   std::vector<int> kept;
-  if (setting_.match_filter == "homography") {
+  if (setting_.match_filter == Setting::MatchFilter::Homography) {
     ScopedStage stage(r.times, "homography");
     std::vector<cv::Point2f> from, to;
     for (const auto& m : matches) {
@@ -136,7 +126,7 @@ bool SurfNdt::feature_guess(const PreparedFrame& target_base, const PreparedFram
   std::vector<cv::DMatch> kept_matches;
   for (int i : kept) kept_matches.push_back(matches[size_t(i)]);
   blocks::matched_points(kept_matches, source.points, target.points, src, dst);  // no depth, no 3D pair
-  if (setting_.match_filter == "rigid3d") {
+  if (setting_.match_filter == Setting::MatchFilter::Rigid3d) {
     ScopedStage stage(r.times, "ransac3d");
     const auto rs = blocks::RansacRigid{setting_.ransac3d}.estimate(src, dst, ctx.seed);
     blocks::select_pairs(rs.inliers, src, dst);
@@ -146,7 +136,7 @@ bool SurfNdt::feature_guess(const PreparedFrame& target_base, const PreparedFram
   r.counts.emplace_back("pairs_3d", double(src.size()));
   if (int(src.size()) < setting_.min_pairs) {
     r.failure = "only " + std::to_string(src.size()) + " 3D pairs after FLANN (" + std::to_string(matches.size()) +
-                " matches) and the " + setting_.match_filter + " filter, need " + std::to_string(setting_.min_pairs);
+                " matches) and the " + parameters().values(setting_).at("match_filter") + " filter, need " + std::to_string(setting_.min_pairs);
     return false;
   }
   ScopedStage stage(r.times, "estimate");  // sec. 3.2: least squares over the surviving pairs
@@ -181,7 +171,7 @@ PairResult SurfNdt::register_pair(const PreparedFrame& target_base, const Prepar
   PairResult r;
   r.counts = {{"keypoints_source", double(source.keypoints)}, {"keypoints_target", double(target.keypoints)}};
   std::vector<Eigen::Vector3d> src, dst;
-  if (setting_.initial_guess == "features" && !feature_guess(target_base, source_base, ctx, r, src, dst)) return r;
+  if (setting_.initial_guess == Setting::InitialGuess::Features && !feature_guess(target_base, source_base, ctx, r, src, dst)) return r;
   if (source.ndt_source.empty() || target.ndt_target.empty()) {
     r.failure = "no valid depth for NDT (" + std::to_string(source.ndt_source.size()) + " source, " +
                 std::to_string(target.ndt_target.size()) + " target points)";

@@ -4,7 +4,7 @@
 //   the depth image (the organised cloud) -> FLANN matching -> RANSAC homography to discard bad matches
 //   (kept although it is a 2D model, as in the paper) -> least-squares 3D rigid transform from the
 //   surviving pairs -> NDT refinement (Magnusson 2009) from that guess -> pose; the runner chains.
-// The paper gives no numeric parameter: every value below is ours, recorded in param_specs().
+// The paper gives no numeric parameter: every value below is ours, recorded in parameters().
 // `initial_guess: identity` runs NDT without the feature guess (the paper's Fig. 7 failure case).
 #include <string>
 #include <vector>
@@ -28,13 +28,15 @@ class SurfNdt final : public RegistrationMethod {
   struct Setting {
     blocks::Surf::Setting surf;
     blocks::FlannRatioMatcher::Setting matching;
-    std::string match_filter = "homography";  ///< "homography" (paper), "rigid3d" (its sec. 5 suggestion), "none"
+    enum class MatchFilter { Homography, Rigid3d, None };
+    MatchFilter match_filter = MatchFilter::Homography;  ///< the paper's, its sec. 5 suggestion, or none
     blocks::HomographyFilter::Setting homography;
     blocks::RansacRigid::Setting ransac3d;     ///< only for match_filter = rigid3d
     int min_pairs = 6;                ///< 3D pairs needed for the least-squares guess
     double trim_m = 0.05;             ///< not in the paper: refit without pairs farther than this; 0 = off
     int trim_rounds = 3;
-    std::string initial_guess = "features";  ///< "features" (Fig. 6) or "identity" (Fig. 7)
+    enum class InitialGuess { Features, Identity };
+    InitialGuess initial_guess = InitialGuess::Features;  ///< Fig. 6, or Fig. 7's NDT alone
     int pixel_stride = 2;             ///< NDT clouds from every 2nd pixel
     double max_depth = 4.0;           ///< m; Kinect depth beyond is too noisy
     double source_voxel = 0.05;       ///< m; the moving cloud, thinned for speed
@@ -50,9 +52,9 @@ class SurfNdt final : public RegistrationMethod {
     double inlier_threshold_m = 0.05; ///< reporting: 3D pairs within this after NDT count as inliers
   };
 
-  static std::vector<ParamSpec> param_specs();
-  explicit SurfNdt(const Params& params);
-  explicit SurfNdt(Setting setting) : setting_(std::move(setting)) {}
+  static const ParamTable<Setting>& parameters();
+  SurfNdt() : SurfNdt(Setting{}) {}
+  explicit SurfNdt(Setting setting) : setting_(parameters().validated(std::move(setting))) {}
 
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
   PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,

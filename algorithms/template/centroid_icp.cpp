@@ -16,23 +16,16 @@ struct CloudFrame : PreparedFrame {
 
 }  // namespace
 
-std::vector<ParamSpec> CentroidIcp::param_specs() {
-  using T = ParamSpec::Type;
-  const Setting d;  // defaults live in Setting only
-  return {
-      {"pixel_stride", T::Int, default_string(d.pixel_stride), "use every n-th depth pixel in both directions"},
-      {"max_depth", T::Double, default_string(d.max_depth), "ignore depth beyond this (metres)"},
-      {"max_correspondence_distance", T::Double, default_string(d.icp.max_correspondence_distance), "ICP pairing distance (m)"},
-      {"max_iterations", T::Int, default_string(d.icp.max_iterations), "ICP iterations"},
-  };
-}
-
-CentroidIcp::CentroidIcp(const Params& p) {
-  setting_.pixel_stride = p.get_int("pixel_stride");
-  setting_.max_depth = p.get_double("max_depth");
-  setting_.icp.max_correspondence_distance = p.get_double("max_correspondence_distance");
-  setting_.icp.max_iterations = p.get_int("max_iterations");
-  if (setting_.pixel_stride < 1) throw ConfigError("method 'template_centroid_icp': pixel_stride must be >= 1");
+const ParamTable<CentroidIcp::Setting>& CentroidIcp::parameters() {
+  static const auto table =
+      ParamTable<Setting>(kKey)
+          .add("pixel_stride", RGBD_FIELD(pixel_stride), "use every n-th depth pixel in both directions", tuned::kDesign,
+               Range::at_least(1))
+          .add("max_depth", RGBD_FIELD(max_depth), "ignore depth beyond this (metres)", tuned::kDesign, Range::above(0))
+          .add("max_correspondence_distance", RGBD_FIELD(icp.max_correspondence_distance), "ICP pairing distance (m)",
+               tuned::kDesign, Range::above(0))
+          .add("max_iterations", RGBD_FIELD(icp.max_iterations), "ICP iterations", tuned::kDesign, Range::at_least(0));
+  return table;
 }
 
 std::unique_ptr<PreparedFrame> CentroidIcp::prepare(const RgbdFrame& frame, const Intrinsics& K,

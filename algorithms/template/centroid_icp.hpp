@@ -22,8 +22,10 @@ class CentroidIcp final : public RegistrationMethod {
     blocks::IcpPointToPoint::Setting icp;
   };
 
-  static std::vector<ParamSpec> param_specs();
-  explicit CentroidIcp(const Params& params);
+  /// One line per parameter: name, field, documentation, where the default comes from, bounds.
+  static const ParamTable<Setting>& parameters();
+  CentroidIcp() : CentroidIcp(Setting{}) {}
+  explicit CentroidIcp(Setting setting) : setting_(parameters().validated(std::move(setting))) {}
 
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
   PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,

@@ -38,12 +38,20 @@ RgbdFrame load_frame(const Sequence& seq, size_t i) {
   const FrameSource& src = seq.frames.at(i);
   RgbdFrame f;
   f.stamp = src.stamp;
-  f.rgb_path = src.rgb_path;
-  f.depth_path = src.depth_path;
-  f.gt_pose = src.gt_pose;
   f.bgr = read_color_image(src.rgb_path, seq.intrinsics);
   f.depth = read_depth_image(src.depth_path, seq.intrinsics, seq.depth_invalid_raw);
   return f;
+}
+
+SequenceInfo sequence_info(const Sequence& seq) {
+  SequenceInfo info;
+  info.name = seq.name;
+  info.root = seq.root;
+  info.intrinsics = seq.intrinsics;
+  info.frames = seq.frames.size();
+  const auto library = std::filesystem::path(seq.root) / "landmarks.txt";
+  if (std::filesystem::exists(library)) info.landmark_library = library.string();
+  return info;
 }
 
 }  // namespace rgbd

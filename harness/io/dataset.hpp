@@ -8,6 +8,7 @@
 #include "harness/core/frame.hpp"
 #include "harness/core/intrinsics.hpp"
 #include "harness/core/trajectory.hpp"
+#include "harness/method/method.hpp"
 
 namespace rgbd {
 
@@ -40,8 +41,13 @@ struct DatasetOptions {
 /// opens it. InputError naming the folder if it is missing or matches no layout.
 Sequence open_dataset(const std::string& dir, const DatasetOptions& options = {});
 
-/// Loads frame i (colour, depth in metres, gt pose). InputError naming the file at fault.
+/// Loads frame i as the sensor gave it (colour, depth in metres; its truth stays in seq.frames[i]).
+/// InputError naming the file at fault.
 RgbdFrame load_frame(const Sequence& seq, size_t i);
+
+/// What a method is told of the sequence (begin_sequence): name, folder, calibration, frame count and
+/// the folder's landmarks.txt if it has one.
+SequenceInfo sequence_info(const Sequence& seq);
 
 /// Applies range and stride to an already associated frame list (shared by every layout).
 void select_frames(std::vector<FrameSource>& frames, const DatasetOptions& options);

@@ -6,6 +6,11 @@
 // refinement). Both are const and must be safe to call from several threads at once. A method that
 // needs state across frames (frame-to-map, pose graph) says so with sequential() and gets its pairs in
 // order on one thread; one that revises all poses at the end (pose graph) implements optimise().
+//
+// What a method sees is what a sensor and its driver give: the frames (stamp, colour, depth; RgbdFrame
+// has no ground truth, tests/test_fair_inputs.cpp proves it at compile time), and once per sequence a
+// SequenceInfo (calibration, the dataset's folder, its landmark library when it ships one). Ground truth
+// stays in the runner's Sequence and the metrics.
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -21,6 +26,16 @@
 
 namespace rgbd {
 
+/// What a method may know of a sequence before its first frame: what a real sensor's calibration and the
+/// dataset's own files give, never its ground truth.
+struct SequenceInfo {
+  std::string name;            ///< dataset name (folder)
+  std::string root;            ///< dataset folder
+  Intrinsics intrinsics;       ///< the camera's calibration (the frames are not undistorted)
+  size_t frames = 0;           ///< frames the runner will prepare (after stride and range)
+  std::string landmark_library;  ///< the dataset's landmarks.txt (paper 001's poster library), "" if none
+};
+
 /// Whatever a method keeps of a frame after prepare(): keypoints, descriptors, clouds.
 struct PreparedFrame {
   virtual ~PreparedFrame() = default;
@@ -29,6 +44,12 @@ struct PreparedFrame {
 };
 
 struct PairResult;
+
+/// A method's own record of a pair for its optimise() step (micp: the pair's heading change), typed by
+/// the method instead of looked up by name among the diagnostic counts.
+struct PairPayload {
+  virtual ~PairPayload() = default;
+};
 
 struct PairContext {
   size_t target_index = 0;  ///< earlier frame
@@ -57,6 +78,8 @@ struct PairResult {
   /// Optional: the 3D correspondences the estimate kept (source point, target point), so the harness can
   /// count how many are outliers under the ground-truth motion (pairs.csv gt_outliers); cleared after.
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> correspondences;
+  /// What optimise() needs of this pair beyond the transform (method-owned; null by default).
+  std::shared_ptr<const PairPayload> payload;
 };
 
 /// What an optional global step sees once every pair ran: the prepared frames and the pair results in
@@ -79,6 +102,10 @@ struct GlobalResult {
 class RegistrationMethod {
  public:
   virtual ~RegistrationMethod() = default;
+
+  /// Called once before a sequence's first frame, on one thread: load what the sequence's own files give
+  /// (a landmark library), size per-sequence state. The default keeps nothing.
+  virtual void begin_sequence(const SequenceInfo&) {}
 
   /// Per-frame step. Adds its stage times to `times`. Throws InputError / returns a frame with no
   /// features as it sees fit; the runner records either.

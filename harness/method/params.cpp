@@ -3,30 +3,18 @@
 #include <algorithm>
 #include <sstream>
 
-#include "harness/core/error.hpp"
-
 namespace rgbd {
 namespace {
 
-bool parse_bool(const std::string& s, bool& out) {
-  if (s == "true" || s == "1" || s == "yes" || s == "on") return out = true, true;
-  if (s == "false" || s == "0" || s == "no" || s == "off") return out = false, true;
-  return false;
-}
-
-bool valid_for(const ParamSpec& spec, const std::string& v) {
+bool is_number(const std::string& v, bool integer) {
   size_t used = 0;
   try {
-    switch (spec.type) {
-      case ParamSpec::Type::Int: std::stoll(v, &used); return used == v.size();
-      case ParamSpec::Type::Double: std::stod(v, &used); return used == v.size();
-      case ParamSpec::Type::Bool: { bool b; return parse_bool(v, b); }
-      case ParamSpec::Type::String:
-        return spec.choices.empty() || std::find(spec.choices.begin(), spec.choices.end(), v) != spec.choices.end();
-    }
+    if (integer) std::stoll(v, &used);
+    else std::stod(v, &used);
   } catch (const std::exception&) {
+    return false;
   }
-  return false;
+  return used == v.size();
 }
 
 std::string join(const std::vector<std::string>& v) {
@@ -35,7 +23,49 @@ std::string join(const std::vector<std::string>& v) {
   return s;
 }
 
+/// Why `v` is not a valid value of `spec`; "" if it is.
+std::string invalid_because(const ParamSpec& spec, const std::string& v) {
+  const std::string not_a = std::string("is not a valid ") + type_name(spec.type);
+  switch (spec.type) {
+    case ParamSpec::Type::Int:
+    case ParamSpec::Type::Double:
+      if (!is_number(v, spec.type == ParamSpec::Type::Int)) return not_a;
+      if (!spec.range.contains(std::stod(v))) return "is out of range (" + spec.range.describe() + ")";
+      return "";
+    case ParamSpec::Type::Bool: {
+      bool b;
+      return parse_bool(v, b) ? "" : not_a;
+    }
+    case ParamSpec::Type::String:
+      if (spec.choices.empty() || std::find(spec.choices.begin(), spec.choices.end(), v) != spec.choices.end()) return "";
+      return not_a + " (one of: " + join(spec.choices) + ")";
+    case ParamSpec::Type::List:
+      try {
+        for (double x : parse_list(v, spec.name))
+          if (!spec.range.contains(x)) return "has an item out of range (" + spec.range.describe() + ")";
+      } catch (const ConfigError&) {
+        return "is not a comma-separated list of numbers";
+      }
+      return "";
+  }
+  return not_a;
+}
+
 }  // namespace
+
+std::string Range::describe() const {
+  std::ostringstream s;
+  if (std::isfinite(lo) && std::isfinite(hi)) s << "in [" << lo << ", " << hi << "]";
+  else if (std::isfinite(lo)) s << (lo_open ? "> " : ">= ") << lo;
+  else if (std::isfinite(hi)) s << "<= " << hi;
+  return s.str();
+}
+
+bool parse_bool(const std::string& s, bool& out) {
+  if (s == "true" || s == "1" || s == "yes" || s == "on") return out = true, true;
+  if (s == "false" || s == "0" || s == "no" || s == "off") return out = false, true;
+  return false;
+}
 
 std::string default_flag(bool value) { return value ? "true" : "false"; }
 
@@ -45,12 +75,31 @@ std::string default_string(double value) {
   return s.str();
 }
 
+std::string list_string(const std::vector<double>& values) {
+  std::string s;
+  for (double v : values) s += (s.empty() ? "" : ",") + default_string(v);
+  return s;
+}
+
+std::vector<double> parse_list(const std::string& text, const std::string& what) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!is_number(item, false)) throw ConfigError(what + ": '" + text + "' is not a comma-separated list of numbers");
+    v.push_back(std::stod(item));
+  }
+  if (v.empty()) throw ConfigError(what + ": empty list");
+  return v;
+}
+
 const char* type_name(ParamSpec::Type t) {
   switch (t) {
     case ParamSpec::Type::Int: return "int";
     case ParamSpec::Type::Double: return "double";
     case ParamSpec::Type::Bool: return "bool";
     case ParamSpec::Type::String: return "string";
+    case ParamSpec::Type::List: return "list";
   }
   return "?";
 }
@@ -63,10 +112,8 @@ Params resolve_params(const std::string& method, const std::vector<ParamSpec>& s
     auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == name; });
     if (it == specs.end())
       throw ConfigError("method '" + method + "': unknown parameter '" + name + "'; accepted: " + join(names));
-    if (!valid_for(*it, value))
-      throw ConfigError("method '" + method + "': parameter '" + name + "' = '" + value + "' is not a valid " +
-                        type_name(it->type) +
-                        (it->choices.empty() ? std::string() : " (one of: " + join(it->choices) + ")"));
+    if (const std::string why = invalid_because(*it, value); !why.empty())
+      throw ConfigError("method '" + method + "': parameter '" + name + "' = '" + value + "' " + why);
   }
   std::map<std::string, std::string> values;
   for (const auto& s : specs) {
@@ -81,13 +128,5 @@ const std::string& Params::raw(const std::string& name) const {
   if (it == values_.end()) throw ConfigError("parameter '" + name + "' was not declared by its method");
   return it->second;
 }
-int Params::get_int(const std::string& name) const { return std::stoi(raw(name)); }
-double Params::get_double(const std::string& name) const { return std::stod(raw(name)); }
-bool Params::get_bool(const std::string& name) const {
-  bool b = false;
-  parse_bool(raw(name), b);
-  return b;
-}
-const std::string& Params::get_string(const std::string& name) const { return raw(name); }
 
 }  // namespace rgbd

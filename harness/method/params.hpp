@@ -1,48 +1,248 @@
 #pragma once
-// Method parameters: each method declares its parameters (name, type, default, help); an experiment
-// config gives values as strings; resolve_params validates them and fills in defaults.
+// Method parameters, declared once. A method binds each field of its `Setting` (the plain struct it runs
+// with, small_gicp style) to a name, a type, bounds, a line of documentation and the provenance of its
+// default, in one table (libpointmatcher's ParametersDoc: name, doc, default, min, max):
+//
+//   const ParamTable<SurfNdt::Setting>& SurfNdt::parameters() {
+//     static const auto table = ParamTable<Setting>(kKey)
+//       .add("ratio", RGBD_FIELD(matching.ratio), "Lowe's ratio test", tuned::kTuneSplit, Range::in(0, 1))
+//       .choice("match_filter", RGBD_FIELD(match_filter), {{"homography", MatchFilter::Homography},
+//               {"none", MatchFilter::None}}, "the paper's filter, or none", tuned::kPaper);
+//     return table;
+//   }
+//
+// Everything else reads that table: the registry's specs (`rgbd-bench methods`, config validation), the
+// Setting a config's strings build, and validate(), which also guards a Setting built in code
+// (`SurfNdt(Setting)`). Options are enums, parsed once here, never strings compared per pair.
+#include <cmath>
+#include <functional>
+#include <limits>
 #include <map>
+#include <optional>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
+
+#include "harness/core/error.hpp"
 
 namespace rgbd {
 
+/// Where a default comes from (ParamSpec::tuned_on). A measured default names the split of
+/// experiments/splits.yaml it was measured on; never a test split (tests/test_registry.cpp checks).
+namespace tuned {
+inline constexpr const char* kPaper = "paper";                 ///< the paper states the value
+inline constexpr const char* kLibrary = "library default";     ///< the wrapped library's own default
+inline constexpr const char* kDesign = "design";               ///< chosen by reasoning (units, sensor limits), not by measuring
+inline constexpr const char* kTuneSplit = "tune";              ///< measured on the tune split (experiments/tuning/)
+}  // namespace tuned
+
+/// Closed or half-open numeric bounds of a parameter.
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;  ///< lo itself is excluded (> lo rather than >= lo)
+
+  static Range any() { return {}; }
+  static Range at_least(double v) { return {v, std::numeric_limits<double>::infinity(), false}; }
+  static Range above(double v) { return {v, std::numeric_limits<double>::infinity(), true}; }
+  static Range in(double a, double b) { return {a, b, false}; }
+  bool bounded() const { return std::isfinite(lo) || std::isfinite(hi); }
+  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && v <= hi; }
+  std::string describe() const;  ///< "> 0", ">= 1", "in [0, 1]"; "" when unbounded
+};
+
 struct ParamSpec {
-  enum class Type { Int, Double, Bool, String };
+  enum class Type { Int, Double, Bool, String, List };  ///< List: comma-separated numbers
   std::string name;
   Type type = Type::Double;
   std::string default_value;
   std::string help;                  ///< what it is and where its value comes from (paper, section)
   std::vector<std::string> choices;  ///< allowed values of a String parameter; empty = any
+  Range range;                       ///< numeric bounds (Int, Double, and each List element)
+  std::string tuned_on;              ///< provenance of the default: see namespace tuned
 };
 
 const char* type_name(ParamSpec::Type t);
 
-/// A default value as a ParamSpec string ("0.05", "12"): methods build their specs from a default Setting.
+/// A default value as a ParamSpec string ("0.05", "12").
 std::string default_string(double value);
 /// "true" / "false", as a Bool ParamSpec default.
 std::string default_flag(bool value);
+/// "20,10,5": a List parameter's text.
+std::string list_string(const std::vector<double>& values);
+/// Parses a List parameter; ConfigError naming `what` when an item is not a number or the list is empty.
+std::vector<double> parse_list(const std::string& text, const std::string& what);
+bool parse_bool(const std::string& text, bool& out);
 
-/// Validated parameter values of one method instance.
+/// Validated parameter values of one method instance (name -> text).
 class Params {
  public:
   Params() = default;
   explicit Params(std::map<std::string, std::string> values) : values_(std::move(values)) {}
-
-  int get_int(const std::string& name) const;
-  double get_double(const std::string& name) const;
-  bool get_bool(const std::string& name) const;
-  const std::string& get_string(const std::string& name) const;
+  const std::string& raw(const std::string& name) const;
   const std::map<std::string, std::string>& values() const { return values_; }
 
  private:
-  const std::string& raw(const std::string& name) const;
   std::map<std::string, std::string> values_;
 };
 
-/// Checks every given name against the specs and every value against its type / choices; ConfigError
-/// names the method, the parameter and the accepted names or values. Missing names take defaults.
+/// Checks every given name against the specs and every value against its type, choices and range;
+/// ConfigError names the method, the parameter and the accepted names or values. Missing names take
+/// defaults.
 Params resolve_params(const std::string& method, const std::vector<ParamSpec>& specs,
                       const std::map<std::string, std::string>& given);
+
+/// `RGBD_FIELD(surf.hessian_threshold)`: the accessor a ParamTable entry binds, a field of the Setting
+/// (nested fields included).
+#define RGBD_FIELD(member) [](auto& setting_) -> auto& { return setting_.member; }
+
+template <class Setting>
+class ParamTable {
+ public:
+  explicit ParamTable(std::string method) : method_(std::move(method)) {}
+
+  /// A number, flag or free string (int / size_t / double / float / bool / std::string, or a
+  /// std::vector<int|double> as a comma-separated List).
+  template <class Field>
+  ParamTable& add(std::string name, Field field, std::string help, std::string tuned_on, Range range = {}) {
+    using T = std::remove_cv_t<std::remove_reference_t<decltype(field(std::declval<Setting&>()))>>;
+    Entry e;
+    e.spec.name = std::move(name);
+    e.spec.help = std::move(help);
+    e.spec.tuned_on = std::move(tuned_on);
+    e.spec.range = range;
+    const std::string label = method_ + ": " + e.spec.name;
+    if constexpr (std::is_same_v<T, bool>) {
+      e.spec.type = ParamSpec::Type::Bool;
+      e.format = [field](const Setting& s) { return default_flag(field(s)); };
+      e.set = [field](Setting& s, const std::string& v) { parse_bool(v, field(s)); };
+    } else if constexpr (std::is_integral_v<T>) {
+      e.spec.type = ParamSpec::Type::Int;
+      e.format = [field](const Setting& s) { return std::to_string(field(s)); };
+      e.set = [field](Setting& s, const std::string& v) { field(s) = T(std::stoll(v)); };
+      e.numbers = [field](const Setting& s) { return std::vector<double>{double(field(s))}; };
+    } else if constexpr (std::is_floating_point_v<T>) {
+      e.spec.type = ParamSpec::Type::Double;
+      e.format = [field](const Setting& s) { return default_string(double(field(s))); };
+      e.set = [field](Setting& s, const std::string& v) { field(s) = T(std::stod(v)); };
+      e.numbers = [field](const Setting& s) { return std::vector<double>{double(field(s))}; };
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      e.spec.type = ParamSpec::Type::String;
+      e.format = [field](const Setting& s) { return field(s); };
+      e.set = [field](Setting& s, const std::string& v) { field(s) = v; };
+    } else {
+      static_assert(std::is_same_v<T, std::vector<typename T::value_type>> &&
+                        std::is_arithmetic_v<typename T::value_type>,
+                    "a ParamTable field is a number, bool, std::string, enum (choice) or vector of numbers");
+      using V = typename T::value_type;
+      e.spec.type = ParamSpec::Type::List;
+      e.format = [field](const Setting& s) {
+        const auto& v = field(s);
+        return list_string(std::vector<double>(v.begin(), v.end()));
+      };
+      e.set = [field, label](Setting& s, const std::string& v) {
+        T out;
+        for (double x : parse_list(v, label)) out.push_back(V(x));
+        field(s) = out;
+      };
+      e.numbers = [field](const Setting& s) {
+        const auto& v = field(s);
+        return std::vector<double>(v.begin(), v.end());
+      };
+    }
+    entries_.push_back(std::move(e));
+    return *this;
+  }
+
+  /// The type of the Setting field an accessor binds.
+  template <class Field>
+  using field_type = std::remove_cv_t<std::remove_reference_t<decltype(std::declval<Field>()(std::declval<Setting&>()))>>;
+
+  /// An option: one of `options`' names in configs, the enum value in the Setting.
+  template <class Field>
+  ParamTable& choice(std::string name, Field field, std::vector<std::pair<std::string, field_type<Field>>> options,
+                     std::string help, std::string tuned_on) {
+    static_assert(std::is_enum_v<field_type<Field>>, "choice() binds an enum field");
+    Entry e;
+    e.spec.name = std::move(name);
+    e.spec.type = ParamSpec::Type::String;
+    e.spec.help = std::move(help);
+    e.spec.tuned_on = std::move(tuned_on);
+    for (const auto& o : options) e.spec.choices.push_back(o.first);
+    e.format = [field, options](const Setting& s) {
+      for (const auto& o : options)
+        if (o.second == field(s)) return o.first;
+      return std::string("?");
+    };
+    e.set = [field, options](Setting& s, const std::string& v) {
+      for (const auto& o : options)
+        if (o.first == v) field(s) = o.second;
+    };
+    entries_.push_back(std::move(e));
+    return *this;
+  }
+
+  /// A rule between fields (e.g. coarse-to-fine lists of equal length): returns why a Setting breaks it,
+  /// "" when it holds.
+  ParamTable& rule(std::function<std::string(const Setting&)> check) {
+    rules_.push_back(std::move(check));
+    return *this;
+  }
+
+  const std::string& method() const { return method_; }
+
+  /// The specs with their defaults taken from `Setting{}`.
+  std::vector<ParamSpec> specs() const {
+    const Setting d{};
+    std::vector<ParamSpec> out;
+    for (const auto& e : entries_) {
+      ParamSpec s = e.spec;
+      s.default_value = e.format(d);
+      out.push_back(std::move(s));
+    }
+    return out;
+  }
+
+  /// The Setting a validated set of values gives (resolve_params checked types, choices and ranges).
+  Setting build(const Params& p) const {
+    Setting s{};
+    for (const auto& e : entries_) e.set(s, p.raw(e.spec.name));
+    return validated(std::move(s));
+  }
+
+  /// `s` unchanged if every bound field is in range and every rule holds; else ConfigError naming the
+  /// method, the parameter, its value and its range.
+  Setting validated(Setting s) const {
+    for (const auto& e : entries_) {
+      if (!e.numbers || !e.spec.range.bounded()) continue;
+      for (double v : e.numbers(s))
+        if (!e.spec.range.contains(v))
+          throw ConfigError("method '" + method_ + "': parameter '" + e.spec.name + "' = " + e.format(s) +
+                            " is out of range (" + e.spec.range.describe() + ")");
+    }
+    for (const auto& r : rules_)
+      if (const std::string why = r(s); !why.empty()) throw ConfigError("method '" + method_ + "': " + why);
+    return s;
+  }
+
+  /// Current values of a Setting by name, as configs spell them (meta and messages).
+  std::map<std::string, std::string> values(const Setting& s) const {
+    std::map<std::string, std::string> out;
+    for (const auto& e : entries_) out[e.spec.name] = e.format(s);
+    return out;
+  }
+
+ private:
+  struct Entry {
+    ParamSpec spec;
+    std::function<std::string(const Setting&)> format;
+    std::function<void(Setting&, const std::string&)> set;
+    std::function<std::vector<double>(const Setting&)> numbers;  ///< for range checks; empty for non-numbers
+  };
+  std::string method_;
+  std::vector<Entry> entries_;
+  std::vector<std::function<std::string(const Setting&)>> rules_;
+};
 
 }  // namespace rgbd

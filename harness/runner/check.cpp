@@ -13,7 +13,7 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
-#include "harness/runner/csv.hpp"
+#include "harness/io/csv.hpp"
 
 namespace rgbd {
 namespace {

@@ -45,11 +45,11 @@ std::string time_limit_for(const Experiment& ex, const SlurmOptions& o) {
 
 }  // namespace
 
-std::vector<CellState> cell_states(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags) {
+std::vector<CellStatus> cell_states(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags) {
   ExperimentFlags quiet = flags;
   quiet.force = false;
   const ResultsFolder folder(out_dir, prepare_results_folder(ex, out_dir, quiet, false), /*write_tables=*/false);
-  std::vector<CellState> states;
+  std::vector<CellStatus> states;
   for (const auto& c : plan_cells(ex, effective_threads(ex, flags)))
     states.push_back({c, folder.record_state(c.key, ex.map ? ResultsFolder::map_name(c.key) : "")});
   return states;
@@ -109,7 +109,7 @@ SlurmJob write_slurm_job(const Experiment& ex, const std::string& out_dir_arg, c
 
   SlurmJob job;
   for (const auto& s : cell_states(ex, out_dir.string(), flags))
-    if (s.state != "finished") job.tasks.push_back(s.cell.index);
+    if (s.state != CellState::Finished) job.tasks.push_back(s.cell.index);
   const auto threads = effective_threads(ex, flags);
   const int cpus = *std::max_element(threads.begin(), threads.end());
   // Speedup compares thread counts: a neighbour sharing the node would distort either side.

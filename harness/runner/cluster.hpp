@@ -14,13 +14,13 @@
 
 namespace rgbd {
 
-struct CellState {
+struct CellStatus {
   PlannedCell cell;
-  std::string state;  ///< "finished", "failed" or "missing"
+  CellState state = CellState::Missing;
 };
 
 /// The plan with each cell's state in out_dir (a record of this build counts; one of another build is missing).
-std::vector<CellState> cell_states(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags);
+std::vector<CellStatus> cell_states(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags);
 
 /// Runs plan cell `index` alone into out_dir: its cells/ record, trajectory and map, no tables (other
 /// cells may be running beside it). Index outside the plan: ConfigError. Returns true if the cell finished.

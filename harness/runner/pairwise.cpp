@@ -7,15 +7,15 @@
 #include <map>
 #include <random>
 
-#include <omp.h>
-
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
 #include "harness/metrics/pair_error.hpp"
 #include "harness/metrics/stats.hpp"
-#include "harness/runner/csv.hpp"
+#include "harness/io/csv.hpp"
 #include "harness/runner/metadata.hpp"
+#include "harness/runner/execution.hpp"
 #include "harness/runner/runner.hpp"
+#include "harness/runner/splits.hpp"
 
 namespace rgbd {
 namespace {
@@ -90,6 +90,7 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
       ++failed;
       continue;
     }
+    const std::string split = dataset_split(ds);  // experiments/splits.yaml: tune data is marked
     const auto targets = draw_pairs(seq, pw.pairs, pw.gap, pair_seed(ex.seed, 1000003 * (di + 1)));
     if (targets.empty()) {  // no ground truth, or fewer frames than the gap: say so instead of an empty table
       const std::string why = "no frame pair " + std::to_string(pw.gap) + " frames apart has ground truth at both ends";
@@ -104,21 +105,18 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
     needed.erase(std::unique(needed.begin(), needed.end()), needed.end());
 
     for (size_t mi = 0; mi < methods.size(); ++mi) {
-      const RegistrationMethod& method = *methods[mi];
+      RegistrationMethod& method = *methods[mi];
+      begin_sequence(method, seq);  // the execution policy of run_cell (harness/runner/execution.hpp)
       std::map<size_t, std::unique_ptr<PreparedFrame>> prepared;
       std::map<size_t, std::string> frame_failure;
       for (size_t i : needed) prepared[i], frame_failure[i];  // fixed map shape before the parallel loop
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-      for (long j = 0; j < long(needed.size()); ++j) {
-        omp_set_num_threads(1);  // library-internal regions stay serial, as in run_cell
+      parallel_for(needed.size(), threads, [&](size_t j) {
         const size_t i = needed[j];
-        try {
-          StageTimes times;
-          prepared.at(i) = method.prepare(load_frame(seq, i), seq.intrinsics, times);
-        } catch (const std::exception& e) {
-          frame_failure.at(i) = plain_message(e.what());
-        }
-      }
+        StageTimes times;
+        auto p = prepare_frame(method, seq, i, times);
+        prepared.at(i) = std::move(p.frame);
+        frame_failure.at(i) = std::move(p.failure);
+      });
       // Tasks: pair x magnitude x draw; each one's start depends only on the seed and the task.
       struct Task {
         size_t target, magnitude;
@@ -130,18 +128,16 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
           for (int d = 0; d < pw.draws; ++d) tasks.push_back({t, m, d});
       std::vector<std::map<std::string, std::string>> out(tasks.size());
       const int task_threads = method.sequential() ? 1 : threads;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(task_threads)
-      for (long k = 0; k < long(tasks.size()); ++k) {
-        omp_set_num_threads(1);
+      parallel_for(tasks.size(), task_threads, [&](size_t k) {
         const Task& task = tasks[k];
         const size_t s = task.target + pw.gap;
         const auto& mag = pw.magnitudes[task.magnitude];
         const Pose truth = seq.frames[task.target].gt_pose->inverse() * *seq.frames[s].gt_pose;
         const uint64_t task_seed = pair_seed(ex.seed, (s * 64 + task.magnitude) * 1024 + size_t(task.draw));
-        PairContext ctx{task.target, s, task_seed, &seq.intrinsics};
+        PairContext ctx = pair_context(seq, task.target, s, task_seed);
         ctx.initial_guess = perturbation(mag.trans_m, mag.rot_deg, task_seed) * truth;
         auto& row = out[k];
-        row = {{"method", ex.methods[mi].label}, {"method_key", ex.methods[mi].key}, {"dataset", ds.name},
+        row = {{"method", ex.methods[mi].label}, {"method_key", ex.methods[mi].key}, {"dataset", ds.name}, {"split", split},
                {"target", std::to_string(task.target)}, {"source", std::to_string(s)},
                {"magnitude", std::to_string(task.magnitude)}, {"trans_m", format_fixed(mag.trans_m, 3)},
                {"rot_deg", format_fixed(mag.rot_deg, 2)}, {"draw", std::to_string(task.draw)}};
@@ -152,38 +148,31 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
         if (!prepared.at(task.target) || !prepared.at(s)) {
           r.failure = "frame failed: " + frame_failure.at(prepared.at(task.target) ? s : task.target);
         } else {
-          try {
-            Stopwatch watch;
-            r = method.register_pair(*prepared.at(task.target), *prepared.at(s), ctx);
-            row["ms"] = format_fixed(watch.elapsed_ms(), 3);
-          } catch (const std::exception& e) {
-            r = PairResult{};
-            r.failure = plain_message(e.what());
-          }
+          Stopwatch watch;
+          r = register_pair(method, *prepared.at(task.target), *prepared.at(s), ctx);
+          row["ms"] = format_fixed(watch.elapsed_ms(), 3);
         }
         row["ok"] = r.ok ? "1" : "0";
-        row["failure"] = r.ok ? "" : (r.failure.empty() ? "method reported failure" : r.failure);
+        row["failure"] = r.ok ? "" : r.failure;
         if (r.ok) {
           const PairError e = pair_error(r.T_target_source, truth);
           row["trans_err_cm"] = format_fixed(e.trans_cm, 4);
           row["rot_err_deg"] = format_fixed(e.rot_deg, 4);
           row["success"] = pair_succeeded(e, ex.success) ? "1" : "0";
           row["inliers"] = std::to_string(r.inliers);
-          if (!r.correspondences.empty()) {  // kept correspondences wrong under the true motion
-            int outliers = 0;
-            for (const auto& [src, dst] : r.correspondences) outliers += (truth * src - dst).norm() > ex.success.outlier_cm / 100.0;
-            row["kept"] = std::to_string(r.correspondences.size());
+          if (const int outliers = count_gt_outliers(r, truth, ex.success.outlier_cm); outliers >= 0) {
+            row["kept"] = std::to_string(r.correspondences.size());  // of those, wrong under the true motion:
             row["gt_outliers"] = std::to_string(outliers);
           }
           for (const auto& [name, value] : r.counts) row["count." + name] = format_fixed(value, 3);
         } else {
           row["success"] = "0";
         }
-      }
+      });
       for (auto& row : out) failed += row["ok"] != "1", rows.push_back(std::move(row));
       std::cerr << ex.methods[mi].label << " @ " << ds.name << ": " << tasks.size() << " perturbed pairs\n";
       write_file_atomic((fs::path(out_dir) / "pairwise.csv").string(),
-                        to_csv(table_from_rows(rows, {"method", "method_key", "dataset", "target", "source", "magnitude",
+                        to_csv(table_from_rows(rows, {"method", "method_key", "dataset", "split", "target", "source", "magnitude",
                                                       "trans_m", "rot_deg", "draw", "ok", "success"})));
     }
   }

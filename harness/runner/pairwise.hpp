@@ -13,7 +13,7 @@
 #include <string>
 
 #include "harness/runner/experiment.hpp"
-#include "harness/runner/registry.hpp"
+#include "harness/method/registry.hpp"
 #include "harness/runner/run_experiment.hpp"
 
 namespace rgbd {

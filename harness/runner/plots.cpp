@@ -10,7 +10,7 @@
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
 #include "harness/metrics/ate.hpp"
-#include "harness/runner/csv.hpp"
+#include "harness/io/csv.hpp"
 #include "harness/runner/result_maps.hpp"
 
 #ifndef RGBD_BENCH_SOURCE_DIR

@@ -4,7 +4,7 @@
 // where it comes from; the report shows each with our median over repeats.
 #include <string>
 
-#include "harness/runner/csv.hpp"
+#include "harness/io/csv.hpp"
 
 namespace rgbd {
 

@@ -11,8 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/io/atomic_file.hpp"
-#include "harness/runner/csv.hpp"
-#include "harness/runner/mesh_results.hpp"
+#include "harness/io/csv.hpp"
+#include "harness/runner/mesh_report.hpp"
 #include "harness/runner/plots.hpp"
 #include "harness/runner/published.hpp"
 #include "harness/runner/summary.hpp"
@@ -54,6 +54,17 @@ std::string make_report(const std::string& dir) {
       provenance = "meta.json could not be parsed.\n";
     }
   }
+
+  // The tuning protocol (experiments/splits.yaml): a number measured on data some default was tuned on
+  // is fitted, not a generalisation, and says so with a dagger.
+  std::set<std::string> tuned;
+  for (const auto& row : runs.rows)
+    if (col(row, "split") == "tune") tuned.insert(col(row, "dataset"));
+  auto ds_cell = [&](const std::string& d) { return tuned.count(d) ? d + " †" : d; };
+  const std::string tune_note =
+      tuned.empty() ? std::string()
+                    : "\n† measured on the tune split (experiments/splits.yaml): defaults were chosen on these frames, "
+                      "so these numbers are fitted; the test split's are the ones that generalise.\n";
 
   std::vector<Group> groups;
   std::vector<const std::vector<std::string>*> failed;
@@ -103,7 +114,7 @@ std::string make_report(const std::string& dir) {
         "rot mean [deg] | RPE 1 s: trans RMSE [cm] | rot RMSE [deg] | matches / pair | ms / frame | ms / pair | "
         "total [s] |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& g : groups) {
-    md += "| " + g.method + " | " + g.dataset + " | " + std::to_string(g.threads) + " | " + fmt(med(g, "frames"), 0) +
+    md += "| " + g.method + " | " + ds_cell(g.dataset) + " | " + std::to_string(g.threads) + " | " + fmt(med(g, "frames"), 0) +
           " | " + fmt(med(g, "pairs_gt_ok"), 0) + " / " + fmt(med(g, "pairs_with_gt"), 0) + " | " +
           fmt(100 * med(g, "ate_rmse_m"), 2) + " | " + fmt(100 * med(g, "rpe_f_trans_mean_m"), 2) + " | " +
           fmt(med(g, "rpe_f_rot_mean_deg"), 3) + " | " + fmt(100 * med(g, "rpe_s_trans_rmse_m"), 2) + " | " +
@@ -111,9 +122,12 @@ std::string make_report(const std::string& dir) {
           fmt(stage_sum(g, "ms_per_frame."), 1) + " | " + fmt(stage_sum(g, "ms_per_pair."), 1) + " | " +
           fmt(med(g, "total_s"), 2) + " |\n";
   }
+  md += tune_note;
 
   const std::string summary = comparison_summary(runs);
   if (!summary.empty()) md += "\n" + summary;
+  const std::string generalisation = split_summary(runs);
+  if (!generalisation.empty()) md += "\n" + generalisation;
   const std::string published = published_comparison(dir, runs);
   if (!published.empty()) md += "\n" + published;
 
@@ -130,10 +144,11 @@ std::string make_report(const std::string& dir) {
     }
     md += "\n" + rule + "\n";
     for (const auto& g : groups) {
-      md += "| " + g.method + " | " + g.dataset + " | " + std::to_string(g.threads) + " |";
+      md += "| " + g.method + " | " + ds_cell(g.dataset) + " | " + std::to_string(g.threads) + " |";
       for (const auto& s : stages) md += " " + fmt(med(g, s), 2) + " |";
       md += "\n";
     }
+    md += tune_note;
   }
 
   // Methods with a global step (optimise(): paper 004's pose graph): the ATE of the chained odometry
@@ -146,7 +161,7 @@ std::string make_report(const std::string& dir) {
     for (const auto& h : runs.header)
       if (h.rfind("global.", 0) == 0 && std::isfinite(med(g, h)))
         did += (did.empty() ? "" : ", ") + h.substr(7) + " " + fmt(med(g, h), 0);
-    global += "| " + g.method + " | " + g.dataset + " | " + std::to_string(g.threads) + " | " + fmt(100 * before, 2) +
+    global += "| " + g.method + " | " + ds_cell(g.dataset) + " | " + std::to_string(g.threads) + " | " + fmt(100 * before, 2) +
               " | " + fmt(100 * med(g, "ate_rmse_m"), 2) + " | " + fmt(1000 * med(g, "global_phase_s"), 0) + " | " + did + " |\n";
   }
   if (!global.empty())
@@ -155,7 +170,7 @@ std::string make_report(const std::string& dir) {
           "thread, after the per-frame and per-pair steps that run in parallel; its time is in total [s] and "
           "below, not in ms / frame or ms / pair.\n\n"
           "| method | dataset | threads | ATE before [cm] | ATE after [cm] | global step [ms] | what it did (medians) |\n"
-          "|---|---|---:|---:|---:|---:|---|\n" + global;
+          "|---|---|---:|---:|---:|---:|---|\n" + global + tune_note;
 
   // Speedup = serial wall time / parallel wall time of the same method and dataset, same process.
   std::string speed;

@@ -12,7 +12,7 @@
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/trajectory_io.hpp"
 #include "harness/metrics/stats.hpp"
-#include "harness/runner/csv.hpp"
+#include "harness/io/csv.hpp"
 
 namespace rgbd {
 namespace {
@@ -28,7 +28,7 @@ std::string general(double v) {
 }
 
 std::map<std::string, std::string> key_columns(const CellKey& k) {
-  return {{"method", k.method}, {"method_key", k.method_key}, {"dataset", k.dataset},
+  return {{"method", k.method}, {"method_key", k.method_key}, {"dataset", k.dataset}, {"split", k.split},
           {"threads", std::to_string(k.threads)}, {"repeat", std::to_string(k.repeat)}};
 }
 
@@ -53,7 +53,7 @@ void put_stats(std::map<std::string, std::string>& row, const std::string& prefi
 
 const std::vector<std::string>& run_columns() {
   static const std::vector<std::string> cols = {
-      "method", "method_key", "dataset", "threads", "repeat", "status", "frames", "frames_failed", "pairs",
+      "method", "method_key", "dataset", "split", "threads", "repeat", "status", "frames", "frames_failed", "pairs",
       "pairs_method_ok", "pairs_with_gt", "pairs_gt_ok", "success_rate",
       "ate_pairs", "ate_rmse_m", "ate_mean_m", "ate_median_m", "ate_std_m", "ate_min_m", "ate_max_m",
       "rpe_f_pairs", "rpe_f_trans_rmse_m", "rpe_f_trans_mean_m", "rpe_f_rot_rmse_deg", "rpe_f_rot_mean_deg",
@@ -69,18 +69,22 @@ ResultsFolder::ResultsFolder(std::string dir, std::string revision, bool write_t
   std::filesystem::create_directories(std::filesystem::path(dir_) / "trajectories");
 }
 
-std::string ResultsFolder::trajectory_name(const CellKey& k) {
-  return "trajectories/" + k.method + "__" + k.dataset + "__t" + std::to_string(k.threads) + "_r" +
-         std::to_string(k.repeat) + ".txt";
+std::string CellKey::id() const {
+  return method + "__" + dataset + "__t" + std::to_string(threads) + "_r" + std::to_string(repeat);
 }
 
-std::string ResultsFolder::cell_name(const CellKey& k) {
-  return "cells/" + k.method + "__" + k.dataset + "__t" + std::to_string(k.threads) + "_r" + std::to_string(k.repeat) + ".json";
+const char* cell_state_name(CellState s) {
+  switch (s) {
+    case CellState::Missing: return "missing";
+    case CellState::Failed: return "failed";
+    case CellState::Finished: return "finished";
+  }
+  return "?";
 }
 
-std::string ResultsFolder::map_name(const CellKey& k) {
-  return "maps/" + k.method + "__" + k.dataset + "__t" + std::to_string(k.threads) + "_r" + std::to_string(k.repeat) + ".ply";
-}
+std::string ResultsFolder::trajectory_name(const CellKey& k) { return "trajectories/" + k.id() + ".txt"; }
+std::string ResultsFolder::cell_name(const CellKey& k) { return "cells/" + k.id() + ".json"; }
+std::string ResultsFolder::map_name(const CellKey& k) { return "maps/" + k.id() + ".ply"; }
 
 void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dataset_frames) {
   const size_t first_pair = pairs_.size(), first_frame = frames_.size();
@@ -230,35 +234,35 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
   flush();
 }
 
-std::string ResultsFolder::record_state(const CellKey& key, const std::string& map, nlohmann::json* record) const {
+CellState ResultsFolder::record_state(const CellKey& key, const std::string& map, nlohmann::json* record) const {
   namespace fs = std::filesystem;
   const fs::path d(dir_);
   std::ifstream in(d / cell_name(key));
-  if (!in) return "missing";
+  if (!in) return CellState::Missing;
   try {
     auto cell = nlohmann::json::parse(in);
-    if (cell.at("revision").get<std::string>() != revision_) return "missing";
+    if (cell.at("revision").get<std::string>() != revision_) return CellState::Missing;
     const auto run = cell.at("run").get<std::map<std::string, std::string>>();
     auto at = [&](const char* k) { const auto it = run.find(k); return it == run.end() ? std::string() : it->second; };
     if (at("method") != key.method || at("dataset") != key.dataset || at("threads") != std::to_string(key.threads) ||
         at("repeat") != std::to_string(key.repeat))
-      return "missing";
-    std::string state = "failed";
+      return CellState::Missing;
+    CellState state = CellState::Failed;
     if (at("status") == "ok") {
-      if (!fs::exists(d / trajectory_name(key)) || (!map.empty() && !fs::exists(d / map))) return "missing";
-      state = "finished";
+      if (!fs::exists(d / trajectory_name(key)) || (!map.empty() && !fs::exists(d / map))) return CellState::Missing;
+      state = CellState::Finished;
     }
     if (record) *record = std::move(cell);
     return state;
   } catch (const std::exception&) {
-    return "missing";  // unreadable record (an older format, a damaged file): the cell runs again
+    return CellState::Missing;  // unreadable record (an older format, a damaged file): the cell runs again
   }
 }
 
 bool ResultsFolder::restore(const CellKey& key, const std::string& map, bool include_failed) {
   nlohmann::json cell;
-  const std::string state = record_state(key, map, &cell);
-  if (state == "missing" || (state == "failed" && !include_failed)) return false;
+  const CellState state = record_state(key, map, &cell);
+  if (state == CellState::Missing || (state == CellState::Failed && !include_failed)) return false;
   try {
     const auto run = cell.at("run").get<std::map<std::string, std::string>>();
     std::vector<std::map<std::string, std::string>> pairs, frames;
@@ -267,7 +271,7 @@ bool ResultsFolder::restore(const CellKey& key, const std::string& map, bool inc
     pairs_.insert(pairs_.end(), pairs.begin(), pairs.end());
     frames_.insert(frames_.end(), frames.begin(), frames.end());
     runs_.push_back(run);
-    if (state == "failed") ++failed_runs_;
+    if (state == CellState::Failed) ++failed_runs_;
   } catch (const std::exception&) {
     return false;
   }

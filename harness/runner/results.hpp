@@ -21,7 +21,14 @@ struct CellKey {
   std::string dataset;
   int threads = 1;
   int repeat = 0;
+  std::string split;       ///< "tune" / "test" / "" (experiments/splits.yaml): runs.csv `split`, the report's dagger
+  /// METHOD__DATASET__tT_rR: the one name of a cell, in cells/, trajectories/, maps/, `plan` and Slurm.
+  std::string id() const;
 };
+
+/// What a results folder holds of a cell (ResultsFolder::record_state).
+enum class CellState { Missing, Failed, Finished };
+const char* cell_state_name(CellState s);  ///< "missing", "failed", "finished"
 
 /// Columns every runs.csv starts with (later columns: per-stage times, sorted by name).
 const std::vector<std::string>& run_columns();
@@ -47,9 +54,9 @@ class ResultsFolder {
   /// include_failed: a failed cell's record is added too, as a failed run (`merge`).
   bool restore(const CellKey& key, const std::string& map = "", bool include_failed = false);
 
-  /// What restore() would find for the cell: "finished" (a record of this revision, status ok, trajectory
-  /// and map on disk), "failed" (a record of a failed run) or "missing". `record`: the parsed record, if any.
-  std::string record_state(const CellKey& key, const std::string& map = "", nlohmann::json* record = nullptr) const;
+  /// What restore() would find for the cell: Finished (a record of this revision, status ok, trajectory
+  /// and map on disk), Failed (a record of a failed run) or Missing. `record`: the parsed record, if any.
+  CellState record_state(const CellKey& key, const std::string& map = "", nlohmann::json* record = nullptr) const;
 
   /// Writes runs/pairs/frames.csv now (atomically), whatever the constructor said.
   void write_tables() const;

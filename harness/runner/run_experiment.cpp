@@ -6,40 +6,17 @@
 #include <iterator>
 #include <iostream>
 
-#include "algorithms/blocks/mapping/fuse_map.hpp"
-#include "algorithms/blocks/mapping/greedy_triangulation.hpp"
 #include "harness/core/error.hpp"
-#include "harness/io/ply_writer.hpp"
 #include "harness/io/atomic_file.hpp"
 #include "harness/runner/metadata.hpp"
 #include "harness/runner/report.hpp"
 #include "harness/runner/results.hpp"
 #include "harness/runner/runner.hpp"
+#include "harness/runner/splits.hpp"
 
 namespace rgbd {
 
 namespace {
-
-/// The run's fused map (paper 000's 10 cm rule, voxel-downsampled) as a PLY; its size goes into runs.csv.
-void fuse_and_write_map(const MapSettings& m, const Sequence& seq, CellResult& cell, const std::string& path) {
-  std::vector<size_t> frame_of_pose;  // trajectory entries are the frames that prepared, in order
-  for (const auto& f : cell.frames)
-    if (f.ok) frame_of_pose.push_back(f.index);
-  std::vector<Pose> poses;
-  for (const auto& p : cell.trajectory) poses.push_back(p.pose);
-  blocks::MapFusion fusion{{m.min_translation, m.voxel, m.pixel_stride, m.max_depth}};
-  const auto r = fusion.fuse(poses, [&](size_t i) { return load_frame(seq, frame_of_pose.at(i)); }, seq.intrinsics);
-  write_ply(path, r.points);
-  cell.map_points = r.points.size();
-  cell.map_frames = r.frames_fused;
-  if (m.mesh == "greedy_projection") {
-    blocks::GreedyTriangulation mesher;
-    mesher.setting.search_radius = m.mesh_radius;
-    const auto faces = mesher.triangulate(r.points);
-    write_ply_mesh(path.substr(0, path.size() - 4) + "_mesh.ply", r.points, faces);
-    cell.map_triangles = faces.size();
-  }
-}
 
 /// The running binary's contents, hashed: cells are restored only into the build that recorded them,
 /// so neither a rebuilt tree with uncommitted edits nor another machine's build mixes its numbers in.
@@ -61,11 +38,13 @@ std::vector<PlannedCell> plan_cells(const Experiment& ex, const std::vector<int>
       // three consecutive 2-thread runs after 18.5-18.8 s serial ones: 1.55x instead of 1.95x).
       for (int rep = 0; rep < ex.repeats; ++rep)
         for (int t : threads)
-          plan.push_back({plan.size(), {ex.methods[mi].label, ex.methods[mi].key, ex.datasets[di].name, t, rep}, di, mi});
+          plan.push_back({plan.size(),
+                          {ex.methods[mi].label, ex.methods[mi].key, ex.datasets[di].name, t, rep, dataset_split(ex.datasets[di])},
+                          di, mi});
   return plan;
 }
 
-std::string PlannedCell::id() const { return key.method + "__" + key.dataset + "__t" + std::to_string(key.threads) + "_r" + std::to_string(key.repeat); }
+std::string PlannedCell::id() const { return key.id(); }
 
 std::string prepare_results_folder(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags,
                                    bool write_meta) {
@@ -127,7 +106,11 @@ bool run_planned_cell(const Experiment& ex, const PlannedCell& c, RegistrationMe
   opt.label = key.method + " @ " + key.dataset + " t" + std::to_string(key.threads);
   try {
     CellResult cell = run_cell(method, seq, opt);
-    if (ex.map) fuse_and_write_map(*ex.map, seq, cell, results.dir() + "/" + ResultsFolder::map_name(key));
+    if (ex.map) {
+      // Fusion needs the point-cloud blocks, which sit above this layer: the caller supplies it.
+      if (!flags.write_map) throw ConfigError("the experiment asks for a fused map, but this program was built without map fusion");
+      flags.write_map(*ex.map, seq, cell, results.dir() + "/" + ResultsFolder::map_name(key));
+    }
     results.add_cell(key, cell, seq.frames.size());
     std::cerr << opt.label << ": ATE RMSE "
               << (cell.ate ? std::to_string(cell.ate->error.rmse * 100) + " cm" : "n/a (" + cell.metrics_note + ")")

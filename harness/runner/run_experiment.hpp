@@ -1,10 +1,12 @@
 #pragma once
+#include <functional>
 #include <optional>
 #include <string>
 
 #include "harness/runner/experiment.hpp"
-#include "harness/runner/registry.hpp"
+#include "harness/method/registry.hpp"
 #include "harness/runner/results.hpp"
+#include "harness/runner/runner.hpp"
 
 namespace rgbd {
 
@@ -15,6 +17,10 @@ struct ExperimentFlags {
   std::string data_root;
   std::optional<double> cell_timeout_s;  ///< overrides the config's cell_timeout_s (--cell-timeout)
   bool force = false;  ///< run every cell, discarding cells a previous run of out_dir finished (--force)
+  /// Writes a cell's fused map (experiments with a `map:` section) and records its size in the cell. The
+  /// runner cannot fuse clouds itself (that needs the point-cloud blocks above it): the CLI passes
+  /// harness/analysis/map_fusion.hpp's write_fused_map. Unset: such an experiment is a ConfigError.
+  std::function<void(const MapSettings&, const Sequence&, CellResult&, const std::string& path)> write_map;
 };
 
 /// One cell of an experiment's grid: one method on one dataset at one thread count, one repeat.

@@ -5,18 +5,13 @@
 #include <memory>
 #include <sstream>
 
-#include <omp.h>
-#include <opencv2/core.hpp>
-
 #include "harness/core/error.hpp"
 #include "harness/core/memory.hpp"
-#include "harness/core/seed.hpp"
 #include "harness/io/trajectory_io.hpp"
+#include "harness/runner/execution.hpp"
 #include "harness/runner/progress.hpp"
 
 namespace rgbd {
-
-uint64_t pair_seed(uint64_t experiment_seed, size_t source_index) { return mix_seed(experiment_seed, source_index); }
 
 namespace {
 
@@ -39,10 +34,9 @@ void compute_metrics(const Sequence& seq, CellResult& r) {
 
 }  // namespace
 
-CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const RunOptions& opt) {
-  // Parallelism is ours alone: OpenCV's internal thread pool is switched off so that `threads` is the
-  // number of cores a run uses (threads = 1 is a true serial baseline).
-  cv::setNumThreads(1);
+CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOptions& opt) {
+  // The execution policy (harness/runner/execution.hpp): `threads` is the only parallelism.
+  begin_sequence(method, seq);
   const int threads = std::max(1, opt.threads);
   const size_t n = seq.frames.size();
   const MemoryProbe memory = MemoryProbe::start();
@@ -63,31 +57,22 @@ CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const
 
   {  // Per-frame step: load + prepare, frames independent.
     ProgressBar bar(opt.label + " frames", n, opt.progress);
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (long i = 0; i < long(n); ++i) {
-      // Nested parallel regions inside libraries (Open3D, PCL's OMP classes) get one thread: the runner's
-      // `threads` is the only parallelism, so threads = 1 is a true serial run.
-      omp_set_num_threads(1);
-      if (past_deadline()) continue;  // the rest of the loop drains without work; reported below
+    parallel_for(n, threads, [&](size_t i) {
+      if (past_deadline()) return;  // the rest of the loop drains without work; reported below
       FrameRecord& rec = r.frames[i];
-      rec.index = size_t(i);
+      rec.index = i;
       rec.stamp = seq.frames[i].stamp;
-      try {
-        Stopwatch load;
-        const RgbdFrame frame = load_frame(seq, size_t(i));
-        rec.times.add("load", load.elapsed_ms());
-        prepared[i] = method.prepare(frame, seq.intrinsics, rec.times);
-        if (!prepared[i]) throw InputError("method returned no prepared frame");
+      auto p = prepare_frame(method, seq, i, rec.times);
+      prepared[i] = std::move(p.frame);
+      rec.failure = std::move(p.failure);
+      rec.ok = prepared[i] != nullptr;
+      if (rec.ok) {
         rec.keypoints = prepared[i]->keypoints;
         rec.counts = prepared[i]->counts;
-        rec.ok = true;
-      } catch (const std::exception& e) {
-        rec.failure = plain_message(e.what());
-        prepared[i].reset();
       }
       ++frames_done;
       bar.tick();
-    }
+    });
   }
   if (frames_done < n) throw timed_out("frames", frames_done, n);
   r.frame_phase_s = total.elapsed_ms() / 1000.0;
@@ -102,40 +87,29 @@ CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const
   {
     ProgressBar bar(opt.label + " pairs", pairs, opt.progress);
     const int pair_threads = method.sequential() ? 1 : threads;
-#pragma omp parallel for schedule(dynamic, 1) num_threads(pair_threads)
-    for (long k = 0; k < long(pairs); ++k) {
-      omp_set_num_threads(1);  // as above
-      if (past_deadline()) continue;
+    parallel_for(pairs, pair_threads, [&](size_t k) {
+      if (past_deadline()) return;
       PairRecord& p = r.pairs[k];
       p.target = valid[k];
       p.source = valid[k + 1];
       p.target_stamp = seq.frames[p.target].stamp;
       p.source_stamp = seq.frames[p.source].stamp;
-      PairContext ctx{p.target, p.source, pair_seed(opt.seed, p.source), &seq.intrinsics};
+      PairContext ctx = pair_context(seq, p.target, p.source, pair_seed(opt.seed, p.source));
       if (method.sequential() && k > 0) ctx.previous = &r.pairs[k - 1].result;
-      try {
-        p.result = method.register_pair(*prepared[p.target], *prepared[p.source], ctx);
-        if (!p.result.ok && p.result.failure.empty()) p.result.failure = "method reported failure";
-      } catch (const std::exception& e) {
-        p.result = PairResult{};
-        p.result.failure = plain_message(e.what());
-      }
+      p.result = register_pair(method, *prepared[p.target], *prepared[p.source], ctx);
+      // Judged against ground truth here, after the method returned: the method never saw it.
       const auto& gt_t = seq.frames[p.target].gt_pose;
       const auto& gt_s = seq.frames[p.source].gt_pose;
       if (gt_t && gt_s) {
+        const Pose truth = gt_t->inverse() * *gt_s;
         p.has_gt = true;
-        p.error = pair_error(p.result.ok ? p.result.T_target_source : Pose::Identity(), gt_t->inverse() * *gt_s);
+        p.error = pair_error(p.result.ok ? p.result.T_target_source : Pose::Identity(), truth);
         p.gt_success = p.result.ok && pair_succeeded(p.error, opt.success);
-        if (!p.result.correspondences.empty()) {
-          const Pose truth = gt_t->inverse() * *gt_s;
-          p.gt_outliers = 0;
-          for (const auto& [src, dst] : p.result.correspondences)
-            p.gt_outliers += (truth * src - dst).norm() > opt.success.outlier_cm / 100.0;
-        }
+        p.gt_outliers = count_gt_outliers(p.result, truth, opt.success.outlier_cm);
       }
       ++pairs_done;
       bar.tick();
-    }
+    });
   }
   if (pairs_done < pairs) throw timed_out("pairs", pairs_done, pairs);
   r.pair_phase_s = pair_watch.elapsed_ms() / 1000.0;

@@ -12,6 +12,7 @@
 #include "harness/metrics/ate.hpp"
 #include "harness/metrics/pair_error.hpp"
 #include "harness/metrics/rpe.hpp"
+#include "harness/runner/execution.hpp"  // pair_seed
 
 namespace rgbd {
 
@@ -69,10 +70,8 @@ struct CellResult {
   bool peak_is_cell_only = false;          ///< false: the mark could not be reset, it is the process's peak
 };
 
-/// Seed of pair k: a hash of the experiment seed and the pair, the same for any thread count.
-uint64_t pair_seed(uint64_t experiment_seed, size_t source_index);
-
 /// Never throws for bad frames or pairs: they are recorded as failed with the reason, and the rest run.
-CellResult run_cell(const RegistrationMethod& method, const Sequence& seq, const RunOptions& options);
+/// Calls the method's begin_sequence() first (the method is not const for that reason).
+CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOptions& options);
 
 }  // namespace rgbd

@@ -29,10 +29,12 @@ std::string comparison_summary(const CsvTable& runs) {
   // (method, dataset) -> ok rows; failure notes for those without.
   std::map<std::pair<std::string, std::string>, std::vector<const std::vector<std::string>*>> ok;
   std::map<std::pair<std::string, std::string>, std::string> why;
+  std::map<std::string, std::string> split;  // dataset -> tune / test / ""
   for (const auto& row : runs.rows) {
     const std::string m = col(row, "method"), d = col(row, "dataset");
     remember(methods, m);
     remember(datasets, d);
+    split[d] = col(row, "split");
     if (col(row, "status") == "ok") ok[{m, d}].push_back(&row);
     else why[{m, d}] = col(row, "note");
   }
@@ -79,7 +81,9 @@ std::string comparison_summary(const CsvTable& runs) {
   std::string md = "## Comparison summary (medians over repeats; ms: thread time at " + std::to_string(lowest) +
                    (lowest == 1 ? " thread" : " threads") + "; best in bold)\n";
   for (const auto& d : datasets) {
-    md += "\n### " + d + "\n\n| method |";
+    const bool tuned = split[d] == "tune";
+    md += "\n### " + d + (tuned ? " † (tune split: defaults were chosen on these frames; fitted numbers)" : "") +
+          "\n\n| method |";
     std::string rule = "|---|";
     for (const auto& c : columns) md += " " + c.title + " |", rule += "---:|";
     md += "\n" + rule + "\n";
@@ -119,6 +123,55 @@ std::string comparison_summary(const CsvTable& runs) {
     }
   }
   return md;
+}
+
+std::string split_summary(const CsvTable& runs) {
+  auto col = [&](const std::vector<std::string>& row, const std::string& name) -> std::string {
+    const int c = runs.column(name);
+    return c < 0 ? std::string() : row[c];
+  };
+  struct Side {
+    std::map<std::string, std::vector<double>> ate_by_dataset;  ///< per dataset, the repeats' ATE
+    double ok = 0, with_gt = 0;
+  };
+  std::vector<std::string> methods;
+  std::map<std::string, Side> tune, test;
+  for (const auto& row : runs.rows) {
+    if (col(row, "status") != "ok") continue;
+    const std::string m = col(row, "method"), sp = col(row, "split");
+    if (sp != "tune" && sp != "test") continue;
+    if (std::find(methods.begin(), methods.end(), m) == methods.end()) methods.push_back(m);
+    Side& side = (sp == "tune" ? tune : test)[m];
+    side.ate_by_dataset[col(row, "dataset")].push_back(parse_number(col(row, "ate_rmse_m")));
+    side.ok += parse_number(col(row, "pairs_gt_ok"));
+    side.with_gt += parse_number(col(row, "pairs_with_gt"));
+  }
+  // The median over datasets of each dataset's median ATE: one number per split, robust to one odd set.
+  auto ate = [](const Side& s) {
+    std::vector<double> per;
+    for (const auto& [d, v] : s.ate_by_dataset) per.push_back(median_of_finite(v));
+    return median_of_finite(per);
+  };
+  std::string rows;
+  for (const auto& m : methods) {
+    if (!tune.count(m) || !test.count(m)) continue;
+    const Side &a = tune[m], &b = test[m];
+    const double ta = ate(a), tb = ate(b);
+    const double sa = a.with_gt > 0 ? a.ok / a.with_gt : NAN, sb = b.with_gt > 0 ? b.ok / b.with_gt : NAN;
+    rows += "| " + m + " | " + std::to_string(a.ate_by_dataset.size()) + " / " + std::to_string(b.ate_by_dataset.size()) +
+            " | " + format_fixed(100 * ta, 2, "–") + " | " + format_fixed(100 * tb, 2, "–") + " | " +
+            format_fixed(tb / ta, 2, "–") + " | " + format_fixed(100 * sa, 1, "–") + "% | " + format_fixed(100 * sb, 1, "–") +
+            "% | " + format_fixed(100 * (sb - sa), 1, "–") + " |\n";
+  }
+  if (rows.empty()) return "";
+  return "## Tune split vs test split (experiments/splits.yaml)\n\n"
+         "Defaults chosen by measuring were chosen on the tune split only; the test split is other stretches of "
+         "recordings and other scenes. ATE: the median over the split's datasets of each dataset's median RMSE over "
+         "repeats and thread counts; success: pairs within the thresholds over all of the split's pairs. A ratio above "
+         "1 is the generalisation gap: the method does worse on data its defaults never saw (datasets differ in "
+         "difficulty too, so read it beside the per-dataset tables).\n\n"
+         "| method | datasets tune / test | ATE tune [cm] | ATE test [cm] | test / tune | success tune | success test | "
+         "test - tune [points] |\n|---|---:|---:|---:|---:|---:|---:|---:|\n" + rows;
 }
 
 }  // namespace rgbd

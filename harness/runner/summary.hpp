@@ -5,11 +5,16 @@
 // explicit "n/a: reason" row, never a silent gap.
 #include <string>
 
-#include "harness/runner/csv.hpp"
+#include "harness/io/csv.hpp"
 
 namespace rgbd {
 
-/// Markdown; empty when the runs hold fewer than two methods.
+/// Markdown; empty when the runs hold fewer than two methods. A dataset of the tune split is marked.
 std::string comparison_summary(const CsvTable& runs);
+
+/// The tuning protocol's generalisation table: per method with runs on both splits (runs.csv `split`),
+/// ATE and success on the tune split beside the test split, and their ratio / difference. Empty when no
+/// method ran on both.
+std::string split_summary(const CsvTable& runs);
 
 }  // namespace rgbd

@@ -40,7 +40,7 @@ ConstrainedMatcher::Result ConstrainedMatcher::filter(const std::vector<cv::DMat
     in_k[m] = target_kp[matches[m].trainIdx].pt;
     in_k1[m] = source_kp[matches[m].queryIdx].pt;
   }
-  const bool displacement = setting.neighbour_test == "displacement";
+  const bool displacement = setting.neighbour_test == Setting::NeighbourTest::Displacement;
   const float dn = float(setting.neighbour_threshold_px);
   for (int m = 0; m < n; ++m) {
     bool ok = true;

@@ -22,7 +22,8 @@ struct ConstrainedMatcher {
     int neighbours = 3;                  ///< the paper's "three nearest neighbours"
     double neighbour_threshold_px = 60;  ///< delta_N; the paper gives no value (see the method's param help)
     double depth_threshold_m = 0.10;     ///< delta_D; the paper gives no value
-    std::string neighbour_test = "position";  ///< "position" (eqs 7-8 as written) or "displacement"
+    enum class NeighbourTest { Position, Displacement };
+    NeighbourTest neighbour_test = NeighbourTest::Position;  ///< eqs 7-8 as written, or the neighbours' displacement
   };
   struct Result {
     std::vector<cv::DMatch> kept;  ///< query = source (k+1), train = target (k)

@@ -5,6 +5,8 @@
 #include <random>
 #include <unordered_map>
 
+#include <Eigen/Geometry>  // cross(): declared by Eigen/Core, defined here (it once resolved from a PCL library)
+
 #include "harness/metrics/stats.hpp"
 
 namespace rgbd::blocks {

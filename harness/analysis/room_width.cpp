@@ -1,4 +1,4 @@
-#include "harness/runner/room_width.hpp"
+#include "harness/analysis/room_width.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -11,7 +11,7 @@
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/trajectory_io.hpp"
-#include "harness/runner/csv.hpp"
+#include "harness/io/csv.hpp"
 #include "harness/runner/result_maps.hpp"
 #include "harness/synth/generator.hpp"
 

@@ -3,6 +3,8 @@
 // vs true. For chosen frames of a synthetic sequence with a landmark library: each recognised landmark's
 // floor position, its distance measured from the depth image beside the true distance (from the
 // ground-truth camera position), the position trilateration gives (eqs 3-5) and the true one.
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +13,7 @@
 
 #include "algorithms/micp/micp.hpp"
 #include "harness/io/dataset.hpp"
+#include "harness/method/registry.hpp"
 
 namespace rgbd {
 
@@ -22,8 +25,13 @@ struct LocalisationRow {
   Eigen::Vector2d truth = Eigen::Vector2d::Zero();  ///< ground-truth camera position on the floor
 };
 
-/// Every frame of the sequence (frames with ground truth), localised by `micp`'s landmark step.
-std::vector<LocalisationRow> localise_frames(const Micp& micp, const Sequence& seq);
+/// Every frame of the sequence (frames with ground truth), localised by `micp`'s landmark step with the
+/// sequence's landmark library (begin_sequence). The truth only fills the rows' `truth` columns.
+std::vector<LocalisationRow> localise_frames(Micp& micp, const Sequence& seq);
+
+/// `micp` built through the registry with the given parameters (a results folder's config entry, or
+/// --param overrides): ConfigError if the key is not micp or a value is invalid.
+std::unique_ptr<Micp> make_micp(const Registry& registry, const std::map<std::string, std::string>& params);
 
 /// Markdown: `places` localised frames evenly spread (0: all), each with its landmarks, measured and
 /// true distances, calculated and true position and the error; then the paper's three cases.

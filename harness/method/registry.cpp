@@ -1,4 +1,4 @@
-#include "harness/runner/registry.hpp"
+#include "harness/method/registry.hpp"
 
 #include "harness/core/error.hpp"
 

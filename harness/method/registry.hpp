@@ -1,6 +1,7 @@
 #pragma once
 // Method registry: key -> factory(params). The built-in list is algorithms/methods.cpp, one line per
-// method; tests and users can add their own to any Registry.
+// method; tests and users can add their own to any Registry. It depends only on the method interface,
+// so it sits in the harness layer and knows no method.
 #include <functional>
 #include <map>
 #include <memory>
@@ -24,12 +25,13 @@ class Registry {
  public:
   void add(MethodInfo info);
 
-  /// Registers a method type M that provides static kKey, kSummary, kPaper, param_specs() and a
-  /// constructor from const Params&: `registry.add<MyMethod>();` is the one line a method needs.
+  /// Registers a method type M that provides static kKey, kSummary, kPaper, its parameter table
+  /// `static const ParamTable<Setting>& parameters()` and a constructor from its Setting:
+  /// `registry.add<MyMethod>();` is the one line a method needs.
   template <class M>
   void add() {
-    add(MethodInfo{M::kKey, M::kSummary, M::kPaper, M::param_specs(),
-                   [](const Params& p) { return std::make_unique<M>(p); }});
+    add(MethodInfo{M::kKey, M::kSummary, M::kPaper, M::parameters().specs(),
+                   [](const Params& p) { return std::make_unique<M>(M::parameters().build(p)); }});
   }
 
   /// ConfigError naming the key and the registered ones if unknown.
@@ -42,8 +44,5 @@ class Registry {
  private:
   std::map<std::string, MethodInfo> methods_;
 };
-
-/// Defined in algorithms/methods.cpp: registers every method shipped with rgbd-bench.
-void register_builtin_methods(Registry& registry);
 
 }  // namespace rgbd

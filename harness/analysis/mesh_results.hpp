@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "harness/runner/mesh_report.hpp"  // mesh_report_section, write_mesh_page
+
 namespace rgbd {
 
 struct MeshOptions {
@@ -32,13 +34,6 @@ MeshSummary mesh_results(const std::string& results_dir, const MeshOptions& opti
 
 /// One cloud file, meshed into out_dir (normals oriented towards options.viewpoint).
 MeshSummary mesh_cloud(const std::string& cloud_path, const std::string& out_dir, const MeshOptions& options);
-
-/// The "Meshes" section of a report, from <results_dir>/meshes/mesh_stats.csv; "" if there is none.
-/// image_prefix: the previews' folder as seen from the report ("meshes/" from report.md).
-std::string mesh_report_section(const std::string& results_dir, const std::string& image_prefix = "meshes/");
-
-/// Writes <results_dir>/meshes/meshes.md (the section above, images beside it) if there are mesh stats.
-void write_mesh_page(const std::string& results_dir);
 
 /// Checks algorithm names (ConfigError listing the accepted ones).
 void check_mesh_algorithms(const std::vector<std::string>& names);

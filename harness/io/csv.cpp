@@ -1,4 +1,4 @@
-#include "harness/runner/csv.hpp"
+#include "harness/io/csv.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "harness/runner/time_offset.hpp"
+#include "harness/analysis/time_offset.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include "harness/io/tum_lists.hpp"
 #include "harness/metrics/ate.hpp"
 #include "harness/metrics/stats.hpp"
-#include "harness/runner/csv.hpp"
+#include "harness/io/csv.hpp"
 #include "harness/runner/experiment.hpp"
 #include "harness/runner/result_maps.hpp"
 

@@ -1,17 +1,26 @@
-#include "algorithms/micp/localisation.hpp"
+#include "harness/analysis/micp_localisation.hpp"
 
 #include <cmath>
 #include <filesystem>
 
 #include "harness/core/error.hpp"
-
-#include "harness/runner/csv.hpp"
+#include "harness/io/csv.hpp"
 
 namespace rgbd {
 
-std::vector<LocalisationRow> localise_frames(const Micp& micp, const Sequence& seq) {
-  if (!std::filesystem::exists(std::filesystem::path(seq.root) / "landmarks.txt"))
+std::unique_ptr<Micp> make_micp(const Registry& registry, const std::map<std::string, std::string>& params) {
+  std::unique_ptr<RegistrationMethod> m = registry.create(Micp::kKey, params);
+  auto* micp = dynamic_cast<Micp*>(m.get());
+  if (!micp) throw ConfigError("the registry's 'micp' is not the Micp method");
+  m.release();
+  return std::unique_ptr<Micp>(micp);
+}
+
+std::vector<LocalisationRow> localise_frames(Micp& micp, const Sequence& seq) {
+  const SequenceInfo info = sequence_info(seq);
+  if (info.landmark_library.empty())
     throw InputError(seq.root + ": no landmarks.txt, so no landmark to localise by (the synthetic generator writes one)");
+  micp.begin_sequence(info);
   std::vector<LocalisationRow> rows;
   for (size_t i = 0; i < seq.frames.size(); ++i) {
     if (!seq.frames[i].gt_pose) continue;

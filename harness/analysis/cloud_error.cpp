@@ -1,4 +1,4 @@
-#include "harness/runner/cloud_error.hpp"
+#include "harness/analysis/cloud_error.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -10,7 +10,7 @@
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/trajectory_io.hpp"
 #include "harness/metrics/ate.hpp"
-#include "harness/runner/csv.hpp"
+#include "harness/io/csv.hpp"
 #include "harness/runner/result_maps.hpp"
 
 namespace rgbd {

@@ -1,0 +1,21 @@
+# The tune and test splits of every RGB-D dataset the project uses (issue 21: fair inputs).
+#
+# A default chosen by measuring (tuned_on: tune, `rgbd-bench methods`) is measured on the tune split only,
+# with its sweep committed under experiments/tuning/. Results are reported on the test split. Each test
+# set is a different stretch of a recording or a different scene, never the same frames: fr1/xyz is cut
+# in halves (the camera moves over the same desk in both, so the halves are the same kind of data, not
+# the same frames); the other real recordings and the synthetic seeds 100-109 are test data only.
+#
+# Every run on a dataset that overlaps a tune entry carries split = tune in runs.csv and a dagger in the
+# report's tables. Frame ranges are [first, last) over the associated frames, before any stride.
+# Synthetic entries match by seed, whatever the scene and trajectory. The PCL and 3DMatch clouds of
+# ../shared/datasets are single clouds, not sequences, and are used by the meshing tests only.
+tune:
+  - {data: tum_fr1_xyz, frames: "0:120"}
+  - {synthetic_seeds: "1:10"}
+test:
+  - {data: tum_fr1_xyz, frames: "120:240"}
+  - {data: tum_fr1_desk_9frames}
+  - {data: tum_fr3_cabinet_keyframes}
+  - {data: open3d_test_data_v0.15.1/RGBD}
+  - {synthetic_seeds: "100:110"}

@@ -1,0 +1,12 @@
+# Layer 6: analyses of results folders that need the building blocks (planes, clouds, CGAL meshes) or a
+# particular method: room width, cloud error, time offset, meshes of results, micp localisation, and the
+# map fusion the runner calls through ExperimentFlags::write_map.
+add_library(rgbd_analysis STATIC
+  map_fusion.cpp
+  room_width.cpp
+  cloud_error.cpp
+  time_offset.cpp
+  mesh_results.cpp
+  micp_localisation.cpp
+)
+target_link_libraries(rgbd_analysis PUBLIC rgbd_runner rgbd_methods rgbd_meshing)

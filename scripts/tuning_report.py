@@ -1,0 +1,174 @@
+#!/usr/bin/env python3
+"""The report of a tuning sweep (experiments/tuning/*.yaml; the tuning protocol of docs/adding-a-method.md).
+
+Each method label of the sweep is KEY@PARAM=VALUE. Per (KEY, PARAM): the curve (ATE RMSE per tune dataset,
+their median, pairs within the thresholds) and the value the declared rule chooses:
+
+  the lowest median ATE over the tune datasets; values within 2% of that lowest ATE count as tied, and
+  among tied values the current default is kept (a difference inside run-to-run noise is no reason to
+  move a default), else the one with more pairs within the thresholds.
+
+Every run must be on the tune split (runs.csv `split`, from experiments/splits.yaml): a sweep that touches
+other data is refused, so no default is chosen on the numbers that are then published.
+Writes RESULTS/tuning.md and, with matplotlib, RESULTS/plots/tuning_<key>_<param>.png.
+usage: /usr/bin/python3 scripts/tuning_report.py RESULTS_DIR [--rgbd-bench build/rgbd-bench]
+"""
+import csv
+import math
+import os
+import re
+import statistics
+import subprocess
+import sys
+
+TIE = 0.02  # relative ATE difference below which two values are tied
+
+
+def number(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return float("nan")
+
+
+def defaults(binary):
+    """{(key, param): default text} from `rgbd-bench methods`."""
+    out = subprocess.run([binary, "methods"], capture_output=True, text=True, check=True).stdout
+    table, key = {}, None
+    for line in out.splitlines():
+        if line and not line.startswith(" "):
+            key = line.strip()
+        m = re.match(r"^    (\S+) \(\w+, default ([^,;]*)[,;]", line)
+        if key and m:
+            table[(key, m.group(1))] = m.group(2)
+    return table
+
+
+def choose(points, default):
+    """points: [(value_text, median_ate, success)]; returns the chosen value text."""
+    finite = [p for p in points if math.isfinite(p[1])]
+    if not finite:
+        return None
+    best = min(p[1] for p in finite)
+    tied = [p for p in finite if p[1] <= best * (1 + TIE)]
+    for p in tied:
+        if same_value(p[0], default):
+            return p[0]
+    return max(tied, key=lambda p: (p[2], -p[1]))[0]
+
+
+def same_value(a, b):
+    if a == b:
+        return True
+    x, y = number(a), number(b)
+    return math.isfinite(x) and math.isfinite(y) and abs(x - y) <= 1e-12 * max(1.0, abs(x))
+
+
+def main(argv):
+    if len(argv) < 2:
+        print(__doc__)
+        return 2
+    results = argv[1]
+    binary = argv[argv.index("--rgbd-bench") + 1] if "--rgbd-bench" in argv else os.path.join(
+        os.path.dirname(os.path.abspath(__file__)), "..", "build", "rgbd-bench")
+    runs = list(csv.DictReader(open(os.path.join(results, "runs.csv"))))
+    off = sorted({(r["method"], r["dataset"], r.get("split", "")) for r in runs if r.get("split") != "tune"})
+    if off:
+        for m, d, s in off:
+            print(f"refused: {m} ran on {d} (split '{s or 'unlisted'}'), not on the tune split", file=sys.stderr)
+        return 1
+    known = defaults(binary)
+    sweeps = {}  # (key, param) -> {value: [rows]}
+    for r in runs:
+        m = re.match(r"^([^@]+)@([^=]+)=(.+)$", r["method"])
+        if not m:
+            continue
+        sweeps.setdefault((m.group(1), m.group(2)), {}).setdefault(m.group(3), []).append(r)
+    if not sweeps:
+        print(f"{results}: no KEY@PARAM=VALUE labels in runs.csv", file=sys.stderr)
+        return 1
+    datasets = list(dict.fromkeys(r["dataset"] for r in runs))
+    md = [f"# Tuning sweep: {os.path.basename(os.path.normpath(results))}", "",
+          "Every run is on the tune split (experiments/splits.yaml). Rule: the lowest median ATE over the tune "
+          f"datasets; values within {100 * TIE:.0f}% of it are tied, and a tie keeps the current default (else the "
+          "value with more pairs within the thresholds).", ""]
+    changes = []
+    for (key, param), values in sweeps.items():
+        default = known.get((key, param), "?")
+        points = []
+        header = "| " + param + " | " + " | ".join(f"ATE {d} [cm]" for d in datasets) + \
+                 " | median ATE [cm] | pairs ok | |"
+        rule = "|---:|" + "---:|" * len(datasets) + "---:|---:|---|"
+        rows = []
+        for value, rs in sorted(values.items(), key=lambda kv: (number(kv[0]), kv[0])):
+            per = []
+            for d in datasets:
+                v = [number(r["ate_rmse_m"]) for r in rs if r["dataset"] == d and r["status"] == "ok"]
+                v = [x for x in v if math.isfinite(x)]
+                per.append(statistics.median(v) if v else float("nan"))
+            finite = [x for x in per if math.isfinite(x)]
+            med = statistics.median(finite) if len(finite) == len(per) and finite else float("nan")
+            ok = sum(number(r["pairs_gt_ok"]) for r in rs if r["status"] == "ok")
+            with_gt = sum(number(r["pairs_with_gt"]) for r in rs if r["status"] == "ok")
+            success = ok / with_gt if with_gt else float("nan")
+            points.append((value, med, success))
+            rows.append((value, per, med, ok, with_gt))
+        chosen = choose(points, default)
+        md += [f"## {key}: {param} (default {default})", "", header, rule]
+        for value, per, med, ok, with_gt in rows:
+            marks = []
+            if same_value(value, default):
+                marks.append("default")
+            if value == chosen:
+                marks.append("**chosen**")
+            md.append(f"| {value} | " + " | ".join("–" if not math.isfinite(x) else f"{100 * x:.2f}" for x in per) +
+                      f" | {'–' if not math.isfinite(med) else f'{100 * med:.2f}'} | {ok:.0f} / {with_gt:.0f} | "
+                      f"{', '.join(marks)} |")
+        if chosen is None:
+            verdict = "no value ran on every tune dataset: nothing chosen"
+        elif same_value(chosen, default):
+            verdict = f"the tune split keeps the default {default}"
+        else:
+            verdict = f"the tune split chooses {chosen}, not the default {default}: change the default"
+            changes.append(f"{key}.{param}: {default} -> {chosen}")
+        md += ["", f"Verdict: {verdict}.", ""]
+        plot(results, key, param, points, chosen)
+    md += ["## Summary", "", ("Defaults to change: " + "; ".join(changes) + ".") if changes else
+           "Every swept default is what the tune split chooses.", ""]
+    tmp = os.path.join(results, "tuning.md.tmp")
+    with open(tmp, "w") as f:
+        f.write("\n".join(md))
+    os.replace(tmp, os.path.join(results, "tuning.md"))
+    print(f"wrote {os.path.join(results, 'tuning.md')}" + (f"; change: {'; '.join(changes)}" if changes else "; no change"))
+    return 0
+
+
+def plot(results, key, param, points, chosen):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    xs = [p for p in points if math.isfinite(number(p[0])) and math.isfinite(p[1])]
+    if len(xs) < 2:
+        return
+    os.makedirs(os.path.join(results, "plots"), exist_ok=True)
+    fig, ax = plt.subplots(figsize=(5, 3.2))
+    ax.plot([number(p[0]) for p in xs], [100 * p[1] for p in xs], "o-", color="tab:blue")
+    for p in xs:
+        if p[0] == chosen:
+            ax.plot([number(p[0])], [100 * p[1]], "o", color="tab:red", markersize=10, label="chosen")
+    ax.set_xlabel(param)
+    ax.set_ylabel("median ATE over tune datasets [cm]")
+    ax.set_title(f"{key}: {param}")
+    ax.legend()
+    fig.tight_layout()
+    out = os.path.join(results, "plots", f"tuning_{key}_{param}.png")
+    fig.savefig(out + ".tmp.png", dpi=100)
+    plt.close(fig)
+    os.replace(out + ".tmp.png", out)
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

@@ -1,0 +1,14 @@
+# The unit tests of the harness layers (rgbd_harness, rgbd_runner): no PCL, Open3D or CGAL. Shared by
+# rgbd_tests_harness (tests/CMakeLists.txt) and the sanitizer build's rgbd_tests_sanitized (fuzz/).
+set(RGBD_HARNESS_TESTS
+  ${CMAKE_CURRENT_LIST_DIR}/test_associate.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_intrinsics.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_image_io.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_metrics.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_experiment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_readers.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_generator.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_params.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_fair_inputs.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_execution.cpp
+)
