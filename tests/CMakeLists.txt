@@ -38,6 +38,7 @@ add_executable(rgbd_tests_analysis
   test_cloud_error.cpp
   test_time_offset.cpp
   test_micp.cpp
+  test_map_fusion.cpp
 )
 target_link_libraries(rgbd_tests_analysis PRIVATE rgbd_analysis GTest::gtest_main)
 
@@ -65,7 +66,7 @@ target_link_libraries(method_reads_sensor PRIVATE rgbd_harness)
 add_test(NAME fair_inputs.method_reading_truth_does_not_compile
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target method_reads_truth)
 set_tests_properties(fair_inputs.method_reading_truth_does_not_compile PROPERTIES
-                     PASS_REGULAR_EXPRESSION "has no member named .gt_pose.")
+                     PASS_REGULAR_EXPRESSION "has no member named [^ ]*gt_pose")
 add_test(NAME fair_inputs.the_same_method_reading_sensor_data_compiles
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target method_reads_sensor)
 

@@ -98,8 +98,11 @@ methods:
   EXPECT_EQ(pairs.rows.size(), 8u);  // 4 pairs per method
   std::ifstream report(out + "/report.md");
   const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("| test_identity_motion | tiny_room | 2 |"), std::string::npos) << text;
-  EXPECT_NE(text.find("| template_centroid_icp | tiny_room | 2 |"), std::string::npos) << text;
+  // Seed 8 is of the tune split (experiments/splits.yaml): runs.csv says so and the report marks the numbers.
+  EXPECT_EQ(row[runs.column("split")], "tune");
+  EXPECT_NE(text.find("| test_identity_motion | tiny_room † | 2 |"), std::string::npos) << text;
+  EXPECT_NE(text.find("| template_centroid_icp | tiny_room † | 2 |"), std::string::npos) << text;
+  EXPECT_NE(text.find("† measured on the tune split"), std::string::npos) << text;
 }
 
 TEST(AddingAMethod, ConfigParameterErrorsNameMethodParameterAndAcceptedOnes) {

@@ -3,6 +3,7 @@
 
 #include "harness/core/error.hpp"
 #include "harness/runner/experiment.hpp"
+#include "harness/runner/splits.hpp"
 
 using namespace rgbd;
 
@@ -144,3 +145,33 @@ methods:
 
 }  // namespace
 }  // namespace rgbd
+
+// The tuning protocol's splits: a dataset that shares any frame or seed with the tune split is "tune",
+// one wholly inside a test entry is "test", anything else unlisted.
+TEST(Splits, DatasetsAreClassifiedByFramesAndSeeds) {
+  const Experiment ex = parse_experiment(R"(
+datasets:
+  - {name: whole, data: tum_fr1_xyz}
+  - {name: first_half, data: tum_fr1_xyz, frames: "0:120", stride: 5}
+  - {name: second_half, data: tum_fr1_xyz, frames: "120:240"}
+  - {name: straddles, data: tum_fr1_xyz, frames: "100:200"}
+  - {name: desk, data: tum_fr1_desk_9frames}
+  - {name: other, data: somewhere_else}
+  - {name: synth_tune, synthetic: {scene: room-4x5, seed: 3}}
+  - {name: synth_test, synthetic: {scene: room-6x8, seed: 104}}
+  - {name: synth_other, synthetic: {scene: room-6x8, seed: 21}}
+methods: [{method: m}]
+)", "splits.yaml", "/data", "/synth");
+  Splits s;
+  s.tune = {{"tum_fr1_xyz", 0, 120, std::nullopt}, {"", 0, size_t(-1), std::make_pair(uint64_t(1), uint64_t(10))}};
+  s.test = {{"tum_fr1_xyz", 120, 240, std::nullopt}, {"tum_fr1_desk_9frames", 0, size_t(-1), std::nullopt},
+            {"", 0, size_t(-1), std::make_pair(uint64_t(100), uint64_t(110))}};
+  const std::vector<std::string> expected = {"tune", "tune", "test", "tune", "test", "", "tune", "test", ""};
+  ASSERT_EQ(ex.datasets.size(), expected.size());
+  for (size_t i = 0; i < expected.size(); ++i)
+    EXPECT_EQ(dataset_split(ex.datasets[i], s), expected[i]) << ex.datasets[i].name;
+  // The project's own file parses and splits the same datasets the same way.
+  const Splits project = load_splits(std::string(RGBD_BENCH_SOURCE_DIR) + "/experiments/splits.yaml");
+  for (size_t i = 0; i < expected.size(); ++i)
+    EXPECT_EQ(dataset_split(ex.datasets[i], project), expected[i]) << "project splits: " << ex.datasets[i].name;
+}

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "harness/core/error.hpp"
+#include "test_support.hpp"
 #include "harness/method/params.hpp"
 
 using namespace rgbd;
@@ -36,14 +37,7 @@ const ParamTable<Toy>& toy_table() {
   return t;
 }
 
-std::string config_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string config_error(const std::function<void()>& f) { return test::config_error_message(f); }
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 
 #include "algorithms/surf_ndt/surf_ndt.hpp"
 #include "harness/core/error.hpp"
+#include "test_support.hpp"
 #include "algorithms/methods.hpp"
 #include "harness/method/registry.hpp"
 
@@ -41,14 +42,7 @@ struct NullMethod : RegistrationMethod {
   std::string mode;
 };
 
-std::string config_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string config_error(const std::function<void()>& f) { return test::config_error_message(f); }
 }  // namespace
 
 TEST(Registry, BuiltinsIncludeSiftProjection) {

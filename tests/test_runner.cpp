@@ -114,7 +114,6 @@ TEST(Runner, ExperimentWritesTheWholeResultsFolder) {
 name: runner_test
 seed: 3
 threads: [1, 2]
-map: {min_translation: 0.02, voxel: 0.05}
 datasets:
   - name: tiny
     synthetic: {scene: room-4x5, trajectory: handheld, frames: 6, seed: 2}
@@ -132,20 +131,18 @@ methods:
   const size_t failed = run_experiment(ex, reg, out, flags);
   EXPECT_EQ(failed, 2u);  // the missing dataset, at 1 and 2 threads
   for (const char* f : {"runs.csv", "pairs.csv", "frames.csv", "meta.json", "config.yaml", "report.md",
-                        "trajectories/sp_rigid__tiny__t1_r0.txt", "trajectories/sp_rigid__tiny__t2_r0.txt",
-                        "maps/sp_rigid__tiny__t1_r0.ply"})
+                        "trajectories/sp_rigid__tiny__t1_r0.txt", "trajectories/sp_rigid__tiny__t2_r0.txt"})
     EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out) / f)) << f;
   const CsvTable runs = read_csv(out + "/runs.csv");
   ASSERT_EQ(runs.rows.size(), 4u);
   const int status = runs.column("status"), note = runs.column("note"), ate = runs.column("ate_rmse_m");
   EXPECT_EQ(runs.rows[0][status], "ok");
   EXPECT_FALSE(runs.rows[0][ate].empty());
-  EXPECT_GT(std::stoi(runs.rows[0][runs.column("map_points")]), 1000);
   EXPECT_EQ(runs.rows[2][status], "failed");
   EXPECT_NE(runs.rows[2][note].find("/nonexistent/dataset: not found"), std::string::npos);
   std::ifstream report(out + "/report.md");
   const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("| sp_rigid | tiny | 1 |"), std::string::npos) << text;
+  EXPECT_NE(text.find("| sp_rigid | tiny † | 1 |"), std::string::npos) << text;  // seed 2: the tune split
   EXPECT_NE(text.find("Parallel speedup"), std::string::npos);
   EXPECT_NE(text.find("run sp_rigid on missing (t1 r0) failed: dataset: dataset folder /nonexistent/dataset: not found"),
             std::string::npos) << text;

@@ -63,6 +63,17 @@ std::string input_error_message(F&& f) {
   return "";
 }
 
+/// The message of the ConfigError f throws, "" if it throws none.
+template <class F>
+std::string config_error_message(F&& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 }  // namespace rgbd::test
 
 /// Skips the test (with the reason) when the dataset is missing, unless CI=true, where it fails.

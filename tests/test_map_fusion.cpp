@@ -1,0 +1,57 @@
+// Fused maps (experiments with a `map:` section): the runner writes them through the analysis layer's
+// hook (ExperimentFlags::write_map), and a program built without it refuses such an experiment by name.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "algorithms/methods.hpp"
+#include "harness/analysis/map_fusion.hpp"
+#include "harness/io/csv.hpp"
+#include "harness/runner/run_experiment.hpp"
+#include "test_support.hpp"
+
+using namespace rgbd;
+
+namespace {
+
+Experiment map_experiment(const std::string& out) {
+  return parse_experiment(R"(
+name: map_test
+seed: 3
+threads: [1]
+map: {min_translation: 0.02, voxel: 0.05}
+datasets:
+  - name: tiny
+    synthetic: {scene: room-4x5, trajectory: handheld, frames: 6, seed: 2}
+methods:
+  - {method: sift_projection, label: sp_rigid, params: {estimator: rigid}}
+)", "map_test.yaml", resolve_data_root(), out + "/data");
+}
+
+}  // namespace
+
+TEST(MapFusion, TheRunnerWritesEachRunsMapThroughTheHook) {
+  const std::string out = test::scratch_dir("maps");
+  Registry reg;
+  register_builtin_methods(reg);
+  ExperimentFlags flags;
+  flags.progress = false;
+  flags.write_map = write_fused_map;
+  EXPECT_EQ(run_experiment(map_experiment(out), reg, out, flags), 0u);
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out) / "maps/sp_rigid__tiny__t1_r0.ply"));
+  const CsvTable runs = read_csv(out + "/runs.csv");
+  ASSERT_EQ(runs.rows.size(), 1u);
+  EXPECT_GT(std::stoi(runs.rows[0][runs.column("map_points")]), 1000);
+}
+
+TEST(MapFusion, WithoutTheHookTheRunFailsWithTheReason) {
+  const std::string out = test::scratch_dir("no_hook");
+  Registry reg;
+  register_builtin_methods(reg);
+  ExperimentFlags flags;
+  flags.progress = false;
+  EXPECT_EQ(run_experiment(map_experiment(out), reg, out, flags), 1u);
+  const CsvTable runs = read_csv(out + "/runs.csv");
+  ASSERT_EQ(runs.rows.size(), 1u);
+  EXPECT_NE(runs.rows[0][runs.column("note")].find("built without map fusion"), std::string::npos);
+}
