@@ -78,6 +78,12 @@ set_tests_properties(cli.unknown_method PROPERTIES PASS_REGULAR_EXPRESSION "unkn
 add_test(NAME cli.missing_dataset COMMAND rgbd-bench run --quiet --method sift_projection --dataset /nonexistent/seq
          --output ${CMAKE_BINARY_DIR}/cli_missing)
 set_tests_properties(cli.missing_dataset PROPERTIES PASS_REGULAR_EXPRESSION "/nonexistent/seq: not found")
+# Any exception ends as one line and a documented exit code (README, "Exit codes"): a results folder
+# that cannot be created is a file error (1), not a std::terminate.
+add_test(NAME cli.unwritable_output_is_one_line
+         COMMAND rgbd-bench run --quiet --method sift_projection --dataset ${CMAKE_CURRENT_SOURCE_DIR} --output /dev/null/results)
+set_tests_properties(cli.unwritable_output_is_one_line PROPERTIES
+                     PASS_REGULAR_EXPRESSION "file error: .*/dev/null/results.*is the folder writable")
 add_test(NAME cli.generate_and_run COMMAND sh -c
   "$<TARGET_FILE:rgbd-bench> generate --output ${CMAKE_BINARY_DIR}/cli_gen --scene room-4x5 --frames 4 --seed 2 && \
    $<TARGET_FILE:rgbd-bench> run --quiet --method sift_projection --param estimator=rigid --dataset ${CMAKE_BINARY_DIR}/cli_gen \

@@ -21,3 +21,6 @@ methods:
   - {method: surf_ndt, label: "surf_ndt@ndt_step_size=0.02", params: {ndt_step_size: 0.02}}
   - {method: surf_ndt, label: "surf_ndt@ndt_step_size=0.05", params: {ndt_step_size: 0.05}}
   - {method: surf_ndt, label: "surf_ndt@ndt_step_size=0.1", params: {ndt_step_size: 0.1}}
+  - {method: surf_ndt, label: "surf_ndt@ndt_epsilon=0.0001", params: {ndt_epsilon: 0.0001}}
+  - {method: surf_ndt, label: "surf_ndt@ndt_epsilon=1e-05", params: {ndt_epsilon: 1e-05}}
+  - {method: surf_ndt, label: "surf_ndt@ndt_epsilon=1e-06", params: {ndt_epsilon: 1e-06}}

@@ -108,7 +108,9 @@ Params resolve_params(const std::string& method, const std::vector<ParamSpec>& s
                       const std::map<std::string, std::string>& given) {
   std::vector<std::string> names;
   for (const auto& s : specs) names.push_back(s.name);
-  for (const auto& [name, value] : given) {
+  for (const auto& entry : given) {
+    const std::string& name = entry.first;
+    const std::string& value = entry.second;
     auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == name; });
     if (it == specs.end())
       throw ConfigError("method '" + method + "': unknown parameter '" + name + "'; accepted: " + join(names));

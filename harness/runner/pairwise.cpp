@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <random>
+#include <set>
 
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
@@ -187,8 +188,10 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
   };
   std::map<Key, std::vector<const std::map<std::string, std::string>*>> groups;
   std::vector<Key> order;
+  std::set<std::string> tuned;  // datasets of the tune split (experiments/splits.yaml): marked with a dagger
   for (const auto& r : rows) {
     if (!r.count("magnitude")) continue;
+    if (r.count("split") && r.at("split") == "tune") tuned.insert(r.at("dataset"));
     const Key k{r.at("method"), r.at("dataset"), size_t(std::stoul(r.at("magnitude")))};
     if (!groups.count(k)) order.push_back(k);
     groups[k].push_back(&r);
@@ -229,11 +232,14 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
       rq += (rq.empty() ? "" : " / ") + fmt(rv, 2);
     }
     summary.push_back(s);
-    md += "| " + k.method + " | " + k.dataset + " | " + format_fixed(100 * mag.trans_m, 0) + " / " +
+    md += "| " + k.method + " | " + k.dataset + (tuned.count(k.dataset) ? " †" : "") + " | " +
+          format_fixed(100 * mag.trans_m, 0) + " / " +
           format_fixed(mag.rot_deg, 0) + " | " + std::to_string(g.size()) + " | " +
           format_fixed(100.0 * double(ok) / double(g.size()), 1) + " | " + tq + " | " + rq + " | " +
           format_fixed(quantile(ms, 0.5), 1, "–") + " |\n";
   }
+  if (!tuned.empty())
+    md += std::string("\n") + tune_split_note() + "\n";
   for (const auto& r : rows)  // datasets that gave no pairs at all
     if (!r.count("magnitude")) md += "\n- " + r.at("dataset") + ": not run: " + r.at("failure") + "\n";
   write_file_atomic((fs::path(out_dir) / "pairwise_summary.csv").string(),

@@ -15,6 +15,7 @@
 #include "harness/runner/mesh_report.hpp"
 #include "harness/runner/plots.hpp"
 #include "harness/runner/published.hpp"
+#include "harness/runner/splits.hpp"
 #include "harness/runner/summary.hpp"
 
 namespace rgbd {
@@ -62,9 +63,7 @@ std::string make_report(const std::string& dir) {
     if (col(row, "split") == "tune") tuned.insert(col(row, "dataset"));
   auto ds_cell = [&](const std::string& d) { return tuned.count(d) ? d + " †" : d; };
   const std::string tune_note =
-      tuned.empty() ? std::string()
-                    : "\n† measured on the tune split (experiments/splits.yaml): defaults were chosen on these frames, "
-                      "so these numbers are fitted; the test split's are the ones that generalise.\n";
+      tuned.empty() ? std::string() : std::string("\n") + tune_split_note() + "\n";
 
   std::vector<Group> groups;
   std::vector<const std::vector<std::string>*> failed;

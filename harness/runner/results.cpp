@@ -86,12 +86,48 @@ std::string ResultsFolder::trajectory_name(const CellKey& k) { return "trajector
 std::string ResultsFolder::cell_name(const CellKey& k) { return "cells/" + k.id() + ".json"; }
 std::string ResultsFolder::map_name(const CellKey& k) { return "maps/" + k.id() + ".ply"; }
 
-void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dataset_frames) {
-  const size_t first_pair = pairs_.size(), first_frame = frames_.size();
-  const std::string traj = trajectory_name(key);
-  write_file_atomic((std::filesystem::path(dir_) / traj).string(), format_tum_trajectory(c.trajectory));
+namespace {
 
-  auto row = key_columns(key);
+using Row = std::map<std::string, std::string>;
+
+/// frames.csv: one frame's outcome, diagnostics and stage times.
+Row frame_row(const CellKey& key, const FrameRecord& f) {
+  Row fr = key_columns(key);
+  fr["frame"] = std::to_string(f.index);
+  fr["stamp"] = num(f.stamp);
+  fr["ok"] = f.ok ? "1" : "0";
+  fr["failure"] = f.failure;
+  fr["keypoints"] = std::to_string(f.keypoints);
+  for (const auto& [name, v] : f.counts) fr["count." + name] = num(v);
+  for (const auto& [stage, ms] : f.times.ms) fr["ms." + stage] = num(ms, 3);
+  return fr;
+}
+
+/// pairs.csv: one pair's estimate judged against ground truth, its diagnostics and stage times.
+Row pair_row(const CellKey& key, const PairRecord& p) {
+  Row pr = key_columns(key);
+  pr["target"] = std::to_string(p.target);
+  pr["source"] = std::to_string(p.source);
+  pr["target_stamp"] = num(p.target_stamp);
+  pr["source_stamp"] = num(p.source_stamp);
+  pr["method_ok"] = p.result.ok ? "1" : "0";
+  pr["failure"] = p.result.failure;
+  pr["matches"] = std::to_string(p.result.matches);
+  pr["inliers"] = std::to_string(p.result.inliers);
+  pr["fitness_m"] = num(p.result.fitness);
+  pr["has_gt"] = p.has_gt ? "1" : "0";
+  pr["trans_err_cm"] = p.has_gt ? num(p.error.trans_cm, 4) : "";
+  pr["rot_err_deg"] = p.has_gt ? num(p.error.rot_deg, 4) : "";
+  pr["gt_ok"] = p.gt_success ? "1" : "0";
+  pr["gt_outliers"] = p.gt_outliers >= 0 ? std::to_string(p.gt_outliers) : "";
+  for (const auto& [name, value] : p.result.counts) pr["count." + name] = general(value);
+  for (const auto& [stage, ms] : p.result.times.ms) pr["ms." + stage] = num(ms, 3);
+  return pr;
+}
+
+/// runs.csv: the cell's summary (counts, ATE, RPE, pair errors, times, memory, map, global step).
+Row run_row(const CellKey& key, const CellResult& c, size_t dataset_frames) {
+  Row row = key_columns(key);
   size_t frames_failed = 0;
   StageTimes frame_times, pair_times;
   // Per-stage and per-item thread times, for medians and 90th percentiles.
@@ -104,18 +140,10 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
       frame_ms.push_back(f.times.total());
       for (const auto& [stage, ms] : f.times.ms) frame_stage_ms[stage].push_back(ms);
     }
-    auto fr = key_columns(key);
-    fr["frame"] = std::to_string(f.index);
-    fr["stamp"] = num(f.stamp);
-    fr["ok"] = f.ok ? "1" : "0";
-    fr["failure"] = f.failure;
-    fr["keypoints"] = std::to_string(f.keypoints);
-    for (const auto& [name, v] : f.counts) fr["count." + name] = num(v);
-    for (const auto& [stage, ms] : f.times.ms) fr["ms." + stage] = num(ms, 3);
-    frames_.push_back(fr);
   }
   size_t method_ok = 0, with_gt = 0, gt_ok = 0;
   double matches = 0, inliers = 0;
+  long outliers = 0, outliers_counted = 0;
   std::vector<double> terr, rerr;
   for (const auto& p : c.pairs) {
     method_ok += p.result.ok;
@@ -130,24 +158,7 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
       terr.push_back(p.error.trans_cm);
       rerr.push_back(p.error.rot_deg);
     }
-    auto pr = key_columns(key);
-    pr["target"] = std::to_string(p.target);
-    pr["source"] = std::to_string(p.source);
-    pr["target_stamp"] = num(p.target_stamp);
-    pr["source_stamp"] = num(p.source_stamp);
-    pr["method_ok"] = p.result.ok ? "1" : "0";
-    pr["failure"] = p.result.failure;
-    pr["matches"] = std::to_string(p.result.matches);
-    pr["inliers"] = std::to_string(p.result.inliers);
-    pr["fitness_m"] = num(p.result.fitness);
-    pr["has_gt"] = p.has_gt ? "1" : "0";
-    pr["trans_err_cm"] = p.has_gt ? num(p.error.trans_cm, 4) : "";
-    pr["rot_err_deg"] = p.has_gt ? num(p.error.rot_deg, 4) : "";
-    pr["gt_ok"] = p.gt_success ? "1" : "0";
-    pr["gt_outliers"] = p.gt_outliers >= 0 ? std::to_string(p.gt_outliers) : "";
-    for (const auto& [name, value] : p.result.counts) pr["count." + name] = general(value);
-    for (const auto& [stage, ms] : p.result.times.ms) pr["ms." + stage] = num(ms, 3);
-    pairs_.push_back(pr);
+    if (p.gt_outliers >= 0) outliers += p.gt_outliers, ++outliers_counted;
   }
   row["status"] = "ok";
   row["frames"] = std::to_string(dataset_frames);
@@ -201,12 +212,7 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
     for (const auto& [name, value] : c.global->counts) row["global." + name] = general(value);
     for (const auto& [stage, ms] : c.global->times.ms) row["ms_global." + stage] = num(ms, 3);
   }
-  {
-    long outliers = 0, counted = 0;
-    for (const auto& p : c.pairs)
-      if (p.gt_outliers >= 0) outliers += p.gt_outliers, ++counted;
-    if (counted) row["gt_outliers_total"] = std::to_string(outliers);
-  }
+  if (outliers_counted) row["gt_outliers_total"] = std::to_string(outliers);
   row["frame_phase_s"] = num(c.frame_phase_s, 4);
   row["pair_phase_s"] = num(c.pair_phase_s, 4);
   row["total_s"] = num(c.total_s, 4);
@@ -215,20 +221,32 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
     row["ms_per_frame." + stage] = num(ms / std::max<size_t>(1, c.frames.size()), 3);
   for (const auto& [stage, ms] : pair_times.ms)
     row["ms_per_pair." + stage] = num(ms / std::max<size_t>(1, c.pairs.size()), 3);
-  row["trajectory"] = traj;
+  row["trajectory"] = ResultsFolder::trajectory_name(key);
   if (c.map_frames) {
-    row["map"] = map_name(key);
+    row["map"] = ResultsFolder::map_name(key);
     row["map_points"] = std::to_string(c.map_points);
     row["map_frames"] = std::to_string(c.map_frames);
     row["map_triangles"] = std::to_string(c.map_triangles);
   }
   row["node"] = node_name();
   row["note"] = c.metrics_note;
-  runs_.push_back(row);
+  return row;
+}
+
+}  // namespace
+
+void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dataset_frames) {
+  write_file_atomic((std::filesystem::path(dir_) / trajectory_name(key)).string(), format_tum_trajectory(c.trajectory));
+  nlohmann::json cell{{"revision", revision_}, {"run", run_row(key, c, dataset_frames)}};
+  std::vector<Row> pairs, frames;
+  for (const auto& f : c.frames) frames.push_back(frame_row(key, f));
+  for (const auto& p : c.pairs) pairs.push_back(pair_row(key, p));
+  cell["pairs"] = pairs;
+  cell["frames"] = frames;
+  runs_.push_back(cell["run"].get<Row>());
+  pairs_.insert(pairs_.end(), pairs.begin(), pairs.end());
+  frames_.insert(frames_.end(), frames.begin(), frames.end());
   // The cell's own record, written before the tables: a run killed in between restores it from here.
-  nlohmann::json cell{{"revision", revision_}, {"run", row}};
-  cell["pairs"] = std::vector<std::map<std::string, std::string>>(pairs_.begin() + first_pair, pairs_.end());
-  cell["frames"] = std::vector<std::map<std::string, std::string>>(frames_.begin() + first_frame, frames_.end());
   std::filesystem::create_directories(std::filesystem::path(dir_) / "cells");
   write_file_atomic((std::filesystem::path(dir_) / cell_name(key)).string(), cell.dump() + "\n");
   flush();

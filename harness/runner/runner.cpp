@@ -32,6 +32,54 @@ void compute_metrics(const Sequence& seq, CellResult& r) {
   attempt("RPE 1 s", [&] { r.rpe_second = compute_rpe(seq.groundtruth, r.trajectory, 1.0, DeltaUnit::Seconds); });
 }
 
+/// Paper 002 eqs 13-17: M_k0 = M_k,k-1 ... M_10 over the pairs, the first frame that prepared at the
+/// origin. A failed pair contributes no motion (identity) and stays marked failed.
+Trajectory chain(const Sequence& seq, const std::vector<size_t>& valid, const CellResult& r) {
+  Trajectory traj;
+  if (valid.empty()) return traj;
+  Pose pose = Pose::Identity();
+  traj.push_back({seq.frames[valid[0]].stamp, pose});
+  for (const PairRecord& p : r.pairs) {
+    if (p.result.ok) pose = pose * p.result.T_target_source;
+    traj.push_back({p.source_stamp, pose});
+  }
+  return traj;
+}
+
+/// The method's optional global step (pose graph, frame-to-map): replaces r.trajectory by its poses and
+/// keeps the chained trajectory's ATE (ate_chained); a failure or a wrong pose count is noted, not fatal.
+void global_step(const RegistrationMethod& method, const Sequence& seq, const RunOptions& opt,
+                 const std::vector<const PreparedFrame*>& frames, const Trajectory& chained, CellResult& r) {
+  auto note = [&](const std::string& what) { r.metrics_note += (r.metrics_note.empty() ? "" : "; ") + what; };
+  SequenceContext sc;
+  sc.frames = frames;
+  for (const auto& p : r.pairs) sc.pairs.push_back(&p.result);
+  for (const auto& e : chained) sc.chained.push_back(e.pose);
+  sc.seed = opt.seed;
+  sc.intrinsics = &seq.intrinsics;
+  Stopwatch global_watch;
+  try {
+    r.global = method.optimise(sc);
+  } catch (const std::exception& e) {
+    note(std::string("global step failed: ") + e.what());
+  }
+  r.global_phase_s = global_watch.elapsed_ms() / 1000.0;
+  if (r.global && r.global->poses.size() == chained.size()) {
+    if (!seq.groundtruth.empty()) {
+      try {
+        r.ate_chained = compute_ate(seq.groundtruth, r.trajectory);
+      } catch (const std::exception&) {
+      }
+    }
+    Trajectory revised = chained;
+    for (size_t i = 0; i < revised.size(); ++i) revised[i].pose = r.global->poses[i];
+    r.trajectory = as_written(revised);
+  } else if (r.global) {
+    note("global step returned the wrong number of poses");
+    r.global.reset();
+  }
+}
+
 }  // namespace
 
 CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOptions& opt) {
@@ -114,47 +162,12 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
   if (pairs_done < pairs) throw timed_out("pairs", pairs_done, pairs);
   r.pair_phase_s = pair_watch.elapsed_ms() / 1000.0;
 
-  // Chain (paper 002 eqs 13-17). A failed pair contributes no motion (identity) and stays marked failed.
-  Trajectory traj;
+  const Trajectory chained = chain(seq, valid, r);
+  r.trajectory = as_written(chained);
   if (!valid.empty()) {
-    Pose pose = Pose::Identity();
-    traj.push_back({seq.frames[valid[0]].stamp, pose});
-    for (const PairRecord& p : r.pairs) {
-      if (p.result.ok) pose = pose * p.result.T_target_source;
-      traj.push_back({p.source_stamp, pose});
-    }
-  }
-  r.trajectory = as_written(traj);
-
-  // Optional global step (pose graph): the chained trajectory is kept for its ATE.
-  if (!valid.empty()) {
-    SequenceContext sc;
-    for (size_t i : valid) sc.frames.push_back(prepared[i].get());
-    for (const auto& p : r.pairs) sc.pairs.push_back(&p.result);
-    for (const auto& e : traj) sc.chained.push_back(e.pose);
-    sc.seed = opt.seed;
-    sc.intrinsics = &seq.intrinsics;
-    Stopwatch global_watch;
-    try {
-      r.global = method.optimise(sc);
-    } catch (const std::exception& e) {
-      r.metrics_note += std::string(r.metrics_note.empty() ? "" : "; ") + "global step failed: " + e.what();
-    }
-    r.global_phase_s = global_watch.elapsed_ms() / 1000.0;
-    if (r.global && r.global->poses.size() == traj.size()) {
-      if (!seq.groundtruth.empty()) {
-        try {
-          r.ate_chained = compute_ate(seq.groundtruth, r.trajectory);
-        } catch (const std::exception&) {
-        }
-      }
-      Trajectory revised = traj;
-      for (size_t i = 0; i < revised.size(); ++i) revised[i].pose = r.global->poses[i];
-      r.trajectory = as_written(revised);
-    } else if (r.global) {
-      r.metrics_note += std::string(r.metrics_note.empty() ? "" : "; ") + "global step returned the wrong number of poses";
-      r.global.reset();
-    }
+    std::vector<const PreparedFrame*> frames;
+    for (size_t i : valid) frames.push_back(prepared[i].get());
+    global_step(method, seq, opt, frames, chained, r);
   }
   for (auto& p : r.pairs) p.result.correspondences = {};  // counted above, used by optimise(); not kept
   r.total_s = total.elapsed_ms() / 1000.0;

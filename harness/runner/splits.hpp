@@ -30,4 +30,10 @@ const Splits& project_splits();
 /// test entry, else "" (a dataset the splits do not list).
 std::string dataset_split(const DatasetSpec& dataset, const Splits& splits = project_splits());
 
+/// The line under a table with numbers measured on the tune split (they carry a dagger).
+inline const char* tune_split_note() {
+  return "† measured on the tune split (experiments/splits.yaml): defaults were chosen on these frames, so these "
+         "numbers are fitted; the test split's are the ones that generalise.";
+}
+
 }  // namespace rgbd
