@@ -2,8 +2,8 @@
 """Paper 004's estimator threshold T from the tune-split sweep experiments/tuning/paper004_threshold.yaml.
 
 Per T (labels MATCHER_ESTIMATOR@T=VALUE): outliers left among the kept correspondences, the outlier
-rate, pairs estimated and within the thresholds. The declared rule: the largest T at which constrained
-matching + RANSAC keeps at most 1% outliers. Refuses rows off the tune split (pairwise.csv `split`).
+rate, pairs estimated and within the thresholds. The declared rule: the largest T, up to the outlier
+distance (3 cm) that defines an outlier, at which constrained matching + RANSAC keeps at most 1% outliers. Refuses rows off the tune split (pairwise.csv `split`).
 Writes RESULTS/threshold.md.
 usage: /usr/bin/python3 scripts/paper004_threshold.py results/tuning/paper004_threshold
 """
@@ -13,6 +13,7 @@ import re
 import sys
 
 MAX_RATE = 0.01
+OUTLIER_M = 0.03  # the experiment's success.outlier_cm: a T above it would call outliers inliers
 
 
 def main(results):
@@ -35,13 +36,14 @@ def main(results):
                       "ok": sum(r["ok"] == "1" for r in mine), "success": sum(r["success"] == "1" for r in mine),
                       "pairs": len(mine)})
     table.sort(key=lambda t: (t["matcher"], t["estimator"], t["T"]))
-    eligible = [t for t in table if t["matcher"] == "constrained" and t["estimator"] == "ransac" and t["rate"] <= MAX_RATE]
+    eligible = [t for t in table if t["matcher"] == "constrained" and t["estimator"] == "ransac" and t["rate"] <= MAX_RATE
+                and t["T"] <= OUTLIER_M + 1e-12]
     chosen = max(eligible, key=lambda t: t["T"])["T"] if eligible else None
     pairs = len({(r["dataset"], r["target"]) for r in rows})
     md = ["# Paper 004's threshold T, chosen on the tune split", "",
-          f"{pairs} tune-split frame pairs ({', '.join(sorted({r['dataset'] for r in rows}))}). Rule: the largest T at "
-          f"which constrained matching + RANSAC keeps at most {100 * MAX_RATE:.0f}% outliers (kept matches more than 3 cm "
-          "off under the true motion).", "",
+          f"{pairs} tune-split frame pairs ({', '.join(sorted({r['dataset'] for r in rows}))}). Rule: the largest T, up "
+          f"to the {100 * OUTLIER_M:.0f} cm that defines an outlier, at which constrained matching + RANSAC keeps at most "
+          f"{100 * MAX_RATE:.0f}% outliers (kept matches more than {100 * OUTLIER_M:.0f} cm off under the true motion).", "",
           "| matcher | estimator | T [cm] | outliers left | kept | outlier rate | pairs estimated | pairs ok | |",
           "|---|---|---:|---:|---:|---:|---:|---:|---|"]
     for t in table:

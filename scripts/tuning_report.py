@@ -1,12 +1,16 @@
 #!/usr/bin/env python3
 """The report of a tuning sweep (experiments/tuning/*.yaml; the tuning protocol of docs/adding-a-method.md).
 
-Each method label of the sweep is KEY@PARAM=VALUE. Per (KEY, PARAM): the curve (ATE RMSE per tune dataset,
-their median, pairs within the thresholds) and the value the declared rule chooses:
+Each method label of the sweep is KEY@PARAM=VALUE, or KEY[VARIANT]@PARAM=VALUE where one default serves
+several configurations of a method (sift_projection's delta: the paper's affine fit and rigid + RANSAC);
+each (variant, dataset) then counts as one column. Per (KEY, PARAM): the curve (ATE RMSE per column, the
+score, pairs within the thresholds) and the value the declared rule chooses:
 
-  the lowest median ATE over the tune datasets; values within 2% of that lowest ATE count as tied, and
-  among tied values the current default is kept (a difference inside run-to-run noise is no reason to
-  move a default), else the one with more pairs within the thresholds.
+  each value's score is the median over the tune datasets of its ATE relative to the best ATE any value
+  reached on that dataset (1 = best everywhere), so that every dataset counts alike whatever its scale;
+  the lowest score wins; scores within 2% of it count as tied, and among tied values the current default
+  is kept (a difference inside run-to-run noise is no reason to move a default), else the one with more
+  pairs within the thresholds.
 
 Every run must be on the tune split (runs.csv `split`, from experiments/splits.yaml): a sweep that touches
 other data is refused, so no default is chosen on the numbers that are then published.
@@ -45,7 +49,7 @@ def defaults(binary):
 
 
 def choose(points, default):
-    """points: [(value_text, median_ate, success)]; returns the chosen value text."""
+    """points: [(value_text, score, success)]; returns the chosen value text."""
     finite = [p for p in points if math.isfinite(p[1])]
     if not finite:
         return None
@@ -80,39 +84,48 @@ def main(argv):
     known = defaults(binary)
     sweeps = {}  # (key, param) -> {value: [rows]}
     for r in runs:
-        m = re.match(r"^([^@]+)@([^=]+)=(.+)$", r["method"])
+        m = re.match(r"^([^@\[]+)(?:\[([^\]]+)\])?@([^=]+)=(.+)$", r["method"])
         if not m:
             continue
-        sweeps.setdefault((m.group(1), m.group(2)), {}).setdefault(m.group(3), []).append(r)
+        r = dict(r, column=(m.group(2) + " " if m.group(2) else "") + r["dataset"])
+        sweeps.setdefault((m.group(1), m.group(3)), {}).setdefault(m.group(4), []).append(r)
     if not sweeps:
         print(f"{results}: no KEY@PARAM=VALUE labels in runs.csv", file=sys.stderr)
         return 1
-    datasets = list(dict.fromkeys(r["dataset"] for r in runs))
     md = [f"# Tuning sweep: {os.path.basename(os.path.normpath(results))}", "",
-          "Every run is on the tune split (experiments/splits.yaml). Rule: the lowest median ATE over the tune "
-          f"datasets; values within {100 * TIE:.0f}% of it are tied, and a tie keeps the current default (else the "
-          "value with more pairs within the thresholds).", ""]
+          "Every run is on the tune split (experiments/splits.yaml). Rule: a value's score is the median over the "
+          "tune datasets of its ATE relative to the best ATE of any value on that dataset (1 = best everywhere); the "
+          f"lowest score wins, scores within {100 * TIE:.0f}% of it are tied, and a tie keeps the current default "
+          "(else the value with more pairs within the thresholds).", ""]
     changes = []
     for (key, param), values in sweeps.items():
         default = known.get((key, param), "?")
+        datasets = list(dict.fromkeys(r["column"] for rs in values.values() for r in rs))
         points = []
         header = "| " + param + " | " + " | ".join(f"ATE {d} [cm]" for d in datasets) + \
-                 " | median ATE [cm] | pairs ok | |"
+                 " | score | pairs ok | |"
         rule = "|---:|" + "---:|" * len(datasets) + "---:|---:|---|"
-        rows = []
-        for value, rs in sorted(values.items(), key=lambda kv: (number(kv[0]), kv[0])):
+        ordered = sorted(values.items(), key=lambda kv: (number(kv[0]), kv[0]))
+        per_value = {}
+        for value, rs in ordered:
             per = []
             for d in datasets:
-                v = [number(r["ate_rmse_m"]) for r in rs if r["dataset"] == d and r["status"] == "ok"]
+                v = [number(r["ate_rmse_m"]) for r in rs if r["column"] == d and r["status"] == "ok"]
                 v = [x for x in v if math.isfinite(x)]
                 per.append(statistics.median(v) if v else float("nan"))
-            finite = [x for x in per if math.isfinite(x)]
-            med = statistics.median(finite) if len(finite) == len(per) and finite else float("nan")
+            per_value[value] = per
+        best = [min((per_value[v][i] for v, _ in ordered if math.isfinite(per_value[v][i])), default=float("nan"))
+                for i in range(len(datasets))]
+        rows = []
+        for value, rs in ordered:
+            per = per_value[value]
+            rel = [x / b for x, b in zip(per, best) if math.isfinite(x) and math.isfinite(b) and b > 0]
+            score = statistics.median(rel) if len(rel) == len(per) and rel else float("nan")
             ok = sum(number(r["pairs_gt_ok"]) for r in rs if r["status"] == "ok")
             with_gt = sum(number(r["pairs_with_gt"]) for r in rs if r["status"] == "ok")
             success = ok / with_gt if with_gt else float("nan")
-            points.append((value, med, success))
-            rows.append((value, per, med, ok, with_gt))
+            points.append((value, score, success))
+            rows.append((value, per, score, ok, with_gt))
         chosen = choose(points, default)
         md += [f"## {key}: {param} (default {default})", "", header, rule]
         for value, per, med, ok, with_gt in rows:
@@ -122,7 +135,7 @@ def main(argv):
             if value == chosen:
                 marks.append("**chosen**")
             md.append(f"| {value} | " + " | ".join("–" if not math.isfinite(x) else f"{100 * x:.2f}" for x in per) +
-                      f" | {'–' if not math.isfinite(med) else f'{100 * med:.2f}'} | {ok:.0f} / {with_gt:.0f} | "
+                      f" | {'–' if not math.isfinite(med) else f'{med:.3f}'} | {ok:.0f} / {with_gt:.0f} | "
                       f"{', '.join(marks)} |")
         if chosen is None:
             verdict = "no value ran on every tune dataset: nothing chosen"
@@ -131,6 +144,9 @@ def main(argv):
         else:
             verdict = f"the tune split chooses {chosen}, not the default {default}: change the default"
             changes.append(f"{key}.{param}: {default} -> {chosen}")
+        numeric = sorted(number(v) for v, _, _ in points if math.isfinite(number(v)))
+        if chosen is not None and len(numeric) > 2 and number(chosen) in (numeric[0], numeric[-1]):
+            verdict += " (at the edge of the swept range: the curve may go on falling beyond it, so extend the sweep)"
         md += ["", f"Verdict: {verdict}.", ""]
         plot(results, key, param, points, chosen)
     md += ["## Summary", "", ("Defaults to change: " + "; ".join(changes) + ".") if changes else
@@ -155,12 +171,12 @@ def plot(results, key, param, points, chosen):
         return
     os.makedirs(os.path.join(results, "plots"), exist_ok=True)
     fig, ax = plt.subplots(figsize=(5, 3.2))
-    ax.plot([number(p[0]) for p in xs], [100 * p[1] for p in xs], "o-", color="tab:blue")
+    ax.plot([number(p[0]) for p in xs], [p[1] for p in xs], "o-", color="tab:blue")
     for p in xs:
         if p[0] == chosen:
-            ax.plot([number(p[0])], [100 * p[1]], "o", color="tab:red", markersize=10, label="chosen")
+            ax.plot([number(p[0])], [p[1]], "o", color="tab:red", markersize=10, label="chosen")
     ax.set_xlabel(param)
-    ax.set_ylabel("median ATE over tune datasets [cm]")
+    ax.set_ylabel("score: median ATE / best ATE")
     ax.set_title(f"{key}: {param}")
     ax.legend()
     fig.tight_layout()

@@ -34,11 +34,11 @@ class PclLocalRegistration : public RegistrationMethod {
     double max_correspondence_distance = 0.05;  ///< m (ICP variants)
     int max_iterations = 30;
     int covariance_neighbours = 20;  ///< GICP: k of the per-point covariances (PCL's default)
-    blocks::NdtRefine::Setting ndt;  ///< NDT: the fr1/xyz-tuned values of surf_ndt (issue 4)
+    blocks::NdtRefine::Setting ndt;  ///< NDT: surf_ndt's values, chosen on the tune split
     Setting() {
-      ndt.resolution = 0.20;
+      ndt.resolution = 0.15;
       ndt.step_size = 0.02;
-      ndt.transformation_epsilon = 1e-5;
+      ndt.transformation_epsilon = 1e-6;
     }
   };
 

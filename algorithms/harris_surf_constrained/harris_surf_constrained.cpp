@@ -62,7 +62,8 @@ const ParamTable<HarrisSurfConstrained::Setting>& HarrisSurfConstrained::paramet
           .choice("estimator", RGBD_FIELD(ransac.score), {{"ransac", S::Ransac}, {"msac", S::Msac}, {"mlesac", S::Mlesac}},
                   "robust estimator on the 3D pairs (T&Z 2000): ransac (the paper), msac, mlesac", tuned::kPaper)
           .add("inlier_threshold_m", RGBD_FIELD(ransac.inlier_threshold),
-               "estimator threshold T (m), below the 3 cm outlier definition of the sec. 7.1 table (see Setting)",
+               "estimator threshold T (m): the largest, up to the sec. 7.1 table's 3 cm outlier definition, that keeps at "
+               "most 1% outliers on tune-split pairs (experiments/tuning/paper004_threshold.yaml)",
                tuned::kTuneSplit, Range::above(0))
           .choice("pose_fit", RGBD_FIELD(pose_fit), {{"umeyama", F::Umeyama}, {"noise_weighted", F::NoiseWeighted}},
                   "least squares on the inliers (sec. 6): umeyama (unweighted) or noise_weighted (Kinect noise model)",

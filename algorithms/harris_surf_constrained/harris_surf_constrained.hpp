@@ -58,14 +58,12 @@ class HarrisSurfConstrained final : public RegistrationMethod {
       // median of 298 corners on fr1/xyz frames (127 on the synthetic room), fewer than the 500 asked for;
       // 0.001 fills the 500 and lowered fr1/xyz odometry ATE from 4.8 to 3.8 cm, synthetic from 4.9 to 1.4 cm.
       harris.quality = 0.001;
-      // Below the 3 cm that defines an outlier in the sec. 7.1 table, because the estimate itself errs by about
-      // 1 cm (median pair error): with T = 3 cm, matches up to 3 cm from a 1 cm-wrong motion were kept and
-      // counted as outliers. Constrained RANSAC over the table's 80 pairs: T = 3 / 2.5 / 2 / 1.5 cm left
-      // 117 / 74 / 45 / 21 outliers (1.7 / 1.1 / 0.7 / 0.4% of those kept); fr1/xyz ATE odometry 3.63 / 3.87 /
-      // 3.52 / 3.21 cm, with the graph 2.76 / 2.99 / 2.63 / 2.80 cm; synthetic odometry 1.43 / 1.81 / 1.99 /
-      // 2.07 cm, graph 1.78 / 2.01 / 1.68 / 1.44 cm (those with the unweighted fit and the earlier graph
-      // settings). 2 cm is the largest T under 1% outliers.
-      ransac.inlier_threshold = 0.02;
+      // The estimator threshold T, chosen on tune-split pairs (experiments/tuning/paper004_threshold.yaml): the
+      // largest T up to the 3 cm that defines an outlier in the sec. 7.1 table at which constrained RANSAC keeps
+      // at most 1% outliers. On 43 tune pairs T = 1.5 / 2 / 2.5 / 3 cm left 0.34 / 0.36 / 0.63 / 0.94%, so 3 cm,
+      // the paper's implied setting. (Before the tuning protocol: 2 cm, chosen on the 80 evaluation pairs of
+      // experiments/paper004_outliers.yaml themselves.)
+      ransac.inlier_threshold = 0.03;
       ransac.max_iterations = 2000;
       // Sec. 6 fits "the least squares method" to the inliers without saying which. Kinect depth noise grows
       // with z^2 (1.4 cm at 3 m, 0.2 cm at 1 m), so the unweighted Umeyama fit lets the far corners dominate;

@@ -23,10 +23,11 @@ const ParamTable<SiftProjection::Setting>& SiftProjection::parameters() {
   static const auto table =
       ParamTable<Setting>(kKey)
           .add("delta", RGBD_FIELD(delta),
-               "max Euclidean distance between matched 128-d SIFT descriptors (paper eq 6 gives no value). OpenCV's "
-               "SIFT descriptors have norm 512; checked against ground truth on fr1/xyz frames 10-11 (tune split), 92% "
-               "of nearest-neighbour matches below 100 are correct vs 79% below 200 (synthetic: 99%), and the paper's "
-               "estimator has no outlier rejection, so 100",
+               "max Euclidean distance between matched 128-d SIFT descriptors (paper eq 6 gives no value; OpenCV's "
+               "SIFT descriptors have norm 512). The paper's estimator has no outlier rejection, so the threshold is "
+               "its only defence. 100 is what experiments/tuning/sift_projection.yaml chooses on the tune split over "
+               "both configurations one default serves, the paper's affine fit and rigid + RANSAC (30-200 swept; the "
+               "affine fit alone would take 40, at which rigid + RANSAC loses a third of its pairs)",
                tuned::kTuneSplit, Range::above(0))
           .choice("estimator", RGBD_FIELD(estimator), {{"affine", E::Affine}, {"rigid", E::Rigid}},
                   "affine: all 12 entries of the 3x4 matrix by least squares (paper eq 12, the default); rigid: "

@@ -23,7 +23,7 @@ class SiftProjection final : public RegistrationMethod {
 
   struct Setting {
     blocks::SiftDetector::Setting sift;
-    double delta = 100.0;            ///< descriptor distance threshold (eq 6); see parameters() for the choice
+    double delta = 100.0;            ///< descriptor distance threshold (eq 6); chosen on the tune split (parameters())
     bool mutual = false;             ///< not in the paper: require mutual nearest neighbours
     enum class Estimator { Affine, Rigid };
     Estimator estimator = Estimator::Affine;  ///< "affine": the paper's 12-unknown least squares; "rigid": Umeyama

@@ -43,11 +43,13 @@ class SurfNdt final : public RegistrationMethod {
     double target_voxel = 0.02;       ///< m; the fixed cloud, dense enough for >= 6 points per NDT cell
     blocks::NdtRefine::Setting ndt;
     Setting() {
-      // Measured on fr1/xyz every 5th frame (issue 4's closing note): 20 cm cells and short line-search
-      // steps halve the ATE of PCL's defaults-like 10 cm / 0.1 m / 1e-4, which stop after one iteration.
-      ndt.resolution = 0.20;
+      // Chosen on the tune split (experiments/tuning/surf_ndt.yaml, fr1/xyz frames 0-119 every 5th frame and a
+      // synthetic tune sequence): 15 cm cells, short line-search steps and a tight convergence test. PCL's
+      // defaults-like 10 cm / 0.1 m / 1e-4 stop after one iteration. (Before the tuning protocol: 20 cm and
+      // 1e-5, measured on all of fr1/xyz, whose second half is now the test split.)
+      ndt.resolution = 0.15;
       ndt.step_size = 0.02;
-      ndt.transformation_epsilon = 1e-5;
+      ndt.transformation_epsilon = 1e-6;
     }
     double inlier_threshold_m = 0.05; ///< reporting: 3D pairs within this after NDT count as inliers
   };

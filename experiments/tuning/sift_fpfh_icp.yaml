@@ -10,6 +10,7 @@ success: {max_trans_cm: 5, max_rot_deg: 2}
 datasets:
   - {name: fr1_xyz_tune_stride5, data: tum_fr1_xyz, frames: "0:120", stride: 5}
 methods:
+  - {method: sift_fpfh_icp, label: "sift_fpfh_icp@voxel_leaf=0.015", params: {voxel_leaf: 0.015}}
   - {method: sift_fpfh_icp, label: "sift_fpfh_icp@voxel_leaf=0.02", params: {voxel_leaf: 0.02}}
   - {method: sift_fpfh_icp, label: "sift_fpfh_icp@voxel_leaf=0.03", params: {voxel_leaf: 0.03}}
   - {method: sift_fpfh_icp, label: "sift_fpfh_icp@voxel_leaf=0.04", params: {voxel_leaf: 0.04}}

@@ -1,0 +1,30 @@
+# Tuning sweep (issue 21): harris_surf_constrained's measured defaults on the tune split only
+# (experiments/splits.yaml): the estimator threshold T, the Harris quality, the corner noise of the
+# noise-weighted fit and the loop-closure rule, one at a time around the defaults, with the pose graph on.
+# Paper 004's T is also chosen here (not on the sec. 7.1 evaluation pairs): see paper004_T.yaml.
+#   build/rgbd-bench run experiments/tuning/harris_surf_constrained.yaml --output results/tuning/harris_surf_constrained
+#   /usr/bin/python3 scripts/tuning_report.py results/tuning/harris_surf_constrained
+name: tuning_harris_surf_constrained
+seed: 4
+threads: [2]
+repeats: 1
+success: {max_trans_cm: 5, max_rot_deg: 2}
+datasets:
+  - {name: fr1_xyz_tune, data: tum_fr1_xyz, frames: "0:120"}
+  - name: synthetic_tune_handheld
+    synthetic: {scene: room-7x10, trajectory: handheld, frames: 60, seed: 3}
+methods:
+  - {method: harris_surf_constrained, label: "harris_surf_constrained@inlier_threshold_m=0.015", params: {inlier_threshold_m: 0.015}}
+  - {method: harris_surf_constrained, label: "harris_surf_constrained@inlier_threshold_m=0.02", params: {inlier_threshold_m: 0.02}}
+  - {method: harris_surf_constrained, label: "harris_surf_constrained@inlier_threshold_m=0.025", params: {inlier_threshold_m: 0.025}}
+  - {method: harris_surf_constrained, label: "harris_surf_constrained@inlier_threshold_m=0.03", params: {inlier_threshold_m: 0.03}}
+  - {method: harris_surf_constrained, label: "harris_surf_constrained@harris_quality=0.001", params: {harris_quality: 0.001}}
+  - {method: harris_surf_constrained, label: "harris_surf_constrained@harris_quality=0.01", params: {harris_quality: 0.01}}
+  - {method: harris_surf_constrained, label: "harris_surf_constrained@pixel_sigma=0.5", params: {pixel_sigma: 0.5}}
+  - {method: harris_surf_constrained, label: "harris_surf_constrained@pixel_sigma=1", params: {pixel_sigma: 1}}
+  - {method: harris_surf_constrained, label: "harris_surf_constrained@pose_fit=umeyama", params: {pose_fit: umeyama}}
+  - {method: harris_surf_constrained, label: "harris_surf_constrained@pose_fit=noise_weighted", params: {pose_fit: noise_weighted}}
+  - {method: harris_surf_constrained, label: "harris_surf_constrained@loop_min_inliers=15", params: {loop_min_inliers: 15}}
+  - {method: harris_surf_constrained, label: "harris_surf_constrained@loop_min_inliers=25", params: {loop_min_inliers: 25}}
+  - {method: harris_surf_constrained, label: "harris_surf_constrained@loop_candidates=5", params: {loop_candidates: 5}}
+  - {method: harris_surf_constrained, label: "harris_surf_constrained@loop_candidates=50", params: {loop_candidates: 50}}
