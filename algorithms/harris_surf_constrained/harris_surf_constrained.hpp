@@ -50,7 +50,7 @@ class HarrisSurfConstrained final : public RegistrationMethod {
     bool graph = true;             ///< sec. 6: pose-graph optimisation of all poses
     int keyframe_interval = 10;    ///< frames between keyframes tried for loop closure
     int loop_candidates = 50;      ///< earlier keyframes tried per keyframe (at least 2 keyframes back)
-    int loop_min_inliers = 15;     ///< a closure needs this many inliers
+    int loop_min_inliers = 25;     ///< a closure needs this many inliers (tune split, experiments/tuning/)
     blocks::PoseGraphOptimiser::Setting pose_graph;
     Setting() {
       surf.upright = false;                        // the paper relies on SURF's orientation invariance
@@ -74,9 +74,10 @@ class HarrisSurfConstrained final : public RegistrationMethod {
       //   noise_weighted, 0.5 px corners 2.48 / 1.55   0.62 / 0.24   (the default)
       // Harris corners are whole pixels (quantisation alone is 1/sqrt(12) = 0.29 px), hence 0.5 px.
       noise_fit.pixel_sigma = 0.5;
-      // Loop closures (the paper gives no rule): every earlier keyframe up to 50 back, and 15 inliers. fr1/xyz
-      // looks at one desk throughout, so far keyframes overlap; the line process prunes wrong closures. With 5
-      // candidates and 25 inliers the noise-weighted graph gave 2.36 cm on fr1/xyz (6 closures kept, now 47).
+      // Loop closures (the paper gives no rule): every earlier keyframe up to 50 back, and 25 inliers, both
+      // chosen on the tune split (experiments/tuning/harris_surf_constrained.yaml; its second pass, with T = 3 cm,
+      // moved 15 -> 25 inliers: synthetic 0.58 -> 0.53 cm, fr1/xyz frames 0-119 1.40 cm either way). fr1/xyz
+      // looks at one desk throughout, so far keyframes overlap; the line process prunes wrong closures.
     }
   };
 

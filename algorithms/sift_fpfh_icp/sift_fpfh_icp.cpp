@@ -31,7 +31,10 @@ const ParamTable<SiftFpfhIcp::Setting>& SiftFpfhIcp::parameters() {
           .add("pixel_stride", RGBD_FIELD(pixel_stride), "cloud from every n-th pixel (paper: all, ~300k points)",
                tuned::kDesign, Range::at_least(1))
           .add("max_depth", RGBD_FIELD(max_depth), "drop depth beyond this (m)", tuned::kDesign, Range::above(0))
-          .add("voxel_leaf", RGBD_FIELD(voxel_leaf), "module 1: voxel-grid leaf (m); not given in the paper",
+          .add("voxel_leaf", RGBD_FIELD(voxel_leaf),
+               "module 1: voxel-grid leaf (m); not given in the paper. 2 cm: the tune split's choice every 5th frame "
+               "(experiments/tuning/sift_fpfh_icp.yaml); with every frame and a synthetic sequence added the rule "
+               "prefers 1.5 cm, not applied (see that file)",
                tuned::kTuneSplit, Range::above(0))
           .add("normal_radius", RGBD_FIELD(normal_radius), "module 2: normal estimation radius (m)", tuned::kDesign,
                Range::above(0))

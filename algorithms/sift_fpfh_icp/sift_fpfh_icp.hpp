@@ -27,7 +27,7 @@ class SiftFpfhIcp final : public RegistrationMethod {
   struct Setting {
     int pixel_stride = 4;          ///< cloud from every 4th pixel (the paper: all ~300k points; this: ~19k)
     double max_depth = 4.0;        ///< Kinect depth beyond ~4 m is too noisy for normals
-    double voxel_leaf = 0.02;      ///< module 1, cloud filtering (m); tune split (experiments/tuning/sift_fpfh_icp.yaml)
+    double voxel_leaf = 0.02;      ///< module 1, cloud filtering (m); see parameters(): the tune split, with a caveat
     double normal_radius = 0.05;   ///< module 2 (m)
     blocks::Sift3D::Setting sift;  ///< module 3
     double fpfh_radius = 0.10;     ///< module 4 (m); larger than the normal radius (Rusu 2009)

@@ -20,7 +20,7 @@ cells:
     rpe_f_rot_mean_deg: 0.082299
     success_rate: 1.000000
     min_speedup: 1.45
-    min_speedup_why: "30 SIFT frames scale 1.57-1.89x in four gate runs on this 2-vCPU machine (their frame phase 1.42-1.57x in the slowest; why SIFT scales worse than the other cells here is not explained); 1.45 still fails a lost parallel loop (1.0x) without failing on load noise"
+    min_speedup_why: 30 SIFT frames scale 1.57-1.89x in four gate runs on this 2-vCPU machine (their frame phase 1.42-1.57x in the slowest; why SIFT scales worse than the other cells here is not explained); 1.45 still fails a lost parallel loop (1.0x) without failing on load noise
   - method: sift_projection_rigid_ransac
     dataset: synthetic_room
     ate_rmse_m: 0.002508
@@ -28,19 +28,19 @@ cells:
     rpe_f_rot_mean_deg: 0.047707
     success_rate: 1.000000
     min_speedup: 1.45
-    min_speedup_why: "30 SIFT frames scale 1.57-1.89x in four gate runs on this 2-vCPU machine (their frame phase 1.42-1.57x in the slowest; why SIFT scales worse than the other cells here is not explained); 1.45 still fails a lost parallel loop (1.0x) without failing on load noise"
+    min_speedup_why: 30 SIFT frames scale 1.57-1.89x in four gate runs on this 2-vCPU machine (their frame phase 1.42-1.57x in the slowest; why SIFT scales worse than the other cells here is not explained); 1.45 still fails a lost parallel loop (1.0x) without failing on load noise
   - method: sift_fpfh_icp
     dataset: synthetic_room
-    ate_rmse_m: 0.136422
-    rpe_f_trans_mean_m: 0.028050
-    rpe_f_rot_mean_deg: 1.875234
-    success_rate: 0.413800
+    ate_rmse_m: 0.073071
+    rpe_f_trans_mean_m: 0.019907
+    rpe_f_rot_mean_deg: 1.231686
+    success_rate: 0.344800
     min_speedup: 1.6000000000000001
   - method: surf_ndt
     dataset: synthetic_room
-    ate_rmse_m: 0.001702
-    rpe_f_trans_mean_m: 0.000864
-    rpe_f_rot_mean_deg: 0.040521
+    ate_rmse_m: 0.001838
+    rpe_f_trans_mean_m: 0.000844
+    rpe_f_rot_mean_deg: 0.044290
     success_rate: 1.000000
     min_speedup: 1.6000000000000001
   - method: template_centroid_icp
@@ -68,18 +68,18 @@ cells:
     min_speedup: 1.6000000000000001
   - method: sift_fpfh_icp
     dataset: fr1_xyz_0_45
-    ate_rmse_m: 0.013913
-    rpe_f_trans_mean_m: 0.006058
-    rpe_f_rot_mean_deg: 0.530283
-    rpe_s_trans_rmse_m: 0.033990
+    ate_rmse_m: 0.015200
+    rpe_f_trans_mean_m: 0.008591
+    rpe_f_rot_mean_deg: 0.620553
+    rpe_s_trans_rmse_m: 0.038691
     success_rate: 1.000000
     min_speedup: 1.6000000000000001
   - method: surf_ndt
     dataset: fr1_xyz_0_45
-    ate_rmse_m: 0.017618
-    rpe_f_trans_mean_m: 0.005601
-    rpe_f_rot_mean_deg: 0.535781
-    rpe_s_trans_rmse_m: 0.037649
+    ate_rmse_m: 0.016951
+    rpe_f_trans_mean_m: 0.004860
+    rpe_f_rot_mean_deg: 0.522783
+    rpe_s_trans_rmse_m: 0.033436
     success_rate: 1.000000
     min_speedup: 1.6000000000000001
   - method: template_centroid_icp

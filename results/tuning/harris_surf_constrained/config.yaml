@@ -1,7 +1,7 @@
 # Tuning sweep (issue 21): harris_surf_constrained's measured defaults on the tune split only
-# (experiments/splits.yaml): the estimator threshold T, the Harris quality, the corner noise of the
-# noise-weighted fit and the loop-closure rule, one at a time around the defaults, with the pose graph on.
-# Paper 004's T is also chosen here (not on the sec. 7.1 evaluation pairs): see paper004_T.yaml.
+# (experiments/splits.yaml): the Harris quality, the corner noise of the noise-weighted fit, the pose fit
+# and the loop-closure rule, one at a time around the defaults, with the pose graph on. The estimator
+# threshold T is paper 004's outlier criterion and has its own rule and sweep: paper004_threshold.yaml.
 #   build/rgbd-bench run experiments/tuning/harris_surf_constrained.yaml --output results/tuning/harris_surf_constrained
 #   /usr/bin/python3 scripts/tuning_report.py results/tuning/harris_surf_constrained
 name: tuning_harris_surf_constrained
@@ -14,10 +14,6 @@ datasets:
   - name: synthetic_tune_handheld
     synthetic: {scene: room-7x10, trajectory: handheld, frames: 60, seed: 3}
 methods:
-  - {method: harris_surf_constrained, label: "harris_surf_constrained@inlier_threshold_m=0.015", params: {inlier_threshold_m: 0.015}}
-  - {method: harris_surf_constrained, label: "harris_surf_constrained@inlier_threshold_m=0.02", params: {inlier_threshold_m: 0.02}}
-  - {method: harris_surf_constrained, label: "harris_surf_constrained@inlier_threshold_m=0.025", params: {inlier_threshold_m: 0.025}}
-  - {method: harris_surf_constrained, label: "harris_surf_constrained@inlier_threshold_m=0.03", params: {inlier_threshold_m: 0.03}}
   - {method: harris_surf_constrained, label: "harris_surf_constrained@harris_quality=0.001", params: {harris_quality: 0.001}}
   - {method: harris_surf_constrained, label: "harris_surf_constrained@harris_quality=0.01", params: {harris_quality: 0.01}}
   - {method: harris_surf_constrained, label: "harris_surf_constrained@pixel_sigma=0.5", params: {pixel_sigma: 0.5}}

@@ -1,8 +1,9 @@
 # Tuning sweep (issue 21): paper 004's estimator threshold T, chosen on tune-split pairs
 # (experiments/splits.yaml) instead of the 80 evaluation pairs of experiments/paper004_outliers.yaml.
-# Rule (scripts/paper004_threshold.py): the largest T at which constrained matching + RANSAC keeps at most
-# 1% outliers (a kept match more than 3 cm off under the true motion): a larger T keeps more true
-# matches, and 1% is the reproduction's target. Pairs: fr1/xyz frames 0-119 every 5th frame, and a
+# Rule (scripts/paper004_threshold.py): the largest T, up to the 3 cm that defines an outlier, at which
+# constrained matching + RANSAC keeps at most 1% outliers (a kept match more than 3 cm off under the true
+# motion): a larger T keeps more true matches, 1% is the reproduction's target, and a T above the outlier
+# distance would call outliers inliers by definition. Pairs: fr1/xyz frames 0-119 every 5th frame, and a
 # synthetic tune sequence (seed 6).
 #   build/rgbd-bench pairwise experiments/tuning/paper004_threshold.yaml --output results/tuning/paper004_threshold
 #   /usr/bin/python3 scripts/paper004_threshold.py results/tuning/paper004_threshold
