@@ -66,5 +66,7 @@ profiles:
   # parallel only); the full run (both thread counts, every dataset) takes about 75 minutes.
   reproduce: {threads: [2], datasets: [fr1_xyz_stride5, fr1_desk_9frames, redwood_5frames]}
   quick: {threads: [2], datasets: [fr1_desk_9frames, redwood_5frames]}
-  # Tune vs test split, every method (issue 21's closing table): about 15 minutes on 2 cores.
-  splits: {threads: [2], datasets: [fr1_xyz_tune_stride5, fr1_xyz_test_stride5, synthetic_tune_handheld, synthetic_test_handheld]}
+  # Tune vs test split, every method (issue 21's closing table): the fr1/xyz halves, about 9 minutes on 2
+  # cores; the synthetic pair separately (its 60-frame sequences take about 30 minutes for every method).
+  splits: {threads: [2], datasets: [fr1_xyz_tune_stride5, fr1_xyz_test_stride5]}
+  splits_synthetic: {threads: [2], datasets: [synthetic_tune_handheld, synthetic_test_handheld]}
