@@ -78,6 +78,10 @@ set_tests_properties(cli.unknown_method PROPERTIES PASS_REGULAR_EXPRESSION "unkn
 add_test(NAME cli.missing_dataset COMMAND rgbd-bench run --quiet --method sift_projection --dataset /nonexistent/seq
          --output ${CMAKE_BINARY_DIR}/cli_missing)
 set_tests_properties(cli.missing_dataset PROPERTIES PASS_REGULAR_EXPRESSION "/nonexistent/seq: not found")
+add_test(NAME cli.localise_method_needs_a_results_dataset
+         COMMAND rgbd-bench localise ${CMAKE_CURRENT_SOURCE_DIR} --method micp_gate)
+set_tests_properties(cli.localise_method_needs_a_results_dataset PROPERTIES
+                     PASS_REGULAR_EXPRESSION "config error: localise --method picks a micp entry")
 # Any exception ends as one line and a documented exit code (README, "Exit codes"): a results folder
 # that cannot be created is a file error (1), not a std::terminate.
 add_test(NAME cli.unwritable_output_is_one_line

@@ -28,16 +28,21 @@ methods:
 )", "map_test.yaml", resolve_data_root(), out + "/data");
 }
 
-}  // namespace
-
-TEST(MapFusion, TheRunnerWritesEachRunsMapThroughTheHook) {
-  const std::string out = test::scratch_dir("maps");
+/// Runs the experiment into a fresh folder, with or without the analysis layer's hook; failed runs.
+size_t run_map_experiment(const std::string& out, bool with_hook) {
   Registry reg;
   register_builtin_methods(reg);
   ExperimentFlags flags;
   flags.progress = false;
-  flags.write_map = write_fused_map;
-  EXPECT_EQ(run_experiment(map_experiment(out), reg, out, flags), 0u);
+  if (with_hook) flags.write_map = write_fused_map;
+  return run_experiment(map_experiment(out), reg, out, flags);
+}
+
+}  // namespace
+
+TEST(MapFusion, TheRunnerWritesEachRunsMapThroughTheHook) {
+  const std::string out = test::scratch_dir("maps");
+  EXPECT_EQ(run_map_experiment(out, true), 0u);
   EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out) / "maps/sp_rigid__tiny__t1_r0.ply"));
   const CsvTable runs = read_csv(out + "/runs.csv");
   ASSERT_EQ(runs.rows.size(), 1u);
@@ -46,11 +51,7 @@ TEST(MapFusion, TheRunnerWritesEachRunsMapThroughTheHook) {
 
 TEST(MapFusion, WithoutTheHookTheRunFailsWithTheReason) {
   const std::string out = test::scratch_dir("no_hook");
-  Registry reg;
-  register_builtin_methods(reg);
-  ExperimentFlags flags;
-  flags.progress = false;
-  EXPECT_EQ(run_experiment(map_experiment(out), reg, out, flags), 1u);
+  EXPECT_EQ(run_map_experiment(out, false), 1u);
   const CsvTable runs = read_csv(out + "/runs.csv");
   ASSERT_EQ(runs.rows.size(), 1u);
   EXPECT_NE(runs.rows[0][runs.column("note")].find("built without map fusion"), std::string::npos);

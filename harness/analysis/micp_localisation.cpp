@@ -1,7 +1,6 @@
 #include "harness/analysis/micp_localisation.hpp"
 
 #include <cmath>
-#include <filesystem>
 
 #include "harness/core/error.hpp"
 #include "harness/io/csv.hpp"

@@ -37,6 +37,8 @@ Command add_localise(CLI::App& app, Context& ctx) {
             const std::string data_root = ctx.data_root();
             std::string dataset = o->dataset;
             std::map<std::string, std::string> params;
+            if (!o->method.empty() && o->name.empty())
+              throw ConfigError("localise --method picks a micp entry of a results folder: give the folder and --dataset NAME");
             if (!o->name.empty()) {
               const auto datasets = results_datasets(o->dataset, data_root);
               const auto found = datasets.find(o->name);
