@@ -64,6 +64,25 @@ TEST(AffineEstimate, RecoversAGeneralAffineMap) {
   for (double r : blocks::residuals(*est, src, dst)) EXPECT_LT(r, 1e-10);
 }
 
+TEST(AffineEstimate, ItsRigidPoseRefitsTheTranslationForTheRotation) {
+  // The affine fit of a scene 3.5 m away shrunk by 1% about its centroid c (what errors in the source
+  // points do to a least-squares linear part): dst = T (0.99 (src - c) + c). A = 0.99 R, and A's own
+  // translation is T.t + 0.01 R c, 3.5 cm off. The rigid pose must be T exactly: the pairs' centroids
+  // are related by T. (Issue 24, finding 1: the old code kept A's translation.)
+  auto src = random_cloud(40, 4);
+  for (auto& p : src) p.z() += 1.5;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& p : src) c += p / double(src.size());
+  const Pose T = known_pose();
+  std::vector<Eigen::Vector3d> dst;
+  for (const auto& p : src) dst.push_back(T * (0.99 * (p - c) + c));
+  const auto M = blocks::estimate_affine(src, dst, 12);
+  ASSERT_TRUE(M);
+  EXPECT_GT((M->col(3) - T.translation()).norm(), 0.03);  // the affine translation is biased
+  const Pose rigid = blocks::rigid_from_affine(*M, src, dst);
+  EXPECT_LT((rigid.matrix() - T.matrix()).norm(), 1e-9);
+}
+
 TEST(AffineEstimate, NeedsTwelvePairsAndNonCoplanarPoints) {
   const Pose T = known_pose();
   auto src = random_cloud(11, 3);

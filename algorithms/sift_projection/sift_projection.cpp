@@ -47,6 +47,10 @@ const ParamTable<SiftProjection::Setting>& SiftProjection::parameters() {
                tuned::kPaper)
           .add("ransac_threshold_m", RGBD_FIELD(ransac_setting.inlier_threshold), "RANSAC inlier distance", tuned::kDesign,
                Range::above(0))
+          .add("ransac_noise_sigmas", RGBD_FIELD(ransac_setting.noise_sigmas),
+               "k: a pair is a RANSAC inlier within max(T, k x its two points' Kinect depth noise); 0: T only "
+               "(blocks/robust/ransac.hpp)",
+               tuned::kTuneSplit, Range::at_least(0))
           .add("ransac_iterations", RGBD_FIELD(ransac_setting.max_iterations), "RANSAC iteration cap (adaptive below it)",
                tuned::kDesign, Range::at_least(1))
           .add("inlier_threshold_m", RGBD_FIELD(inlier_threshold_m),
@@ -145,12 +149,13 @@ bool SiftProjection::estimate(const std::vector<Eigen::Vector3d>& src, const std
     r.failure = why;
     return false;
   }
-  // The paper chains the full affine matrices; a pose must be rigid, so the linear part is replaced by
-  // its nearest rotation (polar decomposition). The non-rigid remainder is reported as a diagnostic.
-  const Eigen::Matrix3d R = nearest_rotation(M->leftCols<3>());
-  r.counts.emplace_back("affine_nonrigidity", (M->leftCols<3>() - R).norm());
-  r.T_target_source.linear() = R;
-  r.T_target_source.translation() = M->col(3);
+  // The paper chains the full affine matrices (eqs 13-17). Here a pose must be rigid, and the runner
+  // chains poses, so each pair's linear part is replaced by its nearest rotation and the translation is
+  // refitted for that rotation (rigid_from_affine). Keeping the affine fit's own translation carried
+  // (A - R) mean(src) into the pose: with a non-rigidity of ~0.006 and points 3-4 m away, about 2 cm per
+  // pair (issue 24, finding 1). The non-rigid remainder |A - R| is reported as a diagnostic.
+  r.T_target_source = blocks::rigid_from_affine(*M, src, dst);
+  r.counts.emplace_back("affine_nonrigidity", (M->leftCols<3>() - r.T_target_source.linear()).norm());
   return true;
 }
 

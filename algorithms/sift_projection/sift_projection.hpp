@@ -4,6 +4,14 @@
 //   delta (sec. 2.3, eq 6) -> matches without valid depth dropped (sec. 3.3) -> back-projection
 //   (sec. 2.4, eqs 7-9) -> the 3x4 transform by least squares from >= 12 pairs (sec. 2.5 / 3.4,
 //   eqs 10-12) -> chained by the runner (sec. 2.6, eqs 13-17).
+// Two documented departures:
+//   - Back-projection uses the dataset's calibrated pinhole model (fx, fy, cx, cy; backproject.hpp), not
+//     eqs 7-9's single scale a = 1/f with the principal point at the image centre and flipped X and Y
+//     axes: the axis flip is a change of frame that a pose absorbs, and one scale with a centred
+//     principal point would, on fr1 (cx = 318.6, cy = 255.3 for a 640x480 image; fx != fy), skew every
+//     3D point by several pixels' worth, an error the paper's camera did not need to show.
+//   - The pose of a pair is rigid: the affine fit's linear part becomes its nearest rotation and the
+//     translation is refitted for it (sift_projection.cpp, estimate()); the paper chains the affine matrices.
 #include <vector>
 
 #include "algorithms/blocks/estimate/rigid_transform.hpp"
@@ -32,6 +40,12 @@ class SiftProjection final : public RegistrationMethod {
     double inlier_threshold_m = 0.05;  ///< only for reporting inliers / fitness; the estimate uses all pairs
     bool ransac = false;             ///< not in the paper: keep only RANSAC inliers before the estimate
     blocks::RansacRigid::Setting ransac_setting;
+    Setting() {
+      // The inlier test grows with the depth noise at 3 sigma (a priori; on the tune split's synthetic
+      // hand-held sequence rigid + RANSAC goes 1.10 -> 0.55 cm ATE with the iterated refit, 2.10 before
+      // it; on fr1/xyz 0-119, 2.30 -> 2.38 cm).
+      ransac_setting.noise_sigmas = 3;
+    }
   };
 
   static const ParamTable<Setting>& parameters();

@@ -29,6 +29,18 @@ std::optional<Pose> estimate_rigid(const std::vector<Eigen::Vector3d>& src, cons
   return T;
 }
 
+Pose rigid_from_affine(const Eigen::Matrix<double, 3, 4>& M, const std::vector<Eigen::Vector3d>& src,
+                       const std::vector<Eigen::Vector3d>& dst) {
+  Eigen::Vector3d mean_src = Eigen::Vector3d::Zero(), mean_dst = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < src.size(); ++i) mean_src += src[i], mean_dst += dst[i];
+  mean_src /= double(src.size());
+  mean_dst /= double(src.size());
+  Pose T = Pose::Identity();
+  T.linear() = nearest_rotation(M.leftCols<3>());
+  T.translation() = mean_dst - T.linear() * mean_src;
+  return T;
+}
+
 std::optional<Eigen::Matrix<double, 3, 4>> estimate_affine(const std::vector<Eigen::Vector3d>& src,
                                                            const std::vector<Eigen::Vector3d>& dst, size_t min_pairs,
                                                            std::string* why) {

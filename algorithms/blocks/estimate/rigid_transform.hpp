@@ -23,6 +23,13 @@ std::optional<Eigen::Matrix<double, 3, 4>> estimate_affine(const std::vector<Eig
                                                            const std::vector<Eigen::Vector3d>& dst, size_t min_pairs,
                                                            std::string* why = nullptr);
 
+/// The rigid pose nearest an affine fit M = [A | t] of the pairs: R = the nearest rotation to A (polar
+/// decomposition), and the translation refitted for R, mean(dst) - R mean(src), the least-squares
+/// translation given R. (Keeping M's own t would add (A - R) mean(src): centimetres for a slightly
+/// non-rigid A and points metres away.) `src` must not be empty.
+Pose rigid_from_affine(const Eigen::Matrix<double, 3, 4>& M, const std::vector<Eigen::Vector3d>& src,
+                       const std::vector<Eigen::Vector3d>& dst);
+
 /// sqrt(smallest / largest eigenvalue) of the points' scatter: 0 for coplanar points, 1 for an isotropic
 /// cloud. The affine model is ill-conditioned as this approaches the depth noise / scene size ratio.
 double thinness(const std::vector<Eigen::Vector3d>& points);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "algorithms/blocks/estimate/rigid_transform.hpp"
+#include "harness/core/depth_noise.hpp"
 
 namespace rgbd::blocks {
 namespace {
@@ -37,15 +38,15 @@ struct Scored {
 };
 
 Scored score(const Pose& T, const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst,
-             const RansacRigid::Setting& s, const Mixture& mix, std::vector<double>& e2) {
+             const RansacRigid::Setting& s, const Mixture& mix, const std::vector<double>& t2,
+             std::vector<double>& e2) {
   const size_t n = src.size();
-  const double t2 = s.inlier_threshold * s.inlier_threshold;
   size_t inliers = 0;
   double msac = 0;
   for (size_t i = 0; i < n; ++i) {
     e2[i] = (T * src[i] - dst[i]).squaredNorm();
-    inliers += e2[i] < t2;
-    msac += std::min(e2[i], t2);
+    inliers += e2[i] < t2[i];
+    msac += std::min(e2[i], t2[i]);
   }
   if (s.score == Score::Ransac) return {-double(inliers), double(inliers) / double(n), inliers};
   if (s.score == Score::Msac) return {msac, double(inliers) / double(n), inliers};
@@ -69,11 +70,27 @@ Scored score(const Pose& T, const std::vector<Eigen::Vector3d>& src, const std::
 
 std::vector<int> inliers_within(const Pose& T, const std::vector<Eigen::Vector3d>& src,
                                 const std::vector<Eigen::Vector3d>& dst, double threshold) {
+  return inliers_within(T, src, dst, std::vector<double>(src.size(), threshold * threshold));
+}
+
+std::vector<int> inliers_within(const Pose& T, const std::vector<Eigen::Vector3d>& src,
+                                const std::vector<Eigen::Vector3d>& dst, const std::vector<double>& threshold2) {
   std::vector<int> in;
-  const double t2 = threshold * threshold;
   for (size_t i = 0; i < src.size(); ++i)
-    if ((T * src[i] - dst[i]).squaredNorm() < t2) in.push_back(int(i));
+    if ((T * src[i] - dst[i]).squaredNorm() < threshold2[i]) in.push_back(int(i));
   return in;
+}
+
+std::vector<double> squared_thresholds(const RansacRigid::Setting& s, const std::vector<Eigen::Vector3d>& src,
+                                       const std::vector<Eigen::Vector3d>& dst) {
+  std::vector<double> t2(src.size(), s.inlier_threshold * s.inlier_threshold);
+  if (s.noise_sigmas <= 0) return t2;
+  for (size_t i = 0; i < src.size(); ++i) {
+    // The residual of a true match carries both points' axial noise (Nguyen et al. 2012, eq. 6).
+    const double sa = kinect_axial_sigma(src[i].z()), sb = kinect_axial_sigma(dst[i].z());
+    t2[i] = std::max(t2[i], s.noise_sigmas * s.noise_sigmas * (sa * sa + sb * sb));
+  }
+  return t2;
 }
 
 RansacRigid::Score robust_score_from_name(const std::string& name) {
@@ -98,6 +115,7 @@ RansacRigid::Result RansacRigid::estimate(const std::vector<Eigen::Vector3d>& sr
   long needed = setting.max_iterations;
   std::vector<Eigen::Vector3d> s(3), d(3);
   std::vector<double> e2(src.size());
+  const std::vector<double> t2 = squared_thresholds(setting, src, dst);
   double best_cost = INFINITY;
   for (int it = 0; it < needed && it < setting.max_iterations; ++it) {
     best.iterations = it + 1;
@@ -108,7 +126,7 @@ RansacRigid::Result RansacRigid::estimate(const std::vector<Eigen::Vector3d>& sr
     for (int k = 0; k < 3; ++k) s[k] = src[idx[k]], d[k] = dst[idx[k]];
     const auto T = estimate_rigid(s, d);
     if (!T) continue;  // collinear sample
-    const Scored sc = score(*T, src, dst, setting, mix, e2);
+    const Scored sc = score(*T, src, dst, setting, mix, t2, e2);
     if (sc.inliers < 3) continue;  // explains fewer pairs than its own sample: not a candidate
     if (sc.cost < best_cost) {
       best_cost = sc.cost;
@@ -123,13 +141,18 @@ RansacRigid::Result RansacRigid::estimate(const std::vector<Eigen::Vector3d>& sr
     }
   }
   if (!best.ok) return Result{};
-  best.inliers = inliers_within(best.transform, src, dst, setting.inlier_threshold);
+  best.inliers = inliers_within(best.transform, src, dst, t2);
   // Refit on all inliers, then take the inliers of the refined transform.
-  std::vector<Eigen::Vector3d> si, di;
-  for (int i : best.inliers) si.push_back(src[i]), di.push_back(dst[i]);
-  if (const auto T = estimate_rigid(si, di)) {
+  for (int round = 0; round < 10; ++round) {
+    std::vector<Eigen::Vector3d> si, di;
+    for (int i : best.inliers) si.push_back(src[i]), di.push_back(dst[i]);
+    const auto T = estimate_rigid(si, di);
+    if (!T) break;
+    auto next = inliers_within(*T, src, dst, t2);
     best.transform = *T;
-    best.inliers = inliers_within(*T, src, dst, setting.inlier_threshold);
+    const bool same = next == best.inliers;
+    best.inliers = std::move(next);
+    if (same) break;
   }
   if (setting.score != Score::Mlesac) best.inlier_ratio = double(best.inliers.size()) / double(n);
   return best;

@@ -11,8 +11,14 @@
 //                                    weight gamma is found per hypothesis by EM (T&Z sec. 4.1).
 // All three draw the same minimal samples of 3 pairs from the seed, fit them with Umeyama, and stop
 // adaptively at N = log(1 - p) / log(1 - w^3) with the best hypothesis's inlier ratio w (RANSAC and MSAC:
-// inliers within T; MLESAC: its gamma), capped at max_iterations. The best hypothesis is refit on its
-// inliers (residual within T). Deterministic for a given seed.
+// inliers within T; MLESAC: its gamma), capped at max_iterations. The best hypothesis is then refit on
+// its inliers, and the inliers of the refit taken again, until they stop changing (at most 10 rounds;
+// the local optimisation of LO-RANSAC, Chum, Matas & Kittler, DAGM 2003): one refit leaves the inlier
+// set chosen by a noisy 3-point sample. Deterministic for a given seed.
+// The inlier threshold is T, or, with noise_sigmas = k > 0, per pair max(T, k sqrt(s(z_src)^2 +
+// s(z_dst)^2)) with s the Kinect's axial depth noise (harness/core/depth_noise.hpp), both points in
+// their camera frames: a fixed 3 cm is below one sigma of a true match's residual at 4 m (2.6 cm per
+// point), so a fixed T keeps the near points and biases the fit (issue 24, finding 2).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -31,6 +37,7 @@ struct RansacRigid {
     double confidence = 0.999;       ///< p
     Score score = Score::Ransac;
     int em_iterations = 5;           ///< MLESAC: EM steps for gamma per hypothesis (T&Z use a few)
+    double noise_sigmas = 0;         ///< k > 0: the threshold grows with depth noise (above); 0: T only
   };
   struct Result {
     bool ok = false;
@@ -49,6 +56,14 @@ struct RansacRigid {
 /// Indices of the pairs with |T src_i - dst_i| < threshold.
 std::vector<int> inliers_within(const Pose& T, const std::vector<Eigen::Vector3d>& src,
                                 const std::vector<Eigen::Vector3d>& dst, double threshold);
+
+/// The same with a squared threshold per pair.
+std::vector<int> inliers_within(const Pose& T, const std::vector<Eigen::Vector3d>& src,
+                                const std::vector<Eigen::Vector3d>& dst, const std::vector<double>& threshold2);
+
+/// The squared inlier threshold of each pair under `setting` (T^2, or the depth-noise bound above).
+std::vector<double> squared_thresholds(const RansacRigid::Setting& setting, const std::vector<Eigen::Vector3d>& src,
+                                       const std::vector<Eigen::Vector3d>& dst);
 
 /// "ransac" / "msac" / "mlesac" (for configs); std::invalid_argument otherwise.
 RansacRigid::Score robust_score_from_name(const std::string& name);
