@@ -8,6 +8,7 @@
 
 #include "algorithms/blocks/features/harris.hpp"
 #include "algorithms/blocks/mapping/pose_graph.hpp"
+#include "algorithms/blocks/robust/ransac.hpp"
 #include "algorithms/blocks/matching/constrained_matching.hpp"
 #include "harness/io/dataset.hpp"
 #include "algorithms/methods.hpp"
@@ -142,13 +143,81 @@ TEST(HarrisSurfConstrained, SyntheticSequenceIsAccurateThreadIndependentAndTheGr
     EXPECT_EQ(serial.trajectory[i].pose.matrix(), parallel.trajectory[i].pose.matrix()) << "frame " << i;
 }
 
-TEST(HarrisSurfConstrained, ConstraintsLeaveFewerGroundTruthOutliersThanPlainMatching) {
-  const CellResult constrained = run({{"graph", "false"}}, 2), plain = run({{"graph", "false"}, {"matcher", "plain"}}, 2);
-  long oc = 0, op = 0;
-  for (const auto& p : constrained.pairs) oc += std::max(0, p.gt_outliers);
-  for (const auto& p : plain.pairs) op += std::max(0, p.gt_outliers);
-  std::cout << "ground-truth outliers left after RANSAC: constrained " << oc << ", plain " << op << "\n";
-  EXPECT_LE(oc, op);
+namespace {
+/// A pair with injected outliers of known count (paper 004 sec. 7.1's comparison, by construction):
+/// 100 features on a grid, seen again shifted by (6, -4) px; 6 of them matched to a wrong feature 150 px
+/// away whose 3D point lies 2 cm from the right one (inside the robust threshold T = 3 cm, so no
+/// estimator can reject them, and outliers at the 1 cm ground-truth test); 4 matched correctly in the
+/// image but with a depth 0.5 m off (gross: every estimator rejects them, and so does eq 9).
+struct InjectedPair {
+  std::vector<cv::KeyPoint> source_kp, target_kp;
+  std::vector<float> source_depth, target_depth;
+  std::vector<Eigen::Vector3d> source_xyz, target_xyz;
+  std::vector<cv::DMatch> matches;
+  Pose truth;  ///< target <- source
+  static constexpr int kNearMiss = 6, kGross = 4;
+};
+InjectedPair injected_pair() {
+  InjectedPair p;
+  p.truth = motion(0.02, {0.03, 0.01, 0.02});
+  for (int i = 0; i < 100; ++i) {
+    const cv::Point2f px(60 + 50 * (i % 10), 40 + 40 * (i / 10));
+    const Eigen::Vector3d X(0.004 * (px.x - 320), 0.004 * (px.y - 240), 2.0 + 0.01 * (i % 7));
+    p.target_kp.emplace_back(px, 15.f);
+    p.source_kp.emplace_back(px + cv::Point2f(6, -4), 15.f);
+    p.target_xyz.push_back(X);
+    p.source_xyz.push_back(p.truth.inverse() * X);
+    p.matches.emplace_back(i, i, 0.f);
+  }
+  for (int j = 0; j < InjectedPair::kNearMiss; ++j) {  // spread over the grid: 11, 28, 45, 62, 79, 96
+    const int q = 11 + 17 * j;
+    p.target_kp.emplace_back(p.target_kp[q].pt + cv::Point2f(150, 0), 15.f);
+    p.target_xyz.push_back(p.target_xyz[q] + Eigen::Vector3d(0.02, 0, 0));
+    p.matches[q].trainIdx = int(p.target_kp.size()) - 1;
+  }
+  for (int g : {4, 33, 57, 81}) p.source_xyz[g].z() += 0.5;
+  for (const auto& x : p.source_xyz) p.source_depth.push_back(float(x.z()));
+  for (const auto& x : p.target_xyz) p.target_depth.push_back(float(x.z()));
+  return p;
+}
+/// Ground-truth outliers (1 cm) among the robust estimate's inliers.
+int outliers_left(const InjectedPair& p, const std::vector<cv::DMatch>& matches, blocks::RansacRigid::Score score) {
+  std::vector<Eigen::Vector3d> src, dst;
+  for (const auto& m : matches) src.push_back(p.source_xyz[m.queryIdx]), dst.push_back(p.target_xyz[m.trainIdx]);
+  blocks::RansacRigid est;
+  est.setting.score = score;
+  est.setting.inlier_threshold = 0.03;
+  const auto r = est.estimate(src, dst, 5);
+  EXPECT_TRUE(r.ok);
+  int outliers = 0;
+  for (int i : r.inliers) outliers += (p.truth * src[i] - dst[i]).norm() > 0.01;
+  return outliers;
+}
+}  // namespace
+
+class ConstrainedVsPlain : public ::testing::TestWithParam<blocks::RansacRigid::Score> {};
+
+TEST_P(ConstrainedVsPlain, InjectedOutliersLeftAfterTheEstimatorAreKnown) {
+  // Replaces an end-to-end comparison on synthetic pairs where both matchers left ~0 outliers and
+  // "constrained <= plain" could not fail (issue 24, finding 6).
+  const InjectedPair p = injected_pair();
+  EXPECT_EQ(outliers_left(p, p.matches, GetParam()), InjectedPair::kNearMiss) << "plain: the estimator keeps the 2 cm ones";
+  const auto constrained = blocks::ConstrainedMatcher{}.filter(p.matches, p.source_kp, p.target_kp, p.source_depth,
+                                                               p.target_depth);
+  ASSERT_GE(constrained.kept.size(), 50u);
+  EXPECT_EQ(outliers_left(p, constrained.kept, GetParam()), 0) << "eqs 7-9 drop every injected outlier";
+  for (const auto& m : constrained.kept) EXPECT_EQ(m.queryIdx, m.trainIdx);
+}
+
+INSTANTIATE_TEST_SUITE_P(Estimators, ConstrainedVsPlain,
+                         ::testing::Values(blocks::RansacRigid::Score::Ransac, blocks::RansacRigid::Score::Msac,
+                                           blocks::RansacRigid::Score::Mlesac),
+                         [](const ::testing::TestParamInfo<blocks::RansacRigid::Score>& i) {
+                           return std::string(blocks::robust_score_name(i.param));
+                         });
+
+TEST(HarrisSurfConstrained, EveryPairReportsItsCorrespondencesForTheOutlierCount) {
+  const CellResult constrained = run({{"graph", "false"}}, 2);
   for (const auto& p : constrained.pairs) EXPECT_GE(p.gt_outliers, 0) << "every pair reports its correspondences";
 }
 
