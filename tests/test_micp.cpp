@@ -4,6 +4,7 @@
 // map building beats nothing worse than a bound on exact synthetic data.
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -137,6 +138,40 @@ TEST(Micp, AFirstFrameWithoutDepthDoesNotStopTheMap) {
   EXPECT_GT(g["map_points"], 1000);
 }
 
+TEST(Micp, TheFitnessGateRejectsRetriesAndForcesCorruptedClouds) {
+  // Issue 24, finding 3: a case where clouds must be rejected. Frames 5-8 of 12 have their depth scaled
+  // by 1.3 (a wrong depth scale: the cloud cannot align with the map, PCL fitness >> 0.01 m^2). Expected
+  // (sec. II.C.3, three consecutive failures, then the next cloud goes in anyway): 5, 6, 7 retried and
+  // rejected; 8 retried and forced; 1-4 and 9-11 accepted at the first pass. Without the gate every cloud
+  // is accepted.
+  const std::string copy = test::scratch_dir("micp_gate_corrupt");
+  std::filesystem::copy(test::synthetic_sequence(robot_sequence(), "micp_robot_30_l24"), copy,
+                        std::filesystem::copy_options::recursive | std::filesystem::copy_options::overwrite_existing);
+  const Sequence seq = open_dataset(copy, DatasetOptions{1, 0, 12});
+  for (int k = 5; k <= 8; ++k) {
+    cv::Mat d = cv::imread(seq.frames[k].depth_path, cv::IMREAD_UNCHANGED);
+    d.convertTo(d, CV_16UC1, 1.3);
+    cv::imwrite(seq.frames[k].depth_path, d);
+  }
+  Registry reg;
+  register_builtin_methods(reg);
+  RunOptions opt;
+  opt.threads = 2;
+  for (const std::string mode : {"auto", "off"}) {
+    const CellResult r = run_cell(*reg.create("micp", {{"landmarks", mode}}), seq, opt);
+    ASSERT_TRUE(r.global.has_value()) << r.metrics_note;
+    std::map<std::string, double> g(r.global->counts.begin(), r.global->counts.end());
+    EXPECT_EQ(g["clouds_rejected"], 3) << mode;
+    EXPECT_EQ(g["clouds_forced"], 1) << mode;
+    EXPECT_EQ(g["clouds_retried"], 4) << mode;
+    EXPECT_EQ(g["clouds_accepted"], 7) << mode;
+    const CellResult ungated = run_cell(*reg.create("micp", {{"landmarks", mode}, {"fitness_gate", "false"}}), seq, opt);
+    std::map<std::string, double> u(ungated.global->counts.begin(), ungated.global->counts.end());
+    EXPECT_EQ(u["clouds_accepted"], 11) << mode;
+    EXPECT_EQ(u["clouds_rejected"] + u["clouds_retried"] + u["clouds_forced"], 0) << mode;
+  }
+}
+
 TEST(Micp, RunsInLandmarkAndLandmarkFreeModeAndSaysWhich) {
   const Sequence seq = open_dataset(test::synthetic_sequence(robot_sequence(), "micp_robot_30_l24"));
   Registry reg;
@@ -151,7 +186,12 @@ TEST(Micp, RunsInLandmarkAndLandmarkFreeModeAndSaysWhich) {
     if (mode == "off") EXPECT_EQ(g["frames_by_landmarks"], 0) << "landmark-free mode must not localise";
     else EXPECT_GT(g["frames_by_landmarks"], 0) << "landmark mode must use the landmarks";
     EXPECT_EQ(g["clouds_accepted"] + g["clouds_forced"] + g["clouds_rejected"], 29);
-    EXPECT_LT(r.ate->error.rmse, 0.15) << mode;  // 30 frames, 0.3 m of path: a loose bound on a working pipeline
+    std::cout << "micp landmarks=" << mode << ": ATE " << r.ate->error.rmse * 100 << " cm, chain " << r.ate_chained->error.rmse * 100 << " cm\n";
+    // Measured: 1.56 cm (landmarks) and 2.52 cm (landmark-free) against 0.19 cm for the pairs' chain
+    // alone: ICP of the 5 cm voxel clouds against the map costs accuracy on this clean sequence (stated in
+    // the closing note of issue 24). The bound catches a pipeline that breaks (the old bound, 15 cm, did not).
+    EXPECT_LT(r.ate->error.rmse, 0.04) << mode;
+    EXPECT_LT(r.ate_chained->error.rmse, 0.01) << mode;
   }
 }
 

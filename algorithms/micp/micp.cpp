@@ -357,8 +357,12 @@ std::optional<GlobalResult> Micp::optimise(const SequenceContext& sc) const {
       ++accepted;
       consecutive_rejections = 0;
     } else if (consecutive_rejections >= setting_.force_after) {
-      ++forced;  // sec. II.C.3: the last clouds all failed, insert this one anyway
+      // Sec. II.C.3: the last clouds all failed, so this one goes in anyway, and "instead of using the
+      // cloud transformed by using the MICP": placed by the prediction (T_K^G, eq 11), not by the ICP
+      // alignment that failed the gate. Its pose in the trajectory is that prediction too.
+      ++forced;
       consecutive_rejections = 0;
+      poses[k] = prediction;
       accept = true;
     } else {
       ++rejected;
