@@ -64,6 +64,27 @@ TEST(PlaneFit, FindsANoisyPlaneAmongOutliers) {
   EXPECT_FALSE(blocks::PlaneFit{}.fit({Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()}).ok);
 }
 
+TEST(PlaneFit, SegmentsPlanesLargestFirstWithoutSharingPoints) {
+  // Three exact planes of 2500, 1600 and 900 points (50x50, 40x40, 30x30 grids 2 cm apart) and nothing
+  // else: three planes in that order, each with exactly its own points; a fourth needs >= 100 points.
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 50; ++i)
+    for (int j = 0; j < 50; ++j) pts.emplace_back(0.02 * i, 0.02 * j, 0.0);  // z = 0
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j) pts.emplace_back(2.0, 0.02 * i, 0.5 + 0.02 * j);  // x = 2
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 30; ++j) pts.emplace_back(0.02 * i, 3.0, 0.5 + 0.02 * j);  // y = 3
+  const auto planes = blocks::PlaneFit{}.segment(pts, 10, 100);
+  ASSERT_EQ(planes.size(), 3u);
+  const size_t sizes[3] = {2500, 1600, 900}, first[3] = {0, 2500, 4100};
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_EQ(planes[k].inliers.size(), sizes[k]) << k;
+    EXPECT_EQ(size_t(*std::min_element(planes[k].inliers.begin(), planes[k].inliers.end())), first[k]) << k;
+  }
+  EXPECT_NEAR(std::abs(planes[1].normal.x()), 1.0, 1e-9);
+  EXPECT_EQ(blocks::PlaneFit{}.segment(pts, 2, 100).size(), 2u);
+}
+
 TEST(RoomWidth, ExactWallsGiveTheRealWidthAtEveryPlace) {
   const auto scene = room(7, 10);
   const auto widths = measure_room_widths(sample_walls(scene, 0.01), scene);
@@ -84,11 +105,42 @@ TEST(RoomWidth, AShiftedOrBentWallShowsWhereItIs) {
   const auto bent = measure_room_widths(sample_walls(scene, 0.002, [](double y) { return 0.01 * (y - 5); }), scene);
   for (const auto& w : bent)
     if (w.walls == "x") EXPECT_NEAR(w.measured_m, 7.0 + 0.01 * (w.along_m - 5), 0.003) << w.place;
-  // No points on one wall: nothing to measure there.
+  // No points on one wall: nothing to measure there, and the reason is given.
   auto pts = sample_walls(scene, 0.005);
   pts.erase(std::remove_if(pts.begin(), pts.end(), [](const Eigen::Vector3d& p) { return p.x() > 6.5; }), pts.end());
   for (const auto& w : measure_room_widths(pts, scene))
-    if (w.walls == "x") EXPECT_TRUE(std::isnan(w.measured_m));
+    if (w.walls == "x") {
+      EXPECT_TRUE(std::isnan(w.measured_m));
+      EXPECT_NE(w.why.find("no plane found for the wall at x = 7.00"), std::string::npos) << w.why;
+    }
+}
+
+TEST(RoomWidth, WallsAreFoundInTheMapNotNearWhereTheyShouldBe) {
+  // Issue 24, finding 4: the old measurement took wall points within 30 cm of the true wall, so a map
+  // whose wall sits 40 cm out had no points there (NaN) or only stray ones. Segmented planes find it
+  // wherever it is; the ground truth only says which wall it is.
+  const auto scene = room(7, 10);
+  for (const auto& w : measure_room_widths(sample_walls(scene, 0.005, [](double) { return 0.40; }), scene))
+    EXPECT_NEAR(w.measured_m, w.walls == "x" ? 7.40 : 10.0, 0.003) << w.walls << " " << w.place << " " << w.why;
+  // A cabinet front 35 cm in front of the -x wall, 1 m wide: a smaller plane, not the wall. The wall's
+  // slices behind it still measure 7 m (the cabinet hides nothing in this point sample).
+  auto pts = sample_walls(scene, 0.005);
+  for (double z = 0; z <= 2.0; z += 0.02)
+    for (double y = 4.0; y <= 5.0; y += 0.02) pts.emplace_back(0.35, y, z);
+  for (const auto& w : measure_room_widths(pts, scene))
+    EXPECT_NEAR(w.measured_m, w.walls == "x" ? 7.0 : 10.0, 0.003) << w.walls << " " << w.place;
+  // Only part of a wall seen: the places it does not cover are unmeasured and say why.
+  pts = sample_walls(scene, 0.005);
+  pts.erase(std::remove_if(pts.begin(), pts.end(), [](const Eigen::Vector3d& p) { return p.x() > 6.9 && p.y() > 5.5; }),
+            pts.end());
+  int unmeasured = 0;
+  for (const auto& w : measure_room_widths(pts, scene))
+    if (w.walls == "x" && std::isnan(w.measured_m)) {
+      ++unmeasured;
+      EXPECT_GT(w.along_m, 5.5);
+      EXPECT_NE(w.why.find("no wall point in the slice on the far wall"), std::string::npos) << w.why;
+    }
+  EXPECT_EQ(unmeasured, 4);  // the places at 6.5, 7.5, 8.5 and 9.5 m (the one at 5.5 m still has points)
 }
 
 }  // namespace

@@ -48,40 +48,59 @@ std::string f(double v, int digits) { return format_fixed(v, digits, "–"); }
 
 std::vector<WidthMeasurement> measure_room_widths(const std::vector<Eigen::Vector3d>& points, const synth::Scene& scene,
                                                   const RoomWidthSetting& o) {
-  std::vector<WidthMeasurement> out;
+  const blocks::PlaneFit fit;
+  const auto planes =
+      fit.segment(points, o.max_planes, std::max<size_t>(200, size_t(o.min_plane_fraction * double(points.size()))));
   const Eigen::Vector3d lo = scene.room_min, hi = scene.room_max;
+  const double cos_tilt = std::cos(o.max_wall_tilt_deg * M_PI / 180);
+  // Which plane is the wall at coordinate `at` on `axis`: ground truth as a label only.
+  auto wall_plane = [&](int axis, double at) -> const blocks::PlaneFit::Result* {
+    const blocks::PlaneFit::Result* best = nullptr;
+    for (const auto& pl : planes) {
+      if (std::abs(pl.normal[axis]) < cos_tilt) continue;
+      double c = 0;
+      for (int k : pl.inliers) c += points[k][axis];
+      c /= double(pl.inliers.size());
+      if (std::abs(c - at) > o.max_wall_offset) continue;
+      if (!best || pl.inliers.size() > best->inliers.size()) best = &pl;
+    }
+    return best;
+  };
+  std::vector<WidthMeasurement> out;
   for (int axis : {0, 1}) {  // x walls (width), y walls (length); z is up
     const int along = 1 - axis;
-    std::vector<Eigen::Vector3d> wall[2];
-    for (const auto& p : points) {
-      if (p.z() < lo.z() + o.margin || p.z() > hi.z() - o.margin) continue;
-      if (p[along] < lo[along] + o.margin || p[along] > hi[along] - o.margin) continue;
-      if (std::abs(p[axis] - lo[axis]) < o.band) wall[0].push_back(p);
-      if (std::abs(p[axis] - hi[axis]) < o.band) wall[1].push_back(p);
-    }
-    blocks::PlaneFit fit;
-    const blocks::PlaneFit::Result planes[2] = {fit.fit(wall[0]), fit.fit(wall[1])};
+    const blocks::PlaneFit::Result* wall[2] = {wall_plane(axis, lo[axis]), wall_plane(axis, hi[axis])};
+    const char* name = axis == 0 ? "x" : "y";
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-    normal[axis] = 1;
-    if (planes[0].ok && planes[1].ok)  // the mean normal, both turned to +axis
-      normal = (planes[0].normal * (planes[0].normal[axis] < 0 ? -1 : 1) +
-                planes[1].normal * (planes[1].normal[axis] < 0 ? -1 : 1)).normalized();
+    if (wall[0] && wall[1])  // the mean normal, both turned to +axis
+      normal = (wall[0]->normal * (wall[0]->normal[axis] < 0 ? -1 : 1) +
+                wall[1]->normal * (wall[1]->normal[axis] < 0 ? -1 : 1)).normalized();
     const double first = lo[along] + o.margin, last = hi[along] - o.margin;
     for (int i = 0; i < o.places; ++i) {
       WidthMeasurement m;
-      m.walls = axis == 0 ? "x" : "y";
+      m.walls = name;
       m.real_m = hi[axis] - lo[axis];
       m.place = i + 1;
       m.along_m = o.places == 1 ? 0.5 * (first + last) : first + (last - first) * i / (o.places - 1);
       m.measured_m = NAN;
+      if (!wall[0] || !wall[1]) {
+        m.why = std::string("no plane found for the wall at ") + name + " = " +
+                format_fixed(wall[0] ? hi[axis] : lo[axis], 2, "") + " m";
+        out.push_back(m);
+        continue;
+      }
       Eigen::Vector3d centroid[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
       size_t count[2] = {0, 0};
-      for (int w = 0; w < 2 && planes[0].ok && planes[1].ok; ++w)
-        for (int k : planes[w].inliers)
-          if (std::abs(wall[w][k][along] - m.along_m) <= 0.5 * o.slice) centroid[w] += wall[w][k], ++count[w];
+      for (int w = 0; w < 2; ++w)
+        for (int k : wall[w]->inliers) {
+          const Eigen::Vector3d& p = points[k];
+          if (p.z() < lo.z() + o.margin || p.z() > hi.z() - o.margin) continue;
+          if (std::abs(p[along] - m.along_m) <= 0.5 * o.slice) centroid[w] += p, ++count[w];
+        }
       m.points_a = count[0];
       m.points_b = count[1];
       if (count[0] && count[1]) m.measured_m = std::abs(normal.dot(centroid[1] / count[1] - centroid[0] / count[0]));
+      else m.why = "no wall point in the slice on " + std::string(count[0] ? "the far" : "the near") + " wall";
       out.push_back(m);
     }
   }
@@ -97,15 +116,18 @@ size_t room_width_report(const std::string& results_dir, const std::string& data
   const auto datasets = results_datasets(results_dir, data_root);
   std::vector<std::map<std::string, std::string>> rows;
   std::string md = "# Paper 002, Table 1: room width, measured vs real\n\n"
-                   "Each method's fused map of each synthetic room, placed in the scene by the first frame's true "
-                   "pose. Per pair of opposite walls: RANSAC plane per wall (inliers within 3 cm), then at " +
-                   std::to_string(o.places) + " places along the walls the distance between the two walls' inlier "
-                   "centroids in a " + f(o.slice * 100, 0) + " cm slice, along the mean wall normal. The paper "
+                   "Each method's fused map of each synthetic room. Its planes are segmented by sequential RANSAC "
+                   "(inliers within 3 cm) with no knowledge of the walls; the ground truth only labels which plane "
+                   "is which wall (normal within " + f(o.max_wall_tilt_deg, 0) + " deg, centroid within " +
+                   f(o.max_wall_offset, 1) + " m, the map placed by the first frame's true pose) and spreads " +
+                   std::to_string(o.places) + " places along the real walls. At each place: the distance between "
+                   "the two planes' inlier centroids in a " + f(o.slice * 100, 0) + " cm slice, along the mean "
+                   "normal. A place without a plane or without points in its slice is unmeasured. The paper "
                    "measured one 7 m and one 10 m room; the synthetic 7 m x 10 m room gives both widths at once. "
                    "\"Error of the mean\" is (mean measured - real) / real (the paper's 0.023% is of this kind); "
                    "\"mean |error|\" averages each place's error.\n\n"
-                   "| method | dataset | real [m] | measured at each place [m] | mean [m] | error of the mean | mean abs error |\n"
-                   "|---|---|---:|---|---:|---:|---:|\n";
+                   "| method | dataset | real [m] | measured at each place [m] | mean [m] | error of the mean | mean abs error | unmeasured |\n"
+                   "|---|---|---:|---|---:|---:|---:|---:|\n";
   size_t measured_maps = 0;
   for (const auto& map : maps) {
     const auto ds = datasets.find(map.dataset);
@@ -128,17 +150,19 @@ size_t room_width_report(const std::string& results_dir, const std::string& data
           rows.push_back({{"method", map.method}, {"dataset", map.dataset}, {"walls", walls}, {"real_m", f(real, 3)},
                           {"place", std::to_string(w.place)}, {"along_m", f(w.along_m, 3)},
                           {"measured_m", f(w.measured_m, 4)}, {"error_m", f(w.measured_m - real, 4)},
-                          {"points_a", std::to_string(w.points_a)}, {"points_b", std::to_string(w.points_b)}});
+                          {"points_a", std::to_string(w.points_a)}, {"points_b", std::to_string(w.points_b)},
+                          {"unmeasured_why", w.why}});
         }
         const Summary s = summarise(values, real);
         md += "| " + map.method + " | " + map.dataset + " | " + f(real, 2) + " | " + cells + " | " +
               f(s.mean_measured, 3) + " | " + f(s.error_of_mean_pct, 3) + "% | " + f(s.mean_abs_error_m * 100, 1) +
-              " cm (" + f(s.mean_abs_error_pct, 2) + "%) |\n";
+              " cm (" + f(s.mean_abs_error_pct, 2) + "%) | " + std::to_string(values.size() - s.n) + " of " +
+              std::to_string(values.size()) + " |\n";
       }
       ++measured_maps;
     } catch (const std::exception& e) {
       std::cerr << "warning: " << map.map << ": " << plain_message(e.what()) << " (not measured)\n";
-      md += "| " + map.method + " | " + map.dataset + " | – | not measured: " + plain_message(e.what()) + " | | | |\n";
+      md += "| " + map.method + " | " + map.dataset + " | – | not measured: " + plain_message(e.what()) + " | | | | |\n";
     }
   }
   for (const auto& [real, values] : {std::make_pair(7.0, kPaper7m), std::make_pair(10.0, kPaper10m)}) {
@@ -147,11 +171,11 @@ size_t room_width_report(const std::string& results_dir, const std::string& data
     for (double v : values) cells += (cells.empty() ? "" : ", ") + f(v, 2);
     md += "| paper 002 (published, Kinect, real room) | – | " + f(real, 2) + " | " + cells + " | " +
           f(s.mean_measured, 3) + " | " + f(s.error_of_mean_pct, 3) + "% | " + f(s.mean_abs_error_m * 100, 1) + " cm (" +
-          f(s.mean_abs_error_pct, 2) + "%) |\n";
+          f(s.mean_abs_error_pct, 2) + "%) | 0 of " + std::to_string(values.size()) + " |\n";
   }
   write_file_atomic((fs::path(results_dir) / "room_width.csv").string(),
                     to_csv(table_from_rows(rows, {"method", "dataset", "walls", "real_m", "place", "along_m", "measured_m",
-                                                  "error_m", "points_a", "points_b"})));
+                                                  "error_m", "points_a", "points_b", "unmeasured_why"})));
   write_file_atomic((fs::path(results_dir) / "room_width.md").string(), md);
   return measured_maps;
 }

@@ -1,5 +1,7 @@
 #include "algorithms/blocks/mapping/plane_fit.hpp"
 
+#include <algorithm>
+
 #include <pcl/ModelCoefficients.h>
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/method_types.h>
@@ -32,6 +34,28 @@ PlaneFit::Result PlaneFit::fit(const std::vector<Eigen::Vector3d>& points) const
   r.offset = coefficients.values[3] / n.norm();
   r.inliers = inliers.indices;
   return r;
+}
+
+std::vector<PlaneFit::Result> PlaneFit::segment(const std::vector<Eigen::Vector3d>& points, int max_planes,
+                                                size_t min_inliers) const {
+  std::vector<Result> planes;
+  std::vector<int> rest(points.size());
+  for (size_t i = 0; i < points.size(); ++i) rest[i] = int(i);
+  while (int(planes.size()) < max_planes && rest.size() >= std::max<size_t>(min_inliers, 3)) {
+    std::vector<Eigen::Vector3d> remaining;
+    remaining.reserve(rest.size());
+    for (int i : rest) remaining.push_back(points[i]);
+    Result plane = fit(remaining);
+    if (!plane.ok || plane.inliers.size() < min_inliers) break;
+    std::vector<char> taken(rest.size(), 0);
+    for (int& k : plane.inliers) taken[k] = 1, k = rest[k];  // back to indices into `points`
+    std::vector<int> next;
+    for (size_t k = 0; k < rest.size(); ++k)
+      if (!taken[k]) next.push_back(rest[k]);
+    rest = std::move(next);
+    planes.push_back(std::move(plane));
+  }
+  return planes;
 }
 
 }  // namespace rgbd::blocks

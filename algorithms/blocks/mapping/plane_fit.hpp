@@ -24,6 +24,11 @@ struct PlaneFit {
 
   /// Fewer than 3 points, or no plane found: ok = false.
   Result fit(const std::vector<Eigen::Vector3d>& points) const;
+
+  /// Sequential RANSAC: the plane through the most points, then the plane through the most of the rest,
+  /// and so on, while a plane holds at least `min_inliers` points (at most `max_planes`). Inlier indices
+  /// are into `points`; no point belongs to two planes.
+  std::vector<Result> segment(const std::vector<Eigen::Vector3d>& points, int max_planes, size_t min_inliers) const;
 };
 
 }  // namespace rgbd::blocks
