@@ -123,3 +123,7 @@ set_tests_properties(cli.time_offset_needs_trajectories PROPERTIES PASS_REGULAR_
 # quoted numbers read from the files, missing files reported in the text.
 add_test(NAME reproduce.report_from_partial_results COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduction_report.py)
 set_tests_properties(reproduce.report_from_partial_results PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+
+# scripts/motion_scale.py (issue 24, finding 5) on a trajectory whose every motion is shrunk to 90%.
+add_test(NAME scripts.motion_scale_known_shrink COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_motion_scale.py)
+set_tests_properties(scripts.motion_scale_known_shrink PROPERTIES PASS_REGULAR_EXPRESSION "shrunk 0.900 / 0.900: ok")

@@ -57,6 +57,10 @@ const ParamTable<SurfNdt::Setting>& SurfNdt::parameters() {
                   tuned::kPaper)
           .add("pixel_stride", RGBD_FIELD(pixel_stride), "NDT clouds from every n-th pixel", tuned::kDesign, Range::at_least(1))
           .add("max_depth", RGBD_FIELD(max_depth), "drop depth beyond this (m)", tuned::kDesign, Range::above(0))
+          .add("undistort", RGBD_FIELD(undistort),
+               "undistort keypoints and the NDT clouds' pixels with the camera's lens distortion (the paper does not "
+               "say; TUM fr1 images are distorted)",
+               tuned::kDesign)
           .add("source_voxel", RGBD_FIELD(source_voxel), "voxel leaf of NDT's moving cloud (m)", tuned::kDesign, Range::above(0))
           .add("target_voxel", RGBD_FIELD(target_voxel), "voxel leaf of NDT's fixed cloud (m)", tuned::kDesign, Range::above(0))
           .add("ndt_resolution", RGBD_FIELD(ndt.resolution), "NDT cell side (m); Magnusson 2009 ch. 6",
@@ -85,11 +89,11 @@ std::unique_ptr<PreparedFrame> SurfNdt::prepare(const RgbdFrame& frame, const In
   {
     // Sec. 3.2: each 2D keypoint's 3D position is read from the organised (pixel-registered) cloud.
     ScopedStage stage(times, "backproject");
-    out->points = backproject_keypoints(K, frame.depth, out->features.keypoints, /*undistort=*/false);
+    out->points = backproject_keypoints(K, frame.depth, out->features.keypoints, setting_.undistort);
   }
   {
     ScopedStage stage(times, "cloud");
-    const auto cloud = blocks::rgbd_to_cloud(frame, K, setting_.pixel_stride, setting_.max_depth);
+    const auto cloud = blocks::rgbd_to_cloud(frame, K, setting_.pixel_stride, setting_.max_depth, setting_.undistort);
     out->ndt_source = blocks::xyz_of(*blocks::voxel_downsample(cloud, setting_.source_voxel));
     out->ndt_target = blocks::xyz_of(*blocks::voxel_downsample(cloud, setting_.target_voxel));
   }

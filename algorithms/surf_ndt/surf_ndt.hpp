@@ -6,6 +6,13 @@
 //   surviving pairs -> NDT refinement (Magnusson 2009) from that guess -> pose; the runner chains.
 // The paper gives no numeric parameter: every value below is ours, recorded in parameters().
 // `initial_guess: identity` runs NDT without the feature guess (the paper's Fig. 7 failure case).
+// Known weakness (issue 24, finding 5; scripts/motion_scale.py): on the test half of fr1/xyz (frames
+// 120-239) NDT shrinks the motion it refines. Over 1 s windows the estimate holds 0.935 of the true
+// translation and 0.932 of the true rotation; the feature guess alone (ndt_iterations = 0) holds 1.009 and
+// 1.028. The guess rules out the depth scale, the intrinsics, the homography filter and the trimmed
+// least squares (they feed it too), which leaves NDT's cells: a pull towards no motion that chains into
+// drift while the per-frame error stays small. On the tune half the pull is 1.001 / 0.976, too small to
+// choose a setting by, so the default is unchanged and the finding is reported, not tuned away.
 #include <string>
 #include <vector>
 
@@ -38,6 +45,7 @@ class SurfNdt final : public RegistrationMethod {
     enum class InitialGuess { Features, Identity };
     InitialGuess initial_guess = InitialGuess::Features;  ///< Fig. 6, or Fig. 7's NDT alone
     int pixel_stride = 2;             ///< NDT clouds from every 2nd pixel
+    bool undistort = false;           ///< undistort keypoints and cloud pixels with the camera's distortion
     double max_depth = 4.0;           ///< m; Kinect depth beyond is too noisy
     double source_voxel = 0.05;       ///< m; the moving cloud, thinned for speed
     double target_voxel = 0.02;       ///< m; the fixed cloud, dense enough for >= 6 points per NDT cell

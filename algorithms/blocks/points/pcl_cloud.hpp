@@ -17,8 +17,10 @@ using NormalCloud = pcl::PointCloud<pcl::Normal>;
 using FpfhCloud = pcl::PointCloud<pcl::FPFHSignature33>;
 
 /// Every `stride`-th pixel with valid depth up to max_depth, back-projected with the pinhole model, with
-/// its colour. Unorganised (invalid pixels dropped).
-ColorCloud::Ptr rgbd_to_cloud(const RgbdFrame& frame, const Intrinsics& K, int stride, double max_depth);
+/// its colour. Unorganised (invalid pixels dropped). With `undistort`, each pixel is first undistorted with
+/// the intrinsics' distortion (TUM fr1 and fr2 images are not undistorted).
+ColorCloud::Ptr rgbd_to_cloud(const RgbdFrame& frame, const Intrinsics& K, int stride, double max_depth,
+                              bool undistort = false);
 
 /// The xyz of a cloud as Eigen vectors (for the Eigen-typed blocks: RANSAC, ICP).
 template <class PointT>
