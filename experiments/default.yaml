@@ -1,7 +1,13 @@
-# The main job (README): the embedded default, no download. A synthetic 7 m x 10 m room (the size of
-# paper 002's Table 1 room) seen hand-held and by a camera rotating in place, registered with
-# sift_projection as the paper describes it (affine least squares) and with the rigid variant, at 1 and
-# 2 threads (the serial baseline and the parallel run, same process, same allocator settings).
+# The main job (README, scripts/main_job.sh): the embedded default, no download. Every paper method in
+# its published form and the strongest library baselines, on the same frames of one synthetic hand-held
+# sequence of a 7 m x 10 m room (paper 002's Table 1 room), at 1 and 2 threads: the serial baseline and
+# the parallel run, same process, same allocator settings.
+#
+# Sized for about 4 minutes after the build on 2 cores (README, "The main job" has the measured time):
+# 12 frames (every 2nd of the first 24, 0.8 s of motion). The per-pair costs differ by 1000x (pcl_gicp
+# ~5 s a pair serially, harris_surf_constrained ~5 ms), so the slowest methods set the length. Twelve
+# frames give wide intervals: this run shows the harness and the methods side by side; the comparison
+# with real data and enough frames is experiments/compare_tum.yaml.
 name: default
 seed: 1
 threads: [1, 2]
@@ -11,19 +17,21 @@ threads: [1, 2]
 allocator: {trim_threshold: 1073741824, mmap_threshold: 33554432}
 repeats: 1
 success: {max_trans_cm: 5, max_rot_deg: 2}
-# Fused map per run (maps/*.ply, for review in MeshLab / Open3D): a frame is inserted when it moved more
-# than 10 cm since the last inserted one (paper 000, sec. G), then the model is voxel-downsampled.
-map: {min_translation: 0.10, voxel: 0.02}
 datasets:
   - name: synthetic_handheld
-    synthetic: {scene: room-7x10, trajectory: handheld, frames: 90, seed: 1}
-  - name: synthetic_rotate
-    synthetic: {scene: room-7x10, trajectory: rotate, frames: 60, seed: 2}
+    synthetic: {scene: room-7x10, trajectory: handheld, frames: 24, seed: 1}
+    stride: 2
 methods:
-  - method: sift_projection            # paper 002 as published: 12-unknown least squares (eq 12)
-  - method: sift_projection
-    label: sift_projection_rigid       # the same matches, rigid Umeyama/Kabsch estimate
-    params: {estimator: rigid}
-  - method: sift_projection
-    label: sift_projection_rigid_ransac  # not in the paper: RANSAC outlier rejection before the rigid estimate
-    params: {estimator: rigid, ransac: true}
+  # The five papers, as published.
+  - method: sift_projection              # paper 002: SIFT matches, 12-unknown least squares (eq 12)
+  - method: sift_fpfh_icp                # paper 000: 3D SIFT + FPFH, RANSAC, ICP
+  - method: micp                         # paper 001: filter chain, landmarks, ICP against the map with the gate
+  - method: surf_ndt                     # paper 003: SURF, homography filter, least squares, NDT
+  - method: harris_surf_constrained      # paper 004: Harris + SURF, locality / depth constraints, RANSAC, graph
+  # The strongest library baselines, run through the same harness.
+  - method: open3d_rgbd_odometry
+  - method: open3d_icp_point_to_plane
+  - method: pcl_gicp
+profiles:
+  # The main job's test (CTest main_job.quick): every method, 4 frames, both thread counts.
+  quick: {max_frames: 4}

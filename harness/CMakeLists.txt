@@ -54,5 +54,6 @@ add_library(rgbd_runner STATIC
   runner/check.cpp
   runner/result_maps.cpp
   runner/plots.cpp
+  runner/leaderboard.cpp
 )
 target_link_libraries(rgbd_runner PUBLIC rgbd_harness yaml-cpp nlohmann_json::nlohmann_json)

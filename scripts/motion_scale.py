@@ -13,7 +13,34 @@ import argparse
 import sys
 
 import numpy as np
-from scipy.spatial.transform import Rotation
+
+
+def quat_to_matrix(qx, qy, qz, qw):
+    """Unit quaternion (TUM order x y z w) to a rotation matrix."""
+    q = np.array([qw, qx, qy, qz]) / np.linalg.norm([qw, qx, qy, qz])
+    w, x, y, z = q
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def rotvec_to_matrix(w):
+    """Rodrigues' formula: axis-angle vector to a rotation matrix."""
+    theta = np.linalg.norm(w)
+    if theta < 1e-15:
+        return np.eye(3)
+    k = np.asarray(w) / theta
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * K @ K
+
+
+def matrix_to_rotvec(R):
+    """The rotation's axis-angle vector (angles below pi)."""
+    theta = np.arccos(np.clip((np.trace(R) - 1) / 2, -1.0, 1.0))
+    if theta < 1e-12:
+        return np.zeros(3)
+    v = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    return theta * v / (2 * np.sin(theta))
 
 
 def read_tum(path):
@@ -24,7 +51,7 @@ def read_tum(path):
                 continue
             v = [float(x) for x in line.split()[:8]]
             T = np.eye(4)
-            T[:3, :3] = Rotation.from_quat(v[4:8]).as_matrix()
+            T[:3, :3] = quat_to_matrix(*v[4:8])
             T[:3, 3] = v[1:4]
             poses[v[0]] = T
     return poses
@@ -50,12 +77,12 @@ def motion_scale(est, gt, window=1.0, step=5, max_dt=0.02):
             continue
         e = np.linalg.inv(est[stamps[i]]) @ est[stamps[j]]
         g = np.linalg.inv(ga) @ gb
-        tg, wg = g[:3, 3], Rotation.from_matrix(g[:3, :3]).as_rotvec()
+        tg, wg = g[:3, 3], matrix_to_rotvec(g[:3, :3])
         if np.linalg.norm(tg) > 1e-9:
             t_proj += e[:3, 3] @ tg / np.linalg.norm(tg)
             t_len += np.linalg.norm(tg)
         if np.linalg.norm(wg) > 1e-9:
-            r_proj += Rotation.from_matrix(e[:3, :3]).as_rotvec() @ wg / np.linalg.norm(wg)
+            r_proj += matrix_to_rotvec(e[:3, :3]) @ wg / np.linalg.norm(wg)
             r_len += np.linalg.norm(wg)
         windows += 1
     nan = float("nan")

@@ -4,9 +4,12 @@ plots/trajectory_errors.csv: the ATE's aligned positions, computed in C++ with t
 
 Each figure is written as PNG and SVG under RESULTS/plots/, only from numbers in the folder's files:
   trajectory_<dataset>   top-down view, ground truth and each method's aligned estimate
-                         (trajectory_errors.csv; the two axes along which the true path spreads most)
-  ate_time_<dataset>     translational ATE residual over time per method (trajectory_errors.csv)
-  pair_error_<dataset>   cumulative distribution of per-pair translation and rotation errors; a pair the
+                         (trajectory_errors.csv; the two axes along which the true path spreads most),
+                         scaled to the truth's extent plus a margin: a method that leaves it is clipped and
+                         named as diverged; more than 6 methods: one small panel each, best ATE first
+  ate_time_<dataset>     translational ATE residual over time, the best 6 methods (trajectory_errors.csv)
+  pair_error_<dataset>   cumulative distribution of per-pair translation and rotation errors (the best 6
+                         methods by median error); a pair the
                          method failed counts as an infinite error, so a curve ending below 1 shows them
                          (pairs.csv, serial first repeat)
   stage_times_<dataset>  median ms per frame and per pair of each stage, stacked (runs.csv, lowest thread count)
@@ -15,6 +18,7 @@ Each figure is written as PNG and SVG under RESULTS/plots/, only from numbers in
                          datasets of several lengths (paper 000's Table I)
   outliers               outliers left per matcher and estimator (pairwise.csv, paper 004's sec. 7.1)
   pairwise_<dataset>_*   perturbation CDFs of `rgbd-bench pairwise` folders (scripts/plot_pairwise.py)
+Paper methods are drawn solid in cool colours, library baselines dashed in warm ones.
 A figure whose data is absent is skipped. Prints the files written.
 usage: /usr/bin/python3 scripts/plot_results.py RESULTS
 """
@@ -72,12 +76,60 @@ def save(fig, out, name):
     plt.close(fig)
 
 
-def colours(methods):
-    cmap = plt.get_cmap("tab20" if len(methods) > 10 else "tab10")
-    return {m: cmap(i % cmap.N) for i, m in enumerate(methods)}
+# Families keep apart in every figure: the paper methods in solid cool colours, the library baselines
+# dashed in warm ones, anything else (the template method) dotted grey.
+PAPER_COLOURS = ["#1f77b4", "#2ca02c", "#17becf", "#9467bd", "#0b3d91", "#7fbf7b", "#5e3c99", "#4dac26"]
+BASELINE_COLOURS = ["#ff7f0e", "#d62728", "#8c564b", "#e377c2", "#bcbd22", "#f4a582", "#b2182b", "#fdb863"]
+MAX_LINES = 6  # more methods than this: small multiples (trajectories) or the best MAX_LINES (other plots)
+LIMITS = {}  # figure name -> ((xmin, xmax), (ymin, ymax)) of its axes, for the tests
+DIVERGED = {}  # figure name -> the methods named as diverged in it
 
 
-def trajectories(rows, out):
+def method_family(key):
+    if key.startswith(("open3d_", "pcl_")):
+        return "baseline"
+    return "other" if key.startswith("template_") else "paper"
+
+
+def styles(methods, keys=None):
+    """method -> dict(color, ls) by family; `keys` maps a method label to its registry key."""
+    keys = keys or {}
+    count = defaultdict(int)
+    out = {}
+    # Colours follow runs.csv's method order, so a method keeps its colour in every figure.
+    for m in list(dict.fromkeys(list(keys) + list(methods))):
+        fam = method_family(keys.get(m, m))
+        i = count[fam]
+        count[fam] += 1
+        if fam == "paper":
+            out[m] = {"color": PAPER_COLOURS[i % len(PAPER_COLOURS)], "ls": "-"}
+        elif fam == "baseline":
+            out[m] = {"color": BASELINE_COLOURS[i % len(BASELINE_COLOURS)], "ls": "--"}
+        else:
+            out[m] = {"color": "#7f7f7f", "ls": ":"}
+    return {m: out[m] for m in methods}
+
+
+def trajectory_limits(gt_a, gt_b, margin_frac=0.25, min_margin=0.1):
+    """The ground truth's extent on two axes plus a margin (a quarter of the larger extent, at least
+    10 cm), as a square window so that the aspect stays equal: ((xmin, xmax), (ymin, ymax))."""
+    ca, cb = 0.5 * (min(gt_a) + max(gt_a)), 0.5 * (min(gt_b) + max(gt_b))
+    extent = max(max(gt_a) - min(gt_a), max(gt_b) - min(gt_b))
+    half = 0.5 * extent + max(margin_frac * extent, min_margin)
+    return (ca - half, ca + half), (cb - half, cb + half)
+
+
+def leaves(xs, ys, limits):
+    (x0, x1), (y0, y1) = limits
+    return any(not (x0 <= x <= x1 and y0 <= y <= y1) for x, y in zip(xs, ys))
+
+
+def ranked(methods, score):
+    """Methods best first by score (lower is better; None last)."""
+    return sorted(methods, key=lambda m: (score(m) is None, score(m) if score(m) is not None else 0))
+
+
+def trajectories(rows, out, keys=None):
     by_dataset = defaultdict(lambda: defaultdict(list))
     for r in rows:
         by_dataset[r["dataset"]][r["method"]].append(r)
@@ -85,35 +137,75 @@ def trajectories(rows, out):
     for dataset, methods in by_dataset.items():
         if dataset not in shown:
             continue
-        # The ground truth of the run with the most frames; the two axes it spreads most along.
+        # The ground truth of the run with the most frames; the two axes it spreads most along. The axes
+        # are the truth's extent plus a margin: a method that leaves it is clipped and named as diverged.
         longest = max(methods.values(), key=len)
         gt = [[float(r[f"gt_{a}"]) for a in "xyz"] for r in longest]
         spread = [max(p[k] for p in gt) - min(p[k] for p in gt) for k in range(3)]
         ax_a, ax_b = sorted(sorted(range(3), key=lambda k: -spread[k])[:2])
         names = "xyz"
-        col = colours(list(methods))
-        fig, ax = plt.subplots(figsize=(7, 6))
-        ax.plot([p[ax_a] for p in gt], [p[ax_b] for p in gt], color="black", lw=2.2, label="ground truth")
-        for m, rs in methods.items():
-            ax.plot([float(r[f"est_{names[ax_a]}"]) for r in rs], [float(r[f"est_{names[ax_b]}"]) for r in rs],
-                    lw=1.0, color=col[m], label=m)
-        ax.set_xlabel(f"{names[ax_a]} [m]")
-        ax.set_ylabel(f"{names[ax_b]} [m]")
-        ax.set_aspect("equal", adjustable="datalim")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=6, loc="best")
-        ax.set_title(f"{dataset}: trajectories after the ATE's alignment (top-down)")
+        st = styles(list(methods), keys)
+        lim = trajectory_limits([p[ax_a] for p in gt], [p[ax_b] for p in gt])
+        rms = {m: math.sqrt(sum(float(r["err_m"]) ** 2 for r in rs) / len(rs)) for m, rs in methods.items()}
+        order = ranked(list(methods), lambda m: rms[m])
+        est = {m: ([float(r[f"est_{names[ax_a]}"]) for r in rs], [float(r[f"est_{names[ax_b]}"]) for r in rs])
+               for m, rs in methods.items()}
+        diverged = [m for m in order if leaves(*est[m], lim)]
+
+        def label(m, clipped=True):
+            return f"{m} ({100 * rms[m]:.1f} cm)" + ((" - diverged, clipped" if clipped else " - diverged")
+                                                      if m in diverged else "")
+
+        small = len(order) > MAX_LINES
+        cols = 4 if small else 1
+        rows_n = math.ceil(len(order) / cols) if small else 1
+        fig, axes = plt.subplots(rows_n, cols, figsize=(3.2 * cols + 0.6, 3.2 * rows_n + 0.8) if small else (7, 6),
+                                 squeeze=False)
+        panels = [[m] for m in order] if small else [order]
+        for ax, panel in zip(axes.flat, panels):
+            ax.plot([p[ax_a] for p in gt], [p[ax_b] for p in gt], color="black", lw=2.2, label="ground truth")
+            for m in panel:
+                ax.plot(*est[m], lw=1.2, marker=".", ms=3, label=label(m), **st[m])
+            ax.set_xlim(*lim[0])
+            ax.set_ylim(*lim[1])
+            ax.set_aspect("equal", adjustable="box")
+            ax.grid(alpha=0.3)
+            ax.tick_params(labelsize=6 if small else 8)
+            if small:
+                ax.set_title(label(panel[0]), fontsize=7, color="#b2182b" if panel[0] in diverged else "black")
+            else:
+                ax.legend(fontsize=6, loc="best")
+        for ax in list(axes.flat)[len(panels):]:
+            ax.axis("off")
+        for ax in axes[-1]:
+            ax.set_xlabel(f"{names[ax_a]} [m]", fontsize=8)
+        for ax in axes[:, 0]:
+            ax.set_ylabel(f"{names[ax_b]} [m]", fontsize=8)
+        title = f"{dataset}: trajectories after the ATE's alignment (top-down), best ATE first"
+        if diverged:
+            title += f"\n{len(diverged)} diverged (leave the ground truth's extent): {', '.join(diverged)}"
+        fig.suptitle(title, fontsize=9)
+        LIMITS[f"trajectory_{dataset}"] = (tuple(axes.flat[0].get_xlim()), tuple(axes.flat[0].get_ylim()))
+        DIVERGED[f"trajectory_{dataset}"] = diverged
         save(fig, out, f"trajectory_{dataset}")
 
+        # Error over time: the best MAX_LINES methods; the rest are named in the title.
+        best = order[:MAX_LINES]
         fig, ax = plt.subplots(figsize=(8, 4))
-        for m, rs in methods.items():
-            ax.plot([float(r["t_s"]) for r in rs], [100 * float(r["err_m"]) for r in rs], lw=1.0, color=col[m], label=m)
+        for m in best:
+            rs = methods[m]
+            ax.plot([float(r["t_s"]) for r in rs], [100 * float(r["err_m"]) for r in rs], lw=1.2,
+                    label=label(m, clipped=False), **st[m])
         ax.set_xlabel("time since the first frame [s]")
         ax.set_ylabel("translational ATE residual [cm]")
         ax.set_yscale("symlog", linthresh=10)
+        ax.set_ylim(0, None)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=6, loc="upper left", ncol=2)
-        ax.set_title(f"{dataset}: translational error over time")
+        title = f"{dataset}: translational error over time"
+        if len(order) > len(best):
+            title += f" (best {len(best)} of {len(order)} by ATE; not shown: {', '.join(order[len(best):])})"
+        ax.set_title(title, fontsize=8)
         save(fig, out, f"ate_time_{dataset}")
 
 
@@ -126,7 +218,7 @@ def serial_first(rows):
     return [r for r in rows if int(r["threads"]) == lowest[(r["method"], r["dataset"])] and r["repeat"] == "0"]
 
 
-def pair_errors(rows, out):
+def pair_errors(rows, out, keys=None):
     rows = [r for r in serial_first(rows) if r.get("has_gt") == "1"]
     counts = defaultdict(int)
     for r in rows:
@@ -139,23 +231,34 @@ def pair_errors(rows, out):
         methods = list(dict.fromkeys(r["method"] for r in mine))
         if len(mine) < 2:
             continue
-        col = colours(methods)
+
+        def median_error(m):
+            v = sorted(num(r["trans_err_cm"]) if r["method_ok"] == "1" and num(r["trans_err_cm"]) is not None
+                       else math.inf for r in mine if r["method"] == m)
+            return v[len(v) // 2] if v else None
+
+        order = ranked(methods, median_error)
+        best = order[:MAX_LINES]
+        st = styles(methods, keys)
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
         for ax, (key, unit, limit) in zip(axes, (("trans_err_cm", "translation error [cm]", 10.0),
                                                  ("rot_err_deg", "rotation error [deg]", 5.0))):
-            for m in methods:
+            for m in best:
                 values = sorted(num(r[key]) if r["method_ok"] == "1" and num(r[key]) is not None else math.inf
                                 for r in mine if r["method"] == m)
                 finite = [v for v in values if v != math.inf]
                 ax.step([0.0] + finite, [0.0] + [(i + 1) / len(values) for i in range(len(finite))], where="post",
-                        color=col[m], label=m)
+                        label=m, **st[m])
             ax.set_xlabel(unit)
             ax.set_xlim(0, limit)
             ax.set_ylim(0, 1.02)
             ax.grid(alpha=0.3)
         axes[0].set_ylabel("fraction of frame pairs")
         axes[1].legend(fontsize=6, loc="lower right")
-        fig.suptitle(f"{dataset}: cumulative per-pair error against ground truth (failures never reach 1)")
+        title = f"{dataset}: cumulative per-pair error against ground truth (failures never reach 1)"
+        if len(order) > len(best):
+            title += f"\nbest {len(best)} of {len(order)} by median error; not shown: {', '.join(order[len(best):])}"
+        fig.suptitle(title, fontsize=9)
         save(fig, out, f"pair_error_{dataset}")
 
 
@@ -301,9 +404,10 @@ def outliers(pairwise, out):
 def main(results):
     out = os.path.join(results, "plots")
     os.makedirs(out, exist_ok=True)
-    trajectories(read(os.path.join(out, "trajectory_errors.csv")), out)
-    pair_errors(read(os.path.join(results, "pairs.csv")), out)
     runs = read(os.path.join(results, "runs.csv"))
+    keys = {r["method"]: r.get("method_key", r["method"]) for r in runs}
+    trajectories(read(os.path.join(out, "trajectory_errors.csv")), out, keys)
+    pair_errors(read(os.path.join(results, "pairs.csv")), out, keys)
     stage_times(runs, out)
     speedups(runs, out)
     pairwise = read(os.path.join(results, "pairwise.csv"))

@@ -127,3 +127,15 @@ set_tests_properties(reproduce.report_from_partial_results PROPERTIES PASS_REGUL
 # scripts/motion_scale.py (issue 24, finding 5) on a trajectory whose every motion is shrunk to 90%.
 add_test(NAME scripts.motion_scale_known_shrink COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_motion_scale.py)
 set_tests_properties(scripts.motion_scale_known_shrink PROPERTIES PASS_REGULAR_EXPRESSION "shrunk 0.900 / 0.900: ok")
+
+# Readable plots (issue 26): a diverged trajectory does not stretch the axes beyond the truth's extent.
+add_test(NAME plots.axis_limits_with_a_diverged_method COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_limits.py)
+set_tests_properties(plots.axis_limits_with_a_diverged_method PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+
+# The main job (issue 26) at its quick profile: every method of experiments/default.yaml, its report,
+# plots and leaderboard (whose ATEs must be runs.csv's).
+add_test(NAME main_job.quick COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_main_job.py
+         $<TARGET_FILE:rgbd-bench> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(main_job.quick PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+add_test(NAME cli.leaderboard_without_runs_is_one_line COMMAND rgbd-bench leaderboard ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cli.leaderboard_without_runs_is_one_line PROPERTIES PASS_REGULAR_EXPRESSION "no runs.csv")

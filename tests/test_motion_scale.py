@@ -5,10 +5,9 @@ import os
 import sys
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
-from motion_scale import motion_scale  # noqa: E402
+from motion_scale import matrix_to_rotvec, motion_scale, rotvec_to_matrix  # noqa: E402
 
 
 def main():
@@ -18,12 +17,14 @@ def main():
         t = k / 30.0
         gt[t], est[t] = G.copy(), E.copy()
         step = np.eye(4)
-        step[:3, :3] = Rotation.from_rotvec([0.004, 0.01 * np.cos(t), 0.002]).as_matrix()
+        step[:3, :3] = rotvec_to_matrix([0.004, 0.01 * np.cos(t), 0.002])
         step[:3, 3] = [0.01, 0.003 * np.sin(t), 0.002]
         shrunk = np.eye(4)
-        shrunk[:3, :3] = Rotation.from_rotvec(0.9 * Rotation.from_matrix(step[:3, :3]).as_rotvec()).as_matrix()
+        shrunk[:3, :3] = rotvec_to_matrix(0.9 * matrix_to_rotvec(step[:3, :3]))
         shrunk[:3, 3] = 0.9 * step[:3, 3]
         G, E = G @ step, E @ shrunk
+    w = np.array([0.3, -0.2, 0.5])
+    assert np.allclose(matrix_to_rotvec(rotvec_to_matrix(w)), w, atol=1e-12)
     t_same, r_same, n = motion_scale(gt, gt)
     assert n > 10 and abs(t_same - 1) < 1e-12 and abs(r_same - 1) < 1e-12, (t_same, r_same, n)
     t, r, _ = motion_scale(est, gt)

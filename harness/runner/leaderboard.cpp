@@ -1,0 +1,96 @@
+#include "harness/runner/leaderboard.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <set>
+#include <sstream>
+
+#include "harness/core/error.hpp"
+
+namespace rgbd {
+
+std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
+  auto col = [&](const char* name) {
+    const int c = runs.column(name);
+    if (c < 0) throw InputError(std::string("runs.csv: no column '") + name + "'");
+    return c;
+  };
+  const int c_method = col("method"), c_dataset = col("dataset"), c_threads = col("threads"), c_status = col("status"),
+            c_ate = col("ate_rmse_m"), c_ok = col("pairs_gt_ok"), c_gt = col("pairs_with_gt"),
+            c_fps = col("frames_per_s"), c_total = col("total_s");
+  const int c_lo = runs.column("ate_rmse_lo_m"), c_hi = runs.column("ate_rmse_hi_m");
+  struct Acc {
+    LeaderboardRow row;
+    int lowest_threads = 1 << 30;
+    std::map<int, std::vector<double>> fps, total;
+  };
+  std::map<std::pair<std::string, std::string>, Acc> by;
+  std::vector<std::pair<std::string, std::string>> order;
+  for (const auto& r : runs.rows) {
+    const auto key = std::make_pair(r[c_method], r[c_dataset]);
+    if (!by.count(key)) order.push_back(key);
+    Acc& a = by[key];
+    const int threads = std::stoi(r[c_threads]);
+    a.fps[threads].push_back(parse_number(r[c_fps]));
+    a.total[threads].push_back(parse_number(r[c_total]));
+    if (threads < a.lowest_threads) {  // accuracy from the serial run: deterministic for any thread count
+      a.lowest_threads = threads;
+      a.row.method = r[c_method];
+      a.row.dataset = r[c_dataset];
+      a.row.status = r[c_status];
+      a.row.ate_m = parse_number(r[c_ate]);
+      a.row.ate_lo_m = c_lo >= 0 ? parse_number(r[c_lo]) : NAN;
+      a.row.ate_hi_m = c_hi >= 0 ? parse_number(r[c_hi]) : NAN;
+      a.row.pairs_gt_ok = int(std::lround(std::isfinite(parse_number(r[c_ok])) ? parse_number(r[c_ok]) : 0));
+      a.row.pairs_with_gt = int(std::lround(std::isfinite(parse_number(r[c_gt])) ? parse_number(r[c_gt]) : 0));
+    }
+  }
+  std::vector<LeaderboardRow> rows;
+  for (const auto& key : order) {
+    Acc& a = by[key];
+    for (auto& [t, v] : a.fps) a.row.frames_per_s[t] = median_of_finite(v);
+    a.row.speedup = NAN;
+    if (a.total.size() > 1 && a.total.begin()->first == 1) {
+      const auto& [tmax, totals] = *a.total.rbegin();
+      a.row.speedup = median_of_finite(a.total.begin()->second) / median_of_finite(totals);
+      a.row.speedup_threads = tmax;
+    }
+    rows.push_back(a.row);
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const LeaderboardRow& x, const LeaderboardRow& y) {
+    const bool fx = std::isfinite(x.ate_m), fy = std::isfinite(y.ate_m);
+    if (fx != fy) return fx;
+    return fx && x.ate_m < y.ate_m;
+  });
+  return rows;
+}
+
+std::string format_leaderboard(const std::vector<LeaderboardRow>& rows) {
+  std::set<int> threads;
+  for (const auto& r : rows)
+    for (const auto& [t, _] : r.frames_per_s) threads.insert(t);
+  size_t wm = 6, wd = 7;
+  for (const auto& r : rows) wm = std::max(wm, r.method.size()), wd = std::max(wd, r.dataset.size());
+  std::ostringstream o;
+  o << std::left << std::setw(int(wm) + 2) << "method" << std::setw(int(wd) + 2) << "dataset" << std::setw(30)
+    << "ATE RMSE [cm] (95% interval)" << std::setw(16) << "pairs in bounds";
+  for (int t : threads) o << std::setw(12) << ("fps @" + std::to_string(t) + "t");
+  o << "speedup\n";
+  for (const auto& r : rows) {
+    std::string ate = std::isfinite(r.ate_m) ? format_fixed(r.ate_m * 100, 2) : "– (" + r.status + ")";
+    if (std::isfinite(r.ate_m) && std::isfinite(r.ate_lo_m) && std::isfinite(r.ate_hi_m))
+      ate += " (" + format_fixed(r.ate_lo_m * 100, 2) + "-" + format_fixed(r.ate_hi_m * 100, 2) + ")";
+    o << std::left << std::setw(int(wm) + 2) << r.method << std::setw(int(wd) + 2) << r.dataset << std::setw(30) << ate
+      << std::setw(16) << (std::to_string(r.pairs_gt_ok) + " / " + std::to_string(r.pairs_with_gt));
+    for (int t : threads) {
+      const auto it = r.frames_per_s.find(t);
+      o << std::setw(12) << (it == r.frames_per_s.end() ? "–" : format_fixed(it->second, 2, "–"));
+    }
+    o << (std::isfinite(r.speedup) ? format_fixed(r.speedup, 2) + "x (" + std::to_string(r.speedup_threads) + "t)" : "–")
+      << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace rgbd

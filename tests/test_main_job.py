@@ -1,0 +1,52 @@
+#!/usr/bin/env python3
+"""The main job at its quick profile (issue 26): experiments/default.yaml's every method runs, the report
+and the plots are written, and the leaderboard's ATE of each method equals runs.csv's. Prints PASS.
+usage: test_main_job.py BENCH REPO SCRATCH"""
+import csv
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+
+def main(bench, repo, scratch):
+    out = os.path.join(scratch, "main_job_quick")
+    shutil.rmtree(out, ignore_errors=True)
+    cfg = os.path.join(repo, "experiments", "default.yaml")
+    run = subprocess.run([bench, "run", cfg, "--quick", "--output", out, "--quiet", "--force"], cwd=repo)
+    assert run.returncode in (0, 2), f"run exited {run.returncode}"
+    assert subprocess.run([bench, "report", out], cwd=repo).returncode == 0
+    board = subprocess.run([bench, "leaderboard", out], cwd=repo, capture_output=True, text=True)
+    assert board.returncode == 0, board.stderr
+    print(board.stdout)
+    assert os.path.exists(os.path.join(out, "report.md"))
+    for plot in ("trajectory_synthetic_handheld", "ate_time_synthetic_handheld", "pair_error_synthetic_handheld",
+                 "stage_times_synthetic_handheld", "speedup_threads"):
+        assert os.path.exists(os.path.join(out, "plots", plot + ".png")), plot
+    configured = re.findall(r"^\s*- method: (\w+)", open(cfg).read(), re.M)
+    assert len(configured) >= 8, configured
+    runs = list(csv.DictReader(open(os.path.join(out, "runs.csv"))))
+    for threads in ("1", "2"):
+        assert sorted(r["method"] for r in runs if r["threads"] == threads) == sorted(configured), threads
+    lines = {l.split()[0]: l for l in board.stdout.splitlines()[1:] if l.strip() and not l.startswith("report:")}
+    assert sorted(lines) == sorted(configured), lines.keys()
+    for r in runs:
+        if r["threads"] != "1":
+            continue
+        ate = float(r["ate_rmse_m"]) * 100 if r["ate_rmse_m"] else None
+        shown = lines[r["method"]].split()[2]
+        if ate is None:
+            assert shown == "–", (r["method"], shown)
+        else:
+            assert shown == f"{ate:.2f}", (r["method"], shown, ate)
+    ates = [float(l.split()[2]) for l in lines.values() if l.split()[2] != "–"]
+    order = [float(l.split()[2]) for l in board.stdout.splitlines()[1:] if l.strip() and l.split()[2:3] != ["–"]
+             and not l.startswith("report:")]
+    assert order == sorted(ates), "sorted by ATE"
+    assert board.stdout.rstrip().endswith(os.path.join(out, "report.md"))
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:4])
