@@ -27,6 +27,7 @@ add_library(rgbd_harness STATIC
   metrics/rpe.cpp
   metrics/pair_error.cpp
   metrics/evaluate.cpp
+  metrics/uncertainty.cpp
   method/params.cpp
   method/registry.cpp
 )
@@ -55,5 +56,6 @@ add_library(rgbd_runner STATIC
   runner/result_maps.cpp
   runner/plots.cpp
   runner/leaderboard.cpp
+  runner/paired_compare.cpp
 )
 target_link_libraries(rgbd_runner PUBLIC rgbd_harness yaml-cpp nlohmann_json::nlohmann_json)

@@ -1,15 +1,20 @@
 """paper/REPRODUCTION.md from the results folders scripts/reproduce.py wrote (issue 8).
 
-The prose here says what each paper claims and why our protocol differs; it carries no number. Every
-number comes from a results file: tables are included from the files the table scripts and rgbd-bench
-wrote (their published columns come from the configs and scripts that print them), and the few figures
-quoted in the text are read from those files here, with the file named beside them.
+The prose here says what each paper claims and why our protocol differs. Every number comes from a
+results file: tables are included from the files the table scripts and rgbd-bench wrote (their published
+columns come from the configs and scripts that print them). Every finding, and the verdict that opens each
+paper's section, is a function of the numbers it rests on (scripts/claims.py, tested with contrary numbers
+in tests/test_claims.py); a statement that is not computed is given as the authors' or as ours.
 """
 import csv
 import json
 import os
 import re
 import statistics
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import claims  # noqa: E402
 
 HEADER = """# Reproducing the five papers
 
@@ -115,6 +120,23 @@ def consensus_offset(path, dataset):
     return float(m.group(1)) if m else None
 
 
+def lowest_first(rows):
+    """runs.csv rows of the lowest thread count, first repeat: the accuracy of each (method, dataset)."""
+    low = {}
+    for r in rows:
+        k = (r["method"], r["dataset"])
+        low[k] = min(low.get(k, 10**9), int(r["threads"]))
+    return {(r["method"], r["dataset"]): r for r in rows if int(r["threads"]) == low[(r["method"], r["dataset"])]
+            and r.get("repeat", "0") == "0"}
+
+
+def fnum(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return None
+
+
 def meta(folder):
     try:
         return json.load(open(os.path.join(folder, "meta.json")))
@@ -149,7 +171,22 @@ def provenance(rep, names):
 
 def paper000(rep):
     table1, fig4 = rep.folder("paper000_table1"), rep.folder("paper000_fig4")
+    rows = md_rows(os.path.join(table1, "table1.md"))
+    last = [r for r in rows if r and r[0] == "40"]
+    speedup = fnum(last[0][3]) if last else None
+    runs = lowest_first(read_csv(os.path.join(table1, "runs.csv")))
+    fig = lowest_first(read_csv(os.path.join(fig4, "runs.csv")))
+    fig_datasets = sorted({d for (_, d) in fig})
+    wins, fig_sentences = [], []
+    for d in fig_datasets:
+        a, b = fig.get(("sift_fpfh_icp_fpfh", d)), fig.get(("sift_fpfh_icp_sift_xyz", d))
+        if not a or not b:
+            continue
+        fa, fb = int(a["pairs_gt_ok"]), int(b["pairs_gt_ok"])
+        wins += [d] if fa > fb else []
+        fig_sentences.append(claims.fig4_finding(d, fa, fb, int(a["pairs_with_gt"])))
     rep.add("## Paper 000: parallel 3D modelling with a Kinect (`sift_fpfh_icp`)\n")
+    rep.add(claims.paper000_verdict(speedup, 2, wins, len(fig_sentences)) + " (`table1.md`, `paper000_fig4/runs.csv`).\n")
     rep.add("**Claim.** Running the seven per-frame modules (filtering, normals, 3D SIFT, FPFH, matching, RANSAC, "
             "ICP) in parallel with OpenMP on an 8-core CPU speeds up the registration of 2 to 40 Kinect frames "
             "(every 5th frame), with the speedup and efficiency of its Table I and Figs 6-8. Fig. 4: FPFH "
@@ -160,24 +197,46 @@ def paper000(rep):
             "columns beside ours.\n")
     rep.include(os.path.join(table1, "table1.md"))
     rep.images(table1, ["fig6_time", "fig7_speedup", "fig8_efficiency"], "Figs 6-8 (ours beside the paper's):")
-    rows = md_rows(os.path.join(table1, "table1.md"))
-    last = [r for r in rows if r and r[0] == "40"]
+    shares = []
+    for d in sorted({d for (_, d) in runs if d.endswith("_n40")}):
+        r = runs.get(("sift_fpfh_icp", d))
+        if r and fnum(r.get("pairs_with_gt")):
+            shares.append(claims.failed_share_finding(d, int(r["pairs_with_gt"]), int(r["pairs_gt_ok"]),
+                                                      fnum(r["ate_rmse_m"]) or float("nan"))[1])
     if last:
-        ours, paper = last[0][4], last[0][8]
-        rep.add(f"**Where and why it differs.** At 40 frames our efficiency is {ours}% on 2 threads against the "
-                f"paper's {paper}% on 8 cores (`table1.md`). Efficiency is the comparable number: speedup is bounded by "
-                "the core count, and we have a quarter of the paper's. Our absolute times are two orders of magnitude "
-                "shorter: the paper's times come from its own implementation on its CPU, and its text does not give "
-                "the cloud resolution it registered at. Parallel efficiency near or above 100% on 2 threads is "
-                "partly real (the serial run also pays for cache misses the two cores share out) and partly timing "
-                "noise on short runs (2-5 frames).\n")
-    rep.add("**Fig. 4** (FPFH vs SIFT-keypoint-position correspondences): `experiments/paper000_fig4.yaml`.\n")
+        rep.add(f"**Where and why it differs.** At 40 frames our speedup is {last[0][3]}x on 2 threads "
+                f"(efficiency {last[0][4]}%), the paper's {last[0][7]}x on 8 cores ({last[0][8]}%). The two "
+                "efficiencies are not compared: efficiency falls as cores are added, so a 2-thread figure says "
+                "nothing of an 8-core one; the paper gives no 2-core row. " +
+                ("Judged against ground truth, " + "; ".join(shares) + " (`runs.csv`). " if shares else "") +
+                "Our absolute times are two orders of magnitude shorter: the paper's come from its own "
+                "implementation on its CPU, and its text does not give the cloud resolution it registered at.\n")
+    rep.add("**Fig. 4** (FPFH vs SIFT-keypoint-position correspondences, `experiments/paper000_fig4.yaml`): " +
+            ("; ".join(fig_sentences) + ".\n" if fig_sentences else "not run.\n"))
     rep.section(os.path.join(fig4, "report.md"), "Comparison summary", demote=2)
 
 
 def paper001(rep):
     f = rep.folder("paper001_micp")
+    means = {}
+    for light in ("standard", "low"):
+        path = os.path.join(f, f"localisation_{light}_light.md")
+        m = re.search(r"([0-9.]+) cm over all localised frames", open(path).read()) if os.path.exists(path) else None
+        means[light] = m.group(1) if m else "n/a"
+    runs = lowest_first(read_csv(os.path.join(f, "runs.csv")))
+    gate_kinds, gate_sentences = [], []
+    for d in dict.fromkeys(d for (_, d) in runs):
+        g, u = runs.get(("micp", d)), runs.get(("micp_no_gate", d))
+        if not g or not u or fnum(g.get("ate_rmse_m")) is None:
+            continue
+        counts = {k: fnum(g.get(f"global.clouds_{k}")) or 0 for k in ("rejected", "retried", "forced")}
+        kind, sentence = claims.gate_finding(d, {"ate_m": fnum(g["ate_rmse_m"]), **counts},
+                                             {"ate_m": fnum(u["ate_rmse_m"]), "rejected": 0, "retried": 0, "forced": 0})
+        gate_kinds.append(kind)
+        gate_sentences.append(sentence)
     rep.add("## Paper 001: MICP with landmarks (`micp`)\n")
+    rep.add(claims.paper001_verdict({k: fnum(v) for k, v in means.items()}, gate_kinds) +
+            " (`localisation_*_light.md`, `runs.csv`).\n")
     rep.add("**Claim.** A robot recognises three poster landmarks with SURF, ranges them from depth and "
             "trilaterates its position (eqs 3-5) close to the surveyed standard position, in standard and in low "
             "light (Tables I and II); the heading from the SVD of matched points between consecutive clouds "
@@ -192,29 +251,54 @@ def paper001(rep):
     rep.section(os.path.join(f, "report.md"), "Global step", demote=2)
     rep.section(os.path.join(f, "report.md"), "Meshes", demote=2)
     rep.images(f, ["trajectory_robot_standard_light", "ate_time_robot_standard_light"])
-    means = {}
-    for light in ("standard", "low"):
-        path = os.path.join(f, f"localisation_{light}_light.md")
-        m = re.search(r"([0-9.]+) cm over all localised frames", open(path).read()) if os.path.exists(path) else None
-        means[light] = m.group(1) if m else "n/a"
+    rep.add("**The fitness gate** (`micp` vs `micp_no_gate`, `runs.csv`): " + "; ".join(gate_sentences) + ". "
+            "The gate's reject, retry and forced-insert paths are tested on depth-corrupted frames with expected "
+            "counts (`tests/test_micp.cpp`).\n")
     rep.add(f"**Where and why it differs.** Our mean position error over all localised frames is {means['standard']} cm "
             f"in standard and {means['low']} cm in low light (`localisation_*_light.md`). The paper's positions are "
             "in units it does not state, measured in its own lab; ours are rendered scenes with exact ground truth, "
             "so the comparison is of the method's behaviour, not of the numbers. Our occlusion check on the ranged "
             "depth, the landmark layout that keeps three posters in view, and the contrast stretch before SURF are "
-            "ours (see `algorithms/micp/micp.hpp`). Frame-to-map ICP makes the trajectory worse than the chained "
+            "ours (see `algorithms/micp/micp.hpp`). The low-light localisation leans on that stretch: our "
+            "measurement for issue 22, not recomputed by this report, had 1 of 60 low-light frames localised "
+            "without it. Frame-to-map ICP makes the trajectory worse than the chained "
             "feature pairs on these scenes (the global-step table above); the paper reports no trajectory error.\n")
 
 
 def paper002(rep):
     f = rep.folder("paper002_table1")
+    widths = read_csv(os.path.join(f, "room_width.csv"))
+    ours, sentences = {}, []
+    for method in dict.fromkeys(w["method"] for w in widths):
+        for walls in ("x", "y"):
+            mine = [w for w in widths if w["method"] == method and w["walls"] == walls]
+            if not mine:
+                continue
+            p_abs, sentence = claims.width_finding(method, walls, float(mine[0]["real_m"]),
+                                                   [fnum(w["measured_m"]) for w in mine])
+            sentences.append(sentence)
+            if method == "sift_projection":
+                ours[walls] = p_abs
+    paper_pct = {}
+    for r in md_rows(os.path.join(f, "room_width.md")):
+        if r and r[0].startswith("paper 002") and len(r) > 6:
+            m = re.search(r"\(([0-9.]+)%\)", r[6])
+            if m:
+                paper_pct["x" if r[2].startswith("7") else "y"] = float(m.group(1))
+    compare = rep.folder("compare_tum" if rep.quick else "compare_tum_reproduce")
+    real = lowest_first(read_csv(os.path.join(compare, "runs.csv"))).get(("sift_projection", "fr1_xyz_stride5"))
+    real_ate = fnum(real["ate_rmse_m"]) if real else None
+    real_ok = fnum(real["success_rate"]) if real else None
     rep.add("## Paper 002: 3D indoor mapping with SIFT and projection (`sift_projection`)\n")
+    rep.add(claims.paper002_verdict(ours, paper_pct, real_ate, real_ok) + " (`room_width.csv`, "
+            f"`{rep.link(os.path.join(compare, 'runs.csv'))}`).\n")
     rep.add("**Claim.** Chaining rigid transforms estimated by least squares from depth-checked SIFT matches "
             "reconstructs a room whose wall-to-wall widths, measured at ten places in a 7 m and a 10 m room, are "
             "within a small fraction of a percent of the real widths (its Table 1); about half of the descriptor "
             "matches survive the depth check.\n")
     rep.add("**Protocol here.** `experiments/paper002_table1.yaml`: a synthetic 7 x 10 m room, the camera rotating in "
-            "place; `rgbd-bench room-width` fits the opposite walls by RANSAC and measures at 10 places.\n")
+            "place; `rgbd-bench room-width` segments the reconstructed map's planes (sequential RANSAC, no ground truth), "
+            "uses the ground truth only to say which plane is which wall, and measures at 10 places.\n")
     rep.include(os.path.join(f, "room_width.md"))
     pairs = read_csv(os.path.join(f, "pairs.csv"))
     if pairs:
@@ -227,18 +311,36 @@ def paper002(rep):
             rep.add(f"| {method} | {med('count.matches_descriptor')} | {med('count.matches_with_depth')} |")
         rep.add("")
     rep.section(os.path.join(f, "report.md"), "Published figures", demote=2)
-    rep.add("**Where and why it differs.** The paper measured real rooms with a tape and a Kinect; we measure a "
-            "rendered room whose widths are exact, so every deviation is the method's. The paper's estimator (eq 12, "
-            "12 unknowns, no outlier rejection) lets a single bad match bend the chain; the `rigid_ransac` row is our "
-            "variant with a rigid fit inside RANSAC, not in the paper. A place marked '–' had too few wall points in "
-            "its slice of the reconstruction. The rendered depth is valid at every pixel of the room, so the depth "
-            "check removes almost nothing here, where the paper's Kinect lost about half its matches to it; the "
-            "rendered walls' dense texture also gives more matches than the paper's.\n")
+    rep.add("**Where and why it differs.** " + "; ".join(sentences) + " (`room_width.csv`; the error of the mean "
+            "lets opposite errors cancel, the mean |error| does not). " +
+            (f"On real fr1/xyz at stride 5 the published pipeline gives {100 * real_ate:.1f} cm ATE with "
+             f"{100 * real_ok:.0f}% of pairs within the success bounds (`{rep.link(os.path.join(compare, 'runs.csv'))}`): "
+             "the rendered room flatters it. " if real_ate is not None else "") +
+            "The paper measured real rooms with a tape and a Kinect; we measure a rendered room whose widths are "
+            "exact, so every deviation is the method's. The paper's estimator (eq 12, 12 unknowns, no outlier "
+            "rejection) lets a single bad match bend the chain; the `rigid_ransac` row is our variant with a rigid "
+            "fit inside RANSAC, not in the paper. The rendered depth is valid at every pixel of the room, so the "
+            "depth check removes almost nothing here, where the paper's Kinect lost about half its matches to it "
+            "(the authors' figure).\n")
 
 
 def paper003(rep):
     f, seq = rep.folder("paper003_ndt_init"), rep.folder("paper003_sequences")
+    table = md_rows(os.path.join(f, "ndt_init.md"))
+    by = {(r[0], r[1]): r for r in table if len(r) > 6}
+    success = {}
+    for (d, v), r in by.items():
+        if v in ("surf_ndt_feature_guess", "surf_ndt_identity") and fnum(r[3]) is not None:
+            success.setdefault(d, {})["feature" if v.endswith("feature_guess") else "identity"] = fnum(r[3]) / 100
+    success = {d: x for d, x in success.items() if len(x) == 2}
+    better, reversed_, guess_sentence = claims.ndt_guess_finding(success)
+    refinement = [claims.ndt_refinement_finding(d, fnum(by[(d, "surf_ndt_feature_guess")][6]) / 100,
+                                                fnum(by[(d, "surf_ndt_guess_only")][6]) / 100)
+                  for d in dict.fromkeys(d for d, _ in by)
+                  if (d, "surf_ndt_guess_only") in by and fnum(by[(d, "surf_ndt_feature_guess")][6]) is not None
+                  and fnum(by[(d, "surf_ndt_guess_only")][6]) is not None]
     rep.add("## Paper 003: SURF features and NDT (`surf_ndt`)\n")
+    rep.add(claims.paper003_verdict(better, reversed_, len(success)) + " (`ndt_init.md`).\n")
     rep.add("**Claim.** NDT started from the least-squares transform of homography-filtered SURF matches registers "
             "frame pairs that NDT from identity does not (its Figs 6 and 7), and the merged cloud can be meshed by "
             "nearest-neighbour triangulation (Fig. 8).\n")
@@ -262,12 +364,14 @@ def paper003(rep):
                     abs(float(r["offset_s"]) * 1000 - consensus) < 0.01:
                 shifted = f"{r['pairs_ok']} of {r['pairs']}"
     rep.add(f"**Where and why it differs.** The paper shows its figures as images of registered clouds, without "
-            f"success rates; our measure is the share of pairs within the success thresholds of ground truth. With the "
-            f"feature guess, {rate}% of the fr1/xyz stride-5 pairs succeed (`ndt_init.md`), short of the 95% the "
-            "project set itself. Most failures are rotation errors just over the threshold, and most of each one is "
-            "not the registration's: on fr1/xyz the accurate methods' trajectories agree best with the motion capture taken "
-            "tens of milliseconds before the Kinect's stamp (`rgbd-bench time-offset`, a diagnostic that re-evaluates "
-            "the trajectories at shifted ground truth). At the consensus offset of the comparison's methods "
+            f"success rates; our measure is the share of pairs within the success thresholds of ground truth. "
+            f"{guess_sentence[0].upper() + guess_sentence[1:]} (`ndt_init.md`). " + "; ".join(refinement) +
+            " (ATE, `ndt_init.md`): the refinement the paper adds can cost accuracy where the guess is already "
+            f"good (on fr1/xyz's test half it shrinks the motion, `scripts/motion_scale.py`). With the feature "
+            f"guess, {rate}% of the fr1/xyz stride-5 pairs succeed. On fr1/xyz the accurate methods' trajectories "
+            "agree best with the motion capture taken tens of milliseconds before the Kinect's stamp "
+            "(`rgbd-bench time-offset`, a diagnostic that re-evaluates the trajectories at shifted ground truth). "
+            "At the consensus offset of the comparison's methods "
             f"({consensus if consensus is not None else 'n/a'} ms, `{rep.link(os.path.join(compare, 'time_offset.md'))}`), "
             f"the same surf_ndt trajectory has {shifted} stride-5 pairs within the thresholds. Every number "
             "elsewhere is at offset 0, as the TUM tools evaluate by default.\n")
@@ -276,7 +380,26 @@ def paper003(rep):
 
 def paper004(rep):
     out, seq = rep.folder("paper004_outliers"), rep.folder("paper004_sequences")
+    rows = md_rows(os.path.join(out, "outliers.md"))
+    header = next((r for r in rows if r and r[0] == "method"), [])
+    per_method = {r[0]: dict(zip(header[1:], r[1:])) for r in rows if r and r[0].startswith(("plain_", "constrained_"))}
+    findings, sentences, constrained_total = [], [], 0
+    for est in ("ransac", "msac", "mlesac"):
+        p, c = per_method.get("plain_" + est), per_method.get("constrained_" + est)
+        if not p or not c:
+            continue
+        per = {}
+        for d in p:
+            try:
+                per[d] = {"plain": tuple(int(x) for x in p[d].split("/")), "constrained": tuple(int(x) for x in c[d].split("/"))}
+            except (ValueError, KeyError):
+                continue
+        kind, sentence = claims.outlier_finding(est, per)
+        findings.append((est, kind))
+        sentences.append(sentence)
+        constrained_total += sum(v["constrained"][0] for v in per.values())
     rep.add("## Paper 004: Harris + SURF with locality constraints (`harris_surf_constrained`)\n")
+    rep.add(claims.paper004_verdict(findings, constrained_total) + " (`outliers.md`, per dataset).\n")
     rep.add("**Claim.** Matching Harris corners by SURF descriptors under mutual-best, 3-nearest-neighbour "
             "locality and depth constraints leaves no outliers over 80 image pairs, where RANSAC, MSAC and MLESAC "
             "on plain matches leave over a hundred (sec. 7.1); the reconstructed cloud's average error in X and Y is "
@@ -291,21 +414,13 @@ def paper004(rep):
     rep.include(os.path.join(seq, "cloud_error.md"))
     rep.section(os.path.join(seq, "report.md"), "Global step", demote=2)
     rep.images(seq, ["trajectory_fr1_xyz", "ate_time_fr1_xyz"])
-    rows = md_rows(os.path.join(out, "outliers.md"))
-    constrained = [r for r in rows if r and r[0] == "constrained"]
-    counts = ", ".join(f"{r[2]} ({r[1]})" for r in constrained) or "n/a"
-    header = next((r for r in rows if r and r[0] == "method"), [])
-    per_dataset = next((r for r in rows if r and r[0] == "constrained_ransac"), [])
-    where = dict(zip(header[1:], per_dataset[1:]))
-    rep.add(f"**Where and why it differs.** The constraints cut the outliers left by every estimator, but not to the "
-            f"paper's zero: {counts} outliers remain (`outliers.md`). The paper does not say how it judged an outlier; "
-            "we judge by ground truth, which also counts matches that agree with a slightly wrong motion. With "
-            f"constrained RANSAC, the fr1/xyz pairs hold {where.get('fr1_xyz_stride5', 'n/a')} (outliers / kept) and "
-            f"the synthetic ones, whose ground truth is exact, {where.get('synthetic_handheld', 'n/a')}; fr1/xyz's motion capture runs on a clock offset from the Kinect's (paper 003 above), so some of "
-            "what is counted there may be correct matches judged against the motion of a slightly different instant. "
-            "The fr3/cabinet keyframes are too far apart for the locality and depth constraints, which leave too few "
-            "matches for a pose there. The paper's cloud error was measured on its own hand-held and car scenes "
-            "against an unstated reference.\n")
+    rep.add("**Where and why it differs.** Outlier rates (outliers / correspondences kept), constrained vs plain: " +
+            " ".join(sentences) + " The paper does not say how it judged an outlier; we judge by ground truth, which "
+            "also counts matches that agree with a slightly wrong motion. fr1/xyz's motion capture runs on a clock "
+            "offset from the Kinect's (paper 003 above), so some of what is counted there may be correct matches "
+            "judged against the motion of a slightly different instant. The fr3/cabinet keyframes are too far "
+            "apart for the locality and depth constraints, which leave too few matches for a pose there. The "
+            "paper's cloud error was measured on its own hand-held and car scenes against an unstated reference.\n")
 
 
 def comparison(rep, name):

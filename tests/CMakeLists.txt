@@ -139,3 +139,7 @@ add_test(NAME main_job.quick COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR
 set_tests_properties(main_job.quick PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 add_test(NAME cli.leaderboard_without_runs_is_one_line COMMAND rgbd-bench leaderboard ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.leaderboard_without_runs_is_one_line PROPERTIES PASS_REGULAR_EXPRESSION "no runs.csv")
+
+# The reproduction report's findings follow their numbers (issue 22): contrary numbers, contrary sentences.
+add_test(NAME reproduce.claims_follow_their_numbers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_claims.py)
+set_tests_properties(reproduce.claims_follow_their_numbers PROPERTIES PASS_REGULAR_EXPRESSION "PASS")

@@ -48,6 +48,7 @@ Command add_evaluate(CLI::App& app, Context& ctx);
 Command add_check(CLI::App& app, Context& ctx);
 Command add_mesh(CLI::App& app, Context& ctx);
 Command add_leaderboard(CLI::App& app, Context& ctx);
+Command add_compare(CLI::App& app, Context& ctx);
 std::vector<Command> add_cluster(CLI::App& app, Context& ctx);  ///< plan, run-cell, merge, slurm
 Command add_room_width(CLI::App& app, Context& ctx);
 Command add_cloud_error(CLI::App& app, Context& ctx);

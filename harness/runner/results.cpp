@@ -54,10 +54,10 @@ void put_stats(std::map<std::string, std::string>& row, const std::string& prefi
 const std::vector<std::string>& run_columns() {
   static const std::vector<std::string> cols = {
       "method", "method_key", "dataset", "split", "threads", "repeat", "status", "frames", "frames_failed", "pairs",
-      "pairs_method_ok", "pairs_with_gt", "pairs_gt_ok", "success_rate",
-      "ate_pairs", "ate_rmse_m", "ate_mean_m", "ate_median_m", "ate_std_m", "ate_min_m", "ate_max_m",
-      "rpe_f_pairs", "rpe_f_trans_rmse_m", "rpe_f_trans_mean_m", "rpe_f_rot_rmse_deg", "rpe_f_rot_mean_deg",
-      "rpe_s_pairs", "rpe_s_trans_rmse_m", "rpe_s_trans_mean_m", "rpe_s_rot_rmse_deg", "rpe_s_rot_mean_deg",
+      "pairs_method_ok", "pairs_with_gt", "pairs_gt_ok", "success_rate", "success_rate_lo", "success_rate_hi",
+      "ate_pairs", "ate_rmse_m", "ate_rmse_lo_m", "ate_rmse_hi_m", "ate_mean_m", "ate_median_m", "ate_std_m", "ate_min_m", "ate_max_m",
+      "rpe_f_pairs", "rpe_f_trans_rmse_m", "rpe_f_trans_rmse_lo_m", "rpe_f_trans_rmse_hi_m", "rpe_f_trans_mean_m", "rpe_f_rot_rmse_deg", "rpe_f_rot_mean_deg",
+      "rpe_s_pairs", "rpe_s_trans_rmse_m", "rpe_s_trans_rmse_lo_m", "rpe_s_trans_rmse_hi_m", "rpe_s_trans_mean_m", "rpe_s_rot_rmse_deg", "rpe_s_rot_mean_deg",
       "pair_trans_err_median_cm", "pair_rot_err_median_deg", "matches_mean", "inliers_mean",
       "frame_ms_median", "frame_ms_p90", "pair_ms_median", "pair_ms_p90", "frame_phase_s", "pair_phase_s",
       "total_s", "frames_per_s", "start_rss_mib", "peak_rss_mib", "trajectory", "node", "note"};
@@ -168,10 +168,23 @@ Row run_row(const CellKey& key, const CellResult& c, size_t dataset_frames) {
   row["pairs_with_gt"] = std::to_string(with_gt);
   row["pairs_gt_ok"] = std::to_string(gt_ok);
   row["success_rate"] = with_gt ? num(double(gt_ok) / double(with_gt), 4) : "";
+  if (with_gt) {  // Wilson score interval (harness/metrics/uncertainty.hpp)
+    const Interval w = wilson_interval(gt_ok, with_gt);
+    row["success_rate_lo"] = num(w.lo, 4);
+    row["success_rate_hi"] = num(w.hi, 4);
+  }
+  auto put_interval = [&](const std::string& name, const std::optional<Interval>& i) {
+    if (!i || !std::isfinite(i->lo)) return;
+    row[name + "_lo_m"] = num(i->lo);
+    row[name + "_hi_m"] = num(i->hi);
+  };
   if (c.ate) {
     row["ate_pairs"] = std::to_string(c.ate->error.count);
     put_stats(row, "ate_", c.ate->error, "_m");
   }
+  put_interval("ate_rmse", c.ate_rmse_ci);
+  put_interval("rpe_f_trans_rmse", c.rpe_f_trans_rmse_ci);
+  put_interval("rpe_s_trans_rmse", c.rpe_s_trans_rmse_ci);
   auto put_rpe = [&](const std::string& p, const std::optional<RpeResult>& r) {
     if (!r) return;
     row[p + "pairs"] = std::to_string(r->trans.count);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "harness/core/error.hpp"
+#include "harness/core/seed.hpp"
 #include "harness/core/memory.hpp"
 #include "harness/io/trajectory_io.hpp"
 #include "harness/runner/execution.hpp"
@@ -14,6 +15,23 @@
 namespace rgbd {
 
 namespace {
+
+/// The intervals of the ATE and RPE (issue 22): moving blocks of about 1 s, one seed per metric.
+void compute_intervals(uint64_t seed, CellResult& r) {
+  if (r.ate && r.ate->errors.size() >= 2) {
+    std::vector<double> stamps;
+    for (const auto& m : r.ate->matches) stamps.push_back(m.second);
+    r.ate_rmse_ci = block_bootstrap_rmse(r.ate->errors, block_for(stamps), mix_seed(seed, 0xA7E));
+  }
+  auto rpe = [&](const std::optional<RpeResult>& res, uint64_t salt) -> std::optional<Interval> {
+    if (!res || res->pairs.size() < 2) return std::nullopt;
+    std::vector<double> errors, stamps;
+    for (const auto& p : res->pairs) errors.push_back(p.trans_error), stamps.push_back(p.est_stamp_i);
+    return block_bootstrap_rmse(errors, block_for(stamps), mix_seed(seed, salt));
+  };
+  r.rpe_f_trans_rmse_ci = rpe(r.rpe_frame, 0x4BF);
+  r.rpe_s_trans_rmse_ci = rpe(r.rpe_second, 0x4B5);
+}
 
 void compute_metrics(const Sequence& seq, CellResult& r) {
   if (seq.groundtruth.empty()) {
@@ -173,6 +191,7 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
   r.total_s = total.elapsed_ms() / 1000.0;
   r.peak_rss_mib = memory.peak_rss_mib();
   compute_metrics(seq, r);
+  compute_intervals(opt.seed, r);
   return r;
 }
 

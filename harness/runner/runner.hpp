@@ -12,6 +12,7 @@
 #include "harness/metrics/ate.hpp"
 #include "harness/metrics/pair_error.hpp"
 #include "harness/metrics/rpe.hpp"
+#include "harness/metrics/uncertainty.hpp"
 #include "harness/runner/execution.hpp"  // pair_seed
 
 namespace rgbd {
@@ -61,6 +62,9 @@ struct CellResult {
   std::optional<GlobalResult> global;    ///< what optimise() returned (counts, stage times)
   double global_phase_s = 0;
   std::optional<RpeResult> rpe_frame, rpe_second;  ///< delta 1 frame, delta 1 s
+  /// 95% moving-block bootstrap intervals (blocks of ~1 s, seeded from the run's seed) of the ATE RMSE
+  /// and the RPEs' translational RMSE (harness/metrics/uncertainty.hpp).
+  std::optional<Interval> ate_rmse_ci, rpe_f_trans_rmse_ci, rpe_s_trans_rmse_ci;
   std::string metrics_note;                        ///< why a metric is missing
   double frame_phase_s = 0, pair_phase_s = 0, total_s = 0;  ///< wall clock
   size_t map_points = 0, map_frames = 0;  ///< fused map, when the experiment asks for one

@@ -13,7 +13,11 @@ struct Column {
   int digits;
   bool higher_is_better;
   std::function<double(const std::vector<const std::vector<std::string>*>&)> value;  ///< NaN = not available
+  std::string lo, hi;  ///< runs.csv columns of its 95% interval (accuracy is the same in every repeat); "" = none
+  double scale = 1;
 };
+
+bool overlap(double lo_a, double hi_a, double lo_b, double hi_b) { return lo_a <= hi_b && lo_b <= hi_a; }
 
 }  // namespace
 
@@ -63,12 +67,12 @@ std::string comparison_summary(const CsvTable& runs) {
     return [=](const Rows& rows) { return median_where(rows, name, [t](int x) { return x == t; }); };
   };
   const std::vector<Column> columns = {
-      {"ATE RMSE [cm]", 2, false, med("ate_rmse_m", 100)},
+      {"ATE RMSE [cm]", 2, false, med("ate_rmse_m", 100), "ate_rmse_lo_m", "ate_rmse_hi_m", 100},
       {"RPE 1 frame trans mean [cm]", 2, false, med("rpe_f_trans_mean_m", 100)},
       {"RPE 1 frame rot mean [deg]", 3, false, med("rpe_f_rot_mean_deg")},
-      {"RPE 1 s trans RMSE [cm]", 2, false, med("rpe_s_trans_rmse_m", 100)},
+      {"RPE 1 s trans RMSE [cm]", 2, false, med("rpe_s_trans_rmse_m", 100), "rpe_s_trans_rmse_lo_m", "rpe_s_trans_rmse_hi_m", 100},
       {"RPE 1 s rot RMSE [deg]", 3, false, med("rpe_s_rot_rmse_deg")},
-      {"pairs ok [%]", 1, true, med("success_rate", 100)},
+      {"pairs ok [%]", 1, true, med("success_rate", 100), "success_rate_lo", "success_rate_hi", 100},
       {"ms / frame median", 1, false, at_threads("frame_ms_median", lowest)},
       {"ms / frame p90", 1, false, at_threads("frame_ms_p90", lowest)},
       {"ms / pair median", 1, false, at_threads("pair_ms_median", lowest)},
@@ -79,7 +83,11 @@ std::string comparison_summary(const CsvTable& runs) {
   };
 
   std::string md = "## Comparison summary (medians over repeats; ms: thread time at " + std::to_string(lowest) +
-                   (lowest == 1 ? " thread" : " threads") + "; best in bold)\n";
+                   (lowest == 1 ? " thread" : " threads") + "; best in bold)\n\n"
+                   "Columns with [95% interval] (ATE and RPE 1 s: moving-block bootstrap over the trajectory; pairs "
+                   "ok: Wilson): the best is bold only when its interval does not overlap the runner-up's; otherwise "
+                   "≈ marks every method whose interval overlaps the best's (a tie at this sample size). The other "
+                   "columns have no interval and bold the best value.\n";
   for (const auto& d : datasets) {
     const bool tuned = split[d] == "tune";
     md += "\n### " + d + (tuned ? " † (tune split: defaults were chosen on these frames; fitted numbers)" : "") +
@@ -87,28 +95,54 @@ std::string comparison_summary(const CsvTable& runs) {
     std::string rule = "|---|";
     for (const auto& c : columns) md += " " + c.title + " |", rule += "---:|";
     md += "\n" + rule + "\n";
-    std::vector<std::vector<double>> values;  // per method with ok runs
+    std::vector<std::vector<double>> values, los, his;  // per method with ok runs
     std::vector<std::string> shown;
     for (const auto& m : methods) {
       auto it = ok.find({m, d});
       if (it == ok.end()) continue;
-      std::vector<double> v;
-      for (const auto& c : columns) v.push_back(c.value(it->second));
-      values.push_back(v);
+      std::vector<double> v, lo, hi;
+      for (const auto& c : columns) {
+        v.push_back(c.value(it->second));
+        const auto& first = *it->second.front();
+        lo.push_back(c.lo.empty() ? NAN : c.scale * parse_number(col(first, c.lo)));
+        hi.push_back(c.hi.empty() ? NAN : c.scale * parse_number(col(first, c.hi)));
+      }
+      values.push_back(v), los.push_back(lo), his.push_back(hi);
       shown.push_back(m);
     }
-    std::vector<double> best(columns.size(), NAN);
-    for (size_t c = 0; c < columns.size(); ++c)
-      for (const auto& v : values)
-        if (std::isfinite(v[c]) && (!std::isfinite(best[c]) || (columns[c].higher_is_better ? v[c] > best[c] : v[c] < best[c])))
-          best[c] = v[c];
+    // Per column: the best method, and with intervals whether the runner-up's interval overlaps its own.
+    std::vector<int> best(columns.size(), -1);
+    std::vector<bool> separated(columns.size(), true);
+    for (size_t c = 0; c < columns.size(); ++c) {
+      auto better = [&](size_t i, size_t j) {
+        return columns[c].higher_is_better ? values[i][c] > values[j][c] : values[i][c] < values[j][c];
+      };
+      int runner_up = -1;
+      for (size_t i = 0; i < values.size(); ++i) {
+        if (!std::isfinite(values[i][c])) continue;
+        if (best[c] < 0 || better(i, size_t(best[c]))) runner_up = best[c], best[c] = int(i);
+        else if (runner_up < 0 || better(i, size_t(runner_up))) runner_up = int(i);
+      }
+      if (best[c] >= 0 && runner_up >= 0 && !columns[c].lo.empty()) {
+        const size_t b = size_t(best[c]), r = size_t(runner_up);
+        separated[c] = std::isfinite(los[b][c]) && std::isfinite(los[r][c]) &&
+                       !overlap(los[b][c], his[b][c], los[r][c], his[r][c]);
+      }
+    }
     for (size_t i = 0; i < shown.size(); ++i) {
       md += "| " + shown[i] + " |";
       for (size_t c = 0; c < columns.size(); ++c) {
-        const std::string cell = format_fixed(values[i][c], columns[c].digits, "–");
-        const bool is_best = std::isfinite(values[i][c]) && values.size() > 1 &&
-                             format_fixed(values[i][c], columns[c].digits) == format_fixed(best[c], columns[c].digits);
-        md += " " + (is_best ? "**" + cell + "**" : cell) + " |";
+        std::string cell = format_fixed(values[i][c], columns[c].digits, "–");
+        if (std::isfinite(values[i][c]) && std::isfinite(los[i][c]))
+          cell += " [" + format_fixed(los[i][c], columns[c].digits) + ", " + format_fixed(his[i][c], columns[c].digits) + "]";
+        const int b = best[c];
+        const bool is_best = b >= 0 && values.size() > 1 &&
+                             format_fixed(values[i][c], columns[c].digits) == format_fixed(values[size_t(b)][c], columns[c].digits);
+        const bool tied = b >= 0 && values.size() > 1 && !columns[c].lo.empty() && !separated[c] &&
+                          std::isfinite(los[i][c]) && std::isfinite(los[size_t(b)][c]) &&
+                          overlap(los[i][c], his[i][c], los[size_t(b)][c], his[size_t(b)][c]);
+        if (!columns[c].lo.empty()) md += " " + (tied ? "≈ " + cell : is_best && separated[c] ? "**" + cell + "**" : cell) + " |";
+        else md += " " + (is_best ? "**" + cell + "**" : cell) + " |";
       }
       md += "\n";
     }

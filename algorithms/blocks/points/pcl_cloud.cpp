@@ -1,12 +1,18 @@
 #include "algorithms/blocks/points/pcl_cloud.hpp"
 
 #include <opencv2/calib3d.hpp>
+#include <pcl/console/print.h>
 
 #include <cmath>
 
 #include "harness/core/backproject.hpp"
 
 namespace rgbd::blocks {
+
+// PCL prints a line per failed registration ("Not enough correspondences found"), dozens per run and
+// in the middle of the progress output. The harness records every failure itself (pairs.csv `failure`,
+// the methods' counts), so PCL's console is kept to messages it always prints.
+[[maybe_unused]] static const bool kPclQuiet = (pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS), true);
 
 ColorCloud::Ptr rgbd_to_cloud(const RgbdFrame& frame, const Intrinsics& K, int stride, double max_depth, bool undistort) {
   ColorCloud::Ptr cloud(new ColorCloud);

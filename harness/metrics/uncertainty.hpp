@@ -1,0 +1,50 @@
+#pragma once
+// Uncertainty of the benchmark's numbers (issue 22).
+//   Moving-block bootstrap (Kuensch, "The jackknife and the bootstrap for general stationary
+//   observations", Ann. Statist. 17, 1989): a trajectory's per-frame errors are serially correlated
+//   (drift), so resampling single frames would understate the spread. Blocks of `block` consecutive
+//   values (about 1 s of frames) are drawn with replacement from every start position and concatenated to
+//   the series' length; the 2.5% and 97.5% percentiles of the statistic over the resamples are the 95%
+//   interval. For the ATE the resampled values are the residuals of the one alignment of the whole
+//   trajectory (the alignment is not redone per resample: its own variability is left out).
+//   Wilson score interval (Wilson, JASA 22, 1927) for a success rate k / n.
+//   Wilcoxon signed-rank test (Wilcoxon, Biometrics Bulletin 1, 1945) for paired differences: zeros
+//   dropped, mid-ranks for ties; the exact null distribution for n <= 25 without ties, otherwise the
+//   normal approximation with the tie correction. Two-sided p.
+// Every resampling takes its seed from the caller (the experiment seed): the same seed, the same interval.
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace rgbd {
+
+struct Interval {
+  double lo = 0, hi = 0;  ///< NaN when it could not be computed (fewer than 2 values)
+};
+
+/// 95% (or `level`) moving-block bootstrap interval of statistic(series).
+Interval block_bootstrap(const std::vector<double>& series, size_t block, uint64_t seed,
+                         const std::function<double(const std::vector<double>&)>& statistic, int resamples = 1000,
+                         double level = 0.95);
+
+/// The same for the root mean square.
+Interval block_bootstrap_rmse(const std::vector<double>& series, size_t block, uint64_t seed, int resamples = 1000);
+
+/// Block length for about `seconds` of a series whose values sit at `stamps` (at least 1).
+size_t block_for(const std::vector<double>& stamps, double seconds = 1.0);
+
+/// Wilson score interval of k successes in n (z = 1.96 for 95%); NaN for n = 0.
+Interval wilson_interval(size_t k, size_t n, double z = 1.959963984540054);
+
+struct SignedRank {
+  size_t n = 0;           ///< non-zero differences
+  double w_plus = 0, w_minus = 0;
+  double p_two_sided = 1;
+  bool exact = false;     ///< exact null distribution (n <= 25, no ties) or the normal approximation
+};
+SignedRank wilcoxon_signed_rank(const std::vector<double>& differences);
+
+/// Median (numpy's rule for an even count).
+double median(std::vector<double> v);
+
+}  // namespace rgbd

@@ -1,0 +1,207 @@
+#!/usr/bin/env python3
+"""The reproduction report's findings as functions of the numbers they rest on (issue 22).
+
+Each function takes plain numbers (read from a results file by scripts/reproduction_report.py) and
+returns the sentence that states the finding, worded by what the numbers say: fed contrary numbers it
+says the contrary (tests/test_claims.py). A `verdict` is one line that opens a paper section:
+*reproduced*, *reproduced in part* (which claim not) or *not reproduced*, with its reason.
+"""
+
+
+def pct(x, digits=2):
+    return f"{100 * x:.{digits}f}%"
+
+
+def verdict(status, reason):
+    assert status in ("reproduced", "reproduced in part", "not reproduced"), status
+    return f"**Verdict: {status}** - {reason}"
+
+
+# Paper 004: outliers left by each estimator, plain vs constrained matcher ------------------------------
+
+def rate(outliers, kept):
+    return outliers / kept if kept else None
+
+
+def outlier_finding(estimator, per_dataset):
+    """per_dataset: {dataset: {"plain": (outliers, kept), "constrained": (outliers, kept)}}.
+    Returns (kind, sentence); kind: "rate" (the constraints cut the outlier rate on every dataset with
+    outliers), "mixed" (on some of them), "count" (cut the count but the rate nowhere), "none" (did not
+    cut it), "zero" (no outliers on any dataset for either matcher: nothing to separate)."""
+    with_outliers = [d for d, m in per_dataset.items() if m["plain"][0] > 0 or m["constrained"][0] > 0]
+    parts = []
+    lower_rate = []
+    for d in with_outliers:
+        (op, kp), (oc, kc) = per_dataset[d]["plain"], per_dataset[d]["constrained"]
+        rp, rc = rate(op, kp), rate(oc, kc)
+        lower_rate.append(rc is not None and rp is not None and rc < rp)
+        rc_text = pct(rc) if rc is not None else "no match kept"
+        parts.append(f"{d}: {rc_text} constrained vs {pct(rp) if rp is not None else 'no match kept'} plain "
+                     f"({oc} / {kc} vs {op} / {kp})")
+    silent = [d for d in per_dataset if d not in with_outliers]
+    tail = (f"; {', '.join(silent)} {'has' if len(silent) == 1 else 'have'} no outlier for either matcher, so "
+            f"{'it cannot' if len(silent) == 1 else 'they cannot'} separate them") if silent else ""
+    if not with_outliers:
+        return "zero", f"{estimator}: neither matcher leaves an outlier on any dataset{tail}."
+    total_p = sum(per_dataset[d]["plain"][0] for d in with_outliers)
+    total_c = sum(per_dataset[d]["constrained"][0] for d in with_outliers)
+    cut = [d for d, low in zip(with_outliers, lower_rate) if low]
+    if all(lower_rate):
+        kind, lead = "rate", "the constraints cut the outlier rate on every dataset with outliers"
+    elif cut:
+        kind = "mixed"
+        lead = (f"the constraints cut the outlier rate on {', '.join(cut)} but not on "
+                f"{', '.join(d for d in with_outliers if d not in cut)}")
+    elif total_c < total_p:
+        kind, lead = "count", "the constraints cut the outlier count but not the rate (they keep fewer matches)"
+    else:
+        kind, lead = "none", "the constraints did not cut the outliers"
+    return kind, f"{estimator}: {lead} - {'; '.join(parts)}{tail}."
+
+
+def paper004_verdict(findings, constrained_total):
+    """findings: [(estimator, kind)]; constrained_total: outliers the constrained matcher left in all."""
+    kinds = {k for _, k in findings}
+    if constrained_total == 0 and kinds <= {"rate", "zero"} and "rate" in kinds:
+        return verdict("reproduced", "the constrained matcher leaves no outlier after any estimator")
+    if kinds == {"rate"}:
+        return verdict("reproduced in part", "the constraints cut the outlier rate on every dataset with "
+                       f"outliers, for every estimator, but not to the paper's zero ({constrained_total} remain)")
+    if "zero" in kinds and len(kinds) == 1:
+        return verdict("not reproduced", "no dataset here has outliers for either matcher, so the claim is not tested")
+    if kinds <= {"rate", "mixed", "zero"}:
+        return verdict("reproduced in part", "the constraints cut the outlier rate on some datasets with outliers "
+                       f"but not on all, and not to the paper's zero ({constrained_total} remain)")
+    worst = [e for e, k in findings if k in ("count", "none")]
+    return verdict("not reproduced", "the constraints do not cut the outlier rate for " + ", ".join(worst))
+
+
+# Paper 001: the fitness gate ----------------------------------------------------------------------------
+
+def gate_finding(dataset, gated, ungated):
+    """gated / ungated: {"ate_m", "rejected", "retried", "forced"} of micp and micp_no_gate on one dataset.
+    Returns (kind, sentence); kind: "idle" (the gate rejected and retried nothing), "better", "worse",
+    "same"."""
+    acted = gated["rejected"] + gated["retried"] + gated["forced"]
+    counts = (f"{int(gated['rejected'])} rejected, {int(gated['retried'])} retried, {int(gated['forced'])} "
+              f"forced")
+    a, b = 100 * gated["ate_m"], 100 * ungated["ate_m"]
+    if acted == 0:
+        return "idle", (f"{dataset}: the gate rejected and retried nothing ({counts}), so the maps with and without "
+                        f"it are the same (ATE {a:.2f} vs {b:.2f} cm)")
+    if abs(a - b) < 0.005:
+        kind, what = "same", "left the ATE unchanged"
+    elif a < b:
+        kind, what = "better", "made the ATE better"
+    else:
+        kind, what = "worse", "made the ATE worse"
+    return kind, f"{dataset}: the gate acted ({counts}) and {what}: {a:.2f} cm with it, {b:.2f} cm without"
+
+
+def paper001_verdict(localisation_cm, gate_kinds, bound_cm=5.0):
+    """localisation_cm: {light: mean position error}; gate_kinds: [kind per dataset]."""
+    located = all(v is not None and v < bound_cm for v in localisation_cm.values())
+    loc = ", ".join(f"{k} light {v:.1f} cm" if v is not None else f"{k} light n/a" for k, v in localisation_cm.items())
+    helped = "better" in gate_kinds
+    if located and helped and "worse" not in gate_kinds:
+        return verdict("reproduced", f"landmark positions within {bound_cm:g} cm ({loc}) and the gate improves the map")
+    if located:
+        why = ("the gate never acts on the robot sequences" if set(gate_kinds) <= {"idle"} else
+               "the gate makes the ATE worse where it acts" if "worse" in gate_kinds and not helped else
+               "the gate helps on some sequences and hurts on others" if helped else "the gate does not change the ATE")
+        return verdict("reproduced in part", f"the trilateration localises within {bound_cm:g} cm ({loc}); "
+                       f"the map-quality claim is not: {why}")
+    return verdict("not reproduced", f"the trilateration is not within {bound_cm:g} cm ({loc})")
+
+
+# Paper 000: parallel speedup, failed pairs, Fig. 4 ------------------------------------------------------
+
+def failed_share_finding(dataset, pairs, pairs_ok, ate_m):
+    """Pairs judged against ground truth: how many failed, and what that means for the timings."""
+    failed = (pairs - pairs_ok) / pairs if pairs else 0.0
+    s = f"on {dataset}, {pct(failed, 0)} of the {pairs} pairs fail (ATE {100 * ate_m:.1f} cm)"
+    if failed > 0.5:
+        s += ", so its times are mostly those of pairs that stop early, not of full registrations"
+    return failed, s
+
+
+def fig4_finding(dataset, fpfh_ok, xyz_ok, pairs):
+    if fpfh_ok > xyz_ok:
+        return f"on {dataset}, FPFH correspondences give more successful pairs than keypoint positions ({fpfh_ok} vs {xyz_ok} of {pairs})"
+    if fpfh_ok < xyz_ok:
+        return f"on {dataset}, keypoint-position matching gives more successful pairs than FPFH ({xyz_ok} vs {fpfh_ok} of {pairs}): the paper's Fig. 4 ordering does not hold here"
+    return f"on {dataset}, FPFH and keypoint positions give the same number of successful pairs ({fpfh_ok} of {pairs})"
+
+
+def paper000_verdict(speedup, threads, fig4_wins, fig4_datasets):
+    """speedup at `threads` threads (40 frames); fig4_wins: datasets where FPFH beats keypoint positions."""
+    if speedup is None:
+        return verdict("not reproduced", "no parallel timing in the results")
+    part = f"the parallel modules speed up 40 frames {speedup:.2f}x on {threads} threads"
+    if speedup <= 1.05:
+        return verdict("not reproduced", part + ": no parallel gain")
+    fig = (f"FPFH beats keypoint positions on {len(fig4_wins)} of {fig4_datasets} datasets"
+           if fig4_datasets else "Fig. 4 not run")
+    return verdict("reproduced in part", f"{part}; the paper's 8-core speedup and efficiency cannot be measured on "
+                   f"{threads} cores (efficiency falls as cores are added, so the numbers are not compared); {fig}")
+
+
+# Paper 003: NDT with vs without the feature guess --------------------------------------------------------
+
+def ndt_guess_finding(rows):
+    """rows: {dataset: {"feature": success, "identity": success}} (fractions). Returns (better, reversed,
+    sentence): datasets where the guess helps, where it hurts."""
+    better = [d for d, r in rows.items() if r["feature"] > r["identity"]]
+    reversed_ = [d for d, r in rows.items() if r["feature"] < r["identity"]]
+    s = f"the feature guess raises NDT's success over identity on {len(better)} of {len(rows)} datasets"
+    if reversed_:
+        s += "; it lowers it on " + ", ".join(
+            f"{d} ({pct(rows[d]['feature'], 1)} vs {pct(rows[d]['identity'], 1)})" for d in reversed_)
+    return better, reversed_, s
+
+
+def ndt_refinement_finding(dataset, ndt_ate_m, guess_only_ate_m):
+    a, b = 100 * ndt_ate_m, 100 * guess_only_ate_m
+    if a > b:
+        return f"on {dataset}, NDT makes the ATE worse than its feature guess alone ({a:.2f} vs {b:.2f} cm)"
+    return f"on {dataset}, NDT improves on its feature guess alone ({a:.2f} vs {b:.2f} cm ATE)"
+
+
+def paper003_verdict(better, reversed_, total):
+    if len(better) == total:
+        return verdict("reproduced", "the feature guess raises NDT's success on every dataset")
+    if better:
+        return verdict("reproduced in part", f"the feature guess helps NDT on {len(better)} of {total} datasets, "
+                       f"not on {', '.join(reversed_) if reversed_ else 'the others (equal)'}")
+    return verdict("not reproduced", "the feature guess does not raise NDT's success on any dataset")
+
+
+# Paper 002: room widths and the real-data row -----------------------------------------------------------
+
+def width_finding(method, walls, real_m, measured):
+    """measured: the places' widths (None = unmeasured). Returns (mean_abs_pct, sentence)."""
+    ok = [m for m in measured if m is not None]
+    missing = len(measured) - len(ok)
+    if not ok:
+        return None, f"{method}, {real_m:g} m: no place measured ({missing} of {len(measured)} unmeasured)"
+    mean = sum(ok) / len(ok)
+    mean_abs = sum(abs(m - real_m) for m in ok) / len(ok)
+    s = (f"{method}, {real_m:g} m walls: error of the mean {100 * (mean - real_m) / real_m:+.3f}%, mean |error| "
+         f"{100 * mean_abs:.1f} cm ({100 * mean_abs / real_m:.2f}%)")
+    if missing:
+        s += f", {missing} of {len(measured)} places unmeasured"
+    return 100 * mean_abs / real_m, s
+
+
+def paper002_verdict(ours_pct, paper_pct, real_ate_m, real_success):
+    """ours_pct / paper_pct: {walls: mean |error| %} of the published pipeline and of the paper's table."""
+    within = [w for w in ours_pct if ours_pct[w] is not None and ours_pct[w] <= paper_pct.get(w, 0)]
+    real = (f"; on real fr1/xyz the published pipeline gives {100 * real_ate_m:.0f} cm ATE with "
+            f"{pct(real_success, 0)} of pairs within bounds" if real_ate_m is not None else "")
+    if len(within) == len(ours_pct) and ours_pct:
+        status = "reproduced" if real_ate_m is None or real_success >= 0.9 else "reproduced in part"
+        return verdict(status, "on the rendered room the widths are within the paper's own mean |error| for both "
+                       f"walls{real}")
+    if within:
+        return verdict("reproduced in part", f"within the paper's mean |error| for {', '.join(within)} only{real}")
+    return verdict("not reproduced", f"the widths are farther off than the paper's{real}")

@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""scripts/claims.py: each finding follows its numbers. Fed the committed kind of numbers it says one
+thing; fed contrary numbers it says the contrary (issue 22). Prints PASS."""
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
+import claims  # noqa: E402
+
+
+def outliers():
+    # The committed 2 cm run's fr1/xyz numbers: the constrained rate is higher although the count is lower.
+    per = {"fr1": {"plain": (140, 10000), "constrained": (100, 6400)}, "synthetic": {"plain": (0, 5000), "constrained": (0, 4000)}}
+    kind, s = claims.outlier_finding("ransac", per)
+    assert kind == "count" and "count but not the rate" in s and "1.56% constrained vs 1.40% plain" in s, s
+    assert "synthetic has no outlier for either matcher, so it cannot separate them" in s, s
+    per["fr1"]["constrained"] = (50, 6400)  # contrary: the rate falls too
+    kind, s = claims.outlier_finding("ransac", per)
+    assert kind == "rate" and "cut the outlier rate on every dataset with outliers" in s, s
+    per["fr1"]["constrained"] = (200, 6400)  # contrary: more outliers
+    kind, s = claims.outlier_finding("ransac", per)
+    assert kind == "none" and "did not cut" in s, s
+    assert claims.outlier_finding("msac", {"syn": {"plain": (0, 10), "constrained": (0, 5)}})[0] == "zero"
+    # The committed 3 cm run: the rate falls on fr1/xyz and rises on the synthetic pairs.
+    mixed = {"fr1": {"plain": (203, 4568), "constrained": (81, 2274)}, "syn": {"plain": (5, 5504), "constrained": (5, 4481)}}
+    kind, s = claims.outlier_finding("ransac", mixed)
+    assert kind == "mixed" and "cut the outlier rate on fr1 but not on syn" in s, s
+    assert "reproduced in part" in claims.paper004_verdict([("ransac", "mixed")], 86)
+    assert "reproduced in part" in claims.paper004_verdict([("ransac", "rate"), ("msac", "rate")], 86)
+    assert "Verdict: reproduced**" in claims.paper004_verdict([("ransac", "rate")], 0)
+    v = claims.paper004_verdict([("ransac", "count"), ("msac", "rate")], 86)
+    assert "not reproduced" in v and "ransac" in v, v
+
+
+def gate():
+    idle = claims.gate_finding("robot", {"ate_m": 0.0116, "rejected": 0, "retried": 0, "forced": 0},
+                               {"ate_m": 0.0116, "rejected": 0, "retried": 0, "forced": 0})
+    assert idle[0] == "idle" and "rejected and retried nothing" in idle[1], idle
+    worse = claims.gate_finding("fr1", {"ate_m": 0.0600, "rejected": 5, "retried": 9, "forced": 1},
+                                {"ate_m": 0.0554, "rejected": 0, "retried": 0, "forced": 0})
+    assert worse[0] == "worse" and "made the ATE worse: 6.00 cm with it, 5.54 cm without" in worse[1], worse
+    better = claims.gate_finding("fr1", {"ate_m": 0.05, "rejected": 5, "retried": 9, "forced": 1},
+                                 {"ate_m": 0.0554, "rejected": 0, "retried": 0, "forced": 0})
+    assert better[0] == "better" and "better" in better[1]
+    v = claims.paper001_verdict({"standard": 1.2, "low": 2.0}, ["idle", "idle", "worse"])
+    assert "reproduced in part" in v and "worse" in v, v
+    assert "Verdict: reproduced**" in claims.paper001_verdict({"standard": 1.2, "low": 2.0}, ["better", "idle"])
+    assert "not reproduced" in claims.paper001_verdict({"standard": 9.0, "low": 2.0}, ["better"])
+    assert "never acts" in claims.paper001_verdict({"standard": 1.0, "low": 1.0}, ["idle", "idle"])
+
+
+def paper000():
+    share, s = claims.failed_share_finding("synthetic_n40", 39, 1, 0.32)
+    assert share > 0.9 and "mostly those of pairs that stop early" in s, s
+    share, s = claims.failed_share_finding("fr1_xyz_n40", 39, 35, 0.03)
+    assert "stop early" not in s, s
+    assert "does not hold here" in claims.fig4_finding("synthetic", 1, 3, 39)
+    assert "FPFH correspondences give more" in claims.fig4_finding("fr1", 37, 31, 46)
+    assert "not reproduced" in claims.paper000_verdict(1.0, 2, [], 2)
+    v = claims.paper000_verdict(1.8, 2, ["fr1"], 2)
+    assert "reproduced in part" in v and "1 of 2" in v, v
+
+
+def paper003():
+    rows = {"s5": {"feature": 0.86, "identity": 0.68}, "cabinet": {"feature": 0.035, "identity": 0.088}}
+    better, rev, s = claims.ndt_guess_finding(rows)
+    assert better == ["s5"] and rev == ["cabinet"] and "lowers it on cabinet (3.5% vs 8.8%)" in s, s
+    assert "reproduced in part" in claims.paper003_verdict(better, rev, 2)
+    rows["cabinet"] = {"feature": 0.1, "identity": 0.088}  # contrary
+    better, rev, s = claims.ndt_guess_finding(rows)
+    assert not rev and "lowers" not in s and "Verdict: reproduced**" in claims.paper003_verdict(better, rev, 2)
+    assert "worse than its feature guess alone (3.75 vs 3.30 cm)" in claims.ndt_refinement_finding("s1", 0.0375, 0.0330)
+    assert "improves" in claims.ndt_refinement_finding("s1", 0.0300, 0.0330)
+
+
+def paper002():
+    p, s = claims.width_finding("sift_projection", "x", 7.0, [7.01, 6.99, None, 7.02])
+    assert abs(p - 100 * (0.01 + 0.01 + 0.02) / 3 / 7) < 1e-9 and "1 of 4 places unmeasured" in s, s
+    assert "error of the mean +0.095%" in s, s  # signed: (7.00667 - 7) / 7
+    assert claims.width_finding("m", "x", 7.0, [None, None])[0] is None
+    v = claims.paper002_verdict({"x": 0.15, "y": 0.30}, {"x": 0.87, "y": 0.41}, 1.82, 0.09)
+    assert "reproduced in part" in v and "182 cm ATE with 9% of pairs" in v, v
+    v = claims.paper002_verdict({"x": 1.5, "y": 0.30}, {"x": 0.87, "y": 0.41}, None, None)
+    assert "in part" in v and "y only" in v, v
+    assert "not reproduced" in claims.paper002_verdict({"x": 1.5, "y": 0.9}, {"x": 0.87, "y": 0.41}, None, None)
+
+
+if __name__ == "__main__":
+    for t in (outliers, gate, paper000, paper003, paper002):
+        t()
+    print("PASS")

@@ -1,0 +1,91 @@
+// Intervals and tests of harness/metrics/uncertainty.hpp (issue 22) against known answers: the
+// moving-block bootstrap covers a known RMS at about its nominal rate, Wilson's interval and the
+// signed-rank test equal hand-computed (and scipy 1.10's) values, and a seed fixes an interval.
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "harness/metrics/uncertainty.hpp"
+
+namespace rgbd {
+namespace {
+
+/// AR(1) noise with unit stationary variance: e_t = phi e_{t-1} + sqrt(1 - phi^2) eta_t. Its RMS is 1.
+std::vector<double> ar1(size_t n, double phi, std::mt19937_64& rng) {
+  std::normal_distribution<double> g(0, 1);
+  std::vector<double> e(n);
+  e[0] = g(rng);
+  for (size_t t = 1; t < n; ++t) e[t] = phi * e[t - 1] + std::sqrt(1 - phi * phi) * g(rng);
+  return e;
+}
+
+TEST(BlockBootstrap, CoversAKnownRmsAtAboutTheNominalRate) {
+  // 1000 seeded trials of 600 correlated errors (phi = 0.5: a 1 s block of 30 frames spans the
+  // correlation): the 95% interval holds the true RMS (1) in 92-98% of them.
+  std::mt19937_64 rng(11);
+  int covered = 0;
+  const int trials = 1000;
+  for (int k = 0; k < trials; ++k) {
+    const auto e = ar1(600, 0.5, rng);
+    const Interval i = block_bootstrap_rmse(e, 30, 1000 + k, 500);
+    covered += i.lo <= 1.0 && 1.0 <= i.hi;
+  }
+  const double rate = double(covered) / trials;
+  std::cout << "block bootstrap coverage of the true RMS: " << rate << "\n";
+  EXPECT_GE(rate, 0.92);
+  EXPECT_LE(rate, 0.98);
+}
+
+TEST(BlockBootstrap, TheSameSeedGivesTheSameIntervalAndBlocksFollowTheStamps) {
+  std::mt19937_64 rng(3);
+  const auto e = ar1(200, 0.3, rng);
+  const Interval a = block_bootstrap_rmse(e, 30, 7), b = block_bootstrap_rmse(e, 30, 7), c = block_bootstrap_rmse(e, 30, 8);
+  EXPECT_EQ(a.lo, b.lo);
+  EXPECT_EQ(a.hi, b.hi);
+  EXPECT_NE(a.lo, c.lo);
+  EXPECT_LT(a.lo, a.hi);
+  EXPECT_TRUE(std::isnan(block_bootstrap_rmse({1.0}, 1, 1).lo));
+  std::vector<double> stamps;
+  for (int k = 0; k < 91; ++k) stamps.push_back(10 + k / 30.0);  // 3 s at 30 Hz
+  EXPECT_EQ(block_for(stamps), 30u);
+  EXPECT_EQ(block_for({0.0, 0.0}), 1u);
+}
+
+TEST(Wilson, MatchesTheHandComputedInterval) {
+  // 8 of 10: centre (0.8 + 1.96^2 / 20) / (1 + 1.96^2 / 10) = 0.7167, half-width 0.2266.
+  const Interval w = wilson_interval(8, 10);
+  EXPECT_NEAR(w.lo, 0.4902, 1e-4);
+  EXPECT_NEAR(w.hi, 0.9433, 1e-4);
+  const Interval all = wilson_interval(10, 10), none = wilson_interval(0, 10);
+  EXPECT_NEAR(all.hi, 1.0, 1e-12);
+  EXPECT_NEAR(all.lo, 0.7225, 1e-4);  // never [1, 1] as the normal interval would say
+  EXPECT_NEAR(none.lo, 0.0, 1e-12);
+  EXPECT_TRUE(std::isnan(wilson_interval(0, 0).lo));
+}
+
+TEST(SignedRank, ExactCaseByHand) {
+  // |d| ranks: 0.5 -> 1, 1 -> 2, 1.5 -> 3, 2 -> 4, 3 -> 5, 4 -> 6; W+ = 3 + 4 + 5 + 6 = 18, W- = 3.
+  // Subsets of {1..6} with a rank sum <= 3: {}, {1}, {2}, {3}, {1,2}: p = 2 x 5 / 64 = 0.15625 (scipy).
+  const SignedRank r = wilcoxon_signed_rank({1.5, -0.5, 2, 3, -1, 4, 0.0});
+  EXPECT_EQ(r.n, 6u);  // the zero is dropped
+  EXPECT_EQ(r.w_plus, 18);
+  EXPECT_EQ(r.w_minus, 3);
+  EXPECT_TRUE(r.exact);
+  EXPECT_NEAR(r.p_two_sided, 0.15625, 1e-12);
+}
+
+TEST(SignedRank, NormalApproximationWithTiesAsScipy) {
+  // 30 differences with tied magnitudes: scipy.stats.wilcoxon(d, method='approx', correction=False)
+  // gives statistic 73.5 and p = 0.0010691663112040019.
+  const std::vector<double> d = {0.5, -0.5, 1, 1, 1, -2, 3, 3, -3, 4, 5, 5, 5, -6, 7,
+                                 8, 8, 9, -10, 11, 12, 12, 13, 14, -15, 16, 17, 18, 19, 20};
+  const SignedRank r = wilcoxon_signed_rank(d);
+  EXPECT_FALSE(r.exact);
+  EXPECT_DOUBLE_EQ(std::min(r.w_plus, r.w_minus), 73.5);
+  EXPECT_NEAR(r.p_two_sided, 0.0010691663112040019, 1e-12);
+}
+
+}  // namespace
+}  // namespace rgbd
