@@ -203,3 +203,20 @@ TEST(ComparisonSummary, MarksTheBestValueAndNamesWhyAMethodDidNotRun) {
   runs.rows.resize(1);
   EXPECT_TRUE(comparison_summary(runs).empty()) << "one method: nothing to compare";
 }
+
+TEST(ComparisonSummary, BoldsABestOnlyWhenItsIntervalClearsTheRunnerUp) {
+  // Issue 22: a and b's ATE intervals overlap (a tie: both marked, neither bold); c is clear of both.
+  CsvTable runs;
+  runs.header = {"method", "dataset", "threads", "status", "ate_rmse_m", "ate_rmse_lo_m", "ate_rmse_hi_m", "note"};
+  runs.rows = {{"a", "d", "1", "ok", "0.020", "0.015", "0.026", ""},
+               {"b", "d", "1", "ok", "0.022", "0.018", "0.030", ""},
+               {"c", "d", "1", "ok", "0.050", "0.045", "0.060", ""}};
+  std::string md = comparison_summary(runs);
+  EXPECT_NE(md.find("| a | ≈ 2.00 [1.50, 2.60] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| b | ≈ 2.20 [1.80, 3.00] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| c | 5.00 [4.50, 6.00] |"), std::string::npos) << md;
+  runs.rows[1] = {"b", "d", "1", "ok", "0.040", "0.035", "0.044", ""};  // now clear of a's interval
+  md = comparison_summary(runs);
+  EXPECT_NE(md.find("| a | **2.00 [1.50, 2.60]** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| b | 4.00 [3.50, 4.40] |"), std::string::npos) << md;
+}

@@ -45,6 +45,13 @@ def main(bench, repo, scratch):
              and not l.startswith("report:")]
     assert order == sorted(ates), "sorted by ATE"
     assert board.stdout.rstrip().endswith(os.path.join(out, "report.md"))
+    # The paired comparison of two of them on the same pairs (issue 22).
+    cmp = subprocess.run([bench, "compare", out, "sift_projection", "harris_surf_constrained"], cwd=repo,
+                         capture_output=True, text=True)
+    assert cmp.returncode == 0, cmp.stderr
+    md = open(os.path.join(out, "compare_sift_projection_vs_harris_surf_constrained.md")).read()
+    assert "| synthetic_handheld | translation [cm] | 3 |" in md, md
+    assert "synthetic_handheld: " in md and ("lower than" in md or "no difference" in md or "too few" in md), md
     print("PASS")
 
 

@@ -29,7 +29,7 @@ TEST(BlockBootstrap, CoversAKnownRmsAtAboutTheNominalRate) {
   const int trials = 1000;
   for (int k = 0; k < trials; ++k) {
     const auto e = ar1(600, 0.5, rng);
-    const Interval i = block_bootstrap_rmse(e, 30, 1000 + k, 500);
+    const Interval i = block_bootstrap_rmse(e, 30, 1000 + k);  // 1000 resamples, as runs.csv uses
     covered += i.lo <= 1.0 && 1.0 <= i.hi;
   }
   const double rate = double(covered) / trials;

@@ -125,7 +125,8 @@ std::string comparison_summary(const CsvTable& runs) {
       }
       if (best[c] >= 0 && runner_up >= 0 && !columns[c].lo.empty()) {
         const size_t b = size_t(best[c]), r = size_t(runner_up);
-        separated[c] = std::isfinite(los[b][c]) && std::isfinite(los[r][c]) &&
+        // Without both intervals (older results folders) the best is bolded as before.
+        separated[c] = !(std::isfinite(los[b][c]) && std::isfinite(los[r][c])) ||
                        !overlap(los[b][c], his[b][c], los[r][c], his[r][c]);
       }
     }
