@@ -69,6 +69,20 @@ TEST(OutlierRemoval, DropsIsolatedPointsAndKeepsASurface) {
   EXPECT_GT(out->size(), 1400u);
 }
 
+/// micp through the registry on 2 threads, as the runner runs it.
+CellResult run_micp(const Sequence& seq, const std::map<std::string, std::string>& params) {
+  Registry reg;
+  register_builtin_methods(reg);
+  RunOptions opt;
+  opt.threads = 2;
+  return run_cell(*reg.create("micp", params), seq, opt);
+}
+
+std::map<std::string, double> global_counts(const CellResult& r) {
+  return r.global ? std::map<std::string, double>(r.global->counts.begin(), r.global->counts.end())
+                  : std::map<std::string, double>{};
+}
+
 synth::SequenceConfig robot_sequence() {
   synth::SequenceConfig c;  // paper 001's set-up: a robot 0.5 m high, landmarks low on the walls
   c.scene = "room-4.8x4.8";
@@ -153,20 +167,15 @@ TEST(Micp, TheFitnessGateRejectsRetriesAndForcesCorruptedClouds) {
     d.convertTo(d, CV_16UC1, 1.3);
     cv::imwrite(seq.frames[k].depth_path, d);
   }
-  Registry reg;
-  register_builtin_methods(reg);
-  RunOptions opt;
-  opt.threads = 2;
   for (const std::string mode : {"auto", "off"}) {
-    const CellResult r = run_cell(*reg.create("micp", {{"landmarks", mode}}), seq, opt);
+    const CellResult r = run_micp(seq, {{"landmarks", mode}});
     ASSERT_TRUE(r.global.has_value()) << r.metrics_note;
-    std::map<std::string, double> g(r.global->counts.begin(), r.global->counts.end());
+    auto g = global_counts(r);
     EXPECT_EQ(g["clouds_rejected"], 3) << mode;
     EXPECT_EQ(g["clouds_forced"], 1) << mode;
     EXPECT_EQ(g["clouds_retried"], 4) << mode;
     EXPECT_EQ(g["clouds_accepted"], 7) << mode;
-    const CellResult ungated = run_cell(*reg.create("micp", {{"landmarks", mode}, {"fitness_gate", "false"}}), seq, opt);
-    std::map<std::string, double> u(ungated.global->counts.begin(), ungated.global->counts.end());
+    auto u = global_counts(run_micp(seq, {{"landmarks", mode}, {"fitness_gate", "false"}}));
     EXPECT_EQ(u["clouds_accepted"], 11) << mode;
     EXPECT_EQ(u["clouds_rejected"] + u["clouds_retried"] + u["clouds_forced"], 0) << mode;
   }
@@ -174,15 +183,11 @@ TEST(Micp, TheFitnessGateRejectsRetriesAndForcesCorruptedClouds) {
 
 TEST(Micp, RunsInLandmarkAndLandmarkFreeModeAndSaysWhich) {
   const Sequence seq = open_dataset(test::synthetic_sequence(robot_sequence(), "micp_robot_30_l24"));
-  Registry reg;
-  register_builtin_methods(reg);
-  RunOptions opt;
-  opt.threads = 2;
   for (const std::string mode : {"auto", "off"}) {
-    const CellResult r = run_cell(*reg.create("micp", {{"landmarks", mode}}), seq, opt);
+    const CellResult r = run_micp(seq, {{"landmarks", mode}});
     ASSERT_TRUE(r.ate.has_value()) << mode;
     ASSERT_TRUE(r.ate_chained.has_value()) << mode;
-    std::map<std::string, double> g(r.global->counts.begin(), r.global->counts.end());
+    auto g = global_counts(r);
     if (mode == "off") EXPECT_EQ(g["frames_by_landmarks"], 0) << "landmark-free mode must not localise";
     else EXPECT_GT(g["frames_by_landmarks"], 0) << "landmark mode must use the landmarks";
     EXPECT_EQ(g["clouds_accepted"] + g["clouds_forced"] + g["clouds_rejected"], 29);

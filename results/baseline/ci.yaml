@@ -15,26 +15,26 @@ min_speedup: 1.6000000000000001
 cells:
   - method: sift_projection
     dataset: synthetic_room
-    ate_rmse_m: 0.016030
-    rpe_f_trans_mean_m: 0.008317
+    ate_rmse_m: 0.011063
+    rpe_f_trans_mean_m: 0.003958
     rpe_f_rot_mean_deg: 0.082299
     success_rate: 1.000000
     min_speedup: 1.45
     min_speedup_why: 30 SIFT frames scale 1.57-1.89x in four gate runs on this 2-vCPU machine (their frame phase 1.42-1.57x in the slowest; why SIFT scales worse than the other cells here is not explained); 1.45 still fails a lost parallel loop (1.0x) without failing on load noise
   - method: sift_projection_rigid_ransac
     dataset: synthetic_room
-    ate_rmse_m: 0.002508
-    rpe_f_trans_mean_m: 0.002231
-    rpe_f_rot_mean_deg: 0.047707
+    ate_rmse_m: 0.002400
+    rpe_f_trans_mean_m: 0.002048
+    rpe_f_rot_mean_deg: 0.042882
     success_rate: 1.000000
     min_speedup: 1.45
     min_speedup_why: 30 SIFT frames scale 1.57-1.89x in four gate runs on this 2-vCPU machine (their frame phase 1.42-1.57x in the slowest; why SIFT scales worse than the other cells here is not explained); 1.45 still fails a lost parallel loop (1.0x) without failing on load noise
   - method: sift_fpfh_icp
     dataset: synthetic_room
-    ate_rmse_m: 0.073071
-    rpe_f_trans_mean_m: 0.019907
-    rpe_f_rot_mean_deg: 1.231686
-    success_rate: 0.344800
+    ate_rmse_m: 0.046025
+    rpe_f_trans_mean_m: 0.011580
+    rpe_f_rot_mean_deg: 0.799074
+    success_rate: 0.448300
     min_speedup: 1.6000000000000001
   - method: surf_ndt
     dataset: synthetic_room
@@ -52,26 +52,26 @@ cells:
     min_speedup: 1.6000000000000001
   - method: sift_projection
     dataset: fr1_xyz_0_45
-    ate_rmse_m: 0.816713
-    rpe_f_trans_mean_m: 0.092499
+    ate_rmse_m: 0.327165
+    rpe_f_trans_mean_m: 0.055161
     rpe_f_rot_mean_deg: 3.574171
-    rpe_s_trans_rmse_m: 1.769501
-    success_rate: 0.272700
+    rpe_s_trans_rmse_m: 0.933174
+    success_rate: 0.318200
     min_speedup: 1.6000000000000001
   - method: sift_projection_rigid_ransac
     dataset: fr1_xyz_0_45
-    ate_rmse_m: 0.014884
-    rpe_f_trans_mean_m: 0.006911
-    rpe_f_rot_mean_deg: 0.371220
-    rpe_s_trans_rmse_m: 0.029682
+    ate_rmse_m: 0.015049
+    rpe_f_trans_mean_m: 0.006853
+    rpe_f_rot_mean_deg: 0.367169
+    rpe_s_trans_rmse_m: 0.029998
     success_rate: 1.000000
     min_speedup: 1.6000000000000001
   - method: sift_fpfh_icp
     dataset: fr1_xyz_0_45
-    ate_rmse_m: 0.015200
-    rpe_f_trans_mean_m: 0.008591
-    rpe_f_rot_mean_deg: 0.620553
-    rpe_s_trans_rmse_m: 0.038691
+    ate_rmse_m: 0.013943
+    rpe_f_trans_mean_m: 0.008458
+    rpe_f_rot_mean_deg: 0.623616
+    rpe_s_trans_rmse_m: 0.046670
     success_rate: 1.000000
     min_speedup: 1.6000000000000001
   - method: surf_ndt
