@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "harness/metrics/uncertainty.hpp"
+#include "harness/runner/leaderboard.hpp"
 
 namespace rgbd {
 namespace {
@@ -85,6 +86,19 @@ TEST(SignedRank, NormalApproximationWithTiesAsScipy) {
   EXPECT_FALSE(r.exact);
   EXPECT_DOUBLE_EQ(std::min(r.w_plus, r.w_minus), 73.5);
   EXPECT_NEAR(r.p_two_sided, 0.0010691663112040019, 1e-12);
+}
+
+TEST(SpeedupInterval, FromRepeatsAndNoneWithTooFew) {
+  // Every serial repeat 2 s, every parallel one 1 s: the ratio of medians is 2 in every resample.
+  const Interval exact = speedup_interval({2.0, 2.0, 2.0}, {1.0, 1.0, 1.0});
+  EXPECT_DOUBLE_EQ(exact.lo, 2.0);
+  EXPECT_DOUBLE_EQ(exact.hi, 2.0);
+  const Interval spread = speedup_interval({2.0, 2.2, 1.8, 2.1, 1.9}, {1.0, 1.1, 0.9, 1.05, 0.95}, 3);
+  EXPECT_LT(spread.lo, 2.0);
+  EXPECT_GT(spread.hi, 2.0);
+  EXPECT_GE(spread.lo, 1.8 / 1.1);  // never beyond the extreme ratios of the repeats
+  EXPECT_LE(spread.hi, 2.2 / 0.9);
+  EXPECT_TRUE(std::isnan(speedup_interval({2.0, 2.0}, {1.0, 1.0, 1.0}).lo));
 }
 
 }  // namespace

@@ -3,12 +3,28 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <random>
 #include <set>
 #include <sstream>
 
 #include "harness/core/error.hpp"
 
 namespace rgbd {
+
+Interval speedup_interval(const std::vector<double>& serial_s, const std::vector<double>& parallel_s, uint64_t seed) {
+  if (serial_s.size() < 3 || parallel_s.size() < 3) return {NAN, NAN};
+  std::mt19937_64 rng(seed);
+  auto resampled_median = [&](const std::vector<double>& v) {
+    std::uniform_int_distribution<size_t> pick(0, v.size() - 1);
+    std::vector<double> r(v.size());
+    for (auto& x : r) x = v[pick(rng)];
+    return median(r);
+  };
+  std::vector<double> ratios;
+  for (int b = 0; b < 2000; ++b) ratios.push_back(resampled_median(serial_s) / resampled_median(parallel_s));
+  std::sort(ratios.begin(), ratios.end());
+  return {ratios[size_t(0.025 * (ratios.size() - 1))], ratios[size_t(0.975 * (ratios.size() - 1))]};
+}
 
 std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
   auto col = [&](const char* name) {
@@ -50,11 +66,13 @@ std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
   for (const auto& key : order) {
     Acc& a = by[key];
     for (auto& [t, v] : a.fps) a.row.frames_per_s[t] = median_of_finite(v);
-    a.row.speedup = NAN;
+    a.row.speedup = a.row.speedup_lo = a.row.speedup_hi = NAN;
     if (a.total.size() > 1 && a.total.begin()->first == 1) {
       const auto& [tmax, totals] = *a.total.rbegin();
       a.row.speedup = median_of_finite(a.total.begin()->second) / median_of_finite(totals);
       a.row.speedup_threads = tmax;
+      const Interval i = speedup_interval(a.total.begin()->second, totals);
+      a.row.speedup_lo = i.lo, a.row.speedup_hi = i.hi;
     }
     rows.push_back(a.row);
   }
@@ -87,8 +105,13 @@ std::string format_leaderboard(const std::vector<LeaderboardRow>& rows) {
       const auto it = r.frames_per_s.find(t);
       o << std::setw(12) << (it == r.frames_per_s.end() ? "–" : format_fixed(it->second, 2, "–"));
     }
-    o << (std::isfinite(r.speedup) ? format_fixed(r.speedup, 2) + "x (" + std::to_string(r.speedup_threads) + "t)" : "–")
-      << "\n";
+    std::string sp = "–";
+    if (std::isfinite(r.speedup)) {
+      sp = format_fixed(r.speedup, 2) + "x (" + std::to_string(r.speedup_threads) + "t";
+      sp += std::isfinite(r.speedup_lo) ? "; " + format_fixed(r.speedup_lo, 2) + "-" + format_fixed(r.speedup_hi, 2) + ")"
+                                        : "; < 3 repeats, no interval)";
+    }
+    o << sp << "\n";
   }
   return o.str();
 }

@@ -20,6 +20,14 @@ datasets:
     synthetic: {scene: room-4x5, trajectory: handheld, frames: 60, seed: 21}
   - name: synthetic_robot
     synthetic: {scene: room-6x8, trajectory: robot, frames: 60, seed: 22}
+  # The tuning protocol's pairs (experiments/splits.yaml): the same kind of data on both splits, so that
+  # report.md's "Tune split vs test split" table shows each method's generalisation gap. Profile `splits`.
+  - {name: fr1_xyz_tune_stride5, data: tum_fr1_xyz, frames: "0:120", stride: 5}
+  - {name: fr1_xyz_test_stride5, data: tum_fr1_xyz, frames: "120:240", stride: 5}
+  - name: synthetic_tune_handheld
+    synthetic: {scene: room-7x10, trajectory: handheld, frames: 60, seed: 2}
+  - name: synthetic_test_handheld
+    synthetic: {scene: room-6x8, trajectory: handheld, frames: 60, seed: 100}
 methods:
   # paper methods
   - method: sift_fpfh_icp            # paper 000
@@ -58,3 +66,7 @@ profiles:
   # parallel only); the full run (both thread counts, every dataset) takes about 75 minutes.
   reproduce: {threads: [2], datasets: [fr1_xyz_stride5, fr1_desk_9frames, redwood_5frames]}
   quick: {threads: [2], datasets: [fr1_desk_9frames, redwood_5frames]}
+  # Tune vs test split, every method (issue 21's closing table): the fr1/xyz halves, about 9 minutes on 2
+  # cores; the synthetic pair separately (its 60-frame sequences take about 30 minutes for every method).
+  splits: {threads: [2], datasets: [fr1_xyz_tune_stride5, fr1_xyz_test_stride5]}
+  splits_synthetic: {threads: [2], datasets: [synthetic_tune_handheld, synthetic_test_handheld]}
