@@ -23,6 +23,11 @@ def rate(outliers, kept):
     return outliers / kept if kept else None
 
 
+def rate_text(r):
+    """A rate as a percentage, with a third decimal below 1% so that close small rates stay apart."""
+    return "no match kept" if r is None else pct(r, 3 if r < 0.01 else 2)
+
+
 def outlier_finding(estimator, per_dataset):
     """per_dataset: {dataset: {"plain": (outliers, kept), "constrained": (outliers, kept)}}.
     Returns (kind, sentence); kind: "rate" (the constraints cut the outlier rate on every dataset with
@@ -35,9 +40,7 @@ def outlier_finding(estimator, per_dataset):
         (op, kp), (oc, kc) = per_dataset[d]["plain"], per_dataset[d]["constrained"]
         rp, rc = rate(op, kp), rate(oc, kc)
         lower_rate.append(rc is not None and rp is not None and rc < rp)
-        rc_text = pct(rc) if rc is not None else "no match kept"
-        parts.append(f"{d}: {rc_text} constrained vs {pct(rp) if rp is not None else 'no match kept'} plain "
-                     f"({oc} / {kc} vs {op} / {kp})")
+        parts.append(f"{d}: {rate_text(rc)} constrained vs {rate_text(rp)} plain ({oc} / {kc} vs {op} / {kp})")
     silent = [d for d in per_dataset if d not in with_outliers]
     tail = (f"; {', '.join(silent)} {'has' if len(silent) == 1 else 'have'} no outlier for either matcher, so "
             f"{'it cannot' if len(silent) == 1 else 'they cannot'} separate them") if silent else ""

@@ -48,6 +48,10 @@ TEST(BlockBootstrap, TheSameSeedGivesTheSameIntervalAndBlocksFollowTheStamps) {
   EXPECT_NE(a.lo, c.lo);
   EXPECT_LT(a.lo, a.hi);
   EXPECT_TRUE(std::isnan(block_bootstrap_rmse({1.0}, 1, 1).lo));
+  // Seven values: too short for four blocks of two, so no interval rather than a point.
+  EXPECT_TRUE(std::isnan(block_bootstrap_rmse(std::vector<double>(e.begin(), e.begin() + 7), 30, 1).lo));
+  const Interval short_series = block_bootstrap_rmse(std::vector<double>(e.begin(), e.begin() + 12), 30, 1);
+  EXPECT_LT(short_series.lo, short_series.hi) << "12 values: blocks of 3, a real interval";
   std::vector<double> stamps;
   for (int k = 0; k < 91; ++k) stamps.push_back(10 + k / 30.0);  // 3 s at 30 Hz
   EXPECT_EQ(block_for(stamps), 30u);

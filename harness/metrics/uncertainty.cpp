@@ -28,8 +28,10 @@ Interval block_bootstrap(const std::vector<double>& series, size_t block, uint64
                          const std::function<double(const std::vector<double>&)>& statistic, int resamples,
                          double level) {
   const size_t n = series.size();
-  if (n < 2 || resamples < 2) return {NAN, NAN};
-  block = std::clamp<size_t>(block, 1, n);
+  // At least 4 blocks must fit, or every resample is nearly the series itself and the interval collapses
+  // to a point: shorter series have no interval, longer ones shorten the block to n / 4.
+  if (n < 8 || resamples < 2) return {NAN, NAN};
+  block = std::clamp<size_t>(block, 1, n / 4);
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<size_t> start(0, n - block);
   std::vector<double> stats, resample(n);

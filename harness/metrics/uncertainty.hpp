@@ -5,7 +5,9 @@
 //   (drift), so resampling single frames would understate the spread. Blocks of `block` consecutive
 //   values (about 1 s of frames) are drawn with replacement from every start position and concatenated to
 //   the series' length; the 2.5% and 97.5% percentiles of the statistic over the resamples are the 95%
-//   interval. For the ATE the resampled values are the residuals of the one alignment of the whole
+//   interval. The block is shortened to n / 4 so that at least four blocks fit; a series of fewer than 8
+//   values has no interval (NaN: a handful of frames cannot say how far the error could move). For the
+//   ATE the resampled values are the residuals of the one alignment of the whole
 //   trajectory (the alignment is not redone per resample: its own variability is left out).
 //   Wilson score interval (Wilson, JASA 22, 1927) for a success rate k / n.
 //   Wilcoxon signed-rank test (Wilcoxon, Biometrics Bulletin 1, 1945) for paired differences: zeros
@@ -19,7 +21,7 @@
 namespace rgbd {
 
 struct Interval {
-  double lo = 0, hi = 0;  ///< NaN when it could not be computed (fewer than 2 values)
+  double lo = 0, hi = 0;  ///< NaN when it could not be computed (too few values)
 };
 
 /// 95% (or `level`) moving-block bootstrap interval of statistic(series).

@@ -76,7 +76,11 @@ std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
     }
     rows.push_back(a.row);
   }
-  std::stable_sort(rows.begin(), rows.end(), [](const LeaderboardRow& x, const LeaderboardRow& y) {
+  // Datasets in runs.csv's order, each sorted by ATE (runs without one last).
+  std::map<std::string, size_t> dataset_order;
+  for (const auto& key : order) dataset_order.try_emplace(key.second, dataset_order.size());
+  std::stable_sort(rows.begin(), rows.end(), [&](const LeaderboardRow& x, const LeaderboardRow& y) {
+    if (x.dataset != y.dataset) return dataset_order[x.dataset] < dataset_order[y.dataset];
     const bool fx = std::isfinite(x.ate_m), fy = std::isfinite(y.ate_m);
     if (fx != fy) return fx;
     return fx && x.ate_m < y.ate_m;

@@ -1,6 +1,6 @@
 #pragma once
 // The main job's leaderboard (issue 26): one line per method and dataset of a results folder, from
-// runs.csv alone, sorted by ATE (best first; runs without an ATE last): ATE RMSE (with its 95% interval
+// runs.csv alone, by dataset (runs.csv's order) and within it by ATE (best first; runs without an ATE last): ATE RMSE (with its 95% interval
 // where runs.csv has one), pairs within the success bounds, frames/s at each thread count, and the
 // speedup of the largest thread count over one thread (median total_s over repeats), with a 95% interval
 // over the repeats where there are at least 3 of each (percentile bootstrap of the ratio of medians, each
