@@ -365,9 +365,11 @@ def paper003(rep):
                 shifted = f"{r['pairs_ok']} of {r['pairs']}"
     rep.add(f"**Where and why it differs.** The paper shows its figures as images of registered clouds, without "
             f"success rates; our measure is the share of pairs within the success thresholds of ground truth. "
-            f"{guess_sentence[0].upper() + guess_sentence[1:]} (`ndt_init.md`). " + "; ".join(refinement) +
-            " (ATE, `ndt_init.md`): the refinement the paper adds can cost accuracy where the guess is already "
-            f"good (on fr1/xyz's test half it shrinks the motion, `scripts/motion_scale.py`). With the feature "
+            f"{guess_sentence[0].upper() + guess_sentence[1:]} (`ndt_init.md`). " +
+            ("; ".join(refinement)[:1].upper() + "; ".join(refinement)[1:] if refinement else "") +
+            f" (ATE, `ndt_init.md`): NDT's refinement makes the ATE worse than its guess alone on "
+            f"{sum('worse' in r for r in refinement)} of {len(refinement)} datasets (on fr1/xyz's test half it "
+            f"shrinks the motion, `scripts/motion_scale.py`, issue 24). With the feature "
             f"guess, {rate}% of the fr1/xyz stride-5 pairs succeed. On fr1/xyz the accurate methods' trajectories "
             "agree best with the motion capture taken tens of milliseconds before the Kinect's stamp "
             "(`rgbd-bench time-offset`, a diagnostic that re-evaluates the trajectories at shifted ground truth). "
