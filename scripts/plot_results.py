@@ -68,7 +68,8 @@ def num(text):
 
 
 def save(fig, out, name):
-    fig.tight_layout()
+    # Leave room for a two-line figure title above the panels.
+    fig.tight_layout(rect=(0, 0, 1, 0.94) if fig._suptitle is not None else None)
     for ext in ("png", "svg"):
         path = os.path.join(out, f"{name}.{ext}")
         fig.savefig(path, dpi=110)
@@ -79,7 +80,8 @@ def save(fig, out, name):
 # Families keep apart in every figure: the paper methods in solid cool colours, the library baselines
 # dashed in warm ones, anything else (the template method) dotted grey.
 PAPER_COLOURS = ["#1f77b4", "#2ca02c", "#17becf", "#9467bd", "#0b3d91", "#7fbf7b", "#5e3c99", "#4dac26"]
-BASELINE_COLOURS = ["#ff7f0e", "#d62728", "#8c564b", "#e377c2", "#bcbd22", "#f4a582", "#b2182b", "#fdb863"]
+BASELINE_COLOURS = ["#ff7f0e", "#d62728", "#8c564b", "#e377c2", "#bcbd22", "#f4a582", "#b2182b", "#fdb863",
+                    "#c49c94", "#ff9896", "#dbdb8d", "#7f3b08"]
 MAX_LINES = 6  # more methods than this: small multiples (trajectories) or the best MAX_LINES (other plots)
 LIMITS = {}  # figure name -> ((xmin, xmax), (ymin, ymax)) of its axes, for the tests
 DIVERGED = {}  # figure name -> the methods named as diverged in it
@@ -122,6 +124,11 @@ def trajectory_limits(gt_a, gt_b, margin_frac=0.25, min_margin=0.1):
 def leaves(xs, ys, limits):
     (x0, x1), (y0, y1) = limits
     return any(not (x0 <= x <= x1 and y0 <= y <= y1) for x, y in zip(xs, ys))
+
+
+def named(methods, at_most=3):
+    """A list of names for a title: the first few, then how many more."""
+    return ", ".join(methods[:at_most]) + (f" and {len(methods) - at_most} more" if len(methods) > at_most else "")
 
 
 def ranked(methods, score):
@@ -198,13 +205,12 @@ def trajectories(rows, out, keys=None):
                     label=label(m, clipped=False), **st[m])
         ax.set_xlabel("time since the first frame [s]")
         ax.set_ylabel("translational ATE residual [cm]")
-        ax.set_yscale("symlog", linthresh=10)
-        ax.set_ylim(0, None)
+        ax.set_ylim(0, None)  # linear: the best methods only, so no diverged curve stretches the axis
         ax.grid(alpha=0.3)
         ax.legend(fontsize=6, loc="upper left", ncol=2)
         title = f"{dataset}: translational error over time"
         if len(order) > len(best):
-            title += f" (best {len(best)} of {len(order)} by ATE; not shown: {', '.join(order[len(best):])})"
+            title += f"\nbest {len(best)} of {len(order)} by ATE; not shown: {named(order[len(best):])}"
         ax.set_title(title, fontsize=8)
         save(fig, out, f"ate_time_{dataset}")
 
@@ -257,7 +263,7 @@ def pair_errors(rows, out, keys=None):
         axes[1].legend(fontsize=6, loc="lower right")
         title = f"{dataset}: cumulative per-pair error against ground truth (failures never reach 1)"
         if len(order) > len(best):
-            title += f"\nbest {len(best)} of {len(order)} by median error; not shown: {', '.join(order[len(best):])}"
+            title += f"\nbest {len(best)} of {len(order)} by median error; not shown: {named(order[len(best):])}"
         fig.suptitle(title, fontsize=9)
         save(fig, out, f"pair_error_{dataset}")
 
