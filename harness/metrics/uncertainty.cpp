@@ -1,5 +1,7 @@
 #include "harness/metrics/uncertainty.hpp"
 
+#include "harness/metrics/stats.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -7,22 +9,7 @@
 
 namespace rgbd {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-namespace {
-/// numpy's default (linear) percentile of sorted values.
-double percentile(const std::vector<double>& sorted, double q) {
-  const double pos = q * double(sorted.size() - 1);
-  const size_t i = size_t(std::floor(pos));
-  const double f = pos - double(i);
-  return i + 1 < sorted.size() ? sorted[i] * (1 - f) + sorted[i + 1] * f : sorted[i];
-}
-}  // namespace
+double median(std::vector<double> v) { return quantile(std::move(v), 0.5); }
 
 Interval block_bootstrap(const std::vector<double>& series, size_t block, uint64_t seed,
                          const std::function<double(const std::vector<double>&)>& statistic, int resamples,
@@ -43,9 +30,8 @@ Interval block_bootstrap(const std::vector<double>& series, size_t block, uint64
     }
     stats.push_back(statistic(resample));
   }
-  std::sort(stats.begin(), stats.end());
   const double alpha = 0.5 * (1 - level);
-  return {percentile(stats, alpha), percentile(stats, 1 - alpha)};
+  return {quantile(stats, alpha), quantile(std::move(stats), 1 - alpha)};
 }
 
 Interval block_bootstrap_rmse(const std::vector<double>& series, size_t block, uint64_t seed, int resamples) {

@@ -46,7 +46,7 @@ struct SignedRank {
 };
 SignedRank wilcoxon_signed_rank(const std::vector<double>& differences);
 
-/// Median (numpy's rule for an even count).
+/// Median (numpy's rule for an even count): quantile(v, 0.5) of stats.hpp.
 double median(std::vector<double> v);
 
 }  // namespace rgbd

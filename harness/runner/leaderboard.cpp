@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "harness/core/error.hpp"
+#include "harness/metrics/stats.hpp"
 
 namespace rgbd {
 
@@ -22,8 +23,7 @@ Interval speedup_interval(const std::vector<double>& serial_s, const std::vector
   };
   std::vector<double> ratios;
   for (int b = 0; b < 2000; ++b) ratios.push_back(resampled_median(serial_s) / resampled_median(parallel_s));
-  std::sort(ratios.begin(), ratios.end());
-  return {ratios[size_t(0.025 * (ratios.size() - 1))], ratios[size_t(0.975 * (ratios.size() - 1))]};
+  return {quantile(ratios, 0.025), quantile(ratios, 0.975)};
 }
 
 std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
