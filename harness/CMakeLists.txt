@@ -1,6 +1,6 @@
 # The harness layers below the methods. Neither target links PCL, Open3D or CGAL (tests/layering checks).
 
-# Layers 1-2 and the method interface: core types, I/O, synthetic scenes, metrics, parameters and the
+# Layers 1-2 and the method interface: core types, I/O, synthetic scenes (Embree ray casting, Assimp mesh files), metrics, parameters and the
 # registry (which knows methods only through harness/method/method.hpp).
 add_library(rgbd_harness STATIC
   core/pose.cpp
@@ -22,6 +22,12 @@ add_library(rgbd_harness STATIC
   synth/renderer.cpp
   synth/camera_paths.cpp
   synth/generator.cpp
+  synth/mesh.cpp
+  synth/mesh_scene.cpp
+  synth/mesh_file.cpp
+  synth/raycaster.cpp
+  synth/kinect_model.cpp
+  synth/kinect_renderer.cpp
   metrics/stats.cpp
   metrics/ate.cpp
   metrics/rpe.cpp
@@ -32,7 +38,7 @@ add_library(rgbd_harness STATIC
   method/registry.cpp
 )
 target_include_directories(rgbd_harness PUBLIC ${CMAKE_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(rgbd_harness PUBLIC Eigen3::Eigen ${OpenCV_LIBS} OpenMP::OpenMP_CXX)
+target_link_libraries(rgbd_harness PUBLIC Eigen3::Eigen ${OpenCV_LIBS} OpenMP::OpenMP_CXX PRIVATE embree assimp::assimp)
 target_compile_definitions(rgbd_harness PUBLIC RGBD_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Layer 5: runner, execution policy, results, report, CI gate, cluster. Above the methods in the layer

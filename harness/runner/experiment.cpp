@@ -54,10 +54,21 @@ DatasetSpec parse_dataset(const YAML::Node& d, const std::string& where, const s
   } else {
     const YAML::Node s = d["synthetic"];
     const std::string sw = where + ".synthetic";
-    check_keys(s, sw, {"scene", "trajectory", "frames", "fps", "seed", "lighting", "noise", "boxes", "free_boxes", "landmarks",
-                       "landmark_height"});
+    check_keys(s, sw, {"scene", "sensor", "kinect", "trajectory", "frames", "fps", "seed", "lighting", "noise", "boxes",
+                       "free_boxes", "landmarks", "landmark_height"});
     synth::SequenceConfig c;
     c.scene = get<std::string>(s, "scene", sw, c.scene);
+    c.sensor = get<std::string>(s, "sensor", sw, c.sensor);
+    if (const YAML::Node k = s["kinect"]) {  // {option: value}: kinect_model.hpp's options by name
+      if (!k.IsMap()) throw ConfigError(sw + ".kinect: expected a map of option: value");
+      for (const auto& kv : k) {
+        try {
+          synth::set_kinect_option(c.kinect, kv.first.as<std::string>(), kv.second.as<std::string>());
+        } catch (const ConfigError& e) {
+          throw ConfigError(sw + ".kinect: " + e.what());
+        }
+      }
+    }
     c.trajectory = get<std::string>(s, "trajectory", sw, c.trajectory);
     c.frames = get<size_t>(s, "frames", sw, c.frames);
     c.fps = get<double>(s, "fps", sw, c.fps);

@@ -22,39 +22,50 @@ Pose look_along(const Eigen::Vector3d& eye, const Eigen::Vector3d& forward, doub
   return T;
 }
 
-std::vector<Pose> make_camera_path(const std::string& name, const SceneConfig& room, size_t frames, double fps,
-                                   uint64_t seed) {
-  if (!is_camera_path(name)) throw std::invalid_argument("unknown camera path '" + name + "'");
+namespace {
+
+/// The pose at time t (s) on the path; `turn` is the fraction of the full turn of "rotate" done by then.
+Pose pose_on_path(const std::string& name, const SceneConfig& room, double t, double turn, uint64_t seed) {
   cv::RNG rng(seed * 2654435761ULL + 17);
   const double phase[6] = {rng.uniform(0.0, 2 * M_PI), rng.uniform(0.0, 2 * M_PI), rng.uniform(0.0, 2 * M_PI),
                            rng.uniform(0.0, 2 * M_PI), rng.uniform(0.0, 2 * M_PI), rng.uniform(0.0, 2 * M_PI)};
   const double yaw0 = rng.uniform(0.0, 2 * M_PI);
   const Eigen::Vector3d centre(room.width / 2, room.length / 2, 0);
-  std::vector<Pose> poses;
-  for (size_t i = 0; i < frames; ++i) {
-    const double t = i / fps;
-    if (name == "handheld") {
-      const Eigen::Vector3d eye = centre + Eigen::Vector3d(0.4 * std::sin(2 * M_PI * 0.09 * t + phase[0]),
-                                                           0.5 * std::sin(2 * M_PI * 0.07 * t + phase[1]),
-                                                           1.4 + 0.08 * std::sin(2 * M_PI * 0.23 * t + phase[2]));
-      const double yaw = yaw0 + 0.35 * t + 0.25 * std::sin(2 * M_PI * 0.11 * t + phase[3]);
-      const double pitch = -0.12 + 0.1 * std::sin(2 * M_PI * 0.13 * t + phase[4]);
-      const double roll = 0.05 * std::sin(2 * M_PI * 0.19 * t + phase[5]);
-      const Eigen::Vector3d fwd(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch), std::sin(pitch));
-      poses.push_back(look_along(eye, fwd, roll));
-    } else if (name == "robot") {
-      const double a = 0.22 * room.width, b = 0.22 * room.length, speed = 0.3;  // m/s along the path
-      const double omega = speed / (0.5 * (a + b));
-      const double s = omega * t + phase[0];
-      const Eigen::Vector3d eye = centre + Eigen::Vector3d(a * std::cos(s), b * std::sin(s), 0.5);
-      const Eigen::Vector3d tangent(-a * std::sin(s), b * std::cos(s), 0);
-      poses.push_back(look_along(eye, tangent));
-    } else {  // rotate
-      const double yaw = yaw0 + 2 * M_PI * double(i) / double(frames);
-      poses.push_back(look_along(centre + Eigen::Vector3d(0, 0, 1.2), {std::cos(yaw), std::sin(yaw), 0}));
-    }
+  if (name == "handheld") {
+    const Eigen::Vector3d eye = centre + Eigen::Vector3d(0.4 * std::sin(2 * M_PI * 0.09 * t + phase[0]),
+                                                         0.5 * std::sin(2 * M_PI * 0.07 * t + phase[1]),
+                                                         1.4 + 0.08 * std::sin(2 * M_PI * 0.23 * t + phase[2]));
+    const double yaw = yaw0 + 0.35 * t + 0.25 * std::sin(2 * M_PI * 0.11 * t + phase[3]);
+    const double pitch = -0.12 + 0.1 * std::sin(2 * M_PI * 0.13 * t + phase[4]);
+    const double roll = 0.05 * std::sin(2 * M_PI * 0.19 * t + phase[5]);
+    const Eigen::Vector3d fwd(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch), std::sin(pitch));
+    return look_along(eye, fwd, roll);
   }
+  if (name == "robot") {
+    const double a = 0.22 * room.width, b = 0.22 * room.length, speed = 0.3;  // m/s along the path
+    const double omega = speed / (0.5 * (a + b));
+    const double s = omega * t + phase[0];
+    const Eigen::Vector3d eye = centre + Eigen::Vector3d(a * std::cos(s), b * std::sin(s), 0.5);
+    const Eigen::Vector3d tangent(-a * std::sin(s), b * std::cos(s), 0);
+    return look_along(eye, tangent);
+  }
+  const double yaw = yaw0 + 2 * M_PI * turn;  // rotate
+  return look_along(centre + Eigen::Vector3d(0, 0, 1.2), {std::cos(yaw), std::sin(yaw), 0});
+}
+
+}  // namespace
+
+std::vector<Pose> make_camera_path(const std::string& name, const SceneConfig& room, size_t frames, double fps,
+                                   uint64_t seed) {
+  if (!is_camera_path(name)) throw std::invalid_argument("unknown camera path '" + name + "'");
+  std::vector<Pose> poses;
+  for (size_t i = 0; i < frames; ++i) poses.push_back(pose_on_path(name, room, i / fps, double(i) / double(frames), seed));
   return poses;
+}
+
+Pose camera_pose_at(const std::string& name, const SceneConfig& room, double t, size_t frames, double fps, uint64_t seed) {
+  if (!is_camera_path(name)) throw std::invalid_argument("unknown camera path '" + name + "'");
+  return pose_on_path(name, room, t, t * fps / double(frames), seed);
 }
 
 }  // namespace rgbd::synth

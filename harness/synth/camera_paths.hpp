@@ -20,6 +20,10 @@ bool is_camera_path(const std::string& name);
 std::vector<Pose> make_camera_path(const std::string& name, const SceneConfig& room, size_t frames, double fps,
                                    uint64_t seed);
 
+/// The pose of the same path at any time t (s; frame i of make_camera_path is t = i / fps), for
+/// colour and depth exposed at their own stamps and for motion blur.
+Pose camera_pose_at(const std::string& name, const SceneConfig& room, double t, size_t frames, double fps, uint64_t seed);
+
 /// Camera looking along `forward` (world), level with the floor apart from `roll` about forward.
 Pose look_along(const Eigen::Vector3d& eye, const Eigen::Vector3d& forward, double roll = 0.0);
 

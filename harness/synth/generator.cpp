@@ -1,6 +1,9 @@
 #include "harness/synth/generator.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +19,8 @@
 #include "harness/io/image_io.hpp"
 #include "harness/io/trajectory_io.hpp"
 #include "harness/synth/camera_paths.hpp"
+#include "harness/synth/kinect_renderer.hpp"
+#include "harness/synth/noise.hpp"
 
 namespace rgbd::synth {
 namespace fs = std::filesystem;
@@ -27,20 +32,40 @@ Intrinsics synthetic_intrinsics() {
   return K;
 }
 
+std::string resolved_sensor(const SequenceConfig& c) {
+  if (c.sensor != "auto") return c.sensor;
+  return c.scene.rfind("room-", 0) == 0 ? "gaussian" : "kinect";
+}
+
 std::string describe(const SequenceConfig& c) {
   std::ostringstream s;
   s << "scene=" << c.scene << " trajectory=" << c.trajectory << " frames=" << c.frames << " fps=" << c.fps
     << " seed=" << c.seed << " lighting=" << c.lighting << " noise=" << (c.noise ? 1 : 0) << " boxes=" << c.boxes
     << " landmarks=" << c.landmarks << " free_boxes=" << c.free_boxes;
   if (c.landmark_height != 1.6) s << " landmark_height=" << c.landmark_height;  // older folders keep their names
-  s << " generator=2";
+  const std::string sensor = resolved_sensor(c);
+  if (sensor == "gaussian") {  // the original generator's description, so its folders stay valid
+    s << " generator=2";
+    return s.str();
+  }
+  s << " sensor=" << sensor;
+  const std::string options = describe_kinect(c.kinect);
+  if (!options.empty()) s << " " << options;
+  s << " generator=3";
   return s.str();
 }
 
 SceneConfig scene_config(const SequenceConfig& c) {
   SceneConfig sc;
-  if (!parse_scene_name(c.scene, sc))
-    throw ConfigError("synthetic scene '" + c.scene + "': expected room-WxL or room-WxLxH (metres)");
+  const std::string sensor = resolved_sensor(c);
+  if (sensor != "kinect" && sensor != "gaussian")
+    throw ConfigError("synthetic sensor '" + c.sensor + "': expected auto, kinect or gaussian");
+  if (!is_mesh_scene_name(c.scene))
+    throw ConfigError("synthetic scene '" + c.scene + "': expected room-WxL[xH], clutter-WxL[xH] (metres) or mesh:FILE");
+  if (sensor == "gaussian" && !parse_scene_name(c.scene, sc))
+    throw ConfigError("synthetic scene '" + c.scene + "': sensor gaussian renders the box room only (room-WxL[xH])");
+  const std::string room = c.scene.rfind("clutter-", 0) == 0 ? "room-" + c.scene.substr(8) : c.scene;
+  parse_scene_name(room, sc);  // mesh:FILE keeps the default size until the mesh is loaded
   sc.seed = c.seed;
   sc.boxes = c.boxes;
   sc.free_boxes = c.free_boxes;
@@ -65,9 +90,22 @@ GenerateStats generate_sequence(const SequenceConfig& c, const std::string& out_
   if (!is_camera_path(c.trajectory))
     throw ConfigError("synthetic trajectory '" + c.trajectory + "': expected handheld, robot or rotate");
   if (c.frames < 2) throw ConfigError("synthetic sequence: need at least 2 frames");
-  const Scene scene = build_scene(sc);
-  const Intrinsics K = synthetic_intrinsics();
-  const auto poses = make_camera_path(c.trajectory, sc, c.frames, c.fps, c.seed);
+  const bool kinect = resolved_sensor(c) == "kinect";
+  // The scene: the box room analytically (sensor gaussian) or any mesh scene through Embree (kinect).
+  std::optional<Scene> box;
+  std::optional<MeshScene> mesh;
+  std::unique_ptr<KinectRenderer> renderer;
+  if (kinect) {
+    mesh = build_mesh_scene(c.scene, sc);
+    renderer = std::make_unique<KinectRenderer>(*mesh, synthetic_intrinsics(), c.kinect);
+  } else {
+    box = build_scene(sc);
+  }
+  const SceneConfig& room = kinect ? mesh->room : sc;
+  const Intrinsics K = kinect ? renderer->intrinsics() : synthetic_intrinsics();
+  const std::vector<Landmark>& landmarks = kinect ? mesh->landmarks : box->landmarks;
+  const PoseAt pose_at = [&](double t) { return camera_pose_at(c.trajectory, room, t, c.frames, c.fps, c.seed); };
+  const auto poses = make_camera_path(c.trajectory, room, c.frames, c.fps, c.seed);
   RenderOptions ro;
   ro.noise = c.noise;
   ro.lighting = c.lighting;
@@ -78,48 +116,64 @@ GenerateStats generate_sequence(const SequenceConfig& c, const std::string& out_
   fs::create_directories(tmp / "depth");
   fs::create_directories(tmp / "landmarks");
 
-  std::vector<double> stamps(c.frames);
-  std::vector<std::string> names(c.frames);
+  // Time on the path of each frame's depth and colour: i / fps, and with the Kinect model the depth
+  // stamps' jitter and the colour camera's own offset and jitter (kinect_model.hpp, measured on fr1/xyz).
+  std::vector<double> t_depth(c.frames), t_colour(c.frames);
   for (size_t i = 0; i < c.frames; ++i) {
-    stamps[i] = std::round((1.0 + double(i) / c.fps) * 1e6) / 1e6;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.6f.png", stamps[i]);
-    names[i] = buf;
+    t_depth[i] = t_colour[i] = double(i) / c.fps;
+    if (!kinect || !c.noise) continue;
+    double g0, g1;
+    gaussian_pair(splitmix64(c.seed * 0x51ed27ULL + 0x7173ULL) ^ uint64_t(i), g0, g1);
+    const double clip = 2.5;
+    t_depth[i] += c.kinect.depth_jitter_s * std::clamp(g0, -clip, clip);
+    t_colour[i] = t_depth[i] + c.kinect.colour_offset_s + c.kinect.colour_jitter_s * std::clamp(g1, -clip, clip);
   }
+  auto stamp_text = [](double t) {  // stamps start at 1 s, written to the microsecond as TUM's are
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6f", std::round((1.0 + t) * 1e6) / 1e6);
+    return std::string(buf);
+  };
   double render_ms = 0;
   const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, 1};
-  // Frames in parallel; render_view's own loop then runs on the calling thread (no nested teams).
+  // Frames in parallel; the renderers' own loops then run on the calling thread (no nested teams).
 #pragma omp parallel for schedule(dynamic) reduction(+ : render_ms)
   for (long i = 0; i < long(c.frames); ++i) {
     cv::Mat bgr, depth;
     Stopwatch w;
-    render_view(scene, K, poses[i], ro, c.seed * 1000003ULL + uint64_t(i), bgr, depth);
+    const uint64_t seed = c.seed * 1000003ULL + uint64_t(i);
+    if (kinect) {
+      renderer->render_depth(pose_at, t_depth[i], c.noise, seed, depth);
+      renderer->render_colour(pose_at, t_colour[i], c.lighting, c.noise, seed, bgr);
+    } else {
+      render_view(*box, K, poses[i], ro, seed, bgr, depth);
+    }
     render_ms += w.elapsed_ms();
-    cv::imwrite((tmp / "rgb" / names[i]).string(), bgr, png);
-    cv::imwrite((tmp / "depth" / names[i]).string(), depth_to_raw16(depth, K.depth_scale), png);
+    cv::imwrite((tmp / "rgb" / (stamp_text(t_colour[i]) + ".png")).string(), bgr, png);
+    cv::imwrite((tmp / "depth" / (stamp_text(t_depth[i]) + ".png")).string(), depth_to_raw16(depth, K.depth_scale), png);
   }
   stats.render_ms_per_frame = render_ms / double(c.frames);
 
   std::string rgb_txt = "# color images\n# synthetic: " + description + "\n# timestamp filename\n";
   std::string depth_txt = "# depth maps\n# synthetic: " + description + "\n# timestamp filename\n";
+  // Ground truth: the colour frame's pose (mid-exposure), stamped on the ground truth's clock.
+  const double gt_offset = kinect ? c.kinect.groundtruth_offset_s : 0.0;
   Trajectory gt;
   for (size_t i = 0; i < c.frames; ++i) {
-    char stamp[32];
-    std::snprintf(stamp, sizeof stamp, "%.6f", stamps[i]);
-    rgb_txt += std::string(stamp) + " rgb/" + names[i] + "\n";
-    depth_txt += std::string(stamp) + " depth/" + names[i] + "\n";
-    gt.push_back({stamps[i], poses[i]});
+    rgb_txt += stamp_text(t_colour[i]) + " rgb/" + stamp_text(t_colour[i]) + ".png\n";
+    depth_txt += stamp_text(t_depth[i]) + " depth/" + stamp_text(t_depth[i]) + ".png\n";
+    gt.push_back({std::stod(stamp_text(t_colour[i] + gt_offset)), kinect ? pose_at(t_colour[i]) : poses[i]});
   }
   write_file_atomic((tmp / "rgb.txt").string(), rgb_txt);
   write_file_atomic((tmp / "depth.txt").string(), depth_txt);
   write_file_atomic((tmp / "groundtruth.txt").string(), "# ground truth trajectory (exact, synthetic)\n" +
                                                             format_tum_trajectory(gt));
-  char intr[256];
-  std::snprintf(intr, sizeof intr, "# fx fy cx cy k1 k2 p1 p2 k3 depth_scale width height\n%.3f %.3f %.3f %.3f 0 0 0 0 0 %.1f %d %d\n",
-                K.fx, K.fy, K.cx, K.cy, K.depth_scale, K.width, K.height);
+  char intr[320];
+  std::snprintf(intr, sizeof intr, "# fx fy cx cy k1 k2 p1 p2 k3 depth_scale width height\n%.3f %.3f %.3f %.3f %.4f %.4f %.4f %.4f %.4f %.1f %d %d\n",
+                K.fx, K.fy, K.cx, K.cy, K.distortion[0], K.distortion[1], K.distortion[2], K.distortion[3], K.distortion[4],
+                K.depth_scale, K.width, K.height);
   write_file_atomic((tmp / "intrinsics.txt").string(), intr);
   std::string lm = "# id cx cy cz nx ny nz size_m image (world frame: x width, y length, z up; metres)\n";
-  for (const auto& L : scene.landmarks) {
+  for (const auto& L : landmarks) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "%d %.4f %.4f %.4f %.0f %.0f %.0f %.3f landmarks/L%d.png\n", L.id, L.center.x(),
                   L.center.y(), L.center.z(), L.normal.x(), L.normal.y(), L.normal.z(), L.size, L.id);

@@ -1,44 +1,13 @@
 #include "harness/synth/renderer.hpp"
 
+#include "harness/synth/noise.hpp"
+
 #include <cmath>
 #include <limits>
 #include <vector>
 
 namespace rgbd::synth {
 namespace {
-
-inline uint64_t splitmix64(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-/// A fixed table of standard normal samples (Box-Muller over a fixed seed), indexed by a hash of
-/// (seed, pixel): as deterministic as drawing per pixel, ~10x cheaper than log/sqrt/sin/cos per pixel,
-/// which took over half of the 50 ms frame budget.
-const std::vector<float>& gaussian_table() {
-  static const std::vector<float> table = [] {
-    std::vector<float> t(1 << 16);
-    for (size_t i = 0; i < t.size(); i += 2) {
-      const uint64_t a = splitmix64(i), b = splitmix64(i ^ 0xda3e39cb94b95bdbULL);
-      const double u1 = (double(a >> 11) + 1.0) * 0x1.0p-53, u2 = double(b >> 11) * 0x1.0p-53;
-      const double r = std::sqrt(-2.0 * std::log(u1));
-      t[i] = float(r * std::cos(2 * M_PI * u2));
-      t[i + 1] = float(r * std::sin(2 * M_PI * u2));
-    }
-    return t;
-  }();
-  return table;
-}
-
-/// Two standard normals for a counter: two independent 16-bit indices from one hash.
-inline void gaussian_pair(uint64_t key, double& g0, double& g1) {
-  const auto& t = gaussian_table();
-  const uint64_t h = splitmix64(key);
-  g0 = t[h & 0xffff];
-  g1 = t[(h >> 16) & 0xffff];
-}
 
 inline int u_axis(int axis) { return axis == 0 ? 1 : 0; }
 inline int v_axis(int axis) { return axis == 2 ? 1 : 2; }

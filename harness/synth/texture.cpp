@@ -1,6 +1,8 @@
 #include "harness/synth/texture.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 #include <string>
 
 #include <opencv2/imgproc.hpp>
@@ -52,7 +54,8 @@ void draw_random_shape(cv::Mat& img, cv::RNG& rng, double min_px, double max_px)
 
 }  // namespace
 
-cv::Mat make_surface_texture(int w, int h, double texel_m, uint64_t seed, double density) {
+cv::Mat make_surface_texture(int w, int h, double texel_m, uint64_t seed, double density, double min_shape_m,
+                             double max_shape_m) {
   cv::RNG rng(seed);
   // Smooth colour variation: a coarse random image (one value per ~40 cm) upsampled bicubically.
   const int cw = std::max(2, int(w * texel_m / 0.4)), ch = std::max(2, int(h * texel_m / 0.4));
@@ -62,7 +65,41 @@ cv::Mat make_surface_texture(int w, int h, double texel_m, uint64_t seed, double
   cv::resize(coarse, img, cv::Size(w, h), 0, 0, cv::INTER_CUBIC);
   const double area_m2 = w * texel_m * h * texel_m;
   const int shapes = int(area_m2 * density);
-  for (int i = 0; i < shapes; ++i) draw_random_shape(img, rng, 0.02 / texel_m, 0.25 / texel_m);
+  for (int i = 0; i < shapes; ++i) draw_random_shape(img, rng, min_shape_m / texel_m, max_shape_m / texel_m);
+  return img;
+}
+
+cv::Mat make_plain_texture(int w, int h, double texel_m, const cv::Scalar& base, double amplitude, uint64_t seed) {
+  cv::RNG rng(seed);
+  const int cw = std::max(2, int(w * texel_m / 0.5)), ch = std::max(2, int(h * texel_m / 0.5));
+  cv::Mat coarse(ch, cw, CV_32FC1), smooth, grain(h, w, CV_32FC1);
+  rng.fill(coarse, cv::RNG::UNIFORM, -amplitude, amplitude);
+  cv::resize(coarse, smooth, cv::Size(w, h), 0, 0, cv::INTER_CUBIC);
+  rng.fill(grain, cv::RNG::NORMAL, 0, 1.0);
+  cv::GaussianBlur(grain, grain, cv::Size(0, 0), 1.0);
+  cv::Mat img(h, w, CV_8UC3);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float d = smooth.at<float>(y, x) + grain.at<float>(y, x);
+      for (int c = 0; c < 3; ++c) img.at<cv::Vec3b>(y, x)[c] = cv::saturate_cast<uchar>(base[c] + d);
+    }
+  return img;
+}
+
+cv::Mat make_grain_texture(int w, int h, double texel_m, const cv::Scalar& base, uint64_t seed) {
+  cv::RNG rng(seed);
+  std::vector<float> tone(static_cast<size_t>(h));
+  for (int y = 0; y < h;) {  // stripes along x (u), 1-4 cm wide, each its own tone
+    const int width = std::max(1, int(rng.uniform(0.01, 0.04) / texel_m));
+    const float t = float(rng.uniform(-28.0, 28.0));
+    for (int k = 0; k < width && y < h; ++k, ++y) tone[size_t(y)] = t;
+  }
+  cv::Mat img(h, w, CV_8UC3);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float wave = 6.f * std::sin(float(x) * 0.05f + float(y) * 0.3f + tone[size_t(y)]);
+      for (int c = 0; c < 3; ++c) img.at<cv::Vec3b>(y, x)[c] = cv::saturate_cast<uchar>(base[c] + tone[size_t(y)] + wave);
+    }
   return img;
 }
 

@@ -1,8 +1,11 @@
 // rgbd-bench generate: a synthetic RGB-D sequence (TUM layout) with exact ground truth.
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "harness/cli/command.hpp"
+#include "harness/core/error.hpp"
 #include "harness/synth/generator.hpp"
 
 namespace rgbd::cli {
@@ -12,11 +15,15 @@ Command add_generate(CLI::App& app, Context&) {
     synth::SequenceConfig sequence;
     std::string out;
     bool no_noise = false;
+    std::vector<std::string> kinect;
   };
   auto o = std::make_shared<Options>();
+  o->sequence.scene = "clutter-7x10";  // the embedded default: a furnished room through the Kinect model
   auto* c = app.add_subcommand("generate", "write a synthetic RGB-D sequence (TUM layout) with exact ground truth");
   c->add_option("--output", o->out, "output folder")->required();
-  c->add_option("--scene", o->sequence.scene, "room-WxL or room-WxLxH in metres")->capture_default_str();
+  c->add_option("--scene", o->sequence.scene, "room-WxL[xH] (box room), clutter-WxL[xH] (furnished room) in metres, or mesh:FILE (PLY, OBJ, ...)")->capture_default_str();
+  c->add_option("--sensor", o->sequence.sensor, "auto (gaussian for room-*, else kinect) | kinect (ray-traced, Kinect v1 model) | gaussian (original box-room renderer)")->capture_default_str();
+  c->add_option("--kinect", o->kinect, "a Kinect model option NAME=VALUE (harness/synth/kinect_model.hpp), repeatable");
   c->add_option("--trajectory", o->sequence.trajectory, "handheld | robot | rotate")->capture_default_str();
   c->add_option("--frames", o->sequence.frames, "number of frames")->capture_default_str();
   c->add_option("--seed", o->sequence.seed, "random seed")->capture_default_str();
@@ -26,6 +33,11 @@ Command add_generate(CLI::App& app, Context&) {
   c->add_flag("--no-noise", o->no_noise, "exact depth and colour (no Kinect noise model)");
   return {c, [o] {
             o->sequence.noise = !o->no_noise;
+            for (const std::string& kv : o->kinect) {
+              const auto eq = kv.find('=');
+              if (eq == std::string::npos) throw ConfigError("--kinect " + kv + ": expected NAME=VALUE");
+              synth::set_kinect_option(o->sequence.kinect, kv.substr(0, eq), kv.substr(eq + 1));
+            }
             const auto st = synth::generate_sequence(o->sequence, o->out);
             std::cout << (st.reused ? "up to date: " : "wrote ") << o->out << " (" << o->sequence.frames << " frames";
             if (!st.reused) std::cout << ", rendering " << st.render_ms_per_frame << " ms/frame, " << st.total_s << " s total";

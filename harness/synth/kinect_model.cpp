@@ -1,0 +1,116 @@
+#include "harness/synth/kinect_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "harness/core/error.hpp"
+
+namespace rgbd::synth {
+
+std::vector<KinectField> kinect_fields(KinectSetting& s) {
+  return {
+      {"quantise", nullptr, &s.quantise},
+      {"baseline_m", &s.baseline_m},
+      {"subpixel", &s.subpixel},
+      {"axial_noise", nullptr, &s.axial_noise},
+      {"lateral_px", &s.lateral_px},
+      {"projector_shadow", nullptr, &s.projector_shadow},
+      {"grazing_start_deg", &s.grazing_start_deg},
+      {"grazing_end_deg", &s.grazing_end_deg},
+      {"dark_dropout", &s.dark_dropout},
+      {"specular_dropout", &s.specular_dropout},
+      {"highlight_deg", &s.highlight_deg},
+      {"edge_px", &s.edge_px},
+      {"edge_jump", &s.edge_jump},
+      {"edge_dropout", &s.edge_dropout},
+      {"min_depth", &s.min_depth},
+      {"max_depth", &s.max_depth},
+      {"full_well_e", &s.full_well_e},
+      {"read_noise_e", &s.read_noise_e},
+      {"gamma", &s.gamma},
+      {"reference_exposure_s", &s.reference_exposure_s},
+      {"max_exposure_s", &s.max_exposure_s},
+      {"max_gain", &s.max_gain},
+      {"motion_blur", nullptr, &s.motion_blur},
+      {"blur_sample_px", &s.blur_sample_px},
+      {"rolling_shutter", nullptr, &s.rolling_shutter},
+      {"readout_s", &s.readout_s},
+      {"distortion", nullptr, &s.distortion},
+      {"colour_offset_s", &s.colour_offset_s},
+      {"colour_jitter_s", &s.colour_jitter_s},
+      {"depth_jitter_s", &s.depth_jitter_s},
+      {"groundtruth_offset_s", &s.groundtruth_offset_s},
+  };
+}
+
+void set_kinect_option(KinectSetting& s, const std::string& name, const std::string& value) {
+  std::string accepted;
+  for (const KinectField& f : kinect_fields(s)) {
+    accepted += std::string(accepted.empty() ? "" : ", ") + f.name;
+    if (name != f.name) continue;
+    if (f.flag) {
+      if (value == "true" || value == "1" || value == "on") *f.flag = true;
+      else if (value == "false" || value == "0" || value == "off") *f.flag = false;
+      else throw ConfigError("kinect option " + name + ": expected true or false, got '" + value + "'");
+      return;
+    }
+    size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(value, &used);
+    } catch (const std::exception&) {
+    }
+    if (used == 0 || used != value.size() || !std::isfinite(v))
+      throw ConfigError("kinect option " + name + ": expected a number, got '" + value + "'");
+    *f.number = v;
+    return;
+  }
+  throw ConfigError("unknown kinect option '" + name + "'; accepted: " + accepted);
+}
+
+std::string describe_kinect(const KinectSetting& s) {
+  KinectSetting copy = s, defaults;
+  const auto fields = kinect_fields(copy), reference = kinect_fields(defaults);
+  std::string out;
+  for (size_t i = 0; i < fields.size(); ++i) {
+    std::string text;
+    if (fields[i].flag && *fields[i].flag != *reference[i].flag) text = *fields[i].flag ? "true" : "false";
+    if (fields[i].number && *fields[i].number != *reference[i].number) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.6g", *fields[i].number);
+      text = buf;
+    }
+    if (!text.empty()) out += std::string(out.empty() ? "" : " ") + fields[i].name + "=" + text;
+  }
+  return out;
+}
+
+double quantise_depth(double z, double f, const KinectSetting& s) {
+  if (!(z > 0)) return z;
+  const double fb = f * s.baseline_m;
+  const double level = std::round(s.subpixel * fb / z);  // disparity in 1/subpixel px
+  return level > 0 ? fb * s.subpixel / level : 0.0;
+}
+
+double depth_step(double z, double f, const KinectSetting& s) { return z * z / (s.subpixel * f * s.baseline_m); }
+
+Exposure auto_exposure(double lighting, const KinectSetting& s) {
+  Exposure e;
+  const double L = std::max(lighting, 1e-6);
+  e.time_s = std::min(s.reference_exposure_s / L, s.max_exposure_s);
+  e.gain = std::clamp(s.reference_exposure_s / (L * e.time_s), 1.0, s.max_gain);
+  return e;
+}
+
+double to_linear(double value, const KinectSetting& s) { return std::pow(std::clamp(value / 255.0, 0.0, 1.0), s.gamma); }
+
+double sensor_value(double radiance, double lighting, const Exposure& e, const KinectSetting& s, double shot_draw,
+                    double read_draw) {
+  const double electrons = std::max(0.0, radiance) * lighting * (e.time_s / s.reference_exposure_s) * s.full_well_e;
+  const double noisy = electrons + std::sqrt(electrons) * shot_draw + s.read_noise_e * read_draw;
+  const double dn = std::clamp(e.gain * noisy / s.full_well_e, 0.0, 1.0);
+  return std::round(255.0 * std::pow(dn, 1.0 / s.gamma));
+}
+
+}  // namespace rgbd::synth

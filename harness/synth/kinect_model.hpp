@@ -1,0 +1,113 @@
+#pragma once
+// The Kinect v1 sensor model of the ray-traced generator (issue 23): each effect a documented option,
+// on by default, with its source. Pure functions here; the renderer (kinect_renderer.hpp) applies them.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace rgbd::synth {
+
+struct KinectSetting {
+  // --- Depth ---------------------------------------------------------------------------------------
+  /// Disparity quantised to 1/8 px (Khoshelham & Oude Elberink, "Accuracy and resolution of Kinect depth
+  /// data", Sensors 2012, sec. 2.3 and eq. 10: depth z = f b / d, so a disparity step of 1/8 px is a depth
+  /// step of z^2 / (8 f b), growing with z^2). f is the depth camera's focal length (px), b the
+  /// projector-camera baseline.
+  bool quantise = true;
+  double baseline_m = 0.075;   ///< Khoshelham & Oude Elberink 2012, sec. 2.1: ~7.5 cm
+  double subpixel = 8.0;       ///< disparity steps per pixel
+  /// Axial noise of depth_noise.hpp (Nguyen et al. 2012, eq. 6), drawn in disparity so it composes with the
+  /// quantisation as on the sensor: sigma_d = sigma_z f b / z^2.
+  bool axial_noise = true;
+  /// Lateral noise: each depth pixel's ray leaves from a point off the pixel centre by N(0, sigma) px
+  /// (Nguyen et al. 2012, sec. 4.2: sigma_L ~ 0.8 px for angles below 60 deg).
+  double lateral_px = 0.8;
+  /// Projector shadow: no depth where the projector, 7.5 cm to the camera's +x (Kinect v1: projector on the
+  /// sensor's right as it looks forward, IR camera on its left), cannot see the surface the camera sees,
+  /// so a band without depth lies beside every foreground edge on the side away from the projector.
+  bool projector_shadow = true;
+  /// Grazing incidence: no depth with probability rising linearly from 0 at `grazing_start_deg` to 1 at
+  /// `grazing_end_deg` between the ray and the surface normal (Nguyen et al. 2012, fig. 7: the error
+  /// grows sharply past ~70 deg and the data thins out toward 90 deg).
+  double grazing_start_deg = 70.0, grazing_end_deg = 85.0;
+  /// Materials: a low-IR-albedo surface (Material::ir_dark) returns no depth with `dark_dropout`
+  /// probability; a specular one (Material::specular) with `specular_dropout`, and always within
+  /// `highlight_deg` of the mirror direction, where the pattern saturates the IR camera.
+  double dark_dropout = 0.85, specular_dropout = 0.6, highlight_deg = 12.0;
+  /// Depth edges: the sensor's block matching (correlation windows of ~9 px) fails on a window that
+  /// straddles a depth discontinuity; pixels within `edge_px` of a jump larger than `edge_jump` x depth
+  /// return no depth with `edge_dropout` probability.
+  double edge_px = 2.0, edge_jump = 0.05, edge_dropout = 0.5;
+  double min_depth = 0.5, max_depth = 6.0;  ///< m: Kinect v1 operating range; outside it, no depth
+
+  // --- Colour --------------------------------------------------------------------------------------
+  /// Photon transfer: a white surface under standard light at the reference exposure collects `full_well_e`
+  /// electrons; the pixel value is gain x electrons / full_well (clipped), then the sRGB-like gamma, then
+  /// 8 bits. Shot noise is Poisson (drawn as N(e, e), e >~ 10), read noise N(0, read_noise_e) electrons
+  /// (EMVA 1288's linear camera model).
+  double full_well_e = 6000.0, read_noise_e = 10.0;
+  double gamma = 2.2;
+  /// Auto exposure (the Kinect's colour camera has one): light level L (1 = standard) gives exposure
+  /// min(reference / L, max) and the remaining factor as analogue gain (<= max_gain); so low light is a
+  /// longer exposure (motion blur) and then a higher gain (noise), never a colour multiplier.
+  double reference_exposure_s = 0.008, max_exposure_s = 0.030, max_gain = 16.0;
+  /// Motion blur: the colour image integrates over the exposure along the trajectory, sampled with one
+  /// render per ~`blur_sample_px` px of image motion (at most 12).
+  bool motion_blur = true;
+  double blur_sample_px = 1.0;
+  /// Rolling shutter (off by default: an option): row v is exposed `readout_s` x (v / height - 1/2) after
+  /// the frame's stamp.
+  bool rolling_shutter = false;
+  double readout_s = 0.030;
+  /// Lens distortion of TUM fr1's colour camera (k1 0.2624, k2 -0.9531, p1 -0.0054, p2 0.0026, k3 1.1633;
+  /// TUM's file-format page), applied to colour and depth (TUM's depth is registered to colour) and
+  /// written to intrinsics.txt for the methods to undo, as on real data. Off by default: an option.
+  bool distortion = false;
+
+  // --- Time ----------------------------------------------------------------------------------------
+  /// Colour stamps relative to depth stamps: offset + N(0, jitter) clipped at 2.5 jitter (so every colour
+  /// frame keeps a depth frame within TUM's 20 ms association). Defaults measured on fr1/xyz (rgb.txt vs
+  /// depth.txt, each colour frame against its nearest depth frame: median 12.1 ms, 5-95% 7.6-16.4 ms).
+  double colour_offset_s = 0.0121, colour_jitter_s = 0.0027;
+  /// Of the depth stamps about i / fps (fr1/xyz: frame intervals 32.4 ms +- 2.2 ms, i.e. ~1.6 ms a stamp).
+  double depth_jitter_s = 0.0016;
+  /// Ground-truth clock offset: the ground-truth pose of time t is stamped t + this (off by default, for
+  /// testing `rgbd-bench time-offset`, which must find it).
+  double groundtruth_offset_s = 0.0;
+};
+
+/// A named option of KinectSetting, for the YAML key `synthetic.kinect.NAME`, the CLI flag `--kinect
+/// NAME=VALUE` and the folder description (only those differing from the default).
+struct KinectField {
+  const char* name;
+  double* number = nullptr;
+  bool* flag = nullptr;
+};
+std::vector<KinectField> kinect_fields(KinectSetting& s);
+/// Sets one option from text; ConfigError naming the accepted options on an unknown name or a bad value.
+void set_kinect_option(KinectSetting& s, const std::string& name, const std::string& value);
+/// "name=value ..." of the options that differ from the defaults ("" when none does).
+std::string describe_kinect(const KinectSetting& s);
+
+/// Depth z (m) after quantising its disparity f b / z to 1/subpixel px.
+double quantise_depth(double z, double focal_px, const KinectSetting& s);
+/// The depth step between neighbouring disparity levels at z: z^2 / (subpixel f b) to first order.
+double depth_step(double z, double focal_px, const KinectSetting& s);
+
+struct Exposure {
+  double time_s = 0, gain = 1;
+};
+/// Auto exposure for light level `lighting` (1 = standard).
+Exposure auto_exposure(double lighting, const KinectSetting& s);
+
+/// 8-bit pixel value of a surface of linear radiance `radiance` (0-1: white under standard light) at
+/// light level `lighting`, with standard normal draws for shot and read noise (0, 0: noise-free).
+double sensor_value(double radiance, double lighting, const Exposure& e, const KinectSetting& s, double shot_draw,
+                    double read_draw);
+
+/// sRGB-like texture value (0-255) to linear reflectance and back (the model's gamma).
+double to_linear(double value, const KinectSetting& s);
+
+}  // namespace rgbd::synth

@@ -1,0 +1,237 @@
+#include "harness/synth/kinect_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/calib3d.hpp>
+
+#include "harness/core/depth_noise.hpp"
+#include "harness/synth/noise.hpp"
+
+namespace rgbd::synth {
+namespace {
+
+// Purposes of the counter-based draws, so no two effects share a random number.
+enum Draw : uint64_t { kLateral = 1, kGrazing, kMaterial, kEdge, kAxial, kColour0, kColour1, kColour2 };
+
+inline uint64_t draw_key(uint64_t seed, uint64_t pixel, Draw what) {
+  return splitmix64(seed * 0x100000001b3ULL + what) ^ (pixel * 0x9E3779B97F4A7C15ULL);
+}
+
+/// Fixed world light direction for the Lambertian term of the colour (two-sided: |n . l|).
+const Eigen::Vector3f kLight = Eigen::Vector3f(0.3f, 0.2f, 0.93f).normalized();
+
+}  // namespace
+
+KinectRenderer::KinectRenderer(const MeshScene& scene, const Intrinsics& K, const KinectSetting& s)
+    : scene_(scene), caster_(scene.mesh), K_(K), s_(s) {
+  if (s.distortion) K_.distortion = intrinsics_preset("fr1")->distortion;
+  rays_.resize(size_t(K_.width) * size_t(K_.height));
+  if (!K_.has_distortion()) {
+    for (int v = 0; v < K_.height; ++v)
+      for (int u = 0; u < K_.width; ++u)
+        rays_[size_t(v) * K_.width + u] = Eigen::Vector2f(float((u - K_.cx) / K_.fx), float((v - K_.cy) / K_.fy));
+    return;
+  }
+  // Each distorted pixel's ray: OpenCV's iterative undistortion of the pixel centre.
+  std::vector<cv::Point2f> pixels, normalised;
+  pixels.reserve(rays_.size());
+  for (int v = 0; v < K_.height; ++v)
+    for (int u = 0; u < K_.width; ++u) pixels.emplace_back(float(u), float(v));
+  const cv::Matx33d cam(K_.fx, 0, K_.cx, 0, K_.fy, K_.cy, 0, 0, 1);
+  const std::vector<double> dist(K_.distortion.begin(), K_.distortion.end());
+  cv::undistortPoints(pixels, normalised, cam, dist, cv::noArray(), cv::noArray(),
+                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50, 1e-9));
+  for (size_t i = 0; i < rays_.size(); ++i) rays_[i] = Eigen::Vector2f(normalised[i].x, normalised[i].y);
+}
+
+void KinectRenderer::render_depth(const PoseAt& pose_at, double t_depth, bool effects, uint64_t seed,
+                                  cv::Mat& depth) const {
+  const int W = K_.width, H = K_.height;
+  const Pose T = pose_at(t_depth);
+  const Eigen::Matrix3f R = T.linear().cast<float>();
+  const Eigen::Vector3f o = T.translation().cast<float>();
+  const Eigen::Vector3f projector = o + R * Eigen::Vector3f(float(s_.baseline_m), 0, 0);
+  const double fb = K_.fx * s_.baseline_m;
+  cv::Mat exact(H, W, CV_32FC1), dropped(H, W, CV_8UC1, cv::Scalar(0));
+  gaussian_table();
+  const double cos_highlight = std::cos(s_.highlight_deg * M_PI / 180);
+
+#pragma omp parallel for schedule(dynamic, 8)
+  for (int v = 0; v < H; ++v) {
+    std::vector<Ray> rays(W), shadow(W);
+    std::vector<RayHit> hits(W);
+    std::vector<uint8_t> blocked(W, 0);
+    float* z_row = exact.ptr<float>(v);
+    uchar* drop_row = dropped.ptr<uchar>(v);
+    for (int u = 0; u < W; ++u) {
+      Eigen::Vector2f xy = rays_[size_t(v) * W + u];
+      if (effects && s_.lateral_px > 0) {  // lateral noise: the pixel's ray leaves from a jittered point
+        double gx, gy;
+        gaussian_pair(draw_key(seed, uint64_t(v) * W + u, kLateral), gx, gy);
+        xy += Eigen::Vector2f(float(gx * s_.lateral_px / K_.fx), float(gy * s_.lateral_px / K_.fy));
+      }
+      rays[u].origin = o;
+      rays[u].direction = R * Eigen::Vector3f(xy.x(), xy.y(), 1.f);  // unit camera z: t is the depth
+      rays[u].t_near = 0.01f;
+    }
+    caster_.intersect(rays.data(), hits.data(), size_t(W));
+    int shadows = 0;
+    std::vector<int> shadow_pixel(W);
+    for (int u = 0; u < W; ++u) {
+      const RayHit& h = hits[u];
+      if (h.triangle < 0) {
+        z_row[u] = 0.f, drop_row[u] = 1;
+        continue;
+      }
+      z_row[u] = h.t;
+      if (!effects) continue;
+      const uint64_t pixel = uint64_t(v) * W + u;
+      const Eigen::Vector3f d = rays[u].direction, p = o + h.t * d;
+      const Eigen::Vector3f n = triangle_normal(scene_.mesh, h.triangle);
+      const double cos_i = std::abs(double(n.dot(d)) / double(d.norm()));
+      const double angle = std::acos(std::min(1.0, cos_i)) * 180 / M_PI;
+      const double p_grazing = std::clamp((angle - s_.grazing_start_deg) / (s_.grazing_end_deg - s_.grazing_start_deg), 0.0, 1.0);
+      const Material& mat = scene_.mesh.materials[scene_.mesh.material[h.triangle]];
+      double p_material = 0;
+      if (mat.ir_dark) p_material = s_.dark_dropout;
+      if (mat.specular) p_material = cos_i > cos_highlight ? 1.0 : std::max(p_material, s_.specular_dropout);
+      if (uniform01(draw_key(seed, pixel, kGrazing)) < p_grazing || uniform01(draw_key(seed, pixel, kMaterial)) < p_material) {
+        drop_row[u] = 1;
+        continue;
+      }
+      if (s_.projector_shadow) {  // can the projector light this point? (a ray from it to the projector)
+        const Eigen::Vector3f to = projector - p;
+        const float len = to.norm();
+        shadow[shadows] = Ray{p, to, 0.002f / len, 1.f - 0.002f / len};
+        shadow_pixel[shadows++] = u;
+      }
+    }
+    if (shadows > 0) {
+      caster_.occluded(shadow.data(), blocked.data(), size_t(shadows));
+      for (int k = 0; k < shadows; ++k)
+        if (blocked[k]) drop_row[shadow_pixel[k]] = 1;
+    }
+  }
+
+  depth.create(H, W, CV_32FC1);
+  const int r = int(std::ceil(s_.edge_px));
+#pragma omp parallel for schedule(static)
+  for (int v = 0; v < H; ++v) {
+    const float* z_row = exact.ptr<float>(v);
+    const uchar* drop_row = dropped.ptr<uchar>(v);
+    float* out = depth.ptr<float>(v);
+    for (int u = 0; u < W; ++u) {
+      double z = z_row[u];
+      if (drop_row[u] || z <= 0) {
+        out[u] = 0.f;
+        continue;
+      }
+      if (!effects) {
+        out[u] = float(z);
+        continue;
+      }
+      const uint64_t pixel = uint64_t(v) * W + u;
+      if (s_.edge_dropout > 0 && r > 0) {  // a correlation window across a depth jump
+        bool edge = false;
+        for (int dv = -r; dv <= r && !edge; ++dv)
+          for (int du = -r; du <= r && !edge; ++du) {
+            const int vv = v + dv, uu = u + du;
+            if (vv < 0 || vv >= H || uu < 0 || uu >= W || du * du + dv * dv > s_.edge_px * s_.edge_px) continue;
+            const float zn = exact.at<float>(vv, uu);
+            edge = zn <= 0 || std::abs(zn - z) > s_.edge_jump * z;
+          }
+        if (edge && uniform01(draw_key(seed, pixel, kEdge)) < s_.edge_dropout) {
+          out[u] = 0.f;
+          continue;
+        }
+      }
+      if (s_.axial_noise) {  // in disparity: sigma_d = sigma_z f b / z^2
+        double g0, g1;
+        gaussian_pair(draw_key(seed, pixel, kAxial), g0, g1);
+        const double d = fb / z + kinect_axial_sigma(z) * fb / (z * z) * g0;
+        z = d > 0 ? fb / d : 0.0;
+      }
+      if (s_.quantise) z = quantise_depth(z, K_.fx, s_);
+      out[u] = (z >= s_.min_depth && z <= s_.max_depth) ? float(z) : 0.f;
+    }
+  }
+}
+
+int KinectRenderer::blur_samples(const PoseAt& pose_at, double t, double exposure_s) const {
+  if (!s_.motion_blur || exposure_s <= 0) return 1;
+  const Pose a = pose_at(t - exposure_s / 2), b = pose_at(t + exposure_s / 2);
+  double motion = 0;
+  for (const Eigen::Vector2d q : {Eigen::Vector2d(0, 0), Eigen::Vector2d(-0.55, -0.42), Eigen::Vector2d(0.55, 0.42),
+                                  Eigen::Vector2d(0.55, -0.42), Eigen::Vector2d(-0.55, 0.42)}) {
+    const Eigen::Vector3d world = a * Eigen::Vector3d(2 * q.x(), 2 * q.y(), 2.0);
+    const Eigen::Vector3d in_b = b.inverse() * world;
+    if (in_b.z() <= 0) continue;
+    const double du = K_.fx * (in_b.x() / in_b.z() - q.x()), dv = K_.fy * (in_b.y() / in_b.z() - q.y());
+    motion = std::max(motion, std::hypot(du, dv));
+  }
+  return std::clamp(int(std::ceil(motion / std::max(s_.blur_sample_px, 1e-3))), 1, 12);
+}
+
+void KinectRenderer::render_colour(const PoseAt& pose_at, double t_colour, double lighting, bool effects, uint64_t seed,
+                                   cv::Mat& bgr) const {
+  const int W = K_.width, H = K_.height;
+  const Exposure e = auto_exposure(lighting, s_);
+  const int samples = effects ? blur_samples(pose_at, t_colour, e.time_s) : 1;
+  cv::Mat radiance(H, W, CV_32FC3, cv::Scalar::all(0));
+  float lut[256];  // texture value -> linear reflectance
+  for (int i = 0; i < 256; ++i) lut[i] = float(to_linear(i, s_));
+  auto linear = [&](float value) {
+    const float x = std::clamp(value, 0.f, 255.f);
+    const int i = std::min(int(x), 254);
+    return lut[i] + (x - float(i)) * (lut[i + 1] - lut[i]);
+  };
+  gaussian_table();
+
+#pragma omp parallel for schedule(dynamic, 8)
+  for (int v = 0; v < H; ++v) {
+    std::vector<Ray> rays(W);
+    std::vector<RayHit> hits(W);
+    cv::Vec3f* acc = radiance.ptr<cv::Vec3f>(v);
+    const double row_time = effects && s_.rolling_shutter ? s_.readout_s * (double(v) / H - 0.5) : 0.0;
+    for (int s = 0; s < samples; ++s) {
+      const double t = t_colour + row_time + (samples > 1 ? ((s + 0.5) / samples - 0.5) * e.time_s : 0.0);
+      const Pose T = pose_at(t);
+      const Eigen::Matrix3f R = T.linear().cast<float>();
+      const Eigen::Vector3f o = T.translation().cast<float>();
+      for (int u = 0; u < W; ++u) {
+        const Eigen::Vector2f& xy = rays_[size_t(v) * W + u];
+        rays[u] = Ray{o, R * Eigen::Vector3f(xy.x(), xy.y(), 1.f), 0.01f, 1e30f};
+      }
+      caster_.intersect(rays.data(), hits.data(), size_t(W));
+      for (int u = 0; u < W; ++u) {
+        const RayHit& h = hits[u];
+        if (h.triangle < 0) continue;  // nothing there: black
+        const Eigen::Vector3f p = o + h.t * rays[u].direction;
+        const Eigen::Vector3f n = triangle_normal(scene_.mesh, h.triangle);
+        const cv::Vec3f c = surface_colour(scene_.mesh, h.triangle, p, n, h.b1, h.b2);
+        const float shade = scene_.mesh.materials[scene_.mesh.material[h.triangle]].shade * (0.55f + 0.45f * std::abs(n.dot(kLight)));
+        for (int k = 0; k < 3; ++k) acc[u][k] += shade * linear(c[k]) / float(samples);
+      }
+    }
+  }
+
+  bgr.create(H, W, CV_8UC3);
+  const Exposure ideal{s_.reference_exposure_s, 1.0};
+#pragma omp parallel for schedule(static)
+  for (int v = 0; v < H; ++v) {
+    const cv::Vec3f* acc = radiance.ptr<cv::Vec3f>(v);
+    cv::Vec3b* out = bgr.ptr<cv::Vec3b>(v);
+    for (int u = 0; u < W; ++u) {
+      const uint64_t pixel = uint64_t(v) * W + u;
+      for (int k = 0; k < 3; ++k) {
+        double shot = 0, read = 0;
+        if (effects) gaussian_pair(draw_key(seed, pixel, Draw(kColour0 + k)), shot, read);
+        out[u][k] = cv::saturate_cast<uchar>(effects ? sensor_value(acc[u][k], lighting, e, s_, shot, read)
+                                                     : sensor_value(acc[u][k], 1.0, ideal, s_, 0, 0));
+      }
+    }
+  }
+}
+
+}  // namespace rgbd::synth
