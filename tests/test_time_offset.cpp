@@ -1,11 +1,14 @@
 // The clock-offset diagnostic (harness/analysis/time_offset.hpp) on a trajectory whose stamps lag the
 // ground truth by a known 30 ms.
 #include <cmath>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
 #include "harness/core/error.hpp"
 #include "harness/analysis/time_offset.hpp"
+#include "harness/io/trajectory_io.hpp"
+#include "harness/synth/generator.hpp"
 
 using namespace rgbd;
 
@@ -66,4 +69,31 @@ TEST(TimeOffset, FindsTheLagOfAPerfectEstimateAndCountsPairsAtTheHarnessOffsetTo
   EXPECT_TRUE(ground_truth_has_own_clock(mocap, est));
   EXPECT_FALSE(ground_truth_has_own_clock(gt, est));
   EXPECT_FALSE(ground_truth_has_own_clock(est, est));
+}
+
+TEST(TimeOffset, RecoversTheSyntheticKinectsSimulatedGroundTruthClockOffset) {
+  // issue 23: the generator stamps its ground truth 30 ms late; a perfect estimate (the true pose of each
+  // colour frame at the colour frame's stamp: the ground truth of the same sequence without the offset)
+  // must then agree best with the ground truth at offset +30 ms, to within 5 ms.
+  synth::SequenceConfig c;
+  c.scene = "room-4x5";
+  c.sensor = "kinect";
+  c.frames = 40;
+  c.seed = 4;
+  const auto root = std::filesystem::temp_directory_path() / "rgbd_time_offset_synthetic";
+  std::filesystem::remove_all(root);
+  synth::generate_sequence(c, (root / "exact").string());
+  c.kinect.groundtruth_offset_s = 0.030;
+  synth::generate_sequence(c, (root / "late").string());
+  const Trajectory estimate = read_tum_trajectory((root / "exact" / "groundtruth.txt").string());
+  const Trajectory late = read_tum_trajectory((root / "late" / "groundtruth.txt").string());
+  EXPECT_TRUE(ground_truth_has_own_clock(late, estimate));
+  TimeOffsetSetting s;  // the command's own defaults: -80 to +40 ms in 5 ms steps
+  const auto curve = offset_curve(late, estimate, SuccessThresholds{}, s);
+  const OffsetPoint* best = nullptr;
+  for (const auto& p : curve)
+    if (std::isfinite(p.ate_rmse) && (!best || p.ate_rmse < best->ate_rmse)) best = &p;
+  ASSERT_NE(best, nullptr);
+  EXPECT_NEAR(best->offset, 0.030, 0.005);
+  std::filesystem::remove_all(root);
 }

@@ -8,5 +8,6 @@ add_library(rgbd_analysis STATIC
   time_offset.cpp
   mesh_results.cpp
   micp_localisation.cpp
+  realism.cpp
 )
 target_link_libraries(rgbd_analysis PUBLIC rgbd_runner rgbd_methods rgbd_meshing)

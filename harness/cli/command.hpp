@@ -53,6 +53,7 @@ std::vector<Command> add_cluster(CLI::App& app, Context& ctx);  ///< plan, run-c
 Command add_room_width(CLI::App& app, Context& ctx);
 Command add_cloud_error(CLI::App& app, Context& ctx);
 Command add_time_offset(CLI::App& app, Context& ctx);
+Command add_realism(CLI::App& app, Context& ctx);
 Command add_localise(CLI::App& app, Context& ctx);
 Command add_report(CLI::App& app, Context& ctx);
 

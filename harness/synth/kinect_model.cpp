@@ -13,6 +13,7 @@ std::vector<KinectField> kinect_fields(KinectSetting& s) {
       {"quantise", nullptr, &s.quantise},
       {"baseline_m", &s.baseline_m},
       {"subpixel", &s.subpixel},
+      {"ir_focal_px", &s.ir_focal_px},
       {"axial_noise", nullptr, &s.axial_noise},
       {"lateral_px", &s.lateral_px},
       {"projector_shadow", nullptr, &s.projector_shadow},
@@ -86,14 +87,14 @@ std::string describe_kinect(const KinectSetting& s) {
   return out;
 }
 
-double quantise_depth(double z, double f, const KinectSetting& s) {
+double quantise_depth(double z, const KinectSetting& s) {
   if (!(z > 0)) return z;
-  const double fb = f * s.baseline_m;
+  const double fb = s.ir_focal_px * s.baseline_m;
   const double level = std::round(s.subpixel * fb / z);  // disparity in 1/subpixel px
   return level > 0 ? fb * s.subpixel / level : 0.0;
 }
 
-double depth_step(double z, double f, const KinectSetting& s) { return z * z / (s.subpixel * f * s.baseline_m); }
+double depth_step(double z, const KinectSetting& s) { return z * z / (s.subpixel * s.ir_focal_px * s.baseline_m); }
 
 Exposure auto_exposure(double lighting, const KinectSetting& s) {
   Exposure e;

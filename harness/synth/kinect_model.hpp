@@ -13,10 +13,11 @@ struct KinectSetting {
   // --- Depth ---------------------------------------------------------------------------------------
   /// Disparity quantised to 1/8 px (Khoshelham & Oude Elberink, "Accuracy and resolution of Kinect depth
   /// data", Sensors 2012, sec. 2.3 and eq. 10: depth z = f b / d, so a disparity step of 1/8 px is a depth
-  /// step of z^2 / (8 f b), growing with z^2). f is the depth camera's focal length (px), b the
-  /// projector-camera baseline.
+  /// step of z^2 / (8 f b), growing with z^2). f is the IR camera's focal length (px), b the
+  /// projector-camera baseline: the disparity is measured in the IR image, not in the registered colour one.
   bool quantise = true;
   double baseline_m = 0.075;   ///< Khoshelham & Oude Elberink 2012, sec. 2.1: ~7.5 cm
+  double ir_focal_px = 580.0;  ///< IR camera focal length (ROS kinect_calibration technical description: ~580 px)
   double subpixel = 8.0;       ///< disparity steps per pixel
   /// Axial noise of depth_noise.hpp (Nguyen et al. 2012, eq. 6), drawn in disparity so it composes with the
   /// quantisation as on the sensor: sigma_d = sigma_z f b / z^2.
@@ -91,10 +92,10 @@ void set_kinect_option(KinectSetting& s, const std::string& name, const std::str
 /// "name=value ..." of the options that differ from the defaults ("" when none does).
 std::string describe_kinect(const KinectSetting& s);
 
-/// Depth z (m) after quantising its disparity f b / z to 1/subpixel px.
-double quantise_depth(double z, double focal_px, const KinectSetting& s);
+/// Depth z (m) after quantising its disparity f b / z (f = s.ir_focal_px) to 1/subpixel px.
+double quantise_depth(double z, const KinectSetting& s);
 /// The depth step between neighbouring disparity levels at z: z^2 / (subpixel f b) to first order.
-double depth_step(double z, double focal_px, const KinectSetting& s);
+double depth_step(double z, const KinectSetting& s);
 
 struct Exposure {
   double time_s = 0, gain = 1;

@@ -52,7 +52,7 @@ void KinectRenderer::render_depth(const PoseAt& pose_at, double t_depth, bool ef
   const Eigen::Matrix3f R = T.linear().cast<float>();
   const Eigen::Vector3f o = T.translation().cast<float>();
   const Eigen::Vector3f projector = o + R * Eigen::Vector3f(float(s_.baseline_m), 0, 0);
-  const double fb = K_.fx * s_.baseline_m;
+  const double fb = s_.ir_focal_px * s_.baseline_m;  // disparity in IR pixels
   cv::Mat exact(H, W, CV_32FC1), dropped(H, W, CV_8UC1, cv::Scalar(0));
   gaussian_table();
   const double cos_highlight = std::cos(s_.highlight_deg * M_PI / 180);
@@ -152,7 +152,7 @@ void KinectRenderer::render_depth(const PoseAt& pose_at, double t_depth, bool ef
         const double d = fb / z + kinect_axial_sigma(z) * fb / (z * z) * g0;
         z = d > 0 ? fb / d : 0.0;
       }
-      if (s_.quantise) z = quantise_depth(z, K_.fx, s_);
+      if (s_.quantise) z = quantise_depth(z, s_);
       out[u] = (z >= s_.min_depth && z <= s_.max_depth) ? float(z) : 0.f;
     }
   }

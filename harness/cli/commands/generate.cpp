@@ -29,6 +29,8 @@ Command add_generate(CLI::App& app, Context&) {
   c->add_option("--seed", o->sequence.seed, "random seed")->capture_default_str();
   c->add_option("--lighting", o->sequence.lighting, "1 = standard light, e.g. 0.35 = low light")->capture_default_str();
   c->add_option("--landmarks", o->sequence.landmarks, "poster landmarks on the walls")->capture_default_str();
+  c->add_option("--boxes", o->sequence.boxes, "furniture boxes against the walls")->capture_default_str();
+  c->add_option("--free-boxes", o->sequence.free_boxes, "free-standing furniture boxes")->capture_default_str();
   c->add_option("--landmark-height", o->sequence.landmark_height, "poster centres above the floor (m)")->capture_default_str();
   c->add_flag("--no-noise", o->no_noise, "exact depth and colour (no Kinect noise model)");
   return {c, [o] {

@@ -1,0 +1,286 @@
+#include "harness/analysis/realism.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include <opencv2/imgproc.hpp>
+
+#include "algorithms/blocks/features/harris.hpp"
+#include "algorithms/blocks/features/sift_features.hpp"
+#include "algorithms/blocks/features/surf.hpp"
+#include "algorithms/blocks/mapping/plane_fit.hpp"
+#include "harness/core/error.hpp"
+#include "harness/io/atomic_file.hpp"
+#include "harness/io/csv.hpp"
+
+namespace rgbd {
+namespace {
+
+int depth_bin(double z) {
+  const int b = int(std::floor((z - 0.5) / 0.5));
+  return b >= 0 && b < kRealismDepthBins ? b : -1;
+}
+
+double median(std::vector<double> v) { return median_of_finite(std::move(v)); }
+
+/// Pixels within 5 px of a depth edge: a valid pixel whose valid neighbour 3 px away (bridging the thin
+/// band a sensor leaves empty along an edge) differs by more than 5% of its depth and 3 cm.
+cv::Mat near_depth_edges(const cv::Mat& depth) {
+  cv::Mat edge(depth.size(), CV_8UC1, cv::Scalar(0));
+  const int gap = 3;
+  for (int v = 0; v < depth.rows; ++v)
+    for (int u = 0; u < depth.cols; ++u) {
+      const float z = depth.at<float>(v, u);
+      if (z <= 0) continue;
+      for (auto [du, dv] : {std::pair{gap, 0}, std::pair{0, gap}}) {
+        const int uu = u + du, vv = v + dv;
+        if (uu >= depth.cols || vv >= depth.rows) continue;
+        const float zn = depth.at<float>(vv, uu);
+        if (zn > 0 && std::abs(zn - z) > std::max(0.05f * std::min(z, zn), 0.03f)) edge.at<uchar>(v, u) = 255;
+      }
+    }
+  cv::dilate(edge, edge, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(11, 11)));
+  return edge;
+}
+
+/// Immerkaer, "Fast noise variance estimation", CVIU 1996: sigma = sqrt(pi / 2) / 6 * mean |I * N| with
+/// N the difference of two Laplacians, here over the flat pixels only (Sobel magnitude < 4 levels / px) so
+/// texture is not counted as noise.
+double immerkaer_noise(const cv::Mat& grey, const cv::Mat& gradient) {
+  cv::Mat g, r;
+  grey.convertTo(g, CV_32F);
+  const cv::Matx33f N(1, -2, 1, -2, 4, -2, 1, -2, 1);
+  cv::filter2D(g, r, CV_32F, N);
+  double sum = 0;
+  size_t n = 0;
+  for (int v = 1; v + 1 < g.rows; ++v)
+    for (int u = 1; u + 1 < g.cols; ++u)
+      if (gradient.at<float>(v, u) < 4.f) sum += std::abs(r.at<float>(v, u)), ++n;
+  return n ? std::sqrt(M_PI / 2) / 6.0 * sum / double(n) : NAN;
+}
+
+std::string f(double v, int digits) { return format_fixed(v, digits, "–"); }
+
+}  // namespace
+
+SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
+  if (seq.frames.empty()) throw InputError(seq.root + ": no frames to measure");
+  SequenceStats st;
+  st.name = seq.name;
+  const size_t n = std::min(sample_frames, seq.frames.size());
+  std::array<std::vector<double>, kRealismDepthBins> residuals;
+  std::array<std::set<float>, kRealismDepthBins> levels;
+  double invalid = 0, pixels = 0, edge_invalid = 0, edge_pixels = 0, grad_sum = 0;
+  blocks::PlaneFit planes;
+  const blocks::SiftDetector sift{};
+  const blocks::Surf surf{blocks::Surf::Setting{}};
+  const blocks::HarrisDetector harris{};
+  const Intrinsics& K = seq.intrinsics;
+  for (size_t k = 0; k < n; ++k) {
+    const size_t i = n == 1 ? 0 : k * (seq.frames.size() - 1) / (n - 1);
+    const RgbdFrame fr = load_frame(seq, i);
+    const cv::Mat& d = fr.depth;
+    ++st.frames;
+    // Missing depth, overall and near depth edges.
+    const cv::Mat edges = near_depth_edges(d);
+    for (int v = 0; v < d.rows; ++v)
+      for (int u = 0; u < d.cols; ++u) {
+        const bool missing = !(d.at<float>(v, u) > 0);
+        invalid += missing, pixels += 1;
+        if (edges.at<uchar>(v, u)) edge_invalid += missing, edge_pixels += 1;
+        if (!missing) {
+          const int b = depth_bin(d.at<float>(v, u));
+          if (b >= 0 && levels[b].size() < 200000) levels[b].insert(d.at<float>(v, u));
+        }
+      }
+    // Depth noise on planar patches: 24 x 24 px windows almost fully valid, a RANSAC plane holding 90% of
+    // their points; the RMS of the inliers' distances to it, by the patch's median depth.
+    const int w = 24;
+    for (int v0 = 0; v0 + w <= d.rows; v0 += w)
+      for (int u0 = 0; u0 + w <= d.cols; u0 += w) {
+        std::vector<Eigen::Vector3d> pts;
+        std::vector<double> zs;
+        for (int v = v0; v < v0 + w; ++v)
+          for (int u = u0; u < u0 + w; ++u) {
+            const double z = d.at<float>(v, u);
+            if (z > 0) pts.emplace_back((u - K.cx) / K.fx * z, (v - K.cy) / K.fy * z, z), zs.push_back(z);
+          }
+        if (pts.size() < size_t(0.9 * w * w)) continue;
+        const double zm = median(zs);
+        const int b = depth_bin(zm);
+        if (b < 0) continue;
+        planes.setting.distance_threshold = std::clamp(0.008 * zm * zm, 0.006, 0.08);  // ~3x the axial noise
+        const auto fit = planes.fit(pts);
+        if (!fit.ok || fit.inliers.size() < size_t(0.9 * pts.size())) continue;
+        if (std::abs(fit.normal.z()) < 0.5) continue;  // steeper than 60 deg to the axis: grazing, not noise
+        double ss = 0;
+        for (int j : fit.inliers) ss += std::pow(fit.normal.dot(pts[j]) + fit.offset, 2);
+        residuals[b].push_back(std::sqrt(ss / double(fit.inliers.size())));
+      }
+    // Keypoints and image statistics of the grey image.
+    cv::Mat grey, gx, gy, mag;
+    cv::cvtColor(fr.bgr, grey, cv::COLOR_BGR2GRAY);
+    st.sift += double(sift.detect_and_describe(grey).keypoints.size());
+    st.surf += double(surf.detect_blobs(grey).size());
+    st.harris += double(harris.detect(grey).size());
+    cv::Sobel(grey, gx, CV_32F, 1, 0, 3, 1.0 / 8);
+    cv::Sobel(grey, gy, CV_32F, 0, 1, 3, 1.0 / 8);
+    cv::magnitude(gx, gy, mag);
+    const float edges_g[8] = {2, 4, 8, 16, 32, 64, 128, 1e9f};
+    for (int v = 0; v < grey.rows; ++v)
+      for (int u = 0; u < grey.cols; ++u) {
+        st.intensity_hist[grey.at<uchar>(v, u) / 32] += 1;
+        const float m = mag.at<float>(v, u);
+        grad_sum += m;
+        st.gradient_hist[std::upper_bound(edges_g, edges_g + 8, m) - edges_g] += 1;
+      }
+    st.colour_noise += immerkaer_noise(grey, mag);
+  }
+  const double frames = double(st.frames), px = frames * double(K.width) * double(K.height);
+  st.invalid_fraction = invalid / pixels;
+  st.invalid_near_edges = edge_pixels > 0 ? edge_invalid / edge_pixels : NAN;
+  st.sift /= frames, st.surf /= frames, st.harris /= frames, st.colour_noise /= frames;
+  st.gradient_mean = grad_sum / px;
+  for (auto& h : st.intensity_hist) h /= px;
+  for (auto& h : st.gradient_hist) h /= px;
+  for (int b = 0; b < kRealismDepthBins; ++b) {
+    st.noise_patches[b] = residuals[b].size();
+    st.noise_m[b] = residuals[b].size() >= 5 ? median(residuals[b]) : NAN;
+    std::vector<double> gaps;
+    float prev = -1;
+    for (float z : levels[b]) {
+      if (prev > 0) gaps.push_back(double(z) - double(prev));
+      prev = z;
+    }
+    st.step_m[b] = gaps.size() >= 10 ? median(gaps) : NAN;
+  }
+  return st;
+}
+
+double spearman_rho(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size() || a.size() < 3) return NAN;
+  auto ranks = [](const std::vector<double>& x) {
+    std::vector<size_t> idx(x.size());
+    std::iota(idx.begin(), idx.end(), 0);
+    std::sort(idx.begin(), idx.end(), [&](size_t i, size_t j) { return x[i] < x[j]; });
+    std::vector<double> r(x.size());
+    for (size_t i = 0; i < idx.size();) {
+      size_t j = i;
+      while (j + 1 < idx.size() && x[idx[j + 1]] == x[idx[i]]) ++j;
+      for (size_t k = i; k <= j; ++k) r[idx[k]] = 0.5 * double(i + j) + 1.0;  // average rank of the tie
+      i = j + 1;
+    }
+    return r;
+  };
+  const auto ra = ranks(a), rb = ranks(b);
+  const double ma = std::accumulate(ra.begin(), ra.end(), 0.0) / double(ra.size());
+  const double mb = std::accumulate(rb.begin(), rb.end(), 0.0) / double(rb.size());
+  double sab = 0, saa = 0, sbb = 0;
+  for (size_t i = 0; i < ra.size(); ++i)
+    sab += (ra[i] - ma) * (rb[i] - mb), saa += (ra[i] - ma) * (ra[i] - ma), sbb += (rb[i] - mb) * (rb[i] - mb);
+  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : NAN;
+}
+
+std::array<double, 2> spearman_interval(double rho, size_t n) {
+  if (n < 5 || !std::isfinite(rho)) return {NAN, NAN};
+  const double z = std::atanh(std::clamp(rho, -0.999999, 0.999999)), se = std::sqrt(1.06 / double(n - 3));
+  return {std::tanh(z - 1.96 * se), std::tanh(z + 1.96 * se)};
+}
+
+std::string realism_report(const Sequence& syn, const Sequence& real, const RealismSetting& s, const std::string& out_dir) {
+  const SequenceStats a = measure_sequence(syn, s.sample_frames), b = measure_sequence(real, s.sample_frames);
+  auto ratio = [](double x, double y) { return y != 0 && std::isfinite(x) && std::isfinite(y) ? x / y : NAN; };
+  auto row = [&](const std::string& what, double x, double y, int digits) {
+    return "| " + what + " | " + f(x, digits) + " | " + f(y, digits) + " | " + f(ratio(x, y), 2) + " |\n";
+  };
+  std::string md = "# Realism: " + a.name + " (synthetic) vs " + b.name + " (real)\n\n"
+                   "Written by `rgbd-bench realism` (harness/analysis/realism.cpp) over " + std::to_string(a.frames) + " and " +
+                   std::to_string(b.frames) + " frames spread evenly over the two sequences.\n\n"
+                   "## Depth, images and keypoints\n\n| statistic | synthetic | real | ratio |\n|---|---:|---:|---:|\n";
+  md += row("missing depth, all pixels", a.invalid_fraction, b.invalid_fraction, 4);
+  md += row("missing depth, within 5 px of a depth edge", a.invalid_near_edges, b.invalid_near_edges, 4);
+  md += row("SIFT keypoints / frame", a.sift, b.sift, 0);
+  md += row("SURF keypoints / frame (own SURF, Hessian 100)", a.surf, b.surf, 0);
+  md += row("Harris corners / frame (max 500)", a.harris, b.harris, 0);
+  md += row("mean gradient [grey levels / px]", a.gradient_mean, b.gradient_mean, 2);
+  md += row("colour noise, flat regions [grey levels] (Immerkaer)", a.colour_noise, b.colour_noise, 2);
+  double inter_i = 0, inter_g = 0;
+  for (int k = 0; k < 8; ++k) inter_i += std::min(a.intensity_hist[k], b.intensity_hist[k]), inter_g += std::min(a.gradient_hist[k], b.gradient_hist[k]);
+  md += "\nHistogram intersection (1 = identical): intensity " + f(inter_i, 3) + ", gradient magnitude " + f(inter_g, 3) + ".\n\n";
+  md += "| bin | intensity syn | intensity real | gradient bin [levels/px] | gradient syn | gradient real |\n|---|---:|---:|---|---:|---:|\n";
+  const char* gb[8] = {"0-2", "2-4", "4-8", "8-16", "16-32", "32-64", "64-128", ">128"};
+  for (int k = 0; k < 8; ++k)
+    md += "| " + std::to_string(32 * k) + "-" + std::to_string(32 * k + 31) + " | " + f(a.intensity_hist[k], 3) + " | " + f(b.intensity_hist[k], 3) +
+          " | " + gb[k] + " | " + f(a.gradient_hist[k], 3) + " | " + f(b.gradient_hist[k], 3) + " |\n";
+  md += "\n## Depth noise and depth steps against depth\n\nNoise: median over 24 x 24 px planar patches (a RANSAC "
+        "plane holding >= 90% of the patch, facing the camera within 60 deg) of the RMS distance to the plane; "
+        "steps: median gap between distinct depth values in the bin.\n\n"
+        "| depth [m] | noise syn [mm] | noise real [mm] | ratio | patches syn / real | step syn [mm] | step real [mm] |\n"
+        "|---|---:|---:|---:|---|---:|---:|\n";
+  std::vector<double> noise_ratios;
+  for (int k = 0; k < kRealismDepthBins; ++k) {
+    const double r = ratio(a.noise_m[k], b.noise_m[k]);
+    if (std::isfinite(r)) noise_ratios.push_back(r);
+    md += "| " + f(realism_bin_centre(k), 2) + " | " + f(a.noise_m[k] * 1000, 2) + " | " + f(b.noise_m[k] * 1000, 2) + " | " + f(r, 2) +
+          " | " + std::to_string(a.noise_patches[k]) + " / " + std::to_string(b.noise_patches[k]) + " | " + f(a.step_m[k] * 1000, 2) +
+          " | " + f(b.step_m[k] * 1000, 2) + " |\n";
+  }
+
+  // Targets that need no runs.
+  const double inv_ratio = ratio(a.invalid_fraction, b.invalid_fraction);
+  double worst_noise = 0;
+  for (double r : noise_ratios) worst_noise = std::max(worst_noise, std::abs(r - 1));
+  std::string targets = "\n## Targets (issue 23)\n\n| target | measured | met |\n|---|---|---|\n";
+  auto met = [](bool ok) { return ok ? std::string("yes") : std::string("**no**"); };
+  targets += "| missing-depth fraction within 30% of the real one | ratio " + f(inv_ratio, 2) + " | " +
+             met(std::isfinite(inv_ratio) && std::abs(inv_ratio - 1) <= 0.3) + " |\n";
+  targets += "| depth-noise curve within 30% in every bin measured on both | " + std::to_string(noise_ratios.size()) +
+             " bins, worst ratio off by " + f(100 * worst_noise, 0) + "% | " + met(!noise_ratios.empty() && worst_noise <= 0.3) + " |\n";
+
+  // The ranking of methods.
+  if (!s.runs_dir.empty()) {
+    const CsvTable runs = read_csv((std::filesystem::path(s.runs_dir) / "runs.csv").string());
+    const int cm = runs.column("method"), cd = runs.column("dataset"), cs = runs.column("success_rate"), ca = runs.column("ate_rmse_m");
+    const int cr = runs.column("repeat");
+    if (cm < 0 || cd < 0 || cs < 0 || ca < 0) throw InputError(s.runs_dir + "/runs.csv: missing method, dataset, success_rate or ate_rmse_m");
+    std::map<std::string, std::array<double, 4>> by_method;  // success syn, success real, ATE syn, ATE real
+    for (const auto& r : runs.rows) {
+      if (cr >= 0 && r[cr] != "0") continue;
+      const bool is_syn = r[cd] == s.synthetic_name, is_real = r[cd] == s.real_name;
+      if (!is_syn && !is_real) continue;
+      auto& m = by_method.try_emplace(r[cm], std::array<double, 4>{NAN, NAN, NAN, NAN}).first->second;
+      double ate = parse_number(r[ca]);
+      if (!std::isfinite(ate)) ate = INFINITY;  // a failed run ranks last
+      m[is_syn ? 0 : 1] = parse_number(r[cs]);
+      m[is_syn ? 2 : 3] = ate;
+    }
+    std::vector<double> ss, sr, as, ar;
+    md += "\n## Ranking of methods\n\nFrom " + s.runs_dir + "/runs.csv: datasets `" + s.synthetic_name + "` and `" + s.real_name +
+          "` (repeat 0). A run without an ATE ranks last.\n\n| method | success syn | success real | ATE syn [cm] | ATE real [cm] |\n|---|---:|---:|---:|---:|\n";
+    for (const auto& [name, m] : by_method) {
+      if (!std::isfinite(m[0]) || !std::isfinite(m[1])) continue;
+      ss.push_back(m[0]), sr.push_back(m[1]), as.push_back(m[2]), ar.push_back(m[3]);
+      md += "| " + name + " | " + f(m[0], 3) + " | " + f(m[1], 3) + " | " + f(m[2] * 100, 2) + " | " + f(m[3] * 100, 2) + " |\n";
+    }
+    const double rho_s = spearman_rho(ss, sr), rho_a = spearman_rho(as, ar);
+    const auto ci_s = spearman_interval(rho_s, ss.size()), ci_a = spearman_interval(rho_a, as.size());
+    md += "\nSpearman's rho over " + std::to_string(ss.size()) + " methods (95% interval, Fisher z with variance 1.06 / (n - 3)): "
+          "success rate " + f(rho_s, 3) + " [" + f(ci_s[0], 2) + ", " + f(ci_s[1], 2) + "], ATE " + f(rho_a, 3) + " [" + f(ci_a[0], 2) +
+          ", " + f(ci_a[1], 2) + "].\n";
+    targets += "| Spearman rho of the success-rate rankings >= 0.8 | " + f(rho_s, 3) + " | " + met(rho_s >= 0.8) + " |\n";
+    targets += "| Spearman rho of the ATE rankings >= 0.8 | " + f(rho_a, 3) + " | " + met(rho_a >= 0.8) + " |\n";
+    if (auto it = by_method.find("sift_fpfh_icp"); it != by_method.end())
+      targets += "| sift_fpfh_icp success >= 70% on the synthetic sequence | " + f(100 * it->second[0], 1) + "% | " +
+                 met(it->second[0] >= 0.7) + " |\n";
+  }
+  md += targets;
+  std::filesystem::create_directories(out_dir);
+  write_file_atomic((std::filesystem::path(out_dir) / "realism.md").string(), md);
+  return md;
+}
+
+}  // namespace rgbd

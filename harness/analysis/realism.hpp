@@ -1,0 +1,56 @@
+#pragma once
+// Does a synthetic sequence look, to the methods, like a real one? (issue 23, `rgbd-bench realism`.)
+// The same statistics on both: missing depth overall and near depth edges, depth noise against depth on
+// planar patches (PCL RANSAC planes), depth step sizes, keypoints per frame (SIFT, the project's SURF,
+// Harris), intensity and gradient histograms, colour noise in flat regions (Immerkaer 1996); and, from a
+// results folder that ran the same methods on both, Spearman's rank correlation of the two success-rate
+// rankings and of the two ATE rankings. Writes realism.md.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "harness/io/dataset.hpp"
+
+namespace rgbd {
+
+/// Depth bins of the noise and step curves: [0.5, 1), [1, 1.5), ... [4, 4.5) m.
+constexpr int kRealismDepthBins = 8;
+inline double realism_bin_centre(int b) { return 0.75 + 0.5 * b; }
+
+struct SequenceStats {
+  std::string name;
+  size_t frames = 0;                 ///< frames measured
+  double invalid_fraction = 0;       ///< of all pixels, no depth
+  double invalid_near_edges = 0;     ///< of the pixels within 5 px of a depth edge, no depth
+  std::array<double, kRealismDepthBins> noise_m{};   ///< median over planar patches of the residual RMS (NaN: < 5 patches)
+  std::array<size_t, kRealismDepthBins> noise_patches{};
+  std::array<double, kRealismDepthBins> step_m{};    ///< median gap between distinct depth values (NaN: too few)
+  double sift = 0, surf = 0, harris = 0;              ///< keypoints per frame (means)
+  std::array<double, 8> intensity_hist{};            ///< grey levels in 8 bins of 32, fractions
+  std::array<double, 8> gradient_hist{};             ///< Sobel magnitude (grey levels / px): 0,2,4,8,16,32,64,128,inf
+  double gradient_mean = 0;
+  double colour_noise = 0;                            ///< grey levels, Immerkaer's estimate over flat pixels
+};
+
+/// The statistics over `sample_frames` frames spread evenly over the sequence.
+SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames);
+
+/// Spearman's rho: Pearson's correlation of the average ranks (ties share their mean rank, as in
+/// scipy.stats.spearmanr). NaN for fewer than 3 values or a constant input.
+double spearman_rho(const std::vector<double>& a, const std::vector<double>& b);
+
+/// Approximate 95% interval of a Spearman rho over n items: Fisher's z with variance 1.06 / (n - 3)
+/// (Fieller, Hartley & Pearson 1957). NaN bounds for n < 5.
+std::array<double, 2> spearman_interval(double rho, size_t n);
+
+struct RealismSetting {
+  size_t sample_frames = 12;
+  std::string runs_dir;         ///< a results folder with runs on both datasets ("" = no ranking)
+  std::string synthetic_name, real_name;  ///< their dataset names in runs.csv
+};
+
+/// Writes OUT_DIR/realism.md; returns its text.
+std::string realism_report(const Sequence& synthetic, const Sequence& real, const RealismSetting& setting,
+                           const std::string& out_dir);
+
+}  // namespace rgbd

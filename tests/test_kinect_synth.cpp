@@ -1,0 +1,239 @@
+// The ray-traced synthetic Kinect (issue 23): Embree ray casting, the box room as a mesh against the
+// original analytic renderer, the sensor model's known answers (disparity steps, projector shadow, shot
+// noise), mesh files, and determinism over thread counts.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "harness/synth/camera_paths.hpp"
+#include "harness/synth/generator.hpp"
+#include "harness/synth/kinect_renderer.hpp"
+#include "harness/synth/mesh_scene.hpp"
+#include "harness/synth/raycaster.hpp"
+#include "harness/synth/renderer.hpp"
+
+using namespace rgbd;
+using namespace rgbd::synth;
+
+namespace {
+
+/// A wall quad at z = `z` spanning +-`half` in x and y, material `mat`.
+void add_wall(TriangleMesh& m, float z, float half, int mat) {
+  add_quad(m, {-half, -half, z}, {half, -half, z}, {half, half, z}, {-half, half, z}, mat);
+}
+
+/// Every random effect off: what is left is deterministic geometry (the shadow).
+KinectSetting only_geometry() {
+  KinectSetting s;
+  s.quantise = false, s.axial_noise = false, s.lateral_px = 0;
+  s.grazing_start_deg = 89.9, s.grazing_end_deg = 90;
+  s.dark_dropout = s.specular_dropout = 0, s.edge_dropout = 0;
+  return s;
+}
+
+}  // namespace
+
+TEST(RayCaster, HitsAKnownMeshWhereExpected) {
+  TriangleMesh m;
+  const int mat = m.add_material(Material{});
+  add_wall(m, 3.f, 2.f, mat);                                             // triangles 0, 1
+  add_box(m, Eigen::Isometry3f(Eigen::Translation3f(1.f, 0.f, 1.5f)), {0.25f, 0.25f, 0.25f}, mat);  // 2-13
+  const RayCaster rc(m);
+  const Ray rays[4] = {
+      {{0, 0, 0}, {0, 0, 1}},               // straight at the wall: t = 3
+      {{0, 0, 0}, {1.f / 1.25f, 0, 1}},     // at the box's front face z = 1.25, x = 1: t = 1.25 (unit z)
+      {{0, 0, 0}, {0, 0, -1}},              // away from everything
+      {{0, 0, 0}, {0.5f, 0.5f, 1}},         // the wall at (1.5, 1.5, 3): t = 3
+  };
+  RayHit hits[4];
+  rc.intersect(rays, hits, 4);
+  EXPECT_NEAR(hits[0].t, 3.f, 1e-5f);
+  EXPECT_TRUE(hits[0].triangle == 0 || hits[0].triangle == 1);
+  EXPECT_NEAR(hits[1].t, 1.25f, 1e-5f);
+  EXPECT_GE(hits[1].triangle, 2);
+  EXPECT_EQ(hits[2].triangle, -1);
+  EXPECT_NEAR(hits[3].t, 3.f, 1e-5f);
+  // Barycentrics reproduce the hit point.
+  const Eigen::Vector3i t = m.triangles[hits[3].triangle];
+  const Eigen::Vector3f p = (1 - hits[3].b1 - hits[3].b2) * m.vertices[t[0]] + hits[3].b1 * m.vertices[t[1]] + hits[3].b2 * m.vertices[t[2]];
+  EXPECT_NEAR((p - Eigen::Vector3f(1.5f, 1.5f, 3.f)).norm(), 0.f, 1e-5f);
+  // Occlusion: the box lies between the origin and the wall along ray 1, nothing along ray 0 before t = 2.
+  Ray shadow[2] = {{{0, 0, 0}, {1.f / 1.25f * 3, 0, 3}, 0.f, 0.99f}, {{0, 0, 0}, {0, 0, 1}, 0.f, 2.f}};
+  uint8_t blocked[2];
+  rc.occluded(shadow, blocked, 2);
+  EXPECT_EQ(blocked[0], 1);
+  EXPECT_EQ(blocked[1], 0);
+  EXPECT_THROW(RayCaster(TriangleMesh{}), InputError);
+}
+
+TEST(KinectRenderer, BoxRoomMeshGivesTheAnalyticRenderersExactDepth) {
+  SceneConfig c;
+  c.seed = 3;
+  const Scene scene = build_scene(c);
+  const MeshScene mesh = box_room_mesh(scene);
+  const Intrinsics K = synthetic_intrinsics();
+  const KinectRenderer r(mesh, K, KinectSetting{});
+  const Pose T = look_along({3.5, 5.0, 1.4}, {0.6, 0.8, -0.1});
+  RenderOptions exact;
+  exact.noise = false;
+  exact.max_depth = 100;
+  cv::Mat bgr, d_analytic, d_mesh;
+  render_view(scene, K, T, exact, 1, bgr, d_analytic);
+  r.render_depth([&](double) { return T; }, 0.0, false, 1, d_mesh);
+  int agree = 0;
+  for (int v = 0; v < K.height; ++v)
+    for (int u = 0; u < K.width; ++u) agree += std::abs(d_mesh.at<float>(v, u) - d_analytic.at<float>(v, u)) < 1e-4f;
+  EXPECT_GE(agree, int(0.999 * K.width * K.height));  // a few pixels exactly on a box edge may differ
+}
+
+TEST(KinectModel, DisparityQuantisationStepsGrowWithDepthSquared) {
+  const KinectSetting s;  // b = 7.5 cm, IR focal length 580 px, 1/8 px
+  const double f = 580.0;
+  for (double z : {1.0, 2.0, 4.0}) {
+    const double expected = z * z / (8 * f * 0.075);  // Khoshelham & Oude Elberink 2012, eq. 10
+    EXPECT_NEAR(depth_step(z, s), expected, 1e-12);
+    // Scan depths around z: the quantised values are levels one expected step apart (to first order).
+    std::vector<double> levels;
+    for (double zz = z - 2 * expected; zz < z + 2 * expected; zz += expected / 50) {
+      const double q = quantise_depth(zz, s);
+      if (levels.empty() || std::abs(q - levels.back()) > 1e-9) levels.push_back(q);
+    }
+    ASSERT_GE(levels.size(), 3u);
+    for (size_t i = 1; i < levels.size(); ++i) EXPECT_NEAR(levels[i] - levels[i - 1], expected, 0.02 * expected) << z;
+  }
+  EXPECT_NEAR(depth_step(1.0, s) * 1000, 2.87, 0.01);  // mm at 1, 2, 4 m: 2.9, 11.5, 46.0
+  EXPECT_NEAR(depth_step(2.0, s) * 1000, 11.49, 0.01);
+  EXPECT_NEAR(depth_step(4.0, s) * 1000, 45.98, 0.01);
+}
+
+TEST(KinectRenderer, ProjectorShadowLiesBesideTheForegroundEdgeAwayFromTheProjector) {
+  // A wall at 3 m and a box 60 cm wide at 1.5 m straight ahead; the projector 7.5 cm to the camera's +x.
+  // Geometry: the wall between x = -0.675 and -0.6 m is seen by the camera but hidden from the projector
+  // (left of the box in the image, ~13 px wide at 3 m), while on the right the projector sees past the box.
+  MeshScene scene;
+  const int mat = scene.mesh.add_material(Material{});
+  add_wall(scene.mesh, 3.f, 4.f, mat);
+  add_box(scene.mesh, Eigen::Isometry3f(Eigen::Translation3f(0, 0, 1.5f)), {0.3f, 0.3f, 0.05f}, mat);
+  const KinectRenderer r(scene, synthetic_intrinsics(), only_geometry());
+  cv::Mat depth;
+  r.render_depth([](double) { return Pose::Identity(); }, 0.0, true, 1, depth);
+  const int v = 240;
+  // Box edges in the image: u = 319.5 +- 525 * 0.3 / 1.45 (its front face is at z = 1.45).
+  const int left_edge = int(319.5 - 525 * 0.3 / 1.45), right_edge = int(319.5 + 525 * 0.3 / 1.45) + 1;
+  int left_missing = 0, right_missing = 0;
+  for (int u = left_edge - 30; u < left_edge - 1; ++u) left_missing += depth.at<float>(v, u) == 0;
+  for (int u = right_edge + 2; u < right_edge + 30; ++u) right_missing += depth.at<float>(v, u) == 0;
+  EXPECT_NEAR(left_missing, 525 * 0.075 / 3.0, 3);  // ~13 px
+  EXPECT_EQ(right_missing, 0);
+  EXPECT_NEAR(depth.at<float>(v, 320), 1.45f, 1e-4f);
+}
+
+TEST(KinectModel, ShotNoiseVarianceGrowsLinearlyWithSignal) {
+  KinectSetting s;
+  s.gamma = 1.0, s.read_noise_e = 0, s.full_well_e = 1000;  // linear output, so variance is the electrons'
+  const Exposure e{s.reference_exposure_s, 1.0};
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> normal;
+  std::vector<double> ratio;
+  for (double radiance : {0.1, 0.2, 0.4, 0.8}) {
+    double sum = 0, sum2 = 0;
+    const int n = 40000;
+    for (int i = 0; i < n; ++i) {
+      const double x = sensor_value(radiance, 1.0, e, s, normal(rng), 0);
+      sum += x, sum2 += x * x;
+    }
+    const double mean = sum / n, var = sum2 / n - mean * mean;
+    // Poisson: var(electrons) = electrons; in output levels var = (255 / full_well)^2 x electrons, plus
+    // the 8-bit rounding's 1/12.
+    const double electrons = radiance * s.full_well_e;
+    ratio.push_back((var - 1.0 / 12) / (std::pow(255.0 / s.full_well_e, 2) * electrons));
+    EXPECT_NEAR(mean, 255 * radiance, 0.5);
+  }
+  for (double r : ratio) EXPECT_NEAR(r, 1.0, 0.06);
+  // Low light: the auto exposure lengthens the exposure first, then raises the gain.
+  const KinectSetting d;
+  EXPECT_DOUBLE_EQ(auto_exposure(1.0, d).time_s, d.reference_exposure_s);
+  EXPECT_DOUBLE_EQ(auto_exposure(0.5, d).time_s, 2 * d.reference_exposure_s);
+  EXPECT_DOUBLE_EQ(auto_exposure(0.5, d).gain, 1.0);
+  EXPECT_DOUBLE_EQ(auto_exposure(0.1, d).time_s, d.max_exposure_s);
+  EXPECT_NEAR(auto_exposure(0.1, d).gain, d.reference_exposure_s / (0.1 * d.max_exposure_s), 1e-12);
+}
+
+TEST(KinectRenderer, SameImagesForAnyThreadCount) {
+  SceneConfig c;
+  c.width = 4, c.length = 5;
+  const MeshScene scene = build_mesh_scene("clutter-4x5", c);
+  const KinectRenderer r(scene, synthetic_intrinsics(), KinectSetting{});
+  const PoseAt path = [&](double t) { return camera_pose_at("handheld", scene.room, t, 30, 30.0, 1); };
+  cv::Mat d1, d2, c1, c2;
+  omp_set_num_threads(1);
+  r.render_depth(path, 0.2, true, 9, d1);
+  r.render_colour(path, 0.21, 0.5, true, 9, c1);
+  omp_set_num_threads(2);
+  r.render_depth(path, 0.2, true, 9, d2);
+  r.render_colour(path, 0.21, 0.5, true, 9, c2);
+  EXPECT_EQ(cv::norm(d1, d2, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(c1, c2, cv::NORM_INF), 0.0);
+  EXPECT_GT(scene.mesh.size(), 100000u);  // the clutter's curved objects are finely tessellated
+}
+
+TEST(MeshScene, LoadsAPlyFileWithVertexColoursAndRendersIt) {
+  const auto dir = std::filesystem::temp_directory_path() / "rgbd_mesh_file_test";
+  std::filesystem::create_directories(dir);
+  const std::string ply = (dir / "quad.ply").string();
+  std::ofstream(ply) << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                        "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 2\n"
+                        "property list uchar int vertex_indices\nend_header\n"
+                        "-2 -2 3 255 0 0\n2 -2 3 255 0 0\n2 2 3 255 0 0\n-2 2 3 255 0 0\n3 0 1 2\n3 0 2 3\n";
+  const TriangleMesh m = load_mesh_file(ply);
+  ASSERT_EQ(m.triangles.size(), 2u);
+  ASSERT_EQ(m.vertex_colours.size(), 4u);
+  EXPECT_NEAR(m.vertex_colours[0][2], 255.f, 1e-3f);  // red, stored BGR
+  EXPECT_NEAR(m.vertices[0].z(), 3.f, 1e-6f);           // PLY is taken as z up: unchanged
+  MeshScene scene;
+  scene.mesh = m;
+  const KinectRenderer r(scene, synthetic_intrinsics(), KinectSetting{});
+  cv::Mat bgr, depth;
+  r.render_colour([](double) { return Pose::Identity(); }, 0, 1.0, false, 1, bgr);
+  r.render_depth([](double) { return Pose::Identity(); }, 0, false, 1, depth);
+  EXPECT_NEAR(depth.at<float>(240, 320), 3.f, 1e-5f);
+  const cv::Vec3b px = bgr.at<cv::Vec3b>(240, 320);
+  EXPECT_GT(px[2], 100);
+  EXPECT_LT(px[0], 5);
+  EXPECT_THROW(load_mesh_file((dir / "missing.ply").string()), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Generator, KinectStampsAndGroundTruthClockFollowTheirOptions) {
+  SequenceConfig c;
+  c.scene = "room-4x5";
+  c.sensor = "kinect";
+  c.frames = 6;
+  c.kinect.groundtruth_offset_s = 0.03;
+  const auto dir = std::filesystem::temp_directory_path() / "rgbd_kinect_stamps_test";
+  std::filesystem::remove_all(dir);
+  generate_sequence(c, dir.string());
+  auto stamps = [&](const std::string& file) {
+    std::vector<double> out;
+    std::ifstream in(dir / file);
+    std::string line;
+    while (std::getline(in, line))
+      if (!line.empty() && line[0] != '#') out.push_back(std::stod(line));
+    return out;
+  };
+  const auto rgb = stamps("rgb.txt"), depth = stamps("depth.txt"), gt = stamps("groundtruth.txt");
+  ASSERT_EQ(rgb.size(), 6u);
+  ASSERT_EQ(depth.size(), 6u);
+  ASSERT_EQ(gt.size(), 6u);
+  const KinectSetting d;
+  for (size_t i = 0; i < 6; ++i) {
+    EXPECT_NEAR(rgb[i] - depth[i], d.colour_offset_s, 2.5 * d.colour_jitter_s + 1e-6);  // clipped at 2.5 sigma
+    EXPECT_NEAR(gt[i] - rgb[i], 0.03, 1e-6);
+  }
+  EXPECT_NE(describe(c).find("groundtruth_offset_s=0.03"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
