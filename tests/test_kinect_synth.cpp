@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include "harness/core/error.hpp"
 #include "harness/synth/camera_paths.hpp"
 #include "harness/synth/generator.hpp"
 #include "harness/synth/kinect_renderer.hpp"
@@ -67,7 +68,7 @@ TEST(RayCaster, HitsAKnownMeshWhereExpected) {
   rc.occluded(shadow, blocked, 2);
   EXPECT_EQ(blocked[0], 1);
   EXPECT_EQ(blocked[1], 0);
-  EXPECT_THROW(RayCaster(TriangleMesh{}), InputError);
+  EXPECT_THROW({ const RayCaster empty{TriangleMesh{}}; }, InputError);
 }
 
 TEST(KinectRenderer, BoxRoomMeshGivesTheAnalyticRenderersExactDepth) {
@@ -103,7 +104,11 @@ TEST(KinectModel, DisparityQuantisationStepsGrowWithDepthSquared) {
       if (levels.empty() || std::abs(q - levels.back()) > 1e-9) levels.push_back(q);
     }
     ASSERT_GE(levels.size(), 3u);
-    for (size_t i = 1; i < levels.size(); ++i) EXPECT_NEAR(levels[i] - levels[i - 1], expected, 0.02 * expected) << z;
+    // Neighbouring levels n, n + 1 of 8 f b / z: exactly z_n z_(n+1) / (8 f b) apart, ~z^2 / (8 f b) near z.
+    for (size_t i = 1; i < levels.size(); ++i) {
+      EXPECT_NEAR(levels[i] - levels[i - 1], levels[i] * levels[i - 1] / (8 * f * 0.075), 1e-9) << z;
+      EXPECT_NEAR(levels[i] - levels[i - 1], expected, 0.06 * expected) << z;
+    }
   }
   EXPECT_NEAR(depth_step(1.0, s) * 1000, 2.87, 0.01);  // mm at 1, 2, 4 m: 2.9, 11.5, 46.0
   EXPECT_NEAR(depth_step(2.0, s) * 1000, 11.49, 0.01);

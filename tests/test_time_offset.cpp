@@ -72,9 +72,9 @@ TEST(TimeOffset, FindsTheLagOfAPerfectEstimateAndCountsPairsAtTheHarnessOffsetTo
 }
 
 TEST(TimeOffset, RecoversTheSyntheticKinectsSimulatedGroundTruthClockOffset) {
-  // issue 23: the generator stamps its ground truth 30 ms late; a perfect estimate (the true pose of each
-  // colour frame at the colour frame's stamp: the ground truth of the same sequence without the offset)
-  // must then agree best with the ground truth at offset +30 ms, to within 5 ms.
+  // issue 23: the generator samples its ground truth at 100 Hz on a clock 30 ms late; a perfect estimate
+  // (the true pose of each colour frame at the colour frame's stamp: the per-frame ground truth of the
+  // same sequence without the offset) must then agree best with it at offset +30 ms, to within 5 ms.
   synth::SequenceConfig c;
   c.scene = "room-4x5";
   c.sensor = "kinect";
@@ -84,16 +84,18 @@ TEST(TimeOffset, RecoversTheSyntheticKinectsSimulatedGroundTruthClockOffset) {
   std::filesystem::remove_all(root);
   synth::generate_sequence(c, (root / "exact").string());
   c.kinect.groundtruth_offset_s = 0.030;
+  c.kinect.groundtruth_rate_hz = 100;
   synth::generate_sequence(c, (root / "late").string());
   const Trajectory estimate = read_tum_trajectory((root / "exact" / "groundtruth.txt").string());
   const Trajectory late = read_tum_trajectory((root / "late" / "groundtruth.txt").string());
   EXPECT_TRUE(ground_truth_has_own_clock(late, estimate));
-  TimeOffsetSetting s;  // the command's own defaults: -80 to +40 ms in 5 ms steps
+  TimeOffsetSetting s;  // the command's range (-80 to +40 ms) in 1 ms steps
+  s.step = 0.001;
   const auto curve = offset_curve(late, estimate, SuccessThresholds{}, s);
   const OffsetPoint* best = nullptr;
   for (const auto& p : curve)
     if (std::isfinite(p.ate_rmse) && (!best || p.ate_rmse < best->ate_rmse)) best = &p;
   ASSERT_NE(best, nullptr);
-  EXPECT_NEAR(best->offset, 0.030, 0.005);
+  EXPECT_NEAR(best->offset, 0.030, 0.005 + 1e-9);
   std::filesystem::remove_all(root);
 }

@@ -158,11 +158,15 @@ GenerateStats generate_sequence(const SequenceConfig& c, const std::string& out_
   // Ground truth: the colour frame's pose (mid-exposure), stamped on the ground truth's clock.
   const double gt_offset = kinect ? c.kinect.groundtruth_offset_s : 0.0;
   Trajectory gt;
+  const double gt_rate = kinect ? c.kinect.groundtruth_rate_hz : 0.0;
   for (size_t i = 0; i < c.frames; ++i) {
     rgb_txt += stamp_text(t_colour[i]) + " rgb/" + stamp_text(t_colour[i]) + ".png\n";
     depth_txt += stamp_text(t_depth[i]) + " depth/" + stamp_text(t_depth[i]) + ".png\n";
-    gt.push_back({std::stod(stamp_text(t_colour[i] + gt_offset)), kinect ? pose_at(t_colour[i]) : poses[i]});
+    if (gt_rate <= 0) gt.push_back({std::stod(stamp_text(t_colour[i] + gt_offset)), kinect ? pose_at(t_colour[i]) : poses[i]});
   }
+  if (gt_rate > 0)  // a motion-capture clock of its own
+    for (long k = long(std::floor((t_colour.front() - 0.1) * gt_rate)); double(k) / gt_rate <= t_colour.back() + 0.1; ++k)
+      gt.push_back({std::stod(stamp_text(double(k) / gt_rate + gt_offset)), pose_at(double(k) / gt_rate)});
   write_file_atomic((tmp / "rgb.txt").string(), rgb_txt);
   write_file_atomic((tmp / "depth.txt").string(), depth_txt);
   write_file_atomic((tmp / "groundtruth.txt").string(), "# ground truth trajectory (exact, synthetic)\n" +

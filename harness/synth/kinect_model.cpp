@@ -42,6 +42,7 @@ std::vector<KinectField> kinect_fields(KinectSetting& s) {
       {"colour_jitter_s", &s.colour_jitter_s},
       {"depth_jitter_s", &s.depth_jitter_s},
       {"groundtruth_offset_s", &s.groundtruth_offset_s},
+      {"groundtruth_rate_hz", &s.groundtruth_rate_hz},
   };
 }
 

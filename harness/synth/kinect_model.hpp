@@ -77,6 +77,10 @@ struct KinectSetting {
   /// Ground-truth clock offset: the ground-truth pose of time t is stamped t + this (off by default, for
   /// testing `rgbd-bench time-offset`, which must find it).
   double groundtruth_offset_s = 0.0;
+  /// Ground truth sampled on its own clock at this rate (Hz; TUM's motion capture: 100), from 0.1 s before
+  /// the first frame to 0.1 s after the last; 0 (the default): one exact pose per colour frame. A clock
+  /// offset shorter than a frame period can only be measured against a sampled ground truth.
+  double groundtruth_rate_hz = 0.0;
 };
 
 /// A named option of KinectSetting, for the YAML key `synthetic.kinect.NAME`, the CLI flag `--kinect

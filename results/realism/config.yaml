@@ -1,0 +1,33 @@
+# Does the synthetic Kinect rank methods as real data does? (issue 23, `rgbd-bench realism`.) Every paper
+# method and every baseline on a synthetic hand-held sequence of the furnished room through the Kinect
+# model and on fr1/xyz, at the same stride (5) and the same length (24 frames, 23 pairs each). Both are
+# test data (experiments/splits.yaml): synthetic seed 100, fr1/xyz frames 120-239; the sensor model's
+# values come from the literature and from fr1/xyz's tune half (kinect_model.hpp), never from these.
+# `rgbd-bench realism SYNTHETIC_DIR REAL_DIR --runs results/realism` then correlates the two rankings.
+name: realism
+seed: 1
+threads: [2]
+allocator: {trim_threshold: 1073741824, mmap_threshold: 33554432}
+repeats: 1
+success: {max_trans_cm: 5, max_rot_deg: 2}
+datasets:
+  - name: synthetic_kinect
+    synthetic: {scene: clutter-7x10, sensor: kinect, trajectory: handheld, frames: 120, seed: 100}
+    stride: 5
+  - {name: fr1_xyz_test_stride5, data: tum_fr1_xyz, frames: "120:240", stride: 5}
+methods:
+  - method: sift_projection
+  - method: sift_fpfh_icp
+  - method: micp
+  - method: surf_ndt
+  - method: harris_surf_constrained
+  - method: open3d_rgbd_odometry
+  - method: open3d_icp_point_to_plane
+  - method: open3d_colored_icp
+  - method: open3d_fgr
+  - method: open3d_fpfh_ransac_icp
+  - method: pcl_gicp
+  - method: pcl_icp_point_to_plane
+  - method: pcl_icp_point_to_point
+  - method: pcl_ndt
+  - method: template_centroid_icp
