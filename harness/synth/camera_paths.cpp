@@ -7,7 +7,9 @@
 
 namespace rgbd::synth {
 
-bool is_camera_path(const std::string& name) { return name == "handheld" || name == "robot" || name == "rotate"; }
+bool is_camera_path(const std::string& name) {
+  return name == "handheld" || name == "robot" || name == "rotate" || name == "desk";
+}
 
 Pose look_along(const Eigen::Vector3d& eye, const Eigen::Vector3d& forward, double roll) {
   const Eigen::Vector3d f = forward.normalized(), up(0, 0, 1);
@@ -40,6 +42,15 @@ Pose pose_on_path(const std::string& name, const SceneConfig& room, double t, do
     const double roll = 0.05 * std::sin(2 * M_PI * 0.19 * t + phase[5]);
     const Eigen::Vector3d fwd(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch), std::sin(pitch));
     return look_along(eye, fwd, roll);
+  }
+  if (name == "desk") {  // fr1/xyz's motion: along x, y, z over a desk, ~0.2 m/s, the view held on the desk
+    const Eigen::Vector3d desk = desk_centre(room);
+    const Eigen::Vector3d eye(room.width / 2 + 0.22 * std::sin(2 * M_PI * 0.11 * t + phase[0]),
+                              room.length / 2 + 0.05 + 0.15 * std::sin(2 * M_PI * 0.09 * t + phase[1]),
+                              1.5 + 0.12 * std::sin(2 * M_PI * 0.13 * t + phase[2]));
+    const Eigen::Vector3d target = desk + Eigen::Vector3d(0.08 * std::sin(2 * M_PI * 0.07 * t + phase[3]), 0.1,
+                                                          0.05 * std::sin(2 * M_PI * 0.05 * t + phase[4]));
+    return look_along(eye, target - eye, 0.03 * std::sin(2 * M_PI * 0.17 * t + phase[5]));
   }
   if (name == "robot") {
     const double a = 0.22 * room.width, b = 0.22 * room.length, speed = 0.3;  // m/s along the path

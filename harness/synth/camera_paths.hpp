@@ -14,7 +14,9 @@ namespace rgbd::synth {
 /// "robot":    a robot-mounted camera 0.5 m above the floor driving an ellipse, level (planar motion,
 ///             heading along the path) as in paper 001;
 /// "rotate":   a camera turning in place at the room centre, 1.2 m high, one full turn over the
-///             sequence (paper 002's room measurement).
+///             sequence (paper 002's room measurement);
+/// "desk":     fr1/xyz's motion: a camera ~1.2 m from the office desk of desk-* scenes, translating along
+///             x, y and z (+-22, 15, 12 cm at 0.09-0.13 Hz, ~0.2 m/s) while it keeps the desk in view.
 bool is_camera_path(const std::string& name);
 
 std::vector<Pose> make_camera_path(const std::string& name, const SceneConfig& room, size_t frames, double fps,

@@ -61,10 +61,12 @@ SceneConfig scene_config(const SequenceConfig& c) {
   if (sensor != "kinect" && sensor != "gaussian")
     throw ConfigError("synthetic sensor '" + c.sensor + "': expected auto, kinect or gaussian");
   if (!is_mesh_scene_name(c.scene))
-    throw ConfigError("synthetic scene '" + c.scene + "': expected room-WxL[xH], clutter-WxL[xH] (metres) or mesh:FILE");
+    throw ConfigError("synthetic scene '" + c.scene + "': expected room-WxL[xH], clutter-WxL[xH], desk-WxL[xH] (metres) or mesh:FILE");
   if (sensor == "gaussian" && !parse_scene_name(c.scene, sc))
     throw ConfigError("synthetic scene '" + c.scene + "': sensor gaussian renders the box room only (room-WxL[xH])");
-  const std::string room = c.scene.rfind("clutter-", 0) == 0 ? "room-" + c.scene.substr(8) : c.scene;
+  std::string room = c.scene;
+  if (c.scene.rfind("clutter-", 0) == 0) room = "room-" + c.scene.substr(8);
+  if (c.scene.rfind("desk-", 0) == 0) room = "room-" + c.scene.substr(5);
   parse_scene_name(room, sc);  // mesh:FILE keeps the default size until the mesh is loaded
   sc.seed = c.seed;
   sc.boxes = c.boxes;
@@ -88,7 +90,7 @@ GenerateStats generate_sequence(const SequenceConfig& c, const std::string& out_
   }
   const SceneConfig sc = scene_config(c);
   if (!is_camera_path(c.trajectory))
-    throw ConfigError("synthetic trajectory '" + c.trajectory + "': expected handheld, robot or rotate");
+    throw ConfigError("synthetic trajectory '" + c.trajectory + "': expected handheld, robot, rotate or desk");
   if (c.frames < 2) throw ConfigError("synthetic sequence: need at least 2 frames");
   const bool kinect = resolved_sensor(c) == "kinect";
   // The scene: the box room analytically (sensor gaussian) or any mesh scene through Embree (kinect).

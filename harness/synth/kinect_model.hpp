@@ -42,6 +42,11 @@ struct KinectSetting {
   /// return no depth with `edge_dropout` probability.
   double edge_px = 2.0, edge_jump = 0.05, edge_dropout = 0.5;
   double min_depth = 0.5, max_depth = 6.0;  ///< m: Kinect v1 operating range; outside it, no depth
+  /// Registration border: TUM's depth is registered to the colour image, whose field of view the depth
+  /// camera does not wholly cover; the uncovered border has no depth. Measured on fr1/xyz's tune half
+  /// (frames 0-119, every 6th): rows 0-33, the last 2 rows, the first 2 and the last 40 columns are
+  /// empty in >= 92% of frames.
+  double border_top_px = 34, border_bottom_px = 2, border_left_px = 2, border_right_px = 40;
 
   // --- Colour --------------------------------------------------------------------------------------
   /// Photon transfer: a white surface under standard light at the reference exposure collects `full_well_e`

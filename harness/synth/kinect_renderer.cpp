@@ -131,6 +131,10 @@ void KinectRenderer::render_depth(const PoseAt& pose_at, double t_depth, bool ef
         out[u] = float(z);
         continue;
       }
+      if (v < s_.border_top_px || v >= H - s_.border_bottom_px || u < s_.border_left_px || u >= W - s_.border_right_px) {
+        out[u] = 0.f;  // outside the registered depth camera's view
+        continue;
+      }
       const uint64_t pixel = uint64_t(v) * W + u;
       if (s_.edge_dropout > 0 && r > 0) {  // a correlation window across a depth jump
         bool edge = false;

@@ -117,12 +117,43 @@ void add_sofa(TriangleMesh& m, MaterialMaker& mk, const Eigen::Isometry3f& T) {
   add_sphere(m, T * Vector3f(-0.45f, 0.1f, 0.52f), 0.13f, 32, 64, mk.random(0.5));  // a cushion
 }
 
+/// An office desk like the one fr1/xyz films (TUM: "a typical office desk"): a dark, shiny monitor, a
+/// keyboard, books, mugs, papers, a phone and a small globe, at `c` (desk-top centre on the floor plan),
+/// its front (the side the camera sees) towards -y.
+void add_office_desk(TriangleMesh& m, MaterialMaker& mk, const Eigen::Vector3f& c) {
+  const Eigen::Isometry3f T = placed(c.x(), c.y(), 0, 0);
+  const float h = 0.74f;
+  add_table(m, mk, T, 1.6f, 0.8f, h);
+  const int screen = mk.special(cv::Scalar(20, 20, 22), true, true);
+  add_cylinder(m, T * Eigen::Translation3f(0.15f, 0.25f, h), 0.1f, 0.02f, 48, mk.random(0.3));
+  add_box(m, T * Eigen::Translation3f(0.15f, 0.27f, h + 0.12f), Vector3f(0.03f, 0.02f, 0.1f), screen);
+  add_box(m, T * Eigen::Translation3f(0.15f, 0.25f, h + 0.38f), Vector3f(0.3f, 0.025f, 0.2f), screen);
+  Material keys;
+  keys.texel_m = 0.002;
+  keys.texture = make_surface_texture(256, 256, keys.texel_m, mk.next(), 2500.0, 0.004, 0.012);
+  add_box(m, T * Eigen::Translation3f(0.2f, -0.12f, h + 0.015f) * Eigen::AngleAxisf(0.05f, Vector3f::UnitZ()),
+          Vector3f(0.23f, 0.08f, 0.015f), m.add_material(std::move(keys)));
+  for (int k = 0; k < 4; ++k)  // a stack of books, each turned a little
+    add_box(m, T * Eigen::Translation3f(-0.5f, -0.05f, h + 0.02f + 0.04f * k) * Eigen::AngleAxisf(0.2f * float(k) - 0.3f, Vector3f::UnitZ()),
+            Vector3f(0.12f, 0.09f, 0.02f), mk.random(0.3));
+  for (int k = 0; k < 3; ++k)  // papers and folders
+    add_box(m, T * Eigen::Translation3f(-0.2f + 0.12f * k, -0.2f, h + 0.002f + 0.003f * k) * Eigen::AngleAxisf(0.4f * float(k) - 0.4f, Vector3f::UnitZ()),
+            Vector3f(0.105f, 0.148f, 0.002f), mk.random(0.3));
+  add_cylinder(m, T * Eigen::Translation3f(-0.3f, 0.15f, h), 0.04f, 0.1f, 48, mk.random(0.3));
+  add_cylinder(m, T * Eigen::Translation3f(-0.15f, 0.2f, h), 0.035f, 0.12f, 48, mk.random(0.3));
+  add_box(m, T * Eigen::Translation3f(0.55f, -0.15f, h + 0.01f) * Eigen::AngleAxisf(-0.5f, Vector3f::UnitZ()),
+          Vector3f(0.04f, 0.08f, 0.01f), mk.special(cv::Scalar(30, 30, 30), true, false));
+  add_sphere(m, T * Vector3f(0.62f, 0.2f, h + 0.12f), 0.1f, 64, 128, mk.random(0.7));
+  add_chair(m, mk, T * Eigen::Translation3f(0.1f, -0.75f, 0));
+}
+
 }  // namespace
 
 bool is_mesh_scene_name(const std::string& name) {
   SceneConfig c;
   if (name.rfind("mesh:", 0) == 0) return name.size() > 5;
   if (name.rfind("clutter-", 0) == 0) return parse_scene_name("room-" + name.substr(8), c);
+  if (name.rfind("desk-", 0) == 0) return parse_scene_name("room-" + name.substr(5), c);
   return parse_scene_name(name, c);
 }
 
@@ -159,10 +190,10 @@ MeshScene build_mesh_scene(const std::string& name, const SceneConfig& config) {
     out.room.width = hi.x() - lo.x(), out.room.length = hi.y() - lo.y(), out.room.height = hi.z() - lo.z();
     return out;
   }
-  const bool clutter = name.rfind("clutter-", 0) == 0;
+  const bool desk = name.rfind("desk-", 0) == 0, clutter = desk || name.rfind("clutter-", 0) == 0;
   SceneConfig c = config;
-  if (!parse_scene_name(clutter ? "room-" + name.substr(8) : name, c))
-    throw ConfigError("synthetic scene '" + name + "': expected room-WxL[xH], clutter-WxL[xH] or mesh:FILE");
+  if (!parse_scene_name(clutter ? "room-" + name.substr(desk ? 5 : 8) : name, c))
+    throw ConfigError("synthetic scene '" + name + "': expected room-WxL[xH], clutter-WxL[xH], desk-WxL[xH] or mesh:FILE");
   if (!clutter) return box_room_mesh(build_scene(c));
 
   // Clutter: the room's walls, posters and (fewer) furniture boxes, then the objects below, each near a wall
@@ -232,6 +263,7 @@ MeshScene build_mesh_scene(const std::string& name, const SceneConfig& config) {
     const Eigen::Isometry3f T = at_wall(rng.uniform(0, 4), rng.uniform(0, 2) ? 0.02f : 0.98f, 0.45f, 0.f);
     add_cylinder(m, T, 0.2f, H, 96, mk.random(H));
   }
+  if (desk) add_office_desk(m, mk, desk_centre(c).cast<float>());
   return out;
 }
 

@@ -4,6 +4,8 @@
 //   clutter-WxL[xH]  the same walls and posters with procedural indoor clutter: tables and chairs on legs,
 //                    shelves with objects, a sofa, bins, balls, a lamp, a leaning board, all at random
 //                    orientations, textures from nearly plain to busy, dark and shiny materials;
+//   desk-WxL[xH]     the clutter room with an office desk in front of its centre (monitor, keyboard, books,
+//                    mugs, papers): the scene of fr1/xyz, for the `desk` camera path;
 //   mesh:FILE        a user's own mesh (PLY, OBJ, ... through Assimp), vertex colours or a texture.
 #include <string>
 #include <vector>
@@ -19,7 +21,7 @@ struct MeshScene {
   std::vector<Landmark> landmarks;  ///< posters (none in a loaded mesh)
 };
 
-/// "room-...", "clutter-..." or "mesh:FILE". ConfigError on any other name.
+/// "room-...", "clutter-...", "desk-..." or "mesh:FILE".
 bool is_mesh_scene_name(const std::string& name);
 
 /// The scene of that name (`config` carries seed and furniture counts; room sizes come from the name); a

@@ -128,6 +128,8 @@ Scene build_scene(const SceneConfig& c) {
   return s;
 }
 
+Eigen::Vector3d desk_centre(const SceneConfig& room) { return {room.width / 2, room.length / 2 + 1.05, 0.74}; }
+
 double distance_to_surface(const Scene& scene, const Eigen::Vector3d& p) {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& f : scene.faces) {

@@ -61,6 +61,10 @@ bool parse_scene_name(const std::string& name, SceneConfig& config);
 
 Scene build_scene(const SceneConfig& config);
 
+/// Centre of the office desk's top in desk-* scenes (mesh_scene.hpp): 1.05 m in front (+y) of the room's
+/// centre, 0.74 m high. The `desk` camera path films it.
+Eigen::Vector3d desk_centre(const SceneConfig& room);
+
 /// Euclidean distance from p to the nearest face of the scene (every face is a closed axis-aligned
 /// rectangle, so this is exact: the distance to the plane combined with the overshoot of the rectangle's
 /// u and v extents). The ground truth of mesh-to-surface distances (harness/runner/mesh_results.cpp).

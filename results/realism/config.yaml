@@ -1,9 +1,13 @@
 # Does the synthetic Kinect rank methods as real data does? (issue 23, `rgbd-bench realism`.) Every paper
-# method and every baseline on a synthetic hand-held sequence of the furnished room through the Kinect
-# model and on fr1/xyz, at the same stride (5) and the same length (24 frames, 23 pairs each). Both are
+# method and every baseline on a synthetic sequence of fr1/xyz's kind (the `desk` path: x, y, z motion over
+# an office desk, in the furnished room) through the Kinect model and on fr1/xyz, at the same stride (5)
+# and the same length (24 frames, 23 pairs each). Both are
 # test data (experiments/splits.yaml): synthetic seed 100, fr1/xyz frames 120-239; the sensor model's
 # values come from the literature and from fr1/xyz's tune half (kinect_model.hpp), never from these.
 # `rgbd-bench realism SYNTHETIC_DIR REAL_DIR --runs results/realism` then correlates the two rankings.
+# (A first run on the hand-held path through clutter-7x10, whose walls stand 3-5 m away, gave rho 0.31 /
+# -0.32: the scene's distance, not only the sensor, sets what the methods see; see the closing note of
+# session 11.)
 name: realism
 seed: 1
 threads: [2]
@@ -12,7 +16,7 @@ repeats: 1
 success: {max_trans_cm: 5, max_rot_deg: 2}
 datasets:
   - name: synthetic_kinect
-    synthetic: {scene: clutter-7x10, sensor: kinect, trajectory: handheld, frames: 120, seed: 100}
+    synthetic: {scene: desk-7x10, sensor: kinect, trajectory: desk, frames: 120, seed: 100}
     stride: 5
   - {name: fr1_xyz_test_stride5, data: tum_fr1_xyz, frames: "120:240", stride: 5}
 methods:
