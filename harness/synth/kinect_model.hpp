@@ -37,10 +37,12 @@ struct KinectSetting {
   /// probability; a specular one (Material::specular) with `specular_dropout`, and always within
   /// `highlight_deg` of the mirror direction, where the pattern saturates the IR camera.
   double dark_dropout = 0.85, specular_dropout = 0.6, highlight_deg = 12.0;
-  /// Depth edges: the sensor's block matching (correlation windows of ~9 px) fails on a window that
+  /// Depth edges: the sensor's block matching (correlation windows of ~9 px) can fail on a window that
   /// straddles a depth discontinuity; pixels within `edge_px` of a jump larger than `edge_jump` x depth
-  /// return no depth with `edge_dropout` probability.
-  double edge_px = 2.0, edge_jump = 0.05, edge_dropout = 0.5;
+  /// return no depth with `edge_dropout` probability. Off by default: on fr1/xyz's tune half (frames
+  /// 0-119 against synthetic seed 1, `rgbd-bench realism`) 6.4% of the pixels near depth edges lack depth,
+  /// and the shadow alone already gives the synthetic desk 16% (0.2: 21%, 0.5: 28%).
+  double edge_px = 2.0, edge_jump = 0.05, edge_dropout = 0.0;
   double min_depth = 0.5, max_depth = 6.0;  ///< m: Kinect v1 operating range; outside it, no depth
   /// Registration border: TUM's depth is registered to the colour image, whose field of view the depth
   /// camera does not wholly cover; the uncovered border has no depth. Measured on fr1/xyz's tune half
@@ -52,8 +54,11 @@ struct KinectSetting {
   /// Photon transfer: a white surface under standard light at the reference exposure collects `full_well_e`
   /// electrons; the pixel value is gain x electrons / full_well (clipped), then the sRGB-like gamma, then
   /// 8 bits. Shot noise is Poisson (drawn as N(e, e), e >~ 10), read noise N(0, read_noise_e) electrons
-  /// (EMVA 1288's linear camera model).
-  double full_well_e = 6000.0, read_noise_e = 10.0;
+  /// (EMVA 1288's linear camera model). full_well_e is per output pixel: the Kinect's 640 x 480 colour
+  /// image comes from a 1280 x 1024 sensor, so ~4 sensor pixels of ~6000 e- each (small CMOS pixels).
+  /// On fr1/xyz's tune half the flat-region noise is 0.63 grey levels; 6000 e- gives the synthetic desk
+  /// 1.94, 30000 e- 0.77.
+  double full_well_e = 24000.0, read_noise_e = 10.0;
   double gamma = 2.2;
   /// Auto exposure (the Kinect's colour camera has one): light level L (1 = standard) gives exposure
   /// min(reference / L, max) and the remaining factor as analogue gain (<= max_gain); so low light is a
