@@ -85,7 +85,7 @@ nlohmann::json build_metadata(const Experiment& ex, const nlohmann::json& alloca
                                     std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
                                     std::to_string(NLOHMANN_JSON_VERSION_PATCH);
   m["libraries"]["debian_packages"] =
-      run_command("dpkg-query -W -f='${Package}=${Version} ' libopencv-dev libpcl-dev libopen3d-dev libcgal-dev "
+      run_command("dpkg-query -W -f='${Package}=${Version} ' libopencv-dev libpcl-dev libopen3d-dev libcgal-dev libembree-dev libassimp-dev "
                   "libeigen3-dev libyaml-cpp-dev 2>/dev/null");
   m["cpu"]["model"] = cpu_model();
   m["cpu"]["hardware_threads"] = std::thread::hardware_concurrency();

@@ -43,13 +43,15 @@ Pose pose_on_path(const std::string& name, const SceneConfig& room, double t, do
     const Eigen::Vector3d fwd(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch), std::sin(pitch));
     return look_along(eye, fwd, roll);
   }
-  if (name == "desk") {  // fr1/xyz's motion: along x, y, z over a desk, ~0.2 m/s, the view held on the desk
+  if (name == "desk") {  // fr1/xyz's motion: along x, y, z over a desk, the view held on the desk
+    // Frequencies set so the mean speeds match TUM's published statistics of fr1/xyz (0.244 m/s,
+    // 8.9 deg/s): here ~0.24 m/s and ~10 deg/s.
     const Eigen::Vector3d desk = desk_centre(room);
-    const Eigen::Vector3d eye(room.width / 2 + 0.22 * std::sin(2 * M_PI * 0.11 * t + phase[0]),
-                              room.length / 2 + 0.05 + 0.15 * std::sin(2 * M_PI * 0.09 * t + phase[1]),
-                              1.5 + 0.12 * std::sin(2 * M_PI * 0.13 * t + phase[2]));
-    const Eigen::Vector3d target = desk + Eigen::Vector3d(0.08 * std::sin(2 * M_PI * 0.07 * t + phase[3]), 0.1,
-                                                          0.05 * std::sin(2 * M_PI * 0.05 * t + phase[4]));
+    const Eigen::Vector3d eye(room.width / 2 + 0.22 * std::sin(2 * M_PI * 0.22 * t + phase[0]),
+                              room.length / 2 + 0.05 + 0.15 * std::sin(2 * M_PI * 0.18 * t + phase[1]),
+                              1.5 + 0.12 * std::sin(2 * M_PI * 0.26 * t + phase[2]));
+    const Eigen::Vector3d target = desk + Eigen::Vector3d(0.08 * std::sin(2 * M_PI * 0.14 * t + phase[3]), 0.1,
+                                                          0.05 * std::sin(2 * M_PI * 0.1 * t + phase[4]));
     return look_along(eye, target - eye, 0.03 * std::sin(2 * M_PI * 0.17 * t + phase[5]));
   }
   if (name == "robot") {

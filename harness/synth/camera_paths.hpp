@@ -16,7 +16,8 @@ namespace rgbd::synth {
 /// "rotate":   a camera turning in place at the room centre, 1.2 m high, one full turn over the
 ///             sequence (paper 002's room measurement);
 /// "desk":     fr1/xyz's motion: a camera ~1.2 m from the office desk of desk-* scenes, translating along
-///             x, y and z (+-22, 15, 12 cm at 0.09-0.13 Hz, ~0.2 m/s) while it keeps the desk in view.
+///             x, y and z (+-22, 15, 12 cm at 0.18-0.26 Hz: ~0.24 m/s and ~10 deg/s, as TUM publishes for
+///             fr1/xyz) while it keeps the desk in view.
 bool is_camera_path(const std::string& name);
 
 std::vector<Pose> make_camera_path(const std::string& name, const SceneConfig& room, size_t frames, double fps,

@@ -16,7 +16,11 @@ repeats: 1
 success: {max_trans_cm: 5, max_rot_deg: 2}
 datasets:
   - name: synthetic_kinect
-    synthetic: {scene: desk-7x10, sensor: kinect, trajectory: desk, frames: 120, seed: 100}
+    # fr1/xyz's own recording conditions, each an option of the Kinect model that is off by default: its lens
+    # distortion (TUM's calibration), a rolling shutter, and its ground truth's clock offset (-30 ms, as
+    # `rgbd-bench time-offset` measures on fr1/xyz) on a 100 Hz motion-capture clock.
+    synthetic: {scene: desk-7x10, sensor: kinect, trajectory: desk, frames: 120, seed: 100,
+                kinect: {distortion: true, rolling_shutter: true, groundtruth_offset_s: -0.03, groundtruth_rate_hz: 100}}
     stride: 5
   - {name: fr1_xyz_test_stride5, data: tum_fr1_xyz, frames: "120:240", stride: 5}
 methods:
