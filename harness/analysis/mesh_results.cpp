@@ -175,6 +175,8 @@ MeshSummary mesh_results(const std::string& results_dir, const MeshOptions& o, c
     if (ds != datasets.end() && ds->second.synthetic && !estimate.empty()) {
       try {
         job.cloud_to_scene = map_to_scene(ds->second, estimate);
+        if (ds->second.synthetic->scene.rfind("room-", 0) != 0)  // clutter, desk and mesh: scenes have more surfaces
+          throw InputError("scene " + ds->second.synthetic->scene + ": the exact distance to the surface is known for the box room (room-*) only");
         job.scene = synth::build_scene(synth::scene_config(*ds->second.synthetic));
       } catch (const std::exception& e) {
         std::cerr << "warning: " << map.dataset << ": " << plain_message(e.what()) << " (no ground-truth distance)\n";

@@ -133,6 +133,8 @@ size_t room_width_report(const std::string& results_dir, const std::string& data
     const auto ds = datasets.find(map.dataset);
     if (ds == datasets.end() || !ds->second.synthetic) continue;
     try {
+      if (ds->second.synthetic->scene.rfind("mesh:", 0) == 0)  // a loaded mesh has no known walls
+        throw InputError("scene " + ds->second.synthetic->scene + ": room widths need a generated room (room-*, clutter-*, desk-*)");
       const synth::Scene scene = synth::build_scene(synth::scene_config(*ds->second.synthetic));
       const Eigen::Isometry3d to_scene = map_to_scene(ds->second, read_tum_trajectory(map.trajectory));
       std::vector<Eigen::Vector3d> points;
