@@ -3,7 +3,7 @@
 // scene, then rays traced in packets of 8 (rtcIntersect8 / rtcOccluded8), the form Embree traces fastest
 // for the coherent rays of one image row. Chosen over Open3D's t::geometry::RaycastingScene (Embree
 // underneath too) because it measures faster (tests/benchmarks/bench_renderer, one thread, a VGA frame of
-// the 114k-triangle clutter room: 11.6 ms here against 37.1 ms for CastRays) and keeps the harness layer
+// the 114k-triangle clutter room: 8.1 ms here against 27.0 ms for CastRays) and keeps the harness layer
 // free of Open3D (tests/layering). Thread-safe: any number of threads may trace at once.
 #include <cstddef>
 #include <cstdint>
