@@ -242,3 +242,27 @@ TEST(Generator, KinectStampsAndGroundTruthClockFollowTheirOptions) {
   EXPECT_NE(describe(c).find("groundtruth_offset_s=0.03"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
+
+TEST(KinectModel, OptionsOutsideTheirMeaningAreConfigErrors) {
+  EXPECT_NO_THROW(validate_kinect(KinectSetting{}));
+  auto rejects = [](const std::string& name, const std::string& value) {
+    KinectSetting s;
+    set_kinect_option(s, name, value);
+    EXPECT_THROW(validate_kinect(s), ConfigError) << name << "=" << value;
+  };
+  rejects("dark_dropout", "1.5");
+  rejects("grazing_end_deg", "60");  // below the default start, 70
+  rejects("ir_focal_px", "0");
+  rejects("max_depth", "0.3");       // below min_depth
+  rejects("border_top_px", "-1");
+  rejects("max_gain", "0.5");
+  KinectSetting s;
+  EXPECT_THROW(set_kinect_option(s, "no_such_option", "1"), ConfigError);
+  EXPECT_THROW(set_kinect_option(s, "quantise", "maybe"), ConfigError);
+  EXPECT_THROW(set_kinect_option(s, "gamma", "2.2x"), ConfigError);
+  // A generated sequence refuses them before it renders anything.
+  SequenceConfig c;
+  c.scene = "clutter-4x5";
+  c.kinect.edge_dropout = 2;
+  EXPECT_THROW(scene_config(c), ConfigError);
+}

@@ -258,6 +258,16 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
       m[is_syn ? 0 : 1] = parse_number(r[cs]);
       m[is_syn ? 2 : 3] = ate;
     }
+    size_t both = 0;
+    for (const auto& [name, m] : by_method) both += std::isfinite(m[0]) && std::isfinite(m[1]);
+    if (both < 3) {
+      std::set<std::string> names;
+      for (const auto& r : runs.rows) names.insert(r[cd]);
+      std::string found;
+      for (const auto& n : names) found += (found.empty() ? "" : ", ") + n;
+      throw InputError(s.runs_dir + "/runs.csv: " + std::to_string(both) + " method(s) ran on both '" + s.synthetic_name +
+                       "' and '" + s.real_name + "' (a ranking needs 3); its datasets are: " + found);
+    }
     std::vector<double> ss, sr, as, ar;
     md += "\n## Ranking of methods\n\nFrom " + s.runs_dir + "/runs.csv: datasets `" + s.synthetic_name + "` and `" + s.real_name +
           "` (repeat 0). A run without an ATE ranks last.\n\n| method | success syn | success real | ATE syn [cm] | ATE real [cm] |\n|---|---:|---:|---:|---:|\n";

@@ -68,6 +68,11 @@ DatasetSpec parse_dataset(const YAML::Node& d, const std::string& where, const s
           throw ConfigError(sw + ".kinect: " + e.what());
         }
       }
+      try {
+        synth::validate_kinect(c.kinect);
+      } catch (const ConfigError& e) {
+        throw ConfigError(sw + ".kinect: " + e.what());
+      }
     }
     c.trajectory = get<std::string>(s, "trajectory", sw, c.trajectory);
     c.frames = get<size_t>(s, "frames", sw, c.frames);

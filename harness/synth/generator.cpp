@@ -62,6 +62,7 @@ SceneConfig scene_config(const SequenceConfig& c) {
     throw ConfigError("synthetic sensor '" + c.sensor + "': expected auto, kinect or gaussian");
   if (!is_mesh_scene_name(c.scene))
     throw ConfigError("synthetic scene '" + c.scene + "': expected room-WxL[xH], clutter-WxL[xH], desk-WxL[xH] (metres) or mesh:FILE");
+  if (sensor == "kinect") validate_kinect(c.kinect);
   if (sensor == "gaussian" && !parse_scene_name(c.scene, sc))
     throw ConfigError("synthetic scene '" + c.scene + "': sensor gaussian renders the box room only (room-WxL[xH])");
   std::string room = c.scene;
@@ -107,7 +108,8 @@ GenerateStats generate_sequence(const SequenceConfig& c, const std::string& out_
   const Intrinsics K = kinect ? renderer->intrinsics() : synthetic_intrinsics();
   const std::vector<Landmark>& landmarks = kinect ? mesh->landmarks : box->landmarks;
   const PoseAt pose_at = [&](double t) { return camera_pose_at(c.trajectory, room, t, c.frames, c.fps, c.seed); };
-  const auto poses = make_camera_path(c.trajectory, room, c.frames, c.fps, c.seed);
+  // The original renderer's poses, frame by frame (the Kinect path is sampled at each stamp instead).
+  const auto poses = kinect ? std::vector<Pose>{} : make_camera_path(c.trajectory, room, c.frames, c.fps, c.seed);
   RenderOptions ro;
   ro.noise = c.noise;
   ro.lighting = c.lighting;

@@ -75,6 +75,25 @@ void set_kinect_option(KinectSetting& s, const std::string& name, const std::str
   throw ConfigError("unknown kinect option '" + name + "'; accepted: " + accepted);
 }
 
+void validate_kinect(const KinectSetting& s) {
+  auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw ConfigError("kinect option " + what);
+  };
+  need(s.baseline_m > 0 && s.ir_focal_px > 0 && s.subpixel > 0, "baseline_m, ir_focal_px and subpixel must be > 0");
+  need(s.lateral_px >= 0 && s.read_noise_e >= 0 && s.edge_px >= 0 && s.edge_jump > 0, "lateral_px, read_noise_e, edge_px must be >= 0 and edge_jump > 0");
+  need(s.grazing_start_deg >= 0 && s.grazing_end_deg > s.grazing_start_deg && s.grazing_end_deg <= 90,
+       "grazing: need 0 <= grazing_start_deg < grazing_end_deg <= 90");
+  for (double p : {s.dark_dropout, s.specular_dropout, s.edge_dropout}) need(p >= 0 && p <= 1, "dark_dropout, specular_dropout and edge_dropout are probabilities in [0, 1]");
+  need(s.highlight_deg >= 0 && s.highlight_deg <= 90, "highlight_deg must be in [0, 90]");
+  need(s.min_depth >= 0 && s.max_depth > s.min_depth, "need 0 <= min_depth < max_depth");
+  need(s.border_top_px >= 0 && s.border_bottom_px >= 0 && s.border_left_px >= 0 && s.border_right_px >= 0, "border_*_px must be >= 0");
+  need(s.full_well_e > 0 && s.gamma > 0, "full_well_e and gamma must be > 0");
+  need(s.reference_exposure_s > 0 && s.max_exposure_s >= s.reference_exposure_s && s.max_gain >= 1,
+       "need reference_exposure_s > 0, max_exposure_s >= reference_exposure_s and max_gain >= 1");
+  need(s.blur_sample_px > 0 && s.readout_s >= 0, "blur_sample_px must be > 0 and readout_s >= 0");
+  need(s.colour_jitter_s >= 0 && s.depth_jitter_s >= 0 && s.groundtruth_rate_hz >= 0, "jitters and groundtruth_rate_hz must be >= 0");
+}
+
 std::string describe_kinect(const KinectSetting& s) {
   KinectSetting copy = s, defaults;
   const auto fields = kinect_fields(copy), reference = kinect_fields(defaults);

@@ -103,6 +103,10 @@ struct KinectField {
 std::vector<KinectField> kinect_fields(KinectSetting& s);
 /// Sets one option from text; ConfigError naming the accepted options on an unknown name or a bad value.
 void set_kinect_option(KinectSetting& s, const std::string& name, const std::string& value);
+/// ConfigError naming the option on a value outside its meaning (a negative noise, a probability above 1,
+/// grazing_end_deg <= grazing_start_deg, a zero focal length, ...), so a bad config fails before rendering
+/// instead of giving silently wrong images.
+void validate_kinect(const KinectSetting& s);
 /// "name=value ..." of the options that differ from the defaults ("" when none does).
 std::string describe_kinect(const KinectSetting& s);
 
