@@ -1,9 +1,10 @@
 # The main job (README, scripts/main_job.sh): the embedded default, no download. Every paper method in
-# its published form and the strongest library baselines, on the same frames of one synthetic hand-held
-# sequence of a furnished 7 m x 10 m room (paper 002's Table 1 room size; tables, chairs, shelves, sofa,
-# curved and sloped objects) rendered by the ray-traced Kinect v1 model (issue 23: missing depth, disparity
-# steps, colour/depth stamps 12 ms apart, motion blur), at 1 and 2 threads: the serial baseline and the
-# parallel run, same process, same allocator settings.
+# its published form and the strongest library baselines, on the same frames of the default synthetic
+# hand-held sequence (`rgbd-bench generate`'s defaults: a walk around an office desk in a furnished 7 m x
+# 10 m room, paper 002's Table 1 room size, with fr1/desk's speeds and viewing distance) rendered by the
+# ray-traced Kinect v1 model (issue 23: missing depth, disparity steps, colour/depth stamps 12 ms apart,
+# motion blur), at 1 and 2 threads: the serial baseline and the parallel run, same process, same
+# allocator settings.
 #
 # Sized for about 4 minutes after the build on 2 cores (README, "The main job" has the measured time):
 # 12 frames (every 2nd of the first 24, 0.8 s of motion). The per-pair costs differ by 1000x (pcl_gicp
@@ -21,7 +22,7 @@ repeats: 1
 success: {max_trans_cm: 5, max_rot_deg: 2}
 datasets:
   - name: synthetic_handheld
-    synthetic: {scene: clutter-7x10, sensor: kinect, trajectory: handheld, frames: 24, seed: 1}
+    synthetic: {scene: desk-7x10, sensor: kinect, trajectory: scan, frames: 24, seed: 1}
     stride: 2
 methods:
   # The five papers, as published.

@@ -266,3 +266,31 @@ TEST(KinectModel, OptionsOutsideTheirMeaningAreConfigErrors) {
   c.kinect.edge_dropout = 2;
   EXPECT_THROW(scene_config(c), ConfigError);
 }
+
+// The default hand-held path moves as TUM publishes for fr1/desk (0.41 m/s, 23.3 deg/s) and keeps the
+// office desk in view, for any seed: measured like the recording, over 0.5 s steps of its poses.
+TEST(CameraPath, ScanMovesAtFr1DesksPublishedSpeedsAndKeepsTheDeskInView) {
+  SceneConfig room;
+  room.width = 7, room.length = 10, room.height = 3;
+  const Intrinsics K = synthetic_intrinsics();
+  for (uint64_t seed : {1, 2, 3, 100, 101}) {
+    const double fps = 30, step = 0.5;
+    const auto poses = make_camera_path("scan", room, 600, fps, seed);  // 20 s
+    double metres = 0, degrees = 0;
+    const size_t k = size_t(step * fps);
+    for (size_t i = 0; i + k < poses.size(); i += k) {
+      const Pose d = poses[i].inverse() * poses[i + k];
+      metres += d.translation().norm();
+      degrees += Eigen::AngleAxisd(d.rotation()).angle() * 180 / M_PI;
+    }
+    const double seconds = double((poses.size() - 1) / k) * step;
+    EXPECT_NEAR(metres / seconds, 0.41, 0.08) << "seed " << seed;
+    EXPECT_NEAR(degrees / seconds, 23.3, 6.0) << "seed " << seed;
+    for (const Pose& T : poses) {
+      const Eigen::Vector3d p = T.inverse() * desk_centre(room);  // in the camera frame
+      ASSERT_GT(p.z(), 0.7) << "seed " << seed;
+      const double u = K.fx * p.x() / p.z() + K.cx, v = K.fy * p.y() / p.z() + K.cy;
+      EXPECT_TRUE(u > 0 && u < 640 && v > 0 && v < 480) << "seed " << seed << ": desk centre at " << u << ", " << v;
+    }
+  }
+}

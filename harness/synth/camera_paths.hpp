@@ -17,7 +17,11 @@ namespace rgbd::synth {
 ///             sequence (paper 002's room measurement);
 /// "desk":     fr1/xyz's motion: a camera ~1.2 m from the office desk of desk-* scenes, translating along
 ///             x, y and z (+-22, 15, 12 cm at 0.18-0.26 Hz: ~0.24 m/s and ~10 deg/s, as TUM publishes for
-///             fr1/xyz) while it keeps the desk in view.
+///             fr1/xyz) while it keeps the desk in view;
+/// "scan":     fr1/desk's motion: a hand-held walk around the office desk of desk-* scenes, ~1 m from its
+///             centre and ~0.7 m above its top, looking down at it (~0.43 m/s and ~24 deg/s, as TUM
+///             publishes for fr1/desk; median depth ~1.3 m against fr1/desk's 1.1 m). The embedded
+///             default hand-held sequence (`generate`). Other scenes have no desk: it circles that spot.
 bool is_camera_path(const std::string& name);
 
 std::vector<Pose> make_camera_path(const std::string& name, const SceneConfig& room, size_t frames, double fps,

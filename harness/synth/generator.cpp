@@ -91,7 +91,7 @@ GenerateStats generate_sequence(const SequenceConfig& c, const std::string& out_
   }
   const SceneConfig sc = scene_config(c);
   if (!is_camera_path(c.trajectory))
-    throw ConfigError("synthetic trajectory '" + c.trajectory + "': expected handheld, robot, rotate or desk");
+    throw ConfigError("synthetic trajectory '" + c.trajectory + "': expected handheld, robot, rotate, desk or scan");
   if (c.frames < 2) throw ConfigError("synthetic sequence: need at least 2 frames");
   const bool kinect = resolved_sensor(c) == "kinect";
   // The scene: the box room analytically (sensor gaussian) or any mesh scene through Embree (kinect).

@@ -18,13 +18,16 @@ Command add_generate(CLI::App& app, Context&) {
     std::vector<std::string> kinect;
   };
   auto o = std::make_shared<Options>();
-  o->sequence.scene = "clutter-7x10";  // the embedded default: a furnished room through the Kinect model
+  // The embedded default: a hand-held walk around an office desk in a furnished room (fr1/desk's motion and
+  // viewing distance, camera_paths.hpp) through the Kinect model.
+  o->sequence.scene = "desk-7x10";
+  o->sequence.trajectory = "scan";
   auto* c = app.add_subcommand("generate", "write a synthetic RGB-D sequence (TUM layout) with exact ground truth");
   c->add_option("--output", o->out, "output folder")->required();
-  c->add_option("--scene", o->sequence.scene, "room-WxL[xH] (box room), clutter-WxL[xH] (furnished room) in metres, or mesh:FILE (PLY, OBJ, ...)")->capture_default_str();
+  c->add_option("--scene", o->sequence.scene, "room-WxL[xH] (box room), clutter-WxL[xH] (furnished room), desk-WxL[xH] (furnished room with an office desk) in metres, or mesh:FILE (PLY, OBJ, ...)")->capture_default_str();
   c->add_option("--sensor", o->sequence.sensor, "auto (gaussian for room-*, else kinect) | kinect (ray-traced, Kinect v1 model) | gaussian (original box-room renderer)")->capture_default_str();
   c->add_option("--kinect", o->kinect, "a Kinect model option NAME=VALUE (harness/synth/kinect_model.hpp), repeatable");
-  c->add_option("--trajectory", o->sequence.trajectory, "handheld | robot | rotate")->capture_default_str();
+  c->add_option("--trajectory", o->sequence.trajectory, "handheld | robot | rotate | desk | scan (harness/synth/camera_paths.hpp)")->capture_default_str();
   c->add_option("--frames", o->sequence.frames, "number of frames")->capture_default_str();
   c->add_option("--seed", o->sequence.seed, "random seed")->capture_default_str();
   c->add_option("--lighting", o->sequence.lighting, "1 = standard light, e.g. 0.35 = low light")->capture_default_str();
