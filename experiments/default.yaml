@@ -6,9 +6,10 @@
 # motion blur), at 1 and 2 threads: the serial baseline and the parallel run, same process, same
 # allocator settings.
 #
-# Sized for about 4 minutes after the build on 2 cores (README, "The main job" has the measured time):
-# 12 frames (every 2nd of the first 24, 0.8 s of motion). The per-pair costs differ by 1000x (pcl_gicp
-# ~5 s a pair serially, harris_surf_constrained ~5 ms), so the slowest methods set the length. Twelve
+# Sized for a few minutes after the build on 2 cores (README, "The main job" has the measured time; on
+# this sequence the run takes 55 s): 12 frames (every 2nd of the first 24, 0.8 s of motion). The per-pair
+# costs differ by 200x (pcl_gicp ~1.2 s a pair serially, harris_surf_constrained ~5 ms), so the slowest
+# methods set the length. Twelve
 # frames give wide intervals: this run shows the harness and the methods side by side; the comparison
 # with real data and enough frames is experiments/compare_tum.yaml.
 name: default

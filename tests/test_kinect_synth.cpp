@@ -210,6 +210,13 @@ TEST(MeshScene, LoadsAPlyFileWithVertexColoursAndRendersIt) {
   EXPECT_GT(px[2], 100);
   EXPECT_LT(px[0], 5);
   EXPECT_THROW(load_mesh_file((dir / "missing.ply").string()), InputError);
+  // The generated folder is keyed by the file's contents too: an edited mesh at the same path is new data.
+  SequenceConfig c;
+  c.scene = "mesh:" + ply;
+  const std::string before = describe(c);
+  std::ofstream(ply, std::ios::app) << "\n";
+  EXPECT_NE(describe(c), before);
+  EXPECT_EQ(describe(c), describe(c));
   std::filesystem::remove_all(dir);
 }
 

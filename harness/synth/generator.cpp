@@ -37,6 +37,26 @@ std::string resolved_sensor(const SequenceConfig& c) {
   return c.scene.rfind("room-", 0) == 0 ? "gaussian" : "kinect";
 }
 
+namespace {
+
+/// FNV-1a of a file's bytes as 16 hex digits, "unreadable" if it cannot be read (the render then fails
+/// with the loader's reason). Puts a mesh file's contents, not only its path, in the description, so an
+/// edited mesh at the same path is rendered again instead of reusing the old folder.
+std::string file_fingerprint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "unreadable";
+  uint64_t h = 1469598103934665603ULL;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i) h = (h ^ uint8_t(buf[i])) * 1099511628211ULL;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+}  // namespace
+
 std::string describe(const SequenceConfig& c) {
   std::ostringstream s;
   s << "scene=" << c.scene << " trajectory=" << c.trajectory << " frames=" << c.frames << " fps=" << c.fps
@@ -49,6 +69,8 @@ std::string describe(const SequenceConfig& c) {
     return s.str();
   }
   s << " sensor=" << sensor;
+  // The file named, not the textures it names (an edited texture alone still needs a new folder).
+  if (c.scene.rfind("mesh:", 0) == 0) s << " mesh_fnv1a=" << file_fingerprint(c.scene.substr(5));
   const std::string options = describe_kinect(c.kinect);
   if (!options.empty()) s << " " << options;
   s << " generator=3";
