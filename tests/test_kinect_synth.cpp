@@ -32,7 +32,7 @@ KinectSetting only_geometry() {
   KinectSetting s;
   s.quantise = false, s.axial_noise = false, s.lateral_px = 0;
   s.grazing_start_deg = 89.9, s.grazing_end_deg = 90;
-  s.dark_dropout = s.specular_dropout = 0, s.edge_dropout = 0;
+  s.dark_dropout = s.specular_dropout = 0, s.edge_dropout = 0, s.fattening_px = 0;
   return s;
 }
 
@@ -135,6 +135,34 @@ TEST(KinectRenderer, ProjectorShadowLiesBesideTheForegroundEdgeAwayFromTheProjec
   EXPECT_NEAR(left_missing, 525 * 0.075 / 3.0, 3);  // ~13 px
   EXPECT_EQ(right_missing, 0);
   EXPECT_NEAR(depth.at<float>(v, 320), 1.45f, 1e-4f);
+}
+
+TEST(KinectRenderer, ForegroundFatteningSpreadsTheNearerDepthByItsRadiusOnBothSides) {
+  // The scene of the shadow test: with fattening_px = 4 the box's depth covers 4 more pixels on each side
+  // of row 240 (over the wall on the right, into the shadow on the left), and the 13 px shadow shrinks by
+  // 4 px from each side: a window straddling it matches the box on one side, the wall on the other.
+  MeshScene scene;
+  const int mat = scene.mesh.add_material(Material{});
+  add_wall(scene.mesh, 3.f, 4.f, mat);
+  add_box(scene.mesh, Eigen::Isometry3f(Eigen::Translation3f(0, 0, 1.5f)), {0.3f, 0.3f, 0.05f}, mat);
+  KinectSetting fat = only_geometry();
+  fat.fattening_px = 4;
+  cv::Mat sharp, fattened;
+  KinectRenderer(scene, synthetic_intrinsics(), only_geometry()).render_depth([](double) { return Pose::Identity(); }, 0.0, true, 1, sharp);
+  KinectRenderer(scene, synthetic_intrinsics(), fat).render_depth([](double) { return Pose::Identity(); }, 0.0, true, 1, fattened);
+  auto count = [](const cv::Mat& d, auto&& pred) {
+    int n = 0;
+    for (int u = 0; u < d.cols; ++u) n += pred(d.at<float>(240, u));
+    return n;
+  };
+  const auto box = [](float z) { return std::abs(z - 1.45f) < 1e-3f; };
+  const auto none = [](float z) { return z == 0.f; };
+  EXPECT_EQ(count(fattened, box), count(sharp, box) + 8);
+  const int shadow_sharp = count(sharp, none), shadow_fat = count(fattened, none);  // the shadow and the border
+  EXPECT_EQ(shadow_sharp - shadow_fat, 8);
+  // Away from the edges nothing moves: the wall keeps its depth, the box its own.
+  EXPECT_NEAR(fattened.at<float>(240, 600), sharp.at<float>(240, 600), 1e-6f);
+  EXPECT_NEAR(fattened.at<float>(240, 320), 1.45f, 1e-4f);
 }
 
 TEST(KinectModel, ShotNoiseVarianceGrowsLinearlyWithSignal) {

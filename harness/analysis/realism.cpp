@@ -47,6 +47,24 @@ cv::Mat near_depth_edges(const cv::Mat& depth) {
   return edge;
 }
 
+/// Depth edges against colour edges: the mean colour gradient magnitude at the depth-edge pixels (a
+/// valid 4-neighbour differing by more than 5% of the depth) moved by each shift (du, dv) within +-8 px,
+/// summed into `sum` / `count` ((2 * 8 + 1)^2 cells, row-major by dv). A depth image registered to its
+/// colour image with sharp edges peaks at (0, 0); a blurred or misregistered one is flat.
+constexpr int kAlignRadius = 8;
+void accumulate_edge_alignment(const cv::Mat& depth, const cv::Mat& gradient, std::vector<double>& sum, double& count) {
+  const int R = kAlignRadius, margin = 2 * R;
+  for (int v = margin; v < depth.rows - margin; ++v)
+    for (int u = margin; u < depth.cols - margin; ++u) {
+      const float z = depth.at<float>(v, u), zr = depth.at<float>(v, u + 1), zd = depth.at<float>(v + 1, u);
+      const auto jump = [&](float zn) { return z > 0 && zn > 0 && std::abs(zn - z) > 0.05f * std::min(z, zn); };
+      if (!jump(zr) && !jump(zd)) continue;
+      count += 1;
+      for (int dv = -R; dv <= R; ++dv)
+        for (int du = -R; du <= R; ++du) sum[size_t((dv + R) * (2 * R + 1) + du + R)] += gradient.at<float>(v + dv, u + du);
+    }
+}
+
 /// Immerkaer, "Fast noise variance estimation", CVIU 1996: sigma = sqrt(pi / 2) / 6 * mean |I * N| with
 /// N the difference of two Laplacians, here over the flat pixels only (Sobel magnitude < 4 levels / px) so
 /// texture is not counted as noise.
@@ -74,7 +92,9 @@ SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
   const size_t n = std::min(sample_frames, seq.frames.size());
   std::array<std::vector<double>, kRealismDepthBins> residuals;
   std::array<std::set<float>, kRealismDepthBins> levels;
-  double invalid = 0, pixels = 0, edge_invalid = 0, edge_pixels = 0, grad_sum = 0;
+  std::vector<double> align_sum(size_t((2 * kAlignRadius + 1) * (2 * kAlignRadius + 1)), 0.0);
+  double align_count = 0;
+  double invalid = 0, pixels = 0, edge_invalid = 0, edge_pixels = 0, grad_sum = 0, sift_near_edge = 0, sift_no_depth = 0;
   blocks::PlaneFit planes;
   const blocks::SiftDetector sift{};
   const blocks::Surf surf{blocks::Surf::Setting{}};
@@ -124,7 +144,15 @@ SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
     // Keypoints and image statistics of the grey image.
     cv::Mat grey, gx, gy, mag;
     cv::cvtColor(fr.bgr, grey, cv::COLOR_BGR2GRAY);
-    st.sift += double(sift.detect_and_describe(grey).keypoints.size());
+    // Where the SIFT keypoints fall: on a depth edge (within 5 px, where depth is least reliable) or on
+    // no depth at all, which is what a method that lifts keypoints to 3D has to cope with.
+    const auto keys = sift.detect_and_describe(grey).keypoints;
+    st.sift += double(keys.size());
+    for (const cv::KeyPoint& kp : keys) {
+      const int u = std::clamp(int(std::lround(kp.pt.x)), 0, d.cols - 1), v = std::clamp(int(std::lround(kp.pt.y)), 0, d.rows - 1);
+      sift_near_edge += edges.at<uchar>(v, u) ? 1 : 0;
+      sift_no_depth += d.at<float>(v, u) > 0 ? 0 : 1;
+    }
     st.surf += double(surf.detect_blobs(grey).size());
     st.harris += double(harris.detect(grey).size());
     cv::Sobel(grey, gx, CV_32F, 1, 0, 3, 1.0 / 8);
@@ -139,10 +167,24 @@ SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
         st.gradient_hist[std::upper_bound(edges_g, edges_g + 8, m) - edges_g] += 1;
       }
     st.colour_noise += immerkaer_noise(grey, mag);
+    accumulate_edge_alignment(d, mag, align_sum, align_count);
+  }
+  {  // the alignment's peak against its ring 5-6 px out
+    const int R = kAlignRadius;
+    double ring = 0, ring_n = 0, peak = -1;
+    for (int dv = -R; dv <= R; ++dv)
+      for (int du = -R; du <= R; ++du) {
+        const double m = align_sum[size_t((dv + R) * (2 * R + 1) + du + R)];
+        if (m > peak) peak = m, st.edge_alignment_shift = {du, dv};
+        if (const int c = std::max(std::abs(du), std::abs(dv)); c == 5 || c == 6) ring += m, ring_n += 1;
+      }
+    st.edge_alignment = align_count > 0 && ring > 0 ? peak / (ring / ring_n) : NAN;
   }
   const double frames = double(st.frames), px = frames * double(K.width) * double(K.height);
   st.invalid_fraction = invalid / pixels;
   st.invalid_near_edges = edge_pixels > 0 ? edge_invalid / edge_pixels : NAN;
+  st.sift_near_edges = st.sift > 0 ? sift_near_edge / st.sift : NAN;
+  st.sift_without_depth = st.sift > 0 ? sift_no_depth / st.sift : NAN;
   st.sift /= frames, st.surf /= frames, st.harris /= frames, st.colour_noise /= frames;
   st.gradient_mean = grad_sum / px;
   for (auto& h : st.intensity_hist) h /= px;
@@ -203,14 +245,22 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
                    "## Depth, images and keypoints\n\n| statistic | synthetic | real | ratio |\n|---|---:|---:|---:|\n";
   md += row("missing depth, all pixels", a.invalid_fraction, b.invalid_fraction, 4);
   md += row("missing depth, within 5 px of a depth edge", a.invalid_near_edges, b.invalid_near_edges, 4);
+  md += row("depth edges on colour edges: gradient at the best shift over the 5-6 px ring", a.edge_alignment, b.edge_alignment, 2);
   md += row("SIFT keypoints / frame", a.sift, b.sift, 0);
+  md += row("SIFT keypoints within 5 px of a depth edge (fraction)", a.sift_near_edges, b.sift_near_edges, 3);
+  md += row("SIFT keypoints without depth (fraction)", a.sift_without_depth, b.sift_without_depth, 3);
   md += row("SURF keypoints / frame (own SURF, Hessian 100)", a.surf, b.surf, 0);
   md += row("Harris corners / frame (max 500)", a.harris, b.harris, 0);
   md += row("mean gradient [grey levels / px]", a.gradient_mean, b.gradient_mean, 2);
   md += row("colour noise, flat regions [grey levels] (Immerkaer)", a.colour_noise, b.colour_noise, 2);
   double inter_i = 0, inter_g = 0;
   for (int k = 0; k < 8; ++k) inter_i += std::min(a.intensity_hist[k], b.intensity_hist[k]), inter_g += std::min(a.gradient_hist[k], b.gradient_hist[k]);
-  md += "\nHistogram intersection (1 = identical): intensity " + f(inter_i, 3) + ", gradient magnitude " + f(inter_g, 3) + ".\n\n";
+  md += "\nHistogram intersection (1 = identical): intensity " + f(inter_i, 3) + ", gradient magnitude " + f(inter_g, 3) + ".\n";
+  auto shift = [](const SequenceStats& x) {
+    return "(" + std::to_string(x.edge_alignment_shift[0]) + ", " + std::to_string(x.edge_alignment_shift[1]) + ") px";
+  };
+  md += "The colour gradient on depth edges peaks with colour moved by " + shift(a) + " from depth in the synthetic sequence, " +
+        shift(b) + " in the real one.\n\n";
   md += "| bin | intensity syn | intensity real | gradient bin [levels/px] | gradient syn | gradient real |\n|---|---:|---:|---|---:|---:|\n";
   const char* gb[8] = {"0-2", "2-4", "4-8", "8-16", "16-32", "32-64", "64-128", ">128"};
   for (int k = 0; k < 8; ++k)

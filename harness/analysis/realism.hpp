@@ -26,6 +26,11 @@ struct SequenceStats {
   std::array<size_t, kRealismDepthBins> noise_patches{};
   std::array<double, kRealismDepthBins> step_m{};    ///< median gap between distinct depth values (NaN: too few)
   double sift = 0, surf = 0, harris = 0;              ///< keypoints per frame (means)
+  double sift_near_edges = 0, sift_without_depth = 0;  ///< fractions of the SIFT keypoints
+  /// Mean colour gradient on the depth edges at the best shift (within +-8 px) over its mean 5-6 px away:
+  /// ~1 when depth edges do not follow colour edges, larger the sharper and better registered they are.
+  double edge_alignment = 0;
+  std::array<int, 2> edge_alignment_shift{};  ///< (du, dv) of that best shift (colour relative to depth)
   std::array<double, 8> intensity_hist{};            ///< grey levels in 8 bins of 32, fractions
   std::array<double, 8> gradient_hist{};             ///< Sobel magnitude (grey levels / px): 0,2,4,8,16,32,64,128,inf
   double gradient_mean = 0;

@@ -73,7 +73,8 @@ std::string describe(const SequenceConfig& c) {
   if (c.scene.rfind("mesh:", 0) == 0) s << " mesh_fnv1a=" << file_fingerprint(c.scene.substr(5));
   const std::string options = describe_kinect(c.kinect);
   if (!options.empty()) s << " " << options;
-  s << " generator=3";
+  // 3: the first Kinect model; 4: foreground fattening on by default (a folder of 3 has sharper edges).
+  s << " generator=4";
   return s.str();
 }
 

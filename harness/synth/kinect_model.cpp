@@ -25,6 +25,7 @@ std::vector<KinectField> kinect_fields(KinectSetting& s) {
       {"edge_px", &s.edge_px},
       {"edge_jump", &s.edge_jump},
       {"edge_dropout", &s.edge_dropout},
+      {"fattening_px", &s.fattening_px},
       {"min_depth", &s.min_depth},
       {"max_depth", &s.max_depth},
       {"border_top_px", &s.border_top_px},
@@ -80,7 +81,8 @@ void validate_kinect(const KinectSetting& s) {
     if (!ok) throw ConfigError("kinect option " + what);
   };
   need(s.baseline_m > 0 && s.ir_focal_px > 0 && s.subpixel > 0, "baseline_m, ir_focal_px and subpixel must be > 0");
-  need(s.lateral_px >= 0 && s.read_noise_e >= 0 && s.edge_px >= 0 && s.edge_jump > 0, "lateral_px, read_noise_e, edge_px must be >= 0 and edge_jump > 0");
+  need(s.lateral_px >= 0 && s.read_noise_e >= 0 && s.edge_px >= 0 && s.edge_jump > 0 && s.fattening_px >= 0 && s.fattening_px <= 16,
+       "lateral_px, read_noise_e, edge_px must be >= 0, fattening_px in [0, 16] and edge_jump > 0");
   need(s.grazing_start_deg >= 0 && s.grazing_end_deg > s.grazing_start_deg && s.grazing_end_deg <= 90,
        "grazing: need 0 <= grazing_start_deg < grazing_end_deg <= 90");
   for (double p : {s.dark_dropout, s.specular_dropout, s.edge_dropout}) need(p >= 0 && p <= 1, "dark_dropout, specular_dropout and edge_dropout are probabilities in [0, 1]");

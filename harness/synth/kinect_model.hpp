@@ -43,6 +43,18 @@ struct KinectSetting {
   /// 0-119 against synthetic seed 1, `rgbd-bench realism`) 6.4% of the pixels near depth edges lack depth,
   /// and the shadow alone already gives the synthetic desk 16% (0.2: 21%, 0.5: 28%).
   double edge_px = 2.0, edge_jump = 0.05, edge_dropout = 0.0;
+  /// Foreground fattening: a correlation window that straddles a depth edge matches the nearer surface's
+  /// pattern, so the foreground's depth spreads up to about half a window past its edge, over the farther
+  /// surface and into the projector's shadow (window-based stereo's "foreground fattening", Scharstein &
+  /// Szeliski 2002, IJCV 47, sec. 5). A pixel takes the nearest depth returned within `fattening_px` when
+  /// that is nearer by more than `edge_jump` x its own depth, or when the shadow left it without depth
+  /// (so a shadow also closes from its far side, where the window sees the farther surface's pattern).
+  /// 0 = off. 4 px (half the sensor's ~9 px window), chosen on fr1/xyz's tune half (frames 0-119 against
+  /// synthetic seed 1, experiments/tuning/kinect_fattening.yaml, `rgbd-bench realism`) from 0, 2 and 4:
+  /// missing depth within 5 px of an edge 14.7 / 11.0 / 9.4% against the real 6.4%; colour gradient on
+  /// depth edges (peak over ring) 2.32 / 1.87 / 1.46 against the real 1.16. The rank correlations
+  /// (success 0.41 / 0.32 / 0.48, ATE 0.20 / 0.25 / 0.38; intervals ~ +-0.5) did not separate them.
+  double fattening_px = 4.0;
   double min_depth = 0.5, max_depth = 6.0;  ///< m: Kinect v1 operating range; outside it, no depth
   /// Registration border: TUM's depth is registered to the colour image, whose field of view the depth
   /// camera does not wholly cover; the uncovered border has no depth. Measured on fr1/xyz's tune half

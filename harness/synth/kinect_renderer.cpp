@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <opencv2/calib3d.hpp>
 
@@ -43,6 +44,33 @@ KinectRenderer::KinectRenderer(const MeshScene& scene, const Intrinsics& K, cons
   cv::undistortPoints(pixels, normalised, cam, dist, cv::noArray(), cv::noArray(),
                       cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50, 1e-9));
   for (size_t i = 0; i < rays_.size(); ++i) rays_[i] = Eigen::Vector2f(normalised[i].x, normalised[i].y);
+}
+
+void KinectRenderer::fatten_foreground(cv::Mat& exact, cv::Mat& dropped) const {
+  const int W = K_.width, H = K_.height, r = int(std::floor(s_.fattening_px));
+  const double r2 = s_.fattening_px * s_.fattening_px;
+  const cv::Mat z0 = exact.clone(), drop0 = dropped.clone();  // read the unfattened images only
+#pragma omp parallel for schedule(static)
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      const uchar why = drop0.at<uchar>(v, u);
+      const float z = z0.at<float>(v, u);
+      if (why != 0 && why != kShadowed) continue;  // no surface, or lost for its material / angle
+      float nearest = why == kShadowed ? std::numeric_limits<float>::infinity() : float(z * (1.0 - s_.edge_jump));
+      bool found = false;
+      for (int dv = -r; dv <= r; ++dv) {
+        const int vv = v + dv;
+        if (vv < 0 || vv >= H) continue;
+        for (int du = -r; du <= r; ++du) {
+          const int uu = u + du;
+          if (uu < 0 || uu >= W || du * du + dv * dv > r2 || drop0.at<uchar>(vv, uu)) continue;
+          const float zn = z0.at<float>(vv, uu);
+          if (zn > 0 && zn < nearest) nearest = zn, found = true;
+        }
+      }
+      if (found) exact.at<float>(v, u) = nearest, dropped.at<uchar>(v, u) = 0;
+    }
+  }
 }
 
 void KinectRenderer::render_depth(const PoseAt& pose_at, double t_depth, bool effects, uint64_t seed,
@@ -110,9 +138,10 @@ void KinectRenderer::render_depth(const PoseAt& pose_at, double t_depth, bool ef
     if (shadows > 0) {
       caster_.occluded(shadow.data(), blocked.data(), size_t(shadows));
       for (int k = 0; k < shadows; ++k)
-        if (blocked[k]) drop_row[shadow_pixel[k]] = 1;
+        if (blocked[k]) drop_row[shadow_pixel[k]] = kShadowed;
     }
   }
+  if (effects && s_.fattening_px > 0) fatten_foreground(exact, dropped);
 
   depth.create(H, W, CV_32FC1);
   const int r = int(std::ceil(s_.edge_px));

@@ -44,6 +44,10 @@ class KinectRenderer {
   int blur_samples(const PoseAt& pose_at, double t, double exposure_s) const;
 
  private:
+  static constexpr unsigned char kShadowed = 2;  ///< `dropped` value of a pixel the projector cannot light
+  /// KinectSetting::fattening_px on the exact depth and the drop mask (1: no depth, kShadowed: shadow).
+  void fatten_foreground(cv::Mat& exact, cv::Mat& dropped) const;
+
   const MeshScene& scene_;
   RayCaster caster_;
   Intrinsics K_;
