@@ -5,6 +5,7 @@
 #include <limits>
 
 #include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "harness/core/depth_noise.hpp"
 #include "harness/synth/noise.hpp"
@@ -47,28 +48,27 @@ KinectRenderer::KinectRenderer(const MeshScene& scene, const Intrinsics& K, cons
 }
 
 void KinectRenderer::fatten_foreground(cv::Mat& exact, cv::Mat& dropped) const {
-  const int W = K_.width, H = K_.height, r = int(std::floor(s_.fattening_px));
-  const double r2 = s_.fattening_px * s_.fattening_px;
-  const cv::Mat z0 = exact.clone(), drop0 = dropped.clone();  // read the unfattened images only
+  // The nearest returned depth within the radius is a grey erosion (a min filter) of the depth with the
+  // pixels that returned none set to +inf, over a disc-shaped kernel: OpenCV's vectorised erode, not a
+  // neighbourhood loop per pixel (which cost ~40 ms a VGA frame at 4 px).
+  const int r = int(std::floor(s_.fattening_px));
+  cv::Mat kernel(2 * r + 1, 2 * r + 1, CV_8UC1, cv::Scalar(0));
+  for (int dv = -r; dv <= r; ++dv)
+    for (int du = -r; du <= r; ++du)
+      if (du * du + dv * dv <= s_.fattening_px * s_.fattening_px) kernel.at<uchar>(dv + r, du + r) = 1;
+  cv::Mat returned = exact.clone(), nearest;
+  returned.setTo(std::numeric_limits<float>::infinity(), dropped != 0);
+  cv::erode(returned, nearest, kernel);  // the default border never wins a min
 #pragma omp parallel for schedule(static)
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      const uchar why = drop0.at<uchar>(v, u);
-      const float z = z0.at<float>(v, u);
-      if (why != 0 && why != kShadowed) continue;  // no surface, or lost for its material / angle
-      float nearest = why == kShadowed ? std::numeric_limits<float>::infinity() : float(z * (1.0 - s_.edge_jump));
-      bool found = false;
-      for (int dv = -r; dv <= r; ++dv) {
-        const int vv = v + dv;
-        if (vv < 0 || vv >= H) continue;
-        for (int du = -r; du <= r; ++du) {
-          const int uu = u + du;
-          if (uu < 0 || uu >= W || du * du + dv * dv > r2 || drop0.at<uchar>(vv, uu)) continue;
-          const float zn = z0.at<float>(vv, uu);
-          if (zn > 0 && zn < nearest) nearest = zn, found = true;
-        }
-      }
-      if (found) exact.at<float>(v, u) = nearest, dropped.at<uchar>(v, u) = 0;
+  for (int v = 0; v < exact.rows; ++v) {
+    float* z = exact.ptr<float>(v);
+    uchar* why = dropped.ptr<uchar>(v);
+    const float* zn = nearest.ptr<float>(v);
+    for (int u = 0; u < exact.cols; ++u) {
+      if (!std::isfinite(zn[u])) continue;  // nothing returned depth within the radius
+      // A shadowed pixel takes any returned depth; a returned one only a depth nearer by the jump.
+      if ((why[u] == kShadowed) || (why[u] == 0 && z[u] > 0 && zn[u] < float(z[u] * (1.0 - s_.edge_jump))))
+        z[u] = zn[u], why[u] = 0;
     }
   }
 }
