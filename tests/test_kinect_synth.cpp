@@ -16,6 +16,7 @@
 #include "harness/synth/mesh_scene.hpp"
 #include "harness/synth/raycaster.hpp"
 #include "harness/synth/renderer.hpp"
+#include "test_support.hpp"
 
 using namespace rgbd;
 using namespace rgbd::synth;
@@ -328,4 +329,24 @@ TEST(CameraPath, ScanMovesAtFr1DesksPublishedSpeedsAndKeepsTheDeskInView) {
       EXPECT_TRUE(u > 0 && u < 640 && v > 0 && v < 480) << "seed " << seed << ": desk centre at " << u << ", " << v;
     }
   }
+}
+
+// A path fixed in metres in a room too small for it is a ConfigError naming the frame, not images rendered
+// from outside the walls; the rooms the project's configs use pass.
+TEST(CameraPath, APathThatLeavesItsRoomIsAConfigError) {
+  SceneConfig small;
+  small.width = 3, small.length = 3, small.height = 3;
+  try {
+    require_path_inside_room("scan", small, 600, 30, 1);  // 20 s: the whole orbit
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("leaves the 3.00 x 3.00 x 3.00 m room"), std::string::npos) << e.what();
+  }
+  SequenceConfig c;
+  c.scene = "desk-3x3", c.trajectory = "scan", c.frames = 600;
+  EXPECT_THROW(generate_sequence(c, rgbd::test::scratch_dir("path_outside_room")), ConfigError);
+  SceneConfig room;
+  room.width = 7, room.length = 10, room.height = 3;
+  for (const char* path : {"handheld", "robot", "rotate", "desk", "scan"})
+    EXPECT_NO_THROW(require_path_inside_room(path, room, 300, 30, 1)) << path;
 }

@@ -1,9 +1,13 @@
 #include "harness/synth/camera_paths.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
+#include <string>
 
 #include <opencv2/core.hpp>
+
+#include "harness/core/error.hpp"
 
 namespace rgbd::synth {
 
@@ -96,6 +100,20 @@ std::vector<Pose> make_camera_path(const std::string& name, const SceneConfig& r
 Pose camera_pose_at(const std::string& name, const SceneConfig& room, double t, size_t frames, double fps, uint64_t seed) {
   if (!is_camera_path(name)) throw std::invalid_argument("unknown camera path '" + name + "'");
   return pose_on_path(name, room, t, t * fps / double(frames), seed);
+}
+
+void require_path_inside_room(const std::string& name, const SceneConfig& room, size_t frames, double fps, uint64_t seed) {
+  const double margin = 0.1;
+  const Eigen::Vector3d size(room.width, room.length, room.height);
+  const auto poses = make_camera_path(name, room, frames, fps, seed);
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const Eigen::Vector3d eye = poses[i].translation();
+    if ((eye.array() >= margin).all() && (eye.array() <= size.array() - margin).all()) continue;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "camera path '%s' leaves the %.2f x %.2f x %.2f m room at frame %zu (camera at %.2f, %.2f, %.2f m): use a larger room",
+                  name.c_str(), room.width, room.length, room.height, i, eye.x(), eye.y(), eye.z());
+    throw ConfigError(buf);
+  }
 }
 
 }  // namespace rgbd::synth

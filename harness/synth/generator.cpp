@@ -116,6 +116,8 @@ GenerateStats generate_sequence(const SequenceConfig& c, const std::string& out_
   if (!is_camera_path(c.trajectory))
     throw ConfigError("synthetic trajectory '" + c.trajectory + "': expected handheld, robot, rotate, desk or scan");
   if (c.frames < 2) throw ConfigError("synthetic sequence: need at least 2 frames");
+  // The room's own scenes only: a mesh file's extent is whatever the file holds (an object, a scan).
+  if (c.scene.rfind("mesh:", 0) != 0) require_path_inside_room(c.trajectory, sc, c.frames, c.fps, c.seed);
   const bool kinect = resolved_sensor(c) == "kinect";
   // The scene: the box room analytically (sensor gaussian) or any mesh scene through Embree (kinect).
   std::optional<Scene> box;
