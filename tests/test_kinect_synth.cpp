@@ -1,6 +1,7 @@
 // The ray-traced synthetic Kinect (issue 23): Embree ray casting, the box room as a mesh against the
 // original analytic renderer, the sensor model's known answers (disparity steps, projector shadow, shot
 // noise), mesh files, and determinism over thread counts.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -197,6 +198,57 @@ TEST(KinectModel, ShotNoiseVarianceGrowsLinearlyWithSignal) {
   EXPECT_NEAR(auto_exposure(0.1, d).gain, d.reference_exposure_s / (0.1 * d.max_exposure_s), 1e-12);
 }
 
+// The two optics options: the Bayer mosaic's interpolation correlates the noise of neighbouring pixels
+// (independent without it), and the point-spread function widens a sharp edge's 10-90% rise to ~2.56 sigma.
+TEST(KinectRenderer, BayerMosaicCorrelatesNeighbouringNoiseAndTheLensBlurWidensEdges) {
+  MeshScene scene;
+  Material dark, bright;
+  dark.colour = cv::Vec3f(40, 40, 40), bright.colour = cv::Vec3f(220, 220, 220);
+  const int wall = scene.mesh.add_material(dark), box = scene.mesh.add_material(bright);
+  add_wall(scene.mesh, 3.f, 4.f, wall);
+  add_box(scene.mesh, Eigen::Isometry3f(Eigen::Translation3f(0.5f, 0, 1.5f)), {0.5f, 1.f, 0.05f}, box);
+  const auto still = [](double) { return Pose::Identity(); };
+  auto render = [&](const KinectSetting& s) {
+    cv::Mat bgr;
+    KinectRenderer(scene, synthetic_intrinsics(), s).render_colour(still, 0.0, 1.0, true, 3, bgr);
+    return bgr;
+  };
+  // Noise correlation of horizontal neighbours on the flat dark wall (rows 100-380, columns 20-140).
+  auto neighbour_correlation = [](const cv::Mat& bgr) {
+    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, n = 0;
+    for (int v = 100; v < 380; ++v)
+      for (int u = 20; u < 140; u += 2) {
+        const double x = bgr.at<cv::Vec3b>(v, u)[1], y = bgr.at<cv::Vec3b>(v, u + 1)[1];
+        sx += x, sy += y, sxx += x * x, syy += y * y, sxy += x * y, n += 1;
+      }
+    const double cov = sxy / n - sx / n * sy / n;
+    return cov / std::sqrt((sxx / n - sx * sx / n / n) * (syy / n - sy * sy / n / n));
+  };
+  KinectSetting plain;
+  plain.full_well_e = 3000;  // noisy enough to measure its correlation
+  KinectSetting mosaic = plain;
+  mosaic.bayer = true;
+  EXPECT_LT(std::abs(neighbour_correlation(render(plain))), 0.1);
+  EXPECT_GT(neighbour_correlation(render(mosaic)), 0.3);
+  // The box's left edge on row 240 (u = 319.5 - 525 * 0 / 1.45 = 319.5): its 10-90% rise in pixels.
+  auto rise_px = [](const cv::Mat& bgr) {
+    const double lo = bgr.at<cv::Vec3b>(240, 280)[1], hi = bgr.at<cv::Vec3b>(240, 360)[1];
+    int a = -1, b = -1;
+    for (int u = 280; u < 360; ++u) {
+      const double x = bgr.at<cv::Vec3b>(240, u)[1];
+      if (a < 0 && x > lo + 0.1 * (hi - lo)) a = u;
+      if (b < 0 && x > lo + 0.9 * (hi - lo)) b = u;
+    }
+    return b - a;
+  };
+  KinectSetting sharp;
+  sharp.full_well_e = 1e9;  // noise-free, so the rise is the optics'
+  KinectSetting blurred = sharp;
+  blurred.optical_blur_px = 2.0;
+  EXPECT_LE(rise_px(render(sharp)), 1);
+  EXPECT_NEAR(rise_px(render(blurred)), 2.56 * 2.0, 1.5);
+}
+
 TEST(KinectRenderer, SameImagesForAnyThreadCount) {
   SceneConfig c;
   c.width = 4, c.length = 5;
@@ -325,6 +377,32 @@ TEST(CameraPath, ScanMovesAtFr1DesksPublishedSpeedsAndKeepsTheDeskInView) {
     for (const Pose& T : poses) {
       const Eigen::Vector3d p = T.inverse() * desk_centre(room);  // in the camera frame
       ASSERT_GT(p.z(), 0.7) << "seed " << seed;
+      const double u = K.fx * p.x() / p.z() + K.cx, v = K.fy * p.y() / p.z() + K.cy;
+      EXPECT_TRUE(u > 0 && u < 640 && v > 0 && v < 480) << "seed " << seed << ": desk centre at " << u << ", " << v;
+    }
+  }
+}
+
+// The desk path moves as fr1/xyz's frames 0-119 (its tune half) do: a stride-5 pair at 30 fps, median
+// 6.1 cm and 2.4 deg there, for any seed (over 4 s, the length of that half); the desk stays in view.
+TEST(CameraPath, DeskMovesAsFastAsFr1XyzsTuneHalf) {
+  SceneConfig room;
+  room.width = 7, room.length = 10, room.height = 3;
+  const Intrinsics K = synthetic_intrinsics();
+  for (uint64_t seed : {1, 2, 3, 4, 5, 6, 7, 8, 9, 100, 101}) {
+    const auto poses = make_camera_path("desk", room, 120, 30, seed);
+    std::vector<double> cm, deg;
+    for (size_t i = 0; i + 5 < poses.size(); i += 5) {
+      const Pose d = poses[i].inverse() * poses[i + 5];
+      cm.push_back(100 * d.translation().norm());
+      deg.push_back(Eigen::AngleAxisd(d.rotation()).angle() * 180 / M_PI);
+    }
+    std::sort(cm.begin(), cm.end()), std::sort(deg.begin(), deg.end());
+    EXPECT_NEAR(cm[cm.size() / 2], 6.1, 1.5) << "seed " << seed;
+    EXPECT_NEAR(deg[deg.size() / 2], 2.4, 1.0) << "seed " << seed;
+    for (const Pose& T : poses) {
+      const Eigen::Vector3d p = T.inverse() * desk_centre(room);
+      ASSERT_GT(p.z(), 0.5) << "seed " << seed;
       const double u = K.fx * p.x() / p.z() + K.cx, v = K.fy * p.y() / p.z() + K.cy;
       EXPECT_TRUE(u > 0 && u < 640 && v > 0 && v < 480) << "seed " << seed << ": desk centre at " << u << ", " << v;
     }

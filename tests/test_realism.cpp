@@ -1,9 +1,15 @@
-// The realism report's rank statistics (harness/analysis/realism.hpp) against hand-computed values.
+// The realism report's rank statistics (harness/analysis/realism.hpp) against hand-computed values, and its
+// keypoint-repeat statistics on a pair of frames whose motion is known.
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "harness/analysis/realism.hpp"
+#include "test_support.hpp"
 
 using namespace rgbd;
 
@@ -24,4 +30,47 @@ TEST(Realism, SpearmanIntervalIsFishersZWithTheFiellerVariance) {
   EXPECT_NEAR(ci[0], -0.2614742947740347, 1e-9);
   EXPECT_NEAR(ci[1], 0.9887201168980254, 1e-9);
   EXPECT_TRUE(std::isnan(spearman_interval(0.5, 4)[0]));
+}
+
+namespace {
+
+/// A two-frame TUM folder: a textured image and, as frame 2, the same image moved `shift_px` to the left, at
+/// a constant depth of 1 m; the ground truth moves the camera by `gt_x_m` along x.
+std::string two_frame_sequence(const std::string& dir, int shift_px, double gt_x_m) {
+  cv::RNG rng(7);
+  cv::Mat big(480, 700, CV_8UC3, cv::Scalar(128, 128, 128));
+  for (int i = 0; i < 600; ++i)
+    cv::circle(big, cv::Point(rng.uniform(0, 700), rng.uniform(0, 480)), rng.uniform(3, 20),
+               cv::Scalar::all(rng.uniform(0, 256)), cv::FILLED, cv::LINE_AA);
+  std::filesystem::create_directories(dir + "/rgb"), std::filesystem::create_directories(dir + "/depth");
+  const cv::Mat depth(480, 640, CV_16UC1, cv::Scalar(5000));
+  cv::imwrite(dir + "/rgb/1.000000.png", big(cv::Rect(0, 0, 640, 480)));
+  cv::imwrite(dir + "/rgb/1.033333.png", big(cv::Rect(shift_px, 0, 640, 480)));
+  cv::imwrite(dir + "/depth/1.000000.png", depth), cv::imwrite(dir + "/depth/1.033333.png", depth);
+  std::ofstream(dir + "/rgb.txt") << "1.000000 rgb/1.000000.png\n1.033333 rgb/1.033333.png\n";
+  std::ofstream(dir + "/depth.txt") << "1.000000 depth/1.000000.png\n1.033333 depth/1.033333.png\n";
+  std::ofstream(dir + "/groundtruth.txt") << "1.000000 0 0 0 0 0 0 1\n1.033333 " << gt_x_m << " 0 0 0 0 0 1\n";
+  return dir;
+}
+
+}  // namespace
+
+TEST(Realism, TheSameKeypointOneFrameLaterIsFoundWhereTheGroundTruthMovesIt) {
+  // A point at 1 m seen from a camera 10 / 525 m further along x is 10 px further left (fx = 525).
+  DatasetOptions o;
+  o.intrinsics = Intrinsics{};
+  const std::string dir = rgbd::test::scratch_dir("repeat");
+  const Sequence moved = open_dataset(two_frame_sequence(dir + "/moved", 10, 10.0 / 525.0), o);
+  const SequenceStats st = measure_sequence(moved, 1);
+  EXPECT_GT(st.sift, 100);
+  EXPECT_LT(st.sift_repeat_distance, 5.0);       // the same pixels, so the same descriptors
+  EXPECT_GT(st.sift_repeat_below_delta, 0.95);
+  EXPECT_LT(st.sift_wrong_matches, 0.05);
+  EXPECT_GE(st.sift_finest, 0.0);
+  EXPECT_LE(st.sift_finest, 1.0);
+  // The same images with a ground truth that says the camera stood still: every match is 10 px off.
+  const Sequence still = open_dataset(two_frame_sequence(dir + "/still", 10, 0.0), o);
+  const SequenceStats wrong = measure_sequence(still, 1);
+  EXPECT_GT(wrong.sift_wrong_matches, 0.95);
+  EXPECT_GT(wrong.sift_repeat_distance, 100.0);  // what lies 10 px away is another keypoint, if any
 }

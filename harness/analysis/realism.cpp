@@ -13,6 +13,7 @@
 #include "algorithms/blocks/features/sift_features.hpp"
 #include "algorithms/blocks/features/surf.hpp"
 #include "algorithms/blocks/mapping/plane_fit.hpp"
+#include "algorithms/blocks/matching/descriptor_matching.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/csv.hpp"
@@ -81,6 +82,56 @@ double immerkaer_noise(const cv::Mat& grey, const cv::Mat& gradient) {
   return n ? std::sqrt(M_PI / 2) / 6.0 * sum / double(n) : NAN;
 }
 
+/// Keypoints of frame `to` that frame `from`'s keypoints (with depth) land on, moved by the ground truth
+/// (T_to_from) and projected with the pinhole model (both frames share any lens distortion, which over one
+/// frame interval moves a point by well under the 2.5 px tolerance).
+struct SiftRepeat {
+  std::vector<double> repeat_distances;
+  double matches = 0, wrong = 0;
+};
+void accumulate_sift_repeat(const blocks::Features2D& from, const cv::Mat& from_depth, const blocks::Features2D& to,
+                            const cv::Mat& to_depth, const Pose& T_to_from, const Intrinsics& K, SiftRepeat& out) {
+  const auto depth_at = [](const cv::Mat& d, const cv::Point2f& p) {
+    const int u = std::clamp(int(std::lround(p.x)), 0, d.cols - 1), v = std::clamp(int(std::lround(p.y)), 0, d.rows - 1);
+    return double(d.at<float>(v, u));
+  };
+  std::vector<cv::Point2f> moved(from.keypoints.size(), cv::Point2f(-1e6f, -1e6f));
+  for (size_t i = 0; i < from.keypoints.size(); ++i) {
+    const cv::Point2f& p = from.keypoints[i].pt;
+    const double z = depth_at(from_depth, p);
+    if (!(z > 0)) continue;
+    const Eigen::Vector3d q = T_to_from * Eigen::Vector3d((p.x - K.cx) / K.fx * z, (p.y - K.cy) / K.fy * z, z);
+    if (q.z() > 0) moved[i] = cv::Point2f(float(K.fx * q.x() / q.z() + K.cx), float(K.fy * q.y() / q.z() + K.cy));
+  }
+  // Repeated keypoints: a keypoint of `to` within 2.5 px and 25% in size (SIFT often puts several at one
+  // place, at other scales or orientations); of those, the one whose descriptor is closest. A grid of 4 px
+  // cells for the search.
+  std::map<std::pair<int, int>, std::vector<int>> grid;
+  for (size_t j = 0; j < to.keypoints.size(); ++j)
+    grid[{int(to.keypoints[j].pt.x / 4), int(to.keypoints[j].pt.y / 4)}].push_back(int(j));
+  for (size_t i = 0; i < moved.size(); ++i) {
+    const cv::Point2f m = moved[i];
+    if (m.x < 10 || m.y < 10 || m.x > K.width - 10 || m.y > K.height - 10) continue;
+    double best = INFINITY;
+    for (int gx = int(m.x / 4) - 1; gx <= int(m.x / 4) + 1; ++gx)
+      for (int gy = int(m.y / 4) - 1; gy <= int(m.y / 4) + 1; ++gy)
+        if (auto it = grid.find({gx, gy}); it != grid.end())
+          for (int j : it->second) {
+            const double size_ratio = to.keypoints[j].size / from.keypoints[i].size;
+            if (cv::norm(to.keypoints[j].pt - m) > 2.5 || size_ratio > 1.25 || size_ratio < 0.8) continue;
+            best = std::min(best, cv::norm(from.descriptors.row(int(i)), to.descriptors.row(j), cv::NORM_L2));
+          }
+    if (std::isfinite(best)) out.repeat_distances.push_back(best);
+  }
+  // Threshold matches as sift_projection makes them (paper 002 eq 6, delta = 100), both ends with depth.
+  for (const cv::DMatch& mt : blocks::ThresholdMatcher{{100.0, false, cv::NORM_L2}}.match(from.descriptors, to.descriptors)) {
+    const cv::Point2f m = moved[size_t(mt.queryIdx)];
+    if (m.x < -1e5f || !(depth_at(to_depth, to.keypoints[size_t(mt.trainIdx)].pt) > 0)) continue;
+    out.matches += 1;
+    out.wrong += cv::norm(to.keypoints[size_t(mt.trainIdx)].pt - m) > 4.0 ? 1 : 0;
+  }
+}
+
 std::string f(double v, int digits) { return format_fixed(v, digits, "–"); }
 
 }  // namespace
@@ -95,6 +146,8 @@ SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
   std::vector<double> align_sum(size_t((2 * kAlignRadius + 1) * (2 * kAlignRadius + 1)), 0.0);
   double align_count = 0;
   double invalid = 0, pixels = 0, edge_invalid = 0, edge_pixels = 0, grad_sum = 0, sift_near_edge = 0, sift_no_depth = 0;
+  double sift_finest = 0;
+  SiftRepeat repeat;
   blocks::PlaneFit planes;
   const blocks::SiftDetector sift{};
   const blocks::Surf surf{blocks::Surf::Setting{}};
@@ -146,9 +199,19 @@ SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
     cv::cvtColor(fr.bgr, grey, cv::COLOR_BGR2GRAY);
     // Where the SIFT keypoints fall: on a depth edge (within 5 px, where depth is least reliable) or on
     // no depth at all, which is what a method that lifts keypoints to 3D has to cope with.
-    const auto keys = sift.detect_and_describe(grey).keypoints;
+    const blocks::Features2D features = sift.detect_and_describe(grey);
+    const auto& keys = features.keypoints;
     st.sift += double(keys.size());
+    // The next frame, for how the same keypoints look a frame interval later (with ground truth only).
+    if (i + 1 < seq.frames.size() && seq.frames[i].gt_pose && seq.frames[i + 1].gt_pose) {
+      const RgbdFrame next = load_frame(seq, i + 1);
+      cv::Mat next_grey;
+      cv::cvtColor(next.bgr, next_grey, cv::COLOR_BGR2GRAY);
+      accumulate_sift_repeat(features, d, sift.detect_and_describe(next_grey), next.depth,
+                             seq.frames[i + 1].gt_pose->inverse() * *seq.frames[i].gt_pose, K, repeat);
+    }
     for (const cv::KeyPoint& kp : keys) {
+      sift_finest += kp.size < 3.f ? 1 : 0;
       const int u = std::clamp(int(std::lround(kp.pt.x)), 0, d.cols - 1), v = std::clamp(int(std::lround(kp.pt.y)), 0, d.rows - 1);
       sift_near_edge += edges.at<uchar>(v, u) ? 1 : 0;
       sift_no_depth += d.at<float>(v, u) > 0 ? 0 : 1;
@@ -185,6 +248,13 @@ SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
   st.invalid_near_edges = edge_pixels > 0 ? edge_invalid / edge_pixels : NAN;
   st.sift_near_edges = st.sift > 0 ? sift_near_edge / st.sift : NAN;
   st.sift_without_depth = st.sift > 0 ? sift_no_depth / st.sift : NAN;
+  st.sift_finest = st.sift > 0 ? sift_finest / st.sift : NAN;
+  if (!repeat.repeat_distances.empty()) {
+    st.sift_repeat_distance = median(repeat.repeat_distances);
+    st.sift_repeat_below_delta = double(std::count_if(repeat.repeat_distances.begin(), repeat.repeat_distances.end(),
+                                                      [](double x) { return x < 100.0; })) / double(repeat.repeat_distances.size());
+  }
+  if (repeat.matches > 0) st.sift_wrong_matches = repeat.wrong / repeat.matches;
   st.sift /= frames, st.surf /= frames, st.harris /= frames, st.colour_noise /= frames;
   st.gradient_mean = grad_sum / px;
   for (auto& h : st.intensity_hist) h /= px;
@@ -249,6 +319,10 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
   md += row("SIFT keypoints / frame", a.sift, b.sift, 0);
   md += row("SIFT keypoints within 5 px of a depth edge (fraction)", a.sift_near_edges, b.sift_near_edges, 3);
   md += row("SIFT keypoints without depth (fraction)", a.sift_without_depth, b.sift_without_depth, 3);
+  md += row("SIFT keypoints at the finest scale, size < 3 px (fraction)", a.sift_finest, b.sift_finest, 3);
+  md += row("same SIFT keypoint one frame later (ground truth): median descriptor distance", a.sift_repeat_distance, b.sift_repeat_distance, 0);
+  md += row("same SIFT keypoint one frame later: fraction with distance < 100 (paper 002's delta)", a.sift_repeat_below_delta, b.sift_repeat_below_delta, 3);
+  md += row("SIFT matches below delta 100 to the next frame more than 4 px off the ground truth (fraction)", a.sift_wrong_matches, b.sift_wrong_matches, 3);
   md += row("SURF keypoints / frame (own SURF, Hessian 100)", a.surf, b.surf, 0);
   md += row("Harris corners / frame (max 500)", a.harris, b.harris, 0);
   md += row("mean gradient [grey levels / px]", a.gradient_mean, b.gradient_mean, 2);

@@ -6,6 +6,7 @@
 // results folder that ran the same methods on both, Spearman's rank correlation of the two success-rate
 // rankings and of the two ATE rankings. Writes realism.md.
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,15 @@ struct SequenceStats {
   std::array<double, kRealismDepthBins> step_m{};    ///< median gap between distinct depth values (NaN: too few)
   double sift = 0, surf = 0, harris = 0;              ///< keypoints per frame (means)
   double sift_near_edges = 0, sift_without_depth = 0;  ///< fractions of the SIFT keypoints
+  double sift_finest = 0;  ///< fraction of the SIFT keypoints at the finest scale (size < 3 px: print, cables, noise)
+  /// The same SIFT keypoint in consecutive frames (a keypoint of the next frame within 2.5 px of where the
+  /// ground truth moves one with depth, and within 25% of its size; the closest descriptor of those):
+  /// median descriptor distance, and the fraction below paper 002's
+  /// delta = 100 (what a threshold matcher can find); NaN without ground truth.
+  double sift_repeat_distance = NAN, sift_repeat_below_delta = NAN;
+  /// Of the nearest-descriptor matches below delta = 100 between consecutive frames (both with depth), the
+  /// fraction more than 4 px from where the ground truth puts them: wrong matches a method must reject.
+  double sift_wrong_matches = NAN;
   /// Mean colour gradient on the depth edges at the best shift (within +-8 px) over its mean 5-6 px away:
   /// ~1 when depth edges do not follow colour edges, larger the sharper and better registered they are.
   double edge_alignment = 0;

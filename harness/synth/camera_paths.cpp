@@ -48,15 +48,19 @@ Pose pose_on_path(const std::string& name, const SceneConfig& room, double t, do
     return look_along(eye, fwd, roll);
   }
   if (name == "desk") {  // fr1/xyz's motion: along x, y, z over a desk, the view held on the desk
-    // Frequencies set so the mean speeds match TUM's published statistics of fr1/xyz (0.244 m/s,
-    // 8.9 deg/s): here ~0.24 m/s and ~10 deg/s.
+    // Speeds of the part of fr1/xyz it stands in for: TUM's published means over the whole recording
+    // (0.244 m/s, 8.9 deg/s) are slower than its first 240 frames, the frames in shared/datasets. On the
+    // tune half (frames 0-119) a stride-5 pair moves a median 6.1 cm and 2.4 deg; the path at the published
+    // means moved 4.3 cm and 1.5 deg, so its clock runs `pace` times faster and its gaze sways a little wider
+    // (tune seeds 1-9: ~6.0 cm, ~2.7 deg).
+    const double pace = 1.3, tt = pace * t;
     const Eigen::Vector3d desk = desk_centre(room);
-    const Eigen::Vector3d eye(room.width / 2 + 0.22 * std::sin(2 * M_PI * 0.22 * t + phase[0]),
-                              room.length / 2 + 0.05 + 0.15 * std::sin(2 * M_PI * 0.18 * t + phase[1]),
-                              1.5 + 0.12 * std::sin(2 * M_PI * 0.26 * t + phase[2]));
-    const Eigen::Vector3d target = desk + Eigen::Vector3d(0.08 * std::sin(2 * M_PI * 0.14 * t + phase[3]), 0.1,
-                                                          0.05 * std::sin(2 * M_PI * 0.1 * t + phase[4]));
-    return look_along(eye, target - eye, 0.03 * std::sin(2 * M_PI * 0.17 * t + phase[5]));
+    const Eigen::Vector3d eye(room.width / 2 + 0.22 * std::sin(2 * M_PI * 0.22 * tt + phase[0]),
+                              room.length / 2 + 0.05 + 0.15 * std::sin(2 * M_PI * 0.18 * tt + phase[1]),
+                              1.5 + 0.12 * std::sin(2 * M_PI * 0.26 * tt + phase[2]));
+    const Eigen::Vector3d target = desk + Eigen::Vector3d(0.1 * std::sin(2 * M_PI * 0.14 * tt + phase[3]), 0.1,
+                                                          0.06 * std::sin(2 * M_PI * 0.1 * tt + phase[4]));
+    return look_along(eye, target - eye, 0.03 * std::sin(2 * M_PI * 0.17 * tt + phase[5]));
   }
   if (name == "scan") {  // fr1/desk's motion: a hand-held walk around the office desk, looking down at it
     // Speeds as TUM publishes them for fr1/desk (0.41 m/s, 23.3 deg/s; its ground truth in shared/datasets

@@ -16,8 +16,9 @@ namespace rgbd::synth {
 /// "rotate":   a camera turning in place at the room centre, 1.2 m high, one full turn over the
 ///             sequence (paper 002's room measurement);
 /// "desk":     fr1/xyz's motion: a camera ~1.2 m from the office desk of desk-* scenes, translating along
-///             x, y and z (+-22, 15, 12 cm at 0.18-0.26 Hz: ~0.24 m/s and ~10 deg/s, as TUM publishes for
-///             fr1/xyz) while it keeps the desk in view;
+///             x, y and z (+-22, 15, 12 cm at 0.23-0.34 Hz) while it keeps the desk in view; as fast as
+///             fr1/xyz's first 240 frames (the ones in shared/datasets), which move faster than TUM's means
+///             for the whole recording (0.24 m/s, 8.9 deg/s): a stride-5 pair ~6 cm and ~2.7 deg;
 /// "scan":     fr1/desk's motion: a hand-held walk around the office desk of desk-* scenes, ~1 m from its
 ///             centre and ~0.7 m above its top, looking down at it (~0.43 m/s and ~24 deg/s, as TUM
 ///             publishes for fr1/desk; median depth ~1.3 m against fr1/desk's 1.1 m). The embedded

@@ -73,8 +73,9 @@ std::string describe(const SequenceConfig& c) {
   if (c.scene.rfind("mesh:", 0) == 0) s << " mesh_fnv1a=" << file_fingerprint(c.scene.substr(5));
   const std::string options = describe_kinect(c.kinect);
   if (!options.empty()) s << " " << options;
-  // 3: the first Kinect model; 4: foreground fattening on by default (a folder of 3 has sharper edges).
-  s << " generator=4";
+  // 3: the first Kinect model; 4: foreground fattening on by default (a folder of 3 has sharper edges);
+  // 5: the desk's print, keyboard and carpet, optics and the Bayer mosaic.
+  s << " generator=5";
   return s.str();
 }
 

@@ -35,6 +35,8 @@ std::vector<KinectField> kinect_fields(KinectSetting& s) {
       {"full_well_e", &s.full_well_e},
       {"read_noise_e", &s.read_noise_e},
       {"gamma", &s.gamma},
+      {"optical_blur_px", &s.optical_blur_px},
+      {"bayer", nullptr, &s.bayer},
       {"reference_exposure_s", &s.reference_exposure_s},
       {"max_exposure_s", &s.max_exposure_s},
       {"max_gain", &s.max_gain},
@@ -90,6 +92,7 @@ void validate_kinect(const KinectSetting& s) {
   need(s.min_depth >= 0 && s.max_depth > s.min_depth, "need 0 <= min_depth < max_depth");
   need(s.border_top_px >= 0 && s.border_bottom_px >= 0 && s.border_left_px >= 0 && s.border_right_px >= 0, "border_*_px must be >= 0");
   need(s.full_well_e > 0 && s.gamma > 0, "full_well_e and gamma must be > 0");
+  need(s.optical_blur_px >= 0 && s.optical_blur_px <= 5, "optical_blur_px must be in [0, 5]");
   need(s.reference_exposure_s > 0 && s.max_exposure_s >= s.reference_exposure_s && s.max_gain >= 1,
        "need reference_exposure_s > 0, max_exposure_s >= reference_exposure_s and max_gain >= 1");
   need(s.blur_sample_px > 0 && s.readout_s >= 0, "blur_sample_px must be > 0 and readout_s >= 0");

@@ -72,6 +72,19 @@ struct KinectSetting {
   /// 1.94, 30000 e- 0.77.
   double full_well_e = 24000.0, read_noise_e = 10.0;
   double gamma = 2.2;
+  /// Optics before the sensor: a Gaussian point-spread function of this sigma (output pixels) over the
+  /// linear radiance, standing for the lens blur and each pixel's area (one ray per pixel alone gives
+  /// aliased, sharper-than-real edges). 0 = off.
+  double optical_blur_px = 0.0;
+  /// Colour filter array: each output pixel senses one colour of an RGGB Bayer mosaic (its shot and read
+  /// noise drawn for that one sample) and the two others are interpolated by OpenCV's bilinear
+  /// demosaicing, as the Kinect's driver does with its Bayer stream; so colour noise is spatially
+  /// correlated, as on the real camera.
+  /// Both are options, off by default: on fr1/xyz's tune half (experiments/tuning/kinect_desk_print.yaml,
+  /// results/tuning/kinect_desk_print/tuning.md) every sigma of 0.5-1.1 px, with or without the mosaic,
+  /// took the synthetic desk's keypoint counts and mean gradient further below the real ones than they
+  /// already were, and the rule fixed before the sweep chose neither.
+  bool bayer = false;
   /// Auto exposure (the Kinect's colour camera has one): light level L (1 = standard) gives exposure
   /// min(reference / L, max) and the remaining factor as analogue gain (<= max_gain); so low light is a
   /// longer exposure (motion blur) and then a higher gain (noise), never a colour multiplier.

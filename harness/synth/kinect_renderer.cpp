@@ -249,7 +249,11 @@ void KinectRenderer::render_colour(const PoseAt& pose_at, double t_colour, doubl
     }
   }
 
+  // The lens and the pixel's area act on the light before it is sensed (KinectSetting::optical_blur_px).
+  if (effects && s_.optical_blur_px > 0) cv::GaussianBlur(radiance, radiance, cv::Size(), s_.optical_blur_px);
+  const bool mosaic = effects && s_.bayer;
   bgr.create(H, W, CV_8UC3);
+  cv::Mat raw(mosaic ? H : 0, mosaic ? W : 0, CV_8UC1);
   const Exposure ideal{s_.reference_exposure_s, 1.0};
 #pragma omp parallel for schedule(static)
   for (int v = 0; v < H; ++v) {
@@ -257,6 +261,13 @@ void KinectRenderer::render_colour(const PoseAt& pose_at, double t_colour, doubl
     cv::Vec3b* out = bgr.ptr<cv::Vec3b>(v);
     for (int u = 0; u < W; ++u) {
       const uint64_t pixel = uint64_t(v) * W + u;
+      if (mosaic) {  // RGGB: red on even rows and columns, blue on odd ones (BGR channel index)
+        const int k = (v % 2 == 0 && u % 2 == 0) ? 2 : (v % 2 == 1 && u % 2 == 1) ? 0 : 1;
+        double shot = 0, read = 0;
+        gaussian_pair(draw_key(seed, pixel, Draw(kColour0 + k)), shot, read);
+        raw.at<uchar>(v, u) = cv::saturate_cast<uchar>(sensor_value(acc[u][k], lighting, e, s_, shot, read));
+        continue;
+      }
       for (int k = 0; k < 3; ++k) {
         double shot = 0, read = 0;
         if (effects) gaussian_pair(draw_key(seed, pixel, Draw(kColour0 + k)), shot, read);
@@ -265,6 +276,8 @@ void KinectRenderer::render_colour(const PoseAt& pose_at, double t_colour, doubl
       }
     }
   }
+  // OpenCV names the RGGB layout above BayerBG (its code reads the second row's pattern).
+  if (mosaic) cv::demosaicing(raw, bgr, cv::COLOR_BayerBG2BGR);
 }
 
 }  // namespace rgbd::synth

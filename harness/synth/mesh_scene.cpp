@@ -61,8 +61,9 @@ class MaterialMaker {
   cv::RNG rng_;
 };
 
-void add_table(TriangleMesh& m, MaterialMaker& mk, const Eigen::Isometry3f& T, float w, float d, float h) {
-  const int top = mk.random(w), legs = mk.random(0.5);
+void add_table(TriangleMesh& m, MaterialMaker& mk, const Eigen::Isometry3f& T, float w, float d, float h, int top = -1) {
+  if (top < 0) top = mk.random(w);
+  const int legs = mk.random(0.5);
   add_box(m, T * Eigen::Translation3f(0, 0, h - 0.02f), Vector3f(w / 2, d / 2, 0.02f), top);
   for (int k = 0; k < 4; ++k) {
     const float sx = (k % 2 ? 1.f : -1.f) * (w / 2 - 0.05f), sy = (k / 2 ? 1.f : -1.f) * (d / 2 - 0.05f);
@@ -117,34 +118,87 @@ void add_sofa(TriangleMesh& m, MaterialMaker& mk, const Eigen::Isometry3f& T) {
   add_sphere(m, T * Vector3f(-0.45f, 0.1f, 0.52f), 0.13f, 32, 64, mk.random(0.5));  // a cushion
 }
 
-/// An office desk like the one fr1/xyz films (TUM: "a typical office desk"): a dark, shiny monitor, a
-/// keyboard, books, mugs, papers, a phone and a small globe, at `c` (desk-top centre on the floor plan),
-/// its front (the side the camera sees) towards -y.
+/// A material showing `texture` once across the horizontal rectangle centred at (x, y) (planar mapping in
+/// world x, y: texel 0 at its corner), so an axis-aligned sheet, cover or keyboard reads as it was printed.
+int printed(TriangleMesh& m, cv::Mat texture, double texel_m, float x, float y) {
+  Material mat;
+  mat.texel_m = texel_m;
+  mat.u0 = x - 0.5 * texture.cols * texel_m, mat.v0 = y - 0.5 * texture.rows * texel_m;
+  cv::flip(texture, mat.texture, 0);  // texel rows run along +y, away from the desk's front: print reads upright from there
+  return m.add_material(std::move(mat));
+}
+
+/// An office desk like the one fr1/xyz films (TUM: "a typical office desk"): a white top, a dark, shiny
+/// monitor, a keyboard, books, mugs, printed papers, a phone and a small globe, at `c` (desk-top centre on
+/// the floor plan), its front (the side the camera sees) towards -y. Papers, covers and keys carry text and
+/// a regular key grid (texture.hpp): on fr1/xyz 44% of SIFT keypoints are at the finest scale (size < 3 px),
+/// mostly on print, against 9% on the desk of random shapes alone.
 void add_office_desk(TriangleMesh& m, MaterialMaker& mk, const Eigen::Vector3f& c) {
   const Eigen::Isometry3f T = placed(c.x(), c.y(), 0, 0);
   const float h = 0.74f;
-  add_table(m, mk, T, 1.6f, 0.8f, h);
+  add_table(m, mk, T, 1.6f, 0.8f, h, mk.plain(cv::Scalar(218, 222, 224), 4.0, 1.6));
   const int screen = mk.special(cv::Scalar(20, 20, 22), true, true);
   add_cylinder(m, T * Eigen::Translation3f(0.15f, 0.25f, h), 0.1f, 0.02f, 48, mk.random(0.3));
   add_box(m, T * Eigen::Translation3f(0.15f, 0.27f, h + 0.12f), Vector3f(0.03f, 0.02f, 0.1f), screen);
   add_box(m, T * Eigen::Translation3f(0.15f, 0.25f, h + 0.38f), Vector3f(0.3f, 0.025f, 0.2f), screen);
-  Material keys;
-  keys.texel_m = 0.002;
-  keys.texture = make_surface_texture(256, 256, keys.texel_m, mk.next(), 2500.0, 0.004, 0.012);
-  add_box(m, T * Eigen::Translation3f(0.2f, -0.12f, h + 0.015f) * Eigen::AngleAxisf(0.05f, Vector3f::UnitZ()),
-          Vector3f(0.23f, 0.08f, 0.015f), m.add_material(std::move(keys)));
-  for (int k = 0; k < 4; ++k)  // a stack of books, each turned a little
-    add_box(m, T * Eigen::Translation3f(-0.5f, -0.05f, h + 0.02f + 0.04f * k) * Eigen::AngleAxisf(0.2f * float(k) - 0.3f, Vector3f::UnitZ()),
-            Vector3f(0.12f, 0.09f, 0.02f), mk.random(0.3));
-  for (int k = 0; k < 3; ++k)  // papers and folders
-    add_box(m, T * Eigen::Translation3f(-0.2f + 0.12f * k, -0.2f, h + 0.002f + 0.003f * k) * Eigen::AngleAxisf(0.4f * float(k) - 0.4f, Vector3f::UnitZ()),
-            Vector3f(0.105f, 0.148f, 0.002f), mk.random(0.3));
+  const float kx = c.x() + 0.2f, ky = c.y() - 0.12f;
+  add_box(m, placed(kx, ky, h + 0.015f, 0), Vector3f(0.23f, 0.08f, 0.015f),
+          printed(m, make_keyboard_texture(460, 160, 0.001, mk.next()), 0.001, kx, ky));
+  for (int k = 0; k < 4; ++k) {  // a stack of books, each turned a little
+    const float bx = c.x() - 0.5f, by = c.y() - 0.05f;
+    add_box(m, placed(bx, by, h + 0.02f + 0.04f * k, 0.2f * float(k) - 0.3f), Vector3f(0.12f, 0.09f, 0.02f),
+            printed(m, make_cover_texture(480, 360, 0.0005, mk.next()), 0.0005, bx, by));
+  }
+  for (int k = 0; k < 3; ++k) {  // printed papers (A5), nearly square to the desk
+    const float px = c.x() - 0.2f + 0.12f * k, py = c.y() - 0.2f;
+    add_box(m, placed(px, py, h + 0.002f + 0.003f * k, 0.06f * float(k) - 0.06f), Vector3f(0.105f, 0.148f, 0.002f),
+            printed(m, make_print_texture(420, 592, 0.0005, cv::Scalar(238, 240, 240), cv::Scalar(40, 40, 45), 0.003, mk.next()),
+                    0.0005, px, py));
+  }
   add_cylinder(m, T * Eigen::Translation3f(-0.3f, 0.15f, h), 0.04f, 0.1f, 48, mk.random(0.3));
   add_cylinder(m, T * Eigen::Translation3f(-0.15f, 0.2f, h), 0.035f, 0.12f, 48, mk.random(0.3));
   add_box(m, T * Eigen::Translation3f(0.55f, -0.15f, h + 0.01f) * Eigen::AngleAxisf(-0.5f, Vector3f::UnitZ()),
           Vector3f(0.04f, 0.08f, 0.01f), mk.special(cv::Scalar(30, 30, 30), true, false));
   add_sphere(m, T * Vector3f(0.62f, 0.2f, h + 0.12f), 0.1f, 64, 128, mk.random(0.7));
   add_chair(m, mk, T * Eigen::Translation3f(0.1f, -0.75f, 0));
+
+  // What else a real desk holds (fr1/xyz's: cables, a pen holder, loose papers, a carton, a mouse), so that
+  // clutter, not bare desk top, fills most of the view.
+  cv::RNG& rng = mk.rng();
+  for (int k = 0; k < 4; ++k) {  // loose printed sheets, at any turn
+    const float px = c.x() + float(rng.uniform(-0.7, 0.7)), py = c.y() + float(rng.uniform(-0.3, 0.3));
+    add_box(m, placed(px, py, h + 0.001f + 0.0015f * k, float(rng.uniform(-0.5, 0.5))), Vector3f(0.105f, 0.148f, 0.001f),
+            printed(m, make_print_texture(420, 592, 0.0005, cv::Scalar(236, 238, 238), cv::Scalar(45, 40, 40), 0.0025, mk.next()),
+                    0.0005, px, py));
+  }
+  for (int k = 0; k < 4; ++k) {  // cables: a random walk of thin segments over the desk top
+    const int colour = mk.plain(k % 2 ? cv::Scalar(30, 30, 30) : cv::Scalar(210, 210, 205), 2.0, 0.3);
+    Eigen::Vector3f p(c.x() + float(rng.uniform(-0.7, 0.7)), c.y() + float(rng.uniform(-0.3, 0.3)), h + 0.004f);
+    float heading = float(rng.uniform(0.0, 2 * M_PI));
+    for (int s = 0; s < 14; ++s) {
+      heading += float(rng.uniform(-0.6, 0.6));
+      const Eigen::Vector3f dir(std::cos(heading), std::sin(heading), 0.f);
+      Eigen::Isometry3f P = Eigen::Isometry3f::Identity();
+      P.translate(p);
+      P.rotate(Eigen::Quaternionf::FromTwoVectors(Vector3f::UnitZ(), dir));
+      add_cylinder(m, P, 0.003f, 0.045f, 8, colour);
+      p += 0.045f * dir;
+    }
+  }
+  {  // a pen holder with pens leaning in it
+    const float x = c.x() + 0.45f, y = c.y() + 0.05f;
+    add_cylinder(m, placed(x, y, h, 0), 0.04f, 0.1f, 32, mk.random(0.3));
+    for (int k = 0; k < 6; ++k) {
+      const float a = float(k) * 1.05f;
+      add_cylinder(m, placed(x + 0.015f * std::cos(a), y + 0.015f * std::sin(a), h + 0.01f, a, float(rng.uniform(0.1, 0.35))),
+                   0.004f, 0.15f, 8, mk.plain(cv::Scalar(rng.uniform(0, 255), rng.uniform(0, 255), rng.uniform(0, 255)), 2.0, 0.2));
+    }
+  }
+  {  // a printed carton and a mouse
+    const float x = c.x() - 0.05f, y = c.y() + 0.1f;
+    add_box(m, placed(x, y, h + 0.09f, 0.3f), Vector3f(0.035f, 0.035f, 0.09f), printed(m, make_cover_texture(160, 160, 0.0005, mk.next()), 0.0005, x, y));
+    add_box(m, placed(c.x() + 0.5f, c.y() - 0.2f, h + 0.015f, 0.2f), Vector3f(0.03f, 0.05f, 0.015f), mk.random(0.1));
+  }
 }
 
 }  // namespace
@@ -263,7 +317,12 @@ MeshScene build_mesh_scene(const std::string& name, const SceneConfig& config) {
     const Eigen::Isometry3f T = at_wall(rng.uniform(0, 4), rng.uniform(0, 2) ? 0.02f : 0.98f, 0.45f, 0.f);
     add_cylinder(m, T, 0.2f, H, 96, mk.random(H));
   }
-  if (desk) add_office_desk(m, mk, desk_centre(c).cast<float>());
+  if (desk) {  // an office's carpet: nearly plain, as on fr1's recordings
+    Material& floor = m.materials[4];
+    floor.texture = make_plain_texture(floor.texture.cols, floor.texture.rows, floor.texel_m, cv::Scalar(95, 100, 105), 10.0,
+                                       c.seed * 31 + 4);
+    add_office_desk(m, mk, desk_centre(c).cast<float>());
+  }
   return out;
 }
 

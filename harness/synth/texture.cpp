@@ -52,7 +52,89 @@ void draw_random_shape(cv::Mat& img, cv::RNG& rng, double min_px, double max_px)
   }
 }
 
+/// A random word of 2-9 letters (lower case, or capitals when `caps`).
+std::string random_word(cv::RNG& rng, bool caps) {
+  std::string word(size_t(rng.uniform(2, 10)), ' ');
+  for (char& ch : word) ch = char((caps ? 'A' : 'a') + rng.uniform(0, 26));
+  return word;
+}
+
+/// Hershey font scale whose capital letters are `height_px` tall.
+double font_scale(int font, double height_px) {
+  int base = 0;
+  const cv::Size size = cv::getTextSize("H", font, 1.0, 1, &base);
+  return height_px / std::max(1, size.height);
+}
+
+/// Lines of random words from (x0, y0) within width `line_w`, `lines` of them, letters `height_px` tall.
+void write_lines(cv::Mat& img, cv::RNG& rng, int x0, int y0, int line_w, int lines, double height_px,
+                 const cv::Scalar& ink, bool caps = false) {
+  const int font = cv::FONT_HERSHEY_SIMPLEX, thick = std::max(1, int(std::lround(height_px / 7)));
+  const double scale = font_scale(font, height_px);
+  const int pitch = int(std::ceil(1.8 * height_px));
+  for (int l = 0; l < lines; ++l) {
+    int x = x0;
+    const int y = y0 + l * pitch, end = x0 + int(line_w * (l + 1 == lines ? rng.uniform(0.3, 0.8) : 1.0));
+    while (true) {
+      const std::string word = random_word(rng, caps);
+      int base = 0;
+      const int ww = cv::getTextSize(word, font, scale, thick, &base).width;
+      if (x + ww > end) break;
+      cv::putText(img, word, cv::Point(x, y), font, scale, ink, thick, cv::LINE_AA);
+      x += ww + int(height_px * 0.8);
+    }
+  }
+}
+
 }  // namespace
+
+cv::Mat make_print_texture(int w, int h, double texel_m, const cv::Scalar& paper, const cv::Scalar& ink,
+                           double letter_m, uint64_t seed) {
+  cv::RNG rng(seed);
+  cv::Mat img(h, w, CV_8UC3, paper);
+  const int margin = int(0.015 / texel_m);
+  const double letter = letter_m / texel_m;
+  int y = margin + int(2 * letter);
+  write_lines(img, rng, margin, y, w - 2 * margin, 1, 2 * letter, ink, true);  // a heading
+  y += int(5 * letter);
+  while (y < h - margin) {  // paragraphs of 3-8 lines
+    const int lines = std::min(rng.uniform(3, 9), int((h - margin - y) / (1.8 * letter)));
+    if (lines <= 0) break;
+    write_lines(img, rng, margin, y, w - 2 * margin, lines, letter, ink);
+    y += int((lines + 1) * 1.8 * letter);
+  }
+  return img;
+}
+
+cv::Mat make_keyboard_texture(int w, int h, double texel_m, uint64_t seed) {
+  cv::RNG rng(seed);
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(150, 152, 155));  // the case between the keys
+  const double pitch = 0.019 / texel_m, cap = 0.0155 / texel_m;
+  const int font = cv::FONT_HERSHEY_SIMPLEX;
+  const double glyph = 0.004 / texel_m, scale = font_scale(font, glyph);
+  for (int row = 0; (row + 1) * pitch <= h; ++row)
+    for (int col = 0; (col + 1) * pitch + (row % 3) * 0.3 * pitch <= w; ++col) {  // staggered rows
+      const double x = col * pitch + (row % 3) * 0.3 * pitch + (pitch - cap) / 2, y = row * pitch + (pitch - cap) / 2;
+      cv::rectangle(img, cv::Point2d(x, y), cv::Point2d(x + cap, y + cap), cv::Scalar(215, 218, 220), cv::FILLED, cv::LINE_AA);
+      const std::string g(1, char(rng.uniform(0, 3) ? 'A' + rng.uniform(0, 26) : '0' + rng.uniform(0, 10)));
+      cv::putText(img, g, cv::Point2d(x + cap * 0.2, y + cap * 0.2 + glyph), font, scale, cv::Scalar(60, 60, 60),
+                  std::max(1, int(glyph / 6)), cv::LINE_AA);
+    }
+  return img;
+}
+
+cv::Mat make_cover_texture(int w, int h, double texel_m, uint64_t seed) {
+  cv::RNG rng(seed);
+  const cv::Scalar base = random_colour(rng);
+  cv::Mat img(h, w, CV_8UC3, base);
+  const cv::Scalar ink = (base[0] + base[1] + base[2]) / 3 > 128 ? cv::Scalar(25, 25, 25) : cv::Scalar(240, 240, 240);
+  const int margin = int(0.01 / texel_m);
+  cv::Mat picture = img(cv::Rect(margin, h / 3, w - 2 * margin, h / 3));
+  for (int i = 0; i < 25; ++i) draw_random_shape(picture, rng, 0.01 / texel_m, 0.06 / texel_m);
+  write_lines(img, rng, margin, margin + int(0.012 / texel_m), w - 2 * margin, 2, 0.008 / texel_m, ink, true);
+  write_lines(img, rng, margin, h - margin - int(0.01 / texel_m), w - 2 * margin, 1, 0.004 / texel_m, ink);
+  return img;
+}
 
 cv::Mat make_surface_texture(int w, int h, double texel_m, uint64_t seed, double density, double min_shape_m,
                              double max_shape_m) {

@@ -20,6 +20,20 @@ cv::Mat make_plain_texture(int w, int h, double texel_m, const cv::Scalar& base,
 /// Wood-like grain: stripes along u of varying width and tone, period ~1-4 cm.
 cv::Mat make_grain_texture(int w, int h, double texel_m, const cv::Scalar& base, uint64_t seed);
 
+/// Printed text, what papers, book covers and keyboards put on a real desk: lines of random words in
+/// `ink` on `paper`, the letters `letter_m` tall, a heading twice that, margins of 1.5 cm. Unlike the
+/// shapes above, text repeats itself (the same letters over and over, at the scale of a few pixels), and
+/// that is what makes descriptor matching on a real desk ambiguous.
+cv::Mat make_print_texture(int w, int h, double texel_m, const cv::Scalar& paper, const cv::Scalar& ink,
+                           double letter_m, uint64_t seed);
+
+/// A keyboard seen from above: a grid of light key caps at a 19 mm pitch (ISO/IEC 9995), dark gaps, and one
+/// glyph on each cap; as regular as a real one.
+cv::Mat make_keyboard_texture(int w, int h, double texel_m, uint64_t seed);
+
+/// A book cover: one colour, a picture block of random shapes, a title and an author line.
+cv::Mat make_cover_texture(int w, int h, double texel_m, uint64_t seed);
+
 /// A distinct poster (landmark) image: bold high-contrast pattern, a frame and its id written large.
 cv::Mat make_poster(int id, int size_px, uint64_t seed);
 
