@@ -355,12 +355,26 @@ TEST(KinectModel, OptionsOutsideTheirMeaningAreConfigErrors) {
   EXPECT_THROW(scene_config(c), ConfigError);
 }
 
+namespace {
+
+/// Every pose of `poses` sees the desk centre of `room` in the image, at least `min_depth` m ahead.
+void expect_desk_in_view(const std::vector<Pose>& poses, const SceneConfig& room, double min_depth, uint64_t seed) {
+  const Intrinsics K = synthetic_intrinsics();
+  for (const Pose& T : poses) {
+    const Eigen::Vector3d p = T.inverse() * desk_centre(room);  // in the camera frame
+    ASSERT_GT(p.z(), min_depth) << "seed " << seed;
+    const double u = K.fx * p.x() / p.z() + K.cx, v = K.fy * p.y() / p.z() + K.cy;
+    EXPECT_TRUE(u > 0 && u < 640 && v > 0 && v < 480) << "seed " << seed << ": desk centre at " << u << ", " << v;
+  }
+}
+
+}  // namespace
+
 // The default hand-held path moves as TUM publishes for fr1/desk (0.41 m/s, 23.3 deg/s) and keeps the
 // office desk in view, for any seed: measured like the recording, over 0.5 s steps of its poses.
 TEST(CameraPath, ScanMovesAtFr1DesksPublishedSpeedsAndKeepsTheDeskInView) {
   SceneConfig room;
   room.width = 7, room.length = 10, room.height = 3;
-  const Intrinsics K = synthetic_intrinsics();
   for (uint64_t seed : {1, 2, 3, 100, 101}) {
     const double fps = 30, step = 0.5;
     const auto poses = make_camera_path("scan", room, 600, fps, seed);  // 20 s
@@ -374,12 +388,7 @@ TEST(CameraPath, ScanMovesAtFr1DesksPublishedSpeedsAndKeepsTheDeskInView) {
     const double seconds = double((poses.size() - 1) / k) * step;
     EXPECT_NEAR(metres / seconds, 0.41, 0.08) << "seed " << seed;
     EXPECT_NEAR(degrees / seconds, 23.3, 6.0) << "seed " << seed;
-    for (const Pose& T : poses) {
-      const Eigen::Vector3d p = T.inverse() * desk_centre(room);  // in the camera frame
-      ASSERT_GT(p.z(), 0.7) << "seed " << seed;
-      const double u = K.fx * p.x() / p.z() + K.cx, v = K.fy * p.y() / p.z() + K.cy;
-      EXPECT_TRUE(u > 0 && u < 640 && v > 0 && v < 480) << "seed " << seed << ": desk centre at " << u << ", " << v;
-    }
+    expect_desk_in_view(poses, room, 0.7, seed);
   }
 }
 
@@ -388,7 +397,6 @@ TEST(CameraPath, ScanMovesAtFr1DesksPublishedSpeedsAndKeepsTheDeskInView) {
 TEST(CameraPath, DeskMovesAsFastAsFr1XyzsTuneHalf) {
   SceneConfig room;
   room.width = 7, room.length = 10, room.height = 3;
-  const Intrinsics K = synthetic_intrinsics();
   for (uint64_t seed : {1, 2, 3, 4, 5, 6, 7, 8, 9, 100, 101}) {
     const auto poses = make_camera_path("desk", room, 120, 30, seed);
     std::vector<double> cm, deg;
@@ -400,12 +408,7 @@ TEST(CameraPath, DeskMovesAsFastAsFr1XyzsTuneHalf) {
     std::sort(cm.begin(), cm.end()), std::sort(deg.begin(), deg.end());
     EXPECT_NEAR(cm[cm.size() / 2], 6.1, 1.5) << "seed " << seed;
     EXPECT_NEAR(deg[deg.size() / 2], 2.4, 1.0) << "seed " << seed;
-    for (const Pose& T : poses) {
-      const Eigen::Vector3d p = T.inverse() * desk_centre(room);
-      ASSERT_GT(p.z(), 0.5) << "seed " << seed;
-      const double u = K.fx * p.x() / p.z() + K.cx, v = K.fy * p.y() / p.z() + K.cy;
-      EXPECT_TRUE(u > 0 && u < 640 && v > 0 && v < 480) << "seed " << seed << ": desk centre at " << u << ", " << v;
-    }
+    expect_desk_in_view(poses, room, 0.5, seed);
   }
 }
 
