@@ -131,7 +131,7 @@ int printed(TriangleMesh& m, cv::Mat texture, double texel_m, float x, float y) 
 /// An office desk like the one fr1/xyz films (TUM: "a typical office desk"): a white top, a dark, shiny
 /// monitor, a keyboard, books, mugs, printed papers, a phone and a small globe, at `c` (desk-top centre on
 /// the floor plan), its front (the side the camera sees) towards -y. Papers, covers and keys carry text and
-/// a regular key grid (texture.hpp): on fr1/xyz 44% of SIFT keypoints are at the finest scale (size < 3 px),
+/// a regular key grid (texture.hpp): on fr1/xyz 43% of SIFT keypoints are at the finest scale (size < 3 px),
 /// mostly on print, against 9% on the desk of random shapes alone.
 void add_office_desk(TriangleMesh& m, MaterialMaker& mk, const Eigen::Vector3f& c) {
   const Eigen::Isometry3f T = placed(c.x(), c.y(), 0, 0);
