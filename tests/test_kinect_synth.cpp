@@ -344,7 +344,10 @@ TEST(KinectModel, OptionsOutsideTheirMeaningAreConfigErrors) {
   rejects("max_depth", "0.3");       // below min_depth
   rejects("border_top_px", "-1");
   rejects("max_gain", "0.5");
+  rejects("optical_blur_px", "-0.5");
+  rejects("optical_blur_px", "6");
   KinectSetting s;
+  EXPECT_THROW(set_kinect_option(s, "bayer", "rggb"), ConfigError);  // a flag: true or false
   EXPECT_THROW(set_kinect_option(s, "no_such_option", "1"), ConfigError);
   EXPECT_THROW(set_kinect_option(s, "quantise", "maybe"), ConfigError);
   EXPECT_THROW(set_kinect_option(s, "gamma", "2.2x"), ConfigError);
