@@ -14,6 +14,7 @@
 #include "algorithms/blocks/features/surf.hpp"
 #include "algorithms/blocks/mapping/plane_fit.hpp"
 #include "algorithms/blocks/matching/descriptor_matching.hpp"
+#include "harness/core/backproject.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/csv.hpp"
@@ -91,16 +92,11 @@ struct SiftRepeat {
 };
 void accumulate_sift_repeat(const blocks::Features2D& from, const cv::Mat& from_depth, const blocks::Features2D& to,
                             const cv::Mat& to_depth, const Pose& T_to_from, const Intrinsics& K, SiftRepeat& out) {
-  const auto depth_at = [](const cv::Mat& d, const cv::Point2f& p) {
-    const int u = std::clamp(int(std::lround(p.x)), 0, d.cols - 1), v = std::clamp(int(std::lround(p.y)), 0, d.rows - 1);
-    return double(d.at<float>(v, u));
-  };
+  const std::vector<Eigen::Vector3d> points = backproject_keypoints(K, from_depth, from.keypoints, false);
   std::vector<cv::Point2f> moved(from.keypoints.size(), cv::Point2f(-1e6f, -1e6f));
-  for (size_t i = 0; i < from.keypoints.size(); ++i) {
-    const cv::Point2f& p = from.keypoints[i].pt;
-    const double z = depth_at(from_depth, p);
-    if (!(z > 0)) continue;
-    const Eigen::Vector3d q = T_to_from * Eigen::Vector3d((p.x - K.cx) / K.fx * z, (p.y - K.cy) / K.fy * z, z);
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) continue;  // no depth
+    const Eigen::Vector3d q = T_to_from * points[i];
     if (q.z() > 0) moved[i] = cv::Point2f(float(K.fx * q.x() / q.z() + K.cx), float(K.fy * q.y() / q.z() + K.cy));
   }
   // Repeated keypoints: a keypoint of `to` within 2.5 px and 25% in size (SIFT often puts several at one
@@ -126,7 +122,8 @@ void accumulate_sift_repeat(const blocks::Features2D& from, const cv::Mat& from_
   // Threshold matches as sift_projection makes them (paper 002 eq 6, delta = 100), both ends with depth.
   for (const cv::DMatch& mt : blocks::ThresholdMatcher{{100.0, false, cv::NORM_L2}}.match(from.descriptors, to.descriptors)) {
     const cv::Point2f m = moved[size_t(mt.queryIdx)];
-    if (m.x < -1e5f || !(depth_at(to_depth, to.keypoints[size_t(mt.trainIdx)].pt) > 0)) continue;
+    const cv::Point2f& t = to.keypoints[size_t(mt.trainIdx)].pt;
+    if (m.x < -1e5f || !(depth_at(to_depth, t.x, t.y) > 0)) continue;
     out.matches += 1;
     out.wrong += cv::norm(to.keypoints[size_t(mt.trainIdx)].pt - m) > 4.0 ? 1 : 0;
   }
