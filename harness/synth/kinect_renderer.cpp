@@ -261,19 +261,17 @@ void KinectRenderer::render_colour(const PoseAt& pose_at, double t_colour, doubl
     cv::Vec3b* out = bgr.ptr<cv::Vec3b>(v);
     for (int u = 0; u < W; ++u) {
       const uint64_t pixel = uint64_t(v) * W + u;
-      if (mosaic) {  // RGGB: red on even rows and columns, blue on odd ones (BGR channel index)
-        const int k = (v % 2 == 0 && u % 2 == 0) ? 2 : (v % 2 == 1 && u % 2 == 1) ? 0 : 1;
+      // Channel k of this pixel as the sensor reports it (with its own shot and read noise draws).
+      auto sensed = [&](int k) {
+        if (!effects) return cv::saturate_cast<uchar>(sensor_value(acc[u][k], 1.0, ideal, s_, 0, 0));
         double shot = 0, read = 0;
         gaussian_pair(draw_key(seed, pixel, Draw(kColour0 + k)), shot, read);
-        raw.at<uchar>(v, u) = cv::saturate_cast<uchar>(sensor_value(acc[u][k], lighting, e, s_, shot, read));
-        continue;
-      }
-      for (int k = 0; k < 3; ++k) {
-        double shot = 0, read = 0;
-        if (effects) gaussian_pair(draw_key(seed, pixel, Draw(kColour0 + k)), shot, read);
-        out[u][k] = cv::saturate_cast<uchar>(effects ? sensor_value(acc[u][k], lighting, e, s_, shot, read)
-                                                     : sensor_value(acc[u][k], 1.0, ideal, s_, 0, 0));
-      }
+        return cv::saturate_cast<uchar>(sensor_value(acc[u][k], lighting, e, s_, shot, read));
+      };
+      if (mosaic)  // RGGB: red on even rows and columns, blue on odd ones (BGR channel index)
+        raw.at<uchar>(v, u) = sensed((v % 2 == 0 && u % 2 == 0) ? 2 : (v % 2 == 1 && u % 2 == 1) ? 0 : 1);
+      else
+        for (int k = 0; k < 3; ++k) out[u][k] = sensed(k);
     }
   }
   // OpenCV names the RGGB layout above BayerBG (its code reads the second row's pattern).
