@@ -139,6 +139,54 @@ TEST(KinectRenderer, ProjectorShadowLiesBesideTheForegroundEdgeAwayFromTheProjec
   EXPECT_NEAR(depth.at<float>(v, 320), 1.45f, 1e-4f);
 }
 
+TEST(KinectModel, AxialNoiseLeavesTheQuantisationsShareToTheQuantisation) {
+  // Nguyen et al.'s sigma_z at 2 m is 1.2 + 1.9 (1.6)^2 = 6.064 mm of quantised output; the 11.494 mm step
+  // (4 / (8 * 580 * 0.075)) rounds with variance step^2 / 12, so 5.0757 mm is left to draw before it.
+  KinectSetting s;
+  EXPECT_NEAR(pre_quantisation_sigma(2.0, s), std::sqrt(0.006064 * 0.006064 - 0.011494 * 0.011494 / 12), 1e-6);
+  EXPECT_NEAR(pre_quantisation_sigma(2.0, s), 0.0050757, 1e-6);
+  s.quantise = false;  // nothing rounds, so all of sigma_z is drawn
+  EXPECT_NEAR(pre_quantisation_sigma(2.0, s), 0.006064, 1e-9);
+}
+
+TEST(KinectRenderer, LateralNoiseMovesDepthEdgesButNotTheDepthOfATiltedSurface) {
+  // A wall tilted 50 deg about the vertical (z = 2.5 + x tan 50 deg) behind the 60 cm box at 1.5 m. With a
+  // lateral jitter of 0.8 px every wall pixel away from the box keeps its exact depth (the jitter picks the
+  // surface, the pixel's own ray gives the depth), while along the box's edges pixels change surface.
+  MeshScene scene;
+  const int mat = scene.mesh.add_material(Material{});
+  const float t = std::tan(50.f * float(M_PI) / 180.f);
+  add_quad(scene.mesh, {-1.5f, -3.f, 2.5f - 1.5f * t}, {1.5f, -3.f, 2.5f + 1.5f * t}, {1.5f, 3.f, 2.5f + 1.5f * t},
+           {-1.5f, 3.f, 2.5f - 1.5f * t}, mat);
+  add_box(scene.mesh, Eigen::Isometry3f(Eigen::Translation3f(0, 0, 1.5f)), {0.3f, 0.3f, 0.05f}, mat);
+  KinectSetting jitter = only_geometry();
+  jitter.projector_shadow = false;
+  KinectSetting still = jitter;
+  jitter.lateral_px = 0.8;
+  cv::Mat exact, jittered;
+  KinectRenderer(scene, synthetic_intrinsics(), still).render_depth([](double) { return Pose::Identity(); }, 0.0, true, 3, exact);
+  KinectRenderer(scene, synthetic_intrinsics(), jitter).render_depth([](double) { return Pose::Identity(); }, 0.0, true, 3, jittered);
+  int wall = 0, wall_moved = 0, edge_changed = 0;
+  for (int v = 2; v < exact.rows - 2; ++v)
+    for (int u = 2; u < exact.cols - 2; ++u) {
+      const float z = exact.at<float>(v, u), zj = jittered.at<float>(v, u);
+      if (z <= 0) continue;
+      bool near_box = false, near_border = false;  // within 4 px of the box (depth 1.45 m), of the wall's end
+      for (int dv = -4; dv <= 4; ++dv)
+        for (int du = -4; du <= 4; ++du) {
+          const float zn = exact.at<float>(std::clamp(v + dv, 0, exact.rows - 1), std::clamp(u + du, 0, exact.cols - 1));
+          near_box |= std::abs(zn - 1.45f) < 1e-3f;
+          near_border |= zn <= 0;
+        }
+      if (std::abs(z - 1.45f) < 1e-3f || near_border) continue;  // the box's own face is frontal: nothing to tell
+      if (!near_box) wall += 1, wall_moved += std::abs(zj - z) > 1e-4f * z;
+      else edge_changed += std::abs(zj - z) > 0.1f;
+    }
+  EXPECT_GT(wall, 100000);
+  EXPECT_LE(wall_moved, wall / 1000);  // at most a few pixels on the image border or the triangles' seam
+  EXPECT_GT(edge_changed, 50);         // ~40% of the ~1000 edge pixels within one jitter of the edge
+}
+
 TEST(KinectRenderer, ForegroundFatteningSpreadsTheNearerDepthByItsRadiusOnBothSides) {
   // The scene of the shadow test: with fattening_px = 4 the box's depth covers 4 more pixels on each side
   // of row 240 (over the wall on the right, into the shadow on the left), and the 13 px shadow shrinks by

@@ -32,6 +32,26 @@ TEST(Realism, SpearmanIntervalIsFishersZWithTheFiellerVariance) {
   EXPECT_TRUE(std::isnan(spearman_interval(0.5, 4)[0]));
 }
 
+TEST(Realism, DepthResidualIsAlongTheRayWhateverTheSurfacesTilt) {
+  // Points of the plane z = 2 + x tan(theta) (normal (-sin, 0, cos) theta), each moved +-3 mm along its own
+  // ray in depth: the depth residual is 3 mm for a surface facing the camera and for one tilted 60 deg, where
+  // the perpendicular distance would be 1.5 mm.
+  for (const double theta : {0.0, M_PI / 3}) {
+    const Eigen::Vector3d n(-std::sin(theta), 0, std::cos(theta));
+    const double offset = -2 * std::cos(theta);
+    std::vector<Eigen::Vector3d> pts;
+    std::vector<int> all;
+    for (int k = 0; k < 40; ++k) {
+      const double x = -0.2 + 0.01 * k, y = 0.1 * (k % 3);
+      const Eigen::Vector3d ray(x, y, 1.0);                       // direction with unit z
+      const double z = -offset / n.dot(ray) + (k % 2 ? 0.003 : -0.003);  // plane depth along the ray +- 3 mm
+      pts.push_back(z * ray), all.push_back(k);
+    }
+    EXPECT_NEAR(rms_depth_residual(pts, all, n, offset), 0.003, 1e-12) << "tilt " << theta;
+  }
+  EXPECT_TRUE(std::isnan(rms_depth_residual({}, {}, Eigen::Vector3d::UnitZ(), -1)));
+}
+
 namespace {
 
 /// A two-frame TUM folder: a textured image and, as frame 2, the same image moved `shift_px` to the left, at

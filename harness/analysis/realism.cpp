@@ -133,6 +133,18 @@ std::string f(double v, int digits) { return format_fixed(v, digits, "–"); }
 
 }  // namespace
 
+double rms_depth_residual(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& inliers,
+                          const Eigen::Vector3d& normal, double offset) {
+  if (inliers.empty()) return NAN;
+  double ss = 0;
+  for (int j : inliers) {
+    const Eigen::Vector3d& p = points[size_t(j)];
+    const double dz = (normal.dot(p) + offset) / std::abs(normal.dot(p / p.z()));
+    ss += dz * dz;
+  }
+  return std::sqrt(ss / double(inliers.size()));
+}
+
 SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
   if (seq.frames.empty()) throw InputError(seq.root + ": no frames to measure");
   SequenceStats st;
@@ -168,7 +180,7 @@ SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
         }
       }
     // Depth noise on planar patches: 24 x 24 px windows almost fully valid, a RANSAC plane holding 90% of
-    // their points; the RMS of the inliers' distances to it, by the patch's median depth.
+    // their points; the RMS of the inliers' depth residuals to it, by the patch's median depth.
     const int w = 24;
     for (int v0 = 0; v0 + w <= d.rows; v0 += w)
       for (int u0 = 0; u0 + w <= d.cols; u0 += w) {
@@ -187,9 +199,7 @@ SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
         const auto fit = planes.fit(pts);
         if (!fit.ok || fit.inliers.size() < size_t(0.9 * pts.size())) continue;
         if (std::abs(fit.normal.z()) < 0.5) continue;  // steeper than 60 deg to the axis: grazing, not noise
-        double ss = 0;
-        for (int j : fit.inliers) ss += std::pow(fit.normal.dot(pts[j]) + fit.offset, 2);
-        residuals[b].push_back(std::sqrt(ss / double(fit.inliers.size())));
+        residuals[b].push_back(rms_depth_residual(pts, fit.inliers, fit.normal, fit.offset));
       }
     // Keypoints and image statistics of the grey image.
     cv::Mat grey, gx, gy, mag;
@@ -338,7 +348,8 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
     md += "| " + std::to_string(32 * k) + "-" + std::to_string(32 * k + 31) + " | " + f(a.intensity_hist[k], 3) + " | " + f(b.intensity_hist[k], 3) +
           " | " + gb[k] + " | " + f(a.gradient_hist[k], 3) + " | " + f(b.gradient_hist[k], 3) + " |\n";
   md += "\n## Depth noise and depth steps against depth\n\nNoise: median over 24 x 24 px planar patches (a RANSAC "
-        "plane holding >= 90% of the patch, facing the camera within 60 deg) of the RMS distance to the plane; "
+        "plane holding >= 90% of the patch, facing the camera within 60 deg) of the RMS depth residual to the "
+        "plane (along each pixel's ray, so a tilted surface does not shrink it); "
         "steps: median gap between distinct depth values in the bin.\n\n"
         "| depth [m] | noise syn [mm] | noise real [mm] | ratio | patches syn / real | step syn [mm] | step real [mm] |\n"
         "|---|---:|---:|---:|---|---:|---:|\n";

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "harness/io/dataset.hpp"
 
 namespace rgbd {
@@ -46,6 +48,14 @@ struct SequenceStats {
   double gradient_mean = 0;
   double colour_noise = 0;                            ///< grey levels, Immerkaer's estimate over flat pixels
 };
+
+/// RMS depth residual of camera-frame points to the plane normal . x + offset = 0 (unit normal), over
+/// `inliers`: each point's distance to the plane along its own ray, in depth (the perpendicular distance
+/// over |normal . (x/z, y/z, 1)|). The sensor's noise is axial, and the perpendicular distance would
+/// shrink it by the surface's tilt (by cos 60 deg = 0.5 on fr1/xyz's desk top), so a statistic in it
+/// would follow the scene's surface orientations rather than the sensor.
+double rms_depth_residual(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& inliers,
+                          const Eigen::Vector3d& normal, double offset);
 
 /// The statistics over `sample_frames` frames spread evenly over the sequence.
 SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames);

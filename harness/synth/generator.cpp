@@ -74,8 +74,9 @@ std::string describe(const SequenceConfig& c) {
   const std::string options = describe_kinect(c.kinect);
   if (!options.empty()) s << " " << options;
   // 3: the first Kinect model; 4: foreground fattening on by default (a folder of 3 has sharper edges);
-  // 5: the desk's print, keyboard and carpet, optics and the Bayer mosaic.
-  s << " generator=5";
+  // 5: the desk's print, keyboard and carpet, optics and the Bayer mosaic; 6: the axial noise without the
+  // quantisation's share, the lateral jitter moving edges only.
+  s << " generator=6";
   return s.str();
 }
 

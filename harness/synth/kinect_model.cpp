@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "harness/core/depth_noise.hpp"
 #include "harness/core/error.hpp"
 
 namespace rgbd::synth {
@@ -124,6 +125,13 @@ double quantise_depth(double z, const KinectSetting& s) {
 }
 
 double depth_step(double z, const KinectSetting& s) { return z * z / (s.subpixel * s.ir_focal_px * s.baseline_m); }
+
+double pre_quantisation_sigma(double z, const KinectSetting& s) {
+  const double total = kinect_axial_sigma(z);
+  if (!s.quantise) return total;
+  const double q = depth_step(z, s);
+  return std::sqrt(std::max(total * total - q * q / 12.0, 0.0));
+}
 
 Exposure auto_exposure(double lighting, const KinectSetting& s) {
   Exposure e;

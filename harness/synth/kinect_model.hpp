@@ -20,10 +20,13 @@ struct KinectSetting {
   double ir_focal_px = 580.0;  ///< IR camera focal length (ROS kinect_calibration technical description: ~580 px)
   double subpixel = 8.0;       ///< disparity steps per pixel
   /// Axial noise of depth_noise.hpp (Nguyen et al. 2012, eq. 6), drawn in disparity so it composes with the
-  /// quantisation as on the sensor: sigma_d = sigma_z f b / z^2.
+  /// quantisation as on the sensor: sigma_d = sigma_z f b / z^2, with the quantisation's own share taken out
+  /// of sigma_z (pre_quantisation_sigma below), since Nguyen et al. measured the quantised output.
   bool axial_noise = true;
-  /// Lateral noise: each depth pixel's ray leaves from a point off the pixel centre by N(0, sigma) px
-  /// (Nguyen et al. 2012, sec. 4.2: sigma_L ~ 0.8 px for angles below 60 deg).
+  /// Lateral noise: each depth pixel sees the surface hit by a ray from a point off the pixel centre by
+  /// N(0, sigma) px, at that surface's depth along the pixel's own ray (Nguyen et al. 2012, sec. 4.2:
+  /// sigma_L ~ 0.8 px for angles below 60 deg, measured at edges). So the jitter moves depth edges; inside
+  /// a surface the axial noise alone scatters the depth, as Nguyen et al. find it flat over 10-60 deg.
   double lateral_px = 0.8;
   /// Projector shadow: no depth where the projector, 7.5 cm to the camera's +x (Kinect v1: projector on the
   /// sensor's right as it looks forward, IR camera on its left), cannot see the surface the camera sees,
@@ -139,6 +142,11 @@ std::string describe_kinect(const KinectSetting& s);
 double quantise_depth(double z, const KinectSetting& s);
 /// The depth step between neighbouring disparity levels at z: z^2 / (subpixel f b) to first order.
 double depth_step(double z, const KinectSetting& s);
+/// The axial noise to draw before quantising: Nguyen et al.'s sigma_z (depth_noise.hpp) is the scatter of
+/// the sensor's output, quantisation included, so with `quantise` on the quantisation's own variance
+/// (step^2 / 12, a uniform rounding error) is taken out of it rather than added to it a second time
+/// (within the 0.5-6 m range the step's share stays below sigma_z; were it above, nothing would be drawn).
+double pre_quantisation_sigma(double z, const KinectSetting& s);
 
 struct Exposure {
   double time_s = 0, gain = 1;

@@ -88,13 +88,15 @@ void KinectRenderer::render_depth(const PoseAt& pose_at, double t_depth, bool ef
 #pragma omp parallel for schedule(dynamic, 8)
   for (int v = 0; v < H; ++v) {
     std::vector<Ray> rays(W), shadow(W);
+    std::vector<Eigen::Vector3f> centre(W);
     std::vector<RayHit> hits(W);
     std::vector<uint8_t> blocked(W, 0);
     float* z_row = exact.ptr<float>(v);
     uchar* drop_row = dropped.ptr<uchar>(v);
     for (int u = 0; u < W; ++u) {
       Eigen::Vector2f xy = rays_[size_t(v) * W + u];
-      if (effects && s_.lateral_px > 0) {  // lateral noise: the pixel's ray leaves from a jittered point
+      centre[u] = R * Eigen::Vector3f(xy.x(), xy.y(), 1.f);
+      if (effects && s_.lateral_px > 0) {  // lateral noise: the jittered ray picks the surface the pixel sees
         double gx, gy;
         gaussian_pair(draw_key(seed, uint64_t(v) * W + u, kLateral), gx, gy);
         xy += Eigen::Vector2f(float(gx * s_.lateral_px / K_.fx), float(gy * s_.lateral_px / K_.fy));
@@ -115,8 +117,14 @@ void KinectRenderer::render_depth(const PoseAt& pose_at, double t_depth, bool ef
       z_row[u] = h.t;
       if (!effects) continue;
       const uint64_t pixel = uint64_t(v) * W + u;
-      const Eigen::Vector3f d = rays[u].direction, p = o + h.t * d;
       const Eigen::Vector3f n = triangle_normal(scene_.mesh, h.triangle);
+      // The depth is that surface's along the pixel's own ray: Nguyen et al. 2012 measure the lateral
+      // noise at edges (sec. 4.2) and find the axial noise flat over 10-60 deg (fig. 7), which a jitter of
+      // every ray over a tilted surface (depth scatter ~ z tan(theta) sigma_L / f) would contradict; so
+      // the jitter moves edges, and inside a surface sigma_z alone (drawn below) is the scatter.
+      const float n_jit = n.dot(rays[u].direction), n_centre = n.dot(centre[u]);
+      if (std::abs(n_centre) > 1e-3f * centre[u].norm() && n_jit * n_centre > 0) z_row[u] = h.t * n_jit / n_centre;
+      const Eigen::Vector3f d = centre[u], p = o + z_row[u] * d;
       const double cos_i = std::abs(double(n.dot(d)) / double(d.norm()));
       const double angle = std::acos(std::min(1.0, cos_i)) * 180 / M_PI;
       const double p_grazing = std::clamp((angle - s_.grazing_start_deg) / (s_.grazing_end_deg - s_.grazing_start_deg), 0.0, 1.0);
@@ -182,7 +190,7 @@ void KinectRenderer::render_depth(const PoseAt& pose_at, double t_depth, bool ef
       if (s_.axial_noise) {  // in disparity: sigma_d = sigma_z f b / z^2
         double g0, g1;
         gaussian_pair(draw_key(seed, pixel, kAxial), g0, g1);
-        const double d = fb / z + kinect_axial_sigma(z) * fb / (z * z) * g0;
+        const double d = fb / z + pre_quantisation_sigma(z, s_) * fb / (z * z) * g0;
         z = d > 0 ? fb / d : 0.0;
       }
       if (s_.quantise) z = quantise_depth(z, s_);
