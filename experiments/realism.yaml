@@ -23,6 +23,10 @@ datasets:
                 kinect: {distortion: true, rolling_shutter: true, groundtruth_offset_s: -0.03, groundtruth_rate_hz: 100}}
     stride: 5
   - {name: fr1_xyz_test_stride5, data: tum_fr1_xyz, frames: "120:240", stride: 5}
+  # For scale, not for choosing anything: fr1/xyz's other half (the tune split, 23 pairs too). How well the
+  # rankings of two real recordings of this length agree (`realism --reference-name fr1_xyz_tune_stride5`)
+  # is what a perfect synthetic sensor could expect; on the tune records it was success 0.81, ATE 0.58.
+  - {name: fr1_xyz_tune_stride5, data: tum_fr1_xyz, frames: "0:120", stride: 5}
 methods:
   - method: sift_projection
   - method: sift_fpfh_icp

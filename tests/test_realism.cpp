@@ -94,3 +94,34 @@ TEST(Realism, TheSameKeypointOneFrameLaterIsFoundWhereTheGroundTruthMovesIt) {
   EXPECT_GT(wrong.sift_wrong_matches, 0.95);
   EXPECT_GT(wrong.sift_repeat_distance, 100.0);  // what lies 10 px away is another keypoint, if any
 }
+
+TEST(Realism, ReportsHowWellTwoRealRankingsAgreeBesideTheSyntheticOne) {
+  // Five methods. Success: the synthetic ranking equals the real one (rho 1); the reference swaps the first two
+  // and the next two (rank differences 1, 1, 1, 1, 0: rho = 1 - 6 * 4 / (5 * 24) = 0.8). ATE in the opposite
+  // order of success everywhere, so the same rhos. Interval: tanh(atanh(0.8) -+ 1.96 sqrt(1.06 / 2)) (numpy).
+  DatasetOptions o;
+  o.intrinsics = Intrinsics{};
+  const std::string dir = rgbd::test::scratch_dir("reference_ranking");
+  const Sequence seq = open_dataset(two_frame_sequence(dir + "/seq", 10, 10.0 / 525.0), o);
+  const std::vector<std::array<double, 3>> success = {{0.9, 0.9, 0.8}, {0.8, 0.8, 0.9}, {0.6, 0.6, 0.4}, {0.4, 0.4, 0.6}, {0.1, 0.1, 0.1}};
+  {
+    std::ofstream runs(dir + "/runs.csv");
+    runs << "method,dataset,repeat,success_rate,ate_rmse_m\n";
+    const char* names[3] = {"syn", "real", "ref"};
+    for (size_t m = 0; m < success.size(); ++m)
+      for (int k = 0; k < 3; ++k) runs << "m" << m << "," << names[k] << ",0," << success[m][k] << "," << 1.0 - success[m][k] << "\n";
+  }
+  RealismSetting s;
+  s.sample_frames = 1, s.runs_dir = dir, s.synthetic_name = "syn", s.real_name = "real", s.reference_name = "ref";
+  const std::string md = realism_report(seq, seq, s, dir + "/out");
+  EXPECT_NE(md.find("synthetic against real, over 5 methods (95% interval, Fisher z with variance 1.06 / (n - 3)): success rate 1.000"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("between the two real datasets (the same sensor and room, other frames), over 5 methods (95% interval, Fisher z "
+                    "with variance 1.06 / (n - 3)): success rate 0.800 [-0.32, 0.99], ATE 0.800 [-0.32, 0.99]"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("The synthetic rho lies above this interval for the success rates and above it for the ATEs."), std::string::npos);
+  EXPECT_NE(md.find("| (for scale) Spearman rho between the two real datasets: success rate, ATE | 0.800, 0.800 |"), std::string::npos);
+  // A reference name that runs.csv lacks is an input error naming the datasets it has.
+  s.reference_name = "fr1_desk";
+  EXPECT_THROW(realism_report(seq, seq, s, dir + "/out"), InputError);
+}

@@ -6,6 +6,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <tuple>
 
 #include <opencv2/imgproc.hpp>
 
@@ -379,45 +380,74 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
     const int cm = runs.column("method"), cd = runs.column("dataset"), cs = runs.column("success_rate"), ca = runs.column("ate_rmse_m");
     const int cr = runs.column("repeat");
     if (cm < 0 || cd < 0 || cs < 0 || ca < 0) throw InputError(s.runs_dir + "/runs.csv: missing method, dataset, success_rate or ate_rmse_m");
-    std::map<std::string, std::array<double, 4>> by_method;  // success syn, success real, ATE syn, ATE real
+    // Per method: success rate and ATE on the synthetic, the real and the reference dataset (NaN: not run).
+    struct Ranked {
+      std::array<double, 3> success{NAN, NAN, NAN}, ate{NAN, NAN, NAN};
+    };
+    std::map<std::string, Ranked> by_method;
+    const bool with_ref = !s.reference_name.empty();
     for (const auto& r : runs.rows) {
       if (cr >= 0 && r[cr] != "0") continue;
-      const bool is_syn = r[cd] == s.synthetic_name, is_real = r[cd] == s.real_name;
-      if (!is_syn && !is_real) continue;
-      auto& m = by_method.try_emplace(r[cm], std::array<double, 4>{NAN, NAN, NAN, NAN}).first->second;
-      double ate = parse_number(r[ca]);
-      if (!std::isfinite(ate)) ate = INFINITY;  // a failed run ranks last
-      m[is_syn ? 0 : 1] = parse_number(r[cs]);
-      m[is_syn ? 2 : 3] = ate;
+      const int k = r[cd] == s.synthetic_name ? 0 : r[cd] == s.real_name ? 1 : with_ref && r[cd] == s.reference_name ? 2 : -1;
+      if (k < 0) continue;
+      Ranked& m = by_method[r[cm]];
+      const double ate = parse_number(r[ca]);
+      m.success[size_t(k)] = parse_number(r[cs]);
+      m.ate[size_t(k)] = std::isfinite(ate) ? ate : INFINITY;  // a failed run ranks last
     }
-    size_t both = 0;
-    for (const auto& [name, m] : by_method) both += std::isfinite(m[0]) && std::isfinite(m[1]);
-    if (both < 3) {
+    const auto ran = [&](const Ranked& m, size_t a, size_t b) { return std::isfinite(m.success[a]) && std::isfinite(m.success[b]); };
+    size_t both = 0, with_reference = 0;
+    for (const auto& [name, m] : by_method) both += ran(m, 0, 1), with_reference += ran(m, 1, 2);
+    const auto none_found = [&](const std::string& what, size_t n) {
       std::set<std::string> names;
       for (const auto& r : runs.rows) names.insert(r[cd]);
       std::string found;
-      for (const auto& n : names) found += (found.empty() ? "" : ", ") + n;
-      throw InputError(s.runs_dir + "/runs.csv: " + std::to_string(both) + " method(s) ran on both '" + s.synthetic_name +
-                       "' and '" + s.real_name + "' (a ranking needs 3); its datasets are: " + found);
-    }
-    std::vector<double> ss, sr, as, ar;
-    md += "\n## Ranking of methods\n\nFrom " + s.runs_dir + "/runs.csv: datasets `" + s.synthetic_name + "` and `" + s.real_name +
-          "` (repeat 0). A run without an ATE ranks last.\n\n| method | success syn | success real | ATE syn [cm] | ATE real [cm] |\n|---|---:|---:|---:|---:|\n";
+      for (const auto& name : names) found += (found.empty() ? "" : ", ") + name;
+      return InputError(s.runs_dir + "/runs.csv: " + std::to_string(n) + " method(s) ran on both " + what +
+                        " (a ranking needs 3); its datasets are: " + found);
+    };
+    if (both < 3) throw none_found("'" + s.synthetic_name + "' and '" + s.real_name + "'", both);
+    if (with_ref && with_reference < 3) throw none_found("'" + s.real_name + "' and '" + s.reference_name + "'", with_reference);
+    // Rank correlation (with its interval) of the success rates and of the ATEs between datasets a and b.
+    const auto correlate = [&](size_t a, size_t b) {
+      std::vector<double> sa, sb, aa, ab;
+      for (const auto& [name, m] : by_method)
+        if (ran(m, a, b)) sa.push_back(m.success[a]), sb.push_back(m.success[b]), aa.push_back(m.ate[a]), ab.push_back(m.ate[b]);
+      const double rs = spearman_rho(sa, sb), ra = spearman_rho(aa, ab);
+      const auto is = spearman_interval(rs, sa.size()), ia = spearman_interval(ra, aa.size());
+      return std::make_tuple(rs, ra, std::to_string(sa.size()) + " methods (95% interval, Fisher z with variance 1.06 / (n - 3)): success rate " +
+                                         f(rs, 3) + " [" + f(is[0], 2) + ", " + f(is[1], 2) + "], ATE " + f(ra, 3) + " [" + f(ia[0], 2) + ", " +
+                                         f(ia[1], 2) + "]");
+    };
+    md += "\n## Ranking of methods\n\nFrom " + s.runs_dir + "/runs.csv: datasets `" + s.synthetic_name + "` (syn), `" + s.real_name +
+          "` (real)" + (with_ref ? ", `" + s.reference_name + "` (ref)" : std::string()) +
+          " (repeat 0). A run without an ATE ranks last.\n\n| method | success syn | success real | ATE syn [cm] | ATE real [cm] |" +
+          (with_ref ? " success ref | ATE ref [cm] |\n|---|---:|---:|---:|---:|---:|---:|\n" : "\n|---|---:|---:|---:|---:|\n");
     for (const auto& [name, m] : by_method) {
-      if (!std::isfinite(m[0]) || !std::isfinite(m[1])) continue;
-      ss.push_back(m[0]), sr.push_back(m[1]), as.push_back(m[2]), ar.push_back(m[3]);
-      md += "| " + name + " | " + f(m[0], 3) + " | " + f(m[1], 3) + " | " + f(m[2] * 100, 2) + " | " + f(m[3] * 100, 2) + " |\n";
+      if (!ran(m, 0, 1)) continue;
+      md += "| " + name + " | " + f(m.success[0], 3) + " | " + f(m.success[1], 3) + " | " + f(m.ate[0] * 100, 2) + " | " + f(m.ate[1] * 100, 2) + " |";
+      if (with_ref) md += " " + f(m.success[2], 3) + " | " + f(m.ate[2] * 100, 2) + " |";
+      md += "\n";
     }
-    const double rho_s = spearman_rho(ss, sr), rho_a = spearman_rho(as, ar);
-    const auto ci_s = spearman_interval(rho_s, ss.size()), ci_a = spearman_interval(rho_a, as.size());
-    md += "\nSpearman's rho over " + std::to_string(ss.size()) + " methods (95% interval, Fisher z with variance 1.06 / (n - 3)): "
-          "success rate " + f(rho_s, 3) + " [" + f(ci_s[0], 2) + ", " + f(ci_s[1], 2) + "], ATE " + f(rho_a, 3) + " [" + f(ci_a[0], 2) +
-          ", " + f(ci_a[1], 2) + "].\n";
+    const auto [rho_s, rho_a, syn_line] = correlate(0, 1);
+    std::string ceiling;
+    md += "\nSpearman's rho, synthetic against real, over " + syn_line + ".\n";
+    if (with_ref) {
+      const auto [ref_s, ref_a, ref_line] = correlate(1, 2);
+      const auto ci_s = spearman_interval(ref_s, with_reference), ci_a = spearman_interval(ref_a, with_reference);
+      const auto where = [](double rho, const std::array<double, 2>& ci) {
+        return rho < ci[0] ? std::string("below") : rho > ci[1] ? std::string("above") : std::string("inside");
+      };
+      md += "\nThe same between the two real datasets (the same sensor and room, other frames), over " + ref_line +
+            ": how well two real recordings of this length agree with each other. The synthetic rho lies " + where(rho_s, ci_s) +
+            " this interval for the success rates and " + where(rho_a, ci_a) + " it for the ATEs.\n";
+      ceiling = "| (for scale) Spearman rho between the two real datasets: success rate, ATE | " + f(ref_s, 3) + ", " + f(ref_a, 3) + " | – |\n";
+    }
     targets += "| Spearman rho of the success-rate rankings >= 0.8 | " + f(rho_s, 3) + " | " + met(rho_s >= 0.8) + " |\n";
-    targets += "| Spearman rho of the ATE rankings >= 0.8 | " + f(rho_a, 3) + " | " + met(rho_a >= 0.8) + " |\n";
+    targets += "| Spearman rho of the ATE rankings >= 0.8 | " + f(rho_a, 3) + " | " + met(rho_a >= 0.8) + " |\n" + ceiling;
     if (auto it = by_method.find("sift_fpfh_icp"); it != by_method.end())
-      targets += "| sift_fpfh_icp success >= 70% on the synthetic sequence | " + f(100 * it->second[0], 1) + "% | " +
-                 met(it->second[0] >= 0.7) + " |\n";
+      targets += "| sift_fpfh_icp success >= 70% on the synthetic sequence | " + f(100 * it->second.success[0], 1) + "% | " +
+                 met(it->second.success[0] >= 0.7) + " |\n";
   }
   md += targets;
   std::filesystem::create_directories(out_dir);

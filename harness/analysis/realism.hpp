@@ -72,6 +72,10 @@ struct RealismSetting {
   size_t sample_frames = 12;
   std::string runs_dir;         ///< a results folder with runs on both datasets ("" = no ranking)
   std::string synthetic_name, real_name;  ///< their dataset names in runs.csv
+  /// Optional: a second real dataset in runs.csv (other frames of the same sensor and room). The rank
+  /// correlation between the two real rankings is what a perfect synthetic sensor could expect to reach
+  /// with that many pairs, so the report gives it beside the synthetic one ("" = none).
+  std::string reference_name;
 };
 
 /// Writes OUT_DIR/realism.md; returns its text.

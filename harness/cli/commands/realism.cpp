@@ -23,6 +23,8 @@ Command add_realism(CLI::App& app, Context&) {
   c->add_option("--runs", o->setting.runs_dir, "results folder that ran the same methods on both (for the rankings)");
   c->add_option("--synthetic-name", o->setting.synthetic_name, "the synthetic dataset's name in --runs")->default_str("synthetic_kinect");
   c->add_option("--real-name", o->setting.real_name, "the real dataset's name in --runs")->default_str("fr1_xyz_test_stride5");
+  c->add_option("--reference-name", o->setting.reference_name,
+                "a second real dataset in --runs (other frames of the same recording): how far two real rankings agree");
   c->add_option("--output", o->out, "folder for realism.md")->capture_default_str();
   return {c, [o] {
             if (o->setting.synthetic_name.empty()) o->setting.synthetic_name = "synthetic_kinect";
