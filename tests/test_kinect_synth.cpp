@@ -315,6 +315,26 @@ TEST(KinectRenderer, SameImagesForAnyThreadCount) {
   EXPECT_GT(scene.mesh.size(), 100000u);  // the clutter's curved objects are finely tessellated
 }
 
+TEST(MeshScene, PlanarTextureTurnsWithItsMaterial) {
+  // A texture whose colour follows its column only (the texture's u axis), 1 cm texels, texel 0 at the origin.
+  // Unturned, stepping along world x crosses columns and along world y does not; turned 90 deg, the other way
+  // round: a sheet placed at a yaw carries its print turned with it.
+  TriangleMesh m;
+  Material mat;
+  mat.texture = cv::Mat(64, 64, CV_8UC3);
+  for (int col = 0; col < 64; ++col) mat.texture.col(col).setTo(cv::Scalar(4 * col, 4 * col, 4 * col));
+  mat.texel_m = 0.01;
+  const int id = m.add_material(mat);
+  add_quad(m, {-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}, id);
+  const Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
+  const auto grey = [&](float x, float y) { return surface_colour(m, 0, {x, y, 0}, up, 0.3f, 0.3f)[0]; };
+  EXPECT_GT(std::abs(grey(0.305f, 0.105f) - grey(0.105f, 0.105f)), 50.f);  // 20 columns apart
+  EXPECT_NEAR(grey(0.105f, 0.305f), grey(0.105f, 0.105f), 1e-3f);
+  m.materials[size_t(id)].turn = M_PI / 2;
+  EXPECT_NEAR(grey(-0.305f, 0.105f), grey(-0.105f, 0.105f), 1e-3f);  // world x is now along the texture's v
+  EXPECT_GT(std::abs(grey(-0.105f, 0.305f) - grey(-0.105f, 0.105f)), 50.f);
+}
+
 TEST(MeshScene, LoadsAPlyFileWithVertexColoursAndRendersIt) {
   const auto dir = std::filesystem::temp_directory_path() / "rgbd_mesh_file_test";
   std::filesystem::create_directories(dir);

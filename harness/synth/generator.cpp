@@ -75,7 +75,8 @@ std::string describe(const SequenceConfig& c) {
   if (!options.empty()) s << " " << options;
   // 3: the first Kinect model; 4: foreground fattening on by default (a folder of 3 has sharper edges);
   // 5: the desk's print, keyboard and carpet, optics and the Bayer mosaic; 6: the axial noise without the
-  // quantisation's share, the lateral jitter moving edges only.
+  // quantisation's share, the lateral jitter moving edges only, print turned with its sheet, cables kept on
+  // the desk top.
   s << " generator=6";
   return s.str();
 }

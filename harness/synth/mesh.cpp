@@ -107,7 +107,10 @@ cv::Vec3f surface_colour(const TriangleMesh& m, int tri, const Eigen::Vector3f& 
     int axis = 0;
     n.cwiseAbs().maxCoeff(&axis);
     const int ua = axis == 0 ? 1 : 0, va = axis == 2 ? 1 : 2;
-    return sample_wrapped(mat.texture, (p[ua] - mat.u0) / mat.texel_m, (p[va] - mat.v0) / mat.texel_m);
+    const double du = p[ua] - mat.u0, dv = p[va] - mat.v0;
+    if (mat.turn == 0) return sample_wrapped(mat.texture, du / mat.texel_m, dv / mat.texel_m);
+    const double c = std::cos(mat.turn), s = std::sin(mat.turn);  // into the turned texture axes
+    return sample_wrapped(mat.texture, (c * du + s * dv) / mat.texel_m, (-s * du + c * dv) / mat.texel_m);
   }
   if (!m.vertex_colours.empty())
     return b0 * m.vertex_colours[t[0]] + b1 * m.vertex_colours[t[1]] + b2 * m.vertex_colours[t[2]];

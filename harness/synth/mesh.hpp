@@ -19,6 +19,7 @@ struct Material {
   bool uv_mapped = false;              ///< texture coordinates from TriangleMesh::uvs (a loaded model)
   double texel_m = 0.008;              ///< planar mapping: metres per texel
   double u0 = 0, v0 = 0;               ///< planar mapping: world coordinate of texel 0 along the two axes
+  double turn = 0;                     ///< planar mapping: texture axes turned by this angle (rad) about texel 0
   cv::Vec3f colour{170, 170, 170};     ///< BGR 0-255, without texture or vertex colours
   float shade = 1.f;                   ///< fixed albedo factor (the box room's per-face shades)
   /// Low infrared albedo (black plastic, dark fabric, a monitor): the projector's speckle returns too weakly

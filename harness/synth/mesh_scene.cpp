@@ -118,12 +118,15 @@ void add_sofa(TriangleMesh& m, MaterialMaker& mk, const Eigen::Isometry3f& T) {
   add_sphere(m, T * Vector3f(-0.45f, 0.1f, 0.52f), 0.13f, 32, 64, mk.random(0.5));  // a cushion
 }
 
-/// A material showing `texture` once across the horizontal rectangle centred at (x, y) (planar mapping in
-/// world x, y: texel 0 at its corner), so an axis-aligned sheet, cover or keyboard reads as it was printed.
-int printed(TriangleMesh& m, cv::Mat texture, double texel_m, float x, float y) {
+/// A material showing `texture` once across the horizontal rectangle centred at (x, y) and turned by `yaw`
+/// (planar mapping in world x, y: texel 0 at its corner, the texture's axes turned with it), so a sheet,
+/// cover or keyboard placed with that yaw reads as it was printed.
+int printed(TriangleMesh& m, cv::Mat texture, double texel_m, float x, float y, float yaw = 0.f) {
   Material mat;
   mat.texel_m = texel_m;
-  mat.u0 = x - 0.5 * texture.cols * texel_m, mat.v0 = y - 0.5 * texture.rows * texel_m;
+  const double hu = 0.5 * texture.cols * texel_m, hv = 0.5 * texture.rows * texel_m, c = std::cos(yaw), s = std::sin(yaw);
+  mat.u0 = x - (c * hu - s * hv), mat.v0 = y - (s * hu + c * hv);
+  mat.turn = yaw;
   cv::flip(texture, mat.texture, 0);  // texel rows run along +y, away from the desk's front: print reads upright from there
   return m.add_material(std::move(mat));
 }
@@ -146,14 +149,16 @@ void add_office_desk(TriangleMesh& m, MaterialMaker& mk, const Eigen::Vector3f& 
           printed(m, make_keyboard_texture(460, 160, 0.001, mk.next()), 0.001, kx, ky));
   for (int k = 0; k < 4; ++k) {  // a stack of books, each turned a little
     const float bx = c.x() - 0.5f, by = c.y() - 0.05f;
-    add_box(m, placed(bx, by, h + 0.02f + 0.04f * k, 0.2f * float(k) - 0.3f), Vector3f(0.12f, 0.09f, 0.02f),
-            printed(m, make_cover_texture(480, 360, 0.0005, mk.next()), 0.0005, bx, by));
+    const float yaw = 0.2f * float(k) - 0.3f;
+    add_box(m, placed(bx, by, h + 0.02f + 0.04f * k, yaw), Vector3f(0.12f, 0.09f, 0.02f),
+            printed(m, make_cover_texture(480, 360, 0.0005, mk.next()), 0.0005, bx, by, yaw));
   }
   for (int k = 0; k < 3; ++k) {  // printed papers (A5), nearly square to the desk
     const float px = c.x() - 0.2f + 0.12f * k, py = c.y() - 0.2f;
-    add_box(m, placed(px, py, h + 0.002f + 0.003f * k, 0.06f * float(k) - 0.06f), Vector3f(0.105f, 0.148f, 0.002f),
+    const float yaw = 0.06f * float(k) - 0.06f;
+    add_box(m, placed(px, py, h + 0.002f + 0.003f * k, yaw), Vector3f(0.105f, 0.148f, 0.002f),
             printed(m, make_print_texture(420, 592, 0.0005, cv::Scalar(238, 240, 240), cv::Scalar(40, 40, 45), 0.003, mk.next()),
-                    0.0005, px, py));
+                    0.0005, px, py, yaw));
   }
   add_cylinder(m, T * Eigen::Translation3f(-0.3f, 0.15f, h), 0.04f, 0.1f, 48, mk.random(0.3));
   add_cylinder(m, T * Eigen::Translation3f(-0.15f, 0.2f, h), 0.035f, 0.12f, 48, mk.random(0.3));
@@ -167,9 +172,10 @@ void add_office_desk(TriangleMesh& m, MaterialMaker& mk, const Eigen::Vector3f& 
   cv::RNG& rng = mk.rng();
   for (int k = 0; k < 4; ++k) {  // loose printed sheets, at any turn
     const float px = c.x() + float(rng.uniform(-0.7, 0.7)), py = c.y() + float(rng.uniform(-0.3, 0.3));
-    add_box(m, placed(px, py, h + 0.001f + 0.0015f * k, float(rng.uniform(-0.5, 0.5))), Vector3f(0.105f, 0.148f, 0.001f),
+    const float yaw = float(rng.uniform(-0.5, 0.5));
+    add_box(m, placed(px, py, h + 0.001f + 0.0015f * k, yaw), Vector3f(0.105f, 0.148f, 0.001f),
             printed(m, make_print_texture(420, 592, 0.0005, cv::Scalar(236, 238, 238), cv::Scalar(45, 40, 40), 0.0025, mk.next()),
-                    0.0005, px, py));
+                    0.0005, px, py, yaw));
   }
   for (int k = 0; k < 4; ++k) {  // cables: a random walk of thin segments over the desk top
     const int colour = mk.plain(k % 2 ? cv::Scalar(30, 30, 30) : cv::Scalar(210, 210, 205), 2.0, 0.3);
@@ -177,7 +183,12 @@ void add_office_desk(TriangleMesh& m, MaterialMaker& mk, const Eigen::Vector3f& 
     float heading = float(rng.uniform(0.0, 2 * M_PI));
     for (int s = 0; s < 14; ++s) {
       heading += float(rng.uniform(-0.6, 0.6));
-      const Eigen::Vector3f dir(std::cos(heading), std::sin(heading), 0.f);
+      Eigen::Vector3f dir(std::cos(heading), std::sin(heading), 0.f);
+      // A segment that would leave the desk top turns back from that edge, so no cable floats past it.
+      const Eigen::Vector3f end = p + 0.045f * dir;
+      if (std::abs(end.x() - c.x()) > 0.78f) dir.x() = -dir.x();
+      if (std::abs(end.y() - c.y()) > 0.38f) dir.y() = -dir.y();
+      heading = std::atan2(dir.y(), dir.x());
       Eigen::Isometry3f P = Eigen::Isometry3f::Identity();
       P.translate(p);
       P.rotate(Eigen::Quaternionf::FromTwoVectors(Vector3f::UnitZ(), dir));
@@ -196,7 +207,8 @@ void add_office_desk(TriangleMesh& m, MaterialMaker& mk, const Eigen::Vector3f& 
   }
   {  // a printed carton and a mouse
     const float x = c.x() - 0.05f, y = c.y() + 0.1f;
-    add_box(m, placed(x, y, h + 0.09f, 0.3f), Vector3f(0.035f, 0.035f, 0.09f), printed(m, make_cover_texture(160, 160, 0.0005, mk.next()), 0.0005, x, y));
+    add_box(m, placed(x, y, h + 0.09f, 0.3f), Vector3f(0.035f, 0.035f, 0.09f),
+            printed(m, make_cover_texture(160, 160, 0.0005, mk.next()), 0.0005, x, y, 0.3f));
     add_box(m, placed(c.x() + 0.5f, c.y() - 0.2f, h + 0.015f, 0.2f), Vector3f(0.03f, 0.05f, 0.015f), mk.random(0.1));
   }
 }
