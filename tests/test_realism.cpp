@@ -125,3 +125,29 @@ TEST(Realism, ReportsHowWellTwoRealRankingsAgreeBesideTheSyntheticOne) {
   s.reference_name = "fr1_desk";
   EXPECT_THROW(realism_report(seq, seq, s, dir + "/out"), InputError);
 }
+
+TEST(Realism, ARoleOfSeveralDatasetsRanksEachMethodByItsMeanOverThem) {
+  // syn = s1, s2: m0's mean success (0.9 + 0.5) / 2 = 0.7 falls below m1's 0.9, the only swap against the real
+  // ranking: rho = 1 - 6 * 2 / (5 * 24) = 0.9. m5 ran on s1 only, so it is not ranked.
+  DatasetOptions o;
+  o.intrinsics = Intrinsics{};
+  const std::string dir = rgbd::test::scratch_dir("pooled_ranking");
+  const Sequence seq = open_dataset(two_frame_sequence(dir + "/seq", 10, 10.0 / 525.0), o);
+  {
+    std::ofstream runs(dir + "/runs.csv");
+    runs << "method,dataset,repeat,success_rate,ate_rmse_m\n";
+    const double s1[6] = {0.9, 0.8, 0.6, 0.4, 0.1, 0.5}, s2[5] = {0.5, 1.0, 0.6, 0.4, 0.1}, real[6] = {0.9, 0.8, 0.6, 0.4, 0.1, 0.3};
+    for (int m = 0; m < 6; ++m) {
+      runs << "m" << m << ",s1,0," << s1[m] << "," << 1 - s1[m] << "\n";
+      if (m < 5) runs << "m" << m << ",s2,0," << s2[m] << "," << 1 - s2[m] << "\n";
+      runs << "m" << m << ",real,0," << real[m] << "," << 1 - real[m] << "\n";
+      runs << "m" << m << ",real,1,0,1\n";  // another repeat: not ranked
+    }
+  }
+  RealismSetting s;
+  s.sample_frames = 1, s.runs_dir = dir, s.synthetic_name = "s1,s2", s.real_name = "real";
+  const std::string md = realism_report(seq, seq, s, dir + "/out");
+  EXPECT_NE(md.find("| m0 | 0.700 | 0.900 | 30.00 | 10.00 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| m5 |"), std::string::npos);
+  EXPECT_NE(md.find("over 5 methods (95% interval, Fisher z with variance 1.06 / (n - 3)): success rate 0.900"), std::string::npos);
+}

@@ -132,6 +132,18 @@ void accumulate_sift_repeat(const blocks::Features2D& from, const cv::Mat& from_
 
 std::string f(double v, int digits) { return format_fixed(v, digits, "–"); }
 
+/// "a,b,c" -> {a, b, c} (empty names dropped).
+std::vector<std::string> split_names(const std::string& list) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start <= list.size()) {
+    const size_t end = std::min(list.find(',', start), list.size());
+    if (end > start) out.push_back(list.substr(start, end - start));
+    start = end + 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 double rms_depth_residual(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& inliers,
@@ -380,21 +392,34 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
     const int cm = runs.column("method"), cd = runs.column("dataset"), cs = runs.column("success_rate"), ca = runs.column("ate_rmse_m");
     const int cr = runs.column("repeat");
     if (cm < 0 || cd < 0 || cs < 0 || ca < 0) throw InputError(s.runs_dir + "/runs.csv: missing method, dataset, success_rate or ate_rmse_m");
-    // Per method: success rate and ATE on the synthetic, the real and the reference dataset (NaN: not run).
+    // Per method: success rate and ATE on the synthetic, the real and the reference role, each the mean over
+    // that role's datasets (NaN: not run on all of them; an ATE of a failed run is infinite and ranks last).
+    const std::array<std::vector<std::string>, 3> roles = {split_names(s.synthetic_name), split_names(s.real_name),
+                                                           split_names(s.reference_name)};
     struct Ranked {
-      std::array<double, 3> success{NAN, NAN, NAN}, ate{NAN, NAN, NAN};
+      std::array<double, 3> success{0, 0, 0}, ate{0, 0, 0};
+      std::array<size_t, 3> runs{0, 0, 0};
     };
     std::map<std::string, Ranked> by_method;
-    const bool with_ref = !s.reference_name.empty();
+    const bool with_ref = !roles[2].empty();
     for (const auto& r : runs.rows) {
       if (cr >= 0 && r[cr] != "0") continue;
-      const int k = r[cd] == s.synthetic_name ? 0 : r[cd] == s.real_name ? 1 : with_ref && r[cd] == s.reference_name ? 2 : -1;
+      int k = -1;
+      for (int role = 0; role < 3 && k < 0; ++role)
+        if (std::find(roles[size_t(role)].begin(), roles[size_t(role)].end(), r[cd]) != roles[size_t(role)].end()) k = role;
       if (k < 0) continue;
       Ranked& m = by_method[r[cm]];
       const double ate = parse_number(r[ca]);
-      m.success[size_t(k)] = parse_number(r[cs]);
-      m.ate[size_t(k)] = std::isfinite(ate) ? ate : INFINITY;  // a failed run ranks last
+      m.success[size_t(k)] += parse_number(r[cs]);
+      m.ate[size_t(k)] += std::isfinite(ate) ? ate : INFINITY;
+      m.runs[size_t(k)] += 1;
     }
+    for (auto& [name, m] : by_method)
+      for (size_t k = 0; k < 3; ++k) {
+        const bool all = !roles[k].empty() && m.runs[k] == roles[k].size();
+        m.success[k] = all ? m.success[k] / double(m.runs[k]) : NAN;
+        m.ate[k] = all ? m.ate[k] / double(m.runs[k]) : NAN;
+      }
     const auto ran = [&](const Ranked& m, size_t a, size_t b) { return std::isfinite(m.success[a]) && std::isfinite(m.success[b]); };
     size_t both = 0, with_reference = 0;
     for (const auto& [name, m] : by_method) both += ran(m, 0, 1), with_reference += ran(m, 1, 2);
@@ -421,7 +446,8 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
     };
     md += "\n## Ranking of methods\n\nFrom " + s.runs_dir + "/runs.csv: datasets `" + s.synthetic_name + "` (syn), `" + s.real_name +
           "` (real)" + (with_ref ? ", `" + s.reference_name + "` (ref)" : std::string()) +
-          " (repeat 0). A run without an ATE ranks last.\n\n| method | success syn | success real | ATE syn [cm] | ATE real [cm] |" +
+          " (repeat 0; where a role names several datasets, each figure is the mean over them). A run without an ATE "
+          "ranks last.\n\n| method | success syn | success real | ATE syn [cm] | ATE real [cm] |" +
           (with_ref ? " success ref | ATE ref [cm] |\n|---|---:|---:|---:|---:|---:|---:|\n" : "\n|---|---:|---:|---:|---:|\n");
     for (const auto& [name, m] : by_method) {
       if (!ran(m, 0, 1)) continue;

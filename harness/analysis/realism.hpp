@@ -71,7 +71,9 @@ std::array<double, 2> spearman_interval(double rho, size_t n);
 struct RealismSetting {
   size_t sample_frames = 12;
   std::string runs_dir;         ///< a results folder with runs on both datasets ("" = no ranking)
-  std::string synthetic_name, real_name;  ///< their dataset names in runs.csv
+  /// Their dataset names in runs.csv; each may be a comma-separated list (e.g. the five stride-5 offsets
+  /// of one sequence), whose success rates and ATEs are then averaged per method.
+  std::string synthetic_name, real_name;
   /// Optional: a second real dataset in runs.csv (other frames of the same sensor and room). The rank
   /// correlation between the two real rankings is what a perfect synthetic sensor could expect to reach
   /// with that many pairs, so the report gives it beside the synthetic one ("" = none).
