@@ -1,4 +1,4 @@
-// The realism report's rank statistics (harness/analysis/realism.hpp) against hand-computed values, and its
+// The realism report's rank statistics (harness/analysis/realism_ranking.hpp) against hand-computed values, and its
 // keypoint-repeat statistics on a pair of frames whose motion is known.
 #include <cmath>
 #include <filesystem>
@@ -150,4 +150,10 @@ TEST(Realism, ARoleOfSeveralDatasetsRanksEachMethodByItsMeanOverThem) {
   EXPECT_NE(md.find("| m0 | 0.700 | 0.900 | 30.00 | 10.00 |"), std::string::npos) << md;
   EXPECT_EQ(md.find("| m5 |"), std::string::npos);
   EXPECT_NE(md.find("over 5 methods (95% interval, Fisher z with variance 1.06 / (n - 3)): success rate 0.900"), std::string::npos);
+  s.synthetic_name = "s*";  // a prefix stands for s1 and s2
+  const std::string by_prefix = realism_report(seq, seq, s, dir + "/out");
+  EXPECT_NE(by_prefix.find("| m0 | 0.700 | 0.900 | 30.00 | 10.00 |"), std::string::npos) << by_prefix;
+  EXPECT_NE(by_prefix.find("success rate 0.900"), std::string::npos);
+  s.synthetic_name = "s1,s3";  // a named dataset without runs is an input error
+  EXPECT_THROW(realism_report(seq, seq, s, dir + "/out"), InputError);
 }

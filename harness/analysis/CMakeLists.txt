@@ -9,5 +9,6 @@ add_library(rgbd_analysis STATIC
   mesh_results.cpp
   micp_localisation.cpp
   realism.cpp
+  realism_ranking.cpp
 )
 target_link_libraries(rgbd_analysis PUBLIC rgbd_runner rgbd_methods rgbd_meshing)

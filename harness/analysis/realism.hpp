@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "harness/analysis/realism_ranking.hpp"
 #include "harness/io/dataset.hpp"
 
 namespace rgbd {
@@ -60,24 +61,8 @@ double rms_depth_residual(const std::vector<Eigen::Vector3d>& points, const std:
 /// The statistics over `sample_frames` frames spread evenly over the sequence.
 SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames);
 
-/// Spearman's rho: Pearson's correlation of the average ranks (ties share their mean rank, as in
-/// scipy.stats.spearmanr). NaN for fewer than 3 values or a constant input.
-double spearman_rho(const std::vector<double>& a, const std::vector<double>& b);
-
-/// Approximate 95% interval of a Spearman rho over n items: Fisher's z with variance 1.06 / (n - 3)
-/// (Fieller, Hartley & Pearson 1957). NaN bounds for n < 5.
-std::array<double, 2> spearman_interval(double rho, size_t n);
-
-struct RealismSetting {
+struct RealismSetting : RankingSetting {  // runs_dir and the dataset names: realism_ranking.hpp
   size_t sample_frames = 12;
-  std::string runs_dir;         ///< a results folder with runs on both datasets ("" = no ranking)
-  /// Their dataset names in runs.csv; each may be a comma-separated list (e.g. the five stride-5 offsets
-  /// of one sequence), whose success rates and ATEs are then averaged per method.
-  std::string synthetic_name, real_name;
-  /// Optional: a second real dataset in runs.csv (other frames of the same sensor and room). The rank
-  /// correlation between the two real rankings is what a perfect synthetic sensor could expect to reach
-  /// with that many pairs, so the report gives it beside the synthetic one ("" = none).
-  std::string reference_name;
 };
 
 /// Writes OUT_DIR/realism.md; returns its text.

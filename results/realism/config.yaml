@@ -15,18 +15,34 @@ allocator: {trim_threshold: 1073741824, mmap_threshold: 33554432}
 repeats: 1
 success: {max_trans_cm: 5, max_rot_deg: 2}
 datasets:
+  # Each sequence five times, once per stride-5 offset (frames 0, 5, ... then 1, 6, ... up to 4, 9, ...):
+  # 115 pairs per sequence instead of 23, so the rankings rest on five times the pairs
+  # (`realism --synthetic-name synthetic_kinect,synthetic_kinect_o1,...` averages each method over them).
+  # fr1/xyz's own two halves, ranked against each other on 23 pairs, agreed only to ATE rho 0.58 (session 14).
   - name: synthetic_kinect
     # fr1/xyz's own recording conditions, each an option of the Kinect model that is off by default: its lens
     # distortion (TUM's calibration), a rolling shutter, and its ground truth's clock offset (-30 ms, as
     # `rgbd-bench time-offset` measures on fr1/xyz) on a 100 Hz motion-capture clock.
-    synthetic: {scene: desk-7x10, sensor: kinect, trajectory: desk, frames: 120, seed: 100,
-                kinect: {distortion: true, rolling_shutter: true, groundtruth_offset_s: -0.03, groundtruth_rate_hz: 100}}
+    synthetic: &desk {scene: desk-7x10, sensor: kinect, trajectory: desk, frames: 120, seed: 100,
+                      kinect: {distortion: true, rolling_shutter: true, groundtruth_offset_s: -0.03, groundtruth_rate_hz: 100}}
     stride: 5
+  - {name: synthetic_kinect_o1, synthetic: *desk, frames: "1:120", stride: 5}
+  - {name: synthetic_kinect_o2, synthetic: *desk, frames: "2:120", stride: 5}
+  - {name: synthetic_kinect_o3, synthetic: *desk, frames: "3:120", stride: 5}
+  - {name: synthetic_kinect_o4, synthetic: *desk, frames: "4:120", stride: 5}
   - {name: fr1_xyz_test_stride5, data: tum_fr1_xyz, frames: "120:240", stride: 5}
-  # For scale, not for choosing anything: fr1/xyz's other half (the tune split, 23 pairs too). How well the
-  # rankings of two real recordings of this length agree (`realism --reference-name fr1_xyz_tune_stride5`)
-  # is what a perfect synthetic sensor could expect; on the tune records it was success 0.81, ATE 0.58.
+  - {name: fr1_xyz_test_stride5_o1, data: tum_fr1_xyz, frames: "121:240", stride: 5}
+  - {name: fr1_xyz_test_stride5_o2, data: tum_fr1_xyz, frames: "122:240", stride: 5}
+  - {name: fr1_xyz_test_stride5_o3, data: tum_fr1_xyz, frames: "123:240", stride: 5}
+  - {name: fr1_xyz_test_stride5_o4, data: tum_fr1_xyz, frames: "124:240", stride: 5}
+  # For scale, not for choosing anything: fr1/xyz's other half (the tune split), the same five offsets. How
+  # well the rankings of two real recordings of this length agree (`realism --reference-name ...`) is what a
+  # perfect synthetic sensor could expect.
   - {name: fr1_xyz_tune_stride5, data: tum_fr1_xyz, frames: "0:120", stride: 5}
+  - {name: fr1_xyz_tune_stride5_o1, data: tum_fr1_xyz, frames: "1:120", stride: 5}
+  - {name: fr1_xyz_tune_stride5_o2, data: tum_fr1_xyz, frames: "2:120", stride: 5}
+  - {name: fr1_xyz_tune_stride5_o3, data: tum_fr1_xyz, frames: "3:120", stride: 5}
+  - {name: fr1_xyz_tune_stride5_o4, data: tum_fr1_xyz, frames: "4:120", stride: 5}
 methods:
   - method: sift_projection
   - method: sift_fpfh_icp

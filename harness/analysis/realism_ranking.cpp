@@ -1,0 +1,168 @@
+#include "harness/analysis/realism_ranking.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <numeric>
+#include <set>
+#include <tuple>
+
+#include "harness/core/error.hpp"
+#include "harness/io/csv.hpp"
+
+namespace rgbd {
+namespace {
+
+std::string f(double v, int digits) { return format_fixed(v, digits, "–"); }
+std::string met(bool ok) { return ok ? std::string("yes") : std::string("**no**"); }
+
+/// "a,b,c" -> {a, b, c} (empty names dropped).
+std::vector<std::string> split_names(const std::string& list) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start <= list.size()) {
+    const size_t end = std::min(list.find(',', start), list.size());
+    if (end > start) out.push_back(list.substr(start, end - start));
+    start = end + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+double spearman_rho(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size() || a.size() < 3) return NAN;
+  auto ranks = [](const std::vector<double>& x) {
+    std::vector<size_t> idx(x.size());
+    std::iota(idx.begin(), idx.end(), 0);
+    std::sort(idx.begin(), idx.end(), [&](size_t i, size_t j) { return x[i] < x[j]; });
+    std::vector<double> r(x.size());
+    for (size_t i = 0; i < idx.size();) {
+      size_t j = i;
+      while (j + 1 < idx.size() && x[idx[j + 1]] == x[idx[i]]) ++j;
+      for (size_t k = i; k <= j; ++k) r[idx[k]] = 0.5 * double(i + j) + 1.0;  // average rank of the tie
+      i = j + 1;
+    }
+    return r;
+  };
+  const auto ra = ranks(a), rb = ranks(b);
+  const double ma = std::accumulate(ra.begin(), ra.end(), 0.0) / double(ra.size());
+  const double mb = std::accumulate(rb.begin(), rb.end(), 0.0) / double(rb.size());
+  double sab = 0, saa = 0, sbb = 0;
+  for (size_t i = 0; i < ra.size(); ++i)
+    sab += (ra[i] - ma) * (rb[i] - mb), saa += (ra[i] - ma) * (ra[i] - ma), sbb += (rb[i] - mb) * (rb[i] - mb);
+  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : NAN;
+}
+
+std::array<double, 2> spearman_interval(double rho, size_t n) {
+  if (n < 5 || !std::isfinite(rho)) return {NAN, NAN};
+  const double z = std::atanh(std::clamp(rho, -0.999999, 0.999999)), se = std::sqrt(1.06 / double(n - 3));
+  return {std::tanh(z - 1.96 * se), std::tanh(z + 1.96 * se)};
+}
+
+RankingSection rank_methods(const RankingSetting& s) {
+  RankingSection out;
+  const CsvTable runs = read_csv((std::filesystem::path(s.runs_dir) / "runs.csv").string());
+  const int cm = runs.column("method"), cd = runs.column("dataset"), cs = runs.column("success_rate"), ca = runs.column("ate_rmse_m");
+  const int cr = runs.column("repeat");
+  if (cm < 0 || cd < 0 || cs < 0 || ca < 0) throw InputError(s.runs_dir + "/runs.csv: missing method, dataset, success_rate or ate_rmse_m");
+  // Per method: success rate and ATE on the synthetic, the real and the reference role, each the mean over
+  // that role's datasets (NaN: not run on all of them; an ATE of a failed run is infinite and ranks last).
+  const std::array<std::vector<std::string>, 3> roles = {split_names(s.synthetic_name), split_names(s.real_name),
+                                                         split_names(s.reference_name)};
+  struct Ranked {
+    std::array<double, 3> success{0, 0, 0}, ate{0, 0, 0};
+    std::array<size_t, 3> runs{0, 0, 0};
+  };
+  std::map<std::string, Ranked> by_method;
+  const bool with_ref = !roles[2].empty();
+  // A name ending in '*' stands for every dataset that starts with the rest (synthetic_kinect* = the sequence
+  // at each of its offsets).
+  const auto matches = [](const std::string& name, const std::string& dataset) {
+    return !name.empty() && name.back() == '*' ? dataset.compare(0, name.size() - 1, name, 0, name.size() - 1) == 0
+                                               : dataset == name;
+  };
+  std::array<std::set<std::string>, 3> found;  // the datasets of runs.csv each role stands for
+  for (const auto& r : runs.rows) {
+    if (cr >= 0 && r[cr] != "0") continue;
+    int k = -1;
+    for (int role = 0; role < 3 && k < 0; ++role)
+      for (const std::string& name : roles[size_t(role)])
+        if (matches(name, r[cd])) k = role;
+    if (k < 0) continue;
+    found[size_t(k)].insert(r[cd]);
+    Ranked& m = by_method[r[cm]];
+    const double ate = parse_number(r[ca]);
+    m.success[size_t(k)] += parse_number(r[cs]);
+    m.ate[size_t(k)] += std::isfinite(ate) ? ate : INFINITY;
+    m.runs[size_t(k)] += 1;
+  }
+  for (size_t k = 0; k < 3; ++k)
+    for (const std::string& name : roles[k])
+      if (name.back() != '*' && !found[k].count(name))
+        throw InputError(s.runs_dir + "/runs.csv: no runs (repeat 0) on dataset '" + name + "'");
+  for (auto& [name, m] : by_method)
+    for (size_t k = 0; k < 3; ++k) {
+      const bool all = !found[k].empty() && m.runs[k] == found[k].size();
+      m.success[k] = all ? m.success[k] / double(m.runs[k]) : NAN;
+      m.ate[k] = all ? m.ate[k] / double(m.runs[k]) : NAN;
+    }
+  const auto ran = [&](const Ranked& m, size_t a, size_t b) { return std::isfinite(m.success[a]) && std::isfinite(m.success[b]); };
+  size_t both = 0, with_reference = 0;
+  for (const auto& [name, m] : by_method) both += ran(m, 0, 1), with_reference += ran(m, 1, 2);
+  const auto none_found = [&](const std::string& what, size_t n) {
+    std::set<std::string> names;
+    for (const auto& r : runs.rows) names.insert(r[cd]);
+    std::string listed;
+    for (const auto& name : names) listed += (listed.empty() ? "" : ", ") + name;
+    return InputError(s.runs_dir + "/runs.csv: " + std::to_string(n) + " method(s) ran on both " + what +
+                      " (a ranking needs 3); its datasets are: " + listed);
+  };
+  if (both < 3) throw none_found("'" + s.synthetic_name + "' and '" + s.real_name + "'", both);
+  if (with_ref && with_reference < 3) throw none_found("'" + s.real_name + "' and '" + s.reference_name + "'", with_reference);
+  // Rank correlation (with its interval) of the success rates and of the ATEs between datasets a and b.
+  const auto correlate = [&](size_t a, size_t b) {
+    std::vector<double> sa, sb, aa, ab;
+    for (const auto& [name, m] : by_method)
+      if (ran(m, a, b)) sa.push_back(m.success[a]), sb.push_back(m.success[b]), aa.push_back(m.ate[a]), ab.push_back(m.ate[b]);
+    const double rs = spearman_rho(sa, sb), ra = spearman_rho(aa, ab);
+    const auto is = spearman_interval(rs, sa.size()), ia = spearman_interval(ra, aa.size());
+    return std::make_tuple(rs, ra, std::to_string(sa.size()) + " methods (95% interval, Fisher z with variance 1.06 / (n - 3)): success rate " +
+                                       f(rs, 3) + " [" + f(is[0], 2) + ", " + f(is[1], 2) + "], ATE " + f(ra, 3) + " [" + f(ia[0], 2) + ", " +
+                                       f(ia[1], 2) + "]");
+  };
+  out.markdown += "\n## Ranking of methods\n\nFrom " + s.runs_dir + "/runs.csv: datasets `" + s.synthetic_name + "` (syn), `" + s.real_name +
+        "` (real)" + (with_ref ? ", `" + s.reference_name + "` (ref)" : std::string()) +
+        " (repeat 0; where a role names several datasets, each figure is the mean over them). A run without an ATE "
+        "ranks last.\n\n| method | success syn | success real | ATE syn [cm] | ATE real [cm] |" +
+        (with_ref ? " success ref | ATE ref [cm] |\n|---|---:|---:|---:|---:|---:|---:|\n" : "\n|---|---:|---:|---:|---:|\n");
+  for (const auto& [name, m] : by_method) {
+    if (!ran(m, 0, 1)) continue;
+    out.markdown += "| " + name + " | " + f(m.success[0], 3) + " | " + f(m.success[1], 3) + " | " + f(m.ate[0] * 100, 2) + " | " + f(m.ate[1] * 100, 2) + " |";
+    if (with_ref) out.markdown += " " + f(m.success[2], 3) + " | " + f(m.ate[2] * 100, 2) + " |";
+    out.markdown += "\n";
+  }
+  const auto [rho_s, rho_a, syn_line] = correlate(0, 1);
+  std::string ceiling;
+  out.markdown += "\nSpearman's rho, synthetic against real, over " + syn_line + ".\n";
+  if (with_ref) {
+    const auto [ref_s, ref_a, ref_line] = correlate(1, 2);
+    const auto ci_s = spearman_interval(ref_s, with_reference), ci_a = spearman_interval(ref_a, with_reference);
+    const auto where = [](double rho, const std::array<double, 2>& ci) {
+      return rho < ci[0] ? std::string("below") : rho > ci[1] ? std::string("above") : std::string("inside");
+    };
+    out.markdown += "\nThe same between the two real datasets (the same sensor and room, other frames), over " + ref_line +
+          ": how well two real recordings of this length agree with each other. The synthetic rho lies " + where(rho_s, ci_s) +
+          " this interval for the success rates and " + where(rho_a, ci_a) + " it for the ATEs.\n";
+    ceiling = "| (for scale) Spearman rho between the two real datasets: success rate, ATE | " + f(ref_s, 3) + ", " + f(ref_a, 3) + " | – |\n";
+  }
+  out.target_rows += "| Spearman rho of the success-rate rankings >= 0.8 | " + f(rho_s, 3) + " | " + met(rho_s >= 0.8) + " |\n";
+  out.target_rows += "| Spearman rho of the ATE rankings >= 0.8 | " + f(rho_a, 3) + " | " + met(rho_a >= 0.8) + " |\n" + ceiling;
+  if (auto it = by_method.find("sift_fpfh_icp"); it != by_method.end())
+    out.target_rows += "| sift_fpfh_icp success >= 70% on the synthetic sequence | " + f(100 * it->second.success[0], 1) + "% | " +
+                       met(it->second.success[0] >= 0.7) + " |\n";
+  return out;
+}
+
+}  // namespace rgbd

@@ -1,0 +1,40 @@
+#pragma once
+// The ranking half of the realism report (issue 23): from a results folder that ran the same methods on a
+// synthetic and a real dataset (and, for scale, on a second real one), Spearman's rank correlation of their
+// success-rate rankings and of their ATE rankings, with Fisher-z intervals.
+#include <array>
+#include <string>
+#include <vector>
+
+namespace rgbd {
+
+/// Spearman's rho: Pearson's correlation of the average ranks (ties share their mean rank, as in
+/// scipy.stats.spearmanr). NaN for fewer than 3 values or a constant input.
+double spearman_rho(const std::vector<double>& a, const std::vector<double>& b);
+
+/// Approximate 95% interval of a Spearman rho over n items: Fisher's z with variance 1.06 / (n - 3)
+/// (Fieller, Hartley & Pearson 1957). NaN bounds for n < 5.
+std::array<double, 2> spearman_interval(double rho, size_t n);
+
+struct RankingSetting {
+  std::string runs_dir;  ///< a results folder with runs on both datasets ("" = no ranking)
+  /// Their dataset names in runs.csv; each may be a comma-separated list, and a name ending in '*' stands
+  /// for every dataset starting with the rest (e.g. the five stride-5 offsets of one sequence). A method's
+  /// success rates and ATEs are then averaged over them; one that did not run on all of them is not ranked.
+  std::string synthetic_name, real_name;
+  /// Optional: a second real dataset in runs.csv (other frames of the same sensor and room). The rank
+  /// correlation between the two real rankings is what a perfect synthetic sensor could expect to reach
+  /// with that many pairs, so the report gives it beside the synthetic one ("" = none).
+  std::string reference_name;
+};
+
+struct RankingSection {
+  std::string markdown;     ///< "## Ranking of methods": the table, the rhos, the reference's rho
+  std::string target_rows;  ///< the issue's target rows it measures (rho >= 0.8, sift_fpfh_icp >= 70%)
+};
+
+/// Reads runs_dir/runs.csv (repeat 0). InputError on missing columns, a named dataset without runs, or fewer
+/// than 3 methods run on both sides of a correlation.
+RankingSection rank_methods(const RankingSetting& s);
+
+}  // namespace rgbd
