@@ -102,6 +102,7 @@ TEST(Realism, ReportsHowWellTwoRealRankingsAgreeBesideTheSyntheticOne) {
   DatasetOptions o;
   o.intrinsics = Intrinsics{};
   const std::string dir = rgbd::test::scratch_dir("reference_ranking");
+  std::filesystem::create_directories(dir + "/few");
   const Sequence seq = open_dataset(two_frame_sequence(dir + "/seq", 10, 10.0 / 525.0), o);
   const std::vector<std::array<double, 3>> success = {{0.9, 0.9, 0.8}, {0.8, 0.8, 0.9}, {0.6, 0.6, 0.4}, {0.4, 0.4, 0.6}, {0.1, 0.1, 0.1}};
   {
@@ -121,6 +122,18 @@ TEST(Realism, ReportsHowWellTwoRealRankingsAgreeBesideTheSyntheticOne) {
             std::string::npos) << md;
   EXPECT_NE(md.find("The synthetic rho lies above this interval for the success rates and above it for the ATEs."), std::string::npos);
   EXPECT_NE(md.find("| (for scale) Spearman rho between the two real datasets: success rate, ATE | 0.800, 0.800 |"), std::string::npos);
+  // With 4 methods there is no interval to place the synthetic rho in, and the report says so.
+  {
+    std::ofstream runs(dir + "/few/runs.csv");
+    runs << "method,dataset,repeat,success_rate,ate_rmse_m\n";
+    for (int m = 0; m < 4; ++m)
+      for (const char* d : {"syn", "real", "ref"}) runs << "m" << m << "," << d << ",0," << 0.2 * m << "," << 1 - 0.2 * m << "\n";
+  }
+  RealismSetting few = s;
+  few.runs_dir = dir + "/few";
+  const std::string few_md = realism_report(seq, seq, few, dir + "/out_few");
+  EXPECT_NE(few_md.find("the synthetic rho is not placed against them"), std::string::npos) << few_md;
+  EXPECT_EQ(few_md.find("The synthetic rho lies"), std::string::npos);
   // A reference name that runs.csv lacks is an input error naming the datasets it has.
   s.reference_name = "fr1_desk";
   EXPECT_THROW(realism_report(seq, seq, s, dir + "/out"), InputError);

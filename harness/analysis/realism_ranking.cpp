@@ -152,9 +152,13 @@ RankingSection rank_methods(const RankingSetting& s) {
     const auto where = [](double rho, const std::array<double, 2>& ci) {
       return rho < ci[0] ? std::string("below") : rho > ci[1] ? std::string("above") : std::string("inside");
     };
+    const bool comparable = std::isfinite(rho_s) && std::isfinite(rho_a) && std::isfinite(ci_s[0]) && std::isfinite(ci_a[0]);
     out.markdown += "\nThe same between the two real datasets (the same sensor and room, other frames), over " + ref_line +
-          ": how well two real recordings of this length agree with each other. The synthetic rho lies " + where(rho_s, ci_s) +
-          " this interval for the success rates and " + where(rho_a, ci_a) + " it for the ATEs.\n";
+                    ": how well two real recordings of this length agree with each other. " +
+                    (comparable ? "The synthetic rho lies " + where(rho_s, ci_s) + " this interval for the success rates and " +
+                                      where(rho_a, ci_a) + " it for the ATEs.\n"
+                                : std::string("Without both intervals (fewer than 5 methods, or a constant ranking) the "
+                                              "synthetic rho is not placed against them.\n"));
     ceiling = "| (for scale) Spearman rho between the two real datasets: success rate, ATE | " + f(ref_s, 3) + ", " + f(ref_a, 3) + " | – |\n";
   }
   out.target_rows += "| Spearman rho of the success-rate rankings >= 0.8 | " + f(rho_s, 3) + " | " + met(rho_s >= 0.8) + " |\n";

@@ -21,14 +21,20 @@ Command add_realism(CLI::App& app, Context&) {
   c->add_option("--real-frames", o->real_frames, "frame range A:B of the real sequence (e.g. 120:240, fr1/xyz's test half)");
   c->add_option("--samples", o->setting.sample_frames, "frames measured per sequence, spread evenly")->capture_default_str();
   c->add_option("--runs", o->setting.runs_dir, "results folder that ran the same methods on both (for the rankings)");
-  c->add_option("--synthetic-name", o->setting.synthetic_name, "the synthetic dataset's name in --runs")->default_str("synthetic_kinect");
-  c->add_option("--real-name", o->setting.real_name, "the real dataset's name in --runs")->default_str("fr1_xyz_test_stride5");
+  // Names: one dataset, a comma-separated list, or a prefix ending in '*' (a sequence at each stride-5 offset,
+  // as experiments/realism.yaml runs it); a method is ranked by its mean over them.
+  c->add_option("--synthetic-name", o->setting.synthetic_name,
+                "the synthetic dataset's name in --runs (a list A,B or a prefix P*: the mean over them)")
+      ->default_str("synthetic_kinect*");
+  c->add_option("--real-name", o->setting.real_name, "the real dataset's name in --runs (a list A,B or a prefix P*)")
+      ->default_str("fr1_xyz_test_stride5*");
   c->add_option("--reference-name", o->setting.reference_name,
-                "a second real dataset in --runs (other frames of the same recording): how far two real rankings agree");
+                "a second real dataset in --runs (other frames of the same recording; a list or prefix P*): how far "
+                "two real rankings agree");
   c->add_option("--output", o->out, "folder for realism.md")->capture_default_str();
   return {c, [o] {
-            if (o->setting.synthetic_name.empty()) o->setting.synthetic_name = "synthetic_kinect";
-            if (o->setting.real_name.empty()) o->setting.real_name = "fr1_xyz_test_stride5";
+            if (o->setting.synthetic_name.empty()) o->setting.synthetic_name = "synthetic_kinect*";
+            if (o->setting.real_name.empty()) o->setting.real_name = "fr1_xyz_test_stride5*";
             DatasetOptions so, ro;
             if (!o->synthetic_frames.empty()) parse_frame_range(o->synthetic_frames, so);
             if (!o->real_frames.empty()) parse_frame_range(o->real_frames, ro);
