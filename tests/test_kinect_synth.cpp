@@ -1,6 +1,7 @@
 // The ray-traced synthetic Kinect (issue 23): Embree ray casting, the box room as a mesh against the
 // original analytic renderer, the sensor model's known answers (disparity steps, projector shadow, shot
 // noise), mesh files, and determinism over thread counts.
+#include <iostream>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -480,6 +481,27 @@ TEST(CameraPath, DeskMovesAsFastAsFr1XyzsTuneHalf) {
     EXPECT_NEAR(cm[cm.size() / 2], 6.1, 1.5) << "seed " << seed;
     EXPECT_NEAR(deg[deg.size() / 2], 2.4, 1.0) << "seed " << seed;
     expect_desk_in_view(poses, room, 0.5, seed);
+  }
+}
+
+// The desk path does not hold its gaze on the desk: fr1/xyz's operator moved the Kinect along its axes,
+// so the desk moves in the image (26 px per stride-5 pair on the tune half, measured on depth pixels by
+// results/tuning/desk_path). A path aimed at the desk centre keeps that point still in the image (below
+// 10 px here); the desk path moves it a median 15 px or more for any seed.
+TEST(CameraPath, DeskPathMovesTheDeskThroughTheImageAsFr1XyzDoes) {
+  SceneConfig room;
+  room.width = 7, room.length = 10, room.height = 3;
+  const Eigen::Vector3d desk = desk_centre(room);
+  for (uint64_t seed : {1, 2, 3, 4, 5, 6, 7, 8, 9, 100, 101}) {
+    const auto poses = make_camera_path("desk", room, 120, 30, seed);
+    auto pixel = [&](const Pose& p) {
+      const Eigen::Vector3d c = p.inverse() * desk;
+      return Eigen::Vector2d(525 * c.x() / c.z(), 525 * c.y() / c.z());
+    };
+    std::vector<double> px;
+    for (size_t i = 0; i + 5 < poses.size(); i += 5) px.push_back((pixel(poses[i + 5]) - pixel(poses[i])).norm());
+    std::sort(px.begin(), px.end());
+    EXPECT_GT(px[px.size() / 2], 15.0) << "seed " << seed;
   }
 }
 

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "harness/analysis/realism.hpp"
+#include "harness/analysis/realism_motion.hpp"
 #include "test_support.hpp"
 
 using namespace rgbd;
@@ -169,4 +170,61 @@ TEST(Realism, ARoleOfSeveralDatasetsRanksEachMethodByItsMeanOverThem) {
   EXPECT_NE(by_prefix.find("success rate 0.900"), std::string::npos);
   s.synthetic_name = "s1,s3";  // a named dataset without runs is an input error
   EXPECT_THROW(realism_report(seq, seq, s, dir + "/out"), InputError);
+}
+
+// A wall 2 m ahead, the camera 2 cm further along x: every pixel with depth moves fx 0.02 / 2 = 5.25 px.
+// Pixels without depth do not count; a frame without any has no motion (NaN), not zero.
+TEST(RealismMotion, ImageMotionIsTheReprojectedDisplacementOfThePixelsWithDepth) {
+  const Intrinsics K{};  // fx = fy = 525
+  cv::Mat depth(480, 640, CV_32F, cv::Scalar(2.0f));
+  depth(cv::Rect(0, 0, 320, 480)).setTo(0.0f);
+  Pose moved = Pose::Identity();
+  moved.translation() = Eigen::Vector3d(-0.02, 0, 0);  // T_to_from: the camera 2 cm along +x
+  EXPECT_NEAR(image_motion_px(depth, moved, K), 5.25, 1e-9);
+  EXPECT_NEAR(image_motion_px(depth, Pose::Identity(), K), 0.0, 1e-12);
+  EXPECT_TRUE(std::isnan(image_motion_px(cv::Mat(480, 640, CV_32F, cv::Scalar(0.0f)), moved, K)));
+}
+
+// A 1 px checkerboard of +-10 grey levels: the Laplacian (4 neighbours minus 4 x the centre) is -+80 at
+// every pixel (OpenCV's reflected border continues the pattern), so its variance is 6400; a flat image 0.
+TEST(RealismMotion, LaplacianVarianceOfACheckerboardIsSixtyFourTimesItsAmplitudeSquared) {
+  cv::Mat checker(48, 64, CV_8UC1);
+  for (int v = 0; v < checker.rows; ++v)
+    for (int u = 0; u < checker.cols; ++u) checker.at<uchar>(v, u) = (u + v) % 2 ? 138 : 118;
+  EXPECT_NEAR(laplacian_variance(checker), 6400.0, 1e-6);
+  EXPECT_NEAR(laplacian_variance(cv::Mat(48, 64, CV_8UC1, cv::Scalar(90))), 0.0, 1e-12);
+}
+
+// Six frames: the two slowest have sharpness 10 and 20 (median 15), the two fastest 4 and 6 (median 5):
+// 1/3, whatever order the frames come in. Fewer than six frames give no thirds to compare.
+TEST(RealismMotion, FastOverSlowComparesTheMedianSharpnessOfTheFastestAndSlowestThirds) {
+  EXPECT_NEAR(fast_over_slow({6, 1, 3, 5, 2, 4}, {4, 10, 7, 6, 20, 9}), 1.0 / 3.0, 1e-12);
+  EXPECT_TRUE(std::isnan(fast_over_slow({1, 2, 3, 4, 5}, {1, 1, 1, 1, 1})));
+}
+
+// Twelve frames of a wall 1 m ahead, the camera 1 cm further along x each frame (the ground truth says so):
+// 5.25 px per frame and 26.25 px between frames 5 apart, measured through the dataset reader.
+TEST(RealismMotion, MeasuresASequencesImageMotionFromItsGroundTruthAndDepth) {
+  const std::string dir = rgbd::test::scratch_dir("realism_motion");
+  std::filesystem::create_directories(dir + "/rgb"), std::filesystem::create_directories(dir + "/depth");
+  std::ofstream rgb(dir + "/rgb.txt"), dep(dir + "/depth.txt"), gt(dir + "/groundtruth.txt");
+  cv::RNG rng(3);
+  for (int i = 0; i < 12; ++i) {
+    char stamp[32];
+    std::snprintf(stamp, sizeof stamp, "%.6f", 1.0 + i / 30.0);
+    cv::Mat grey(480, 640, CV_8UC3);
+    rng.fill(grey, cv::RNG::UNIFORM, 0, 255);
+    cv::imwrite(dir + "/rgb/" + stamp + ".png", grey);
+    cv::imwrite(dir + "/depth/" + stamp + ".png", cv::Mat(480, 640, CV_16UC1, cv::Scalar(5000)));
+    rgb << stamp << " rgb/" << stamp << ".png\n", dep << stamp << " depth/" << stamp << ".png\n";
+    gt << stamp << " " << 0.01 * i << " 0 0 0 0 0 1\n";
+  }
+  rgb.close(), dep.close(), gt.close();
+  DatasetOptions o;
+  o.intrinsics = Intrinsics{};
+  const MotionStats st = measure_motion(open_dataset(dir, o));
+  EXPECT_EQ(st.frames, 10u);  // frames 1-10 have a frame either side
+  EXPECT_NEAR(st.motion_1_px, 5.25, 1e-6);
+  EXPECT_NEAR(st.motion_5_px, 26.25, 1e-6);
+  EXPECT_TRUE(std::isfinite(st.sharpness_fast_over_slow));
 }

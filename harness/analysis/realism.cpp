@@ -13,6 +13,7 @@
 #include "algorithms/blocks/features/surf.hpp"
 #include "algorithms/blocks/mapping/plane_fit.hpp"
 #include "algorithms/blocks/matching/descriptor_matching.hpp"
+#include "harness/analysis/realism_motion.hpp"
 #include "harness/core/backproject.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
@@ -303,6 +304,12 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
   md += row("Harris corners / frame (max 500)", a.harris, b.harris, 0);
   md += row("mean gradient [grey levels / px]", a.gradient_mean, b.gradient_mean, 2);
   md += row("colour noise, flat regions [grey levels] (Immerkaer)", a.colour_noise, b.colour_noise, 2);
+  // Over every frame with ground truth, not the sample: harness/analysis/realism_motion.hpp.
+  const MotionStats ma = measure_motion(syn), mb = measure_motion(real);
+  md += row("image motion per frame (ground truth, pixels with depth): median px", ma.motion_1_px, mb.motion_1_px, 2);
+  md += row("image motion between frames 5 apart (a stride-5 pair): median px", ma.motion_5_px, mb.motion_5_px, 1);
+  md += row("sharpness (Laplacian variance) of the fastest third of frames over the slowest third",
+            ma.sharpness_fast_over_slow, mb.sharpness_fast_over_slow, 2);
   double inter_i = 0, inter_g = 0;
   for (int k = 0; k < 8; ++k) inter_i += std::min(a.intensity_hist[k], b.intensity_hist[k]), inter_g += std::min(a.gradient_hist[k], b.gradient_hist[k]);
   md += "\nHistogram intersection (1 = identical): intensity " + f(inter_i, 3) + ", gradient magnitude " + f(inter_g, 3) + ".\n";

@@ -2,9 +2,10 @@
 // Does a synthetic sequence look, to the methods, like a real one? (issue 23, `rgbd-bench realism`.)
 // The same statistics on both: missing depth overall and near depth edges, depth noise against depth on
 // planar patches (PCL RANSAC planes), depth step sizes, keypoints per frame (SIFT, the project's SURF,
-// Harris), intensity and gradient histograms, colour noise in flat regions (Immerkaer 1996); and, from a
-// results folder that ran the same methods on both, Spearman's rank correlation of the two success-rate
-// rankings and of the two ATE rankings. Writes realism.md.
+// Harris), intensity and gradient histograms, colour noise in flat regions (Immerkaer 1996), image motion
+// and its blur (realism_motion.hpp); and, from a results folder that ran the same methods on both,
+// Spearman's rank correlation of the two success-rate rankings and of the two ATE rankings. Writes
+// realism.md.
 #include <array>
 #include <cmath>
 #include <string>

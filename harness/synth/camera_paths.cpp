@@ -47,19 +47,27 @@ Pose pose_on_path(const std::string& name, const SceneConfig& room, double t, do
     const Eigen::Vector3d fwd(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch), std::sin(pitch));
     return look_along(eye, fwd, roll);
   }
-  if (name == "desk") {  // fr1/xyz's motion: along x, y, z over a desk, the view held on the desk
+  if (name == "desk") {  // fr1/xyz's motion: along x, y, z over a desk, the gaze not held on one point
     // Speeds of the part of fr1/xyz it stands in for: TUM's published means over the whole recording
     // (0.244 m/s, 8.9 deg/s) are slower than its first 240 frames, the frames in shared/datasets. On the
     // tune half (frames 0-119) a stride-5 pair moves a median 6.1 cm and 2.4 deg; the path at the published
-    // means moved 4.3 cm and 1.5 deg, so its clock runs `pace` times faster and its gaze sways a little wider
-    // (tune seeds 1-9: ~6.0 cm, ~2.7 deg).
+    // means moved 4.3 cm and 1.5 deg, so its clock runs `pace` times faster.
     const double pace = 1.3, tt = pace * t;
     const Eigen::Vector3d desk = desk_centre(room);
-    const Eigen::Vector3d eye(room.width / 2 + 0.22 * std::sin(2 * M_PI * 0.22 * tt + phase[0]),
-                              room.length / 2 + 0.05 + 0.15 * std::sin(2 * M_PI * 0.18 * tt + phase[1]),
-                              1.5 + 0.12 * std::sin(2 * M_PI * 0.26 * tt + phase[2]));
-    const Eigen::Vector3d target = desk + Eigen::Vector3d(0.1 * std::sin(2 * M_PI * 0.14 * tt + phase[3]), 0.1,
-                                                          0.06 * std::sin(2 * M_PI * 0.1 * tt + phase[4]));
+    const Eigen::Vector3d eye_mean(room.width / 2, room.length / 2 + 0.05, 1.5);
+    const Eigen::Vector3d eye = eye_mean + Eigen::Vector3d(0.22 * std::sin(2 * M_PI * 0.22 * tt + phase[0]),
+                                                           0.15 * std::sin(2 * M_PI * 0.18 * tt + phase[1]),
+                                                           0.12 * std::sin(2 * M_PI * 0.26 * tt + phase[2]));
+    // Where it looks. fr1/xyz's operator moved the Kinect along its axes; he did not aim it at one point.
+    // A gaze held on the desk (generator 6) turned the camera against its own translation, so the desk
+    // moved a median 11.7 px per stride-5 pair in the image where on fr1/xyz's tune half it moves 26.0 px.
+    // Now the aim point moves with the eye (`follow` = 1 would keep the view direction fixed) and
+    // sways (`sway`, 0.5-0.8 Hz): on tune seeds 1-4, follow 1.2 and sway 1.1 give 25.8 px and 2.38 deg
+    // (fr1/xyz: 26.0 px, 2.40 deg); results/tuning/desk_path/tuning.md has the grid and its rule.
+    const double follow = 1.2, sway = 1.1;
+    const Eigen::Vector3d target = desk + follow * (eye - eye_mean) +
+                                   Eigen::Vector3d(sway * 0.1 * std::sin(2 * M_PI * 0.42 * tt + phase[3]), 0.1,
+                                                   sway * 0.06 * std::sin(2 * M_PI * 0.3 * tt + phase[4]));
     return look_along(eye, target - eye, 0.03 * std::sin(2 * M_PI * 0.17 * tt + phase[5]));
   }
   if (name == "scan") {  // fr1/desk's motion: a hand-held walk around the office desk, looking down at it

@@ -76,8 +76,9 @@ std::string describe(const SequenceConfig& c) {
   // 3: the first Kinect model; 4: foreground fattening on by default (a folder of 3 has sharper edges);
   // 5: the desk's print, keyboard and carpet, optics and the Bayer mosaic; 6: the axial noise without the
   // quantisation's share, the lateral jitter moving edges only, print turned with its sheet, cables kept on
-  // the desk top.
-  s << " generator=6";
+  // the desk top; 7: the desk path's gaze no longer held on the desk (only that path changed, so the
+  // others keep 6 and their folders).
+  s << " generator=" << (c.trajectory == "desk" ? 7 : 6);
   return s.str();
 }
 
