@@ -228,3 +228,28 @@ TEST(RealismMotion, MeasuresASequencesImageMotionFromItsGroundTruthAndDepth) {
   EXPECT_NEAR(st.motion_5_px, 26.25, 1e-6);
   EXPECT_TRUE(std::isfinite(st.sharpness_fast_over_slow));
 }
+
+// The noise ratio's interval: two constant samples give exactly their ratio; 600 patches against 600 give an
+// interval around the true ratio (2) a few percent wide, 6 against 6 a much wider one; the same seed
+// gives the same interval; an empty side gives none.
+TEST(Realism, NoiseRatioIntervalNarrowsWithThePatchesItRestsOn) {
+  const auto exact = median_ratio_interval(std::vector<double>(9, 3.0), std::vector<double>(4, 1.5));
+  EXPECT_DOUBLE_EQ(exact[0], 2.0);
+  EXPECT_DOUBLE_EQ(exact[1], 2.0);
+  cv::RNG rng(11);
+  auto sample = [&](int n, double mean) {
+    std::vector<double> v;
+    for (int i = 0; i < n; ++i) v.push_back(mean * (1 + 0.2 * rng.gaussian(1.0)));
+    return v;
+  };
+  const auto many_x = sample(600, 2.0), many_y = sample(600, 1.0), few_x = sample(6, 2.0), few_y = sample(6, 1.0);
+  const auto many = median_ratio_interval(many_x, many_y), few = median_ratio_interval(few_x, few_y);
+  EXPECT_LT(many[0], 2.0);
+  EXPECT_GT(many[1], 2.0);
+  EXPECT_LT(many[1] - many[0], 0.15);
+  EXPECT_GT(few[1] - few[0], 3 * (many[1] - many[0]));
+  const auto again = median_ratio_interval(few_x, few_y);
+  EXPECT_EQ(again[0], few[0]);
+  EXPECT_EQ(again[1], few[1]);
+  EXPECT_TRUE(std::isnan(median_ratio_interval({}, many_y)[0]));
+}

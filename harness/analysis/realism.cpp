@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <random>
 #include <set>
 
 #include <opencv2/imgproc.hpp>
@@ -145,6 +146,27 @@ double rms_depth_residual(const std::vector<Eigen::Vector3d>& points, const std:
   return std::sqrt(ss / double(inliers.size()));
 }
 
+std::array<double, 2> median_ratio_interval(const std::vector<double>& x, const std::vector<double>& y, uint64_t seed,
+                                            int resamples) {
+  if (x.empty() || y.empty() || resamples < 1) return {NAN, NAN};
+  std::mt19937_64 rng(seed);
+  auto resampled_median = [&](const std::vector<double>& v, std::vector<double>& buf) {
+    std::uniform_int_distribution<size_t> pick(0, v.size() - 1);
+    buf.resize(v.size());
+    for (double& b : buf) b = v[pick(rng)];
+    return median(buf);
+  };
+  std::vector<double> ratios, bx, by;
+  ratios.reserve(size_t(resamples));
+  for (int k = 0; k < resamples; ++k) {
+    const double mx = resampled_median(x, bx), my = resampled_median(y, by);
+    ratios.push_back(my != 0 ? mx / my : NAN);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  auto at = [&](double q) { return ratios[std::min(ratios.size() - 1, size_t(q * double(ratios.size() - 1) + 0.5))]; };
+  return {at(0.025), at(0.975)};
+}
+
 SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
   if (seq.frames.empty()) throw InputError(seq.root + ": no frames to measure");
   SequenceStats st;
@@ -268,6 +290,7 @@ SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
   for (auto& h : st.gradient_hist) h /= px;
   for (int b = 0; b < kRealismDepthBins; ++b) {
     st.noise_patches[b] = residuals[b].size();
+    st.noise_patch_rms_m[b] = residuals[b];
     st.noise_m[b] = residuals[b].size() >= 5 ? median(residuals[b]) : NAN;
     std::vector<double> gaps;
     float prev = -1;
@@ -326,17 +349,34 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
   md += "\n## Depth noise and depth steps against depth\n\nNoise: median over 24 x 24 px planar patches (a RANSAC "
         "plane holding >= 90% of the patch, facing the camera within 60 deg) of the RMS depth residual to the "
         "plane (along each pixel's ray, so a tilted surface does not shrink it); "
-        "steps: median gap between distinct depth values in the bin.\n\n"
-        "| depth [m] | noise syn [mm] | noise real [mm] | ratio | patches syn / real | step syn [mm] | step real [mm] |\n"
-        "|---|---:|---:|---:|---|---:|---:|\n";
+        "steps: median gap between distinct depth values in the bin. The ratio's interval: 95% percentile "
+        "bootstrap over each side's patches (2000 resamples, seed 1).\n\n"
+        "| depth [m] | noise syn [mm] | noise real [mm] | ratio | ratio 95% interval | patches syn / real | step syn [mm] | step real [mm] |\n"
+        "|---|---:|---:|---:|---|---|---:|---:|\n";
   std::vector<double> noise_ratios;
+  std::vector<std::string> surely_outside, surely_inside;  // bins whose whole interval lies outside / inside 0.7-1.3
   for (int k = 0; k < kRealismDepthBins; ++k) {
     const double r = ratio(a.noise_m[k], b.noise_m[k]);
-    if (std::isfinite(r)) noise_ratios.push_back(r);
+    std::array<double, 2> ci{NAN, NAN};
+    if (std::isfinite(r)) {
+      noise_ratios.push_back(r);
+      ci = median_ratio_interval(a.noise_patch_rms_m[k], b.noise_patch_rms_m[k], 1);
+      const std::string bin = f(realism_bin_centre(k), 2) + " m";
+      if (ci[0] > 1.3 || ci[1] < 0.7) surely_outside.push_back(bin);
+      if (ci[0] >= 0.7 && ci[1] <= 1.3) surely_inside.push_back(bin);
+    }
     md += "| " + f(realism_bin_centre(k), 2) + " | " + f(a.noise_m[k] * 1000, 2) + " | " + f(b.noise_m[k] * 1000, 2) + " | " + f(r, 2) +
-          " | " + std::to_string(a.noise_patches[k]) + " / " + std::to_string(b.noise_patches[k]) + " | " + f(a.step_m[k] * 1000, 2) +
+          " | " + (std::isfinite(ci[0]) ? "[" + f(ci[0], 2) + ", " + f(ci[1], 2) + "]" : std::string("–")) + " | " +
+          std::to_string(a.noise_patches[k]) + " / " + std::to_string(b.noise_patches[k]) + " | " + f(a.step_m[k] * 1000, 2) +
           " | " + f(b.step_m[k] * 1000, 2) + " |\n";
   }
+  auto list = [](const std::vector<std::string>& v) {
+    std::string out;
+    for (size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
+    return v.empty() ? std::string("none") : out;
+  };
+  md += "\nBins whose whole 95% interval lies within 0.7-1.3: " + list(surely_inside) + "; wholly outside it: " +
+        list(surely_outside) + "; the rest cannot be placed on either side with these patches.\n";
 
   // Targets that need no runs.
   const double inv_ratio = ratio(a.invalid_fraction, b.invalid_fraction);
@@ -347,7 +387,8 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
   targets += "| missing-depth fraction within 30% of the real one | ratio " + f(inv_ratio, 2) + " | " +
              met(std::isfinite(inv_ratio) && std::abs(inv_ratio - 1) <= 0.3) + " |\n";
   targets += "| depth-noise curve within 30% in every bin measured on both | " + std::to_string(noise_ratios.size()) +
-             " bins, worst ratio off by " + f(100 * worst_noise, 0) + "% | " + met(!noise_ratios.empty() && worst_noise <= 0.3) + " |\n";
+             " bins, worst ratio off by " + f(100 * worst_noise, 0) + "%; wholly outside 0.7-1.3 by its 95% interval: " +
+             list(surely_outside) + " | " + met(!noise_ratios.empty() && worst_noise <= 0.3) + " |\n";
 
   // The ranking of methods.
   if (!s.runs_dir.empty()) {

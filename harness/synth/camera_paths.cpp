@@ -62,7 +62,7 @@ Pose pose_on_path(const std::string& name, const SceneConfig& room, double t, do
     // A gaze held on the desk (generator 6) turned the camera against its own translation, so the desk
     // moved a median 11.7 px per stride-5 pair in the image where on fr1/xyz's tune half it moves 26.0 px.
     // Now the aim point moves with the eye (`follow` = 1 would keep the view direction fixed) and
-    // sways (`sway`, 0.5-0.8 Hz): on tune seeds 1-4, follow 1.2 and sway 1.1 give 25.8 px and 2.38 deg
+    // sways (`sway`, at 0.4 and 0.55 Hz): on tune seeds 1-4, follow 1.2 and sway 1.1 give 25.8 px and 2.38 deg
     // (fr1/xyz: 26.0 px, 2.40 deg); results/tuning/desk_path/tuning.md has the grid and its rule.
     const double follow = 1.2, sway = 1.1;
     const Eigen::Vector3d target = desk + follow * (eye - eye_mean) +
