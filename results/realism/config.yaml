@@ -1,10 +1,13 @@
 # Does the synthetic Kinect rank methods as real data does? (issue 23, `rgbd-bench realism`.) Every paper
 # method and every baseline on a synthetic sequence of fr1/xyz's kind (the `desk` path: x, y, z motion over
-# an office desk, in the furnished room) through the Kinect model and on fr1/xyz, at the same stride (5)
-# and the same length (24 frames, 23 pairs each). Both are
+# an office desk, its gaze moving with the eye since generator 7, in the furnished room) through the Kinect
+# model and on fr1/xyz, at the same stride (5)
+# and the same length (24 frames, 23 pairs each, at each of the five stride-5 offsets). Both are
 # test data (experiments/splits.yaml): synthetic seed 100, fr1/xyz frames 120-239; the sensor model's
-# values come from the literature and from fr1/xyz's tune half (kinect_model.hpp), never from these.
-# `rgbd-bench realism SYNTHETIC_DIR REAL_DIR --runs results/realism` then correlates the two rankings.
+# values and the path's come from the literature and from fr1/xyz's tune half (kinect_model.hpp,
+# camera_paths.cpp), never from these.
+# `rgbd-bench realism SYNTHETIC_DIR REAL_DIR --runs results/realism --synthetic-name 'synthetic_kinect*'
+# --real-name 'fr1_xyz_test_stride5*' --reference-name 'fr1_xyz_tune_stride5*'` then correlates the rankings.
 # (A first run on the hand-held path through clutter-7x10, whose walls stand 3-5 m away, gave rho 0.31 /
 # -0.32: the scene's distance, not only the sensor, sets what the methods see; see the closing note of
 # session 11.)
@@ -17,7 +20,7 @@ success: {max_trans_cm: 5, max_rot_deg: 2}
 datasets:
   # Each sequence five times, once per stride-5 offset (frames 0, 5, ... then 1, 6, ... up to 4, 9, ...):
   # 115 pairs per sequence instead of 23, so the rankings rest on five times the pairs
-  # (`realism --synthetic-name synthetic_kinect,synthetic_kinect_o1,...` averages each method over them).
+  # (`realism --synthetic-name 'synthetic_kinect*'` averages each method over them).
   # fr1/xyz's own two halves, ranked against each other on 23 pairs, agreed only to ATE rho 0.58 (session 14).
   - name: synthetic_kinect
     # fr1/xyz's own recording conditions, each an option of the Kinect model that is off by default: its lens
