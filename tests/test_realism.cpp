@@ -253,3 +253,24 @@ TEST(Realism, NoiseRatioIntervalNarrowsWithThePatchesItRestsOn) {
   EXPECT_EQ(again[1], few[1]);
   EXPECT_TRUE(std::isnan(median_ratio_interval({}, many_y)[0]));
 }
+
+// Levels beside ranks, by hand: success (1, 1, 0.5) against (0.8, 0.9, 0.5) is a mean 0.1 higher; two methods
+// succeed on every synthetic pair, none on every real one; ATE ratios 2, 2, 3 (a failed run's infinite ATE
+// left out) have median 2. The intervals hold the point estimates; equal differences give a zero-width one.
+TEST(Realism, LevelsBesideTheRanksCompareSuccessAndAteMethodByMethod) {
+  const LevelAgreement lv = compare_levels({1, 1, 0.5, 0.2}, {0.8, 0.9, 0.5, 0.2}, {0.02, 0.04, 0.09, INFINITY},
+                                           {0.01, 0.02, 0.03, 0.5});
+  EXPECT_EQ(lv.methods, 4u);
+  EXPECT_NEAR(lv.mean_success_difference, 0.3 / 4, 1e-12);
+  EXPECT_EQ(lv.perfect_a, 2u);
+  EXPECT_EQ(lv.perfect_b, 0u);
+  EXPECT_NEAR(lv.median_ate_ratio, 2.0, 1e-12);
+  EXPECT_LE(lv.success_difference_interval[0], lv.mean_success_difference);
+  EXPECT_GE(lv.success_difference_interval[1], lv.mean_success_difference);
+  EXPECT_LE(lv.ate_ratio_interval[0], 2.0);
+  EXPECT_GE(lv.ate_ratio_interval[1], 2.0);
+  const LevelAgreement even = compare_levels({0.9, 0.8, 0.7}, {0.8, 0.7, 0.6}, {1, 2, 3}, {1, 2, 3});
+  EXPECT_NEAR(even.success_difference_interval[0], 0.1, 1e-12);
+  EXPECT_NEAR(even.success_difference_interval[1], 0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(even.median_ate_ratio, 1.0);
+}

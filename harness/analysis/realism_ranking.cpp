@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <numeric>
+#include <random>
 #include <set>
 #include <tuple>
 
@@ -59,6 +60,50 @@ std::array<double, 2> spearman_interval(double rho, size_t n) {
   if (n < 5 || !std::isfinite(rho)) return {NAN, NAN};
   const double z = std::atanh(std::clamp(rho, -0.999999, 0.999999)), se = std::sqrt(1.06 / double(n - 3));
   return {std::tanh(z - 1.96 * se), std::tanh(z + 1.96 * se)};
+}
+
+LevelAgreement compare_levels(const std::vector<double>& success_a, const std::vector<double>& success_b,
+                              const std::vector<double>& ate_a, const std::vector<double>& ate_b) {
+  LevelAgreement out;
+  const size_t n = std::min({success_a.size(), success_b.size(), ate_a.size(), ate_b.size()});
+  out.methods = n;
+  if (n == 0) return out;
+  std::vector<double> diff(n), ratio;
+  for (size_t i = 0; i < n; ++i) {
+    diff[i] = success_a[i] - success_b[i];
+    out.perfect_a += success_a[i] == 1.0, out.perfect_b += success_b[i] == 1.0;
+    if (std::isfinite(ate_a[i]) && std::isfinite(ate_b[i]) && ate_b[i] > 0) ratio.push_back(ate_a[i] / ate_b[i]);
+  }
+  const auto mean = [](const std::vector<double>& v) {
+    double sum = 0;
+    for (double x : v) sum += x;
+    return sum / double(v.size());
+  };
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const size_t m = v.size();
+    return m % 2 ? v[m / 2] : 0.5 * (v[m / 2 - 1] + v[m / 2]);
+  };
+  // 95% percentile bootstrap of stat over the methods, resampled with replacement (seeded: the same runs give
+  // the same interval).
+  const auto bootstrap = [](const std::vector<double>& v, auto stat) {
+    std::mt19937_64 rng(1);
+    std::uniform_int_distribution<size_t> pick(0, v.size() - 1);
+    std::vector<double> stats, resample(v.size());
+    for (int k = 0; k < 2000; ++k) {
+      for (double& x : resample) x = v[pick(rng)];
+      stats.push_back(stat(resample));
+    }
+    std::sort(stats.begin(), stats.end());
+    return std::array<double, 2>{stats[size_t(0.025 * 1999 + 0.5)], stats[size_t(0.975 * 1999 + 0.5)]};
+  };
+  out.mean_success_difference = mean(diff);
+  out.success_difference_interval = bootstrap(diff, mean);
+  if (!ratio.empty()) {
+    out.median_ate_ratio = median(ratio);
+    out.ate_ratio_interval = bootstrap(ratio, median);
+  }
+  return out;
 }
 
 RankingSection rank_methods(const RankingSetting& s) {
@@ -146,6 +191,20 @@ RankingSection rank_methods(const RankingSetting& s) {
   const auto [rho_s, rho_a, syn_line] = correlate(0, 1);
   std::string ceiling;
   out.markdown += "\nSpearman's rho, synthetic against real, over " + syn_line + ".\n";
+  {  // the levels beside the ranks
+    std::vector<double> sa, sb, aa, ab;
+    for (const auto& [name, m] : by_method)
+      if (ran(m, 0, 1)) sa.push_back(m.success[0]), sb.push_back(m.success[1]), aa.push_back(m.ate[0]), ab.push_back(m.ate[1]);
+    const LevelAgreement lv = compare_levels(sa, sb, aa, ab);
+    const double d = lv.mean_success_difference;
+    out.markdown += "\nLevels beside the ranks (95% paired bootstrap over the " + std::to_string(lv.methods) +
+                    " methods): the synthetic success rate is " + (d > 0 ? "higher" : d < 0 ? "lower" : "no different") +
+                    " than the real one by a mean of " + f(std::abs(d), 3) + " [" + f(lv.success_difference_interval[0], 3) + ", " +
+                    f(lv.success_difference_interval[1], 3) + "] (synthetic minus real); " + std::to_string(lv.perfect_a) +
+                    " methods succeed on every synthetic pair, " + std::to_string(lv.perfect_b) +
+                    " on every real pair; the synthetic ATE is a median " + f(lv.median_ate_ratio, 2) + " [" +
+                    f(lv.ate_ratio_interval[0], 2) + ", " + f(lv.ate_ratio_interval[1], 2) + "] times the real one.\n";
+  }
   if (with_ref) {
     const auto [ref_s, ref_a, ref_line] = correlate(1, 2);
     const auto ci_s = spearman_interval(ref_s, with_reference), ci_a = spearman_interval(ref_a, with_reference);

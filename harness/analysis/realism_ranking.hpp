@@ -3,6 +3,7 @@
 // synthetic and a real dataset (and, for scale, on a second real one), Spearman's rank correlation of their
 // success-rate rankings and of their ATE rankings, with Fisher-z intervals.
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,21 @@ double spearman_rho(const std::vector<double>& a, const std::vector<double>& b);
 /// Approximate 95% interval of a Spearman rho over n items: Fisher's z with variance 1.06 / (n - 3)
 /// (Fieller, Hartley & Pearson 1957). NaN bounds for n < 5.
 std::array<double, 2> spearman_interval(double rho, size_t n);
+
+/// Levels beside ranks: a ranking can agree while one side is uniformly easier, or disagree while the
+/// levels agree. Over methods i (a = synthetic, b = real): the mean of success_a - success_b, the median of
+/// ate_a / ate_b (over methods with both ATEs finite), each with a 95% paired percentile bootstrap over the
+/// methods (2000 resamples, seed 1), and how many methods succeed on every pair on each side.
+struct LevelAgreement {
+  size_t methods = 0;
+  double mean_success_difference = NAN;
+  std::array<double, 2> success_difference_interval{NAN, NAN};
+  double median_ate_ratio = NAN;
+  std::array<double, 2> ate_ratio_interval{NAN, NAN};
+  size_t perfect_a = 0, perfect_b = 0;  ///< methods with success rate 1
+};
+LevelAgreement compare_levels(const std::vector<double>& success_a, const std::vector<double>& success_b,
+                              const std::vector<double>& ate_a, const std::vector<double>& ate_b);
 
 struct RankingSetting {
   std::string runs_dir;  ///< a results folder with runs on both datasets ("" = no ranking)
