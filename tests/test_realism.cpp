@@ -229,48 +229,28 @@ TEST(RealismMotion, MeasuresASequencesImageMotionFromItsGroundTruthAndDepth) {
   EXPECT_TRUE(std::isfinite(st.sharpness_fast_over_slow));
 }
 
-// The noise ratio's interval: two constant samples give exactly their ratio; 600 patches against 600 give an
-// interval around the true ratio (2) a few percent wide, 6 against 6 a much wider one; the same seed
-// gives the same interval; an empty side gives none.
-TEST(Realism, NoiseRatioIntervalNarrowsWithThePatchesItRestsOn) {
-  const auto exact = median_ratio_interval(std::vector<double>(9, 3.0), std::vector<double>(4, 1.5));
-  EXPECT_DOUBLE_EQ(exact[0], 2.0);
-  EXPECT_DOUBLE_EQ(exact[1], 2.0);
-  cv::RNG rng(11);
-  auto sample = [&](int n, double mean) {
-    std::vector<double> v;
-    for (int i = 0; i < n; ++i) v.push_back(mean * (1 + 0.2 * rng.gaussian(1.0)));
-    return v;
-  };
-  const auto many_x = sample(600, 2.0), many_y = sample(600, 1.0), few_x = sample(6, 2.0), few_y = sample(6, 1.0);
-  const auto many = median_ratio_interval(many_x, many_y), few = median_ratio_interval(few_x, few_y);
-  EXPECT_LT(many[0], 2.0);
-  EXPECT_GT(many[1], 2.0);
-  EXPECT_LT(many[1] - many[0], 0.15);
-  EXPECT_GT(few[1] - few[0], 3 * (many[1] - many[0]));
-  const auto again = median_ratio_interval(few_x, few_y);
-  EXPECT_EQ(again[0], few[0]);
-  EXPECT_EQ(again[1], few[1]);
-  EXPECT_TRUE(std::isnan(median_ratio_interval({}, many_y)[0]));
-}
-
-// Levels beside ranks, by hand: success (1, 1, 0.5) against (0.8, 0.9, 0.5) is a mean 0.1 higher; two methods
-// succeed on every synthetic pair, none on every real one; ATE ratios 2, 2, 3 (a failed run's infinite ATE
-// left out) have median 2. The intervals hold the point estimates; equal differences give a zero-width one.
+// Levels beside ranks, by hand: success (1, 1, 0.5, 0.2, 0.6 x 5) against (0.8, 0.9, 0.5, 0.2, 0.6 x 5) is
+// a mean 0.3 / 9 higher; two methods succeed on every synthetic pair, none on every real one; the ATE ratios
+// 2, 2, 3, 1 x 5 (a failed run's infinite ATE left out) have median 1. The intervals hold the point
+// estimates; equal differences give a zero-width one; fewer than 8 methods give none.
 TEST(Realism, LevelsBesideTheRanksCompareSuccessAndAteMethodByMethod) {
-  const LevelAgreement lv = compare_levels({1, 1, 0.5, 0.2}, {0.8, 0.9, 0.5, 0.2}, {0.02, 0.04, 0.09, INFINITY},
-                                           {0.01, 0.02, 0.03, 0.5});
-  EXPECT_EQ(lv.methods, 4u);
-  EXPECT_NEAR(lv.mean_success_difference, 0.3 / 4, 1e-12);
+  const LevelAgreement lv = compare_levels({1, 1, 0.5, 0.2, 0.6, 0.6, 0.6, 0.6, 0.6}, {0.8, 0.9, 0.5, 0.2, 0.6, 0.6, 0.6, 0.6, 0.6},
+                                           {0.02, 0.04, 0.09, INFINITY, 0.1, 0.1, 0.1, 0.1, 0.1},
+                                           {0.01, 0.02, 0.03, 0.5, 0.1, 0.1, 0.1, 0.1, 0.1});
+  EXPECT_EQ(lv.methods, 9u);
+  EXPECT_NEAR(lv.mean_success_difference, 0.3 / 9, 1e-12);
   EXPECT_EQ(lv.perfect_a, 2u);
   EXPECT_EQ(lv.perfect_b, 0u);
-  EXPECT_NEAR(lv.median_ate_ratio, 2.0, 1e-12);
+  EXPECT_NEAR(lv.median_ate_ratio, 1.0, 1e-12);  // 1, 1, 1, 1, 1, 2, 2, 3
   EXPECT_LE(lv.success_difference_interval[0], lv.mean_success_difference);
   EXPECT_GE(lv.success_difference_interval[1], lv.mean_success_difference);
-  EXPECT_LE(lv.ate_ratio_interval[0], 2.0);
-  EXPECT_GE(lv.ate_ratio_interval[1], 2.0);
-  const LevelAgreement even = compare_levels({0.9, 0.8, 0.7}, {0.8, 0.7, 0.6}, {1, 2, 3}, {1, 2, 3});
+  EXPECT_LE(lv.ate_ratio_interval[0], 1.0);
+  EXPECT_GE(lv.ate_ratio_interval[1], 1.0);
+  const std::vector<double> ones(8, 1.0);
+  const LevelAgreement even = compare_levels({0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2}, {0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1},
+                                             ones, ones);
   EXPECT_NEAR(even.success_difference_interval[0], 0.1, 1e-12);
   EXPECT_NEAR(even.success_difference_interval[1], 0.1, 1e-12);
   EXPECT_DOUBLE_EQ(even.median_ate_ratio, 1.0);
+  EXPECT_TRUE(std::isnan(compare_levels({1, 1, 1}, {0, 0, 0}, {1, 1, 1}, {1, 1, 1}).success_difference_interval[0]));
 }

@@ -106,4 +106,30 @@ TEST(SpeedupInterval, FromRepeatsAndNoneWithTooFew) {
 }
 
 }  // namespace
+// The ratio of medians that `realism` gives each depth bin's noise: two constant samples give exactly their
+// ratio; 600 values against 600 an interval around the true ratio (2) a few percent wide, 6 against 6 a
+// much wider one (7 patches cannot pin a bin down); the same seed, the same interval; an empty side, none.
+TEST(MedianRatioInterval, NarrowsWithTheValuesItRestsOn) {
+  const Interval exact = median_ratio_interval(std::vector<double>(9, 3.0), std::vector<double>(4, 1.5), 1);
+  EXPECT_DOUBLE_EQ(exact.lo, 2.0);
+  EXPECT_DOUBLE_EQ(exact.hi, 2.0);
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> spread(1.0, 0.2);
+  auto sample = [&](int n, double mean) {
+    std::vector<double> v;
+    for (int i = 0; i < n; ++i) v.push_back(mean * spread(rng));
+    return v;
+  };
+  const auto many_x = sample(600, 2.0), many_y = sample(600, 1.0), few_x = sample(6, 2.0), few_y = sample(6, 1.0);
+  const Interval many = median_ratio_interval(many_x, many_y, 1), few = median_ratio_interval(few_x, few_y, 1);
+  EXPECT_LT(many.lo, 2.0);
+  EXPECT_GT(many.hi, 2.0);
+  EXPECT_LT(many.hi - many.lo, 0.15);
+  EXPECT_GT(few.hi - few.lo, 3 * (many.hi - many.lo));
+  const Interval again = median_ratio_interval(few_x, few_y, 1);
+  EXPECT_EQ(again.lo, few.lo);
+  EXPECT_EQ(again.hi, few.hi);
+  EXPECT_TRUE(std::isnan(median_ratio_interval({}, many_y, 1).lo));
+}
+
 }  // namespace rgbd

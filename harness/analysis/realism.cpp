@@ -4,7 +4,6 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <random>
 #include <set>
 
 #include <opencv2/imgproc.hpp>
@@ -19,6 +18,7 @@
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/metrics/uncertainty.hpp"
 
 namespace rgbd {
 namespace {
@@ -28,7 +28,6 @@ int depth_bin(double z) {
   return b >= 0 && b < kRealismDepthBins ? b : -1;
 }
 
-double median(std::vector<double> v) { return median_of_finite(std::move(v)); }
 
 /// Pixels within 5 px of a depth edge: a valid pixel whose valid neighbour 3 px away (bridging the thin
 /// band a sensor leaves empty along an edge) differs by more than 5% of its depth and 3 cm.
@@ -146,27 +145,6 @@ double rms_depth_residual(const std::vector<Eigen::Vector3d>& points, const std:
   return std::sqrt(ss / double(inliers.size()));
 }
 
-std::array<double, 2> median_ratio_interval(const std::vector<double>& x, const std::vector<double>& y, uint64_t seed,
-                                            int resamples) {
-  if (x.empty() || y.empty() || resamples < 1) return {NAN, NAN};
-  std::mt19937_64 rng(seed);
-  auto resampled_median = [&](const std::vector<double>& v, std::vector<double>& buf) {
-    std::uniform_int_distribution<size_t> pick(0, v.size() - 1);
-    buf.resize(v.size());
-    for (double& b : buf) b = v[pick(rng)];
-    return median(buf);
-  };
-  std::vector<double> ratios, bx, by;
-  ratios.reserve(size_t(resamples));
-  for (int k = 0; k < resamples; ++k) {
-    const double mx = resampled_median(x, bx), my = resampled_median(y, by);
-    ratios.push_back(my != 0 ? mx / my : NAN);
-  }
-  std::sort(ratios.begin(), ratios.end());
-  auto at = [&](double q) { return ratios[std::min(ratios.size() - 1, size_t(q * double(ratios.size() - 1) + 0.5))]; };
-  return {at(0.025), at(0.975)};
-}
-
 SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
   if (seq.frames.empty()) throw InputError(seq.root + ": no frames to measure");
   SequenceStats st;
@@ -214,7 +192,7 @@ SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
             if (z > 0) pts.emplace_back((u - K.cx) / K.fx * z, (v - K.cy) / K.fy * z, z), zs.push_back(z);
           }
         if (pts.size() < size_t(0.9 * w * w)) continue;
-        const double zm = median(zs);
+        const double zm = median_of_finite(zs);
         const int b = depth_bin(zm);
         if (b < 0) continue;
         planes.setting.distance_threshold = std::clamp(0.008 * zm * zm, 0.006, 0.08);  // ~3x the axial noise
@@ -279,7 +257,7 @@ SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
   st.sift_without_depth = st.sift > 0 ? sift_no_depth / st.sift : NAN;
   st.sift_finest = st.sift > 0 ? sift_finest / st.sift : NAN;
   if (!repeat.repeat_distances.empty()) {
-    st.sift_repeat_distance = median(repeat.repeat_distances);
+    st.sift_repeat_distance = median_of_finite(repeat.repeat_distances);
     st.sift_repeat_below_delta = double(std::count_if(repeat.repeat_distances.begin(), repeat.repeat_distances.end(),
                                                       [](double x) { return x < 100.0; })) / double(repeat.repeat_distances.size());
   }
@@ -291,14 +269,14 @@ SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
   for (int b = 0; b < kRealismDepthBins; ++b) {
     st.noise_patches[b] = residuals[b].size();
     st.noise_patch_rms_m[b] = residuals[b];
-    st.noise_m[b] = residuals[b].size() >= 5 ? median(residuals[b]) : NAN;
+    st.noise_m[b] = residuals[b].size() >= 5 ? median_of_finite(residuals[b]) : NAN;
     std::vector<double> gaps;
     float prev = -1;
     for (float z : levels[b]) {
       if (prev > 0) gaps.push_back(double(z) - double(prev));
       prev = z;
     }
-    st.step_m[b] = gaps.size() >= 10 ? median(gaps) : NAN;
+    st.step_m[b] = gaps.size() >= 10 ? median_of_finite(gaps) : NAN;
   }
   return st;
 }
@@ -357,16 +335,16 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
   std::vector<std::string> surely_outside, surely_inside;  // bins whose whole interval lies outside / inside 0.7-1.3
   for (int k = 0; k < kRealismDepthBins; ++k) {
     const double r = ratio(a.noise_m[k], b.noise_m[k]);
-    std::array<double, 2> ci{NAN, NAN};
+    Interval ci{NAN, NAN};
     if (std::isfinite(r)) {
       noise_ratios.push_back(r);
       ci = median_ratio_interval(a.noise_patch_rms_m[k], b.noise_patch_rms_m[k], 1);
       const std::string bin = f(realism_bin_centre(k), 2) + " m";
-      if (ci[0] > 1.3 || ci[1] < 0.7) surely_outside.push_back(bin);
-      if (ci[0] >= 0.7 && ci[1] <= 1.3) surely_inside.push_back(bin);
+      if (ci.lo > 1.3 || ci.hi < 0.7) surely_outside.push_back(bin);
+      if (ci.lo >= 0.7 && ci.hi <= 1.3) surely_inside.push_back(bin);
     }
     md += "| " + f(realism_bin_centre(k), 2) + " | " + f(a.noise_m[k] * 1000, 2) + " | " + f(b.noise_m[k] * 1000, 2) + " | " + f(r, 2) +
-          " | " + (std::isfinite(ci[0]) ? "[" + f(ci[0], 2) + ", " + f(ci[1], 2) + "]" : std::string("–")) + " | " +
+          " | " + (std::isfinite(ci.lo) ? "[" + f(ci.lo, 2) + ", " + f(ci.hi, 2) + "]" : std::string("–")) + " | " +
           std::to_string(a.noise_patches[k]) + " / " + std::to_string(b.noise_patches[k]) + " | " + f(a.step_m[k] * 1000, 2) +
           " | " + f(b.step_m[k] * 1000, 2) + " |\n";
   }

@@ -8,7 +8,6 @@
 // realism.md.
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,7 +29,9 @@ struct SequenceStats {
   double invalid_near_edges = 0;     ///< of the pixels within 5 px of a depth edge, no depth
   std::array<double, kRealismDepthBins> noise_m{};   ///< median over planar patches of the residual RMS (NaN: < 5 patches)
   std::array<size_t, kRealismDepthBins> noise_patches{};
-  std::array<std::vector<double>, kRealismDepthBins> noise_patch_rms_m;  ///< the patches' residual RMS, per bin
+  /// The patches' residual RMS, per bin: the noise ratio's interval (median_ratio_interval of
+  /// harness/metrics/uncertainty.hpp) rests on them, so 7 patches give a wide one and 700 a narrow one.
+  std::array<std::vector<double>, kRealismDepthBins> noise_patch_rms_m;
   std::array<double, kRealismDepthBins> step_m{};    ///< median gap between distinct depth values (NaN: too few)
   double sift = 0, surf = 0, harris = 0;              ///< keypoints per frame (means)
   double sift_near_edges = 0, sift_without_depth = 0;  ///< fractions of the SIFT keypoints
@@ -58,13 +59,6 @@ struct SequenceStats {
 /// over |normal . (x/z, y/z, 1)|). The sensor's noise is axial, and the perpendicular distance would
 /// shrink it by the surface's tilt (by cos 60 deg = 0.5 on fr1/xyz's desk top), so a statistic in it
 /// would follow the scene's surface orientations rather than the sensor.
-/// 95% percentile-bootstrap interval of median(x) / median(y), x and y resampled independently
-/// (`resamples` times, a generator seeded with `seed`, so the same inputs give the same interval). How far a
-/// bin's noise ratio can be trusted rests on its patches: 7 patches give a wide interval, 700 a narrow one.
-/// NaN bounds when either sample is empty.
-std::array<double, 2> median_ratio_interval(const std::vector<double>& x, const std::vector<double>& y,
-                                            uint64_t seed = 1, int resamples = 2000);
-
 double rms_depth_residual(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& inliers,
                           const Eigen::Vector3d& normal, double offset);
 

@@ -5,12 +5,12 @@
 #include <filesystem>
 #include <map>
 #include <numeric>
-#include <random>
 #include <set>
 #include <tuple>
 
 #include "harness/core/error.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/metrics/uncertainty.hpp"
 
 namespace rgbd {
 namespace {
@@ -79,29 +79,13 @@ LevelAgreement compare_levels(const std::vector<double>& success_a, const std::v
     for (double x : v) sum += x;
     return sum / double(v.size());
   };
-  const auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const size_t m = v.size();
-    return m % 2 ? v[m / 2] : 0.5 * (v[m / 2 - 1] + v[m / 2]);
-  };
-  // 95% percentile bootstrap of stat over the methods, resampled with replacement (seeded: the same runs give
-  // the same interval).
-  const auto bootstrap = [](const std::vector<double>& v, auto stat) {
-    std::mt19937_64 rng(1);
-    std::uniform_int_distribution<size_t> pick(0, v.size() - 1);
-    std::vector<double> stats, resample(v.size());
-    for (int k = 0; k < 2000; ++k) {
-      for (double& x : resample) x = v[pick(rng)];
-      stats.push_back(stat(resample));
-    }
-    std::sort(stats.begin(), stats.end());
-    return std::array<double, 2>{stats[size_t(0.025 * 1999 + 0.5)], stats[size_t(0.975 * 1999 + 0.5)]};
-  };
+  const auto as_array = [](const Interval& i) { return std::array<double, 2>{i.lo, i.hi}; };
+  // Methods are independent of each other: a plain (block 1) bootstrap over them, seeded.
   out.mean_success_difference = mean(diff);
-  out.success_difference_interval = bootstrap(diff, mean);
+  out.success_difference_interval = as_array(block_bootstrap(diff, 1, 1, mean, 2000));
   if (!ratio.empty()) {
     out.median_ate_ratio = median(ratio);
-    out.ate_ratio_interval = bootstrap(ratio, median);
+    out.ate_ratio_interval = as_array(block_bootstrap(ratio, 1, 1, [](const std::vector<double>& v) { return median(v); }, 2000));
   }
   return out;
 }

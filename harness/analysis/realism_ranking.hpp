@@ -20,7 +20,8 @@ std::array<double, 2> spearman_interval(double rho, size_t n);
 /// Levels beside ranks: a ranking can agree while one side is uniformly easier, or disagree while the
 /// levels agree. Over methods i (a = synthetic, b = real): the mean of success_a - success_b, the median of
 /// ate_a / ate_b (over methods with both ATEs finite), each with a 95% paired percentile bootstrap over the
-/// methods (2000 resamples, seed 1), and how many methods succeed on every pair on each side.
+/// methods (2000 resamples, seed 1; NaN bounds below 8 methods, as every block_bootstrap), and how many
+/// methods succeed on every pair on each side.
 struct LevelAgreement {
   size_t methods = 0;
   double mean_success_difference = NAN;

@@ -34,6 +34,22 @@ Interval block_bootstrap(const std::vector<double>& series, size_t block, uint64
   return {quantile(stats, alpha), quantile(std::move(stats), 1 - alpha)};
 }
 
+Interval median_ratio_interval(const std::vector<double>& x, const std::vector<double>& y, uint64_t seed,
+                               size_t min_size, int resamples) {
+  if (x.size() < std::max<size_t>(min_size, 1) || y.size() < std::max<size_t>(min_size, 1) || resamples < 2) return {NAN, NAN};
+  std::mt19937_64 rng(seed);
+  auto resampled_median = [&](const std::vector<double>& v) {
+    std::uniform_int_distribution<size_t> pick(0, v.size() - 1);
+    std::vector<double> r(v.size());
+    for (auto& value : r) value = v[pick(rng)];
+    return median(r);
+  };
+  std::vector<double> ratios;
+  ratios.reserve(size_t(resamples));
+  for (int b = 0; b < resamples; ++b) ratios.push_back(resampled_median(x) / resampled_median(y));
+  return {quantile(ratios, 0.025), quantile(ratios, 0.975)};
+}
+
 Interval block_bootstrap_rmse(const std::vector<double>& series, size_t block, uint64_t seed, int resamples) {
   return block_bootstrap(series, block, seed, [](const std::vector<double>& v) {
     double sq = 0;

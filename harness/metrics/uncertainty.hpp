@@ -32,6 +32,12 @@ Interval block_bootstrap(const std::vector<double>& series, size_t block, uint64
 /// The same for the root mean square.
 Interval block_bootstrap_rmse(const std::vector<double>& series, size_t block, uint64_t seed, int resamples = 1000);
 
+/// 95% percentile-bootstrap interval of median(x) / median(y), x and y resampled independently (`resamples`
+/// times, seeded): a speedup over repeats, a noise ratio over depth patches. NaN bounds when either has fewer
+/// than `min_size` values.
+Interval median_ratio_interval(const std::vector<double>& x, const std::vector<double>& y, uint64_t seed,
+                               size_t min_size = 1, int resamples = 2000);
+
 /// Block length for about `seconds` of a series whose values sit at `stamps` (at least 1).
 size_t block_for(const std::vector<double>& stamps, double seconds = 1.0);
 

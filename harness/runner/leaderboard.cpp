@@ -9,21 +9,12 @@
 
 #include "harness/core/error.hpp"
 #include "harness/metrics/stats.hpp"
+#include "harness/metrics/uncertainty.hpp"
 
 namespace rgbd {
 
 Interval speedup_interval(const std::vector<double>& serial_s, const std::vector<double>& parallel_s, uint64_t seed) {
-  if (serial_s.size() < 3 || parallel_s.size() < 3) return {NAN, NAN};
-  std::mt19937_64 rng(seed);
-  auto resampled_median = [&](const std::vector<double>& v) {
-    std::uniform_int_distribution<size_t> pick(0, v.size() - 1);
-    std::vector<double> r(v.size());
-    for (auto& x : r) x = v[pick(rng)];
-    return median(r);
-  };
-  std::vector<double> ratios;
-  for (int b = 0; b < 2000; ++b) ratios.push_back(resampled_median(serial_s) / resampled_median(parallel_s));
-  return {quantile(ratios, 0.025), quantile(ratios, 0.975)};
+  return median_ratio_interval(serial_s, parallel_s, seed, 3);
 }
 
 std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
