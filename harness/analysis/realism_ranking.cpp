@@ -151,10 +151,18 @@ RankingSection rank_methods(const RankingSetting& s) {
   if (both < 3) throw none_found("'" + s.synthetic_name + "' and '" + s.real_name + "'", both);
   if (with_ref && with_reference < 3) throw none_found("'" + s.real_name + "' and '" + s.reference_name + "'", with_reference);
   // Rank correlation (with its interval) of the success rates and of the ATEs between datasets a and b.
-  const auto correlate = [&](size_t a, size_t b) {
+  // The success rates and ATEs of the methods that ran on both roles a and b, in the same method order.
+  struct Paired {
     std::vector<double> sa, sb, aa, ab;
+  };
+  const auto paired = [&](size_t a, size_t b) {
+    Paired p;
     for (const auto& [name, m] : by_method)
-      if (ran(m, a, b)) sa.push_back(m.success[a]), sb.push_back(m.success[b]), aa.push_back(m.ate[a]), ab.push_back(m.ate[b]);
+      if (ran(m, a, b)) p.sa.push_back(m.success[a]), p.sb.push_back(m.success[b]), p.aa.push_back(m.ate[a]), p.ab.push_back(m.ate[b]);
+    return p;
+  };
+  const auto correlate = [&](size_t a, size_t b) {
+    const auto [sa, sb, aa, ab] = paired(a, b);
     const double rs = spearman_rho(sa, sb), ra = spearman_rho(aa, ab);
     const auto is = spearman_interval(rs, sa.size()), ia = spearman_interval(ra, aa.size());
     return std::make_tuple(rs, ra, std::to_string(sa.size()) + " methods (95% interval, Fisher z with variance 1.06 / (n - 3)): success rate " +
@@ -176,10 +184,8 @@ RankingSection rank_methods(const RankingSetting& s) {
   std::string ceiling;
   out.markdown += "\nSpearman's rho, synthetic against real, over " + syn_line + ".\n";
   {  // the levels beside the ranks
-    std::vector<double> sa, sb, aa, ab;
-    for (const auto& [name, m] : by_method)
-      if (ran(m, 0, 1)) sa.push_back(m.success[0]), sb.push_back(m.success[1]), aa.push_back(m.ate[0]), ab.push_back(m.ate[1]);
-    const LevelAgreement lv = compare_levels(sa, sb, aa, ab);
+    const Paired p = paired(0, 1);
+    const LevelAgreement lv = compare_levels(p.sa, p.sb, p.aa, p.ab);
     const double d = lv.mean_success_difference;
     out.markdown += "\nLevels beside the ranks (95% paired bootstrap over the " + std::to_string(lv.methods) +
                     " methods): the synthetic success rate is " + (d > 0 ? "higher" : d < 0 ? "lower" : "no different") +
