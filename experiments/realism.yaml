@@ -1,6 +1,7 @@
 # Does the synthetic Kinect rank methods as real data does? (issue 23, `rgbd-bench realism`.) Every paper
 # method and every baseline on a synthetic sequence of fr1/xyz's kind (the `desk` path: x, y, z motion over
-# an office desk, its gaze moving with the eye since generator 7, in the furnished room) through the Kinect
+# an office desk, its gaze moving with the eye since generator 7, its eye 0.8 m from the desk since generator 8,
+# in a furnished 7 x 6.5 m room, whose far wall stands 2.2 m behind the desk) through the Kinect
 # model and on fr1/xyz, at the same stride (5)
 # and the same length (24 frames, 23 pairs each, at each of the five stride-5 offsets). Both are
 # test data (experiments/splits.yaml): synthetic seed 100, fr1/xyz frames 120-239; the sensor model's
@@ -26,7 +27,7 @@ datasets:
     # fr1/xyz's own recording conditions, each an option of the Kinect model that is off by default: its lens
     # distortion (TUM's calibration), a rolling shutter, and its ground truth's clock offset (-30 ms, as
     # `rgbd-bench time-offset` measures on fr1/xyz) on a 100 Hz motion-capture clock.
-    synthetic: &desk {scene: desk-7x10, sensor: kinect, trajectory: desk, frames: 120, seed: 100,
+    synthetic: &desk {scene: desk-7x6.5, sensor: kinect, trajectory: desk, frames: 120, seed: 100,
                       kinect: {distortion: true, rolling_shutter: true, groundtruth_offset_s: -0.03, groundtruth_rate_hz: 100}}
     stride: 5
   - {name: synthetic_kinect_o1, synthetic: *desk, frames: "1:120", stride: 5}

@@ -468,7 +468,7 @@ TEST(CameraPath, ScanMovesAtFr1DesksPublishedSpeedsAndKeepsTheDeskInView) {
 // 6.1 cm and 2.4 deg there, for any seed (over 4 s, the length of that half); the desk stays in view.
 TEST(CameraPath, DeskMovesAsFastAsFr1XyzsTuneHalf) {
   SceneConfig room;
-  room.width = 7, room.length = 10, room.height = 3;
+  room.width = 7, room.length = 6.5, room.height = 3;  // experiments/realism.yaml's room
   for (uint64_t seed : {1, 2, 3, 4, 5, 6, 7, 8, 9, 100, 101}) {
     const auto poses = make_camera_path("desk", room, 120, 30, seed);
     std::vector<double> cm, deg;
@@ -487,10 +487,12 @@ TEST(CameraPath, DeskMovesAsFastAsFr1XyzsTuneHalf) {
 // The desk path does not hold its gaze on the desk: fr1/xyz's operator moved the Kinect along its axes,
 // so the desk moves in the image (26 px per stride-5 pair on the tune half, measured on depth pixels by
 // results/tuning/desk_path). A path aimed at the desk centre keeps that point still in the image (below
-// 10 px here); the desk path moves it a median 15 px or more for any seed.
+// 10 px here); the desk path moves it a median 15 px or more for any seed. And it films the desk from
+// fr1/xyz's distance (generator 8): the desk centre lies a median 1.0-1.2 m ahead along the optical axis
+// (at generator 7's 1 m stance, 1.23-1.26 m).
 TEST(CameraPath, DeskPathMovesTheDeskThroughTheImageAsFr1XyzDoes) {
   SceneConfig room;
-  room.width = 7, room.length = 10, room.height = 3;
+  room.width = 7, room.length = 6.5, room.height = 3;  // experiments/realism.yaml's room
   const Eigen::Vector3d desk = desk_centre(room);
   for (uint64_t seed : {1, 2, 3, 4, 5, 6, 7, 8, 9, 100, 101}) {
     const auto poses = make_camera_path("desk", room, 120, 30, seed);
@@ -498,10 +500,12 @@ TEST(CameraPath, DeskPathMovesTheDeskThroughTheImageAsFr1XyzDoes) {
       const Eigen::Vector3d c = p.inverse() * desk;
       return Eigen::Vector2d(525 * c.x() / c.z(), 525 * c.y() / c.z());
     };
-    std::vector<double> px;
+    std::vector<double> px, ahead;
     for (size_t i = 0; i + 5 < poses.size(); i += 5) px.push_back((pixel(poses[i + 5]) - pixel(poses[i])).norm());
-    std::sort(px.begin(), px.end());
+    for (const Pose& p : poses) ahead.push_back((p.inverse() * desk).z());
+    std::sort(px.begin(), px.end()), std::sort(ahead.begin(), ahead.end());
     EXPECT_GT(px[px.size() / 2], 15.0) << "seed " << seed;
+    EXPECT_NEAR(ahead[ahead.size() / 2], 1.1, 0.1) << "seed " << seed;
   }
 }
 
@@ -523,4 +527,6 @@ TEST(CameraPath, APathThatLeavesItsRoomIsAConfigError) {
   room.width = 7, room.length = 10, room.height = 3;
   for (const char* path : {"handheld", "robot", "rotate", "desk", "scan"})
     EXPECT_NO_THROW(require_path_inside_room(path, room, 300, 30, 1)) << path;
+  room.length = 6.5;  // experiments/realism.yaml's desk room
+  EXPECT_NO_THROW(require_path_inside_room("desk", room, 300, 30, 1));
 }

@@ -254,3 +254,31 @@ TEST(Realism, LevelsBesideTheRanksCompareSuccessAndAteMethodByMethod) {
   EXPECT_DOUBLE_EQ(even.median_ate_ratio, 1.0);
   EXPECT_TRUE(std::isnan(compare_levels({1, 1, 1}, {0, 0, 0}, {1, 1, 1}, {1, 1, 1}).success_difference_interval[0]));
 }
+
+// Where the depth lies, by hand: a frame whose top half is at 1.2 m, its bottom-left quarter at 3.7 m, the
+// next eighth missing and the last eighth at 6 m holds 7/8 valid pixels: 4/7 of them in [1, 1.5), 2/7 in
+// [3.5, 4) and 1/7 in the last bin (>= 4.5 m); a missing pixel counts in none.
+TEST(Realism, DepthShareIsTheFractionOfTheValidPixelsInEachHalfMetre) {
+  const std::string dir = rgbd::test::scratch_dir("realism_depth_share");
+  std::filesystem::create_directories(dir + "/rgb"), std::filesystem::create_directories(dir + "/depth");
+  std::ofstream rgb(dir + "/rgb.txt"), dep(dir + "/depth.txt");
+  cv::Mat depth(480, 640, CV_16UC1, cv::Scalar(6000));
+  depth(cv::Rect(0, 240, 320, 240)).setTo(18500);
+  depth(cv::Rect(320, 240, 160, 240)).setTo(0);
+  depth(cv::Rect(480, 240, 160, 240)).setTo(30000);
+  for (int i = 0; i < 2; ++i) {
+    const std::string stamp = std::to_string(1 + i) + ".000000";
+    cv::imwrite(dir + "/rgb/" + stamp + ".png", cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 120, 150)));
+    cv::imwrite(dir + "/depth/" + stamp + ".png", depth);
+    rgb << stamp << " rgb/" << stamp << ".png\n", dep << stamp << " depth/" << stamp << ".png\n";
+  }
+  rgb.close(), dep.close();
+  DatasetOptions o;
+  o.intrinsics = Intrinsics{};
+  const SequenceStats st = measure_sequence(open_dataset(dir, o), 2);
+  EXPECT_NEAR(st.invalid_fraction, 1.0 / 8, 1e-12);
+  for (int k = 0; k < kDepthShareBins; ++k) {
+    const double expected = k == 2 ? 4.0 / 7 : k == 7 ? 2.0 / 7 : k == kDepthShareBins - 1 ? 1.0 / 7 : 0.0;
+    EXPECT_NEAR(st.depth_share[size_t(k)], expected, 1e-12) << "bin " << k;
+  }
+}

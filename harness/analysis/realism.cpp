@@ -131,6 +131,14 @@ void accumulate_sift_repeat(const blocks::Features2D& from, const cv::Mat& from_
 
 std::string f(double v, int digits) { return format_fixed(v, digits, "–"); }
 
+/// Histogram intersection of two histograms of fractions: 1 when they are identical, 0 when disjoint.
+template <size_t N>
+double intersection(const std::array<double, N>& a, const std::array<double, N>& b) {
+  double sum = 0;
+  for (size_t k = 0; k < N; ++k) sum += std::min(a[k], b[k]);
+  return sum;
+}
+
 }  // namespace
 
 double rms_depth_residual(const std::vector<Eigen::Vector3d>& points, const std::vector<int>& inliers,
@@ -175,6 +183,7 @@ SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
         invalid += missing, pixels += 1;
         if (edges.at<uchar>(v, u)) edge_invalid += missing, edge_pixels += 1;
         if (!missing) {
+          st.depth_share[size_t(std::min(int(d.at<float>(v, u) / 0.5f), kDepthShareBins - 1))] += 1;
           const int b = depth_bin(d.at<float>(v, u));
           if (b >= 0 && levels[b].size() < 200000) levels[b].insert(d.at<float>(v, u));
         }
@@ -266,6 +275,7 @@ SequenceStats measure_sequence(const Sequence& seq, size_t sample_frames) {
   st.gradient_mean = grad_sum / px;
   for (auto& h : st.intensity_hist) h /= px;
   for (auto& h : st.gradient_hist) h /= px;
+  for (auto& h : st.depth_share) h /= std::max(pixels - invalid, 1.0);
   for (int b = 0; b < kRealismDepthBins; ++b) {
     st.noise_patches[b] = residuals[b].size();
     st.noise_patch_rms_m[b] = residuals[b];
@@ -311,9 +321,8 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
   md += row("image motion between frames 5 apart (a stride-5 pair): median px", ma.motion_5_px, mb.motion_5_px, 1);
   md += row("sharpness (Laplacian variance) of the fastest third of frames over the slowest third",
             ma.sharpness_fast_over_slow, mb.sharpness_fast_over_slow, 2);
-  double inter_i = 0, inter_g = 0;
-  for (int k = 0; k < 8; ++k) inter_i += std::min(a.intensity_hist[k], b.intensity_hist[k]), inter_g += std::min(a.gradient_hist[k], b.gradient_hist[k]);
-  md += "\nHistogram intersection (1 = identical): intensity " + f(inter_i, 3) + ", gradient magnitude " + f(inter_g, 3) + ".\n";
+  md += "\nHistogram intersection (1 = identical): intensity " + f(intersection(a.intensity_hist, b.intensity_hist), 3) +
+        ", gradient magnitude " + f(intersection(a.gradient_hist, b.gradient_hist), 3) + ".\n";
   auto shift = [](const SequenceStats& x) {
     return "(" + std::to_string(x.edge_alignment_shift[0]) + ", " + std::to_string(x.edge_alignment_shift[1]) + ") px";
   };
@@ -355,6 +364,11 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
   };
   md += "\nBins whose whole 95% interval lies within 0.7-1.3: " + list(surely_inside) + "; wholly outside it: " +
         list(surely_outside) + "; the rest cannot be placed on either side with these patches.\n";
+  md += "\nWhere the depth lies: of the valid pixels, the fraction in each 0.5 m of depth. Histogram intersection " +
+        f(intersection(a.depth_share, b.depth_share), 3) + " (1 = identical).\n\n| depth [m] | synthetic | real |\n|---|---:|---:|\n";
+  for (int k = 0; k < kDepthShareBins; ++k)
+    md += "| " + (k + 1 < kDepthShareBins ? f(0.5 * k, 1) + "-" + f(0.5 * (k + 1), 1) : ">= " + f(0.5 * k, 1)) + " | " +
+          f(a.depth_share[size_t(k)], 3) + " | " + f(b.depth_share[size_t(k)], 3) + " |\n";
 
   // Targets that need no runs.
   const double inv_ratio = ratio(a.invalid_fraction, b.invalid_fraction);

@@ -21,6 +21,8 @@ namespace rgbd {
 /// Depth bins of the noise and step curves: [0.5, 1), [1, 1.5), ... [4, 4.5) m.
 constexpr int kRealismDepthBins = 8;
 inline double realism_bin_centre(int b) { return 0.75 + 0.5 * b; }
+/// Bins of where the valid depth lies: [0, 0.5), [0.5, 1), ... [4, 4.5), >= 4.5 m.
+constexpr int kDepthShareBins = 10;
 
 struct SequenceStats {
   std::string name;
@@ -33,6 +35,10 @@ struct SequenceStats {
   /// harness/metrics/uncertainty.hpp) rests on them, so 7 patches give a wide one and 700 a narrow one.
   std::array<std::vector<double>, kRealismDepthBins> noise_patch_rms_m;
   std::array<double, kRealismDepthBins> step_m{};    ///< median gap between distinct depth values (NaN: too few)
+  /// Of the valid pixels, the fraction in each 0.5 m of depth (kDepthShareBins): how far away the scene is.
+  /// The noise grows with z^2, and a method's far points carry it, so two sequences that agree bin by bin on
+  /// the noise can still hand the methods very different clouds.
+  std::array<double, kDepthShareBins> depth_share{};
   double sift = 0, surf = 0, harris = 0;              ///< keypoints per frame (means)
   double sift_near_edges = 0, sift_without_depth = 0;  ///< fractions of the SIFT keypoints
   double sift_finest = 0;  ///< fraction of the SIFT keypoints at the finest scale (size < 3 px: print, cables, noise)

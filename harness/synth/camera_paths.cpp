@@ -54,7 +54,12 @@ Pose pose_on_path(const std::string& name, const SceneConfig& room, double t, do
     // means moved 4.3 cm and 1.5 deg, so its clock runs `pace` times faster.
     const double pace = 1.3, tt = pace * t;
     const Eigen::Vector3d desk = desk_centre(room);
-    const Eigen::Vector3d eye_mean(room.width / 2, room.length / 2 + 0.05, 1.5);
+    // Where it stands: 0.8 m in front of the desk centre, 1.5 m up (0.76 m above the top). At 1 m (generator
+    // 7) 29% of the valid depth lay within 1 m and 19% beyond 3 m, where fr1/xyz's tune half has 47% and
+    // 4.4%: the methods got a farther, noisier cloud. On tune seeds 1-4 this stance, in the 7 x 6.5 m room
+    // experiments/realism.yaml films, raises the histogram intersection of the depth with fr1/xyz's from
+    // 0.738 to 0.910 (results/tuning/desk_path/tuning.md, "Where it stands").
+    const Eigen::Vector3d eye_mean(room.width / 2, desk.y() - 0.8, 1.5);
     const Eigen::Vector3d eye = eye_mean + Eigen::Vector3d(0.22 * std::sin(2 * M_PI * 0.22 * tt + phase[0]),
                                                            0.15 * std::sin(2 * M_PI * 0.18 * tt + phase[1]),
                                                            0.12 * std::sin(2 * M_PI * 0.26 * tt + phase[2]));
@@ -62,9 +67,9 @@ Pose pose_on_path(const std::string& name, const SceneConfig& room, double t, do
     // A gaze held on the desk (generator 6) turned the camera against its own translation, so the desk
     // moved a median 11.7 px per stride-5 pair in the image where on fr1/xyz's tune half it moves 26.0 px.
     // Now the aim point moves with the eye (`follow` = 1 would keep the view direction fixed) and
-    // sways (`sway`, at 0.4 and 0.55 Hz): on tune seeds 1-4, follow 1.2 and sway 1.1 give 25.8 px and 2.38 deg
-    // (fr1/xyz: 26.0 px, 2.40 deg); results/tuning/desk_path/tuning.md has the grid and its rule.
-    const double follow = 1.2, sway = 1.1;
+    // sways (`sway`, at 0.4 and 0.55 Hz): on tune seeds 1-4, follow 1.1 and sway 0.9 give 26.3 px and 2.35 deg
+    // (fr1/xyz: 26.0 px, 2.40 deg); results/tuning/desk_path/tuning.md has the grids and their rules.
+    const double follow = 1.1, sway = 0.9;
     const Eigen::Vector3d target = desk + follow * (eye - eye_mean) +
                                    Eigen::Vector3d(sway * 0.1 * std::sin(2 * M_PI * 0.42 * tt + phase[3]), 0.1,
                                                    sway * 0.06 * std::sin(2 * M_PI * 0.3 * tt + phase[4]));

@@ -77,8 +77,9 @@ std::string describe(const SequenceConfig& c) {
   // 5: the desk's print, keyboard and carpet, optics and the Bayer mosaic; 6: the axial noise without the
   // quantisation's share, the lateral jitter moving edges only, print turned with its sheet, cables kept on
   // the desk top; 7: the desk path's gaze no longer held on the desk (only that path changed, so the
-  // others keep 6 and their folders).
-  s << " generator=" << (c.trajectory == "desk" ? 7 : 6);
+  // others keep 6 and their folders); 8: the desk path's eye 0.8 m from the desk, not 1 m, and its gaze
+  // re-tuned (again the desk path alone).
+  s << " generator=" << (c.trajectory == "desk" ? 8 : 6);
   return s.str();
 }
 
