@@ -268,10 +268,15 @@ std::optional<GlobalResult> Micp::optimise(const SequenceContext& sc) const {
   // paper localises the robot before it starts; here the first frame with >= 3 landmarks is localised,
   // its position by trilateration and its heading from the landmarks' bearings (the mean of world
   // bearing minus robot-frame bearing), and the frames before it are placed by the pairwise chain.
+  // A sequence in which no frame sees 3 landmarks has no landmark map frame to live in, even where a
+  // library exists (a hand-held camera that never faces them): it runs landmark-free. Predicting such
+  // frames by eqs 2 and 11 (a level Kinect at camera_height, turned by theta) while frame 0 stays at the
+  // identity put the prediction 0.7 m and 120 deg off on the `scan` sequences, and the forced inserts
+  // of sec. II.C.3 then built the map, and the trajectory, on it (ATE 19 cm against the chain's 0.5 cm).
   std::vector<Pose> poses(sc.frames.size(), Pose::Identity());
   double theta = 0;
-  const bool landmark_mode = frame(0).library;
-  if (landmark_mode) {
+  bool landmark_mode = false;
+  if (frame(0).library) {
     Pose chain = Pose::Identity();  // frame k in frame 0's coordinates
     for (size_t k = 0; k < sc.frames.size(); ++k) {
       if (k > 0 && sc.pairs[k - 1]->ok) chain = chain * sc.pairs[k - 1]->T_target_source;
@@ -286,12 +291,11 @@ std::optional<GlobalResult> Micp::optimise(const SequenceContext& sc) const {
       poses[0] = robot_to_global(xy->x(), xy->y(), std::atan2(s, c)) * K2R * chain.inverse();
       const Eigen::Matrix3d R0 = (poses[0] * K2R.inverse()).linear();
       theta = std::atan2(R0(1, 0), R0(0, 0));
+      landmark_mode = true;
       break;
     }
-    if (locate(frame(0))) ++by_landmarks; else ++fallback;
-  } else {
-    ++fallback;
   }
+  if (landmark_mode && locate(frame(0))) ++by_landmarks; else ++fallback;
   std::vector<Eigen::Vector3f> map;
   auto insert = [&](const MicpFrame& f, const Pose& T) {
     blocks::ColorCloud::Ptr c(new blocks::ColorCloud);

@@ -17,8 +17,9 @@
 // Because the frame-to-map step needs every earlier frame, it runs in optimise(): the runner's "ATE
 // before" is the chained pair motions alone, "after" is MICP. With fewer than 3 landmarks recognised the
 // position falls back to the previous pose plus the pair's motion (frames_fallback in the counts); with no
-// landmark library (TUM data) every frame falls back, the "landmark-free" mode, and the prediction is the
-// full 6-DoF previous pose times the pair's motion, since a hand-held camera does not move in a plane.
+// landmark library (TUM data), or one that no frame of the sequence recognises 3 landmarks of, every frame
+// falls back, the "landmark-free" mode, and the prediction is the full 6-DoF previous pose times the pair's
+// motion, since a hand-held camera does not move in a plane.
 #include <map>
 #include <memory>
 #include <string>
