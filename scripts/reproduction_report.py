@@ -296,11 +296,16 @@ def paper002(rep):
             "reconstructs a room whose wall-to-wall widths, measured at ten places in a 7 m and a 10 m room, are "
             "within a small fraction of a percent of the real widths (its Table 1); about half of the descriptor "
             "matches survive the depth check.\n")
-    rep.add("**Protocol here.** `experiments/paper002_table1.yaml`: a synthetic 7 x 10 m room, the camera rotating in "
+    rep.add("**Protocol here.** `experiments/paper002_table1.yaml`: a synthetic 7 x 10 m room rendered through the "
+            "Kinect model (disparity quantisation, missing depth, range limits), the camera rotating in "
             "place; `rgbd-bench room-width` segments the reconstructed map's planes (sequential RANSAC, no ground truth), "
             "uses the ground truth only to say which plane is which wall, and measures at 10 places.\n")
     rep.include(os.path.join(f, "room_width.md"))
     pairs = read_csv(os.path.join(f, "pairs.csv"))
+    published = [p for p in pairs if p["method"] == "sift_projection" and p.get("count.matches_descriptor")]
+    kept = (sum(float(p["count.matches_with_depth"]) for p in published) /
+            sum(float(p["count.matches_descriptor"]) for p in published)) if published and sum(
+                float(p["count.matches_descriptor"]) for p in published) > 0 else None
     if pairs:
         rep.add("Matches before and after the depth check (medians over the frame pairs, `pairs.csv`):\n")
         rep.add("| method | descriptor matches | with valid depth |\n|---|---:|---:|")
@@ -317,11 +322,11 @@ def paper002(rep):
              f"{100 * real_ok:.0f}% of pairs within the success bounds (`{rep.link(os.path.join(compare, 'runs.csv'))}`): "
              "the rendered room flatters it. " if real_ate is not None else "") +
             "The paper measured real rooms with a tape and a Kinect; we measure a rendered room whose widths are "
-            "exact, so every deviation is the method's. The paper's estimator (eq 12, 12 unknowns, no outlier "
-            "rejection) lets a single bad match bend the chain; the `rigid_ransac` row is our variant with a rigid "
-            "fit inside RANSAC, not in the paper. The rendered depth is valid at every pixel of the room, so the "
-            "depth check removes almost nothing here, where the paper's Kinect lost about half its matches to it "
-            "(the authors' figure).\n")
+            "exact, so every deviation is the method's or the simulated sensor's. The paper's estimator (eq 12, 12 "
+            "unknowns, no outlier rejection) lets a single bad match bend the chain; the `rigid_ransac` row is our "
+            "variant with a rigid fit inside RANSAC, not in the paper. " +
+            (f"The depth check keeps {100 * kept:.0f}% of `sift_projection`'s descriptor matches here (`pairs.csv`), "
+             "where the paper's Kinect kept about half (the authors' figure).\n" if kept is not None else "\n"))
 
 
 def paper003(rep):

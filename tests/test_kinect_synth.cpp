@@ -336,6 +336,35 @@ TEST(MeshScene, PlanarTextureTurnsWithItsMaterial) {
   EXPECT_GT(std::abs(grey(-0.105f, 0.305f) - grey(-0.105f, 0.105f)), 50.f);
 }
 
+TEST(MeshScene, PrintOnAnObjectsSidesReadsUprightAndUnmirrored) {
+  // A texture whose grey level grows with its column (the reading direction) and, by less, with its row, on a
+  // box turned by 0.4 rad, as the desk's books are. On each of the four sides, seen from outside: a point
+  // to the viewer's right is further along the columns, and a point higher up further along the rows (the
+  // stored rows run along +v, printed() flips its texture for that). The dominant-axis mapping mirrored two
+  // of the four sides (the column fell to the right) and smeared the others along the turn.
+  TriangleMesh m;
+  Material mat;
+  mat.texture = cv::Mat(200, 200, CV_8UC3);
+  for (int row = 0; row < 200; ++row)
+    for (int col = 0; col < 200; ++col) mat.texture.at<cv::Vec3b>(row, col) = cv::Vec3b::all(uchar(col + row / 4));
+  mat.texel_m = 0.001;  // 20 cm of texture; with texel 0 at (-0.1, -0.1) no side's samples cross a repeat
+  mat.u0 = -0.1, mat.v0 = -0.1;
+  mat.turn = 0.4;
+  mat.sides_upright = true;
+  const int id = m.add_material(mat);
+  const Eigen::Isometry3f pose(Eigen::Translation3f(0, 0, 0.1f) * Eigen::AngleAxisf(0.4f, Eigen::Vector3f::UnitZ()));
+  add_box(m, pose, {0.05f, 0.05f, 0.05f}, id);
+  for (int side = 2; side < 6; ++side) {  // add_box's faces: -z, +z, -y, +y, -x, +x, two triangles each
+    const int tri = 2 * side;
+    const Eigen::Vector3f n = triangle_normal(m, tri);
+    ASSERT_LT(std::abs(n.z()), 1e-5f);
+    const Eigen::Vector3f right = Eigen::Vector3f::UnitZ().cross(n), c = pose.translation() + 0.05f * n;
+    const auto grey = [&](const Eigen::Vector3f& p) { return surface_colour(m, tri, p, n, 0.3f, 0.3f)[0]; };
+    EXPECT_NEAR(grey(c + 0.02f * right) - grey(c - 0.02f * right), 40.f, 1.f) << "side " << side;
+    EXPECT_NEAR(grey(c + Eigen::Vector3f(0, 0, 0.02f)) - grey(c - Eigen::Vector3f(0, 0, 0.02f)), 10.f, 1.f) << "side " << side;
+  }
+}
+
 TEST(MeshScene, LoadsAPlyFileWithVertexColoursAndRendersIt) {
   const auto dir = std::filesystem::temp_directory_path() / "rgbd_mesh_file_test";
   std::filesystem::create_directories(dir);

@@ -78,8 +78,10 @@ std::string describe(const SequenceConfig& c) {
   // quantisation's share, the lateral jitter moving edges only, print turned with its sheet, cables kept on
   // the desk top; 7: the desk path's gaze no longer held on the desk (only that path changed, so the
   // others keep 6 and their folders); 8: the desk path's eye 0.8 m from the desk, not 1 m, and its gaze
-  // re-tuned (again the desk path alone).
-  s << " generator=" << (c.trajectory == "desk" ? 8 : 6);
+  // re-tuned (again the desk path alone); 9: the desk's printed boxes (books, carton, keyboard) carry their
+  // print upright on their sides, where it was smeared or mirrored (desk scenes alone, on any path).
+  const bool desk_scene = c.scene.rfind("desk-", 0) == 0;
+  s << " generator=" << (desk_scene ? 9 : c.trajectory == "desk" ? 8 : 6);
   return s.str();
 }
 

@@ -106,6 +106,13 @@ cv::Vec3f surface_colour(const TriangleMesh& m, int tri, const Eigen::Vector3f& 
     // the other two axes in increasing order, so an axis-aligned face reads exactly as before).
     int axis = 0;
     n.cwiseAbs().maxCoeff(&axis);
+    if (mat.sides_upright && axis != 2) {
+      // The face's right as seen from outside: up x normal, horizontal. v runs up, as the rows run along
+      // +v on the top face (printed textures are stored with their first row at -v).
+      const Eigen::Vector2d right = Eigen::Vector2d(-n.y(), n.x()).normalized();
+      const double du = right.x() * (p.x() - mat.u0) + right.y() * (p.y() - mat.v0);
+      return sample_wrapped(mat.texture, du / mat.texel_m, p.z() / mat.texel_m);
+    }
     const int ua = axis == 0 ? 1 : 0, va = axis == 2 ? 1 : 2;
     const double du = p[ua] - mat.u0, dv = p[va] - mat.v0;
     if (mat.turn == 0) return sample_wrapped(mat.texture, du / mat.texel_m, dv / mat.texel_m);

@@ -20,6 +20,11 @@ struct Material {
   double texel_m = 0.008;              ///< planar mapping: metres per texel
   double u0 = 0, v0 = 0;               ///< planar mapping: world coordinate of texel 0 along the two axes
   double turn = 0;                     ///< planar mapping: texture axes turned by this angle (rad) about texel 0
+  /// Planar mapping of an object's print: faces whose normal is mostly horizontal (the sides of a book, a
+  /// carton, a keyboard) carry the texture upright, u to the right as seen from outside the face and v up,
+  /// where the dominant-axis mapping would smear it on the sides the turn does not align and mirror it on
+  /// half of them (SIFT and SURF are not mirror invariant). Faces mostly up or down keep the turned mapping.
+  bool sides_upright = false;
   cv::Vec3f colour{170, 170, 170};     ///< BGR 0-255, without texture or vertex colours
   float shade = 1.f;                   ///< fixed albedo factor (the box room's per-face shades)
   /// Low infrared albedo (black plastic, dark fabric, a monitor): the projector's speckle returns too weakly

@@ -120,13 +120,14 @@ void add_sofa(TriangleMesh& m, MaterialMaker& mk, const Eigen::Isometry3f& T) {
 
 /// A material showing `texture` once across the horizontal rectangle centred at (x, y) and turned by `yaw`
 /// (planar mapping in world x, y: texel 0 at its corner, the texture's axes turned with it), so a sheet,
-/// cover or keyboard placed with that yaw reads as it was printed.
+/// cover or keyboard placed with that yaw reads as it was printed; its sides carry the print upright.
 int printed(TriangleMesh& m, cv::Mat texture, double texel_m, float x, float y, float yaw = 0.f) {
   Material mat;
   mat.texel_m = texel_m;
   const double hu = 0.5 * texture.cols * texel_m, hv = 0.5 * texture.rows * texel_m, c = std::cos(yaw), s = std::sin(yaw);
   mat.u0 = x - (c * hu - s * hv), mat.v0 = y - (s * hu + c * hv);
   mat.turn = yaw;
+  mat.sides_upright = true;  // a book's spine, a carton's sides: upright, not smeared or mirrored
   cv::flip(texture, mat.texture, 0);  // texel rows run along +y, away from the desk's front: print reads upright from there
   return m.add_material(std::move(mat));
 }
