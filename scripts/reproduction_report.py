@@ -289,6 +289,8 @@ def paper002(rep):
     real = lowest_first(read_csv(os.path.join(compare, "runs.csv"))).get(("sift_projection", "fr1_xyz_stride5"))
     real_ate = fnum(real["ate_rmse_m"]) if real else None
     real_ok = fnum(real["success_rate"]) if real else None
+    room = lowest_first(read_csv(os.path.join(f, "runs.csv"))).get(("sift_projection", "room_7x10_rotate"))
+    room_ok = fnum(room["success_rate"]) if room else None
     rep.add("## Paper 002: 3D indoor mapping with SIFT and projection (`sift_projection`)\n")
     rep.add(claims.paper002_verdict(ours, paper_pct, real_ate, real_ok) + " (`room_width.csv`, "
             f"`{rep.link(os.path.join(compare, 'runs.csv'))}`).\n")
@@ -319,8 +321,10 @@ def paper002(rep):
     rep.add("**Where and why it differs.** " + "; ".join(sentences) + " (`room_width.csv`; the error of the mean "
             "lets opposite errors cancel, the mean |error| does not). " +
             (f"On real fr1/xyz at stride 5 the published pipeline gives {100 * real_ate:.1f} cm ATE with "
-             f"{100 * real_ok:.0f}% of pairs within the success bounds (`{rep.link(os.path.join(compare, 'runs.csv'))}`): "
-             "the rendered room flatters it. " if real_ate is not None else "") +
+             f"{100 * real_ok:.0f}% of pairs within the success bounds (`{rep.link(os.path.join(compare, 'runs.csv'))}`)" +
+             (f", against {100 * room_ok:.0f}% on the rendered room (`runs.csv`): the rendered room "
+              f"{'flatters it' if room_ok > real_ok else 'is no kinder to it'}. " if room_ok is not None else ". ")
+             if real_ate is not None else "") +
             "The paper measured real rooms with a tape and a Kinect; we measure a rendered room whose widths are "
             "exact, so every deviation is the method's or the simulated sensor's. The paper's estimator (eq 12, 12 "
             "unknowns, no outlier rejection) lets a single bad match bend the chain; the `rigid_ransac` row is our "

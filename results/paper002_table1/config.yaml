@@ -1,6 +1,10 @@
 # Paper 002, Table 1: width between opposite walls of the reconstructed room, measured at 10 places, vs
 # the real width. The paper's model: the robot static, turning around the room (sec. 3.5, Fig. 19); its
 # rooms: 7 m and 10 m. Here one synthetic 7 m x 10 m room gives both widths; camera turning in place.
+# Through the Kinect model (issue 23), as paper 001's rooms: the paper measured with a Kinect, whose depth
+# at the 10 m room's walls (5 m away) is quantised in ~7 cm steps, and whose missing depth is what its
+# depth check removes (sec. 4: about half the matches). The analytic renderer's exact, everywhere-valid
+# depth tested neither.
 #   ./build/rgbd-bench run experiments/paper002_table1.yaml --output results/paper002_table1
 #   ./build/rgbd-bench room-width results/paper002_table1        # room_width.md, room_width.csv
 name: paper002_table1
@@ -13,7 +17,7 @@ success: {max_trans_cm: 5, max_rot_deg: 2}
 map: {min_translation: 0.0, voxel: 0.02, max_depth: 6.0}  # the 10 m walls are 5 m from the camera
 datasets:
   - name: room_7x10_rotate
-    synthetic: {scene: room-7x10, trajectory: rotate, frames: 60, seed: 2}
+    synthetic: {scene: room-7x10, sensor: kinect, trajectory: rotate, frames: 60, seed: 2}
 methods:
   - method: sift_projection            # paper 002 as published: 12-unknown least squares (eq 12)
   - method: sift_projection

@@ -10,7 +10,7 @@
 # experiments/realism.yaml on seed 1 and on the tune half, for the tune-half rank correlations of the chosen
 # path; the test half (experiments/realism.yaml: seed 100, frames 120-239) ran only after the choice.
 # Run: build/rgbd-bench run experiments/tuning/desk_path.yaml --output results/tuning/desk_path --force
-# then: build/rgbd-bench realism results/tuning/desk_path/data/scene_desk*seed_1_*generator_8
+# then: build/rgbd-bench realism results/tuning/desk_path/data/scene_desk*seed_1_*generator_9
 #   ../shared/datasets/tum_fr1_xyz --real-frames 0:120 --runs results/tuning/desk_path
 #   --synthetic-name synthetic_desk_path --real-name fr1_xyz_tune_stride5 --output results/tuning/desk_path
 name: desk_path
