@@ -11,8 +11,10 @@ allocator: {trim_threshold: 1073741824, mmap_threshold: 33554432}
 repeats: 3   # speedup = median serial / median 2-thread wall time over the repeats
 success: {max_trans_cm: 5, max_rot_deg: 2}
 datasets:
+  # Through the Kinect model (issue 23: quantised, partly missing depth, exposure and shot noise), so the
+  # gate also guards the sensor model the other synthetic experiments use; the analytic renderer before.
   - name: synthetic_room
-    synthetic: {scene: room-4x5, trajectory: handheld, frames: 30, seed: 21}
+    synthetic: {scene: room-4x5, sensor: kinect, trajectory: handheld, frames: 30, seed: 21}
   - name: fr1_xyz_0_45
     data: tum_fr1_xyz
     frames: "0:45"

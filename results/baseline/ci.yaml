@@ -15,39 +15,39 @@ min_speedup: 1.6000000000000001
 cells:
   - method: sift_projection
     dataset: synthetic_room
-    ate_rmse_m: 0.011063
-    rpe_f_trans_mean_m: 0.003958
-    rpe_f_rot_mean_deg: 0.082299
+    ate_rmse_m: 0.010376
+    rpe_f_trans_mean_m: 0.005707
+    rpe_f_rot_mean_deg: 0.124726
     success_rate: 1.000000
     min_speedup: 1.45
     min_speedup_why: 30 SIFT frames scale 1.57-1.89x in four gate runs on this 2-vCPU machine (their frame phase 1.42-1.57x in the slowest; why SIFT scales worse than the other cells here is not explained); 1.45 still fails a lost parallel loop (1.0x) without failing on load noise
   - method: sift_projection_rigid_ransac
     dataset: synthetic_room
-    ate_rmse_m: 0.002400
-    rpe_f_trans_mean_m: 0.002048
-    rpe_f_rot_mean_deg: 0.042882
+    ate_rmse_m: 0.003582
+    rpe_f_trans_mean_m: 0.003883
+    rpe_f_rot_mean_deg: 0.083428
     success_rate: 1.000000
     min_speedup: 1.45
     min_speedup_why: 30 SIFT frames scale 1.57-1.89x in four gate runs on this 2-vCPU machine (their frame phase 1.42-1.57x in the slowest; why SIFT scales worse than the other cells here is not explained); 1.45 still fails a lost parallel loop (1.0x) without failing on load noise
   - method: sift_fpfh_icp
     dataset: synthetic_room
-    ate_rmse_m: 0.046025
-    rpe_f_trans_mean_m: 0.011580
-    rpe_f_rot_mean_deg: 0.799074
-    success_rate: 0.448300
+    ate_rmse_m: 0.067521
+    rpe_f_trans_mean_m: 0.018770
+    rpe_f_rot_mean_deg: 1.281699
+    success_rate: 0.344800
     min_speedup: 1.6000000000000001
   - method: surf_ndt
     dataset: synthetic_room
-    ate_rmse_m: 0.001838
-    rpe_f_trans_mean_m: 0.000844
-    rpe_f_rot_mean_deg: 0.044290
+    ate_rmse_m: 0.003702
+    rpe_f_trans_mean_m: 0.001597
+    rpe_f_rot_mean_deg: 0.118944
     success_rate: 1.000000
     min_speedup: 1.6000000000000001
   - method: template_centroid_icp
     dataset: synthetic_room
-    ate_rmse_m: 0.130635
-    rpe_f_trans_mean_m: 0.026147
-    rpe_f_rot_mean_deg: 1.192067
+    ate_rmse_m: 0.170718
+    rpe_f_trans_mean_m: 0.030401
+    rpe_f_rot_mean_deg: 1.318545
     success_rate: 1.000000
     min_speedup: 1.6000000000000001
   - method: sift_projection
@@ -68,10 +68,10 @@ cells:
     min_speedup: 1.6000000000000001
   - method: sift_fpfh_icp
     dataset: fr1_xyz_0_45
-    ate_rmse_m: 0.013943
-    rpe_f_trans_mean_m: 0.008458
-    rpe_f_rot_mean_deg: 0.623616
-    rpe_s_trans_rmse_m: 0.046670
+    ate_rmse_m: 0.013978
+    rpe_f_trans_mean_m: 0.008449
+    rpe_f_rot_mean_deg: 0.622416
+    rpe_s_trans_rmse_m: 0.046967
     success_rate: 1.000000
     min_speedup: 1.6000000000000001
   - method: surf_ndt
@@ -84,9 +84,9 @@ cells:
     min_speedup: 1.6000000000000001
   - method: template_centroid_icp
     dataset: fr1_xyz_0_45
-    ate_rmse_m: 0.021632
-    rpe_f_trans_mean_m: 0.006877
-    rpe_f_rot_mean_deg: 0.556542
-    rpe_s_trans_rmse_m: 0.055369
+    ate_rmse_m: 0.021712
+    rpe_f_trans_mean_m: 0.006879
+    rpe_f_rot_mean_deg: 0.555377
+    rpe_s_trans_rmse_m: 0.055247
     success_rate: 1.000000
     min_speedup: 1.6000000000000001
