@@ -70,7 +70,16 @@ TEST(Resume, ARerunRestoresFinishedCellsAndReproducesTheTables) {
     for (const char* col : {"method", "threads", "repeat", "status", "ate_rmse_m", "rpe_f_trans_mean_m", "success_rate"})
       EXPECT_EQ(a.rows[r][a.column(col)], b.rows[r][b.column(col)]) << "row " << r << " " << col;
   for (size_t r = 0; r + 1 < a.rows.size(); ++r) EXPECT_EQ(a.rows[r], b.rows[r]) << "restored row " << r;
-  EXPECT_EQ(test::read_text(out + "/pairs.csv").size(), pairs.size());
+  // pairs.csv: the same rows, every field but the stage times (ms.*) equal. Its size alone was compared
+  // once, and a re-run pair time one digit shorter failed it under load.
+  const CsvTable pa = read_csv(out + "/pairs.csv");
+  std::ofstream(out + "/first_pairs.csv") << pairs;
+  const CsvTable pb = read_csv(out + "/first_pairs.csv");
+  ASSERT_EQ(pa.header, pb.header);
+  ASSERT_EQ(pa.rows.size(), pb.rows.size());
+  for (size_t r = 0; r < pa.rows.size(); ++r)
+    for (size_t c = 0; c < pa.header.size(); ++c)
+      if (pa.header[c].rfind("ms.", 0) != 0) EXPECT_EQ(pa.rows[r][c], pb.rows[r][c]) << "pair row " << r << " " << pa.header[c];
 }
 
 TEST(Resume, ADifferentConfigIsRefusedAndForceRunsEverything) {
