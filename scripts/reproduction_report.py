@@ -305,9 +305,8 @@ def paper002(rep):
     rep.include(os.path.join(f, "room_width.md"))
     pairs = read_csv(os.path.join(f, "pairs.csv"))
     published = [p for p in pairs if p["method"] == "sift_projection" and p.get("count.matches_descriptor")]
-    kept = (sum(float(p["count.matches_with_depth"]) for p in published) /
-            sum(float(p["count.matches_descriptor"]) for p in published)) if published and sum(
-                float(p["count.matches_descriptor"]) for p in published) > 0 else None
+    described = sum(float(p["count.matches_descriptor"]) for p in published)
+    kept = sum(float(p["count.matches_with_depth"]) for p in published) / described if described > 0 else None
     if pairs:
         rep.add("Matches before and after the depth check (medians over the frame pairs, `pairs.csv`):\n")
         rep.add("| method | descriptor matches | with valid depth |\n|---|---:|---:|")
