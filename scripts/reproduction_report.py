@@ -304,9 +304,12 @@ def paper002(rep):
             "uses the ground truth only to say which plane is which wall, and measures at 10 places.\n")
     rep.include(os.path.join(f, "room_width.md"))
     pairs = read_csv(os.path.join(f, "pairs.csv"))
-    published = [p for p in pairs if p["method"] == "sift_projection" and p.get("count.matches_descriptor")]
-    described = sum(float(p["count.matches_descriptor"]) for p in published)
-    kept = sum(float(p["count.matches_with_depth"]) for p in published) / described if described > 0 else None
+    # Pairs that report both counts (a failed pair, or an older pairs.csv, may leave them empty).
+    counted = [(fnum(p.get("count.matches_descriptor")), fnum(p.get("count.matches_with_depth")))
+               for p in pairs if p["method"] == "sift_projection"]
+    counted = [(d, k) for d, k in counted if d is not None and k is not None]
+    described = sum(d for d, _ in counted)
+    kept = sum(k for _, k in counted) / described if described > 0 else None
     if pairs:
         rep.add("Matches before and after the depth check (medians over the frame pairs, `pairs.csv`):\n")
         rep.add("| method | descriptor matches | with valid depth |\n|---|---:|---:|")
@@ -322,7 +325,8 @@ def paper002(rep):
             (f"On real fr1/xyz at stride 5 the published pipeline gives {100 * real_ate:.1f} cm ATE with "
              f"{100 * real_ok:.0f}% of pairs within the success bounds (`{rep.link(os.path.join(compare, 'runs.csv'))}`)" +
              (f", against {100 * room_ok:.0f}% on the rendered room (`runs.csv`): the rendered room "
-              f"{'flatters it' if room_ok > real_ok else 'is no kinder to it'}. " if room_ok is not None else ". ")
+              f"{'flatters it' if room_ok > real_ok else 'is no kinder to it'}. "
+              if room_ok is not None and real_ok is not None else ". ")
              if real_ate is not None else "") +
             "The paper measured real rooms with a tape and a Kinect; we measure a rendered room whose widths are "
             "exact, so every deviation is the method's or the simulated sensor's. The paper's estimator (eq 12, 12 "
