@@ -178,7 +178,8 @@ void update_expectations(const std::string& results_dir, const std::string& expe
   y << YAML::EndSeq << YAML::EndMap;
   write_file_atomic(expectations_path,
                     "# Expectations of the CI regression gate, recorded with `rgbd-bench check RESULTS THIS_FILE --update`.\n"
-                    "# Runs are deterministic: accuracy reproduces exactly; tolerances absorb library-version differences.\n"
+                    "# Runs are deterministic: accuracy reproduces exactly, on any machine with AVX2 (synthetic frames are rendered\n"
+                    "# with Embree's kernels capped at AVX2, harness/synth/raycaster.hpp); tolerances absorb library-version differences.\n"
                     "# min_speedup: serial / 2-thread wall time of the same run (frame-parallel methods); a cell's own\n"
                     "# bound, given with min_speedup_why, is kept when re-recording.\n" +
                         std::string(y.c_str()) + "\n");

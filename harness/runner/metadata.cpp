@@ -18,6 +18,8 @@
 #include <opencv2/core/version.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "harness/synth/raycaster.hpp"
+
 namespace rgbd {
 namespace {
 
@@ -32,12 +34,28 @@ std::string run_command(const std::string& cmd) {
   return out;
 }
 
-std::string cpu_model() {
+// The first processor's "model name", "cpu family", "model" and the instruction sets that choose library
+// kernels (Embree, OpenCV's dispatch): "AMD EPYC" alone names two generations of different speed and ISA.
+nlohmann::json cpu_description() {
+  nlohmann::json j;
+  j["model"] = "unknown";
   std::ifstream in("/proc/cpuinfo");
   std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  return "unknown";
+  auto value = [&] { return line.substr(line.find(':') + 2); };
+  while (std::getline(in, line)) {
+    if (line.empty()) break;  // the end of the first processor's block
+    if (line.rfind("model name", 0) == 0) j["model"] = value();
+    else if (line.rfind("cpu family", 0) == 0) j["family"] = value();
+    else if (line.rfind("model\t", 0) == 0) j["model_number"] = value();
+    else if (line.rfind("flags", 0) == 0) {
+      std::string simd;
+      const std::string flags = " " + value() + " ";
+      for (const char* f : {"sse4_2", "avx", "avx2", "fma", "avx512f", "avx512bw", "avx512vl"})
+        if (flags.find(std::string(" ") + f + " ") != std::string::npos) simd += (simd.empty() ? "" : " ") + std::string(f);
+      j["simd"] = simd;
+    }
+  }
+  return j;
 }
 
 std::string env_or_empty(const char* name) {
@@ -87,8 +105,9 @@ nlohmann::json build_metadata(const Experiment& ex, const nlohmann::json& alloca
   m["libraries"]["debian_packages"] =
       run_command("dpkg-query -W -f='${Package}=${Version} ' libopencv-dev libpcl-dev libopen3d-dev libcgal-dev libembree-dev libassimp-dev "
                   "libeigen3-dev libyaml-cpp-dev 2>/dev/null");
-  m["cpu"]["model"] = cpu_model();
+  m["cpu"] = cpu_description();
   m["cpu"]["hardware_threads"] = std::thread::hardware_concurrency();
+  m["libraries"]["embree_device"] = synth::kEmbreeDeviceConfig;
   m["threads"] = ex.threads;
   m["opencv_internal_threads"] = 1;
   m["omp_wait_policy"] = env_or_empty("OMP_WAIT_POLICY");

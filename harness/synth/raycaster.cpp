@@ -39,7 +39,7 @@ RayCaster::RayCaster(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>())
   for (const auto& t : mesh.triangles)
     if (t.minCoeff() < 0 || size_t(t.maxCoeff()) >= mesh.vertices.size())
       throw InputError("ray caster: a triangle indexes a vertex out of range");
-  impl_->device = rtcNewDevice(nullptr);
+  impl_->device = rtcNewDevice(kEmbreeDeviceConfig);
   if (!impl_->device) throw InputError("Embree: cannot create a device (rtcNewDevice)");
   rtcSetDeviceErrorFunction(impl_->device, embree_error, nullptr);
   impl_->scene = rtcNewScene(impl_->device);

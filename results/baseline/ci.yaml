@@ -1,5 +1,6 @@
 # Expectations of the CI regression gate, recorded with `rgbd-bench check RESULTS THIS_FILE --update`.
-# Runs are deterministic: accuracy reproduces exactly; tolerances absorb library-version differences.
+# Runs are deterministic: accuracy reproduces exactly, on any machine with AVX2 (synthetic frames are rendered
+# with Embree's kernels capped at AVX2, harness/synth/raycaster.hpp); tolerances absorb library-version differences.
 # min_speedup: serial / 2-thread wall time of the same run (frame-parallel methods); a cell's own
 # bound, given with min_speedup_why, is kept when re-recording.
 experiment: ci_gate
@@ -15,41 +16,42 @@ min_speedup: 1.6000000000000001
 cells:
   - method: sift_projection
     dataset: synthetic_room
-    ate_rmse_m: 0.010376
-    rpe_f_trans_mean_m: 0.005707
-    rpe_f_rot_mean_deg: 0.124726
+    ate_rmse_m: 0.010332
+    rpe_f_trans_mean_m: 0.005714
+    rpe_f_rot_mean_deg: 0.124913
     success_rate: 1.000000
     min_speedup: 1.45
     min_speedup_why: 30 SIFT frames scale 1.57-1.89x in four gate runs on this 2-vCPU machine (their frame phase 1.42-1.57x in the slowest; why SIFT scales worse than the other cells here is not explained); 1.45 still fails a lost parallel loop (1.0x) without failing on load noise
   - method: sift_projection_rigid_ransac
     dataset: synthetic_room
-    ate_rmse_m: 0.003582
-    rpe_f_trans_mean_m: 0.003883
-    rpe_f_rot_mean_deg: 0.083428
+    ate_rmse_m: 0.003606
+    rpe_f_trans_mean_m: 0.003886
+    rpe_f_rot_mean_deg: 0.083542
     success_rate: 1.000000
     min_speedup: 1.45
     min_speedup_why: 30 SIFT frames scale 1.57-1.89x in four gate runs on this 2-vCPU machine (their frame phase 1.42-1.57x in the slowest; why SIFT scales worse than the other cells here is not explained); 1.45 still fails a lost parallel loop (1.0x) without failing on load noise
   - method: sift_fpfh_icp
     dataset: synthetic_room
-    ate_rmse_m: 0.067521
-    rpe_f_trans_mean_m: 0.018770
-    rpe_f_rot_mean_deg: 1.281699
-    success_rate: 0.344800
+    ate_rmse_m: 0.068672
+    rpe_f_trans_mean_m: 0.018928
+    rpe_f_rot_mean_deg: 1.302417
+    success_rate: 0.310300
     min_speedup: 1.6000000000000001
   - method: surf_ndt
     dataset: synthetic_room
     ate_rmse_m: 0.003702
     rpe_f_trans_mean_m: 0.001597
-    rpe_f_rot_mean_deg: 0.118944
+    rpe_f_rot_mean_deg: 0.118942
     success_rate: 1.000000
     min_speedup: 1.6000000000000001
   - method: template_centroid_icp
     dataset: synthetic_room
     ate_rmse_m: 0.170718
-    rpe_f_trans_mean_m: 0.030401
-    rpe_f_rot_mean_deg: 1.318545
+    rpe_f_trans_mean_m: 0.030402
+    rpe_f_rot_mean_deg: 1.318547
     success_rate: 1.000000
-    min_speedup: 1.6000000000000001
+    min_speedup: 1.3500000000000001
+    min_speedup_why: the shortest cells of the suite (1.4-3 s serial) scale 1.59 (synthetic) and 1.73 (fr1/xyz) in the fresh-clone CI of stop 34 on a faster machine, 1.72-2.28 in seven runs on this 2-vCPU AMD EPYC (family 25); 1.35 still fails a lost pair loop (1.1x, as the pair phase is 78% of the serial time here) or a lost parallel loop (1.0x)
   - method: sift_projection
     dataset: fr1_xyz_0_45
     ate_rmse_m: 0.327165
@@ -89,4 +91,5 @@ cells:
     rpe_f_rot_mean_deg: 0.555377
     rpe_s_trans_rmse_m: 0.055247
     success_rate: 1.000000
-    min_speedup: 1.6000000000000001
+    min_speedup: 1.3500000000000001
+    min_speedup_why: the shortest cells of the suite (1.4-3 s serial) scale 1.59 (synthetic) and 1.73 (fr1/xyz) in the fresh-clone CI of stop 34 on a faster machine, 1.72-2.28 in seven runs on this 2-vCPU AMD EPYC (family 25); 1.35 still fails a lost pair loop (1.1x, as the pair phase is 78% of the serial time here) or a lost parallel loop (1.0x)
