@@ -51,9 +51,11 @@ methods:
   - method: sift_projection
   - method: sift_fpfh_icp
   # fr1/xyz ships no landmark library, so micp runs landmark-free there; on the synthetic sequence it would
-  # find the posters' landmarks.txt and trilaterate with paper 001's robot model (the Kinect 50 cm above the
-  # floor), which a hand-held camera 1.5 m up breaks: on the tune half (results/tuning/kinect_desk_print) its
-  # trajectory jumped 0.5 m at frame 5, ATE 24.8 cm. Landmark-free on both, it sees what the others see.
+  # find the posters' landmarks.txt and, wherever 3 posters are in view, trilaterate with paper 001's robot
+  # model (the Kinect 50 cm above the floor), which a hand-held camera 1.5 m up does not fit. (The 0.5 m jump
+  # at frame 5, ATE 24.8 cm, once seen on the tune half, results/tuning/kinect_desk_print, was a defect since
+  # fixed: with no frame seeing 3 posters micp predicted by that model anyway; it now runs landmark-free.)
+  # Landmark-free on both, it sees what the others see.
   - {method: micp, params: {landmarks: "off"}}
   - method: surf_ndt
   - method: harris_surf_constrained
