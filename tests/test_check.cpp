@@ -119,3 +119,31 @@ TEST(CiGate, ThreadDependenceMissingRunsUnrecordedRunsAndSlowParallelRunsFail) {
     EXPECT_NE(o.table.find("| 1.200000 |"), std::string::npos) << o.table;  // 12 / 10
   EXPECT_EQ(o.failures, 3u + (std::thread::hardware_concurrency() >= 2 ? 1u : 0u)) << o.table;
 }
+
+TEST(CiGate, TheSpeedupIsTheMedianOfEachRepeatsOwnRatioSoOneBurstOfLoadDoesNotDecideIt) {
+  const std::string dir = test::scratch_dir("paired");
+  // CI's times for one cell: a burst of load hit repeat 1's 2-thread run and repeat 2's serial run. By the
+  // medians 9.49 / 6.69 = 1.42x (below 1.6); the repeats' own ratios are 1.91, 1.34 and 1.99 (median 1.91).
+  std::ofstream(dir + "/runs.csv") << "method,dataset,threads,repeat,status,ate_rmse_m,total_s\n"
+                                      "a,d,1,0,ok,0.01,8.30118\n"
+                                      "a,d,2,0,ok,0.01,4.35146\n"
+                                      "a,d,1,1,ok,0.01,9.48869\n"
+                                      "a,d,2,1,ok,0.01,7.07864\n"
+                                      "a,d,1,2,ok,0.01,13.311\n"
+                                      "a,d,2,2,ok,0.01,6.6949\n"
+                                      "b,d,1,0,ok,0.01,10.0\n"
+                                      "b,d,2,0,ok,0.01,9.0\n"
+                                      "b,d,1,1,ok,0.01,10.0\n"
+                                      "b,d,2,1,ok,0.01,4.0\n"
+                                      "b,d,1,2,ok,0.01,10.0\n"
+                                      "b,d,2,2,ok,0.01,9.5\n";
+  std::ofstream(dir + "/expect.yaml") << "cells:\n"
+                                         "  - {method: a, dataset: d, ate_rmse_m: 0.01, min_speedup: 1.6}\n"
+                                         "  - {method: b, dataset: d, ate_rmse_m: 0.01, min_speedup: 1.6}\n";
+  const CheckOutcome o = check_results(dir, dir + "/expect.yaml");
+  if (std::thread::hardware_concurrency() < 2) GTEST_SKIP() << "one core: the speedup check is skipped";
+  EXPECT_NE(o.table.find("| a | d | speedup (2 threads) | 1.600000 | 1.907677 |"), std::string::npos) << o.table;
+  // A lost parallel loop still fails: one lucky 2-thread run (2.5x) does not carry two at about 1.1x.
+  EXPECT_NE(o.table.find("| b | d | speedup (2 threads) | 1.600000 | 1.111111 |"), std::string::npos) << o.table;
+  EXPECT_EQ(o.failures, 1u) << o.table;
+}

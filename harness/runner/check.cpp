@@ -76,6 +76,24 @@ YAML::Node load(const std::string& path) {
   }
 }
 
+/// Serial over 2-thread wall time: the median over the repeats of each repeat's own ratio. The plan runs a
+/// repeat's serial and 2-thread cells back to back (run_experiment.cpp), so each ratio compares two runs under
+/// the same load; a burst of load on a shared machine spoils one or two ratios, which the median drops. The
+/// ratio of the two medians let one burst decide it: CI measured serial 8.3, 9.5, 13.3 s against 4.4, 7.1, 6.7 s,
+/// 1.42x by the medians, while the repeats' own ratios were 1.91, 1.34 and 1.99. Without a repeat column (or no
+/// repeat run at both thread counts) the ratio of the medians.
+double paired_speedup(const CsvTable& runs, const std::vector<const std::vector<std::string>*>& serial,
+                      const std::vector<const std::vector<std::string>*>& parallel) {
+  const int rep = runs.column("repeat"), total = runs.column("total_s");
+  std::vector<double> ratios;
+  if (rep >= 0)
+    for (const auto* s : serial)
+      for (const auto* p : parallel)
+        if ((*s)[rep] == (*p)[rep]) ratios.push_back(parse_number((*s)[total]) / parse_number((*p)[total]));
+  if (ratios.empty()) return median_of(runs, serial, "total_s") / median_of(runs, parallel, "total_s");
+  return median_of_finite(ratios);
+}
+
 }  // namespace
 
 CheckOutcome check_results(const std::string& results_dir, const std::string& expectations_path) {
@@ -126,7 +144,7 @@ CheckOutcome check_results(const std::string& results_dir, const std::string& ex
       } else if (!it->by_threads.count(2)) {
         row(m, d, "speedup (2 threads)", min_speedup, NAN, NAN, "FAIL: no 2-thread run in the results");
       } else {
-        const double s = median_of(runs, serial, "total_s") / median_of(runs, it->by_threads.at(2), "total_s");
+        const double s = paired_speedup(runs, serial, it->by_threads.at(2));
         row(m, d, "speedup (2 threads)", min_speedup, s, NAN, s >= min_speedup ? "ok (minimum)" : "FAIL: below the minimum");
       }
     }
@@ -180,8 +198,8 @@ void update_expectations(const std::string& results_dir, const std::string& expe
                     "# Expectations of the CI regression gate, recorded with `rgbd-bench check RESULTS THIS_FILE --update`.\n"
                     "# Runs are deterministic: accuracy reproduces exactly, on any machine with AVX2 (synthetic frames are rendered\n"
                     "# with Embree's kernels capped at AVX2, harness/synth/raycaster.hpp); tolerances absorb library-version differences.\n"
-                    "# min_speedup: serial / 2-thread wall time of the same run (frame-parallel methods); a cell's own\n"
-                    "# bound, given with min_speedup_why, is kept when re-recording.\n" +
+                    "# min_speedup: serial / 2-thread wall time, the median over the repeats of each repeat's own ratio\n"
+                    "# (frame-parallel methods); a cell's own bound, given with min_speedup_why, is kept when re-recording.\n" +
                         std::string(y.c_str()) + "\n");
 }
 

@@ -1,8 +1,8 @@
 # Expectations of the CI regression gate, recorded with `rgbd-bench check RESULTS THIS_FILE --update`.
 # Runs are deterministic: accuracy reproduces exactly, on any machine with AVX2 (synthetic frames are rendered
 # with Embree's kernels capped at AVX2, harness/synth/raycaster.hpp); tolerances absorb library-version differences.
-# min_speedup: serial / 2-thread wall time of the same run (frame-parallel methods); a cell's own
-# bound, given with min_speedup_why, is kept when re-recording.
+# min_speedup: serial / 2-thread wall time, the median over the repeats of each repeat's own ratio
+# (frame-parallel methods); a cell's own bound, given with min_speedup_why, is kept when re-recording.
 experiment: ci_gate
 tolerance:
   relative: 0.02
@@ -51,7 +51,7 @@ cells:
     rpe_f_rot_mean_deg: 1.318547
     success_rate: 1.000000
     min_speedup: 1.3500000000000001
-    min_speedup_why: the shortest cells of the suite (1.4-3 s serial) scale 1.59 (synthetic) and 1.73 (fr1/xyz) in the fresh-clone CI of stop 34 on a faster machine, 1.72-2.28 in seven runs on this 2-vCPU AMD EPYC (family 25); 1.35 still fails a lost pair loop (1.1x, as the pair phase is 78% of the serial time here) or a lost parallel loop (1.0x)
+    min_speedup_why: the shortest cells of the suite (1.4-3 s serial); by the median of the repeats' own ratios they scaled 1.69-2.05x (synthetic) and 1.75-1.91x (fr1/xyz) in three gate runs on two machines (by the ratio of the medians once 1.59x, in the CI of stop 34), within 0.1 of the suite's 1.6; 1.35 still fails a lost pair loop (1.1x, as the pair phase is 78% of the serial time here) or a lost parallel loop (1.0x)
   - method: sift_projection
     dataset: fr1_xyz_0_45
     ate_rmse_m: 0.327165
@@ -92,4 +92,4 @@ cells:
     rpe_s_trans_rmse_m: 0.055247
     success_rate: 1.000000
     min_speedup: 1.3500000000000001
-    min_speedup_why: the shortest cells of the suite (1.4-3 s serial) scale 1.59 (synthetic) and 1.73 (fr1/xyz) in the fresh-clone CI of stop 34 on a faster machine, 1.72-2.28 in seven runs on this 2-vCPU AMD EPYC (family 25); 1.35 still fails a lost pair loop (1.1x, as the pair phase is 78% of the serial time here) or a lost parallel loop (1.0x)
+    min_speedup_why: the shortest cells of the suite (1.4-3 s serial); by the median of the repeats' own ratios they scaled 1.69-2.05x (synthetic) and 1.75-1.91x (fr1/xyz) in three gate runs on two machines (by the ratio of the medians once 1.59x, in the CI of stop 34), within 0.1 of the suite's 1.6; 1.35 still fails a lost pair loop (1.1x, as the pair phase is 78% of the serial time here) or a lost parallel loop (1.0x)
