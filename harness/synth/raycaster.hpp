@@ -6,10 +6,10 @@
 // the 114k-triangle clutter room: 8.1 ms here against 27.0 ms for CastRays) and keeps the harness layer
 // free of Open3D (tests/layering). Thread-safe: any number of threads may trace at once.
 //
-// Embree picks its kernels by the CPU's instruction set, and its SSE, AVX2 and AVX-512 kernels round
-// differently: the same scene rendered here with `max_isa=sse4.2` and with AVX2 gives other depth and colour
-// PNGs, and the CI gate's synthetic cells (one pair of sift_fpfh_icp's 29 flipped) differed between an
-// AVX2 and a faster machine with the same code. The device is therefore capped at AVX2 (kEmbreeDeviceConfig):
+// Embree picks its kernels by the CPU's instruction set, and they round differently: the same scene rendered
+// here with `isa=sse4.2` or `max_isa=avx` gives other depth and colour PNGs than with AVX2, and the CI gate's
+// synthetic cells (one pair of sift_fpfh_icp's 29 flipped) differed between this AVX2 machine and a faster one
+// with the same code (most likely AVX-512 kernels there; not confirmed). The device is therefore capped at AVX2 (kEmbreeDeviceConfig):
 // every machine with AVX2 (x86-64 servers since 2013) renders the same frames; an older one renders its own.
 #include <cstddef>
 #include <cstdint>
@@ -21,7 +21,7 @@
 
 namespace rgbd::synth {
 
-/// Embree's device configuration (rtcNewDevice): the kernels capped at AVX2, so frames are machine-independent.
+/// Embree's device configuration (rtcNewDevice): the kernels capped at AVX2, so every AVX2 machine renders the same frames.
 inline constexpr const char* kEmbreeDeviceConfig = "max_isa=avx2";
 
 struct Ray {
