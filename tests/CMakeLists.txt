@@ -101,6 +101,12 @@ add_test(NAME metrics.cross_check_numpy
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reference/cross_check.sh $<TARGET_FILE:rgbd-bench> ${CMAKE_BINARY_DIR}/cross_check)
 set_tests_properties(metrics.cross_check_numpy PROPERTIES SKIP_RETURN_CODE 77)
 
+# Same numbers on every machine: micp on fr1/xyz and the template's PCL ICP give their committed
+# trajectories byte for byte with OpenCV's dispatch capped below AVX, the reference BLAS/LAPACK, and 1 thread.
+add_test(NAME determinism.machine_independent_trajectories
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/machine_independence.sh $<TARGET_FILE:rgbd-bench> ${CMAKE_BINARY_DIR}/machine_independence)
+set_tests_properties(determinism.machine_independent_trajectories PROPERTIES PASS_REGULAR_EXPRESSION "PASS" SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 # Resumable experiments: a run killed midway and re-run ends with the tables of an uninterrupted one.
 add_test(NAME cli.resume_after_kill
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_after_kill.sh $<TARGET_FILE:rgbd-bench> ${CMAKE_BINARY_DIR}/resume_after_kill)

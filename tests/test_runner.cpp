@@ -152,6 +152,7 @@ methods:
   std::ifstream meta(out + "/meta.json");
   const std::string m((std::istreambuf_iterator<char>(meta)), std::istreambuf_iterator<char>());
   for (const char* key : {"\"revision\"", "\"compiler\"", "\"opencv\"", "\"model\"", "\"threads\"", "\"seed\"",
-                          "\"config\"", "\"mmap_threshold\"", "\"omp_wait_policy\"", "\"simd\"", "\"embree_device\""})
+                          "\"config\"", "\"mmap_threshold\"", "\"omp_wait_policy\"", "\"simd\"", "\"embree_device\"",
+                          "\"numeric_environment\"", "\"opencv_cpu_features\"", "\"blas\"", "\"glibc\""})
     EXPECT_NE(m.find(key), std::string::npos) << key;
 }

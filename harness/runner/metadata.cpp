@@ -1,6 +1,8 @@
 #include "harness/runner/metadata.hpp"
 
+#include <gnu/libc-version.h>
 #include <malloc.h>
+#include <sys/utsname.h>
 #include <filesystem>
 
 #include <omp.h>
@@ -15,6 +17,7 @@
 #include <thread>
 
 #include <Eigen/Core>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/core/version.hpp>
 #include <yaml-cpp/yaml.h>
 
@@ -53,6 +56,7 @@ nlohmann::json cpu_description() {
       for (const char* f : {"sse4_2", "avx", "avx2", "fma", "avx512f", "avx512bw", "avx512vl"})
         if (flags.find(std::string(" ") + f + " ") != std::string::npos) simd += (simd.empty() ? "" : " ") + std::string(f);
       j["simd"] = simd;
+      j["flags"] = value();  // all of them: two parts with the same SIMD list still differ in their extensions
     }
   }
   return j;
@@ -61,6 +65,27 @@ nlohmann::json cpu_description() {
 std::string env_or_empty(const char* name) {
   const char* v = std::getenv(name);
   return v ? v : "";
+}
+
+/// What chooses floating-point kernels besides our own compiled code (tests/machine_independence.sh runs
+/// with each of these changed): the C library (libm's ifuncs), OpenCV's dispatch as it stands in this
+/// process, the BLAS/LAPACK behind Debian's alternatives, the variables that steer them, and the kernel.
+nlohmann::json numeric_environment() {
+  nlohmann::json j;
+  j["glibc"] = gnu_get_libc_version();
+  j["opencv_cpu_features"] = cv::getCPUFeaturesLine();  // '*': dispatched; '?': built, not available here
+  std::error_code ec;
+  for (const auto& [key, link] : {std::pair{"blas", "/usr/lib/x86_64-linux-gnu/libblas.so.3"},
+                                  std::pair{"lapack", "/usr/lib/x86_64-linux-gnu/liblapack.so.3"}}) {
+    const auto target = std::filesystem::canonical(link, ec);
+    j[key] = ec ? std::string("not found: ") + link : target.string();
+  }
+  for (const char* e : {"OPENCV_CPU_DISABLE", "OPENBLAS_CORETYPE", "OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS",
+                        "LD_LIBRARY_PATH", "GLIBC_TUNABLES"})
+    j["env"][e] = env_or_empty(e);
+  struct utsname u {};
+  if (::uname(&u) == 0) j["kernel"] = std::string(u.release);
+  return j;
 }
 
 }  // namespace
@@ -108,6 +133,7 @@ nlohmann::json build_metadata(const Experiment& ex, const nlohmann::json& alloca
   m["cpu"] = cpu_description();
   m["cpu"]["hardware_threads"] = std::thread::hardware_concurrency();
   m["libraries"]["embree_device"] = synth::kEmbreeDeviceConfig;
+  m["numeric_environment"] = numeric_environment();
   m["threads"] = ex.threads;
   m["opencv_internal_threads"] = 1;
   m["omp_wait_policy"] = env_or_empty("OMP_WAIT_POLICY");
