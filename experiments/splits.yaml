@@ -15,6 +15,7 @@ tune:
   - {synthetic_seeds: "1:10"}
 test:
   - {data: tum_fr1_xyz, frames: "120:240"}
+  - {data: tum_fr1_xyz_240_339}   # the 100 frames after tum_fr1_xyz: disjoint from both halves
   - {data: tum_fr1_desk_9frames}
   - {data: tum_fr3_cabinet_keyframes}
   - {data: open3d_test_data_v0.15.1/RGBD}

@@ -10,7 +10,7 @@ MAIN=(
   libeigen3-dev libopencv-dev libopencv-contrib-dev libpcl-dev libcgal-dev libopen3d-dev libceres-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libembree-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev   # found at configure time, so one build folder serves both scripts
-  python3 python3-numpy python3-matplotlib
+  python3 python3-numpy python3-matplotlib python3-yaml   # python3-yaml: the claims registry (scripts/verdicts.py)
 )
 TESTS=(
   xvfb xauth   # a headless X display for the mesh previews (Open3D's visualiser): xvfb-run

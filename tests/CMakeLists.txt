@@ -131,6 +131,13 @@ set_tests_properties(cli.time_offset_needs_trajectories PROPERTIES PASS_REGULAR_
 add_test(NAME reproduce.report_from_partial_results COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduction_report.py)
 set_tests_properties(reproduce.report_from_partial_results PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 
+# The claims registry (paper/claims/*.yaml): every entry has its source, criterion and test-split datasets;
+# each paper's verdict rule reaches each outcome from fed numbers, and tune-split figures never decide.
+add_test(NAME claims.registry_is_valid COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/verdicts.py check)
+set_tests_properties(claims.registry_is_valid PROPERTIES PASS_REGULAR_EXPRESSION " 0 problems")
+add_test(NAME claims.decision_rules COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_verdicts.py)
+set_tests_properties(claims.decision_rules PROPERTIES PASS_REGULAR_EXPRESSION "^PASS")
+
 # scripts/motion_scale.py (issue 24, finding 5) on a trajectory whose every motion is shrunk to 90%.
 add_test(NAME scripts.motion_scale_known_shrink COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_motion_scale.py)
 set_tests_properties(scripts.motion_scale_known_shrink PROPERTIES PASS_REGULAR_EXPRESSION "shrunk 0.900 / 0.900: ok")
