@@ -42,6 +42,28 @@ STEPS = [
     ("paper004_outliers", "pairwise", [[PY, "scripts/paper004_outliers.py", "{out}"]], None),
     ("paper004_sequences", "run", [["{bench}", "cloud-error", "{out}"]], None),
     ("compare_tum", "run", [["{bench}", "time-offset", "{out}"]], "reproduce"),
+    # The test-split runs that decide the claims of paper/claims/*.yaml (scripts/verdicts.py).
+    ("claims_paper000_speedup", "run", [], None),
+    ("claims_paper000_fig4", "run", [], None),
+    ("claims_paper001", "run", [
+                                 ["{bench}", "localise", "{out}", "--dataset", "robot_standard_s100", "--output",
+                                  "{out}/localisation_robot_standard_s100.md", "--csv", "{out}/localisation_robot_standard_s100.csv"],
+                                 ["{bench}", "localise", "{out}", "--dataset", "robot_standard_s101", "--output",
+                                  "{out}/localisation_robot_standard_s101.md", "--csv", "{out}/localisation_robot_standard_s101.csv"],
+                                 ["{bench}", "localise", "{out}", "--dataset", "robot_standard_s102", "--output",
+                                  "{out}/localisation_robot_standard_s102.md", "--csv", "{out}/localisation_robot_standard_s102.csv"],
+                                 ["{bench}", "localise", "{out}", "--dataset", "robot_low_s100", "--output",
+                                  "{out}/localisation_robot_low_s100.md", "--csv", "{out}/localisation_robot_low_s100.csv"],
+                                 ["{bench}", "localise", "{out}", "--dataset", "robot_low_s101", "--output",
+                                  "{out}/localisation_robot_low_s101.md", "--csv", "{out}/localisation_robot_low_s101.csv"],
+                                 ["{bench}", "localise", "{out}", "--dataset", "robot_low_s102", "--output",
+                                  "{out}/localisation_robot_low_s102.md", "--csv", "{out}/localisation_robot_low_s102.csv"],
+                                ], None),
+    ("claims_paper002", "run", [["{bench}", "room-width", "{out}"]], None),
+    ("claims_paper002_depth", "run", [], None),
+    ("claims_paper003", "run", [], None),
+    ("claims_paper004_outliers", "pairwise", [], None),
+    ("claims_paper004_sequences", "run", [["{bench}", "cloud-error", "{out}"]], None),
 ]
 
 
@@ -103,7 +125,6 @@ def main():
     times = {r["step"]: r for r in csv.DictReader(open(times_path))} if os.path.exists(times_path) else {}
     failed = []
     if not args.report_only:
-        total_start = time.monotonic()
         with open(os.path.join(REPO, root, "reproduce.log"), "a") as log:
             for step in steps:
                 print(f"[{time.strftime('%H:%M:%S')}] {step[0]} ...", flush=True)
@@ -112,9 +133,11 @@ def main():
                 print(f"    {seconds:.0f} s{'' if ok else ' FAILED (see ' + root + '/reproduce.log)'}", flush=True)
                 if not ok:
                     failed.append(step[0])
-        if not only:
-            times["total"] = {"step": "total", "results": root, "wall_s": f"{time.monotonic() - total_start:.1f}",
-                              "ok": "0" if failed else "1"}
+        # The total is the sum of every step's latest wall time, so that a run of some steps (--only)
+        # leaves it true for the results it describes.
+        listed = [times[k] for k in [s[0] for s in STEPS] if k in times]
+        times["total"] = {"step": "total", "results": root, "wall_s": f"{sum(float(r['wall_s']) for r in listed):.1f}",
+                          "ok": "1" if all(r["ok"] == "1" for r in listed) else "0"}
         rows = [times[k] for k in [s[0] for s in STEPS] + ["total"] if k in times]
         write_atomic(times_path, "step,results,wall_s,ok\n" +
                      "".join(f"{r['step']},{r['results']},{r['wall_s']},{r['ok']}\n" for r in rows))

@@ -111,6 +111,23 @@ TEST(Micp, LandmarksAreRangedAndTheRobotLocalisedWithinFiveCentimetres) {
   EXPECT_GE(fixes, 3u);
 }
 
+// The CSV the claims are decided from: every frame, localised or not, the error as the distance of the
+// calculated from the true floor position (3-4-5 triangle: 0.05 m).
+TEST(Micp, LocalisationCsvHasEveryFrameAndTheErrorInMetres) {
+  LocalisationRow fixed, missed;
+  fixed.frame = 3;
+  fixed.landmarks.resize(3);
+  fixed.truth = Eigen::Vector2d(1.0, 2.0);
+  fixed.calculated = Eigen::Vector2d(1.03, 2.04);
+  missed.frame = 4;
+  missed.truth = Eigen::Vector2d(1.5, 2.5);
+  const std::string csv = localisation_csv({fixed, missed});
+  EXPECT_EQ(csv,
+            "frame,landmarks,localised,calculated_x_m,calculated_y_m,true_x_m,true_y_m,error_m\n"
+            "3,3,1,1.030000,2.040000,1.000000,2.000000,0.050000\n"
+            "4,0,0,,,1.500000,2.500000,\n");
+}
+
 TEST(Micp, LocalisingADatasetWithoutLandmarksIsAnInputError) {
   const std::string copy = test::scratch_dir("no_landmarks");
   std::filesystem::copy(test::synthetic_sequence(robot_sequence(), "micp_robot_30_l24"), copy,

@@ -94,4 +94,16 @@ std::string localisation_table(const std::vector<LocalisationRow>& rows, size_t 
   return md;
 }
 
+std::string localisation_csv(const std::vector<LocalisationRow>& rows) {
+  std::string csv = "frame,landmarks,localised,calculated_x_m,calculated_y_m,true_x_m,true_y_m,error_m\n";
+  for (const auto& r : rows) {
+    csv += std::to_string(r.frame) + "," + std::to_string(r.landmarks.size()) + "," + (r.calculated ? "1" : "0") + ",";
+    csv += r.calculated ? format_fixed(r.calculated->x(), 6) + "," + format_fixed(r.calculated->y(), 6) : std::string(",");
+    csv += "," + format_fixed(r.truth.x(), 6) + "," + format_fixed(r.truth.y(), 6) + ",";
+    if (r.calculated) csv += format_fixed((*r.calculated - r.truth).norm(), 6);
+    csv += "\n";
+  }
+  return csv;
+}
+
 }  // namespace rgbd

@@ -37,4 +37,9 @@ std::unique_ptr<Micp> make_micp(const Registry& registry, const std::map<std::st
 /// true distances, calculated and true position and the error; then the paper's three cases.
 std::string localisation_table(const std::vector<LocalisationRow>& rows, size_t places);
 
+/// One CSV row per frame (every frame, localised or not): frame, landmarks recognised, localised (0/1),
+/// calculated and true floor position (m), error (m; empty when not localised). What the claims of
+/// paper 001 are decided from (paper/claims/001.yaml), so that no script reads the Markdown back.
+std::string localisation_csv(const std::vector<LocalisationRow>& rows);
+
 }  // namespace rgbd

@@ -17,7 +17,7 @@ namespace rgbd::cli {
 
 Command add_localise(CLI::App& app, Context& ctx) {
   struct Options {
-    std::string dataset, out, name, method;
+    std::string dataset, out, csv, name, method;
     std::vector<std::string> params;
     size_t places = 0;
   };
@@ -32,6 +32,7 @@ Command add_localise(CLI::App& app, Context& ctx) {
   c->add_option("--param", o->params, "NAME=VALUE micp parameter (repeatable; overrides the results folder's)");
   c->add_option("--places", o->places, "table rows: evenly spread localised frames (0: every frame)")->capture_default_str();
   c->add_option("--output", o->out, "write the Markdown table here (default: standard output)");
+  c->add_option("--csv", o->csv, "also write every frame's row (localised or not, error in m) to this CSV");
   return {c, [o, &ctx] {
             namespace fs = std::filesystem;
             const std::string data_root = ctx.data_root();
@@ -62,6 +63,7 @@ Command add_localise(CLI::App& app, Context& ctx) {
             const std::string md = localisation_table(rows, o->places);
             if (o->out.empty()) std::cout << md;
             else write_file_atomic(o->out, md);
+            if (!o->csv.empty()) write_file_atomic(o->csv, localisation_csv(rows));
             return int(std::any_of(rows.begin(), rows.end(), [](const auto& r) { return r.calculated.has_value(); }) ? kOk
                                                                                                                 : kSomeFailed);
           }};
