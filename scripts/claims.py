@@ -3,18 +3,14 @@
 
 Each function takes plain numbers (read from a results file by scripts/reproduction_report.py) and
 returns the sentence that states the finding, worded by what the numbers say: fed contrary numbers it
-says the contrary (tests/test_claims.py). A `verdict` is one line that opens a paper section:
-*reproduced*, *reproduced in part* (which claim not) or *not reproduced*, with its reason.
+says the contrary (tests/test_claims.py). The verdicts that open the paper sections are not decided here: they come
+from the claims registry (paper/claims/*.yaml) and scripts/verdicts.py.
 """
 
 
 def pct(x, digits=2):
     return f"{100 * x:.{digits}f}%"
 
-
-def verdict(status, reason):
-    assert status in ("reproduced", "reproduced in part", "not reproduced"), status
-    return f"**Verdict: {status}** - {reason}"
 
 
 # Paper 004: outliers left by each estimator, plain vs constrained matcher ------------------------------
@@ -62,21 +58,6 @@ def outlier_finding(estimator, per_dataset):
     return kind, f"{estimator}: {lead} - {'; '.join(parts)}{tail}."
 
 
-def paper004_verdict(findings, constrained_total):
-    """findings: [(estimator, kind)]; constrained_total: outliers the constrained matcher left in all."""
-    kinds = {k for _, k in findings}
-    if constrained_total == 0 and kinds <= {"rate", "zero"} and "rate" in kinds:
-        return verdict("reproduced", "the constrained matcher leaves no outlier after any estimator")
-    if kinds == {"rate"}:
-        return verdict("reproduced in part", "the constraints cut the outlier rate on every dataset with "
-                       f"outliers, for every estimator, but not to the paper's zero ({constrained_total} remain)")
-    if "zero" in kinds and len(kinds) == 1:
-        return verdict("not reproduced", "no dataset here has outliers for either matcher, so the claim is not tested")
-    if kinds <= {"rate", "mixed", "zero"}:
-        return verdict("reproduced in part", "the constraints cut the outlier rate on some datasets with outliers "
-                       f"but not on all, and not to the paper's zero ({constrained_total} remain)")
-    worst = [e for e, k in findings if k in ("count", "none")]
-    return verdict("not reproduced", "the constraints do not cut the outlier rate for " + ", ".join(worst))
 
 
 # Paper 001: the fitness gate ----------------------------------------------------------------------------
@@ -101,20 +82,6 @@ def gate_finding(dataset, gated, ungated):
     return kind, f"{dataset}: the gate acted ({counts}) and {what}: {a:.2f} cm with it, {b:.2f} cm without"
 
 
-def paper001_verdict(localisation_cm, gate_kinds, bound_cm=5.0):
-    """localisation_cm: {light: mean position error}; gate_kinds: [kind per dataset]."""
-    located = all(v is not None and v < bound_cm for v in localisation_cm.values())
-    loc = ", ".join(f"{k} light {v:.1f} cm" if v is not None else f"{k} light n/a" for k, v in localisation_cm.items())
-    helped = "better" in gate_kinds
-    if located and helped and "worse" not in gate_kinds:
-        return verdict("reproduced", f"landmark positions within {bound_cm:g} cm ({loc}) and the gate improves the map")
-    if located:
-        why = ("the gate never acts on the robot sequences" if set(gate_kinds) <= {"idle"} else
-               "the gate makes the ATE worse where it acts" if "worse" in gate_kinds and not helped else
-               "the gate helps on some sequences and hurts on others" if helped else "the gate does not change the ATE")
-        return verdict("reproduced in part", f"the trilateration localises within {bound_cm:g} cm ({loc}); "
-                       f"the map-quality claim is not: {why}")
-    return verdict("not reproduced", f"the trilateration is not within {bound_cm:g} cm ({loc})")
 
 
 # Paper 000: parallel speedup, failed pairs, Fig. 4 ------------------------------------------------------
@@ -136,17 +103,6 @@ def fig4_finding(dataset, fpfh_ok, xyz_ok, pairs):
     return f"on {dataset}, FPFH and keypoint positions give the same number of successful pairs ({fpfh_ok} of {pairs})"
 
 
-def paper000_verdict(speedup, threads, fig4_wins, fig4_datasets):
-    """speedup at `threads` threads (40 frames); fig4_wins: datasets where FPFH beats keypoint positions."""
-    if speedup is None:
-        return verdict("not reproduced", "no parallel timing in the results")
-    part = f"the parallel modules speed up 40 frames {speedup:.2f}x on {threads} threads"
-    if speedup <= 1.05:
-        return verdict("not reproduced", part + ": no parallel gain")
-    fig = (f"FPFH beats keypoint positions on {len(fig4_wins)} of {fig4_datasets} datasets"
-           if fig4_datasets else "Fig. 4 not run")
-    return verdict("reproduced in part", f"{part}; the paper's 8-core speedup and efficiency cannot be measured on "
-                   f"{threads} cores (efficiency falls as cores are added, so the numbers are not compared); {fig}")
 
 
 # Paper 003: NDT with vs without the feature guess --------------------------------------------------------
@@ -170,13 +126,6 @@ def ndt_refinement_finding(dataset, ndt_ate_m, guess_only_ate_m):
     return f"on {dataset}, NDT improves on its feature guess alone ({a:.2f} vs {b:.2f} cm ATE)"
 
 
-def paper003_verdict(better, reversed_, total):
-    if len(better) == total:
-        return verdict("reproduced", "the feature guess raises NDT's success on every dataset")
-    if better:
-        return verdict("reproduced in part", f"the feature guess helps NDT on {len(better)} of {total} datasets, "
-                       f"not on {', '.join(reversed_) if reversed_ else 'the others (equal)'}")
-    return verdict("not reproduced", "the feature guess does not raise NDT's success on any dataset")
 
 
 # Paper 002: room widths and the real-data row -----------------------------------------------------------
@@ -195,16 +144,3 @@ def width_finding(method, walls, real_m, measured):
         s += f", {missing} of {len(measured)} places unmeasured"
     return 100 * mean_abs / real_m, s
 
-
-def paper002_verdict(ours_pct, paper_pct, real_ate_m, real_success):
-    """ours_pct / paper_pct: {walls: mean |error| %} of the published pipeline and of the paper's table."""
-    within = [w for w in ours_pct if ours_pct[w] is not None and ours_pct[w] <= paper_pct.get(w, 0)]
-    real = (f"; on real fr1/xyz the published pipeline gives {100 * real_ate_m:.0f} cm ATE with "
-            f"{pct(real_success, 0)} of pairs within bounds" if real_ate_m is not None else "")
-    if len(within) == len(ours_pct) and ours_pct:
-        status = "reproduced" if real_ate_m is None or real_success >= 0.9 else "reproduced in part"
-        return verdict(status, "on the rendered room the widths are within the paper's own mean |error| for both "
-                       f"walls{real}")
-    if within:
-        return verdict("reproduced in part", f"within the paper's mean |error| for {', '.join(within)} only{real}")
-    return verdict("not reproduced", f"the widths are farther off than the paper's{real}")

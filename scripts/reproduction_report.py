@@ -14,7 +14,9 @@ import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import claim_measures  # noqa: E402
 import claims  # noqa: E402
+import verdicts  # noqa: E402
 
 HEADER = """# Reproducing the five papers
 
@@ -144,20 +146,59 @@ def meta(folder):
         return {}
 
 
+# The source folders each step's numbers depend on: a commit under one of them after a folder's revision
+# makes that reference run stale (its numbers may no longer be what the code gives).
+COMMON_SOURCES = ["CMakeLists.txt", "harness/core", "harness/io", "harness/metrics", "harness/method", "harness/runner",
+                  "harness/synth", "algorithms/blocks", "algorithms/methods.cpp"]
+STEP_SOURCES = {
+    "paper000": ["algorithms/sift_fpfh_icp"],
+    "paper001": ["algorithms/micp", "harness/analysis"],
+    "paper002": ["algorithms/sift_projection", "harness/analysis"],
+    "paper003": ["algorithms/surf_ndt", "harness/analysis"],
+    "paper004": ["algorithms/harris_surf_constrained", "harness/analysis"],
+    "compare_tum": ["algorithms", "harness/analysis"],
+}
+
+
+def sources_of(step):
+    key = step.replace("claims_", "")[:8] if step.startswith(("paper", "claims_paper")) else step
+    return COMMON_SOURCES + STEP_SOURCES.get(key, ["algorithms", "harness"])
+
+
+def currency(repo, revision, dirty, sources):
+    """'current', 'dirty (not a clean revision)', 'unknown revision', or 'stale since REV (N commits under
+    its sources)': whether the code a reference run depends on is still what made it."""
+    import subprocess
+    if dirty:
+        return "dirty (not a clean revision)"
+    if not revision:
+        return "unknown revision"
+    try:
+        out = subprocess.run(["git", "-C", repo, "rev-list", "--reverse", f"{revision}..HEAD", "--", *sources],
+                             capture_output=True, text=True, check=True).stdout.split()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown revision"
+    return f"stale since {out[0][:12]} ({len(out)} commits under its sources)" if out else "current"
+
+
 def provenance(rep, names):
     rep.add("## Provenance and wall time\n")
     times = {r["step"]: r for r in read_csv(os.path.join(rep.root, "reproduce_times.csv"))}
-    rep.add("| step | results folder | revision | started (UTC) | threads | wall time [s] | ok |\n|---|---|---|---|---|---:|---|")
+    rep.add("| step | results folder | revision | current | started (UTC) | threads | wall time [s] | ok |\n"
+            "|---|---|---|---|---|---|---:|---|")
+    repo = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     for name, folder in names:
         m = meta(folder)
         t = times.get(name, {})
-        rev = m.get("git", {}).get("revision", "?")[:12] + (" (dirty)" if m.get("git", {}).get("dirty") else "")
+        git = m.get("git", {})
+        rev = git.get("revision", "?")[:12] + (" (dirty)" if git.get("dirty") else "")
+        now = currency(repo, git.get("revision"), git.get("dirty"), sources_of(name)) if m else "n/a"
         threads = m.get("threads", "?")
-        rep.add(f"| {name} | `{rep.link(folder)}` | `{rev}` | {m.get('started_utc', '?')} | {threads} | "
+        rep.add(f"| {name} | `{rep.link(folder)}` | `{rev}` | {now} | {m.get('started_utc', '?')} | {threads} | "
                 f"{t.get('wall_s', 'n/a')} | {'yes' if t.get('ok') == '1' else ('no' if t else 'n/a')} |")
     total = times.get("total")
     if total:
-        rep.add(f"| **all steps** | `{rep.link(total['results'])}` | | | | **{total['wall_s']}** | "
+        rep.add(f"| **all steps** | `{rep.link(total['results'])}` | | | | | **{total['wall_s']}** | "
                 f"{'yes' if total['ok'] == '1' else 'no'} |")
     any_meta = next((meta(f) for _, f in names if meta(f)), {})
     cpu = any_meta.get("cpu", {})
@@ -169,11 +210,38 @@ def provenance(rep, names):
             f"`{rep.link(os.path.join(rep.root, 'reproduce_times.csv'))}`.\n")
 
 
+CLAIMS_STEPS = ("claims_paper000_speedup", "claims_paper000_fig4", "claims_paper001", "claims_paper002",
+                "claims_paper002_depth", "claims_paper003", "claims_paper004_outliers", "claims_paper004_sequences")
+
+
+def fig(x):
+    return "n/a" if x is None else f"{x:.4g}"
+
+
+def claims_section(rep, paper):
+    """The paper's registered claims (paper/claims/NNN.yaml) decided on the test split by the rules of
+    paper/README.md, and the verdict they give; every figure names the file and column it comes from."""
+    reg, got, dec, (verdict, why) = claim_measures.decisions(paper, rep.root)
+    rep.add(f"**Verdict (registered claims, test split): {verdict}** - {why} "
+            f"(`paper/claims/{paper}.yaml`, decided by `scripts/verdicts.py`).\n")
+    rep.add("| claim | where | central | criterion (source) | ours [95% interval] | units | decision |\n"
+            "|---|---|---|---|---|---:|---|")
+    for c in reg["claims"]:
+        m = got[c["id"]]
+        ours = "n/a" if m is None else (f"{fig(m.estimate)} [{fig(m.lo)}, {fig(m.hi)}]" +
+                                        f"<br><sub>{m.source}</sub>")
+        units = "" if m is None or m.units is None else str(m.units)
+        d, reason = dec[c["id"]]
+        rep.add(f"| `{c['id']}`: {c['claim']} | {c['where']} | {'yes' if c.get('central') else 'no'} | "
+                f"{verdicts.criterion_text(c)} | {ours} | {units} | **{d}**: {reason} |")
+    rep.add("\nThe tables and findings below are the earlier reference runs, most of them on tune-split data (†): "
+            "they are shown for comparison with the paper's own tables and never enter the verdict above.\n")
+
+
 def paper000(rep):
     table1, fig4 = rep.folder("paper000_table1"), rep.folder("paper000_fig4")
     rows = md_rows(os.path.join(table1, "table1.md"))
     last = [r for r in rows if r and r[0] == "40"]
-    speedup = fnum(last[0][3]) if last else None
     runs = lowest_first(read_csv(os.path.join(table1, "runs.csv")))
     fig = lowest_first(read_csv(os.path.join(fig4, "runs.csv")))
     fig_datasets = sorted({d for (_, d) in fig})
@@ -186,7 +254,7 @@ def paper000(rep):
         wins += [d] if fa > fb else []
         fig_sentences.append(claims.fig4_finding(d, fa, fb, int(a["pairs_with_gt"])))
     rep.add("## Paper 000: parallel 3D modelling with a Kinect (`sift_fpfh_icp`)\n")
-    rep.add(claims.paper000_verdict(speedup, 2, wins, len(fig_sentences)) + " (`table1.md`, `paper000_fig4/runs.csv`).\n")
+    claims_section(rep, "000")
     rep.add("**Claim.** Running the seven per-frame modules (filtering, normals, 3D SIFT, FPFH, matching, RANSAC, "
             "ICP) in parallel with OpenMP on an 8-core CPU speeds up the registration of 2 to 40 Kinect frames "
             "(every 5th frame), with the speedup and efficiency of its Table I and Figs 6-8. Fig. 4: FPFH "
@@ -209,8 +277,10 @@ def paper000(rep):
                 "efficiencies are not compared: efficiency falls as cores are added, so a 2-thread figure says "
                 "nothing of an 8-core one; the paper gives no 2-core row. " +
                 ("Judged against ground truth, " + "; ".join(shares) + " (`runs.csv`). " if shares else "") +
-                "Our absolute times are two orders of magnitude shorter: the paper's come from its own "
-                "implementation on its CPU, and its text does not give the cloud resolution it registered at.\n")
+                "Our serial times at 40 frames are " +
+                " and ".join(f"{fnum(r[5]) / fnum(r[1]):.0f}x" for r in last if fnum(r[1]) and fnum(r[5])) +
+                " shorter than the paper's (one factor per table above, from `table1.md`): the paper's come from its "
+                "own implementation on its CPU, and its text does not give the cloud resolution it registered at.\n")
     rep.add("**Fig. 4** (FPFH vs SIFT-keypoint-position correspondences, `experiments/paper000_fig4.yaml`): " +
             ("; ".join(fig_sentences) + ".\n" if fig_sentences else "not run.\n"))
     rep.section(os.path.join(fig4, "report.md"), "Comparison summary", demote=2)
@@ -235,8 +305,7 @@ def paper001(rep):
         gate_kinds.append(kind)
         gate_sentences.append(sentence)
     rep.add("## Paper 001: MICP with landmarks (`micp`)\n")
-    rep.add(claims.paper001_verdict({k: fnum(v) for k, v in means.items()}, gate_kinds) +
-            " (`localisation_*_light.md`, `runs.csv`).\n")
+    claims_section(rep, "001")
     rep.add("**Claim.** A robot recognises three poster landmarks with SURF, ranges them from depth and "
             "trilaterates its position (eqs 3-5) close to the surveyed standard position, in standard and in low "
             "light (Tables I and II); the heading from the SVD of matched points between consecutive clouds "
@@ -254,15 +323,18 @@ def paper001(rep):
     rep.add("**The fitness gate** (`micp` vs `micp_no_gate`, `runs.csv`): " + "; ".join(gate_sentences) + ". "
             "The gate's reject, retry and forced-insert paths are tested on depth-corrupted frames with expected "
             "counts (`tests/test_micp.cpp`).\n")
+    chained = [(d, fnum(r.get("ate_rmse_m")), fnum(r.get("ate_chained_rmse_m"))) for (m, d), r in runs.items()
+               if m == "micp" and fnum(r.get("ate_rmse_m")) is not None and fnum(r.get("ate_chained_rmse_m")) is not None]
+    worse = [d for d, a, c in chained if a > c]
+    map_sentence = (f"Frame-to-map ICP (the global step) leaves the ATE above that of the chained feature pairs "
+                    f"on {len(worse)} of {len(chained)} datasets" + (f" ({', '.join(worse)})" if worse else "") +
+                    " (`runs.csv`: ate_rmse_m vs ate_chained_rmse_m)." if chained else "")
     rep.add(f"**Where and why it differs.** Our mean position error over all localised frames is {means['standard']} cm "
             f"in standard and {means['low']} cm in low light (`localisation_*_light.md`). The paper's positions are "
             "in units it does not state, measured in its own lab; ours are rendered scenes with exact ground truth, "
             "so the comparison is of the method's behaviour, not of the numbers. Our occlusion check on the ranged "
             "depth, the landmark layout that keeps three posters in view, and the contrast stretch before SURF are "
-            "ours (see `algorithms/micp/micp.hpp`). The low-light localisation leans on that stretch: our "
-            "measurement for issue 22, not recomputed by this report, had 1 of 60 low-light frames localised "
-            "without it. Frame-to-map ICP makes the trajectory worse than the chained "
-            "feature pairs on these scenes (the global-step table above); the paper reports no trajectory error.\n")
+            "ours (see `algorithms/micp/micp.hpp`). " + map_sentence + " The paper reports no trajectory error.\n")
 
 
 def paper002(rep):
@@ -292,8 +364,7 @@ def paper002(rep):
     room = lowest_first(read_csv(os.path.join(f, "runs.csv"))).get(("sift_projection", "room_7x10_rotate"))
     room_ok = fnum(room["success_rate"]) if room else None
     rep.add("## Paper 002: 3D indoor mapping with SIFT and projection (`sift_projection`)\n")
-    rep.add(claims.paper002_verdict(ours, paper_pct, real_ate, real_ok) + " (`room_width.csv`, "
-            f"`{rep.link(os.path.join(compare, 'runs.csv'))}`).\n")
+    claims_section(rep, "002")
     rep.add("**Claim.** Chaining rigid transforms estimated by least squares from depth-checked SIFT matches "
             "reconstructs a room whose wall-to-wall widths, measured at ten places in a 7 m and a 10 m room, are "
             "within a small fraction of a percent of the real widths (its Table 1); about half of the descriptor "
@@ -352,7 +423,7 @@ def paper003(rep):
                   if (d, "surf_ndt_guess_only") in by and fnum(by[(d, "surf_ndt_feature_guess")][6]) is not None
                   and fnum(by[(d, "surf_ndt_guess_only")][6]) is not None]
     rep.add("## Paper 003: SURF features and NDT (`surf_ndt`)\n")
-    rep.add(claims.paper003_verdict(better, reversed_, len(success)) + " (`ndt_init.md`).\n")
+    claims_section(rep, "003")
     rep.add("**Claim.** NDT started from the least-squares transform of homography-filtered SURF matches registers "
             "frame pairs that NDT from identity does not (its Figs 6 and 7), and the merged cloud can be meshed by "
             "nearest-neighbour triangulation (Fig. 8).\n")
@@ -380,8 +451,7 @@ def paper003(rep):
             f"{guess_sentence[0].upper() + guess_sentence[1:]} (`ndt_init.md`). " +
             ("; ".join(refinement)[:1].upper() + "; ".join(refinement)[1:] if refinement else "") +
             f" (ATE, `ndt_init.md`): NDT's refinement makes the ATE worse than its guess alone on "
-            f"{sum('worse' in r for r in refinement)} of {len(refinement)} datasets (on fr1/xyz's test half it "
-            f"shrinks the motion, `scripts/motion_scale.py`, issue 24). With the feature "
+            f"{sum('worse' in r for r in refinement)} of {len(refinement)} datasets. With the feature "
             f"guess, {rate}% of the fr1/xyz stride-5 pairs succeed. On fr1/xyz the accurate methods' trajectories "
             "agree best with the motion capture taken tens of milliseconds before the Kinect's stamp "
             "(`rgbd-bench time-offset`, a diagnostic that re-evaluates the trajectories at shifted ground truth). "
@@ -397,7 +467,7 @@ def paper004(rep):
     rows = md_rows(os.path.join(out, "outliers.md"))
     header = next((r for r in rows if r and r[0] == "method"), [])
     per_method = {r[0]: dict(zip(header[1:], r[1:])) for r in rows if r and r[0].startswith(("plain_", "constrained_"))}
-    findings, sentences, constrained_total = [], [], 0
+    sentences = []
     for est in ("ransac", "msac", "mlesac"):
         p, c = per_method.get("plain_" + est), per_method.get("constrained_" + est)
         if not p or not c:
@@ -409,11 +479,9 @@ def paper004(rep):
             except (ValueError, KeyError):
                 continue
         kind, sentence = claims.outlier_finding(est, per)
-        findings.append((est, kind))
         sentences.append(sentence)
-        constrained_total += sum(v["constrained"][0] for v in per.values())
     rep.add("## Paper 004: Harris + SURF with locality constraints (`harris_surf_constrained`)\n")
-    rep.add(claims.paper004_verdict(findings, constrained_total) + " (`outliers.md`, per dataset).\n")
+    claims_section(rep, "004")
     rep.add("**Claim.** Matching Harris corners by SURF descriptors under mutual-best, 3-nearest-neighbour "
             "locality and depth constraints leaves no outliers over 80 image pairs, where RANSAC, MSAC and MLESAC "
             "on plain matches leave over a hundred (sec. 7.1); the reconstructed cloud's average error in X and Y is "
@@ -463,6 +531,7 @@ def build(root, quick, report_path):
     names = [(n, rep.folder(n)) for n in ("paper000_table1", "paper000_fig4", "paper001_micp", "paper002_table1",
                                           "paper003_ndt_init", "paper003_sequences", "paper004_outliers",
                                           "paper004_sequences")] + [("compare_tum", rep.folder(compare))]
+    names += [(n, rep.folder(n)) for n in CLAIMS_STEPS]
     provenance(rep, names)
     for part in (paper000, paper001, paper002, paper003, paper004):
         part(rep)

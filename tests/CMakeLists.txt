@@ -138,6 +138,13 @@ set_tests_properties(claims.registry_is_valid PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME claims.decision_rules COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_verdicts.py)
 set_tests_properties(claims.decision_rules PROPERTIES PASS_REGULAR_EXPRESSION "^PASS")
 
+# The report's prose carries no literal measurement (a planted one is caught), and its staleness check
+# flags a reference run whose declared source folders changed after its revision.
+add_test(NAME reproduce.prose_has_no_literal_measurement COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_report_prose.py)
+set_tests_properties(reproduce.prose_has_no_literal_measurement PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+add_test(NAME reproduce.staleness_follows_the_sources COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_staleness.py)
+set_tests_properties(reproduce.staleness_follows_the_sources PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+
 # scripts/motion_scale.py (issue 24, finding 5) on a trajectory whose every motion is shrunk to 90%.
 add_test(NAME scripts.motion_scale_known_shrink COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_motion_scale.py)
 set_tests_properties(scripts.motion_scale_known_shrink PROPERTIES PASS_REGULAR_EXPRESSION "shrunk 0.900 / 0.900: ok")

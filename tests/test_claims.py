@@ -25,11 +25,6 @@ def outliers():
     mixed = {"fr1": {"plain": (203, 4568), "constrained": (81, 2274)}, "syn": {"plain": (5, 5504), "constrained": (5, 4481)}}
     kind, s = claims.outlier_finding("ransac", mixed)
     assert kind == "mixed" and "cut the outlier rate on fr1 but not on syn" in s, s
-    assert "reproduced in part" in claims.paper004_verdict([("ransac", "mixed")], 86)
-    assert "reproduced in part" in claims.paper004_verdict([("ransac", "rate"), ("msac", "rate")], 86)
-    assert "Verdict: reproduced**" in claims.paper004_verdict([("ransac", "rate")], 0)
-    v = claims.paper004_verdict([("ransac", "count"), ("msac", "rate")], 86)
-    assert "not reproduced" in v and "ransac" in v, v
 
 
 def gate():
@@ -42,11 +37,6 @@ def gate():
     better = claims.gate_finding("fr1", {"ate_m": 0.05, "rejected": 5, "retried": 9, "forced": 1},
                                  {"ate_m": 0.0554, "rejected": 0, "retried": 0, "forced": 0})
     assert better[0] == "better" and "better" in better[1]
-    v = claims.paper001_verdict({"standard": 1.2, "low": 2.0}, ["idle", "idle", "worse"])
-    assert "reproduced in part" in v and "worse" in v, v
-    assert "Verdict: reproduced**" in claims.paper001_verdict({"standard": 1.2, "low": 2.0}, ["better", "idle"])
-    assert "not reproduced" in claims.paper001_verdict({"standard": 9.0, "low": 2.0}, ["better"])
-    assert "never acts" in claims.paper001_verdict({"standard": 1.0, "low": 1.0}, ["idle", "idle"])
 
 
 def paper000():
@@ -56,19 +46,14 @@ def paper000():
     assert "stop early" not in s, s
     assert "does not hold here" in claims.fig4_finding("synthetic", 1, 3, 39)
     assert "FPFH correspondences give more" in claims.fig4_finding("fr1", 37, 31, 46)
-    assert "not reproduced" in claims.paper000_verdict(1.0, 2, [], 2)
-    v = claims.paper000_verdict(1.8, 2, ["fr1"], 2)
-    assert "reproduced in part" in v and "1 of 2" in v, v
 
 
 def paper003():
     rows = {"s5": {"feature": 0.86, "identity": 0.68}, "cabinet": {"feature": 0.035, "identity": 0.088}}
     better, rev, s = claims.ndt_guess_finding(rows)
     assert better == ["s5"] and rev == ["cabinet"] and "lowers it on cabinet (3.5% vs 8.8%)" in s, s
-    assert "reproduced in part" in claims.paper003_verdict(better, rev, 2)
     rows["cabinet"] = {"feature": 0.1, "identity": 0.088}  # contrary
     better, rev, s = claims.ndt_guess_finding(rows)
-    assert not rev and "lowers" not in s and "Verdict: reproduced**" in claims.paper003_verdict(better, rev, 2)
     assert "worse than its feature guess alone (3.75 vs 3.30 cm)" in claims.ndt_refinement_finding("s1", 0.0375, 0.0330)
     assert "improves" in claims.ndt_refinement_finding("s1", 0.0300, 0.0330)
 
@@ -78,11 +63,6 @@ def paper002():
     assert abs(p - 100 * (0.01 + 0.01 + 0.02) / 3 / 7) < 1e-9 and "1 of 4 places unmeasured" in s, s
     assert "error of the mean +0.095%" in s, s  # signed: (7.00667 - 7) / 7
     assert claims.width_finding("m", "x", 7.0, [None, None])[0] is None
-    v = claims.paper002_verdict({"x": 0.15, "y": 0.30}, {"x": 0.87, "y": 0.41}, 1.82, 0.09)
-    assert "reproduced in part" in v and "182 cm ATE with 9% of pairs" in v, v
-    v = claims.paper002_verdict({"x": 1.5, "y": 0.30}, {"x": 0.87, "y": 0.41}, None, None)
-    assert "in part" in v and "y only" in v, v
-    assert "not reproduced" in claims.paper002_verdict({"x": 1.5, "y": 0.9}, {"x": 0.87, "y": 0.41}, None, None)
 
 
 if __name__ == "__main__":

@@ -30,7 +30,10 @@ with tempfile.TemporaryDirectory() as tmp:
         "headings are demoted under the paper's": "#### fr1_xyz" in text,
         "the plot is linked relative to the report": "](../results/paper000_table1/plots/fig7_speedup.png)" in text,
         "the prose quotes the file's speedups": "our speedup is 2.00x on 2 threads (efficiency 91.3%), the paper's 3.71x on 8 cores (46.37%)" in text,
-        "the section opens with a verdict computed from them": "**Verdict: reproduced in part** - the parallel modules speed up 40 frames 2.00x on 2 threads" in text,
+        "without test-split runs the registry's verdict is untestable, never failed":
+            "**Verdict (registered claims, test split): not testable here**" in text,
+        "every registered claim is listed": "`fpfh_more_accurate`" in text and "`parallel_faster`" in text,
+        "absolute times are compared by their computed factor": "are 144x shorter than the paper's" in text,
         "the step's wall time is shown": "| 12.5 | yes |" in text,
         "a missing table is reported": "*Not available: `" + os.path.join(root, "paper002_table1", "room_width.md") in text,
     }
