@@ -11,6 +11,7 @@ shares a Wilson one. A claim whose runs are absent gets None (rule M: untestable
   python3 scripts/claim_measures.py [RESULTS_ROOT]   prints every claim's measurement and decision
 """
 import csv
+import gzip
 import math
 import os
 import random
@@ -25,10 +26,14 @@ BOOTSTRAP_SEED = 1  # fixed: the same results give the same intervals
 
 
 def read(path):
-    if not os.path.exists(path):
-        return None
-    with open(path) as f:
-        return list(csv.DictReader(f))
+    """Rows of a CSV, or of its gzipped copy (the committed form of per-pair and per-frame files)."""
+    if os.path.exists(path):
+        with open(path) as f:
+            return list(csv.DictReader(f))
+    if os.path.exists(path + ".gz"):
+        with gzip.open(path + ".gz", "rt") as f:
+            return list(csv.DictReader(f))
+    return None
 
 
 def fnum(x):

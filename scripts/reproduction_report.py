@@ -510,8 +510,9 @@ def comparison(rep, name):
     rep.add("## The methods side by side (`experiments/compare_tum.yaml`)\n")
     rep.add("Every method and the Open3D and PCL baselines through the same harness on the same inputs. "
             "The reproduction runs the config's `reproduce` profile (parallel only, the shorter datasets) to stay "
-            "within its time; the full comparison, every dataset at 1 and 2 threads, is the reference run "
-            "`results/compare_tum` (`build/rgbd-bench run experiments/compare_tum.yaml`).\n")
+            "within its time; the full comparison, every dataset at 1 and 2 threads, is "
+            "`build/rgbd-bench run experiments/compare_tum.yaml` (about 75 minutes; no reference run of it is "
+            "committed, since the last one was made by older defaults and an older results format).\n")
     rep.section(os.path.join(f, "report.md"), "Comparison summary", demote=1)
     rep.section(os.path.join(f, "report.md"), "Published figures", demote=2)
     rep.images(f, ["trajectory_fr1_xyz_stride5", "ate_time_fr1_xyz_stride5", "pair_error_fr1_xyz_stride5",

@@ -145,6 +145,10 @@ set_tests_properties(reproduce.prose_has_no_literal_measurement PROPERTIES PASS_
 add_test(NAME reproduce.staleness_follows_the_sources COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_staleness.py)
 set_tests_properties(reproduce.staleness_follows_the_sources PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 
+# scripts/trajectories.py: the pose-by-pose diff that proves a change keeps the trajectories.
+add_test(NAME scripts.trajectory_diff COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_trajectories.py)
+set_tests_properties(scripts.trajectory_diff PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+
 # scripts/motion_scale.py (issue 24, finding 5) on a trajectory whose every motion is shrunk to 90%.
 add_test(NAME scripts.motion_scale_known_shrink COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_motion_scale.py)
 set_tests_properties(scripts.motion_scale_known_shrink PROPERTIES PASS_REGULAR_EXPRESSION "shrunk 0.900 / 0.900: ok")
