@@ -54,6 +54,8 @@ add_library(rgbd_runner STATIC
   runner/run_experiment.cpp
   runner/cluster.cpp
   runner/results.cpp
+  runner/results_schema.cpp
+  runner/results_summary.cpp
   runner/report.cpp
   runner/mesh_report.cpp
   runner/metadata.cpp

@@ -12,6 +12,7 @@ shares a Wilson one. A claim whose runs are absent gets None (rule M: untestable
 """
 import csv
 import gzip
+import json
 import math
 import os
 import random
@@ -105,20 +106,16 @@ def runs_by(folder, key=("method", "dataset")):
 # Paper 000 -----------------------------------------------------------------------------------------------
 
 def speedups(folder):
-    """{dataset: median over repeats of each repeat's own serial / 2-thread total time} (the CI gate's
-    paired definition)."""
-    rows = read(os.path.join(folder, "runs.csv")) or []
-    t = {}
-    for r in rows:
-        if r.get("status", "ok") != "ok":
-            continue
-        t.setdefault(r["dataset"], {}).setdefault(r["repeat"], {})[r["threads"]] = fnum(r["total_s"])
+    """{dataset: speedup at the largest thread count} from summary.json, where the harness computes it by its
+    one definition (the median over repeats of each repeat's own serial / parallel ratio)."""
+    path = os.path.join(folder, "summary.json")
+    if not os.path.exists(path):
+        return {}
     out = {}
-    for d, reps in t.items():
-        ratios = [x["1"] / x["2"] for x in reps.values() if x.get("1") and x.get("2")]
-        if ratios:
-            out[d] = statistics.median(ratios)
-    return out
+    for sp in json.load(open(path))["speedups"]:
+        if sp["speedup"] is not None and sp["threads"] >= out.get(sp["dataset"], (0, None))[0]:
+            out[sp["dataset"]] = (sp["threads"], sp["speedup"])
+    return {d: v for d, (_, v) in out.items()}
 
 
 def frames_of(dataset):
@@ -134,9 +131,9 @@ def measure_000(root):
         for d, v in s.items():
             by_unit.setdefault(unit_of(d), {})[frames_of(d)] = v
         largest = {u: v[max(v)] for u, v in by_unit.items()}
-        out["parallel_faster"] = units_measured(largest, "claims_paper000_speedup/runs.csv total_s, the most frames per unit")
+        out["parallel_faster"] = units_measured(largest, "claims_paper000_speedup/summary.json speedups (paired, per repeat), the most frames per unit")
         grows = {u: v[max(v)] - v[min(v)] for u, v in by_unit.items() if len(v) >= 2}
-        out["speedup_grows_with_frames"] = units_measured(grows, "claims_paper000_speedup/runs.csv total_s, most minus 2 frames")
+        out["speedup_grows_with_frames"] = units_measured(grows, "claims_paper000_speedup/summary.json speedups, most minus 2 frames")
     pairs = read(os.path.join(root, "claims_paper000_fig4", "pairs.csv"))
     if pairs:
         err = {}

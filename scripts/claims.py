@@ -139,7 +139,7 @@ def width_finding(method, walls, real_m, measured):
     mean = sum(ok) / len(ok)
     mean_abs = sum(abs(m - real_m) for m in ok) / len(ok)
     s = (f"{method}, {real_m:g} m walls: error of the mean {100 * (mean - real_m) / real_m:+.3f}%, mean |error| "
-         f"{100 * mean_abs:.1f} cm ({100 * mean_abs / real_m:.2f}%)")
+         f"{100 * mean_abs:.3f} cm ({100 * mean_abs / real_m:.2f}%)")  # the CSV's digits: the table rounds its own
     if missing:
         s += f", {missing} of {len(measured)} places unmeasured"
     return 100 * mean_abs / real_m, s

@@ -7,9 +7,8 @@ parallel wall time of the same run (paper eq 2); efficiency = speedup / cores (e
 parallel run's thread count. Numeric results never depend on the plots: table1.md is written first.
 usage: /usr/bin/python3 scripts/paper000_table1.py results/paper000_table1
 """
-import csv
+import json
 import os
-import statistics
 import sys
 
 # Paper 000, Table I (8-core i7): frames -> (serial s, parallel s, speedup, efficiency %).
@@ -20,28 +19,41 @@ PAPER = {2: (16, 18, 0.89, 11.11), 3: (53, 29, 1.83, 22.84), 4: (73, 31, 2.35, 2
 
 
 def main(results):
-    rows = [r for r in csv.DictReader(open(os.path.join(results, "runs.csv"))) if r["status"] == "ok"]
-    series = {}  # sequence -> frames -> threads -> [total_s]
-    for r in rows:
-        seq, n = r["dataset"].rsplit("_n", 1)
-        series.setdefault(seq, {}).setdefault(int(n), {}).setdefault(int(r["threads"]), []).append(float(r["total_s"]))
+    # summary.json (written by the harness with every report): the medians and the speedup by its one
+    # definition, the median of each repeat's own serial / parallel ratio, computed in C++, not here.
+    summary = json.load(open(os.path.join(results, "summary.json")))
+    medians = {}  # (dataset, threads) -> median total_s over the repeats
+    for c in summary["cells"]:
+        if c["method"] == "sift_fpfh_icp" and "total_s" in c.get("measured", {}):
+            medians[(c["dataset"], c["threads"])] = c["measured"]["total_s"]["median"]
+    series = {}  # sequence -> frames -> (threads, speedup entry)
+    for sp in summary["speedups"]:
+        if sp["method"] != "sift_fpfh_icp" or sp["speedup"] is None:
+            continue
+        seq, n = sp["dataset"].rsplit("_n", 1)
+        best = series.setdefault(seq, {}).get(int(n))
+        if best is None or sp["threads"] > best["threads"]:
+            series[seq][int(n)] = sp
     out = ["# Paper 000, Table I: serial vs parallel frame registration (sift_fpfh_icp)", "",
-           "Ours: medians of the repeats in `runs.csv`, serial = 1 thread, parallel = 2 threads (this machine's "
-           "cores), same process. Paper: 8-core i7 (its Table I).", ""]
+           "Ours (`summary.json`): serial and parallel are the medians of the repeats, serial = 1 thread, parallel = "
+           "2 threads (this machine's cores), same process; the speedup is the median of each repeat's own serial / "
+           "parallel ratio (the CI gate's definition), so it need not equal the ratio of the two medians. Paper: "
+           "8-core i7 (its Table I).", ""]
     table = {}
     for seq, by_n in sorted(series.items()):
         out += ["## " + seq, "", "| # frames | serial [s] | parallel [s] | speedup | efficiency [%] | paper serial [s] | "
                 "paper parallel [s] | paper speedup | paper efficiency [%] |", "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
         for n in sorted(by_n):
-            threads = sorted(t for t in by_n[n] if t > 1)
-            if 1 not in by_n[n] or not threads:
+            sp = by_n[n]
+            d, t = sp["dataset"], sp["threads"]
+            if (d, 1) not in medians or (d, t) not in medians:
                 continue
-            t = threads[-1]
-            s, p = statistics.median(by_n[n][1]), statistics.median(by_n[n][t])
-            sp, eff = s / p, 100 * s / p / t
-            table.setdefault(seq, []).append((n, s, p, sp, eff))
+            s, p = medians[(d, 1)], medians[(d, t)]
+            speedup = sp["speedup"]
+            eff = 100 * speedup / t
+            table.setdefault(seq, []).append((n, s, p, speedup, eff))
             ps = PAPER.get(n, ("–",) * 4)
-            out.append("| %d | %.2f | %.2f | %.2f | %.1f | %s | %s | %s | %s |" % (n, s, p, sp, eff, *ps))
+            out.append("| %d | %.2f | %.2f | %.2f | %.1f | %s | %s | %s | %s |" % (n, s, p, speedup, eff, *ps))
         out.append("")
     with open(os.path.join(results, "table1.md.tmp"), "w") as f:
         f.write("\n".join(out) + "\n")

@@ -13,7 +13,7 @@ Each figure is written as PNG and SVG under RESULTS/plots/, only from numbers in
                          method failed counts as an infinite error, so a curve ending below 1 shows them
                          (pairs.csv, serial first repeat)
   stage_times_<dataset>  median ms per frame and per pair of each stage, stacked (runs.csv, lowest thread count)
-  speedup_threads        speedup and efficiency vs threads per method and dataset (runs.csv total_s medians)
+  speedup_threads        speedup and efficiency vs threads per method and dataset (summary.json: the paired speedup)
   speedup_frames         speedup and efficiency vs frames at the largest thread count, where one method ran on
                          datasets of several lengths (paper 000's Table I)
   outliers               outliers left per matcher and estimator (pairwise.csv, paper 004's sec. 7.1)
@@ -24,6 +24,7 @@ usage: /usr/bin/python3 scripts/plot_results.py RESULTS
 """
 import csv
 import math
+import json
 import os
 import re
 import statistics
@@ -306,18 +307,18 @@ def stage_times(runs, out):
         save(fig, out, f"stage_times_{dataset}")
 
 
-def speedups(runs, out):
+def speedups(runs, out, summary):
     ok = [r for r in runs if r["status"] == "ok" and num(r.get("total_s"))]
     groups = defaultdict(list)
     for r in ok:
         groups[(r["method"], r["dataset"], int(r["threads"]))].append(r)
-    total = {k: median_of(v, "total_s") for k, v in groups.items()}
     frames = {(m, d): median_of(v, "frames") for (m, d, _), v in groups.items()}
+    # The speedup as summary.json gives it (the harness's one definition: the median of each repeat's own
+    # serial / parallel ratio), never recomputed here.
     series = defaultdict(dict)  # (method, dataset) -> threads -> speedup
-    for (m, d, t), s in total.items():
-        serial = total.get((m, d, 1))
-        if serial and s and t > 1:
-            series[(m, d)][t] = serial / s
+    for sp in (summary or {}).get("speedups", []):
+        if sp.get("speedup") is not None and (sp["method"], sp["dataset"]) in frames:
+            series[(sp["method"], sp["dataset"])][sp["threads"]] = sp["speedup"]
     if not series:
         return
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.6))
@@ -415,7 +416,8 @@ def main(results):
     trajectories(read(os.path.join(out, "trajectory_errors.csv")), out, keys)
     pair_errors(read(os.path.join(results, "pairs.csv")), out, keys)
     stage_times(runs, out)
-    speedups(runs, out)
+    summary_path = os.path.join(results, "summary.json")
+    speedups(runs, out, json.load(open(summary_path)) if os.path.exists(summary_path) else None)
     pairwise = read(os.path.join(results, "pairwise.csv"))
     outliers(pairwise, out)
     if any(r.get("magnitude") for r in pairwise) and len({r["magnitude"] for r in pairwise}) > 1:

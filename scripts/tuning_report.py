@@ -18,6 +18,7 @@ Writes RESULTS/tuning.md and, with matplotlib, RESULTS/plots/tuning_<key>_<param
 usage: /usr/bin/python3 scripts/tuning_report.py RESULTS_DIR [--rgbd-bench build/rgbd-bench]
 """
 import csv
+import json
 import math
 import os
 import re
@@ -36,16 +37,9 @@ def number(text):
 
 
 def defaults(binary):
-    """{(key, param): default text} from `rgbd-bench methods`."""
-    out = subprocess.run([binary, "methods"], capture_output=True, text=True, check=True).stdout
-    table, key = {}, None
-    for line in out.splitlines():
-        if line and not line.startswith(" "):
-            key = line.strip()
-        m = re.match(r"^    (\S+) \(\w+, default ([^,;]*)[,;]", line)
-        if key and m:
-            table[(key, m.group(1))] = m.group(2)
-    return table
+    """{(key, param): default text} from `rgbd-bench methods --json` (no text scraped)."""
+    out = subprocess.run([binary, "methods", "--json"], capture_output=True, text=True, check=True).stdout
+    return {(m["key"], p["name"]): p["default"] for m in json.loads(out) for p in m["parameters"]}
 
 
 def choose(points, default):

@@ -44,7 +44,9 @@ def decide(claim, measured):
         # Rule T: tune-split figures are shown (marked †) and never decide anything.
         return NOT_COUNTED, f"{measured.split} split: shown, not counted"
     kind = claim.get("kind", "accuracy")
-    if kind == "accuracy" and (measured.units is None or measured.units < MIN_UNITS):
+    # Rule U: a figure averaged over units needs at least MIN_UNITS of them, whatever its kind; an accuracy
+    # claim always rests on units. (A rate pooled over pairs or frames has units None and its own interval.)
+    if (kind == "accuracy" or measured.units is not None) and (measured.units or 0) < MIN_UNITS:
         return INCONCLUSIVE, f"{measured.units or 0} independent unit(s), rule U needs {MIN_UNITS}"
     if measured.lo is None or measured.hi is None:
         return INCONCLUSIVE, "no interval"

@@ -107,6 +107,14 @@ add_test(NAME determinism.machine_independent_trajectories
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/machine_independence.sh $<TARGET_FILE:rgbd-bench> ${CMAKE_BINARY_DIR}/machine_independence)
 set_tests_properties(determinism.machine_independent_trajectories PROPERTIES PASS_REGULAR_EXPRESSION "PASS" SKIP_RETURN_CODE 77 TIMEOUT 600)
 
+# The JSON the scripts read instead of scraping the text listing.
+add_test(NAME cli.methods_and_schema_json COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_json.py $<TARGET_FILE:rgbd-bench>)
+set_tests_properties(cli.methods_and_schema_json PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+# results/SCHEMA.md is generated from the declared schema and must be current.
+add_test(NAME schema.document_is_current
+         COMMAND sh -c "$<TARGET_FILE:rgbd-bench> schema | diff -u ${CMAKE_SOURCE_DIR}/results/SCHEMA.md - && echo CURRENT")
+set_tests_properties(schema.document_is_current PROPERTIES PASS_REGULAR_EXPRESSION "CURRENT")
+
 # Resumable experiments: a run killed midway and re-run ends with the tables of an uninterrupted one.
 add_test(NAME cli.resume_after_kill
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_after_kill.sh $<TARGET_FILE:rgbd-bench> ${CMAKE_BINARY_DIR}/resume_after_kill)
@@ -144,6 +152,10 @@ add_test(NAME reproduce.prose_has_no_literal_measurement COMMAND /usr/bin/python
 set_tests_properties(reproduce.prose_has_no_literal_measurement PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 add_test(NAME reproduce.staleness_follows_the_sources COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_staleness.py)
 set_tests_properties(reproduce.staleness_follows_the_sources PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+
+# Every committed reference run was made at a clean revision (tuning records: history, read by no report).
+add_test(NAME reproduce.reference_runs_are_clean COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_results_clean.py)
+set_tests_properties(reproduce.reference_runs_are_clean PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 
 # scripts/trajectories.py: the pose-by-pose diff that proves a change keeps the trajectories.
 add_test(NAME scripts.trajectory_diff COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_trajectories.py)

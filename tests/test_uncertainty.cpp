@@ -92,17 +92,23 @@ TEST(SignedRank, NormalApproximationWithTiesAsScipy) {
   EXPECT_NEAR(r.p_two_sided, 0.0010691663112040019, 1e-12);
 }
 
-TEST(SpeedupInterval, FromRepeatsAndNoneWithTooFew) {
-  // Every serial repeat 2 s, every parallel one 1 s: the ratio of medians is 2 in every resample.
-  const Interval exact = speedup_interval({2.0, 2.0, 2.0}, {1.0, 1.0, 1.0});
-  EXPECT_DOUBLE_EQ(exact.lo, 2.0);
-  EXPECT_DOUBLE_EQ(exact.hi, 2.0);
-  const Interval spread = speedup_interval({2.0, 2.2, 1.8, 2.1, 1.9}, {1.0, 1.1, 0.9, 1.05, 0.95}, 3);
-  EXPECT_LT(spread.lo, 2.0);
-  EXPECT_GT(spread.hi, 2.0);
-  EXPECT_GE(spread.lo, 1.8 / 1.1);  // never beyond the extreme ratios of the repeats
-  EXPECT_LE(spread.hi, 2.2 / 0.9);
-  EXPECT_TRUE(std::isnan(speedup_interval({2.0, 2.0}, {1.0, 1.0, 1.0}).lo));
+TEST(PairedSpeedup, TheMedianOfEachRepeatsOwnRatioWithItsIntervalAndNoneWithTooFew) {
+  // Every serial repeat 2 s, every parallel one 1 s: every ratio is 2, so is every resampled median.
+  const PairedSpeedup exact = paired_speedup({2.0, 2.0, 2.0}, {1.0, 1.0, 1.0}, 1);
+  EXPECT_DOUBLE_EQ(exact.value, 2.0);
+  EXPECT_DOUBLE_EQ(exact.interval.lo, 2.0);
+  EXPECT_DOUBLE_EQ(exact.interval.hi, 2.0);
+  // The CI figures that made the definition (check.cpp): serial 8.3, 9.5, 13.3 s against 4.4, 7.1, 6.7 s.
+  // The repeats' own ratios 1.886, 1.338, 1.985: median 1.886; the ratio of the medians would be 1.42.
+  const PairedSpeedup ci = paired_speedup({8.3, 9.5, 13.3}, {4.4, 7.1, 6.7}, 1);
+  EXPECT_NEAR(ci.value, 8.3 / 4.4, 1e-12);
+  EXPECT_EQ(ci.repeats, 3u);
+  EXPECT_GE(ci.interval.lo, 9.5 / 7.1 - 1e-12);  // never beyond the extreme ratios of the repeats
+  EXPECT_LE(ci.interval.hi, 13.3 / 6.7 + 1e-12);
+  const PairedSpeedup two = paired_speedup({2.0, 2.0}, {1.0, 1.0}, 1);
+  EXPECT_DOUBLE_EQ(two.value, 2.0);
+  EXPECT_TRUE(std::isnan(two.interval.lo));
+  EXPECT_TRUE(std::isnan(paired_speedup({}, {}, 1).value));
 }
 
 }  // namespace

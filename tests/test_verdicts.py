@@ -35,6 +35,8 @@ expect("within straddles", v.decide(band, m(0.55, 0.7))[0], v.INCONCLUSIVE)
 expect("tune split not counted", v.decide(below, m(8, 9, split="tune"))[0], v.NOT_COUNTED)
 expect("missing data untestable", v.decide(below, None)[0], v.UNTESTABLE)
 expect("two units inconclusive", v.decide(below, m(1, 2, units=2))[0], v.INCONCLUSIVE)
+expect("a rate averaged over two units inconclusive", v.decide(band, m(0.45, 0.55, units=2))[0], v.INCONCLUSIVE)
+expect("a rate pooled over pairs needs no units", v.decide(band, m(0.45, 0.55, units=None))[0], v.HOLDS)
 expect("no interval inconclusive", v.decide(below, v.Measured(1, None, None, "test", 5, "fed"))[0], v.INCONCLUSIVE)
 
 

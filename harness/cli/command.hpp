@@ -56,5 +56,6 @@ Command add_time_offset(CLI::App& app, Context& ctx);
 Command add_realism(CLI::App& app, Context& ctx);
 Command add_localise(CLI::App& app, Context& ctx);
 Command add_report(CLI::App& app, Context& ctx);
+Command add_schema(CLI::App& app, Context& ctx);
 
 }  // namespace rgbd::cli

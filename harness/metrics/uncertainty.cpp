@@ -50,6 +50,33 @@ Interval median_ratio_interval(const std::vector<double>& x, const std::vector<d
   return {quantile(ratios, 0.025), quantile(ratios, 0.975)};
 }
 
+PairedSpeedup paired_speedup(const std::vector<double>& serial_s, const std::vector<double>& parallel_s, uint64_t seed,
+                             int resamples) {
+  PairedSpeedup out;
+  out.interval = {NAN, NAN};
+  std::vector<double> ratios;
+  for (size_t i = 0; i < std::min(serial_s.size(), parallel_s.size()); ++i)
+    if (std::isfinite(serial_s[i]) && std::isfinite(parallel_s[i]) && parallel_s[i] > 0)
+      ratios.push_back(serial_s[i] / parallel_s[i]);
+  out.repeats = ratios.size();
+  if (ratios.empty()) {
+    out.value = NAN;
+    return out;
+  }
+  out.value = median(ratios);
+  if (ratios.size() < 3 || resamples < 2) return out;
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<size_t> pick(0, ratios.size() - 1);
+  std::vector<double> medians, r(ratios.size());
+  medians.reserve(size_t(resamples));
+  for (int b = 0; b < resamples; ++b) {
+    for (auto& v : r) v = ratios[pick(rng)];
+    medians.push_back(median(r));
+  }
+  out.interval = {quantile(medians, 0.025), quantile(medians, 0.975)};
+  return out;
+}
+
 Interval block_bootstrap_rmse(const std::vector<double>& series, size_t block, uint64_t seed, int resamples) {
   return block_bootstrap(series, block, seed, [](const std::vector<double>& v) {
     double sq = 0;

@@ -38,6 +38,19 @@ Interval block_bootstrap_rmse(const std::vector<double>& series, size_t block, u
 Interval median_ratio_interval(const std::vector<double>& x, const std::vector<double>& y, uint64_t seed,
                                size_t min_size = 1, int resamples = 2000);
 
+/// The speedup of a parallel run over a serial one, by the one definition every table and the CI gate use:
+/// the median over the repeats of each repeat's own serial / parallel wall-time ratio (a repeat's serial
+/// and parallel cells run back to back, so each ratio compares two runs under the same load, and a burst
+/// of load spoils one ratio, which the median drops), with the 95% percentile-bootstrap interval of that
+/// median over the repeats (seeded; NaN bounds with fewer than 3 paired repeats).
+struct PairedSpeedup {
+  double value = 0;        ///< NaN without a paired repeat
+  Interval interval;
+  size_t repeats = 0;      ///< repeats with both a serial and a parallel time
+};
+PairedSpeedup paired_speedup(const std::vector<double>& serial_s, const std::vector<double>& parallel_s, uint64_t seed,
+                             int resamples = 2000);
+
 /// Block length for about `seconds` of a series whose values sit at `stamps` (at least 1).
 size_t block_for(const std::vector<double>& stamps, double seconds = 1.0);
 

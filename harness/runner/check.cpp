@@ -14,6 +14,7 @@
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/metrics/uncertainty.hpp"
 
 namespace rgbd {
 namespace {
@@ -82,16 +83,16 @@ YAML::Node load(const std::string& path) {
 /// ratio of the two medians let one burst decide it: CI measured serial 8.3, 9.5, 13.3 s against 4.4, 7.1, 6.7 s,
 /// 1.42x by the medians, while the repeats' own ratios were 1.91, 1.34 and 1.99. Without a repeat column (or no
 /// repeat run at both thread counts) the ratio of the medians.
-double paired_speedup(const CsvTable& runs, const std::vector<const std::vector<std::string>*>& serial,
-                      const std::vector<const std::vector<std::string>*>& parallel) {
+double gate_speedup(const CsvTable& runs, const std::vector<const std::vector<std::string>*>& serial,
+                    const std::vector<const std::vector<std::string>*>& parallel) {
   const int rep = runs.column("repeat"), total = runs.column("total_s");
-  std::vector<double> ratios;
+  std::vector<double> s_times, p_times;
   if (rep >= 0)
     for (const auto* s : serial)
       for (const auto* p : parallel)
-        if ((*s)[rep] == (*p)[rep]) ratios.push_back(parse_number((*s)[total]) / parse_number((*p)[total]));
-  if (ratios.empty()) return median_of(runs, serial, "total_s") / median_of(runs, parallel, "total_s");
-  return median_of_finite(ratios);
+        if ((*s)[rep] == (*p)[rep]) s_times.push_back(parse_number((*s)[total])), p_times.push_back(parse_number((*p)[total]));
+  if (s_times.empty()) return median_of(runs, serial, "total_s") / median_of(runs, parallel, "total_s");
+  return paired_speedup(s_times, p_times, 1, 0).value;  // no resampling: the gate reads the value alone
 }
 
 }  // namespace
@@ -144,7 +145,7 @@ CheckOutcome check_results(const std::string& results_dir, const std::string& ex
       } else if (!it->by_threads.count(2)) {
         row(m, d, "speedup (2 threads)", min_speedup, NAN, NAN, "FAIL: no 2-thread run in the results");
       } else {
-        const double s = paired_speedup(runs, serial, it->by_threads.at(2));
+        const double s = gate_speedup(runs, serial, it->by_threads.at(2));
         row(m, d, "speedup (2 threads)", min_speedup, s, NAN, s >= min_speedup ? "ok (minimum)" : "FAIL: below the minimum");
       }
     }

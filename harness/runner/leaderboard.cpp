@@ -13,10 +13,6 @@
 
 namespace rgbd {
 
-Interval speedup_interval(const std::vector<double>& serial_s, const std::vector<double>& parallel_s, uint64_t seed) {
-  return median_ratio_interval(serial_s, parallel_s, seed, 3);
-}
-
 std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
   auto col = [&](const char* name) {
     const int c = runs.column(name);
@@ -26,11 +22,12 @@ std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
   const int c_method = col("method"), c_dataset = col("dataset"), c_threads = col("threads"), c_status = col("status"),
             c_ate = col("ate_rmse_m"), c_ok = col("pairs_gt_ok"), c_gt = col("pairs_with_gt"),
             c_fps = col("frames_per_s"), c_total = col("total_s");
-  const int c_lo = runs.column("ate_rmse_lo_m"), c_hi = runs.column("ate_rmse_hi_m");
+  const int c_lo = runs.column("ate_rmse_lo_m"), c_hi = runs.column("ate_rmse_hi_m"), c_rep = runs.column("repeat");
   struct Acc {
     LeaderboardRow row;
     int lowest_threads = 1 << 30;
-    std::map<int, std::vector<double>> fps, total;
+    std::map<int, std::vector<double>> fps;
+    std::map<int, std::map<std::string, double>> total;  ///< threads -> repeat -> total_s
   };
   std::map<std::pair<std::string, std::string>, Acc> by;
   std::vector<std::pair<std::string, std::string>> order;
@@ -40,7 +37,7 @@ std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
     Acc& a = by[key];
     const int threads = std::stoi(r[c_threads]);
     a.fps[threads].push_back(parse_number(r[c_fps]));
-    a.total[threads].push_back(parse_number(r[c_total]));
+    a.total[threads][c_rep >= 0 ? r[c_rep] : std::to_string(a.total[threads].size())] = parse_number(r[c_total]);
     if (threads < a.lowest_threads) {  // accuracy from the serial run: deterministic for any thread count
       a.lowest_threads = threads;
       a.row.method = r[c_method];
@@ -60,10 +57,13 @@ std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
     a.row.speedup = a.row.speedup_lo = a.row.speedup_hi = NAN;
     if (a.total.size() > 1 && a.total.begin()->first == 1) {
       const auto& [tmax, totals] = *a.total.rbegin();
-      a.row.speedup = median_of_finite(a.total.begin()->second) / median_of_finite(totals);
+      std::vector<double> serial, parallel;  // paired by repeat
+      for (const auto& [repeat, t1] : a.total.begin()->second)
+        if (const auto p = totals.find(repeat); p != totals.end()) serial.push_back(t1), parallel.push_back(p->second);
+      const PairedSpeedup s = paired_speedup(serial, parallel, 1);
+      a.row.speedup = s.value;
       a.row.speedup_threads = tmax;
-      const Interval i = speedup_interval(a.total.begin()->second, totals);
-      a.row.speedup_lo = i.lo, a.row.speedup_hi = i.hi;
+      a.row.speedup_lo = s.interval.lo, a.row.speedup_hi = s.interval.hi;
     }
     rows.push_back(a.row);
   }

@@ -2,9 +2,9 @@
 // The main job's leaderboard (issue 26): one line per method and dataset of a results folder, from
 // runs.csv alone, by dataset (runs.csv's order) and within it by ATE (best first; runs without an ATE last): ATE RMSE (with its 95% interval
 // where runs.csv has one), pairs within the success bounds, frames/s at each thread count, and the
-// speedup of the largest thread count over one thread (median total_s over repeats), with a 95% interval
-// over the repeats where there are at least 3 of each (percentile bootstrap of the ratio of medians, each
-// thread count's repeats resampled on their own; fixed seed).
+// speedup of the largest thread count over one thread by the CI gate's definition (paired_speedup,
+// harness/metrics/uncertainty.hpp: the median of each repeat's own ratio, its 95% interval over the repeats
+// where at least 3 are paired; fixed seed).
 #include <map>
 #include <string>
 #include <vector>
@@ -21,13 +21,9 @@ struct LeaderboardRow {
   int pairs_gt_ok = 0, pairs_with_gt = 0;
   std::map<int, double> frames_per_s;  ///< by thread count, median over repeats
   double speedup = 0;                  ///< NaN with one thread count only
-  double speedup_lo = 0, speedup_hi = 0;  ///< NaN with fewer than 3 repeats at either thread count
+  double speedup_lo = 0, speedup_hi = 0;  ///< NaN with fewer than 3 paired repeats
   int speedup_threads = 0;
 };
-
-/// 95% percentile-bootstrap interval of median(serial) / median(parallel) over the repeats (NaN with
-/// fewer than 3 of either).
-Interval speedup_interval(const std::vector<double>& serial_s, const std::vector<double>& parallel_s, uint64_t seed = 1);
 
 /// Rows from runs.csv (InputError naming a missing column).
 std::vector<LeaderboardRow> leaderboard(const CsvTable& runs);

@@ -21,6 +21,7 @@
 #include <opencv2/core/version.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "harness/runner/results_schema.hpp"
 #include "harness/synth/raycaster.hpp"
 
 namespace rgbd {
@@ -108,6 +109,7 @@ nlohmann::json build_metadata(const Experiment& ex, const nlohmann::json& alloca
   nlohmann::json m;
   const std::string src = RGBD_BENCH_SOURCE_DIR;
   m["experiment"] = ex.name;
+  m["results_schema_version"] = kResultsSchemaVersion;  // results/SCHEMA.md
   m["git"]["revision"] = run_command("git -C '" + src + "' rev-parse HEAD 2>/dev/null");
   // Uncommitted changes outside the committed reference results: a reproduction run rewrites results/ and
   // paper/REPRODUCTION.md as it goes, which says nothing about the code that ran.

@@ -12,9 +12,11 @@
 
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/metrics/uncertainty.hpp"
 #include "harness/runner/mesh_report.hpp"
 #include "harness/runner/plots.hpp"
 #include "harness/runner/published.hpp"
+#include "harness/runner/results_summary.hpp"
 #include "harness/runner/splits.hpp"
 #include "harness/runner/summary.hpp"
 
@@ -83,6 +85,15 @@ std::string make_report(const std::string& dir) {
     std::vector<double> v;
     for (auto* r : g.rows) v.push_back(parse_number(col(*r, name)));
     return median_of_finite(v);
+  };
+  // The one speedup definition (paired_speedup, harness/metrics/uncertainty.hpp): each repeat's own
+  // serial / parallel ratio of `name`, their median, so the report says what the CI gate checks.
+  auto paired = [&](const Group& serial, const Group& parallel, const std::string& name) {
+    std::vector<double> s, p;
+    for (auto* a : serial.rows)
+      for (auto* b : parallel.rows)
+        if (col(*a, "repeat") == col(*b, "repeat")) s.push_back(parse_number(col(*a, name))), p.push_back(parse_number(col(*b, name)));
+    return paired_speedup(s, p, 1);
   };
   auto stage_sum = [&](const Group& g, const std::string& prefix) {
     std::vector<double> v;
@@ -180,14 +191,16 @@ std::string make_report(const std::string& dir) {
     });
     if (serial == groups.end()) continue;
     const double t1 = med(*serial, "total_s"), tn = med(g, "total_s");
-    const double f1 = med(*serial, "frame_phase_s"), fn = med(g, "frame_phase_s");
-    const double p1 = med(*serial, "pair_phase_s"), pn = med(g, "pair_phase_s");
+    const PairedSpeedup s = paired(*serial, g, "total_s");
+    const std::string interval = std::isfinite(s.interval.lo) ? " [" + fmt(s.interval.lo, 2) + ", " + fmt(s.interval.hi, 2) + "]" : "";
     speed += "| " + g.method + " | " + g.dataset + " | " + std::to_string(g.threads) + " | " + fmt(t1, 2) + " | " +
-             fmt(tn, 2) + " | " + fmt(t1 / tn, 2) + " | " + fmt(100 * t1 / tn / g.threads, 0) + "% | " +
-             fmt(f1 / fn, 2) + " | " + fmt(p1 / pn, 2) + " |\n";
+             fmt(tn, 2) + " | " + fmt(s.value, 2) + interval + " | " + fmt(100 * s.value / g.threads, 0) + "% | " +
+             fmt(paired(*serial, g, "frame_phase_s").value, 2) + " | " + fmt(paired(*serial, g, "pair_phase_s").value, 2) + " |\n";
   }
   if (!speed.empty())
-    md += "\n## Parallel speedup (serial / parallel wall time, same process)\n\n| method | dataset | threads | "
+    md += "\n## Parallel speedup (serial / parallel wall time, same process)\n\nSpeedup: the median over the repeats of "
+          "each repeat's own serial / parallel ratio (the CI gate's definition), with its 95% interval over the repeats "
+          "where at least 3 are paired; serial and parallel [s]: medians of the repeats.\n\n| method | dataset | threads | "
           "serial [s] | parallel [s] | speedup | efficiency | frame step speedup | pair step speedup |\n"
           "|---|---|---:|---:|---:|---:|---:|---:|---:|\n" + speed;
 
@@ -227,6 +240,7 @@ std::string make_report(const std::string& dir) {
 }
 
 void write_report(const std::string& dir) {
+  write_results_summary(dir);  // summary.json first: what the report and the scripts read
   write_file_atomic((std::filesystem::path(dir) / "report.md").string(), make_report(dir));
   write_mesh_page(dir);
 }

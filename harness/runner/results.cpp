@@ -13,6 +13,7 @@
 #include "harness/io/trajectory_io.hpp"
 #include "harness/metrics/stats.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/runner/results_schema.hpp"
 
 namespace rgbd {
 namespace {
@@ -256,6 +257,11 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
   for (const auto& p : c.pairs) pairs.push_back(pair_row(key, p));
   cell["pairs"] = pairs;
   cell["frames"] = frames;
+  // The declared contract (results_schema.cpp): a column written but not declared, or a required one
+  // left out, is the writer's bug and stops here, before any table holds it.
+  check_row(runs_schema(), cell["run"].get<Row>());
+  for (const auto& p : pairs) check_row(pairs_schema(), p);
+  for (const auto& f : frames) check_row(frames_schema(), f);
   runs_.push_back(cell["run"].get<Row>());
   pairs_.insert(pairs_.end(), pairs.begin(), pairs.end());
   frames_.insert(frames_.end(), frames.begin(), frames.end());
@@ -315,6 +321,7 @@ void ResultsFolder::add_failed_run(const CellKey& key, const std::string& reason
   row["status"] = "failed";
   row["node"] = node_name();
   row["note"] = reason;
+  check_row(runs_schema(), row);
   runs_.push_back(row);
   ++failed_runs_;
   const nlohmann::json cell{{"revision", revision_}, {"run", row}, {"pairs", nlohmann::json::array()},

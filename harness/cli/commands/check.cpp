@@ -5,7 +5,9 @@
 
 #include "harness/cli/command.hpp"
 #include "harness/io/atomic_file.hpp"
+#include "harness/core/error.hpp"
 #include "harness/runner/check.hpp"
+#include "harness/runner/results_schema.hpp"
 
 namespace rgbd::cli {
 
@@ -20,6 +22,7 @@ Command add_check(CLI::App& app, Context&) {
   c->add_option("expectations", o->expectations, "expectations YAML (results/baseline/*.yaml)")->required();
   c->add_flag("--update", o->update, "rewrite the expectations from these results (deliberately)");
   return {c, [o] {
+            if (const auto why = results_schema_problem(o->results); !why.empty()) throw InputError(why);
             if (o->update) {
               update_expectations(o->results, o->expectations);
               std::cout << "recorded " << o->expectations << " from " << o->results << "\n";

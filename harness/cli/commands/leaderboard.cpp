@@ -7,6 +7,7 @@
 #include "harness/core/error.hpp"
 #include "harness/io/csv.hpp"
 #include "harness/runner/leaderboard.hpp"
+#include "harness/runner/results_schema.hpp"
 
 namespace rgbd::cli {
 
@@ -19,6 +20,7 @@ Command add_leaderboard(CLI::App& app, Context&) {
             namespace fs = std::filesystem;
             const fs::path runs = fs::path(*dir) / "runs.csv";
             if (!fs::exists(runs)) throw InputError(*dir + ": no runs.csv (not a results folder of `run`)");
+            if (const auto why = results_schema_problem(*dir); !why.empty()) throw InputError(why);
             std::cout << format_leaderboard(leaderboard(read_csv(runs.string())));
             const fs::path report = fs::path(*dir) / "report.md";
             if (fs::exists(report)) std::cout << "report: " << report.string() << "\n";

@@ -1,13 +1,45 @@
-// rgbd-bench methods: every registered method, the paper it implements, and its parameter table.
+// rgbd-bench methods: every registered method, the paper it implements, and its parameter table
+// (--json: the same for scripts, so that none reads the text back).
+#include <cmath>
 #include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
 
 #include "harness/cli/command.hpp"
 
 namespace rgbd::cli {
 
+namespace {
+
+nlohmann::json bound(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json methods_json(const Registry& registry) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& key : registry.keys()) {
+    const auto& info = registry.find(key);
+    nlohmann::json m{{"key", key}, {"summary", info.summary}, {"paper", info.paper}, {"parameters", nlohmann::json::array()}};
+    for (const auto& p : info.params)
+      m["parameters"].push_back({{"name", p.name}, {"type", type_name(p.type)}, {"default", p.default_value},
+                                 {"lo", bound(p.range.lo)}, {"hi", bound(p.range.hi)}, {"lo_open", p.range.lo_open},
+                                 {"choices", p.choices}, {"tuned_on", p.tuned_on}, {"doc", p.help}});
+    out.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace
+
 Command add_methods(CLI::App& app, Context& ctx) {
+  auto json = std::make_shared<bool>(false);
   auto* c = app.add_subcommand("methods", "list registered methods and their parameters (default, bounds, provenance)");
-  return {c, [&ctx] {
+  c->add_flag("--json", *json, "as JSON: key, summary, paper and per parameter name, type, default, bounds, choices, "
+                               "tuned_on, doc");
+  return {c, [&ctx, json] {
+            if (*json) {
+              std::cout << methods_json(ctx.registry).dump(1) << "\n";
+              return int(kOk);
+            }
             for (const auto& key : ctx.registry.keys()) {
               const auto& info = ctx.registry.find(key);
               std::cout << key << "\n  " << info.summary << "\n  implements: " << info.paper << "\n  parameters:\n";

@@ -7,6 +7,8 @@
 #include "harness/core/error.hpp"
 #include "harness/runner/plots.hpp"
 #include "harness/runner/report.hpp"
+#include "harness/runner/results_schema.hpp"
+#include "harness/runner/results_summary.hpp"
 
 namespace rgbd::cli {
 
@@ -22,6 +24,8 @@ Command add_report(CLI::App& app, Context& ctx) {
   return {c, [o, &ctx] {
             namespace fs = std::filesystem;
             if (!fs::is_directory(o->dir)) throw InputError(o->dir + ": not a results folder");
+            if (const auto why = results_schema_problem(o->dir); !why.empty()) throw InputError(why);
+            write_results_summary(o->dir);  // the plots read the speedups from it
             if (!o->no_plots) {
               const auto plots = draw_plots(o->dir, ctx.data_root());
               if (plots.ok) std::cout << "plots: " << plots.files.size() << " in " << (fs::path(o->dir) / "plots").string() << "\n";

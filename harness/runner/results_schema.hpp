@@ -1,0 +1,55 @@
+#pragma once
+// The results contract: one declared table of every column of runs.csv, pairs.csv and frames.csv (name,
+// type, unit, definition, whether it repeats exactly for the same config on any machine, and which code
+// fills it). The writer checks every row against it, `rgbd-bench schema` prints it (Markdown for
+// results/SCHEMA.md, JSON for scripts), and a reader of an older folder is told in one line why it cannot
+// read it.
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace rgbd {
+
+/// Version 1: the first declared schema (runs.csv has `split`). meta.json records it as
+/// `results_schema_version`; folders without it are read as version 1 when runs.csv has `split`.
+inline constexpr int kResultsSchemaVersion = 1;
+
+struct ColumnSpec {
+  std::string name;        ///< exact name, or a family prefix ending in '.' (count.NAME: one column per name)
+  std::string type;        ///< text, int, real, flag (0/1)
+  std::string unit;        ///< "" when it has none
+  bool deterministic;      ///< true: the same config gives the same value on any machine (accuracy, counts)
+  std::string definition;
+  std::string filled_by;   ///< the code that writes it
+};
+
+struct TableSchema {
+  std::string file;                    ///< runs.csv, pairs.csv, frames.csv
+  std::vector<ColumnSpec> columns;
+  std::vector<std::string> required;   ///< in every row, a failed run's included
+};
+
+const TableSchema& runs_schema();
+const TableSchema& pairs_schema();
+const TableSchema& frames_schema();
+const std::vector<const TableSchema*>& results_schemas();
+
+/// The declaration of `column` in `table` (exact name, else its family), or nullptr.
+const ColumnSpec* find_column(const TableSchema& table, const std::string& column);
+
+/// Throws std::logic_error naming the table and column when `row` has a column the schema does not
+/// declare or lacks a required one: a programming error of the writer, never of the data.
+void check_row(const TableSchema& table, const std::map<std::string, std::string>& row);
+
+/// results/SCHEMA.md, generated (CI checks that the committed one is current).
+std::string schema_markdown();
+/// The same as JSON: {"version": N, "tables": [{"file", "required", "columns": [...]}]}.
+nlohmann::json schema_json();
+
+/// "" when the results folder `dir` is one this version reads; otherwise one line saying why not (a
+/// newer schema, or an older folder without the `split` column).
+std::string results_schema_problem(const std::string& dir);
+
+}  // namespace rgbd
