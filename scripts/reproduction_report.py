@@ -200,10 +200,12 @@ def provenance(rep, names):
     if total:
         rep.add(f"| **all steps** | `{rep.link(total['results'])}` | | | | | **{total['wall_s']}** | "
                 f"{'yes' if total['ok'] == '1' else 'no'} |")
-    any_meta = next((meta(f) for _, f in names if meta(f)), {})
+    # The machine of the newest reference run (the others may come from older machines: see their meta.json).
+    any_meta = max((meta(f) for _, f in names if meta(f)), key=lambda m: m.get("started_utc", ""), default={})
     cpu = any_meta.get("cpu", {})
     alloc = any_meta.get("allocator", {})
-    rep.add(f"\nMachine: {cpu.get('model', '?')}, {cpu.get('hardware_threads', '?')} hardware threads; "
+    rep.add(f"\nMachine of the newest run: {cpu.get('model', '?')} (family {cpu.get('family', '?')}, model "
+            f"{cpu.get('model_number', '?')}, {cpu.get('simd', '?')}), {cpu.get('hardware_threads', '?')} hardware threads; "
             f"libraries {any_meta.get('libraries', {}).get('debian_packages', '?').strip()}; compiler {any_meta.get('compiler', '?')}, {any_meta.get('build_type', '?')}; allocator "
             f"{alloc.get('allocator', '?')} (mmap threshold {alloc.get('mmap_threshold', 'default')}, trim threshold "
             f"{alloc.get('trim_threshold', 'default')}). Full provenance per folder in its `meta.json`; wall times in "
