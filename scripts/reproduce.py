@@ -26,6 +26,9 @@ import time
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PY = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 
+# claims_paper001's robot sequences (experiments/claims_paper001.yaml), each localised for Tables I/II.
+ROBOT_TEST_SEQUENCES = [f"robot_{light}_s{seed}" for light in ("standard", "low") for seed in (100, 101, 102)]
+
 # name, experiment, kind ("run" or "pairwise"), commands after it ({out}: results folder, {bench}: binary),
 # full-run profile (None: the whole experiment). --quick always uses the experiment's `quick` profile.
 STEPS = [
@@ -45,20 +48,8 @@ STEPS = [
     # The test-split runs that decide the claims of paper/claims/*.yaml (scripts/verdicts.py).
     ("claims_paper000_speedup", "run", [], None),
     ("claims_paper000_fig4", "run", [], None),
-    ("claims_paper001", "run", [
-                                 ["{bench}", "localise", "{out}", "--dataset", "robot_standard_s100", "--output",
-                                  "{out}/localisation_robot_standard_s100.md", "--csv", "{out}/localisation_robot_standard_s100.csv"],
-                                 ["{bench}", "localise", "{out}", "--dataset", "robot_standard_s101", "--output",
-                                  "{out}/localisation_robot_standard_s101.md", "--csv", "{out}/localisation_robot_standard_s101.csv"],
-                                 ["{bench}", "localise", "{out}", "--dataset", "robot_standard_s102", "--output",
-                                  "{out}/localisation_robot_standard_s102.md", "--csv", "{out}/localisation_robot_standard_s102.csv"],
-                                 ["{bench}", "localise", "{out}", "--dataset", "robot_low_s100", "--output",
-                                  "{out}/localisation_robot_low_s100.md", "--csv", "{out}/localisation_robot_low_s100.csv"],
-                                 ["{bench}", "localise", "{out}", "--dataset", "robot_low_s101", "--output",
-                                  "{out}/localisation_robot_low_s101.md", "--csv", "{out}/localisation_robot_low_s101.csv"],
-                                 ["{bench}", "localise", "{out}", "--dataset", "robot_low_s102", "--output",
-                                  "{out}/localisation_robot_low_s102.md", "--csv", "{out}/localisation_robot_low_s102.csv"],
-                                ], None),
+    ("claims_paper001", "run", [["{bench}", "localise", "{out}", "--dataset", d, "--output", "{out}/localisation_%s.md" % d,
+                                 "--csv", "{out}/localisation_%s.csv" % d] for d in ROBOT_TEST_SEQUENCES], None),
     ("claims_paper002", "run", [["{bench}", "room-width", "{out}"]], None),
     ("claims_paper002_depth", "run", [], None),
     ("claims_paper003", "run", [], None),
