@@ -228,14 +228,17 @@ def claims_section(rep, paper):
             f"(`paper/claims/{paper}.yaml`, decided by `scripts/verdicts.py`).\n")
     rep.add("| claim | where | central | criterion (source) | ours [95% interval] | units | decision |\n"
             "|---|---|---|---|---|---:|---|")
+    def cell(text):
+        return str(text).replace("|", "\\|")  # a literal bar (|dx|) would end the Markdown cell
+
     for c in reg["claims"]:
         m = got[c["id"]]
         ours = "n/a" if m is None else (f"{fig(m.estimate)} [{fig(m.lo)}, {fig(m.hi)}]" +
                                         f"<br><sub>{m.source}</sub>")
         units = "" if m is None or m.units is None else str(m.units)
         d, reason = dec[c["id"]]
-        rep.add(f"| `{c['id']}`: {c['claim']} | {c['where']} | {'yes' if c.get('central') else 'no'} | "
-                f"{verdicts.criterion_text(c)} | {ours} | {units} | **{d}**: {reason} |")
+        rep.add(f"| `{c['id']}`: {cell(c['claim'])} | {cell(c['where'])} | {'yes' if c.get('central') else 'no'} | "
+                f"{cell(verdicts.criterion_text(c))} | {cell(ours)} | {units} | **{d}**: {cell(reason)} |")
     rep.add("\nThe tables and findings below are the earlier reference runs, most of them on tune-split data (†): "
             "they are shown for comparison with the paper's own tables and never enter the verdict above.\n")
 
