@@ -23,3 +23,5 @@ methods:
   - {method: micp, label: micp_landmark_free, params: {landmarks: "off"}}
 profiles:   # scripts/reproduce.py --quick
   quick: {datasets: [robot_standard_light, robot_low_light], methods: [micp], max_frames: 20}
+  # scripts/trajectories.py's suite: micp on fr1/xyz, the trajectory that depended on the CPU's instruction set
+  fr1_xyz: {datasets: [fr1_xyz], methods: [micp]}
