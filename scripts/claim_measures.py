@@ -83,7 +83,7 @@ def poisson_rate(events, exposure):
     return events / exposure, lo / exposure, hi / exposure
 
 
-def units_measured(values, source, kind_units=True):
+def units_measured(values, source):
     """Measured from {unit: value}: the mean over units and its bootstrap interval."""
     vals = {u: v for u, v in values.items() if v is not None}
     if not vals:
