@@ -29,7 +29,7 @@ struct Tolerance {
   std::map<std::string, double> absolute = {{"ate_rmse_m", 0.001},        {"rpe_f_trans_mean_m", 0.0005},
                                             {"rpe_f_rot_mean_deg", 0.02}, {"rpe_s_trans_rmse_m", 0.001},
                                             {"success_rate", 0.02}};
-  double min_speedup = 1.6;
+  double min_speedup = 1.25;  // a lost parallel loop (~1.0x) fails; load noise on 2 vCPUs (down to 1.36x) does not
 };
 
 
@@ -200,7 +200,10 @@ void update_expectations(const std::string& results_dir, const std::string& expe
                     "# Runs are deterministic: accuracy reproduces exactly, on any machine with AVX2 (synthetic frames are rendered\n"
                     "# with Embree's kernels capped at AVX2, harness/synth/raycaster.hpp); tolerances absorb library-version differences.\n"
                     "# min_speedup: serial / 2-thread wall time, the median over the repeats of each repeat's own ratio\n"
-                    "# (frame-parallel methods); a cell's own bound, given with min_speedup_why, is kept when re-recording.\n" +
+                    "# (frame-parallel methods); a cell's own bound, given with min_speedup_why, is kept when re-recording.\n"
+                    "# The floor guards against a lost parallel loop (about 1.0x), not against slow code: on a shared 2-vCPU runner load\n"
+                    "# noise alone drove cells to 1.36x, 1.42x and 1.54x in three CI runs whose code scales 1.5-2.2x when quiet, so a\n"
+                    "# floor above 1.3 fails on noise. Speed regressions are judged by the benchmark targets and the timing tables.\n" +
                         std::string(y.c_str()) + "\n");
 }
 
