@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # Release is -O2 everywhere (timings are only ever taken in Release).
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
-include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/precompiled_headers.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/unity_build.cmake)
 
 # The fuzz build (scripts/fuzz.sh, clang) needs only the parsers' dependencies: configure just those.
 option(RGBD_FUZZ "build only the libFuzzer targets of fuzz/ (clang)" OFF)

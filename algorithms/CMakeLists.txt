@@ -35,7 +35,6 @@ target_link_libraries(rgbd_blocks PUBLIC rgbd_harness)
 target_include_directories(rgbd_blocks PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(rgbd_blocks PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(rgbd_blocks PRIVATE ${PCL_LIBRARIES} Open3D::Open3D)  # Open3D: pose graph only
-rgbd_precompile(rgbd_blocks ${RGBD_PCH_PCL})
 
 # Surface meshing (issue 10). CGAL's templates compile slowly (30-40 s a file), so one reconstruction
 # algorithm per translation unit, and CGAL stays private to this library.
@@ -51,7 +50,6 @@ add_library(rgbd_meshing STATIC
   blocks/meshing/mesh_preview.cpp
 )
 target_link_libraries(rgbd_meshing PUBLIC rgbd_harness PRIVATE CGAL::CGAL CGAL::Eigen3_support Open3D::Open3D)
-rgbd_precompile(rgbd_meshing ${RGBD_PCH_BASE} <CGAL/Exact_predicates_inexact_constructions_kernel.h>)
 
 # Comparison methods (issue 5): one file per library; Open3D is linked here only.
 add_library(rgbd_baselines STATIC
@@ -72,4 +70,3 @@ add_library(rgbd_methods STATIC
 )
 # Methods link only the blocks and the harness below them, never the runner (tests/layering checks).
 target_link_libraries(rgbd_methods PUBLIC rgbd_blocks rgbd_baselines)
-rgbd_precompile(rgbd_methods ${RGBD_PCH_PCL})

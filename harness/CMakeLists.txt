@@ -40,7 +40,7 @@ add_library(rgbd_harness STATIC
 target_include_directories(rgbd_harness PUBLIC ${CMAKE_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(rgbd_harness PUBLIC Eigen3::Eigen ${OpenCV_LIBS} OpenMP::OpenMP_CXX PRIVATE embree assimp::assimp)
 target_compile_definitions(rgbd_harness PUBLIC RGBD_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-rgbd_precompile(rgbd_harness ${RGBD_PCH_BASE})
+rgbd_unity(rgbd_harness 12)
 
 # Layer 5: runner, execution policy, results, report, CI gate, cluster. Above the methods in the layer
 # order but linked to none of them: methods arrive through the registry.
@@ -68,4 +68,4 @@ add_library(rgbd_runner STATIC
   runner/paired_compare.cpp
 )
 target_link_libraries(rgbd_runner PUBLIC rgbd_harness yaml-cpp nlohmann_json::nlohmann_json)
-rgbd_precompile(rgbd_runner ${RGBD_PCH_RESULTS})
+rgbd_unity(rgbd_runner 11)

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Where a clean build's time goes: clones REV (default HEAD) into a scratch folder, configures Release with a
 # compiler launcher that logs each file's wall time, builds with -j$(nproc), and prints the wall time, the
-# per-target sums and the ten slowest files. Extra arguments go to cmake (e.g. -DRGBD_PRECOMPILED_HEADERS=OFF
-# for the build without precompiled headers). Usage: scripts/build_profile.sh [REV] [cmake args...]
+# per-target sums and the ten slowest files. Extra arguments go to cmake (e.g. -DRGBD_UNITY_BUILD=OFF
+# for every file on its own). Usage: scripts/build_profile.sh [REV] [cmake args...]
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
 rev=${1:-HEAD}; shift || true

@@ -27,6 +27,10 @@ for target in tum_list trajectory redwood_log experiment; do
   fi
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$')
   speed=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$')
-  echo "fuzz_$target: $runs executions in ${seconds} s ($speed/s), corpus $(ls "$work" | wc -l) inputs, no crash"
+  # Edges (cov) and features (ft) covered by the committed corpus alone, then at the end of the run.
+  inited=$(grep -m1 'INITED' "$log" | grep -o 'cov: [0-9]* ft: [0-9]*' || true)
+  final=$(grep -E '^#[0-9]+' "$log" | tail -1 | grep -o 'cov: [0-9]* ft: [0-9]*' || true)
+  echo "fuzz_$target: $runs executions in ${seconds} s ($speed/s), corpus $(ls "$work" | wc -l) inputs," \
+       "coverage ${inited:-?} from the committed corpus, ${final:-?} at the end, no crash"
 done
 rm -f /tmp/rgbd_fuzz_$$* 2>/dev/null || true

@@ -45,7 +45,7 @@ target_link_libraries(rgbd_tests_analysis PRIVATE rgbd_analysis GTest::gtest_mai
 
 # Each TEST is its own CTest test, so `ctest -j` spreads them over the cores.
 foreach(binary rgbd_tests_harness rgbd_tests_blocks rgbd_tests_methods rgbd_tests_analysis)
-  rgbd_precompile(${binary} ${RGBD_PCH_BASE} <gtest/gtest.h>)
+  rgbd_unity(${binary} 7)
   gtest_discover_tests(${binary} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 

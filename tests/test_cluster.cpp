@@ -18,7 +18,7 @@ using namespace rgbd;
 
 namespace {
 
-const char* kConfig = R"(
+const char* kClusterConfig = R"(
 name: cluster_test
 seed: 3
 threads: [1, 2]
@@ -35,7 +35,7 @@ methods:
 )";
 
 Experiment experiment(const std::string& out) {
-  return parse_experiment(kConfig, "cluster_test.yaml", resolve_data_root(), out + "/data");
+  return parse_experiment(kClusterConfig, "cluster_test.yaml", resolve_data_root(), out + "/data");
 }
 
 ExperimentFlags quiet() {

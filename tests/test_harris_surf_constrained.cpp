@@ -27,7 +27,7 @@ Pose motion(double yaw, Eigen::Vector3d t) {
   return p;
 }
 
-CellResult run(const std::map<std::string, std::string>& params, int threads) {
+CellResult run_harris(const std::map<std::string, std::string>& params, int threads) {
   synth::SequenceConfig c;
   c.scene = "room-4x5";
   c.frames = 24;
@@ -129,7 +129,7 @@ TEST(PoseGraph, LoopClosureRemovesDriftAndAWrongClosureIsPruned) {
 }
 
 TEST(HarrisSurfConstrained, SyntheticSequenceIsAccurateThreadIndependentAndTheGraphHelps) {
-  const CellResult serial = run({}, 1), parallel = run({}, 2);
+  const CellResult serial = run_harris({}, 1), parallel = run_harris({}, 2);
   ASSERT_TRUE(parallel.ate && parallel.ate_chained) << parallel.metrics_note;
   std::cout << "harris_surf_constrained synthetic 24 frames: ATE RMSE " << parallel.ate->error.rmse * 100
             << " cm (chain " << parallel.ate_chained->error.rmse * 100 << " cm)\n";
@@ -217,7 +217,7 @@ INSTANTIATE_TEST_SUITE_P(Estimators, ConstrainedVsPlain,
                          });
 
 TEST(HarrisSurfConstrained, EveryPairReportsItsCorrespondencesForTheOutlierCount) {
-  const CellResult constrained = run({{"graph", "false"}}, 2);
+  const CellResult constrained = run_harris({{"graph", "false"}}, 2);
   for (const auto& p : constrained.pairs) EXPECT_GE(p.gt_outliers, 0) << "every pair reports its correspondences";
 }
 

@@ -13,4 +13,4 @@ add_library(rgbd_analysis STATIC
   realism_motion.cpp
 )
 target_link_libraries(rgbd_analysis PUBLIC rgbd_runner rgbd_methods rgbd_meshing)
-rgbd_precompile(rgbd_analysis ${RGBD_PCH_RESULTS} <pcl/point_types.h> <pcl/point_cloud.h>)
+rgbd_unity(rgbd_analysis 5)

@@ -18,8 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string f(double v, int digits) { return format_fixed(v, digits, "–"); }
-
 }  // namespace
 
 CloudError cloud_error(const Sequence& seq, const Trajectory& estimate, const CloudErrorSetting& o) {
@@ -69,7 +67,7 @@ size_t cloud_error_report(const std::string& results_dir, const std::string& dat
   std::string md =
       "# Paper 004, sec. 7.2: error of the reconstructed cloud\n\n"
       "Every " + std::to_string(o.pixel_stride) + "th pixel (both directions) of every frame, depth up to " +
-      f(o.max_depth, 1) + " m, placed once with the estimated pose and once with the true pose, both anchored at "
+      format_cell(o.max_depth, 1) + " m, placed once with the estimated pose and once with the true pose, both anchored at "
       "the first frame; the error is the displacement between the two placements, in the first camera's axes "
       "(x right, y down, z along the view). The paper reports the average error in X and Y; how it measured "
       "it is not stated.\n\n"
@@ -82,12 +80,12 @@ size_t cloud_error_report(const std::string& results_dir, const std::string& dat
         const CloudError e = cloud_error(seq, estimate, o);
         const double ate = compute_ate(seq.groundtruth, estimate).error.rmse;
         rows.push_back({{"method", run.method}, {"dataset", run.dataset}, {"frames", std::to_string(e.frames)},
-                        {"points", std::to_string(e.points)}, {"mean_abs_dx_m", f(e.mean_abs.x(), 5)},
-                        {"mean_abs_dy_m", f(e.mean_abs.y(), 5)}, {"mean_abs_dz_m", f(e.mean_abs.z(), 5)},
-                        {"mean_norm_m", f(e.mean_norm, 5)}, {"rms_norm_m", f(e.rms_norm, 5)}, {"ate_rmse_m", f(ate, 5)}});
+                        {"points", std::to_string(e.points)}, {"mean_abs_dx_m", format_cell(e.mean_abs.x(), 5)},
+                        {"mean_abs_dy_m", format_cell(e.mean_abs.y(), 5)}, {"mean_abs_dz_m", format_cell(e.mean_abs.z(), 5)},
+                        {"mean_norm_m", format_cell(e.mean_norm, 5)}, {"rms_norm_m", format_cell(e.rms_norm, 5)}, {"ate_rmse_m", format_cell(ate, 5)}});
         md += "| " + run.method + " | " + run.dataset + " | " + std::to_string(e.frames) + " | " + std::to_string(e.points) +
-              " | " + f(e.mean_abs.x() * 100, 2) + " | " + f(e.mean_abs.y() * 100, 2) + " | " + f(e.mean_abs.z() * 100, 2) +
-              " | " + f(e.mean_norm * 100, 2) + " | " + f(e.rms_norm * 100, 2) + " | " + f(ate * 100, 2) + " |\n";
+              " | " + format_cell(e.mean_abs.x() * 100, 2) + " | " + format_cell(e.mean_abs.y() * 100, 2) + " | " + format_cell(e.mean_abs.z() * 100, 2) +
+              " | " + format_cell(e.mean_norm * 100, 2) + " | " + format_cell(e.rms_norm * 100, 2) + " | " + format_cell(ate * 100, 2) + " |\n";
         ++measured;
       },
       [&](const MapFile& run, const std::string& why) {

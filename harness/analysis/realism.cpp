@@ -28,7 +28,6 @@ int depth_bin(double z) {
   return b >= 0 && b < kRealismDepthBins ? b : -1;
 }
 
-
 /// Pixels within 5 px of a depth edge: a valid pixel whose valid neighbour 3 px away (bridging the thin
 /// band a sensor leaves empty along an edge) differs by more than 5% of its depth and 3 cm.
 cv::Mat near_depth_edges(const cv::Mat& depth) {
@@ -128,8 +127,6 @@ void accumulate_sift_repeat(const blocks::Features2D& from, const cv::Mat& from_
     out.wrong += cv::norm(to.keypoints[size_t(mt.trainIdx)].pt - m) > 4.0 ? 1 : 0;
   }
 }
-
-std::string f(double v, int digits) { return format_fixed(v, digits, "–"); }
 
 /// Histogram intersection of two histograms of fractions: 1 when they are identical, 0 when disjoint.
 template <size_t N>
@@ -295,7 +292,7 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
   const SequenceStats a = measure_sequence(syn, s.sample_frames), b = measure_sequence(real, s.sample_frames);
   auto ratio = [](double x, double y) { return y != 0 && std::isfinite(x) && std::isfinite(y) ? x / y : NAN; };
   auto row = [&](const std::string& what, double x, double y, int digits) {
-    return "| " + what + " | " + f(x, digits) + " | " + f(y, digits) + " | " + f(ratio(x, y), 2) + " |\n";
+    return "| " + what + " | " + format_cell(x, digits) + " | " + format_cell(y, digits) + " | " + format_cell(ratio(x, y), 2) + " |\n";
   };
   std::string md = "# Realism: " + a.name + " (synthetic) vs " + b.name + " (real)\n\n"
                    "Written by `rgbd-bench realism` (harness/analysis/realism.cpp) over " + std::to_string(a.frames) + " and " +
@@ -321,8 +318,8 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
   md += row("image motion between frames 5 apart (a stride-5 pair): median px", ma.motion_5_px, mb.motion_5_px, 1);
   md += row("sharpness (Laplacian variance) of the fastest third of frames over the slowest third",
             ma.sharpness_fast_over_slow, mb.sharpness_fast_over_slow, 2);
-  md += "\nHistogram intersection (1 = identical): intensity " + f(intersection(a.intensity_hist, b.intensity_hist), 3) +
-        ", gradient magnitude " + f(intersection(a.gradient_hist, b.gradient_hist), 3) + ".\n";
+  md += "\nHistogram intersection (1 = identical): intensity " + format_cell(intersection(a.intensity_hist, b.intensity_hist), 3) +
+        ", gradient magnitude " + format_cell(intersection(a.gradient_hist, b.gradient_hist), 3) + ".\n";
   auto shift = [](const SequenceStats& x) {
     return "(" + std::to_string(x.edge_alignment_shift[0]) + ", " + std::to_string(x.edge_alignment_shift[1]) + ") px";
   };
@@ -331,8 +328,8 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
   md += "| bin | intensity syn | intensity real | gradient bin [levels/px] | gradient syn | gradient real |\n|---|---:|---:|---|---:|---:|\n";
   const char* gb[8] = {"0-2", "2-4", "4-8", "8-16", "16-32", "32-64", "64-128", ">128"};
   for (int k = 0; k < 8; ++k)
-    md += "| " + std::to_string(32 * k) + "-" + std::to_string(32 * k + 31) + " | " + f(a.intensity_hist[k], 3) + " | " + f(b.intensity_hist[k], 3) +
-          " | " + gb[k] + " | " + f(a.gradient_hist[k], 3) + " | " + f(b.gradient_hist[k], 3) + " |\n";
+    md += "| " + std::to_string(32 * k) + "-" + std::to_string(32 * k + 31) + " | " + format_cell(a.intensity_hist[k], 3) + " | " + format_cell(b.intensity_hist[k], 3) +
+          " | " + gb[k] + " | " + format_cell(a.gradient_hist[k], 3) + " | " + format_cell(b.gradient_hist[k], 3) + " |\n";
   md += "\n## Depth noise and depth steps against depth\n\nNoise: median over 24 x 24 px planar patches (a RANSAC "
         "plane holding >= 90% of the patch, facing the camera within 60 deg) of the RMS depth residual to the "
         "plane (along each pixel's ray, so a tilted surface does not shrink it); "
@@ -348,14 +345,14 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
     if (std::isfinite(r)) {
       noise_ratios.push_back(r);
       ci = median_ratio_interval(a.noise_patch_rms_m[k], b.noise_patch_rms_m[k], 1);
-      const std::string bin = f(realism_bin_centre(k), 2) + " m";
+      const std::string bin = format_cell(realism_bin_centre(k), 2) + " m";
       if (ci.lo > 1.3 || ci.hi < 0.7) surely_outside.push_back(bin);
       if (ci.lo >= 0.7 && ci.hi <= 1.3) surely_inside.push_back(bin);
     }
-    md += "| " + f(realism_bin_centre(k), 2) + " | " + f(a.noise_m[k] * 1000, 2) + " | " + f(b.noise_m[k] * 1000, 2) + " | " + f(r, 2) +
-          " | " + (std::isfinite(ci.lo) ? "[" + f(ci.lo, 2) + ", " + f(ci.hi, 2) + "]" : std::string("–")) + " | " +
-          std::to_string(a.noise_patches[k]) + " / " + std::to_string(b.noise_patches[k]) + " | " + f(a.step_m[k] * 1000, 2) +
-          " | " + f(b.step_m[k] * 1000, 2) + " |\n";
+    md += "| " + format_cell(realism_bin_centre(k), 2) + " | " + format_cell(a.noise_m[k] * 1000, 2) + " | " + format_cell(b.noise_m[k] * 1000, 2) + " | " + format_cell(r, 2) +
+          " | " + (std::isfinite(ci.lo) ? "[" + format_cell(ci.lo, 2) + ", " + format_cell(ci.hi, 2) + "]" : std::string("–")) + " | " +
+          std::to_string(a.noise_patches[k]) + " / " + std::to_string(b.noise_patches[k]) + " | " + format_cell(a.step_m[k] * 1000, 2) +
+          " | " + format_cell(b.step_m[k] * 1000, 2) + " |\n";
   }
   auto list = [](const std::vector<std::string>& v) {
     std::string out;
@@ -365,10 +362,10 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
   md += "\nBins whose whole 95% interval lies within 0.7-1.3: " + list(surely_inside) + "; wholly outside it: " +
         list(surely_outside) + "; the rest cannot be placed on either side with these patches.\n";
   md += "\nWhere the depth lies: of the valid pixels, the fraction in each 0.5 m of depth. Histogram intersection " +
-        f(intersection(a.depth_share, b.depth_share), 3) + " (1 = identical).\n\n| depth [m] | synthetic | real |\n|---|---:|---:|\n";
+        format_cell(intersection(a.depth_share, b.depth_share), 3) + " (1 = identical).\n\n| depth [m] | synthetic | real |\n|---|---:|---:|\n";
   for (int k = 0; k < kDepthShareBins; ++k)
-    md += "| " + (k + 1 < kDepthShareBins ? f(0.5 * k, 1) + "-" + f(0.5 * (k + 1), 1) : ">= " + f(0.5 * k, 1)) + " | " +
-          f(a.depth_share[size_t(k)], 3) + " | " + f(b.depth_share[size_t(k)], 3) + " |\n";
+    md += "| " + (k + 1 < kDepthShareBins ? format_cell(0.5 * k, 1) + "-" + format_cell(0.5 * (k + 1), 1) : ">= " + format_cell(0.5 * k, 1)) + " | " +
+          format_cell(a.depth_share[size_t(k)], 3) + " | " + format_cell(b.depth_share[size_t(k)], 3) + " |\n";
 
   // Targets that need no runs.
   const double inv_ratio = ratio(a.invalid_fraction, b.invalid_fraction);
@@ -376,10 +373,10 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
   for (double r : noise_ratios) worst_noise = std::max(worst_noise, std::abs(r - 1));
   std::string targets = "\n## Targets (issue 23)\n\n| target | measured | met |\n|---|---|---|\n";
   auto met = [](bool ok) { return ok ? std::string("yes") : std::string("**no**"); };
-  targets += "| missing-depth fraction within 30% of the real one | ratio " + f(inv_ratio, 2) + " | " +
+  targets += "| missing-depth fraction within 30% of the real one | ratio " + format_cell(inv_ratio, 2) + " | " +
              met(std::isfinite(inv_ratio) && std::abs(inv_ratio - 1) <= 0.3) + " |\n";
   targets += "| depth-noise curve within 30% in every bin measured on both | " + std::to_string(noise_ratios.size()) +
-             " bins, worst ratio off by " + f(100 * worst_noise, 0) + "%; wholly outside 0.7-1.3 by its 95% interval: " +
+             " bins, worst ratio off by " + format_cell(100 * worst_noise, 0) + "%; wholly outside 0.7-1.3 by its 95% interval: " +
              list(surely_outside) + " | " + met(!noise_ratios.empty() && worst_noise <= 0.3) + " |\n";
 
   // The ranking of methods.

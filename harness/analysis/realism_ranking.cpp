@@ -15,7 +15,6 @@
 namespace rgbd {
 namespace {
 
-std::string f(double v, int digits) { return format_fixed(v, digits, "–"); }
 std::string met(bool ok) { return ok ? std::string("yes") : std::string("**no**"); }
 
 /// "a,b,c" -> {a, b, c} (empty names dropped).
@@ -166,8 +165,8 @@ RankingSection rank_methods(const RankingSetting& s) {
     const double rs = spearman_rho(sa, sb), ra = spearman_rho(aa, ab);
     const auto is = spearman_interval(rs, sa.size()), ia = spearman_interval(ra, aa.size());
     return std::make_tuple(rs, ra, std::to_string(sa.size()) + " methods (95% interval, Fisher z with variance 1.06 / (n - 3)): success rate " +
-                                       f(rs, 3) + " [" + f(is[0], 2) + ", " + f(is[1], 2) + "], ATE " + f(ra, 3) + " [" + f(ia[0], 2) + ", " +
-                                       f(ia[1], 2) + "]");
+                                       format_cell(rs, 3) + " [" + format_cell(is[0], 2) + ", " + format_cell(is[1], 2) + "], ATE " + format_cell(ra, 3) + " [" + format_cell(ia[0], 2) + ", " +
+                                       format_cell(ia[1], 2) + "]");
   };
   out.markdown += "\n## Ranking of methods\n\nFrom " + s.runs_dir + "/runs.csv: datasets `" + s.synthetic_name + "` (syn), `" + s.real_name +
         "` (real)" + (with_ref ? ", `" + s.reference_name + "` (ref)" : std::string()) +
@@ -176,8 +175,8 @@ RankingSection rank_methods(const RankingSetting& s) {
         (with_ref ? " success ref | ATE ref [cm] |\n|---|---:|---:|---:|---:|---:|---:|\n" : "\n|---|---:|---:|---:|---:|\n");
   for (const auto& [name, m] : by_method) {
     if (!ran(m, 0, 1)) continue;
-    out.markdown += "| " + name + " | " + f(m.success[0], 3) + " | " + f(m.success[1], 3) + " | " + f(m.ate[0] * 100, 2) + " | " + f(m.ate[1] * 100, 2) + " |";
-    if (with_ref) out.markdown += " " + f(m.success[2], 3) + " | " + f(m.ate[2] * 100, 2) + " |";
+    out.markdown += "| " + name + " | " + format_cell(m.success[0], 3) + " | " + format_cell(m.success[1], 3) + " | " + format_cell(m.ate[0] * 100, 2) + " | " + format_cell(m.ate[1] * 100, 2) + " |";
+    if (with_ref) out.markdown += " " + format_cell(m.success[2], 3) + " | " + format_cell(m.ate[2] * 100, 2) + " |";
     out.markdown += "\n";
   }
   const auto [rho_s, rho_a, syn_line] = correlate(0, 1);
@@ -189,11 +188,11 @@ RankingSection rank_methods(const RankingSetting& s) {
     const double d = lv.mean_success_difference;
     out.markdown += "\nLevels beside the ranks (95% paired bootstrap over the " + std::to_string(lv.methods) +
                     " methods): the synthetic success rate is " + (d > 0 ? "higher" : d < 0 ? "lower" : "no different") +
-                    " than the real one by a mean of " + f(std::abs(d), 3) + " [" + f(lv.success_difference_interval[0], 3) + ", " +
-                    f(lv.success_difference_interval[1], 3) + "] (synthetic minus real); " + std::to_string(lv.perfect_a) +
+                    " than the real one by a mean of " + format_cell(std::abs(d), 3) + " [" + format_cell(lv.success_difference_interval[0], 3) + ", " +
+                    format_cell(lv.success_difference_interval[1], 3) + "] (synthetic minus real); " + std::to_string(lv.perfect_a) +
                     " methods succeed on every synthetic pair, " + std::to_string(lv.perfect_b) +
-                    " on every real pair; the synthetic ATE is a median " + f(lv.median_ate_ratio, 2) + " [" +
-                    f(lv.ate_ratio_interval[0], 2) + ", " + f(lv.ate_ratio_interval[1], 2) + "] times the real one.\n";
+                    " on every real pair; the synthetic ATE is a median " + format_cell(lv.median_ate_ratio, 2) + " [" +
+                    format_cell(lv.ate_ratio_interval[0], 2) + ", " + format_cell(lv.ate_ratio_interval[1], 2) + "] times the real one.\n";
   }
   if (with_ref) {
     const auto [ref_s, ref_a, ref_line] = correlate(1, 2);
@@ -208,12 +207,12 @@ RankingSection rank_methods(const RankingSetting& s) {
                                       where(rho_a, ci_a) + " it for the ATEs.\n"
                                 : std::string("Without both intervals (fewer than 5 methods, or a constant ranking) the "
                                               "synthetic rho is not placed against them.\n"));
-    ceiling = "| (for scale) Spearman rho between the two real datasets: success rate, ATE | " + f(ref_s, 3) + ", " + f(ref_a, 3) + " | – |\n";
+    ceiling = "| (for scale) Spearman rho between the two real datasets: success rate, ATE | " + format_cell(ref_s, 3) + ", " + format_cell(ref_a, 3) + " | – |\n";
   }
-  out.target_rows += "| Spearman rho of the success-rate rankings >= 0.8 | " + f(rho_s, 3) + " | " + met(rho_s >= 0.8) + " |\n";
-  out.target_rows += "| Spearman rho of the ATE rankings >= 0.8 | " + f(rho_a, 3) + " | " + met(rho_a >= 0.8) + " |\n" + ceiling;
+  out.target_rows += "| Spearman rho of the success-rate rankings >= 0.8 | " + format_cell(rho_s, 3) + " | " + met(rho_s >= 0.8) + " |\n";
+  out.target_rows += "| Spearman rho of the ATE rankings >= 0.8 | " + format_cell(rho_a, 3) + " | " + met(rho_a >= 0.8) + " |\n" + ceiling;
   if (auto it = by_method.find("sift_fpfh_icp"); it != by_method.end())
-    out.target_rows += "| sift_fpfh_icp success >= 70% on the synthetic sequence | " + f(100 * it->second.success[0], 1) + "% | " +
+    out.target_rows += "| sift_fpfh_icp success >= 70% on the synthetic sequence | " + format_cell(100 * it->second.success[0], 1) + "% | " +
                        met(it->second.success[0] >= 0.7) + " |\n";
   return out;
 }

@@ -42,8 +42,6 @@ Summary summarise(const std::vector<double>& measured, double real) {
   return s;
 }
 
-std::string f(double v, int digits) { return format_fixed(v, digits, "–"); }
-
 }  // namespace
 
 std::vector<WidthMeasurement> measure_room_widths(const std::vector<Eigen::Vector3d>& points, const synth::Scene& scene,
@@ -118,10 +116,10 @@ size_t room_width_report(const std::string& results_dir, const std::string& data
   std::string md = "# Paper 002, Table 1: room width, measured vs real\n\n"
                    "Each method's fused map of each synthetic room. Its planes are segmented by sequential RANSAC "
                    "(inliers within 3 cm) with no knowledge of the walls; the ground truth only labels which plane "
-                   "is which wall (normal within " + f(o.max_wall_tilt_deg, 0) + " deg, centroid within " +
-                   f(o.max_wall_offset, 1) + " m, the map placed by the first frame's true pose) and spreads " +
+                   "is which wall (normal within " + format_cell(o.max_wall_tilt_deg, 0) + " deg, centroid within " +
+                   format_cell(o.max_wall_offset, 1) + " m, the map placed by the first frame's true pose) and spreads " +
                    std::to_string(o.places) + " places along the real walls. At each place: the distance between "
-                   "the two planes' inlier centroids in a " + f(o.slice * 100, 0) + " cm slice, along the mean "
+                   "the two planes' inlier centroids in a " + format_cell(o.slice * 100, 0) + " cm slice, along the mean "
                    "normal. A place without a plane or without points in its slice is unmeasured. The paper "
                    "measured one 7 m and one 10 m room; the synthetic 7 m x 10 m room gives both widths at once. "
                    "\"Error of the mean\" is (mean measured - real) / real (the paper's 0.023% is of this kind); "
@@ -148,17 +146,17 @@ size_t room_width_report(const std::string& results_dir, const std::string& data
           if (w.walls != walls) continue;
           real = w.real_m;
           values.push_back(w.measured_m);
-          cells += (cells.empty() ? "" : ", ") + f(w.measured_m, 3);
-          rows.push_back({{"method", map.method}, {"dataset", map.dataset}, {"walls", walls}, {"real_m", f(real, 3)},
-                          {"place", std::to_string(w.place)}, {"along_m", f(w.along_m, 3)},
-                          {"measured_m", f(w.measured_m, 4)}, {"error_m", f(w.measured_m - real, 4)},
+          cells += (cells.empty() ? "" : ", ") + format_cell(w.measured_m, 3);
+          rows.push_back({{"method", map.method}, {"dataset", map.dataset}, {"walls", walls}, {"real_m", format_cell(real, 3)},
+                          {"place", std::to_string(w.place)}, {"along_m", format_cell(w.along_m, 3)},
+                          {"measured_m", format_cell(w.measured_m, 4)}, {"error_m", format_cell(w.measured_m - real, 4)},
                           {"points_a", std::to_string(w.points_a)}, {"points_b", std::to_string(w.points_b)},
                           {"unmeasured_why", w.why}});
         }
         const Summary s = summarise(values, real);
-        md += "| " + map.method + " | " + map.dataset + " | " + f(real, 2) + " | " + cells + " | " +
-              f(s.mean_measured, 3) + " | " + f(s.error_of_mean_pct, 3) + "% | " + f(s.mean_abs_error_m * 100, 1) +
-              " cm (" + f(s.mean_abs_error_pct, 2) + "%) | " + std::to_string(values.size() - s.n) + " of " +
+        md += "| " + map.method + " | " + map.dataset + " | " + format_cell(real, 2) + " | " + cells + " | " +
+              format_cell(s.mean_measured, 3) + " | " + format_cell(s.error_of_mean_pct, 3) + "% | " + format_cell(s.mean_abs_error_m * 100, 1) +
+              " cm (" + format_cell(s.mean_abs_error_pct, 2) + "%) | " + std::to_string(values.size() - s.n) + " of " +
               std::to_string(values.size()) + " |\n";
       }
       ++measured_maps;
@@ -170,10 +168,10 @@ size_t room_width_report(const std::string& results_dir, const std::string& data
   for (const auto& [real, values] : {std::make_pair(7.0, kPaper7m), std::make_pair(10.0, kPaper10m)}) {
     const Summary s = summarise(values, real);
     std::string cells;
-    for (double v : values) cells += (cells.empty() ? "" : ", ") + f(v, 2);
-    md += "| paper 002 (published, Kinect, real room) | – | " + f(real, 2) + " | " + cells + " | " +
-          f(s.mean_measured, 3) + " | " + f(s.error_of_mean_pct, 3) + "% | " + f(s.mean_abs_error_m * 100, 1) + " cm (" +
-          f(s.mean_abs_error_pct, 2) + "%) | 0 of " + std::to_string(values.size()) + " |\n";
+    for (double v : values) cells += (cells.empty() ? "" : ", ") + format_cell(v, 2);
+    md += "| paper 002 (published, Kinect, real room) | – | " + format_cell(real, 2) + " | " + cells + " | " +
+          format_cell(s.mean_measured, 3) + " | " + format_cell(s.error_of_mean_pct, 3) + "% | " + format_cell(s.mean_abs_error_m * 100, 1) + " cm (" +
+          format_cell(s.mean_abs_error_pct, 2) + "%) | 0 of " + std::to_string(values.size()) + " |\n";
   }
   write_file_atomic((fs::path(results_dir) / "room_width.csv").string(),
                     to_csv(table_from_rows(rows, {"method", "dataset", "walls", "real_m", "place", "along_m", "measured_m",

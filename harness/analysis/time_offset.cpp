@@ -13,6 +13,7 @@
 #include "harness/io/tum_lists.hpp"
 #include "harness/metrics/ate.hpp"
 #include "harness/metrics/stats.hpp"
+#include "harness/metrics/uncertainty.hpp"
 #include "harness/io/csv.hpp"
 #include "harness/runner/experiment.hpp"
 #include "harness/runner/result_maps.hpp"
@@ -21,10 +22,6 @@ namespace rgbd {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string f(double v, int digits) { return format_fixed(v, digits, "–"); }
-
-double median(std::vector<double> v) { return quantile(std::move(v), 0.5); }
 
 /// The ATE-minimising point of a curve (NaN ATEs skipped); the first one on ties.
 const OffsetPoint* best_of(const std::vector<OffsetPoint>& curve) {
@@ -135,10 +132,10 @@ size_t time_offset_report(const std::string& results_dir, const std::string& dat
       "# Accuracy against the ground truth's clock offset\n\n"
       "A diagnostic, not a result: every other table of this folder evaluates at offset 0, as the TUM tools do "
       "by default. Here each trajectory is re-evaluated with the ground truth associated at stamp + offset, "
-      "for offsets from " + f(s.from * 1000, 0) + " to " + f(s.to * 1000, 0) + " ms in steps of " +
-      f(s.step * 1000, 1) + " ms. ATE: TUM rules at that offset. Pairs: consecutive poses of the trajectory "
-      "with ground truth at both ends, ok within " + f(success.max_trans_cm, 1) + " cm and " +
-      f(success.max_rot_deg, 1) + " deg. The consensus offset of a dataset is the median over its runs of "
+      "for offsets from " + format_cell(s.from * 1000, 0) + " to " + format_cell(s.to * 1000, 0) + " ms in steps of " +
+      format_cell(s.step * 1000, 1) + " ms. ATE: TUM rules at that offset. Pairs: consecutive poses of the trajectory "
+      "with ground truth at both ends, ok within " + format_cell(success.max_trans_cm, 1) + " cm and " +
+      format_cell(success.max_rot_deg, 1) + " deg. The consensus offset of a dataset is the median over its runs of "
       "each run's ATE-minimising offset, so no run is judged at an offset chosen for it alone.\n";
   size_t measured = 0;
   for (const auto& [dataset, runs] : by_dataset) {
@@ -146,7 +143,7 @@ size_t time_offset_report(const std::string& results_dir, const std::string& dat
     for (const auto& r : runs)
       if (const OffsetPoint* b = best_of(r.curve)) bests.push_back(b->offset);
     const double consensus = median(bests);
-    md += "\n## " + dataset + ": consensus offset " + f(consensus * 1000, 1) + " ms (" + std::to_string(bests.size()) +
+    md += "\n## " + dataset + ": consensus offset " + format_cell(consensus * 1000, 1) + " ms (" + std::to_string(bests.size()) +
           " runs)\n\n"
           "| method | ATE at 0 [cm] | own best offset [ms] | ATE there [cm] | ATE at consensus [cm] | pairs ok at 0 | "
           "pairs ok at consensus | median rot err at 0 [deg] | at consensus [deg] |\n"
@@ -158,15 +155,15 @@ size_t time_offset_report(const std::string& results_dir, const std::string& dat
       std::optional<OffsetPoint> cons;
       if (std::isfinite(consensus)) cons = evaluate_offset(r.groundtruth, r.estimate, success, consensus);
       auto ok = [](const OffsetPoint& p) { return std::to_string(p.pairs_ok) + " / " + std::to_string(p.pairs); };
-      md += "| " + r.run.method + " | " + f(zero.ate_rmse * 100, 2) + " | " + (best ? f(best->offset * 1000, 1) : "–") +
-            " | " + (best ? f(best->ate_rmse * 100, 2) : "–") + " | " + (cons ? f(cons->ate_rmse * 100, 2) : "–") +
-            " | " + ok(zero) + " | " + (cons ? ok(*cons) : "–") + " | " + f(zero.rot_median_deg, 3) + " | " +
-            (cons ? f(cons->rot_median_deg, 3) : "–") + " |\n";
+      md += "| " + r.run.method + " | " + format_cell(zero.ate_rmse * 100, 2) + " | " + (best ? format_cell(best->offset * 1000, 1) : "–") +
+            " | " + (best ? format_cell(best->ate_rmse * 100, 2) : "–") + " | " + (cons ? format_cell(cons->ate_rmse * 100, 2) : "–") +
+            " | " + ok(zero) + " | " + (cons ? ok(*cons) : "–") + " | " + format_cell(zero.rot_median_deg, 3) + " | " +
+            (cons ? format_cell(cons->rot_median_deg, 3) : "–") + " |\n";
       for (const auto& p : r.curve)
-        rows.push_back({{"method", r.run.method}, {"dataset", dataset}, {"offset_s", f(p.offset, 4)},
-                        {"ate_rmse_m", f(p.ate_rmse, 6)}, {"pairs", std::to_string(p.pairs)},
-                        {"pairs_ok", std::to_string(p.pairs_ok)}, {"rot_median_deg", f(p.rot_median_deg, 4)},
-                        {"trans_median_cm", f(p.trans_median_cm, 4)}});
+        rows.push_back({{"method", r.run.method}, {"dataset", dataset}, {"offset_s", format_cell(p.offset, 4)},
+                        {"ate_rmse_m", format_cell(p.ate_rmse, 6)}, {"pairs", std::to_string(p.pairs)},
+                        {"pairs_ok", std::to_string(p.pairs_ok)}, {"rot_median_deg", format_cell(p.rot_median_deg, 4)},
+                        {"trans_median_cm", format_cell(p.trans_median_cm, 4)}});
       ++measured;
     }
   }

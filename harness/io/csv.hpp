@@ -20,6 +20,8 @@ CsvTable read_csv(const std::string& path);
 
 /// v with `digits` decimals; `if_not_finite` for NaN / infinity (an empty CSV field, a dash in a table).
 std::string format_fixed(double v, int digits, const char* if_not_finite = "");
+/// A Markdown table cell: `digits` decimals, an en dash for a value that is not finite.
+inline std::string format_cell(double v, int digits = 6) { return format_fixed(v, digits, "\u2013"); }
 
 /// A CSV field as a number; NaN for an empty or non-numeric field.
 double parse_number(const std::string& field);

@@ -33,7 +33,6 @@ struct Tolerance {
 };
 
 
-std::string fmt(double v, int digits = 6) { return format_fixed(v, digits, "–"); }
 
 struct Cell {
   std::string method, dataset;
@@ -107,8 +106,8 @@ CheckOutcome check_results(const std::string& results_dir, const std::string& ex
               "|---|---|---|---:|---:|---:|---:|---|\n";
   auto row = [&](const std::string& m, const std::string& d, const std::string& metric, double e, double v,
                  double allowed, const std::string& verdict) {
-    out.table += "| " + m + " | " + d + " | " + metric + " | " + fmt(e) + " | " + fmt(v) + " | " +
-                 (std::isfinite(e) && std::isfinite(v) ? fmt(v - e) : "–") + " | " + fmt(allowed) + " | " + verdict + " |\n";
+    out.table += "| " + m + " | " + d + " | " + metric + " | " + format_cell(e) + " | " + format_cell(v) + " | " +
+                 (std::isfinite(e) && std::isfinite(v) ? format_cell(v - e) : "–") + " | " + format_cell(allowed) + " | " + verdict + " |\n";
     if (verdict.rfind("FAIL", 0) == 0) ++out.failures;
   };
   std::set<std::pair<std::string, std::string>> expected_cells;
@@ -184,7 +183,7 @@ void update_expectations(const std::string& results_dir, const std::string& expe
     y << YAML::BeginMap << YAML::Key << "method" << YAML::Value << c.method << YAML::Key << "dataset" << YAML::Value << c.dataset;
     for (const auto& metric : kMetrics) {
       const double v = median_of(runs, c.by_threads.at(1), metric);
-      if (std::isfinite(v)) y << YAML::Key << metric << YAML::Value << fmt(v);
+      if (std::isfinite(v)) y << YAML::Key << metric << YAML::Value << format_cell(v);
     }
     const auto own = own_speedup.find({c.method, c.dataset});
     if (own == own_speedup.end()) {

@@ -46,7 +46,7 @@ std::vector<size_t> draw_pairs(const Sequence& seq, size_t count, size_t gap, ui
   return candidates;
 }
 
-std::string fmt(double v, int digits) {
+std::string cell_or_fail(double v, int digits) {
   if (std::isinf(v)) return "fail";
   return format_fixed(v, digits, "–");
 }
@@ -228,8 +228,8 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
       const double tv = quantile(te, q), rv = quantile(re, q);
       s["trans_err_p" + tag + "_cm"] = std::isinf(tv) ? "inf" : format_fixed(tv, 4);
       s["rot_err_p" + tag + "_deg"] = std::isinf(rv) ? "inf" : format_fixed(rv, 4);
-      tq += (tq.empty() ? "" : " / ") + fmt(tv, 2);
-      rq += (rq.empty() ? "" : " / ") + fmt(rv, 2);
+      tq += (tq.empty() ? "" : " / ") + cell_or_fail(tv, 2);
+      rq += (rq.empty() ? "" : " / ") + cell_or_fail(rv, 2);
     }
     summary.push_back(s);
     md += "| " + k.method + " | " + k.dataset + (tuned.count(k.dataset) ? " †" : "") + " | " +

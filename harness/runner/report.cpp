@@ -24,7 +24,6 @@ namespace rgbd {
 namespace {
 
 
-std::string fmt(double v, int digits) { return format_fixed(v, digits, "–"); }
 
 /// One (method, dataset, threads) group: its repeats' rows.
 struct Group {
@@ -124,13 +123,13 @@ std::string make_report(const std::string& dir) {
         "rot mean [deg] | RPE 1 s: trans RMSE [cm] | rot RMSE [deg] | matches / pair | ms / frame | ms / pair | "
         "total [s] |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& g : groups) {
-    md += "| " + g.method + " | " + ds_cell(g.dataset) + " | " + std::to_string(g.threads) + " | " + fmt(med(g, "frames"), 0) +
-          " | " + fmt(med(g, "pairs_gt_ok"), 0) + " / " + fmt(med(g, "pairs_with_gt"), 0) + " | " +
-          fmt(100 * med(g, "ate_rmse_m"), 2) + " | " + fmt(100 * med(g, "rpe_f_trans_mean_m"), 2) + " | " +
-          fmt(med(g, "rpe_f_rot_mean_deg"), 3) + " | " + fmt(100 * med(g, "rpe_s_trans_rmse_m"), 2) + " | " +
-          fmt(med(g, "rpe_s_rot_rmse_deg"), 3) + " | " + fmt(med(g, "matches_mean"), 0) + " | " +
-          fmt(stage_sum(g, "ms_per_frame."), 1) + " | " + fmt(stage_sum(g, "ms_per_pair."), 1) + " | " +
-          fmt(med(g, "total_s"), 2) + " |\n";
+    md += "| " + g.method + " | " + ds_cell(g.dataset) + " | " + std::to_string(g.threads) + " | " + format_cell(med(g, "frames"), 0) +
+          " | " + format_cell(med(g, "pairs_gt_ok"), 0) + " / " + format_cell(med(g, "pairs_with_gt"), 0) + " | " +
+          format_cell(100 * med(g, "ate_rmse_m"), 2) + " | " + format_cell(100 * med(g, "rpe_f_trans_mean_m"), 2) + " | " +
+          format_cell(med(g, "rpe_f_rot_mean_deg"), 3) + " | " + format_cell(100 * med(g, "rpe_s_trans_rmse_m"), 2) + " | " +
+          format_cell(med(g, "rpe_s_rot_rmse_deg"), 3) + " | " + format_cell(med(g, "matches_mean"), 0) + " | " +
+          format_cell(stage_sum(g, "ms_per_frame."), 1) + " | " + format_cell(stage_sum(g, "ms_per_pair."), 1) + " | " +
+          format_cell(med(g, "total_s"), 2) + " |\n";
   }
   md += tune_note;
 
@@ -155,7 +154,7 @@ std::string make_report(const std::string& dir) {
     md += "\n" + rule + "\n";
     for (const auto& g : groups) {
       md += "| " + g.method + " | " + ds_cell(g.dataset) + " | " + std::to_string(g.threads) + " |";
-      for (const auto& s : stages) md += " " + fmt(med(g, s), 2) + " |";
+      for (const auto& s : stages) md += " " + format_cell(med(g, s), 2) + " |";
       md += "\n";
     }
     md += tune_note;
@@ -170,9 +169,9 @@ std::string make_report(const std::string& dir) {
     std::string did;
     for (const auto& h : runs.header)
       if (h.rfind("global.", 0) == 0 && std::isfinite(med(g, h)))
-        did += (did.empty() ? "" : ", ") + h.substr(7) + " " + fmt(med(g, h), 0);
-    global += "| " + g.method + " | " + ds_cell(g.dataset) + " | " + std::to_string(g.threads) + " | " + fmt(100 * before, 2) +
-              " | " + fmt(100 * med(g, "ate_rmse_m"), 2) + " | " + fmt(1000 * med(g, "global_phase_s"), 0) + " | " + did + " |\n";
+        did += (did.empty() ? "" : ", ") + h.substr(7) + " " + format_cell(med(g, h), 0);
+    global += "| " + g.method + " | " + ds_cell(g.dataset) + " | " + std::to_string(g.threads) + " | " + format_cell(100 * before, 2) +
+              " | " + format_cell(100 * med(g, "ate_rmse_m"), 2) + " | " + format_cell(1000 * med(g, "global_phase_s"), 0) + " | " + did + " |\n";
   }
   if (!global.empty())
     md += "\n## Global step (ATE of the chained pairs before, of the method's final poses after)\n\n"
@@ -192,10 +191,10 @@ std::string make_report(const std::string& dir) {
     if (serial == groups.end()) continue;
     const double t1 = med(*serial, "total_s"), tn = med(g, "total_s");
     const PairedSpeedup s = paired(*serial, g, "total_s");
-    const std::string interval = std::isfinite(s.interval.lo) ? " [" + fmt(s.interval.lo, 2) + ", " + fmt(s.interval.hi, 2) + "]" : "";
-    speed += "| " + g.method + " | " + g.dataset + " | " + std::to_string(g.threads) + " | " + fmt(t1, 2) + " | " +
-             fmt(tn, 2) + " | " + fmt(s.value, 2) + interval + " | " + fmt(100 * s.value / g.threads, 0) + "% | " +
-             fmt(paired(*serial, g, "frame_phase_s").value, 2) + " | " + fmt(paired(*serial, g, "pair_phase_s").value, 2) + " |\n";
+    const std::string interval = std::isfinite(s.interval.lo) ? " [" + format_cell(s.interval.lo, 2) + ", " + format_cell(s.interval.hi, 2) + "]" : "";
+    speed += "| " + g.method + " | " + g.dataset + " | " + std::to_string(g.threads) + " | " + format_cell(t1, 2) + " | " +
+             format_cell(tn, 2) + " | " + format_cell(s.value, 2) + interval + " | " + format_cell(100 * s.value / g.threads, 0) + "% | " +
+             format_cell(paired(*serial, g, "frame_phase_s").value, 2) + " | " + format_cell(paired(*serial, g, "pair_phase_s").value, 2) + " |\n";
   }
   if (!speed.empty())
     md += "\n## Parallel speedup (serial / parallel wall time, same process)\n\nSpeedup: the median over the repeats of "
@@ -216,10 +215,10 @@ std::string make_report(const std::string& dir) {
   }
   for (const auto& g : groups) {
     const double bad = med(g, "frames_failed");
-    if (bad > 0) md += "- " + g.method + " on " + g.dataset + ": " + fmt(bad, 0) + " frame(s) failed (see frames.csv)\n";
+    if (bad > 0) md += "- " + g.method + " on " + g.dataset + ": " + format_cell(bad, 0) + " frame(s) failed (see frames.csv)\n";
     const double pairs = med(g, "pairs"), ok = med(g, "pairs_method_ok");
     if (pairs > ok)
-      md += "- " + g.method + " on " + g.dataset + ": " + fmt(pairs - ok, 0) + " pair(s) failed in the method (see pairs.csv)\n";
+      md += "- " + g.method + " on " + g.dataset + ": " + format_cell(pairs - ok, 0) + " pair(s) failed in the method (see pairs.csv)\n";
     failures += (bad > 0) + (pairs > ok);
   }
   for (const auto& row : runs.rows)

@@ -9,8 +9,6 @@
 namespace rgbd::synth {
 namespace {
 
-inline int u_axis(int axis) { return axis == 0 ? 1 : 0; }
-inline int v_axis(int axis) { return axis == 2 ? 1 : 2; }
 
 inline cv::Vec3f sample_bilinear(const cv::Mat& tex, double x, double y) {
   x = std::min(std::max(x - 0.5, 0.0), double(tex.cols - 1));

@@ -11,8 +11,6 @@
 namespace rgbd::synth {
 namespace {
 
-int u_axis(int axis) { return axis == 0 ? 1 : 0; }
-int v_axis(int axis) { return axis == 2 ? 1 : 2; }
 
 Face make_face(int axis, double coord, double u0, double v0, double u1, double v1, double texel_m,
                uint64_t seed, float shade) {

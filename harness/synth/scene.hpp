@@ -22,6 +22,10 @@ struct Face {
   float shade = 1.f;  ///< fixed Lambertian factor of the face
 };
 
+/// The axes texture u and v of a Face on an `axis`-plane run along (see Face).
+inline int u_axis(int axis) { return axis == 0 ? 1 : 0; }
+inline int v_axis(int axis) { return axis == 2 ? 1 : 2; }
+
 struct Box {
   Eigen::Vector3d min, max;
   int first_face = 0;  ///< its 6 faces in Scene::faces, order -x +x -y +y -z +z
