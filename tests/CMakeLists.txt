@@ -43,10 +43,16 @@ add_executable(rgbd_tests_analysis
 )
 target_link_libraries(rgbd_tests_analysis PRIVATE rgbd_analysis GTest::gtest_main)
 
-# Each TEST is its own CTest test, so `ctest -j` spreads them over the cores.
+# Each TEST is its own CTest test, so `ctest -j` spreads them over the cores. Label `quick`: the binaries
+# whose every test took under 1.5 s in a fresh-clone CI run (harness, blocks); `ctest -L quick` is the
+# developer's loop, plain `ctest` (what CI runs) runs everything.
 foreach(binary rgbd_tests_harness rgbd_tests_blocks rgbd_tests_methods rgbd_tests_analysis)
   rgbd_unity(${binary} 7)
-  gtest_discover_tests(${binary} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(properties TIMEOUT 600)
+  if(binary STREQUAL "rgbd_tests_harness" OR binary STREQUAL "rgbd_tests_blocks")
+    list(APPEND properties LABELS quick)
+  endif()
+  gtest_discover_tests(${binary} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endforeach()
 
 # The layers: no upward include, no upward link (and the checker catches a planted violation).
@@ -181,3 +187,16 @@ set_tests_properties(cli.leaderboard_without_runs_is_one_line PROPERTIES PASS_RE
 # The reproduction report's findings follow their numbers (issue 22): contrary numbers, contrary sentences.
 add_test(NAME reproduce.claims_follow_their_numbers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_claims.py)
 set_tests_properties(reproduce.claims_follow_their_numbers PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+
+# The script and command-line checks that took under 2.5 s in a fresh-clone CI run join `ctest -L quick`.
+set_tests_properties(
+  layering.includes_and_links layering.catches_a_violation fair_inputs.method_reading_truth_does_not_compile
+  fair_inputs.the_same_method_reading_sensor_data_compiles cli.methods cli.unknown_method cli.missing_dataset
+  cli.localise_method_needs_a_results_dataset cli.unwritable_output_is_one_line cli.methods_and_schema_json
+  schema.document_is_current cli.room_width_needs_maps cli.cloud_error_needs_trajectories
+  cli.time_offset_rejects_a_bad_range cli.time_offset_needs_trajectories reproduce.report_from_partial_results
+  claims.registry_is_valid claims.decision_rules reproduce.prose_has_no_literal_measurement
+  reproduce.staleness_follows_the_sources reproduce.reference_runs_are_clean scripts.trajectory_diff
+  scripts.motion_scale_known_shrink plots.axis_limits_with_a_diverged_method
+  cli.leaderboard_without_runs_is_one_line reproduce.claims_follow_their_numbers
+  PROPERTIES LABELS quick)
