@@ -48,7 +48,7 @@ std::vector<size_t> draw_pairs(const Sequence& seq, size_t count, size_t gap, ui
 
 std::string cell_or_fail(double v, int digits) {
   if (std::isinf(v)) return "fail";
-  return format_fixed(v, digits, "–");
+  return format_cell(v, digits);
 }
 
 }  // namespace
