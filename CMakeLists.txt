@@ -8,6 +8,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+# Position-independent code everywhere: a plug-in method (harness/method/plugin/) is a shared library
+# that may link the static method and block libraries. Code generation only; results do not change.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # Release is -O2 everywhere (timings are only ever taken in Release).
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/unity_build.cmake)
@@ -64,7 +67,7 @@ add_subdirectory(harness/analysis)
 add_subdirectory(harness/cli)
 
 # Each target's direct links, for the layering test (resolved at generate time).
-foreach(layer rgbd_harness rgbd_runner rgbd_blocks rgbd_meshing rgbd_baselines rgbd_methods rgbd_analysis rgbd-bench)
+foreach(layer rgbd_method rgbd_harness rgbd_runner rgbd_blocks rgbd_meshing rgbd_baselines rgbd_methods rgbd_analysis rgbd-bench)
   file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/layers/${layer}.txt CONTENT "$<TARGET_PROPERTY:${layer},LINK_LIBRARIES>\n")
 endforeach()
 
@@ -74,3 +77,33 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
   add_subdirectory(tests/benchmarks)
 endif()
+
+# The installed package (docs/external-methods.md): `cmake --install build --prefix P` gives P/bin/rgbd-bench,
+# the method interface's and the blocks' headers and libraries, and a CMake package config, so a method in
+# its own repository writes find_package(RgbdBench REQUIRED) and links RgbdBench::method (or, with
+# COMPONENTS blocks, RgbdBench::blocks). examples/plugin_icp is such a project; tests build it from a
+# temporary prefix.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(RGBD_INCLUDE_DEST ${CMAKE_INSTALL_INCLUDEDIR}/rgbd-bench)
+set(RGBD_CMAKE_DEST ${CMAKE_INSTALL_LIBDIR}/cmake/RgbdBench)
+file(STRINGS harness/method/plugin/rgbd_bench_plugin.h abi_line REGEX "define RGBD_BENCH_PLUGIN_ABI_VERSION")
+string(REGEX MATCH "[0-9]+" RGBD_PLUGIN_ABI "${abi_line}")
+install(TARGETS rgbd-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set_target_properties(rgbd_method PROPERTIES EXPORT_NAME method)
+set_target_properties(rgbd_blocks PROPERTIES EXPORT_NAME blocks)
+set_target_properties(rgbd_harness PROPERTIES EXPORT_NAME harness)
+install(TARGETS rgbd_method EXPORT RgbdBenchMethod ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS rgbd_harness rgbd_blocks EXPORT RgbdBenchBlocks ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+target_include_directories(rgbd_harness INTERFACE $<INSTALL_INTERFACE:${RGBD_INCLUDE_DEST}>)
+install(DIRECTORY harness/core harness/io harness/synth harness/metrics harness/method
+        DESTINATION ${RGBD_INCLUDE_DEST}/harness FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
+install(DIRECTORY algorithms/blocks DESTINATION ${RGBD_INCLUDE_DEST}/algorithms FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT RgbdBenchMethod NAMESPACE RgbdBench:: FILE RgbdBenchMethodTargets.cmake DESTINATION ${RGBD_CMAKE_DEST})
+install(EXPORT RgbdBenchBlocks NAMESPACE RgbdBench:: FILE RgbdBenchBlocksTargets.cmake DESTINATION ${RGBD_CMAKE_DEST})
+configure_package_config_file(cmake/RgbdBenchConfig.cmake.in ${CMAKE_BINARY_DIR}/RgbdBenchConfig.cmake
+                              INSTALL_DESTINATION ${RGBD_CMAKE_DEST} PATH_VARS CMAKE_INSTALL_BINDIR)
+# 0.x: a new minor release may change the method interface, so only the same minor version is compatible.
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/RgbdBenchConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/RgbdBenchConfig.cmake ${CMAKE_BINARY_DIR}/RgbdBenchConfigVersion.cmake
+        DESTINATION ${RGBD_CMAKE_DEST})

@@ -11,6 +11,7 @@ MAIN=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libembree-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev   # found at configure time, so one build folder serves both scripts
   python3 python3-numpy python3-matplotlib python3-yaml   # python3-yaml: the claims registry (scripts/verdicts.py)
+  python3-open3d   # examples/python_open3d: a method outside the tree, through the subprocess protocol
 )
 TESTS=(
   xvfb xauth   # a headless X display for the mesh previews (Open3D's visualiser): xvfb-run

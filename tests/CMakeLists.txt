@@ -200,3 +200,28 @@ set_tests_properties(
   scripts.motion_scale_known_shrink plots.axis_limits_with_a_diverged_method
   cli.leaderboard_without_runs_is_one_line reproduce.claims_follow_their_numbers
   PROPERTIES LABELS quick)
+
+# Methods from outside the tree (docs/external-methods.md): test plug-ins built as shared libraries, the
+# subprocess protocol's failure isolation, the Python example against the C++ baseline, and the
+# installed package building examples/plugin_icp out of tree.
+foreach(name template_plugin crash_plugin bad_abi_plugin noop_plugin)
+  add_library(rgbd_${name} MODULE external/${name}.cpp)
+  set_target_properties(rgbd_${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins)
+endforeach()
+target_link_libraries(rgbd_template_plugin PRIVATE rgbd_methods)
+target_link_libraries(rgbd_crash_plugin PRIVATE rgbd_method)
+target_link_libraries(rgbd_bad_abi_plugin PRIVATE rgbd_method)
+target_link_libraries(rgbd_noop_plugin PRIVATE rgbd_method)
+add_test(NAME external.plugin_and_subprocess_methods
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/external_methods.sh $<TARGET_FILE:rgbd-bench> ${CMAKE_BINARY_DIR}/plugins
+                 ${CMAKE_BINARY_DIR}/external_methods)
+set_tests_properties(external.plugin_and_subprocess_methods PROPERTIES PASS_REGULAR_EXPRESSION "PASS" TIMEOUT 300)
+add_test(NAME external.python_open3d_equals_the_cpp_baseline
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/external_methods_python.sh $<TARGET_FILE:rgbd-bench>
+                 ${CMAKE_BINARY_DIR}/external_python)
+set_tests_properties(external.python_open3d_equals_the_cpp_baseline PROPERTIES PASS_REGULAR_EXPRESSION "PASS"
+                     SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME external.installed_package_builds_a_plugin
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_package.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/installed_package)
+set_tests_properties(external.installed_package_builds_a_plugin PROPERTIES PASS_REGULAR_EXPRESSION "PASS" TIMEOUT 600)

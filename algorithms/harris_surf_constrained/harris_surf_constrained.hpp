@@ -88,6 +88,7 @@ class HarrisSurfConstrained final : public RegistrationMethod {
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
   PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source, const PairContext& ctx) const override;
   std::optional<GlobalResult> optimise(const SequenceContext& sequence) const override;
+  bool has_global_step() const override { return true; }
 
  private:
   /// Matching, constraints and robust estimation between two prepared frames (odometry and loop

@@ -78,6 +78,7 @@ class Micp final : public RegistrationMethod {
   PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,
                            const PairContext& ctx) const override;
   std::optional<GlobalResult> optimise(const SequenceContext& sequence) const override;
+  bool has_global_step() const override { return true; }
 
   /// A recognised landmark with its measured horizontal distance from the camera.
   struct LandmarkRange {

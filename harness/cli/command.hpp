@@ -57,5 +57,6 @@ Command add_realism(CLI::App& app, Context& ctx);
 Command add_localise(CLI::App& app, Context& ctx);
 Command add_report(CLI::App& app, Context& ctx);
 Command add_schema(CLI::App& app, Context& ctx);
+Command add_serve(CLI::App& app, Context& ctx);
 
 }  // namespace rgbd::cli

@@ -1,4 +1,6 @@
 #pragma once
+#include <cstddef>
+
 #include <opencv2/core.hpp>
 
 namespace rgbd {
@@ -8,6 +10,7 @@ namespace rgbd {
 /// lives in the runner's Sequence (FrameSource::gt_pose), out of every method's reach.
 struct RgbdFrame {
   double stamp = 0.0;
+  size_t index = 0;  ///< position in the sequence being run (a sensor's frame counter): which frame this is
   cv::Mat bgr;    ///< CV_8UC3
   cv::Mat depth;  ///< CV_32FC1, metres
 };

@@ -2,6 +2,8 @@
 
 #include <malloc.h>
 
+#include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <string>
 
@@ -32,5 +34,34 @@ MemoryProbe MemoryProbe::start() {
 }
 
 std::optional<double> MemoryProbe::peak_rss_mib() const { return status_mib("VmHWM"); }
+
+namespace {
+double live_heap_bytes() {
+  const struct mallinfo2 m = mallinfo2();
+  return double(m.uordblks) + double(m.hblkhd);
+}
+}  // namespace
+
+HeapPeakSampler::HeapPeakSampler() : start_bytes_(live_heap_bytes()) {
+  peak_bytes_ = start_bytes_;
+  thread_ = std::thread([this] {
+    while (running_) {
+      const double now = live_heap_bytes();
+      if (now > peak_bytes_) peak_bytes_ = now;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  });
+}
+
+HeapPeakSampler::~HeapPeakSampler() { stop(); }
+
+double HeapPeakSampler::stop() {
+  if (running_.exchange(false)) {
+    thread_.join();
+    const double now = live_heap_bytes();
+    if (now > peak_bytes_) peak_bytes_ = now;
+  }
+  return std::max(0.0, peak_bytes_ - start_bytes_) / (1024.0 * 1024.0);
+}
 
 }  // namespace rgbd

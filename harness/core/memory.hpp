@@ -4,7 +4,9 @@
 // /proc/self/clear_refs resets VmHWM to the current RSS; after the cell VmHWM is its peak. Reported
 // with the RSS at the start, since the peak includes the process's own baseline (libraries, the
 // method objects).
+#include <atomic>
 #include <optional>
+#include <thread>
 
 namespace rgbd {
 
@@ -16,6 +18,26 @@ struct MemoryProbe {
   static MemoryProbe start();
   /// VmHWM in MiB; nullopt where /proc/self/status is unreadable.
   std::optional<double> peak_rss_mib() const;
+};
+
+/// The peak of live heap bytes (glibc mallinfo2: in-use arena bytes + mmapped chunks) above their level
+/// at construction, sampled every 5 ms on a thread of its own until stop(): what a cell's method held
+/// (its prepared frames and working memory) plus the runner's frames in flight (one per thread). Unlike
+/// VmHWM it excludes libraries, code and what the allocator keeps unused.
+class HeapPeakSampler {
+ public:
+  HeapPeakSampler();
+  ~HeapPeakSampler();
+  HeapPeakSampler(const HeapPeakSampler&) = delete;
+  HeapPeakSampler& operator=(const HeapPeakSampler&) = delete;
+  /// Stops sampling (idempotent) and returns the peak in MiB.
+  double stop();
+
+ private:
+  double start_bytes_ = 0;
+  std::atomic<double> peak_bytes_{0};
+  std::atomic<bool> running_{true};
+  std::thread thread_;
 };
 
 }  // namespace rgbd

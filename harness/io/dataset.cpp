@@ -38,6 +38,7 @@ RgbdFrame load_frame(const Sequence& seq, size_t i) {
   const FrameSource& src = seq.frames.at(i);
   RgbdFrame f;
   f.stamp = src.stamp;
+  f.index = i;
   f.bgr = read_color_image(src.rgb_path, seq.intrinsics);
   f.depth = read_depth_image(src.depth_path, seq.intrinsics, seq.depth_invalid_raw);
   return f;

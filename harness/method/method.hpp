@@ -34,6 +34,7 @@ struct SequenceInfo {
   Intrinsics intrinsics;       ///< the camera's calibration (the frames are not undistorted)
   size_t frames = 0;           ///< frames the runner will prepare (after stride and range)
   std::string landmark_library;  ///< the dataset's landmarks.txt (paper 001's poster library), "" if none
+  int threads = 1;             ///< threads the runner calls prepare / register_pair from (1 for sequential())
 };
 
 /// Whatever a method keeps of a frame after prepare(): keypoints, descriptors, clouds.
@@ -119,9 +120,27 @@ class RegistrationMethod {
   /// True if register_pair must see pairs in order on one thread.
   virtual bool sequential() const { return false; }
 
+  /// True if the runner should give each thread one contiguous run of frames and of pairs
+  /// (contiguous_chunk) instead of handing out indices one at a time: for a method whose state is split
+  /// by frame index, such as the subprocess method's worker processes. Changes scheduling, never results.
+  virtual bool contiguous_chunks() const { return false; }
+
   /// Optional global step after all pairs (pose-graph optimisation, loop closure): nullopt keeps the
   /// chained poses. The runner reports the ATE of both.
   virtual std::optional<GlobalResult> optimise(const SequenceContext&) const { return std::nullopt; }
+
+  /// Resources of the child processes the method ran for the current sequence (subprocess methods):
+  /// nullopt for a method that runs in the harness's process.
+  struct ChildUsage {
+    double peak_rss_mib = 0;  ///< per worker, the largest peak of its successive children; summed over workers
+    double cpu_s = 0;         ///< user + system CPU time of every child, summed
+    size_t processes = 0;     ///< children started (restarts included)
+  };
+  virtual std::optional<ChildUsage> child_usage() const { return std::nullopt; }
+
+  /// True if optimise() is implemented: a method run as a subprocess then gets one worker process, since
+  /// its global step needs the state of every pair.
+  virtual bool has_global_step() const { return false; }
 };
 
 }  // namespace rgbd

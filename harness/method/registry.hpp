@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,9 @@ class Registry {
                    [](const Params& p) { return std::make_unique<M>(M::parameters().build(p)); }});
   }
 
-  /// ConfigError naming the key and the registered ones if unknown.
+  /// ConfigError naming the key and the registered ones if unknown. A key `plugin:PATH.so` loads that
+  /// library, `exec:COMMAND` asks that program to describe itself (harness/method/plugin_method.hpp);
+  /// each is resolved once and kept.
   const MethodInfo& find(const std::string& key) const;
   /// Validates `params` against the method's specs (ConfigError) and builds the method.
   std::unique_ptr<RegistrationMethod> create(const std::string& key,
@@ -43,6 +46,11 @@ class Registry {
 
  private:
   std::map<std::string, MethodInfo> methods_;
+  struct External {  ///< methods from outside the tree, resolved on first use (shared by copies)
+    std::mutex mutex;
+    std::map<std::string, MethodInfo> methods;
+  };
+  std::shared_ptr<External> external_ = std::make_shared<External>();
 };
 
 }  // namespace rgbd

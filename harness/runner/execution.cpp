@@ -7,13 +7,23 @@
 #include <opencv2/core.hpp>
 
 #include "harness/core/error.hpp"
+#include "harness/core/partition.hpp"
 #include "harness/core/seed.hpp"
 
 namespace rgbd {
 
 uint64_t pair_seed(uint64_t experiment_seed, size_t source_index) { return mix_seed(experiment_seed, source_index); }
 
-void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body) {
+void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body, bool contiguous) {
+  if (contiguous) {
+#pragma omp parallel num_threads(std::max(1, threads))
+    {
+      omp_set_num_threads(1);
+      const auto [begin, end] = contiguous_chunk(n, size_t(omp_get_num_threads()), size_t(omp_get_thread_num()));
+      for (size_t i = begin; i < end; ++i) body(i);
+    }
+    return;
+  }
 #pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, threads))
   for (long i = 0; i < long(n); ++i) {
     omp_set_num_threads(1);  // nested regions in libraries: one thread, ours are the only parallelism
@@ -21,9 +31,11 @@ void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body
   }
 }
 
-void begin_sequence(RegistrationMethod& method, const Sequence& seq) {
+void begin_sequence(RegistrationMethod& method, const Sequence& seq, int threads) {
   cv::setNumThreads(1);
-  method.begin_sequence(sequence_info(seq));
+  SequenceInfo info = sequence_info(seq);
+  info.threads = method.sequential() ? 1 : std::max(1, threads);
+  method.begin_sequence(info);
 }
 
 PreparedOrFailure prepare_frame(const RegistrationMethod& method, const Sequence& seq, size_t i, StageTimes& times) {

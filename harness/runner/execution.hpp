@@ -22,12 +22,14 @@ namespace rgbd {
 /// Seed of pair k: a hash of the experiment seed and the pair, the same for any thread count.
 uint64_t pair_seed(uint64_t experiment_seed, size_t source_index);
 
-/// body(i) for i in [0, n) on `threads` threads (dynamic schedule, one index at a time); library calls
-/// inside body are serial. body must not throw.
-void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body);
+/// body(i) for i in [0, n) on `threads` threads (dynamic schedule, one index at a time; or, with
+/// `contiguous`, thread t runs contiguous_chunk(n, threads, t) in order); library calls inside body are
+/// serial. body must not throw.
+void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body, bool contiguous = false);
 
-/// Switches OpenCV's own pool off and tells the method about the sequence (SequenceInfo: no truth).
-void begin_sequence(RegistrationMethod& method, const Sequence& seq);
+/// Switches OpenCV's own pool off and tells the method about the sequence (SequenceInfo: no truth) and
+/// the threads it will be called from.
+void begin_sequence(RegistrationMethod& method, const Sequence& seq, int threads);
 
 struct PreparedOrFailure {
   std::unique_ptr<PreparedFrame> frame;  ///< null when the frame failed

@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "harness/core/error.hpp"
+#include "harness/method/plugin_method.hpp"
 
 namespace rgbd {
 namespace {
@@ -18,6 +19,11 @@ std::string join(const std::vector<std::string>& v) {
   for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
   return s;
 }
+
+/// The registry key of a methods[] entry: `method: KEY`, or a method from outside the tree,
+/// `{method: plugin, path: LIB.so, isolate: true|false}` or `{method: exec, command: [PROGRAM, ARG...]}`
+/// (harness/method/plugin_method.hpp). A relative plug-in path is taken from the working directory.
+std::string external_method_key(const YAML::Node& m, const std::string& w);
 
 void check_keys(const YAML::Node& node, const std::string& where, const std::vector<std::string>& allowed) {
   if (!node.IsMap()) throw ConfigError(where + ": expected a mapping");
@@ -243,11 +249,10 @@ Experiment parse_experiment_node(const std::string& yaml_text, const std::string
   for (size_t i = 0; i < root["methods"].size(); ++i) {
     const YAML::Node m = root["methods"][i];
     const std::string w = origin + ".methods[" + std::to_string(i) + "]";
-    check_keys(m, w, {"method", "label", "params"});
+    check_keys(m, w, {"method", "label", "params", "path", "command", "isolate"});
     MethodSpec spec;
-    spec.key = get<std::string>(m, "method", w, "");
-    if (spec.key.empty()) throw ConfigError(w + ": 'method' (the registry key) is required");
-    spec.label = get<std::string>(m, "label", w, spec.key);
+    spec.key = external_method_key(m, w);
+    spec.label = get<std::string>(m, "label", w, default_method_label(spec.key));
     if (m["params"]) {
       if (!m["params"].IsMap()) throw ConfigError(w + ".params: expected a mapping");
       for (const auto& kv : m["params"]) {
@@ -267,6 +272,29 @@ Experiment parse_experiment_node(const std::string& yaml_text, const std::string
       if (ex.datasets[i].name == ex.datasets[j].name)
         throw ConfigError(origin + ": two datasets are named '" + ex.datasets[i].name + "'; give each a 'name'");
   return ex;
+}
+
+std::string external_method_key(const YAML::Node& m, const std::string& w) {
+  const std::string method = get<std::string>(m, "method", w, "");
+  if (method.empty()) throw ConfigError(w + ": 'method' (the registry key) is required");
+  const bool isolate = get<bool>(m, "isolate", w, false);
+  if (method == "plugin") {
+    const std::string path = get<std::string>(m, "path", w, "");
+    if (path.empty()) throw ConfigError(w + ": a plugin method needs 'path' (the shared library)");
+    const std::string lib = std::filesystem::absolute(path).lexically_normal().string();
+    return isolate ? isolated_plugin_key(lib) : kPluginPrefix + lib;
+  }
+  if (m["path"] || isolate) throw ConfigError(w + ": 'path' and 'isolate' belong to 'method: plugin'");
+  if (method == "exec") {
+    if (!m["command"]) throw ConfigError(w + ": an exec method needs 'command' (a list: program and arguments)");
+    const std::vector<std::string> words = m["command"].IsSequence()
+                                               ? get<std::vector<std::string>>(m, "command", w, {})
+                                               : split_command(get<std::string>(m, "command", w, ""));
+    if (words.empty()) throw ConfigError(w + ".command: empty");
+    return kExecPrefix + join_command(words);
+  }
+  if (m["command"]) throw ConfigError(w + ": 'command' belongs to 'method: exec'");
+  return method;
 }
 
 }  // namespace

@@ -23,11 +23,13 @@ std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
             c_ate = col("ate_rmse_m"), c_ok = col("pairs_gt_ok"), c_gt = col("pairs_with_gt"),
             c_fps = col("frames_per_s"), c_total = col("total_s");
   const int c_lo = runs.column("ate_rmse_lo_m"), c_hi = runs.column("ate_rmse_hi_m"), c_rep = runs.column("repeat");
+  const int c_heap = runs.column("heap_peak_mib"), c_child = runs.column("child_peak_rss_mib");  // older folders: none
   struct Acc {
     LeaderboardRow row;
     int lowest_threads = 1 << 30;
     std::map<int, std::vector<double>> fps;
     std::map<int, std::map<std::string, double>> total;  ///< threads -> repeat -> total_s
+    std::map<int, std::vector<double>> heap, child;       ///< threads -> per repeat
   };
   std::map<std::pair<std::string, std::string>, Acc> by;
   std::vector<std::pair<std::string, std::string>> order;
@@ -37,6 +39,8 @@ std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
     Acc& a = by[key];
     const int threads = std::stoi(r[c_threads]);
     a.fps[threads].push_back(parse_number(r[c_fps]));
+    a.heap[threads].push_back(c_heap >= 0 ? parse_number(r[c_heap]) : NAN);
+    a.child[threads].push_back(c_child >= 0 ? parse_number(r[c_child]) : NAN);
     a.total[threads][c_rep >= 0 ? r[c_rep] : std::to_string(a.total[threads].size())] = parse_number(r[c_total]);
     if (threads < a.lowest_threads) {  // accuracy from the serial run: deterministic for any thread count
       a.lowest_threads = threads;
@@ -54,6 +58,8 @@ std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
   for (const auto& key : order) {
     Acc& a = by[key];
     for (auto& [t, v] : a.fps) a.row.frames_per_s[t] = median_of_finite(v);
+    a.row.heap_mib = median_of_finite(a.heap[a.lowest_threads]);
+    a.row.child_rss_mib = median_of_finite(a.child[a.lowest_threads]);
     a.row.speedup = a.row.speedup_lo = a.row.speedup_hi = NAN;
     if (a.total.size() > 1 && a.total.begin()->first == 1) {
       const auto& [tmax, totals] = *a.total.rbegin();
@@ -89,7 +95,7 @@ std::string format_leaderboard(const std::vector<LeaderboardRow>& rows) {
   o << std::left << std::setw(int(wm) + 2) << "method" << std::setw(int(wd) + 2) << "dataset" << std::setw(30)
     << "ATE RMSE [cm] (95% interval)" << std::setw(16) << "pairs in bounds";
   for (int t : threads) o << std::setw(12) << ("fps @" + std::to_string(t) + "t");
-  o << "speedup\n";
+  o << std::setw(28) << "speedup" << "memory [MiB]\n";
   for (const auto& r : rows) {
     std::string ate = std::isfinite(r.ate_m) ? format_fixed(r.ate_m * 100, 2) : "– (" + r.status + ")";
     if (std::isfinite(r.ate_m) && std::isfinite(r.ate_lo_m) && std::isfinite(r.ate_hi_m))
@@ -106,7 +112,9 @@ std::string format_leaderboard(const std::vector<LeaderboardRow>& rows) {
       sp += std::isfinite(r.speedup_lo) ? "; " + format_fixed(r.speedup_lo, 2) + "-" + format_fixed(r.speedup_hi, 2) + ")"
                                         : "; < 3 repeats, no interval)";
     }
-    o << sp << "\n";
+    std::string mem = std::isfinite(r.heap_mib) ? "heap " + format_fixed(r.heap_mib, 1) : "–";
+    if (std::isfinite(r.child_rss_mib)) mem += " + children " + format_fixed(r.child_rss_mib, 1) + " RSS";
+    o << std::setw(28) << sp << mem << "\n";
   }
   return o.str();
 }

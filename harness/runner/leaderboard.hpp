@@ -23,6 +23,10 @@ struct LeaderboardRow {
   double speedup = 0;                  ///< NaN with one thread count only
   double speedup_lo = 0, speedup_hi = 0;  ///< NaN with fewer than 3 paired repeats
   int speedup_threads = 0;
+  /// Memory per method at the lowest thread count, medians over repeats (NaN where not recorded): the
+  /// peak live heap of the harness's process above the cell's start, and a subprocess method's children's
+  /// peak resident set.
+  double heap_mib = 0, child_rss_mib = 0;
 };
 
 /// Rows from runs.csv (InputError naming a missing column).

@@ -107,7 +107,7 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
 
     for (size_t mi = 0; mi < methods.size(); ++mi) {
       RegistrationMethod& method = *methods[mi];
-      begin_sequence(method, seq);  // the execution policy of run_cell (harness/runner/execution.hpp)
+      begin_sequence(method, seq, threads);  // the execution policy of run_cell (harness/runner/execution.hpp)
       std::map<size_t, std::unique_ptr<PreparedFrame>> prepared;
       std::map<size_t, std::string> frame_failure;
       for (size_t i : needed) prepared[i], frame_failure[i];  // fixed map shape before the parallel loop

@@ -220,6 +220,12 @@ Row run_row(const CellKey& key, const CellResult& c, size_t dataset_frames) {
   row["start_rss_mib"] = num(c.start_rss_mib, 1);
   row["peak_rss_mib"] = c.peak_rss_mib ? num(*c.peak_rss_mib, 1) : "";
   if (c.peak_rss_mib && !c.peak_is_cell_only) row["peak_rss_scope"] = "process";
+  row["heap_peak_mib"] = num(c.heap_peak_mib, 1);
+  if (c.children) {
+    row["child_peak_rss_mib"] = num(c.children->peak_rss_mib, 1);
+    row["child_cpu_s"] = num(c.children->cpu_s, 3);
+    row["child_processes"] = std::to_string(c.children->processes);
+  }
   if (c.ate_chained) row["ate_chained_rmse_m"] = num(c.ate_chained->error.rmse);
   if (c.global) {
     row["global_phase_s"] = num(c.global_phase_s, 4);

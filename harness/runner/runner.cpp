@@ -102,10 +102,11 @@ void global_step(const RegistrationMethod& method, const Sequence& seq, const Ru
 
 CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOptions& opt) {
   // The execution policy (harness/runner/execution.hpp): `threads` is the only parallelism.
-  begin_sequence(method, seq);
   const int threads = std::max(1, opt.threads);
+  begin_sequence(method, seq, threads);
   const size_t n = seq.frames.size();
   const MemoryProbe memory = MemoryProbe::start();
+  HeapPeakSampler heap;
   CellResult r;
   r.start_rss_mib = memory.start_rss_mib;
   r.peak_is_cell_only = memory.peak_reset;
@@ -138,7 +139,7 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
       }
       ++frames_done;
       bar.tick();
-    });
+    }, method.contiguous_chunks());
   }
   if (frames_done < n) throw timed_out("frames", frames_done, n);
   r.frame_phase_s = total.elapsed_ms() / 1000.0;
@@ -175,7 +176,7 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
       }
       ++pairs_done;
       bar.tick();
-    });
+    }, method.contiguous_chunks());
   }
   if (pairs_done < pairs) throw timed_out("pairs", pairs_done, pairs);
   r.pair_phase_s = pair_watch.elapsed_ms() / 1000.0;
@@ -190,6 +191,8 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
   for (auto& p : r.pairs) p.result.correspondences = {};  // counted above, used by optimise(); not kept
   r.total_s = total.elapsed_ms() / 1000.0;
   r.peak_rss_mib = memory.peak_rss_mib();
+  r.heap_peak_mib = heap.stop();
+  r.children = method.child_usage();
   compute_metrics(seq, r);
   compute_intervals(opt.seed, r);
   return r;

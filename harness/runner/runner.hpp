@@ -72,6 +72,8 @@ struct CellResult {
   double start_rss_mib = 0;                ///< resident memory when the cell started (after malloc_trim)
   std::optional<double> peak_rss_mib;      ///< high-water mark during the cell (see harness/core/memory.hpp)
   bool peak_is_cell_only = false;          ///< false: the mark could not be reset, it is the process's peak
+  double heap_peak_mib = 0;                ///< peak live heap above its start (HeapPeakSampler)
+  std::optional<RegistrationMethod::ChildUsage> children;  ///< a subprocess method's child processes
 };
 
 /// Never throws for bad frames or pairs: they are recorded as failed with the reason, and the rest run.

@@ -66,7 +66,7 @@ std::string comparison_summary(const CsvTable& runs) {
   auto at_threads = [&](const std::string& name, int t) {
     return [=](const Rows& rows) { return median_where(rows, name, [t](int x) { return x == t; }); };
   };
-  const std::vector<Column> columns = {
+  std::vector<Column> columns = {
       {"ATE RMSE [cm]", 2, false, med("ate_rmse_m", 100), "ate_rmse_lo_m", "ate_rmse_hi_m", 100},
       {"RPE 1 frame trans mean [cm]", 2, false, med("rpe_f_trans_mean_m", 100)},
       {"RPE 1 frame rot mean [deg]", 3, false, med("rpe_f_rot_mean_deg")},
@@ -80,7 +80,12 @@ std::string comparison_summary(const CsvTable& runs) {
       {"frames / s, 1 thread", 2, true, at_threads("frames_per_s", 1)},
       {"frames / s, 2 threads", 2, true, at_threads("frames_per_s", 2)},
       {"peak RSS [MiB]", 0, false, med("peak_rss_mib")},
+      {"heap peak [MiB]", 1, false, med("heap_peak_mib")},
+      {"children's peak RSS [MiB]", 0, false, med("child_peak_rss_mib")},
   };
+  // Memory columns only where the folder records them (older folders: no heap; in-process methods: no children).
+  if (runs.column("child_peak_rss_mib") < 0) columns.pop_back();
+  if (runs.column("heap_peak_mib") < 0) columns.pop_back();
 
   std::string md = "## Comparison summary (medians over repeats; ms: thread time at " + std::to_string(lowest) +
                    (lowest == 1 ? " thread" : " threads") + "; best in bold)\n\n"

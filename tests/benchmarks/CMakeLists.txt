@@ -14,3 +14,9 @@ target_link_libraries(bench_icp_libraries PRIVATE rgbd_methods benchmark::benchm
 add_executable(bench_renderer EXCLUDE_FROM_ALL bench_renderer.cpp)
 add_dependencies(benchmarks bench_renderer)
 target_link_libraries(bench_renderer PRIVATE rgbd_harness benchmark::benchmark Open3D::Open3D OpenMP::OpenMP_CXX)
+add_executable(bench_method_boundary EXCLUDE_FROM_ALL bench_method_boundary.cpp)
+add_dependencies(benchmarks bench_method_boundary)
+add_dependencies(bench_method_boundary rgbd_noop_plugin rgbd-bench)
+target_link_libraries(bench_method_boundary PRIVATE rgbd_harness benchmark::benchmark)
+target_compile_definitions(bench_method_boundary PRIVATE RGBD_NOOP_PLUGIN="$<TARGET_FILE:rgbd_noop_plugin>"
+                                                         RGBD_BENCH_EXE="$<TARGET_FILE:rgbd-bench>")

@@ -29,11 +29,11 @@ INCLUDE_RULES = [
 ]
 
 # Targets, bottom to top: a target may link only targets of a lower rank (or external libraries).
-RANK = {"rgbd_harness": 0, "rgbd_blocks": 1, "rgbd_meshing": 1, "rgbd_baselines": 2, "rgbd_methods": 3,
+RANK = {"rgbd_method": -1, "rgbd_harness": 0, "rgbd_blocks": 1, "rgbd_meshing": 1, "rgbd_baselines": 2, "rgbd_methods": 3,
         "rgbd_runner": 3, "rgbd_analysis": 4, "rgbd-bench": 5}
 # Libraries no target below the analysis layer may link (the runner and harness stay light).
 HEAVY = ("pcl_", "Open3D", "CGAL", "vtk")
-LIGHT_TARGETS = ("rgbd_harness", "rgbd_runner")
+LIGHT_TARGETS = ("rgbd_method", "rgbd_harness", "rgbd_runner")
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 
@@ -92,7 +92,7 @@ def self_test():
         for target in RANK:
             with open(os.path.join(tmp, "layers", target + ".txt"), "w") as f:
                 f.write({"rgbd_methods": "rgbd_blocks;rgbd_runner", "rgbd_runner": "rgbd_harness;Open3D::Open3D"}
-                        .get(target, "rgbd_harness" if target != "rgbd_harness" else "Eigen3::Eigen") + "\n")
+                        .get(target, "rgbd_harness" if target not in ("rgbd_harness", "rgbd_method") else "Eigen3::Eigen") + "\n")
         inc = include_violations(tmp)
         links = link_violations(os.path.join(tmp, "layers"))
         expected = [

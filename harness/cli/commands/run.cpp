@@ -4,8 +4,11 @@
 #include <memory>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "harness/cli/command.hpp"
 #include "harness/core/error.hpp"
+#include "harness/method/plugin_method.hpp"
 #include "harness/runner/experiment.hpp"
 
 namespace rgbd::cli {
@@ -15,10 +18,10 @@ namespace {
 std::string adhoc_experiment(const std::string& method, const std::vector<std::string>& params,
                              const std::string& dataset, size_t stride, const std::string& frames, uint64_t seed) {
   std::ostringstream y;
-  y << "name: " << method << "_adhoc\nseed: " << seed << "\ndatasets:\n  - path: \"" << dataset << "\"\n"
+  y << "name: " << default_method_label(method) << "_adhoc\nseed: " << seed << "\ndatasets:\n  - path: \"" << dataset << "\"\n"
     << "    stride: " << stride << "\n";
   if (!frames.empty()) y << "    frames: \"" << frames << "\"\n";
-  y << "methods:\n  - method: " << method << "\n";
+  y << "methods:\n  - method: " << nlohmann::json(method).dump() << "\n";  // quoted: exec: commands hold anything
   if (!params.empty()) {
     y << "    params:\n";
     for (const auto& p : params) {
@@ -39,7 +42,7 @@ Command add_run(CLI::App& app, Context& ctx) {
     int threads = 0;
     size_t stride = 1;
     uint64_t seed = 1;
-    bool quiet = false, force = false;
+    bool quiet = false, force = false, isolate = false;
     double cell_timeout = -1;
   };
   auto o = std::make_shared<Options>();
@@ -59,12 +62,19 @@ Command add_run(CLI::App& app, Context& ctx) {
   c->add_flag_callback("--quick", [o] { o->profile = "quick"; }, "the same as --profile quick");
   c->add_option("--cell-timeout", o->cell_timeout,
                 "wall-time limit per cell in seconds (0: none; default: the config's cell_timeout_s)");
+  c->add_flag("--isolate", o->isolate,
+              "run every plug-in method (plugin:PATH.so) in a child process through the subprocess protocol, so "
+              "that a crash fails only its pairs");
   c->add_flag("--force", o->force, "run every cell again, discarding those an interrupted earlier run finished");
   return {c, [o, &ctx] {
             if (o->experiment.empty() == o->method.empty())
               throw ConfigError("run: give an experiment YAML, or --method with --dataset");
             const std::string data_root = ctx.data_root();
             std::string yaml;
+            if (o->method.rfind(kPluginPrefix, 0) == 0)  // one spelling of a library in keys and results
+              o->method = kPluginPrefix + std::filesystem::absolute(o->method.substr(std::string(kPluginPrefix).size()))
+                                              .lexically_normal()
+                                              .string();
             if (!o->method.empty()) {
               if (o->dataset.empty()) throw ConfigError("run --method: --dataset is required");
               yaml = adhoc_experiment(o->method, o->params, o->dataset, o->stride, o->frames, o->seed);
@@ -78,6 +88,10 @@ Command add_run(CLI::App& app, Context& ctx) {
             if (out.empty()) out = (std::filesystem::path("results") / load("").name).string();
             auto ex = load((std::filesystem::path(out) / "data").string());
             if (!o->profile.empty()) apply_profile(ex, o->profile);
+            if (o->isolate)
+              for (auto& m : ex.methods)
+                if (m.key.rfind(kPluginPrefix, 0) == 0)
+                  m.key = isolated_plugin_key(m.key.substr(std::string(kPluginPrefix).size()));
             ExperimentFlags flags = ctx.experiment_flags();
             if (o->threads > 0) flags.threads = o->threads;
             flags.progress = !o->quiet;
