@@ -4,6 +4,7 @@
 # outside this tree links, as the installed RgbdBench::method (cmake/RgbdBenchConfig.cmake.in) or inside a
 # plug-in's shared library (hence position-independent, like every target here).
 add_library(rgbd_method STATIC
+  core/eigen_kernels.cpp
   core/pose.cpp
   core/intrinsics.cpp
   method/params.cpp

@@ -6,7 +6,7 @@ import csv
 import re
 import sys
 
-TIMING = re.compile(r"(^|[._])ms([._]|$)|_s$|rss|per_s")
+TIMING = re.compile(r"(^|[._])ms([._]|$)|_s$|rss|per_s|_mib$|^child_processes$")
 
 for name in ("runs.csv", "pairs.csv", "frames.csv"):
     a = list(csv.DictReader(open(f"{sys.argv[1]}/{name}")))

@@ -9,6 +9,7 @@
 #include "algorithms/methods.hpp"
 #include "harness/analysis/map_fusion.hpp"
 #include "harness/cli/command.hpp"
+#include "harness/core/eigen_kernels.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/data_root.hpp"
 #include "harness/runner/experiment.hpp"
@@ -41,6 +42,7 @@ int main(int argc, char** argv) {
     ::setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
     ::execv("/proc/self/exe", argv);  // only returns on failure: then carry on with the default policy
   }
+  rgbd::pin_eigen_cache_sizes();  // Eigen's product blocking by fixed sizes, not this CPU's (core/eigen_kernels.hpp)
   using namespace rgbd::cli;
   CLI::App app{"rgbd-bench: reproducible benchmarking of RGB-D registration and reconstruction methods"};
   app.require_subcommand(1);
@@ -54,7 +56,8 @@ int main(int argc, char** argv) {
                                    add_mesh(app, ctx),     add_room_width(app, ctx),  add_cloud_error(app, ctx),
                                    add_time_offset(app, ctx), add_localise(app, ctx), add_report(app, ctx),
                                    add_leaderboard(app, ctx), add_compare(app, ctx), add_realism(app, ctx),
-                                   add_schema(app, ctx), add_serve(app, ctx)};
+                                   add_schema(app, ctx), add_serve(app, ctx),
+                                   add_agreement(app, ctx)};
   for (auto& c : add_cluster(app, ctx)) commands.push_back(std::move(c));
   CLI11_PARSE(app, argc, argv);
 

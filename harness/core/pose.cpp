@@ -1,10 +1,16 @@
 #include "harness/core/pose.hpp"
 
+#include "harness/core/eigen_kernels.hpp"
+
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 
 namespace rgbd {
+namespace {
+// Every program that uses poses computes with the pinned Eigen blocking (harness/core/eigen_kernels.hpp).
+[[maybe_unused]] const bool eigen_pinned = eigen_cache_sizes_pinned();
+}  // namespace
 
 Pose pose_from_tum(double tx, double ty, double tz, double qx, double qy, double qz, double qw) {
   Pose T = Pose::Identity();

@@ -6,6 +6,7 @@
 #include <omp.h>
 #include <opencv2/core.hpp>
 
+#include "harness/core/eigen_kernels.hpp"
 #include "harness/core/error.hpp"
 #include "harness/core/partition.hpp"
 #include "harness/core/seed.hpp"
@@ -33,6 +34,7 @@ void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body
 
 void begin_sequence(RegistrationMethod& method, const Sequence& seq, int threads) {
   cv::setNumThreads(1);
+  pin_eigen_cache_sizes();  // Eigen's product blocking by fixed cache sizes, not the CPU's (eigen_kernels.hpp)
   SequenceInfo info = sequence_info(seq);
   info.threads = method.sequential() ? 1 : std::max(1, threads);
   method.begin_sequence(info);

@@ -21,6 +21,7 @@
 #include <opencv2/core/version.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "harness/core/eigen_kernels.hpp"
 #include "harness/runner/results_schema.hpp"
 #include "harness/synth/raycaster.hpp"
 
@@ -75,6 +76,11 @@ nlohmann::json numeric_environment() {
   nlohmann::json j;
   j["glibc"] = gnu_get_libc_version();
   j["opencv_cpu_features"] = cv::getCPUFeaturesLine();  // '*': dispatched; '?': built, not available here
+  // Eigen's product blocking: the pinned cache sizes it uses, and the CPU's own that it would otherwise.
+  std::ptrdiff_t l1, l2, l3;
+  native_eigen_cache_sizes(l1, l2, l3);
+  j["eigen_cache_sizes"] = {{"pinned", {Eigen::l1CacheSize(), Eigen::l2CacheSize(), Eigen::l3CacheSize()}},
+                            {"cpu", {l1, l2, l3}}};
   std::error_code ec;
   for (const auto& [key, link] : {std::pair{"blas", "/usr/lib/x86_64-linux-gnu/libblas.so.3"},
                                   std::pair{"lapack", "/usr/lib/x86_64-linux-gnu/liblapack.so.3"}}) {

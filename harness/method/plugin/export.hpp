@@ -16,6 +16,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "harness/core/eigen_kernels.hpp"
 #include "harness/method/method.hpp"
 #include "harness/method/params.hpp"
 #include "harness/method/plugin/convert.hpp"
@@ -70,6 +71,7 @@ struct Export {
   static int create(size_t n, const char* const* names, const char* const* values, rgbd_method** out,
                     const char** error) {
     return guarded(error, [&] {
+      pin_eigen_cache_sizes();  // this library's Eigen too, if its blocking state is not the host's
       std::map<std::string, std::string> given;
       for (size_t i = 0; i < n; ++i) given[names[i]] = values[i];
       auto m = std::make_unique<Method>();
