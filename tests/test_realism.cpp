@@ -3,12 +3,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "harness/analysis/realism.hpp"
+#include "harness/analysis/realism_agreement.hpp"
 #include "harness/analysis/realism_motion.hpp"
 #include "test_support.hpp"
 
@@ -281,4 +283,72 @@ TEST(Realism, DepthShareIsTheFractionOfTheValidPixelsInEachHalfMetre) {
     const double expected = k == 2 ? 4.0 / 7 : k == 7 ? 2.0 / 7 : k == kDepthShareBins - 1 ? 1.0 / 7 : 0.0;
     EXPECT_NEAR(st.depth_share[size_t(k)], expected, 1e-12) << "bin " << k;
   }
+}
+
+// ---------------------------------------------------------------- the declared agreement statistic
+
+TEST(Agreement, KendallTauBHandlesTiesAsScipyDoes) {
+  // By hand: 6 pairs, 3 concordant, 1 discordant, one tied in each ranking: (3 - 1) / sqrt(5 * 5) = 0.4.
+  EXPECT_NEAR(kendall_tau_b({1, 2, 2, 3}, {1, 3, 2, 2}), 0.4, 1e-15);
+  EXPECT_NEAR(kendall_tau_b({3, 1, 2, 5, 4}, {2, 1, 3, 5, 4}), 0.8, 1e-15);  // scipy.stats.kendalltau
+  EXPECT_DOUBLE_EQ(kendall_tau_b({1, 2, 3}, {3, 2, 1}), -1.0);
+  EXPECT_TRUE(std::isnan(kendall_tau_b({1, 1, 1}, {1, 2, 3})));
+}
+
+TEST(Agreement, TheDecisionRuleReachesEachOutcomeInItsOrder) {
+  const AgreementSetting s;
+  auto v = [](double x, double lo, double hi) { return AgreementValue{x, {lo, hi}}; };
+  EXPECT_EQ(decide(v(0.80, 0.75, 0.85), v(0.0, -0.05, 0.05), s), AgreementDecision::Underpowered);  // reference too low
+  EXPECT_EQ(decide(v(0.90, 0.75, 0.98), v(0.0, -0.05, 0.05), s), AgreementDecision::Underpowered);  // too wide
+  EXPECT_EQ(decide(v(0.90, 0.85, 0.95), v(-0.02, -0.08, 0.03), s), AgreementDecision::Indistinguishable);
+  EXPECT_EQ(decide(v(0.90, 0.85, 0.95), v(-0.30, -0.40, -0.12), s), AgreementDecision::Worse);
+  EXPECT_EQ(decide(v(0.90, 0.85, 0.95), v(-0.10, -0.20, 0.00), s), AgreementDecision::Inconclusive);
+}
+
+namespace {
+// Simulated per-pair rotation errors: 15 methods with fixed true medians, log-normal per-pair noise and a
+// per-block shared effect (errors in one second of a recording move together).
+SequenceSample simulated(std::mt19937_64& rng, int blocks, int per_block, const std::vector<double>& mu) {
+  std::normal_distribution<double> block_effect(0, 0.15), pair_noise(0, 0.5);
+  SequenceSample s;
+  s.blocks = blocks;
+  s.pairs.resize(mu.size());
+  for (size_t m = 0; m < mu.size(); ++m)
+    for (int b = 0; b < blocks; ++b) {
+      const double e = block_effect(rng);
+      for (int k = 0; k < per_block; ++k)
+        s.pairs[m].push_back({b, mu[m] * std::exp(e + pair_noise(rng)), mu[m] * std::exp(e + pair_noise(rng)), true});
+    }
+  return s;
+}
+}  // namespace
+
+TEST(Agreement, TheBlockBootstrapCoversTheRealVsRealAgreementAtItsNominalLevel) {
+  std::mt19937_64 rng(5);
+  std::vector<double> mu;
+  for (int m = 0; m < 15; ++m) mu.push_back(0.3 + 0.07 * m);
+  const int blocks = 12, per_block = 10;
+  const std::vector<int> all(blocks, 1);
+  double truth = 0;  // E[tau(R1, R2)] over independent pairs of recordings
+  const int truth_draws = 2000;
+  for (int i = 0; i < truth_draws; ++i) {
+    const auto a = simulated(rng, blocks, per_block, mu), b = simulated(rng, blocks, per_block, mu);
+    truth += kendall_tau_b(per_method(a, AgreementStatistic::MedianRotation, all),
+                           per_method(b, AgreementStatistic::MedianRotation, all)) / truth_draws;
+  }
+  AgreementSetting setting;
+  setting.resamples = 400;
+  int covered = 0;
+  const int trials = 300;
+  for (int t = 0; t < trials; ++t) {
+    setting.seed = uint64_t(t + 1);
+    const auto r1 = simulated(rng, blocks, per_block, mu), r2 = simulated(rng, blocks, per_block, mu);
+    const auto a = agreements(r1, SequenceSample{}, r1, r2, setting).front();
+    ASSERT_EQ(a.statistic, AgreementStatistic::MedianRotation);
+    covered += a.real_real[0].interval.lo <= truth && truth <= a.real_real[0].interval.hi;
+  }
+  const double coverage = double(covered) / trials;
+  std::printf("E[tau] = %.3f, coverage of the 95%% interval: %.3f (%d trials)\n", truth, coverage, trials);
+  EXPECT_GE(coverage, 0.92);
+  EXPECT_LE(coverage, 0.98);
 }

@@ -10,6 +10,7 @@ add_library(rgbd_analysis STATIC
   micp_localisation.cpp
   realism.cpp
   realism_ranking.cpp
+  realism_agreement.cpp
   realism_motion.cpp
 )
 target_link_libraries(rgbd_analysis PUBLIC rgbd_runner rgbd_methods rgbd_meshing)

@@ -58,5 +58,6 @@ Command add_localise(CLI::App& app, Context& ctx);
 Command add_report(CLI::App& app, Context& ctx);
 Command add_schema(CLI::App& app, Context& ctx);
 Command add_serve(CLI::App& app, Context& ctx);
+Command add_agreement(CLI::App& app, Context& ctx);
 
 }  // namespace rgbd::cli
