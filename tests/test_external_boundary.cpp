@@ -124,7 +124,18 @@ TEST(ExternalChild, TheChildsLibrariesGetOneThread) {
   EXPECT_EQ(env.request("", 5), "1 1");
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+#define RGBD_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RGBD_ASAN 1
+#endif
+#endif
+
 TEST(HeapPeak, SeesAnAllocationThatIsFreedBeforeStop) {
+#ifdef RGBD_ASAN
+  GTEST_SKIP() << "AddressSanitizer's allocator keeps no glibc arena statistics (mallinfo2 reads zero)";
+#endif
   HeapPeakSampler sampler;
   {
     std::vector<char> block(64 << 20, 1);  // 64 MiB, touched
