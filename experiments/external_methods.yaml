@@ -20,5 +20,5 @@ datasets:
 methods:
   - method: harris_surf_constrained
   - {method: plugin, path: build-icp/libplugin_icp.so, label: plugin_point_to_plane_icp}
-  - {method: exec, command: [python3, examples/python_open3d/rgbd_odometry.py], label: python_open3d_rgbd_odometry}
+  - {method: exec, command: [/usr/bin/python3, examples/python_open3d/rgbd_odometry.py], label: python_open3d_rgbd_odometry}  # Debian's python3-open3d
   - method: open3d_rgbd_odometry
