@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Methods from outside the tree (docs/external-methods.md), as a user runs them:
+#   0. the minimal Python method printed in docs/external-methods.md runs;
 #   1. the template method in-tree, as a plug-in, through the subprocess protocol (rgbd-bench serve) and
 #      as an isolated plug-in gives byte-identical trajectories, at 1 and 2 threads (2 worker processes);
 #   2. `methods --plugin` prints the plug-in's parameters and a bad value is refused like a built-in's;
@@ -41,6 +42,17 @@ done
 cmp "$(ls "$dir"/intree2/trajectories/*.txt)" "$(ls "$dir"/exec2/trajectories/*.txt)" ||
   fail "two worker processes give another trajectory than two threads in-tree"
 echo "three ways: byte-identical trajectories (in-tree, plug-in, subprocess, isolated; 2 workers too)"
+
+# 1b. The minimal Python method of docs/external-methods.md runs as printed there.
+/usr/bin/python3 - "$here/../docs/external-methods.md" "$dir/minimal.py" <<'PY'
+import re, sys
+code = re.search(r"```python\n(.*?)```", open(sys.argv[1]).read(), re.S).group(1)
+open(sys.argv[2], "w").write(code)
+PY
+run_one minimal "exec:/usr/bin/python3 $dir/minimal.py"
+/usr/bin/python3 -c "import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); sys.exit(0 if r and all(x['method_ok']=='1' for x in r) else 1)" \
+  "$dir/minimal/pairs.csv" || fail "the documented minimal method did not register every pair"
+echo "the documented minimal method ran"
 
 # 2. Parameters from the plug-in, validated by the harness.
 "$bin" methods --plugin "$plugins/librgbd_template_plugin.so" > "$dir/methods.txt"
