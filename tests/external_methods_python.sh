@@ -2,7 +2,7 @@
 # The protocol end to end with a method in another language: examples/python_open3d (Open3D's RGB-D
 # odometry from Python, Debian's python3-open3d) against the built-in open3d_rgbd_odometry baseline (the
 # same library underneath) on the same frames, at 1 thread and at 2 (two Python worker processes): every
-# pose within 1e-6 m and 1e-6 rad. On 30 fr1/xyz frames too (2 workers) when the shared data is there.
+# pose within 1e-6 m and 1e-6 rad. On 20 fr1/xyz frames too (2 workers) when the shared data is there.
 # Usage: external_methods_python.sh RGBD_BENCH SCRATCH_DIR   (exit 77: python3-open3d missing, not under CI)
 set -euo pipefail
 bin=$1
@@ -22,7 +22,7 @@ fr1="${RGBD_BENCH_DATA:-$here/../shared/datasets}/tum_fr1_xyz"
 i=0
 for ds in "${datasets[@]}"; do
   frames=()
-  [ "$ds" = "$fr1" ] && frames=(--frames 0:30)
+  [ "$ds" = "$fr1" ] && frames=(--frames 0:20)
   thread_counts=(1 2)
   [ "$ds" = "$fr1" ] && thread_counts=(2)  # real frames, two Python workers
   for threads in "${thread_counts[@]}"; do

@@ -91,7 +91,7 @@ TEST(ExternalChild, AnswersALineMeetsItsDeadlineAndReportsHowItDied) {
   EXPECT_EQ(echo.request("one", 5), "got one");
   EXPECT_EQ(echo.request("two", 5), "got two");
 
-  ChildProcess hang({"sh", "-c", "read x; sleep 30"});
+  ChildProcess hang({"sh", "-c", "read x; exec sleep 30"});  // exec: the kill reaches the sleep, no orphan holds the output
   Stopwatch w;
   try {
     hang.request("x", 0.3);
