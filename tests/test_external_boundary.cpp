@@ -35,6 +35,12 @@ TEST(ExternalCommand, DefaultLabelsAreFileStemsWithoutPathSeparators) {
   EXPECT_EQ(default_method_label("exec:/usr/local/bin/my-method --x"), "my-method");
 }
 
+TEST(ExternalCommand, PluginKeysKeepTheWrittenPathAndNeverSearchTheLibraryPath) {
+  EXPECT_EQ(plugin_key("build-icp/../build-icp/libplugin_icp.so"), "plugin:build-icp/libplugin_icp.so");
+  EXPECT_EQ(plugin_key("libplugin_icp.so"), "plugin:./libplugin_icp.so");  // dlopen reads this file
+  EXPECT_EQ(plugin_key("/opt/m/libm.so"), "plugin:/opt/m/libm.so");
+}
+
 TEST(ExternalProtocol, PosesAndIntrinsicsCrossBitForBit) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-3, 3);

@@ -238,6 +238,12 @@ std::string default_method_label(const std::string& key) {
   return key;
 }
 
+std::string plugin_key(const std::string& path) {
+  std::string p = fs::path(path).lexically_normal().string();
+  if (!p.empty() && p.find('/') == std::string::npos) p = "./" + p;
+  return kPluginPrefix + p;
+}
+
 std::string isolated_plugin_key(const std::string& path) {
   std::string exe;
   if (const char* env = std::getenv("RGBD_BENCH_EXE")) exe = env;
@@ -248,7 +254,7 @@ std::string isolated_plugin_key(const std::string& path) {
   }
   if (exe.empty())
     throw ConfigError("isolate: cannot tell where the rgbd-bench executable is (set RGBD_BENCH_EXE)");
-  return kExecPrefix + join_command({exe, "serve", kPluginPrefix + path});
+  return kExecPrefix + join_command({exe, "serve", plugin_key(path)});
 }
 
 std::vector<std::string> split_command(const std::string& command) {

@@ -27,6 +27,11 @@ MethodInfo load_plugin_method(const std::string& path);
 /// .sh, ...), else of its program. Labels name files, so no path separator survives.
 std::string default_method_label(const std::string& key);
 
+/// The registry key of the plug-in at `path`, as written (relative to the working directory, so results
+/// name no machine's folders), normalised; a bare file name gets "./" so that dlopen reads that file
+/// rather than searching the system's library path.
+std::string plugin_key(const std::string& path);
+
 /// The key that runs plug-in `path` isolated in a child process: `exec:RGBD-BENCH serve plugin:PATH`,
 /// where RGBD-BENCH is $RGBD_BENCH_EXE or else this executable when it is rgbd-bench. A crash in the
 /// plug-in then fails its pairs only (the child is restarted), at the protocol's cost per call.

@@ -22,7 +22,8 @@ std::string join(const std::vector<std::string>& v) {
 
 /// The registry key of a methods[] entry: `method: KEY`, or a method from outside the tree,
 /// `{method: plugin, path: LIB.so, isolate: true|false}` or `{method: exec, command: [PROGRAM, ARG...]}`
-/// (harness/method/plugin_method.hpp). A relative plug-in path is taken from the working directory.
+/// (harness/method/plugin_method.hpp). A relative plug-in path is taken from the working directory and
+/// kept relative in the key, so results name no machine's folders.
 std::string external_method_key(const YAML::Node& m, const std::string& w);
 
 void check_keys(const YAML::Node& node, const std::string& where, const std::vector<std::string>& allowed) {
@@ -281,8 +282,7 @@ std::string external_method_key(const YAML::Node& m, const std::string& w) {
   if (method == "plugin") {
     const std::string path = get<std::string>(m, "path", w, "");
     if (path.empty()) throw ConfigError(w + ": a plugin method needs 'path' (the shared library)");
-    const std::string lib = std::filesystem::absolute(path).lexically_normal().string();
-    return isolate ? isolated_plugin_key(lib) : kPluginPrefix + lib;
+    return isolate ? isolated_plugin_key(path) : plugin_key(path);
   }
   if (m["path"] || isolate) throw ConfigError(w + ": 'path' and 'isolate' belong to 'method: plugin'");
   if (method == "exec") {

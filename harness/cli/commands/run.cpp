@@ -72,9 +72,7 @@ Command add_run(CLI::App& app, Context& ctx) {
             const std::string data_root = ctx.data_root();
             std::string yaml;
             if (o->method.rfind(kPluginPrefix, 0) == 0)  // one spelling of a library in keys and results
-              o->method = kPluginPrefix + std::filesystem::absolute(o->method.substr(std::string(kPluginPrefix).size()))
-                                              .lexically_normal()
-                                              .string();
+              o->method = plugin_key(o->method.substr(std::string(kPluginPrefix).size()));
             if (!o->method.empty()) {
               if (o->dataset.empty()) throw ConfigError("run --method: --dataset is required");
               yaml = adhoc_experiment(o->method, o->params, o->dataset, o->stride, o->frames, o->seed);
