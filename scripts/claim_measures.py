@@ -103,6 +103,27 @@ def runs_by(folder, key=("method", "dataset")):
     return out
 
 
+def pair_values(pairs, value):
+    """{(method, dataset): {(target, source): value}} over pairs.csv rows whose value is not None."""
+    out = {}
+    for r in pairs:
+        v = value(r)
+        if v is not None:
+            out.setdefault((r["method"], r["dataset"]), {})[(r["target"], r["source"])] = v
+    return out
+
+
+def paired_medians(values, a, b):
+    """{unit: median over the pairs both methods measured of a's value minus b's}; a unit's datasets pooled."""
+    diffs = {}
+    for (m, d), va in values.items():
+        if m != a:
+            continue
+        vb = values.get((b, d), {})
+        diffs.setdefault(unit_of(d), []).extend(va[k] - vb[k] for k in va if k in vb)
+    return {u: statistics.median(v) for u, v in diffs.items() if v}
+
+
 # Paper 000 -----------------------------------------------------------------------------------------------
 
 def speedups(folder):
@@ -136,20 +157,12 @@ def measure_000(root):
         out["speedup_grows_with_frames"] = units_measured(grows, "claims_paper000_speedup/summary.json speedups, most minus 2 frames")
     pairs = read(os.path.join(root, "claims_paper000_fig4", "pairs.csv"))
     if pairs:
-        err = {}
-        for r in pairs:
-            e = fnum(r.get("trans_err_cm"))
-            if e is not None and r.get("has_gt") == "1":
-                err.setdefault((r["method"], r["dataset"]), {})[(r["target"], r["source"])] = e
-        per_unit = {}
-        for (m, d), e in err.items():
-            if m != "sift_fpfh_icp_fpfh":
-                continue
-            other = err.get(("sift_fpfh_icp_sift_xyz", d), {})
-            diffs = [e[k] - other[k] for k in e if k in other]
-            if diffs:
-                per_unit[unit_of(d)] = statistics.median(diffs)
-        out["fpfh_more_accurate"] = units_measured(per_unit, "claims_paper000_fig4/pairs.csv trans_err_cm, median paired difference per unit")
+        err = pair_values(pairs, lambda r: fnum(r.get("trans_err_cm")) if r.get("has_gt") == "1" else None)
+        src = "claims_paper000_fig4/pairs.csv trans_err_cm, median paired difference per unit"
+        out["fpfh_more_accurate"] = units_measured(
+            paired_medians(err, "sift_fpfh_icp_fpfh", "sift_fpfh_icp_sift_xyz"), src + " (fpfh minus sift_xyz)")
+        out["ransac_guess_helps"] = units_measured(
+            paired_medians(err, "sift_fpfh_icp_fpfh", "sift_fpfh_icp_identity"), src + " (RANSAC guess minus identity)")
     return out
 
 
@@ -251,6 +264,15 @@ def measure_003(root):
     wide = {unit_of(d): diff[d] - diff.get(unit_of(d) + "__s1", float("nan"))
             for d in diff if d.endswith("__s20") and unit_of(d) + "__s1" in diff}
     out["guess_helps_at_large_baselines"] = units_measured(wide, "claims_paper003/runs.csv success_rate, stride 20 minus stride 1")
+    pairs = read(os.path.join(f, "pairs.csv"))
+    if pairs:
+        def share_correct(r):  # the reported 3D pairs within success.outlier_cm of where the true motion puts them
+            n, wrong = fnum(r.get("matches")), fnum(r.get("gt_outliers"))
+            return 1 - wrong / n if n and wrong is not None else None
+        share = pair_values(pairs, share_correct)
+        out["homography_removes_bad_matches"] = units_measured(
+            paired_medians(share, "surf_ndt_feature_guess", "surf_ndt_no_filter"),
+            "claims_paper003/pairs.csv 1 - gt_outliers / matches, homography filter minus none, median over a unit's pairs")
     return out
 
 

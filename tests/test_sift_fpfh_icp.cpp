@@ -115,6 +115,26 @@ TEST(SiftFpfhIcp, NoKeypointsAndASinglePlaneFailWithAReason) {
   EXPECT_NE(r.failure.find("only 0 correspondences"), std::string::npos) << r.failure;
 }
 
+TEST(SiftFpfhIcp, TheIdentityGuessRunsIcpAloneWithoutMatching) {
+  // Sec. VII's comparison (ransac_guess_helps): initial_guess identity skips modules 5's matching and
+  // RANSAC and starts ICP at the identity; under a 2 cm motion ICP alone still finds it.
+  synth::SceneConfig sc;
+  sc.width = 4; sc.length = 5; sc.seed = 3;
+  const Pose a = synth::look_along({2.0, 2.5, 1.4}, {0.6, 1, -0.25});
+  Pose b = a;
+  b.translation() += Eigen::Vector3d(0.02, 0.0, -0.01);
+  const auto m = method({{"initial_guess", "identity"}});
+  const Intrinsics K = synth::synthetic_intrinsics();
+  StageTimes t;
+  const auto pa = m->prepare(render(sc, a), K, t), pb = m->prepare(render(sc, b), K, t);
+  const PairResult r = m->register_pair(*pa, *pb, PairContext{0, 1, 1, &K});
+  ASSERT_TRUE(r.ok) << r.failure;
+  EXPECT_EQ(r.matches, 0);
+  for (const auto& [stage, ms] : r.times.ms) EXPECT_TRUE(stage != "match" && stage != "ransac") << stage;
+  const Pose truth = a.inverse() * b;  // target a, source b: p_a = truth * p_b
+  EXPECT_LT((r.T_target_source.translation() - truth.translation()).norm(), 0.01);
+}
+
 TEST(SiftFpfhIcp, TumFr1XyzEveryFifthFrameUnderFiveCentimetres) {
   REQUIRE_SHARED_DATASET(dir, "tum_fr1_xyz");
   DatasetOptions o;

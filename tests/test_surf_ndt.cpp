@@ -127,6 +127,24 @@ TEST(SurfNdt, IdentityStartIsWorseThanTheFeatureGuessOnWideBaselines) {
   EXPECT_LT(guess.ate->error.rmse, identity.ate->error.rmse);
 }
 
+TEST(SurfNdt, ReportsTheFilteredPairsSoTheHarnessCountsTheWrongOnes) {
+  // Figs 9-11 (homography_removes_bad_matches): the 3D pairs the match filter kept reach the harness,
+  // which counts those off under the true motion; with no filter every FLANN match is kept.
+  DatasetOptions o;
+  o.stride = 4;
+  const CellResult filtered = run(synthetic20(), {}, 2, o);
+  const CellResult all = run(synthetic20(), {{"match_filter", "none"}, {"ndt_iterations", "0"}}, 2, o);
+  ASSERT_EQ(filtered.pairs.size(), all.pairs.size());
+  for (size_t k = 0; k < filtered.pairs.size(); ++k) {
+    const auto &f = filtered.pairs[k], &a = all.pairs[k];
+    ASSERT_TRUE(f.result.ok && a.result.ok) << f.result.failure << a.result.failure;
+    EXPECT_GE(f.gt_outliers, 0) << "pair " << k << ": no correspondences reported";
+    EXPECT_LE(f.gt_outliers, f.result.matches);
+    EXPECT_LE(f.result.matches, a.result.matches) << "the filter only removes pairs";
+    EXPECT_GE(a.gt_outliers, 0);
+  }
+}
+
 TEST(SurfNdt, TumFr1XyzEveryFifthFrameUnderFiveCentimetres) {
   REQUIRE_SHARED_DATASET(dir, "tum_fr1_xyz");
   DatasetOptions o;

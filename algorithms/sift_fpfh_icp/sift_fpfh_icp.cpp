@@ -22,10 +22,53 @@ struct FeatureFrame : PreparedFrame {
   std::unique_ptr<blocks::IcpCloud> moving;   ///< the same thinned to icp_source_voxel, the ICP source
 };
 
+/// Modules 5-6's initial guess: keypoint correspondences (FPFH, or keypoint xyz), RANSAC over them; false
+/// (r.failure says why) when too few survive.
+bool ransac_guess(const SiftFpfhIcp::Setting& setting, const FeatureFrame& target, const FeatureFrame& source,
+                  const PairContext& ctx, PairResult& r, Pose& transform) {
+  std::vector<blocks::Correspondence> corr;
+  {
+    ScopedStage stage(r.times, "match");  // module 5: correspondences
+    corr = setting.correspondences == SiftFpfhIcp::Setting::Correspondences::Fpfh
+               ? blocks::match_fpfh(*source.descriptors, *target.descriptors, setting.mutual)
+               : blocks::match_xyz(source.keypoint_cloud, target.keypoint_cloud, setting.xyz_max_distance);
+  }
+  r.matches = int(corr.size());
+  r.counts = {{"keypoints_source", double(source.keypoint_cloud->size())},
+              {"keypoints_target", double(target.keypoint_cloud->size())}};
+  if (corr.size() < 3) {
+    r.failure = "only " + std::to_string(corr.size()) + " correspondences (" + std::to_string(source.keypoint_cloud->size()) +
+                " and " + std::to_string(target.keypoint_cloud->size()) + " keypoints)";
+    return false;
+  }
+  blocks::RansacRigid::Result guess;
+  {
+    ScopedStage stage(r.times, "ransac");  // module 5: inliers and initial guess
+    std::vector<Eigen::Vector3d> src, dst;
+    for (const auto& c : corr) {
+      const auto& s = (*source.keypoint_cloud)[c.source];
+      const auto& t = (*target.keypoint_cloud)[c.target];
+      src.emplace_back(s.x, s.y, s.z);
+      dst.emplace_back(t.x, t.y, t.z);
+    }
+    guess = blocks::RansacRigid{setting.ransac}.estimate(src, dst, ctx.seed);
+  }
+  r.inliers = int(guess.inliers.size());
+  r.counts.emplace_back("ransac_iterations", guess.iterations);
+  if (!guess.ok || r.inliers < setting.min_inliers) {
+    r.failure = "RANSAC found " + std::to_string(r.inliers) + " inliers among " + std::to_string(corr.size()) +
+                " correspondences, need " + std::to_string(setting.min_inliers);
+    return false;
+  }
+  transform = guess.transform;
+  return true;
+}
+
 }  // namespace
 
 const ParamTable<SiftFpfhIcp::Setting>& SiftFpfhIcp::parameters() {
   using C = Setting::Correspondences;
+  using G = Setting::InitialGuess;
   static const auto table =
       ParamTable<Setting>(kKey)
           .add("pixel_stride", RGBD_FIELD(pixel_stride), "cloud from every n-th pixel (paper: all, ~300k points)",
@@ -54,6 +97,10 @@ const ParamTable<SiftFpfhIcp::Setting>& SiftFpfhIcp::parameters() {
           .add("mutual", RGBD_FIELD(mutual), "FPFH matches must be mutual nearest neighbours", tuned::kDesign)
           .add("xyz_max_distance", RGBD_FIELD(xyz_max_distance), "sift_xyz: max keypoint distance (m)", tuned::kDesign,
                Range::above(0))
+          .choice("initial_guess", RGBD_FIELD(initial_guess), {{"ransac", G::Ransac}, {"identity", G::Identity}},
+                  "ransac: ICP starts from the RANSAC inliers' transform (modules 5-6, the paper's method); identity: "
+                  "ICP alone from the identity, no matching (sec. VII's comparison: the guess improves ICP)",
+                  tuned::kPaper)
           .add("ransac_threshold", RGBD_FIELD(ransac.inlier_threshold), "module 5: RANSAC inlier distance (m)",
                tuned::kTuneSplit, Range::above(0))
           .add("ransac_iterations", RGBD_FIELD(ransac.max_iterations), "module 5: RANSAC iteration cap", tuned::kDesign,
@@ -130,43 +177,11 @@ PairResult SiftFpfhIcp::register_pair(const PreparedFrame& target_base, const Pr
                 std::to_string(std::min(source.normal_spread, target.normal_spread)) + ")";
     return r;
   }
-  std::vector<blocks::Correspondence> corr;
-  {
-    ScopedStage stage(r.times, "match");  // module 5: correspondences
-    corr = setting_.correspondences == Setting::Correspondences::Fpfh
-               ? blocks::match_fpfh(*source.descriptors, *target.descriptors, setting_.mutual)
-               : blocks::match_xyz(source.keypoint_cloud, target.keypoint_cloud, setting_.xyz_max_distance);
-  }
-  r.matches = int(corr.size());
-  r.counts = {{"keypoints_source", double(source.keypoint_cloud->size())},
-              {"keypoints_target", double(target.keypoint_cloud->size())}};
-  if (corr.size() < 3) {
-    r.failure = "only " + std::to_string(corr.size()) + " correspondences (" + std::to_string(source.keypoint_cloud->size()) +
-                " and " + std::to_string(target.keypoint_cloud->size()) + " keypoints)";
-    return r;
-  }
-  blocks::RansacRigid::Result guess;
-  {
-    ScopedStage stage(r.times, "ransac");  // module 5: inliers and initial guess
-    std::vector<Eigen::Vector3d> src, dst;
-    for (const auto& c : corr) {
-      const auto& s = (*source.keypoint_cloud)[c.source];
-      const auto& t = (*target.keypoint_cloud)[c.target];
-      src.emplace_back(s.x, s.y, s.z);
-      dst.emplace_back(t.x, t.y, t.z);
-    }
-    guess = blocks::RansacRigid{setting_.ransac}.estimate(src, dst, ctx.seed);
-  }
-  r.inliers = int(guess.inliers.size());
-  r.counts.emplace_back("ransac_iterations", guess.iterations);
-  if (!guess.ok || r.inliers < setting_.min_inliers) {
-    r.failure = "RANSAC found " + std::to_string(r.inliers) + " inliers among " + std::to_string(corr.size()) +
-                " correspondences, need " + std::to_string(setting_.min_inliers);
-    return r;
-  }
+  Pose guess = Pose::Identity();
+  if (setting_.initial_guess == Setting::InitialGuess::Ransac && !ransac_guess(setting_, target, source, ctx, r, guess)) return r;
   ScopedStage stage(r.times, "icp");  // module 6
   const blocks::IcpCloud& moving = source.moving ? *source.moving : *source.surface;
-  const auto icp = blocks::IcpPointToPoint{setting_.icp}.align(moving, *target.surface, guess.transform);
+  const auto icp = blocks::IcpPointToPoint{setting_.icp}.align(moving, *target.surface, guess);
   r.T_target_source = icp.transform;
   r.fitness = icp.rmse;
   r.ok = icp.converged;

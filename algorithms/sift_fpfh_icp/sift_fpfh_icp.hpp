@@ -36,6 +36,8 @@ class SiftFpfhIcp final : public RegistrationMethod {
     bool mutual = false;           ///< FPFH matches kept only if mutual nearest neighbours (RANSAC copes better with more)
     double xyz_max_distance = 0.1; ///< sift_xyz: keypoints farther apart are not paired (m)
     blocks::RansacRigid::Setting ransac;   ///< module 5: inliers and initial guess
+    enum class InitialGuess { Ransac, Identity };  ///< sec. VII: ICP from RANSAC's guess (the method) or from identity
+    InitialGuess initial_guess = InitialGuess::Ransac;
     blocks::IcpPointToPoint::Setting icp;  ///< module 6
     double icp_source_voxel = 0.04;        ///< thin the ICP source to this voxel (m); <= voxel_leaf = the filtered cloud
     int min_inliers = 6;

@@ -138,6 +138,9 @@ bool SurfNdt::feature_guess(const PreparedFrame& target_base, const PreparedFram
   }
   r.matches = int(src.size());
   r.counts.emplace_back("pairs_3d", double(src.size()));
+  // The 3D pairs the filter kept, reported so that the harness can count the wrong ones under the true
+  // motion (Figs 9-11: the filter turns a bad match set into a correct one; match_filter none is "before").
+  for (size_t i = 0; i < src.size(); ++i) r.correspondences.emplace_back(src[i], dst[i]);
   if (int(src.size()) < setting_.min_pairs) {
     r.failure = "only " + std::to_string(src.size()) + " 3D pairs after FLANN (" + std::to_string(matches.size()) +
                 " matches) and the " + parameters().values(setting_).at("match_filter") + " filter, need " + std::to_string(setting_.min_pairs);
