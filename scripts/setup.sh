@@ -8,7 +8,7 @@ set -euo pipefail
 MAIN=(
   build-essential cmake git pkg-config ca-certificates
   libeigen3-dev libopencv-dev libopencv-contrib-dev libpcl-dev libcgal-dev libopen3d-dev libceres-dev
-  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libembree-dev libassimp-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libembree-dev libassimp-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev   # found at configure time, so one build folder serves both scripts
   python3 python3-numpy python3-matplotlib python3-yaml   # python3-yaml: the claims registry (scripts/verdicts.py)
   python3-open3d   # examples/python_open3d: a method outside the tree, through the subprocess protocol

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
 #include <sstream>
@@ -12,6 +13,8 @@
 #include "harness/core/error.hpp"
 #include "harness/io/csv.hpp"
 #include "harness/metrics/stats.hpp"
+
+#include <zlib.h>
 
 namespace rgbd {
 namespace {
@@ -26,6 +29,19 @@ bool name_matches(const std::string& name, const std::string& list) {
   return false;
 }
 
+/// The bytes of a gzip file (zlib), or InputError naming the file.
+std::string gunzip(const std::filesystem::path& gz) {
+  gzFile f = gzopen(gz.c_str(), "rb");
+  if (!f) throw InputError(gz.string() + ": cannot open");
+  std::string text;
+  char buffer[1 << 16];
+  int n = 0;
+  while ((n = gzread(f, buffer, sizeof buffer)) > 0) text.append(buffer, size_t(n));
+  gzclose(f);
+  if (n < 0) throw InputError(gz.string() + ": not a complete gzip file");
+  return text;
+}
+
 /// pairs.csv, or its gzipped copy (committed realism folders keep only that).
 CsvTable read_pairs(const std::string& runs_dir) {
   const auto plain = std::filesystem::path(runs_dir) / "pairs.csv";
@@ -33,8 +49,7 @@ CsvTable read_pairs(const std::string& runs_dir) {
   const auto gz = std::filesystem::path(runs_dir) / "pairs.csv.gz";
   if (!std::filesystem::exists(gz)) throw InputError(runs_dir + ": no pairs.csv or pairs.csv.gz");
   const auto tmp = std::filesystem::temp_directory_path() / ("rgbd-pairs-" + std::to_string(std::random_device{}()) + ".csv");
-  const std::string cmd = "gzip -dc '" + gz.string() + "' > '" + tmp.string() + "'";
-  if (std::system(cmd.c_str()) != 0) throw InputError(gz.string() + ": gzip could not decompress it");
+  std::ofstream(tmp, std::ios::binary) << gunzip(gz);
   CsvTable t = read_csv(tmp.string());
   std::filesystem::remove(tmp);
   return t;

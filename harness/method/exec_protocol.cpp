@@ -73,11 +73,9 @@ ParamSpec param_from_json(const json& j, const std::string& method) {
   ParamSpec p;
   p.name = j.at("name").get<std::string>();
   const std::string type = j.value("type", "double");
-  bool known = false;
-  for (auto t : {ParamSpec::Type::Int, ParamSpec::Type::Double, ParamSpec::Type::Bool, ParamSpec::Type::String,
-                 ParamSpec::Type::List})
-    if (type == type_name(t)) p.type = t, known = true;
+  const auto known = type_from_name(type);
   if (!known) throw ConfigError("method '" + method + "': parameter '" + p.name + "' has unknown type '" + type + "'");
+  p.type = *known;
   const json& d = j.value("default", json(""));
   p.default_value = d.is_string() ? d.get<std::string>() : d.dump();
   p.help = j.value("help", "");

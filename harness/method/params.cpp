@@ -104,6 +104,13 @@ const char* type_name(ParamSpec::Type t) {
   return "?";
 }
 
+std::optional<ParamSpec::Type> type_from_name(const std::string& name) {
+  for (auto t : {ParamSpec::Type::Int, ParamSpec::Type::Double, ParamSpec::Type::Bool, ParamSpec::Type::String,
+                 ParamSpec::Type::List})
+    if (name == type_name(t)) return t;
+  return std::nullopt;
+}
+
 Params resolve_params(const std::string& method, const std::vector<ParamSpec>& specs,
                       const std::map<std::string, std::string>& given) {
   std::vector<std::string> names;

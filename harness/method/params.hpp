@@ -64,6 +64,9 @@ struct ParamSpec {
 };
 
 const char* type_name(ParamSpec::Type t);
+/// The type a name written by type_name() denotes (the plug-in ABI and the subprocess protocol send it as
+/// text); nullopt for an unknown name.
+std::optional<ParamSpec::Type> type_from_name(const std::string& name);
 
 /// A default value as a ParamSpec string ("0.05", "12").
 std::string default_string(double value);

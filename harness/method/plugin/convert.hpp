@@ -106,12 +106,10 @@ inline ParamSpec spec_from_c(const rgbd_param_spec& c, const std::string& method
   ParamSpec p;
   p.name = c.name ? c.name : "";
   const std::string type = c.type ? c.type : "";
-  bool known = false;
-  for (auto t : {ParamSpec::Type::Int, ParamSpec::Type::Double, ParamSpec::Type::Bool, ParamSpec::Type::String,
-                 ParamSpec::Type::List})
-    if (type == type_name(t)) p.type = t, known = true;
+  const auto known = type_from_name(type);
   if (!known || p.name.empty())
     throw ConfigError("plug-in method '" + method + "': parameter '" + p.name + "' has unknown type '" + type + "'");
+  p.type = *known;
   p.default_value = c.default_value ? c.default_value : "";
   p.help = c.help ? c.help : "";
   const std::string choices = c.choices ? c.choices : "";
