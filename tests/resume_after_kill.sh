@@ -36,6 +36,6 @@ echo "restored $restored cell(s)"
 [ "$restored" -ge 2 ] || { echo "FAIL: no cell was restored"; cat "$dir/resume.log"; exit 1; }
 
 # Everything but timings and memory must match the uninterrupted run.
-/usr/bin/python3 "$(dirname "$0")/compare_tables.py" "$dir/whole" "$dir/cut"
+/usr/bin/python3 "$(dirname "$0")/compare_tables.py" "$bin" "$dir/whole" "$dir/cut"
 diff -r "$dir/whole/trajectories" "$dir/cut/trajectories"
 echo "PASS"

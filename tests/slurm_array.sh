@@ -108,7 +108,7 @@ grep -q "4 finished, 0 failed, 0 missing" "$dir/cluster/slurm/logs/merge.log" \
 grep -q "Cells ran on \`$host\` (4)" "$dir/cluster/report.md" || { echo "FAIL: report names no nodes"; exit 1; }
 echo "array of 4 cells and merge done after $(( $(date +%s) - started )) s"
 
-/usr/bin/python3 "$(dirname "$0")/compare_tables.py" "$dir/local" "$dir/cluster"
+/usr/bin/python3 "$(dirname "$0")/compare_tables.py" "$bin" "$dir/local" "$dir/cluster"
 diff -r "$dir/local/trajectories" "$dir/cluster/trajectories"
 
 # A lost cell (a node died): plan and merge name it, and a resubmission asks for it alone.
