@@ -24,19 +24,47 @@ def rate_text(r):
     return "no match kept" if r is None else pct(r, 3 if r < 0.01 else 2)
 
 
+def wilson(k, n, z=1.959963984540054):
+    """(p, lo, hi): a share and its 95% Wilson score interval."""
+    p = k / n
+    d = 1 + z * z / n
+    c = (p + z * z / (2 * n)) / d
+    h = z * ((p * (1 - p) / n + z * z / (4 * n * n)) ** 0.5) / d
+    return p, max(0.0, c - h), min(1.0, c + h)
+
+
+def rate_difference(oc, kc, op, kp):
+    """(difference, lo, hi) of the constrained minus the plain outlier rate, with Newcombe's 95% interval
+    (his method 10: from the two Wilson intervals). It treats every kept match as independent; matches of
+    one pair are not quite, so the interval is, if anything, too narrow, never too wide."""
+    pc, lc, uc = wilson(oc, kc)
+    pp, lp, up = wilson(op, kp)
+    d = pc - pp
+    return d, d - ((pc - lc) ** 2 + (up - pp) ** 2) ** 0.5, d + ((uc - pc) ** 2 + (pp - lp) ** 2) ** 0.5
+
+
 def outlier_finding(estimator, per_dataset):
     """per_dataset: {dataset: {"plain": (outliers, kept), "constrained": (outliers, kept)}}.
+    A dataset's rate is cut (or raised) only when the 95% interval of the difference of the two rates
+    lies below (above) zero; otherwise the two matchers cannot be told apart there.
     Returns (kind, sentence); kind: "rate" (the constraints cut the outlier rate on every dataset with
-    outliers), "mixed" (on some of them), "count" (cut the count but the rate nowhere), "none" (did not
-    cut it), "zero" (no outliers on any dataset for either matcher: nothing to separate)."""
+    outliers), "mixed" (on some of them), "count" (cut the rate nowhere, but the count), "none" (neither),
+    "zero" (no outliers on any dataset for either matcher: nothing to separate)."""
     with_outliers = [d for d, m in per_dataset.items() if m["plain"][0] > 0 or m["constrained"][0] > 0]
-    parts = []
-    lower_rate = []
+    parts, verdict = [], {}
     for d in with_outliers:
         (op, kp), (oc, kc) = per_dataset[d]["plain"], per_dataset[d]["constrained"]
         rp, rc = rate(op, kp), rate(oc, kc)
-        lower_rate.append(rc is not None and rp is not None and rc < rp)
-        parts.append(f"{d}: {rate_text(rc)} constrained vs {rate_text(rp)} plain ({oc} / {kc} vs {op} / {kp})")
+        if rc is None or rp is None:
+            verdict[d] = "tie"
+            diff = ""
+        else:
+            x, lo, hi = rate_difference(oc, kc, op, kp)
+            verdict[d] = "cut" if hi < 0 else "raised" if lo > 0 else "tie"
+            digits = 3 if abs(100 * x) < 0.1 else 2  # close small rates stay apart (as rate_text)
+            diff = (f"; difference {100 * x:+.{digits}f} [{100 * lo:+.{digits}f}, {100 * hi:+.{digits}f}] points" +
+                    ("" if verdict[d] != "tie" else ": cannot be told from zero"))
+        parts.append(f"{d}: {rate_text(rc)} constrained vs {rate_text(rp)} plain ({oc} / {kc} vs {op} / {kp}{diff})")
     silent = [d for d in per_dataset if d not in with_outliers]
     tail = (f"; {', '.join(silent)} {'has' if len(silent) == 1 else 'have'} no outlier for either matcher, so "
             f"{'it cannot' if len(silent) == 1 else 'they cannot'} separate them") if silent else ""
@@ -44,20 +72,19 @@ def outlier_finding(estimator, per_dataset):
         return "zero", f"{estimator}: neither matcher leaves an outlier on any dataset{tail}."
     total_p = sum(per_dataset[d]["plain"][0] for d in with_outliers)
     total_c = sum(per_dataset[d]["constrained"][0] for d in with_outliers)
-    cut = [d for d, low in zip(with_outliers, lower_rate) if low]
-    if all(lower_rate):
+    cut = [d for d in with_outliers if verdict[d] == "cut"]
+    if len(cut) == len(with_outliers):
         kind, lead = "rate", "the constraints cut the outlier rate on every dataset with outliers"
     elif cut:
         kind = "mixed"
         lead = (f"the constraints cut the outlier rate on {', '.join(cut)} but not on "
                 f"{', '.join(d for d in with_outliers if d not in cut)}")
     elif total_c < total_p:
-        kind, lead = "count", "the constraints cut the outlier count but not the rate (they keep fewer matches)"
+        kind, lead = "count", ("the constraints cut the outlier count but on no dataset a rate that can be told "
+                               "from the plain matcher's (they keep fewer matches)")
     else:
         kind, lead = "none", "the constraints did not cut the outliers"
     return kind, f"{estimator}: {lead} - {'; '.join(parts)}{tail}."
-
-
 
 
 # Paper 001: the fitness gate ----------------------------------------------------------------------------

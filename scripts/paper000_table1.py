@@ -11,6 +11,9 @@ import json
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import splits  # noqa: E402
+
 # Paper 000, Table I (8-core i7): frames -> (serial s, parallel s, speedup, efficiency %).
 PAPER = {2: (16, 18, 0.89, 11.11), 3: (53, 29, 1.83, 22.84), 4: (73, 31, 2.35, 29.44), 5: (112, 38, 2.95, 36.84),
          6: (127, 35, 3.63, 45.36), 7: (150, 41, 3.66, 45.73), 8: (198, 54, 3.67, 45.83), 9: (209, 60, 3.48, 43.54),
@@ -40,8 +43,9 @@ def main(results):
            "parallel ratio (the CI gate's definition), so it need not equal the ratio of the two medians. Paper: "
            "8-core i7 (its Table I).", ""]
     table = {}
+    tune = {sp["dataset"].rsplit("_n", 1)[0] for sp in summary["speedups"] if sp.get("split") == "tune"}
     for seq, by_n in sorted(series.items()):
-        out += ["## " + seq, "", "| # frames | serial [s] | parallel [s] | speedup | efficiency [%] | paper serial [s] | "
+        out += ["## " + splits.mark(seq, "tune" if seq in tune else ""), "", "| # frames | serial [s] | parallel [s] | speedup | efficiency [%] | paper serial [s] | "
                 "paper parallel [s] | paper speedup | paper efficiency [%] |", "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
         for n in sorted(by_n):
             sp = by_n[n]
@@ -55,6 +59,8 @@ def main(results):
             ps = PAPER.get(n, ("–",) * 4)
             out.append("| %d | %.2f | %.2f | %.2f | %.1f | %s | %s | %s | %s |" % (n, s, p, speedup, eff, *ps))
         out.append("")
+    if tune & set(series):
+        out += [splits.NOTE, ""]
     with open(os.path.join(results, "table1.md.tmp"), "w") as f:
         f.write("\n".join(out) + "\n")
     os.replace(os.path.join(results, "table1.md.tmp"), os.path.join(results, "table1.md"))

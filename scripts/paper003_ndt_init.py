@@ -12,6 +12,9 @@ import os
 import statistics
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import splits  # noqa: E402
+
 
 def median(values):
     values = [v for v in values if v == v]
@@ -32,9 +35,11 @@ def main(results):
         ndt = median([float(p["ms.ndt"]) for p in mine if p.get("ms.ndt")])
         ok, gt = int(r["pairs_gt_ok"]), int(r["pairs_with_gt"])
         ate = float(r["ate_rmse_m"]) * 100 if r["ate_rmse_m"] else float("nan")
-        out.append(f"| {r['dataset']} | {r['method']} | {ok} / {gt} | {100.0 * ok / gt if gt else float('nan'):.1f} "
+        out.append(f"| {splits.mark(r['dataset'], r.get('split'))} | {r['method']} | {ok} / {gt} | {100.0 * ok / gt if gt else float('nan'):.1f} "
                    f"| {float(r['pair_trans_err_median_cm']):.2f} | {float(r['pair_rot_err_median_deg']):.2f} "
                    f"| {ate:.2f} | {'-' if ndt != ndt else f'{ndt:.1f}'} |")
+    if any(r.get("split") == "tune" for r in runs):
+        out += ["", splits.NOTE]
     path = os.path.join(results, "ndt_init.md")
     with open(path + ".tmp", "w") as f:
         f.write("\n".join(out) + "\n")

@@ -12,6 +12,9 @@ import os
 import statistics
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import splits  # noqa: E402
+
 PUBLISHED = {"ransac": "121", "msac": "109", "mlesac": "113"}
 
 
@@ -48,7 +51,9 @@ def main(results):
             "Outliers / correspondences kept, per method and dataset (the synthetic sequence's ground truth is exact; "
             "TUM's is motion capture on its own clock, see `rgbd-bench time-offset`).", ""]
     datasets = sorted({r["dataset"] for r in rows})
-    out += ["| method | " + " | ".join(datasets) + " |", "|---|" + "---:|" * len(datasets)]
+    split = {r["dataset"]: r.get("split", "") for r in rows}
+    out += ["| method | " + " | ".join(splits.mark(d, split[d]) for d in datasets) + " |",
+            "|---|" + "---:|" * len(datasets)]
     for method in dict.fromkeys(r["method"] for r in rows):
         cells = []
         for d in datasets:
@@ -57,6 +62,8 @@ def main(results):
             kept = sum(int(r["kept"]) for r in mine if r.get("kept"))
             cells.append(f"{outliers} / {kept}")
         out.append(f"| {method} | " + " | ".join(cells) + " |")
+    if any(split[d] == "tune" for d in datasets):
+        out += ["", splits.NOTE]
     path = os.path.join(results, "outliers.md")
     with open(path + ".tmp", "w") as f:
         f.write("\n".join(out) + "\n")

@@ -239,14 +239,16 @@ def claims_section(rep, paper):
         d, reason = dec[c["id"]]
         rep.add(f"| `{c['id']}`: {cell(c['claim'])} | {cell(c['where'])} | {'yes' if c.get('central') else 'no'} | "
                 f"{cell(verdicts.criterion_text(c))} | {cell(ours)} | {units} | **{d}**: {cell(reason)} |")
-    rep.add("\nThe tables and findings below are the earlier reference runs, most of them on tune-split data (†): "
-            "they are shown for comparison with the paper's own tables and never enter the verdict above.\n")
+    rep.add("\nThe tables and findings below are the reference runs of the paper's own protocol, most of them on "
+            "tune-split data (†): they are shown for comparison with the paper's own tables and never enter the "
+            "verdict above.\n")
 
 
 def paper000(rep):
     table1, fig4 = rep.folder("paper000_table1"), rep.folder("paper000_fig4")
-    rows = md_rows(os.path.join(table1, "table1.md"))
-    last = [r for r in rows if r and r[0] == "40"]
+    path = os.path.join(table1, "table1.md")
+    names = re.findall(r"^## (\S+)", open(path).read(), flags=re.M) if os.path.exists(path) else []
+    last = [r for r in md_rows(path) if r and r[0] == "40"]  # one row per table, in the order of its headings
     runs = lowest_first(read_csv(os.path.join(table1, "runs.csv")))
     fig = lowest_first(read_csv(os.path.join(fig4, "runs.csv")))
     fig_datasets = sorted({d for (_, d) in fig})
@@ -277,8 +279,9 @@ def paper000(rep):
             shares.append(claims.failed_share_finding(d, int(r["pairs_with_gt"]), int(r["pairs_gt_ok"]),
                                                       fnum(r["ate_rmse_m"]) or float("nan"))[1])
     if last:
-        rep.add(f"**Where and why it differs.** At 40 frames our speedup is {last[0][3]}x on 2 threads "
-                f"(efficiency {last[0][4]}%), the paper's {last[0][7]}x on 8 cores ({last[0][8]}%). The two "
+        ours = " and ".join(f"{r[3]}x on {n} (efficiency {r[4]}%)" for n, r in zip(names, last))
+        rep.add(f"**Where and why it differs.** At 40 frames our speedup on 2 threads is {ours}, the paper's "
+                f"{last[0][7]}x on 8 cores ({last[0][8]}%). The two "
                 "efficiencies are not compared: efficiency falls as cores are added, so a 2-thread figure says "
                 "nothing of an 8-core one; the paper gives no 2-core row. " +
                 ("Judged against ground truth, " + "; ".join(shares) + " (`runs.csv`). " if shares else "") +

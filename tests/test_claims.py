@@ -9,22 +9,29 @@ import claims  # noqa: E402
 
 
 def outliers():
-    # The committed 2 cm run's fr1/xyz numbers: the constrained rate is higher although the count is lower.
+    # The constrained rate is higher although the count is lower, and the two rates cannot be told apart.
     per = {"fr1": {"plain": (140, 10000), "constrained": (100, 6400)}, "synthetic": {"plain": (0, 5000), "constrained": (0, 4000)}}
     kind, s = claims.outlier_finding("ransac", per)
-    assert kind == "count" and "count but not the rate" in s and "1.56% constrained vs 1.40% plain" in s, s
+    assert kind == "count" and "outlier count but on no dataset a rate" in s and "1.56% constrained vs 1.40% plain" in s, s
+    assert "cannot be told from zero" in s, s
     assert "synthetic has no outlier for either matcher, so it cannot separate them" in s, s
-    per["fr1"]["constrained"] = (50, 6400)  # contrary: the rate falls too
+    per["fr1"]["constrained"] = (50, 6400)  # contrary: the rate falls, beyond its interval
     kind, s = claims.outlier_finding("ransac", per)
     assert kind == "rate" and "cut the outlier rate on every dataset with outliers" in s, s
     per["fr1"]["constrained"] = (200, 6400)  # contrary: more outliers
     kind, s = claims.outlier_finding("ransac", per)
     assert kind == "none" and "did not cut" in s, s
     assert claims.outlier_finding("msac", {"syn": {"plain": (0, 10), "constrained": (0, 5)}})[0] == "zero"
-    # The committed 3 cm run: the rate falls on fr1/xyz and rises on the synthetic pairs.
-    mixed = {"fr1": {"plain": (203, 4568), "constrained": (81, 2274)}, "syn": {"plain": (5, 5504), "constrained": (5, 4481)}}
+    # One outlier apart (the committed synthetic 4 / 4480 vs 5 / 5504) is no cut, whatever the point rates.
+    one = {"syn": {"plain": (5, 5504), "constrained": (4, 4480)}}
+    kind, s = claims.outlier_finding("ransac", one)
+    assert kind == "count" and "cannot be told from zero" in s, s
+    mixed = {"fr1": {"plain": (203, 4568), "constrained": (50, 2274)}, "syn": {"plain": (5, 5504), "constrained": (5, 4481)}}
     kind, s = claims.outlier_finding("ransac", mixed)
     assert kind == "mixed" and "cut the outlier rate on fr1 but not on syn" in s, s
+    # Newcombe (Stat. Med. 1998, Table II, example a): 56/70 vs 48/80, method 10 gives +0.0524 to +0.3339.
+    d, lo, hi = claims.rate_difference(56, 70, 48, 80)
+    assert abs(d - 0.2) < 1e-12 and round(lo, 4) == 0.0524 and round(hi, 4) == 0.3339, (d, lo, hi)
 
 
 def gate():

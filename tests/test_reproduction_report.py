@@ -29,7 +29,7 @@ with tempfile.TemporaryDirectory() as tmp:
         "its source is named": "From `../results/paper000_table1/table1.md`" in text,
         "headings are demoted under the paper's": "#### fr1_xyz" in text,
         "the plot is linked relative to the report": "](../results/paper000_table1/plots/fig7_speedup.png)" in text,
-        "the prose quotes the file's speedups": "our speedup is 2.00x on 2 threads (efficiency 91.3%), the paper's 3.71x on 8 cores (46.37%)" in text,
+        "the prose quotes the file's speedups": "our speedup on 2 threads is 2.00x on fr1_xyz (efficiency 91.3%), the paper's 3.71x on 8 cores (46.37%)" in text,
         "without test-split runs the registry's verdict is untestable, never failed":
             "**Verdict (registered claims, test split): not testable here**" in text,
         "every registered claim is listed": "`fpfh_more_accurate`" in text and "`parallel_faster`" in text,
