@@ -7,7 +7,7 @@ per paper what it claims, its published table, ours from the same protocol, the 
 the numbers differ. Every number in the report is read from a results file; the prose carries none.
 
   full:    results/<experiment>/ (the committed reference runs, overwritten) and paper/REPRODUCTION.md;
-           about 30 minutes on 2 cores
+           about 50 minutes on 2 vCPUs (results/reproduce_times.csv has each step's)
   --quick: each experiment's `quick` profile into results/quick/<experiment>/ and
            results/quick/REPRODUCTION.md; a few minutes
 
