@@ -11,11 +11,6 @@ bash scripts/setup.sh
 phase "packages"
 bash scripts/build.sh
 phase "build (every default target)"
-# CTest starts the tests it expects to take longest first when it has their costs; a fresh clone has none,
-# so the 2-minute trajectory test used to start last and run alone at the end. tests/ctest_costs.txt holds
-# the per-test seconds of a fresh-clone run (CTest's own CTestCostData.txt format); later runs update the copy.
-mkdir -p build/Testing/Temporary
-[ -f build/Testing/Temporary/CTestCostData.txt ] || cp tests/ctest_costs.txt build/Testing/Temporary/CTestCostData.txt
 # Under a virtual X display where there is none, so the mesh preview test renders (Open3D needs OpenGL).
 if [ -z "${DISPLAY:-}" ] && command -v xvfb-run >/dev/null; then
   xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build --output-on-failure --no-tests=error -j"$(nproc)"
