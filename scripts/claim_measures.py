@@ -21,6 +21,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import verdicts  # noqa: E402
+from intervals import wilson  # noqa: E402
 
 BOOTSTRAP_RESAMPLES = 10000
 BOOTSTRAP_SEED = 1  # fixed: the same results give the same intervals
@@ -61,16 +62,6 @@ def bootstrap_mean(values, seed=BOOTSTRAP_SEED):
     rng = random.Random(seed)
     means = sorted(statistics.fmean(rng.choices(values, k=len(values))) for _ in range(BOOTSTRAP_RESAMPLES))
     return est, means[int(0.025 * BOOTSTRAP_RESAMPLES)], means[int(0.975 * BOOTSTRAP_RESAMPLES) - 1]
-
-
-def wilson(k, n, z=1.959963984540054):
-    if n == 0:
-        return None, None, None
-    p = k / n
-    d = 1 + z * z / n
-    c = (p + z * z / (2 * n)) / d
-    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
-    return p, max(0.0, c - h), min(1.0, c + h)
 
 
 def poisson_rate(events, exposure):

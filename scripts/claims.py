@@ -8,6 +8,13 @@ from the claims registry (paper/claims/*.yaml) and scripts/verdicts.py.
 """
 
 
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from intervals import rate_difference  # noqa: E402
+
+
 def pct(x, digits=2):
     return f"{100 * x:.{digits}f}%"
 
@@ -22,25 +29,6 @@ def rate(outliers, kept):
 def rate_text(r):
     """A rate as a percentage, with a third decimal below 1% so that close small rates stay apart."""
     return "no match kept" if r is None else pct(r, 3 if r < 0.01 else 2)
-
-
-def wilson(k, n, z=1.959963984540054):
-    """(p, lo, hi): a share and its 95% Wilson score interval."""
-    p = k / n
-    d = 1 + z * z / n
-    c = (p + z * z / (2 * n)) / d
-    h = z * ((p * (1 - p) / n + z * z / (4 * n * n)) ** 0.5) / d
-    return p, max(0.0, c - h), min(1.0, c + h)
-
-
-def rate_difference(oc, kc, op, kp):
-    """(difference, lo, hi) of the constrained minus the plain outlier rate, with Newcombe's 95% interval
-    (his method 10: from the two Wilson intervals). It treats every kept match as independent; matches of
-    one pair are not quite, so the interval is, if anything, too narrow, never too wide."""
-    pc, lc, uc = wilson(oc, kc)
-    pp, lp, up = wilson(op, kp)
-    d = pc - pp
-    return d, d - ((pc - lc) ** 2 + (up - pp) ** 2) ** 0.5, d + ((uc - pc) ** 2 + (pp - lp) ** 2) ** 0.5
 
 
 def outlier_finding(estimator, per_dataset):

@@ -11,20 +11,13 @@ diff is the pose-by-pose counterpart.
 import argparse
 import csv
 import io
-import json
 import os
 import subprocess
 import sys
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def measured_columns(bench):
-    schema = json.loads(subprocess.run([bench, "schema", "--json"], capture_output=True, text=True, check=True).stdout)
-    runs = next(t for t in schema["tables"] if t["file"] == "runs.csv")
-    names = {c["name"] for c in runs["columns"] if not c["deterministic"] and not c["family"]}
-    prefixes = tuple(c["name"].split(".")[0] + "." for c in runs["columns"] if not c["deterministic"] and c["family"])
-    return names, prefixes
+sys.path.insert(0, os.path.join(REPO, "scripts"))
+from schema_columns import is_measured, measured_columns  # noqa: E402
 
 
 def rows(text):
@@ -36,7 +29,7 @@ def main():
     ap.add_argument("rev", nargs="?", default="HEAD")
     ap.add_argument("--bench", default=os.path.join(REPO, "build", "rgbd-bench"))
     args = ap.parse_args()
-    names, prefixes = measured_columns(args.bench)
+    measured = measured_columns(args.bench, "runs.csv")
     files = subprocess.run(["git", "-C", REPO, "ls-files", "results/*/runs.csv"], capture_output=True, text=True,
                            check=True).stdout.split()
     changed = 0
@@ -53,7 +46,7 @@ def main():
         diffs = {}
         for k in set(o) & set(n):
             for c in set(o[k]) | set(n[k]):
-                if c not in names and not c.startswith(prefixes) and o[k].get(c, "") != n[k].get(c, ""):
+                if not is_measured(c, measured) and o[k].get(c, "") != n[k].get(c, ""):
                     diffs.setdefault(c, []).append((k, o[k].get(c, ""), n[k].get(c, "")))
         changed += bool(diffs or set(o) ^ set(n))
         what = ", ".join(f"{c} ({len(v)} rows, e.g. {v[0][0][0]} @ {v[0][0][1]}: {v[0][1]!r} -> {v[0][2]!r})"
