@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Every committed reference run was made at a clean revision: each git-tracked results/*/meta.json says
-dirty = false and names a revision of this repository. The tuning records under results/tuning/ are
-history (their README says so) and no report reads them. Prints PASS."""
+"""Every committed reference run was made at a clean revision: each git-tracked results/*/meta.json and
+results/tuning/*/meta.json says dirty = false and names a revision of this repository. The tuning records
+are history (their README says so) and no report reads them. Prints PASS."""
 import json
 import os
 import subprocess
@@ -14,8 +14,6 @@ failed = []
 if not tracked:
     failed.append("no committed meta.json found (not a git checkout?)")
 for path in tracked:
-    if path.startswith("results/tuning/"):
-        continue
     git = json.load(open(os.path.join(REPO, path))).get("git", {})
     if git.get("dirty") is not False:
         failed.append(f"{path}: made from a dirty tree (revision {git.get('revision', '?')[:12]})")

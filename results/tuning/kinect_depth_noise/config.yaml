@@ -6,6 +6,9 @@
 # noise row now measures the depth residual along the ray (tilt-free); results/tuning/kinect_depth_noise/
 # tuning.md gives the curves before and after. The rankings of every method of experiments/realism.yaml at
 # stride 5 on both give the two rank correlations on the tune half; the test half (realism.yaml) is run after.
+# A record of its time: its tuning.md describes the desk path of generator 6. Run again, this config renders
+# today's desk path (generator 8: eye 0.8 m from the desk, gaze moving with it; experiments/tuning/desk_path.yaml)
+# in desk-7x10, so its figures will differ from the record.
 name: kinect_depth_noise
 seed: 1
 threads: [2]

@@ -8,6 +8,9 @@
 # experiments/realism.yaml at stride 5 on both, give the two rank correlations of the chosen desk on the
 # tune half, beside kinect_fattening's fattening_px 4 row (the desk before the print). The test half
 # (realism.yaml: seed 100, frames 120-239) is run only after the choice.
+# A record of its time: its tuning.md describes the desk path of generator 5. Run again, this config renders
+# today's desk path (generator 8: eye 0.8 m from the desk, gaze moving with it; experiments/tuning/desk_path.yaml)
+# in desk-7x10, so its figures will differ from the record.
 name: kinect_desk_print
 seed: 1
 threads: [2]

@@ -4,6 +4,9 @@
 # fattens by up to ~4 px), each at stride 5, 24 frames. `rgbd-bench realism` on each synthetic folder
 # against frames 0:120 gives the missing depth near edges and the two rank correlations the value is
 # chosen by; the test half (realism.yaml: seed 100, frames 120-239) is run only after the choice.
+# A record of its time: its tuning.md describes the desk path of generator 3. Run again, this config renders
+# today's desk path (generator 8: eye 0.8 m from the desk, gaze moving with it; experiments/tuning/desk_path.yaml)
+# in desk-7x10, so its figures will differ from the record.
 name: kinect_fattening
 seed: 1
 threads: [2]
