@@ -36,7 +36,7 @@ target_include_directories(rgbd_blocks PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(rgbd_blocks PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(rgbd_blocks PRIVATE ${PCL_LIBRARIES} Open3D::Open3D)  # Open3D: pose graph only
 
-# Surface meshing (issue 10). CGAL's templates compile slowly (30-40 s a file), so one reconstruction
+# Surface meshing. CGAL's templates compile slowly (30-40 s a file), so one reconstruction
 # algorithm per translation unit, and CGAL stays private to this library.
 add_library(rgbd_meshing STATIC
   blocks/meshing/surface_mesh.cpp
@@ -51,7 +51,7 @@ add_library(rgbd_meshing STATIC
 )
 target_link_libraries(rgbd_meshing PUBLIC rgbd_harness PRIVATE CGAL::CGAL CGAL::Eigen3_support Open3D::Open3D)
 
-# Comparison methods (issue 5): one file per library; Open3D is linked here only.
+# Comparison methods: one file per library; Open3D is linked here only.
 add_library(rgbd_baselines STATIC
   baselines/pcl_baselines.cpp
   baselines/open3d_baselines.cpp

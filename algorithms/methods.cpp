@@ -20,7 +20,7 @@ void register_builtin_methods(Registry& registry) {
   registry.add<HarrisSurfConstrained>();
   registry.add<Micp>();
   registry.add<CentroidIcp>();
-  // Baselines (issue 5): the libraries a researcher would use instead.
+  // Baselines: the libraries a researcher would use instead.
   registry.add<Open3dRgbdOdometry>();
   registry.add<Open3dIcpPointToPlane>();
   registry.add<Open3dColoredIcp>();

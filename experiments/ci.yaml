@@ -1,4 +1,4 @@
-# The CI regression gate's suite (issue 9): the paper methods recorded so far on a synthetic sequence and a slice of
+# The CI regression gate's suite: the paper methods recorded so far on a synthetic sequence and a slice of
 # TUM fr1/xyz, serial and on 2 threads in one process. Expectations: results/baseline/ci.yaml, checked by
 # `rgbd-bench check` (scripts/test.sh runs it after the unit tests). Sized for <= 5 minutes on 2 cores.
 name: ci
@@ -11,7 +11,7 @@ allocator: {trim_threshold: 1073741824, mmap_threshold: 33554432}
 repeats: 3   # speedup = median serial / median 2-thread wall time over the repeats
 success: {max_trans_cm: 5, max_rot_deg: 2}
 datasets:
-  # Through the Kinect model (issue 23: quantised, partly missing depth, exposure and shot noise), so the
+  # Through the Kinect model (quantised, partly missing depth, exposure and shot noise), so the
   # gate also guards the sensor model the other synthetic experiments use; the analytic renderer before.
   - name: synthetic_room
     synthetic: {scene: room-4x5, sensor: kinect, trajectory: handheld, frames: 30, seed: 21}

@@ -2,7 +2,7 @@
 # its published form and the strongest library baselines, on the same frames of the default synthetic
 # hand-held sequence (`rgbd-bench generate`'s defaults: a walk around an office desk in a furnished 7 m x
 # 10 m room, paper 002's Table 1 room size, with fr1/desk's speeds and viewing distance) rendered by the
-# ray-traced Kinect v1 model (issue 23: missing depth, disparity steps, colour/depth stamps 12 ms apart,
+# ray-traced Kinect v1 model (missing depth, disparity steps, colour/depth stamps 12 ms apart,
 # motion blur), at 1 and 2 threads: the serial baseline and the parallel run, same process, same
 # allocator settings.
 #

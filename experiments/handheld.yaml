@@ -1,5 +1,5 @@
 # The default synthetic hand-held sequence (`rgbd-bench generate` with no options: desk-7x10, the `scan`
-# path with fr1/desk's motion, the Kinect model, 120 frames) at stride 5, as issue 23's target reads:
+# path with fr1/desk's motion, the Kinect model, 120 frames) at stride 5, as the realism target reads:
 # `sift_fpfh_icp` should register >= 70% of its pairs within 5 cm / 2 deg. Seed 1 is generate's default and
 # a tune seed (experiments/splits.yaml); seeds 100-104 are test seeds, reported apart (split column). No
 # value of the path, the scene or the sensor was chosen from a method's result on these sequences: the

@@ -1,4 +1,4 @@
-# Meshes for qualitative review (issue 10): every paper method and two baselines fuse their map of a
+# Meshes for qualitative review: every paper method and two baselines fuse their map of a
 # synthetic room (exact surface known) and of TUM fr1/xyz; `rgbd-bench mesh results/meshes` then meshes
 # each map with CGAL and puts them side by side (a poorer registration shows as doubled walls).
 #   ./build/rgbd-bench run experiments/meshes.yaml --output results/meshes

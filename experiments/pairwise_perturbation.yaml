@@ -1,4 +1,4 @@
-# Pairwise perturbation benchmark (issue 5; libpointmatcher / Pomerleau et al. 2013 style):
+# Pairwise perturbation benchmark (libpointmatcher / Pomerleau et al. 2013 style):
 # `rgbd-bench pairwise experiments/pairwise_perturbation.yaml`. 12 fixed frame pairs per dataset drawn
 # with the seed, each method started from the ground-truth pose perturbed by each magnitude in 2 random
 # directions; per method the distribution of the final errors and its 50/75/95% quantiles

@@ -1,4 +1,4 @@
-# The tune and test splits of every RGB-D dataset the project uses (issue 21: fair inputs).
+# The tune and test splits of every RGB-D dataset the project uses (fair inputs).
 #
 # A default chosen by measuring (tuned_on: tune, `rgbd-bench methods`) is measured on the tune split only,
 # with its sweep committed under experiments/tuning/. Results are reported on the test split. Each test

@@ -3,10 +3,13 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <omp.h>
+#include <pcl/registration/correspondence_estimation.h>
 
 #include "algorithms/blocks/refine/gicp.hpp"
 #include "algorithms/blocks/refine/icp_point_to_plane.hpp"
 #include "algorithms/blocks/refine/icp_point_to_point.hpp"
+#include "algorithms/blocks/refine/parallel_correspondences.hpp"
 
 using namespace rgbd;
 
@@ -96,4 +99,53 @@ TEST(Gicp, RecoversAKnownTransform) {
 TEST(Gicp, EmptyCloudIsAnError) {
   const blocks::IcpCloud empty(std::vector<Eigen::Vector3f>{}), one(corner_cloud().points);
   EXPECT_THROW(blocks::Gicp{}.align(empty, one, Pose::Identity()), std::invalid_argument);
+}
+
+TEST(ParallelCorrespondences, ThePairsAndOrderOfPclsSearchOnAnyThreadCount) {
+  // PCL's serial CorrespondenceEstimation is the reference: the same (source, target, distance) triples in
+  // the same order, with the distance cut dropping some, on 1 and on 3 threads.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr source(new pcl::PointCloud<pcl::PointXYZ>), target(new pcl::PointCloud<pcl::PointXYZ>);
+  for (int i = 0; i < 4000; ++i) source->push_back(pcl::PointXYZ(u(rng), u(rng), u(rng)));
+  for (int i = 0; i < 3000; ++i) target->push_back(pcl::PointXYZ(u(rng), u(rng), 0.5f * u(rng)));
+  pcl::registration::CorrespondenceEstimation<pcl::PointXYZ, pcl::PointXYZ, float> serial;
+  serial.setInputSource(source);
+  serial.setInputTarget(target);
+  pcl::Correspondences expected;
+  serial.determineCorrespondences(expected, 0.05);
+  ASSERT_GT(expected.size(), 500u);
+  ASSERT_LT(expected.size(), source->size());  // the cut is exercised
+  for (const int threads : {1, 3}) {
+    omp_set_num_threads(threads);
+    blocks::ParallelCorrespondenceEstimation<pcl::PointXYZ> parallel;
+    parallel.setInputSource(source);
+    parallel.setInputTarget(target);
+    pcl::Correspondences got;
+    parallel.determineCorrespondences(got, 0.05);
+    ASSERT_EQ(got.size(), expected.size()) << threads << " threads";
+    for (size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(got[i].index_query, expected[i].index_query);
+      EXPECT_EQ(got[i].index_match, expected[i].index_match);
+      EXPECT_EQ(got[i].distance, expected[i].distance);
+    }
+  }
+  omp_set_num_threads(omp_get_num_procs());
+}
+
+TEST(IcpPointToPoint, TheSameResultToTheLastBitOnOneAndThreeThreads) {
+  // Its nearest-neighbour queries run on the caller's OpenMP threads (a frame-to-map step); the answer may
+  // not depend on how many.
+  const Corner target_c = corner_cloud();
+  const blocks::IcpCloud source(moved(target_c, known_transform().inverse()).points), target(target_c.points);
+  blocks::IcpPointToPoint icp;
+  omp_set_num_threads(1);
+  const auto one = icp.align(source, target, Pose::Identity());
+  omp_set_num_threads(3);
+  const auto three = icp.align(source, target, Pose::Identity());
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(one.transform.matrix(), three.transform.matrix());
+  EXPECT_EQ(one.inliers, three.inliers);
+  EXPECT_EQ(one.rmse, three.rmse);
+  EXPECT_EQ(one.fitness_score, three.fitness_score);
 }

@@ -131,6 +131,8 @@ TEST(SiftFpfhIcp, TheIdentityGuessRunsIcpAloneWithoutMatching) {
   ASSERT_TRUE(r.ok) << r.failure;
   EXPECT_EQ(r.matches, 0);
   for (const auto& [stage, ms] : r.times.ms) EXPECT_TRUE(stage != "match" && stage != "ransac") << stage;
+  for (const auto& [stage, ms] : t.ms) EXPECT_TRUE(stage != "sift3d" && stage != "fpfh") << stage;  // nor keypoints
+  EXPECT_EQ(pa->keypoints, 0u);
   const Pose truth = a.inverse() * b;  // target a, source b: p_a = truth * p_b
   EXPECT_LT((r.T_target_source.translation() - truth.translation()).norm(), 0.01);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Comparison methods from Open3D 0.16 (issue 5), frame to frame through the same harness as the paper
+// Comparison methods from Open3D 0.16, frame to frame through the same harness as the paper
 // methods. Open3D stays inside open3d_baselines.cpp / open3d_frame.cpp.
 //   open3d_rgbd_odometry      ComputeRGBDOdometry: photometric (Steinbruecker et al. 2011, "color") or
 //                             hybrid photometric + geometric (Kerl et al. 2013 style, "hybrid") Jacobian

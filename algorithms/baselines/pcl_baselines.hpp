@@ -1,5 +1,5 @@
 #pragma once
-// Comparison methods from PCL 1.13 (issue 5): frame-to-frame point-to-point ICP, point-to-plane ICP,
+// Comparison methods from PCL 1.13: frame-to-frame point-to-point ICP, point-to-plane ICP,
 // GICP and NDT on voxel-filtered clouds of each depth image, run through the same harness as the
 // paper methods. The PCL registration templates live in the blocks (algorithms/blocks/refine/), one per
 // translation unit; this file only picks a block and feeds it.

@@ -144,11 +144,14 @@ std::unique_ptr<PreparedFrame> SiftFpfhIcp::prepare(const RgbdFrame& frame, cons
       }
     if (n) out->normal_spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter / double(n)).eigenvalues()(1);
   }
-  {
+  // ICP from the identity (sec. VII's comparison) matches nothing: no keypoints, no descriptors.
+  const bool matching = setting_.initial_guess == Setting::InitialGuess::Ransac;
+  out->keypoint_cloud.reset(new blocks::ColorCloud);
+  if (matching) {
     ScopedStage stage(times, "sift3d");  // module 3
     out->keypoint_cloud = blocks::Sift3D{setting_.sift}.detect(filtered);
   }
-  if (setting_.correspondences == Setting::Correspondences::Fpfh) {
+  if (matching && setting_.correspondences == Setting::Correspondences::Fpfh) {
     ScopedStage stage(times, "fpfh");  // module 4
     out->descriptors = blocks::compute_fpfh(out->keypoint_cloud, filtered, normals, setting_.fpfh_radius);
   }

@@ -6,8 +6,8 @@
 // RANSAC inliers -> initial guess -> point-to-point ICP (kd-tree) -> local transform; the runner chains
 // local to global (module 7's transforms). The paper gives no numeric parameters except the 10 cm fusion
 // rule and every 5th frame: the values below are Kinect-scale choices, recorded in parameters(), tuned on
-// fr1/xyz's tune split (every 5th frame; experiments/tuning/sift_fpfh_icp.yaml) so that 40 frames run serially in <= 10 s here (the issue's target: 100x the
-// paper's 1009 s) at ATE < 5 cm; see the closing note of issue 3 for the trade-off measured.
+// fr1/xyz's tune split (every 5th frame; experiments/tuning/sift_fpfh_icp.yaml) so that 40 frames run serially in <= 10 s here (a target of 100x the
+// paper's 1009 s) at ATE < 5 cm; the trade-off is measured in results/tuning/sift_fpfh_icp.
 #include <vector>
 
 #include "algorithms/blocks/features/sift3d.hpp"

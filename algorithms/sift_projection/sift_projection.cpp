@@ -153,7 +153,7 @@ bool SiftProjection::estimate(const std::vector<Eigen::Vector3d>& src, const std
   // chains poses, so each pair's linear part is replaced by its nearest rotation and the translation is
   // refitted for that rotation (rigid_from_affine). Keeping the affine fit's own translation carried
   // (A - R) mean(src) into the pose: with a non-rigidity of ~0.006 and points 3-4 m away, about 2 cm per
-  // pair (issue 24, finding 1). The non-rigid remainder |A - R| is reported as a diagnostic.
+  // pair. The non-rigid remainder |A - R| is reported as a diagnostic.
   r.T_target_source = blocks::rigid_from_affine(*M, src, dst);
   r.counts.emplace_back("affine_nonrigidity", (M->leftCols<3>() - r.T_target_source.linear()).norm());
   return true;

@@ -6,7 +6,7 @@
 //   surviving pairs -> NDT refinement (Magnusson 2009) from that guess -> pose; the runner chains.
 // The paper gives no numeric parameter: every value below is ours, recorded in parameters().
 // `initial_guess: identity` runs NDT without the feature guess (the paper's Fig. 7 failure case).
-// Known weakness (issue 24, finding 5; scripts/motion_scale.py): on the test half of fr1/xyz (frames
+// Known weakness (scripts/motion_scale.py): on the test half of fr1/xyz (frames
 // 120-239) NDT shrinks the motion it refines. Over 1 s windows the estimate holds 0.935 of the true
 // translation and 0.932 of the true rotation; the feature guess alone (ndt_iterations = 0) holds 1.009 and
 // 1.028. The guess rules out the depth scale, the intrinsics, the homography filter and the trimmed

@@ -1,6 +1,6 @@
 #pragma once
 // `rgbd-bench mesh`: surfaces of the fused maps of a results folder (or of one cloud file) for
-// qualitative review (issue 10). Per map and algorithm: a binary PLY mesh, a PNG preview (three fixed
+// qualitative review. Per map and algorithm: a binary PLY mesh, a PNG preview (three fixed
 // views), and a row of meshes/mesh_stats.csv (size, boundary, components, time, peak memory, and on
 // synthetic scenes the mesh-to-ground-truth distance); meshes/meshes.md puts every method's mesh of a
 // scene side by side, and report.md gains the same section.

@@ -371,7 +371,7 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
   const double inv_ratio = ratio(a.invalid_fraction, b.invalid_fraction);
   double worst_noise = 0;
   for (double r : noise_ratios) worst_noise = std::max(worst_noise, std::abs(r - 1));
-  std::string targets = "\n## Targets (issue 23)\n\n| target | measured | met |\n|---|---|---|\n";
+  std::string targets = "\n## Targets\n\n| target | measured | met |\n|---|---|---|\n";
   auto met = [](bool ok) { return ok ? std::string("yes") : std::string("**no**"); };
   targets += "| missing-depth fraction within 30% of the real one | ratio " + format_cell(inv_ratio, 2) + " | " +
              met(std::isfinite(inv_ratio) && std::abs(inv_ratio - 1) <= 0.3) + " |\n";

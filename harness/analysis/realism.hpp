@@ -1,5 +1,5 @@
 #pragma once
-// Does a synthetic sequence look, to the methods, like a real one? (issue 23, `rgbd-bench realism`.)
+// Does a synthetic sequence look, to the methods, like a real one? (`rgbd-bench realism`.)
 // The same statistics on both: missing depth overall and near depth edges, depth noise against depth on
 // planar patches (PCL RANSAC planes), depth step sizes, keypoints per frame (SIFT, the project's SURF,
 // Harris), intensity and gradient histograms, colour noise in flat regions (Immerkaer 1996), image motion

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <random>
 #include <sstream>
@@ -48,11 +47,7 @@ CsvTable read_pairs(const std::string& runs_dir) {
   if (std::filesystem::exists(plain)) return read_csv(plain.string());
   const auto gz = std::filesystem::path(runs_dir) / "pairs.csv.gz";
   if (!std::filesystem::exists(gz)) throw InputError(runs_dir + ": no pairs.csv or pairs.csv.gz");
-  const auto tmp = std::filesystem::temp_directory_path() / ("rgbd-pairs-" + std::to_string(std::random_device{}()) + ".csv");
-  std::ofstream(tmp, std::ios::binary) << gunzip(gz);
-  CsvTable t = read_csv(tmp.string());
-  std::filesystem::remove(tmp);
-  return t;
+  return parse_csv(gunzip(gz), gz.string());
 }
 
 int need(const CsvTable& t, const char* column, const std::string& where) {

@@ -1,5 +1,5 @@
 #pragma once
-// How far and how blurred the scene moves through the image: two rows of `rgbd-bench realism` (issue 23).
+// How far and how blurred the scene moves through the image: two rows of `rgbd-bench realism`.
 // A synthetic path can match a recording's 6-DoF speeds and still move the scene less through the image:
 // a gaze held on one point turns the camera against its own translation (the desk path of generator 6
 // moved the desk 11.7 px per stride-5 pair, fr1/xyz's tune half 26.0 px). Matching and photometric

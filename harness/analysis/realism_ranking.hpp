@@ -1,5 +1,5 @@
 #pragma once
-// The ranking half of the realism report (issue 23): from a results folder that ran the same methods on a
+// The ranking half of the realism report: from a results folder that ran the same methods on a
 // synthetic and a real dataset (and, for scale, on a second real one), Spearman's rank correlation of their
 // success-rate rankings and of their ATE rankings, with Fisher-z intervals.
 #include <array>

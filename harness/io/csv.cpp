@@ -41,7 +41,10 @@ CsvTable read_csv(const std::string& path) {
   if (!in) throw InputError(path + ": cannot open");
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
+  return parse_csv(ss.str(), path);
+}
+
+CsvTable parse_csv(const std::string& text, const std::string& path) {
   std::vector<std::vector<std::string>> records;
   std::vector<std::string> record;
   std::string field;

@@ -17,6 +17,8 @@ struct CsvTable {
 std::string to_csv(const CsvTable& table);
 /// InputError naming the file on a missing file or a row with a different column count.
 CsvTable read_csv(const std::string& path);
+/// The same for CSV text already in memory (a decompressed file); `path` names it in the errors.
+CsvTable parse_csv(const std::string& text, const std::string& path);
 
 /// v with `digits` decimals; `if_not_finite` for NaN / infinity (an empty CSV field, a dash in a table).
 std::string format_fixed(double v, int digits, const char* if_not_finite = "");

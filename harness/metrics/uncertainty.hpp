@@ -1,5 +1,5 @@
 #pragma once
-// Uncertainty of the benchmark's numbers (issue 22).
+// Uncertainty of the benchmark's numbers.
 //   Moving-block bootstrap (Kuensch, "The jackknife and the bootstrap for general stationary
 //   observations", Ann. Statist. 17, 1989): a trajectory's per-frame errors are serially correlated
 //   (drift), so resampling single frames would understate the spread. Blocks of `block` consecutive

@@ -123,7 +123,7 @@ SlurmJob write_slurm_job(const Experiment& ex, const std::string& out_dir_arg, c
   fs::create_directories(slurm_dir / "logs");
   const std::string time = time_limit_for(ex, o);
   auto header = [&](const std::string& name, int cpus_per_task, const std::string& log) {
-    std::string h = "#!/bin/bash\n# Written by `rgbd-bench slurm` for experiment " + ex.name + " (issue 13).\n";
+    std::string h = "#!/bin/bash\n# Written by `rgbd-bench slurm` for experiment " + ex.name + ".\n";
     h += "#SBATCH --job-name=" + name + "\n#SBATCH --cpus-per-task=" + std::to_string(cpus_per_task) + "\n";
     h += "#SBATCH --output=" + (slurm_dir / "logs" / log).string() + "\n";
     if (!o.partition.empty()) h += "#SBATCH --partition=" + o.partition + "\n";

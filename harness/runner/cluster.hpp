@@ -1,5 +1,5 @@
 #pragma once
-// An experiment's cells on a cluster (issue 13): list them, run one, merge whatever has finished, and
+// An experiment's cells on a cluster: list them, run one, merge whatever has finished, and
 // hand the grid to Slurm as a job array. Slurm does the scheduling; the cells are the unit of work the
 // results folder already keeps (cells/<cell>.json, written atomically, restored by the same build).
 //

@@ -32,6 +32,18 @@ void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body
   }
 }
 
+void run_with_threads(int threads, const std::function<void()>& body) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(std::max(1, threads));
+  try {
+    body();
+  } catch (...) {
+    omp_set_num_threads(before);
+    throw;
+  }
+  omp_set_num_threads(before);
+}
+
 void begin_sequence(RegistrationMethod& method, const Sequence& seq, int threads) {
   cv::setNumThreads(1);
   pin_eigen_cache_sizes();  // Eigen's product blocking by fixed cache sizes, not the CPU's (eigen_kernels.hpp)

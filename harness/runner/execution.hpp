@@ -4,6 +4,7 @@
 // guard it the same way:
 //   - parallelism is the harness's alone: OpenCV's thread pool is off and nested OpenMP regions inside
 //     libraries (Open3D, PCL's OMP classes) get one thread, so `threads = 1` is a true serial baseline;
+//   - the global step runs once, its blocks' parallel loops on the cell's threads (run_with_threads);
 //   - begin_sequence() runs once, on one thread, before a sequence's first frame;
 //   - a frame's load + prepare and a pair's registration never throw: the reason is recorded and the
 //     other frames and pairs go on;
@@ -26,6 +27,12 @@ uint64_t pair_seed(uint64_t experiment_seed, size_t source_index);
 /// `contiguous`, thread t runs contiguous_chunk(n, threads, t) in order); library calls inside body are
 /// serial. body must not throw.
 void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body, bool contiguous = false);
+
+/// body() on the calling thread, with the OpenMP regions inside it (a block's parallel loop) on `threads`
+/// threads, the previous count restored after: the global step (optimise) is one call, so the blocks'
+/// own loops (frame-to-map ICP's nearest-neighbour queries) are the only parallelism it has, and a
+/// serial cell stays serial. Those loops give the same result for any thread count.
+void run_with_threads(int threads, const std::function<void()>& body);
 
 /// Switches OpenCV's own pool off and tells the method about the sequence (SequenceInfo: no truth) and
 /// the threads it will be called from.

@@ -1,5 +1,5 @@
 #pragma once
-// The main job's leaderboard (issue 26): one line per method and dataset of a results folder, from
+// The main job's leaderboard: one line per method and dataset of a results folder, from
 // runs.csv alone, by dataset (runs.csv's order) and within it by ATE (best first; runs without an ATE last): ATE RMSE (with its 95% interval
 // where runs.csv has one), pairs within the success bounds, frames/s at each thread count, and the
 // speedup of the largest thread count over one thread by the CI gate's definition (paired_speedup,

@@ -1,5 +1,5 @@
 #pragma once
-// `rgbd-bench compare RESULTS A B` (issue 22): two methods of one results folder on the same frame pairs.
+// `rgbd-bench compare RESULTS A B`: two methods of one results folder on the same frame pairs.
 // Per dataset and error (translation [cm], rotation [deg]) of the pairs both methods estimated: the median
 // of each, the median of the paired differences A - B with its 95% moving-block bootstrap interval
 // (blocks of ~1 s of pairs, seeded from the experiment seed), and the Wilcoxon signed-rank test. A pair

@@ -1,5 +1,5 @@
 #pragma once
-// The pairwise perturbation benchmark (issue 5), in the style of libpointmatcher's evaluation
+// The pairwise perturbation benchmark, in the style of libpointmatcher's evaluation
 // (Pomerleau, Colas, Siegwart & Magnenat, Autonomous Robots 2013): fixed frame pairs drawn with the
 // experiment seed, each method started from the ground-truth relative pose perturbed by a rotation of
 // rot_deg about a random axis and a translation of trans_m in a random direction, `draws` times per pair

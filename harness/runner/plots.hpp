@@ -1,5 +1,5 @@
 #pragma once
-// Plots of a results folder (issue 8): the numbers a plot needs that only C++ computes (the ATE's
+// Plots of a results folder: the numbers a plot needs that only C++ computes (the ATE's
 // alignment, with the TUM tools' association) go to plots/trajectory_errors.csv; scripts/plot_results.py
 // draws PNG + SVG from that file and the results CSVs. Plotting never touches the numeric results: a
 // failure is reported (plots/failed.txt, and in report.md) and the run's tables stay as they are.

@@ -1,5 +1,5 @@
 #pragma once
-// Published figures printed beside ours (issue 5): an experiment config's `published:` list names a
+// Published figures printed beside ours: an experiment config's `published:` list names a
 // method label, a dataset, a runs.csv metric column, the published value (in that column's unit) and
 // where it comes from; the report shows each with our median over repeats.
 #include <string>

@@ -4,7 +4,7 @@
 // Every file is rewritten atomically after each finished cell, so an interrupted experiment leaves
 // complete tables of the cells that finished. Each finished cell is also kept as cells/<cell>.json (its
 // runs, pairs and frames rows, and the revision and build that produced it), from which a re-run of the same
-// experiment restores it instead of running it again (resumable experiments, issue 11).
+// experiment restores it instead of running it again (resumable experiments).
 #include <map>
 #include <string>
 #include <vector>

@@ -16,7 +16,7 @@ namespace rgbd {
 
 namespace {
 
-/// The intervals of the ATE and RPE (issue 22): moving blocks of about 1 s, one seed per metric.
+/// The intervals of the ATE and RPE: moving blocks of about 1 s, one seed per metric.
 void compute_intervals(uint64_t seed, CellResult& r) {
   if (r.ate && r.ate->errors.size() >= 2) {
     std::vector<double> stamps;
@@ -77,7 +77,7 @@ void global_step(const RegistrationMethod& method, const Sequence& seq, const Ru
   sc.intrinsics = &seq.intrinsics;
   Stopwatch global_watch;
   try {
-    r.global = method.optimise(sc);
+    run_with_threads(opt.threads, [&] { r.global = method.optimise(sc); });
   } catch (const std::exception& e) {
     note(std::string("global step failed: ") + e.what());
   }

@@ -1,5 +1,5 @@
 #pragma once
-// The comparison summary of a results folder (issue 5): per dataset, one table with the methods as
+// The comparison summary of a results folder: per dataset, one table with the methods as
 // rows and accuracy, success, per-item times, frames per second at 1 and 2 threads and peak memory as
 // columns, the best value of each column in bold. A method that did not run on a dataset gets an
 // explicit "n/a: reason" row, never a silent gap.

@@ -14,7 +14,7 @@ namespace rgbd::synth {
 
 struct SequenceConfig {
   std::string scene = "room-7x10";  ///< room-WxL[xH], clutter-WxL[xH] or mesh:FILE (mesh_scene.hpp)
-  /// "kinect": Embree ray casting of the scene's mesh with the Kinect v1 model of kinect_model.hpp (issue 23);
+  /// "kinect": Embree ray casting of the scene's mesh with the Kinect v1 model of kinect_model.hpp;
   /// "gaussian": the original analytic box-room renderer with Gaussian axial noise only (renderer.hpp),
   /// room-* scenes only; "auto" (the default): gaussian for room-* (so every config recorded before the
   /// Kinect model means what it meant), kinect for clutter-* and mesh:FILE.

@@ -1,5 +1,5 @@
 #pragma once
-// The Kinect v1 sensor model of the ray-traced generator (issue 23): each effect a documented option,
+// The Kinect v1 sensor model of the ray-traced generator: each effect a documented option,
 // on by default, with its source. Pure functions here; the renderer (kinect_renderer.hpp) applies them.
 #include <cstdint>
 #include <string>

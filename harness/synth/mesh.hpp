@@ -1,5 +1,5 @@
 #pragma once
-// Triangle-mesh scenes for the ray-traced synthetic Kinect (issue 23): any geometry a room offers
+// Triangle-mesh scenes for the ray-traced synthetic Kinect: any geometry a room offers
 // (slopes, curved and rotated objects), each triangle with a material that says how it looks to the colour
 // camera and how it returns the Kinect's infrared pattern.
 #include <string>

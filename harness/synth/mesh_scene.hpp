@@ -1,5 +1,5 @@
 #pragma once
-// The scenes the ray-traced generator renders (issue 23), each a triangle mesh with materials:
+// The scenes the ray-traced generator renders, each a triangle mesh with materials:
 //   room-WxL[xH]     the box room of scene.hpp (walls, furniture boxes, posters) as triangles;
 //   clutter-WxL[xH]  the same walls and posters with procedural indoor clutter: tables and chairs on legs,
 //                    shelves with objects, a sofa, bins, balls, a lamp, a leaning board, all at random

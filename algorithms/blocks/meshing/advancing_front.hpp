@@ -3,7 +3,7 @@
 // reconstruction algorithm", The Visual Computer 20(1), 2004) through CGAL 5.5: triangles of the 3D
 // Delaunay triangulation of the points are added greedily from the most plausible seed, each candidate
 // ranked by the radius of its smallest empty Delaunay sphere; the surface interpolates the points.
-// rgbd-bench's default mesher (issue 10). No random choice, and the same input gives the same mesh
+// rgbd-bench's default mesher. No random choice, and the same input gives the same mesh
 // whatever ran before in the process: ties and handle order follow input index and creation order, not
 // CGAL's heap addresses (deterministic_afsr.hpp), and face_orientation.hpp decides the front side.
 #include <cstdint>

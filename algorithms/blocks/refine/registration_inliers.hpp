@@ -2,7 +2,8 @@
 // The PCL side of the local registration blocks, included only by their .cpp files: one routine sets
 // the shared criteria, aligns from the guess on the per-frame kd-trees and counts inliers the way
 // Open3D's RegistrationResult does (source points whose nearest target point lies within the
-// correspondence distance; rmse over them), so tables compare like with like.
+// correspondence distance; rmse over them), so tables compare like with like. The nearest-neighbour
+// queries of both run on the calling thread's OpenMP team (parallel_correspondences.hpp).
 #include <cmath>
 #include <vector>
 
@@ -11,29 +12,44 @@
 #include <pcl/search/kdtree.h>
 
 #include "algorithms/blocks/refine/local_registration.hpp"
+#include "algorithms/blocks/refine/parallel_correspondences.hpp"
 
 namespace rgbd::blocks {
 
 template <class PointT>
 void count_inliers(const pcl::PointCloud<PointT>& source, const pcl::search::KdTree<PointT>& target_tree,
                    const Eigen::Matrix4f& T, double max_distance, LocalRegistrationResult& r) {
+  const Eigen::Matrix3f R = T.topLeftCorner<3, 3>();
+  const Eigen::Vector3f t = T.topRightCorner<3, 1>();
+  // The queries in parallel (the calling thread's OpenMP team, as in parallel_correspondences.hpp),
+  // the sums in source order, so the figures do not depend on the thread count.
+  const long n = long(source.size());
+  std::vector<float> nearest_d2(source.size(), 0.f);
+  std::vector<unsigned char> has_nearest(source.size(), 0);
+#pragma omp parallel
+  {
+    pcl::Indices index(1);
+    std::vector<float> d2(1);
+#pragma omp for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      PointT q = source[size_t(i)];
+      q.getVector3fMap() = R * source[size_t(i)].getVector3fMap() + t;
+      if (target_tree.nearestKSearch(q, 1, index, d2) != 1) continue;
+      nearest_d2[size_t(i)] = d2[0];
+      has_nearest[size_t(i)] = 1;
+    }
+  }
   double sum = 0, sum_all = 0;
   size_t found = 0;
   const double max2 = max_distance * max_distance;
-  std::vector<int> index(1);
-  std::vector<float> d2(1);
-  const Eigen::Matrix3f R = T.topLeftCorner<3, 3>();
-  const Eigen::Vector3f t = T.topRightCorner<3, 1>();
   r.inliers = 0;
-  for (const auto& p : source) {
-    PointT q = p;
-    q.getVector3fMap() = R * p.getVector3fMap() + t;
-    if (target_tree.nearestKSearch(q, 1, index, d2) != 1) continue;
-    sum_all += d2[0];
+  for (size_t i = 0; i < source.size(); ++i) {
+    if (!has_nearest[i]) continue;
+    sum_all += nearest_d2[i];
     ++found;
-    if (d2[0] <= max2) {
+    if (nearest_d2[i] <= max2) {
       ++r.inliers;
-      sum += d2[0];
+      sum += nearest_d2[i];
     }
   }
   r.rmse = r.inliers ? std::sqrt(sum / r.inliers) : 0.0;
@@ -45,6 +61,8 @@ template <class Registration, class CloudPtr, class TreePtr>
 LocalRegistrationResult align_local(Registration& reg, const CloudPtr& source, const TreePtr& source_tree,
                                     const CloudPtr& target, const TreePtr& target_tree,
                                     const LocalRegistrationSetting& s, const Pose& guess) {
+  using PointT = typename CloudPtr::element_type::PointType;
+  reg.setCorrespondenceEstimation(pcl::make_shared<ParallelCorrespondenceEstimation<PointT>>());
   reg.setInputSource(source);
   reg.setInputTarget(target);
   reg.setSearchMethodTarget(target_tree, true);  // force_no_recompute: reuse the per-frame trees

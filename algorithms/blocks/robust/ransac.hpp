@@ -18,7 +18,7 @@
 // The inlier threshold is T, or, with noise_sigmas = k > 0, per pair max(T, k sqrt(s(z_src)^2 +
 // s(z_dst)^2)) with s the Kinect's axial depth noise (harness/core/depth_noise.hpp), both points in
 // their camera frames: a fixed 3 cm is below one sigma of a true match's residual at 4 m (2.6 cm per
-// point), so a fixed T keeps the near points and biases the fit (issue 24, finding 2).
+// point), so a fixed T keeps the near points and biases the fit.
 #include <cstdint>
 #include <string>
 #include <vector>

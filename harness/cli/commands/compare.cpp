@@ -1,4 +1,4 @@
-// rgbd-bench compare: two methods of a results folder on the same frame pairs (issue 22).
+// rgbd-bench compare: two methods of a results folder on the same frame pairs.
 #include <filesystem>
 #include <fstream>
 #include <iostream>

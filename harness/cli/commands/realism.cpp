@@ -1,4 +1,4 @@
-// rgbd-bench realism: a synthetic sequence against a real one on the same statistics (issue 23).
+// rgbd-bench realism: a synthetic sequence against a real one on the same statistics.
 #include <iostream>
 #include <memory>
 
