@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The reproduction report's findings as functions of the numbers they rest on (issue 22).
+"""The reproduction report's findings as functions of the numbers they rest on.
 
 Each function takes plain numbers (read from a results file by scripts/reproduction_report.py) and
 returns the sentence that states the finding, worded by what the numbers say: fed contrary numbers it

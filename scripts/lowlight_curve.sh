@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Paper 001's low-light table as a curve (issue 23): landmark localisation success and error against the
+# Paper 001's low-light table as a curve: landmark localisation success and error against the
 # light level, for the Kinect model's colour camera (auto exposure: longer exposure, then gain; shot and
 # read noise), with and without micp's contrast stretch (normalise_contrast). Paper 001's robot set-up:
 # 4.8 m room, 24 posters 0.8 m high, robot path, 30 frames, seed 1 (a tune seed: this is a curve of the

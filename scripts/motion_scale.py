@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Motion scale of an estimated trajectory against the ground truth (issue 24, finding 5: slow drift).
+"""Motion scale of an estimated trajectory against the ground truth (slow drift).
 
 Over windows of `--window` seconds (default 1 s, the RPE's interval), the estimated relative motion is
 projected on the true one: sum(t_est . t_true / |t_true|) / sum(|t_true|) for the translation, the same

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Cumulative error distributions of the pairwise perturbation benchmark (issue 5), Pomerleau et al. 2013
+"""Cumulative error distributions of the pairwise perturbation benchmark, Pomerleau et al. 2013
 style: one figure per dataset and error (translation, rotation), one panel per perturbation magnitude,
 one curve per method. Failed estimates count as infinite errors, so a curve that stops below 1 shows
 the share of failures. Reads RESULTS/pairwise.csv; writes RESULTS/plots/pairwise_<dataset>_<err>.png

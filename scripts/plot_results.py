@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Plots of one results folder (issue 8), drawn by `rgbd-bench report RESULTS` (which first writes
+"""Plots of one results folder, drawn by `rgbd-bench report RESULTS` (which first writes
 plots/trajectory_errors.csv: the ATE's aligned positions, computed in C++ with the TUM tools' rules).
 
 Each figure is written as PNG and SVG under RESULTS/plots/, only from numbers in the folder's files:

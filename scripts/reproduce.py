@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""One command for every paper table and the method comparison (issue 8).
+"""One command for every paper table and the method comparison.
 
 Runs the paper experiments and the comparison from the committed configs (experiments/*.yaml) with
 build/rgbd-bench, their table scripts and `rgbd-bench report` (plots), then writes the reproduction report:
@@ -11,9 +11,16 @@ the numbers differ. Every number in the report is read from a results file; the 
   --quick: each experiment's `quick` profile into results/quick/<experiment>/ and
            results/quick/REPRODUCTION.md; a few minutes
 
-Step wall times go to <root>/reproduce_times.csv. A failing step is reported and the others still run;
-the exit status is 1 if any step failed.
-usage: /usr/bin/python3 scripts/reproduce.py [--quick] [--only NAME[,NAME]] [--report-only] [--bench PATH]
+A step whose results are still what the code gives is reused, not run again (reusable()): its folder
+was made at a clean revision, no commit since touches the sources that step depends on
+(reproduction_report.sources_of: the harness layers, the blocks and the methods it runs), its config.yaml
+is the experiment file as it is now, its command line is the one this run would use, and it finished.
+Its Python table scripts still run (they are not sources); its report.md and plots stay as made. --force
+runs every step.
+
+Step wall times go to <root>/reproduce_times.csv (a reused step keeps the time it took when made). A
+failing step is reported and the others still run; the exit status is 1 if any step failed.
+usage: /usr/bin/python3 scripts/reproduce.py [--quick] [--only NAME[,NAME]] [--force] [--dry-run] [--report-only] [--bench PATH]
 """
 import argparse
 import csv
@@ -24,6 +31,7 @@ import tempfile
 import time
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(REPO, "scripts"))
 PY = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 
 # claims_paper001's robot sequences (experiments/claims_paper001.yaml), each localised for Tables I/II.
@@ -62,16 +70,56 @@ def output_dir(root, name, profile):
     return os.path.join(root, name if profile != "reproduce" else name + "_reproduce")
 
 
-def run_step(step, root, bench, quick, log):
-    """Runs one experiment and what follows it; returns (results folder, seconds, ok)."""
-    name, kind, post, full_profile = step
+def first_command(step, root, bench, quick):
+    """(results folder, the experiment's command line)."""
+    name, kind, _, full_profile = step
     profile = "quick" if quick else full_profile
     out = output_dir(root, name, profile)
     first = [bench, kind, f"experiments/{name}.yaml", "--output", out] + (["--quiet", "--force"] if kind == "run" else [])
     first += ["--profile", profile] if profile else []
+    return out, first
+
+
+def reusable(step, root, bench, quick, times, repo=REPO):
+    """None when the step must run; otherwise why its results folder stands (see the module's help). An
+    uncommitted change under the step's sources also makes it run (the binary may not be the revision's)."""
+    import reproduction_report as rr
+    name = step[0]
+    out, first = first_command(step, root, bench, quick)
+    m = rr.meta(os.path.join(repo, out))
+    git = m.get("git", {})
+    if not git.get("revision") or git.get("dirty") or m.get("command_line") != " ".join(first):
+        return None
+    if times.get(name, {}).get("ok") != "1":
+        return None
+    try:
+        with open(os.path.join(repo, out, "config.yaml")) as a, open(os.path.join(repo, "experiments", name + ".yaml")) as b:
+            if a.read() != b.read():
+                return None
+    except OSError:
+        return None
+    sources = rr.sources_of(name)
+    if rr.currency(repo, git["revision"], False, sources) != "current":
+        return None
+    changed = subprocess.run(["git", "-C", repo, "status", "--porcelain", "--", *sources], capture_output=True, text=True)
+    if changed.returncode != 0 or changed.stdout.strip():
+        return None
+    return f"reused: made at {git['revision'][:12]}, no commit since under its sources"
+
+
+def run_step(step, root, bench, quick, log, reuse_reason=None):
+    """Runs one experiment and what follows it (with reuse_reason: only its Python scripts); returns
+    (results folder, seconds, ok)."""
+    name, _, post, _ = step
+    out, first = first_command(step, root, bench, quick)
+    if reuse_reason:
+        log.write(f"step {name}: {reuse_reason}\n")
+        post = [c for c in post if c[0] == PY]
     # Exit 2 of run / pairwise / mesh: some runs or meshes failed; they are in the results, the step goes on.
-    commands = [(first, (0, 2))] + [(c, (0, 2) if c[1] == "mesh" else (0,)) for c in post]
-    commands.append(([bench, "report", out], (0,)))
+    commands = [] if reuse_reason else [(first, (0, 2))]
+    commands += [(c, (0, 2) if c[1] == "mesh" else (0,)) for c in post]
+    if not reuse_reason:
+        commands.append(([bench, "report", out], (0,)))
     start = time.monotonic()
     for i, (c, accepted) in enumerate(commands):
         c = [a.format(out=out, bench=bench) for a in c]
@@ -97,6 +145,8 @@ def main():
     ap.add_argument("--quick", action="store_true", help="each experiment's quick profile, into results/quick/")
     ap.add_argument("--only", default="", help="comma-separated experiment names (default: all)")
     ap.add_argument("--report-only", action="store_true", help="rewrite the report from existing results")
+    ap.add_argument("--force", action="store_true", help="run every step, also those whose results are current")
+    ap.add_argument("--dry-run", action="store_true", help="say which steps would run (with their last wall time) and which are reused")
     # Relative to the repository (the steps run there), so meta.json's command line names no machine's path.
     ap.add_argument("--bench", default=os.path.join("build", "rgbd-bench"))
     ap.add_argument("--root", help="results root (default: results/, or results/quick/ with --quick)")
@@ -114,12 +164,25 @@ def main():
     os.makedirs(os.path.join(REPO, root), exist_ok=True)
     times_path = os.path.join(REPO, root, "reproduce_times.csv")
     times = {r["step"]: r for r in csv.DictReader(open(times_path))} if os.path.exists(times_path) else {}
+    if args.dry_run:
+        due = 0.0
+        for step in steps:
+            reason = None if args.force else reusable(step, root, args.bench, args.quick, times)
+            last = float(times.get(step[0], {}).get("wall_s", "nan"))
+            due += 0 if reason else last
+            print(f"{step[0]}: {reason or f'runs (last time {last:.0f} s)'}")
+        print(f"steps to run: {due:.0f} s by their last wall times")
+        return 0
     failed = []
     if not args.report_only:
         with open(os.path.join(REPO, root, "reproduce.log"), "a") as log:
             for step in steps:
                 print(f"[{time.strftime('%H:%M:%S')}] {step[0]} ...", flush=True)
-                out, seconds, ok = run_step(step, root, args.bench, args.quick, log)
+                reason = None if args.force else reusable(step, root, args.bench, args.quick, times)
+                out, seconds, ok = run_step(step, root, args.bench, args.quick, log, reason)
+                if reason and ok:
+                    print(f"    {reason} ({seconds:.0f} s for its scripts)", flush=True)
+                    continue
                 times[step[0]] = {"step": step[0], "results": out, "wall_s": f"{seconds:.1f}", "ok": "1" if ok else "0"}
                 print(f"    {seconds:.0f} s{'' if ok else ' FAILED (see ' + root + '/reproduce.log)'}", flush=True)
                 if not ok:
@@ -132,7 +195,6 @@ def main():
         rows = [times[k] for k in [s[0] for s in STEPS] + ["total"] if k in times]
         write_atomic(times_path, "step,results,wall_s,ok\n" +
                      "".join(f"{r['step']},{r['results']},{r['wall_s']},{r['ok']}\n" for r in rows))
-    sys.path.insert(0, os.path.join(REPO, "scripts"))
     import reproduction_report  # noqa: E402
 
     os.chdir(REPO)

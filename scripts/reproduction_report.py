@@ -1,4 +1,4 @@
-"""paper/REPRODUCTION.md from the results folders scripts/reproduce.py wrote (issue 8).
+"""paper/REPRODUCTION.md from the results folders scripts/reproduce.py wrote.
 
 The prose here says what each paper claims and why our protocol differs. Every number comes from a
 results file: tables are included from the files the table scripts and rgbd-bench wrote (their published

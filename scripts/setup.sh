@@ -16,7 +16,7 @@ MAIN=(
 TESTS=(
   xvfb xauth   # a headless X display for the mesh previews (Open3D's visualiser): xvfb-run
   clang libclang-rt-14-dev libomp-14-dev   # libFuzzer and the sanitizers of scripts/fuzz.sh (libomp: clang's OpenMP)
-  slurm-wlm munge   # the single-node Slurm cluster of tests/slurm_array.sh (issue 13)
+  slurm-wlm munge   # the single-node Slurm cluster of tests/slurm_array.sh
 )
 case "${1:-all}" in
   main) PACKAGES=("${MAIN[@]}") ;;

@@ -127,7 +127,7 @@ add_test(NAME cli.resume_after_kill
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume_after_kill.sh $<TARGET_FILE:rgbd-bench> ${CMAKE_BINARY_DIR}/resume_after_kill)
 set_tests_properties(cli.resume_after_kill PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 
-# Slurm job arrays (issue 13): a single-node Slurm on localhost runs an experiment's cells as an array;
+# Slurm job arrays: a single-node Slurm on localhost runs an experiment's cells as an array;
 # the merged tables equal a local run's. Skipped (77) without root or slurm-wlm, except under CI=true.
 add_test(NAME cli.slurm_array
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array.sh $<TARGET_FILE:rgbd-bench> ${CMAKE_BINARY_DIR}/slurm_array)
@@ -141,7 +141,7 @@ set_tests_properties(cli.time_offset_rejects_a_bad_range PROPERTIES PASS_REGULAR
 add_test(NAME cli.time_offset_needs_trajectories COMMAND rgbd-bench time-offset ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.time_offset_needs_trajectories PROPERTIES PASS_REGULAR_EXPRESSION "no trajectories \\(trajectories/\\*.txt\\)")
 
-# The reproduction report (issue 8) from a partial results root: tables included with their source,
+# The reproduction report from a partial results root: tables included with their source,
 # quoted numbers read from the files, missing files reported in the text.
 add_test(NAME reproduce.report_from_partial_results COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduction_report.py)
 set_tests_properties(reproduce.report_from_partial_results PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
@@ -159,6 +159,9 @@ add_test(NAME reproduce.prose_has_no_literal_measurement COMMAND /usr/bin/python
 set_tests_properties(reproduce.prose_has_no_literal_measurement PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 add_test(NAME reproduce.staleness_follows_the_sources COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_staleness.py)
 set_tests_properties(reproduce.staleness_follows_the_sources PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+# scripts/reproduce.py reruns a step only when its results are no longer what the code gives.
+add_test(NAME reproduce.reuses_only_current_steps COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce_reuse.py)
+set_tests_properties(reproduce.reuses_only_current_steps PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 
 # Every committed reference run was made at a clean revision (tuning records: history, read by no report).
 add_test(NAME reproduce.reference_runs_are_clean COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_results_clean.py)
@@ -168,15 +171,15 @@ set_tests_properties(reproduce.reference_runs_are_clean PROPERTIES PASS_REGULAR_
 add_test(NAME scripts.trajectory_diff COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_trajectories.py)
 set_tests_properties(scripts.trajectory_diff PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 
-# scripts/motion_scale.py (issue 24, finding 5) on a trajectory whose every motion is shrunk to 90%.
+# scripts/motion_scale.py on a trajectory whose every motion is shrunk to 90%.
 add_test(NAME scripts.motion_scale_known_shrink COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_motion_scale.py)
 set_tests_properties(scripts.motion_scale_known_shrink PROPERTIES PASS_REGULAR_EXPRESSION "shrunk 0.900 / 0.900: ok")
 
-# Readable plots (issue 26): a diverged trajectory does not stretch the axes beyond the truth's extent.
+# Readable plots: a diverged trajectory does not stretch the axes beyond the truth's extent.
 add_test(NAME plots.axis_limits_with_a_diverged_method COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_limits.py)
 set_tests_properties(plots.axis_limits_with_a_diverged_method PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 
-# The main job (issue 26) at its quick profile: every method of experiments/default.yaml, its report,
+# The main job at its quick profile: every method of experiments/default.yaml, its report,
 # plots and leaderboard (whose ATEs must be runs.csv's).
 add_test(NAME main_job.quick COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_main_job.py
          $<TARGET_FILE:rgbd-bench> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
@@ -184,7 +187,7 @@ set_tests_properties(main_job.quick PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 add_test(NAME cli.leaderboard_without_runs_is_one_line COMMAND rgbd-bench leaderboard ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.leaderboard_without_runs_is_one_line PROPERTIES PASS_REGULAR_EXPRESSION "no runs.csv")
 
-# The reproduction report's findings follow their numbers (issue 22): contrary numbers, contrary sentences.
+# The reproduction report's findings follow their numbers: contrary numbers, contrary sentences.
 add_test(NAME reproduce.claims_follow_their_numbers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_claims.py)
 set_tests_properties(reproduce.claims_follow_their_numbers PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 
@@ -196,7 +199,7 @@ set_tests_properties(
   schema.document_is_current cli.room_width_needs_maps cli.cloud_error_needs_trajectories
   cli.time_offset_rejects_a_bad_range cli.time_offset_needs_trajectories reproduce.report_from_partial_results
   claims.registry_is_valid claims.decision_rules reproduce.prose_has_no_literal_measurement
-  reproduce.staleness_follows_the_sources reproduce.reference_runs_are_clean scripts.trajectory_diff
+  reproduce.staleness_follows_the_sources reproduce.reuses_only_current_steps reproduce.reference_runs_are_clean scripts.trajectory_diff
   scripts.motion_scale_known_shrink plots.axis_limits_with_a_diverged_method
   cli.leaderboard_without_runs_is_one_line reproduce.claims_follow_their_numbers
   PROPERTIES LABELS quick)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Resumable experiments (issue 11): a run killed (SIGKILL) midway, then run again with the same command,
+# Resumable experiments: a run killed (SIGKILL) midway, then run again with the same command,
 # ends with the same tables as an uninterrupted run: the cells it finished are restored from cells/, the
 # rest run. Usage: resume_after_kill.sh RGBD_BENCH SCRATCH_DIR
 set -euo pipefail

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Slurm job arrays (issue 13), against a real Slurm: a single-node cluster on localhost (munged,
+# Slurm job arrays, against a real Slurm: a single-node cluster on localhost (munged,
 # slurmctld, slurmd; config, state, spool, pid and log files in the scratch folder), an experiment
 # submitted as an array by `rgbd-bench slurm --submit`, and the merged tables compared with a plain local
 # run of the same experiment (timings aside). Then a lost cell: `plan` names it, `merge` reports it, and

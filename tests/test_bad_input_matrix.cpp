@@ -1,4 +1,4 @@
-// The rest of issue 11's bad-input matrix (test_bad_input.cpp has the dataset- and run-level cases):
+// The rest of the bad-input matrix (test_bad_input.cpp has the dataset- and run-level cases):
 // truncated PNG and JPEG, malformed Redwood .log lines, NaN, zero-quaternion, repeated and unordered
 // lines in trajectories, non-finite points in clouds, too few or collinear correspondences, a blank wall. Each input
 // gives an error naming it and the problem, or is handled as the TUM tools handle it.

@@ -1,4 +1,4 @@
-// The Open3D and PCL baselines (issue 5), parameterised over method x library like small_gicp's suites:
+// The Open3D and PCL baselines, parameterised over method x library like small_gicp's suites:
 // each registers a synthetic handheld sequence (exact ground truth) accurately, gives the same numbers
 // for any thread count, and starts from the benchmark's initial guess when given one. Also the
 // pairwise perturbation benchmark and the comparison summary built on them.
@@ -27,7 +27,7 @@ namespace {
 struct Baseline {
   std::string key;
   std::map<std::string, std::string> params;
-  double max_ate_m;            ///< measured on this sequence (issue 5's closing note) plus ~30%
+  double max_ate_m;            ///< measured on this sequence (when the baselines were added) plus ~30%
   double min_success = 1.0;    ///< fraction of pairs within 5 cm / 2 deg of ground truth
 };
 
@@ -205,7 +205,7 @@ TEST(ComparisonSummary, MarksTheBestValueAndNamesWhyAMethodDidNotRun) {
 }
 
 TEST(ComparisonSummary, BoldsABestOnlyWhenItsIntervalClearsTheRunnerUp) {
-  // Issue 22: a and b's ATE intervals overlap (a tie: both marked, neither bold); c is clear of both.
+  // The ATE intervals of a and b overlap (a tie: both marked, neither bold); c is clear of both.
   CsvTable runs;
   runs.header = {"method", "dataset", "threads", "status", "ate_rmse_m", "ate_rmse_lo_m", "ate_rmse_hi_m", "note"};
   runs.rows = {{"a", "d", "1", "ok", "0.020", "0.015", "0.026", ""},

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """scripts/claims.py: each finding follows its numbers. Fed the committed kind of numbers it says one
-thing; fed contrary numbers it says the contrary (issue 22). Prints PASS."""
+thing; fed contrary numbers it says the contrary. Prints PASS."""
 import os
 import sys
 

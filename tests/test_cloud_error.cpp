@@ -1,4 +1,4 @@
-// Paper 004 sec. 7.2's cloud error (issue 6): the displacement of each depth point between its estimated
+// Paper 004 sec. 7.2's cloud error: the displacement of each depth point between its estimated
 // and its true placement. The true trajectory gives zero, whatever world frame it is written in; a
 // trajectory whose every pose after the first is 2 cm off along one world axis gives that 2 cm, expressed
 // in the first camera's axes, averaged over the frames that carry it; a trajectory sharing no stamp with

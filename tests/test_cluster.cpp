@@ -1,4 +1,4 @@
-// Cluster runs (issue 13): the plan's order and ids are stable, one cell runs alone without tables, and
+// Cluster runs: the plan's order and ids are stable, one cell runs alone without tables, and
 // merge builds from the cells present the tables a local run writes, naming what is missing. The real
 // Slurm job array runs in tests/slurm_array.sh.
 #include <filesystem>

@@ -68,7 +68,7 @@ TEST(AffineEstimate, ItsRigidPoseRefitsTheTranslationForTheRotation) {
   // The affine fit of a scene 3.5 m away shrunk by 1% about its centroid c (what errors in the source
   // points do to a least-squares linear part): dst = T (0.99 (src - c) + c). A = 0.99 R, and A's own
   // translation is T.t + 0.01 R c, 3.5 cm off. The rigid pose must be T exactly: the pairs' centroids
-  // are related by T. (Issue 24, finding 1: the old code kept A's translation.)
+  // are related by T. (The old code kept A's translation.)
   auto src = random_cloud(40, 4);
   for (auto& p : src) p.z() += 1.5;
   Eigen::Vector3d c = Eigen::Vector3d::Zero();

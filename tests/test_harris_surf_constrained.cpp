@@ -199,7 +199,7 @@ class ConstrainedVsPlain : public ::testing::TestWithParam<blocks::RansacRigid::
 
 TEST_P(ConstrainedVsPlain, InjectedOutliersLeftAfterTheEstimatorAreKnown) {
   // Replaces an end-to-end comparison on synthetic pairs where both matchers left ~0 outliers and
-  // "constrained <= plain" could not fail (issue 24, finding 6).
+  // "constrained <= plain" could not fail.
   const InjectedPair p = injected_pair();
   EXPECT_EQ(outliers_left(p, p.matches, GetParam()), InjectedPair::kNearMiss) << "plain: the estimator keeps the 2 cm ones";
   const auto constrained = blocks::ConstrainedMatcher{}.filter(p.matches, p.source_kp, p.target_kp, p.source_depth,

@@ -1,4 +1,4 @@
-// The ray-traced synthetic Kinect (issue 23): Embree ray casting, the box room as a mesh against the
+// The ray-traced synthetic Kinect: Embree ray casting, the box room as a mesh against the
 // original analytic renderer, the sensor model's known answers (disparity steps, projector shadow, shot
 // noise), mesh files, and determinism over thread counts.
 #include <iostream>

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The main job at its quick profile (issue 26): experiments/default.yaml's every method runs, the report
+"""The main job at its quick profile: experiments/default.yaml's every method runs, the report
 and the plots are written, and the leaderboard's ATE of each method equals runs.csv's. Prints PASS.
 usage: test_main_job.py BENCH REPO SCRATCH"""
 import csv
@@ -45,7 +45,7 @@ def main(bench, repo, scratch):
              and not l.startswith("report:")]
     assert order == sorted(ates), "sorted by ATE"
     assert board.stdout.rstrip().endswith(os.path.join(out, "report.md"))
-    # The paired comparison of two of them on the same pairs (issue 22).
+    # The paired comparison of two of them on the same pairs.
     cmp = subprocess.run([bench, "compare", out, "sift_projection", "harris_surf_constrained"], cwd=repo,
                          capture_output=True, text=True)
     assert cmp.returncode == 0, cmp.stderr

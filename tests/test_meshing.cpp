@@ -1,4 +1,4 @@
-// Surface meshing (issue 10): each CGAL reconstruction closes a sampled sphere and box within a known
+// Surface meshing: each CGAL reconstruction closes a sampled sphere and box within a known
 // distance of the true surface; mesh statistics and surface sampling against hand-counted cases; the
 // synthetic scene's exact surface distance; normal orientation towards the cameras; bad input.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Paper 001 (issue 7): trilateration against hand-computed positions (eqs 3-5), the filter chain's
+// Paper 001: trilateration against hand-computed positions (eqs 3-5), the filter chain's
 // outlier removal, landmark recognition and ranging on a synthetic robot sequence against its ground
 // truth, and the whole `micp` method: it runs in landmark and landmark-free mode, says which, and its
 // map building beats nothing worse than a bound on exact synthetic data.
@@ -170,7 +170,7 @@ TEST(Micp, AFirstFrameWithoutDepthDoesNotStopTheMap) {
 }
 
 TEST(Micp, TheFitnessGateRejectsRetriesAndForcesCorruptedClouds) {
-  // Issue 24, finding 3: a case where clouds must be rejected. Frames 5-8 of 12 have their depth scaled
+  // A case where clouds must be rejected. Frames 5-8 of 12 have their depth scaled
   // by 1.3 (a wrong depth scale: the cloud cannot align with the map, PCL fitness >> 0.01 m^2). Expected
   // (sec. II.C.3, three consecutive failures, then the next cloud goes in anyway): 5, 6, 7 retried and
   // rejected; 8 retried and forced; 1-4 and 9-11 accepted at the first pass. Without the gate every cloud
@@ -211,7 +211,7 @@ TEST(Micp, RunsInLandmarkAndLandmarkFreeModeAndSaysWhich) {
     std::cout << "micp landmarks=" << mode << ": ATE " << r.ate->error.rmse * 100 << " cm, chain " << r.ate_chained->error.rmse * 100 << " cm\n";
     // Measured: 1.56 cm (landmarks) and 2.52 cm (landmark-free) against 0.19 cm for the pairs' chain
     // alone: ICP of the 5 cm voxel clouds against the map costs accuracy on this clean sequence (stated in
-    // the closing note of issue 24). The bound catches a pipeline that breaks (the old bound, 15 cm, did not).
+    // the review that set this bound). The bound catches a pipeline that breaks (the old bound, 15 cm, did not).
     EXPECT_LT(r.ate->error.rmse, 0.04) << mode;
     EXPECT_LT(r.ate_chained->error.rmse, 0.01) << mode;
   }

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""scripts/plot_results.py keeps plots readable (issue 26): with one diverged trajectory among readable
+"""scripts/plot_results.py keeps plots readable: with one diverged trajectory among readable
 ones, the trajectory plot's axes stay within the ground truth's extent plus the margin, and the diverged
 method is named; with more than six methods the plot becomes small multiples and the error-over-time plot
 shows the best six. Prints PASS."""

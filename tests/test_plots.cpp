@@ -1,4 +1,4 @@
-// Plots of a results folder (issue 8): the per-frame errors behind the trajectory plots are the ATE's own
+// Plots of a results folder: the per-frame errors behind the trajectory plots are the ATE's own
 // (their RMS is the ATE, an estimate that is the truth moved rigidly lands on the truth after alignment),
 // and a plotting failure is reported without touching the numeric results.
 #include <cmath>

@@ -131,7 +131,7 @@ double pose_error(const Pose& a, const Pose& b) {
 }  // namespace
 
 TEST(Ransac, WithOnlySensorNoiseKeepsTheTrueMatchesAndMatchesAPlainFit) {
-  // Issue 24, finding 2: on data whose only error is sensor noise, a fixed 3 cm threshold rejects true
+  // On data whose only error is sensor noise, a fixed 3 cm threshold rejects true
   // matches on walls 2.5-5 m away (a pair's residual has sigma 2-6 cm there), so RANSAC fits a subset
   // chosen by range. With the threshold grown with the depth noise (k = 3 sigma) it keeps nearly every
   // pair, and its refit is the plain fit of all pairs. (The fixed threshold's subset happens to be the

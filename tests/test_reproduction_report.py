@@ -1,4 +1,4 @@
-"""scripts/reproduce.py --report-only over a partial results root (issue 8): the tables that are there are
+"""scripts/reproduce.py --report-only over a partial results root: the tables that are there are
 included verbatim with their source named, the numbers quoted in the prose are the files' numbers, and
 every missing file is reported in the text instead of failing the report.
 usage: /usr/bin/python3 tests/test_reproduction_report.py"""

@@ -1,4 +1,4 @@
-// Resumable experiments and the per-cell timeout (issue 11): finished cells are restored by a re-run of
+// Resumable experiments and the per-cell timeout: finished cells are restored by a re-run of
 // the same config and build, a different config in the same folder is refused, --force runs everything
 // again, and a cell past its time limit is marked failed with the reason while the others run.
 // The kill-midway case runs the real binary: tests/resume_after_kill.sh.

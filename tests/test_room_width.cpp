@@ -1,4 +1,4 @@
-// Paper 002 Table 1's measurement (issue 8): a RANSAC plane through a noisy wall with outliers, and
+// Paper 002 Table 1's measurement: a RANSAC plane through a noisy wall with outliers, and
 // wall-to-wall widths of a sampled room: exact walls give the real widths, a wall moved outwards by 5 cm
 // gives 5 cm more at every place, a bent wall shows along the wall, and places no point covers are NaN.
 #include <algorithm>
@@ -116,7 +116,7 @@ TEST(RoomWidth, AShiftedOrBentWallShowsWhereItIs) {
 }
 
 TEST(RoomWidth, WallsAreFoundInTheMapNotNearWhereTheyShouldBe) {
-  // Issue 24, finding 4: the old measurement took wall points within 30 cm of the true wall, so a map
+  // The old measurement took wall points within 30 cm of the true wall, so a map
   // whose wall sits 40 cm out had no points there (NaN) or only stray ones. Segmented planes find it
   // wherever it is; the ground truth only says which wall it is.
   const auto scene = room(7, 10);

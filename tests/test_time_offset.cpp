@@ -72,7 +72,7 @@ TEST(TimeOffset, FindsTheLagOfAPerfectEstimateAndCountsPairsAtTheHarnessOffsetTo
 }
 
 TEST(TimeOffset, RecoversTheSyntheticKinectsSimulatedGroundTruthClockOffset) {
-  // issue 23: the generator samples its ground truth at 100 Hz on a clock 30 ms late; a perfect estimate
+  // the generator samples its ground truth at 100 Hz on a clock 30 ms late; a perfect estimate
   // (the true pose of each colour frame at the colour frame's stamp: the per-frame ground truth of the
   // same sequence without the offset) must then agree best with it at offset +30 ms, to within 5 ms.
   synth::SequenceConfig c;

@@ -1,4 +1,4 @@
-// Intervals and tests of harness/metrics/uncertainty.hpp (issue 22) against known answers: the
+// Intervals and tests of harness/metrics/uncertainty.hpp against known answers: the
 // moving-block bootstrap covers a known RMS at about its nominal rate, Wilson's interval and the
 // signed-rank test equal hand-computed (and scipy 1.10's) values, and a seed fixes an interval.
 #include <cmath>

@@ -1,4 +1,4 @@
-// PCL 1.13 against Open3D 0.16 on the same ICP problem, in one process, single-threaded (issue 5): a fixed
+// PCL 1.13 against Open3D 0.16 on the same ICP problem, in one process, single-threaded: a fixed
 // pair of 20 000-point clouds (fr1/xyz frames 0 and 5 when the shared data is there, else a synthetic
 // pair), the same points and normals for both libraries, a fixed 10 iterations (convergence tests
 // disabled) so the time is per iteration of the same work. Each call includes the library's own

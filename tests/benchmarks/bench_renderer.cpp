@@ -1,4 +1,4 @@
-// Synthetic rendering speed (issue 23): the original analytic box-room renderer beside the Embree ray
+// Synthetic rendering speed: the original analytic box-room renderer beside the Embree ray
 // caster on the same box room, and on the furnished clutter room (>= 100k triangles), one VGA frame per
 // iteration on one thread; Open3D's RaycastingScene (also Embree) on the same clutter mesh for the
 // choice of ray tracer. Run: build/tests/benchmarks/bench_renderer --benchmark_repetitions=5
