@@ -25,6 +25,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import markdown  # noqa: E402
 import trajectories  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -112,28 +113,25 @@ def main():
           f"{cpu_name()}, {os.cpu_count()} cores, Python {platform.python_version()}; runs under {out}")
     print("median wall time (range over repeats); x ref: the median over the reference method's median, same build")
     print()
-    header = "| method | " + " | ".join(f"{s} s | {s} fps | {s} x ref" for s, _ in sides)
-    header += " | after / before | trajectories |" if args.before else " |"
-    print(header)
-    print("|" + "---|" * (header.count("|") - 1))
+    header = ["method"] + [f"{s} {what}" for s, _ in sides for what in ("s", "fps", "x ref")]
+    header += ["after / before", "trajectories"] if args.before else []
     ref_median = {s: statistics.median(float(x["total_s"]) for x in rows[(s, REFERENCE)]) for s, _ in sides}
+    lines = []
     for m in methods:
-        cells = []
+        cells = [m]
         med = {}
         for s, _ in sides:
             total = [float(x["total_s"]) for x in rows[(s, m)]]
             mid, lo, hi = median_range(total)
             med[s] = mid
             fps = float(rows[(s, m)][0]["frames"]) / mid
-            cells.append(f"{mid:.2f} ({lo:.2f}-{hi:.2f}) | {fps:.1f} | {mid / ref_median[s]:.2f}")
-        line = f"| {m} | " + " | ".join(cells)
+            cells += [f"{mid:.2f} ({lo:.2f}-{hi:.2f})", f"{fps:.1f}", f"{mid / ref_median[s]:.2f}"]
         if args.before:
             same = trajectory_difference(paths[("before", m)], paths[("after", m)]) \
                 if paths[("before", m)] and paths[("after", m)] else "none written"
-            line += f" | {med['after'] / med['before']:.3f} | {same} |"
-        else:
-            line += " |"
-        print(line)
+            cells += [f"{med['after'] / med['before']:.3f}", same]
+        lines.append(cells)
+    print("\n".join(markdown.table(header, "l" + "r" * (len(header) - 1 - bool(args.before)) + "l" * bool(args.before), lines)))
     print()
     for m in methods:
         for s, _ in sides:

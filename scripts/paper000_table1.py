@@ -12,6 +12,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import markdown  # noqa: E402
 import splits  # noqa: E402
 
 # Paper 000, Table I (8-core i7): frames -> (serial s, parallel s, speedup, efficiency %).
@@ -45,8 +46,7 @@ def main(results):
     table = {}
     tune = {sp["dataset"].rsplit("_n", 1)[0] for sp in summary["speedups"] if sp.get("split") == "tune"}
     for seq, by_n in sorted(series.items()):
-        out += ["## " + splits.mark(seq, "tune" if seq in tune else ""), "", "| # frames | serial [s] | parallel [s] | speedup | efficiency [%] | paper serial [s] | "
-                "paper parallel [s] | paper speedup | paper efficiency [%] |", "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+        rows = []
         for n in sorted(by_n):
             sp = by_n[n]
             d, t = sp["dataset"], sp["threads"]
@@ -57,7 +57,10 @@ def main(results):
             eff = 100 * speedup / t
             table.setdefault(seq, []).append((n, s, p, speedup, eff))
             ps = PAPER.get(n, ("–",) * 4)
-            out.append("| %d | %.2f | %.2f | %.2f | %.1f | %s | %s | %s | %s |" % (n, s, p, speedup, eff, *ps))
+            rows.append(["%d" % n, "%.2f" % s, "%.2f" % p, "%.2f" % speedup, "%.1f" % eff, *ps])
+        out += ["## " + splits.mark(seq, "tune" if seq in tune else ""), ""]
+        out += markdown.table(["# frames", "serial [s]", "parallel [s]", "speedup", "efficiency [%]", "paper serial [s]",
+                               "paper parallel [s]", "paper speedup", "paper efficiency [%]"], "r" * 9, rows)
         out.append("")
     if tune & set(series):
         out += [splits.NOTE, ""]

@@ -13,6 +13,7 @@ import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import markdown  # noqa: E402
 import splits  # noqa: E402
 
 
@@ -26,18 +27,19 @@ def main(results):
     pairs = list(csv.DictReader(open(os.path.join(results, "pairs.csv"))))
     out = ["# Paper 003, Figs. 6-7: NDT with vs without the SURF feature guess (surf_ndt)", "",
            "Success: the pair's relative pose within the experiment's thresholds of ground truth. Errors: medians "
-           "over the pairs with ground truth. NDT ms: median thread time of the ndt stage per pair.", "",
-           "| dataset | variant | pairs ok / with GT | success [%] | median trans err [cm] | median rot err [deg] "
-           "| ATE RMSE [cm] | NDT ms / pair |", "|---|---|---:|---:|---:|---:|---:|---:|"]
+           "over the pairs with ground truth. NDT ms: median thread time of the ndt stage per pair.", ""]
+    rows = []
     for r in runs:
         mine = [p for p in pairs if p["method"] == r["method"] and p["dataset"] == r["dataset"]
                 and p["threads"] == r["threads"] and p["repeat"] == r["repeat"]]
         ndt = median([float(p["ms.ndt"]) for p in mine if p.get("ms.ndt")])
         ok, gt = int(r["pairs_gt_ok"]), int(r["pairs_with_gt"])
         ate = float(r["ate_rmse_m"]) * 100 if r["ate_rmse_m"] else float("nan")
-        out.append(f"| {splits.mark(r['dataset'], r.get('split'))} | {r['method']} | {ok} / {gt} | {100.0 * ok / gt if gt else float('nan'):.1f} "
-                   f"| {float(r['pair_trans_err_median_cm']):.2f} | {float(r['pair_rot_err_median_deg']):.2f} "
-                   f"| {ate:.2f} | {'-' if ndt != ndt else f'{ndt:.1f}'} |")
+        rows.append([splits.mark(r['dataset'], r.get('split')), r['method'], f"{ok} / {gt}",
+                     f"{100.0 * ok / gt if gt else float('nan'):.1f}", f"{float(r['pair_trans_err_median_cm']):.2f}",
+                     f"{float(r['pair_rot_err_median_deg']):.2f}", f"{ate:.2f}", '-' if ndt != ndt else f'{ndt:.1f}'])
+    out += markdown.table(["dataset", "variant", "pairs ok / with GT", "success [%]", "median trans err [cm]",
+                           "median rot err [deg]", "ATE RMSE [cm]", "NDT ms / pair"], "llrrrrrr", rows)
     if any(r.get("split") == "tune" for r in runs):
         out += ["", splits.NOTE]
     path = os.path.join(results, "ndt_init.md")

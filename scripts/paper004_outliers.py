@@ -13,6 +13,7 @@ import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import markdown  # noqa: E402
 import splits  # noqa: E402
 
 PUBLISHED = {"ransac": "121", "msac": "109", "mlesac": "113"}
@@ -28,10 +29,8 @@ def main(results):
     pairs = len({(r["dataset"], r["target"]) for r in rows})
     out = ["# Paper 004, sec. 7.1: outliers left after robust estimation", "",
            f"{pairs} frame pairs ({', '.join(sorted({r['dataset'] for r in rows}))}). An outlier is a kept correspondence "
-           "whose points are more than the experiment's outlier distance apart under the ground-truth motion.", "",
-           "| matcher | estimator | outliers left | published | correspondences kept | pairs estimated | pairs ok | "
-           "median trans err [cm] | median rot err [deg] | median ms / pair |",
-           "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+           "whose points are more than the experiment's outlier distance apart under the ground-truth motion.", ""]
+    summary = []
     for method in dict.fromkeys(r["method"] for r in rows):
         mine = [r for r in rows if r["method"] == method]
         matcher, estimator = method.split("_", 1)
@@ -43,8 +42,10 @@ def main(results):
         rerr = median([float(r["rot_err_deg"]) for r in mine if r.get("rot_err_deg")])
         ms = median([float(r["ms"]) for r in mine if r.get("ms")])
         published = PUBLISHED[estimator] if matcher == "plain" else "0"
-        out.append(f"| {matcher} | {estimator} | {outliers} | {published} | {kept} | {ok} / {len(mine)} | {success} | "
-                   f"{terr:.2f} | {rerr:.3f} | {ms:.1f} |")
+        summary.append([matcher, estimator, outliers, published, kept, f"{ok} / {len(mine)}", success,
+                     f"{terr:.2f}", f"{rerr:.3f}", f"{ms:.1f}"])
+    out += markdown.table(["matcher", "estimator", "outliers left", "published", "correspondences kept", "pairs estimated",
+                           "pairs ok", "median trans err [cm]", "median rot err [deg]", "median ms / pair"], "ll" + "r" * 8, summary)
     out += ["", "Published: Lu et al. (paper 004), 80 image pairs of their own Kinect recordings; the constrained "
             "matcher's 0 is for all three estimators.", "",
             "## Outliers left per dataset", "",
@@ -52,8 +53,7 @@ def main(results):
             "TUM's is motion capture on its own clock, see `rgbd-bench time-offset`).", ""]
     datasets = sorted({r["dataset"] for r in rows})
     split = {r["dataset"]: r.get("split", "") for r in rows}
-    out += ["| method | " + " | ".join(splits.mark(d, split[d]) for d in datasets) + " |",
-            "|---|" + "---:|" * len(datasets)]
+    per_dataset = []
     for method in dict.fromkeys(r["method"] for r in rows):
         cells = []
         for d in datasets:
@@ -61,7 +61,8 @@ def main(results):
             outliers = sum(int(r["gt_outliers"]) for r in mine if r.get("gt_outliers"))
             kept = sum(int(r["kept"]) for r in mine if r.get("kept"))
             cells.append(f"{outliers} / {kept}")
-        out.append(f"| {method} | " + " | ".join(cells) + " |")
+        per_dataset.append([method] + cells)
+    out += markdown.table(["method"] + [splits.mark(d, split[d]) for d in datasets], "l" + "r" * len(datasets), per_dataset)
     if any(split[d] == "tune" for d in datasets):
         out += ["", splits.NOTE]
     path = os.path.join(results, "outliers.md")

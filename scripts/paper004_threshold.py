@@ -12,6 +12,9 @@ import os
 import re
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import markdown  # noqa: E402
+
 MAX_RATE = 0.01
 OUTLIER_M = 0.03  # the experiment's success.outlier_cm: a T above it would call outliers inliers
 
@@ -43,13 +46,14 @@ def main(results):
     md = ["# Paper 004's threshold T, chosen on the tune split", "",
           f"{pairs} tune-split frame pairs ({', '.join(sorted({r['dataset'] for r in rows}))}). Rule: the largest T, up "
           f"to the {100 * OUTLIER_M:.0f} cm that defines an outlier, at which constrained matching + RANSAC keeps at most "
-          f"{100 * MAX_RATE:.0f}% outliers (kept matches more than {100 * OUTLIER_M:.0f} cm off under the true motion).", "",
-          "| matcher | estimator | T [cm] | outliers left | kept | outlier rate | pairs estimated | pairs ok | |",
-          "|---|---|---:|---:|---:|---:|---:|---:|---|"]
+          f"{100 * MAX_RATE:.0f}% outliers (kept matches more than {100 * OUTLIER_M:.0f} cm off under the true motion).", ""]
+    lines = []
     for t in table:
         mark = "**chosen**" if t["matcher"] == "constrained" and t["estimator"] == "ransac" and t["T"] == chosen else ""
-        md.append(f"| {t['matcher']} | {t['estimator']} | {100 * t['T']:.1f} | {t['outliers']} | {t['kept']} | "
-                  f"{100 * t['rate']:.2f}% | {t['ok']} / {t['pairs']} | {t['success']} | {mark} |")
+        lines.append([t['matcher'], t['estimator'], f"{100 * t['T']:.1f}", t['outliers'], t['kept'], f"{100 * t['rate']:.2f}%",
+                     f"{t['ok']} / {t['pairs']}", t['success'], mark])
+    md += markdown.table(["matcher", "estimator", "T [cm]", "outliers left", "kept", "outlier rate", "pairs estimated",
+                          "pairs ok", ""], "llrrrrrrl", lines)
     verdict = (f"T = {100 * chosen:.1f} cm" if chosen is not None else
                "no T keeps constrained RANSAC under the rate: nothing chosen")
     md += ["", f"Verdict: the tune split chooses {verdict}.", ""]

@@ -16,6 +16,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import claim_measures  # noqa: E402
 import claims  # noqa: E402
+import markdown  # noqa: E402
 import verdicts  # noqa: E402
 
 HEADER = """# Reproducing the five papers
@@ -184,8 +185,7 @@ def currency(repo, revision, dirty, sources):
 def provenance(rep, names):
     rep.add("## Provenance and wall time\n")
     times = {r["step"]: r for r in read_csv(os.path.join(rep.root, "reproduce_times.csv"))}
-    rep.add("| step | results folder | revision | current | started (UTC) | threads | wall time [s] | ok |\n"
-            "|---|---|---|---|---|---|---:|---|")
+    rows = []
     repo = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     for name, folder in names:
         m = meta(folder)
@@ -194,12 +194,14 @@ def provenance(rep, names):
         rev = git.get("revision", "?")[:12] + (" (dirty)" if git.get("dirty") else "")
         now = currency(repo, git.get("revision"), git.get("dirty"), sources_of(name)) if m else "n/a"
         threads = m.get("threads", "?")
-        rep.add(f"| {name} | `{rep.link(folder)}` | `{rev}` | {now} | {m.get('started_utc', '?')} | {threads} | "
-                f"{t.get('wall_s', 'n/a')} | {'yes' if t.get('ok') == '1' else ('no' if t else 'n/a')} |")
+        rows.append([name, f"`{rep.link(folder)}`", f"`{rev}`", now, m.get('started_utc', '?'), threads,
+                     t.get('wall_s', 'n/a'), 'yes' if t.get('ok') == '1' else ('no' if t else 'n/a')])
     total = times.get("total")
     if total:
-        rep.add(f"| **all steps** | `{rep.link(total['results'])}` | | | | | **{total['wall_s']}** | "
-                f"{'yes' if total['ok'] == '1' else 'no'} |")
+        rows.append(["**all steps**", f"`{rep.link(total['results'])}`", "", "", "", "", f"**{total['wall_s']}**",
+                     'yes' if total['ok'] == '1' else 'no'])
+    rep.add("\n".join(markdown.table(["step", "results folder", "revision", "current", "started (UTC)", "threads",
+                                      "wall time [s]", "ok"], "llllllrl", rows)))
     # The machine of the newest reference run (the others may come from older machines: see their meta.json).
     any_meta = max((meta(f) for _, f in names if meta(f)), key=lambda m: m.get("started_utc", ""), default={})
     cpu = any_meta.get("cpu", {})
@@ -226,19 +228,20 @@ def claims_section(rep, paper):
     reg, got, dec, (verdict, why) = claim_measures.decisions(paper, rep.root)
     rep.add(f"**Verdict (registered claims, test split): {verdict}** - {why} "
             f"(`paper/claims/{paper}.yaml`, decided by `scripts/verdicts.py`).\n")
-    rep.add("| claim | where | central | criterion (source) | ours [95% interval] | units | decision |\n"
-            "|---|---|---|---|---|---:|---|")
     def cell(text):
         return str(text).replace("|", "\\|")  # a literal bar (|dx|) would end the Markdown cell
 
+    rows = []
     for c in reg["claims"]:
         m = got[c["id"]]
         ours = "n/a" if m is None else (f"{fig(m.estimate)} [{fig(m.lo)}, {fig(m.hi)}]" +
                                         f"<br><sub>{m.source}</sub>")
         units = "" if m is None or m.units is None else str(m.units)
         d, reason = dec[c["id"]]
-        rep.add(f"| `{c['id']}`: {cell(c['claim'])} | {cell(c['where'])} | {'yes' if c.get('central') else 'no'} | "
-                f"{cell(verdicts.criterion_text(c))} | {cell(ours)} | {units} | **{d}**: {cell(reason)} |")
+        rows.append([f"`{c['id']}`: {cell(c['claim'])}", cell(c['where']), 'yes' if c.get('central') else 'no',
+                     cell(verdicts.criterion_text(c)), cell(ours), units, f"**{d}**: {cell(reason)}"])
+    rep.add("\n".join(markdown.table(["claim", "where", "central", "criterion (source)", "ours [95% interval]", "units",
+                                      "decision"], "lllllrl", rows)))
     rep.add("\nThe tables and findings below are the reference runs of the paper's own protocol, most of them on "
             "tune-split data (†): they are shown for comparison with the paper's own tables and never enter the "
             "verdict above.\n")
@@ -391,12 +394,13 @@ def paper002(rep):
     kept = sum(k for _, k in counted) / described if described > 0 else None
     if pairs:
         rep.add("Matches before and after the depth check (medians over the frame pairs, `pairs.csv`):\n")
-        rep.add("| method | descriptor matches | with valid depth |\n|---|---:|---:|")
+        rows = []
         for method in dict.fromkeys(p["method"] for p in pairs):
             mine = [p for p in pairs if p["method"] == method]
             med = lambda k: num(statistics.median(float(p[k]) for p in mine if p.get(k)), digits=0) if any(
                 p.get(k) for p in mine) else "n/a"
-            rep.add(f"| {method} | {med('count.matches_descriptor')} | {med('count.matches_with_depth')} |")
+            rows.append([method, med('count.matches_descriptor'), med('count.matches_with_depth')])
+        rep.add("\n".join(markdown.table(["method", "descriptor matches", "with valid depth"], "lrr", rows)))
         rep.add("")
     rep.section(os.path.join(f, "report.md"), "Published figures", demote=2)
     rep.add("**Where and why it differs.** " + "; ".join(sentences) + " (`room_width.csv`; the error of the mean "

@@ -26,6 +26,9 @@ import statistics
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import markdown  # noqa: E402
+
 TIE = 0.02  # relative ATE difference below which two values are tied
 
 
@@ -96,9 +99,6 @@ def main(argv):
         default = known.get((key, param), "?")
         datasets = list(dict.fromkeys(r["column"] for rs in values.values() for r in rs))
         points = []
-        header = "| " + param + " | " + " | ".join(f"ATE {d} [cm]" for d in datasets) + \
-                 " | score | pairs ok | |"
-        rule = "|---:|" + "---:|" * len(datasets) + "---:|---:|---|"
         ordered = sorted(values.items(), key=lambda kv: (number(kv[0]), kv[0]))
         per_value = {}
         for value, rs in ordered:
@@ -121,16 +121,18 @@ def main(argv):
             points.append((value, score, success))
             rows.append((value, per, score, ok, with_gt))
         chosen = choose(points, default)
-        md += [f"## {key}: {param} (default {default})", "", header, rule]
+        md += [f"## {key}: {param} (default {default})", ""]
+        lines = []
         for value, per, med, ok, with_gt in rows:
             marks = []
             if same_value(value, default):
                 marks.append("default")
             if value == chosen:
                 marks.append("**chosen**")
-            md.append(f"| {value} | " + " | ".join("–" if not math.isfinite(x) else f"{100 * x:.2f}" for x in per) +
-                      f" | {'–' if not math.isfinite(med) else f'{med:.3f}'} | {ok:.0f} / {with_gt:.0f} | "
-                      f"{', '.join(marks)} |")
+            lines.append([value] + ["–" if not math.isfinite(x) else f"{100 * x:.2f}" for x in per] +
+                         ['–' if not math.isfinite(med) else f'{med:.3f}', f"{ok:.0f} / {with_gt:.0f}", ', '.join(marks)])
+        md += markdown.table([param] + [f"ATE {d} [cm]" for d in datasets] + ["score", "pairs ok", ""],
+                             "r" * (len(datasets) + 3) + "l", lines)
         if chosen is None:
             verdict = "no value ran on every tune dataset: nothing chosen"
         elif same_value(chosen, default):

@@ -62,6 +62,14 @@ set_tests_properties(layering.includes_and_links PROPERTIES PASS_REGULAR_EXPRESS
 add_test(NAME layering.catches_a_violation
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py --self-test)
 set_tests_properties(layering.catches_a_violation PROPERTIES PASS_REGULAR_EXPRESSION "self-test: PASS")
+add_test(NAME layering.architecture_document COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_architecture_doc.py)
+set_tests_properties(layering.architecture_document PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+# No function over 80 lines in the runner, reports, analyses and CLI (the longer ones listed may only shrink).
+add_test(NAME layering.function_length
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/function_length.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(layering.function_length PROPERTIES PASS_REGULAR_EXPRESSION "function length: PASS")
+add_test(NAME layering.function_length_catches_a_long_one COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/function_length.py --self-test)
+set_tests_properties(layering.function_length_catches_a_long_one PROPERTIES PASS_REGULAR_EXPRESSION "self-test: PASS")
 
 # Fair inputs: a method that reads ground truth from its frame does not compile. The file is built on
 # demand; the test passes only on the compiler's "no member" error, so any other failure fails it. Its
@@ -159,6 +167,8 @@ add_test(NAME reproduce.prose_has_no_literal_measurement COMMAND /usr/bin/python
 set_tests_properties(reproduce.prose_has_no_literal_measurement PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 add_test(NAME reproduce.staleness_follows_the_sources COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_staleness.py)
 set_tests_properties(reproduce.staleness_follows_the_sources PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+add_test(NAME scripts.markdown_tables COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_markdown.py)
+set_tests_properties(scripts.markdown_tables PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 # scripts/reproduce.py reruns a step only when its results are no longer what the code gives.
 add_test(NAME reproduce.reuses_only_current_steps COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce_reuse.py)
 set_tests_properties(reproduce.reuses_only_current_steps PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
@@ -193,13 +203,14 @@ set_tests_properties(reproduce.claims_follow_their_numbers PROPERTIES PASS_REGUL
 
 # The script and command-line checks that took under 2.5 s in a fresh-clone CI run join `ctest -L quick`.
 set_tests_properties(
-  layering.includes_and_links layering.catches_a_violation fair_inputs.method_reading_truth_does_not_compile
+  layering.includes_and_links layering.catches_a_violation layering.function_length
+  layering.function_length_catches_a_long_one layering.architecture_document fair_inputs.method_reading_truth_does_not_compile
   fair_inputs.the_same_method_reading_sensor_data_compiles cli.methods cli.unknown_method cli.missing_dataset
   cli.localise_method_needs_a_results_dataset cli.unwritable_output_is_one_line cli.methods_and_schema_json
   schema.document_is_current cli.room_width_needs_maps cli.cloud_error_needs_trajectories
   cli.time_offset_rejects_a_bad_range cli.time_offset_needs_trajectories reproduce.report_from_partial_results
   claims.registry_is_valid claims.decision_rules reproduce.prose_has_no_literal_measurement
-  reproduce.staleness_follows_the_sources reproduce.reuses_only_current_steps reproduce.reference_runs_are_clean scripts.trajectory_diff
+  reproduce.staleness_follows_the_sources reproduce.reuses_only_current_steps scripts.markdown_tables reproduce.reference_runs_are_clean scripts.trajectory_diff
   scripts.motion_scale_known_shrink plots.axis_limits_with_a_diverged_method
   cli.leaderboard_without_runs_is_one_line reproduce.claims_follow_their_numbers
   PROPERTIES LABELS quick)
