@@ -1,4 +1,4 @@
-# The main comparison (issue 5): every registered method, paper methods and library baselines alike, on
+# The main comparison: every registered method, paper methods and library baselines alike, on
 # the same frames, timed the same way in one process. `rgbd-bench run experiments/compare_tum.yaml`;
 # report.md opens with one summary table per dataset (methods as rows, best value per column in bold).
 # Takes about 45 minutes on 2 cores.
@@ -60,13 +60,13 @@ published:
     dataset: fr1_xyz
     metric: ate_rmse_m
     value: 0.0589
-    source: "third-party report: Open3D point-to-plane ICP, frame to frame, full fr1/xyz (issue 5)"
+    source: "third-party report quoted in the comparison's specification (not a paper): Open3D point-to-plane ICP, frame to frame, full fr1/xyz"
 profiles:
   # scripts/reproduce.py: the share of this comparison that fits its 30 minutes on 2 cores (every method,
   # parallel only); the full run (both thread counts, every dataset) takes about 75 minutes.
   reproduce: {threads: [2], datasets: [fr1_xyz_stride5, fr1_desk_9frames, redwood_5frames]}
   quick: {threads: [2], datasets: [fr1_desk_9frames, redwood_5frames]}
-  # Tune vs test split, every method (issue 21's closing table): the fr1/xyz halves, about 9 minutes on 2
+  # Tune vs test split, every method (the tune/test table of the fair-inputs work): the fr1/xyz halves, about 9 minutes on 2
   # cores; the synthetic pair separately (its 60-frame sequences take about 30 minutes for every method).
   splits: {threads: [2], datasets: [fr1_xyz_tune_stride5, fr1_xyz_test_stride5]}
   splits_synthetic: {threads: [2], datasets: [synthetic_tune_handheld, synthetic_test_handheld]}

@@ -1,9 +1,9 @@
-# Paper 001 (issue 7): `micp` on a synthetic robot sequence (camera 0.5 m above the floor,
+# Paper 001: `micp` on a synthetic robot sequence (camera 0.5 m above the floor,
 # planar motion, 24 poster landmarks 0.8 m high, so that three are in view almost everywhere as in the paper) in standard and low light, with and without the
 # fitness gate, and landmark-free on TUM fr1/xyz (no landmarks.txt there: the report's global counts
 # show frames_by_landmarks = 0). Tables I/II: `rgbd-bench localise DATASET --places 3` on the
 # generated robot sequences (results/paper001_micp/data/...). Both robot sequences go through the Kinect model
-# (issue 23): low light (0.35) is the auto exposure's longer exposure (motion blur) and higher gain (shot and
+# (kinect_model.hpp): low light (0.35) is the auto exposure's longer exposure (motion blur) and higher gain (shot and
 # read noise), not a colour multiplier; the room stays the box room, whose walls carry the posters.
 name: paper001_micp
 seed: 1

@@ -1,7 +1,7 @@
 # Paper 002, Table 1: width between opposite walls of the reconstructed room, measured at 10 places, vs
 # the real width. The paper's model: the robot static, turning around the room (sec. 3.5, Fig. 19); its
 # rooms: 7 m and 10 m. Here one synthetic 7 m x 10 m room gives both widths; camera turning in place.
-# Through the Kinect model (issue 23), as paper 001's rooms: the paper measured with a Kinect, whose depth
+# Through the Kinect model, as paper 001's rooms: the paper measured with a Kinect, whose depth
 # at the 10 m room's walls (5 m away) is quantised in ~7 cm steps, and whose missing depth is what its
 # depth check removes (sec. 4: about half the matches). The analytic renderer's exact, everywhere-valid
 # depth tested neither.

@@ -1,4 +1,4 @@
-# Paper 004 sec. 7.1 (issue 6): outliers left among the correspondences each estimator keeps, plain mutual
+# Paper 004 sec. 7.1: outliers left among the correspondences each estimator keeps, plain mutual
 # nearest-neighbour matching vs the paper's locality + depth constraints, over 80 frame pairs drawn with
 # a fixed seed: 40 from fr1/xyz (frames 5 apart), 20 from the fr3/cabinet keyframes (consecutive) and 20
 # from a synthetic sequence. A kept correspondence is an outlier when, under the ground-truth motion, its

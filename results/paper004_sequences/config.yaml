@@ -1,4 +1,4 @@
-# Paper 004 (harris_surf_constrained) over whole sequences (issue 6): ATE and RPE with and without the
+# Paper 004 (harris_surf_constrained) over whole sequences: ATE and RPE with and without the
 # pose graph of sec. 6, on TUM fr1/xyz (every frame) and a synthetic hand-held sequence, ms per stage,
 # Then `rgbd-bench cloud-error results/paper004_sequences` measures the paper's sec. 7.2 cloud error
 # (cloud_error.md): every depth point placed with the estimated and with the true pose.
