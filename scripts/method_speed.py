@@ -9,7 +9,7 @@ runs.csv: loading included) with the range over repeats, frames/s, the ratio to 
 by the same build, each phase (per-frame, per-pair, global), and the stages that take the most time.
 The trajectories of the two builds must be byte-identical; a difference is printed with its size.
 
-  scripts/method_speed.py --before /work/ref/build/rgbd-bench [--after build/rgbd-bench]
+  scripts/method_speed.py --before ../old-clone/build/rgbd-bench [--after build/rgbd-bench]
                           [--methods m1,m2,...] [--repeats 3] [--threads 2] [--dataset DIR] [--out DIR]
 
 Without --before only the current build is measured; --reuse --out DIR prints the tables of runs made.
@@ -99,6 +99,16 @@ def main():
     if REFERENCE not in methods:
         methods.append(REFERENCE)
     sides = [("before", args.before), ("after", args.after)] if args.before else [("after", args.after)]
+    if not args.reuse:
+        for side, binary in sides:
+            if not (os.path.isfile(binary) and os.access(binary, os.X_OK)):
+                sys.exit(f"--{side} {binary}: not an executable rgbd-bench (build it first)")
+        if not os.path.isdir(args.dataset):
+            sys.exit(f"--dataset {args.dataset}: no such folder (set RGBD_BENCH_DATA or pass --dataset)")
+    elif not args.out or not os.path.isdir(args.out):
+        sys.exit("--reuse needs --out DIR, the folder of an earlier run")
+    if args.repeats < 1:
+        sys.exit("--repeats must be at least 1")
     out = args.out or tempfile.mkdtemp(prefix="rgbd_method_speed.")
     rows = {(s, m): [] for s, _ in sides for m in methods}
     paths = {}

@@ -29,7 +29,7 @@ failed=0
 # name, golden file, command (after the binary)
 check() {
   local name="$1" gold="$2"; shift 2
-  local variant out variants=(default all_changed)
+  local variants=(default all_changed)
   [ "${RGBD_MACHINE_INDEPENDENCE_EACH:-}" = 1 ] && variants=(default cv_below_avx reference_blas one_thread)
   run_variants "$name" "$gold" "${variants[@]}" -- "$@" && return 0
   [ "${RGBD_MACHINE_INDEPENDENCE_EACH:-}" = 1 ] && return 0
@@ -39,7 +39,7 @@ check() {
 # run_variants NAME GOLD VARIANT... -- COMMAND: 0 when every variant gives the golden trajectory.
 run_variants() {
   local name="$1" gold="$2"; shift 2
-  local variants=() variant out same=0
+  local variants=() variant out differs=0
   while [ "$1" != "--" ]; do variants+=("$1"); shift; done; shift
   for variant in "${variants[@]}"; do
     out="$work/$name/$variant"; mkdir -p "$work/$name"
@@ -62,10 +62,10 @@ run_variants() {
     else
       echo "DIFFERS: $name $variant against $golden/$gold"
       /usr/bin/python3 "$repo/scripts/trajectories.py" diff "$out/trajectories" "$golden" --verbose | grep -F "$gold" || true
-      failed=1; same=1
+      failed=1; differs=1
     fi
   done
-  return $same
+  return $differs
 }
 check micp_fr1_xyz micp__fr1_xyz__t2_r0.txt \
   --data-root "$data" run "$repo/experiments/paper001_micp.yaml" --profile fr1_xyz --quiet --force
