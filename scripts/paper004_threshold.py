@@ -1,22 +1,26 @@
 #!/usr/bin/env python3
 """Paper 004's estimator threshold T from the tune-split sweep experiments/tuning/paper004_threshold.yaml.
 
-Per T (labels MATCHER_ESTIMATOR@T=VALUE): outliers left among the kept correspondences, the outlier
-rate, pairs estimated and within the thresholds. The declared rule: the largest T, up to the outlier
-distance (3 cm) that defines an outlier, at which constrained matching + RANSAC keeps at most 1% outliers. Refuses rows off the tune split (pairwise.csv `split`).
+Per variant and T (pairwise.csv's sweep columns: sweep_of names the variant, sweep_value is T, the
+swept inlier_threshold_m): outliers left among the kept correspondences, the outlier rate, pairs estimated
+and within the thresholds. The declared rule: the largest T, up to the outlier distance (the experiment's
+success.outlier_cm, read from the folder's config.yaml) that defines an outlier, at which the variant
+constrained_ransac (constrained matching + RANSAC) keeps at most 1% outliers. Refuses rows off the tune
+split (pairwise.csv `split`) and a folder written before the sweep columns existed.
 Writes RESULTS/threshold.md.
 usage: /usr/bin/python3 scripts/paper004_threshold.py results/tuning/paper004_threshold
 """
 import csv
 import os
-import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import markdown  # noqa: E402
+import yaml  # noqa: E402
 
 MAX_RATE = 0.01
-OUTLIER_M = 0.03  # the experiment's success.outlier_cm: a T above it would call outliers inliers
+RULED = "constrained_ransac"  # the variant the rule chooses T for (experiments/tuning/paper004_threshold.yaml)
+THRESHOLD = "inlier_threshold_m"
 
 
 def main(results):
@@ -26,34 +30,37 @@ def main(results):
         for d, s in off:
             print(f"refused: {d} is on split '{s or 'unlisted'}', not the tune split", file=sys.stderr)
         return 1
+    if not any(r.get("sweep_parameter") for r in rows):
+        print(f"{results}: pairwise.csv has no sweep columns (written before experiments could declare a sweep): "
+              "re-run experiments/tuning/paper004_threshold.yaml", file=sys.stderr)
+        return 1
+    config = yaml.safe_load(open(os.path.join(results, "config.yaml")))
+    outlier_m = float(config["success"]["outlier_cm"]) / 100  # a T above it would call outliers inliers
     table = []
-    for label in dict.fromkeys(r["method"] for r in rows):
-        m = re.match(r"^(\w+?)_(\w+)@T=([0-9.]+)$", label)
-        if not m:
-            continue
+    for label in dict.fromkeys(r["method"] for r in rows if r.get("sweep_parameter") == THRESHOLD):
         mine = [r for r in rows if r["method"] == label]
         outliers = sum(int(r["gt_outliers"]) for r in mine if r.get("gt_outliers"))
         kept = sum(int(r["kept"]) for r in mine if r.get("kept"))
-        table.append({"matcher": m.group(1), "estimator": m.group(2), "T": float(m.group(3)), "outliers": outliers,
+        table.append({"variant": mine[0]["sweep_of"], "T": float(mine[0]["sweep_value"]), "outliers": outliers,
                       "kept": kept, "rate": outliers / kept if kept else float("nan"),
                       "ok": sum(r["ok"] == "1" for r in mine), "success": sum(r["success"] == "1" for r in mine),
                       "pairs": len(mine)})
-    table.sort(key=lambda t: (t["matcher"], t["estimator"], t["T"]))
-    eligible = [t for t in table if t["matcher"] == "constrained" and t["estimator"] == "ransac" and t["rate"] <= MAX_RATE
-                and t["T"] <= OUTLIER_M + 1e-12]
+    table.sort(key=lambda t: (t["variant"], t["T"]))
+    eligible = [t for t in table if t["variant"] == RULED and t["rate"] <= MAX_RATE and t["T"] <= outlier_m + 1e-12]
     chosen = max(eligible, key=lambda t: t["T"])["T"] if eligible else None
     pairs = len({(r["dataset"], r["target"]) for r in rows})
     md = ["# Paper 004's threshold T, chosen on the tune split", "",
           f"{pairs} tune-split frame pairs ({', '.join(sorted({r['dataset'] for r in rows}))}). Rule: the largest T, up "
-          f"to the {100 * OUTLIER_M:.0f} cm that defines an outlier, at which constrained matching + RANSAC keeps at most "
-          f"{100 * MAX_RATE:.0f}% outliers (kept matches more than {100 * OUTLIER_M:.0f} cm off under the true motion).", ""]
+          f"to the {100 * outlier_m:.0f} cm that defines an outlier, at which `{RULED}` (constrained matching + RANSAC) keeps "
+          f"at most {100 * MAX_RATE:.0f}% outliers (kept matches more than {100 * outlier_m:.0f} cm off under the true "
+          "motion).", ""]
     lines = []
     for t in table:
-        mark = "**chosen**" if t["matcher"] == "constrained" and t["estimator"] == "ransac" and t["T"] == chosen else ""
-        lines.append([t['matcher'], t['estimator'], f"{100 * t['T']:.1f}", t['outliers'], t['kept'], f"{100 * t['rate']:.2f}%",
+        mark = "**chosen**" if t["variant"] == RULED and t["T"] == chosen else ""
+        lines.append([f"`{t['variant']}`", f"{100 * t['T']:.1f}", t['outliers'], t['kept'], f"{100 * t['rate']:.2f}%",
                      f"{t['ok']} / {t['pairs']}", t['success'], mark])
-    md += markdown.table(["matcher", "estimator", "T [cm]", "outliers left", "kept", "outlier rate", "pairs estimated",
-                          "pairs ok", ""], "llrrrrrrl", lines)
+    md += markdown.table(["variant", "T [cm]", "outliers left", "kept", "outlier rate", "pairs estimated",
+                          "pairs ok", ""], "lrrrrrrl", lines)
     verdict = (f"T = {100 * chosen:.1f} cm" if chosen is not None else
                "no T keeps constrained RANSAC under the rate: nothing chosen")
     md += ["", f"Verdict: the tune split chooses {verdict}.", ""]

@@ -448,7 +448,7 @@ def paper003(rep):
     rep.add("Whole sequences (`paper003_sequences`):\n")
     rep.section(os.path.join(seq, "report.md"), "Accuracy and time", demote=2)
     rows = md_rows(os.path.join(f, "ndt_init.md"))
-    s5 = [r for r in rows if len(r) > 3 and r[0] == "fr1_xyz_s5" and r[1] == "surf_ndt_feature_guess"]
+    s5 = [r for r in rows if len(r) > 3 and r[0].replace(" †", "") == "fr1_xyz_s5" and r[1] == "surf_ndt_feature_guess"]
     rate = s5[0][3] if s5 else "n/a"
     compare = rep.folder("compare_tum" if rep.quick else "compare_tum_reproduce")
     consensus = consensus_offset(os.path.join(compare, "time_offset.md"), "fr1_xyz_stride5")

@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """The report of a tuning sweep (experiments/tuning/*.yaml; the tuning protocol of docs/adding-a-method.md).
 
-Each method label of the sweep is KEY@PARAM=VALUE, or KEY[VARIANT]@PARAM=VALUE where one default serves
-several configurations of a method (sift_projection's delta: the paper's affine fit and rigid + RANSAC);
-each (variant, dataset) then counts as one column. Per (KEY, PARAM): the curve (ATE RMSE per column, the
-score, pairs within the thresholds) and the value the declared rule chooses:
+The sweep's rows say what they sweep in runs.csv's sweep columns (an experiment's `sweep:` entries):
+sweep_parameter and sweep_value, and sweep_of, the entry's label. Where one default serves several
+configurations of a method (sift_projection's delta: the paper's affine fit and rigid + RANSAC), each is
+its own sweep entry with its own label, and each (entry, dataset) counts as one column. Per (method_key,
+parameter): the curve (ATE RMSE per column, the score, pairs within the thresholds) and the value the
+declared rule chooses:
 
   each value's score is the median over the tune datasets of its ATE relative to the best ATE any value
   reached on that dataset (1 = best everywhere), so that every dataset counts alike whatever its scale;
@@ -21,7 +23,6 @@ import csv
 import json
 import math
 import os
-import re
 import statistics
 import subprocess
 import sys
@@ -81,13 +82,15 @@ def main(argv):
     known = defaults(binary)
     sweeps = {}  # (key, param) -> {value: [rows]}
     for r in runs:
-        m = re.match(r"^([^@\[]+)(?:\[([^\]]+)\])?@([^=]+)=(.+)$", r["method"])
-        if not m:
+        if not r.get("sweep_parameter"):
             continue
-        r = dict(r, column=(m.group(2) + " " if m.group(2) else "") + r["dataset"])
-        sweeps.setdefault((m.group(1), m.group(3)), {}).setdefault(m.group(4), []).append(r)
+        # A column per (entry, dataset): the entry's own label when it is not the bare key (a variant).
+        variant = r["sweep_of"] + " " if r["sweep_of"] != r["method_key"] else ""
+        r = dict(r, column=variant + r["dataset"])
+        sweeps.setdefault((r["method_key"], r["sweep_parameter"]), {}).setdefault(r["sweep_value"], []).append(r)
     if not sweeps:
-        print(f"{results}: no KEY@PARAM=VALUE labels in runs.csv", file=sys.stderr)
+        print(f"{results}: runs.csv has no sweep columns (no `sweep:` entry, or a folder written before experiments "
+              "could declare one: re-run its experiment)", file=sys.stderr)
         return 1
     md = [f"# Tuning sweep: {os.path.basename(os.path.normpath(results))}", "",
           "Every run is on the tune split (experiments/splits.yaml). Rule: a value's score is the median over the "

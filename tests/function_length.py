@@ -18,10 +18,6 @@ import tempfile
 LIMIT = 80
 FOLDERS = ["harness/runner", "harness/analysis", "harness/cli"]
 LONGER_WHEN_LIMITED = {
-    ("harness/runner/report.cpp", "make_report"): 203,
-    ("harness/runner/pairwise.cpp", "run_pairwise"): 185,
-    ("harness/runner/summary.cpp", "comparison_summary"): 143,
-    ("harness/runner/experiment.cpp", "parse_experiment_node"): 138,
     ("harness/analysis/realism.cpp", "measure_sequence"): 137,
     ("harness/analysis/realism_ranking.cpp", "rank_methods"): 127,
     ("harness/runner/results.cpp", "run_row"): 125,
@@ -94,12 +90,14 @@ def self_test():
             os.makedirs(os.path.join(root, os.path.dirname(rel)), exist_ok=True)
         def body(n):
             return "".join("  x += 1;\n" for _ in range(n - 2))
-        with open(os.path.join(root, "harness/runner/report.cpp"), "w") as f:  # grown past its listed length
-            f.write("namespace rgbd {\nstd::string make_report(const std::string& dir) {\n" + body(210) + "}\n}  // namespace rgbd\n")
+        (grown_file, grown), listed = next(iter(LONGER_WHEN_LIMITED.items()))
+        stale = list(LONGER_WHEN_LIMITED)[1][1]  # its file is left empty: the function is gone
+        with open(os.path.join(root, grown_file), "w") as f:  # grown past its listed length
+            f.write(f"namespace rgbd {{\nint {grown}(int x) {{\n" + body(listed + 7) + "}\n}  // namespace rgbd\n")
         with open(os.path.join(root, "harness/runner/new.cpp"), "w") as f:  # a new long one, a short one
             f.write("int long_one(int x) {\n" + body(81) + "}\nint short_one(int x) {\n" + body(10) + "}\n")
         got = violations(root)
-        expect = ["make_report is 210 lines", "long_one is 81 lines", "no function run_pairwise any more"]
+        expect = [f"{grown} is {listed + 7} lines", "long_one is 81 lines", f"no function {stale} any more"]
         missing = [e for e in expect if not any(e in g for g in got)]
         wrong = [g for g in got if "short_one" in g]
         if missing or wrong:

@@ -88,6 +88,43 @@ TEST(Experiment, InvalidValuesAreErrors) {
             std::string::npos);
 }
 
+TEST(Experiment, ASweepExpandsIntoOneEntryPerValue) {
+  const Experiment ex = parse_experiment(R"(
+datasets: [{data: a}]
+methods:
+  - method: sift_projection
+  - method: sift_projection
+    label: "sift_projection[rigid]"
+    params: {estimator: rigid}
+    sweep: {parameter: delta, values: [30, 1e-05]}
+)", "sweep.yaml", "/data", "/synth");
+  ASSERT_EQ(ex.methods.size(), 3u);
+  EXPECT_TRUE(ex.methods[0].sweep.parameter.empty());
+  EXPECT_EQ(ex.methods[1].label, "sift_projection[rigid]@delta=30");
+  EXPECT_EQ(ex.methods[2].label, "sift_projection[rigid]@delta=1e-05");  // the value as written
+  for (size_t i : {1u, 2u}) {
+    EXPECT_EQ(ex.methods[i].key, "sift_projection");
+    EXPECT_EQ(ex.methods[i].params.at("estimator"), "rigid");
+    EXPECT_EQ(ex.methods[i].params.at("delta"), ex.methods[i].sweep.value);
+    EXPECT_EQ(ex.methods[i].sweep.of, "sift_projection[rigid]");
+    EXPECT_EQ(ex.methods[i].sweep.parameter, "delta");
+  }
+  EXPECT_EQ(ex.methods[1].sweep.value, "30");
+}
+
+TEST(Experiment, AMalformedSweepIsAConfigError) {
+  const std::string head = "datasets: [{data: a}]\nmethods:\n  - {method: m, ";
+  EXPECT_NE(config_error(head + "params: {d: 1}, sweep: {parameter: d, values: [1, 2]}}\n").find("also set in params"),
+            std::string::npos);
+  EXPECT_NE(config_error(head + "sweep: {parameter: d, values: []}}\n").find("non-empty list"), std::string::npos);
+  EXPECT_NE(config_error(head + "sweep: {values: [1]}}\n").find("'parameter'"), std::string::npos);
+  EXPECT_NE(config_error(head + "sweep: {parameter: d, values: [[1]]}}\n").find("expected scalars"), std::string::npos);
+  EXPECT_NE(config_error(head + "sweep: {parameter: d, value: [1]}}\n").find("unknown key 'value'"), std::string::npos);
+  EXPECT_NE(config_error(head + "sweep: [d]}\n").find("methods[0].sweep: expected"), std::string::npos);
+  // Two sweeps of one label that share a value expand to the same label.
+  EXPECT_NE(config_error(head + "sweep: {parameter: d, values: [1, 1]}}\n").find("labelled 'm@d=1'"), std::string::npos);
+}
+
 // Found by fuzz/fuzz_experiment.cpp: a mapping key that is not a plain word (a list or a map) escaped as
 // yaml-cpp's bad-conversion exception and terminated rgbd-bench; it is a ConfigError naming the file.
 TEST(Experiment, NonScalarKeysAreConfigErrors) {

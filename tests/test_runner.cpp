@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -106,6 +107,48 @@ TEST(Runner, SameResultsForOneAndTwoThreads) {
   EXPECT_EQ(format_tum_trajectory(a.trajectory), format_tum_trajectory(b.trajectory));
   ASSERT_EQ(a.pairs.size(), b.pairs.size());
   for (size_t k = 0; k < a.pairs.size(); ++k) EXPECT_EQ(a.pairs[k].result.matches, b.pairs[k].result.matches);
+}
+
+// A sweep's parameter and value are columns of every table, so no script parses them out of labels;
+// rows of an entry that is not swept leave them empty.
+TEST(Runner, ASweepPutsItsParameterAndValueInColumns) {
+  const std::string out = test::scratch_dir("sweep");
+  const Experiment ex = parse_experiment(R"(
+name: sweep_test
+seed: 3
+threads: [2]
+datasets:
+  - name: tiny
+    synthetic: {scene: room-4x5, trajectory: handheld, frames: 4, seed: 2}
+methods:
+  - {method: sift_projection, label: sp, params: {estimator: rigid}}
+  - {method: sift_projection, label: sp, params: {estimator: rigid}, sweep: {parameter: delta, values: [40, 80]}}
+)", "sweep_test.yaml", resolve_data_root(), out + "/data");
+  Registry reg;
+  register_builtin_methods(reg);
+  ExperimentFlags flags;
+  flags.progress = false;
+  EXPECT_EQ(run_experiment(ex, reg, out, flags), 0u);
+  for (const char* file : {"runs.csv", "pairs.csv", "frames.csv"}) {
+    const CsvTable t = read_csv(out + "/" + file);
+    const int method = t.column("method"), of = t.column("sweep_of"), param = t.column("sweep_parameter"),
+              value = t.column("sweep_value");
+    ASSERT_GE(of, 0) << file;
+    ASSERT_GE(param, 0) << file;
+    ASSERT_GE(value, 0) << file;
+    std::set<std::string> seen;
+    for (const auto& row : t.rows) {
+      if (row[method] == "sp") {
+        EXPECT_EQ(row[param], "") << file;
+        continue;
+      }
+      EXPECT_EQ(row[of], "sp") << file;
+      EXPECT_EQ(row[param], "delta") << file;
+      EXPECT_EQ(row[method], "sp@delta=" + row[value]) << file;
+      seen.insert(row[value]);
+    }
+    EXPECT_EQ(seen, (std::set<std::string>{"40", "80"})) << file;
+  }
 }
 
 TEST(Runner, ExperimentWritesTheWholeResultsFolder) {

@@ -135,6 +135,126 @@ void parse_frame_range(const std::string& text, DatasetOptions& options) {
 
 namespace {
 
+/// One methods[] entry; a `sweep: {parameter: P, values: [V...]}` expands it into one entry per value,
+/// labelled LABEL@P=V, with params[P] = V and the point recorded for the results' sweep columns.
+std::vector<MethodSpec> parse_method_entry(const YAML::Node& m, const std::string& w) {
+  check_keys(m, w, {"method", "label", "params", "sweep", "path", "command", "isolate"});
+  MethodSpec spec;
+  spec.key = external_method_key(m, w);
+  spec.label = get<std::string>(m, "label", w, default_method_label(spec.key));
+  if (m["params"]) {
+    if (!m["params"].IsMap()) throw ConfigError(w + ".params: expected a mapping");
+    for (const auto& kv : m["params"]) {
+      if (!kv.second.IsScalar()) throw ConfigError(w + ".params." + kv.first.as<std::string>() + ": expected a scalar");
+      spec.params[kv.first.as<std::string>()] = kv.second.as<std::string>();
+    }
+  }
+  if (!m["sweep"]) return {spec};
+  const YAML::Node sweep = m["sweep"];
+  const std::string sw = w + ".sweep";
+  if (!sweep.IsMap()) throw ConfigError(sw + ": expected {parameter: NAME, values: [...]}");
+  check_keys(sweep, sw, {"parameter", "values"});
+  const std::string parameter = get<std::string>(sweep, "parameter", sw, "");
+  if (parameter.empty()) throw ConfigError(sw + ": 'parameter' (the swept parameter's name) is required");
+  if (spec.params.count(parameter))
+    throw ConfigError(sw + ": '" + parameter + "' is swept and also set in params; set it in one place");
+  if (!sweep["values"] || !sweep["values"].IsSequence() || sweep["values"].size() == 0)
+    throw ConfigError(sw + ".values: expected a non-empty list of scalars");
+  std::vector<MethodSpec> points;
+  for (const auto& v : sweep["values"]) {
+    if (!v.IsScalar()) throw ConfigError(sw + ".values: expected scalars");
+    MethodSpec point = spec;
+    point.sweep = {spec.label, parameter, v.as<std::string>()};
+    point.params[parameter] = point.sweep.value;
+    point.label = spec.label + "@" + parameter + "=" + point.sweep.value;
+    points.push_back(std::move(point));
+  }
+  return points;
+}
+
+MapSettings parse_map(const YAML::Node& node, const std::string& w) {
+  check_keys(node, w, {"min_translation", "voxel", "pixel_stride", "max_depth", "mesh", "mesh_radius"});
+  MapSettings m;
+  m.min_translation = get<double>(node, "min_translation", w, m.min_translation);
+  m.voxel = get<double>(node, "voxel", w, m.voxel);
+  m.pixel_stride = get<int>(node, "pixel_stride", w, m.pixel_stride);
+  m.max_depth = get<double>(node, "max_depth", w, m.max_depth);
+  m.mesh = get<std::string>(node, "mesh", w, m.mesh);
+  m.mesh_radius = get<double>(node, "mesh_radius", w, m.mesh_radius);
+  if (m.voxel <= 0 || m.pixel_stride < 1) throw ConfigError(w + ": need voxel > 0 and pixel_stride >= 1");
+  if (!m.mesh.empty() && m.mesh != "greedy_projection")
+    throw ConfigError(w + ".mesh: unknown mesher '" + m.mesh + "'; known: greedy_projection");
+  return m;
+}
+
+/// Read by the report (harness/runner/published.cpp); validated here.
+void check_published(const YAML::Node& pub, const std::string& origin) {
+  if (!pub.IsSequence()) throw ConfigError(origin + ".published: expected a list");
+  for (size_t i = 0; i < pub.size(); ++i) {
+    const std::string w = origin + ".published[" + std::to_string(i) + "]";
+    check_keys(pub[i], w, {"method", "dataset", "metric", "value", "source"});
+    for (const char* k : {"method", "dataset", "metric", "value", "source"})
+      if (!pub[i][k]) throw ConfigError(w + ": '" + k + "' is required");
+    get<double>(pub[i], "value", w, 0.0);
+  }
+}
+
+PairwiseSettings parse_pairwise(const YAML::Node& pw, const std::string& w) {
+  check_keys(pw, w, {"pairs", "gap", "draws", "magnitudes"});
+  PairwiseSettings s;
+  s.pairs = get<size_t>(pw, "pairs", w, s.pairs);
+  s.gap = get<size_t>(pw, "gap", w, s.gap);
+  s.draws = get<int>(pw, "draws", w, s.draws);
+  if (pw["magnitudes"]) {
+    if (!pw["magnitudes"].IsSequence() || pw["magnitudes"].size() == 0)
+      throw ConfigError(w + ".magnitudes: expected a non-empty list of {trans_m, rot_deg}");
+    s.magnitudes.clear();
+    for (size_t i = 0; i < pw["magnitudes"].size(); ++i) {
+      const std::string mw = w + ".magnitudes[" + std::to_string(i) + "]";
+      check_keys(pw["magnitudes"][i], mw, {"trans_m", "rot_deg"});
+      s.magnitudes.push_back({get<double>(pw["magnitudes"][i], "trans_m", mw, 0.0),
+                              get<double>(pw["magnitudes"][i], "rot_deg", mw, 0.0)});
+      if (s.magnitudes.back().trans_m < 0 || s.magnitudes.back().rot_deg < 0)
+        throw ConfigError(mw + ": magnitudes must be >= 0");
+    }
+  }
+  if (s.pairs < 1 || s.gap < 1 || s.draws < 1) throw ConfigError(w + ": pairs, gap and draws must be >= 1");
+  return s;
+}
+
+std::map<std::string, Profile> parse_profiles(const YAML::Node& profiles, const std::string& origin) {
+  if (!profiles.IsMap()) throw ConfigError(origin + ".profiles: expected a mapping of profile names");
+  std::map<std::string, Profile> out;
+  for (const auto& kv : profiles) {
+    const std::string name = kv.first.as<std::string>(), w = origin + ".profiles." + name;
+    const YAML::Node node = kv.second;
+    check_keys(node, w, {"repeats", "threads", "datasets", "methods", "max_frames"});
+    Profile q;
+    q.repeats = get<int>(node, "repeats", w, 0);
+    q.threads = get<std::vector<int>>(node, "threads", w, {});
+    q.datasets = get<std::vector<std::string>>(node, "datasets", w, {});
+    q.methods = get<std::vector<std::string>>(node, "methods", w, {});
+    q.max_frames = get<size_t>(node, "max_frames", w, 0);
+    if (q.repeats < 0) throw ConfigError(w + ".repeats must be >= 1");
+    for (int t : q.threads)
+      if (t < 1) throw ConfigError(w + ": thread counts must be >= 1");
+    out[name] = q;
+  }
+  return out;
+}
+
+/// Labels and dataset names become file names and table keys: they must be unique.
+void check_unique_names(const Experiment& ex, const std::string& origin) {
+  for (size_t i = 0; i < ex.methods.size(); ++i)
+    for (size_t j = i + 1; j < ex.methods.size(); ++j)
+      if (ex.methods[i].label == ex.methods[j].label)
+        throw ConfigError(origin + ": two methods are labelled '" + ex.methods[i].label + "'; give each a 'label'");
+  for (size_t i = 0; i < ex.datasets.size(); ++i)
+    for (size_t j = i + 1; j < ex.datasets.size(); ++j)
+      if (ex.datasets[i].name == ex.datasets[j].name)
+        throw ConfigError(origin + ": two datasets are named '" + ex.datasets[i].name + "'; give each a 'name'");
+}
+
 Experiment parse_experiment_node(const std::string& yaml_text, const std::string& origin, const std::string& data_root,
                                  const std::string& synthetic_dir) {
   YAML::Node root;
@@ -172,74 +292,10 @@ Experiment parse_experiment_node(const std::string& yaml_text, const std::string
     if (root["allocator"]["trim_threshold"]) ex.allocator.trim_threshold = get<long>(root["allocator"], "trim_threshold", w, 0);
     if (root["allocator"]["mmap_threshold"]) ex.allocator.mmap_threshold = get<long>(root["allocator"], "mmap_threshold", w, 0);
   }
-  if (root["map"]) {
-    const std::string w = origin + ".map";
-    check_keys(root["map"], w, {"min_translation", "voxel", "pixel_stride", "max_depth", "mesh", "mesh_radius"});
-    MapSettings m;
-    m.min_translation = get<double>(root["map"], "min_translation", w, m.min_translation);
-    m.voxel = get<double>(root["map"], "voxel", w, m.voxel);
-    m.pixel_stride = get<int>(root["map"], "pixel_stride", w, m.pixel_stride);
-    m.max_depth = get<double>(root["map"], "max_depth", w, m.max_depth);
-    m.mesh = get<std::string>(root["map"], "mesh", w, m.mesh);
-    m.mesh_radius = get<double>(root["map"], "mesh_radius", w, m.mesh_radius);
-    if (m.voxel <= 0 || m.pixel_stride < 1) throw ConfigError(w + ": need voxel > 0 and pixel_stride >= 1");
-    if (!m.mesh.empty() && m.mesh != "greedy_projection")
-      throw ConfigError(w + ".mesh: unknown mesher '" + m.mesh + "'; known: greedy_projection");
-    ex.map = m;
-  }
-  if (root["published"]) {  // read by the report (harness/runner/published.cpp); validated here
-    const YAML::Node pub = root["published"];
-    if (!pub.IsSequence()) throw ConfigError(origin + ".published: expected a list");
-    for (size_t i = 0; i < pub.size(); ++i) {
-      const std::string w = origin + ".published[" + std::to_string(i) + "]";
-      check_keys(pub[i], w, {"method", "dataset", "metric", "value", "source"});
-      for (const char* k : {"method", "dataset", "metric", "value", "source"})
-        if (!pub[i][k]) throw ConfigError(w + ": '" + k + "' is required");
-      get<double>(pub[i], "value", w, 0.0);
-    }
-  }
-  if (root["pairwise"]) {
-    const std::string w = origin + ".pairwise";
-    const YAML::Node pw = root["pairwise"];
-    check_keys(pw, w, {"pairs", "gap", "draws", "magnitudes"});
-    PairwiseSettings s;
-    s.pairs = get<size_t>(pw, "pairs", w, s.pairs);
-    s.gap = get<size_t>(pw, "gap", w, s.gap);
-    s.draws = get<int>(pw, "draws", w, s.draws);
-    if (pw["magnitudes"]) {
-      if (!pw["magnitudes"].IsSequence() || pw["magnitudes"].size() == 0)
-        throw ConfigError(w + ".magnitudes: expected a non-empty list of {trans_m, rot_deg}");
-      s.magnitudes.clear();
-      for (size_t i = 0; i < pw["magnitudes"].size(); ++i) {
-        const std::string mw = w + ".magnitudes[" + std::to_string(i) + "]";
-        check_keys(pw["magnitudes"][i], mw, {"trans_m", "rot_deg"});
-        s.magnitudes.push_back({get<double>(pw["magnitudes"][i], "trans_m", mw, 0.0),
-                                get<double>(pw["magnitudes"][i], "rot_deg", mw, 0.0)});
-        if (s.magnitudes.back().trans_m < 0 || s.magnitudes.back().rot_deg < 0)
-          throw ConfigError(mw + ": magnitudes must be >= 0");
-      }
-    }
-    if (s.pairs < 1 || s.gap < 1 || s.draws < 1) throw ConfigError(w + ": pairs, gap and draws must be >= 1");
-    ex.pairwise = s;
-  }
-  if (root["profiles"]) {
-    if (!root["profiles"].IsMap()) throw ConfigError(origin + ".profiles: expected a mapping of profile names");
-    for (const auto& kv : root["profiles"]) {
-      const std::string name = kv.first.as<std::string>(), w = origin + ".profiles." + name;
-      const YAML::Node node = kv.second;
-      check_keys(node, w, {"repeats", "threads", "datasets", "methods", "max_frames"});
-      Profile q;
-      q.repeats = get<int>(node, "repeats", w, 0);
-      q.threads = get<std::vector<int>>(node, "threads", w, {});
-      q.datasets = get<std::vector<std::string>>(node, "datasets", w, {});
-      q.methods = get<std::vector<std::string>>(node, "methods", w, {});
-      q.max_frames = get<size_t>(node, "max_frames", w, 0);
-      if (q.repeats < 0) throw ConfigError(w + ".repeats must be >= 1");
-      for (int t : q.threads)
-        if (t < 1) throw ConfigError(w + ": thread counts must be >= 1");
-      ex.profiles[name] = q;
-    }
-  }
+  if (root["map"]) ex.map = parse_map(root["map"], origin + ".map");
+  if (root["published"]) check_published(root["published"], origin);
+  if (root["pairwise"]) ex.pairwise = parse_pairwise(root["pairwise"], origin + ".pairwise");
+  if (root["profiles"]) ex.profiles = parse_profiles(root["profiles"], origin);
   if (!root["datasets"] || !root["datasets"].IsSequence() || root["datasets"].size() == 0)
     throw ConfigError(origin + ": 'datasets' must be a non-empty list");
   if (!root["methods"] || !root["methods"].IsSequence() || root["methods"].size() == 0)
@@ -247,31 +303,10 @@ Experiment parse_experiment_node(const std::string& yaml_text, const std::string
   for (size_t i = 0; i < root["datasets"].size(); ++i)
     ex.datasets.push_back(parse_dataset(root["datasets"][i], origin + ".datasets[" + std::to_string(i) + "]",
                                         data_root, synthetic_dir));
-  for (size_t i = 0; i < root["methods"].size(); ++i) {
-    const YAML::Node m = root["methods"][i];
-    const std::string w = origin + ".methods[" + std::to_string(i) + "]";
-    check_keys(m, w, {"method", "label", "params", "path", "command", "isolate"});
-    MethodSpec spec;
-    spec.key = external_method_key(m, w);
-    spec.label = get<std::string>(m, "label", w, default_method_label(spec.key));
-    if (m["params"]) {
-      if (!m["params"].IsMap()) throw ConfigError(w + ".params: expected a mapping");
-      for (const auto& kv : m["params"]) {
-        if (!kv.second.IsScalar()) throw ConfigError(w + ".params." + kv.first.as<std::string>() + ": expected a scalar");
-        spec.params[kv.first.as<std::string>()] = kv.second.as<std::string>();
-      }
-    }
-    ex.methods.push_back(spec);
-  }
-  // Labels and dataset names become file names and table keys: they must be unique.
-  for (size_t i = 0; i < ex.methods.size(); ++i)
-    for (size_t j = i + 1; j < ex.methods.size(); ++j)
-      if (ex.methods[i].label == ex.methods[j].label)
-        throw ConfigError(origin + ": two methods are labelled '" + ex.methods[i].label + "'; give each a 'label'");
-  for (size_t i = 0; i < ex.datasets.size(); ++i)
-    for (size_t j = i + 1; j < ex.datasets.size(); ++j)
-      if (ex.datasets[i].name == ex.datasets[j].name)
-        throw ConfigError(origin + ": two datasets are named '" + ex.datasets[i].name + "'; give each a 'name'");
+  for (size_t i = 0; i < root["methods"].size(); ++i)
+    for (MethodSpec& spec : parse_method_entry(root["methods"][i], origin + ".methods[" + std::to_string(i) + "]"))
+      ex.methods.push_back(std::move(spec));
+  check_unique_names(ex, origin);
   return ex;
 }
 

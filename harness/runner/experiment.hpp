@@ -20,10 +20,20 @@ struct DatasetSpec {
   DatasetOptions options;
 };
 
+/// One value of a `sweep:` (a methods[] entry `sweep: {parameter: P, values: [...]}` expands to one entry
+/// per value, labelled `LABEL@P=VALUE`). The three land as runs/pairs/frames.csv columns `sweep_of`,
+/// `sweep_parameter`, `sweep_value`, so a script reads the swept value from a column, not from the label.
+struct SweepPoint {
+  std::string of;         ///< the entry's label before the expansion
+  std::string parameter;  ///< "" for an entry that is not part of a sweep
+  std::string value;
+};
+
 struct MethodSpec {
   std::string label;  ///< name in results; defaults to the key
   std::string key;    ///< registry key
   std::map<std::string, std::string> params;
+  SweepPoint sweep;
 };
 
 /// glibc malloc tuning applied with mallopt before any run and recorded in meta.json; both sides of a

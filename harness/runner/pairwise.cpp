@@ -51,134 +51,100 @@ std::string cell_or_fail(double v, int digits) {
   return format_cell(v, digits);
 }
 
-}  // namespace
+using PairRow = std::map<std::string, std::string>;
 
-Pose perturbation(double trans_m, double rot_deg, uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  Pose delta = Pose::Identity();
-  delta.linear() = Eigen::AngleAxisd(rot_deg * M_PI / 180.0, random_direction(rng)).toRotationMatrix();
-  delta.translation() = trans_m * random_direction(rng);
-  return delta;
+/// The frames the drawn pairs need, prepared once per method (in parallel), with why each failed.
+struct PreparedFrames {
+  std::map<size_t, std::unique_ptr<PreparedFrame>> frame;
+  std::map<size_t, std::string> failure;
+};
+
+PreparedFrames prepare_needed(const RegistrationMethod& method, const Sequence& seq, const std::vector<size_t>& needed,
+                              int threads) {
+  PreparedFrames out;
+  for (size_t i : needed) out.frame[i], out.failure[i];  // fixed map shape before the parallel loop
+  parallel_for(needed.size(), threads, [&](size_t j) {
+    const size_t i = needed[j];
+    StageTimes times;
+    auto p = prepare_frame(method, seq, i, times);
+    out.frame.at(i) = std::move(p.frame);
+    out.failure.at(i) = std::move(p.failure);
+  });
+  return out;
 }
 
-size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::string& out_dir,
-                    const ExperimentFlags& flags) {
-  namespace fs = std::filesystem;
-  if (!ex.pairwise) throw ConfigError(ex.name + ": no 'pairwise' section; `rgbd-bench pairwise` needs one");
+/// One task: a pair, a perturbation magnitude and a draw; its start depends only on the seed and the task.
+struct PairTask {
+  size_t target, magnitude;
+  int draw;
+};
+
+/// pairwise.csv's row of one task: the method started from the perturbed ground truth, judged against it.
+PairRow pairwise_row(const Experiment& ex, size_t mi, const DatasetSpec& ds, const std::string& split,
+                     const Sequence& seq, const RegistrationMethod& method, const PreparedFrames& prepared,
+                     const PairTask& task) {
   const PairwiseSettings& pw = *ex.pairwise;
-  std::vector<std::unique_ptr<RegistrationMethod>> methods;
-  for (const auto& m : ex.methods) methods.push_back(registry.create(m.key, m.params));
-  const int threads = flags.threads ? *flags.threads : ex.threads.back();
-  const auto allocator = apply_allocator_settings(ex.allocator);
-  Experiment effective = ex;
-  effective.threads = {threads};
-  fs::create_directories(out_dir);
-  write_file_atomic((fs::path(out_dir) / "config.yaml").string(), ex.source_text);
-  write_file_atomic((fs::path(out_dir) / "meta.json").string(),
-                    build_metadata(effective, allocator, flags.command_line, flags.data_root).dump(2) + "\n");
-
-  std::vector<std::map<std::string, std::string>> rows;
-  size_t failed = 0;
-  for (size_t di = 0; di < ex.datasets.size(); ++di) {
-    const DatasetSpec& ds = ex.datasets[di];
-    Sequence seq;
-    try {
-      if (ds.synthetic) synth::generate_sequence(*ds.synthetic, ds.path);
-      seq = open_dataset(ds.path, ds.options);
-    } catch (const std::exception& e) {
-      std::cerr << "error: dataset " << ds.name << ": " << e.what() << " (skipped)\n";
-      rows.push_back({{"dataset", ds.name}, {"failure", std::string("dataset: ") + e.what()}, {"ok", "0"}});
-      ++failed;
-      continue;
-    }
-    const std::string split = dataset_split(ds);  // experiments/splits.yaml: tune data is marked
-    const auto targets = draw_pairs(seq, pw.pairs, pw.gap, pair_seed(ex.seed, 1000003 * (di + 1)));
-    if (targets.empty()) {  // no ground truth, or fewer frames than the gap: say so instead of an empty table
-      const std::string why = "no frame pair " + std::to_string(pw.gap) + " frames apart has ground truth at both ends";
-      std::cerr << "error: dataset " << ds.name << ": " << why << " (skipped)\n";
-      rows.push_back({{"dataset", ds.name}, {"failure", why}, {"ok", "0"}});
-      ++failed;
-      continue;
-    }
-    std::vector<size_t> needed;
-    for (size_t t : targets) needed.push_back(t), needed.push_back(t + pw.gap);
-    std::sort(needed.begin(), needed.end());
-    needed.erase(std::unique(needed.begin(), needed.end()), needed.end());
-
-    for (size_t mi = 0; mi < methods.size(); ++mi) {
-      RegistrationMethod& method = *methods[mi];
-      begin_sequence(method, seq, threads);  // the execution policy of run_cell (harness/runner/execution.hpp)
-      std::map<size_t, std::unique_ptr<PreparedFrame>> prepared;
-      std::map<size_t, std::string> frame_failure;
-      for (size_t i : needed) prepared[i], frame_failure[i];  // fixed map shape before the parallel loop
-      parallel_for(needed.size(), threads, [&](size_t j) {
-        const size_t i = needed[j];
-        StageTimes times;
-        auto p = prepare_frame(method, seq, i, times);
-        prepared.at(i) = std::move(p.frame);
-        frame_failure.at(i) = std::move(p.failure);
-      });
-      // Tasks: pair x magnitude x draw; each one's start depends only on the seed and the task.
-      struct Task {
-        size_t target, magnitude;
-        int draw;
-      };
-      std::vector<Task> tasks;
-      for (size_t t : targets)
-        for (size_t m = 0; m < pw.magnitudes.size(); ++m)
-          for (int d = 0; d < pw.draws; ++d) tasks.push_back({t, m, d});
-      std::vector<std::map<std::string, std::string>> out(tasks.size());
-      const int task_threads = method.sequential() ? 1 : threads;
-      parallel_for(tasks.size(), task_threads, [&](size_t k) {
-        const Task& task = tasks[k];
-        const size_t s = task.target + pw.gap;
-        const auto& mag = pw.magnitudes[task.magnitude];
-        const Pose truth = seq.frames[task.target].gt_pose->inverse() * *seq.frames[s].gt_pose;
-        const uint64_t task_seed = pair_seed(ex.seed, (s * 64 + task.magnitude) * 1024 + size_t(task.draw));
-        PairContext ctx = pair_context(seq, task.target, s, task_seed);
-        ctx.initial_guess = perturbation(mag.trans_m, mag.rot_deg, task_seed) * truth;
-        auto& row = out[k];
-        row = {{"method", ex.methods[mi].label}, {"method_key", ex.methods[mi].key}, {"dataset", ds.name}, {"split", split},
-               {"target", std::to_string(task.target)}, {"source", std::to_string(s)},
-               {"magnitude", std::to_string(task.magnitude)}, {"trans_m", format_fixed(mag.trans_m, 3)},
-               {"rot_deg", format_fixed(mag.rot_deg, 2)}, {"draw", std::to_string(task.draw)}};
-        const PairError start = pair_error(*ctx.initial_guess, truth);
-        row["start_trans_cm"] = format_fixed(start.trans_cm, 4);
-        row["start_rot_deg"] = format_fixed(start.rot_deg, 4);
-        PairResult r;
-        if (!prepared.at(task.target) || !prepared.at(s)) {
-          r.failure = "frame failed: " + frame_failure.at(prepared.at(task.target) ? s : task.target);
-        } else {
-          Stopwatch watch;
-          r = register_pair(method, *prepared.at(task.target), *prepared.at(s), ctx);
-          row["ms"] = format_fixed(watch.elapsed_ms(), 3);
-        }
-        row["ok"] = r.ok ? "1" : "0";
-        row["failure"] = r.ok ? "" : r.failure;
-        if (r.ok) {
-          const PairError e = pair_error(r.T_target_source, truth);
-          row["trans_err_cm"] = format_fixed(e.trans_cm, 4);
-          row["rot_err_deg"] = format_fixed(e.rot_deg, 4);
-          row["success"] = pair_succeeded(e, ex.success) ? "1" : "0";
-          row["inliers"] = std::to_string(r.inliers);
-          if (const int outliers = count_gt_outliers(r, truth, ex.success.outlier_cm); outliers >= 0) {
-            row["kept"] = std::to_string(r.correspondences.size());  // of those, wrong under the true motion:
-            row["gt_outliers"] = std::to_string(outliers);
-          }
-          for (const auto& [name, value] : r.counts) row["count." + name] = format_fixed(value, 3);
-        } else {
-          row["success"] = "0";
-        }
-      });
-      for (auto& row : out) failed += row["ok"] != "1", rows.push_back(std::move(row));
-      std::cerr << ex.methods[mi].label << " @ " << ds.name << ": " << tasks.size() << " perturbed pairs\n";
-      write_file_atomic((fs::path(out_dir) / "pairwise.csv").string(),
-                        to_csv(table_from_rows(rows, {"method", "method_key", "dataset", "split", "target", "source", "magnitude",
-                                                      "trans_m", "rot_deg", "draw", "ok", "success"})));
-    }
+  const size_t s = task.target + pw.gap;
+  const auto& mag = pw.magnitudes[task.magnitude];
+  const Pose truth = seq.frames[task.target].gt_pose->inverse() * *seq.frames[s].gt_pose;
+  const uint64_t task_seed = pair_seed(ex.seed, (s * 64 + task.magnitude) * 1024 + size_t(task.draw));
+  PairContext ctx = pair_context(seq, task.target, s, task_seed);
+  ctx.initial_guess = perturbation(mag.trans_m, mag.rot_deg, task_seed) * truth;
+  PairRow row = {{"method", ex.methods[mi].label}, {"method_key", ex.methods[mi].key}, {"dataset", ds.name}, {"split", split},
+                 {"target", std::to_string(task.target)}, {"source", std::to_string(s)},
+                 {"magnitude", std::to_string(task.magnitude)}, {"trans_m", format_fixed(mag.trans_m, 3)},
+                 {"rot_deg", format_fixed(mag.rot_deg, 2)}, {"draw", std::to_string(task.draw)}};
+  if (const SweepPoint& sw = ex.methods[mi].sweep; !sw.parameter.empty())
+    row.insert({{"sweep_of", sw.of}, {"sweep_parameter", sw.parameter}, {"sweep_value", sw.value}});
+  const PairError start = pair_error(*ctx.initial_guess, truth);
+  row["start_trans_cm"] = format_fixed(start.trans_cm, 4);
+  row["start_rot_deg"] = format_fixed(start.rot_deg, 4);
+  PairResult r;
+  if (!prepared.frame.at(task.target) || !prepared.frame.at(s)) {
+    r.failure = "frame failed: " + prepared.failure.at(prepared.frame.at(task.target) ? s : task.target);
+  } else {
+    Stopwatch watch;
+    r = register_pair(method, *prepared.frame.at(task.target), *prepared.frame.at(s), ctx);
+    row["ms"] = format_fixed(watch.elapsed_ms(), 3);
   }
+  row["ok"] = r.ok ? "1" : "0";
+  row["failure"] = r.ok ? "" : r.failure;
+  if (!r.ok) {
+    row["success"] = "0";
+    return row;
+  }
+  const PairError e = pair_error(r.T_target_source, truth);
+  row["trans_err_cm"] = format_fixed(e.trans_cm, 4);
+  row["rot_err_deg"] = format_fixed(e.rot_deg, 4);
+  row["success"] = pair_succeeded(e, ex.success) ? "1" : "0";
+  row["inliers"] = std::to_string(r.inliers);
+  if (const int outliers = count_gt_outliers(r, truth, ex.success.outlier_cm); outliers >= 0) {
+    row["kept"] = std::to_string(r.correspondences.size());  // of those, wrong under the true motion:
+    row["gt_outliers"] = std::to_string(outliers);
+  }
+  for (const auto& [name, value] : r.counts) row["count." + name] = format_fixed(value, 3);
+  return row;
+}
 
-  // Summary: per method, dataset and magnitude.
+/// The drawn pairs of one dataset: `targets` with ground truth at target and target + gap, or a row
+/// saying why the dataset gave none. Returns false after adding that row.
+bool draw_dataset_pairs(const Experiment& ex, size_t di, const Sequence& seq, std::vector<size_t>& targets,
+                        std::vector<PairRow>& rows) {
+  const PairwiseSettings& pw = *ex.pairwise;
+  targets = draw_pairs(seq, pw.pairs, pw.gap, pair_seed(ex.seed, 1000003 * (di + 1)));
+  if (!targets.empty()) return true;
+  // No ground truth, or fewer frames than the gap: say so instead of an empty table.
+  const std::string why = "no frame pair " + std::to_string(pw.gap) + " frames apart has ground truth at both ends";
+  std::cerr << "error: dataset " << ex.datasets[di].name << ": " << why << " (skipped)\n";
+  rows.push_back({{"dataset", ex.datasets[di].name}, {"failure", why}, {"ok", "0"}});
+  return false;
+}
+
+/// pairwise_summary.csv and pairwise.md: per method, dataset and magnitude the success rate and the
+/// error quantiles, a failed estimate counting as an infinite error.
+void write_pairwise_summary(const Experiment& ex, const std::vector<PairRow>& rows, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  const PairwiseSettings& pw = *ex.pairwise;
   struct Key {
     std::string method, dataset;
     size_t magnitude;
@@ -186,7 +152,7 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
       return std::tie(method, dataset, magnitude) < std::tie(o.method, o.dataset, o.magnitude);
     }
   };
-  std::map<Key, std::vector<const std::map<std::string, std::string>*>> groups;
+  std::map<Key, std::vector<const PairRow*>> groups;
   std::vector<Key> order;
   std::set<std::string> tuned;  // datasets of the tune split (experiments/splits.yaml): marked with a dagger
   for (const auto& r : rows) {
@@ -196,7 +162,7 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
     if (!groups.count(k)) order.push_back(k);
     groups[k].push_back(&r);
   }
-  std::vector<std::map<std::string, std::string>> summary;
+  std::vector<PairRow> summary;
   std::string md = "# Pairwise perturbation benchmark: " + ex.name + "\n\n" + std::to_string(pw.pairs) +
                    " pairs per dataset (source = target + " + std::to_string(pw.gap) + " frames), " +
                    std::to_string(pw.draws) + " random perturbation directions per pair and magnitude, seed " +
@@ -217,7 +183,7 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
       if (r->count("ms")) ms.push_back(parse_number(r->at("ms")));
     }
     const auto& mag = pw.magnitudes[k.magnitude];
-    std::map<std::string, std::string> s{{"method", k.method}, {"dataset", k.dataset},
+    PairRow s{{"method", k.method}, {"dataset", k.dataset},
                                          {"trans_m", format_fixed(mag.trans_m, 3)}, {"rot_deg", format_fixed(mag.rot_deg, 2)},
                                          {"n", std::to_string(g.size())},
                                          {"success_rate", format_fixed(double(ok) / double(g.size()), 4)},
@@ -245,7 +211,81 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
   write_file_atomic((fs::path(out_dir) / "pairwise_summary.csv").string(),
                     to_csv(table_from_rows(summary, {"method", "dataset", "trans_m", "rot_deg", "n", "success_rate"})));
   write_file_atomic((fs::path(out_dir) / "pairwise.md").string(), md);
+}
+
+}  // namespace
+
+Pose perturbation(double trans_m, double rot_deg, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  Pose delta = Pose::Identity();
+  delta.linear() = Eigen::AngleAxisd(rot_deg * M_PI / 180.0, random_direction(rng)).toRotationMatrix();
+  delta.translation() = trans_m * random_direction(rng);
+  return delta;
+}
+
+size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::string& out_dir,
+                    const ExperimentFlags& flags) {
+  namespace fs = std::filesystem;
+  if (!ex.pairwise) throw ConfigError(ex.name + ": no 'pairwise' section; `rgbd-bench pairwise` needs one");
+  const PairwiseSettings& pw = *ex.pairwise;
+  std::vector<std::unique_ptr<RegistrationMethod>> methods;
+  for (const auto& m : ex.methods) methods.push_back(registry.create(m.key, m.params));
+  const int threads = flags.threads ? *flags.threads : ex.threads.back();
+  const auto allocator = apply_allocator_settings(ex.allocator);
+  Experiment effective = ex;
+  effective.threads = {threads};
+  fs::create_directories(out_dir);
+  write_file_atomic((fs::path(out_dir) / "config.yaml").string(), ex.source_text);
+  write_file_atomic((fs::path(out_dir) / "meta.json").string(),
+                    build_metadata(effective, allocator, flags.command_line, flags.data_root).dump(2) + "\n");
+
+  std::vector<PairRow> rows;
+  size_t failed = 0;
+  for (size_t di = 0; di < ex.datasets.size(); ++di) {
+    const DatasetSpec& ds = ex.datasets[di];
+    Sequence seq;
+    try {
+      if (ds.synthetic) synth::generate_sequence(*ds.synthetic, ds.path);
+      seq = open_dataset(ds.path, ds.options);
+    } catch (const std::exception& e) {
+      std::cerr << "error: dataset " << ds.name << ": " << e.what() << " (skipped)\n";
+      rows.push_back({{"dataset", ds.name}, {"failure", std::string("dataset: ") + e.what()}, {"ok", "0"}});
+      ++failed;
+      continue;
+    }
+    const std::string split = dataset_split(ds);  // experiments/splits.yaml: tune data is marked
+    std::vector<size_t> targets;
+    if (!draw_dataset_pairs(ex, di, seq, targets, rows)) {
+      ++failed;
+      continue;
+    }
+    std::vector<size_t> needed;
+    for (size_t t : targets) needed.push_back(t), needed.push_back(t + pw.gap);
+    std::sort(needed.begin(), needed.end());
+    needed.erase(std::unique(needed.begin(), needed.end()), needed.end());
+    std::vector<PairTask> tasks;
+    for (size_t t : targets)
+      for (size_t m = 0; m < pw.magnitudes.size(); ++m)
+        for (int d = 0; d < pw.draws; ++d) tasks.push_back({t, m, d});
+
+    for (size_t mi = 0; mi < methods.size(); ++mi) {
+      RegistrationMethod& method = *methods[mi];
+      begin_sequence(method, seq, threads);  // the execution policy of run_cell (harness/runner/execution.hpp)
+      const PreparedFrames prepared = prepare_needed(method, seq, needed, threads);
+      std::vector<PairRow> out(tasks.size());
+      parallel_for(tasks.size(), method.sequential() ? 1 : threads, [&](size_t k) {
+        out[k] = pairwise_row(ex, mi, ds, split, seq, method, prepared, tasks[k]);
+      });
+      for (auto& row : out) failed += row["ok"] != "1", rows.push_back(std::move(row));
+      std::cerr << ex.methods[mi].label << " @ " << ds.name << ": " << tasks.size() << " perturbed pairs\n";
+      write_file_atomic((fs::path(out_dir) / "pairwise.csv").string(),
+                        to_csv(table_from_rows(rows, {"method", "method_key", "dataset", "split", "target", "source", "magnitude",
+                                                      "trans_m", "rot_deg", "draw", "ok", "success"})));
+    }
+  }
+  write_pairwise_summary(ex, rows, out_dir);
   return failed;
 }
+
 
 }  // namespace rgbd

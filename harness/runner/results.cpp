@@ -29,8 +29,15 @@ std::string general(double v) {
 }
 
 std::map<std::string, std::string> key_columns(const CellKey& k) {
-  return {{"method", k.method}, {"method_key", k.method_key}, {"dataset", k.dataset}, {"split", k.split},
-          {"threads", std::to_string(k.threads)}, {"repeat", std::to_string(k.repeat)}};
+  std::map<std::string, std::string> row = {{"method", k.method},   {"method_key", k.method_key},
+                                            {"dataset", k.dataset}, {"split", k.split},
+                                            {"threads", std::to_string(k.threads)}, {"repeat", std::to_string(k.repeat)}};
+  if (!k.sweep.parameter.empty()) {  // only a sweep's rows carry them: other folders keep their columns
+    row["sweep_of"] = k.sweep.of;
+    row["sweep_parameter"] = k.sweep.parameter;
+    row["sweep_value"] = k.sweep.value;
+  }
+  return row;
 }
 
 /// The machine a cell ran on (a cluster's node name; the report lists them).

@@ -21,7 +21,10 @@ std::vector<ColumnSpec> key_columns(const std::string& what) {
           {"dataset", "text", "", kSame, "the dataset's name in the experiment", by},
           {"split", "text", "", kSame, "tune, test or empty: experiments/splits.yaml's class of the dataset; tune rows are marked with a dagger and never decide a verdict", by},
           {"threads", "int", "", kSame, "threads of " + what, by},
-          {"repeat", "int", "", kSame, "repeat index, 0-based", by}};
+          {"repeat", "int", "", kSame, "repeat index, 0-based", by},
+          {"sweep_of", "text", "", kSame, "a swept method entry's label before the expansion (methods[].sweep; empty elsewhere)", by},
+          {"sweep_parameter", "text", "", kSame, "the parameter the entry sweeps", by},
+          {"sweep_value", "text", "", kSame, "its value in this row, as written in the experiment", by}};
 }
 
 std::vector<ColumnSpec> with_keys(const std::string& what, std::vector<ColumnSpec> rest) {

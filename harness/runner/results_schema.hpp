@@ -12,9 +12,12 @@
 
 namespace rgbd {
 
-/// Version 1: the first declared schema (runs.csv has `split`). meta.json records it as
-/// `results_schema_version`; folders without it are read as version 1 when runs.csv has `split`.
-inline constexpr int kResultsSchemaVersion = 1;
+/// Version 1: the first declared schema (runs.csv has `split`). Version 2: a sweep's rows carry
+/// `sweep_of`, `sweep_parameter`, `sweep_value` (methods[].sweep). meta.json records it as
+/// `results_schema_version`; folders without it are read as version 1 when runs.csv has `split`. A
+/// version-1 folder reads as version 2 without sweeps: before version 2 an experiment could not declare
+/// one, and a script that needs the sweep columns says so in one line.
+inline constexpr int kResultsSchemaVersion = 2;
 
 struct ColumnSpec {
   std::string name;        ///< exact name, or a family prefix ending in '.' (count.NAME: one column per name)

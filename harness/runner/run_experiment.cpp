@@ -39,7 +39,8 @@ std::vector<PlannedCell> plan_cells(const Experiment& ex, const std::vector<int>
       for (int rep = 0; rep < ex.repeats; ++rep)
         for (int t : threads)
           plan.push_back({plan.size(),
-                          {ex.methods[mi].label, ex.methods[mi].key, ex.datasets[di].name, t, rep, dataset_split(ex.datasets[di])},
+                          {ex.methods[mi].label, ex.methods[mi].key, ex.datasets[di].name, t, rep, dataset_split(ex.datasets[di]),
+                           ex.methods[mi].sweep},
                           di, mi});
   return plan;
 }

@@ -19,53 +19,60 @@ struct Column {
 
 bool overlap(double lo_a, double hi_a, double lo_b, double hi_b) { return lo_a <= hi_b && lo_b <= hi_a; }
 
-}  // namespace
+using CsvRow = std::vector<std::string>;
+using Rows = std::vector<const CsvRow*>;
 
-std::string comparison_summary(const CsvTable& runs) {
-  auto col = [&](const std::vector<std::string>& row, const std::string& name) -> std::string {
+/// runs.csv grouped for the comparison: methods and datasets in order of appearance, the ok runs of each
+/// (method, dataset), the failure note of those without, each dataset's split, the lowest thread count.
+struct Comparison {
+  const CsvTable& runs;
+  std::vector<std::string> methods, datasets;
+  std::map<std::pair<std::string, std::string>, Rows> ok;
+  std::map<std::pair<std::string, std::string>, std::string> why;
+  std::map<std::string, std::string> split;  ///< dataset -> tune / test / ""
+  int lowest = 1;
+
+  std::string col(const CsvRow& row, const std::string& name) const {
     const int c = runs.column(name);
     return c < 0 ? std::string() : row[c];
-  };
-  std::vector<std::string> methods, datasets;
+  }
+};
+
+Comparison group_runs(const CsvTable& runs) {
+  Comparison g{runs, {}, {}, {}, {}, {}, 0};
   auto remember = [](std::vector<std::string>& list, const std::string& v) {
     if (std::find(list.begin(), list.end(), v) == list.end()) list.push_back(v);
   };
-  // (method, dataset) -> ok rows; failure notes for those without.
-  std::map<std::pair<std::string, std::string>, std::vector<const std::vector<std::string>*>> ok;
-  std::map<std::pair<std::string, std::string>, std::string> why;
-  std::map<std::string, std::string> split;  // dataset -> tune / test / ""
   for (const auto& row : runs.rows) {
-    const std::string m = col(row, "method"), d = col(row, "dataset");
-    remember(methods, m);
-    remember(datasets, d);
-    split[d] = col(row, "split");
-    if (col(row, "status") == "ok") ok[{m, d}].push_back(&row);
-    else why[{m, d}] = col(row, "note");
+    const std::string m = g.col(row, "method"), d = g.col(row, "dataset");
+    remember(g.methods, m);
+    remember(g.datasets, d);
+    g.split[d] = g.col(row, "split");
+    if (g.col(row, "status") == "ok") g.ok[{m, d}].push_back(&row);
+    else g.why[{m, d}] = g.col(row, "note");
+    // Per-frame and per-pair times are thread time, so nearly independent of the thread count: shown at
+    // the lowest count run (1 where the experiment has a serial run).
+    const int t = int(parse_number(g.col(row, "threads")));
+    if (t > 0 && (g.lowest == 0 || t < g.lowest)) g.lowest = t;
   }
-  if (methods.size() < 2) return "";
-  // Per-frame and per-pair times are thread time, so nearly independent of the thread count: shown at the
-  // lowest count run (1 where the experiment has a serial run).
-  int lowest = 0;
-  for (const auto& row : runs.rows) {
-    const int t = int(parse_number(col(row, "threads")));
-    if (t > 0 && (lowest == 0 || t < lowest)) lowest = t;
-  }
-  if (lowest == 0) lowest = 1;
+  if (g.lowest == 0) g.lowest = 1;
+  return g;
+}
 
-  using Rows = std::vector<const std::vector<std::string>*>;
-  auto median_where = [&](const Rows& rows, const std::string& name, std::function<bool(int)> threads_ok) {
+std::vector<Column> comparison_columns(const Comparison& g) {
+  auto median_where = [&g](const Rows& rows, const std::string& name, std::function<bool(int)> threads_ok) {
     std::vector<double> v;
     for (auto* r : rows)
-      if (threads_ok(int(parse_number(col(*r, "threads"))))) v.push_back(parse_number(col(*r, name)));
+      if (threads_ok(int(parse_number(g.col(*r, "threads"))))) v.push_back(parse_number(g.col(*r, name)));
     return median_of_finite(v);
   };
-  auto any = [](int) { return true; };
-  auto med = [&](const std::string& name, double scale = 1.0) {
-    return [=](const Rows& rows) { return scale * median_where(rows, name, any); };
+  auto med = [=](const std::string& name, double scale = 1.0) {
+    return [=](const Rows& rows) { return scale * median_where(rows, name, [](int) { return true; }); };
   };
-  auto at_threads = [&](const std::string& name, int t) {
+  auto at_threads = [=](const std::string& name, int t) {
     return [=](const Rows& rows) { return median_where(rows, name, [t](int x) { return x == t; }); };
   };
+  const int lowest = g.lowest;
   std::vector<Column> columns = {
       {"ATE RMSE [cm]", 2, false, med("ate_rmse_m", 100), "ate_rmse_lo_m", "ate_rmse_hi_m", 100},
       {"RPE 1 frame trans mean [cm]", 2, false, med("rpe_f_trans_mean_m", 100)},
@@ -84,84 +91,112 @@ std::string comparison_summary(const CsvTable& runs) {
       {"children's peak RSS [MiB]", 0, false, med("child_peak_rss_mib")},
   };
   // Memory columns only where the folder records them (older folders: no heap; in-process methods: no children).
-  if (runs.column("child_peak_rss_mib") < 0) columns.pop_back();
-  if (runs.column("heap_peak_mib") < 0) columns.pop_back();
+  if (g.runs.column("child_peak_rss_mib") < 0) columns.pop_back();
+  if (g.runs.column("heap_peak_mib") < 0) columns.pop_back();
+  return columns;
+}
 
-  std::string md = "## Comparison summary (medians over repeats; ms: thread time at " + std::to_string(lowest) +
-                   (lowest == 1 ? " thread" : " threads") + "; best in bold)\n\n"
+/// One dataset's values: per shown method (those with ok runs) each column's value and interval.
+struct DatasetValues {
+  std::vector<std::string> shown;
+  std::vector<std::vector<double>> values, los, his;
+};
+
+DatasetValues dataset_values(const Comparison& g, const std::vector<Column>& columns, const std::string& d) {
+  DatasetValues out;
+  for (const auto& m : g.methods) {
+    auto it = g.ok.find({m, d});
+    if (it == g.ok.end()) continue;
+    std::vector<double> v, lo, hi;
+    for (const auto& c : columns) {
+      v.push_back(c.value(it->second));
+      const auto& first = *it->second.front();
+      lo.push_back(c.lo.empty() ? NAN : c.scale * parse_number(g.col(first, c.lo)));
+      hi.push_back(c.hi.empty() ? NAN : c.scale * parse_number(g.col(first, c.hi)));
+    }
+    out.values.push_back(v), out.los.push_back(lo), out.his.push_back(hi);
+    out.shown.push_back(m);
+  }
+  return out;
+}
+
+/// Column c's best method (-1: none), and with intervals whether the runner-up's interval overlaps its own.
+std::pair<int, bool> best_of_column(const DatasetValues& v, const Column& column, size_t c) {
+  auto better = [&](size_t i, size_t j) {
+    return column.higher_is_better ? v.values[i][c] > v.values[j][c] : v.values[i][c] < v.values[j][c];
+  };
+  int best = -1, runner_up = -1;
+  for (size_t i = 0; i < v.values.size(); ++i) {
+    if (!std::isfinite(v.values[i][c])) continue;
+    if (best < 0 || better(i, size_t(best))) runner_up = best, best = int(i);
+    else if (runner_up < 0 || better(i, size_t(runner_up))) runner_up = int(i);
+  }
+  bool separated = true;
+  if (best >= 0 && runner_up >= 0 && !column.lo.empty()) {
+    const size_t b = size_t(best), r = size_t(runner_up);
+    // Without both intervals (older results folders) the best is bolded as before.
+    separated = !(std::isfinite(v.los[b][c]) && std::isfinite(v.los[r][c])) ||
+                !overlap(v.los[b][c], v.his[b][c], v.los[r][c], v.his[r][c]);
+  }
+  return {best, separated};
+}
+
+/// Method i's cell of column c: the value with its interval, bold when best (and, with intervals,
+/// separated from the runner-up), ≈ when its interval overlaps an unseparated best's.
+std::string comparison_cell(const DatasetValues& v, const Column& column, size_t i, size_t c, int b, bool separated) {
+  std::string cell = format_fixed(v.values[i][c], column.digits, "–");
+  if (std::isfinite(v.values[i][c]) && std::isfinite(v.los[i][c]))
+    cell += " [" + format_fixed(v.los[i][c], column.digits) + ", " + format_fixed(v.his[i][c], column.digits) + "]";
+  const bool is_best = b >= 0 && v.values.size() > 1 &&
+                       format_fixed(v.values[i][c], column.digits) == format_fixed(v.values[size_t(b)][c], column.digits);
+  if (column.lo.empty()) return is_best ? "**" + cell + "**" : cell;
+  const bool tied = b >= 0 && v.values.size() > 1 && !separated && std::isfinite(v.los[i][c]) &&
+                    std::isfinite(v.los[size_t(b)][c]) &&
+                    overlap(v.los[i][c], v.his[i][c], v.los[size_t(b)][c], v.his[size_t(b)][c]);
+  return tied ? "≈ " + cell : is_best && separated ? "**" + cell + "**" : cell;
+}
+
+std::string dataset_table(const Comparison& g, const std::vector<Column>& columns, const std::string& d) {
+  const bool tuned = g.split.at(d) == "tune";
+  std::string md = "\n### " + d + (tuned ? " † (tune split: defaults were chosen on these frames; fitted numbers)" : "") +
+                   "\n\n| method |";
+  std::string rule = "|---|";
+  for (const auto& c : columns) md += " " + c.title + " |", rule += "---:|";
+  md += "\n" + rule + "\n";
+  const DatasetValues v = dataset_values(g, columns, d);
+  std::vector<std::pair<int, bool>> best;
+  for (size_t c = 0; c < columns.size(); ++c) best.push_back(best_of_column(v, columns[c], c));
+  for (size_t i = 0; i < v.shown.size(); ++i) {
+    md += "| " + v.shown[i] + " |";
+    for (size_t c = 0; c < columns.size(); ++c)
+      md += " " + comparison_cell(v, columns[c], i, c, best[c].first, best[c].second) + " |";
+    md += "\n";
+  }
+  for (const auto& m : g.methods) {
+    if (g.ok.count({m, d})) continue;
+    const auto w = g.why.find({m, d});
+    std::string reason = w == g.why.end() ? std::string("not run") : w->second;
+    std::replace(reason.begin(), reason.end(), '|', '/');
+    md += "| " + m + " | n/a: " + reason + " |";
+    for (size_t c = 1; c < columns.size(); ++c) md += " |";
+    md += "\n";
+  }
+  return md;
+}
+
+}  // namespace
+
+std::string comparison_summary(const CsvTable& runs) {
+  const Comparison g = group_runs(runs);
+  if (g.methods.size() < 2) return "";
+  const std::vector<Column> columns = comparison_columns(g);
+  std::string md = "## Comparison summary (medians over repeats; ms: thread time at " + std::to_string(g.lowest) +
+                   (g.lowest == 1 ? " thread" : " threads") + "; best in bold)\n\n"
                    "Columns with [95% interval] (ATE and RPE 1 s: moving-block bootstrap over the trajectory; pairs "
                    "ok: Wilson): the best is bold only when its interval does not overlap the runner-up's; otherwise "
                    "≈ marks every method whose interval overlaps the best's (a tie at this sample size). The other "
                    "columns have no interval and bold the best value.\n";
-  for (const auto& d : datasets) {
-    const bool tuned = split[d] == "tune";
-    md += "\n### " + d + (tuned ? " † (tune split: defaults were chosen on these frames; fitted numbers)" : "") +
-          "\n\n| method |";
-    std::string rule = "|---|";
-    for (const auto& c : columns) md += " " + c.title + " |", rule += "---:|";
-    md += "\n" + rule + "\n";
-    std::vector<std::vector<double>> values, los, his;  // per method with ok runs
-    std::vector<std::string> shown;
-    for (const auto& m : methods) {
-      auto it = ok.find({m, d});
-      if (it == ok.end()) continue;
-      std::vector<double> v, lo, hi;
-      for (const auto& c : columns) {
-        v.push_back(c.value(it->second));
-        const auto& first = *it->second.front();
-        lo.push_back(c.lo.empty() ? NAN : c.scale * parse_number(col(first, c.lo)));
-        hi.push_back(c.hi.empty() ? NAN : c.scale * parse_number(col(first, c.hi)));
-      }
-      values.push_back(v), los.push_back(lo), his.push_back(hi);
-      shown.push_back(m);
-    }
-    // Per column: the best method, and with intervals whether the runner-up's interval overlaps its own.
-    std::vector<int> best(columns.size(), -1);
-    std::vector<bool> separated(columns.size(), true);
-    for (size_t c = 0; c < columns.size(); ++c) {
-      auto better = [&](size_t i, size_t j) {
-        return columns[c].higher_is_better ? values[i][c] > values[j][c] : values[i][c] < values[j][c];
-      };
-      int runner_up = -1;
-      for (size_t i = 0; i < values.size(); ++i) {
-        if (!std::isfinite(values[i][c])) continue;
-        if (best[c] < 0 || better(i, size_t(best[c]))) runner_up = best[c], best[c] = int(i);
-        else if (runner_up < 0 || better(i, size_t(runner_up))) runner_up = int(i);
-      }
-      if (best[c] >= 0 && runner_up >= 0 && !columns[c].lo.empty()) {
-        const size_t b = size_t(best[c]), r = size_t(runner_up);
-        // Without both intervals (older results folders) the best is bolded as before.
-        separated[c] = !(std::isfinite(los[b][c]) && std::isfinite(los[r][c])) ||
-                       !overlap(los[b][c], his[b][c], los[r][c], his[r][c]);
-      }
-    }
-    for (size_t i = 0; i < shown.size(); ++i) {
-      md += "| " + shown[i] + " |";
-      for (size_t c = 0; c < columns.size(); ++c) {
-        std::string cell = format_fixed(values[i][c], columns[c].digits, "–");
-        if (std::isfinite(values[i][c]) && std::isfinite(los[i][c]))
-          cell += " [" + format_fixed(los[i][c], columns[c].digits) + ", " + format_fixed(his[i][c], columns[c].digits) + "]";
-        const int b = best[c];
-        const bool is_best = b >= 0 && values.size() > 1 &&
-                             format_fixed(values[i][c], columns[c].digits) == format_fixed(values[size_t(b)][c], columns[c].digits);
-        const bool tied = b >= 0 && values.size() > 1 && !columns[c].lo.empty() && !separated[c] &&
-                          std::isfinite(los[i][c]) && std::isfinite(los[size_t(b)][c]) &&
-                          overlap(los[i][c], his[i][c], los[size_t(b)][c], his[size_t(b)][c]);
-        if (!columns[c].lo.empty()) md += " " + (tied ? "≈ " + cell : is_best && separated[c] ? "**" + cell + "**" : cell) + " |";
-        else md += " " + (is_best ? "**" + cell + "**" : cell) + " |";
-      }
-      md += "\n";
-    }
-    for (const auto& m : methods) {
-      if (ok.count({m, d})) continue;
-      const auto w = why.find({m, d});
-      std::string reason = w == why.end() ? std::string("not run") : w->second;
-      std::replace(reason.begin(), reason.end(), '|', '/');
-      md += "| " + m + " | n/a: " + reason + " |";
-      for (size_t c = 1; c < columns.size(); ++c) md += " |";
-      md += "\n";
-    }
-  }
+  for (const auto& d : g.datasets) md += dataset_table(g, columns, d);
   return md;
 }
 

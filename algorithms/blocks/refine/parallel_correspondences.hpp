@@ -16,6 +16,31 @@
 
 namespace rgbd::blocks {
 
+/// One nearest-neighbour query's answer; index -1 where the search found no neighbour.
+struct Neighbour {
+  int index = -1;
+  float squared_distance = 0.f;
+};
+
+/// The nearest point in `tree` of query_of(i) for each i in [0, n), the queries on the calling thread's
+/// OpenMP team. Each query writes its own slot, so the answers do not depend on the thread count; the
+/// callers reduce them serially in index order.
+template <class Tree, class QueryOf>
+std::vector<Neighbour> nearest_neighbours(const Tree& tree, long n, const QueryOf& query_of) {
+  std::vector<Neighbour> nearest(size_t(n > 0 ? n : 0));
+#pragma omp parallel
+  {
+    pcl::Indices index(1);
+    std::vector<float> distance(1);
+#pragma omp for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      if (tree.nearestKSearch(query_of(i), 1, index, distance) != 1) continue;
+      nearest[size_t(i)] = {index[0], distance[0]};
+    }
+  }
+  return nearest;
+}
+
 template <class PointT>
 class ParallelCorrespondenceEstimation : public pcl::registration::CorrespondenceEstimation<PointT, PointT, float> {
   using Base = pcl::registration::CorrespondenceEstimation<PointT, PointT, float>;
@@ -25,26 +50,13 @@ class ParallelCorrespondenceEstimation : public pcl::registration::Correspondenc
     if (!this->initCompute()) return;
     const double max_dist_sqr = max_distance * max_distance;
     const pcl::Indices& indices = *this->indices_;
-    const long n = long(indices.size());
-    std::vector<pcl::Correspondence> found(indices.size());
-    std::vector<unsigned char> kept(indices.size(), 0);
-#pragma omp parallel
-    {
-      pcl::Indices index(1);
-      std::vector<float> distance(1);
-#pragma omp for schedule(static)
-      for (long i = 0; i < n; ++i) {
-        const auto idx = indices[size_t(i)];
-        if (this->tree_->nearestKSearch((*this->input_)[idx], 1, index, distance) != 1) continue;
-        if (distance[0] > max_dist_sqr) continue;
-        found[size_t(i)] = pcl::Correspondence(idx, index[0], distance[0]);
-        kept[size_t(i)] = 1;
-      }
-    }
+    const auto nearest = nearest_neighbours(*this->tree_, long(indices.size()),
+                                            [&](long i) -> const PointT& { return (*this->input_)[indices[size_t(i)]]; });
     correspondences.clear();
     correspondences.reserve(indices.size());
-    for (size_t i = 0; i < found.size(); ++i)
-      if (kept[i]) correspondences.push_back(found[i]);
+    for (size_t i = 0; i < nearest.size(); ++i)
+      if (nearest[i].index >= 0 && nearest[i].squared_distance <= max_dist_sqr)
+        correspondences.emplace_back(indices[i], nearest[i].index, nearest[i].squared_distance);
     this->deinitCompute();
   }
 

@@ -21,35 +21,24 @@ void count_inliers(const pcl::PointCloud<PointT>& source, const pcl::search::KdT
                    const Eigen::Matrix4f& T, double max_distance, LocalRegistrationResult& r) {
   const Eigen::Matrix3f R = T.topLeftCorner<3, 3>();
   const Eigen::Vector3f t = T.topRightCorner<3, 1>();
-  // The queries in parallel (the calling thread's OpenMP team, as in parallel_correspondences.hpp),
-  // the sums in source order, so the figures do not depend on the thread count.
-  const long n = long(source.size());
-  std::vector<float> nearest_d2(source.size(), 0.f);
-  std::vector<unsigned char> has_nearest(source.size(), 0);
-#pragma omp parallel
-  {
-    pcl::Indices index(1);
-    std::vector<float> d2(1);
-#pragma omp for schedule(static)
-    for (long i = 0; i < n; ++i) {
-      PointT q = source[size_t(i)];
-      q.getVector3fMap() = R * source[size_t(i)].getVector3fMap() + t;
-      if (target_tree.nearestKSearch(q, 1, index, d2) != 1) continue;
-      nearest_d2[size_t(i)] = d2[0];
-      has_nearest[size_t(i)] = 1;
-    }
-  }
+  // The queries in parallel (nearest_neighbours), the sums in source order, so the figures do not depend
+  // on the thread count.
+  const auto nearest = nearest_neighbours(target_tree, long(source.size()), [&](long i) {
+    PointT q = source[size_t(i)];
+    q.getVector3fMap() = R * source[size_t(i)].getVector3fMap() + t;
+    return q;
+  });
   double sum = 0, sum_all = 0;
   size_t found = 0;
   const double max2 = max_distance * max_distance;
   r.inliers = 0;
-  for (size_t i = 0; i < source.size(); ++i) {
-    if (!has_nearest[i]) continue;
-    sum_all += nearest_d2[i];
+  for (const Neighbour& nn : nearest) {
+    if (nn.index < 0) continue;
+    sum_all += nn.squared_distance;
     ++found;
-    if (nearest_d2[i] <= max2) {
+    if (nn.squared_distance <= max2) {
       ++r.inliers;
-      sum += nearest_d2[i];
+      sum += nn.squared_distance;
     }
   }
   r.rmse = r.inliers ? std::sqrt(sum / r.inliers) : 0.0;
