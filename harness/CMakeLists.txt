@@ -24,6 +24,7 @@ add_library(rgbd_harness STATIC
   io/trajectory_io.cpp
   io/atomic_file.cpp
   io/csv.cpp
+  io/markdown_table.cpp
   io/ply_writer.cpp
   io/tum_dataset.cpp
   io/redwood_dataset.cpp

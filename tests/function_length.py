@@ -20,10 +20,7 @@ FOLDERS = ["harness/runner", "harness/analysis", "harness/cli"]
 LONGER_WHEN_LIMITED = {
     ("harness/analysis/realism.cpp", "measure_sequence"): 137,
     ("harness/analysis/realism_ranking.cpp", "rank_methods"): 127,
-    ("harness/runner/results.cpp", "run_row"): 125,
     ("harness/analysis/realism.cpp", "realism_report"): 102,
-    ("harness/runner/runner.cpp", "run_cell"): 97,
-    ("harness/analysis/time_offset.cpp", "time_offset_report"): 88,
 }
 
 NAMESPACE_OPEN = re.compile(r"^\s*(inline\s+)?namespace\b[^;]*\{\s*$")
@@ -86,8 +83,8 @@ def violations(root):
 
 def self_test():
     with tempfile.TemporaryDirectory() as root:
-        for rel, name in LONGER_WHEN_LIMITED:
-            os.makedirs(os.path.join(root, os.path.dirname(rel)), exist_ok=True)
+        for folder in FOLDERS:
+            os.makedirs(os.path.join(root, folder), exist_ok=True)
         def body(n):
             return "".join("  x += 1;\n" for _ in range(n - 2))
         (grown_file, grown), listed = next(iter(LONGER_WHEN_LIMITED.items()))

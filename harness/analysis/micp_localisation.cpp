@@ -4,6 +4,7 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/io/markdown_table.hpp"
 
 namespace rgbd {
 
@@ -65,8 +66,9 @@ std::string localisation_table(const std::vector<LocalisationRow>& rows, size_t 
     for (size_t i = 0; i < places; ++i) shown.push_back(fixed[i * (fixed.size() - 1) / std::max<size_t>(1, places - 1)]);
   }
   auto m = [](double v) { return format_fixed(v, 3); };
-  std::string md = "| frame | landmark (x, y) [m]: measured / true distance [m] | calculated (x, y) [m] | true (x, y) [m] | error [cm] |\n"
-                   "|---:|---|---|---|---:|\n";
+  MarkdownTable ours({"frame", "landmark (x, y) [m]: measured / true distance [m]", "calculated (x, y) [m]", "true (x, y) [m]",
+                      "error [cm]"},
+                     "rlllr");
   double sum = 0, all = 0;
   for (const auto* r : fixed) all += (*r->calculated - r->truth).norm();
   for (const auto* r : shown) {
@@ -76,22 +78,23 @@ std::string localisation_table(const std::vector<LocalisationRow>& rows, size_t 
                ", " + m(r->landmarks[i].landmark_xy.y()) + "): " + m(r->landmarks[i].distance) + " / " + m(r->true_distances[i]);
     const double err = (*r->calculated - r->truth).norm();
     sum += err;
-    md += "| " + std::to_string(r->frame) + " | " + cells + " | (" + m(r->calculated->x()) + ", " + m(r->calculated->y()) +
-          ") | (" + m(r->truth.x()) + ", " + m(r->truth.y()) + ") | " + format_fixed(100 * err, 1) + " |\n";
+    ours.row({std::to_string(r->frame), cells, "(" + m(r->calculated->x()) + ", " + m(r->calculated->y()) + ")",
+              "(" + m(r->truth.x()) + ", " + m(r->truth.y()) + ")", format_fixed(100 * err, 1)});
   }
-  md += "\n" + std::to_string(fixed.size()) + " of " + std::to_string(rows.size()) +
+  std::string md = ours.str() + "\n" + std::to_string(fixed.size()) + " of " + std::to_string(rows.size()) +
         " frames recognised >= 3 landmarks. Mean position error: " +
         format_fixed(shown.empty() ? NAN : 100 * sum / double(shown.size()), 1) + " cm over the rows shown, " +
         format_fixed(fixed.empty() ? NAN : 100 * all / double(fixed.size()), 1) + " cm over all localised frames.\n\n"
-        "Published (paper 001 Tables I and II print the same rows; coordinates and distances as printed, units not stated):\n\n"
-        "| case | landmarks (x, y) | measured distances | calculated position | standard distances | standard position | difference |\n"
-        "|---:|---|---|---|---|---|---:|\n";
+        "Published (paper 001 Tables I and II print the same rows; coordinates and distances as printed, units not stated):\n\n";
+  MarkdownTable paper({"case", "landmarks (x, y)", "measured distances", "calculated position", "standard distances",
+                       "standard position", "difference"},
+                      "rlllllr");
   int n = 0;
   for (const auto& c : kPaper)
-    md += "| " + std::to_string(++n) + " | " + c.landmarks + " | " + c.measured + " | (" + format_fixed(c.calc_x, 3) + ", " +
-          format_fixed(c.calc_y, 3) + ") | " + c.standard + " | (" + format_fixed(c.std_x, 3) + ", " + format_fixed(c.std_y, 3) +
-          ") | " + format_fixed(std::hypot(c.calc_x - c.std_x, c.calc_y - c.std_y), 1) + " |\n";
-  return md;
+    paper.row({std::to_string(++n), c.landmarks, c.measured, "(" + format_fixed(c.calc_x, 3) + ", " + format_fixed(c.calc_y, 3) + ")",
+               c.standard, "(" + format_fixed(c.std_x, 3) + ", " + format_fixed(c.std_y, 3) + ")",
+               format_fixed(std::hypot(c.calc_x - c.std_x, c.calc_y - c.std_y), 1)});
+  return md + paper.str();
 }
 
 std::string localisation_csv(const std::vector<LocalisationRow>& rows) {

@@ -11,6 +11,7 @@
 #include "harness/analysis/realism_ranking.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/io/markdown_table.hpp"
 #include "harness/metrics/stats.hpp"
 
 #include <zlib.h>
@@ -279,29 +280,35 @@ std::string agreement_report(const AgreementInputs& in, const AgreementSetting& 
      << (in.synthetic_repeat.empty() ? "" : ", its second seed S2 = `" + in.synthetic_repeat + "` (" + std::to_string(S2.blocks) + " blocks)")
      << ", real R1 = `" << in.real_a << "` (" << R1.blocks << " blocks), real R2 = `" << in.real_b << "` (" << R2.blocks
      << " blocks). Blocks of " << format_fixed(setting.block_s, 1) << " s of target time; 95% percentile intervals of a joint "
-     << "moving-block bootstrap over the pairs (" << setting.resamples << " resamples, seed " << setting.seed << ").\n\n"
-     << "| statistic | correlation | synthetic-vs-real (S with R1, R2) | real-vs-real (R1, R2) | difference | synthetic-vs-synthetic (S, S2) |\n"
-     << "|---|---|---:|---:|---:|---:|\n";
+     << "moving-block bootstrap over the pairs (" << setting.resamples << " resamples, seed " << setting.seed << ").\n\n";
+  MarkdownTable agreement({"statistic", "correlation", "synthetic-vs-real (S with R1, R2)", "real-vs-real (R1, R2)", "difference",
+                           "synthetic-vs-synthetic (S, S2)"},
+                          "llrrrr");
   for (const auto& a : all)
     for (int c = 0; c < 2; ++c)
-      md << "| " << statistic_name(a.statistic) << " | " << (c == 0 ? "Kendall tau-b" : "Spearman rho") << " | "
-         << cell(a.synthetic_real[size_t(c)]) << " | " << cell(a.real_real[size_t(c)]) << " | " << cell(a.difference[size_t(c)])
-         << " | " << (in.synthetic_repeat.empty() ? std::string("–") : cell(a.synthetic_synthetic[size_t(c)])) << " |\n";
-  md << "\n**Decision** (Kendall tau-b; rule checked in order: underpowered, indistinguishable, worse, inconclusive):\n\n"
-     << "| statistic | decision |\n|---|---|\n";
+      agreement.row({statistic_name(a.statistic), c == 0 ? "Kendall tau-b" : "Spearman rho", cell(a.synthetic_real[size_t(c)]),
+                     cell(a.real_real[size_t(c)]), cell(a.difference[size_t(c)]),
+                     in.synthetic_repeat.empty() ? std::string("–") : cell(a.synthetic_synthetic[size_t(c)])});
+  MarkdownTable decisions({"statistic", "decision"}, "ll");
   for (const auto& a : all)
-    md << "| " << statistic_name(a.statistic) << (a.statistic == AgreementStatistic::MedianRotation ? " (primary)" : "")
-       << " | " << decision_text(decide(a.real_real[0], a.difference[0], setting)) << " |\n";
+    decisions.row({std::string(statistic_name(a.statistic)) + (a.statistic == AgreementStatistic::MedianRotation ? " (primary)" : ""),
+                   decision_text(decide(a.real_real[0], a.difference[0], setting))});
+  md << agreement.str()
+     << "\n**Decision** (Kendall tau-b; rule checked in order: underpowered, indistinguishable, worse, inconclusive):\n\n"
+     << decisions.str();
   // Ranks side by side, and the rotation-error floor per method.
   const std::vector<int> w_s(size_t(S.blocks), 1), w_1(size_t(R1.blocks), 1), w_2(size_t(R2.blocks), 1);
   const auto rs = per_method(S, AgreementStatistic::MedianRotation, w_s), r1 = per_method(R1, AgreementStatistic::MedianRotation, w_1),
              r2 = per_method(R2, AgreementStatistic::MedianRotation, w_2);
   const auto ks = ranks_of(rs), k1 = ranks_of(r1), k2 = ranks_of(r2);
   md << "\nPer method: median per-pair rotation error [deg] (its rank among the " << methods.size()
-     << " methods), the floor each sequence sets:\n\n| method | S | R1 | R2 |\n|---|---:|---:|---:|\n";
+     << " methods), the floor each sequence sets:\n\n";
+  MarkdownTable floors({"method", "S", "R1", "R2"}, "lrrr");
   for (size_t i = 0; i < methods.size(); ++i)
-    md << "| " << methods[i] << " | " << format_cell(rs[i], 3) << " (" << format_fixed(ks[i], 1) << ") | " << format_cell(r1[i], 3)
-       << " (" << format_fixed(k1[i], 1) << ") | " << format_cell(r2[i], 3) << " (" << format_fixed(k2[i], 1) << ") |\n";
+    floors.row({methods[i], format_cell(rs[i], 3) + " (" + format_fixed(ks[i], 1) + ")",
+                format_cell(r1[i], 3) + " (" + format_fixed(k1[i], 1) + ")",
+                format_cell(r2[i], 3) + " (" + format_fixed(k2[i], 1) + ")"});
+  md << floors.str();
   return md.str();
 }
 

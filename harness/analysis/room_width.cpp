@@ -12,6 +12,7 @@
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/trajectory_io.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/io/markdown_table.hpp"
 #include "harness/runner/result_maps.hpp"
 #include "harness/synth/generator.hpp"
 
@@ -123,9 +124,10 @@ size_t room_width_report(const std::string& results_dir, const std::string& data
                    "normal. A place without a plane or without points in its slice is unmeasured. The paper "
                    "measured one 7 m and one 10 m room; the synthetic 7 m x 10 m room gives both widths at once. "
                    "\"Error of the mean\" is (mean measured - real) / real (the paper's 0.023% is of this kind); "
-                   "\"mean |error|\" averages each place's error.\n\n"
-                   "| method | dataset | real [m] | measured at each place [m] | mean [m] | error of the mean | mean abs error | unmeasured |\n"
-                   "|---|---|---:|---|---:|---:|---:|---:|\n";
+                   "\"mean |error|\" averages each place's error.\n\n";
+  MarkdownTable table({"method", "dataset", "real [m]", "measured at each place [m]", "mean [m]", "error of the mean",
+                       "mean abs error", "unmeasured"},
+                      "llrlrrrr");
   size_t measured_maps = 0;
   for (const auto& map : maps) {
     const auto ds = datasets.find(map.dataset);
@@ -154,25 +156,27 @@ size_t room_width_report(const std::string& results_dir, const std::string& data
                           {"unmeasured_why", w.why}});
         }
         const Summary s = summarise(values, real);
-        md += "| " + map.method + " | " + map.dataset + " | " + format_cell(real, 2) + " | " + cells + " | " +
-              format_cell(s.mean_measured, 3) + " | " + format_cell(s.error_of_mean_pct, 3) + "% | " + format_cell(s.mean_abs_error_m * 100, 1) +
-              " cm (" + format_cell(s.mean_abs_error_pct, 2) + "%) | " + std::to_string(values.size() - s.n) + " of " +
-              std::to_string(values.size()) + " |\n";
+        table.row({map.method, map.dataset, format_cell(real, 2), cells, format_cell(s.mean_measured, 3),
+                   format_cell(s.error_of_mean_pct, 3) + "%",
+                   format_cell(s.mean_abs_error_m * 100, 1) + " cm (" + format_cell(s.mean_abs_error_pct, 2) + "%)",
+                   std::to_string(values.size() - s.n) + " of " + std::to_string(values.size())});
       }
       ++measured_maps;
     } catch (const std::exception& e) {
       std::cerr << "warning: " << map.map << ": " << plain_message(e.what()) << " (not measured)\n";
-      md += "| " + map.method + " | " + map.dataset + " | – | not measured: " + plain_message(e.what()) + " | | | | |\n";
+      table.row({map.method, map.dataset, "–", "not measured: " + plain_message(e.what()), "", "", "", ""});
     }
   }
   for (const auto& [real, values] : {std::make_pair(7.0, kPaper7m), std::make_pair(10.0, kPaper10m)}) {
     const Summary s = summarise(values, real);
     std::string cells;
     for (double v : values) cells += (cells.empty() ? "" : ", ") + format_cell(v, 2);
-    md += "| paper 002 (published, Kinect, real room) | – | " + format_cell(real, 2) + " | " + cells + " | " +
-          format_cell(s.mean_measured, 3) + " | " + format_cell(s.error_of_mean_pct, 3) + "% | " + format_cell(s.mean_abs_error_m * 100, 1) + " cm (" +
-          format_cell(s.mean_abs_error_pct, 2) + "%) | 0 of " + std::to_string(values.size()) + " |\n";
+    table.row({"paper 002 (published, Kinect, real room)", "–", format_cell(real, 2), cells, format_cell(s.mean_measured, 3),
+               format_cell(s.error_of_mean_pct, 3) + "%",
+               format_cell(s.mean_abs_error_m * 100, 1) + " cm (" + format_cell(s.mean_abs_error_pct, 2) + "%)",
+               "0 of " + std::to_string(values.size())});
   }
+  md += table.str();
   write_file_atomic((fs::path(results_dir) / "room_width.csv").string(),
                     to_csv(table_from_rows(rows, {"method", "dataset", "walls", "real_m", "place", "along_m", "measured_m",
                                                   "error_m", "points_a", "points_b", "unmeasured_why"})));

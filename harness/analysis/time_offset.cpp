@@ -10,6 +10,7 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
+#include "harness/io/markdown_table.hpp"
 #include "harness/io/tum_lists.hpp"
 #include "harness/metrics/ate.hpp"
 #include "harness/metrics/stats.hpp"
@@ -95,6 +96,76 @@ std::vector<OffsetPoint> offset_curve(const Trajectory& gt, const Trajectory& es
   return curve;
 }
 
+namespace {
+
+/// One trajectory of the folder with its ground truth and its curve over the offsets.
+struct OffsetRun {
+  MapFile run;
+  Trajectory groundtruth, estimate;
+  std::vector<OffsetPoint> curve;
+};
+
+std::string offset_intro(const TimeOffsetSetting& s, const SuccessThresholds& success) {
+  return "# Accuracy against the ground truth's clock offset\n\n"
+         "A diagnostic, not a result: every other table of this folder evaluates at offset 0, as the TUM tools do "
+         "by default. Here each trajectory is re-evaluated with the ground truth associated at stamp + offset, "
+         "for offsets from " + format_cell(s.from * 1000, 0) + " to " + format_cell(s.to * 1000, 0) + " ms in steps of " +
+         format_cell(s.step * 1000, 1) + " ms. ATE: TUM rules at that offset. Pairs: consecutive poses of the trajectory "
+         "with ground truth at both ends, ok within " + format_cell(success.max_trans_cm, 1) + " cm and " +
+         format_cell(success.max_rot_deg, 1) + " deg. The consensus offset of a dataset is the median over its runs of "
+         "each run's ATE-minimising offset, so no run is judged at an offset chosen for it alone.\n";
+}
+
+/// One dataset's table (each run at 0, at its own best, at the consensus) and its curves' rows for
+/// time_offset.csv.
+std::string dataset_offset_table(const std::string& dataset, const std::vector<OffsetRun>& runs,
+                                 const SuccessThresholds& success, std::vector<std::map<std::string, std::string>>& rows) {
+  std::vector<double> bests;
+  for (const auto& r : runs)
+    if (const OffsetPoint* b = best_of(r.curve)) bests.push_back(b->offset);
+  const double consensus = median(bests);
+  std::string md = "\n## " + dataset + ": consensus offset " + format_cell(consensus * 1000, 1) + " ms (" +
+                   std::to_string(bests.size()) + " runs)\n\n";
+  MarkdownTable t({"method", "ATE at 0 [cm]", "own best offset [ms]", "ATE there [cm]", "ATE at consensus [cm]",
+                   "pairs ok at 0", "pairs ok at consensus", "median rot err at 0 [deg]", "at consensus [deg]"},
+                  "lrrrrrrrr");
+  for (const auto& r : runs) {
+    // At 0 and at the consensus exactly, whether or not the grid holds them (a median may fall between two).
+    const OffsetPoint zero = evaluate_offset(r.groundtruth, r.estimate, success, 0.0);
+    const OffsetPoint* best = best_of(r.curve);
+    std::optional<OffsetPoint> cons;
+    if (std::isfinite(consensus)) cons = evaluate_offset(r.groundtruth, r.estimate, success, consensus);
+    auto ok = [](const OffsetPoint& p) { return std::to_string(p.pairs_ok) + " / " + std::to_string(p.pairs); };
+    t.row({r.run.method, format_cell(zero.ate_rmse * 100, 2), best ? format_cell(best->offset * 1000, 1) : "–",
+           best ? format_cell(best->ate_rmse * 100, 2) : "–", cons ? format_cell(cons->ate_rmse * 100, 2) : "–", ok(zero),
+           cons ? ok(*cons) : "–", format_cell(zero.rot_median_deg, 3), cons ? format_cell(cons->rot_median_deg, 3) : "–"});
+    for (const auto& p : r.curve)
+      rows.push_back({{"method", r.run.method}, {"dataset", dataset}, {"offset_s", format_cell(p.offset, 4)},
+                      {"ate_rmse_m", format_cell(p.ate_rmse, 6)}, {"pairs", std::to_string(p.pairs)},
+                      {"pairs_ok", std::to_string(p.pairs_ok)}, {"rot_median_deg", format_cell(p.rot_median_deg, 4)},
+                      {"trans_median_cm", format_cell(p.trans_median_cm, 4)}});
+  }
+  return md + t.str();
+}
+
+/// The datasets without a clock of their own, and the runs that could not be measured.
+std::string not_measured_sections(const std::set<std::string>& skipped, const std::vector<std::string>& failures) {
+  std::string md;
+  if (!skipped.empty()) {
+    md += "\n## Not measured: ground truth per frame\n\n"
+          "No clock of its own to be offset against (a pose per frame, e.g. synthetic, Redwood, keyframes):";
+    for (const auto& d : skipped) md += " " + d;
+    md += ".\n";
+  }
+  if (!failures.empty()) {
+    md += "\n## Not measured\n\n";
+    for (const auto& line : failures) md += line + "\n";
+  }
+  return md;
+}
+
+}  // namespace
+
 size_t time_offset_report(const std::string& results_dir, const std::string& data_root, const TimeOffsetSetting& s) {
   check_setting(s);  // before anything is read or written: a bad range must not replace a good table
   if (!fs::is_directory(results_dir)) throw InputError(results_dir + ": not a results folder");
@@ -105,12 +176,7 @@ size_t time_offset_report(const std::string& results_dir, const std::string& dat
   const SuccessThresholds success =
       load_experiment(config.string(), data_root, (fs::path(results_dir) / "data").string()).success;
 
-  struct Run {
-    MapFile run;
-    Trajectory groundtruth, estimate;
-    std::vector<OffsetPoint> curve;
-  };
-  std::map<std::string, std::vector<Run>> by_dataset;
+  std::map<std::string, std::vector<OffsetRun>> by_dataset;
   std::vector<std::string> failures;
   std::set<std::string> skipped;
   for_each_run_with_truth(
@@ -128,55 +194,13 @@ size_t time_offset_report(const std::string& results_dir, const std::string& dat
       });
 
   std::vector<std::map<std::string, std::string>> rows;
-  std::string md =
-      "# Accuracy against the ground truth's clock offset\n\n"
-      "A diagnostic, not a result: every other table of this folder evaluates at offset 0, as the TUM tools do "
-      "by default. Here each trajectory is re-evaluated with the ground truth associated at stamp + offset, "
-      "for offsets from " + format_cell(s.from * 1000, 0) + " to " + format_cell(s.to * 1000, 0) + " ms in steps of " +
-      format_cell(s.step * 1000, 1) + " ms. ATE: TUM rules at that offset. Pairs: consecutive poses of the trajectory "
-      "with ground truth at both ends, ok within " + format_cell(success.max_trans_cm, 1) + " cm and " +
-      format_cell(success.max_rot_deg, 1) + " deg. The consensus offset of a dataset is the median over its runs of "
-      "each run's ATE-minimising offset, so no run is judged at an offset chosen for it alone.\n";
+  std::string md = offset_intro(s, success);
   size_t measured = 0;
   for (const auto& [dataset, runs] : by_dataset) {
-    std::vector<double> bests;
-    for (const auto& r : runs)
-      if (const OffsetPoint* b = best_of(r.curve)) bests.push_back(b->offset);
-    const double consensus = median(bests);
-    md += "\n## " + dataset + ": consensus offset " + format_cell(consensus * 1000, 1) + " ms (" + std::to_string(bests.size()) +
-          " runs)\n\n"
-          "| method | ATE at 0 [cm] | own best offset [ms] | ATE there [cm] | ATE at consensus [cm] | pairs ok at 0 | "
-          "pairs ok at consensus | median rot err at 0 [deg] | at consensus [deg] |\n"
-          "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-    for (const auto& r : runs) {
-      // At 0 and at the consensus exactly, whether or not the grid holds them (a median may fall between two).
-      const OffsetPoint zero = evaluate_offset(r.groundtruth, r.estimate, success, 0.0);
-      const OffsetPoint* best = best_of(r.curve);
-      std::optional<OffsetPoint> cons;
-      if (std::isfinite(consensus)) cons = evaluate_offset(r.groundtruth, r.estimate, success, consensus);
-      auto ok = [](const OffsetPoint& p) { return std::to_string(p.pairs_ok) + " / " + std::to_string(p.pairs); };
-      md += "| " + r.run.method + " | " + format_cell(zero.ate_rmse * 100, 2) + " | " + (best ? format_cell(best->offset * 1000, 1) : "–") +
-            " | " + (best ? format_cell(best->ate_rmse * 100, 2) : "–") + " | " + (cons ? format_cell(cons->ate_rmse * 100, 2) : "–") +
-            " | " + ok(zero) + " | " + (cons ? ok(*cons) : "–") + " | " + format_cell(zero.rot_median_deg, 3) + " | " +
-            (cons ? format_cell(cons->rot_median_deg, 3) : "–") + " |\n";
-      for (const auto& p : r.curve)
-        rows.push_back({{"method", r.run.method}, {"dataset", dataset}, {"offset_s", format_cell(p.offset, 4)},
-                        {"ate_rmse_m", format_cell(p.ate_rmse, 6)}, {"pairs", std::to_string(p.pairs)},
-                        {"pairs_ok", std::to_string(p.pairs_ok)}, {"rot_median_deg", format_cell(p.rot_median_deg, 4)},
-                        {"trans_median_cm", format_cell(p.trans_median_cm, 4)}});
-      ++measured;
-    }
+    md += dataset_offset_table(dataset, runs, success, rows);
+    measured += runs.size();
   }
-  if (!skipped.empty()) {
-    md += "\n## Not measured: ground truth per frame\n\n"
-          "No clock of its own to be offset against (a pose per frame, e.g. synthetic, Redwood, keyframes):";
-    for (const auto& d : skipped) md += " " + d;
-    md += ".\n";
-  }
-  if (!failures.empty()) {
-    md += "\n## Not measured\n\n";
-    for (const auto& line : failures) md += line + "\n";
-  }
+  md += not_measured_sections(skipped, failures);
   write_file_atomic((fs::path(results_dir) / "time_offset.csv").string(),
                     to_csv(table_from_rows(rows, {"method", "dataset", "offset_s", "ate_rmse_m", "pairs", "pairs_ok",
                                                   "rot_median_deg", "trans_median_cm"})));

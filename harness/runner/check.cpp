@@ -14,6 +14,7 @@
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/io/markdown_table.hpp"
 #include "harness/metrics/uncertainty.hpp"
 
 namespace rgbd {
@@ -102,12 +103,11 @@ CheckOutcome check_results(const std::string& results_dir, const std::string& ex
   const Tolerance tol = read_tolerance(root);
   const auto cells = cells_of(runs);
   CheckOutcome out;
-  out.table = "| method | dataset | metric | expected | measured | delta | allowed | verdict |\n"
-              "|---|---|---|---:|---:|---:|---:|---|\n";
+  MarkdownTable table({"method", "dataset", "metric", "expected", "measured", "delta", "allowed", "verdict"}, "lllrrrrl");
   auto row = [&](const std::string& m, const std::string& d, const std::string& metric, double e, double v,
                  double allowed, const std::string& verdict) {
-    out.table += "| " + m + " | " + d + " | " + metric + " | " + format_cell(e) + " | " + format_cell(v) + " | " +
-                 (std::isfinite(e) && std::isfinite(v) ? format_cell(v - e) : "–") + " | " + format_cell(allowed) + " | " + verdict + " |\n";
+    table.row({m, d, metric, format_cell(e), format_cell(v), std::isfinite(e) && std::isfinite(v) ? format_cell(v - e) : "–",
+               format_cell(allowed), verdict});
     if (verdict.rfind("FAIL", 0) == 0) ++out.failures;
   };
   std::set<std::pair<std::string, std::string>> expected_cells;
@@ -152,6 +152,7 @@ CheckOutcome check_results(const std::string& results_dir, const std::string& ex
   for (const auto& c : cells)
     if (!expected_cells.count({c.method, c.dataset}))
       row(c.method, c.dataset, "run", NAN, NAN, NAN, "FAIL: no expectation recorded (run check --update)");
+  out.table = table.str();
   return out;
 }
 

@@ -6,6 +6,7 @@
 
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/io/markdown_table.hpp"
 
 namespace rgbd {
 
@@ -19,28 +20,29 @@ std::string mesh_report_section(const std::string& results_dir, const std::strin
     const int i = t.column(c);
     return i < 0 ? std::string() : r[i];
   };
-  std::string md = "\n## Meshes (`rgbd-bench mesh`; files in meshes/)\n\n"
-                   "| dataset | method | algorithm | vertices | faces | boundary edges | non-manifold edges | components | "
-                   "area [m²] | time [s] | peak RSS [MiB] | to ground truth: mean / RMS / 95% [cm] |\n"
-                   "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  MarkdownTable table({"dataset", "method", "algorithm", "vertices", "faces", "boundary edges", "non-manifold edges",
+                       "components", "area [m²]", "time [s]", "peak RSS [MiB]", "to ground truth: mean / RMS / 95% [cm]"},
+                      "lllrrrrrrrrl");
   auto cm = [](const std::string& m) { return m.empty() ? std::string("–") : format_fixed(parse_number(m) * 100, 2); };
   std::set<std::string> datasets;
   for (const auto& r : t.rows) {
     datasets.insert(col(r, "dataset"));
     if (col(r, "status") != "ok") {
-      md += "| " + col(r, "dataset") + " | " + col(r, "method") + " | " + col(r, "algorithm") + " | failed: " +
-            col(r, "note") + " ||||||||| |\n";
+      std::vector<std::string> cells(12);
+      cells[0] = col(r, "dataset"), cells[1] = col(r, "method"), cells[2] = col(r, "algorithm");
+      cells[3] = "failed: " + col(r, "note");
+      table.row(cells);
       continue;
     }
     const double secs = parse_number(col(r, "normals_s")) + parse_number(col(r, "mesh_s"));
-    md += "| " + col(r, "dataset") + " | " + col(r, "method") + " | " + col(r, "algorithm") + " | " + col(r, "vertices") +
-          " | " + col(r, "faces") + " | " + col(r, "boundary_edges") + " | " + col(r, "non_manifold_edges") + " | " +
-          col(r, "components") + " | " + col(r, "area_m2") + " | " + format_fixed(secs, 2) + " | " +
-          col(r, "peak_rss_mib") + " | " +
-          (col(r, "gt_mean_m").empty() ? "n/a (no true surface)"
-                                       : cm(col(r, "gt_mean_m")) + " / " + cm(col(r, "gt_rms_m")) + " / " + cm(col(r, "gt_p95_m"))) +
-          " |\n";
+    table.row({col(r, "dataset"), col(r, "method"), col(r, "algorithm"), col(r, "vertices"), col(r, "faces"),
+               col(r, "boundary_edges"), col(r, "non_manifold_edges"), col(r, "components"), col(r, "area_m2"),
+               format_fixed(secs, 2), col(r, "peak_rss_mib"),
+               col(r, "gt_mean_m").empty()
+                   ? "n/a (no true surface)"
+                   : cm(col(r, "gt_mean_m")) + " / " + cm(col(r, "gt_rms_m")) + " / " + cm(col(r, "gt_p95_m"))});
   }
+  std::string md = "\n## Meshes (`rgbd-bench mesh`; files in meshes/)\n\n" + table.str();
   md += "\nTime: normals (Poisson only) plus reconstruction, without reading and writing. The ground-truth distance "
         "samples the mesh uniformly by area and measures each sample's distance to the synthetic scene's surfaces, "
         "the map placed in the scene by the first frame's true pose (so drift after it shows); `mesh_stats.csv` "

@@ -10,6 +10,7 @@
 #include "harness/core/error.hpp"
 #include "harness/core/seed.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/io/markdown_table.hpp"
 
 namespace rgbd {
 
@@ -104,19 +105,18 @@ std::string paired_markdown(const std::string& a, const std::string& b, const st
                    "Difference = " + a + " - " + b + " per pair; its median's 95% interval is a moving-block "
                    "bootstrap over the sequence (blocks of about 1 s of pairs); p is the two-sided Wilcoxon "
                    "signed-rank test (exact below 26 pairs without ties). Pairs that one method failed are "
-                   "counted, not compared.\n\n"
-                   "| dataset | error | pairs | median " + a + " | median " + b + " | median difference | 95% interval | "
-                   "W+ / W- | p | failed: only " + a + " / only " + b + " / both |\n"
-                   "|---|---|---:|---:|---:|---:|---|---|---:|---|\n";
+                   "counted, not compared.\n\n";
+  MarkdownTable t({"dataset", "error", "pairs", "median " + a, "median " + b, "median difference", "95% interval", "W+ / W-",
+                   "p", "failed: only " + a + " / only " + b + " / both"},
+                  "llrrrrllrl");
   for (const auto& c : cs)
-    md += "| " + c.dataset + " | " + c.error + " [" + c.unit + "] | " + std::to_string(c.pairs) + " | " +
-          format_fixed(c.median_a, 3, "–") + " | " + format_fixed(c.median_b, 3, "–") + " | " +
-          format_fixed(c.median_difference, 3, "–") + " | [" + format_fixed(c.difference_ci.lo, 3, "–") + ", " +
-          format_fixed(c.difference_ci.hi, 3, "–") + "] | " + format_fixed(c.test.w_plus, 1) + " / " +
-          format_fixed(c.test.w_minus, 1) + " | " + format_fixed(c.test.p_two_sided, 4) + (c.test.exact ? " (exact)" : "") +
-          " | " + std::to_string(c.only_a_failed) + " / " + std::to_string(c.only_b_failed) + " / " +
-          std::to_string(c.both_failed) + " |\n";
-  md += "\n";
+    t.row({c.dataset, c.error + " [" + c.unit + "]", std::to_string(c.pairs), format_fixed(c.median_a, 3, "–"),
+           format_fixed(c.median_b, 3, "–"), format_fixed(c.median_difference, 3, "–"),
+           "[" + format_fixed(c.difference_ci.lo, 3, "–") + ", " + format_fixed(c.difference_ci.hi, 3, "–") + "]",
+           format_fixed(c.test.w_plus, 1) + " / " + format_fixed(c.test.w_minus, 1),
+           format_fixed(c.test.p_two_sided, 4) + (c.test.exact ? " (exact)" : ""),
+           std::to_string(c.only_a_failed) + " / " + std::to_string(c.only_b_failed) + " / " + std::to_string(c.both_failed)});
+  md += t.str() + "\n";
   for (const auto& c : cs) md += "- " + c.dataset + ": " + c.verdict + ".\n";
   return md;
 }

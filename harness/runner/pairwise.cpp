@@ -13,6 +13,7 @@
 #include "harness/metrics/pair_error.hpp"
 #include "harness/metrics/stats.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/io/markdown_table.hpp"
 #include "harness/runner/metadata.hpp"
 #include "harness/runner/execution.hpp"
 #include "harness/runner/runner.hpp"
@@ -169,8 +170,10 @@ void write_pairwise_summary(const Experiment& ex, const std::vector<PairRow>& ro
                    std::to_string(ex.seed) + ". Error of the estimate against ground truth; a failed estimate "
                    "counts as an infinite error (\"fail\"). Success: within " +
                    format_fixed(ex.success.max_trans_cm, 1) + " cm and " + format_fixed(ex.success.max_rot_deg, 1) +
-                   " deg.\n\n| method | dataset | start: trans [cm] / rot [deg] | n | success [%] | trans err 50 / 75 / 95% [cm] "
-                   "| rot err 50 / 75 / 95% [deg] | ms median |\n|---|---|---|---:|---:|---|---|---:|\n";
+                   " deg.\n\n";
+  MarkdownTable t({"method", "dataset", "start: trans [cm] / rot [deg]", "n", "success [%]", "trans err 50 / 75 / 95% [cm]",
+                   "rot err 50 / 75 / 95% [deg]", "ms median"},
+                  "lllrrllr");
   for (const Key& k : order) {
     const auto& g = groups[k];
     std::vector<double> te, re, ms;
@@ -198,12 +201,11 @@ void write_pairwise_summary(const Experiment& ex, const std::vector<PairRow>& ro
       rq += (rq.empty() ? "" : " / ") + cell_or_fail(rv, 2);
     }
     summary.push_back(s);
-    md += "| " + k.method + " | " + k.dataset + (tuned.count(k.dataset) ? " †" : "") + " | " +
-          format_fixed(100 * mag.trans_m, 0) + " / " +
-          format_fixed(mag.rot_deg, 0) + " | " + std::to_string(g.size()) + " | " +
-          format_fixed(100.0 * double(ok) / double(g.size()), 1) + " | " + tq + " | " + rq + " | " +
-          format_fixed(quantile(ms, 0.5), 1, "–") + " |\n";
+    t.row({k.method, k.dataset + (tuned.count(k.dataset) ? " †" : ""),
+           format_fixed(100 * mag.trans_m, 0) + " / " + format_fixed(mag.rot_deg, 0), std::to_string(g.size()),
+           format_fixed(100.0 * double(ok) / double(g.size()), 1), tq, rq, format_fixed(quantile(ms, 0.5), 1, "–")});
   }
+  md += t.str();
   if (!tuned.empty())
     md += std::string("\n") + tune_split_note() + "\n";
   for (const auto& r : rows)  // datasets that gave no pairs at all

@@ -4,6 +4,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "harness/io/markdown_table.hpp"
+
 namespace rgbd {
 
 std::string published_comparison(const std::string& dir, const CsvTable& runs) {
@@ -18,8 +20,7 @@ std::string published_comparison(const std::string& dir, const CsvTable& runs) {
     const int c = runs.column(name);
     return c < 0 ? std::string() : row[c];
   };
-  std::string md = "## Published figures beside ours\n\n| method | dataset | metric | published | ours (median) | source |\n"
-                   "|---|---|---|---:|---:|---|\n";
+  MarkdownTable t({"method", "dataset", "metric", "published", "ours (median)", "source"}, "lllrrl");
   for (const auto& p : root["published"]) {
     const std::string m = p["method"].as<std::string>(), d = p["dataset"].as<std::string>(),
                       metric = p["metric"].as<std::string>();
@@ -27,10 +28,10 @@ std::string published_comparison(const std::string& dir, const CsvTable& runs) {
     for (const auto& row : runs.rows)
       if (col(row, "method") == m && col(row, "dataset") == d && col(row, "status") == "ok")
         ours.push_back(parse_number(col(row, metric)));
-    md += "| " + m + " | " + d + " | " + metric + " | " + format_fixed(p["value"].as<double>(), 4) + " | " +
-          format_fixed(median_of_finite(ours), 4, "n/a (not run)") + " | " + p["source"].as<std::string>() + " |\n";
+    t.row({m, d, metric, format_fixed(p["value"].as<double>(), 4), format_fixed(median_of_finite(ours), 4, "n/a (not run)"),
+           p["source"].as<std::string>()});
   }
-  return md;
+  return "## Published figures beside ours\n\n" + t.str();
 }
 
 }  // namespace rgbd

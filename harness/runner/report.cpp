@@ -12,6 +12,7 @@
 
 #include "harness/io/atomic_file.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/io/markdown_table.hpp"
 #include "harness/metrics/uncertainty.hpp"
 #include "harness/runner/mesh_report.hpp"
 #include "harness/runner/plots.hpp"
@@ -128,20 +129,19 @@ std::string header_section(const std::string& dir, const ReportData& d) {
 }
 
 std::string accuracy_section(const ReportData& d) {
-  std::string md = "## Accuracy and time (median over repeats)\n\n";
-  md += "| method | dataset | threads | frames | pairs ok / with GT | ATE RMSE [cm] | RPE 1 frame: trans mean [cm] | "
-        "rot mean [deg] | RPE 1 s: trans RMSE [cm] | rot RMSE [deg] | matches / pair | ms / frame | ms / pair | "
-        "total [s] |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& g : d.groups) {
-    md += "| " + g.method + " | " + d.ds_cell(g.dataset) + " | " + std::to_string(g.threads) + " | " + format_cell(d.med(g, "frames"), 0) +
-          " | " + format_cell(d.med(g, "pairs_gt_ok"), 0) + " / " + format_cell(d.med(g, "pairs_with_gt"), 0) + " | " +
-          format_cell(100 * d.med(g, "ate_rmse_m"), 2) + " | " + format_cell(100 * d.med(g, "rpe_f_trans_mean_m"), 2) + " | " +
-          format_cell(d.med(g, "rpe_f_rot_mean_deg"), 3) + " | " + format_cell(100 * d.med(g, "rpe_s_trans_rmse_m"), 2) + " | " +
-          format_cell(d.med(g, "rpe_s_rot_rmse_deg"), 3) + " | " + format_cell(d.med(g, "matches_mean"), 0) + " | " +
-          format_cell(d.stage_sum(g, "ms_per_frame."), 1) + " | " + format_cell(d.stage_sum(g, "ms_per_pair."), 1) + " | " +
-          format_cell(d.med(g, "total_s"), 2) + " |\n";
-  }
-  return md + d.tune_note;
+  MarkdownTable t({"method", "dataset", "threads", "frames", "pairs ok / with GT", "ATE RMSE [cm]",
+                   "RPE 1 frame: trans mean [cm]", "rot mean [deg]", "RPE 1 s: trans RMSE [cm]", "rot RMSE [deg]",
+                   "matches / pair", "ms / frame", "ms / pair", "total [s]"},
+                  "llrrrrrrrrrrrr");
+  for (const auto& g : d.groups)
+    t.row({g.method, d.ds_cell(g.dataset), std::to_string(g.threads), format_cell(d.med(g, "frames"), 0),
+           format_cell(d.med(g, "pairs_gt_ok"), 0) + " / " + format_cell(d.med(g, "pairs_with_gt"), 0),
+           format_cell(100 * d.med(g, "ate_rmse_m"), 2), format_cell(100 * d.med(g, "rpe_f_trans_mean_m"), 2),
+           format_cell(d.med(g, "rpe_f_rot_mean_deg"), 3), format_cell(100 * d.med(g, "rpe_s_trans_rmse_m"), 2),
+           format_cell(d.med(g, "rpe_s_rot_rmse_deg"), 3), format_cell(d.med(g, "matches_mean"), 0),
+           format_cell(d.stage_sum(g, "ms_per_frame."), 1), format_cell(d.stage_sum(g, "ms_per_pair."), 1),
+           format_cell(d.med(g, "total_s"), 2)});
+  return "## Accuracy and time (median over repeats)\n\n" + t.str() + d.tune_note;
 }
 
 /// Per-stage breakdown (thread time per frame / pair); "" without stage columns.
@@ -150,25 +150,23 @@ std::string stage_section(const ReportData& d) {
   for (const auto& h : d.runs.header)
     if (h.rfind("ms_per_frame.", 0) == 0 || h.rfind("ms_per_pair.", 0) == 0) stages.insert(h);
   if (stages.empty()) return "";
-  std::string md = "\n## Stage times [ms per frame / per pair, thread time]\n\n| method | dataset | threads |";
-  std::string rule = "|---|---|---:|";
-  for (const auto& s : stages) {
-    md += " " + s.substr(s.find("per_") + 4) + " |";
-    rule += "---:|";
-  }
-  md += "\n" + rule + "\n";
+  std::vector<std::string> header = {"method", "dataset", "threads"};
+  for (const auto& s : stages) header.push_back(s.substr(s.find("per_") + 4));
+  MarkdownTable t(header, "ll" + std::string(header.size() - 2, 'r'));
   for (const auto& g : d.groups) {
-    md += "| " + g.method + " | " + d.ds_cell(g.dataset) + " | " + std::to_string(g.threads) + " |";
-    for (const auto& s : stages) md += " " + format_cell(d.med(g, s), 2) + " |";
-    md += "\n";
+    std::vector<std::string> cells = {g.method, d.ds_cell(g.dataset), std::to_string(g.threads)};
+    for (const auto& s : stages) cells.push_back(format_cell(d.med(g, s), 2));
+    t.row(cells);
   }
-  return md + d.tune_note;
+  return "\n## Stage times [ms per frame / per pair, thread time]\n\n" + t.str() + d.tune_note;
 }
 
 /// Methods with a global step (optimise(): paper 004's pose graph): the ATE of the chained odometry
 /// before it beside the ATE after, and what the step found; "" when no method has one.
 std::string global_step_section(const ReportData& d) {
-  std::string global;
+  MarkdownTable t({"method", "dataset", "threads", "ATE before [cm]", "ATE after [cm]", "global step [ms]",
+                   "what it did (medians)"},
+                  "llrrrrl");
   for (const auto& g : d.groups) {
     const double before = d.med(g, "ate_chained_rmse_m");
     if (!std::isfinite(before)) continue;
@@ -176,22 +174,22 @@ std::string global_step_section(const ReportData& d) {
     for (const auto& h : d.runs.header)
       if (h.rfind("global.", 0) == 0 && std::isfinite(d.med(g, h)))
         did += (did.empty() ? "" : ", ") + h.substr(7) + " " + format_cell(d.med(g, h), 0);
-    global += "| " + g.method + " | " + d.ds_cell(g.dataset) + " | " + std::to_string(g.threads) + " | " + format_cell(100 * before, 2) +
-              " | " + format_cell(100 * d.med(g, "ate_rmse_m"), 2) + " | " + format_cell(1000 * d.med(g, "global_phase_s"), 0) + " | " + did + " |\n";
+    t.row({g.method, d.ds_cell(g.dataset), std::to_string(g.threads), format_cell(100 * before, 2),
+           format_cell(100 * d.med(g, "ate_rmse_m"), 2), format_cell(1000 * d.med(g, "global_phase_s"), 0), did});
   }
-  if (global.empty()) return "";
+  if (!t.rows()) return "";
   return "\n## Global step (ATE of the chained pairs before, of the method's final poses after)\n\n"
          "The global step (`optimise()`: a pose graph, or frame-to-map building) runs once per sequence on one "
          "thread, after the per-frame and per-pair steps that run in parallel; its time is in total [s] and "
-         "below, not in ms / frame or ms / pair.\n\n"
-         "| method | dataset | threads | ATE before [cm] | ATE after [cm] | global step [ms] | what it did (medians) |\n"
-         "|---|---|---:|---:|---:|---:|---|\n" + global + d.tune_note;
+         "below, not in ms / frame or ms / pair.\n\n" + t.str() + d.tune_note;
 }
 
 /// Speedup = serial wall time / parallel wall time of the same method and dataset, same process; ""
 /// without a serial and a parallel group of one method and dataset.
 std::string speedup_section(const ReportData& d) {
-  std::string speed;
+  MarkdownTable t({"method", "dataset", "threads", "serial [s]", "parallel [s]", "speedup", "efficiency",
+                   "frame step speedup", "pair step speedup"},
+                  "llrrrrrrr");
   for (const auto& g : d.groups) {
     if (g.threads == 1) continue;
     auto serial = std::find_if(d.groups.begin(), d.groups.end(), [&](const Group& s) {
@@ -201,16 +199,14 @@ std::string speedup_section(const ReportData& d) {
     const double t1 = d.med(*serial, "total_s"), tn = d.med(g, "total_s");
     const PairedSpeedup s = d.paired(*serial, g, "total_s");
     const std::string interval = std::isfinite(s.interval.lo) ? " [" + format_cell(s.interval.lo, 2) + ", " + format_cell(s.interval.hi, 2) + "]" : "";
-    speed += "| " + g.method + " | " + g.dataset + " | " + std::to_string(g.threads) + " | " + format_cell(t1, 2) + " | " +
-             format_cell(tn, 2) + " | " + format_cell(s.value, 2) + interval + " | " + format_cell(100 * s.value / g.threads, 0) + "% | " +
-             format_cell(d.paired(*serial, g, "frame_phase_s").value, 2) + " | " + format_cell(d.paired(*serial, g, "pair_phase_s").value, 2) + " |\n";
+    t.row({g.method, g.dataset, std::to_string(g.threads), format_cell(t1, 2), format_cell(tn, 2),
+           format_cell(s.value, 2) + interval, format_cell(100 * s.value / g.threads, 0) + "%",
+           format_cell(d.paired(*serial, g, "frame_phase_s").value, 2), format_cell(d.paired(*serial, g, "pair_phase_s").value, 2)});
   }
-  if (speed.empty()) return "";
+  if (!t.rows()) return "";
   return "\n## Parallel speedup (serial / parallel wall time, same process)\n\nSpeedup: the median over the repeats of "
          "each repeat's own serial / parallel ratio (the CI gate's definition), with its 95% interval over the repeats "
-         "where at least 3 are paired; serial and parallel [s]: medians of the repeats.\n\n| method | dataset | threads | "
-         "serial [s] | parallel [s] | speedup | efficiency | frame step speedup | pair step speedup |\n"
-         "|---|---|---:|---:|---:|---:|---:|---:|---:|\n" + speed;
+         "where at least 3 are paired; serial and parallel [s]: medians of the repeats.\n\n" + t.str();
 }
 
 /// Failed runs, failed frames and pairs, and the notes of runs that finished.

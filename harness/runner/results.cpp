@@ -133,22 +133,9 @@ Row pair_row(const CellKey& key, const PairRecord& p) {
   return pr;
 }
 
-/// runs.csv: the cell's summary (counts, ATE, RPE, pair errors, times, memory, map, global step).
-Row run_row(const CellKey& key, const CellResult& c, size_t dataset_frames) {
-  Row row = key_columns(key);
-  size_t frames_failed = 0;
-  StageTimes frame_times, pair_times;
-  // Per-stage and per-item thread times, for medians and 90th percentiles.
-  std::map<std::string, std::vector<double>> frame_stage_ms, pair_stage_ms;
-  std::vector<double> frame_ms, pair_ms;
-  for (const auto& f : c.frames) {
-    frames_failed += f.ok ? 0 : 1;
-    frame_times.merge(f.times);
-    if (f.ok) {
-      frame_ms.push_back(f.times.total());
-      for (const auto& [stage, ms] : f.times.ms) frame_stage_ms[stage].push_back(ms);
-    }
-  }
+/// The pairs' counts: registered by the method's own flag (reported, never trusted), with ground truth,
+/// within the thresholds of it (with the Wilson interval), the median pair errors, matches, outliers.
+void put_pair_counts(Row& row, const CellResult& c) {
   size_t method_ok = 0, with_gt = 0, gt_ok = 0;
   double matches = 0, inliers = 0;
   long outliers = 0, outliers_counted = 0;
@@ -159,18 +146,12 @@ Row run_row(const CellKey& key, const CellResult& c, size_t dataset_frames) {
     gt_ok += p.gt_success;
     matches += p.result.matches;
     inliers += p.result.inliers;
-    pair_times.merge(p.result.times);
-    pair_ms.push_back(p.result.times.total());
-    for (const auto& [stage, ms] : p.result.times.ms) pair_stage_ms[stage].push_back(ms);
     if (p.has_gt) {
       terr.push_back(p.error.trans_cm);
       rerr.push_back(p.error.rot_deg);
     }
     if (p.gt_outliers >= 0) outliers += p.gt_outliers, ++outliers_counted;
   }
-  row["status"] = "ok";
-  row["frames"] = std::to_string(dataset_frames);
-  row["frames_failed"] = std::to_string(frames_failed);
   row["pairs"] = std::to_string(c.pairs.size());
   row["pairs_method_ok"] = std::to_string(method_ok);
   row["pairs_with_gt"] = std::to_string(with_gt);
@@ -181,6 +162,20 @@ Row run_row(const CellKey& key, const CellResult& c, size_t dataset_frames) {
     row["success_rate_lo"] = num(w.lo, 4);
     row["success_rate_hi"] = num(w.hi, 4);
   }
+  if (!terr.empty()) {
+    row["pair_trans_err_median_cm"] = num(summarize(terr).median, 4);
+    row["pair_rot_err_median_deg"] = num(summarize(rerr).median, 4);
+  }
+  if (!c.pairs.empty()) {
+    row["matches_mean"] = num(matches / c.pairs.size(), 1);
+    row["inliers_mean"] = num(inliers / c.pairs.size(), 1);
+  }
+  if (outliers_counted) row["gt_outliers_total"] = std::to_string(outliers);
+}
+
+/// ATE and RPE (TUM tools' semantics, ../shared/METRICS.md) with their bootstrap intervals, and the ATE
+/// of the chained pairs before a global step.
+void put_trajectory_metrics(Row& row, const CellResult& c) {
   auto put_interval = [&](const std::string& name, const std::optional<Interval>& i) {
     if (!i || !std::isfinite(i->lo)) return;
     row[name + "_lo_m"] = num(i->lo);
@@ -203,13 +198,24 @@ Row run_row(const CellKey& key, const CellResult& c, size_t dataset_frames) {
   };
   put_rpe("rpe_f_", c.rpe_frame);
   put_rpe("rpe_s_", c.rpe_second);
-  if (!terr.empty()) {
-    row["pair_trans_err_median_cm"] = num(summarize(terr).median, 4);
-    row["pair_rot_err_median_deg"] = num(summarize(rerr).median, 4);
+  if (c.ate_chained) row["ate_chained_rmse_m"] = num(c.ate_chained->error.rmse);
+}
+
+/// Thread times per frame and pair (medians, 90th percentiles, per stage), the phases' wall times.
+void put_times(Row& row, const CellResult& c) {
+  StageTimes frame_times, pair_times;
+  std::map<std::string, std::vector<double>> frame_stage_ms, pair_stage_ms;
+  std::vector<double> frame_ms, pair_ms;
+  for (const auto& f : c.frames) {
+    frame_times.merge(f.times);
+    if (!f.ok) continue;
+    frame_ms.push_back(f.times.total());
+    for (const auto& [stage, ms] : f.times.ms) frame_stage_ms[stage].push_back(ms);
   }
-  if (!c.pairs.empty()) {
-    row["matches_mean"] = num(matches / c.pairs.size(), 1);
-    row["inliers_mean"] = num(inliers / c.pairs.size(), 1);
+  for (const auto& p : c.pairs) {
+    pair_times.merge(p.result.times);
+    pair_ms.push_back(p.result.times.total());
+    for (const auto& [stage, ms] : p.result.times.ms) pair_stage_ms[stage].push_back(ms);
   }
   row["frame_ms_median"] = num(quantile(frame_ms, 0.5), 3);
   row["frame_ms_p90"] = num(quantile(frame_ms, 0.9), 3);
@@ -223,7 +229,18 @@ Row run_row(const CellKey& key, const CellResult& c, size_t dataset_frames) {
     row["p50_ms_pair." + stage] = num(quantile(v, 0.5), 3);
     row["p90_ms_pair." + stage] = num(quantile(v, 0.9), 3);
   }
+  // Stage times: thread time summed over frames / pairs, divided by their count.
+  for (const auto& [stage, ms] : frame_times.ms)
+    row["ms_per_frame." + stage] = num(ms / std::max<size_t>(1, c.frames.size()), 3);
+  for (const auto& [stage, ms] : pair_times.ms)
+    row["ms_per_pair." + stage] = num(ms / std::max<size_t>(1, c.pairs.size()), 3);
+  row["frame_phase_s"] = num(c.frame_phase_s, 4);
+  row["pair_phase_s"] = num(c.pair_phase_s, 4);
+  row["total_s"] = num(c.total_s, 4);
   row["frames_per_s"] = c.total_s > 0 ? num(double(c.frames.size()) / c.total_s, 3) : "";
+}
+
+void put_memory(Row& row, const CellResult& c) {
   row["start_rss_mib"] = num(c.start_rss_mib, 1);
   row["peak_rss_mib"] = c.peak_rss_mib ? num(*c.peak_rss_mib, 1) : "";
   if (c.peak_rss_mib && !c.peak_is_cell_only) row["peak_rss_scope"] = "process";
@@ -233,21 +250,25 @@ Row run_row(const CellKey& key, const CellResult& c, size_t dataset_frames) {
     row["child_cpu_s"] = num(c.children->cpu_s, 3);
     row["child_processes"] = std::to_string(c.children->processes);
   }
-  if (c.ate_chained) row["ate_chained_rmse_m"] = num(c.ate_chained->error.rmse);
+}
+
+/// runs.csv: the cell's summary (counts, ATE, RPE, pair errors, times, memory, map, global step).
+Row run_row(const CellKey& key, const CellResult& c, size_t dataset_frames) {
+  Row row = key_columns(key);
+  size_t frames_failed = 0;
+  for (const auto& f : c.frames) frames_failed += f.ok ? 0 : 1;
+  row["status"] = "ok";
+  row["frames"] = std::to_string(dataset_frames);
+  row["frames_failed"] = std::to_string(frames_failed);
+  put_pair_counts(row, c);
+  put_trajectory_metrics(row, c);
+  put_times(row, c);
+  put_memory(row, c);
   if (c.global) {
     row["global_phase_s"] = num(c.global_phase_s, 4);
     for (const auto& [name, value] : c.global->counts) row["global." + name] = general(value);
     for (const auto& [stage, ms] : c.global->times.ms) row["ms_global." + stage] = num(ms, 3);
   }
-  if (outliers_counted) row["gt_outliers_total"] = std::to_string(outliers);
-  row["frame_phase_s"] = num(c.frame_phase_s, 4);
-  row["pair_phase_s"] = num(c.pair_phase_s, 4);
-  row["total_s"] = num(c.total_s, 4);
-  // Stage times: thread time summed over frames / pairs, divided by their count.
-  for (const auto& [stage, ms] : frame_times.ms)
-    row["ms_per_frame." + stage] = num(ms / std::max<size_t>(1, c.frames.size()), 3);
-  for (const auto& [stage, ms] : pair_times.ms)
-    row["ms_per_pair." + stage] = num(ms / std::max<size_t>(1, c.pairs.size()), 3);
   row["trajectory"] = ResultsFolder::trajectory_name(key);
   if (c.map_frames) {
     row["map"] = ResultsFolder::map_name(key);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/io/csv.hpp"
+#include "harness/io/markdown_table.hpp"
 
 namespace rgbd {
 namespace {
@@ -185,10 +186,11 @@ std::string schema_markdown() {
   for (const auto* t : results_schemas()) {
     md += "\n## " + t->file + "\n\nRequired in every row: ";
     for (size_t i = 0; i < t->required.size(); ++i) md += (i ? ", `" : "`") + t->required[i] + "`";
-    md += ".\n\n| column | type | unit | same on any machine | definition | filled by |\n|---|---|---|---|---|---|\n";
+    MarkdownTable table({"column", "type", "unit", "same on any machine", "definition", "filled by"}, "llllll");
     for (const auto& c : t->columns)
-      md += "| `" + c.name + (c.name.back() == '.' ? "NAME" : "") + "` | " + c.type + " | " + c.unit + " | " +
-            (c.deterministic ? "yes" : "no") + " | " + c.definition + " | " + c.filled_by + " |\n";
+      table.row({"`" + c.name + (c.name.back() == '.' ? "NAME" : "") + "`", c.type, c.unit, c.deterministic ? "yes" : "no",
+                 c.definition, c.filled_by});
+    md += ".\n\n" + table.str();
   }
   return md;
 }

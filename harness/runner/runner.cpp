@@ -98,6 +98,33 @@ void global_step(const RegistrationMethod& method, const Sequence& seq, const Ru
   }
 }
 
+/// Frame i's per-frame step, recorded in `rec` (stamp, stage times, failure, keypoints, counts).
+std::unique_ptr<PreparedFrame> prepare_and_record(const RegistrationMethod& method, const Sequence& seq, size_t i,
+                                                  FrameRecord& rec) {
+  rec.index = i;
+  rec.stamp = seq.frames[i].stamp;
+  auto p = prepare_frame(method, seq, i, rec.times);
+  rec.failure = std::move(p.failure);
+  rec.ok = p.frame != nullptr;
+  if (rec.ok) {
+    rec.keypoints = p.frame->keypoints;
+    rec.counts = p.frame->counts;
+  }
+  return std::move(p.frame);
+}
+
+/// Judged against ground truth here, after the method returned: the method never saw it.
+void judge_against_truth(const Sequence& seq, const SuccessThresholds& success, PairRecord& p) {
+  const auto& gt_t = seq.frames[p.target].gt_pose;
+  const auto& gt_s = seq.frames[p.source].gt_pose;
+  if (!gt_t || !gt_s) return;
+  const Pose truth = gt_t->inverse() * *gt_s;
+  p.has_gt = true;
+  p.error = pair_error(p.result.ok ? p.result.T_target_source : Pose::Identity(), truth);
+  p.gt_success = p.result.ok && pair_succeeded(p.error, success);
+  p.gt_outliers = count_gt_outliers(p.result, truth, success.outlier_cm);
+}
+
 }  // namespace
 
 CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOptions& opt) {
@@ -126,17 +153,7 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
     ProgressBar bar(opt.label + " frames", n, opt.progress);
     parallel_for(n, threads, [&](size_t i) {
       if (past_deadline()) return;  // the rest of the loop drains without work; reported below
-      FrameRecord& rec = r.frames[i];
-      rec.index = i;
-      rec.stamp = seq.frames[i].stamp;
-      auto p = prepare_frame(method, seq, i, rec.times);
-      prepared[i] = std::move(p.frame);
-      rec.failure = std::move(p.failure);
-      rec.ok = prepared[i] != nullptr;
-      if (rec.ok) {
-        rec.keypoints = prepared[i]->keypoints;
-        rec.counts = prepared[i]->counts;
-      }
+      prepared[i] = prepare_and_record(method, seq, i, r.frames[i]);
       ++frames_done;
       bar.tick();
     }, method.contiguous_chunks());
@@ -164,16 +181,7 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
       PairContext ctx = pair_context(seq, p.target, p.source, pair_seed(opt.seed, p.source));
       if (method.sequential() && k > 0) ctx.previous = &r.pairs[k - 1].result;
       p.result = register_pair(method, *prepared[p.target], *prepared[p.source], ctx);
-      // Judged against ground truth here, after the method returned: the method never saw it.
-      const auto& gt_t = seq.frames[p.target].gt_pose;
-      const auto& gt_s = seq.frames[p.source].gt_pose;
-      if (gt_t && gt_s) {
-        const Pose truth = gt_t->inverse() * *gt_s;
-        p.has_gt = true;
-        p.error = pair_error(p.result.ok ? p.result.T_target_source : Pose::Identity(), truth);
-        p.gt_success = p.result.ok && pair_succeeded(p.error, opt.success);
-        p.gt_outliers = count_gt_outliers(p.result, truth, opt.success.outlier_cm);
-      }
+      judge_against_truth(seq, opt.success, p);
       ++pairs_done;
       bar.tick();
     }, method.contiguous_chunks());

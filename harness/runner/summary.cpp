@@ -5,6 +5,8 @@
 #include <functional>
 #include <map>
 
+#include "harness/io/markdown_table.hpp"
+
 namespace rgbd {
 namespace {
 
@@ -159,29 +161,30 @@ std::string comparison_cell(const DatasetValues& v, const Column& column, size_t
 std::string dataset_table(const Comparison& g, const std::vector<Column>& columns, const std::string& d) {
   const bool tuned = g.split.at(d) == "tune";
   std::string md = "\n### " + d + (tuned ? " † (tune split: defaults were chosen on these frames; fitted numbers)" : "") +
-                   "\n\n| method |";
-  std::string rule = "|---|";
-  for (const auto& c : columns) md += " " + c.title + " |", rule += "---:|";
-  md += "\n" + rule + "\n";
+                   "\n\n";
+  std::vector<std::string> header = {"method"};
+  for (const auto& c : columns) header.push_back(c.title);
+  MarkdownTable t(header, "l" + std::string(columns.size(), 'r'));
   const DatasetValues v = dataset_values(g, columns, d);
   std::vector<std::pair<int, bool>> best;
   for (size_t c = 0; c < columns.size(); ++c) best.push_back(best_of_column(v, columns[c], c));
   for (size_t i = 0; i < v.shown.size(); ++i) {
-    md += "| " + v.shown[i] + " |";
+    std::vector<std::string> cells = {v.shown[i]};
     for (size_t c = 0; c < columns.size(); ++c)
-      md += " " + comparison_cell(v, columns[c], i, c, best[c].first, best[c].second) + " |";
-    md += "\n";
+      cells.push_back(comparison_cell(v, columns[c], i, c, best[c].first, best[c].second));
+    t.row(cells);
   }
   for (const auto& m : g.methods) {
     if (g.ok.count({m, d})) continue;
     const auto w = g.why.find({m, d});
     std::string reason = w == g.why.end() ? std::string("not run") : w->second;
     std::replace(reason.begin(), reason.end(), '|', '/');
-    md += "| " + m + " | n/a: " + reason + " |";
-    for (size_t c = 1; c < columns.size(); ++c) md += " |";
-    md += "\n";
+    std::vector<std::string> cells(header.size());
+    cells[0] = m;
+    cells[1] = "n/a: " + reason;
+    t.row(cells);
   }
-  return md;
+  return md + t.str();
 }
 
 }  // namespace
@@ -227,26 +230,25 @@ std::string split_summary(const CsvTable& runs) {
     for (const auto& [d, v] : s.ate_by_dataset) per.push_back(median_of_finite(v));
     return median_of_finite(per);
   };
-  std::string rows;
+  MarkdownTable t({"method", "datasets tune / test", "ATE tune [cm]", "ATE test [cm]", "test / tune", "success tune",
+                   "success test", "test - tune [points]"},
+                  "lrrrrrrr");
   for (const auto& m : methods) {
     if (!tune.count(m) || !test.count(m)) continue;
     const Side &a = tune[m], &b = test[m];
     const double ta = ate(a), tb = ate(b);
     const double sa = a.with_gt > 0 ? a.ok / a.with_gt : NAN, sb = b.with_gt > 0 ? b.ok / b.with_gt : NAN;
-    rows += "| " + m + " | " + std::to_string(a.ate_by_dataset.size()) + " / " + std::to_string(b.ate_by_dataset.size()) +
-            " | " + format_fixed(100 * ta, 2, "–") + " | " + format_fixed(100 * tb, 2, "–") + " | " +
-            format_fixed(tb / ta, 2, "–") + " | " + format_fixed(100 * sa, 1, "–") + "% | " + format_fixed(100 * sb, 1, "–") +
-            "% | " + format_fixed(100 * (sb - sa), 1, "–") + " |\n";
+    t.row({m, std::to_string(a.ate_by_dataset.size()) + " / " + std::to_string(b.ate_by_dataset.size()),
+           format_fixed(100 * ta, 2, "–"), format_fixed(100 * tb, 2, "–"), format_fixed(tb / ta, 2, "–"),
+           format_fixed(100 * sa, 1, "–") + "%", format_fixed(100 * sb, 1, "–") + "%", format_fixed(100 * (sb - sa), 1, "–")});
   }
-  if (rows.empty()) return "";
+  if (!t.rows()) return "";
   return "## Tune split vs test split (experiments/splits.yaml)\n\n"
          "Defaults chosen by measuring were chosen on the tune split only; the test split is other stretches of "
          "recordings and other scenes. ATE: the median over the split's datasets of each dataset's median RMSE over "
          "repeats and thread counts; success: pairs within the thresholds over all of the split's pairs. A ratio above "
          "1 is the generalisation gap: the method does worse on data its defaults never saw (datasets differ in "
-         "difficulty too, so read it beside the per-dataset tables).\n\n"
-         "| method | datasets tune / test | ATE tune [cm] | ATE test [cm] | test / tune | success tune | success test | "
-         "test - tune [points] |\n|---|---:|---:|---:|---:|---:|---:|---:|\n" + rows;
+         "difficulty too, so read it beside the per-dataset tables).\n\n" + t.str();
 }
 
 }  // namespace rgbd
