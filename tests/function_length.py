@@ -18,9 +18,6 @@ import tempfile
 LIMIT = 80
 FOLDERS = ["harness/runner", "harness/analysis", "harness/cli"]
 LONGER_WHEN_LIMITED = {
-    ("harness/analysis/realism.cpp", "measure_sequence"): 137,
-    ("harness/analysis/realism_ranking.cpp", "rank_methods"): 127,
-    ("harness/analysis/realism.cpp", "realism_report"): 102,
 }
 
 NAMESPACE_OPEN = re.compile(r"^\s*(inline\s+)?namespace\b[^;]*\{\s*$")
@@ -57,7 +54,8 @@ def functions(path):
     return out
 
 
-def violations(root):
+def violations(root, longer=None):
+    longer = LONGER_WHEN_LIMITED if longer is None else longer
     out, seen = [], set()
     for folder in FOLDERS:
         for dirpath, _, files in os.walk(os.path.join(root, folder)):
@@ -66,7 +64,7 @@ def violations(root):
                     continue
                 rel = os.path.relpath(os.path.join(dirpath, file), root).replace(os.sep, "/")
                 for name, n in functions(os.path.join(dirpath, file)):
-                    listed = LONGER_WHEN_LIMITED.get((rel, name))
+                    listed = longer.get((rel, name))
                     if listed is not None:
                         seen.add((rel, name))
                         if n > listed:
@@ -75,7 +73,7 @@ def violations(root):
                             out.append(f"{rel}: {name} is down to {n} lines: remove it from LONGER_WHEN_LIMITED")
                     elif n > LIMIT:
                         out.append(f"{rel}: {name} is {n} lines (limit {LIMIT}): split it into named steps")
-    for key in LONGER_WHEN_LIMITED:
+    for key in longer:
         if key not in seen:
             out.append(f"{key[0]}: no function {key[1]} any more: remove it from LONGER_WHEN_LIMITED")
     return out
@@ -87,13 +85,14 @@ def self_test():
             os.makedirs(os.path.join(root, folder), exist_ok=True)
         def body(n):
             return "".join("  x += 1;\n" for _ in range(n - 2))
-        (grown_file, grown), listed = next(iter(LONGER_WHEN_LIMITED.items()))
-        stale = list(LONGER_WHEN_LIMITED)[1][1]  # its file is left empty: the function is gone
-        with open(os.path.join(root, grown_file), "w") as f:  # grown past its listed length
+        # A planted list: one function that grew past its listed length, one that is gone.
+        grown_file, grown, listed, stale = "harness/runner/grown.cpp", "grown_one", 120, "gone_one"
+        planted = {(grown_file, grown): listed, ("harness/runner/gone.cpp", stale): 100}
+        with open(os.path.join(root, grown_file), "w") as f:
             f.write(f"namespace rgbd {{\nint {grown}(int x) {{\n" + body(listed + 7) + "}\n}  // namespace rgbd\n")
         with open(os.path.join(root, "harness/runner/new.cpp"), "w") as f:  # a new long one, a short one
             f.write("int long_one(int x) {\n" + body(81) + "}\nint short_one(int x) {\n" + body(10) + "}\n")
-        got = violations(root)
+        got = violations(root, planted)
         expect = [f"{grown} is {listed + 7} lines", "long_one is 81 lines", f"no function {stale} any more"]
         missing = [e for e in expect if not any(e in g for g in got)]
         wrong = [g for g in got if "short_one" in g]
