@@ -424,17 +424,18 @@ std::string depth_share_section(const SequenceStats& a, const SequenceStats& b) 
 }
 
 /// The targets that need no runs (missing depth, the noise curve); the ranking's rows join them.
-std::string targets_without_runs(const SequenceStats& a, const SequenceStats& b, const NoiseCurve& noise) {
+MarkdownTable targets_without_runs(const SequenceStats& a, const SequenceStats& b, const NoiseCurve& noise) {
   const double inv_ratio = ratio(a.invalid_fraction, b.invalid_fraction);
   double worst_noise = 0;
   for (double r : noise.ratios) worst_noise = std::max(worst_noise, std::abs(r - 1));
-  std::string targets = "\n## Targets\n\n| target | measured | met |\n|---|---|---|\n";
+  MarkdownTable targets({"target", "measured", "met"}, "lll");
   auto met = [](bool ok) { return ok ? std::string("yes") : std::string("**no**"); };
-  targets += "| missing-depth fraction within 30% of the real one | ratio " + format_cell(inv_ratio, 2) + " | " +
-             met(std::isfinite(inv_ratio) && std::abs(inv_ratio - 1) <= 0.3) + " |\n";
-  targets += "| depth-noise curve within 30% in every bin measured on both | " + std::to_string(noise.ratios.size()) +
-             " bins, worst ratio off by " + format_cell(100 * worst_noise, 0) + "%; wholly outside 0.7-1.3 by its 95% interval: " +
-             comma_list(noise.surely_outside) + " | " + met(!noise.ratios.empty() && worst_noise <= 0.3) + " |\n";
+  targets.row({"missing-depth fraction within 30% of the real one", "ratio " + format_cell(inv_ratio, 2),
+               met(std::isfinite(inv_ratio) && std::abs(inv_ratio - 1) <= 0.3)});
+  targets.row({"depth-noise curve within 30% in every bin measured on both",
+               std::to_string(noise.ratios.size()) + " bins, worst ratio off by " + format_cell(100 * worst_noise, 0) +
+                   "%; wholly outside 0.7-1.3 by its 95% interval: " + comma_list(noise.surely_outside),
+               met(!noise.ratios.empty() && worst_noise <= 0.3)});
   return targets;
 }
 
@@ -450,13 +451,13 @@ std::string realism_report(const Sequence& syn, const Sequence& real, const Real
   md += histogram_section(a, b);
   const NoiseCurve noise = noise_section(a, b);
   md += noise.markdown + depth_share_section(a, b);
-  std::string targets = targets_without_runs(a, b, noise);
+  MarkdownTable targets = targets_without_runs(a, b, noise);
   if (!s.runs_dir.empty()) {  // the ranking of methods
     const RankingSection ranking = rank_methods(s);
     md += ranking.markdown;
-    targets += ranking.target_rows;
+    for (const auto& row : ranking.target_rows) targets.row(row);
   }
-  md += targets;
+  md += "\n## Targets\n\n" + targets.str();
   std::filesystem::create_directories(out_dir);
   write_file_atomic((std::filesystem::path(out_dir) / "realism.md").string(), md);
   return md;

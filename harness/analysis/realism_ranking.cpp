@@ -194,14 +194,16 @@ std::string levels_sentence(const ByMethod& by_method) {
 
 /// Where the synthetic rho lies against the two real datasets' own agreement; sets `ceiling` to the
 /// targets table's row for scale.
-std::string reference_sentence(const ByMethod& by_method, size_t with_reference, double rho_s, double rho_a, std::string& ceiling) {
+std::string reference_sentence(const ByMethod& by_method, size_t with_reference, double rho_s, double rho_a,
+                               std::vector<std::string>& ceiling) {
   const auto [ref_s, ref_a, ref_line] = correlate(by_method, 1, 2);
   const auto ci_s = spearman_interval(ref_s, with_reference), ci_a = spearman_interval(ref_a, with_reference);
   const auto where = [](double rho, const std::array<double, 2>& ci) {
     return rho < ci[0] ? std::string("below") : rho > ci[1] ? std::string("above") : std::string("inside");
   };
   const bool comparable = std::isfinite(rho_s) && std::isfinite(rho_a) && std::isfinite(ci_s[0]) && std::isfinite(ci_a[0]);
-  ceiling = "| (for scale) Spearman rho between the two real datasets: success rate, ATE | " + format_cell(ref_s, 3) + ", " + format_cell(ref_a, 3) + " | – |\n";
+  ceiling = {"(for scale) Spearman rho between the two real datasets: success rate, ATE",
+             format_cell(ref_s, 3) + ", " + format_cell(ref_a, 3), "–"};
   return "\nThe same between the two real datasets (the same sensor and room, other frames), over " + ref_line +
          ": how well two real recordings of this length agree with each other. " +
          (comparable ? "The synthetic rho lies " + where(rho_s, ci_s) + " this interval for the success rates and " +
@@ -237,15 +239,16 @@ RankingSection rank_methods(const RankingSetting& s) {
         " (repeat 0; where a role names several datasets, each figure is the mean over them). A run without an ATE "
         "ranks last.\n\n" + ranking_table(by_method, with_ref);
   const auto [rho_s, rho_a, syn_line] = correlate(by_method, 0, 1);
-  std::string ceiling;
+  std::vector<std::string> ceiling;
   out.markdown += "\nSpearman's rho, synthetic against real, over " + syn_line + ".\n";
   out.markdown += levels_sentence(by_method);
   if (with_ref) out.markdown += reference_sentence(by_method, with_reference, rho_s, rho_a, ceiling);
-  out.target_rows += "| Spearman rho of the success-rate rankings >= 0.8 | " + format_cell(rho_s, 3) + " | " + met(rho_s >= 0.8) + " |\n";
-  out.target_rows += "| Spearman rho of the ATE rankings >= 0.8 | " + format_cell(rho_a, 3) + " | " + met(rho_a >= 0.8) + " |\n" + ceiling;
+  out.target_rows.push_back({"Spearman rho of the success-rate rankings >= 0.8", format_cell(rho_s, 3), met(rho_s >= 0.8)});
+  out.target_rows.push_back({"Spearman rho of the ATE rankings >= 0.8", format_cell(rho_a, 3), met(rho_a >= 0.8)});
+  if (!ceiling.empty()) out.target_rows.push_back(ceiling);
   if (auto it = by_method.find("sift_fpfh_icp"); it != by_method.end())
-    out.target_rows += "| sift_fpfh_icp success >= 70% on the synthetic sequence | " + format_cell(100 * it->second.success[0], 1) + "% | " +
-                       met(it->second.success[0] >= 0.7) + " |\n";
+    out.target_rows.push_back({"sift_fpfh_icp success >= 70% on the synthetic sequence",
+                               format_cell(100 * it->second.success[0], 1) + "%", met(it->second.success[0] >= 0.7)});
   return out;
 }
 

@@ -47,7 +47,8 @@ struct RankingSetting {
 
 struct RankingSection {
   std::string markdown;     ///< "## Ranking of methods": the table, the rhos, the reference's rho
-  std::string target_rows;  ///< the issue's target rows it measures (rho >= 0.8, sift_fpfh_icp >= 70%)
+  /// The targets table's rows it measures (rho >= 0.8, sift_fpfh_icp >= 70%): target, measured, met.
+  std::vector<std::vector<std::string>> target_rows;
 };
 
 /// Reads runs_dir/runs.csv (repeat 0). InputError on missing columns, a named dataset without runs, or fewer
