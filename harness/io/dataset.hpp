@@ -8,7 +8,7 @@
 #include "harness/core/frame.hpp"
 #include "harness/core/intrinsics.hpp"
 #include "harness/core/trajectory.hpp"
-#include "harness/method/method.hpp"
+#include "harness/core/sequence_info.hpp"
 
 namespace rgbd {
 

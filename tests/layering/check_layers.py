@@ -3,8 +3,8 @@
 
   check_layers.py SOURCE_DIR LAYERS_DIR   checks every #include "..." of the tree and each target's direct
                                           links (LAYERS_DIR/<target>.txt, written by CMake at generate time)
-  check_layers.py --self-test             plants an upward include and an upward link in a scratch tree
-                                          and checks that both are reported
+  check_layers.py --self-test             plants an upward include, a sideways one and an upward link
+                                          in a scratch tree and checks that each is reported
 
 Prints "layering: PASS" or one line per violation and exits 1.
 """
@@ -13,16 +13,19 @@ import re
 import sys
 import tempfile
 
-# Folders, bottom to top, and what each may include. A folder may include itself and anything listed.
-HARNESS = ["harness/core", "harness/io", "harness/synth", "harness/metrics", "harness/method"]
+# Folders, bottom to top, and what each may include. A folder may include itself and anything listed as
+# below it. Inside rgbd_harness: core; then io and method, peers that do not include each other (the
+# dataset readers fill core's SequenceInfo, the methods receive it); then synth and metrics, peers above
+# io. No sideways edge: two folders of one rank never include each other.
+HARNESS = ["harness/core", "harness/io", "harness/method", "harness/synth", "harness/metrics"]
+ABOVE_HARNESS = ["harness/runner", "harness/analysis", "harness/cli", "algorithms/"]
 INCLUDE_RULES = [
     # (folder prefix, forbidden include prefixes)
-    ("harness/core/", ["harness/io", "harness/synth", "harness/metrics", "harness/method", "harness/runner",
-                       "harness/analysis", "harness/cli", "algorithms/"]),
-    ("harness/io/", ["harness/runner", "harness/analysis", "harness/cli", "algorithms/"]),
-    ("harness/synth/", ["harness/runner", "harness/analysis", "harness/cli", "algorithms/"]),
-    ("harness/metrics/", ["harness/runner", "harness/analysis", "harness/cli", "algorithms/"]),
-    ("harness/method/", ["harness/runner", "harness/analysis", "harness/cli", "algorithms/"]),
+    ("harness/core/", ["harness/io", "harness/synth", "harness/metrics", "harness/method"] + ABOVE_HARNESS),
+    ("harness/io/", ["harness/method", "harness/synth", "harness/metrics"] + ABOVE_HARNESS),
+    ("harness/method/", ["harness/io", "harness/synth", "harness/metrics"] + ABOVE_HARNESS),
+    ("harness/synth/", ["harness/metrics", "harness/method"] + ABOVE_HARNESS),
+    ("harness/metrics/", ["harness/synth", "harness/method"] + ABOVE_HARNESS),
     ("algorithms/", ["harness/runner", "harness/analysis", "harness/cli"]),
     ("harness/runner/", ["harness/analysis", "harness/cli", "algorithms/"]),
     ("harness/analysis/", ["harness/cli"]),
@@ -55,7 +58,7 @@ def include_violations(root):
                         inc = m.group(1)
                         for prefix, forbidden in INCLUDE_RULES:
                             if rel.startswith(prefix) and any(inc.startswith(b) for b in forbidden):
-                                out.append(f"{rel}:{lineno}: includes {inc}, a layer above {prefix.rstrip('/')}")
+                                out.append(f"{rel}:{lineno}: includes {inc}, which is not below {prefix.rstrip('/')}")
     return out
 
 
@@ -89,6 +92,9 @@ def self_test():
             f.write('#include "harness/method/method.hpp"\n#include "harness/runner/csv.hpp"\n')
         with open(os.path.join(tmp, "harness/runner/ok.cpp"), "w") as f:
             f.write('#include "harness/io/csv.hpp"\n')
+        os.makedirs(os.path.join(tmp, "harness/io"))
+        with open(os.path.join(tmp, "harness/io/sideways.cpp"), "w") as f:  # a peer of method: sideways
+            f.write('#include "harness/core/pose.hpp"\n#include "harness/method/method.hpp"\n')
         for target in RANK:
             with open(os.path.join(tmp, "layers", target + ".txt"), "w") as f:
                 f.write({"rgbd_methods": "rgbd_blocks;rgbd_runner", "rgbd_runner": "rgbd_harness;Open3D::Open3D"}
@@ -97,7 +103,8 @@ def self_test():
         links = link_violations(os.path.join(tmp, "layers"))
         expected = [
             any("algorithms/foo/foo.cpp:2: includes harness/runner/csv.hpp" in v for v in inc),
-            len(inc) == 1,
+            any("harness/io/sideways.cpp:2: includes harness/method/method.hpp" in v for v in inc),
+            len(inc) == 2,
             any("rgbd_methods links rgbd_runner" in v for v in links),
             any("rgbd_runner links Open3D::Open3D" in v for v in links),
         ]
