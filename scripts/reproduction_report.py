@@ -115,12 +115,16 @@ def num(text, scale=1.0, digits=2):
         return "n/a"
 
 
-def consensus_offset(path, dataset):
-    """The consensus offset (ms) of a dataset in a time_offset.md, or None."""
+def consensus_offset(folder, dataset):
+    """The consensus offset (ms) of a dataset, from the folder's time_offset.csv (`rgbd-bench time-offset`
+    computes it: the median of the runs' ATE-minimising offsets), or None."""
+    path = os.path.join(folder, "time_offset.csv")
     if not os.path.exists(path):
         return None
-    m = re.search(r"^## " + re.escape(dataset) + r": consensus offset (-?[0-9.]+) ms", open(path).read(), flags=re.M)
-    return float(m.group(1)) if m else None
+    for r in read_csv(path):
+        if r["dataset"] == dataset and fnum(r.get("consensus_offset_s")) is not None:
+            return 1000 * float(r["consensus_offset_s"])
+    return None
 
 
 def lowest_first(rows):
@@ -451,7 +455,7 @@ def paper003(rep):
     s5 = [r for r in rows if len(r) > 3 and r[0].replace(" †", "") == "fr1_xyz_s5" and r[1] == "surf_ndt_feature_guess"]
     rate = s5[0][3] if s5 else "n/a"
     compare = rep.folder("compare_tum" if rep.quick else "compare_tum_reproduce")
-    consensus = consensus_offset(os.path.join(compare, "time_offset.md"), "fr1_xyz_stride5")
+    consensus = consensus_offset(compare, "fr1_xyz_stride5")
     shifted = "n/a"
     if consensus is not None:
         for r in read_csv(os.path.join(f, "time_offset.csv")):

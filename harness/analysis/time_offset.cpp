@@ -140,7 +140,8 @@ std::string dataset_offset_table(const std::string& dataset, const std::vector<O
            best ? format_cell(best->ate_rmse * 100, 2) : "–", cons ? format_cell(cons->ate_rmse * 100, 2) : "–", ok(zero),
            cons ? ok(*cons) : "–", format_cell(zero.rot_median_deg, 3), cons ? format_cell(cons->rot_median_deg, 3) : "–"});
     for (const auto& p : r.curve)
-      rows.push_back({{"method", r.run.method}, {"dataset", dataset}, {"offset_s", format_cell(p.offset, 4)},
+      rows.push_back({{"method", r.run.method}, {"dataset", dataset}, {"consensus_offset_s", format_cell(consensus, 5)},
+                      {"offset_s", format_cell(p.offset, 4)},
                       {"ate_rmse_m", format_cell(p.ate_rmse, 6)}, {"pairs", std::to_string(p.pairs)},
                       {"pairs_ok", std::to_string(p.pairs_ok)}, {"rot_median_deg", format_cell(p.rot_median_deg, 4)},
                       {"trans_median_cm", format_cell(p.trans_median_cm, 4)}});
@@ -202,8 +203,8 @@ size_t time_offset_report(const std::string& results_dir, const std::string& dat
   }
   md += not_measured_sections(skipped, failures);
   write_file_atomic((fs::path(results_dir) / "time_offset.csv").string(),
-                    to_csv(table_from_rows(rows, {"method", "dataset", "offset_s", "ate_rmse_m", "pairs", "pairs_ok",
-                                                  "rot_median_deg", "trans_median_cm"})));
+                    to_csv(table_from_rows(rows, {"method", "dataset", "consensus_offset_s", "offset_s", "ate_rmse_m", "pairs",
+                                                  "pairs_ok", "rot_median_deg", "trans_median_cm"})));
   write_file_atomic((fs::path(results_dir) / "time_offset.md").string(), md);
   return measured;
 }
