@@ -1,4 +1,4 @@
-# Tuning sweep (issue 21): harris_surf_constrained's measured defaults on the tune split only
+# Tuning sweep: harris_surf_constrained's measured defaults on the tune split only
 # (experiments/splits.yaml): the Harris quality, the corner noise of the noise-weighted fit, the pose fit
 # and the loop-closure rule, one at a time around the defaults, with the pose graph on. The estimator
 # threshold T is paper 004's outlier criterion and has its own rule and sweep: paper004_threshold.yaml.
@@ -14,13 +14,8 @@ datasets:
   - name: synthetic_tune_handheld
     synthetic: {scene: room-7x10, trajectory: handheld, frames: 60, seed: 3}
 methods:
-  - {method: harris_surf_constrained, label: "harris_surf_constrained@harris_quality=0.001", params: {harris_quality: 0.001}}
-  - {method: harris_surf_constrained, label: "harris_surf_constrained@harris_quality=0.01", params: {harris_quality: 0.01}}
-  - {method: harris_surf_constrained, label: "harris_surf_constrained@pixel_sigma=0.5", params: {pixel_sigma: 0.5}}
-  - {method: harris_surf_constrained, label: "harris_surf_constrained@pixel_sigma=1", params: {pixel_sigma: 1}}
-  - {method: harris_surf_constrained, label: "harris_surf_constrained@pose_fit=umeyama", params: {pose_fit: umeyama}}
-  - {method: harris_surf_constrained, label: "harris_surf_constrained@pose_fit=noise_weighted", params: {pose_fit: noise_weighted}}
-  - {method: harris_surf_constrained, label: "harris_surf_constrained@loop_min_inliers=15", params: {loop_min_inliers: 15}}
-  - {method: harris_surf_constrained, label: "harris_surf_constrained@loop_min_inliers=25", params: {loop_min_inliers: 25}}
-  - {method: harris_surf_constrained, label: "harris_surf_constrained@loop_candidates=5", params: {loop_candidates: 5}}
-  - {method: harris_surf_constrained, label: "harris_surf_constrained@loop_candidates=50", params: {loop_candidates: 50}}
+  - {method: harris_surf_constrained, sweep: {parameter: harris_quality, values: [0.001, 0.01]}}
+  - {method: harris_surf_constrained, sweep: {parameter: pixel_sigma, values: [0.5, 1]}}
+  - {method: harris_surf_constrained, sweep: {parameter: pose_fit, values: [umeyama, noise_weighted]}}
+  - {method: harris_surf_constrained, sweep: {parameter: loop_min_inliers, values: [15, 25]}}
+  - {method: harris_surf_constrained, sweep: {parameter: loop_candidates, values: [5, 50]}}

@@ -1,4 +1,4 @@
-# Tuning sweep (issue 21): paper 004's estimator threshold T, chosen on tune-split pairs
+# Tuning sweep: paper 004's estimator threshold T, chosen on tune-split pairs
 # (experiments/splits.yaml) instead of the 80 evaluation pairs of experiments/paper004_outliers.yaml.
 # Rule (scripts/paper004_threshold.py): the largest T, up to the 3 cm that defines an outlier, at which
 # constrained matching + RANSAC keeps at most 1% outliers (a kept match more than 3 cm off under the true
@@ -21,9 +21,5 @@ datasets:
   - name: synthetic_tune_handheld
     synthetic: {scene: room-4x5, trajectory: handheld, frames: 21, seed: 6}
 methods:
-  - {method: harris_surf_constrained, label: "constrained_ransac@T=0.015", params: {inlier_threshold_m: 0.015}}
-  - {method: harris_surf_constrained, label: "constrained_ransac@T=0.02", params: {inlier_threshold_m: 0.02}}
-  - {method: harris_surf_constrained, label: "constrained_ransac@T=0.025", params: {inlier_threshold_m: 0.025}}
-  - {method: harris_surf_constrained, label: "constrained_ransac@T=0.03", params: {inlier_threshold_m: 0.03}}
-  - {method: harris_surf_constrained, label: "plain_ransac@T=0.02", params: {matcher: plain, inlier_threshold_m: 0.02}}
-  - {method: harris_surf_constrained, label: "plain_ransac@T=0.03", params: {matcher: plain, inlier_threshold_m: 0.03}}
+  - {method: harris_surf_constrained, label: constrained_ransac, sweep: {parameter: inlier_threshold_m, values: [0.015, 0.02, 0.025, 0.03]}}
+  - {method: harris_surf_constrained, label: plain_ransac, params: {matcher: plain}, sweep: {parameter: inlier_threshold_m, values: [0.02, 0.03]}}

@@ -1,4 +1,4 @@
-# Tuning sweep (issue 21): sift_fpfh_icp's measured defaults (voxel leaf, RANSAC threshold, ICP source
+# Tuning sweep: sift_fpfh_icp's measured defaults (voxel leaf, RANSAC threshold, ICP source
 # voxel) on the tune split only (experiments/splits.yaml), one parameter at a time around the defaults:
 # every 5th frame (paper 000's protocol), every frame (the CI gate's use) and a synthetic tune sequence.
 #
@@ -22,13 +22,6 @@ datasets:
   - name: synthetic_tune_handheld
     synthetic: {scene: room-4x5, trajectory: handheld, frames: 30, seed: 7}
 methods:
-  - {method: sift_fpfh_icp, label: "sift_fpfh_icp@voxel_leaf=0.015", params: {voxel_leaf: 0.015}}
-  - {method: sift_fpfh_icp, label: "sift_fpfh_icp@voxel_leaf=0.02", params: {voxel_leaf: 0.02}}
-  - {method: sift_fpfh_icp, label: "sift_fpfh_icp@voxel_leaf=0.03", params: {voxel_leaf: 0.03}}
-  - {method: sift_fpfh_icp, label: "sift_fpfh_icp@voxel_leaf=0.04", params: {voxel_leaf: 0.04}}
-  - {method: sift_fpfh_icp, label: "sift_fpfh_icp@ransac_threshold=0.03", params: {ransac_threshold: 0.03}}
-  - {method: sift_fpfh_icp, label: "sift_fpfh_icp@ransac_threshold=0.05", params: {ransac_threshold: 0.05}}
-  - {method: sift_fpfh_icp, label: "sift_fpfh_icp@ransac_threshold=0.08", params: {ransac_threshold: 0.08}}
-  - {method: sift_fpfh_icp, label: "sift_fpfh_icp@icp_source_voxel=0.03", params: {icp_source_voxel: 0.03}}
-  - {method: sift_fpfh_icp, label: "sift_fpfh_icp@icp_source_voxel=0.04", params: {icp_source_voxel: 0.04}}
-  - {method: sift_fpfh_icp, label: "sift_fpfh_icp@icp_source_voxel=0.05", params: {icp_source_voxel: 0.05}}
+  - {method: sift_fpfh_icp, sweep: {parameter: voxel_leaf, values: [0.015, 0.02, 0.03, 0.04]}}
+  - {method: sift_fpfh_icp, sweep: {parameter: ransac_threshold, values: [0.03, 0.05, 0.08]}}
+  - {method: sift_fpfh_icp, sweep: {parameter: icp_source_voxel, values: [0.03, 0.04, 0.05]}}
