@@ -34,8 +34,13 @@ def main(results):
         print(f"{results}: pairwise.csv has no sweep columns (written before experiments could declare a sweep): "
               "re-run experiments/tuning/paper004_threshold.yaml", file=sys.stderr)
         return 1
-    config = yaml.safe_load(open(os.path.join(results, "config.yaml")))
-    outlier_m = float(config["success"]["outlier_cm"]) / 100  # a T above it would call outliers inliers
+    try:
+        config = yaml.safe_load(open(os.path.join(results, "config.yaml"))) or {}
+        outlier_m = float(config["success"]["outlier_cm"]) / 100  # a T above it would call outliers inliers
+    except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as e:
+        print(f"{results}/config.yaml: no readable success.outlier_cm, which defines an outlier ({type(e).__name__}: {e})",
+              file=sys.stderr)
+        return 1
     table = []
     for label in dict.fromkeys(r["method"] for r in rows if r.get("sweep_parameter") == THRESHOLD):
         mine = [r for r in rows if r["method"] == label]
