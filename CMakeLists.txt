@@ -53,23 +53,25 @@ if(Open3D_VERSION VERSION_LESS 0.16 OR Open3D_VERSION VERSION_GREATER_EQUAL 0.17
   message(FATAL_ERROR "Open3D 0.16 expected (Debian libopen3d-dev), found ${Open3D_VERSION}")
 endif()
 find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search registration filters features keypoints surface sample_consensus segmentation)
-find_package(ZLIB REQUIRED)       # committed per-pair files are gzipped (harness/analysis/realism_agreement.cpp)
+find_package(ZLIB REQUIRED)       # committed per-pair files are gzipped (apps/analysis/realism_agreement.cpp)
 find_package(CGAL 5.5 REQUIRED)   # header-only; surface meshing (algorithms/blocks/meshing)
 include(CGAL_Eigen3_support)      # CGAL::Eigen3_support: the sparse solver of Poisson reconstruction
 
-# Layers as targets, each linking only downward (README, "Architecture"; tests/layering/check_layers.py):
-#   rgbd_harness <- rgbd_blocks, rgbd_meshing <- rgbd_baselines, rgbd_methods
-#   rgbd_harness <- rgbd_runner;  rgbd_runner + rgbd_methods <- rgbd_analysis <- rgbd-bench
-# RGBD_BENCH_SOURCE_DIR (rgbd_harness): where ../shared/datasets is found unless RGBD_BENCH_DATA or
-# --data-root says otherwise.
+# Layers as targets, one folder each, each linking only downward (docs/architecture.md;
+# tests/layering/check_layers.py): harness/ holds the layers that know no method, algorithms/ the blocks,
+# baselines and methods, apps/ the analyses and the command line that use both.
 add_subdirectory(harness)
 add_subdirectory(algorithms)
-add_subdirectory(harness/analysis)
-add_subdirectory(harness/cli)
+add_subdirectory(apps/analysis)
+add_subdirectory(apps/cli)
 
-# Each target's direct links, for the layering test (resolved at generate time).
-foreach(layer rgbd_method rgbd_harness rgbd_runner rgbd_blocks rgbd_meshing rgbd_baselines rgbd_methods rgbd_analysis rgbd-bench)
+# Each target's direct links and its sources, for the layering test (resolved at generate time).
+set(RGBD_LAYER_TARGETS rgbd_core rgbd_method rgbd_io rgbd_registry rgbd_synth rgbd_metrics rgbd_results rgbd_report
+    rgbd_runner rgbd_blocks rgbd_meshing rgbd_baselines rgbd_methods rgbd_analysis rgbd-bench)
+foreach(layer ${RGBD_LAYER_TARGETS})
   file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/layers/${layer}.txt CONTENT "$<TARGET_PROPERTY:${layer},LINK_LIBRARIES>\n")
+  file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/layers/${layer}.sources.txt
+       CONTENT "$<TARGET_PROPERTY:${layer},SOURCE_DIR>\n$<TARGET_PROPERTY:${layer},SOURCES>\n")
 endforeach()
 
 if(BUILD_TESTING)
@@ -91,13 +93,12 @@ set(RGBD_CMAKE_DEST ${CMAKE_INSTALL_LIBDIR}/cmake/RgbdBench)
 file(STRINGS harness/method/plugin/rgbd_bench_plugin.h abi_line REGEX "define RGBD_BENCH_PLUGIN_ABI_VERSION")
 string(REGEX MATCH "[0-9]+" RGBD_PLUGIN_ABI "${abi_line}")
 install(TARGETS rgbd-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-set_target_properties(rgbd_method PROPERTIES EXPORT_NAME method)
-set_target_properties(rgbd_blocks PROPERTIES EXPORT_NAME blocks)
-set_target_properties(rgbd_harness PROPERTIES EXPORT_NAME harness)
-install(TARGETS rgbd_method EXPORT RgbdBenchMethod ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS rgbd_harness rgbd_blocks EXPORT RgbdBenchBlocks ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-target_include_directories(rgbd_harness INTERFACE $<INSTALL_INTERFACE:${RGBD_INCLUDE_DEST}>)
-install(DIRECTORY harness/core harness/io harness/synth harness/metrics harness/method
+foreach(target core method io metrics blocks)
+  set_target_properties(rgbd_${target} PROPERTIES EXPORT_NAME ${target})
+endforeach()
+install(TARGETS rgbd_core rgbd_method EXPORT RgbdBenchMethod ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS rgbd_io rgbd_metrics rgbd_blocks EXPORT RgbdBenchBlocks ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY harness/core harness/io harness/metrics harness/method
         DESTINATION ${RGBD_INCLUDE_DEST}/harness FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
 install(DIRECTORY algorithms/blocks DESTINATION ${RGBD_INCLUDE_DEST}/algorithms FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT RgbdBenchMethod NAMESPACE RgbdBench:: FILE RgbdBenchMethodTargets.cmake DESTINATION ${RGBD_CMAKE_DEST})

@@ -1,4 +1,4 @@
-# Layer 3: building blocks shared by every method.
+# Rank 6 (docs/architecture.md): building blocks shared by every method (rgbd_blocks; rgbd_meshing, its peer).
 add_library(rgbd_blocks STATIC
   blocks/features/sift_features.cpp
   blocks/features/surf_hessian.cpp
@@ -30,7 +30,7 @@ add_library(rgbd_blocks STATIC
   blocks/estimate/trilateration.cpp
   blocks/features/landmark_recognition.cpp
 )
-target_link_libraries(rgbd_blocks PUBLIC rgbd_harness)
+target_link_libraries(rgbd_blocks PUBLIC rgbd_metrics)
 # PCL only where a block wraps it (one algorithm per translation unit).
 target_include_directories(rgbd_blocks PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(rgbd_blocks PUBLIC ${PCL_DEFINITIONS})
@@ -49,16 +49,16 @@ add_library(rgbd_meshing STATIC
   blocks/meshing/mesh_stats.cpp
   blocks/meshing/mesh_preview.cpp
 )
-target_link_libraries(rgbd_meshing PUBLIC rgbd_harness PRIVATE CGAL::CGAL CGAL::Eigen3_support Open3D::Open3D)
+target_link_libraries(rgbd_meshing PUBLIC rgbd_metrics PRIVATE CGAL::CGAL CGAL::Eigen3_support Open3D::Open3D)
 
-# Comparison methods: one file per library; Open3D is linked here only.
+# Rank 7, comparison methods: one file per library; Open3D is linked here only.
 add_library(rgbd_baselines STATIC
   baselines/pcl_baselines.cpp
   baselines/open3d_baselines.cpp
 )
-target_link_libraries(rgbd_baselines PUBLIC rgbd_blocks PRIVATE Open3D::Open3D)
+target_link_libraries(rgbd_baselines PUBLIC rgbd_blocks rgbd_method PRIVATE Open3D::Open3D)
 
-# Layer 4: one folder per paper method; methods.cpp is the registry list (one line per method).
+# Rank 8: one folder per paper method; methods.cpp is the registry list (one line per method).
 add_library(rgbd_methods STATIC
   sift_projection/sift_projection.cpp
   template/centroid_icp.cpp
@@ -69,4 +69,4 @@ add_library(rgbd_methods STATIC
   methods.cpp
 )
 # Methods link only the blocks and the harness below them, never the runner (tests/layering checks).
-target_link_libraries(rgbd_methods PUBLIC rgbd_blocks rgbd_baselines)
+target_link_libraries(rgbd_methods PUBLIC rgbd_blocks rgbd_baselines rgbd_registry)

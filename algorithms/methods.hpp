@@ -1,6 +1,6 @@
 #pragma once
 // The methods rgbd-bench ships (algorithms/methods.cpp, one line each).
-#include "harness/method/registry.hpp"
+#include "harness/registry/registry.hpp"
 
 namespace rgbd {
 

@@ -1,6 +1,6 @@
 # The sanitizer build (CMake preset `sanitize`, scripts/fuzz.sh): clang with AddressSanitizer and UBSan.
 # The top-level CMakeLists.txt instruments every target it adds in this mode, and adds only the harness
-# layers (rgbd_harness, rgbd_runner), which need no PCL, Open3D or CGAL. On them: libFuzzer targets of the
+# layers (every harness/ folder: rgbd_core up to rgbd_runner), which need no PCL, Open3D or CGAL. On them: libFuzzer targets of the
 # parsers, and rgbd_tests_sanitized, the harness layers' unit tests (the same list as rgbd_tests_harness)
 # under both sanitizers. Not here: the method tests (they would need sanitized PCL / Open3D / CGAL builds).
 foreach(target tum_list trajectory redwood_log experiment)

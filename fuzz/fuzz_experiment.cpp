@@ -2,7 +2,7 @@
 // a ConfigError naming it, never another exception or a crash.
 #include "fuzz/fuzz_input.hpp"
 #include "harness/core/error.hpp"
-#include "harness/runner/experiment.hpp"
+#include "harness/results/experiment.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -1,90 +1,59 @@
-# The harness layers below the methods. Neither target links PCL, Open3D or CGAL (tests/layering checks).
+# The harness: every layer that knows no method (methods arrive through the registry). One folder is one
+# target is one layer (docs/architecture.md; tests/layering/check_layers.py): a target's sources are its
+# folder's .cpp files, so a file cannot sit in one layer's folder and build into another's target. None of
+# these targets links PCL, Open3D or CGAL.
+#
+# Each folder compiles as one unity batch (cmake/unity_build.cmake): the targets build side by side, and
+# within one the batch compiles the shared header-only libraries once.
+function(rgbd_folder_library target folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  add_library(${target} STATIC ${sources})
+  rgbd_unity(${target} 16)
+endfunction()
 
-# The method interface as a library of its own (core types, parameter tables): what a method built
-# outside this tree links, as the installed RgbdBench::method (cmake/RgbdBenchConfig.cmake.in) or inside a
-# plug-in's shared library (hence position-independent, like every target here).
-add_library(rgbd_method STATIC
-  core/eigen_kernels.cpp
-  core/pose.cpp
-  core/intrinsics.cpp
-  method/params.cpp
-)
-target_include_directories(rgbd_method PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<INSTALL_INTERFACE:include/rgbd-bench>)
-target_link_libraries(rgbd_method PUBLIC Eigen3::Eigen ${OpenCV_LIBS})
-target_compile_features(rgbd_method PUBLIC cxx_std_17)
+# Rank 0, core: frames, intrinsics, poses, trajectories, timing, errors. With rgbd_method, what a method built
+# outside this tree links (the installed RgbdBench::method, or inside a plug-in's shared library: hence
+# position-independent, like every target here).
+rgbd_folder_library(rgbd_core core)
+target_include_directories(rgbd_core PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<INSTALL_INTERFACE:include/rgbd-bench>
+                           ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(rgbd_core PUBLIC Eigen3::Eigen ${OpenCV_LIBS} OpenMP::OpenMP_CXX)
+target_compile_features(rgbd_core PUBLIC cxx_std_17)
+
+# Rank 1, method: the interface a method implements and its parameter tables.
+rgbd_folder_library(rgbd_method method)
+target_link_libraries(rgbd_method PUBLIC rgbd_core)
 add_library(RgbdBench::method ALIAS rgbd_method)
 
-# Layers 1-2 and the method interface: core types, I/O, synthetic scenes (Embree ray casting, Assimp mesh files), metrics, parameters and the
-# registry (which knows methods only through harness/method/method.hpp).
-add_library(rgbd_harness STATIC
-  core/backproject.cpp
-  core/memory.cpp
-  io/tum_lists.cpp
-  io/image_io.cpp
-  io/trajectory_io.cpp
-  io/atomic_file.cpp
-  io/csv.cpp
-  io/markdown_table.cpp
-  io/ply_writer.cpp
-  io/tum_dataset.cpp
-  io/redwood_dataset.cpp
-  io/dataset.cpp
-  io/data_root.cpp
-  synth/texture.cpp
-  synth/scene.cpp
-  synth/renderer.cpp
-  synth/camera_paths.cpp
-  synth/generator.cpp
-  synth/mesh.cpp
-  synth/mesh_scene.cpp
-  synth/mesh_file.cpp
-  synth/raycaster.cpp
-  synth/kinect_model.cpp
-  synth/kinect_renderer.cpp
-  metrics/stats.cpp
-  metrics/ate.cpp
-  metrics/rpe.cpp
-  metrics/pair_error.cpp
-  metrics/evaluate.cpp
-  metrics/uncertainty.cpp
-  method/registry.cpp
-  method/plugin_method.cpp
-  method/child_process.cpp
-  method/exec_protocol.cpp
-  method/exec_method.cpp
-  method/exec_server.cpp
-)
-target_include_directories(rgbd_harness PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> ${OpenCV_INCLUDE_DIRS})
-# dl: plug-in methods (method/plugin_method.cpp); nlohmann_json: the subprocess protocol (method/exec_protocol.hpp).
-target_link_libraries(rgbd_harness PUBLIC rgbd_method Eigen3::Eigen ${OpenCV_LIBS} OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
-                      PRIVATE embree assimp::assimp ${CMAKE_DL_LIBS})
-target_compile_definitions(rgbd_harness PUBLIC RGBD_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-rgbd_unity(rgbd_harness 12)
+# Rank 1, io: dataset readers (TUM, Redwood), images, trajectories, CSV, Markdown tables, atomic files.
+rgbd_folder_library(rgbd_io io)
+target_link_libraries(rgbd_io PUBLIC rgbd_core)
+# Where ../shared/datasets is found unless RGBD_BENCH_DATA or --data-root says otherwise (io/data_root.cpp).
+target_compile_definitions(rgbd_io PUBLIC RGBD_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Layer 5: runner, execution policy, results, report, CI gate, cluster. Above the methods in the layer
-# order but linked to none of them: methods arrive through the registry.
-add_library(rgbd_runner STATIC
-  runner/execution.cpp
-  runner/summary.cpp
-  runner/pairwise.cpp
-  runner/published.cpp
-  runner/experiment.cpp
-  runner/splits.cpp
-  runner/runner.cpp
-  runner/run_experiment.cpp
-  runner/cluster.cpp
-  runner/results.cpp
-  runner/results_schema.cpp
-  runner/results_summary.cpp
-  runner/report.cpp
-  runner/mesh_report.cpp
-  runner/metadata.cpp
-  runner/progress.cpp
-  runner/check.cpp
-  runner/result_maps.cpp
-  runner/plots.cpp
-  runner/leaderboard.cpp
-  runner/paired_compare.cpp
-)
-target_link_libraries(rgbd_runner PUBLIC rgbd_harness yaml-cpp nlohmann_json::nlohmann_json)
-rgbd_unity(rgbd_runner 11)
+# Rank 2, registry: key -> factory, plug-ins (dl) and subprocess methods (nlohmann_json: the protocol).
+rgbd_folder_library(rgbd_registry registry)
+target_link_libraries(rgbd_registry PUBLIC rgbd_method nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS})
+
+# Rank 2, synth: the synthetic Kinect (Embree ray casting, Assimp mesh files).
+rgbd_folder_library(rgbd_synth synth)
+target_link_libraries(rgbd_synth PUBLIC rgbd_io PRIVATE embree assimp::assimp)
+
+# Rank 2, metrics: ATE, RPE, per-pair errors, statistics and intervals (../shared/METRICS.md).
+rgbd_folder_library(rgbd_metrics metrics)
+target_link_libraries(rgbd_metrics PUBLIC rgbd_io)
+
+# Rank 3, results: the contract between running and reporting. The experiment file, the splits, published
+# figures, the declared columns of runs/pairs/frames.csv, summary.json, meta.json, a folder's fused maps.
+rgbd_folder_library(rgbd_results results)
+target_link_libraries(rgbd_results PUBLIC rgbd_registry rgbd_synth rgbd_metrics yaml-cpp nlohmann_json::nlohmann_json)
+
+# Rank 4, report: reads results folders only. report.md, the comparison tables, plots' data, the CI gate,
+# the leaderboard, paired comparisons.
+rgbd_folder_library(rgbd_report report)
+target_link_libraries(rgbd_report PUBLIC rgbd_results)
+
+# Rank 5, runner: the execution policy, cells, the results writer, the pairwise benchmark, the cluster. It
+# writes each folder's report through the report layer below it.
+rgbd_folder_library(rgbd_runner runner)
+target_link_libraries(rgbd_runner PUBLIC rgbd_report)

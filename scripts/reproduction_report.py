@@ -153,21 +153,20 @@ def meta(folder):
 
 # The source folders each step's numbers depend on: a commit under one of them after a folder's revision
 # makes that reference run stale (its numbers may no longer be what the code gives).
-COMMON_SOURCES = ["CMakeLists.txt", "harness/core", "harness/io", "harness/metrics", "harness/method", "harness/runner",
-                  "harness/synth", "algorithms/blocks", "algorithms/methods.cpp"]
+COMMON_SOURCES = ["CMakeLists.txt", "harness", "algorithms/blocks", "algorithms/methods.cpp"]
 STEP_SOURCES = {
     "paper000": ["algorithms/sift_fpfh_icp"],
-    "paper001": ["algorithms/micp", "harness/analysis"],
-    "paper002": ["algorithms/sift_projection", "harness/analysis"],
-    "paper003": ["algorithms/surf_ndt", "harness/analysis"],
-    "paper004": ["algorithms/harris_surf_constrained", "harness/analysis"],
-    "compare_tum": ["algorithms", "harness/analysis"],
+    "paper001": ["algorithms/micp", "apps/analysis"],
+    "paper002": ["algorithms/sift_projection", "apps/analysis"],
+    "paper003": ["algorithms/surf_ndt", "apps/analysis"],
+    "paper004": ["algorithms/harris_surf_constrained", "apps/analysis"],
+    "compare_tum": ["algorithms", "apps/analysis"],
 }
 
 
 def sources_of(step):
     key = step.replace("claims_", "")[:8] if step.startswith(("paper", "claims_paper")) else step
-    return COMMON_SOURCES + STEP_SOURCES.get(key, ["algorithms", "harness"])
+    return COMMON_SOURCES + STEP_SOURCES.get(key, ["algorithms", "apps/analysis"])
 
 
 def currency(repo, revision, dirty, sources):

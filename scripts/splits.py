@@ -1,5 +1,5 @@
 """The dagger that marks tune-split data in every table the scripts write, worded as the harness's own
-tables word it (harness/runner/report.cpp): experiments/splits.yaml names the frames the defaults were
+tables word it (harness/report/report.cpp): experiments/splits.yaml names the frames the defaults were
 chosen on; numbers measured there are fitted and never decide a verdict."""
 
 DAGGER = "†"

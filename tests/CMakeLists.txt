@@ -13,7 +13,7 @@ add_executable(rgbd_tests_blocks
   test_fuse_map.cpp
   test_surf.cpp
 )
-target_link_libraries(rgbd_tests_blocks PRIVATE rgbd_blocks GTest::gtest_main)
+target_link_libraries(rgbd_tests_blocks PRIVATE rgbd_blocks rgbd_synth GTest::gtest_main)  # synth: test textures
 
 add_executable(rgbd_tests_methods
   test_adding_a_method.cpp
@@ -75,10 +75,10 @@ set_tests_properties(layering.function_length_catches_a_long_one PROPERTIES PASS
 # demand; the test passes only on the compiler's "no member" error, so any other failure fails it. Its
 # control (the same file reading only sensor data) must compile.
 add_library(method_reads_truth OBJECT EXCLUDE_FROM_ALL compile_fail/method_reads_truth.cpp)
-target_link_libraries(method_reads_truth PRIVATE rgbd_harness)
+target_link_libraries(method_reads_truth PRIVATE rgbd_method)
 target_compile_definitions(method_reads_truth PRIVATE READ_TRUTH=1)
 add_library(method_reads_sensor OBJECT EXCLUDE_FROM_ALL compile_fail/method_reads_truth.cpp)
-target_link_libraries(method_reads_sensor PRIVATE rgbd_harness)
+target_link_libraries(method_reads_sensor PRIVATE rgbd_method)
 add_test(NAME fair_inputs.method_reading_truth_does_not_compile
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target method_reads_truth)
 set_tests_properties(fair_inputs.method_reading_truth_does_not_compile PROPERTIES

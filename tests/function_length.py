@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Functions that read top to bottom: none over 80 lines in the runner, the reports, the analyses and the
-command line (harness/runner, harness/analysis, harness/cli), from the opening brace to the closing one.
+command line (harness/results, harness/report, harness/runner, apps/analysis, apps/cli), from the opening brace to the closing one.
 
 The functions that were longer when the limit came in are listed in LONGER_WHEN_LIMITED with their
 length then: each may shrink but not grow, and one that drops to the limit must leave the list (so the
@@ -16,7 +16,7 @@ import sys
 import tempfile
 
 LIMIT = 80
-FOLDERS = ["harness/runner", "harness/analysis", "harness/cli"]
+FOLDERS = ["harness/results", "harness/report", "harness/runner", "apps/analysis", "apps/cli"]
 LONGER_WHEN_LIMITED = {
 }
 

@@ -9,7 +9,7 @@
 #include "harness/core/error.hpp"
 #include "harness/io/csv.hpp"
 #include "algorithms/methods.hpp"
-#include "harness/method/registry.hpp"
+#include "harness/registry/registry.hpp"
 #include "harness/runner/run_experiment.hpp"
 #include "test_support.hpp"
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""docs/architecture.md's layer table names the targets that tests/layering/check_layers.py ranks, grouped
-and ordered as that check ranks them (one list, not two that drift apart). Prints PASS."""
+"""docs/architecture.md's layer table is tests/layering/check_layers.py's own list: one row per target, with
+its rank and its folder, in the check's order (one list, not two that drift apart). Prints PASS."""
 import os
 import re
 import sys
@@ -16,10 +16,8 @@ documented = []
 for line in section.splitlines():
     cells = [c.strip() for c in line.strip().strip("|").split("|")]
     if len(cells) >= 3 and re.fullmatch(r"-?\d+", cells[0]):
-        documented.append(set(re.findall(r"`([^`]+)`", cells[1])))
-ranks = sorted(set(check_layers.RANK.values()))
-checked = [{t for t, r in check_layers.RANK.items() if r == rank} for rank in ranks]
-if documented != checked:
-    print("FAIL: docs/architecture.md lists", documented, "but check_layers.py ranks", checked)
+        documented.append((int(cells[0]), cells[2].strip("`"), cells[1].strip("`")))
+if documented != check_layers.LAYERS:
+    print("FAIL: docs/architecture.md lists", documented, "but check_layers.py has", check_layers.LAYERS)
     sys.exit(1)
 print("PASS")

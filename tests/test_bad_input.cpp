@@ -8,7 +8,7 @@
 #include "harness/core/error.hpp"
 #include "harness/io/dataset.hpp"
 #include "algorithms/methods.hpp"
-#include "harness/method/registry.hpp"
+#include "harness/registry/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "test_support.hpp"
 

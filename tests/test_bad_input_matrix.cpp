@@ -17,7 +17,7 @@
 #include "harness/io/ply_writer.hpp"
 #include "harness/io/trajectory_io.hpp"
 #include "algorithms/methods.hpp"
-#include "harness/method/registry.hpp"
+#include "harness/registry/registry.hpp"
 #include "harness/synth/generator.hpp"
 #include "test_support.hpp"
 

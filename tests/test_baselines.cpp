@@ -6,18 +6,19 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 
 #include <gtest/gtest.h>
 
 #include "harness/core/error.hpp"
 #include "harness/io/dataset.hpp"
 #include "harness/io/csv.hpp"
-#include "harness/runner/experiment.hpp"
+#include "harness/results/experiment.hpp"
 #include "harness/runner/pairwise.hpp"
 #include "algorithms/methods.hpp"
-#include "harness/method/registry.hpp"
+#include "harness/registry/registry.hpp"
 #include "harness/runner/runner.hpp"
-#include "harness/runner/summary.hpp"
+#include "harness/report/comparison.hpp"
 #include "test_support.hpp"
 
 using namespace rgbd;
@@ -187,6 +188,41 @@ TEST(Pairwise, BenchmarkRowsQuantilesAndThreadIndependence) {
   }
   const Experiment none = parse_experiment("name: x\ndatasets: [{path: /x}]\nmethods: [{method: pcl_gicp}]\n", "t", "", "");
   EXPECT_THROW(run_pairwise(none, reg, test::scratch_dir("none"), {}), ConfigError);
+}
+
+TEST(Pairwise, ASweepPutsItsParameterAndValueInBothTables) {
+  const std::string yaml = "name: pw_sweep\nseed: 3\npairwise: {pairs: 2, gap: 2, draws: 1, magnitudes: "
+                           "[{trans_m: 0.02, rot_deg: 1}]}\n"
+                           "datasets:\n  - {name: syn, path: \"" + synthetic8() + "\"}\n"
+                           "methods:\n  - {method: template_centroid_icp, label: t}\n"
+                           "  - {method: template_centroid_icp, label: t, sweep: {parameter: max_iterations, values: [5, 10]}}\n";
+  const Experiment ex = parse_experiment(yaml, "test", "", "");
+  Registry reg;
+  register_builtin_methods(reg);
+  const std::string out = test::scratch_dir("pw_sweep");
+  ExperimentFlags flags;
+  flags.progress = false;
+  EXPECT_EQ(run_pairwise(ex, reg, out, flags), 0u);
+  for (const char* file : {"pairwise.csv", "pairwise_summary.csv"}) {
+    const CsvTable t = read_csv(out + "/" + file);
+    const int method = t.column("method"), of = t.column("sweep_of"), param = t.column("sweep_parameter"),
+              value = t.column("sweep_value");
+    ASSERT_GE(of, 0) << file;
+    ASSERT_GE(param, 0) << file;
+    ASSERT_GE(value, 0) << file;
+    std::set<std::string> seen;
+    for (const auto& row : t.rows) {
+      if (row[method] == "t") {
+        EXPECT_EQ(row[of] + row[param] + row[value], "") << file;
+        continue;
+      }
+      EXPECT_EQ(row[of], "t") << file;
+      EXPECT_EQ(row[param], "max_iterations") << file;
+      EXPECT_EQ(row[method], "t@max_iterations=" + row[value]) << file;
+      seen.insert(row[value]);
+    }
+    EXPECT_EQ(seen, (std::set<std::string>{"5", "10"})) << file;
+  }
 }
 
 TEST(ComparisonSummary, MarksTheBestValueAndNamesWhyAMethodDidNotRun) {

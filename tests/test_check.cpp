@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include "harness/runner/check.hpp"
+#include "harness/report/check.hpp"
 #include "algorithms/methods.hpp"
-#include "harness/method/registry.hpp"
+#include "harness/registry/registry.hpp"
 #include "harness/runner/run_experiment.hpp"
 #include "test_support.hpp"
 

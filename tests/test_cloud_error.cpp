@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "harness/io/dataset.hpp"
-#include "harness/analysis/cloud_error.hpp"
+#include "apps/analysis/cloud_error.hpp"
 #include "harness/synth/generator.hpp"
 #include "test_support.hpp"
 

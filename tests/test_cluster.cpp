@@ -11,7 +11,7 @@
 #include "harness/runner/cluster.hpp"
 #include "harness/io/csv.hpp"
 #include "algorithms/methods.hpp"
-#include "harness/method/registry.hpp"
+#include "harness/registry/registry.hpp"
 #include "test_support.hpp"
 
 using namespace rgbd;

@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "harness/core/error.hpp"
-#include "harness/runner/experiment.hpp"
-#include "harness/runner/splits.hpp"
+#include "harness/results/experiment.hpp"
+#include "harness/results/splits.hpp"
 
 using namespace rgbd;
 

@@ -11,9 +11,9 @@
 #include "harness/core/error.hpp"
 #include "harness/core/memory.hpp"
 #include "harness/core/partition.hpp"
-#include "harness/method/child_process.hpp"
-#include "harness/method/exec_protocol.hpp"
-#include "harness/method/plugin_method.hpp"
+#include "harness/registry/child_process.hpp"
+#include "harness/registry/exec_protocol.hpp"
+#include "harness/registry/plugin_method.hpp"
 
 using namespace rgbd;
 

@@ -12,7 +12,7 @@
 #include "algorithms/blocks/matching/constrained_matching.hpp"
 #include "harness/io/dataset.hpp"
 #include "algorithms/methods.hpp"
-#include "harness/method/registry.hpp"
+#include "harness/registry/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "test_support.hpp"
 

@@ -1,11 +1,12 @@
-// Fused maps (experiments with a `map:` section): the runner writes them through the analysis layer's
-// hook (ExperimentFlags::write_map), and a program built without it refuses such an experiment by name.
+// Fused maps (experiments with a `map:` section): a cell step the analysis layer registers
+// (register_analysis_steps) and the runner runs after each cell; a program built without it refuses such an
+// experiment by name before any cell runs, and the step itself refuses a bad section.
 #include <filesystem>
 
 #include <gtest/gtest.h>
 
 #include "algorithms/methods.hpp"
-#include "harness/analysis/map_fusion.hpp"
+#include "apps/analysis/map_fusion.hpp"
 #include "harness/io/csv.hpp"
 #include "harness/runner/run_experiment.hpp"
 #include "test_support.hpp"
@@ -14,12 +15,12 @@ using namespace rgbd;
 
 namespace {
 
-Experiment map_experiment(const std::string& out) {
+Experiment map_experiment(const std::string& out, const std::string& map = "{min_translation: 0.02, voxel: 0.05}") {
   return parse_experiment(R"(
 name: map_test
 seed: 3
 threads: [1]
-map: {min_translation: 0.02, voxel: 0.05}
+map: )" + map + R"(
 datasets:
   - name: tiny
     synthetic: {scene: room-4x5, trajectory: handheld, frames: 6, seed: 2}
@@ -28,31 +29,48 @@ methods:
 )", "map_test.yaml", resolve_data_root(), out + "/data");
 }
 
-/// Runs the experiment into a fresh folder, with or without the analysis layer's hook; failed runs.
-size_t run_map_experiment(const std::string& out, bool with_hook) {
+/// Runs the experiment into a fresh folder, with or without the analysis layer's steps; failed runs.
+size_t run_map_experiment(const std::string& out, bool with_steps, const Experiment& ex) {
   Registry reg;
   register_builtin_methods(reg);
+  CellStepRegistry steps;
+  register_analysis_steps(steps);
   ExperimentFlags flags;
   flags.progress = false;
-  if (with_hook) flags.write_map = write_fused_map;
-  return run_experiment(map_experiment(out), reg, out, flags);
+  if (with_steps) flags.steps = &steps;
+  return run_experiment(ex, reg, out, flags);
 }
 
 }  // namespace
 
-TEST(MapFusion, TheRunnerWritesEachRunsMapThroughTheHook) {
+TEST(MapFusion, TheRunnerWritesEachRunsMapThroughTheStep) {
   const std::string out = test::scratch_dir("maps");
-  EXPECT_EQ(run_map_experiment(out, true), 0u);
+  EXPECT_EQ(run_map_experiment(out, true, map_experiment(out)), 0u);
   EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out) / "maps/sp_rigid__tiny__t1_r0.ply"));
   const CsvTable runs = read_csv(out + "/runs.csv");
   ASSERT_EQ(runs.rows.size(), 1u);
   EXPECT_GT(std::stoi(runs.rows[0][runs.column("map_points")]), 1000);
 }
 
-TEST(MapFusion, WithoutTheHookTheRunFailsWithTheReason) {
-  const std::string out = test::scratch_dir("no_hook");
-  EXPECT_EQ(run_map_experiment(out, false), 1u);
-  const CsvTable runs = read_csv(out + "/runs.csv");
-  ASSERT_EQ(runs.rows.size(), 1u);
-  EXPECT_NE(runs.rows[0][runs.column("note")].find("built without map fusion"), std::string::npos);
+TEST(MapFusion, WithoutTheStepTheExperimentIsRefusedBeforeAnyCellRuns) {
+  const std::string out = test::scratch_dir("no_step");
+  try {
+    run_map_experiment(out, false, map_experiment(out));
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("no 'map' step"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(out) / "runs.csv"));
+}
+
+TEST(MapFusion, TheStepRefusesABadSectionByKey) {
+  const std::string out = test::scratch_dir("bad_map");
+  for (const std::string& bad : {"{voxel: 0.05, colour: true}", "{voxel: -1}", "{mesh: marching_cubes}"}) {
+    try {
+      run_map_experiment(out, true, map_experiment(out, bad));
+      ADD_FAILURE() << bad << ": expected a ConfigError";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("map_test.map"), std::string::npos) << e.what();
+    }
+  }
 }

@@ -21,7 +21,7 @@
 #include "algorithms/blocks/meshing/scale_space.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/csv.hpp"
-#include "harness/analysis/mesh_results.hpp"
+#include "apps/analysis/mesh_results.hpp"
 #include "harness/synth/scene.hpp"
 #include "tests/test_support.hpp"
 

@@ -11,9 +11,10 @@
 
 #include "algorithms/blocks/estimate/trilateration.hpp"
 #include "algorithms/blocks/filters/outlier_removal.hpp"
-#include "harness/analysis/micp_localisation.hpp"
+#include "apps/analysis/landmark_localisation.hpp"
 #include "algorithms/methods.hpp"
-#include "harness/method/registry.hpp"
+#include "algorithms/micp/micp.hpp"
+#include "harness/registry/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "harness/synth/generator.hpp"
 #include "test_support.hpp"
@@ -144,13 +145,15 @@ TEST(Micp, LocalisationThroughTheRegistryHonoursItsParameters) {
   Registry reg;
   register_builtin_methods(reg);
   size_t ranged_default = 0, ranged_strict = 0;
-  for (const auto& r : localise_frames(*make_micp(reg, {}), seq)) ranged_default += r.landmarks.size();
+  for (const auto& r : localise_frames(*make_localiser(reg, "micp", {}), seq)) ranged_default += r.landmarks.size();
   // A recognition threshold no poster reaches: nothing is ranged, so the parameter reached the method.
-  for (const auto& r : localise_frames(*make_micp(reg, {{"min_landmark_inliers", "100000"}}), seq))
+  for (const auto& r : localise_frames(*make_localiser(reg, "micp", {{"min_landmark_inliers", "100000"}}), seq))
     ranged_strict += r.landmarks.size();
   EXPECT_GT(ranged_default, 30u);
   EXPECT_EQ(ranged_strict, 0u);
-  EXPECT_THROW(make_micp(reg, {{"voxel", "-1"}}), ConfigError);
+  EXPECT_THROW(make_localiser(reg, "micp", {{"voxel", "-1"}}), ConfigError);
+  // A method without the capability is refused by name.
+  EXPECT_THROW(make_localiser(reg, "template_centroid_icp", {}), ConfigError);
 }
 
 TEST(Micp, AFirstFrameWithoutDepthDoesNotStopTheMap) {

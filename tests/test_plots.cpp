@@ -12,7 +12,7 @@
 #include "harness/io/trajectory_io.hpp"
 #include "harness/metrics/ate.hpp"
 #include "harness/io/csv.hpp"
-#include "harness/runner/plots.hpp"
+#include "harness/report/plots.hpp"
 #include "test_support.hpp"
 
 namespace rgbd {

@@ -1,4 +1,4 @@
-// The realism report's rank statistics (harness/analysis/realism_ranking.hpp) against hand-computed values, and its
+// The realism report's rank statistics (apps/analysis/realism_ranking.hpp) against hand-computed values, and its
 // keypoint-repeat statistics on a pair of frames whose motion is known.
 #include <cmath>
 #include <filesystem>
@@ -9,9 +9,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "harness/analysis/realism.hpp"
-#include "harness/analysis/realism_agreement.hpp"
-#include "harness/analysis/realism_motion.hpp"
+#include "apps/analysis/realism.hpp"
+#include "apps/analysis/realism_agreement.hpp"
+#include "apps/analysis/realism_motion.hpp"
 #include "test_support.hpp"
 
 using namespace rgbd;

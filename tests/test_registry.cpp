@@ -8,7 +8,7 @@
 #include "harness/core/error.hpp"
 #include "test_support.hpp"
 #include "algorithms/methods.hpp"
-#include "harness/method/registry.hpp"
+#include "harness/registry/registry.hpp"
 
 using namespace rgbd;
 

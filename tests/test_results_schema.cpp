@@ -1,4 +1,4 @@
-// The results contract (harness/runner/results_schema.hpp): the writer refuses a row with an undeclared
+// The results contract (harness/results/results_schema.hpp): the writer refuses a row with an undeclared
 // column or without a required one, an older folder is refused in one line, and every column of the
 // committed reference runs is declared.
 #include <filesystem>
@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/io/csv.hpp"
-#include "harness/runner/results_schema.hpp"
-#include "harness/runner/results_summary.hpp"
+#include "harness/results/results_schema.hpp"
+#include "harness/results/results_summary.hpp"
 
 namespace rgbd {
 namespace {
@@ -56,6 +56,15 @@ TEST(ResultsSchema, AnOlderFolderIsRefusedInOneLineAndACurrentOneRead) {
   EXPECT_NE(why.find("no 'split' column"), std::string::npos) << why;
   EXPECT_EQ(why.find('\n'), std::string::npos);
   std::ofstream(dir / "runs.csv") << "method,dataset,split,threads,ate_rmse_m\nm,d,test,1,0.01\n";
+  EXPECT_EQ(results_schema_problem(dir.string()), "");
+  // A sweep written before version 2: the swept value is in the label only.
+  std::ofstream(dir / "runs.csv") << "method,dataset,split,threads,ate_rmse_m\nm@delta=40,d,test,1,0.01\n";
+  const std::string sweep = results_schema_problem(dir.string());
+  EXPECT_NE(sweep.find("no sweep_of column"), std::string::npos) << sweep;
+  std::ofstream(dir / "meta.json") << nlohmann::json{{"results_schema_version", 1}}.dump();
+  EXPECT_NE(results_schema_problem(dir.string()).find("no sweep_of column"), std::string::npos);
+  std::ofstream(dir / "runs.csv") << "method,dataset,split,sweep_of,sweep_parameter,sweep_value,threads,ate_rmse_m\n"
+                                     "m@delta=40,d,test,m,delta,40,1,0.01\n";
   EXPECT_EQ(results_schema_problem(dir.string()), "");
   std::ofstream(dir / "meta.json") << nlohmann::json{{"results_schema_version", kResultsSchemaVersion + 1}}.dump();
   EXPECT_NE(results_schema_problem(dir.string()).find("newer than this build's"), std::string::npos);

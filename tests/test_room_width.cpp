@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "algorithms/blocks/mapping/plane_fit.hpp"
-#include "harness/analysis/room_width.hpp"
+#include "apps/analysis/room_width.hpp"
 
 namespace rgbd {
 namespace {

@@ -11,7 +11,7 @@
 #include "algorithms/blocks/robust/ransac.hpp"
 #include "harness/io/trajectory_io.hpp"
 #include "algorithms/methods.hpp"
-#include "harness/method/registry.hpp"
+#include "harness/registry/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "harness/synth/camera_paths.hpp"
 #include "harness/synth/renderer.hpp"

@@ -11,7 +11,7 @@
 #include "algorithms/blocks/robust/homography_filter.hpp"
 #include "algorithms/surf_ndt/surf_ndt.hpp"
 #include "algorithms/methods.hpp"
-#include "harness/method/registry.hpp"
+#include "harness/registry/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "test_support.hpp"
 

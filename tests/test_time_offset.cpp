@@ -1,4 +1,4 @@
-// The clock-offset diagnostic (harness/analysis/time_offset.hpp) on a trajectory whose stamps lag the
+// The clock-offset diagnostic (apps/analysis/time_offset.hpp) on a trajectory whose stamps lag the
 // ground truth by a known 30 ms.
 #include <cmath>
 #include <filesystem>
@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "harness/core/error.hpp"
-#include "harness/analysis/time_offset.hpp"
+#include "apps/analysis/time_offset.hpp"
 #include "harness/io/trajectory_io.hpp"
 #include "harness/synth/generator.hpp"
 

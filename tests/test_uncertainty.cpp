@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "harness/metrics/uncertainty.hpp"
-#include "harness/runner/leaderboard.hpp"
+#include "harness/report/leaderboard.hpp"
 
 namespace rgbd {
 namespace {

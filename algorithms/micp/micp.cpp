@@ -21,7 +21,7 @@ namespace {
 struct MicpFrame : PreparedFrame {
   std::vector<Eigen::Vector3f> points;       ///< the filtered cloud, camera frame
   std::shared_ptr<blocks::IcpCloud> cloud;   ///< with its kd-tree
-  std::vector<Micp::LandmarkRange> landmarks;
+  std::vector<LandmarkRange> landmarks;
   bool library = false;                      ///< a landmark library was available
   blocks::Features2D surf;                   ///< the frame's SURF features (landmarks and pair matching)
   std::vector<Eigen::Vector3d> surf_points;  ///< their 3D positions, NaN without depth
@@ -128,8 +128,12 @@ blocks::Features2D Micp::surf_features(const RgbdFrame& frame) const {
   return blocks::Surf{setting_.surf}.detect_and_describe(grey);
 }
 
-std::vector<Micp::LandmarkRange> Micp::range_landmarks(const RgbdFrame& frame, const Intrinsics& K,
-                                                       const blocks::Features2D& features, StageTimes& times) const {
+std::vector<LandmarkRange> Micp::range_landmarks(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const {
+  return range_landmarks(frame, K, surf_features(frame), times);
+}
+
+std::vector<LandmarkRange> Micp::range_landmarks(const RgbdFrame& frame, const Intrinsics& K,
+                                                 const blocks::Features2D& features, StageTimes& times) const {
   const auto library = library_;
   if (!library) return {};
   ScopedStage stage(times, "landmarks");

@@ -27,12 +27,13 @@
 #include "algorithms/blocks/features/landmark_recognition.hpp"
 #include "algorithms/blocks/refine/icp_point_to_point.hpp"
 #include "algorithms/blocks/robust/ransac.hpp"
+#include "harness/method/landmark_localiser.hpp"
 #include "harness/method/method.hpp"
 #include "harness/method/params.hpp"
 
 namespace rgbd {
 
-class Micp final : public RegistrationMethod {
+class Micp final : public RegistrationMethod, public LandmarkLocaliser {
  public:
   static constexpr const char* kKey = "micp";
   static constexpr const char* kSummary =
@@ -80,23 +81,18 @@ class Micp final : public RegistrationMethod {
   std::optional<GlobalResult> optimise(const SequenceContext& sequence) const override;
   bool has_global_step() const override { return true; }
 
-  /// A recognised landmark with its measured horizontal distance from the camera.
-  struct LandmarkRange {
-    int id = 0;
-    Eigen::Vector2d landmark_xy = Eigen::Vector2d::Zero();  ///< library position on the floor plane (m)
-    Eigen::Vector2d normal_xy = Eigen::Vector2d::Zero();    ///< the side it faces, into the room
-    Eigen::Vector3d camera_point = Eigen::Vector3d::Zero();  ///< landmark centre in the camera frame (m)
-    double distance = 0;  ///< sqrt(X^2 + Z^2): the floor-plane distance eqs 3-5 take (the camera is level)
-    int inliers = 0;
-  };
   /// The frame's SURF features (landmark recognition and the pairs' matched points).
   blocks::Features2D surf_features(const RgbdFrame& frame) const;
-  /// SURF recognition and depth ranging of a frame's landmarks (sec. III.C); empty without a library.
+  /// SURF recognition and depth ranging of a frame's landmarks (sec. III.C); empty without a library. The
+  /// distance is sqrt(X^2 + Z^2), the floor-plane distance eqs 3-5 take (the camera is level).
   std::vector<LandmarkRange> range_landmarks(const RgbdFrame& frame, const Intrinsics& K,
                                              const blocks::Features2D& features, StageTimes& times) const;
+  /// LandmarkLocaliser: the same from the frame alone (its SURF features computed here).
+  std::vector<LandmarkRange> range_landmarks(const RgbdFrame& frame, const Intrinsics& K,
+                                             StageTimes& times) const override;
 
   /// Eqs 3-5: the floor position from >= 3 ranged landmarks (nullopt with fewer, or no unique fix).
-  std::optional<Eigen::Vector2d> locate(const std::vector<LandmarkRange>& landmarks) const;
+  std::optional<Eigen::Vector2d> locate(const std::vector<LandmarkRange>& landmarks) const override;
 
   /// Eq 1: Kinect (x right, y down, z forward) to robot (x forward, y left, z up), raised by camera_height.
   Pose kinect_to_robot() const;

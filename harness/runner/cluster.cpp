@@ -11,7 +11,7 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
-#include "harness/runner/report.hpp"
+#include "harness/report/report.hpp"
 
 namespace rgbd {
 namespace {
@@ -49,9 +49,10 @@ std::vector<CellStatus> cell_states(const Experiment& ex, const std::string& out
   ExperimentFlags quiet = flags;
   quiet.force = false;
   const ResultsFolder folder(out_dir, prepare_results_folder(ex, out_dir, quiet, false), /*write_tables=*/false);
+  const CellSteps steps = make_cell_steps(ex, flags.steps);
   std::vector<CellStatus> states;
   for (const auto& c : plan_cells(ex, effective_threads(ex, flags)))
-    states.push_back({c, folder.record_state(c.key, ex.map ? ResultsFolder::map_name(c.key) : "")});
+    states.push_back({c, folder.record_state(c.key, step_outputs(steps, c.key))});
   return states;
 }
 
@@ -70,7 +71,7 @@ bool run_one_cell(const Experiment& ex, const Registry& registry, const std::str
   Sequence seq;
   const std::string failure = open_experiment_dataset(ex.datasets[c.dataset], seq);
   std::cerr << "cell " << index << " (" << c.id() << ")\n";
-  return run_planned_cell(ex, c, *method, seq, failure, flags, results);
+  return run_planned_cell(ex, c, *method, seq, failure, flags, make_cell_steps(ex, flags.steps), results);
 }
 
 MergeOutcome merge_cells(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags) {
@@ -78,10 +79,11 @@ MergeOutcome merge_cells(const Experiment& ex, const std::string& out_dir, const
   no_force.force = false;
   // Tables once at the end: rewriting them after each of hundreds of restored cells would be quadratic.
   ResultsFolder results(out_dir, prepare_results_folder(ex, out_dir, no_force, true), /*write_tables=*/false);
+  const CellSteps steps = make_cell_steps(ex, flags.steps);
   MergeOutcome outcome;
   for (const auto& c : plan_cells(ex, effective_threads(ex, flags))) {
     const size_t before = results.failed_runs();
-    if (results.restore(c.key, ex.map ? ResultsFolder::map_name(c.key) : "", /*include_failed=*/true)) {
+    if (results.restore(c.key, step_outputs(steps, c.key), /*include_failed=*/true)) {
       (results.failed_runs() > before ? outcome.failed : outcome.finished) += 1;
       continue;
     }

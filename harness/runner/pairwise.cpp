@@ -14,10 +14,11 @@
 #include "harness/metrics/stats.hpp"
 #include "harness/io/csv.hpp"
 #include "harness/io/markdown_table.hpp"
-#include "harness/runner/metadata.hpp"
+#include "harness/results/metadata.hpp"
+#include "harness/results/results_schema.hpp"
 #include "harness/runner/execution.hpp"
 #include "harness/runner/runner.hpp"
-#include "harness/runner/splits.hpp"
+#include "harness/results/splits.hpp"
 
 namespace rgbd {
 namespace {
@@ -91,12 +92,10 @@ PairRow pairwise_row(const Experiment& ex, size_t mi, const DatasetSpec& ds, con
   const uint64_t task_seed = pair_seed(ex.seed, (s * 64 + task.magnitude) * 1024 + size_t(task.draw));
   PairContext ctx = pair_context(seq, task.target, s, task_seed);
   ctx.initial_guess = perturbation(mag.trans_m, mag.rot_deg, task_seed) * truth;
-  PairRow row = {{"method", ex.methods[mi].label}, {"method_key", ex.methods[mi].key}, {"dataset", ds.name}, {"split", split},
-                 {"target", std::to_string(task.target)}, {"source", std::to_string(s)},
-                 {"magnitude", std::to_string(task.magnitude)}, {"trans_m", format_fixed(mag.trans_m, 3)},
-                 {"rot_deg", format_fixed(mag.rot_deg, 2)}, {"draw", std::to_string(task.draw)}};
-  if (const SweepPoint& sw = ex.methods[mi].sweep; !sw.parameter.empty())
-    row.insert({{"sweep_of", sw.of}, {"sweep_parameter", sw.parameter}, {"sweep_value", sw.value}});
+  PairRow row = entry_columns(ex.methods[mi], ds.name, split);
+  row.insert({{"target", std::to_string(task.target)}, {"source", std::to_string(s)},
+              {"magnitude", std::to_string(task.magnitude)}, {"trans_m", format_fixed(mag.trans_m, 3)},
+              {"rot_deg", format_fixed(mag.rot_deg, 2)}, {"draw", std::to_string(task.draw)}});
   const PairError start = pair_error(*ctx.initial_guess, truth);
   row["start_trans_cm"] = format_fixed(start.trans_cm, 4);
   row["start_rot_deg"] = format_fixed(start.rot_deg, 4);
@@ -191,6 +190,8 @@ void write_pairwise_summary(const Experiment& ex, const std::vector<PairRow>& ro
                                          {"n", std::to_string(g.size())},
                                          {"success_rate", format_fixed(double(ok) / double(g.size()), 4)},
                                          {"ms_median", format_fixed(quantile(ms, 0.5), 3)}};
+    for (const MethodSpec& m : ex.methods)  // a sweep's rows say which entry and value, as in pairwise.csv
+      if (m.label == k.method) s.merge(sweep_columns(m.sweep));
     std::string tq, rq;
     for (double q : {0.5, 0.75, 0.95}) {
       const std::string tag = std::to_string(int(q * 100));

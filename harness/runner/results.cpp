@@ -13,7 +13,7 @@
 #include "harness/io/trajectory_io.hpp"
 #include "harness/metrics/stats.hpp"
 #include "harness/io/csv.hpp"
-#include "harness/runner/results_schema.hpp"
+#include "harness/results/results_schema.hpp"
 
 namespace rgbd {
 namespace {
@@ -29,14 +29,9 @@ std::string general(double v) {
 }
 
 std::map<std::string, std::string> key_columns(const CellKey& k) {
-  std::map<std::string, std::string> row = {{"method", k.method},   {"method_key", k.method_key},
-                                            {"dataset", k.dataset}, {"split", k.split},
-                                            {"threads", std::to_string(k.threads)}, {"repeat", std::to_string(k.repeat)}};
-  if (!k.sweep.parameter.empty()) {  // only a sweep's rows carry them: other folders keep their columns
-    row["sweep_of"] = k.sweep.of;
-    row["sweep_parameter"] = k.sweep.parameter;
-    row["sweep_value"] = k.sweep.value;
-  }
+  auto row = entry_columns(MethodSpec{k.method, k.method_key, {}, k.sweep}, k.dataset, k.split);
+  row["threads"] = std::to_string(k.threads);
+  row["repeat"] = std::to_string(k.repeat);
   return row;
 }
 
@@ -305,7 +300,8 @@ void ResultsFolder::add_cell(const CellKey& key, const CellResult& c, size_t dat
   flush();
 }
 
-CellState ResultsFolder::record_state(const CellKey& key, const std::string& map, nlohmann::json* record) const {
+CellState ResultsFolder::record_state(const CellKey& key, const std::vector<std::string>& outputs,
+                                      nlohmann::json* record) const {
   namespace fs = std::filesystem;
   const fs::path d(dir_);
   std::ifstream in(d / cell_name(key));
@@ -320,7 +316,9 @@ CellState ResultsFolder::record_state(const CellKey& key, const std::string& map
       return CellState::Missing;
     CellState state = CellState::Failed;
     if (at("status") == "ok") {
-      if (!fs::exists(d / trajectory_name(key)) || (!map.empty() && !fs::exists(d / map))) return CellState::Missing;
+      if (!fs::exists(d / trajectory_name(key))) return CellState::Missing;
+      for (const auto& file : outputs)
+        if (!fs::exists(d / file)) return CellState::Missing;
       state = CellState::Finished;
     }
     if (record) *record = std::move(cell);
@@ -330,9 +328,9 @@ CellState ResultsFolder::record_state(const CellKey& key, const std::string& map
   }
 }
 
-bool ResultsFolder::restore(const CellKey& key, const std::string& map, bool include_failed) {
+bool ResultsFolder::restore(const CellKey& key, const std::vector<std::string>& outputs, bool include_failed) {
   nlohmann::json cell;
-  const CellState state = record_state(key, map, &cell);
+  const CellState state = record_state(key, outputs, &cell);
   if (state == CellState::Missing || (state == CellState::Failed && !include_failed)) return false;
   try {
     const auto run = cell.at("run").get<std::map<std::string, std::string>>();

@@ -51,13 +51,15 @@ class ResultsFolder {
   void add_missing_run(const CellKey& key, const std::string& reason);
 
   /// Adds a cell finished by an earlier run of the same experiment (cells/<cell>.json, same revision,
-  /// status ok, its trajectory and, if `map` is given, its map on disk); false if there is none.
+  /// status ok, its trajectory and each of `outputs`, the steps' files (cell_step.hpp), on disk); false if
+  /// there is none.
   /// include_failed: a failed cell's record is added too, as a failed run (`merge`).
-  bool restore(const CellKey& key, const std::string& map = "", bool include_failed = false);
+  bool restore(const CellKey& key, const std::vector<std::string>& outputs = {}, bool include_failed = false);
 
   /// What restore() would find for the cell: Finished (a record of this revision, status ok, trajectory
-  /// and map on disk), Failed (a record of a failed run) or Missing. `record`: the parsed record, if any.
-  CellState record_state(const CellKey& key, const std::string& map = "", nlohmann::json* record = nullptr) const;
+  /// and outputs on disk), Failed (a record of a failed run) or Missing. `record`: the parsed record, if any.
+  CellState record_state(const CellKey& key, const std::vector<std::string>& outputs = {},
+                         nlohmann::json* record = nullptr) const;
 
   /// Writes runs/pairs/frames.csv now (atomically), whatever the constructor said.
   void write_tables() const;

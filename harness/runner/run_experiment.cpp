@@ -8,11 +8,11 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
-#include "harness/runner/metadata.hpp"
-#include "harness/runner/report.hpp"
+#include "harness/results/metadata.hpp"
+#include "harness/report/report.hpp"
 #include "harness/runner/results.hpp"
 #include "harness/runner/runner.hpp"
-#include "harness/runner/splits.hpp"
+#include "harness/results/splits.hpp"
 
 namespace rgbd {
 
@@ -92,7 +92,8 @@ std::string open_experiment_dataset(const DatasetSpec& ds, Sequence& seq) {
 }
 
 bool run_planned_cell(const Experiment& ex, const PlannedCell& c, RegistrationMethod& method, const Sequence& seq,
-                      const std::string& dataset_failure, const ExperimentFlags& flags, ResultsFolder& results) {
+                      const std::string& dataset_failure, const ExperimentFlags& flags, const CellSteps& steps,
+                      ResultsFolder& results) {
   const CellKey& key = c.key;
   if (!dataset_failure.empty()) {
     results.add_failed_run(key, "dataset: " + dataset_failure);
@@ -107,11 +108,7 @@ bool run_planned_cell(const Experiment& ex, const PlannedCell& c, RegistrationMe
   opt.label = key.method + " @ " + key.dataset + " t" + std::to_string(key.threads);
   try {
     CellResult cell = run_cell(method, seq, opt);
-    if (ex.map) {
-      // Fusion needs the point-cloud blocks, which sit above this layer: the caller supplies it.
-      if (!flags.write_map) throw ConfigError("the experiment asks for a fused map, but this program was built without map fusion");
-      flags.write_map(*ex.map, seq, cell, results.dir() + "/" + ResultsFolder::map_name(key));
-    }
+    for (const auto& step : steps) step->run(seq, cell, results.dir() + "/" + step->output(key));
     results.add_cell(key, cell, seq.frames.size());
     std::cerr << opt.label << ": ATE RMSE "
               << (cell.ate ? std::to_string(cell.ate->error.rmse * 100) + " cm" : "n/a (" + cell.metrics_note + ")")
@@ -129,6 +126,7 @@ size_t run_experiment(const Experiment& ex, const Registry& registry, const std:
   // Fail fast on configuration errors, before hours of computation.
   std::vector<std::unique_ptr<RegistrationMethod>> methods;
   for (const auto& m : ex.methods) methods.push_back(registry.create(m.key, m.params));
+  const CellSteps steps = make_cell_steps(ex, flags.steps);
   ResultsFolder results(out_dir, prepare_results_folder(ex, out_dir, flags, true));
   const auto plan = plan_cells(ex, effective_threads(ex, flags));
   Sequence seq;
@@ -136,12 +134,12 @@ size_t run_experiment(const Experiment& ex, const Registry& registry, const std:
   for (size_t i = 0; i < plan.size(); ++i) {
     const PlannedCell& c = plan[i];
     if (i == 0 || c.dataset != plan[i - 1].dataset) failure = open_experiment_dataset(ex.datasets[c.dataset], seq);
-    if (failure.empty() && results.restore(c.key, ex.map ? ResultsFolder::map_name(c.key) : "")) {
+    if (failure.empty() && results.restore(c.key, step_outputs(steps, c.key))) {
       std::cerr << c.key.method << " @ " << c.key.dataset << " t" << c.key.threads << " r" << c.key.repeat
                 << ": finished by an earlier run, restored (--force runs it again)\n";
       continue;
     }
-    run_planned_cell(ex, c, *methods[c.method], seq, failure, flags, results);
+    run_planned_cell(ex, c, *methods[c.method], seq, failure, flags, steps, results);
     if (i + 1 == plan.size() || plan[i + 1].dataset != c.dataset) write_report(out_dir);
   }
   return results.failed_runs();

@@ -3,8 +3,9 @@
 #include <optional>
 #include <string>
 
-#include "harness/runner/experiment.hpp"
-#include "harness/method/registry.hpp"
+#include "harness/results/experiment.hpp"
+#include "harness/registry/registry.hpp"
+#include "harness/runner/cell_step.hpp"
 #include "harness/runner/results.hpp"
 #include "harness/runner/runner.hpp"
 
@@ -17,10 +18,10 @@ struct ExperimentFlags {
   std::string data_root;
   std::optional<double> cell_timeout_s;  ///< overrides the config's cell_timeout_s (--cell-timeout)
   bool force = false;  ///< run every cell, discarding cells a previous run of out_dir finished (--force)
-  /// Writes a cell's fused map (experiments with a `map:` section) and records its size in the cell. The
-  /// runner cannot fuse clouds itself (that needs the point-cloud blocks above it): the CLI passes
-  /// harness/analysis/map_fusion.hpp's write_fused_map. Unset: such an experiment is a ConfigError.
-  std::function<void(const MapSettings&, const Sequence&, CellResult&, const std::string& path)> write_map;
+  /// The steps an experiment may add after each cell (harness/runner/cell_step.hpp), registered by the layer
+  /// that runs them (the CLI passes apps/analysis's). Unset: an experiment with a step section is a
+  /// ConfigError.
+  const CellStepRegistry* steps = nullptr;
 };
 
 /// One cell of an experiment's grid: one method on one dataset at one thread count, one repeat.
@@ -44,9 +45,11 @@ std::string prepare_results_folder(const Experiment& ex, const std::string& out_
                                    bool write_meta);
 /// Generates a synthetic dataset if needed and opens it; "" or why it cannot be opened.
 std::string open_experiment_dataset(const DatasetSpec& ds, Sequence& seq);
-/// Runs one cell into `results` (a failed dataset or method records a failed run); true if it finished.
+/// Runs one cell and then the experiment's steps into `results` (a failed dataset, method or step records a
+/// failed run); true if it finished.
 bool run_planned_cell(const Experiment& ex, const PlannedCell& cell, RegistrationMethod& method, const Sequence& seq,
-                      const std::string& dataset_failure, const ExperimentFlags& flags, ResultsFolder& results);
+                      const std::string& dataset_failure, const ExperimentFlags& flags, const CellSteps& steps,
+                      ResultsFolder& results);
 
 /// Runs every (dataset, method, threads, repeat) cell into out_dir and writes the report. A dataset
 /// that cannot be opened or a method that fails marks its runs failed and the rest go on. Method

@@ -7,7 +7,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "harness/method/registry.hpp"
+#include "harness/registry/registry.hpp"
 #include "tests/external/noop_method.hpp"
 
 namespace {

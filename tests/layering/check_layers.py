@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
-"""The layering rule (README, "Architecture"): a layer includes and links only layers below it.
+"""The layering rule (docs/architecture.md): one folder is one target is one layer, and a layer includes and
+links only layers below it. Two layers of one rank are peers: neither includes the other (no sideways edge).
 
-  check_layers.py SOURCE_DIR LAYERS_DIR   checks every #include "..." of the tree and each target's direct
-                                          links (LAYERS_DIR/<target>.txt, written by CMake at generate time)
-  check_layers.py --self-test             plants an upward include, a sideways one and an upward link
-                                          in a scratch tree and checks that each is reported
+  check_layers.py SOURCE_DIR LAYERS_DIR   checks every #include "..." of the tree, each target's direct links
+                                          (LAYERS_DIR/<target>.txt) and its sources (LAYERS_DIR/<target>
+                                          .sources.txt: the target's source folder, then its sources; each
+                                          must lie in the target's own folder), both written by CMake
+  check_layers.py --self-test             plants an upward include, a sideways one, an upward link and a
+                                          source outside its folder in a scratch tree; each must be reported
 
 Prints "layering: PASS" or one line per violation and exits 1.
 """
@@ -13,69 +16,84 @@ import re
 import sys
 import tempfile
 
-# Folders, bottom to top, and what each may include. A folder may include itself and anything listed as
-# below it. Inside rgbd_harness: core; then io and method, peers that do not include each other (the
-# dataset readers fill core's SequenceInfo, the methods receive it); then synth and metrics, peers above
-# io. No sideways edge: two folders of one rank never include each other.
-HARNESS = ["harness/core", "harness/io", "harness/method", "harness/synth", "harness/metrics"]
-ABOVE_HARNESS = ["harness/runner", "harness/analysis", "harness/cli", "algorithms/"]
-INCLUDE_RULES = [
-    # (folder prefix, forbidden include prefixes)
-    ("harness/core/", ["harness/io", "harness/synth", "harness/metrics", "harness/method"] + ABOVE_HARNESS),
-    ("harness/io/", ["harness/method", "harness/synth", "harness/metrics"] + ABOVE_HARNESS),
-    ("harness/method/", ["harness/io", "harness/synth", "harness/metrics"] + ABOVE_HARNESS),
-    ("harness/synth/", ["harness/metrics", "harness/method"] + ABOVE_HARNESS),
-    ("harness/metrics/", ["harness/synth", "harness/method"] + ABOVE_HARNESS),
-    ("algorithms/", ["harness/runner", "harness/analysis", "harness/cli"]),
-    ("harness/runner/", ["harness/analysis", "harness/cli", "algorithms/"]),
-    ("harness/analysis/", ["harness/cli"]),
+# (rank, folder, target), bottom to top: the one list docs/architecture.md's table is checked against. A file
+# belongs to the longest folder that prefixes its path ("algorithms" holds the methods' own folders and
+# methods.cpp, what blocks/ and baselines/ do not).
+LAYERS = [
+    (0, "harness/core", "rgbd_core"),
+    (1, "harness/method", "rgbd_method"),
+    (1, "harness/io", "rgbd_io"),
+    (2, "harness/registry", "rgbd_registry"),
+    (2, "harness/synth", "rgbd_synth"),
+    (2, "harness/metrics", "rgbd_metrics"),
+    (3, "harness/results", "rgbd_results"),
+    (4, "harness/report", "rgbd_report"),
+    (5, "harness/runner", "rgbd_runner"),
+    (6, "algorithms/blocks", "rgbd_blocks"),
+    (6, "algorithms/blocks/meshing", "rgbd_meshing"),
+    (7, "algorithms/baselines", "rgbd_baselines"),
+    (8, "algorithms", "rgbd_methods"),
+    (9, "apps/analysis", "rgbd_analysis"),
+    (10, "apps/cli", "rgbd-bench"),
 ]
-
-# Targets, bottom to top: a target may link only targets of a lower rank (or external libraries).
-RANK = {"rgbd_method": -1, "rgbd_harness": 0, "rgbd_blocks": 1, "rgbd_meshing": 1, "rgbd_baselines": 2, "rgbd_methods": 3,
-        "rgbd_runner": 3, "rgbd_analysis": 4, "rgbd-bench": 5}
-# Libraries no target below the analysis layer may link (the runner and harness stay light).
+RANK = {target: rank for rank, _, target in LAYERS}
+FOLDER = {target: folder for _, folder, target in LAYERS}
+# Libraries the layers that know no method may not link (the harness stays light): everything in harness/.
 HEAVY = ("pcl_", "Open3D", "CGAL", "vtk")
-LIGHT_TARGETS = ("rgbd_method", "rgbd_harness", "rgbd_runner")
+LIGHT_TARGETS = tuple(t for _, folder, t in LAYERS if folder.startswith("harness/"))
+SCANNED = ("harness", "algorithms", "apps")
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 
 
+def layer_of(path):
+    """(rank, folder) of the layer a repository path belongs to, or None outside every layer."""
+    best = None
+    for rank, folder, _ in LAYERS:
+        if (path == folder or path.startswith(folder + "/")) and (best is None or len(folder) > len(best[1])):
+            best = (rank, folder)
+    return best
+
+
 def include_violations(root):
     out = []
-    for top in ("harness", "algorithms"):
+    for top in SCANNED:
         for dirpath, _, files in os.walk(os.path.join(root, top)):
-            for name in files:
+            for name in sorted(files):
                 if not name.endswith((".hpp", ".cpp", ".h")):
                     continue
                 path = os.path.join(dirpath, name)
                 rel = os.path.relpath(path, root).replace(os.sep, "/")
+                own = layer_of(rel)
+                if own is None:
+                    out.append(f"{rel}: in no layer's folder")
+                    continue
                 with open(path, encoding="utf-8", errors="replace") as f:
                     for lineno, line in enumerate(f, 1):
                         m = INCLUDE.match(line)
-                        if not m:
+                        other = layer_of(m.group(1)) if m else None
+                        if other is None or other[1] == own[1] or other[0] < own[0]:
                             continue
-                        inc = m.group(1)
-                        for prefix, forbidden in INCLUDE_RULES:
-                            if rel.startswith(prefix) and any(inc.startswith(b) for b in forbidden):
-                                out.append(f"{rel}:{lineno}: includes {inc}, which is not below {prefix.rstrip('/')}")
+                        how = "a peer of" if other[0] == own[0] else "above"
+                        out.append(f"{rel}:{lineno}: includes {m.group(1)}, which is {how} {own[1]}")
     return out
+
+
+def read_list(path):
+    with open(path) as f:
+        return [x for x in f.read().strip().split(";") if x]
 
 
 def link_violations(layers_dir):
     out = []
     if not os.path.isdir(layers_dir):
         return [f"{layers_dir}: no link records (configure the project with CMake first)"]
-    found = 0
     for target, rank in RANK.items():
         path = os.path.join(layers_dir, target + ".txt")
         if not os.path.exists(path):
             out.append(f"{target}: no link record in {layers_dir}")
             continue
-        found += 1
-        with open(path) as f:
-            links = [x for x in f.read().strip().split(";") if x]
-        for lib in links:
+        for lib in read_list(path):
             if lib in RANK and RANK[lib] >= rank:
                 out.append(f"{target} links {lib}, which is not below it")
             if target in LIGHT_TARGETS and any(h in lib for h in HEAVY):
@@ -83,32 +101,60 @@ def link_violations(layers_dir):
     return out
 
 
+def source_violations(root, layers_dir):
+    """Each target builds only files of its own folder: the folder list and the target list are one list."""
+    out = []
+    root = os.path.realpath(root)
+    build = os.path.realpath(os.path.dirname(os.path.abspath(layers_dir)))  # generated files (unity batches)
+    for target in RANK:
+        path = os.path.join(layers_dir, target + ".sources.txt")
+        if not os.path.exists(path):
+            out.append(f"{target}: no source record in {layers_dir}")
+            continue
+        with open(path) as f:
+            source_dir, _, sources = f.read().partition("\n")
+        for src in [x for x in sources.strip().split(";") if x]:
+            full = os.path.realpath(os.path.join(source_dir, src))
+            rel = os.path.relpath(full, root).replace(os.sep, "/")
+            if full.startswith(build + os.sep) or rel.startswith(".."):
+                continue
+            own = layer_of(rel)
+            if own is None or own[1] != FOLDER[target]:
+                out.append(f"{target} builds {rel}, which is not in its folder {FOLDER[target]}")
+    return out
+
+
+def plant(tmp, rel, text):
+    os.makedirs(os.path.dirname(os.path.join(tmp, rel)), exist_ok=True)
+    with open(os.path.join(tmp, rel), "w") as f:
+        f.write(text)
+
+
 def self_test():
     with tempfile.TemporaryDirectory() as tmp:
-        os.makedirs(os.path.join(tmp, "algorithms/foo"))
-        os.makedirs(os.path.join(tmp, "harness/runner"))
-        os.makedirs(os.path.join(tmp, "layers"))
-        with open(os.path.join(tmp, "algorithms/foo/foo.cpp"), "w") as f:
-            f.write('#include "harness/method/method.hpp"\n#include "harness/runner/csv.hpp"\n')
-        with open(os.path.join(tmp, "harness/runner/ok.cpp"), "w") as f:
-            f.write('#include "harness/io/csv.hpp"\n')
-        os.makedirs(os.path.join(tmp, "harness/io"))
-        with open(os.path.join(tmp, "harness/io/sideways.cpp"), "w") as f:  # a peer of method: sideways
-            f.write('#include "harness/core/pose.hpp"\n#include "harness/method/method.hpp"\n')
+        plant(tmp, "algorithms/foo/foo.cpp", '#include "harness/method/method.hpp"\n#include "apps/cli/command.hpp"\n')
+        plant(tmp, "harness/report/ok.cpp", '#include "harness/results/experiment.hpp"\n#include "harness/io/csv.hpp"\n')
+        plant(tmp, "harness/io/sideways.cpp", '#include "harness/core/pose.hpp"\n#include "harness/method/method.hpp"\n')
+        plant(tmp, "algorithms/blocks/x.cpp", '#include "algorithms/blocks/meshing/poisson.hpp"\n')
         for target in RANK:
-            with open(os.path.join(tmp, "layers", target + ".txt"), "w") as f:
-                f.write({"rgbd_methods": "rgbd_blocks;rgbd_runner", "rgbd_runner": "rgbd_harness;Open3D::Open3D"}
-                        .get(target, "rgbd_harness" if target not in ("rgbd_harness", "rgbd_method") else "Eigen3::Eigen") + "\n")
+            links = {"rgbd_runner": "rgbd_report;rgbd_methods;Open3D::Open3D"}
+            plant(tmp, f"build/layers/{target}.txt", links.get(target, "Eigen3::Eigen") + "\n")
+            sources = {"rgbd_report": "report.cpp;../runner/runner.cpp"}
+            plant(tmp, f"build/layers/{target}.sources.txt", os.path.join(tmp, FOLDER[target]) + "\n" + sources.get(target, "") + "\n")
         inc = include_violations(tmp)
-        links = link_violations(os.path.join(tmp, "layers"))
+        links = link_violations(os.path.join(tmp, "build", "layers"))
+        sources = source_violations(tmp, os.path.join(tmp, "build", "layers"))
         expected = [
-            any("algorithms/foo/foo.cpp:2: includes harness/runner/csv.hpp" in v for v in inc),
-            any("harness/io/sideways.cpp:2: includes harness/method/method.hpp" in v for v in inc),
-            len(inc) == 2,
-            any("rgbd_methods links rgbd_runner" in v for v in links),
+            any("algorithms/foo/foo.cpp:2: includes apps/cli/command.hpp, which is above" in v for v in inc),
+            any("harness/io/sideways.cpp:2: includes harness/method/method.hpp, which is a peer of" in v for v in inc),
+            any("algorithms/blocks/x.cpp:1: includes algorithms/blocks/meshing/poisson.hpp, which is a peer" in v
+                for v in inc),
+            len(inc) == 3,
+            any("rgbd_runner links rgbd_methods, which is not below it" in v for v in links),
             any("rgbd_runner links Open3D::Open3D" in v for v in links),
+            sources == ["rgbd_report builds harness/runner/runner.cpp, which is not in its folder harness/report"],
         ]
-        for v in inc + links:
+        for v in inc + links + sources:
             print("  caught:", v)
         if all(expected):
             print("self-test: PASS")
@@ -123,7 +169,7 @@ def main(argv):
     if len(argv) != 3:
         print(__doc__)
         return 2
-    problems = include_violations(argv[1]) + link_violations(argv[2])
+    problems = include_violations(argv[1]) + link_violations(argv[2]) + source_violations(argv[1], argv[2])
     for p in problems:
         print(p)
     if problems:

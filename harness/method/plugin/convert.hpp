@@ -1,6 +1,6 @@
 #pragma once
 // Conversions between the C structs of rgbd_bench_plugin.h and the C++ method interface, shared by the
-// host (harness/method/plugin_method.cpp) and the plug-in side (export.hpp), so both read a struct the
+// host (harness/registry/plugin_method.cpp) and the plug-in side (export.hpp), so both read a struct the
 // same way. Header-only: a plug-in compiles it with its own compiler.
 #include <cmath>
 #include <limits>

@@ -1,0 +1,17 @@
+# Rank 9 (apps/: uses the harness and the methods): analyses of results folders that need the building blocks (planes, clouds, CGAL meshes) or a
+# particular method: room width, cloud error, time offset, meshes of results, micp localisation, and the
+# map fusion the runner calls through ExperimentFlags::write_map.
+add_library(rgbd_analysis STATIC
+  map_fusion.cpp
+  room_width.cpp
+  cloud_error.cpp
+  time_offset.cpp
+  mesh_results.cpp
+  landmark_localisation.cpp
+  realism.cpp
+  realism_ranking.cpp
+  realism_agreement.cpp
+  realism_motion.cpp
+)
+target_link_libraries(rgbd_analysis PUBLIC rgbd_runner rgbd_methods rgbd_meshing PRIVATE ZLIB::ZLIB)  # gzipped pairs.csv
+rgbd_unity(rgbd_analysis 5)

@@ -1,0 +1,56 @@
+#pragma once
+// Method registry: key -> factory(params). The built-in list is algorithms/methods.cpp, one line per
+// method; tests and users can add their own to any Registry. It depends only on the method interface,
+// so it sits in the harness layer and knows no method.
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "harness/method/method.hpp"
+#include "harness/method/params.hpp"
+
+namespace rgbd {
+
+struct MethodInfo {
+  std::string key;      ///< stable name used in configs and results
+  std::string summary;  ///< one line: what it is
+  std::string paper;    ///< what it implements (paper, section)
+  std::vector<ParamSpec> params;
+  std::function<std::unique_ptr<RegistrationMethod>(const Params&)> make;
+};
+
+class Registry {
+ public:
+  void add(MethodInfo info);
+
+  /// Registers a method type M that provides static kKey, kSummary, kPaper, its parameter table
+  /// `static const ParamTable<Setting>& parameters()` and a constructor from its Setting:
+  /// `registry.add<MyMethod>();` is the one line a method needs.
+  template <class M>
+  void add() {
+    add(MethodInfo{M::kKey, M::kSummary, M::kPaper, M::parameters().specs(),
+                   [](const Params& p) { return std::make_unique<M>(M::parameters().build(p)); }});
+  }
+
+  /// ConfigError naming the key and the registered ones if unknown. A key `plugin:PATH.so` loads that
+  /// library, `exec:COMMAND` asks that program to describe itself (harness/registry/plugin_method.hpp);
+  /// each is resolved once and kept.
+  const MethodInfo& find(const std::string& key) const;
+  /// Validates `params` against the method's specs (ConfigError) and builds the method.
+  std::unique_ptr<RegistrationMethod> create(const std::string& key,
+                                             const std::map<std::string, std::string>& params) const;
+  std::vector<std::string> keys() const;
+
+ private:
+  std::map<std::string, MethodInfo> methods_;
+  struct External {  ///< methods from outside the tree, resolved on first use (shared by copies)
+    std::mutex mutex;
+    std::map<std::string, MethodInfo> methods;
+  };
+  std::shared_ptr<External> external_ = std::make_shared<External>();
+};
+
+}  // namespace rgbd
