@@ -16,12 +16,13 @@ for light in 1 0.5 0.25 0.12 0.06 0.03; do
   "$bench" generate --output "$data" --scene room-4.8x4.8 --sensor kinect --trajectory robot --frames 30 --seed 1 \
     --landmarks 24 --landmark-height 0.8 --boxes 4 --free-boxes 2 --lighting "$light" >/dev/null
   for stretch in true false; do
-    line=$("$bench" localise "$data" --param normalise_contrast=$stretch | grep "frames recognised")
-    localised=$(echo "$line" | awk '{print $1}'); frames=$(echo "$line" | awk '{print $3}')
-    err=$(echo "$line" | sed -E 's/.*, ([0-9.]*) cm over all localised frames.*/\1/')
+    "$bench" localise "$data" --param normalise_contrast=$stretch --summary "$tmp.summary" >/dev/null
+    IFS=, read -r frames localised err_m < <(tail -n 1 "$tmp.summary")
+    err=$(awk -v e="$err_m" 'BEGIN { if (e == "") print ""; else printf "%.1f", 100 * e }')
     echo "$light,auto,$stretch,$frames,$localised,$err" >> "$tmp"
   done
 done
+rm -f "$tmp.summary"
 mv "$tmp" "$out/lowlight.csv"
 {
   echo "# Paper 001 low light as a curve (scripts/lowlight_curve.sh)"

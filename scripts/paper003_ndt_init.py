@@ -3,13 +3,13 @@
 
 For every dataset (increasing frame baseline) and variant (NDT from the feature guess, NDT from identity,
 the guess alone, 3D RANSAC instead of the homography): pairs within the success thresholds of ground
-truth, median translation / rotation error of the pairs, ATE, and median NDT time per pair. The numbers
-come from runs.csv and pairs.csv unchanged; written to RESULTS/ndt_init.md (atomically).
+truth, median translation / rotation error of the pairs, ATE, and median NDT time per pair. Every number
+is a runs.csv column, printed unchanged (the medians are the harness's, harness/runner/results.cpp); written
+to RESULTS/ndt_init.md (atomically).
 usage: /usr/bin/python3 scripts/paper003_ndt_init.py results/paper003_ndt_init
 """
 import csv
 import os
-import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -17,22 +17,14 @@ import markdown  # noqa: E402
 import splits  # noqa: E402
 
 
-def median(values):
-    values = [v for v in values if v == v]
-    return statistics.median(values) if values else float("nan")
-
-
 def main(results):
     runs = [r for r in csv.DictReader(open(os.path.join(results, "runs.csv"))) if r["status"] == "ok"]
-    pairs = list(csv.DictReader(open(os.path.join(results, "pairs.csv"))))
     out = ["# Paper 003, Figs. 6-7: NDT with vs without the SURF feature guess (surf_ndt)", "",
            "Success: the pair's relative pose within the experiment's thresholds of ground truth. Errors: medians "
            "over the pairs with ground truth. NDT ms: median thread time of the ndt stage per pair.", ""]
     rows = []
     for r in runs:
-        mine = [p for p in pairs if p["method"] == r["method"] and p["dataset"] == r["dataset"]
-                and p["threads"] == r["threads"] and p["repeat"] == r["repeat"]]
-        ndt = median([float(p["ms.ndt"]) for p in mine if p.get("ms.ndt")])
+        ndt = float(r["p50_ms_pair.ndt"]) if r.get("p50_ms_pair.ndt") else float("nan")
         ok, gt = int(r["pairs_gt_ok"]), int(r["pairs_with_gt"])
         ate = float(r["ate_rmse_m"]) * 100 if r["ate_rmse_m"] else float("nan")
         rows.append([splits.mark(r['dataset'], r.get('split')), r['method'], f"{ok} / {gt}",

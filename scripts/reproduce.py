@@ -42,11 +42,10 @@ ROBOT_TEST_SEQUENCES = [f"robot_{light}_s{seed}" for light in ("standard", "low"
 STEPS = [
     ("paper000_table1", "run", [[PY, "scripts/paper000_table1.py", "{out}"]], None),
     ("paper000_fig4", "run", [], None),
-    ("paper001_micp", "run", [["{bench}", "localise", "{out}", "--dataset", "robot_standard_light", "--places", "3",
-                               "--output", "{out}/localisation_standard_light.md"],
-                              ["{bench}", "localise", "{out}", "--dataset", "robot_low_light", "--places", "3",
-                               "--output", "{out}/localisation_low_light.md"],
-                              ["{bench}", "mesh", "{out}", "--no-preview"]], None),
+    ("paper001_micp", "run", [["{bench}", "localise", "{out}", "--dataset", f"robot_{light}_light", "--places", "3",
+                               "--output", f"{{out}}/localisation_{light}_light.md",
+                               "--summary", f"{{out}}/localisation_{light}_light_summary.csv"] for light in ("standard", "low")] +
+                             [["{bench}", "mesh", "{out}", "--no-preview"]], None),
     ("paper002_table1", "run", [["{bench}", "room-width", "{out}"]], None),
     ("paper003_ndt_init", "run", [[PY, "scripts/paper003_ndt_init.py", "{out}"], ["{bench}", "time-offset", "{out}"]], None),
     ("paper003_sequences", "run", [], None),

@@ -303,10 +303,10 @@ def paper000(rep):
 def paper001(rep):
     f = rep.folder("paper001_micp")
     means = {}
-    for light in ("standard", "low"):
-        path = os.path.join(f, f"localisation_{light}_light.md")
-        m = re.search(r"([0-9.]+) cm over all localised frames", open(path).read()) if os.path.exists(path) else None
-        means[light] = m.group(1) if m else "n/a"
+    for light in ("standard", "low"):  # `rgbd-bench localise --summary`: the mean error over localised frames
+        rows = read_csv(os.path.join(f, f"localisation_{light}_light_summary.csv"))
+        mean_m = fnum(rows[0].get("mean_error_m")) if rows else None
+        means[light] = f"{100 * mean_m:.1f}" if mean_m is not None else "n/a"
     runs = lowest_first(read_csv(os.path.join(f, "runs.csv")))
     gate_kinds, gate_sentences = [], []
     for d in dict.fromkeys(d for (_, d) in runs):
@@ -354,23 +354,15 @@ def paper001(rep):
 def paper002(rep):
     f = rep.folder("paper002_table1")
     widths = read_csv(os.path.join(f, "room_width.csv"))
-    ours, sentences = {}, []
+    sentences = []
     for method in dict.fromkeys(w["method"] for w in widths):
         for walls in ("x", "y"):
             mine = [w for w in widths if w["method"] == method and w["walls"] == walls]
             if not mine:
                 continue
-            p_abs, sentence = claims.width_finding(method, walls, float(mine[0]["real_m"]),
-                                                   [fnum(w["measured_m"]) for w in mine])
+            _, sentence = claims.width_finding(method, walls, float(mine[0]["real_m"]),
+                                               [fnum(w["measured_m"]) for w in mine])
             sentences.append(sentence)
-            if method == "sift_projection":
-                ours[walls] = p_abs
-    paper_pct = {}
-    for r in md_rows(os.path.join(f, "room_width.md")):
-        if r and r[0].startswith("paper 002") and len(r) > 6:
-            m = re.search(r"\(([0-9.]+)%\)", r[6])
-            if m:
-                paper_pct["x" if r[2].startswith("7") else "y"] = float(m.group(1))
     compare = rep.folder("compare_tum" if rep.quick else "compare_tum_reproduce")
     real = lowest_first(read_csv(os.path.join(compare, "runs.csv"))).get(("sift_projection", "fr1_xyz_stride5"))
     real_ate = fnum(real["ate_rmse_m"]) if real else None

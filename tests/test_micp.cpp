@@ -129,6 +129,21 @@ TEST(Micp, LocalisationCsvHasEveryFrameAndTheErrorInMetres) {
             "4,0,0,,,1.500000,2.500000,\n");
 }
 
+// The summary the reproduction report reads: the mean over the localised frames only (here one, 0.05 m).
+TEST(Micp, LocalisationSummaryIsTheMeanOverLocalisedFrames) {
+  LocalisationRow fixed, missed;
+  fixed.landmarks.resize(3);
+  fixed.truth = Eigen::Vector2d(1.0, 2.0);
+  fixed.calculated = Eigen::Vector2d(1.03, 2.04);
+  const LocalisationSummary s = summarise_localisation({fixed, missed});
+  EXPECT_EQ(s.frames, 2u);
+  EXPECT_EQ(s.localised, 1u);
+  EXPECT_NEAR(s.mean_error_m, 0.05, 1e-12);
+  EXPECT_EQ(localisation_summary_csv(s), "frames,localised,mean_error_m\n2,1,0.050000\n");
+  EXPECT_TRUE(std::isnan(summarise_localisation({missed}).mean_error_m));
+  EXPECT_EQ(localisation_summary_csv(summarise_localisation({missed})), "frames,localised,mean_error_m\n1,0,\n");
+}
+
 TEST(Micp, LocalisingADatasetWithoutLandmarksIsAnInputError) {
   const std::string copy = test::scratch_dir("no_landmarks");
   std::filesystem::copy(test::synthetic_sequence(robot_sequence(), "micp_robot_30_l24"), copy,

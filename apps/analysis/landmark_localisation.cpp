@@ -66,6 +66,24 @@ const PublishedCase kPaper[] = {
 
 }  // namespace
 
+LocalisationSummary summarise_localisation(const std::vector<LocalisationRow>& rows) {
+  LocalisationSummary s;
+  s.frames = rows.size();
+  double all = 0;
+  for (const auto& r : rows)
+    if (r.calculated) {
+      ++s.localised;
+      all += (*r.calculated - r.truth).norm();
+    }
+  s.mean_error_m = s.localised ? all / double(s.localised) : NAN;
+  return s;
+}
+
+std::string localisation_summary_csv(const LocalisationSummary& s) {
+  return "frames,localised,mean_error_m\n" + std::to_string(s.frames) + "," + std::to_string(s.localised) + "," +
+         format_fixed(s.mean_error_m, 6) + "\n";
+}
+
 std::string localisation_table(const std::vector<LocalisationRow>& rows, size_t places) {
   std::vector<const LocalisationRow*> fixed;
   for (const auto& r : rows)
@@ -79,8 +97,7 @@ std::string localisation_table(const std::vector<LocalisationRow>& rows, size_t 
   MarkdownTable ours({"frame", "landmark (x, y) [m]: measured / true distance [m]", "calculated (x, y) [m]", "true (x, y) [m]",
                       "error [cm]"},
                      "rlllr");
-  double sum = 0, all = 0;
-  for (const auto* r : fixed) all += (*r->calculated - r->truth).norm();
+  double sum = 0;
   for (const auto* r : shown) {
     std::string cells;
     for (size_t i = 0; i < r->landmarks.size(); ++i)
@@ -94,7 +111,7 @@ std::string localisation_table(const std::vector<LocalisationRow>& rows, size_t 
   std::string md = ours.str() + "\n" + std::to_string(fixed.size()) + " of " + std::to_string(rows.size()) +
         " frames recognised >= 3 landmarks. Mean position error: " +
         format_fixed(shown.empty() ? NAN : 100 * sum / double(shown.size()), 1) + " cm over the rows shown, " +
-        format_fixed(fixed.empty() ? NAN : 100 * all / double(fixed.size()), 1) + " cm over all localised frames.\n\n"
+        format_fixed(100 * summarise_localisation(rows).mean_error_m, 1) + " cm over all localised frames.\n\n"
         "Published (paper 001 Tables I and II print the same rows; coordinates and distances as printed, units not stated):\n\n";
   MarkdownTable paper({"case", "landmarks (x, y)", "measured distances", "calculated position", "standard distances",
                        "standard position", "difference"},

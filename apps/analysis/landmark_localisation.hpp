@@ -40,6 +40,16 @@ std::unique_ptr<RegistrationMethod> make_localiser(const Registry& registry, con
 /// true distances, calculated and true position and the error; then the paper's three cases.
 std::string localisation_table(const std::vector<LocalisationRow>& rows, size_t places);
 
+/// Over every localised frame: how many there are of how many, and the mean distance of the calculated
+/// from the true floor position (NaN with none). The table's "over all localised frames" figure.
+struct LocalisationSummary {
+  size_t frames = 0, localised = 0;
+  double mean_error_m = 0;
+};
+LocalisationSummary summarise_localisation(const std::vector<LocalisationRow>& rows);
+/// localisation_summary.csv: its one row (frames, localised, mean_error_m), what the reproduction report reads.
+std::string localisation_summary_csv(const LocalisationSummary& s);
+
 /// One CSV row per frame (every frame, localised or not): frame, landmarks recognised, localised (0/1),
 /// calculated and true floor position (m), error (m; empty when not localised). What the claims of
 /// paper 001 are decided from (paper/claims/001.yaml), so that no script reads the Markdown back.

@@ -17,7 +17,7 @@ namespace rgbd::cli {
 
 Command add_localise(CLI::App& app, Context& ctx) {
   struct Options {
-    std::string dataset, out, csv, name, method;
+    std::string dataset, out, csv, summary, name, method;
     std::vector<std::string> params;
     size_t places = 0;
   };
@@ -33,6 +33,7 @@ Command add_localise(CLI::App& app, Context& ctx) {
   c->add_option("--places", o->places, "table rows: evenly spread localised frames (0: every frame)")->capture_default_str();
   c->add_option("--output", o->out, "write the Markdown table here (default: standard output)");
   c->add_option("--csv", o->csv, "also write every frame's row (localised or not, error in m) to this CSV");
+  c->add_option("--summary", o->summary, "also write the localised frames' count and mean error (m) to this one-row CSV");
   return {c, [o, &ctx] {
             namespace fs = std::filesystem;
             const std::string data_root = ctx.data_root();
@@ -64,6 +65,7 @@ Command add_localise(CLI::App& app, Context& ctx) {
             if (o->out.empty()) std::cout << md;
             else write_file_atomic(o->out, md);
             if (!o->csv.empty()) write_file_atomic(o->csv, localisation_csv(rows));
+            if (!o->summary.empty()) write_file_atomic(o->summary, localisation_summary_csv(summarise_localisation(rows)));
             return int(std::any_of(rows.begin(), rows.end(), [](const auto& r) { return r.calculated.has_value(); }) ? kOk
                                                                                                                 : kSomeFailed);
           }};
