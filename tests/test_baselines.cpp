@@ -204,24 +204,7 @@ TEST(Pairwise, ASweepPutsItsParameterAndValueInBothTables) {
   flags.progress = false;
   EXPECT_EQ(run_pairwise(ex, reg, out, flags), 0u);
   for (const char* file : {"pairwise.csv", "pairwise_summary.csv"}) {
-    const CsvTable t = read_csv(out + "/" + file);
-    const int method = t.column("method"), of = t.column("sweep_of"), param = t.column("sweep_parameter"),
-              value = t.column("sweep_value");
-    ASSERT_GE(of, 0) << file;
-    ASSERT_GE(param, 0) << file;
-    ASSERT_GE(value, 0) << file;
-    std::set<std::string> seen;
-    for (const auto& row : t.rows) {
-      if (row[method] == "t") {
-        EXPECT_EQ(row[of] + row[param] + row[value], "") << file;
-        continue;
-      }
-      EXPECT_EQ(row[of], "t") << file;
-      EXPECT_EQ(row[param], "max_iterations") << file;
-      EXPECT_EQ(row[method], "t@max_iterations=" + row[value]) << file;
-      seen.insert(row[value]);
-    }
-    EXPECT_EQ(seen, (std::set<std::string>{"5", "10"})) << file;
+    test::expect_sweep_columns(read_csv(out + "/" + file), file, "t", "max_iterations", {"5", "10"});
   }
 }
 

@@ -130,24 +130,7 @@ methods:
   flags.progress = false;
   EXPECT_EQ(run_experiment(ex, reg, out, flags), 0u);
   for (const char* file : {"runs.csv", "pairs.csv", "frames.csv"}) {
-    const CsvTable t = read_csv(out + "/" + file);
-    const int method = t.column("method"), of = t.column("sweep_of"), param = t.column("sweep_parameter"),
-              value = t.column("sweep_value");
-    ASSERT_GE(of, 0) << file;
-    ASSERT_GE(param, 0) << file;
-    ASSERT_GE(value, 0) << file;
-    std::set<std::string> seen;
-    for (const auto& row : t.rows) {
-      if (row[method] == "sp") {
-        EXPECT_EQ(row[param], "") << file;
-        continue;
-      }
-      EXPECT_EQ(row[of], "sp") << file;
-      EXPECT_EQ(row[param], "delta") << file;
-      EXPECT_EQ(row[method], "sp@delta=" + row[value]) << file;
-      seen.insert(row[value]);
-    }
-    EXPECT_EQ(seen, (std::set<std::string>{"40", "80"})) << file;
+    test::expect_sweep_columns(read_csv(out + "/" + file), file, "sp", "delta", {"40", "80"});
   }
 }
 

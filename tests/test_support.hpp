@@ -9,9 +9,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <string>
 
 #include "harness/core/error.hpp"
+#include "harness/io/csv.hpp"
 #include "harness/io/data_root.hpp"
 #include "harness/synth/generator.hpp"
 
@@ -72,6 +74,30 @@ std::string config_error_message(F&& f) {
     return e.what();
   }
   return "";
+}
+
+/// A results table of an experiment with an entry `label` and its sweep of `parameter` over `values`: every
+/// row of the plain entry has empty sweep columns, every swept row names the entry, the parameter and its
+/// value, and its label is LABEL@PARAMETER=VALUE.
+inline void expect_sweep_columns(const CsvTable& t, const std::string& file, const std::string& label,
+                                 const std::string& parameter, const std::set<std::string>& values) {
+  const int method = t.column("method"), of = t.column("sweep_of"), param = t.column("sweep_parameter"),
+            value = t.column("sweep_value");
+  ASSERT_GE(of, 0) << file;
+  ASSERT_GE(param, 0) << file;
+  ASSERT_GE(value, 0) << file;
+  std::set<std::string> seen;
+  for (const auto& row : t.rows) {
+    if (row[method] == label) {
+      EXPECT_EQ(row[of] + row[param] + row[value], "") << file;
+      continue;
+    }
+    EXPECT_EQ(row[of], label) << file;
+    EXPECT_EQ(row[param], parameter) << file;
+    EXPECT_EQ(row[method], label + "@" + parameter + "=" + row[value]) << file;
+    seen.insert(row[value]);
+  }
+  EXPECT_EQ(seen, values) << file;
 }
 
 }  // namespace rgbd::test
