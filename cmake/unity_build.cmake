@@ -9,8 +9,9 @@
 # builds every file on its own (the build a name clash between two files of a batch is debugged with).
 option(RGBD_UNITY_BUILD "compile the light targets in batches (CMake UNITY_BUILD)" ON)
 
-# rgbd_unity(TARGET BATCH): at most BATCH files per unity file; pick BATCH so that a target still gives at
-# least two batches to spread over the cores.
+# rgbd_unity(TARGET BATCH): at most BATCH files per unity file. A large target takes a BATCH that gives at
+# least two batches to spread over the cores; each harness/ folder is a small target of its own and one
+# batch (harness/CMakeLists.txt), since the folders build side by side.
 function(rgbd_unity target batch)
   if(RGBD_UNITY_BUILD)
     set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${batch})

@@ -1,6 +1,6 @@
-# Rank 9 (apps/: uses the harness and the methods): analyses of results folders that need the building blocks (planes, clouds, CGAL meshes) or a
-# particular method: room width, cloud error, time offset, meshes of results, micp localisation, and the
-# map fusion the runner calls through ExperimentFlags::write_map.
+# Rank 9 (apps/: uses the harness and the methods): analyses of results folders that need the building
+# blocks (planes, clouds, CGAL meshes) or the methods: room width, cloud error, time offset, meshes of
+# results, landmark localisation, realism, and the map-fusion cell step the command line registers.
 add_library(rgbd_analysis STATIC
   map_fusion.cpp
   room_width.cpp
