@@ -22,9 +22,11 @@ PAPER = {2: (16, 18, 0.89, 11.11), 3: (53, 29, 1.83, 22.84), 4: (73, 31, 2.35, 2
          32: (802, 214, 3.75, 46.85), 40: (1009, 272, 3.71, 46.37)}
 
 
-def main(results):
-    # summary.json (written by the harness with every report): the medians and the speedup by its one
-    # definition, the median of each repeat's own serial / parallel ratio, computed in C++, not here.
+def table(results):
+    """({sequence: [(frames, serial s, parallel s, speedup, efficiency %, threads)]}, the tune-split sequences),
+    from summary.json (written by the harness with every report): the medians and the speedup by its one
+    definition, the median of each repeat's own serial / parallel ratio, computed in C++, not here. The
+    reproduction report reads these, not the Markdown."""
     summary = json.load(open(os.path.join(results, "summary.json")))
     medians = {}  # (dataset, threads) -> median total_s over the repeats
     for c in summary["cells"]:
@@ -38,31 +40,33 @@ def main(results):
         best = series.setdefault(seq, {}).get(int(n))
         if best is None or sp["threads"] > best["threads"]:
             series[seq][int(n)] = sp
+    tables = {}
+    for seq, by_n in sorted(series.items()):
+        for n in sorted(by_n):
+            sp = by_n[n]
+            d, t = sp["dataset"], sp["threads"]
+            if (d, 1) in medians and (d, t) in medians:
+                tables.setdefault(seq, []).append((n, medians[(d, 1)], medians[(d, t)], sp["speedup"], 100 * sp["speedup"] / t, t))
+    tune = {sp["dataset"].rsplit("_n", 1)[0] for sp in summary["speedups"] if sp.get("split") == "tune"}
+    return tables, tune & set(series)
+
+
+def main(results):
     out = ["# Paper 000, Table I: serial vs parallel frame registration (sift_fpfh_icp)", "",
            "Ours (`summary.json`): serial and parallel are the medians of the repeats, serial = 1 thread, parallel = "
            "2 threads (this machine's cores), same process; the speedup is the median of each repeat's own serial / "
            "parallel ratio (the CI gate's definition), so it need not equal the ratio of the two medians. Paper: "
            "8-core i7 (its Table I).", ""]
-    table = {}
-    tune = {sp["dataset"].rsplit("_n", 1)[0] for sp in summary["speedups"] if sp.get("split") == "tune"}
-    for seq, by_n in sorted(series.items()):
-        rows = []
-        for n in sorted(by_n):
-            sp = by_n[n]
-            d, t = sp["dataset"], sp["threads"]
-            if (d, 1) not in medians or (d, t) not in medians:
-                continue
-            s, p = medians[(d, 1)], medians[(d, t)]
-            speedup = sp["speedup"]
-            eff = 100 * speedup / t
-            table.setdefault(seq, []).append((n, s, p, speedup, eff))
-            ps = PAPER.get(n, ("–",) * 4)
-            rows.append(["%d" % n, "%.2f" % s, "%.2f" % p, "%.2f" % speedup, "%.1f" % eff, *ps])
+    tables, tune = table(results)
+    plotted = {seq: [r[:5] for r in rows] for seq, rows in tables.items()}
+    for seq, by_n in sorted(tables.items()):
+        rows = [["%d" % n, "%.2f" % s, "%.2f" % p, "%.2f" % speedup, "%.1f" % eff, *PAPER.get(n, ("–",) * 4)]
+                for n, s, p, speedup, eff, _ in by_n]
         out += ["## " + splits.mark(seq, "tune" if seq in tune else ""), ""]
         out += markdown.table(["# frames", "serial [s]", "parallel [s]", "speedup", "efficiency [%]", "paper serial [s]",
                                "paper parallel [s]", "paper speedup", "paper efficiency [%]"], "r" * 9, rows)
         out.append("")
-    if tune & set(series):
+    if tune:
         out += [splits.NOTE, ""]
     with open(os.path.join(results, "table1.md.tmp"), "w") as f:
         f.write("\n".join(out) + "\n")
@@ -82,7 +86,7 @@ def main(results):
             ("fig8_efficiency", "efficiency [%]", lambda r: (r[4],), ([PAPER[n][3] for n in pn],))]
     for name, ylabel, pick, paper in figs:
         fig, ax = plt.subplots(figsize=(6.4, 4.2))
-        for seq, rows_ in table.items():
+        for seq, rows_ in plotted.items():
             ns = [r[0] for r in rows_]
             values = list(zip(*[pick(r) for r in rows_]))
             labels = ["serial", "parallel (2 threads)"] if len(values) == 2 else [""]

@@ -17,22 +17,39 @@ import markdown  # noqa: E402
 import splits  # noqa: E402
 
 
+def variants(results):
+    """The table's rows as numbers, one per finished run of runs.csv: dataset (marked on the tune split),
+    variant, pairs within the thresholds and with ground truth, success (a fraction; None without ground
+    truth), the pairs' median errors (cm, deg), ATE (m; None when not computed) and the median NDT thread time
+    per pair (ms; None without an NDT stage). The reproduction report reads these, not the Markdown."""
+    out = []
+    for r in csv.DictReader(open(os.path.join(results, "runs.csv"))):
+        if r["status"] != "ok":
+            continue
+        ok, gt = int(r["pairs_gt_ok"]), int(r["pairs_with_gt"])
+        out.append({"dataset": splits.mark(r["dataset"], r.get("split")), "split": r.get("split"), "variant": r["method"],
+                    "ok": ok, "gt": gt, "success": ok / gt if gt else None,
+                    "trans_cm": float(r["pair_trans_err_median_cm"]), "rot_deg": float(r["pair_rot_err_median_deg"]),
+                    "ate_m": float(r["ate_rmse_m"]) if r["ate_rmse_m"] else None,
+                    "ndt_ms": float(r["p50_ms_pair.ndt"]) if r.get("p50_ms_pair.ndt") else None})
+    return out
+
+
 def main(results):
-    runs = [r for r in csv.DictReader(open(os.path.join(results, "runs.csv"))) if r["status"] == "ok"]
+    nan = float("nan")
     out = ["# Paper 003, Figs. 6-7: NDT with vs without the SURF feature guess (surf_ndt)", "",
            "Success: the pair's relative pose within the experiment's thresholds of ground truth. Errors: medians "
            "over the pairs with ground truth. NDT ms: median thread time of the ndt stage per pair.", ""]
     rows = []
-    for r in runs:
-        ndt = float(r["p50_ms_pair.ndt"]) if r.get("p50_ms_pair.ndt") else float("nan")
-        ok, gt = int(r["pairs_gt_ok"]), int(r["pairs_with_gt"])
-        ate = float(r["ate_rmse_m"]) * 100 if r["ate_rmse_m"] else float("nan")
-        rows.append([splits.mark(r['dataset'], r.get('split')), r['method'], f"{ok} / {gt}",
-                     f"{100.0 * ok / gt if gt else float('nan'):.1f}", f"{float(r['pair_trans_err_median_cm']):.2f}",
-                     f"{float(r['pair_rot_err_median_deg']):.2f}", f"{ate:.2f}", '-' if ndt != ndt else f'{ndt:.1f}'])
+    table = variants(results)
+    for v in table:
+        success = 100 * v["success"] if v["success"] is not None else nan
+        ate = 100 * v["ate_m"] if v["ate_m"] is not None else nan
+        rows.append([v["dataset"], v["variant"], f"{v['ok']} / {v['gt']}", f"{success:.1f}", f"{v['trans_cm']:.2f}",
+                     f"{v['rot_deg']:.2f}", f"{ate:.2f}", "-" if v["ndt_ms"] is None else f"{v['ndt_ms']:.1f}"])
     out += markdown.table(["dataset", "variant", "pairs ok / with GT", "success [%]", "median trans err [cm]",
                            "median rot err [deg]", "ATE RMSE [cm]", "NDT ms / pair"], "llrrrrrr", rows)
-    if any(r.get("split") == "tune" for r in runs):
+    if any(v["split"] == "tune" for v in table):
         out += ["", splits.NOTE]
     path = os.path.join(results, "ndt_init.md")
     with open(path + ".tmp", "w") as f:

@@ -4,7 +4,8 @@
 Per estimator and matcher, summed over the drawn frame pairs: ground-truth outliers left among the kept
 correspondences, inliers kept, pairs estimated, pairs within the success thresholds, median pose error
 and median time per pair. Numbers come from pairwise.csv unchanged; the published counts are printed
-beside. Writes RESULTS/outliers.md (atomically).
+beside. Writes RESULTS/outliers.md and RESULTS/outliers.csv (per method and dataset: the outliers left and the
+correspondences kept, what the reproduction report reads), each atomically.
 usage: /usr/bin/python3 scripts/paper004_outliers.py results/paper004_outliers
 """
 import csv
@@ -53,21 +54,34 @@ def main(results):
             "TUM's is motion capture on its own clock, see `rgbd-bench time-offset`).", ""]
     datasets = sorted({r["dataset"] for r in rows})
     split = {r["dataset"]: r.get("split", "") for r in rows}
-    per_dataset = []
-    for method in dict.fromkeys(r["method"] for r in rows):
-        cells = []
-        for d in datasets:
-            mine = [r for r in rows if r["method"] == method and r["dataset"] == d]
-            outliers = sum(int(r["gt_outliers"]) for r in mine if r.get("gt_outliers"))
-            kept = sum(int(r["kept"]) for r in mine if r.get("kept"))
-            cells.append(f"{outliers} / {kept}")
-        per_dataset.append([method] + cells)
+    counts = dataset_counts(rows, datasets)
+    per_dataset = [[method] + [f"{c['outliers']} / {c['kept']}" for c in counts if c["method"] == method]
+                   for method in dict.fromkeys(c["method"] for c in counts)]
     out += markdown.table(["method"] + [splits.mark(d, split[d]) for d in datasets], "l" + "r" * len(datasets), per_dataset)
     if any(split[d] == "tune" for d in datasets):
         out += ["", splits.NOTE]
-    path = os.path.join(results, "outliers.md")
+    write_atomic(os.path.join(results, "outliers.md"), "\n".join(out) + "\n")
+    write_atomic(os.path.join(results, "outliers.csv"),
+                 "method,dataset,split,outliers,kept\n" +
+                 "".join(f"{c['method']},{c['dataset']},{split[c['dataset']]},{c['outliers']},{c['kept']}\n" for c in counts))
+
+
+def dataset_counts(rows, datasets):
+    """Per method (in pairwise.csv's order) and dataset: the ground-truth outliers left and the correspondences
+    kept, summed over the dataset's pairs."""
+    out = []
+    for method in dict.fromkeys(r["method"] for r in rows):
+        for d in datasets:
+            mine = [r for r in rows if r["method"] == method and r["dataset"] == d]
+            out.append({"method": method, "dataset": d,
+                        "outliers": sum(int(r["gt_outliers"]) for r in mine if r.get("gt_outliers")),
+                        "kept": sum(int(r["kept"]) for r in mine if r.get("kept"))})
+    return out
+
+
+def write_atomic(path, text):
     with open(path + ".tmp", "w") as f:
-        f.write("\n".join(out) + "\n")
+        f.write(text)
     os.replace(path + ".tmp", path)
     print(path)
 

@@ -17,6 +17,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import claim_measures  # noqa: E402
 import claims  # noqa: E402
 import markdown  # noqa: E402
+import paper000_table1  # noqa: E402
+import paper003_ndt_init  # noqa: E402
+import splits  # noqa: E402
 import verdicts  # noqa: E402
 
 HEADER = """# Reproducing the five papers
@@ -252,9 +255,11 @@ def claims_section(rep, paper):
 
 def paper000(rep):
     table1, fig4 = rep.folder("paper000_table1"), rep.folder("paper000_fig4")
-    path = os.path.join(table1, "table1.md")
-    names = re.findall(r"^## (\S+)", open(path).read(), flags=re.M) if os.path.exists(path) else []
-    last = [r for r in md_rows(path) if r and r[0] == "40"]  # one row per table, in the order of its headings
+    tables, tune = (paper000_table1.table(table1) if os.path.exists(os.path.join(table1, "summary.json"))
+                    else ({}, set()))
+    # Each sequence's 40-frame row (frames, serial s, parallel s, speedup, efficiency %, threads), in table order.
+    last = [(splits.mark(seq, "tune" if seq in tune else ""), row) for seq, rows in sorted(tables.items())
+            for row in rows if row[0] == 40]
     runs = lowest_first(read_csv(os.path.join(table1, "runs.csv")))
     fig = lowest_first(read_csv(os.path.join(fig4, "runs.csv")))
     fig_datasets = sorted({d for (_, d) in fig})
@@ -285,14 +290,15 @@ def paper000(rep):
             shares.append(claims.failed_share_finding(d, int(r["pairs_with_gt"]), int(r["pairs_gt_ok"]),
                                                       fnum(r["ate_rmse_m"]) or float("nan"))[1])
     if last:
-        ours = " and ".join(f"{r[3]}x on {n} (efficiency {r[4]}%)" for n, r in zip(names, last))
+        ours = " and ".join(f"{r[3]:.2f}x on {n} (efficiency {r[4]:.1f}%)" for n, r in last)
+        paper_serial, _, paper_speedup, paper_efficiency = paper000_table1.PAPER[40]
         rep.add(f"**Where and why it differs.** At 40 frames our speedup on 2 threads is {ours}, the paper's "
-                f"{last[0][7]}x on 8 cores ({last[0][8]}%). The two "
+                f"{paper_speedup}x on 8 cores ({paper_efficiency}%). The two "
                 "efficiencies are not compared: efficiency falls as cores are added, so a 2-thread figure says "
                 "nothing of an 8-core one; the paper gives no 2-core row. " +
                 ("Judged against ground truth, " + "; ".join(shares) + " (`runs.csv`). " if shares else "") +
                 "Our serial times at 40 frames are " +
-                " and ".join(f"{fnum(r[5]) / fnum(r[1]):.0f}x" for r in last if fnum(r[1]) and fnum(r[5])) +
+                " and ".join(f"{paper_serial / r[1]:.0f}x" for _, r in last if r[1]) +
                 " shorter than the paper's (one factor per table above, from `table1.md`): the paper's come from its "
                 "own implementation on its CPU, and its text does not give the cloud resolution it registered at.\n")
     rep.add("**Fig. 4** (FPFH vs SIFT-keypoint-position correspondences, `experiments/paper000_fig4.yaml`): " +
@@ -416,19 +422,18 @@ def paper002(rep):
 
 def paper003(rep):
     f, seq = rep.folder("paper003_ndt_init"), rep.folder("paper003_sequences")
-    table = md_rows(os.path.join(f, "ndt_init.md"))
-    by = {(r[0], r[1]): r for r in table if len(r) > 6}
+    by = {(v["dataset"], v["variant"]): v for v in paper003_ndt_init.variants(f)} if os.path.exists(
+        os.path.join(f, "runs.csv")) else {}
     success = {}
-    for (d, v), r in by.items():
-        if v in ("surf_ndt_feature_guess", "surf_ndt_identity") and fnum(r[3]) is not None:
-            success.setdefault(d, {})["feature" if v.endswith("feature_guess") else "identity"] = fnum(r[3]) / 100
+    for (d, variant), v in by.items():
+        if variant in ("surf_ndt_feature_guess", "surf_ndt_identity") and v["success"] is not None:
+            success.setdefault(d, {})["feature" if variant.endswith("feature_guess") else "identity"] = v["success"]
     success = {d: x for d, x in success.items() if len(x) == 2}
     better, reversed_, guess_sentence = claims.ndt_guess_finding(success)
-    refinement = [claims.ndt_refinement_finding(d, fnum(by[(d, "surf_ndt_feature_guess")][6]) / 100,
-                                                fnum(by[(d, "surf_ndt_guess_only")][6]) / 100)
+    ate = {k: v["ate_m"] for k, v in by.items() if v["ate_m"] is not None}
+    refinement = [claims.ndt_refinement_finding(d, ate[(d, "surf_ndt_feature_guess")], ate[(d, "surf_ndt_guess_only")])
                   for d in dict.fromkeys(d for d, _ in by)
-                  if (d, "surf_ndt_guess_only") in by and fnum(by[(d, "surf_ndt_feature_guess")][6]) is not None
-                  and fnum(by[(d, "surf_ndt_guess_only")][6]) is not None]
+                  if (d, "surf_ndt_feature_guess") in ate and (d, "surf_ndt_guess_only") in ate]
     rep.add("## Paper 003: SURF features and NDT (`surf_ndt`)\n")
     claims_section(rep, "003")
     rep.add("**Claim.** NDT started from the least-squares transform of homography-filtered SURF matches registers "
@@ -442,9 +447,9 @@ def paper003(rep):
     rep.images(f, ["pair_error_fr1_xyz_s5", "pair_error_fr1_xyz_s20"])
     rep.add("Whole sequences (`paper003_sequences`):\n")
     rep.section(os.path.join(seq, "report.md"), "Accuracy and time", demote=2)
-    rows = md_rows(os.path.join(f, "ndt_init.md"))
-    s5 = [r for r in rows if len(r) > 3 and r[0].replace(" †", "") == "fr1_xyz_s5" and r[1] == "surf_ndt_feature_guess"]
-    rate = s5[0][3] if s5 else "n/a"
+    s5 = [v for (d, variant), v in by.items() if d.replace(" †", "") == "fr1_xyz_s5" and variant == "surf_ndt_feature_guess"
+          and v["success"] is not None]
+    rate = f"{100 * s5[0]['success']:.1f}" if s5 else "n/a"
     compare = rep.folder("compare_tum" if rep.quick else "compare_tum_reproduce")
     consensus = consensus_offset(compare, "fr1_xyz_stride5")
     shifted = "n/a"
@@ -471,20 +476,15 @@ def paper003(rep):
 
 def paper004(rep):
     out, seq = rep.folder("paper004_outliers"), rep.folder("paper004_sequences")
-    rows = md_rows(os.path.join(out, "outliers.md"))
-    header = next((r for r in rows if r and r[0] == "method"), [])
-    per_method = {r[0]: dict(zip(header[1:], r[1:])) for r in rows if r and r[0].startswith(("plain_", "constrained_"))}
+    per_method = {}  # scripts/paper004_outliers.py's outliers.csv: {method: {dataset: (outliers, kept)}}
+    for r in read_csv(os.path.join(out, "outliers.csv")):
+        per_method.setdefault(r["method"], {})[splits.mark(r["dataset"], r["split"])] = (int(r["outliers"]), int(r["kept"]))
     sentences = []
     for est in ("ransac", "msac", "mlesac"):
         p, c = per_method.get("plain_" + est), per_method.get("constrained_" + est)
         if not p or not c:
             continue
-        per = {}
-        for d in p:
-            try:
-                per[d] = {"plain": tuple(int(x) for x in p[d].split("/")), "constrained": tuple(int(x) for x in c[d].split("/"))}
-            except (ValueError, KeyError):
-                continue
+        per = {d: {"plain": p[d], "constrained": c[d]} for d in p if d in c}
         kind, sentence = claims.outlier_finding(est, per)
         sentences.append(sentence)
     rep.add("## Paper 004: Harris + SURF with locality constraints (`harris_surf_constrained`)\n")
