@@ -1,4 +1,4 @@
-# The unit tests of the harness layers (rgbd_harness, rgbd_runner): no PCL, Open3D or CGAL. Shared by
+# The unit tests of the harness layers (every harness/ folder, rgbd_core up to rgbd_runner): no PCL, Open3D or CGAL. Shared by
 # rgbd_tests_harness (tests/CMakeLists.txt) and the sanitizer build's rgbd_tests_sanitized (fuzz/).
 set(RGBD_HARNESS_TESTS
   ${CMAKE_CURRENT_LIST_DIR}/test_associate.cpp
