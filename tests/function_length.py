@@ -9,6 +9,9 @@ list only shortens). Any other function over the limit fails.
   function_length.py SOURCE_DIR     prints "function length: PASS" or one line per violation, exit 1
   function_length.py --self-test    plants a long function, a grown listed one and a stale entry in a
                                     scratch tree and checks that each is reported
+  function_length.py --longest N SOURCE_DIR [FOLDER ...]
+                                    the N longest functions of FOLDERs (default: the checked ones), as
+                                    "lines name (file)": a closing note's before/after list
 """
 import os
 import re
@@ -103,9 +106,24 @@ def self_test():
     return 0
 
 
+def longest(root, n, folders):
+    rows = []
+    for folder in folders:
+        for dirpath, _, files in os.walk(os.path.join(root, folder)):
+            for file in files:
+                if file.endswith(".cpp"):
+                    rel = os.path.relpath(os.path.join(dirpath, file), root).replace(os.sep, "/")
+                    rows += [(lines, name, rel) for name, lines in functions(os.path.join(dirpath, file))]
+    for lines, name, rel in sorted(rows, key=lambda r: (-r[0], r[1], r[2]))[:n]:
+        print(f"{lines:4d} {name} ({rel})")
+    return 0
+
+
 def main():
     if sys.argv[1:] == ["--self-test"]:
         return self_test()
+    if sys.argv[1:2] == ["--longest"] and len(sys.argv) >= 4:
+        return longest(sys.argv[3], int(sys.argv[2]), sys.argv[4:] or FOLDERS)
     found = violations(sys.argv[1])
     for v in found:
         print(v)
