@@ -6,7 +6,8 @@ links only layers below it. Two layers of one rank are peers: neither includes t
                                           (LAYERS_DIR/<target>.txt) and its sources (LAYERS_DIR/<target>
                                           .sources.txt: the target's source folder, then its sources; each
                                           must lie in the target's own folder), both written by CMake
-  check_layers.py --self-test             plants an upward include, a sideways one, an upward link and a
+  check_layers.py --self-test             plants an upward include, a sideways one, a method including the
+                                          runner, an upward link, a method linking the results layer and a
                                           source outside its folder in a scratch tree; each must be reported
 
 Prints "layering: PASS" or one line per violation and exits 1.
@@ -37,6 +38,11 @@ LAYERS = [
     (10, "apps/cli", "rgbd-bench"),
 ]
 RANK = {target: rank for rank, _, target in LAYERS}
+# Beyond the ranks: the blocks, baselines and methods see the harness only through the method interface and
+# the data layers below it (the runner knows them only through the registry, and they never know the
+# runner). So algorithms/ may not include, and its targets may not link, what runs and reports experiments.
+NOT_FOR_ALGORITHMS = ["harness/results", "harness/report", "harness/runner"]
+ALGORITHM_TARGETS = ("rgbd_blocks", "rgbd_meshing", "rgbd_baselines", "rgbd_methods")
 FOLDER = {target: folder for _, folder, target in LAYERS}
 # Libraries the layers that know no method may not link (the harness stays light): everything in harness/.
 HEAVY = ("pcl_", "Open3D", "CGAL", "vtk")
@@ -72,6 +78,10 @@ def include_violations(root):
                     for lineno, line in enumerate(f, 1):
                         m = INCLUDE.match(line)
                         other = layer_of(m.group(1)) if m else None
+                        if other is not None and own[1].startswith("algorithms") and other[1] in NOT_FOR_ALGORITHMS:
+                            out.append(f"{rel}:{lineno}: includes {m.group(1)}: a method knows the harness only "
+                                       "through the method interface, never the runner, results or report")
+                            continue
                         if other is None or other[1] == own[1] or other[0] < own[0]:
                             continue
                         how = "a peer of" if other[0] == own[0] else "above"
@@ -96,6 +106,8 @@ def link_violations(layers_dir):
         for lib in read_list(path):
             if lib in RANK and RANK[lib] >= rank:
                 out.append(f"{target} links {lib}, which is not below it")
+            elif target in ALGORITHM_TARGETS and lib in RANK and FOLDER[lib] in NOT_FOR_ALGORITHMS:
+                out.append(f"{target} links {lib}: a method knows the harness only through the method interface")
             if target in LIGHT_TARGETS and any(h in lib for h in HEAVY):
                 out.append(f"{target} links {lib}: the harness layers must not need PCL, Open3D or CGAL")
     return out
@@ -136,8 +148,9 @@ def self_test():
         plant(tmp, "harness/report/ok.cpp", '#include "harness/results/experiment.hpp"\n#include "harness/io/csv.hpp"\n')
         plant(tmp, "harness/io/sideways.cpp", '#include "harness/core/pose.hpp"\n#include "harness/method/method.hpp"\n')
         plant(tmp, "algorithms/blocks/x.cpp", '#include "algorithms/blocks/meshing/poisson.hpp"\n')
+        plant(tmp, "algorithms/bar/bar.cpp", '#include "harness/runner/runner.hpp"\n')  # below by rank, still out
         for target in RANK:
-            links = {"rgbd_runner": "rgbd_report;rgbd_methods;Open3D::Open3D"}
+            links = {"rgbd_runner": "rgbd_report;rgbd_methods;Open3D::Open3D", "rgbd_baselines": "rgbd_blocks;rgbd_results"}
             plant(tmp, f"build/layers/{target}.txt", links.get(target, "Eigen3::Eigen") + "\n")
             sources = {"rgbd_report": "report.cpp;../runner/runner.cpp"}
             plant(tmp, f"build/layers/{target}.sources.txt", os.path.join(tmp, FOLDER[target]) + "\n" + sources.get(target, "") + "\n")
@@ -149,7 +162,9 @@ def self_test():
             any("harness/io/sideways.cpp:2: includes harness/method/method.hpp, which is a peer of" in v for v in inc),
             any("algorithms/blocks/x.cpp:1: includes algorithms/blocks/meshing/poisson.hpp, which is a peer" in v
                 for v in inc),
-            len(inc) == 3,
+            any("algorithms/bar/bar.cpp:1: includes harness/runner/runner.hpp: a method knows" in v for v in inc),
+            len(inc) == 4,
+            any("rgbd_baselines links rgbd_results: a method knows" in v for v in links),
             any("rgbd_runner links rgbd_methods, which is not below it" in v for v in links),
             any("rgbd_runner links Open3D::Open3D" in v for v in links),
             sources == ["rgbd_report builds harness/runner/runner.cpp, which is not in its folder harness/report"],
