@@ -13,6 +13,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import markdown  # noqa: E402
+from atomic import write_atomic  # noqa: E402
 import splits  # noqa: E402
 
 # Paper 000, Table I (8-core i7): frames -> (serial s, parallel s, speedup, efficiency %).
@@ -58,7 +59,6 @@ def main(results):
            "parallel ratio (the CI gate's definition), so it need not equal the ratio of the two medians. Paper: "
            "8-core i7 (its Table I).", ""]
     tables, tune = table(results)
-    plotted = {seq: [r[:5] for r in rows] for seq, rows in tables.items()}
     for seq, by_n in sorted(tables.items()):
         rows = [["%d" % n, "%.2f" % s, "%.2f" % p, "%.2f" % speedup, "%.1f" % eff, *PAPER.get(n, ("–",) * 4)]
                 for n, s, p, speedup, eff, _ in by_n]
@@ -68,9 +68,7 @@ def main(results):
         out.append("")
     if tune:
         out += [splits.NOTE, ""]
-    with open(os.path.join(results, "table1.md.tmp"), "w") as f:
-        f.write("\n".join(out) + "\n")
-    os.replace(os.path.join(results, "table1.md.tmp"), os.path.join(results, "table1.md"))
+    write_atomic(os.path.join(results, "table1.md"), "\n".join(out) + "\n")
     print("\n".join(out))
     try:
         import matplotlib
@@ -86,7 +84,7 @@ def main(results):
             ("fig8_efficiency", "efficiency [%]", lambda r: (r[4],), ([PAPER[n][3] for n in pn],))]
     for name, ylabel, pick, paper in figs:
         fig, ax = plt.subplots(figsize=(6.4, 4.2))
-        for seq, rows_ in plotted.items():
+        for seq, rows_ in tables.items():
             ns = [r[0] for r in rows_]
             values = list(zip(*[pick(r) for r in rows_]))
             labels = ["serial", "parallel (2 threads)"] if len(values) == 2 else [""]

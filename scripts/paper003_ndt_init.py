@@ -14,6 +14,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import markdown  # noqa: E402
+from atomic import write_atomic  # noqa: E402
 import splits  # noqa: E402
 
 
@@ -52,9 +53,7 @@ def main(results):
     if any(v["split"] == "tune" for v in table):
         out += ["", splits.NOTE]
     path = os.path.join(results, "ndt_init.md")
-    with open(path + ".tmp", "w") as f:
-        f.write("\n".join(out) + "\n")
-    os.replace(path + ".tmp", path)
+    write_atomic(path, "\n".join(out) + "\n")
     print("wrote " + path)
 
 

@@ -9,12 +9,14 @@ correspondences kept, what the reproduction report reads), each atomically.
 usage: /usr/bin/python3 scripts/paper004_outliers.py results/paper004_outliers
 """
 import csv
+import io
 import os
 import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import markdown  # noqa: E402
+from atomic import write_atomic  # noqa: E402
 import splits  # noqa: E402
 
 PUBLISHED = {"ransac": "121", "msac": "109", "mlesac": "113"}
@@ -60,10 +62,13 @@ def main(results):
     out += markdown.table(["method"] + [splits.mark(d, split[d]) for d in datasets], "l" + "r" * len(datasets), per_dataset)
     if any(split[d] == "tune" for d in datasets):
         out += ["", splits.NOTE]
-    write_atomic(os.path.join(results, "outliers.md"), "\n".join(out) + "\n")
-    write_atomic(os.path.join(results, "outliers.csv"),
-                 "method,dataset,split,outliers,kept\n" +
-                 "".join(f"{c['method']},{c['dataset']},{split[c['dataset']]},{c['outliers']},{c['kept']}\n" for c in counts))
+    table = io.StringIO()
+    writer = csv.DictWriter(table, ["method", "dataset", "split", "outliers", "kept"], lineterminator="\n")
+    writer.writeheader()
+    writer.writerows({**c, "split": split[c["dataset"]]} for c in counts)
+    for name, text in (("outliers.md", "\n".join(out) + "\n"), ("outliers.csv", table.getvalue())):
+        write_atomic(os.path.join(results, name), text)
+        print(os.path.join(results, name))
 
 
 def dataset_counts(rows, datasets):
@@ -77,13 +82,6 @@ def dataset_counts(rows, datasets):
                         "outliers": sum(int(r["gt_outliers"]) for r in mine if r.get("gt_outliers")),
                         "kept": sum(int(r["kept"]) for r in mine if r.get("kept"))})
     return out
-
-
-def write_atomic(path, text):
-    with open(path + ".tmp", "w") as f:
-        f.write(text)
-    os.replace(path + ".tmp", path)
-    print(path)
 
 
 if __name__ == "__main__":

@@ -16,6 +16,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import markdown  # noqa: E402
+from atomic import write_atomic  # noqa: E402
 import yaml  # noqa: E402
 
 MAX_RATE = 0.01
@@ -70,9 +71,7 @@ def main(results):
                "no T keeps constrained RANSAC under the rate: nothing chosen")
     md += ["", f"Verdict: the tune split chooses {verdict}.", ""]
     path = os.path.join(results, "threshold.md")
-    with open(path + ".tmp", "w") as f:
-        f.write("\n".join(md))
-    os.replace(path + ".tmp", path)
+    write_atomic(path, "\n".join(md))
     print(f"{path}: {verdict}")
     return 0
 

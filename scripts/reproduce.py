@@ -27,11 +27,11 @@ import csv
 import os
 import subprocess
 import sys
-import tempfile
 import time
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(REPO, "scripts"))
+from atomic import write_atomic  # noqa: E402
 PY = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 
 # claims_paper001's robot sequences (experiments/claims_paper001.yaml), each localised for Tables I/II.
@@ -129,14 +129,6 @@ def run_step(step, root, bench, quick, log, reuse_reason=None):
             log.write(f"step {name}: exit {rc} from {c[1] if c[0] == bench else c[1]}\n")
             return out, time.monotonic() - start, False
     return out, time.monotonic() - start, True
-
-
-def write_atomic(path, text):
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=os.path.dirname(path), prefix=".tmp_")
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
 
 
 def main():
