@@ -17,3 +17,5 @@ target_include_directories(rgbd_tests_sanitized PRIVATE ${CMAKE_SOURCE_DIR}/test
 target_link_libraries(rgbd_tests_sanitized PRIVATE rgbd_runner GTest::gtest_main)
 set_target_properties(rgbd_tests_sanitized PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 rgbd_unity(rgbd_tests_sanitized 7)
+include(${CMAKE_SOURCE_DIR}/cmake/fast_link.cmake)
+rgbd_fast_link(rgbd_tests_sanitized fuzz_tum_list fuzz_trajectory fuzz_redwood_log fuzz_experiment)

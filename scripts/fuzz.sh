@@ -8,7 +8,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
-cmake --preset sanitize >/dev/null
+. scripts/cmake_generator.sh
+# shellcheck disable=SC2046
+cmake --preset sanitize $(cmake_generator build-fuzz) >/dev/null
 cmake --build --preset sanitize -j"$(nproc)"
 jobs=$(nproc)
 # The harness layers' unit tests under ASan + UBSan first (any report fails them), in one gtest shard per

@@ -7,6 +7,7 @@
 #   bash scripts/main_job.sh [RESULTS_FOLDER]     (default results/default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. scripts/cmake_generator.sh
 OUT="${1:-results/default}"
 fail() { echo "main job: $*" >&2; exit 1; }
 timings=()
@@ -21,7 +22,10 @@ step() {  # step NAME COMMAND...: runs it, records its wall time
 }
 configure() {
   mkdir -p build
-  cmake --preset release >build/configure.log 2>&1 ||
+  local generator
+  generator=$(cmake_generator build)
+  # shellcheck disable=SC2086
+  cmake --preset release $generator >build/configure.log 2>&1 ||
     fail "CMake configure failed: $(grep -m1 -A2 'CMake Error' build/configure.log | tr '\n' ' ') (full log: build/configure.log)"
 }
 build() {

@@ -6,7 +6,7 @@
 # A failure says in one line what to do (no network or a broken package source, no sudo, a full disk).
 set -euo pipefail
 MAIN=(
-  build-essential cmake git pkg-config ca-certificates
+  build-essential cmake ninja-build git pkg-config ca-certificates   # ninja: scripts/cmake_generator.sh
   libeigen3-dev libopencv-dev libopencv-contrib-dev libpcl-dev libcgal-dev libopen3d-dev libceres-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libembree-dev libassimp-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev   # found at configure time, so one build folder serves both scripts

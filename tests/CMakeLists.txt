@@ -46,9 +46,15 @@ target_link_libraries(rgbd_tests_analysis PRIVATE rgbd_analysis GTest::gtest_mai
 # Each TEST is its own CTest test, so `ctest -j` spreads them over the cores. Label `quick`: the binaries
 # whose every test took under 1.5 s in a fresh-clone CI run (harness, blocks); `ctest -L quick` is the
 # developer's loop, plain `ctest` (what CI runs) runs everything.
+include(${CMAKE_SOURCE_DIR}/cmake/fast_link.cmake)
+rgbd_fast_link(rgbd_tests_harness rgbd_tests_blocks rgbd_tests_methods rgbd_tests_analysis)
+# The allocator settings the experiments run under (experiments/*.yaml `allocator:`: freed memory kept
+# instead of returned to the kernel after each large frame buffer). Without them the kernel's page faults
+# were 9-12% of the longest tests' time (measured, both ways back to back). Results do not depend on it.
+set(test_allocator "GLIBC_TUNABLES=glibc.malloc.trim_threshold=1073741824:glibc.malloc.mmap_threshold=33554432")
 foreach(binary rgbd_tests_harness rgbd_tests_blocks rgbd_tests_methods rgbd_tests_analysis)
   rgbd_unity(${binary} 7)
-  set(properties TIMEOUT 600)
+  set(properties TIMEOUT 600 ENVIRONMENT "${test_allocator}")
   if(binary STREQUAL "rgbd_tests_harness" OR binary STREQUAL "rgbd_tests_blocks")
     list(APPEND properties LABELS quick)
   endif()
