@@ -66,6 +66,6 @@ echo "per target (s, files):"
 awk '$2 ~ /\.o$/ {t="?"; n=split($2,a,"/"); for (i=1;i<=n;++i) if (a[i] ~ /\.dir$/) t=a[i]; sub(/\.dir$/,"",t); s[t]+=$1; c[t]++}
      END {for (t in s) printf "  %7.1f %3d %s\n", s[t], c[t], t}' "$RGBD_PROFILE_LOG" | sort -rn
 echo "ten slowest files (s):"
-grep '\.o$' "$RGBD_PROFILE_LOG" | sort -rn | head -10 | sed 's/^/  /'
+grep '\.o$' "$RGBD_PROFILE_LOG" | sort -rn | awk 'NR <= 10 {print "  " $0}'  # awk reads to the end: no SIGPIPE under pipefail
 echo "links (s):"
 grep -v '\.o$' "$RGBD_PROFILE_LOG" | sort -rn | sed 's/^/  /'

@@ -1,5 +1,8 @@
 // The synthetic generator: geometry (a known scene point lands at the right pixel and depth), the
 // Kinect noise model, determinism across seeds and thread counts, and the TUM folder it writes.
+#include <sys/stat.h>
+#include <sys/wait.h>
+
 #include <cmath>
 #include <filesystem>
 
@@ -140,4 +143,50 @@ TEST(Generator, WritesATumFolderTheReaderOpens) {
   // The stored ground truth is the path the generator rendered from.
   const auto path = make_camera_path(c.trajectory, SceneConfig{4, 5, 3}, c.frames, c.fps, c.seed);
   EXPECT_LT((truth->matrix() - path[2].matrix()).norm(), 1e-6);
+}
+
+// The tests' shared sequences (test_support.hpp): while one process holds a sequence's lock (it is
+// generating), another that asks for the same sequence waits instead of generating over it, then reuses
+// the folder the first one wrote (the same scene.txt inode, sent back through a pipe).
+TEST(Generator, ATestSequenceBeingGeneratedIsWaitedForNotReplaced) {
+  SequenceConfig c;
+  c.scene = "room-4x5";
+  c.frames = 2;
+  c.seed = 11;
+  const std::string name = "lock_check." + std::to_string(::getpid());
+  const auto dir = std::filesystem::temp_directory_path() / "rgbd_bench_tests" / "synthetic" / name;
+  const auto inode = [](const std::filesystem::path& p) {
+    struct stat st {};
+    return ::stat(p.c_str(), &st) == 0 ? static_cast<unsigned long long>(st.st_ino) : 0ull;
+  };
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir.parent_path());
+  const int fd = ::open((dir.string() + ".lock").c_str(), O_CREAT | O_RDWR, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX), 0);  // this process "is generating"
+  int pipe_fds[2];
+  ASSERT_EQ(::pipe(pipe_fds), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {  // the other process: returns only once the lock is free and the folder is there
+    ::close(fd);     // the inherited descriptor shares the parent's lock; the child takes its own
+    const unsigned long long seen = inode(std::filesystem::path(test::synthetic_sequence(c, name)) / "scene.txt");
+    ::_exit(::write(pipe_fds[1], &seen, sizeof seen) == sizeof seen ? 0 : 3);
+  }
+  ::usleep(300 * 1000);
+  int status = 0;
+  EXPECT_EQ(::waitpid(child, &status, WNOHANG), 0) << "the second process did not wait for the lock";
+  EXPECT_FALSE(generate_sequence(c, dir.string()).reused);  // generated here, under the lock
+  const unsigned long long written = inode(dir / "scene.txt");
+  ::close(fd);  // releases it
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  unsigned long long seen = 0;
+  EXPECT_EQ(::read(pipe_fds[0], &seen, sizeof seen), static_cast<ssize_t>(sizeof seen));
+  ::close(pipe_fds[0]);
+  ::close(pipe_fds[1]);
+  EXPECT_NE(written, 0ull);
+  EXPECT_EQ(seen, written) << "the second process replaced the folder instead of reusing it";
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove(dir.string() + ".lock");
 }

@@ -20,11 +20,13 @@ CellResult run(const std::string& dir, const std::map<std::string, std::string>&
   return run_cell(*m, open_dataset(dir), opt);
 }
 
-std::string synthetic60(const std::string& name) {
+// One folder for both tests that read it: the generator writes it atomically and a second process that
+// finds it generated with this config reuses it (harness/synth/generator.cpp).
+std::string synthetic60() {
   synth::SequenceConfig c;  // room-7x10 (paper 002's room), hand-held, Kinect noise
   c.frames = 60;
   c.seed = 1;
-  return test::synthetic_sequence(c, "sift_projection_60_" + name);
+  return test::synthetic_sequence(c, "sift_projection_60");
 }
 
 void print(const char* what, const CellResult& r) {
@@ -35,7 +37,7 @@ void print(const char* what, const CellResult& r) {
 }  // namespace
 
 TEST(SiftProjection, RigidVariantOnSixtySyntheticFramesIsUnderOneCentimetre) {
-  const CellResult r = run(synthetic60("rigid"), {{"estimator", "rigid"}});
+  const CellResult r = run(synthetic60(), {{"estimator", "rigid"}});
   print("synthetic 60, rigid", r);
   ASSERT_TRUE(r.ate) << r.metrics_note;
   EXPECT_EQ(r.ate->error.count, 60u);
@@ -49,7 +51,7 @@ TEST(SiftProjection, RigidVariantOnSixtySyntheticFramesIsUnderOneCentimetre) {
 TEST(SiftProjection, PaperAffineVariantRunsAndReportsItsConditioning) {
   // The paper's 12-unknown least squares is ill-conditioned when the matched points are nearly
   // coplanar (a wall filling the view): it runs on every pair, and its error is reported, not hidden.
-  const CellResult r = run(synthetic60("affine"), {});
+  const CellResult r = run(synthetic60(), {});
   print("synthetic 60, affine (paper)", r);
   ASSERT_TRUE(r.ate);
   size_t ok = 0;

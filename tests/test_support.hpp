@@ -3,6 +3,8 @@
 // fail under CI=true), scratch folders, and small synthetic sequences.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -48,8 +50,22 @@ inline std::string scratch_dir(const std::string& name) {
 }
 
 /// A small synthetic sequence, generated once per config into the temp dir and reused.
+/// Tests that read the same sequence share its folder. CTest runs them in parallel processes, and the
+/// generator replaces a folder it finds missing or of another config; so one process generates under an
+/// exclusive lock on NAME.lock while the others wait, then find the folder generated and reuse it (without
+/// the lock, a second process that had started generating would delete the folder the first is reading).
 inline std::string synthetic_sequence(const synth::SequenceConfig& c, const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "rgbd_bench_tests" / "synthetic" / name;
+  std::filesystem::create_directories(dir.parent_path());
+  struct Lock {
+    int fd;
+    explicit Lock(const std::string& path) : fd(::open(path.c_str(), O_CREAT | O_RDWR, 0644)) {
+      if (fd >= 0 && ::flock(fd, LOCK_EX) == 0) return;
+      if (fd >= 0) ::close(fd);
+      throw InputError(path + ": cannot lock the shared test sequence");
+    }
+    ~Lock() { ::close(fd); }  // closing releases the lock
+  } lock(dir.string() + ".lock");
   synth::generate_sequence(c, dir.string());
   return dir.string();
 }
