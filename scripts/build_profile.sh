@@ -14,7 +14,11 @@ set -euo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
 
 if [ "${1:-}" = "--compare" ]; then
+  [ $# -ge 3 ] || { echo "usage: scripts/build_profile.sh --compare REV_A REV_B [REPEATS]" >&2; exit 2; }
   a=$2; b=$3; repeats=${4:-2}
+  for rev in "$a" "$b"; do
+    git -C "$repo" rev-parse --verify -q "$rev^{commit}" >/dev/null || { echo "build_profile: $rev is not a revision of $repo" >&2; exit 2; }
+  done
   log=$(mktemp /tmp/rgbd_build_compare.XXXXXX)
   for ((i = 1; i <= repeats; ++i)); do
     for rev in "$a" "$b"; do

@@ -154,7 +154,7 @@ TEST(Generator, ATestSequenceBeingGeneratedIsWaitedForNotReplaced) {
   c.frames = 2;
   c.seed = 11;
   const std::string name = "lock_check." + std::to_string(::getpid());
-  const auto dir = std::filesystem::temp_directory_path() / "rgbd_bench_tests" / "synthetic" / name;
+  const auto dir = test::synthetic_dir(name);
   const auto inode = [](const std::filesystem::path& p) {
     struct stat st {};
     return ::stat(p.c_str(), &st) == 0 ? static_cast<unsigned long long>(st.st_ino) : 0ull;

@@ -20,8 +20,8 @@ CellResult run(const std::string& dir, const std::map<std::string, std::string>&
   return run_cell(*m, open_dataset(dir), opt);
 }
 
-// One folder for both tests that read it: the generator writes it atomically and a second process that
-// finds it generated with this config reuses it (harness/synth/generator.cpp).
+// One folder for both tests that read it: test::synthetic_sequence generates it once under a lock, and the
+// other test process waits and reuses it.
 std::string synthetic60() {
   synth::SequenceConfig c;  // room-7x10 (paper 002's room), hand-held, Kinect noise
   c.frames = 60;

@@ -49,13 +49,18 @@ inline std::string scratch_dir(const std::string& name) {
   return dir.string();
 }
 
-/// A small synthetic sequence, generated once per config into the temp dir and reused.
+/// The folder synthetic_sequence(c, NAME) generates into.
+inline std::filesystem::path synthetic_dir(const std::string& name) {
+  return std::filesystem::temp_directory_path() / "rgbd_bench_tests" / "synthetic" / name;
+}
+
+/// A small synthetic sequence, generated once per config into synthetic_dir(NAME) and reused.
 /// Tests that read the same sequence share its folder. CTest runs them in parallel processes, and the
 /// generator replaces a folder it finds missing or of another config; so one process generates under an
 /// exclusive lock on NAME.lock while the others wait, then find the folder generated and reuse it (without
 /// the lock, a second process that had started generating would delete the folder the first is reading).
 inline std::string synthetic_sequence(const synth::SequenceConfig& c, const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "rgbd_bench_tests" / "synthetic" / name;
+  const auto dir = synthetic_dir(name);
   std::filesystem::create_directories(dir.parent_path());
   struct Lock {
     int fd;
