@@ -53,7 +53,7 @@ if(Open3D_VERSION VERSION_LESS 0.16 OR Open3D_VERSION VERSION_GREATER_EQUAL 0.17
   message(FATAL_ERROR "Open3D 0.16 expected (Debian libopen3d-dev), found ${Open3D_VERSION}")
 endif()
 find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search registration filters features keypoints surface sample_consensus segmentation)
-find_package(ZLIB REQUIRED)       # committed per-pair files are gzipped (apps/analysis/realism_agreement.cpp)
+find_package(ZLIB REQUIRED)       # committed per-pair files are gzipped (harness/io/csv.cpp)
 find_package(CGAL 5.5 REQUIRED)   # header-only; surface meshing (algorithms/blocks/meshing)
 include(CGAL_Eigen3_support)      # CGAL::Eigen3_support: the sparse solver of Poisson reconstruction
 

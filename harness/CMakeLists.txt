@@ -27,7 +27,7 @@ add_library(RgbdBench::method ALIAS rgbd_method)
 
 # Rank 1, io: dataset readers (TUM, Redwood), images, trajectories, CSV, Markdown tables, atomic files.
 rgbd_folder_library(rgbd_io io)
-target_link_libraries(rgbd_io PUBLIC rgbd_core)
+target_link_libraries(rgbd_io PUBLIC rgbd_core PRIVATE ZLIB::ZLIB)  # gzipped per-pair and per-frame files
 # Where ../shared/datasets is found unless RGBD_BENCH_DATA or --data-root says otherwise (io/data_root.cpp).
 target_compile_definitions(rgbd_io PUBLIC RGBD_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

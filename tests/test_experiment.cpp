@@ -186,7 +186,8 @@ methods:
 }  // namespace rgbd
 
 // The tuning protocol's splits: a dataset that shares any frame or seed with the tune split is "tune",
-// one wholly inside a test entry is "test", anything else unlisted.
+// one that shares frames with both a tune and a test entry is "mixed", one wholly inside a test entry is
+// "test", anything else unlisted.
 TEST(Splits, DatasetsAreClassifiedByFramesAndSeeds) {
   const Experiment ex = parse_experiment(R"(
 datasets:
@@ -205,7 +206,7 @@ methods: [{method: m}]
   s.tune = {{"tum_fr1_xyz", 0, 120, std::nullopt}, {"", 0, size_t(-1), std::make_pair(uint64_t(1), uint64_t(10))}};
   s.test = {{"tum_fr1_xyz", 120, 240, std::nullopt}, {"tum_fr1_desk_9frames", 0, size_t(-1), std::nullopt},
             {"", 0, size_t(-1), std::make_pair(uint64_t(100), uint64_t(110))}};
-  const std::vector<std::string> expected = {"tune", "tune", "test", "tune", "test", "", "tune", "test", ""};
+  const std::vector<std::string> expected = {"mixed", "tune", "test", "mixed", "test", "", "tune", "test", ""};
   ASSERT_EQ(ex.datasets.size(), expected.size());
   for (size_t i = 0; i < expected.size(); ++i)
     EXPECT_EQ(dataset_split(ex.datasets[i], s), expected[i]) << ex.datasets[i].name;
@@ -213,6 +214,35 @@ methods: [{method: m}]
   const Splits project = load_splits(std::string(RGBD_BENCH_SOURCE_DIR) + "/experiments/splits.yaml");
   for (size_t i = 0; i < expected.size(); ++i)
     EXPECT_EQ(dataset_split(ex.datasets[i], project), expected[i]) << "project splits: " << ex.datasets[i].name;
+}
+
+// A unit is a synthetic seed or a recording: two folders cut from one recording are one unit, by the
+// splits' `recording:`, and a unit is on the test split when a test entry holds it.
+TEST(Splits, ChunksOfOneRecordingAreOneUnit) {
+  const Experiment ex = parse_experiment(R"(
+datasets:
+  - {name: a, data: tum_fr1_xyz, frames: "120:240"}
+  - {name: b, data: tum_fr1_xyz_240_339}
+  - {name: c, data: tum_fr3_cabinet_keyframes}
+  - {name: d, synthetic: {scene: room-4x5, seed: 105}}
+  - {name: e, data: somewhere/else}
+methods: [{method: m}]
+)", "units.yaml", "/data", "/synth");
+  Splits s;
+  s.tune = {{"tum_fr1_xyz", 0, 120, std::nullopt, "fr1_xyz"}};
+  s.test = {{"tum_fr1_xyz", 120, 240, std::nullopt, "fr1_xyz"}, {"tum_fr1_xyz_240_339", 0, size_t(-1), std::nullopt, "fr1_xyz"},
+            {"tum_fr3_cabinet_keyframes", 0, size_t(-1), std::nullopt, ""},
+            {"", 0, size_t(-1), std::make_pair(uint64_t(100), uint64_t(110))}};
+  const std::vector<std::string> units = {"recording:fr1_xyz", "recording:fr1_xyz", "recording:tum_fr3_cabinet_keyframes",
+                                          "synthetic:105", "recording:else"};
+  for (size_t i = 0; i < units.size(); ++i) EXPECT_EQ(dataset_unit(ex.datasets[i], s), units[i]) << ex.datasets[i].name;
+  EXPECT_TRUE(unit_on_test_split("recording:fr1_xyz", s));
+  EXPECT_TRUE(unit_on_test_split("synthetic:109", s));
+  EXPECT_FALSE(unit_on_test_split("synthetic:110", s));
+  EXPECT_FALSE(unit_on_test_split("synthetic:5", s));
+  EXPECT_FALSE(unit_on_test_split("recording:else", s));
+  EXPECT_STREQ(split_mark("mixed"), "\u2021");
+  EXPECT_STREQ(split_mark("test"), "");
 }
 
 TEST(Experiment, ALongSyntheticDescriptionGetsAShortUniqueFolder) {

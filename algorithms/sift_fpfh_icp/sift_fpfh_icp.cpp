@@ -4,11 +4,15 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <opencv2/imgproc.hpp>
+
 #include "algorithms/blocks/features/fpfh.hpp"
+#include "algorithms/blocks/features/sift_features.hpp"
 #include "algorithms/blocks/features/normals.hpp"
 #include "algorithms/blocks/filters/voxel_grid.hpp"
 #include "algorithms/blocks/matching/nearest_neighbour.hpp"
 #include "algorithms/blocks/points/pcl_cloud.hpp"
+#include "harness/core/backproject.hpp"
 #include "harness/core/error.hpp"
 
 namespace rgbd {
@@ -21,6 +25,22 @@ struct FeatureFrame : PreparedFrame {
   std::unique_ptr<blocks::IcpCloud> surface;  ///< filtered cloud with its kd-tree, the ICP target
   std::unique_ptr<blocks::IcpCloud> moving;   ///< the same thinned to icp_source_voxel, the ICP source
 };
+
+/// Sec. IV-B's 2D SIFT keypoints of the colour image (OpenCV's defaults), each at the 3D point its depth
+/// gives: the "normal key points" sec. VII compares the surface SIFT points with.
+blocks::ColorCloud::Ptr image_keypoints(const RgbdFrame& frame, const Intrinsics& K, double max_depth) {
+  cv::Mat grey;
+  cv::cvtColor(frame.bgr, grey, cv::COLOR_BGR2GRAY);
+  const auto features = blocks::SiftDetector{}.detect_and_describe(grey);
+  blocks::ColorCloud::Ptr cloud(new blocks::ColorCloud);
+  for (const auto& p : backproject_keypoints(K, frame.depth, features.keypoints, false)) {
+    if (!p.allFinite() || p.z() <= 0 || p.z() > max_depth) continue;
+    pcl::PointXYZRGB q;
+    q.x = float(p.x()), q.y = float(p.y()), q.z = float(p.z());
+    cloud->push_back(q);
+  }
+  return cloud;
+}
 
 /// Modules 5-6's initial guess: keypoint correspondences (FPFH, or keypoint xyz), RANSAC over them; false
 /// (r.failure says why) when too few survive.
@@ -69,6 +89,7 @@ bool ransac_guess(const SiftFpfhIcp::Setting& setting, const FeatureFrame& targe
 const ParamTable<SiftFpfhIcp::Setting>& SiftFpfhIcp::parameters() {
   using C = Setting::Correspondences;
   using G = Setting::InitialGuess;
+  using KP = Setting::Keypoints;
   static const auto table =
       ParamTable<Setting>(kKey)
           .add("pixel_stride", RGBD_FIELD(pixel_stride), "cloud from every n-th pixel (paper: all, ~300k points)",
@@ -88,6 +109,10 @@ const ParamTable<SiftFpfhIcp::Setting>& SiftFpfhIcp::parameters() {
                tuned::kDesign, Range::at_least(1))
           .add("sift_min_contrast", RGBD_FIELD(sift.min_contrast), "module 3: minimum DoG contrast (intensity 0-255)",
                tuned::kLibrary, Range::at_least(0))
+          .choice("keypoints", RGBD_FIELD(keypoints), {{"sift3d", KP::Sift3d}, {"image_sift", KP::ImageSift}},
+                  "sift3d: 3D SIFT on the cloud's intensity (sec. IV-C, the method); image_sift: the colour image's 2D "
+                  "SIFT keypoints back-projected (sec. IV-B's, the 'normal key points' of sec. VII's comparison)",
+                  tuned::kPaper)
           .add("fpfh_radius", RGBD_FIELD(fpfh_radius), "module 4: FPFH radius (m), > normal radius (Rusu 2009)",
                tuned::kDesign, Range::above(0))
           .choice("correspondences", RGBD_FIELD(correspondences), {{"fpfh", C::Fpfh}, {"sift_xyz", C::SiftXyz}},
@@ -147,9 +172,12 @@ std::unique_ptr<PreparedFrame> SiftFpfhIcp::prepare(const RgbdFrame& frame, cons
   // ICP from the identity (sec. VII's comparison) matches nothing: no keypoints, no descriptors.
   const bool matching = setting_.initial_guess == Setting::InitialGuess::Ransac;
   out->keypoint_cloud.reset(new blocks::ColorCloud);
-  if (matching) {
+  if (matching && setting_.keypoints == Setting::Keypoints::Sift3d) {
     ScopedStage stage(times, "sift3d");  // module 3
     out->keypoint_cloud = blocks::Sift3D{setting_.sift}.detect(filtered);
+  } else if (matching) {
+    ScopedStage stage(times, "sift2d");
+    out->keypoint_cloud = image_keypoints(frame, K, setting_.max_depth);
   }
   if (matching && setting_.correspondences == Setting::Correspondences::Fpfh) {
     ScopedStage stage(times, "fpfh");  // module 4

@@ -30,6 +30,10 @@ class SiftFpfhIcp final : public RegistrationMethod {
     double voxel_leaf = 0.02;      ///< module 1, cloud filtering (m); see parameters(): the tune split, with a caveat
     double normal_radius = 0.05;   ///< module 2 (m)
     blocks::Sift3D::Setting sift;  ///< module 3
+    /// sec. VII's comparison: the surface SIFT points of sec. IV-C (the method), or "normal" keypoints, the 2D
+    /// SIFT keypoints of the colour image (sec. IV-B) back-projected through the depth image.
+    enum class Keypoints { Sift3d, ImageSift };
+    Keypoints keypoints = Keypoints::Sift3d;
     double fpfh_radius = 0.10;     ///< module 4 (m); larger than the normal radius (Rusu 2009)
     enum class Correspondences { Fpfh, SiftXyz };  ///< Fig. 4's two variants
     Correspondences correspondences = Correspondences::Fpfh;

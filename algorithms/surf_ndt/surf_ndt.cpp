@@ -19,6 +19,7 @@ struct SurfFrame : PreparedFrame {
   std::vector<Eigen::Vector3d> points;     ///< per keypoint, from the depth image; NaN without depth
   std::vector<Eigen::Vector3f> ndt_source; ///< this frame as NDT's moving cloud (source_voxel)
   std::vector<Eigen::Vector3f> ndt_target; ///< this frame as NDT's fixed cloud (target_voxel)
+  std::unique_ptr<blocks::IcpCloud> icp_source, icp_target;  ///< refine = icp: the same clouds with kd-trees
 };
 
 }  // namespace
@@ -28,6 +29,12 @@ const ParamTable<SurfNdt::Setting>& SurfNdt::parameters() {
   using IG = Setting::InitialGuess;
   static const auto table =
       ParamTable<Setting>(kKey)
+          .choice("features", RGBD_FIELD(features), {{"surf", Setting::Features::Surf}, {"sift", Setting::Features::Sift}},
+                  "surf: the paper's 2D features; sift: OpenCV's 2D SIFT instead (sec. 3.2 found SURF more effective)",
+                  tuned::kPaper)
+          .choice("refine", RGBD_FIELD(refine), {{"ndt", Setting::Refine::Ndt}, {"icp", Setting::Refine::Icp}},
+                  "ndt: the paper's refinement; icp: point-to-point ICP instead (sec. 3.2: needs a strong initial estimate)",
+                  tuned::kPaper)
           .add("hessian_threshold", RGBD_FIELD(surf.hessian_threshold),
                "SURF det(H) threshold on 0-255 grey (OpenCV's scale); the paper gives none", tuned::kLibrary, Range::above(0))
           .add("upright", RGBD_FIELD(surf.upright), "U-SURF: no orientation (handheld Kinect frames rotate little)", tuned::kDesign)
@@ -72,6 +79,10 @@ const ParamTable<SurfNdt::Setting>& SurfNdt::parameters() {
           .add("ndt_iterations", RGBD_FIELD(ndt.max_iterations),
                "NDT iteration cap (PCL's default 35); 0 skips NDT (the feature guess alone)", tuned::kLibrary,
                Range::at_least(0))
+          .add("icp_max_distance_m", RGBD_FIELD(icp.max_correspondence_distance),
+               "refine = icp: correspondence distance (m), the blocks' default", tuned::kLibrary, Range::above(0))
+          .add("icp_iterations", RGBD_FIELD(icp.max_iterations), "refine = icp: iteration cap, the blocks' default",
+               tuned::kLibrary, Range::at_least(1))
           .add("inlier_threshold_m", RGBD_FIELD(inlier_threshold_m),
                "3D pairs within this of the final transform count as inliers (reporting only)", tuned::kDesign,
                Range::above(0));
@@ -81,10 +92,12 @@ const ParamTable<SurfNdt::Setting>& SurfNdt::parameters() {
 std::unique_ptr<PreparedFrame> SurfNdt::prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const {
   auto out = std::make_unique<SurfFrame>();
   if (setting_.initial_guess == Setting::InitialGuess::Features) {  // NDT from identity uses no features: skip their cost
-    ScopedStage stage(times, "surf");
+    const bool sift = setting_.features == Setting::Features::Sift;
+    ScopedStage stage(times, sift ? "sift" : "surf");
     cv::Mat grey;
     cv::cvtColor(frame.bgr, grey, cv::COLOR_BGR2GRAY);
-    out->features = blocks::Surf{setting_.surf}.detect_and_describe(grey);
+    out->features = sift ? blocks::SiftDetector{setting_.sift}.detect_and_describe(grey)
+                         : blocks::Surf{setting_.surf}.detect_and_describe(grey);
   }
   {
     // Sec. 3.2: each 2D keypoint's 3D position is read from the organised (pixel-registered) cloud.
@@ -97,6 +110,11 @@ std::unique_ptr<PreparedFrame> SurfNdt::prepare(const RgbdFrame& frame, const In
     out->ndt_source = blocks::xyz_of(*blocks::voxel_downsample(cloud, setting_.source_voxel));
     out->ndt_target = blocks::xyz_of(*blocks::voxel_downsample(cloud, setting_.target_voxel));
   }
+  if (setting_.refine == Setting::Refine::Icp && !out->ndt_source.empty() && !out->ndt_target.empty()) {
+    ScopedStage stage(times, "kdtree");
+    out->icp_source = std::make_unique<blocks::IcpCloud>(out->ndt_source);
+    out->icp_target = std::make_unique<blocks::IcpCloud>(out->ndt_target);
+  }
   out->keypoints = out->features.keypoints.size();
   return out;
 }
@@ -108,8 +126,10 @@ bool SurfNdt::feature_guess(const PreparedFrame& target_base, const PreparedFram
   std::vector<cv::DMatch> matches;
   {
     ScopedStage stage(r.times, "match");
-    matches = blocks::FlannRatioMatcher{setting_.matching}.match(source.features.descriptors, source.features.keypoints,
-                                                                 target.features.descriptors, target.features.keypoints);
+    auto matching = setting_.matching;  // the Laplacian sign is SURF's: SIFT keypoints carry none
+    matching.same_laplacian = matching.same_laplacian && setting_.features == Setting::Features::Surf;
+    matches = blocks::FlannRatioMatcher{matching}.match(source.features.descriptors, source.features.keypoints,
+                                                        target.features.descriptors, target.features.keypoints);
   }
   r.counts.emplace_back("matches_flann", double(matches.size()));
   // Sec. 3.2 / Fig. 4: the homography's RANSAC inliers are the matches kept; the homography itself is
@@ -171,6 +191,33 @@ bool SurfNdt::feature_guess(const PreparedFrame& target_base, const PreparedFram
   return true;
 }
 
+void SurfNdt::count_inliers(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst,
+                           double refine_rmse, PairResult& r) const {
+  double sq = 0;
+  for (double e : blocks::residuals(r.T_target_source.matrix().topRows<3>(), src, dst))
+    if (e < setting_.inlier_threshold_m) ++r.inliers, sq += e * e;
+  r.fitness = r.inliers ? std::sqrt(sq / r.inliers) : refine_rmse;
+}
+
+PairResult& SurfNdt::refine_by_icp(const PreparedFrame& source_base, const PreparedFrame& target_base, const Pose& guess,
+                                   const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst,
+                                   PairResult& r) const {
+  const auto& target = static_cast<const SurfFrame&>(target_base);
+  const auto& source = static_cast<const SurfFrame&>(source_base);
+  blocks::LocalRegistrationResult icp;
+  {
+    ScopedStage stage(r.times, "icp");
+    icp = blocks::IcpPointToPoint{setting_.icp}.align(*source.icp_source, *target.icp_target, guess);
+  }
+  r.counts.emplace_back("icp_converged", icp.converged ? 1 : 0);
+  r.counts.emplace_back("icp_correction_m", (icp.transform.translation() - guess.translation()).norm());
+  r.T_target_source = icp.transform;
+  count_inliers(src, dst, icp.rmse, r);
+  r.ok = r.T_target_source.matrix().allFinite();
+  if (!r.ok) r.failure = "ICP returned a non-finite transform";
+  return r;
+}
+
 PairResult SurfNdt::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
                                   const PairContext& ctx) const {
   const auto& target = static_cast<const SurfFrame&>(target_base);
@@ -185,6 +232,7 @@ PairResult SurfNdt::register_pair(const PreparedFrame& target_base, const Prepar
     return r;
   }
   const Pose guess = r.T_target_source;  // identity unless the features gave a guess
+  if (setting_.refine == Setting::Refine::Icp) return refine_by_icp(source, target, guess, src, dst, r);
   blocks::NdtRefine::Result ndt;
   ndt.transform = guess;
   if (setting_.ndt.max_iterations > 0) {  // 0: the feature guess alone, to measure what NDT adds
@@ -200,11 +248,8 @@ PairResult SurfNdt::register_pair(const PreparedFrame& target_base, const Prepar
     return r;
   }
   r.T_target_source = ndt.transform;
-  double sq = 0;
-  for (double e : blocks::residuals(r.T_target_source.matrix().topRows<3>(), src, dst))
-    if (e < setting_.inlier_threshold_m) ++r.inliers, sq += e * e;
   // Fitness: the feature pairs' inlier RMSE when there are pairs, else NDT's nearest-point RMSE.
-  r.fitness = r.inliers ? std::sqrt(sq / r.inliers) : std::sqrt(ndt.fitness);
+  count_inliers(src, dst, std::sqrt(ndt.fitness), r);
   // PCL's NDT stops at its iteration cap without "converging" yet usually with a usable pose; the
   // runner judges every pose against ground truth, so an unconverged NDT is reported, not discarded.
   r.ok = true;

@@ -6,6 +6,9 @@
 //   surviving pairs -> NDT refinement (Magnusson 2009) from that guess -> pose; the runner chains.
 // The paper gives no numeric parameter: every value below is ours, recorded in parameters().
 // `initial_guess: identity` runs NDT without the feature guess (the paper's Fig. 7 failure case).
+// Two variants test sec. 3.2's asides and change nothing by default: `features: sift` puts OpenCV's 2D SIFT
+// where SURF was ("more effective to use SURF features over SIFT"), and `refine: icp` puts point-to-point
+// ICP where NDT was ("found to require a strong initial alignment estimate").
 // Known weakness (scripts/motion_scale.py): on the test half of fr1/xyz (frames
 // 120-239) NDT shrinks the motion it refines. Over 1 s windows the estimate holds 0.935 of the true
 // translation and 0.932 of the true rotation; the feature guess alone (ndt_iterations = 0) holds 1.009 and
@@ -18,6 +21,7 @@
 
 #include "algorithms/blocks/features/surf.hpp"
 #include "algorithms/blocks/matching/flann_matching.hpp"
+#include "algorithms/blocks/refine/icp_point_to_point.hpp"
 #include "algorithms/blocks/refine/ndt.hpp"
 #include "algorithms/blocks/robust/homography_filter.hpp"
 #include "algorithms/blocks/robust/ransac.hpp"
@@ -33,7 +37,10 @@ class SurfNdt final : public RegistrationMethod {
   static constexpr const char* kPaper = "paper 003 (CPSC601.58 Project: 3D Reconstruction), sec. 3.2";
 
   struct Setting {
+    enum class Features { Surf, Sift };
+    Features features = Features::Surf;  ///< sec. 3.2: SURF, chosen over SIFT by the authors' trials
     blocks::Surf::Setting surf;
+    blocks::SiftDetector::Setting sift;  ///< features = sift: OpenCV's defaults (Lowe 2004)
     blocks::FlannRatioMatcher::Setting matching;
     enum class MatchFilter { Homography, Rigid3d, None };
     MatchFilter match_filter = MatchFilter::Homography;  ///< the paper's, its sec. 5 suggestion, or none
@@ -49,7 +56,10 @@ class SurfNdt final : public RegistrationMethod {
     double max_depth = 4.0;           ///< m; Kinect depth beyond is too noisy
     double source_voxel = 0.05;       ///< m; the moving cloud, thinned for speed
     double target_voxel = 0.02;       ///< m; the fixed cloud, dense enough for >= 6 points per NDT cell
+    enum class Refine { Ndt, Icp };
+    Refine refine = Refine::Ndt;      ///< sec. 3.2: NDT, chosen over ICP, which needs a strong initial estimate
     blocks::NdtRefine::Setting ndt;
+    blocks::IcpPointToPoint::Setting icp;  ///< refine = icp: PCL's point-to-point ICP on the same two clouds
     Setting() {
       // Chosen on the tune split (experiments/tuning/surf_ndt.yaml, fr1/xyz frames 0-119 every 5th frame and a
       // synthetic tune sequence): 15 cm cells, short line-search steps and a tight convergence test. PCL's
@@ -74,6 +84,14 @@ class SurfNdt final : public RegistrationMethod {
   /// FLANN matches -> filter -> 3D pairs -> least squares; false with r.failure set when it cannot.
   bool feature_guess(const PreparedFrame& target, const PreparedFrame& source, const PairContext& ctx,
                      PairResult& r, std::vector<Eigen::Vector3d>& src, std::vector<Eigen::Vector3d>& dst) const;
+  /// The feature pairs within inlier_threshold_m of the final pose: r.inliers, and r.fitness as their RMSE
+  /// (refine_rmse, the refinement's own, when there are none).
+  void count_inliers(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst,
+                     double refine_rmse, PairResult& r) const;
+  /// refine = icp: point-to-point ICP from the guess on the NDT clouds.
+  PairResult& refine_by_icp(const PreparedFrame& source, const PreparedFrame& target, const Pose& guess,
+                            const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst,
+                            PairResult& r) const;
   Setting setting_;
 };
 

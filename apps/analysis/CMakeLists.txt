@@ -13,5 +13,5 @@ add_library(rgbd_analysis STATIC
   realism_agreement.cpp
   realism_motion.cpp
 )
-target_link_libraries(rgbd_analysis PUBLIC rgbd_runner rgbd_methods rgbd_meshing PRIVATE ZLIB::ZLIB)  # gzipped pairs.csv
+target_link_libraries(rgbd_analysis PUBLIC rgbd_runner rgbd_methods rgbd_meshing)
 rgbd_unity(rgbd_analysis 5)

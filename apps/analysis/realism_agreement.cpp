@@ -14,7 +14,6 @@
 #include "harness/io/markdown_table.hpp"
 #include "harness/metrics/stats.hpp"
 
-#include <zlib.h>
 
 namespace rgbd {
 namespace {
@@ -29,26 +28,9 @@ bool name_matches(const std::string& name, const std::string& list) {
   return false;
 }
 
-/// The bytes of a gzip file (zlib), or InputError naming the file.
-std::string gunzip(const std::filesystem::path& gz) {
-  gzFile f = gzopen(gz.c_str(), "rb");
-  if (!f) throw InputError(gz.string() + ": cannot open");
-  std::string text;
-  char buffer[1 << 16];
-  int n = 0;
-  while ((n = gzread(f, buffer, sizeof buffer)) > 0) text.append(buffer, size_t(n));
-  gzclose(f);
-  if (n < 0) throw InputError(gz.string() + ": not a complete gzip file");
-  return text;
-}
-
 /// pairs.csv, or its gzipped copy (committed realism folders keep only that).
 CsvTable read_pairs(const std::string& runs_dir) {
-  const auto plain = std::filesystem::path(runs_dir) / "pairs.csv";
-  if (std::filesystem::exists(plain)) return read_csv(plain.string());
-  const auto gz = std::filesystem::path(runs_dir) / "pairs.csv.gz";
-  if (!std::filesystem::exists(gz)) throw InputError(runs_dir + ": no pairs.csv or pairs.csv.gz");
-  return parse_csv(gunzip(gz), gz.string());
+  return read_csv_or_gz((std::filesystem::path(runs_dir) / "pairs.csv").string());
 }
 
 int need(const CsvTable& t, const char* column, const std::string& where) {

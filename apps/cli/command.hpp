@@ -60,5 +60,6 @@ Command add_schema(CLI::App& app, Context& ctx);
 Command add_serve(CLI::App& app, Context& ctx);
 Command add_agreement(CLI::App& app, Context& ctx);
 Command add_stats(CLI::App& app, Context& ctx);
+Command add_claims(CLI::App& app, Context& ctx);
 
 }  // namespace rgbd::cli

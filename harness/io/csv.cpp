@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "harness/core/error.hpp"
+
+#include <zlib.h>
 
 namespace rgbd {
 namespace {
@@ -42,6 +45,32 @@ CsvTable read_csv(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_csv(ss.str(), path);
+}
+
+namespace {
+/// The bytes of a gzip file (zlib), or InputError naming the file.
+std::string gunzip(const std::string& gz) {
+  gzFile f = gzopen(gz.c_str(), "rb");
+  if (!f) throw InputError(gz + ": cannot open");
+  std::string text;
+  char buffer[1 << 16];
+  int n = 0;
+  while ((n = gzread(f, buffer, sizeof buffer)) > 0) text.append(buffer, size_t(n));
+  gzclose(f);
+  if (n < 0) throw InputError(gz + ": not a complete gzip file");
+  return text;
+}
+}  // namespace
+
+bool csv_or_gz_exists(const std::string& path) {
+  return std::filesystem::exists(path) || std::filesystem::exists(path + ".gz");
+}
+
+CsvTable read_csv_or_gz(const std::string& path) {
+  if (std::filesystem::exists(path)) return read_csv(path);
+  const std::string gz = path + ".gz";
+  if (!std::filesystem::exists(gz)) throw InputError(path + ": no such file (nor " + gz + ")");
+  return parse_csv(gunzip(gz), gz);
 }
 
 CsvTable parse_csv(const std::string& text, const std::string& path) {

@@ -19,6 +19,11 @@ std::string to_csv(const CsvTable& table);
 CsvTable read_csv(const std::string& path);
 /// The same for CSV text already in memory (a decompressed file); `path` names it in the errors.
 CsvTable parse_csv(const std::string& text, const std::string& path);
+/// `path`, or its gzipped copy `path`.gz (the committed form of per-pair and per-frame files): InputError
+/// naming the file when neither exists or the gzip file is cut short.
+CsvTable read_csv_or_gz(const std::string& path);
+/// Whether `path` or `path`.gz exists.
+bool csv_or_gz_exists(const std::string& path);
 
 /// v with `digits` decimals; `if_not_finite` for NaN / infinity (an empty CSV field, a dash in a table).
 std::string format_fixed(double v, int digits, const char* if_not_finite = "");

@@ -22,19 +22,16 @@
 #include <yaml-cpp/yaml.h>
 
 #include "harness/core/eigen_kernels.hpp"
+#include "harness/io/command.hpp"
 #include "harness/results/results_schema.hpp"
 #include "harness/synth/raycaster.hpp"
 
 namespace rgbd {
 namespace {
 
-std::string run_command(const std::string& cmd) {
-  std::string out;
-  if (FILE* p = ::popen(cmd.c_str(), "r")) {
-    std::array<char, 256> buf;
-    while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-    ::pclose(p);
-  }
+/// What a command prints, without its trailing line break ("" when it fails).
+std::string command_line_output(const std::string& cmd) {
+  std::string out = run_command(cmd).out;
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
   return out;
 }
@@ -116,10 +113,10 @@ nlohmann::json build_metadata(const Experiment& ex, const nlohmann::json& alloca
   const std::string src = RGBD_BENCH_SOURCE_DIR;
   m["experiment"] = ex.name;
   m["results_schema_version"] = kResultsSchemaVersion;  // results/SCHEMA.md
-  m["git"]["revision"] = run_command("git -C '" + src + "' rev-parse HEAD 2>/dev/null");
+  m["git"]["revision"] = command_line_output("git -C '" + src + "' rev-parse HEAD 2>/dev/null");
   // Uncommitted changes outside the committed reference results: a reproduction run rewrites results/ and
   // paper/REPRODUCTION.md as it goes, which says nothing about the code that ran.
-  m["git"]["dirty"] = !run_command("git -C '" + src + "' status --porcelain --untracked-files=no -- . ':(exclude)results' "
+  m["git"]["dirty"] = !command_line_output("git -C '" + src + "' status --porcelain --untracked-files=no -- . ':(exclude)results' "
                                    "':(exclude)paper/REPRODUCTION.md' 2>/dev/null").empty();
   m["git"]["dirty_ignores"] = "results/, paper/REPRODUCTION.md";
   m["compiler"] = std::string(__VERSION__);
@@ -136,7 +133,7 @@ nlohmann::json build_metadata(const Experiment& ex, const nlohmann::json& alloca
                                     std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
                                     std::to_string(NLOHMANN_JSON_VERSION_PATCH);
   m["libraries"]["debian_packages"] =
-      run_command("dpkg-query -W -f='${Package}=${Version} ' libopencv-dev libpcl-dev libopen3d-dev libcgal-dev libembree-dev libassimp-dev "
+      command_line_output("dpkg-query -W -f='${Package}=${Version} ' libopencv-dev libpcl-dev libopen3d-dev libcgal-dev libembree-dev libassimp-dev "
                   "libeigen3-dev libyaml-cpp-dev 2>/dev/null");
   m["cpu"] = cpu_description();
   m["cpu"]["hardware_threads"] = std::thread::hardware_concurrency();

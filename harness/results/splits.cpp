@@ -1,5 +1,6 @@
 #include "harness/results/splits.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -33,6 +34,7 @@ std::vector<SplitEntry> parse_entries(const YAML::Node& list, const std::string&
     const YAML::Node e = list[i];
     SplitEntry s;
     if (e["data"]) s.data = e["data"].as<std::string>();
+    if (e["recording"]) s.recording = e["recording"].as<std::string>();
     if (e["frames"]) std::tie(s.first, s.last) = parse_range(e["frames"].as<std::string>(), at + ".frames");
     if (e["synthetic_seeds"]) s.seeds = parse_range(e["synthetic_seeds"].as<std::string>(), at + ".synthetic_seeds");
     if (s.data.empty() == !s.seeds) throw ConfigError(at + ": give either data: or synthetic_seeds:");
@@ -55,6 +57,8 @@ bool overlaps(const DatasetSpec& d, const SplitEntry& e) {
   if (d.synthetic || !ends_with_folder(d.path, e.data)) return false;
   return std::max(d.options.first, e.first) < std::min(d.options.last, e.last);
 }
+
+const std::string& recording_of(const SplitEntry& e) { return e.recording.empty() ? e.data : e.recording; }
 
 bool inside(const DatasetSpec& d, const SplitEntry& e) {
   if (!overlaps(d, e)) return false;
@@ -90,10 +94,36 @@ const Splits& project_splits() {
 }
 
 std::string dataset_split(const DatasetSpec& dataset, const Splits& splits) {
-  for (const auto& e : splits.tune)
-    if (overlaps(dataset, e)) return "tune";
-  for (const auto& e : splits.test)
-    if (inside(dataset, e)) return "test";
+  const auto any = [&](const std::vector<SplitEntry>& entries, bool (*test)(const DatasetSpec&, const SplitEntry&)) {
+    return std::any_of(entries.begin(), entries.end(), [&](const SplitEntry& e) { return test(dataset, e); });
+  };
+  if (any(splits.tune, overlaps)) return any(splits.test, overlaps) ? "mixed" : "tune";
+  return any(splits.test, inside) ? "test" : "";
+}
+
+std::string dataset_unit(const DatasetSpec& dataset, const Splits& splits) {
+  if (dataset.synthetic) return "synthetic:" + std::to_string(dataset.synthetic->seed);
+  for (const auto* entries : {&splits.test, &splits.tune})
+    for (const auto& e : *entries)
+      if (!e.seeds && ends_with_folder(dataset.path, e.data)) return "recording:" + recording_of(e);
+  return "recording:" + std::filesystem::path(dataset.path).lexically_normal().filename().string();
+}
+
+bool unit_on_test_split(const std::string& unit, const Splits& splits) {
+  const std::string synthetic = "synthetic:", recording = "recording:";
+  for (const auto& e : splits.test) {
+    if (e.seeds && unit.rfind(synthetic, 0) == 0) {
+      const auto seed = std::stoull(unit.substr(synthetic.size()));
+      if (seed >= e.seeds->first && seed < e.seeds->second) return true;
+    }
+    if (!e.seeds && unit == recording + recording_of(e)) return true;
+  }
+  return false;
+}
+
+const char* split_mark(const std::string& split) {
+  if (split == "tune") return "\u2020";
+  if (split == "mixed") return "\u2021";
   return "";
 }
 

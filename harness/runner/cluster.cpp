@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "harness/core/error.hpp"
+#include "harness/io/command.hpp"
 #include "harness/io/atomic_file.hpp"
 #include "harness/report/report.hpp"
 
@@ -18,22 +19,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Output of a command and its exit status (sbatch's job id, or why it refused).
-std::pair<int, std::string> run_command(const std::string& command) {
-  std::string out;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return {-1, "cannot start: " + command};
-  std::array<char, 512> buf;
-  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-/// Single quotes for the shell.
-std::string shell_quoted(const std::string& s) {
-  std::string q = "'";
-  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  return q + "'";
+/// Output of a command (standard error too) and its exit status (sbatch's job id, or why it refused).
+std::pair<int, std::string> run_with_stderr(const std::string& command) {
+  const CommandOutput r = run_command(command + " 2>&1");
+  return {r.status, r.status == -1 && r.out.empty() ? "cannot start: " + command : r.out};
 }
 
 /// sbatch --time from the per-cell timeout: the limit plus the setup around the cell, in whole minutes.
@@ -154,12 +143,12 @@ SlurmJob write_slurm_job(const Experiment& ex, const std::string& out_dir_arg, c
     auto job_id = [](const std::string& out) { return out.substr(0, out.find_first_of(";\n")); };
     std::string dependency;
     if (!job.tasks.empty()) {
-      const auto [rc, out] = run_command("sbatch --parsable " + shell_quoted(job.array_script));
+      const auto [rc, out] = run_with_stderr("sbatch --parsable " + shell_quoted(job.array_script));
       if (rc != 0) throw InputError("sbatch " + job.array_script + " failed (exit " + std::to_string(rc) + "): " + out);
       job.array_job_id = job_id(out);
       dependency = " --dependency=afterany:" + job.array_job_id;
     }
-    const auto [rc, out] = run_command("sbatch --parsable" + dependency + " " + shell_quoted(job.merge_script));
+    const auto [rc, out] = run_with_stderr("sbatch --parsable" + dependency + " " + shell_quoted(job.merge_script));
     if (rc != 0) throw InputError("sbatch " + job.merge_script + " failed (exit " + std::to_string(rc) + "): " + out);
     job.merge_job_id = job_id(out);
   }
