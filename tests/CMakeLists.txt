@@ -3,7 +3,9 @@ include(GoogleTest)
 # One test binary per layer, each linking only its layer: a change to the metrics rebuilds and runs the
 # harness tests in seconds, without linking PCL, Open3D or CGAL.
 include(${CMAKE_CURRENT_SOURCE_DIR}/harness_tests.cmake)
-add_executable(rgbd_tests_harness ${RGBD_HARNESS_TESTS})
+# The claims engine's tests and the coverage simulation run in the Release binary only (not under the sanitizers:
+# the simulation's two million draws would take minutes there).
+add_executable(rgbd_tests_harness ${RGBD_HARNESS_TESTS} test_claim_coverage.cpp test_claims_engine.cpp)
 target_link_libraries(rgbd_tests_harness PRIVATE rgbd_runner GTest::gtest_main)
 
 add_executable(rgbd_tests_blocks

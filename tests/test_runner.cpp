@@ -12,6 +12,7 @@
 #include "harness/io/csv.hpp"
 #include "algorithms/methods.hpp"
 #include "harness/registry/registry.hpp"
+#include "harness/runner/results.hpp"
 #include "harness/runner/run_experiment.hpp"
 #include "harness/runner/runner.hpp"
 #include "test_support.hpp"
@@ -93,6 +94,24 @@ TEST(Runner, AFailingPairIsRecordedAndTheRestRun) {
   EXPECT_EQ(failed, 1u);
   EXPECT_EQ(r.trajectory.size(), 20u);
   EXPECT_GT(r.ate->error.rmse, 0.0);  // the missing motion shows up as error
+
+  // In the tables a failed pair is no estimate of the identity: its row has no error and the run's median
+  // pair error is that of the 18 pairs the method estimated (0 for the oracle), while the failure counts.
+  const std::string dir = test::scratch_dir("failing");
+  ResultsFolder folder(dir);
+  folder.add_cell(CellKey{"oracle", "oracle", "synthetic", 1, 0, "", {}}, r, seq.frames.size());
+  const CsvTable pairs = read_csv(dir + "/pairs.csv");
+  const int source = pairs.column("source"), trans = pairs.column("trans_err_cm"), ok = pairs.column("method_ok");
+  for (const auto& row : pairs.rows)
+    if (row[size_t(source)] == "7") {
+      EXPECT_EQ(row[size_t(ok)], "0");
+      EXPECT_EQ(row[size_t(trans)], "");
+    } else {
+      EXPECT_EQ(parse_number(row[size_t(trans)]), 0.0);
+    }
+  const CsvTable runs = read_csv(dir + "/runs.csv");
+  EXPECT_EQ(runs.rows.at(0)[size_t(runs.column("pair_trans_err_median_cm"))], "0.0000");
+  EXPECT_EQ(runs.rows.at(0)[size_t(runs.column("pairs_method_ok"))], "18");
 }
 
 TEST(Runner, SameResultsForOneAndTwoThreads) {

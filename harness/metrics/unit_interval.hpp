@@ -35,6 +35,10 @@ double order_statistic_coverage(size_t n, size_t k);
 /// The declared interval (level 0.95: the largest k whose coverage is at least `level`, or k = 1).
 UnitInterval median_interval(std::vector<double> unit_values, double level = 0.95);
 
+/// The interval every registered claim is decided on (rule I): the one the engine calls and the coverage
+/// simulation checks, so that a change here is a change the simulation sees.
+inline UnitInterval claim_interval(const std::vector<double>& unit_values) { return median_interval(unit_values); }
+
 /// For comparison only (the coverage table): the Student t interval of the mean, mean +- t(0.975; n - 1)
 /// s / sqrt(n), which undercovers skewed units at these counts.
 Interval t_interval_mean(const std::vector<double>& unit_values, double level = 0.95);

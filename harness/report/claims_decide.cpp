@@ -31,17 +31,23 @@ std::string joined(const std::vector<std::string>& v) {
 void decide_measured(const Claim& c, ClaimOutcome& o) {
   std::vector<double> values;
   for (const auto& v : o.measurement.values) values.push_back(v.value);
-  o.interval = median_interval(values);
+  o.interval = claim_interval(values);
+  const std::string missing = o.measurement.missing.empty() ? "" : "; no data for " + joined(o.measurement.missing);
+  const std::string counted = c.units.empty() ? std::to_string(values.size()) + " datasets"
+                                              : std::to_string(values.size()) + " of " + std::to_string(c.units.size()) + " units";
+  if (values.empty()) {  // rule M: no data is untestable, never inconclusive or failed
+    o.decision = Decision::Untestable;
+    o.reason = "no measurement: " + counted + " measured" + missing;
+    return;
+  }
   if (values.size() < kMinClaimUnits) {
     o.decision = Decision::Inconclusive;
-    o.reason = std::to_string(values.size()) + " of " + std::to_string(c.units.size()) +
-               " units measured: rule U needs " + std::to_string(kMinClaimUnits) + " (" +
-               std::to_string(kMinClaimUnits - values.size()) + " more)" +
-               (o.measurement.missing.empty() ? "" : "; no data for " + joined(o.measurement.missing));
+    o.reason = counted + " measured: rule U needs " + std::to_string(kMinClaimUnits) + " independent units (" +
+               std::to_string(kMinClaimUnits - values.size()) + " more)" + missing;
     return;
   }
   std::tie(o.decision, o.reason) = decide_interval(c.criterion, o.interval.interval);
-  if (!o.measurement.missing.empty()) o.reason += "; no data for " + joined(o.measurement.missing);
+  o.reason += missing;
   if (c.criterion.basis != CriterionBasis::Harness) return;
   for (const auto& [factor, name] : {std::pair<double, const char*>{0.5, "half"}, {2.0, "twice"}}) {
     const Criterion k = scaled_band(c.criterion, factor);

@@ -105,6 +105,9 @@ Measurement collect(const Folder& f, const Groups& groups, const std::function<d
     }
     const Acc& a = it->second;
     m.values.push_back({u, v, a.paired ? a.paired : a.values.size(), a.unmeasured, a.failed_a, a.failed_b});
+    if (a.paired)  // two arms on the same pairs: the share of them each failed, a minus b
+      m.failure_difference.push_back(
+          {u, (double(a.failed_a) - double(a.failed_b)) / double(a.paired), a.paired, 0, a.failed_a, a.failed_b});
   }
   return m;
 }
@@ -188,7 +191,7 @@ double pair_value(const Rows& r, size_t row, const std::string& value) {
 Measurement pair_value_difference(const MeasureSpec& s, Folder& f) {
   const Rows r{f.table("pairs.csv"), f.name() + "/pairs.csv"};
   const std::string value = s.param("value");
-  Groups g, fails;
+  Groups g;
   for (const auto& [key, ij] : pair_rows(r, s.param("a"), s.param("b"), optional_param(s, "datasets")).rows) {
     const std::string group = f.group(r.at(ij.first, "dataset"));
     if (group.empty()) continue;
@@ -197,15 +200,12 @@ Measurement pair_value_difference(const MeasureSpec& s, Folder& f) {
     acc.failed_a += !ok_a;
     acc.failed_b += !ok_b;
     ++acc.paired;
-    fails[group].values.push_back(double(!ok_a) - double(!ok_b));
     const double va = ok_a ? pair_value(r, ij.first, value) : NAN, vb = ok_b ? pair_value(r, ij.second, value) : NAN;
     if (std::isfinite(va) && std::isfinite(vb)) acc.values.push_back(va - vb);
     else acc.unmeasured += ok_a && ok_b;
   }
-  Measurement m = collect(f, g, median_of, "pairs.csv " + value + ", " + s.param("a") + " minus " + s.param("b") +
-                                               ", median over the pairs both estimated");
-  m.failure_difference = collect(f, fails, mean_of, "pairs.csv method_ok").values;
-  return m;
+  return collect(f, g, median_of, "pairs.csv " + value + ", " + s.param("a") + " minus " + s.param("b") +
+                                      ", median over the pairs both estimated");
 }
 
 /// The median over a method's pairs of num / den (pairs where den is not positive leave the denominator).
@@ -416,11 +416,11 @@ Measurement room_width_error(const MeasureSpec& s, Folder& f) {
 /// cloud_error.csv (`rgbd-bench cloud-error`): a column per dataset, in cm.
 Measurement cloud_error(const MeasureSpec& s, Folder& f) {
   const Rows r{f.table("cloud_error.csv"), f.name() + "/cloud_error.csv"};
-  const std::string column = s.param("column");
+  const std::string column = s.param("column"), method = optional_param(s, "method");
   Groups g;
   for (size_t i = 0; i < r.t.rows.size(); ++i) {
     const std::string group = f.group(r.at(i, "dataset"));
-    if (group.empty()) continue;
+    if (group.empty() || (!method.empty() && r.at(i, "method") != method)) continue;
     const double v = 100 * r.num(i, column);
     if (std::isfinite(v)) g[group].values.push_back(v);
     else ++g[group].unmeasured;
@@ -522,7 +522,7 @@ const std::vector<Kind>& kinds() {
       {"frame_share_below", {"method", "column", "below"}, {}, frame_share_below},
       {"localised_share_difference", {"a", "b"}, {}, localised_share_difference},
       {"room_width_error", {"method"}, {"real_m", "statistic"}, room_width_error},
-      {"cloud_error", {"column"}, {}, cloud_error},
+      {"cloud_error", {"column"}, {"method"}, cloud_error},
       {"pairwise_outliers_per_pair", {"method"}, {}, pairwise_outliers_per_pair},
       {"pairwise_rate_difference", {"a", "b"}, {}, pairwise_rate_difference},
       {"pairwise_value_difference", {"a", "b", "value"}, {}, pairwise_value_difference},

@@ -350,6 +350,11 @@ std::string text_digest(const std::string& text) {
   return buf;
 }
 
+std::string source_text(const ClaimSource& s) {
+  if (s.last_line != s.line) return "lines " + std::to_string(s.line) + "-" + std::to_string(s.last_line);
+  return "line " + std::to_string(s.line) + (s.sentence ? ", sentence " + std::to_string(s.sentence) : "");
+}
+
 std::string cited_text(const std::vector<std::string>& lines, const ClaimSource& s, const std::string& where) {
   using namespace claims_registry_detail;
   if (s.line < 1 || size_t(s.last_line) > lines.size())
@@ -383,9 +388,8 @@ std::vector<std::string> check_claim_sources(const std::vector<ClaimsRegistry>& 
       try {
         const std::string found = text_digest(cited_text(lines, c.source, where));
         if (found != c.source.digest)
-          problems.push_back(where + ": the source (line " + std::to_string(c.source.line) + ", sentence " +
-                             std::to_string(c.source.sentence) + ") has digest " + found + ", the registry says " +
-                             (c.source.digest.empty() ? "none" : c.source.digest));
+          problems.push_back(where + ": the source (" + source_text(c.source) + ") has digest " + found +
+                             ", the registry says " + (c.source.digest.empty() ? "none" : c.source.digest));
       } catch (const InputError& e) {
         problems.push_back(e.what());
       }

@@ -98,6 +98,8 @@ std::vector<std::string> split_sentences(const std::string& paragraph);
 std::string normalise_text(const std::string& text);
 std::string text_digest(const std::string& text);
 
+/// "line 233, sentence 2", "lines 228-237".
+std::string source_text(const ClaimSource& source);
 /// The text a source cites from the paper's lines (lines[0] is line 1); InputError when it is not there.
 std::string cited_text(const std::vector<std::string>& lines, const ClaimSource& source, const std::string& where);
 

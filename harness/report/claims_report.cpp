@@ -30,7 +30,7 @@ std::string criterion_text(const Claim& c) {
   const std::string unit = k.unit.empty() ? "" : " " + k.unit;
   const std::string bound = k.op == "within" ? "in [" + g4(k.lower) + ", " + g4(k.upper) + "]" + unit
                                              : k.op + " " + g4(k.value) + unit;
-  static const char* basis[] = {"the sign is the claim", "the paper's figure", "the harness's band", "rule Z"};
+  static const char* basis[] = {"the sign is the claim", "the paper's figure", "the harness's band", "rule Z, zero"};
   return c.quantity + " " + bound + " (" + basis[int(k.basis)] + ": " + k.note + ")";
 }
 
@@ -133,8 +133,7 @@ std::string claims_markdown(const PaperOutcome& p) {
   std::string notes;
   for (const auto& o : p.claims) {
     const Claim& c = *o.claim;
-    const std::string where = c.where + " (line " + std::to_string(c.source.line) +
-                              (c.source.sentence ? ", sentence " + std::to_string(c.source.sentence) : "") + ")";
+    const std::string where = c.where + " (" + source_text(c.source) + ")";
     const std::string what = o.derived ? "the failures of `" + c.id + "`: share of pairs arm a failed minus arm b's <= 0"
                                        : (c.untestable.empty() ? criterion_text(c) : "untestable here");
     t.row({cell("`" + o.id + "`: " + (o.derived ? "the favoured arm fails no more often" : c.claim)), cell(where),

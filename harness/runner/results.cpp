@@ -119,8 +119,8 @@ Row pair_row(const CellKey& key, const PairRecord& p) {
   pr["inliers"] = std::to_string(p.result.inliers);
   pr["fitness_m"] = num(p.result.fitness);
   pr["has_gt"] = p.has_gt ? "1" : "0";
-  pr["trans_err_cm"] = p.has_gt ? num(p.error.trans_cm, 4) : "";
-  pr["rot_err_deg"] = p.has_gt ? num(p.error.rot_deg, 4) : "";
+  pr["trans_err_cm"] = p.has_gt && p.result.ok ? num(p.error.trans_cm, 4) : "";  // a failed pair has no error
+  pr["rot_err_deg"] = p.has_gt && p.result.ok ? num(p.error.rot_deg, 4) : "";
   pr["gt_ok"] = p.gt_success ? "1" : "0";
   pr["gt_outliers"] = p.gt_outliers >= 0 ? std::to_string(p.gt_outliers) : "";
   for (const auto& [name, value] : p.result.counts) pr["count." + name] = general(value);
@@ -141,7 +141,7 @@ void put_pair_counts(Row& row, const CellResult& c) {
     gt_ok += p.gt_success;
     matches += p.result.matches;
     inliers += p.result.inliers;
-    if (p.has_gt) {
+    if (p.has_gt && p.result.ok) {  // over the pairs the method estimated: a failure is no identity estimate
       terr.push_back(p.error.trans_cm);
       rerr.push_back(p.error.rot_deg);
     }

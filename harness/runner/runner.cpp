@@ -113,14 +113,16 @@ std::unique_ptr<PreparedFrame> prepare_and_record(const RegistrationMethod& meth
   return std::move(p.frame);
 }
 
-/// Judged against ground truth here, after the method returned: the method never saw it.
+/// Judged against ground truth here, after the method returned: the method never saw it. A pair the method
+/// did not estimate has no error (it is no estimate of the identity) and is not a success; the chained
+/// trajectory still carries it as no motion (chain), by the ATE's definition.
 void judge_against_truth(const Sequence& seq, const SuccessThresholds& success, PairRecord& p) {
   const auto& gt_t = seq.frames[p.target].gt_pose;
   const auto& gt_s = seq.frames[p.source].gt_pose;
   if (!gt_t || !gt_s) return;
   const Pose truth = gt_t->inverse() * *gt_s;
   p.has_gt = true;
-  p.error = pair_error(p.result.ok ? p.result.T_target_source : Pose::Identity(), truth);
+  if (p.result.ok) p.error = pair_error(p.result.T_target_source, truth);
   p.gt_success = p.result.ok && pair_succeeded(p.error, success);
   p.gt_outliers = count_gt_outliers(p.result, truth, success.outlier_cm);
 }

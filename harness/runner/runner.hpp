@@ -47,7 +47,7 @@ struct PairRecord {
   double target_stamp = 0, source_stamp = 0;
   PairResult result;
   bool has_gt = false;
-  PairError error;         ///< vs ground truth, when has_gt
+  PairError error;         ///< vs ground truth, when has_gt and the method estimated the pair
   int gt_outliers = -1;    ///< of result.correspondences, those off by more than the outlier threshold under
                            ///< the ground-truth motion; -1 when unknown (no ground truth or none reported)
   bool gt_success = false;  ///< has_gt and error within the thresholds
