@@ -5,7 +5,7 @@ import tempfile
 
 
 def write_atomic(path, text):
-    """Writes `text` to `path` atomically, creating its folder if needed."""
+    """Writes `text` (str, or bytes) to `path` atomically, creating its folder if needed."""
     folder = os.path.dirname(path) or "."
     os.makedirs(folder, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp_")
@@ -13,7 +13,7 @@ def write_atomic(path, text):
     os.umask(mask)
     try:
         os.chmod(tmp, 0o666 & ~mask)
-        with os.fdopen(fd, "w") as f:
+        with os.fdopen(fd, "wb" if isinstance(text, bytes) else "w") as f:
             f.write(text)
         os.replace(tmp, path)
     except BaseException:

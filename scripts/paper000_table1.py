@@ -24,7 +24,7 @@ PAPER = {2: (16, 18, 0.89, 11.11), 3: (53, 29, 1.83, 22.84), 4: (73, 31, 2.35, 2
 
 
 def table(results):
-    """({sequence: [(frames, serial s, parallel s, speedup, efficiency %, threads)]}, the tune-split sequences),
+    """({sequence: [(frames, serial s, parallel s, speedup, efficiency %, threads, split)]}, the marked splits),
     from summary.json (written by the harness with every report): the medians and the speedup by its one
     definition, the median of each repeat's own serial / parallel ratio, computed in C++, not here. The
     reproduction report reads these, not the Markdown."""
@@ -47,9 +47,9 @@ def table(results):
             sp = by_n[n]
             d, t = sp["dataset"], sp["threads"]
             if (d, 1) in medians and (d, t) in medians:
-                tables.setdefault(seq, []).append((n, medians[(d, 1)], medians[(d, t)], sp["speedup"], 100 * sp["speedup"] / t, t))
-    tune = {sp["dataset"].rsplit("_n", 1)[0] for sp in summary["speedups"] if sp.get("split") == "tune"}
-    return tables, tune & set(series)
+                tables.setdefault(seq, []).append((n, medians[(d, 1)], medians[(d, t)], sp["speedup"],
+                                                   100 * sp["speedup"] / t, t, sp.get("split", "")))
+    return tables, {row[6] for rows in tables.values() for row in rows}
 
 
 def main(results):
@@ -58,16 +58,20 @@ def main(results):
            "2 threads (this machine's cores), same process; the speedup is the median of each repeat's own serial / "
            "parallel ratio (the CI gate's definition), so it need not equal the ratio of the two medians. Paper: "
            "8-core i7 (its Table I).", ""]
-    tables, tune = table(results)
+    tables, marked = table(results)
     for seq, by_n in sorted(tables.items()):
-        rows = [["%d" % n, "%.2f" % s, "%.2f" % p, "%.2f" % speedup, "%.1f" % eff, *PAPER.get(n, ("–",) * 4)]
-                for n, s, p, speedup, eff, _ in by_n]
-        out += ["## " + splits.mark(seq, "tune" if seq in tune else ""), ""]
+        # Each row marked by its own split: the first 24 frames (every 5th) of fr1/xyz lie in its tune half,
+        # 32 and 40 frames reach into the test half (mixed).
+        rows = [[splits.mark("%d" % n, split), "%.2f" % s, "%.2f" % p, "%.2f" % speedup, "%.1f" % eff,
+                 *PAPER.get(n, ("–",) * 4)] for n, s, p, speedup, eff, _, split in by_n]
+        out += ["## " + seq, ""]
         out += markdown.table(["# frames", "serial [s]", "parallel [s]", "speedup", "efficiency [%]", "paper serial [s]",
                                "paper parallel [s]", "paper speedup", "paper efficiency [%]"], "r" * 9, rows)
         out.append("")
-    if tune:
+    if "tune" in marked:
         out += [splits.NOTE, ""]
+    if "mixed" in marked:
+        out += [splits.MIXED_NOTE, ""]
     write_atomic(os.path.join(results, "table1.md"), "\n".join(out) + "\n")
     print("\n".join(out))
     try:

@@ -52,6 +52,8 @@ def main(results):
                            "median rot err [deg]", "ATE RMSE [cm]", "NDT ms / pair"], "llrrrrrr", rows)
     if any(v["split"] == "tune" for v in table):
         out += ["", splits.NOTE]
+    if any(v["split"] == "mixed" for v in table):
+        out += ["", splits.MIXED_NOTE]
     path = os.path.join(results, "ndt_init.md")
     write_atomic(path, "\n".join(out) + "\n")
     print("wrote " + path)

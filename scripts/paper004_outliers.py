@@ -63,6 +63,8 @@ def main(results):
     out += markdown.table(["method"] + [splits.mark(d, split[d]) for d in datasets], "l" + "r" * len(datasets), per_dataset)
     if any(split[d] == "tune" for d in datasets):
         out += ["", splits.NOTE]
+    if any(split[d] == "mixed" for d in datasets):
+        out += ["", splits.MIXED_NOTE]
     table = io.StringIO()
     writer = csv.DictWriter(table, ["method", "dataset", "split", "outliers", "kept"], lineterminator="\n")
     writer.writeheader()

@@ -45,7 +45,11 @@ from atomic import write_atomic  # noqa: E402
 PY = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 
 # claims_paper001's robot sequences (experiments/claims_paper001.yaml), each localised for Tables I/II.
-ROBOT_TEST_SEQUENCES = [f"robot_{light}_s{seed}" for light in ("standard", "low") for seed in (100, 101, 102)]
+ROBOT_TEST_SEQUENCES = [f"robot_{light}_s{seed}" for light in ("standard", "low") for seed in range(105, 115)]
+# The per-pair and per-frame tables the claims engine reads (`rgbd-bench claims`, docs/claims.md), kept
+# gzipped beside the folder's other committed files, so that every decision and finding can be recomputed
+# from the repository: the claims' folders and the protocol runs their findings measure.
+GZIPPED = ("pairs.csv", "frames.csv", "pairwise.csv")
 
 # name, experiment, kind ("run" or "pairwise"), commands after it ({out}: results folder, {bench}: binary),
 # full-run profile (None: the whole experiment). --quick always uses the experiment's `quick` profile.
@@ -62,13 +66,12 @@ STEPS = [
     ("paper004_outliers", "pairwise", [[PY, "scripts/paper004_outliers.py", "{out}"]], None),
     ("paper004_sequences", "run", [["{bench}", "cloud-error", "{out}"]], None),
     ("compare_tum", "run", [["{bench}", "time-offset", "{out}"]], "reproduce"),
-    # The test-split runs that decide the claims of paper/claims/*.yaml (scripts/verdicts.py).
+    # The test-split runs that decide the claims of paper/claims/*.yaml (`rgbd-bench claims`).
     ("claims_paper000_speedup", "run", [], None),
     ("claims_paper000_fig4", "run", [], None),
     ("claims_paper001", "run", [["{bench}", "localise", "{out}", "--dataset", d, "--output", "{out}/localisation_%s.md" % d,
                                  "--csv", "{out}/localisation_%s.csv" % d] for d in ROBOT_TEST_SEQUENCES], None),
     ("claims_paper002", "run", [["{bench}", "room-width", "{out}"]], None),
-    ("claims_paper002_depth", "run", [], None),
     ("claims_paper003", "run", [], None),
     ("claims_paper004_outliers", "pairwise", [], None),
     ("claims_paper004_sequences", "run", [["{bench}", "cloud-error", "{out}"]], None),
@@ -131,6 +134,18 @@ def reusable(step, root, bench, quick, times, repo=REPO):
     return f"reused: made at {git['revision'][:12]}, no commit since under its sources"
 
 
+def gzip_tables(out):
+    """out/<table>.gz for each GZIPPED table there, byte-identical for identical tables (no name, mtime 0)."""
+    import gzip
+    for name in GZIPPED:
+        path = os.path.join(REPO, out, name)
+        if not os.path.exists(path):
+            continue
+        with open(path, "rb") as src:
+            data = gzip.compress(src.read(), mtime=0)
+        write_atomic(path + ".gz", data)
+
+
 def run_step(step, root, bench, quick, log, reuse_reason=None):
     """Runs one experiment and what follows it (with reuse_reason: only its Python scripts); returns
     (results folder, seconds, ok)."""
@@ -153,6 +168,8 @@ def run_step(step, root, bench, quick, log, reuse_reason=None):
         if rc not in accepted:
             log.write(f"step {name}: exit {rc} from {c[1] if c[0] == bench else c[1]}\n")
             return out, time.monotonic() - start, False
+    if not reuse_reason and name.startswith(("claims_", "paper")):
+        gzip_tables(out)
     return out, time.monotonic() - start, True
 
 
@@ -234,6 +251,10 @@ def main():
     import reproduction_report  # noqa: E402
 
     os.chdir(REPO)
+    # The registered claims decided on the test-split folders, and measured on the protocol runs (shown).
+    claims = [args.bench, "claims", root] + (["--cut-down"] if args.quick else [])
+    if subprocess.call(claims, cwd=REPO) != 0:
+        failed.append("claims")
     text = reproduction_report.build(root, quick=args.quick, report_path=report)
     write_atomic(os.path.join(REPO, report), text)
     print(f"wrote {report}" + (f"; failed steps: {', '.join(failed)}" if failed else ""))

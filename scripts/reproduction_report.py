@@ -2,9 +2,10 @@
 
 The prose here says what each paper claims and why our protocol differs. Every number comes from a
 results file: tables are included from the files the table scripts and rgbd-bench wrote (their published
-columns come from the configs and scripts that print them). Every finding, and the verdict that opens each
-paper's section, is a function of the numbers it rests on (scripts/claims.py, tested with contrary numbers
-in tests/test_claims.py); a statement that is not computed is given as the authors' or as ours.
+columns come from the configs and scripts that print them). Every finding and the verdict that opens each
+paper's section are the claims engine's (`rgbd-bench claims`, docs/claims.md: ROOT/claims/claims_NNN.md and
+findings_NNN.md), decided by the same code as the claims tables; this script only lays them out. A
+statement that is not computed is given as the authors' or as ours.
 """
 import csv
 import json
@@ -13,14 +14,11 @@ import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import claim_measures  # noqa: E402
-import claims  # noqa: E402
 import harness_stats as hs  # noqa: E402
 import markdown  # noqa: E402
 import paper000_table1  # noqa: E402
 import paper003_ndt_init  # noqa: E402
 import splits  # noqa: E402
-import verdicts  # noqa: E402
 
 HEADER = """# Reproducing the five papers
 
@@ -221,56 +219,33 @@ def provenance(rep, names):
 
 
 CLAIMS_STEPS = ("claims_paper000_speedup", "claims_paper000_fig4", "claims_paper001", "claims_paper002",
-                "claims_paper002_depth", "claims_paper003", "claims_paper004_outliers", "claims_paper004_sequences")
-
-
-def fig(x):
-    return "n/a" if x is None else f"{x:.4g}"
+                "claims_paper003", "claims_paper004_outliers", "claims_paper004_sequences")
 
 
 def claims_section(rep, paper):
-    """The paper's registered claims (paper/claims/NNN.yaml) decided on the test split by the rules of
-    paper/README.md, and the verdict they give; every figure names the file and column it comes from."""
-    reg, got, dec, (verdict, why) = claim_measures.decisions(paper, rep.root)
-    rep.add(f"**Verdict (registered claims, test split): {verdict}** - {why} "
-            f"(`paper/claims/{paper}.yaml`, decided by `scripts/verdicts.py`).\n")
-    def cell(text):
-        return str(text).replace("|", "\\|")  # a literal bar (|dx|) would end the Markdown cell
+    """The paper's registered claims (paper/claims/NNN.yaml) as `rgbd-bench claims` decided them on the test
+    split: its verdict, claims table and per-unit notes, laid out as written."""
+    rep.include(os.path.join(rep.root, "claims", f"claims_{paper}.md"), drop_title=False)
+    rep.add("The tables below are the reference runs of the paper's own protocol, marked by split: † tune, ‡ "
+            "mixed (frames of both), unmarked test. They are shown beside the paper's own tables and never enter "
+            "the verdict above; the findings under them are the claims' measures on these runs, decided by the "
+            "same code and never counted.\n")
 
-    rows = []
-    for c in reg["claims"]:
-        m = got[c["id"]]
-        ours = "n/a" if m is None else (f"{fig(m.estimate)} [{fig(m.lo)}, {fig(m.hi)}]" +
-                                        f"<br><sub>{m.source}</sub>")
-        units = "" if m is None or m.units is None else str(m.units)
-        d, reason = dec[c["id"]]
-        rows.append([f"`{c['id']}`: {cell(c['claim'])}", cell(c['where']), 'yes' if c.get('central') else 'no',
-                     cell(verdicts.criterion_text(c)), cell(ours), units, f"**{d}**: {cell(reason)}"])
-    rep.add("\n".join(markdown.table(["claim", "where", "central", "criterion (source)", "ours [95% interval]", "units",
-                                      "decision"], "lllllrl", rows)))
-    rep.add("\nThe tables and findings below are the reference runs of the paper's own protocol, most of them on "
-            "tune-split data (†): they are shown for comparison with the paper's own tables and never enter the "
-            "verdict above.\n")
+
+def findings(rep, paper):
+    """The claims engine's findings on the paper's protocol runs (findings_NNN.md), laid out as written."""
+    path = os.path.join(rep.root, "claims", f"findings_{paper}.md")
+    if os.path.exists(path) and open(path).read().strip():
+        rep.add("**Findings on the protocol runs** (`rgbd-bench claims`; shown, never counted):\n")
+        rep.include(path, drop_title=False)
 
 
 def paper000(rep):
     table1, fig4 = rep.folder("paper000_table1"), rep.folder("paper000_fig4")
-    tables, tune = (paper000_table1.table(table1) if os.path.exists(os.path.join(table1, "summary.json"))
-                    else ({}, set()))
-    # Each sequence's 40-frame row (frames, serial s, parallel s, speedup, efficiency %, threads), in table order.
-    last = [(splits.mark(seq, "tune" if seq in tune else ""), row) for seq, rows in sorted(tables.items())
-            for row in rows if row[0] == 40]
-    runs = lowest_first(read_csv(os.path.join(table1, "runs.csv")))
-    fig = lowest_first(read_csv(os.path.join(fig4, "runs.csv")))
-    fig_datasets = sorted({d for (_, d) in fig})
-    wins, fig_sentences = [], []
-    for d in fig_datasets:
-        a, b = fig.get(("sift_fpfh_icp_fpfh", d)), fig.get(("sift_fpfh_icp_sift_xyz", d))
-        if not a or not b:
-            continue
-        fa, fb = int(a["pairs_gt_ok"]), int(b["pairs_gt_ok"])
-        wins += [d] if fa > fb else []
-        fig_sentences.append(claims.fig4_finding(d, fa, fb, int(a["pairs_with_gt"])))
+    tables, _ = (paper000_table1.table(table1) if os.path.exists(os.path.join(table1, "summary.json"))
+                 else ({}, set()))
+    # Each sequence's 40-frame row (frames, serial s, parallel s, speedup, efficiency %, threads, split).
+    last = [(splits.mark(seq, row[6]), row) for seq, rows in sorted(tables.items()) for row in rows if row[0] == 40]
     rep.add("## Paper 000: parallel 3D modelling with a Kinect (`sift_fpfh_icp`)\n")
     claims_section(rep, "000")
     rep.add("**Claim.** Running the seven per-frame modules (filtering, normals, 3D SIFT, FPFH, matching, RANSAC, "
@@ -283,27 +258,19 @@ def paper000(rep):
             "columns beside ours.\n")
     rep.include(os.path.join(table1, "table1.md"))
     rep.images(table1, ["fig6_time", "fig7_speedup", "fig8_efficiency"], "Figs 6-8 (ours beside the paper's):")
-    shares = []
-    for d in sorted({d for (_, d) in runs if d.endswith("_n40")}):
-        r = runs.get(("sift_fpfh_icp", d))
-        if r and fnum(r.get("pairs_with_gt")):
-            shares.append(claims.failed_share_finding(d, int(r["pairs_with_gt"]), int(r["pairs_gt_ok"]),
-                                                      fnum(r["ate_rmse_m"]) or float("nan"))[1])
     if last:
         ours = " and ".join(f"{r[3]:.2f}x on {n} (efficiency {r[4]:.1f}%)" for n, r in last)
         paper_serial, _, paper_speedup, paper_efficiency = paper000_table1.PAPER[40]
         rep.add(f"**Where and why it differs.** At 40 frames our speedup on 2 threads is {ours}, the paper's "
                 f"{paper_speedup}x on 8 cores ({paper_efficiency}%). The two "
                 "efficiencies are not compared: efficiency falls as cores are added, so a 2-thread figure says "
-                "nothing of an 8-core one; the paper gives no 2-core row. " +
-                ("Judged against ground truth, " + "; ".join(shares) + " (`runs.csv`). " if shares else "") +
-                "Our serial times at 40 frames are " +
+                "nothing of an 8-core one; the paper gives no 2-core row. Our serial times at 40 frames are " +
                 " and ".join(f"{paper_serial / r[1]:.0f}x" for _, r in last if r[1]) +
                 " shorter than the paper's (one factor per table above, from `table1.md`): the paper's come from its "
                 "own implementation on its CPU, and its text does not give the cloud resolution it registered at.\n")
-    rep.add("**Fig. 4** (FPFH vs SIFT-keypoint-position correspondences, `experiments/paper000_fig4.yaml`): " +
-            ("; ".join(fig_sentences) + ".\n" if fig_sentences else "not run.\n"))
+    rep.add("**Fig. 4** (FPFH vs SIFT-keypoint-position correspondences, `experiments/paper000_fig4.yaml`):\n")
     rep.section(os.path.join(fig4, "report.md"), "Comparison summary", demote=2)
+    findings(rep, "000")
 
 
 def paper001(rep):
@@ -314,16 +281,6 @@ def paper001(rep):
         mean_m = fnum(rows[0].get("mean_error_m")) if rows else None
         means[light] = f"{100 * mean_m:.1f}" if mean_m is not None else "n/a"
     runs = lowest_first(read_csv(os.path.join(f, "runs.csv")))
-    gate_kinds, gate_sentences = [], []
-    for d in dict.fromkeys(d for (_, d) in runs):
-        g, u = runs.get(("micp", d)), runs.get(("micp_no_gate", d))
-        if not g or not u or fnum(g.get("ate_rmse_m")) is None:
-            continue
-        counts = {k: fnum(g.get(f"global.clouds_{k}")) or 0 for k in ("rejected", "retried", "forced")}
-        kind, sentence = claims.gate_finding(d, {"ate_m": fnum(g["ate_rmse_m"]), **counts},
-                                             {"ate_m": fnum(u["ate_rmse_m"]), "rejected": 0, "retried": 0, "forced": 0})
-        gate_kinds.append(kind)
-        gate_sentences.append(sentence)
     rep.add("## Paper 001: MICP with landmarks (`micp`)\n")
     claims_section(rep, "001")
     rep.add("**Claim.** A robot recognises three poster landmarks with SURF, ranges them from depth and "
@@ -340,9 +297,10 @@ def paper001(rep):
     rep.section(os.path.join(f, "report.md"), "Global step", demote=2)
     rep.section(os.path.join(f, "report.md"), "Meshes", demote=2)
     rep.images(f, ["trajectory_robot_standard_light", "ate_time_robot_standard_light"])
-    rep.add("**The fitness gate** (`micp` vs `micp_no_gate`, `runs.csv`): " + "; ".join(gate_sentences) + ". "
-            "The gate's reject, retry and forced-insert paths are tested on depth-corrupted frames with expected "
-            "counts (`tests/test_micp.cpp`).\n")
+    rep.add("**The fitness gate and the landmarks** (`micp` against `micp_no_gate` and `micp_landmark_free`): the "
+            "gate's reject, retry and forced-insert paths are tested on depth-corrupted frames with expected counts "
+            "(`tests/test_micp.cpp`).\n")
+    findings(rep, "001")
     chained = [(d, fnum(r.get("ate_rmse_m")), fnum(r.get("ate_chained_rmse_m"))) for (m, d), r in runs.items()
                if m == "micp" and fnum(r.get("ate_rmse_m")) is not None and fnum(r.get("ate_chained_rmse_m")) is not None]
     worse = [d for d, a, c in chained if a > c]
@@ -359,16 +317,6 @@ def paper001(rep):
 
 def paper002(rep):
     f = rep.folder("paper002_table1")
-    widths = read_csv(os.path.join(f, "room_width.csv"))
-    sentences = []
-    for method in dict.fromkeys(w["method"] for w in widths):
-        for walls in ("x", "y"):
-            mine = [w for w in widths if w["method"] == method and w["walls"] == walls]
-            if not mine:
-                continue
-            _, sentence = claims.width_finding(method, walls, float(mine[0]["real_m"]),
-                                               [fnum(w["measured_m"]) for w in mine])
-            sentences.append(sentence)
     compare = rep.folder("compare_tum" if rep.quick else "compare_tum_reproduce")
     real = lowest_first(read_csv(os.path.join(compare, "runs.csv"))).get(("sift_projection", "fr1_xyz_stride5"))
     real_ate = fnum(real["ate_rmse_m"]) if real else None
@@ -404,12 +352,12 @@ def paper002(rep):
         rep.add("\n".join(markdown.table(["method", "descriptor matches", "with valid depth"], "lrr", rows)))
         rep.add("")
     rep.section(os.path.join(f, "report.md"), "Published figures", demote=2)
-    rep.add("**Where and why it differs.** " + "; ".join(sentences) + " (`room_width.csv`; the error of the mean "
-            "lets opposite errors cancel, the mean |error| does not). " +
+    findings(rep, "002")
+    rep.add("**Where and why it differs.** The error of the mean width (the paper's figure before Table 1) lets opposite errors "
+            "cancel; the mean |error| does not. " +
             (f"On real fr1/xyz at stride 5 the published pipeline gives {100 * real_ate:.1f} cm ATE with "
              f"{100 * real_ok:.0f}% of pairs within the success bounds (`{rep.link(os.path.join(compare, 'runs.csv'))}`)" +
-             (f", against {100 * room_ok:.0f}% on the rendered room (`runs.csv`): the rendered room "
-              f"{'flatters it' if room_ok > real_ok else 'is no kinder to it'}. "
+             (f", against {100 * room_ok:.0f}% on the rendered room (`runs.csv`). "
               if room_ok is not None and real_ok is not None else ". ")
              if real_ate is not None else "") +
             "The paper measured real rooms with a tape and a Kinect; we measure a rendered room whose widths are "
@@ -424,16 +372,6 @@ def paper003(rep):
     f, seq = rep.folder("paper003_ndt_init"), rep.folder("paper003_sequences")
     by = {(v["dataset"], v["variant"]): v for v in paper003_ndt_init.variants(f)} if os.path.exists(
         os.path.join(f, "runs.csv")) else {}
-    success = {}
-    for (d, variant), v in by.items():
-        if variant in ("surf_ndt_feature_guess", "surf_ndt_identity") and v["success"] is not None:
-            success.setdefault(d, {})["feature" if variant.endswith("feature_guess") else "identity"] = v["success"]
-    success = {d: x for d, x in success.items() if len(x) == 2}
-    better, reversed_, guess_sentence = claims.ndt_guess_finding(success)
-    ate = {k: v["ate_m"] for k, v in by.items() if v["ate_m"] is not None}
-    refinement = [claims.ndt_refinement_finding(d, ate[(d, "surf_ndt_feature_guess")], ate[(d, "surf_ndt_guess_only")])
-                  for d in dict.fromkeys(d for d, _ in by)
-                  if (d, "surf_ndt_feature_guess") in ate and (d, "surf_ndt_guess_only") in ate]
     rep.add("## Paper 003: SURF features and NDT (`surf_ndt`)\n")
     claims_section(rep, "003")
     rep.add("**Claim.** NDT started from the least-squares transform of homography-filtered SURF matches registers "
@@ -447,6 +385,7 @@ def paper003(rep):
     rep.images(f, ["pair_error_fr1_xyz_s5", "pair_error_fr1_xyz_s20"])
     rep.add("Whole sequences (`paper003_sequences`):\n")
     rep.section(os.path.join(seq, "report.md"), "Accuracy and time", demote=2)
+    findings(rep, "003")
     s5 = [v for (d, variant), v in by.items() if d.replace(" †", "") == "fr1_xyz_s5" and variant == "surf_ndt_feature_guess"
           and v["success"] is not None]
     rate = f"{100 * s5[0]['success']:.1f}" if s5 else "n/a"
@@ -459,11 +398,8 @@ def paper003(rep):
                     abs(float(r["offset_s"]) * 1000 - consensus) < 0.01:
                 shifted = f"{r['pairs_ok']} of {r['pairs']}"
     rep.add(f"**Where and why it differs.** The paper shows its figures as images of registered clouds, without "
-            f"success rates; our measure is the share of pairs within the success thresholds of ground truth. "
-            f"{guess_sentence[0].upper() + guess_sentence[1:]} (`ndt_init.md`). " +
-            ("; ".join(refinement)[:1].upper() + "; ".join(refinement)[1:] if refinement else "") +
-            f" (ATE, `ndt_init.md`): NDT's refinement makes the ATE worse than its guess alone on "
-            f"{sum('worse' in r for r in refinement)} of {len(refinement)} datasets. With the feature "
+            f"success rates; our measure is the share of pairs within the success thresholds of ground truth "
+            f"(`ndt_init.md`; the findings above measure the claims on these runs). With the feature "
             f"guess, {rate}% of the fr1/xyz stride-5 pairs succeed. On fr1/xyz the accurate methods' trajectories "
             "agree best with the motion capture taken tens of milliseconds before the Kinect's stamp "
             "(`rgbd-bench time-offset`, a diagnostic that re-evaluates the trajectories at shifted ground truth). "
@@ -476,17 +412,6 @@ def paper003(rep):
 
 def paper004(rep):
     out, seq = rep.folder("paper004_outliers"), rep.folder("paper004_sequences")
-    per_method = {}  # scripts/paper004_outliers.py's outliers.csv: {method: {dataset: (outliers, kept)}}
-    for r in read_csv(os.path.join(out, "outliers.csv")):
-        per_method.setdefault(r["method"], {})[splits.mark(r["dataset"], r["split"])] = (int(r["outliers"]), int(r["kept"]))
-    sentences = []
-    for est in ("ransac", "msac", "mlesac"):
-        p, c = per_method.get("plain_" + est), per_method.get("constrained_" + est)
-        if not p or not c:
-            continue
-        per = {d: {"plain": p[d], "constrained": c[d]} for d in p if d in c}
-        kind, sentence = claims.outlier_finding(est, per)
-        sentences.append(sentence)
     rep.add("## Paper 004: Harris + SURF with locality constraints (`harris_surf_constrained`)\n")
     claims_section(rep, "004")
     rep.add("**Claim.** Matching Harris corners by SURF descriptors under mutual-best, 3-nearest-neighbour "
@@ -503,8 +428,8 @@ def paper004(rep):
     rep.include(os.path.join(seq, "cloud_error.md"))
     rep.section(os.path.join(seq, "report.md"), "Global step", demote=2)
     rep.images(seq, ["trajectory_fr1_xyz", "ate_time_fr1_xyz"])
-    rep.add("**Where and why it differs.** Outlier rates (outliers / correspondences kept), constrained vs plain: " +
-            " ".join(sentences) + " The paper does not say how it judged an outlier; we judge by ground truth, which "
+    findings(rep, "004")
+    rep.add("**Where and why it differs.** The paper does not say how it judged an outlier; we judge by ground truth, which "
             "also counts matches that agree with a slightly wrong motion. fr1/xyz's motion capture runs on a clock "
             "offset from the Kinect's (paper 003 above), so some of what is counted there may be correct matches "
             "judged against the motion of a slightly different instant. The fr3/cabinet keyframes are too far "
@@ -518,8 +443,8 @@ def comparison(rep, name):
     rep.add("Every method and the Open3D and PCL baselines through the same harness on the same inputs. "
             "The reproduction runs the config's `reproduce` profile (parallel only, the shorter datasets) to stay "
             "within its time; the full comparison, every dataset at 1 and 2 threads, is "
-            "`build/rgbd-bench run experiments/compare_tum.yaml` (about 75 minutes; no reference run of it is "
-            "committed, since the last one was made by older defaults and an older results format).\n")
+            "`build/rgbd-bench run experiments/compare_tum.yaml` (no reference run of it is committed, since the "
+            "last one was made by older defaults and an older results format).\n")
     rep.section(os.path.join(f, "report.md"), "Comparison summary", demote=1)
     rep.section(os.path.join(f, "report.md"), "Published figures", demote=2)
     rep.images(f, ["trajectory_fr1_xyz_stride5", "ate_time_fr1_xyz_stride5", "pair_error_fr1_xyz_stride5",

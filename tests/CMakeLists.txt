@@ -162,12 +162,15 @@ set_tests_properties(cli.time_offset_needs_trajectories PROPERTIES PASS_REGULAR_
 add_test(NAME reproduce.report_from_partial_results COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduction_report.py)
 set_tests_properties(reproduce.report_from_partial_results PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 
-# The claims registry (paper/claims/*.yaml): every entry has its source, criterion and test-split datasets;
-# each paper's verdict rule reaches each outcome from fed numbers, and tune-split figures never decide.
-add_test(NAME claims.registry_is_valid COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/scripts/verdicts.py check)
-set_tests_properties(claims.registry_is_valid PROPERTIES PASS_REGULAR_EXPRESSION " 0 problems")
-add_test(NAME claims.decision_rules COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_verdicts.py)
-set_tests_properties(claims.decision_rules PROPERTIES PASS_REGULAR_EXPRESSION "^PASS")
+# The claims registry (paper/claims/*.yaml, docs/claims.md): every entry valid, every unit on the test split,
+# every source's digest that of the paper's text (skipped visibly without ../shared/papers, failing under
+# CI=true); and the committed decisions (results/claims/) are what the engine gives from the committed runs.
+add_test(NAME claims.registry_and_sources
+         COMMAND rgbd-bench claims --check --registry ${CMAKE_SOURCE_DIR}/paper/claims --papers ${CMAKE_SOURCE_DIR}/../shared/papers)
+set_tests_properties(claims.registry_and_sources PROPERTIES PASS_REGULAR_EXPRESSION " 0 problems")
+add_test(NAME claims.decisions_recompute COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/claims_recompute.sh $<TARGET_FILE:rgbd-bench>
+                                                 ${CMAKE_BINARY_DIR}/claims_recompute)
+set_tests_properties(claims.decisions_recompute PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 
 # The report's prose carries no literal measurement (a planted one is caught), and its staleness check
 # flags a reference run whose declared source folders changed after its revision.
@@ -215,9 +218,6 @@ set_tests_properties(main_job.quick PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 add_test(NAME cli.leaderboard_without_runs_is_one_line COMMAND rgbd-bench leaderboard ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.leaderboard_without_runs_is_one_line PROPERTIES PASS_REGULAR_EXPRESSION "no runs.csv")
 
-# The reproduction report's findings follow their numbers: contrary numbers, contrary sentences.
-add_test(NAME reproduce.claims_follow_their_numbers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_claims.py)
-set_tests_properties(reproduce.claims_follow_their_numbers PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 
 # The script and command-line checks that took under 2.5 s in a fresh-clone CI run join `ctest -L quick`.
 set_tests_properties(
@@ -227,10 +227,10 @@ set_tests_properties(
   cli.localise_method_needs_a_results_dataset cli.unwritable_output_is_one_line cli.methods_and_schema_json
   schema.document_is_current cli.room_width_needs_maps cli.cloud_error_needs_trajectories
   cli.time_offset_rejects_a_bad_range cli.time_offset_needs_trajectories reproduce.report_from_partial_results
-  claims.registry_is_valid claims.decision_rules reproduce.prose_has_no_literal_measurement
+  claims.registry_and_sources claims.decisions_recompute reproduce.prose_has_no_literal_measurement
   reproduce.staleness_follows_the_sources reproduce.reuses_only_current_steps scripts.markdown_tables reproduce.reference_runs_are_clean scripts.trajectory_diff
   scripts.motion_scale_known_shrink plots.axis_limits_with_a_diverged_method
-  cli.leaderboard_without_runs_is_one_line reproduce.claims_follow_their_numbers
+  cli.leaderboard_without_runs_is_one_line
   PROPERTIES LABELS quick)
 
 # Methods from outside the tree (docs/external-methods.md): test plug-ins built as shared libraries, the

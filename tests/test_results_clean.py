@@ -23,7 +23,7 @@ for path in tracked:
 readme = os.path.join(REPO, "results", "tuning", "README.md")
 if not os.path.exists(readme) or "history" not in open(readme).read():
     failed.append("results/tuning/README.md must say that the tuning records are history")
-for script in ("reproduction_report.py", "claim_measures.py"):
+for script in ("reproduction_report.py",):
     if "results/tuning" in open(os.path.join(REPO, "scripts", script)).read():
         failed.append(f"scripts/{script} reads results/tuning, which is history")
 for f in failed:

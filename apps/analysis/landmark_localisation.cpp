@@ -114,9 +114,11 @@ std::string localisation_table(const std::vector<LocalisationRow>& rows, size_t 
         " frames recognised >= 3 landmarks. Mean position error: " +
         format_fixed(shown.empty() ? NAN : 100 * sum / double(shown.size()), 1) + " cm over the rows shown, " +
         format_fixed(100 * summarise_localisation(rows).mean_error_m, 1) + " cm over all localised frames.\n\n"
-        "Published (paper 001 Tables I and II print the same rows; coordinates and distances as printed, units not stated):\n\n";
+        "Published (paper 001 Tables I and II print the same rows; coordinates and distances as printed, units not "
+        "stated). The last column is not the paper's: it is our distance between its calculated and standard "
+        "positions, in its unstated units:\n\n";
   MarkdownTable paper({"case", "landmarks (x, y)", "measured distances", "calculated position", "standard distances",
-                       "standard position", "difference"},
+                       "standard position", "distance between them (ours, from the printed positions)"},
                       "rlllllr");
   int n = 0;
   for (const auto& c : kPaper)

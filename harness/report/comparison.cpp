@@ -159,9 +159,11 @@ std::string comparison_cell(const DatasetValues& v, const Column& column, size_t
 }
 
 std::string dataset_table(const Comparison& g, const std::vector<Column>& columns, const std::string& d) {
-  const bool tuned = g.split.at(d) == "tune";
-  std::string md = "\n### " + d + (tuned ? " † (tune split: defaults were chosen on these frames; fitted numbers)" : "") +
-                   "\n\n";
+  const std::string& split = g.split.at(d);
+  const std::string note = split == "tune"    ? " † (tune split: defaults were chosen on these frames; fitted numbers)"
+                           : split == "mixed" ? " ‡ (mixed: frames from both splits; partly fitted numbers)"
+                                              : "";
+  std::string md = "\n### " + d + note + "\n\n";
   std::vector<std::string> header = {"method"};
   for (const auto& c : columns) header.push_back(c.title);
   MarkdownTable t(header, "l" + std::string(columns.size(), 'r'));

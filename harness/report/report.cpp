@@ -37,16 +37,20 @@ struct ReportData {
   CsvTable runs;
   std::vector<Group> groups;
   std::vector<const std::vector<std::string>*> failed;
-  std::set<std::string> tuned;  ///< datasets on the tune split (experiments/splits.yaml)
-  std::string tune_note;        ///< the dagger's footnote, "" when no dataset is tuned on
+  std::map<std::string, std::string> split;  ///< dataset -> "tune" / "mixed" / "test" (experiments/splits.yaml)
+  std::string tune_note;  ///< the marks' footnotes, "" when no dataset is (partly) tuned on
 
   std::string col(const std::vector<std::string>& row, const std::string& name) const {
     const int c = runs.column(name);
     return c < 0 ? std::string() : row[c];
   }
   /// A dataset's cell: a number measured on data some default was tuned on is fitted, not a
-  /// generalisation, and says so with a dagger.
-  std::string ds_cell(const std::string& d) const { return tuned.count(d) ? d + " †" : d; }
+  /// generalisation, and says so with a dagger (a double one where only some of its frames were).
+  std::string ds_cell(const std::string& d) const {
+    const auto it = split.find(d);
+    const std::string mark = it == split.end() ? "" : split_mark(it->second);
+    return mark.empty() ? d : d + " " + mark;
+  }
   /// The median of `name` over the group's repeats.
   double med(const Group& g, const std::string& name) const {
     std::vector<double> v;
@@ -79,9 +83,12 @@ struct ReportData {
 ReportData read_report_data(const std::string& dir) {
   ReportData d;
   d.runs = read_csv((std::filesystem::path(dir) / "runs.csv").string());
-  for (const auto& row : d.runs.rows)
-    if (d.col(row, "split") == "tune") d.tuned.insert(d.col(row, "dataset"));
-  d.tune_note = d.tuned.empty() ? std::string() : std::string("\n") + tune_split_note() + "\n";
+  std::set<std::string> marked;
+  for (const auto& row : d.runs.rows) {
+    d.split[d.col(row, "dataset")] = d.col(row, "split");
+    marked.insert(d.col(row, "split"));
+  }
+  d.tune_note = split_notes(marked);
   for (const auto& row : d.runs.rows) {
     if (d.col(row, "status") != "ok") {
       d.failed.push_back(&row);

@@ -121,6 +121,13 @@ bool unit_on_test_split(const std::string& unit, const Splits& splits) {
   return false;
 }
 
+std::string split_notes(const std::set<std::string>& splits) {
+  std::string notes;
+  if (splits.count("tune")) notes += std::string("\n") + tune_split_note() + "\n";
+  if (splits.count("mixed")) notes += std::string("\n") + mixed_split_note() + "\n";
+  return notes;
+}
+
 const char* split_mark(const std::string& split) {
   if (split == "tune") return "\u2020";
   if (split == "mixed") return "\u2021";

@@ -3,6 +3,7 @@
 // split a dataset of an experiment belongs to, so that every number measured on data a default was tuned
 // on is marked (runs.csv `split`, a dagger in report.md).
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,5 +54,7 @@ inline const char* mixed_split_note() {
   return "‡ mixed: frames from both the tune and the test split (experiments/splits.yaml), so these numbers are "
          "partly fitted.";
 }
+/// The footnotes for the splits a table marks (each "\n<note>\n"; "" when it marks none).
+std::string split_notes(const std::set<std::string>& splits);
 
 }  // namespace rgbd

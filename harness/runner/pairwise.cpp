@@ -154,10 +154,11 @@ void write_pairwise_summary(const Experiment& ex, const std::vector<PairRow>& ro
   };
   std::map<Key, std::vector<const PairRow*>> groups;
   std::vector<Key> order;
-  std::set<std::string> tuned;  // datasets of the tune split (experiments/splits.yaml): marked with a dagger
+  std::map<std::string, std::string> split;  // dataset -> its split (experiments/splits.yaml): tune and mixed are marked
+  std::set<std::string> marked;
   for (const auto& r : rows) {
     if (!r.count("magnitude")) continue;
-    if (r.count("split") && r.at("split") == "tune") tuned.insert(r.at("dataset"));
+    if (r.count("split")) marked.insert(split[r.at("dataset")] = r.at("split"));
     const Key k{r.at("method"), r.at("dataset"), size_t(std::stoul(r.at("magnitude")))};
     if (!groups.count(k)) order.push_back(k);
     groups[k].push_back(&r);
@@ -202,13 +203,13 @@ void write_pairwise_summary(const Experiment& ex, const std::vector<PairRow>& ro
       rq += (rq.empty() ? "" : " / ") + cell_or_fail(rv, 2);
     }
     summary.push_back(s);
-    t.row({k.method, k.dataset + (tuned.count(k.dataset) ? " †" : ""),
+    const std::string mark = split.count(k.dataset) ? split_mark(split.at(k.dataset)) : "";
+    t.row({k.method, k.dataset + (mark.empty() ? "" : " " + mark),
            format_fixed(100 * mag.trans_m, 0) + " / " + format_fixed(mag.rot_deg, 0), std::to_string(g.size()),
            format_fixed(100.0 * double(ok) / double(g.size()), 1), tq, rq, format_fixed(quantile(ms, 0.5), 1, "–")});
   }
   md += t.str();
-  if (!tuned.empty())
-    md += std::string("\n") + tune_split_note() + "\n";
+  md += split_notes(marked);
   for (const auto& r : rows)  // datasets that gave no pairs at all
     if (!r.count("magnitude")) md += "\n- " + r.at("dataset") + ": not run: " + r.at("failure") + "\n";
   write_file_atomic((fs::path(out_dir) / "pairwise_summary.csv").string(),

@@ -32,8 +32,10 @@ int check_registry(const ClaimsOptions& o) {
   const bool papers = std::filesystem::is_directory(o.papers);
   if (papers) {
     for (auto& p : check_claim_sources(registries, o.papers)) problems.push_back(std::move(p));
+  } else if (const char* ci = std::getenv("CI"); ci && std::string(ci) == "true") {
+    problems.push_back(o.papers + ": not a folder, and CI=true needs the papers' texts to check the sources");
   } else {
-    std::cout << "sources not checked: " << o.papers << " is not a folder (the papers' texts are not here)\n";
+    std::cout << "SKIPPED the sources: " << o.papers << " is not a folder (the papers' texts are not here)\n";
   }
   for (const auto& p : problems) std::cout << p << "\n";
   std::cout << registries.size() << " registries, " << claims << " claims, " << problems.size() << " problems"
