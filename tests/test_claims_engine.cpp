@@ -194,6 +194,17 @@ TEST(ClaimsDecide, PlantedPairsDecideTheClaimAndItsFailures) {
   EXPECT_EQ(p.claims[1].id, "c__failures");
   EXPECT_EQ(p.claims[1].decision, Decision::Inconclusive);  // neither arm failed: 0 touches the bound
   EXPECT_EQ(p.verdict, "reproduced");
+  // A second central claim whose folder was never run: untestable (rule M), and it caps the verdict.
+  std::string two = kCentral;
+  std::string missing = kCentral;
+  missing.replace(missing.find("id: c"), 5, "id: d");
+  missing.replace(missing.find("folder: f"), 9, "folder: g");
+  const PaperOutcome capped = decide_paper(registry_with(two + missing), root.string(), known, false);
+  EXPECT_EQ(capped.claims.back().decision, Decision::Untestable);
+  EXPECT_EQ(capped.verdict, "reproduced in part");
+  EXPECT_NE(capped.why.find("d (untestable)"), std::string::npos) << capped.why;
+  EXPECT_EQ(decide_paper(registry_with(two + missing), root.string(), known, true).verdict,
+            "cut-down run (a quick profile), reproduced in part");
 }
 
 /// git in `dir` with a fixed author and the given commit time.
