@@ -44,8 +44,17 @@ sys.path.insert(0, os.path.join(REPO, "scripts"))
 from atomic import write_atomic  # noqa: E402
 PY = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 
-# claims_paper001's robot sequences (experiments/claims_paper001.yaml), each localised for Tables I/II.
-ROBOT_TEST_SEQUENCES = [f"robot_{light}_s{seed}" for light in ("standard", "low") for seed in range(105, 115)]
+# claims_paper001's robot sequences (experiments/claims_paper001.yaml), each localised for Tables I/II: every
+# seed in a full run, its quick profile's one seed with --quick.
+
+
+def localise_robot_sequences(quick):
+    seeds = [105] if quick else range(105, 115)
+    return [["{bench}", "localise", "{out}", "--dataset", d, "--output", "{out}/localisation_%s.md" % d,
+             "--csv", "{out}/localisation_%s.csv" % d]
+            for d in (f"robot_{light}_s{seed}" for light in ("standard", "low") for seed in seeds)]
+
+
 # The per-pair and per-frame tables the claims engine reads (`rgbd-bench claims`, docs/claims.md), kept
 # gzipped beside the folder's other committed files, so that every decision and finding can be recomputed
 # from the repository: the claims' folders and the protocol runs their findings measure.
@@ -69,8 +78,7 @@ STEPS = [
     # The test-split runs that decide the claims of paper/claims/*.yaml (`rgbd-bench claims`).
     ("claims_paper000_speedup", "run", [], None),
     ("claims_paper000_fig4", "run", [], None),
-    ("claims_paper001", "run", [["{bench}", "localise", "{out}", "--dataset", d, "--output", "{out}/localisation_%s.md" % d,
-                                 "--csv", "{out}/localisation_%s.csv" % d] for d in ROBOT_TEST_SEQUENCES], None),
+    ("claims_paper001", "run", localise_robot_sequences, None),
     ("claims_paper002", "run", [["{bench}", "room-width", "{out}"]], None),
     ("claims_paper003", "run", [], None),
     ("claims_paper004_outliers", "pairwise", [], None),
@@ -150,6 +158,7 @@ def run_step(step, root, bench, quick, log, reuse_reason=None):
     """Runs one experiment and what follows it (with reuse_reason: only its Python scripts); returns
     (results folder, seconds, ok)."""
     name, _, post, _ = step
+    post = post(quick) if callable(post) else post
     out, first = first_command(step, root, bench, quick)
     if reuse_reason:
         log.write(f"step {name}: {reuse_reason}\n")

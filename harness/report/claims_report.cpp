@@ -34,9 +34,10 @@ std::string criterion_text(const Claim& c) {
   return c.quantity + " " + bound + " (" + basis[int(k.basis)] + ": " + k.note + ")";
 }
 
-/// A unit's value and what went into it: "synthetic:105 0.25 (20 pairs; failed a 3, b 1; 2 unmeasured)".
+/// A unit's value and what went into it: "synthetic:105 0.25 (n = 20; failed a 3, b 1; 2 unmeasured)", n
+/// the pairs, frames, places or repeats the value was computed over.
 std::string unit_text(const UnitValue& v) {
-  std::string s = v.unit + " " + g4(v.value) + " (" + std::to_string(v.items) + " items";
+  std::string s = v.unit + " " + g4(v.value) + " (n = " + std::to_string(v.items);
   if (v.failed_a || v.failed_b)
     s += "; failed a " + std::to_string(v.failed_a) + ", b " + std::to_string(v.failed_b);
   if (v.unmeasured) s += "; " + std::to_string(v.unmeasured) + " unmeasured";

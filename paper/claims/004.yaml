@@ -26,7 +26,7 @@ claims:
     quantity: outliers over kept matches, the constrained matcher minus the plain one, mean over the pairs both estimated, for each estimator; per seed the least favourable of the three
     measure: {kind: pairwise_rate_difference, folder: claims_paper004_outliers, a: [constrained_ransac, constrained_msac, constrained_mlesac], b: [plain_ransac, plain_msac, plain_mlesac]}
     failures: both_estimated
-    criterion: {op: "<", value: 0.0, basis: sign, note: "0 against 121 / 109 / 113: the sign is the claim"}
+    criterion: {op: "<", value: 0.0, basis: sign, note: "0 against 121 / 109 / 113 in sec. 7.1"}
     units: "synthetic:105:115"
     protocol: [paper004_outliers]
   - id: cloud_error_x
