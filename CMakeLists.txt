@@ -29,6 +29,7 @@ if(RGBD_FUZZ)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(embree 3 REQUIRED)
   find_package(assimp REQUIRED)
+  find_package(ZLIB REQUIRED)  # rgbd_io reads gzipped tables
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g -O1)
   add_link_options(-fsanitize=address,undefined)
   add_subdirectory(harness)
