@@ -51,7 +51,16 @@ target_link_libraries(rgbd_results PUBLIC rgbd_registry rgbd_synth rgbd_metrics 
 # Rank 4, report: reads results folders only. report.md, the comparison tables, plots' data, the CI gate,
 # the leaderboard, paired comparisons.
 rgbd_folder_library(rgbd_report report)
-target_link_libraries(rgbd_report PUBLIC rgbd_results)
+target_link_libraries(rgbd_report PUBLIC rgbd_results PRIVATE meshoptimizer::meshoptimizer md4c::md4c-html)
+# report.html's style sheet and scripts, the committed build of web/ (web/README.md), compiled in.
+set(web_dist ${PROJECT_SOURCE_DIR}/web/dist)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
+                   COMMAND ${CMAKE_COMMAND} -DDIST=${web_dist} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
+                           -P ${PROJECT_SOURCE_DIR}/cmake/embed_web_assets.cmake
+                   DEPENDS ${web_dist}/page.css ${web_dist}/tables.js ${web_dist}/review.js
+                           ${PROJECT_SOURCE_DIR}/cmake/embed_web_assets.cmake)
+target_sources(rgbd_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Rank 5, runner: the execution policy, cells, the results writer, the pairwise benchmark, the cluster. It
 # writes each folder's report through the report layer below it.

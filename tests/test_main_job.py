@@ -29,7 +29,9 @@ def main(bench, repo, scratch):
     runs = list(csv.DictReader(open(os.path.join(out, "runs.csv"))))
     for threads in ("1", "2"):
         assert sorted(r["method"] for r in runs if r["threads"] == threads) == sorted(configured), threads
-    lines = {l.split()[0]: l for l in board.stdout.splitlines()[1:] if l.strip() and not l.startswith("report:")}
+    # Rows only: not the footnotes under the table ("* ...") nor the report's and the page's paths.
+    rows = [l for l in board.stdout.splitlines()[1:] if l.strip() and not l.startswith(("report:", "page:", "*"))]
+    lines = {l.split()[0]: l for l in rows}
     assert sorted(lines) == sorted(configured), lines.keys()
     for r in runs:
         if r["threads"] != "1":
@@ -41,10 +43,15 @@ def main(bench, repo, scratch):
         else:
             assert shown == f"{ate:.2f}", (r["method"], shown, ate)
     ates = [float(l.split()[2]) for l in lines.values() if l.split()[2] != "–"]
-    order = [float(l.split()[2]) for l in board.stdout.splitlines()[1:] if l.strip() and l.split()[2:3] != ["–"]
-             and not l.startswith("report:")]
+    order = [float(l.split()[2]) for l in rows if l.split()[2:3] != ["–"]]
     assert order == sorted(ates), "sorted by ATE"
-    assert board.stdout.rstrip().endswith(os.path.join(out, "report.md"))
+    assert "report: " + os.path.join(out, "report.md") in board.stdout
+    assert board.stdout.rstrip().endswith("page: " + os.path.join(out, "report.html"))
+    # Columns sized to their content: no cell runs into the next (issue 54's "1.11x (...)heap 68.6").
+    header = board.stdout.splitlines()[0]
+    assert "  memory [MiB]" in header and "  speedup" in header, header
+    for l in rows:
+        assert re.search(r"\S  +(heap|–)", l), l
     # The paired comparison of two of them on the same pairs.
     cmp = subprocess.run([bench, "compare", out, "sift_projection", "harris_surf_constrained"], cwd=repo,
                          capture_output=True, text=True)

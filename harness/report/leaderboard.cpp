@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
 #include <random>
 #include <set>
-#include <sstream>
 
 #include "harness/core/error.hpp"
 #include "harness/metrics/stats.hpp"
@@ -85,38 +83,84 @@ std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
   return rows;
 }
 
-std::string format_leaderboard(const std::vector<LeaderboardRow>& rows) {
-  std::set<int> threads;
-  for (const auto& r : rows)
-    for (const auto& [t, _] : r.frames_per_s) threads.insert(t);
-  size_t wm = 6, wd = 7;
-  for (const auto& r : rows) wm = std::max(wm, r.method.size()), wd = std::max(wd, r.dataset.size());
-  std::ostringstream o;
-  o << std::left << std::setw(int(wm) + 2) << "method" << std::setw(int(wd) + 2) << "dataset" << std::setw(30)
-    << "ATE RMSE [cm] (95% interval)" << std::setw(16) << "pairs in bounds";
-  for (int t : threads) o << std::setw(12) << ("fps @" + std::to_string(t) + "t");
-  o << std::setw(28) << "speedup" << "memory [MiB]\n";
+namespace {
+
+/// Columns a terminal shows as one character per code point (the table holds "–" and "†").
+size_t display_width(const std::string& s) {
+  size_t n = 0;
+  for (unsigned char c : s) n += (c & 0xC0) != 0x80;
+  return n;
+}
+
+}  // namespace
+
+LeaderboardTable leaderboard_table(const std::vector<LeaderboardRow>& rows) {
+  std::set<int> threads, speedup_threads;
   for (const auto& r : rows) {
+    for (const auto& [t, _] : r.frames_per_s) threads.insert(t);
+    if (std::isfinite(r.speedup)) speedup_threads.insert(r.speedup_threads);
+  }
+  // One thread count for every speedup: it goes in the header, not in each cell.
+  const bool one_count = speedup_threads.size() == 1;
+  LeaderboardTable t;
+  t.header = {"method", "dataset", "ATE RMSE [cm] (95% interval)", "pairs in bounds"};
+  for (int n : threads) t.header.push_back("fps @" + std::to_string(n) + "t");
+  t.header.push_back(one_count ? "speedup @" + std::to_string(*speedup_threads.begin()) + "t" : "speedup");
+  t.header.push_back("memory [MiB]");
+  bool no_interval = false;
+  for (const auto& r : rows) {
+    std::vector<std::string> c = {r.method, r.dataset};
+    std::vector<double> v = {NAN, NAN, r.ate_m * 100, r.pairs_with_gt ? double(r.pairs_gt_ok) / r.pairs_with_gt : NAN};
     std::string ate = std::isfinite(r.ate_m) ? format_fixed(r.ate_m * 100, 2) : "– (" + r.status + ")";
     if (std::isfinite(r.ate_m) && std::isfinite(r.ate_lo_m) && std::isfinite(r.ate_hi_m))
       ate += " (" + format_fixed(r.ate_lo_m * 100, 2) + "-" + format_fixed(r.ate_hi_m * 100, 2) + ")";
-    o << std::left << std::setw(int(wm) + 2) << r.method << std::setw(int(wd) + 2) << r.dataset << std::setw(30) << ate
-      << std::setw(16) << (std::to_string(r.pairs_gt_ok) + " / " + std::to_string(r.pairs_with_gt));
-    for (int t : threads) {
-      const auto it = r.frames_per_s.find(t);
-      o << std::setw(12) << (it == r.frames_per_s.end() ? "–" : format_fixed(it->second, 2, "–"));
+    c.push_back(ate);
+    c.push_back(std::to_string(r.pairs_gt_ok) + " / " + std::to_string(r.pairs_with_gt));
+    for (int n : threads) {
+      const auto it = r.frames_per_s.find(n);
+      c.push_back(it == r.frames_per_s.end() ? "–" : format_fixed(it->second, 2, "–"));
+      v.push_back(it == r.frames_per_s.end() ? NAN : it->second);
     }
     std::string sp = "–";
     if (std::isfinite(r.speedup)) {
-      sp = format_fixed(r.speedup, 2) + "x (" + std::to_string(r.speedup_threads) + "t";
-      sp += std::isfinite(r.speedup_lo) ? "; " + format_fixed(r.speedup_lo, 2) + "-" + format_fixed(r.speedup_hi, 2) + ")"
-                                        : "; < 3 repeats, no interval)";
+      sp = format_fixed(r.speedup, 2) + "x" + (one_count ? "" : " @" + std::to_string(r.speedup_threads) + "t");
+      const bool interval = std::isfinite(r.speedup_lo) && std::isfinite(r.speedup_hi);
+      sp += interval ? " (" + format_fixed(r.speedup_lo, 2) + "-" + format_fixed(r.speedup_hi, 2) + ")" : " *";
+      no_interval = no_interval || !interval;
     }
+    c.push_back(sp);
+    v.push_back(r.speedup);
     std::string mem = std::isfinite(r.heap_mib) ? "heap " + format_fixed(r.heap_mib, 1) : "–";
     if (std::isfinite(r.child_rss_mib)) mem += " + children " + format_fixed(r.child_rss_mib, 1) + " RSS";
-    o << std::setw(28) << sp << mem << "\n";
+    c.push_back(mem);
+    v.push_back(std::isfinite(r.heap_mib) ? r.heap_mib + (std::isfinite(r.child_rss_mib) ? r.child_rss_mib : 0) : NAN);
+    t.cells.push_back(c);
+    t.values.push_back(v);
   }
-  return o.str();
+  if (no_interval)
+    t.footnotes.push_back("* speedup without an interval: fewer than 3 repeats paired at 1 and " +
+                          std::string(one_count ? std::to_string(*speedup_threads.begin()) : "N") +
+                          " threads (the value is the median of their own ratios)");
+  return t;
+}
+
+std::string format_leaderboard(const std::vector<LeaderboardRow>& rows) {
+  const LeaderboardTable t = leaderboard_table(rows);
+  std::vector<size_t> width(t.header.size());
+  for (size_t k = 0; k < width.size(); ++k) {
+    width[k] = display_width(t.header[k]);
+    for (const auto& c : t.cells) width[k] = std::max(width[k], display_width(c[k]));
+  }
+  auto line = [&](const std::vector<std::string>& cells) {
+    std::string out;
+    for (size_t k = 0; k < cells.size(); ++k)
+      out += k + 1 == cells.size() ? cells[k] : cells[k] + std::string(width[k] + 2 - display_width(cells[k]), ' ');
+    return out + "\n";
+  };
+  std::string out = line(t.header);
+  for (const auto& c : t.cells) out += line(c);
+  for (const auto& f : t.footnotes) out += f + "\n";
+  return out;
 }
 
 }  // namespace rgbd

@@ -32,7 +32,19 @@ struct LeaderboardRow {
 /// Rows from runs.csv (InputError naming a missing column).
 std::vector<LeaderboardRow> leaderboard(const CsvTable& runs);
 
-/// The rows as aligned text, one line per row, with a header line.
+/// The rows as cells: what the terminal prints and report.html shows (harness/report/html_report.hpp), so
+/// the two cannot disagree. A qualifier (a speedup without an interval) is a marker in its cell and one
+/// footnote line under the table, not text that widens the column.
+struct LeaderboardTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> cells;  ///< one per row, as many as header
+  /// Per cell, the number it shows (NaN for text columns and for "–"), for sorting by value.
+  std::vector<std::vector<double>> values;
+  std::vector<std::string> footnotes;
+};
+LeaderboardTable leaderboard_table(const std::vector<LeaderboardRow>& rows);
+
+/// The table as text: every column as wide as its widest cell, two spaces between, then the footnotes.
 std::string format_leaderboard(const std::vector<LeaderboardRow>& rows);
 
 }  // namespace rgbd

@@ -24,6 +24,8 @@ Command add_leaderboard(CLI::App& app, Context&) {
             std::cout << format_leaderboard(leaderboard(read_csv(runs.string())));
             const fs::path report = fs::path(*dir) / "report.md";
             if (fs::exists(report)) std::cout << "report: " << report.string() << "\n";
+            const fs::path page = fs::path(*dir) / "report.html";
+            if (fs::exists(page)) std::cout << "page: " << page.string() << "\n";
             return int(kOk);
           }};
 }

@@ -1,0 +1,147 @@
+// One 3D view of the review panel: its canvas, renderer, camera and orbit controls, the mesh (or cloud) of
+// the selected algorithm and the trajectories. The panel (review.js) links the cameras and sets the modes.
+import {
+  BufferAttribute, BufferGeometry, Color, DirectionalLight, DoubleSide, FrontSide, HemisphereLight, Line, LineBasicMaterial,
+  Mesh, MeshLambertMaterial, PerspectiveCamera, Points, PointsMaterial, Scene, Vector2, WebGLRenderer,
+} from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+
+import { heatColours, vertexColours } from './colours.js';
+
+const TRAJECTORY_COLOURS = { estimate: 0xe8710a, groundtruth: 0x111111 };
+const SHADED = 0xc8c8c8;
+
+export class View {
+  constructor(figure, canvas, spec, onChange) {
+    this.figure = figure;
+    this.canvas = canvas;
+    this.spec = spec;
+    this.renderer = new WebGLRenderer({ canvas, antialias: false, powerPreference: 'low-power' });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    this.renderer.setClearColor(0xffffff);
+    this.scene = new Scene();
+    this.camera = new PerspectiveCamera(50, 1, 0.01, 1000);
+    this.scene.add(this.camera);
+    this.scene.add(new HemisphereLight(0xffffff, 0x404040, 1.6));
+    const headlight = new DirectionalLight(0xffffff, 2.2);  // from the viewer: every face the view sees is lit
+    headlight.position.set(0.3, 0.5, 1);
+    this.camera.add(headlight);
+    this.onChange = onChange;
+    this.controls = null;
+    this.object = null;
+    this.lines = [];
+    for (const t of spec.trajectories || []) this.addTrajectory(t);
+  }
+
+  /// New orbit controls about `up` (OrbitControls fixes its up axis when made).
+  orbit(up) {
+    if (this.controls) this.controls.dispose();
+    this.camera.up.set(up[0], up[1], up[2]);
+    this.controls = new OrbitControls(this.camera, this.canvas);
+    this.controls.enableDamping = false;
+    this.controls.zoomToCursor = false;
+    this.controls.addEventListener('change', () => this.onChange(this));
+  }
+
+  addTrajectory(t) {
+    const g = new BufferGeometry();
+    g.setAttribute('position', new BufferAttribute(new Float32Array(t.points.flat()), 3));
+    const line = new Line(g, new LineBasicMaterial({ color: TRAJECTORY_COLOURS[t.kind] || 0x3366cc }));
+    line.userData.kind = t.kind;
+    this.lines.push(line);
+    this.scene.add(line);
+  }
+
+  /// Shows a decoded copy (decode.js), replacing what was shown.
+  show(decoded, heat) {
+    this.clear();
+    const g = new BufferGeometry();
+    const n = decoded.positions.length / 3;
+    g.setAttribute('position', new BufferAttribute(decoded.positions, 3));
+    this.colours = {
+      colour: decoded.colours ? new BufferAttribute(vertexColours(decoded.colours, n), 3) : null,
+      heatmap: decoded.error && heat ? new BufferAttribute(heatColours(decoded.error, heat.lo_m, heat.hi_m), 3) : null,
+    };
+    if (decoded.indices) {
+      g.setIndex(new BufferAttribute(decoded.indices, 1));
+      g.computeVertexNormals();
+      this.material = new MeshLambertMaterial();
+      this.object = new Mesh(g, this.material);
+    } else {
+      this.material = new PointsMaterial({ size: 2, sizeAttenuation: false });
+      this.object = new Points(g, this.material);
+    }
+    this.scene.add(this.object);
+  }
+
+  clear() {
+    if (!this.object) return;
+    this.scene.remove(this.object);
+    this.object.geometry.dispose();
+    this.material.dispose();
+    this.object = null;
+  }
+
+  /// mode: 'shaded' | 'colour' | 'heatmap'; backFaces: draw a surface's far side too (the meshes face the
+  /// cameras that saw them, so without it a room is seen into from outside its walls). Returns what the
+  /// view lacks for the mode ('' when nothing).
+  setMode(mode, wireframe, backFaces) {
+    if (!this.object) return '';
+    const attribute = mode === 'shaded' ? null : this.colours[mode];
+    if (attribute) this.object.geometry.setAttribute('color', attribute);
+    else this.object.geometry.deleteAttribute('color');
+    this.material.vertexColors = Boolean(attribute);
+    this.material.color = new Color(attribute ? 0xffffff : SHADED);
+    if ('wireframe' in this.material) this.material.wireframe = wireframe;
+    this.material.side = backFaces ? DoubleSide : FrontSide;
+    this.material.needsUpdate = true;
+    if (mode !== 'shaded' && !attribute)
+      return mode === 'heatmap' ? 'no per-vertex error in this mesh: drawn grey' : 'no vertex colours: drawn grey';
+    return '';
+  }
+
+  showTrajectories(on) {
+    for (const l of this.lines) l.visible = on;
+  }
+
+  look(eye, target, near, far) {
+    this.camera.position.set(eye[0], eye[1], eye[2]);
+    this.controls.target.set(target[0], target[1], target[2]);
+    this.camera.near = near;
+    this.camera.far = far;
+    this.camera.updateProjectionMatrix();
+    this.controls.update();
+  }
+
+  copyCameraFrom(other) {
+    this.camera.position.copy(other.camera.position);
+    this.camera.quaternion.copy(other.camera.quaternion);
+    this.camera.up.copy(other.camera.up);
+    this.camera.near = other.camera.near;
+    this.camera.far = other.camera.far;
+    this.camera.updateProjectionMatrix();
+    this.controls.target.copy(other.controls.target);
+    this.camera.updateMatrixWorld();
+  }
+
+  render() {
+    const w = this.canvas.clientWidth, h = this.canvas.clientHeight;
+    if (!w || !h) return false;
+    const size = this.renderer.getSize(new Vector2());
+    if (size.x !== w || size.y !== h) {
+      this.renderer.setSize(w, h, false);
+      this.camera.aspect = w / h;
+      this.camera.updateProjectionMatrix();
+    }
+    this.renderer.render(this.scene, this.camera);
+    return true;
+  }
+
+  dispose() {
+    this.clear();
+    for (const l of this.lines) l.geometry.dispose();
+    if (this.controls) this.controls.dispose();
+    this.renderer.dispose();
+    this.renderer.forceContextLoss();
+  }
+}
