@@ -218,6 +218,21 @@ set_tests_properties(main_job.quick PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 add_test(NAME cli.leaderboard_without_runs_is_one_line COMMAND rgbd-bench leaderboard ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cli.leaderboard_without_runs_is_one_line PROPERTIES PASS_REGULAR_EXPRESSION "no runs.csv")
 
+# The review page (report.html, docs/review-page.md): web/'s packages from its lockfile, the committed bundle
+# rebuilt from them byte for byte, and the page in Debian's Chromium on a fresh two-method folder (no console
+# error, no request, summary.json's numbers, sorting, drawn views, linked cameras, the heatmap; a planted
+# console error and planted unlinked cameras must each fail it). Skipped without npm or Chromium, except
+# under CI=true.
+add_test(NAME web.npm_ci COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web.sh npm-ci ${CMAKE_SOURCE_DIR}/web ${CMAKE_BINARY_DIR}/web)
+add_test(NAME web.bundle_matches_lockfile
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web.sh bundle ${CMAKE_SOURCE_DIR}/web ${CMAKE_BINARY_DIR}/web)
+add_test(NAME web.review_page_in_chromium
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web.sh browser ${CMAKE_SOURCE_DIR}/web ${CMAKE_BINARY_DIR}/web
+                 $<TARGET_FILE:rgbd-bench>)
+set_tests_properties(web.npm_ci PROPERTIES FIXTURES_SETUP web_modules)
+set_tests_properties(web.bundle_matches_lockfile web.review_page_in_chromium PROPERTIES FIXTURES_REQUIRED web_modules)
+set_tests_properties(web.npm_ci web.bundle_matches_lockfile web.review_page_in_chromium PROPERTIES
+                     PASS_REGULAR_EXPRESSION "PASS" SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # The script and command-line checks that took under 2.5 s in a fresh-clone CI run join `ctest -L quick`.
 set_tests_properties(

@@ -17,4 +17,5 @@ set(RGBD_HARNESS_TESTS
   ${CMAKE_CURRENT_LIST_DIR}/test_results_schema.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_markdown_table.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_external_boundary.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_review_page.cpp
 )

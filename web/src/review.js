@@ -5,7 +5,7 @@
 // time to the first drawn frame) for the browser test (web/tests/review_page.mjs) and for a reader's console.
 import { legend } from './colours.js';
 import { decodeMesh, loadScript } from './decode.js';
-import { View } from './view.js';
+import { sharedRenderer, View } from './view.js';
 
 const state = {
   datasets: [], active: -1, views: [], algorithm: null, mode: 'shaded', wireframe: false, backFaces: false, trajectories: true,
@@ -28,12 +28,18 @@ function requestRender() {
   state.pending = true;
   requestAnimationFrame(() => {
     state.pending = false;
-    const drawn = state.views.map((v) => v.render());
+    const renderer = sharedRenderer();
+    const drawn = state.views.map((v) => v.render(renderer));
     state.frames += 1;
+    if (state.frames === 1 || state.loaded) performance.mark(`rgbd-review:frame ${state.frames}`);
     // The first frame in which every view that has a mesh to show draws it: stamped once the browser has
     // presented it (the next animation frame).
     if (state.firstFrameMs === null && state.loaded && drawn.every(Boolean))
-      requestAnimationFrame(() => { if (state.firstFrameMs === null) state.firstFrameMs = performance.now(); });
+      requestAnimationFrame(() => {
+        if (state.firstFrameMs !== null) return;
+        state.firstFrameMs = performance.now();
+        performance.mark('rgbd-review:first-frame');
+      });
   });
 }
 
@@ -51,6 +57,23 @@ function dataset() {
   return state.datasets[state.active];
 }
 
+/// The distance from the box's centre, looking along `dir` (unit, from the target to the eye), at which
+/// every corner of the box is inside the view: a corner's offset across the view over the half-angle's
+/// tangent, plus how far it stands towards the eye.
+function fitDistance(camera, dir, lo, hi, centre) {
+  const forward = dir.clone().negate();
+  const right = forward.clone().cross(camera.up).normalize();
+  const up = right.clone().cross(forward);
+  const tanV = Math.tan((camera.fov * Math.PI) / 360), tanH = tanV * (camera.aspect || 1);
+  let distance = 0;
+  for (let i = 0; i < 8; i++) {
+    const c = [i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]].map((v, k) => v - centre[k]);
+    const dot = (u) => c[0] * u.x + c[1] * u.y + c[2] * u.z;
+    distance = Math.max(distance, Math.max(Math.abs(dot(right)) / tanH, Math.abs(dot(up)) / tanV) - dot(forward));
+  }
+  return 1.05 * distance;
+}
+
 /// Frames the dataset's box in every view, keeping each view's direction (the first view's when linked).
 function fit() {
   const d = dataset();
@@ -61,9 +84,7 @@ function fit() {
   for (const v of state.views) {
     const from = state.linked ? state.views[0] : v;
     const dir = from.camera.position.clone().sub(from.controls.target).normalize();
-    const vfov = (v.camera.fov * Math.PI) / 180;
-    const hfov = 2 * Math.atan(Math.tan(vfov / 2) * (v.camera.aspect || 1));
-    const distance = radius / Math.sin(Math.min(vfov, hfov) / 2);
+    const distance = Math.max(radius / 10, fitDistance(v.camera, dir, lo, hi, centre));
     const eye = centre.map((c, k) => c + dir.getComponent(k) * distance);
     v.look(eye, centre, radius / 100, distance + radius * 10);
   }
@@ -77,7 +98,7 @@ function applyCamera(index) {
     v.orbit(cam.up);
     v.look(cam.eye, cam.target, 0.01, 1000);
   }
-  for (const v of state.views) v.render();  // sizes the cameras' aspect before fitting
+  for (const v of state.views) v.fitAspect();  // the fit needs each view's aspect
   fit();
 }
 
@@ -121,7 +142,10 @@ function showAlgorithm(algorithm) {
     v.clear();
     if (!item || !item.script) return;
     try {
-      v.show(await decodeMesh(await loadScript(item.script, item.key)), heat);
+      const record = await loadScript(item.script, item.key);
+      performance.mark(`rgbd-review:loaded ${item.key}`);
+      v.show(await decodeMesh(record), heat);
+      performance.mark(`rgbd-review:decoded ${item.key}`);
       v.figure.querySelector('.overlay').textContent = '';
     } catch (e) {
       v.figure.querySelector('.overlay').textContent = `could not show ${item.script}: ${e.message}`;
@@ -154,8 +178,16 @@ function activate(index) {
   ui.grid.textContent = '';
   const d = dataset();
   [...ui.tabs.children].forEach((b, i) => b.setAttribute('aria-pressed', String(i === index)));
+  const shown = (a) => d.views.filter((v) => (v.items[a] || {}).script).length;
+  const best = [...d.algorithms].sort((a, b) => shown(b) - shown(a))[0];
+  for (const v of d.views) {  // the copies load while the views are set up
+    const item = v.items[best];
+    if (item && item.script) loadScript(item.script, item.key).catch(() => {});
+  }
   try {
+    sharedRenderer();
     state.views = d.views.map(makeView);
+    performance.mark('rgbd-review:views');
   } catch (e) {
     console.error(`rgbd-bench review: WebGL is not available, the 3D views cannot be drawn: ${e.message}`);
     ui.grid.textContent = `The 3D views need WebGL, which this browser does not offer: ${e.message}`;
@@ -163,13 +195,12 @@ function activate(index) {
   }
   ui.algorithm.replaceChildren(...d.algorithms.map((a) => el('option', { value: a, text: a })));
   ui.algorithm.parentElement.hidden = d.algorithms.length < 2;
-  const shown = (a) => d.views.filter((v) => (v.items[a] || {}).script).length;
-  const best = [...d.algorithms].sort((a, b) => shown(b) - shown(a))[0];
   ui.algorithm.value = best;
   ui.camera.replaceChildren(...(d.cameras || []).map((c, i) => el('option', { value: String(i), text: c.name })));
   ui.legend.replaceChildren(legend(d.heatmap));
   for (const v of state.views) v.orbit(((d.cameras || [])[0] || {}).up || [0, 0, 1]);
   applyCamera(0);
+  performance.mark('rgbd-review:framed');
   return showAlgorithm(best);
 }
 
@@ -200,6 +231,7 @@ function toolbar() {
 
 export function startReview(root, manifestElement) {
   if (!root || !manifestElement) return;
+  performance.mark('rgbd-review:start');
   const manifest = JSON.parse(manifestElement.textContent);
   state.datasets = manifest.datasets.filter((d) => d.views.some((v) => Object.values(v.items).some((i) => i.script)));
   if (!state.datasets.length) return;

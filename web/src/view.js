@@ -1,5 +1,8 @@
-// One 3D view of the review panel: its canvas, renderer, camera and orbit controls, the mesh (or cloud) of
-// the selected algorithm and the trajectories. The panel (review.js) links the cameras and sets the modes.
+// One 3D view of the review panel: its canvas, camera and orbit controls, the mesh (or cloud) of the
+// selected algorithm and the trajectories. Every view draws with the panel's one WebGL renderer (an
+// offscreen canvas) and copies the picture into its own canvas: one context compiles each shader once,
+// where a context per view compiled them once per view (SwiftShader compiles slowly) and browsers cap a
+// page's contexts at 16. The panel (review.js) links the cameras and sets the modes.
 import {
   BufferAttribute, BufferGeometry, Color, DirectionalLight, DoubleSide, FrontSide, HemisphereLight, Line, LineBasicMaterial,
   Mesh, MeshLambertMaterial, PerspectiveCamera, Points, PointsMaterial, Scene, Vector2, WebGLRenderer,
@@ -15,10 +18,8 @@ export class View {
   constructor(figure, canvas, spec, onChange) {
     this.figure = figure;
     this.canvas = canvas;
+    this.context = canvas.getContext('2d');
     this.spec = spec;
-    this.renderer = new WebGLRenderer({ canvas, antialias: false, powerPreference: 'low-power' });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
-    this.renderer.setClearColor(0xffffff);
     this.scene = new Scene();
     this.camera = new PerspectiveCamera(50, 1, 0.01, 1000);
     this.scene.add(this.camera);
@@ -124,16 +125,32 @@ export class View {
     this.camera.updateMatrixWorld();
   }
 
-  render() {
+  /// The camera's aspect from the canvas's size on the page; false while it has none (not laid out).
+  fitAspect() {
     const w = this.canvas.clientWidth, h = this.canvas.clientHeight;
     if (!w || !h) return false;
-    const size = this.renderer.getSize(new Vector2());
-    if (size.x !== w || size.y !== h) {
-      this.renderer.setSize(w, h, false);
+    if (this.camera.aspect !== w / h) {
       this.camera.aspect = w / h;
       this.camera.updateProjectionMatrix();
     }
-    this.renderer.render(this.scene, this.camera);
+    return true;
+  }
+
+  /// Draws with the shared renderer (sharedRenderer()) and copies the picture into this view's canvas.
+  render(renderer) {
+    if (!this.fitAspect()) return false;
+    const w = this.canvas.clientWidth, h = this.canvas.clientHeight, ratio = renderer.getPixelRatio();
+    const pw = Math.round(w * ratio), ph = Math.round(h * ratio);
+    if (this.canvas.width !== pw || this.canvas.height !== ph) [this.canvas.width, this.canvas.height] = [pw, ph];
+    const size = renderer.getDrawingBufferSize(new Vector2());
+    if (size.x < pw || size.y < ph) renderer.setSize(Math.max(size.x / ratio, w), Math.max(size.y / ratio, h), false);
+    renderer.setViewport(0, 0, w, h);
+    renderer.setScissor(0, 0, w, h);
+    renderer.setScissorTest(true);
+    renderer.render(this.scene, this.camera);
+    // WebGL's origin is the bottom left: the viewport is the buffer's bottom rows.
+    const bufferHeight = renderer.domElement.height;
+    this.context.drawImage(renderer.domElement, 0, bufferHeight - ph, pw, ph, 0, 0, pw, ph);
     return true;
   }
 
@@ -141,7 +158,18 @@ export class View {
     this.clear();
     for (const l of this.lines) l.geometry.dispose();
     if (this.controls) this.controls.dispose();
-    this.renderer.dispose();
-    this.renderer.forceContextLoss();
   }
+}
+
+let shared = null;
+
+/// The panel's one renderer, on a canvas that is not on the page. Throws where WebGL is not available.
+export function sharedRenderer() {
+  if (!shared) {
+    shared = new WebGLRenderer({ canvas: document.createElement('canvas'), antialias: false, powerPreference: 'low-power' });
+    shared.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    shared.setClearColor(0xffffff);
+    shared.setSize(1, 1, false);
+  }
+  return shared;
 }
