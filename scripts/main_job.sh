@@ -2,8 +2,8 @@
 # The main job (README): the embedded default, no download. Installs what is missing, builds the
 # rgbd-bench executable only (scripts/test.sh builds the tests), generates a synthetic RGB-D sequence with
 # exact ground truth, runs every paper method and the strongest baselines on it at 1 and 2 threads
-# (experiments/default.yaml), draws the plots and prints the leaderboard. A second run reuses the build
-# and the generated data, so it takes the run's time alone.
+# (experiments/default.yaml), draws the plots, prints the leaderboard and the path of the review page
+# (report.html). A second run reuses the build and the generated data, so it takes the run's time alone.
 #   bash scripts/main_job.sh [RESULTS_FOLDER]     (default results/default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -55,3 +55,6 @@ echo
 echo
 echo "time per step:"
 printf '  %s\n' "${timings[@]}"
+echo
+# The review page: the leaderboard, report.md's sections and the plots, opened from disk (no server).
+echo "review page: $(cd "$OUT" && pwd)/report.html"

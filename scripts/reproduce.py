@@ -6,7 +6,8 @@ build/rgbd-bench, their table scripts and `rgbd-bench report` (plots), then writ
 per paper what it claims, its published table, ours from the same protocol, the plots, and where and why
 the numbers differ. Every number in the report is read from a results file; the prose carries none.
 
-  full:    results/<experiment>/ (the committed reference runs, overwritten) and paper/REPRODUCTION.md;
+  full:    results/<experiment>/ (the committed reference runs, overwritten) and paper/REPRODUCTION.md, with
+           paper/REPRODUCTION.html beside it (the same text as a page: sortable tables, no network);
            about 50 minutes on 2 vCPUs (results/reproduce_times.csv has each step's)
   --quick: each experiment's `quick` profile into results/quick/<experiment>/ and
            results/quick/REPRODUCTION.md; a few minutes
@@ -182,6 +183,19 @@ def run_step(step, root, bench, quick, log, reuse_reason=None):
     return out, time.monotonic() - start, True
 
 
+def html_page(bench, report):
+    """The report as a page beside it (REPRODUCTION.html: `rgbd-bench report FILE.md`, the review pages'
+    renderer and style, sortable tables, no network); None, with the reason printed, where it cannot be made."""
+    if not os.path.exists(os.path.join(REPO, bench)):
+        print(f"{bench}: not built, so no HTML page beside {report}")
+        return None
+    made = subprocess.run([bench, "report", report], cwd=REPO, capture_output=True, text=True)
+    if made.returncode != 0:
+        print(f"no HTML page beside {report}: {(made.stderr or made.stdout).strip()}")
+        return None
+    return os.path.splitext(report)[0] + ".html"
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="each experiment's quick profile, into results/quick/")
@@ -266,7 +280,8 @@ def main():
         failed.append("claims")
     text = reproduction_report.build(root, quick=args.quick, report_path=report)
     write_atomic(os.path.join(REPO, report), text)
-    print(f"wrote {report}" + (f"; failed steps: {', '.join(failed)}" if failed else ""))
+    page = html_page(args.bench, report)
+    print(f"wrote {report}" + (f" and {page}" if page else "") + (f"; failed steps: {', '.join(failed)}" if failed else ""))
     return 1 if failed else 0
 
 

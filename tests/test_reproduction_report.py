@@ -5,6 +5,7 @@ every missing file is reported in the text instead of failing the report.
 usage: /usr/bin/python3 tests/test_reproduction_report.py"""
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -28,9 +29,12 @@ with tempfile.TemporaryDirectory() as tmp:
     with open(os.path.join(root, "reproduce_times.csv"), "w") as f:
         f.write("step,results,wall_s,ok\npaper000_table1,%s,12.5,1\n" % t1)
     out = os.path.join(tmp, "paper", "REPRODUCTION.md")
+    bench = ["--bench", os.environ["RGBD_BENCH"]] if os.environ.get("RGBD_BENCH") else []
     subprocess.check_call([sys.executable, os.path.join(REPO, "scripts", "reproduce.py"), "--report-only",
-                           "--root", root, "--output", out], cwd=REPO)
+                           "--root", root, "--output", out] + bench, cwd=REPO)
     text = open(out).read()
+    # The page beside it (issue 54), where this build's rgbd-bench is known: the same table, as HTML.
+    page = re.sub(r"\s+", "", re.sub(r' align="\w+"', "", open(out[:-3] + ".html").read())) if bench else None
     checks = {
         "the table is included": "| 40 | 7.00 | 3.50 | 1.83 | 91.3 |" in text,
         "its source is named": "From `../results/paper000_table1/table1.md`" in text,
@@ -43,6 +47,7 @@ with tempfile.TemporaryDirectory() as tmp:
         "absolute times are compared by their computed factor": "are 144x shorter than the paper's" in text,
         "the step's wall time is shown": "| 12.5 | yes |" in text,
         "a missing table is reported": "*Not available: `" + os.path.join(root, "paper002_table1", "room_width.md") in text,
+        "REPRODUCTION.html holds the table": page is None or "<td>40</td><td>7.00</td><td>3.50</td>" in page,
     }
     failed = [k for k, ok in checks.items() if not ok]
     if failed:

@@ -164,8 +164,9 @@ Box framing(const std::vector<std::pair<bool, Box>>& boxes) {
 
 PanelJson vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-/// Named cameras when the index gives none: from behind the cameras (their mean viewing direction, their
-/// mean up: -y of the optical frame) and from above, both at the distance where the box fills a 50° view.
+/// Named cameras when the index gives none, about one up axis (the cameras' mean up: -y of the optical
+/// frame): from behind the cameras (their mean viewing direction) and from above, both at the distance where
+/// the box fills a 50° view (the page fits it to each view's shape).
 PanelJson default_cameras(const Box& box, const Trajectory& cameras) {
   Eigen::Vector3d forward = Eigen::Vector3d::Zero(), up = Eigen::Vector3d::Zero();
   for (const auto& c : cameras) forward += c.pose.linear().col(2), up -= c.pose.linear().col(1);
@@ -174,10 +175,11 @@ PanelJson default_cameras(const Box& box, const Trajectory& cameras) {
   up = (up - up.dot(forward) * forward).normalized();
   const Eigen::Vector3d centre = (box.lo + box.hi) / 2;
   const double distance = std::max(1e-3, (box.hi - box.lo).norm() / 2 / std::sin(25 * M_PI / 180));
+  const Eigen::Vector3d above = (up - 0.3 * forward).normalized();  // off the pole, where orbiting is steady
   return PanelJson::array({{{"name", "behind the cameras"}, {"eye", vec(centre - distance * forward)},
-                       {"target", vec(centre)}, {"up", vec(up)}},
-                      {{"name", "from above"}, {"eye", vec(centre + distance * up)}, {"target", vec(centre)},
-                       {"up", vec(forward)}}});
+                            {"target", vec(centre)}, {"up", vec(up)}},
+                           {{"name", "from above"}, {"eye", vec(centre + distance * above)}, {"target", vec(centre)},
+                            {"up", vec(up)}}});
 }
 
 /// The heatmap's range: the index's, else 0 to the largest 95th percentile of the shown meshes' errors.

@@ -24,7 +24,7 @@ void write_page(const std::string& dir, const ReviewOptions& review) {
     std::cout << " (" << page.review_copies << " display meshes in " << (std::filesystem::path(dir) / "review").string()
               << ", " << page.review_bytes / 1024 << " KiB)";
   std::cout << "\n";
-  const size_t shown = std::min<size_t>(page.warnings.size(), 5);
+  const size_t shown = std::min<size_t>(page.warnings.size(), 10);
   for (size_t i = 0; i < shown; ++i) std::cerr << "warning: report.html: " << page.warnings[i] << "\n";
   if (page.warnings.size() > shown)
     std::cerr << "warning: report.html: and " << page.warnings.size() - shown << " more, listed in the page\n";
