@@ -14,10 +14,10 @@ namespace rgbd {
 
 struct ReviewOptions {
   std::string data_root;  ///< where the datasets' ground truth is (fallback folders only)
-  /// Display copy budgets. Sized so that 8 meshes and a reference of one dataset stay within the page's
-  /// 30 MB (issue 54); the page and its measured size: docs/review-page.md.
-  size_t face_budget = 250000;
-  size_t point_budget = 250000;
+  /// Display copy budgets: more faces than a view has pixels, and few enough that 8 meshes and a reference
+  /// of one dataset stay well within issue 54's 30 MB and load quickly (measured: docs/review-page.md).
+  size_t face_budget = 150000;
+  size_t point_budget = 150000;
 };
 
 struct ReviewPanel {

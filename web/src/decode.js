@@ -1,7 +1,8 @@
 // The display copies beside the page (harness/report/display_mesh.hpp): each is a classic script, since a
 // page opened from file:// may load <script src> but not fetch() a file. Loaded once per key, decoded with
-// meshoptimizer's decoder (WebAssembly inlined in the bundle), and dequantised with the header's offsets
-// and steps: the positions and errors the harness wrote, to the quantisation's step.
+// meshoptimizer's decoder (WebAssembly inlined in the bundle). The positions stay 16-bit (the view scales
+// them on the GPU by the header's offsets and steps: the positions the harness wrote, to the quantisation's
+// step), which halves what is uploaded and spares a pass over every vertex before the first frame.
 import { MeshoptDecoder } from 'meshoptimizer/decoder';
 
 const loading = new Map();
@@ -32,8 +33,10 @@ function bytesOf(base64) {
   return out;
 }
 
-/// { positions: Float32Array, colours: Uint8Array | null (RGBA), error: Float32Array | null (NaN: none),
-///   indices: Uint32Array | null (a cloud) }
+/// The streams as the harness quantised them, decoded but not converted (the view converts what a mode needs,
+/// when it needs it): { vertices, quantised: Uint16Array (x y z and padding per vertex), offset, step,
+/// colours: Uint8Array RGBA | null, error: { codes: Uint16Array (code and padding per vertex; 65535: none),
+/// lo, step } | null, indices: Uint32Array | null (a cloud) }.
 export async function decodeMesh(record) {
   await MeshoptDecoder.ready;
   const head = record.head;
@@ -41,31 +44,26 @@ export async function decodeMesh(record) {
   let at = 0;
   const take = (n) => bin.subarray(at, (at += n));
   const n = head.vertices;
-  const quantised = new Uint8Array(n * 8);
-  MeshoptDecoder.decodeVertexBuffer(quantised, n, 8, take(head.position.bytes));
-  const q = new Uint16Array(quantised.buffer);
-  const positions = new Float32Array(n * 3);
-  const { offset, step } = head.position;
-  for (let i = 0; i < n; i++)
-    for (let k = 0; k < 3; k++) positions[i * 3 + k] = offset[k] + q[i * 4 + k] * step[k];
-  let colours = null;
-  if (head.colour) {
-    colours = new Uint8Array(n * 4);
-    MeshoptDecoder.decodeVertexBuffer(colours, n, 4, take(head.colour.bytes));
-  }
-  let error = null;
-  if (head.error) {
-    const raw = new Uint8Array(n * 4);
-    MeshoptDecoder.decodeVertexBuffer(raw, n, 4, take(head.error.bytes));
-    const e = new Uint16Array(raw.buffer);
-    error = new Float32Array(n);
-    for (let i = 0; i < n; i++) error[i] = e[i * 2] === 65535 ? NaN : head.error.lo + e[i * 2] * head.error.step;
-  }
+  const decode = (bytes, size) => {
+    const out = new Uint8Array(n * size);
+    MeshoptDecoder.decodeVertexBuffer(out, n, size, take(bytes));
+    return out;
+  };
+  const quantised = new Uint16Array(decode(head.position.bytes, 8).buffer);
+  const colours = head.colour ? decode(head.colour.bytes, 4) : null;
+  const error = head.error ? { codes: new Uint16Array(decode(head.error.bytes, 4).buffer), lo: head.error.lo, step: head.error.step } : null;
   let indices = null;
   if (head.index) {
     const raw = new Uint8Array(head.indices * 4);
     MeshoptDecoder.decodeIndexBuffer(raw, head.indices, 4, take(head.index.bytes));
     indices = new Uint32Array(raw.buffer);
   }
-  return { positions, colours, error, indices };
+  return { vertices: n, quantised, offset: head.position.offset, step: head.position.step, colours, error, indices };
+}
+
+/// Errors [m] from their codes (NaN: none at that vertex).
+export function errorsOf(error, n) {
+  const out = new Float32Array(n);
+  for (let i = 0; i < n; i++) out[i] = error.codes[i * 2] === 65535 ? NaN : error.lo + error.codes[i * 2] * error.step;
+  return out;
 }

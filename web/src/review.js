@@ -200,6 +200,7 @@ function activate(index) {
   ui.legend.replaceChildren(legend(d.heatmap));
   for (const v of state.views) v.orbit(((d.cameras || [])[0] || {}).up || [0, 0, 1]);
   applyCamera(0);
+  if (state.views.length) state.views[0].warmUp(sharedRenderer());
   performance.mark('rgbd-review:framed');
   return showAlgorithm(best);
 }

@@ -4,12 +4,32 @@
 // where a context per view compiled them once per view (SwiftShader compiles slowly) and browsers cap a
 // page's contexts at 16. The panel (review.js) links the cameras and sets the modes.
 import {
-  BufferAttribute, BufferGeometry, Color, DirectionalLight, DoubleSide, FrontSide, HemisphereLight, Line, LineBasicMaterial,
+  BufferAttribute, BufferGeometry, Color, DirectionalLight, DoubleSide, FrontSide, HemisphereLight, InterleavedBuffer,
+  InterleavedBufferAttribute, Line, LineBasicMaterial,
   Mesh, MeshLambertMaterial, PerspectiveCamera, Points, PointsMaterial, Scene, Vector2, WebGLRenderer,
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
 import { heatColours, vertexColours } from './colours.js';
+import { errorsOf } from './decode.js';
+
+/// Area-weighted vertex normals from the 16-bit positions, in the object's frame: the object's scale then
+/// turns them as the renderer's normal matrix does (inverse transpose), so they come out right in the world.
+function vertexNormals(d) {
+  const q = d.quantised, idx = d.indices, n = new Float32Array(d.vertices * 3);
+  for (let t = 0; t < idx.length; t += 3) {
+    const a = idx[t] * 4, b = idx[t + 1] * 4, c = idx[t + 2] * 4;
+    const ux = q[b] - q[a], uy = q[b + 1] - q[a + 1], uz = q[b + 2] - q[a + 2];
+    const vx = q[c] - q[a], vy = q[c + 1] - q[a + 1], vz = q[c + 2] - q[a + 2];
+    const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+    for (const v of [idx[t], idx[t + 1], idx[t + 2]]) n[v * 3] += nx, n[v * 3 + 1] += ny, n[v * 3 + 2] += nz;
+  }
+  for (let i = 0; i < n.length; i += 3) {
+    const l = Math.hypot(n[i], n[i + 1], n[i + 2]) || 1;
+    n[i] /= l, n[i + 1] /= l, n[i + 2] /= l;
+  }
+  return n;
+}
 
 const TRAJECTORY_COLOURS = { estimate: 0xe8710a, groundtruth: 0x111111 };
 const SHADED = 0xc8c8c8;
@@ -53,26 +73,40 @@ export class View {
     this.scene.add(line);
   }
 
-  /// Shows a decoded copy (decode.js), replacing what was shown.
+  /// Shows a decoded copy (decode.js), replacing what was shown: 16-bit positions scaled into place by the
+  /// object's transform, smooth normals (scans are noisy: flat faces read as grain), colours made on first use.
   show(decoded, heat) {
     this.clear();
     const g = new BufferGeometry();
-    const n = decoded.positions.length / 3;
-    g.setAttribute('position', new BufferAttribute(decoded.positions, 3));
-    this.colours = {
-      colour: decoded.colours ? new BufferAttribute(vertexColours(decoded.colours, n), 3) : null,
-      heatmap: decoded.error && heat ? new BufferAttribute(heatColours(decoded.error, heat.lo_m, heat.hi_m), 3) : null,
-    };
+    g.setAttribute('position', new InterleavedBufferAttribute(new InterleavedBuffer(decoded.quantised, 4), 3, 0, true));
+    this.decoded = decoded;
+    this.heat = heat;
+    this.colours = {};
     if (decoded.indices) {
       g.setIndex(new BufferAttribute(decoded.indices, 1));
-      g.computeVertexNormals();
+      g.setAttribute('normal', new BufferAttribute(vertexNormals(decoded), 3));
       this.material = new MeshLambertMaterial();
       this.object = new Mesh(g, this.material);
     } else {
       this.material = new PointsMaterial({ size: 2, sizeAttenuation: false });
       this.object = new Points(g, this.material);
     }
+    this.object.position.set(...decoded.offset);
+    this.object.scale.set(...decoded.step.map((s) => s * 65535));
+    this.object.frustumCulled = false;  // no bounding sphere to compute: every view frames the whole box
     this.scene.add(this.object);
+  }
+
+  /// The colour attribute of a mode, made once: null where the copy has no such colours.
+  colourAttribute(mode) {
+    if (!(mode in this.colours)) {
+      const d = this.decoded;
+      let rgb = null;
+      if (mode === 'colour' && d.colours) rgb = vertexColours(d.colours, d.vertices);
+      if (mode === 'heatmap' && d.error && this.heat) rgb = heatColours(errorsOf(d.error, d.vertices), this.heat.lo_m, this.heat.hi_m);
+      this.colours[mode] = rgb ? new BufferAttribute(rgb, 3) : null;
+    }
+    return this.colours[mode];
   }
 
   clear() {
@@ -81,6 +115,7 @@ export class View {
     this.object.geometry.dispose();
     this.material.dispose();
     this.object = null;
+    this.decoded = null;
   }
 
   /// mode: 'shaded' | 'colour' | 'heatmap'; backFaces: draw a surface's far side too (the meshes face the
@@ -88,7 +123,7 @@ export class View {
   /// view lacks for the mode ('' when nothing).
   setMode(mode, wireframe, backFaces) {
     if (!this.object) return '';
-    const attribute = mode === 'shaded' ? null : this.colours[mode];
+    const attribute = mode === 'shaded' ? null : this.colourAttribute(mode);
     if (attribute) this.object.geometry.setAttribute('color', attribute);
     else this.object.geometry.deleteAttribute('color');
     this.material.vertexColors = Boolean(attribute);
@@ -123,6 +158,23 @@ export class View {
     this.camera.updateProjectionMatrix();
     this.controls.target.copy(other.controls.target);
     this.camera.updateMatrixWorld();
+  }
+
+  /// Draws a one-triangle mesh in the copies' form (16-bit positions, 32-bit indices, Lambert) while
+  /// they load: the first draw of a form compiles its shaders and, under SwiftShader, generates its
+  /// rasteriser's code, which the first frame with meshes would otherwise wait for.
+  warmUp(renderer) {
+    const g = new BufferGeometry();
+    g.setAttribute('position', new InterleavedBufferAttribute(new InterleavedBuffer(new Uint16Array([0, 0, 0, 0, 65535, 0, 0, 0, 0, 65535, 0, 0]), 4), 3, 0, true));
+    g.setIndex(new BufferAttribute(new Uint32Array([0, 1, 2]), 1));
+    g.setAttribute('normal', new BufferAttribute(new Float32Array(9), 3));
+    const probe = new Mesh(g, new MeshLambertMaterial());
+    probe.frustumCulled = false;
+    this.scene.add(probe);
+    this.render(renderer);
+    this.scene.remove(probe);
+    g.dispose();
+    probe.material.dispose();
   }
 
   /// The camera's aspect from the canvas's size on the page; false while it has none (not laid out).

@@ -31,47 +31,38 @@ export async function launch(puppeteer) {
   return { browser, close };
 }
 
-/// What a screenshot region holds: the fraction of pixels that are not the background (white), and how
-/// many distinct colours (quantised to 5 bits per channel) it has. Read in the page itself, from the
-/// screenshot's PNG, so that no image library is needed.
-export async function regionStats(page, png) {
-  return page.evaluate(async (data) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${data}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width;
-    c.height = img.height;
-    const g = c.getContext('2d');
-    g.drawImage(img, 0, 0);
-    const px = g.getImageData(0, 0, c.width, c.height).data;
-    let drawn = 0;
-    const colours = new Set();
-    for (let i = 0; i < px.length; i += 4) {
-      if (px[i] < 245 || px[i + 1] < 245 || px[i + 2] < 245) drawn++;
-      colours.add(((px[i] >> 3) << 10) | ((px[i + 1] >> 3) << 5) | (px[i + 2] >> 3));
-    }
-    return { drawn: drawn / (px.length / 4), colours: colours.size, width: c.width, height: c.height };
-  }, png);
-}
-
-/// The fraction of pixels that differ (by more than 24 in some channel) between two screenshots.
-export async function changedFraction(page, a, b) {
+/// Screenshots read in the page itself (the PNG drawn into a 2D canvas), so that no image library is needed.
+/// With one PNG: the fraction of its pixels that are not the background (white) and how many distinct
+/// colours (5 bits per channel) it has. With two: the fraction of pixels that differ by more than 24 in
+/// some channel.
+async function readShots(page, a, b = null) {
   return page.evaluate(async (x, y) => {
     const read = async (data) => {
       const img = new Image();
       img.src = `data:image/png;base64,${data}`;
       await img.decode();
       const c = document.createElement('canvas');
-      c.width = img.width;
-      c.height = img.height;
+      [c.width, c.height] = [img.width, img.height];
       c.getContext('2d').drawImage(img, 0, 0);
       return c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
     };
-    const p = await read(x), q = await read(y);
-    let changed = 0;
-    for (let i = 0; i < p.length; i += 4)
-      if (Math.abs(p[i] - q[i]) > 24 || Math.abs(p[i + 1] - q[i + 1]) > 24 || Math.abs(p[i + 2] - q[i + 2]) > 24) changed++;
-    return changed / (p.length / 4);
+    const p = await read(x), q = y ? await read(y) : null;
+    let count = 0;
+    const colours = new Set();
+    for (let i = 0; i < p.length; i += 4) {
+      if (q) count += [0, 1, 2].some((k) => Math.abs(p[i + k] - q[i + k]) > 24);
+      else count += p[i] < 245 || p[i + 1] < 245 || p[i + 2] < 245;
+      colours.add(((p[i] >> 3) << 10) | ((p[i + 1] >> 3) << 5) | (p[i + 2] >> 3));
+    }
+    return { fraction: count / (p.length / 4), colours: colours.size };
   }, a, b);
+}
+
+export async function regionStats(page, png) {
+  const s = await readShots(page, png);
+  return { drawn: s.fraction, colours: s.colours };
+}
+
+export async function changedFraction(page, a, b) {
+  return (await readShots(page, a, b)).fraction;
 }

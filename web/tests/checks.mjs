@@ -139,8 +139,11 @@ export async function checkHeatmap(page) {
   return failures;
 }
 
-/// Loads the page from file:// and runs every check. Returns { failures, firstFrameMs, loadMs }.
-export async function checkPage(browser, url, summaryPath, { skipInteractions = false } = {}) {
+const INTERACTIONS = { sorting: checkSorting, canvases: checkCanvases, cameras: checkLinkedCameras, heatmap: checkHeatmap };
+
+/// Loads the page from file:// and runs the checks: the console, the requests and the leaderboard always,
+/// then those of `interactions` (all by default). Returns { failures, firstFrameMs, loadMs }.
+export async function checkPage(browser, url, summaryPath, interactions = Object.keys(INTERACTIONS)) {
   const page = await browser.newPage();
   const failures = [];
   page.on('console', (m) => { if (m.type() === 'error') failures.push(`console error: ${m.text()}`); });
@@ -160,12 +163,7 @@ export async function checkPage(browser, url, summaryPath, { skipInteractions = 
   const loadMs = Date.now() - t0;
   const summary = JSON.parse(readFileSync(summaryPath, 'utf8'));
   failures.push(...compareWithSummary(await leaderboard(page), summary));
-  if (firstFrameMs !== null && !skipInteractions) {
-    failures.push(...await checkSorting(page));
-    failures.push(...await checkCanvases(page));
-    failures.push(...await checkLinkedCameras(page));
-    failures.push(...await checkHeatmap(page));
-  }
+  if (firstFrameMs !== null) for (const name of interactions) failures.push(...await INTERACTIONS[name](page));
   await page.close();
   return { failures, firstFrameMs, loadMs };
 }

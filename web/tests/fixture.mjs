@@ -3,7 +3,7 @@
 // form `rgbd-bench mesh` lists them (meshes/index.json, docs/review-page.md), so that the test depends on
 // no meshing and on no other branch: the room's box as the reference, and per method the same box with
 // what a registration error does to a map. Method 0 is the reference plus 3 mm of noise; every further
-// method has its +x wall pushed in by 3 cm per method index (a doubled wall's error), its estimated
+// method has its -x wall (the one the cameras face) pushed in by 3 cm per method index (a doubled wall's error), its estimated
 // trajectory drifting by 1 cm per frame, and a float vertex property `error_m`, the distance to the
 // reference. Then `rgbd-bench report` writes the page.
 import { execFileSync } from 'node:child_process';
@@ -37,14 +37,14 @@ function rectangle(mesh, origin, a, b, lengthA, lengthB, step, tone) {
     }
 }
 
-/// The room without its ceiling (a scan rarely sees it) and a box on the floor; `wallShift` pushes the
-/// +x wall in by that much.
+/// The room without its ceiling (a scan rarely sees it) and a table top; `wallShift` pushes the -x wall
+/// (the one the fixture's cameras face) in by that much.
 export function roomMesh(step, wallShift = 0) {
   const [w, l, h] = ROOM;
   const m = { xyz: [], rgb: [], faces: [] };
   rectangle(m, [0, 0, 0], [1, 0, 0], [0, 1, 0], w, l, step, [190, 170, 140]);      // floor
-  rectangle(m, [0, 0, 0], [0, 1, 0], [0, 0, 1], l, h, step, [120, 160, 200]);      // -x wall
-  rectangle(m, [w - wallShift, 0, 0], [0, 0, 1], [0, 1, 0], h, l, step, [200, 120, 120]);  // +x wall
+  rectangle(m, [wallShift, 0, 0], [0, 1, 0], [0, 0, 1], l, h, step, [120, 160, 200]);  // -x wall
+  rectangle(m, [w, 0, 0], [0, 0, 1], [0, 1, 0], h, l, step, [200, 120, 120]);      // +x wall
   rectangle(m, [0, 0, 0], [0, 0, 1], [1, 0, 0], h, w, step, [130, 190, 130]);      // -y wall
   rectangle(m, [0, l, 0], [1, 0, 0], [0, 0, 1], w, h, step, [200, 190, 110]);      // +y wall
   rectangle(m, [1.5, 2.2, 0.8], [1, 0, 0], [0, 1, 0], 1.0, 0.6, step, [90, 90, 90]);  // a table top
@@ -75,8 +75,8 @@ export function writePly(path, mesh, error) {
   writeFileSync(path, Buffer.concat([Buffer.from(header), body]));
 }
 
-/// A method's mesh: the room with its +x wall pushed in by `shift`, 3 mm of noise across each surface,
-/// and each vertex's distance to the reference surface it stands for.
+/// A method's mesh: the room with its -x wall pushed in by `shift`, 3 mm of noise across each surface and
+/// a sensor's noise in the colours, and each vertex's distance to the reference surface it stands for.
 function methodMesh(step, shift, seed) {
   const m = roomMesh(step, shift);
   const random = lcg(seed);
@@ -85,10 +85,11 @@ function methodMesh(step, shift, seed) {
   for (let i = 0; i < m.xyz.length / 3; i++) {
     const [x, y] = m.xyz.slice(i * 3, i * 3 + 2);
     const near = (a, b) => Math.abs(a - b) < 1e-6;
-    const axis = near(x, 0) || near(x, w - shift) ? 0 : near(y, 0) || near(y, l) ? 1 : 2;
+    const axis = near(x, shift) || near(x, w) ? 0 : near(y, 0) || near(y, l) ? 1 : 2;
     const noise = (random() - 0.5) * 0.006;
     m.xyz[i * 3 + axis] += noise;
-    error.push(Math.abs(noise - (axis === 0 && x > w / 2 ? shift : 0)));
+    for (let k = 0; k < 3; k++) m.rgb[i * 3 + k] = Math.min(255, Math.max(0, m.rgb[i * 3 + k] + Math.round((random() - 0.5) * 24)));
+    error.push(Math.abs(noise + (axis === 0 && x < w / 2 ? shift : 0)));
   }
   return { mesh: m, error };
 }

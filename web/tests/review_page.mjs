@@ -46,6 +46,7 @@ async function main() {
   } catch (e) {
     unavailable(`${CHROMIUM} cannot start: ${e.message.split('\n')[0]}`);
   }
+  const launched = Date.now();
   const fixture = makeFixture(bench, join(scratch, 'two_methods'));
   const made = Date.now();
   const failures = [];
@@ -55,19 +56,20 @@ async function main() {
     console.log(`first drawn frame ${real.firstFrameMs?.toFixed(0)} ms after navigation; loaded and checked in ${real.loadMs} ms`);
     // Planted defects: the same checks must catch each.
     const error = await checkPage(session.browser, planted(fixture.page, 'console_error', "console.error('planted')"),
-      fixture.summary);
+      fixture.summary, []);
     if (!error.failures.some((f) => f.includes('console error: planted')))
       failures.push(`a planted console error was not caught (${error.failures.join('; ') || 'no failure'})`);
     const unlink = "addEventListener('load', () => { const l = document.getElementById('review-link');" +
       " l.checked = false; l.dispatchEvent(new Event('change', { bubbles: true })); });";
-    const unlinked = await checkPage(session.browser, planted(fixture.page, 'unlinked', unlink), fixture.summary);
+    const unlinked = await checkPage(session.browser, planted(fixture.page, 'unlinked', unlink), fixture.summary, ['cameras']);
     if (!unlinked.failures.some((f) => f.includes('differs from the dragged view')))
       failures.push(`planted unlinked cameras were not caught (${unlinked.failures.join('; ') || 'no failure'})`);
     else console.log(`planted defects caught: ${error.failures[0]}; ${unlinked.failures.find((f) => f.includes('differs'))}`);
   } finally {
     await session.close();
   }
-  console.log(`fixture ${((made - started) / 1000).toFixed(1)} s, browser checks ${((Date.now() - made) / 1000).toFixed(1)} s`);
+  const s = (a, b) => ((b - a) / 1000).toFixed(1);
+  console.log(`browser start ${s(started, launched)} s, fixture ${s(launched, made)} s, checks ${s(made, Date.now())} s`);
   for (const f of failures) console.log(`FAIL: ${f}`);
   console.log(failures.length ? 'FAIL' : 'PASS');
   process.exit(failures.length ? 1 : 0);
