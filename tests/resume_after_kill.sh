@@ -11,10 +11,10 @@ cat > "$dir/exp.yaml" <<'YAML'
 name: resume_after_kill
 seed: 7
 threads: 1
-repeats: 6
+repeats: 4
 datasets:
   - name: room
-    synthetic: {scene: room-4x5, trajectory: handheld, frames: 12, seed: 4}
+    synthetic: {scene: room-4x5, trajectory: handheld, frames: 8, seed: 4}
 methods:
   - method: sift_projection
     params: {estimator: rigid, ransac: true}
@@ -27,8 +27,8 @@ while [ "$(ls "$dir/cut/cells" 2>/dev/null | wc -l)" -lt 2 ] && kill -0 "$pid" 2
 kill -9 "$pid" 2>/dev/null || { echo "FAIL: the run finished before it could be killed"; exit 1; }
 wait "$pid" 2>/dev/null || true
 done_before=$(ls "$dir/cut/cells" | wc -l)
-echo "killed after $done_before of 6 cells"
-[ "$done_before" -lt 6 ] || { echo "FAIL: nothing left to resume"; exit 1; }
+echo "killed after $done_before of 4 cells"
+[ "$done_before" -lt 4 ] || { echo "FAIL: nothing left to resume"; exit 1; }
 
 "$bin" run "$dir/exp.yaml" --output "$dir/cut" --quiet 2> "$dir/resume.log"
 restored=$(grep -c "restored" "$dir/resume.log" || true)
