@@ -281,7 +281,8 @@ def main():
     text = reproduction_report.build(root, quick=args.quick, report_path=report)
     write_atomic(os.path.join(REPO, report), text)
     page = html_page(args.bench, report)
-    print(f"wrote {report}" + (f" and {page}" if page else "") + (f"; failed steps: {', '.join(failed)}" if failed else ""))
+    print(f"wrote {report}" + (f" and {page}" if page else "") +
+          (f"; failed steps: {', '.join(failed)}" if failed else ""))
     return 1 if failed else 0
 
 

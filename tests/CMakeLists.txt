@@ -224,9 +224,11 @@ set_tests_properties(cli.leaderboard_without_runs_is_one_line PROPERTIES PASS_RE
 # console error and planted unlinked cameras must each fail it). Skipped without npm or Chromium, except
 # under CI=true.
 add_test(NAME cli.report_page_says_what_is_missing
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_page_bad_input.sh $<TARGET_FILE:rgbd-bench> ${CMAKE_BINARY_DIR}/report_page_bad_input)
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_page_bad_input.sh $<TARGET_FILE:rgbd-bench>
+                 ${CMAKE_BINARY_DIR}/report_page_bad_input)
 set_tests_properties(cli.report_page_says_what_is_missing PROPERTIES PASS_REGULAR_EXPRESSION "PASS" LABELS quick)
-add_test(NAME web.npm_ci COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web.sh npm-ci ${CMAKE_SOURCE_DIR}/web ${CMAKE_BINARY_DIR}/web)
+add_test(NAME web.npm_ci
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web.sh npm-ci ${CMAKE_SOURCE_DIR}/web ${CMAKE_BINARY_DIR}/web)
 add_test(NAME web.bundle_matches_lockfile
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/web.sh bundle ${CMAKE_SOURCE_DIR}/web ${CMAKE_BINARY_DIR}/web)
 add_test(NAME web.review_page_in_chromium

@@ -24,7 +24,8 @@ def main(bench, repo, scratch):
     # The review page beside it: the leaderboard (one row per method) and the tables' script, no 3D panel
     # (the default experiment fuses no maps).
     page = open(os.path.join(out, "report.html")).read()
-    assert page.count("<tr data-method=") == len(re.findall(r"^\s*- method: (\w+)", open(cfg).read(), re.M)), "page rows"
+    methods = re.findall(r"^\s*- method: (\w+)", open(cfg).read(), re.M)
+    assert page.count("<tr data-method=") == len(methods), "page rows"
     assert 'id="rgbd-review-manifest"' not in page and "it holds no meshes" in page
     for plot in ("trajectory_synthetic_handheld", "ate_time_synthetic_handheld", "pair_error_synthetic_handheld",
                  "stage_times_synthetic_handheld", "speedup_threads"):

@@ -2,7 +2,6 @@
 // compressed copy decoded back to the quantisation's step), the leaderboard's text columns, finding the
 // meshes of a folder (meshes/index.json and the folders of today), and the page saying what is missing.
 #include <gtest/gtest.h>
-
 #include <meshoptimizer.h>
 
 #include <algorithm>
@@ -10,9 +9,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "harness/core/error.hpp"
 #include "harness/io/ply_reader.hpp"
@@ -49,7 +47,8 @@ DisplayMesh review_grid(int n) {
 TEST(PlyReader, ReadsWhatThePlyWriterWrites) {
   const std::string dir = test::scratch_dir("ply");
   std::vector<ColoredPoint> v(4);
-  for (int i = 0; i < 4; ++i) v[i].xyz = Eigen::Vector3f(float(i), float(i * i), -1.5f), v[i].r = uint8_t(10 * i), v[i].b = 200;
+  for (int i = 0; i < 4; ++i)
+    v[i].xyz = Eigen::Vector3f(float(i), float(i * i), -1.5f), v[i].r = uint8_t(10 * i), v[i].b = 200;
   write_ply_mesh(dir + "/m.ply", v, {Triangle{{0, 1, 2}}, Triangle{{2, 3, 0}}});
   const PlyData d = read_ply(dir + "/m.ply");
   ASSERT_EQ(d.vertices.size(), 4u);
@@ -76,8 +75,9 @@ TEST(PlyReader, AsciiBigEndianPolygonsAndAScalarProperty) {
   ASSERT_EQ(a.scalar.size(), 4u);
   EXPECT_FLOAT_EQ(a.scalar[3], 0.04f);
   // Big-endian floats and a short index list type.
-  std::string big = "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                    "property float z\nelement face 1\nproperty list uchar ushort vertex_indices\nend_header\n";
+  std::string big =
+      "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar ushort vertex_indices\nend_header\n";
   for (float f : {1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f, 8.0f, 9.0f}) {
     uint32_t u;
     std::memcpy(&u, &f, 4);
@@ -102,16 +102,20 @@ TEST(PlyReader, BadFilesNameTheFileAndTheFault) {
       EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
     }
   };
-  const std::string head = "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
-                           "property float z\n";
+  const std::string head =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+      "property float z\n";
   fails_with("text.ply", "hello\n", "not a PLY file");
   fails_with("noend.ply", "ply\nformat ascii 1.0\n", "no end_header");
   fails_with("short.ply", head + "end_header\n" + std::string(12, '\0'), "truncated");
-  fails_with("huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 999999999\nproperty float x\n"
-                         "property float y\nproperty float z\nend_header\n" + std::string(12, '\0'),
+  fails_with("huge.ply",
+             "ply\nformat binary_little_endian 1.0\nelement vertex 999999999\nproperty float x\n"
+             "property float y\nproperty float z\nend_header\n" +
+                 std::string(12, '\0'),
              "more than the file holds");
-  fails_with("index.ply", head + "element face 1\nproperty list uchar int vertex_indices\nend_header\n" +
-                              std::string(24, '\0') + std::string("\x03\x00\x00\x00\x00\x01\x00\x00\x00\x09\x00\x00\x00", 13),
+  fails_with("index.ply",
+             head + "element face 1\nproperty list uchar int vertex_indices\nend_header\n" + std::string(24, '\0') +
+                 std::string("\x03\x00\x00\x00\x00\x01\x00\x00\x00\x09\x00\x00\x00", 13),
              "refers to vertex 9 of 2");
   EXPECT_THROW(read_ply(dir + "/missing.ply"), InputError);
 }
@@ -155,7 +159,8 @@ TEST(DisplayMesh, TheCompressedCopyDecodesToTheQuantisationStep) {
   for (auto& p : m.positions) p = p * 0.137f + Eigen::Vector3f(-3.0f, 2.0f, 0.5f);
   m.error_m[5] = NAN;  // a vertex without an error
   const std::string js = display_mesh_script(m, "k");
-  ASSERT_EQ(js.rfind("(window.rgbdReviewData = window.rgbdReviewData || {})[\"k\"] = {\"head\": ", 0), 0u) << js.substr(0, 80);
+  ASSERT_EQ(js.rfind("(window.rgbdReviewData = window.rgbdReviewData || {})[\"k\"] = {\"head\": ", 0), 0u)
+      << js.substr(0, 80);
   const size_t h = js.find("{\"head\": ") + 9, d = js.find(",\n\"data\": \"");
   const nlohmann::json head = nlohmann::json::parse(js.substr(h, d - h));
   const auto bytes = decode_base64(js.substr(d + 11, js.rfind("\"}") - d - 11));
@@ -165,8 +170,13 @@ TEST(DisplayMesh, TheCompressedCopyDecodesToTheQuantisationStep) {
   std::vector<uint8_t> rgba(n * 4);
   std::vector<uint32_t> idx(head["indices"].get<size_t>());
   size_t at = 0;
-  auto stream = [&](const char* name) { const size_t b = head[name]["bytes"]; at += b; return bytes.data() + at - b; };
-  const size_t pos_bytes = head["position"]["bytes"], col_bytes = head["colour"]["bytes"], err_bytes = head["error"]["bytes"];
+  auto stream = [&](const char* name) {
+    const size_t b = head[name]["bytes"];
+    at += b;
+    return bytes.data() + at - b;
+  };
+  const size_t pos_bytes = head["position"]["bytes"], col_bytes = head["colour"]["bytes"],
+               err_bytes = head["error"]["bytes"];
   ASSERT_EQ(meshopt_decodeVertexBuffer(q.data(), n, 8, stream("position"), pos_bytes), 0);
   ASSERT_EQ(meshopt_decodeVertexBuffer(rgba.data(), n, 4, stream("colour"), col_bytes), 0);
   ASSERT_EQ(meshopt_decodeVertexBuffer(e.data(), n, 4, stream("error"), err_bytes), 0);
@@ -176,15 +186,18 @@ TEST(DisplayMesh, TheCompressedCopyDecodesToTheQuantisationStep) {
   // Each decoded vertex is one of the grid's (found by position), with its colour and error.
   for (size_t i = 0; i < n; ++i) {
     Eigen::Vector3d p;
-    for (int k = 0; k < 3; ++k) p[k] = head["position"]["offset"][k].get<double>() + q[i * 4 + k] * head["position"]["step"][k].get<double>();
+    for (int k = 0; k < 3; ++k)
+      p[k] = head["position"]["offset"][k].get<double>() + q[i * 4 + k] * head["position"]["step"][k].get<double>();
     const Eigen::Vector3d g = (p - Eigen::Vector3d(-3, 2, 0.5)) / 0.137;
     const int gi = int(std::lround(g.x())), gj = int(std::lround(g.y()));
     const size_t o = size_t(gj * 21 + gi);
     EXPECT_LE((p - m.positions[o].cast<double>()).cwiseAbs().maxCoeff(), step / 2 + 1e-6) << i;
     EXPECT_EQ(rgba[i * 4], m.colours[o][0]);
     EXPECT_EQ(rgba[i * 4 + 1], m.colours[o][1]);
-    if (o == 5) EXPECT_EQ(e[i * 2], 65535);
-    else EXPECT_NEAR(elo + e[i * 2] * estep, m.error_m[o], estep / 2 + 1e-7) << o;
+    if (o == 5)
+      EXPECT_EQ(e[i * 2], 65535);
+    else
+      EXPECT_NEAR(elo + e[i * 2] * estep, m.error_m[o], estep / 2 + 1e-7) << o;
   }
   std::vector<int> seen(n, 0);
   for (uint32_t i : idx) seen.at(i)++;
@@ -193,7 +206,8 @@ TEST(DisplayMesh, TheCompressedCopyDecodesToTheQuantisationStep) {
 
 LeaderboardRow board_row(const std::string& method, double ate, double speedup, double lo) {
   LeaderboardRow r;
-  r.method = method, r.dataset = "synthetic", r.status = "ok", r.ate_m = ate, r.ate_lo_m = ate * 0.9, r.ate_hi_m = ate * 1.1;
+  r.method = method, r.dataset = "synthetic", r.status = "ok", r.ate_m = ate, r.ate_lo_m = ate * 0.9,
+  r.ate_hi_m = ate * 1.1;
   r.pairs_gt_ok = 9, r.pairs_with_gt = 10, r.frames_per_s = {{1, 3.5}, {2, 6.25}};
   r.speedup = speedup, r.speedup_lo = lo, r.speedup_hi = std::isfinite(lo) ? lo + 0.2 : NAN, r.speedup_threads = 2;
   r.heap_mib = 68.6, r.child_rss_mib = NAN;
@@ -201,7 +215,8 @@ LeaderboardRow board_row(const std::string& method, double ate, double speedup, 
 }
 
 TEST(Leaderboard, ColumnsSizedToTheirContentAndTheQualifierAFootnote) {
-  const std::string text = format_leaderboard({board_row("a_rather_long_method_name", 0.0123, 1.11, NAN), board_row("b", 0.05, 1.8, 1.7)});
+  const std::string text =
+      format_leaderboard({board_row("a_rather_long_method_name", 0.0123, 1.11, NAN), board_row("b", 0.05, 1.8, 1.7)});
   std::istringstream in(text);
   std::vector<std::string> lines;
   for (std::string l; std::getline(in, l);) lines.push_back(l);
@@ -235,8 +250,8 @@ TEST(ReviewIndex, TheFoldersOfTodayWhenThereIsNoIndex) {
   fs::create_directories(dir + "/maps");
   fs::create_directories(dir + "/trajectories");
   std::ofstream(dir + "/meshes/mesh_stats.csv") << "method,dataset,algorithm,status,note,mesh\n"
-                                                  "m,room,advancing_front,ok,,m__room__advancing_front.ply\n"
-                                                  "m,room,poisson,failed,too few points,\n";
+                                                   "m,room,advancing_front,ok,,m__room__advancing_front.ply\n"
+                                                   "m,room,poisson,failed,too few points,\n";
   write_small_mesh(dir + "/meshes/m__room__advancing_front.ply");
   write_small_mesh(dir + "/meshes/n__room__scale_space.ply");
   write_small_mesh(dir + "/maps/m__room__t1_r0.ply");
@@ -277,7 +292,7 @@ TEST(ReviewIndex, TheIndexOfTheMeshesContract) {
   ASSERT_EQ(d.views.size(), 3u);
   EXPECT_TRUE(d.views[0].reference);
   EXPECT_EQ(d.views[0].items[0].ply, "meshes/ref_tsdf.ply");  // a name found under meshes/
-  EXPECT_EQ(d.views[1].label, "b");  // the index's order
+  EXPECT_EQ(d.views[1].label, "b");                           // the index's order
   EXPECT_EQ(d.views[1].items[0].error_sidecar, "meshes/b_tsdf.err");
   EXPECT_EQ(d.views[1].items[1].error_property, "error_m");
   EXPECT_EQ(d.views[1].estimate, "b.txt");
@@ -302,11 +317,13 @@ TEST(HtmlReport, APageSaysWhatIsMissingAndWhereItWouldBe) {
   const std::string html = test::read_text(page.path);
   EXPECT_EQ(page.review_copies, 1u);
   EXPECT_TRUE(fs::exists(dir + "/review/room__good__advancing_front.js"));
-  for (const std::string& said : std::vector<std::string>{dir + "/summary.json: not found", dir + "/runs.csv: not found",
-                                  "meshes/gone.ply: not in this folder", dir + "/meshes/bad.ply: PLY header has no end_header"}) {
+  for (const std::string& said : std::vector<std::string>{
+           dir + "/summary.json: not found", dir + "/runs.csv: not found", "meshes/gone.ply: not in this folder",
+           dir + "/meshes/bad.ply: PLY header has no end_header"}) {
     EXPECT_NE(html.find(html_escape(said)), std::string::npos) << said;
-    EXPECT_TRUE(std::any_of(page.warnings.begin(), page.warnings.end(),
-                            [&](const std::string& w) { return w.find(said) != std::string::npos; })) << said;
+    EXPECT_TRUE(std::any_of(page.warnings.begin(), page.warnings.end(), [&](const std::string& w) {
+      return w.find(said) != std::string::npos;
+    })) << said;
   }
   EXPECT_NE(html.find("id=\"rgbd-review-manifest\""), std::string::npos);
   EXPECT_EQ(html.find("<script type=\"module\""), std::string::npos);  // classic scripts only: file:// refuses modules

@@ -35,7 +35,7 @@ case "$what" in
     (cd "$out" && node build.mjs "$out/dist")
     for f in page.css tables.js review.js; do
       cmp "$out/dist/$f" "$web/dist/$f" ||
-        { echo "FAIL: web/dist/$f is not what web/src builds to: run 'cd web && npm ci && node build.mjs' and commit"; exit 1; }
+        { echo "FAIL: web/dist/$f is not what web/src builds to (cd web && npm ci && node build.mjs)"; exit 1; }
     done
     echo "web/dist: $(stat -c %s "$web/dist/review.js") bytes of review.js, the same as built from the lockfile"
     echo PASS ;;

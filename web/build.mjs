@@ -12,4 +12,5 @@ const common = { bundle: true, minify: true, format: 'iife', target: ['es2020'],
   logLevel: 'warning' };
 await build({ ...common, entryPoints: [join(here, 'src/tables_main.js')], outfile: join(out, 'tables.js') });
 await build({ ...common, entryPoints: [join(here, 'src/review_main.js')], outfile: join(out, 'review.js') });
-await build({ ...common, format: undefined, entryPoints: [join(here, 'src/page.css')], outfile: join(out, 'page.css') });
+await build({ ...common, format: undefined, entryPoints: [join(here, 'src/page.css')],
+  outfile: join(out, 'page.css') });

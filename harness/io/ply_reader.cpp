@@ -61,14 +61,40 @@ class Body {
     pos_ += n;
     if (format_ == Format::big) std::reverse(b, b + n);  // this reader runs on little-endian x86-64
     switch (s) {
-      case Scalar::i8: return double(int8_t(b[0]));
-      case Scalar::u8: return double(b[0]);
-      case Scalar::i16: { int16_t v; std::memcpy(&v, b, 2); return v; }
-      case Scalar::u16: { uint16_t v; std::memcpy(&v, b, 2); return v; }
-      case Scalar::i32: { int32_t v; std::memcpy(&v, b, 4); return v; }
-      case Scalar::u32: { uint32_t v; std::memcpy(&v, b, 4); return v; }
-      case Scalar::f32: { float v; std::memcpy(&v, b, 4); return v; }
-      case Scalar::f64: { double v; std::memcpy(&v, b, 8); return v; }
+      case Scalar::i8:
+        return double(int8_t(b[0]));
+      case Scalar::u8:
+        return double(b[0]);
+      case Scalar::i16: {
+        int16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case Scalar::u16: {
+        uint16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case Scalar::i32: {
+        int32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Scalar::u32: {
+        uint32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Scalar::f32: {
+        float v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Scalar::f64: {
+        double v;
+        std::memcpy(&v, b, 8);
+        return v;
+      }
     }
     return 0;
   }
@@ -116,10 +142,14 @@ std::vector<Element> parse_header(const std::string& bytes, const std::string& p
     if (key == "format") {
       std::string f;
       words >> f;
-      if (f == "ascii") format = Format::ascii;
-      else if (f == "binary_little_endian") format = Format::little;
-      else if (f == "binary_big_endian") format = Format::big;
-      else throw InputError(path + ": unknown PLY format '" + f + "'");
+      if (f == "ascii")
+        format = Format::ascii;
+      else if (f == "binary_little_endian")
+        format = Format::little;
+      else if (f == "binary_big_endian")
+        format = Format::big;
+      else
+        throw InputError(path + ": unknown PLY format '" + f + "'");
       have_format = true;
     } else if (key == "element") {
       Element e;
@@ -211,12 +241,13 @@ void read_faces(const Element& e, Body& body, PlyData& out, const std::string& p
       for (auto& idx : polygon) {
         const double value = body.read(p.type);
         if (value < 0 || value >= double(out.vertices.size()))
-          throw InputError(path + ": PLY face " + std::to_string(i) + " refers to vertex " + std::to_string(long(value)) +
-                           " of " + std::to_string(out.vertices.size()));
+          throw InputError(path + ": PLY face " + std::to_string(i) + " refers to vertex " +
+                           std::to_string(long(value)) + " of " + std::to_string(out.vertices.size()));
         idx = uint32_t(value);
       }
       if (int(k) != list) continue;
-      for (size_t j = 2; j < polygon.size(); ++j) out.faces.push_back(Triangle{{polygon[0], polygon[j - 1], polygon[j]}});
+      for (size_t j = 2; j < polygon.size(); ++j)
+        out.faces.push_back(Triangle{{polygon[0], polygon[j - 1], polygon[j]}});
     }
 }
 

@@ -1,10 +1,10 @@
 #include "harness/report/display_mesh.hpp"
 
+#include <meshoptimizer.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-
-#include <meshoptimizer.h>
 #include <nlohmann/json.hpp>
 
 namespace rgbd {
@@ -79,8 +79,7 @@ size_t append_vertex_stream(std::vector<unsigned char>& out, const std::vector<u
 }  // namespace
 
 DisplayMesh decimate_for_display(const DisplayMesh& mesh, size_t face_budget, size_t point_budget) {
-  if (mesh.indices.empty())
-    return mesh.positions.size() > point_budget ? every_kth_point(mesh, point_budget) : mesh;
+  if (mesh.indices.empty()) return mesh.positions.size() > point_budget ? every_kth_point(mesh, point_budget) : mesh;
   if (mesh.faces() <= face_budget) return compact(mesh, mesh.indices);
   const size_t target = face_budget * 3;
   std::vector<uint32_t> out(mesh.indices.size());
@@ -108,7 +107,8 @@ std::string display_mesh_script(const DisplayMesh& m, const std::string& key) {
       std::memcpy(&raw[i * 8 + k * 2], &q, 2);
     }
   nlohmann::json head{{"vertices", n}, {"indices", m.indices.size()}};
-  head["position"] = {{"offset", {lo.x(), lo.y(), lo.z()}}, {"step", {step.x(), step.y(), step.z()}},
+  head["position"] = {{"offset", {lo.x(), lo.y(), lo.z()}},
+                      {"step", {step.x(), step.y(), step.z()}},
                       {"bytes", append_vertex_stream(data, raw, n, 8)}};
   if (!m.colours.empty()) {
     raw.assign(n * 4, 255);
@@ -124,7 +124,8 @@ std::string display_mesh_script(const DisplayMesh& m, const std::string& key) {
     raw.assign(n * 4, 0);
     for (size_t i = 0; i < n; ++i) {
       const float e = m.error_m[i];
-      const auto q = std::isfinite(e) ? uint16_t(std::lround(std::clamp((e - elo) / estep, 0.0f, 65534.0f))) : uint16_t(65535);
+      const auto q =
+          std::isfinite(e) ? uint16_t(std::lround(std::clamp((e - elo) / estep, 0.0f, 65534.0f))) : uint16_t(65535);
       std::memcpy(&raw[i * 4], &q, 2);
     }
     head["error"] = {{"lo", elo}, {"step", estep}, {"bytes", append_vertex_stream(data, raw, n, 4)}};
@@ -135,8 +136,8 @@ std::string display_mesh_script(const DisplayMesh& m, const std::string& key) {
     data.insert(data.end(), buf.begin(), buf.begin() + long(bytes));
     head["index"] = {{"bytes", bytes}};
   }
-  return "(window.rgbdReviewData = window.rgbdReviewData || {})[" + nlohmann::json(key).dump() + "] = {\"head\": " +
-         head.dump() + ",\n\"data\": \"" + base64(data) + "\"};\n";
+  return "(window.rgbdReviewData = window.rgbdReviewData || {})[" + nlohmann::json(key).dump() +
+         "] = {\"head\": " + head.dump() + ",\n\"data\": \"" + base64(data) + "\"};\n";
 }
 
 }  // namespace rgbd

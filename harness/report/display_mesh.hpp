@@ -5,12 +5,11 @@
 // meshoptimizer's vertex and index codecs, whose decoder ships in the page's script (npm `meshoptimizer`).
 // Each copy is a classic script beside the page, because a page opened from file:// may not fetch() a file
 // but may load a <script src>.
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace rgbd {
 

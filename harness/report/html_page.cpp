@@ -1,10 +1,10 @@
 #include "harness/report/html_page.hpp"
 
+#include <md4c-html.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <md4c-html.h>
 
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
@@ -18,7 +18,8 @@ void append(const MD_CHAR* text, MD_SIZE size, void* out) { static_cast<std::str
 /// An inline script's text: "</script" inside it would end the element early.
 std::string script_text(const char* js) {
   std::string s(js);
-  for (size_t at = s.find("</script"); at != std::string::npos; at = s.find("</script", at + 2)) s.replace(at, 2, "<\\/");
+  for (size_t at = s.find("</script"); at != std::string::npos; at = s.find("</script", at + 2))
+    s.replace(at, 2, "<\\/");
   return s;
 }
 
@@ -29,11 +30,20 @@ std::string html_escape(const std::string& text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -53,7 +63,8 @@ std::string html_document(const std::string& title, const std::string& body, Pag
          "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'self' 'unsafe-inline' data: blob:; "
          "script-src 'self' 'unsafe-inline' 'unsafe-eval' 'wasm-unsafe-eval'; img-src 'self' data: blob:\">\n<title>" +
          html_escape(title) + "</title>\n<style>\n" + kPageCss + "\n</style>\n</head>\n<body>\n" + body +
-         "\n<script>\n" + script_text(script == PageScript::review ? kReviewJs : kTablesJs) + "\n</script>\n</body>\n</html>\n";
+         "\n<script>\n" + script_text(script == PageScript::review ? kReviewJs : kTablesJs) +
+         "\n</script>\n</body>\n</html>\n";
 }
 
 std::string json_for_script(const std::string& json) {

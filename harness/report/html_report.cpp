@@ -27,14 +27,17 @@ std::string read_file_text(const fs::path& p) {
 }
 
 void replace_all(std::string& s, const std::string& from, const std::string& to) {
-  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
 }
 
 std::string slug(const std::string& heading) {
   std::string s;
   for (char c : heading)
-    if (std::isalnum(static_cast<unsigned char>(c))) s += char(std::tolower(static_cast<unsigned char>(c)));
-    else if (!s.empty() && s.back() != '-') s += '-';
+    if (std::isalnum(static_cast<unsigned char>(c)))
+      s += char(std::tolower(static_cast<unsigned char>(c)));
+    else if (!s.empty() && s.back() != '-')
+      s += '-';
   while (!s.empty() && s.back() == '-') s.pop_back();
   return "sec-" + s;
 }
@@ -62,14 +65,16 @@ std::string leaderboard_html(const std::string& dir, std::vector<std::string>& w
            html_escape(runs.string()) + "</code> (a pairwise folder, or a run that did not finish).</p>\n</section>\n";
   }
   const LeaderboardTable t = leaderboard_table(leaderboard(read_csv(runs.string())));
-  html += "<p>One row per method and dataset: the accuracy of the serial run, frames per second per thread count "
-          "(median over repeats), the speedup by the CI gate's definition with its 95% interval, and memory, as "
-          "<code>rgbd-bench leaderboard</code> prints them. Click a column's header to sort by it.</p>\n"
-          "<table class=\"sortable\" id=\"leaderboard\">\n<thead><tr>";
+  html +=
+      "<p>One row per method and dataset: the accuracy of the serial run, frames per second per thread count "
+      "(median over repeats), the speedup by the CI gate's definition with its 95% interval, and memory, as "
+      "<code>rgbd-bench leaderboard</code> prints them. Click a column's header to sort by it.</p>\n"
+      "<table class=\"sortable\" id=\"leaderboard\">\n<thead><tr>";
   for (const auto& h : t.header) html += "<th>" + html_escape(h) + "</th>";
   html += "</tr></thead>\n<tbody>\n";
   for (size_t r = 0; r < t.cells.size(); ++r) {
-    html += "<tr data-method=\"" + html_escape(t.cells[r][0]) + "\" data-dataset=\"" + html_escape(t.cells[r][1]) + "\">";
+    html +=
+        "<tr data-method=\"" + html_escape(t.cells[r][0]) + "\" data-dataset=\"" + html_escape(t.cells[r][1]) + "\">";
     for (size_t k = 0; k < t.cells[r].size(); ++k)
       html += "<td" + value_attribute(t.values[r][k]) + ">" + html_escape(t.cells[r][k]) + "</td>";
     html += "</tr>\n";
@@ -104,23 +109,26 @@ std::string plots_html(const std::string& dir, std::vector<std::string>& warning
   const fs::path plots = fs::path(dir) / "plots";
   std::string html = "<section id=\"sec-plots\">\n<h2>Plots</h2>\n";
   if (fs::exists(plots / "failed.txt"))
-    html += "<p class=\"missing\">Plotting failed (the tables are unaffected): " + html_escape(read_file_text(plots / "failed.txt")) + "</p>\n";
+    html += "<p class=\"missing\">Plotting failed (the tables are unaffected): " +
+            html_escape(read_file_text(plots / "failed.txt")) + "</p>\n";
   const auto svgs = files_with(plots, ".svg"), pngs = files_with(plots, ".png");
   int n = 0;
   for (const auto& f : svgs)
-    html += "<figure class=\"plot\">" + inline_svg(read_file_text(f), "p" + std::to_string(n++) + "-") + "<figcaption>" +
-            html_escape(f.stem().string()) + "</figcaption></figure>\n";
+    html += "<figure class=\"plot\">" + inline_svg(read_file_text(f), "p" + std::to_string(n++) + "-") +
+            "<figcaption>" + html_escape(f.stem().string()) + "</figcaption></figure>\n";
   if (svgs.empty() && !pngs.empty()) {
     html += "<p>No SVG plots here (committed results folders keep the PNGs only); <code>rgbd-bench report " +
             html_escape(dir) + "</code> draws both. The PNGs:</p>\n";
     for (const auto& f : pngs)
       html += "<figure class=\"plot\"><img src=\"plots/" + html_escape(f.filename().string()) + "\" alt=\"" +
-              html_escape(f.stem().string()) + "\"><figcaption>" + html_escape(f.stem().string()) + "</figcaption></figure>\n";
+              html_escape(f.stem().string()) + "\"><figcaption>" + html_escape(f.stem().string()) +
+              "</figcaption></figure>\n";
   }
   if (svgs.empty() && pngs.empty()) {
     warnings.push_back(plots.string() + ": no plots");
-    html += "<p class=\"missing\">No plots in <code>" + html_escape(plots.string()) + "</code>: <code>rgbd-bench report " +
-            html_escape(dir) + "</code> (without <code>--no-plots</code>) draws them.</p>\n";
+    html += "<p class=\"missing\">No plots in <code>" + html_escape(plots.string()) +
+            "</code>: <code>rgbd-bench report " + html_escape(dir) +
+            "</code> (without <code>--no-plots</code>) draws them.</p>\n";
   }
   return html + "</section>\n";
 }
@@ -131,20 +139,21 @@ std::string review_html(const std::string& dir, const ReviewPanel& panel) {
   std::string html = "<section id=\"sec-3d-review\">\n<h2>3D review</h2>\n";
   if (panel.copies == 0) {
     html += "<p class=\"missing\">No mesh of this folder can be shown: ";
-    html += datasets.empty() ? std::string("it holds no meshes (meshes/) and no fused maps (maps/).")
-                             : "none of the PLYs its tables list is here. Committed results folders keep tables and "
-                               "previews, not maps or meshes: rerun the experiment, then <code>rgbd-bench mesh " +
-                                   html_escape(dir) + "</code> and <code>rgbd-bench report " + html_escape(dir) +
-                                   "</code>.";
+    html += datasets.empty()
+                ? std::string("it holds no meshes (meshes/) and no fused maps (maps/).")
+                : "none of the PLYs its tables list is here. Committed results folders keep tables and "
+                  "previews, not maps or meshes: rerun the experiment, then <code>rgbd-bench mesh " +
+                      html_escape(dir) + "</code> and <code>rgbd-bench report " + html_escape(dir) + "</code>.";
     html += "</p>\n";
   } else {
-    html += "<p>Per dataset, every method's mesh beside the reference, in views whose cameras move together: drag to "
-            "turn, scroll to zoom, right-drag to pan. Each view draws the method's estimated trajectory (orange) and "
-            "the ground truth (black). The display copies are decimated (faces shown and in the full mesh are given "
-            "per view); the full PLYs are linked where the folder holds them.</p>\n<div id=\"rgbd-review\"></div>\n"
-            "<noscript><p class=\"missing\">The 3D views need JavaScript.</p></noscript>\n"
-            "<script type=\"application/json\" id=\"rgbd-review-manifest\">" + json_for_script(panel.manifest.dump()) +
-            "</script>\n";
+    html +=
+        "<p>Per dataset, every method's mesh beside the reference, in views whose cameras move together: drag to "
+        "turn, scroll to zoom, right-drag to pan. Each view draws the method's estimated trajectory (orange) and "
+        "the ground truth (black). The display copies are decimated (faces shown and in the full mesh are given "
+        "per view); the full PLYs are linked where the folder holds them.</p>\n<div id=\"rgbd-review\"></div>\n"
+        "<noscript><p class=\"missing\">The 3D views need JavaScript.</p></noscript>\n"
+        "<script type=\"application/json\" id=\"rgbd-review-manifest\">" +
+        json_for_script(panel.manifest.dump()) + "</script>\n";
   }
   if (!panel.problems.empty()) {
     html += "<details class=\"problems\"" + std::string(panel.copies ? "" : " open") + "><summary>" +
@@ -174,19 +183,25 @@ std::vector<Section> report_sections(const std::string& md) {
 std::string page_body(const std::string& dir, const ReviewPanel& panel, std::vector<std::string>& warnings) {
   const fs::path report = fs::path(dir) / "report.md";
   std::vector<Section> sections{{"", "# " + fs::path(dir).filename().string() + "\n"}};
-  if (fs::exists(report)) sections = report_sections(read_file_text(report));
-  else warnings.push_back(report.string() + ": not found: the page has no tables from it");
+  if (fs::exists(report))
+    sections = report_sections(read_file_text(report));
+  else
+    warnings.push_back(report.string() + ": not found: the page has no tables from it");
   std::string nav = "<nav><a href=\"#leaderboard-section\">Leaderboard</a>", body;
   if (!panel.manifest["datasets"].empty() || panel.copies) nav += " · <a href=\"#sec-3d-review\">3D review</a>";
   bool plots = false;
   for (size_t i = 1; i < sections.size(); ++i) {
     const std::string id = slug(sections[i].heading);
     nav += " · <a href=\"#" + id + "\">" + html_escape(sections[i].heading) + "</a>";
-    if (id == "sec-plots") body += plots_html(dir, warnings), plots = true;
-    else body += "<section id=\"" + id + "\" class=\"markdown\">\n" + markdown_to_html(sections[i].markdown) + "</section>\n";
+    if (id == "sec-plots")
+      body += plots_html(dir, warnings), plots = true;
+    else
+      body +=
+          "<section id=\"" + id + "\" class=\"markdown\">\n" + markdown_to_html(sections[i].markdown) + "</section>\n";
   }
   if (!plots) body += plots_html(dir, warnings), nav += " · <a href=\"#sec-plots\">Plots</a>";
-  std::string top = "<header class=\"markdown\">\n" + markdown_to_html(sections[0].markdown) + "</header>\n" + nav + "</nav>\n";
+  std::string top =
+      "<header class=\"markdown\">\n" + markdown_to_html(sections[0].markdown) + "</header>\n" + nav + "</nav>\n";
   std::string head = leaderboard_html(dir, warnings) + review_html(dir, panel);
   if (!fs::exists(report)) {
     body = "<section class=\"markdown\"><p class=\"missing\">No <code>report.md</code> at <code>" +
@@ -195,7 +210,9 @@ std::string page_body(const std::string& dir, const ReviewPanel& panel, std::vec
   std::string missing;
   for (const auto& w : warnings) missing += "<li>" + html_escape(w) + "</li>\n";
   for (const auto& w : panel.problems) missing += "<li>" + html_escape(w) + "</li>\n";
-  if (!missing.empty()) top += "<details class=\"problems\"><summary>What this page lacks, and where it would be</summary>\n<ul>\n" + missing + "</ul>\n</details>\n";
+  if (!missing.empty())
+    top += "<details class=\"problems\"><summary>What this page lacks, and where it would be</summary>\n<ul>\n" +
+           missing + "</ul>\n</details>\n";
   return top + head + body +
          "<footer>Written by <code>rgbd-bench report</code> from the files of this folder; nothing on this page is "
          "computed by its script but the order of a table's rows.</footer>\n";

@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <regex>
-
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "harness/io/csv.hpp"
 #include "harness/results/result_maps.hpp"
@@ -73,7 +72,8 @@ ReviewDataset index_dataset(const std::string& dir, const std::string& name, con
   ReviewDataset d;
   d.name = name;
   d.common_frame = true;
-  const IndexJson refs = j.contains("references") ? j["references"] : (j.contains("reference") ? j["reference"] : IndexJson());
+  const IndexJson refs =
+      j.contains("references") ? j["references"] : (j.contains("reference") ? j["reference"] : IndexJson());
   for (const auto& r : refs.is_array() ? refs : IndexJson::array({refs})) {
     if (!r.is_object()) continue;
     ReviewView& v = view_of(d, text(r, {"label", "name"}).empty() ? "reference" : text(r, {"label", "name"}), true);
@@ -90,7 +90,8 @@ ReviewDataset index_dataset(const std::string& dir, const std::string& name, con
     }
   if (j.contains("heatmap") && j["heatmap"].is_object()) {
     const IndexJson& h = j["heatmap"];
-    const IndexJson range = h.contains("range_m") ? h["range_m"] : IndexJson::array({h.value("lo_m", 0.0), h.value("hi_m", 0.0)});
+    const IndexJson range =
+        h.contains("range_m") ? h["range_m"] : IndexJson::array({h.value("lo_m", 0.0), h.value("hi_m", 0.0)});
     if (range.is_array() && range.size() == 2 && range[1].get<double>() > range[0].get<double>())
       d.heat_range_m = std::array<double, 2>{range[0].get<double>(), range[1].get<double>()};
   }
@@ -135,7 +136,8 @@ ReviewIndex from_folders(const std::string& dir) {
   const fs::path meshes = fs::path(dir) / "meshes";
   auto add = [&](const std::string& method, const std::string& dataset, ReviewItem item) {
     ReviewView& v = view_of(dataset_of(out, dataset), method, false);
-    if (std::none_of(v.items.begin(), v.items.end(), [&](const ReviewItem& i) { return i.algorithm == item.algorithm; }))
+    if (std::none_of(v.items.begin(), v.items.end(),
+                     [&](const ReviewItem& i) { return i.algorithm == item.algorithm; }))
       v.items.push_back(item);
   };
   if (fs::exists(meshes / "mesh_stats.csv")) {
@@ -157,7 +159,8 @@ ReviewIndex from_folders(const std::string& dir) {
   for (const auto& p : plys) {
     std::smatch m;
     const std::string stem = p.stem().string();
-    if (std::regex_match(stem, m, name)) add(m[1], m[2], ReviewItem{m[3], "meshes/" + p.filename().string(), "", "", ""});
+    if (std::regex_match(stem, m, name))
+      add(m[1], m[2], ReviewItem{m[3], "meshes/" + p.filename().string(), "", "", ""});
   }
   for (const auto& map : find_maps(dir))
     add(map.method, map.dataset, ReviewItem{"map", fs::relative(map.map, dir).string(), "", "", ""});

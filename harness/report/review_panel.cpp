@@ -108,7 +108,7 @@ std::vector<float> read_sidecar(const std::string& path, size_t vertices) {
 /// Reads one PLY (and its error), places it and writes its display copy; the manifest entry it returns says
 /// what is shown or why nothing is. `box`: the copy's extent in the display frame.
 PanelJson load_item(const std::string& dir, const ReviewItem& item, const Placement& at, const ReviewOptions& o,
-               const std::string& key, ReviewPanel& panel, Box& box, std::vector<float>& errors) {
+                    const std::string& key, ReviewPanel& panel, Box& box, std::vector<float>& errors) {
   const fs::path ply = fs::path(dir) / item.ply;
   if (!item.problem.empty()) return {{"problem", item.problem}};
   if (!fs::exists(ply))
@@ -120,8 +120,9 @@ PanelJson load_item(const std::string& dir, const ReviewItem& item, const Placem
     for (const auto& v : data.vertices) m.positions.push_back((at.to_display * v.xyz.cast<double>()).cast<float>());
     if (data.has_colour)
       for (const auto& v : data.vertices) m.colours.push_back({v.r, v.g, v.b});
-    m.error_m = !item.error_sidecar.empty() ? read_sidecar((fs::path(dir) / item.error_sidecar).string(), m.positions.size())
-                                            : data.scalar;
+    m.error_m = !item.error_sidecar.empty()
+                    ? read_sidecar((fs::path(dir) / item.error_sidecar).string(), m.positions.size())
+                    : data.scalar;
     for (const auto& f : data.faces) m.indices.insert(m.indices.end(), f.v.begin(), f.v.end());
     if (m.positions.empty()) throw InputError(item.ply + ": no vertices");
     if (!item.error_property.empty() && data.scalar.empty() && item.error_sidecar.empty())
@@ -134,10 +135,15 @@ PanelJson load_item(const std::string& dir, const ReviewItem& item, const Placem
     fs::create_directories(fs::path(dir) / "review");
     write_file_atomic((fs::path(dir) / "review" / (key + ".js")).string(), script);
     ++panel.copies, panel.bytes += script.size();
-    return {{"script", "review/" + key + ".js"}, {"key", key}, {"faces", shown.faces()},
-            {"points", shown.indices.empty() ? shown.positions.size() : 0}, {"full_faces", data.faces.size()},
-            {"full_vertices", data.vertices.size()}, {"ply", item.ply},
-            {"ply_mib", std::round(double(fs::file_size(ply)) / (1 << 20) * 10) / 10}, {"error", !shown.error_m.empty()}};
+    return {{"script", "review/" + key + ".js"},
+            {"key", key},
+            {"faces", shown.faces()},
+            {"points", shown.indices.empty() ? shown.positions.size() : 0},
+            {"full_faces", data.faces.size()},
+            {"full_vertices", data.vertices.size()},
+            {"ply", item.ply},
+            {"ply_mib", std::round(double(fs::file_size(ply)) / (1 << 20) * 10) / 10},
+            {"error", !shown.error_m.empty()}};
   } catch (const std::exception& e) {
     return {{"problem", plain_message(e.what())}};
   }
@@ -176,15 +182,18 @@ PanelJson default_cameras(const Box& box, const Trajectory& cameras) {
   const Eigen::Vector3d centre = (box.lo + box.hi) / 2;
   const double distance = std::max(1e-3, (box.hi - box.lo).norm() / 2 / std::sin(25 * M_PI / 180));
   const Eigen::Vector3d above = (up - 0.3 * forward).normalized();  // off the pole, where orbiting is steady
-  return PanelJson::array({{{"name", "behind the cameras"}, {"eye", vec(centre - distance * forward)},
-                            {"target", vec(centre)}, {"up", vec(up)}},
-                           {{"name", "from above"}, {"eye", vec(centre + distance * above)}, {"target", vec(centre)},
-                            {"up", vec(up)}}});
+  return PanelJson::array(
+      {{{"name", "behind the cameras"},
+        {"eye", vec(centre - distance * forward)},
+        {"target", vec(centre)},
+        {"up", vec(up)}},
+       {{"name", "from above"}, {"eye", vec(centre + distance * above)}, {"target", vec(centre)}, {"up", vec(up)}}});
 }
 
 /// The heatmap's range: the index's, else 0 to the largest 95th percentile of the shown meshes' errors.
 PanelJson heat_range(const ReviewDataset& d, std::vector<std::vector<float>>& errors) {
-  if (d.heat_range_m) return {{"lo_m", (*d.heat_range_m)[0]}, {"hi_m", (*d.heat_range_m)[1]}, {"source", "meshes/index.json"}};
+  if (d.heat_range_m)
+    return {{"lo_m", (*d.heat_range_m)[0]}, {"hi_m", (*d.heat_range_m)[1]}, {"source", "meshes/index.json"}};
   double hi = 0;
   for (auto& e : errors) {
     if (e.empty()) continue;
@@ -195,8 +204,8 @@ PanelJson heat_range(const ReviewDataset& d, std::vector<std::vector<float>>& er
   return {{"lo_m", 0.0}, {"hi_m", hi}, {"source", "0 to the largest 95th percentile of the meshes' per-vertex errors"}};
 }
 
-PanelJson dataset_json(const std::string& dir, const ReviewDataset& d, const std::map<std::string, DatasetSpec>& datasets,
-                  const ReviewOptions& o, ReviewPanel& panel) {
+PanelJson dataset_json(const std::string& dir, const ReviewDataset& d,
+                       const std::map<std::string, DatasetSpec>& datasets, const ReviewOptions& o, ReviewPanel& panel) {
   PanelJson views = PanelJson::array(), algorithms = PanelJson::array();
   std::vector<std::pair<bool, Box>> boxes;
   std::vector<std::vector<float>> errors;
@@ -207,8 +216,8 @@ PanelJson dataset_json(const std::string& dir, const ReviewDataset& d, const std
     for (const auto& item : v.items) {
       Box box;
       errors.emplace_back();
-      items[item.algorithm] = load_item(dir, item, at, o, file_key(d.name + "__" + v.label + "__" + item.algorithm), panel,
-                                        box, errors.back());
+      items[item.algorithm] = load_item(dir, item, at, o, file_key(d.name + "__" + v.label + "__" + item.algorithm),
+                                        panel, box, errors.back());
       if (items[item.algorithm].contains("problem"))
         panel.problems.push_back(d.name + ", " + v.label + ", " + item.algorithm + ": " +
                                  items[item.algorithm]["problem"].get<std::string>());
@@ -217,10 +226,14 @@ PanelJson dataset_json(const std::string& dir, const ReviewDataset& d, const std
         algorithms.push_back(item.algorithm);
     }
     PanelJson trajectories = PanelJson::array();
-    if (!at.groundtruth.empty()) trajectories.push_back(trajectory_json(at.groundtruth, Eigen::Isometry3d::Identity(), "groundtruth"));
+    if (!at.groundtruth.empty())
+      trajectories.push_back(trajectory_json(at.groundtruth, Eigen::Isometry3d::Identity(), "groundtruth"));
     if (!at.estimate.empty()) trajectories.push_back(trajectory_json(at.estimate, at.to_display, "estimate"));
     if (cameras.empty()) cameras = at.groundtruth;
-    views.push_back({{"label", v.label}, {"reference", v.reference}, {"items", items}, {"trajectories", trajectories},
+    views.push_back({{"label", v.label},
+                     {"reference", v.reference},
+                     {"items", items},
+                     {"trajectories", trajectories},
                      {"note", at.note}});
   }
   const Box box = framing(boxes);
@@ -244,8 +257,8 @@ ReviewPanel write_review_panel(const std::string& dir, const ReviewOptions& o) {
   for (const auto& e : fs::directory_iterator(fs::path(dir) / "review", ec))  // copies of meshes since removed
     if (e.path().extension() == ".js") fs::remove(e.path(), ec);
   std::map<std::string, DatasetSpec> datasets;
-  const bool placed = std::all_of(index.datasets.begin(), index.datasets.end(),
-                                  [](const ReviewDataset& d) { return d.common_frame; });
+  const bool placed =
+      std::all_of(index.datasets.begin(), index.datasets.end(), [](const ReviewDataset& d) { return d.common_frame; });
   if (!placed && !index.datasets.empty()) datasets = results_datasets(dir, o.data_root);
   PanelJson list = PanelJson::array();
   for (const auto& d : index.datasets) list.push_back(dataset_json(dir, d, datasets, o, panel));

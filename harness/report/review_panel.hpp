@@ -5,10 +5,9 @@
 // then each method), per view one entry per algorithm (the copy, the full PLY's path and size, or why it is
 // not shown), the trajectories, the heatmap's range, the framing box and the named cameras. Everything the
 // page draws is computed here; the script only decodes and draws.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace rgbd {
 

@@ -19,7 +19,8 @@ export function loadScript(src, key) {
         if (record) resolve(record);
         else reject(new Error(`${src} does not hold the display mesh ${key}`));
       };
-      s.onerror = () => reject(new Error(`${src} not found beside the page (copy report.html with its review/ folder)`));
+      const missing = `${src} not found beside the page (copy report.html with its review/ folder)`;
+      s.onerror = () => reject(new Error(missing));
       document.head.appendChild(s);
     }));
   }
@@ -51,7 +52,9 @@ export async function decodeMesh(record) {
   };
   const quantised = new Uint16Array(decode(head.position.bytes, 8).buffer);
   const colours = head.colour ? decode(head.colour.bytes, 4) : null;
-  const error = head.error ? { codes: new Uint16Array(decode(head.error.bytes, 4).buffer), lo: head.error.lo, step: head.error.step } : null;
+  const error = head.error
+    ? { codes: new Uint16Array(decode(head.error.bytes, 4).buffer), lo: head.error.lo, step: head.error.step }
+    : null;
   let indices = null;
   if (head.index) {
     const raw = new Uint8Array(head.indices * 4);

@@ -8,8 +8,9 @@ import { decodeMesh, loadScript } from './decode.js';
 import { sharedRenderer, View } from './view.js';
 
 const state = {
-  datasets: [], active: -1, views: [], algorithm: null, mode: 'shaded', wireframe: false, backFaces: false, trajectories: true,
-  linked: true, firstFrameMs: null, frames: 0, pending: false, syncing: false, loads: null, loaded: false,
+  datasets: [], active: -1, views: [], algorithm: null, mode: 'shaded', wireframe: false, backFaces: false,
+  trajectories: true, linked: true, firstFrameMs: null, frames: 0, pending: false, syncing: false, loads: null,
+  loaded: false,
 };
 let ui = null;
 
@@ -161,9 +162,9 @@ function showAlgorithm(algorithm) {
 
 function makeView(spec) {
   const canvas = el('canvas');
+  const title = spec.reference && !/reference/i.test(spec.label) ? `${spec.label} (reference)` : spec.label;
   const figure = el('figure', { class: 'view', 'data-label': spec.label },
-    el('figcaption', {}, el('b', { text: spec.reference && !/reference/i.test(spec.label) ? `${spec.label} (reference)` : spec.label }), ' ',
-      el('span', { class: 'info' })),
+    el('figcaption', {}, el('b', { text: title }), ' ', el('span', { class: 'info' })),
     el('div', { class: 'canvas-box' }, canvas, el('div', { class: 'overlay' })),
     el('p', { class: 'lacks' }), el('p', { class: 'note', text: spec.note || '' }));
   ui.grid.append(figure);
@@ -207,8 +208,10 @@ function activate(index) {
 
 function toolbar() {
   const modes = ['shaded', 'colour', 'heatmap'].map((m) => el('label', {},
-    el('input', { type: 'radio', name: 'review-mode', value: m, ...(m === state.mode ? { checked: '' } : {}) }), ` ${m}`));
-  const check = (id, on, text) => el('label', {}, el('input', { type: 'checkbox', id, ...(on ? { checked: '' } : {}) }), ` ${text}`);
+    el('input', { type: 'radio', name: 'review-mode', value: m, ...(m === state.mode ? { checked: '' } : {}) }),
+    ` ${m}`));
+  const check = (id, on, text) =>
+    el('label', {}, el('input', { type: 'checkbox', id, ...(on ? { checked: '' } : {}) }), ` ${text}`);
   const bar = el('div', { class: 'review-toolbar' },
     el('label', {}, 'mesher ', el('select', { id: 'review-algorithm' })), el('span', { class: 'modes' }, ...modes),
     check('review-wireframe', false, 'wireframe'), check('review-back-faces', false, 'back faces'),

@@ -103,7 +103,8 @@ export class View {
       const d = this.decoded;
       let rgb = null;
       if (mode === 'colour' && d.colours) rgb = vertexColours(d.colours, d.vertices);
-      if (mode === 'heatmap' && d.error && this.heat) rgb = heatColours(errorsOf(d.error, d.vertices), this.heat.lo_m, this.heat.hi_m);
+      if (mode === 'heatmap' && d.error && this.heat)
+        rgb = heatColours(errorsOf(d.error, d.vertices), this.heat.lo_m, this.heat.hi_m);
       this.colours[mode] = rgb ? new BufferAttribute(rgb, 3) : null;
     }
     return this.colours[mode];
@@ -165,7 +166,8 @@ export class View {
   /// rasteriser's code, which the first frame with meshes would otherwise wait for.
   warmUp(renderer) {
     const g = new BufferGeometry();
-    g.setAttribute('position', new InterleavedBufferAttribute(new InterleavedBuffer(new Uint16Array([0, 0, 0, 0, 65535, 0, 0, 0, 0, 65535, 0, 0]), 4), 3, 0, true));
+    const corners = new Uint16Array([0, 0, 0, 0, 65535, 0, 0, 0, 0, 65535, 0, 0]);
+    g.setAttribute('position', new InterleavedBufferAttribute(new InterleavedBuffer(corners, 4), 3, 0, true));
     g.setIndex(new BufferAttribute(new Uint32Array([0, 1, 2]), 1));
     g.setAttribute('normal', new BufferAttribute(new Float32Array(9), 3));
     const probe = new Mesh(g, new MeshLambertMaterial());
@@ -218,7 +220,8 @@ let shared = null;
 /// The panel's one renderer, on a canvas that is not on the page. Throws where WebGL is not available.
 export function sharedRenderer() {
   if (!shared) {
-    shared = new WebGLRenderer({ canvas: document.createElement('canvas'), antialias: false, powerPreference: 'low-power' });
+    const canvas = document.createElement('canvas');
+    shared = new WebGLRenderer({ canvas, antialias: false, powerPreference: 'low-power' });
     shared.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     shared.setClearColor(0xffffff);
     shared.setSize(1, 1, false);

@@ -13,7 +13,9 @@ async function leaderboard(page) {
     const header = [...t.tHead.rows[0].cells].map((c) => c.textContent.replace(/\s+$/, ''));
     const rows = [...t.tBodies[0].rows].map((r) => ({
       method: r.dataset.method, dataset: r.dataset.dataset,
-      cells: [...r.cells].map((c) => ({ text: c.textContent, value: c.dataset.value === undefined ? null : Number(c.dataset.value) })),
+      cells: [...r.cells].map((c) => ({
+        text: c.textContent, value: c.dataset.value === undefined ? null : Number(c.dataset.value),
+      })),
     }));
     return { header, rows };
   });
@@ -40,14 +42,15 @@ export function compareWithSummary(board, summary) {
     const cell = row.cells[col(ATE)];
     const want = `${cm(ate)}${lo !== null && hi !== null ? ` (${cm(lo)}-${cm(hi)})` : ''}`;
     if (!close(cell.value, ate * 100) || cell.text !== want)
-      failures.push(`${row.method}: ATE cell '${cell.text}' (${cell.value}) but summary.json says ${want} (${ate * 100})`);
+      failures.push(`${row.method}: ATE cell '${cell.text}' (${cell.value}), summary.json ${want} (${ate * 100})`);
     const pairs = row.cells[col('pairs in bounds')].text;
-    if (pairs !== `${serial.accuracy.pairs_gt_ok} / ${serial.accuracy.pairs_with_gt}`)
-      failures.push(`${row.method}: pairs '${pairs}', summary.json ${serial.accuracy.pairs_gt_ok} / ${serial.accuracy.pairs_with_gt}`);
+    const inBounds = `${serial.accuracy.pairs_gt_ok} / ${serial.accuracy.pairs_with_gt}`;
+    if (pairs !== inBounds) failures.push(`${row.method}: pairs '${pairs}', summary.json ${inBounds}`);
     for (const c of cells) {
       const k = col(`fps @${c.threads}t`);
-      if (k < 0 || !close(row.cells[k].value, c.measured.frames_per_s.median))
-        failures.push(`${row.method}: fps @${c.threads}t ${k < 0 ? 'missing' : row.cells[k].value} vs ${c.measured.frames_per_s.median}`);
+      const fps = c.measured.frames_per_s.median;
+      if (k < 0 || !close(row.cells[k].value, fps))
+        failures.push(`${row.method}: fps @${c.threads}t ${k < 0 ? 'missing' : row.cells[k].value}, summary ${fps}`);
     }
     const sp = summary.speedups.find((s) => s.method === row.method && s.dataset === row.dataset);
     const k = board.header.findIndex((h) => h.startsWith('speedup'));
@@ -55,7 +58,8 @@ export function compareWithSummary(board, summary) {
       failures.push(`${row.method}: speedup ${k < 0 ? 'missing' : row.cells[k].value} vs summary.json ${sp.speedup}`);
   }
   const inSummary = new Set(summary.cells.map((c) => `${c.method}/${c.dataset}`));
-  if (board.rows.length !== inSummary.size) failures.push(`${board.rows.length} leaderboard rows, ${inSummary.size} in summary.json`);
+  if (board.rows.length !== inSummary.size)
+    failures.push(`${board.rows.length} leaderboard rows, ${inSummary.size} in summary.json`);
   return failures;
 }
 
@@ -97,7 +101,8 @@ export async function checkCanvases(page) {
   if (boxes.length < 2) failures.push(`${boxes.length} 3D views, expected the reference and two methods`);
   for (const [i, box] of boxes.entries()) {
     const s = await regionStats(page, await shot(page, box));
-    if (s.drawn < 0.03 || s.colours < 4) failures.push(`view ${i} looks blank: ${(s.drawn * 100).toFixed(1)}% drawn, ${s.colours} colours`);
+    if (s.drawn < 0.03 || s.colours < 4)
+      failures.push(`view ${i} looks blank: ${(s.drawn * 100).toFixed(1)}% drawn, ${s.colours} colours`);
   }
   return failures;
 }
@@ -108,7 +113,8 @@ export async function checkLinkedCameras(page) {
   const before = await page.evaluate(() => window.rgbdReview.views().map((v) => v.matrix));
   const [box] = await viewBoxes(page);
   await page.evaluate((y) => window.scrollTo(0, y - 80), box.y);
-  const [b] = await page.$$eval('#rgbd-review figure.view canvas', (cs) => cs.map((c) => c.getBoundingClientRect().toJSON()));
+  const [b] = await page.$$eval('#rgbd-review figure.view canvas',
+    (cs) => cs.map((c) => c.getBoundingClientRect().toJSON()));
   const x0 = b.x + b.width / 2, y0 = b.y + b.height / 2;
   await page.mouse.move(x0, y0);
   await page.mouse.down();
@@ -119,7 +125,8 @@ export async function checkLinkedCameras(page) {
   const diff = (p, q) => Math.max(...p.map((v, k) => Math.abs(v - q[k])));
   if (diff(after[0], before[0]) < 1e-6) failures.push('the drag did not turn the first view');
   for (let i = 1; i < after.length; i++)
-    if (diff(after[i], after[0]) > 1e-9) failures.push(`camera of view ${i} differs from the dragged view's by ${diff(after[i], after[0]).toExponential(2)}`);
+    if (diff(after[i], after[0]) > 1e-9)
+      failures.push(`camera of view ${i} differs from the dragged view's by ${diff(after[i], after[0])}`);
   return failures;
 }
 
@@ -139,7 +146,9 @@ export async function checkHeatmap(page) {
   return failures;
 }
 
-const INTERACTIONS = { sorting: checkSorting, canvases: checkCanvases, cameras: checkLinkedCameras, heatmap: checkHeatmap };
+const INTERACTIONS = {
+  sorting: checkSorting, canvases: checkCanvases, cameras: checkLinkedCameras, heatmap: checkHeatmap,
+};
 
 /// Loads the page from file:// and runs the checks: the console, the requests and the leaderboard always,
 /// then those of `interactions` (all by default). Returns { failures, firstFrameMs, loadMs }.

@@ -3,9 +3,9 @@
 // form `rgbd-bench mesh` lists them (meshes/index.json, docs/review-page.md), so that the test depends on
 // no meshing and on no other branch: the room's box as the reference, and per method the same box with
 // what a registration error does to a map. Method 0 is the reference plus 3 mm of noise; every further
-// method has its -x wall (the one the cameras face) pushed in by 3 cm per method index (a doubled wall's error), its estimated
-// trajectory drifting by 1 cm per frame, and a float vertex property `error_m`, the distance to the
-// reference. Then `rgbd-bench report` writes the page.
+// method has its -x wall (the one the cameras face) pushed in by 3 cm per method index (a doubled wall's
+// error) and its estimated trajectory drifting by 1 cm per frame; each has a float vertex property
+// `error_m`, the distance to the reference. Then `rgbd-bench report` writes the page.
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -88,7 +88,8 @@ function methodMesh(step, shift, seed) {
     const axis = near(x, shift) || near(x, w) ? 0 : near(y, 0) || near(y, l) ? 1 : 2;
     const noise = (random() - 0.5) * 0.006;
     m.xyz[i * 3 + axis] += noise;
-    for (let k = 0; k < 3; k++) m.rgb[i * 3 + k] = Math.min(255, Math.max(0, m.rgb[i * 3 + k] + Math.round((random() - 0.5) * 24)));
+    for (let k = 0; k < 3; k++)
+      m.rgb[i * 3 + k] = Math.min(255, Math.max(0, m.rgb[i * 3 + k] + Math.round((random() - 0.5) * 24)));
     error.push(Math.abs(noise + (axis === 0 && x < w / 2 ? shift : 0)));
   }
   return { mesh: m, error };
@@ -99,7 +100,8 @@ function tum(poses) {
 }
 
 function experiment(methods) {
-  const entries = methods.map((m) => `  - {method: ${m.method}, label: ${m.label}${m.params ? `, params: ${m.params}` : ''}}`);
+  const entries = methods.map((m) =>
+    `  - {method: ${m.method}, label: ${m.label}${m.params ? `, params: ${m.params}` : ''}}`);
   return ['name: review_page_fixture', 'seed: 1', 'threads: [1, 2]', 'repeats: 1', 'datasets:',
     '  - name: synthetic_room', '    synthetic: {scene: room-4x5, trajectory: handheld, frames: 6, seed: 2}',
     'methods:', ...entries, ''].join('\n');
@@ -117,7 +119,8 @@ export function makeFixture(bench, dir, { meshes = 2, step = 0.05, faces = null 
   mkdirSync(dir, { recursive: true });
   const results = join(dir, 'results');
   writeFileSync(join(dir, 'experiment.yaml'), experiment(RUN_METHODS));
-  execFileSync(bench, ['run', join(dir, 'experiment.yaml'), '--output', results, '--quiet', '--force'], { stdio: 'pipe' });
+  const run = ['run', join(dir, 'experiment.yaml'), '--output', results, '--quiet', '--force'];
+  execFileSync(bench, run, { stdio: 'pipe' });
   const data = readdirSync(join(results, 'data'))[0];
   const gtFile = join('data', data, 'groundtruth.txt');
   const gt = readFileSync(join(results, gtFile), 'utf8').split('\n').filter((l) => l && !l.startsWith('#'))
@@ -127,8 +130,10 @@ export function makeFixture(bench, dir, { meshes = 2, step = 0.05, faces = null 
   const index = {
     datasets: {
       synthetic_room: {
-        references: [{ label: 'reference', meshes: { advancing_front: 'meshes/reference__synthetic_room__advancing_front.ply' },
-          trajectory: gtFile }],
+        references: [{
+          label: 'reference', meshes: { advancing_front: 'meshes/reference__synthetic_room__advancing_front.ply' },
+          trajectory: gtFile,
+        }],
         methods: {}, heatmap: { lo_m: 0, hi_m: 0.03 * Math.max(1, meshes - 1) },
       },
     },

@@ -53,7 +53,7 @@ async function main() {
   try {
     const real = await checkPage(session.browser, pathToFileURL(fixture.page).href, fixture.summary);
     for (const f of real.failures) failures.push(`the page: ${f}`);
-    console.log(`first drawn frame ${real.firstFrameMs?.toFixed(0)} ms after navigation; loaded and checked in ${real.loadMs} ms`);
+    console.log(`first drawn frame ${real.firstFrameMs?.toFixed(0)} ms after navigation; checked in ${real.loadMs} ms`);
     // Planted defects: the same checks must catch each.
     const error = await checkPage(session.browser, planted(fixture.page, 'console_error', "console.error('planted')"),
       fixture.summary, []);
@@ -61,15 +61,20 @@ async function main() {
       failures.push(`a planted console error was not caught (${error.failures.join('; ') || 'no failure'})`);
     const unlink = "addEventListener('load', () => { const l = document.getElementById('review-link');" +
       " l.checked = false; l.dispatchEvent(new Event('change', { bubbles: true })); });";
-    const unlinked = await checkPage(session.browser, planted(fixture.page, 'unlinked', unlink), fixture.summary, ['cameras']);
+    const unlinked = await checkPage(session.browser, planted(fixture.page, 'unlinked', unlink), fixture.summary,
+      ['cameras']);
     if (!unlinked.failures.some((f) => f.includes('differs from the dragged view')))
       failures.push(`planted unlinked cameras were not caught (${unlinked.failures.join('; ') || 'no failure'})`);
-    else console.log(`planted defects caught: ${error.failures[0]}; ${unlinked.failures.find((f) => f.includes('differs'))}`);
+    else {
+      const caught = unlinked.failures.find((f) => f.includes('differs'));
+      console.log(`planted defects caught: ${error.failures[0]}; ${caught}`);
+    }
   } finally {
     await session.close();
   }
   const s = (a, b) => ((b - a) / 1000).toFixed(1);
-  console.log(`browser start ${s(started, launched)} s, fixture ${s(launched, made)} s, checks ${s(made, Date.now())} s`);
+  console.log(`browser start ${s(started, launched)} s, fixture ${s(launched, made)} s, `
+    + `checks ${s(made, Date.now())} s`);
   for (const f of failures) console.log(`FAIL: ${f}`);
   console.log(failures.length ? 'FAIL' : 'PASS');
   process.exit(failures.length ? 1 : 0);
