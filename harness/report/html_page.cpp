@@ -56,12 +56,13 @@ std::string markdown_to_html(const std::string& markdown) {
   return out;
 }
 
-std::string html_document(const std::string& title, const std::string& body, PageScript script) {
+std::string html_document(const std::string& title, const std::string& body, PageScript script,
+                          const std::string& head) {
   return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
          // No request leaves the page: images, styles and scripts come from the page itself or beside it.
          "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'self' 'unsafe-inline' data: blob:; "
-         "script-src 'self' 'unsafe-inline' 'unsafe-eval' 'wasm-unsafe-eval'; img-src 'self' data: blob:\">\n<title>" +
+         "script-src 'self' 'unsafe-inline' 'wasm-unsafe-eval'; img-src 'self' data: blob:\">\n" + head + "<title>" +
          html_escape(title) + "</title>\n<style>\n" + kPageCss + "\n</style>\n</head>\n<body>\n" + body +
          "\n<script>\n" + script_text(script == PageScript::review ? kReviewJs : kTablesJs) +
          "\n</script>\n</body>\n</html>\n";

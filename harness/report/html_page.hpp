@@ -15,8 +15,9 @@ std::string markdown_to_html(const std::string& markdown);
 
 enum class PageScript { tables, review };  ///< sortable tables; the same and the 3D review panel
 
-/// A whole page: the title, the style sheet, the body and the script, all inline.
-std::string html_document(const std::string& title, const std::string& body, PageScript script);
+/// A whole page: the title, the style sheet, the body and the script, all inline; `head`: more of <head>.
+std::string html_document(const std::string& title, const std::string& body, PageScript script,
+                          const std::string& head = "");
 
 /// JSON for a <script type="application/json"> block: "</" written as "<\/", so that no string in it can
 /// close the block.

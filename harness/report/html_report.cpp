@@ -218,6 +218,23 @@ std::string page_body(const std::string& dir, const ReviewPanel& panel, std::vec
          "computed by its script but the order of a table's rows.</footer>\n";
 }
 
+/// The first dataset's copies as async scripts in <head>: they load while the page and its script are read,
+/// not after (the panel's loader finds them by their data-review-key).
+std::string first_copies(const ReviewPanel& panel) {
+  std::string head;
+  for (const auto& d : panel.manifest["datasets"]) {
+    if (!d.contains("default_algorithm")) continue;
+    const std::string algorithm = d["default_algorithm"];
+    for (const auto& v : d["views"])
+      if (v["items"].contains(algorithm) && v["items"][algorithm].contains("script"))
+        head += "<script async data-review-key=\"" + html_escape(v["items"][algorithm]["key"].get<std::string>()) +
+                "\" src=\"" + html_escape(v["items"][algorithm]["script"].get<std::string>()) +
+                "\" onerror=\"this.dataset.failed = 1\"></script>\n";
+    break;
+  }
+  return head;
+}
+
 }  // namespace
 
 HtmlReport write_html_report(const std::string& dir, const ReviewOptions& options) {
@@ -229,7 +246,8 @@ HtmlReport write_html_report(const std::string& dir, const ReviewOptions& option
   const std::string md = fs::exists(fs::path(dir) / "report.md") ? read_file_text(fs::path(dir) / "report.md") : "";
   if (md.rfind("# ", 0) == 0) title = md.substr(2, md.find('\n') - 2);
   out.path = (fs::path(dir) / "report.html").string();
-  write_file_atomic(out.path, html_document(title, body, panel.copies ? PageScript::review : PageScript::tables));
+  write_file_atomic(out.path, html_document(title, body, panel.copies ? PageScript::review : PageScript::tables,
+                                            first_copies(panel)));
   out.warnings.insert(out.warnings.end(), panel.problems.begin(), panel.problems.end());
   return out;
 }

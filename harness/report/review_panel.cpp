@@ -238,6 +238,13 @@ PanelJson dataset_json(const std::string& dir, const ReviewDataset& d,
   }
   const Box box = framing(boxes);
   PanelJson out{{"name", d.name}, {"views", views}, {"algorithms", algorithms}, {"heatmap", heat_range(d, errors)}};
+  // Shown first: the algorithm with the most views to show (the first such in the index's order).
+  size_t best = 0;
+  for (const auto& a : algorithms) {
+    size_t shown = 0;
+    for (const auto& v : views) shown += v["items"].contains(a) && v["items"][a].contains("script");
+    if (shown > best) best = shown, out["default_algorithm"] = a;
+  }
   if (box.empty()) return out;
   out["bounds"] = {{"min", vec(box.lo)}, {"max", vec(box.hi)}};
   PanelJson named = PanelJson::array();

@@ -12,8 +12,10 @@ export function loadScript(src, key) {
     loading.set(key, new Promise((resolve, reject) => {
       const store = window.rgbdReviewData || {};
       if (store[key]) return resolve(store[key]);
-      const s = document.createElement('script');
-      s.src = src;
+      // The page's <head> may have started it already (async, data-review-key): wait for that one.
+      const started = document.querySelector(`script[data-review-key="${key}"]`);
+      const s = started && !started.dataset.failed ? started : document.createElement('script');
+      if (s !== started) s.src = src;
       s.onload = () => {
         const record = (window.rgbdReviewData || {})[key];
         if (record) resolve(record);
@@ -21,7 +23,7 @@ export function loadScript(src, key) {
       };
       const missing = `${src} not found beside the page (copy report.html with its review/ folder)`;
       s.onerror = () => reject(new Error(missing));
-      document.head.appendChild(s);
+      if (s !== started) document.head.appendChild(s);
     }));
   }
   return loading.get(key);

@@ -179,8 +179,7 @@ function activate(index) {
   ui.grid.textContent = '';
   const d = dataset();
   [...ui.tabs.children].forEach((b, i) => b.setAttribute('aria-pressed', String(i === index)));
-  const shown = (a) => d.views.filter((v) => (v.items[a] || {}).script).length;
-  const best = [...d.algorithms].sort((a, b) => shown(b) - shown(a))[0];
+  const best = d.default_algorithm || d.algorithms[0];
   for (const v of d.views) {  // the copies load while the views are set up
     const item = v.items[best];
     if (item && item.script) loadScript(item.script, item.key).catch(() => {});
