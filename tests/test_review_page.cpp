@@ -113,6 +113,10 @@ TEST(PlyReader, BadFilesNameTheFileAndTheFault) {
              "property float y\nproperty float z\nend_header\n" +
                  std::string(12, '\0'),
              "more than the file holds");
+  fails_with("huge_ascii.ply",
+             "ply\nformat ascii 1.0\nelement vertex 999999999\nproperty float x\nproperty float y\n"
+             "property float z\nend_header\n0 0 0\n",
+             "more than the file holds");
   fails_with("index.ply",
              head + "element face 1\nproperty list uchar int vertex_indices\nend_header\n" + std::string(24, '\0') +
                  std::string("\x03\x00\x00\x00\x00\x01\x00\x00\x00\x09\x00\x00\x00", 13),

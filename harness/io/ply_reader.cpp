@@ -49,7 +49,7 @@ enum class Format { ascii, little, big };
 class Body {
  public:
   Body(std::string bytes, size_t start, Format f, std::string path)
-      : bytes_(std::move(bytes)), pos_(start), format_(f), path_(std::move(path)) {
+      : bytes_(std::move(bytes)), pos_(start), start_(start), format_(f), path_(std::move(path)) {
     if (f == Format::ascii) text_.str(bytes_.substr(start));
   }
   double read(Scalar s) {
@@ -98,8 +98,9 @@ class Body {
     }
     return 0;
   }
-  /// Bytes left (binary only): what bounds an element count before anything is allocated.
-  size_t remaining() const { return format_ == Format::ascii ? SIZE_MAX : bytes_.size() - pos_; }
+  /// Bytes left, which bound an element count before anything is allocated (a value takes at least one byte
+  /// in binary and at least one character in ASCII; the ASCII bound counts from the body's start).
+  size_t remaining() const { return bytes_.size() - (format_ == Format::ascii ? start_ : pos_); }
 
  private:
   double read_ascii() {
@@ -108,7 +109,7 @@ class Body {
     return v;
   }
   std::string bytes_;
-  size_t pos_;
+  size_t pos_, start_;
   Format format_;
   std::string path_;
   std::istringstream text_;

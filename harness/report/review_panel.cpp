@@ -230,6 +230,8 @@ PanelJson dataset_json(const std::string& dir, const ReviewDataset& d,
       trajectories.push_back(trajectory_json(at.groundtruth, Eigen::Isometry3d::Identity(), "groundtruth"));
     if (!at.estimate.empty()) trajectories.push_back(trajectory_json(at.estimate, at.to_display, "estimate"));
     if (cameras.empty()) cameras = at.groundtruth;
+    if (cameras.empty())  // no ground truth: the method's own cameras, as shown
+      for (const auto& p : at.estimate) cameras.push_back({p.stamp, at.to_display * p.pose});
     views.push_back({{"label", v.label},
                      {"reference", v.reference},
                      {"items", items},

@@ -14,8 +14,11 @@ import { makeFixture } from './fixture.mjs';
 
 const [bench, scratch, loads = '5', step = '0.015', faces = ''] = process.argv.slice(2);
 const t0 = Date.now();
-const f = makeFixture(bench, join(scratch, 'eight_meshes'),
-  { meshes: 8, step: Number(step), faces: faces ? Number(faces) : null });
+const folder = join(scratch, 'eight_meshes');
+// RGBD_MEASURE_REUSE=1: measure the folder made last time again.
+const f = process.env.RGBD_MEASURE_REUSE === '1'
+  ? { results: join(folder, 'results'), page: join(folder, 'results', 'report.html'), report: 'reused' }
+  : makeFixture(bench, folder, { meshes: 8, step: Number(step), faces: faces ? Number(faces) : null });
 console.log(`fixture made in ${((Date.now() - t0) / 1000).toFixed(1)} s: ${f.report.trim()}`);
 const review = join(f.results, 'review');
 const copies = readdirSync(review).map((n) => statSync(join(review, n)).size);
