@@ -45,6 +45,14 @@ struct Element {
 
 enum class Format { ascii, little, big };
 
+/// The value of type T in the first sizeof(T) bytes (already in this machine's order).
+template <typename T>
+double as(const unsigned char* b) {
+  T v;
+  std::memcpy(&v, b, sizeof v);
+  return double(v);
+}
+
 /// The file's bytes after the header and a cursor over them; every read checks the end first.
 class Body {
  public:
@@ -61,40 +69,14 @@ class Body {
     pos_ += n;
     if (format_ == Format::big) std::reverse(b, b + n);  // this reader runs on little-endian x86-64
     switch (s) {
-      case Scalar::i8:
-        return double(int8_t(b[0]));
-      case Scalar::u8:
-        return double(b[0]);
-      case Scalar::i16: {
-        int16_t v;
-        std::memcpy(&v, b, 2);
-        return v;
-      }
-      case Scalar::u16: {
-        uint16_t v;
-        std::memcpy(&v, b, 2);
-        return v;
-      }
-      case Scalar::i32: {
-        int32_t v;
-        std::memcpy(&v, b, 4);
-        return v;
-      }
-      case Scalar::u32: {
-        uint32_t v;
-        std::memcpy(&v, b, 4);
-        return v;
-      }
-      case Scalar::f32: {
-        float v;
-        std::memcpy(&v, b, 4);
-        return v;
-      }
-      case Scalar::f64: {
-        double v;
-        std::memcpy(&v, b, 8);
-        return v;
-      }
+      case Scalar::i8: return as<int8_t>(b);
+      case Scalar::u8: return as<uint8_t>(b);
+      case Scalar::i16: return as<int16_t>(b);
+      case Scalar::u16: return as<uint16_t>(b);
+      case Scalar::i32: return as<int32_t>(b);
+      case Scalar::u32: return as<uint32_t>(b);
+      case Scalar::f32: return as<float>(b);
+      case Scalar::f64: return as<double>(b);
     }
     return 0;
   }
