@@ -71,7 +71,7 @@ add_subdirectory(apps/analysis)
 add_subdirectory(apps/cli)
 
 # Each target's direct links and its sources, for the layering test (resolved at generate time).
-set(RGBD_LAYER_TARGETS rgbd_core rgbd_method rgbd_io rgbd_registry rgbd_synth rgbd_metrics rgbd_results rgbd_report
+set(RGBD_LAYER_TARGETS rgbd_core rgbd_method rgbd_io rgbd_synth_config rgbd_registry rgbd_synth rgbd_metrics rgbd_results rgbd_report
     rgbd_runner rgbd_blocks rgbd_meshing rgbd_baselines rgbd_methods rgbd_analysis rgbd-bench)
 foreach(layer ${RGBD_LAYER_TARGETS})
   file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/layers/${layer}.txt CONTENT "$<TARGET_PROPERTY:${layer},LINK_LIBRARIES>\n")

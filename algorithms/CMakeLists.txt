@@ -1,4 +1,4 @@
-# Rank 6 (docs/architecture.md): building blocks shared by every method (rgbd_blocks; rgbd_meshing, its peer).
+# Rank 5 (docs/architecture.md): building blocks shared by every method (rgbd_blocks; rgbd_meshing, its peer).
 add_library(rgbd_blocks STATIC
   blocks/features/sift_features.cpp
   blocks/features/surf_hessian.cpp
@@ -51,14 +51,14 @@ add_library(rgbd_meshing STATIC
 )
 target_link_libraries(rgbd_meshing PUBLIC rgbd_metrics PRIVATE CGAL::CGAL CGAL::Eigen3_support Open3D::Open3D)
 
-# Rank 7, comparison methods: one file per library; Open3D is linked here only.
+# Rank 6, comparison methods: one file per library; Open3D is linked here only.
 add_library(rgbd_baselines STATIC
   baselines/pcl_baselines.cpp
   baselines/open3d_baselines.cpp
 )
 target_link_libraries(rgbd_baselines PUBLIC rgbd_blocks rgbd_method PRIVATE Open3D::Open3D)
 
-# Rank 8: one folder per paper method; methods.cpp is the registry list (one line per method).
+# Rank 7: one folder per paper method; methods.cpp is the registry list (one line per method).
 add_library(rgbd_methods STATIC
   sift_projection/sift_projection.cpp
   template/centroid_icp.cpp

@@ -14,7 +14,7 @@ find_package(GTest REQUIRED)
 include(${CMAKE_SOURCE_DIR}/tests/harness_tests.cmake)  # defines RGBD_HARNESS_TESTS
 add_executable(rgbd_tests_sanitized ${RGBD_HARNESS_TESTS})
 target_include_directories(rgbd_tests_sanitized PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(rgbd_tests_sanitized PRIVATE rgbd_runner GTest::gtest_main)
+target_link_libraries(rgbd_tests_sanitized PRIVATE rgbd_runner rgbd_report GTest::gtest_main)
 set_target_properties(rgbd_tests_sanitized PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 rgbd_unity(rgbd_tests_sanitized 7)
 include(${CMAKE_SOURCE_DIR}/cmake/fast_link.cmake)

@@ -31,13 +31,18 @@ target_link_libraries(rgbd_io PUBLIC rgbd_core PRIVATE ZLIB::ZLIB)  # gzipped pe
 # Where ../shared/datasets is found unless RGBD_BENCH_DATA or --data-root says otherwise (io/data_root.cpp).
 target_compile_definitions(rgbd_io PUBLIC RGBD_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Rank 1, synth/config: a synthetic sequence as data (the generator's settings, the Kinect model's options,
+# the folder a description names), so that the experiment file can describe one without the renderer.
+rgbd_folder_library(rgbd_synth_config synth/config)
+target_link_libraries(rgbd_synth_config PUBLIC rgbd_core)
+
 # Rank 2, registry: key -> factory, plug-ins (dl) and subprocess methods (nlohmann_json: the protocol).
 rgbd_folder_library(rgbd_registry registry)
 target_link_libraries(rgbd_registry PUBLIC rgbd_method nlohmann_json::nlohmann_json PRIVATE ${CMAKE_DL_LIBS})
 
 # Rank 2, synth: the synthetic Kinect (Embree ray casting, Assimp mesh files).
 rgbd_folder_library(rgbd_synth synth)
-target_link_libraries(rgbd_synth PUBLIC rgbd_io PRIVATE embree assimp::assimp)
+target_link_libraries(rgbd_synth PUBLIC rgbd_io rgbd_synth_config PRIVATE embree assimp::assimp)
 
 # Rank 2, metrics: ATE, RPE, per-pair errors, statistics and intervals (../shared/METRICS.md).
 rgbd_folder_library(rgbd_metrics metrics)
@@ -45,8 +50,9 @@ target_link_libraries(rgbd_metrics PUBLIC rgbd_io)
 
 # Rank 3, results: the contract between running and reporting. The experiment file, the splits, published
 # figures, the declared columns of runs/pairs/frames.csv, summary.json, meta.json, a folder's fused maps.
+# Neither the renderer nor the method loader: a synthetic dataset and a method's key are data here.
 rgbd_folder_library(rgbd_results results)
-target_link_libraries(rgbd_results PUBLIC rgbd_registry rgbd_synth rgbd_metrics yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(rgbd_results PUBLIC rgbd_method rgbd_synth_config rgbd_metrics yaml-cpp nlohmann_json::nlohmann_json)
 
 # Rank 4, report: reads results folders only. report.md, the comparison tables, plots' data, the CI gate,
 # the leaderboard, paired comparisons.
@@ -62,7 +68,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
 target_sources(rgbd_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
-# Rank 5, runner: the execution policy, cells, the results writer, the pairwise benchmark, the cluster. It
-# writes each folder's report through the report layer below it.
+# Rank 4, runner (the report's peer): the execution policy, cells, the results writer, the pairwise
+# benchmark, the cluster. It writes results; the command line writes the report after it.
 rgbd_folder_library(rgbd_runner runner)
-target_link_libraries(rgbd_runner PUBLIC rgbd_report)
+target_link_libraries(rgbd_runner PUBLIC rgbd_results rgbd_registry rgbd_synth)

@@ -6,7 +6,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/harness_tests.cmake)
 # The claims engine's tests and the coverage simulation run in the Release binary only (not under the sanitizers:
 # the simulation's two million draws would take minutes there).
 add_executable(rgbd_tests_harness ${RGBD_HARNESS_TESTS} test_claim_coverage.cpp test_claims_engine.cpp)
-target_link_libraries(rgbd_tests_harness PRIVATE rgbd_runner GTest::gtest_main)
+target_link_libraries(rgbd_tests_harness PRIVATE rgbd_runner rgbd_report GTest::gtest_main)
 
 add_executable(rgbd_tests_blocks
   test_estimate.cpp
@@ -32,7 +32,7 @@ add_executable(rgbd_tests_methods
   test_cluster.cpp
   test_bad_input_matrix.cpp
 )
-target_link_libraries(rgbd_tests_methods PRIVATE rgbd_methods rgbd_meshing rgbd_runner GTest::gtest_main)
+target_link_libraries(rgbd_tests_methods PRIVATE rgbd_methods rgbd_meshing rgbd_runner rgbd_report GTest::gtest_main)
 
 add_executable(rgbd_tests_analysis
   test_meshing.cpp

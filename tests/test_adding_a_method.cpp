@@ -8,6 +8,7 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/report/report.hpp"
 #include "algorithms/methods.hpp"
 #include "harness/registry/registry.hpp"
 #include "harness/runner/run_experiment.hpp"
@@ -79,6 +80,7 @@ methods:
 )", "add_a_method.yaml", resolve_data_root(), out + "/data");
   ExperimentFlags flags;
   flags.progress = false;
+  flags.report = write_report;  // report.md, as the command line writes it after the tables
   EXPECT_EQ(run_experiment(ex, registry, out, flags), 0u);
 
   const CsvTable runs = read_csv(out + "/runs.csv");

@@ -10,6 +10,7 @@
 #include "harness/core/error.hpp"
 #include "harness/runner/cluster.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/report/report.hpp"
 #include "algorithms/methods.hpp"
 #include "harness/registry/registry.hpp"
 #include "test_support.hpp"
@@ -41,6 +42,7 @@ Experiment experiment(const std::string& out) {
 ExperimentFlags quiet() {
   ExperimentFlags f;
   f.progress = false;
+  f.report = write_report;  // report.md, as the command line writes it after the tables
   return f;
 }
 

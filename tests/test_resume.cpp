@@ -10,6 +10,7 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/report/report.hpp"
 #include "algorithms/methods.hpp"
 #include "harness/registry/registry.hpp"
 #include "harness/runner/run_experiment.hpp"
@@ -40,6 +41,7 @@ size_t run(const std::string& yaml, const std::string& out, bool force = false) 
   register_builtin_methods(reg);
   ExperimentFlags flags;
   flags.progress = false;
+  flags.report = write_report;  // report.md, as the command line writes it after the tables
   flags.force = force;
   return run_experiment(ex, reg, out, flags);
 }

@@ -10,6 +10,7 @@
 #include "harness/core/error.hpp"
 #include "harness/io/trajectory_io.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/report/report.hpp"
 #include "algorithms/methods.hpp"
 #include "harness/registry/registry.hpp"
 #include "harness/runner/results.hpp"
@@ -147,6 +148,7 @@ methods:
   register_builtin_methods(reg);
   ExperimentFlags flags;
   flags.progress = false;
+  flags.report = write_report;  // report.md, as the command line writes it after the tables
   EXPECT_EQ(run_experiment(ex, reg, out, flags), 0u);
   for (const char* file : {"runs.csv", "pairs.csv", "frames.csv"}) {
     test::expect_sweep_columns(read_csv(out + "/" + file), file, "sp", "delta", {"40", "80"});
@@ -173,6 +175,7 @@ methods:
   register_builtin_methods(reg);
   ExperimentFlags flags;
   flags.progress = false;
+  flags.report = write_report;  // report.md, as the command line writes it after the tables
   const size_t failed = run_experiment(ex, reg, out, flags);
   EXPECT_EQ(failed, 2u);  // the missing dataset, at 1 and 2 threads
   for (const char* f : {"runs.csv", "pairs.csv", "frames.csv", "meta.json", "config.yaml", "report.md",

@@ -1,4 +1,4 @@
-# Rank 9 (apps/: uses the harness and the methods): analyses of results folders that need the building
+# Rank 8 (apps/: uses the harness and the methods): analyses of results folders that need the building
 # blocks (planes, clouds, CGAL meshes) or the methods: room width, cloud error, time offset, meshes of
 # results, landmark localisation, realism, and the map-fusion cell step the command line registers.
 add_library(rgbd_analysis STATIC
@@ -13,5 +13,5 @@ add_library(rgbd_analysis STATIC
   realism_agreement.cpp
   realism_motion.cpp
 )
-target_link_libraries(rgbd_analysis PUBLIC rgbd_runner rgbd_methods rgbd_meshing)
+target_link_libraries(rgbd_analysis PUBLIC rgbd_runner rgbd_report rgbd_methods rgbd_meshing)
 rgbd_unity(rgbd_analysis 5)

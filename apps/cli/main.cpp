@@ -12,6 +12,7 @@
 #include "harness/core/eigen_kernels.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/data_root.hpp"
+#include "harness/report/report.hpp"
 #include "harness/results/experiment.hpp"
 
 namespace rgbd::cli {
@@ -37,6 +38,7 @@ ExperimentFlags Context::experiment_flags() const {
   flags.command_line = command_line;
   flags.data_root = data_root();
   flags.steps = &analysis_steps();
+  flags.report = [](const std::string& dir) { write_report(dir); };  // after the runner's tables
   return flags;
 }
 

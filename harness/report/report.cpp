@@ -17,7 +17,6 @@
 #include "harness/report/mesh_report.hpp"
 #include "harness/report/plots.hpp"
 #include "harness/results/published.hpp"
-#include "harness/results/results_summary.hpp"
 #include "harness/results/splits.hpp"
 #include "harness/report/comparison.hpp"
 
@@ -269,7 +268,6 @@ std::string make_report(const std::string& dir) {
 }
 
 void write_report(const std::string& dir) {
-  write_results_summary(dir);  // summary.json first: what the report and the scripts read
   write_file_atomic((std::filesystem::path(dir) / "report.md").string(), make_report(dir));
   write_mesh_page(dir);
 }

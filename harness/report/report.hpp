@@ -7,7 +7,8 @@ namespace rgbd {
 /// (medians over repeats), per-stage times, parallel speedup, failures, metric definitions.
 std::string make_report(const std::string& results_dir);
 
-/// make_report, written atomically to results_dir/report.md.
+/// make_report, written atomically to results_dir/report.md (and the meshes' page). It reads summary.json,
+/// so write_results_summary (harness/results/results_summary.hpp) comes first where the tables changed.
 void write_report(const std::string& results_dir);
 
 }  // namespace rgbd

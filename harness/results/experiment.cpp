@@ -10,7 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "harness/core/error.hpp"
-#include "harness/registry/plugin_method.hpp"
+#include "harness/method/method_key.hpp"
 #include "harness/results/yaml_fields.hpp"
 
 namespace rgbd {
@@ -73,22 +73,7 @@ DatasetSpec parse_dataset(const YAML::Node& d, const std::string& where, const s
     c.landmark_height = get<double>(s, "landmark_height", sw, c.landmark_height);
     spec.synthetic = c;
     spec.name = get<std::string>(d, "name", where, "synthetic_" + c.trajectory);
-    // Folder named by the generator config, so datasets that share a synthetic sequence (e.g. different
-    // frame ranges of it) generate it once.
-    std::string folder = synth::describe(c);
-    for (char& ch : folder)
-      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '.' && ch != '-') ch = '_';
-    // A file name has at most 255 bytes (and the generator adds ".tmp.PID"): a longer description keeps its
-    // first 160 characters and a hash of the whole (FNV-1a, 64 bits), so two configs still get two folders
-    // and every shorter name, hence every folder generated before, stays as it was.
-    if (folder.size() > 200) {
-      uint64_t h = 0xcbf29ce484222325ULL;
-      for (unsigned char ch : synth::describe(c)) h = (h ^ ch) * 0x100000001b3ULL;
-      char hex[17];
-      std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-      folder = folder.substr(0, 160) + "_" + hex;
-    }
-    spec.path = (std::filesystem::path(synthetic_dir) / folder).string();
+    spec.path = (std::filesystem::path(synthetic_dir) / synth::synthetic_folder_name(c)).string();
   }
   spec.options.stride = get<size_t>(d, "stride", where, 1);
   if (spec.options.stride == 0) throw ConfigError(where + ": 'stride' must be >= 1");

@@ -9,7 +9,7 @@
 
 #include "harness/io/dataset.hpp"
 #include "harness/metrics/pair_error.hpp"
-#include "harness/synth/generator.hpp"
+#include "harness/synth/config/sequence_config.hpp"
 
 namespace rgbd {
 

@@ -24,7 +24,6 @@
 #include "harness/core/eigen_kernels.hpp"
 #include "harness/io/command.hpp"
 #include "harness/results/results_schema.hpp"
-#include "harness/synth/raycaster.hpp"
 
 namespace rgbd {
 namespace {
@@ -137,7 +136,6 @@ nlohmann::json build_metadata(const Experiment& ex, const nlohmann::json& alloca
                   "libeigen3-dev libyaml-cpp-dev 2>/dev/null");
   m["cpu"] = cpu_description();
   m["cpu"]["hardware_threads"] = std::thread::hardware_concurrency();
-  m["libraries"]["embree_device"] = synth::kEmbreeDeviceConfig;
   m["numeric_environment"] = numeric_environment();
   m["threads"] = ex.threads;
   m["opencv_internal_threads"] = 1;

@@ -12,7 +12,6 @@
 #include "harness/core/error.hpp"
 #include "harness/io/command.hpp"
 #include "harness/io/atomic_file.hpp"
-#include "harness/report/report.hpp"
 
 namespace rgbd {
 namespace {
@@ -82,7 +81,7 @@ MergeOutcome merge_cells(const Experiment& ex, const std::string& out_dir, const
                                        std::to_string(c.index) + " runs it");
   }
   results.write_tables();
-  write_report(out_dir);
+  write_summary_and_report(out_dir, flags);
   return outcome;
 }
 

@@ -19,6 +19,7 @@
 #include "harness/runner/execution.hpp"
 #include "harness/runner/runner.hpp"
 #include "harness/results/splits.hpp"
+#include "harness/synth/generator.hpp"
 
 namespace rgbd {
 namespace {
@@ -244,7 +245,7 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
   fs::create_directories(out_dir);
   write_file_atomic((fs::path(out_dir) / "config.yaml").string(), ex.source_text);
   write_file_atomic((fs::path(out_dir) / "meta.json").string(),
-                    build_metadata(effective, allocator, flags.command_line, flags.data_root).dump(2) + "\n");
+                    run_metadata(effective, allocator, flags).dump(2) + "\n");
 
   std::vector<PairRow> rows;
   size_t failed = 0;

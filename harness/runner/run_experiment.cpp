@@ -9,10 +9,12 @@
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
 #include "harness/results/metadata.hpp"
-#include "harness/report/report.hpp"
+#include "harness/results/results_summary.hpp"
 #include "harness/runner/results.hpp"
 #include "harness/runner/runner.hpp"
 #include "harness/results/splits.hpp"
+#include "harness/synth/generator.hpp"
+#include "harness/synth/raycaster.hpp"
 
 namespace rgbd {
 
@@ -49,6 +51,12 @@ std::vector<PlannedCell> plan_cells(const Experiment& ex, const std::vector<int>
 
 std::string PlannedCell::id() const { return key.id(); }
 
+nlohmann::json run_metadata(const Experiment& effective, const nlohmann::json& allocator, const ExperimentFlags& flags) {
+  nlohmann::json meta = build_metadata(effective, allocator, flags.command_line, flags.data_root);
+  meta["libraries"]["embree_device"] = synth::kEmbreeDeviceConfig;  // the synthetic data's ray caster
+  return meta;
+}
+
 std::string prepare_results_folder(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags,
                                    bool write_meta) {
   namespace fs = std::filesystem;
@@ -65,12 +73,17 @@ std::string prepare_results_folder(const Experiment& ex, const std::string& out_
       throw ConfigError(out_dir + " holds finished cells of a different experiment config; rerun with --force to "
                                   "replace them, or choose another --output");
   }
-  const auto meta = build_metadata(effective, allocator, flags.command_line, flags.data_root);
+  const auto meta = run_metadata(effective, allocator, flags);
   // Cells are checked against config.yaml; tasks that share the folder write the same text, atomically.
   if (write_meta || !fs::exists(fs::path(out_dir) / "config.yaml"))
     write_file_atomic((fs::path(out_dir) / "config.yaml").string(), ex.source_text);
   if (write_meta) write_file_atomic((fs::path(out_dir) / "meta.json").string(), meta.dump(2) + "\n");
   return meta["git"].value("revision", std::string()) + " " + executable_fingerprint();
+}
+
+void write_summary_and_report(const std::string& out_dir, const ExperimentFlags& flags) {
+  write_results_summary(out_dir);
+  if (flags.report) flags.report(out_dir);
 }
 
 std::vector<int> effective_threads(const Experiment& ex, const ExperimentFlags& flags) {
@@ -142,7 +155,7 @@ size_t run_experiment(const Experiment& ex, const Registry& registry, const std:
       continue;
     }
     run_planned_cell(ex, c, *methods[c.method], seq, failure, flags, steps, results);
-    if (i + 1 == plan.size() || plan[i + 1].dataset != c.dataset) write_report(out_dir);
+    if (i + 1 == plan.size() || plan[i + 1].dataset != c.dataset) write_summary_and_report(out_dir, flags);
   }
   return results.failed_runs();
 }

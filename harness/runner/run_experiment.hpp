@@ -3,6 +3,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "harness/results/experiment.hpp"
 #include "harness/registry/registry.hpp"
 #include "harness/runner/cell_step.hpp"
@@ -22,6 +24,9 @@ struct ExperimentFlags {
   /// that runs them (the CLI passes apps/analysis's). Unset: an experiment with a step section is a
   /// ConfigError.
   const CellStepRegistry* steps = nullptr;
+  /// Writes a results folder's report once its tables and summary.json are written (after each dataset and
+  /// at the end). The runner writes results only; the command line passes report.md's writer. Unset: none.
+  std::function<void(const std::string& results_dir)> report;
 };
 
 /// One cell of an experiment's grid: one method on one dataset at one thread count, one repeat.
@@ -39,11 +44,16 @@ std::vector<PlannedCell> plan_cells(const Experiment& ex, const std::vector<int>
 /// The thread counts the cells use: --threads, else the config's.
 std::vector<int> effective_threads(const Experiment& ex, const ExperimentFlags& flags);
 
+/// meta.json of a results folder: build_metadata (harness/results/metadata.hpp) and the ray caster's
+/// settings of the synthetic data.
+nlohmann::json run_metadata(const Experiment& effective, const nlohmann::json& allocator, const ExperimentFlags& flags);
 /// Sets the allocator, checks that out_dir holds no cells of another config (ConfigError; --force clears
 /// them), writes config.yaml (if write_meta or absent) and meta.json (if write_meta), and returns the revision that cell records carry
 /// (git revision and a hash of this binary).
 std::string prepare_results_folder(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags,
                                    bool write_meta);
+/// summary.json of out_dir's tables, then flags.report.
+void write_summary_and_report(const std::string& out_dir, const ExperimentFlags& flags);
 /// Generates a synthetic dataset if needed and opens it; "" or why it cannot be opened.
 std::string open_experiment_dataset(const DatasetSpec& ds, Sequence& seq);
 /// Runs one cell and then the experiment's steps into `results` (a failed dataset, method or step records a
@@ -52,7 +62,8 @@ bool run_planned_cell(const Experiment& ex, const PlannedCell& cell, Registratio
                       const std::string& dataset_failure, const ExperimentFlags& flags, const CellSteps& steps,
                       ResultsFolder& results);
 
-/// Runs every (dataset, method, threads, repeat) cell into out_dir and writes the report. A dataset
+/// Runs every (dataset, method, threads, repeat) cell into out_dir, its tables and summary.json, and calls
+/// flags.report. A dataset
 /// that cannot be opened or a method that fails marks its runs failed and the rest go on. Method
 /// parameters are validated before anything runs (ConfigError). Cells that an interrupted earlier run
 /// of the same config (and code revision) finished in out_dir are restored, not run again, unless

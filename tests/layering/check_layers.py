@@ -7,8 +7,10 @@ links only layers below it. Two layers of one rank are peers: neither includes t
                                           .sources.txt: the target's source folder, then its sources; each
                                           must lie in the target's own folder), both written by CMake
   check_layers.py --self-test             plants an upward include, a sideways one, a method including the
-                                          runner, an upward link, a method linking the results layer and a
-                                          source outside its folder in a scratch tree; each must be reported
+                                          runner, the results layer including the renderer, an upward link, a
+                                          method linking the results layer, the report linking the method
+                                          loader through the layers below it and a source outside its folder
+                                          in a scratch tree; each must be reported
 
 Prints "layering: PASS" or one line per violation and exits 1.
 """
@@ -24,18 +26,19 @@ LAYERS = [
     (0, "harness/core", "rgbd_core"),
     (1, "harness/method", "rgbd_method"),
     (1, "harness/io", "rgbd_io"),
+    (1, "harness/synth/config", "rgbd_synth_config"),
     (2, "harness/registry", "rgbd_registry"),
     (2, "harness/synth", "rgbd_synth"),
     (2, "harness/metrics", "rgbd_metrics"),
     (3, "harness/results", "rgbd_results"),
     (4, "harness/report", "rgbd_report"),
-    (5, "harness/runner", "rgbd_runner"),
-    (6, "algorithms/blocks", "rgbd_blocks"),
-    (6, "algorithms/blocks/meshing", "rgbd_meshing"),
-    (7, "algorithms/baselines", "rgbd_baselines"),
-    (8, "algorithms", "rgbd_methods"),
-    (9, "apps/analysis", "rgbd_analysis"),
-    (10, "apps/cli", "rgbd-bench"),
+    (4, "harness/runner", "rgbd_runner"),
+    (5, "algorithms/blocks", "rgbd_blocks"),
+    (5, "algorithms/blocks/meshing", "rgbd_meshing"),
+    (6, "algorithms/baselines", "rgbd_baselines"),
+    (7, "algorithms", "rgbd_methods"),
+    (8, "apps/analysis", "rgbd_analysis"),
+    (9, "apps/cli", "rgbd-bench"),
 ]
 RANK = {target: rank for rank, _, target in LAYERS}
 # Beyond the ranks: the blocks, baselines and methods see the harness only through the method interface and
@@ -44,6 +47,14 @@ RANK = {target: rank for rank, _, target in LAYERS}
 NOT_FOR_ALGORITHMS = ["harness/results", "harness/report", "harness/runner"]
 ALGORITHM_TARGETS = ("rgbd_blocks", "rgbd_meshing", "rgbd_baselines", "rgbd_methods")
 FOLDER = {target: folder for _, folder, target in LAYERS}
+# Layers true to their names: the contract between running and reporting, and the report that reads results
+# folders only, know neither the renderer of synthetic data (Embree, assimp) nor the method loader (dlopen,
+# child processes), although both rank below them. Checked on includes and on every library the target
+# links, directly or through the layers it links.
+NOT_BELOW = {"harness/results": ["harness/synth", "harness/registry"],
+             "harness/report": ["harness/synth", "harness/registry"]}
+NOT_LINKED = {"rgbd_results": ("rgbd_synth", "rgbd_registry", "embree", "assimp", "dl"),
+              "rgbd_report": ("rgbd_synth", "rgbd_registry", "embree", "assimp", "dl")}
 # Libraries the layers that know no method may not link (the harness stays light): everything in harness/.
 HEAVY = ("pcl_", "Open3D", "CGAL", "vtk")
 LIGHT_TARGETS = tuple(t for _, folder, t in LAYERS if folder.startswith("harness/"))
@@ -82,6 +93,10 @@ def include_violations(root):
                             out.append(f"{rel}:{lineno}: includes {m.group(1)}: a method knows the harness only "
                                        "through the method interface, never the runner, results or report")
                             continue
+                        if other is not None and other[1] in NOT_BELOW.get(own[1], []):
+                            out.append(f"{rel}:{lineno}: includes {m.group(1)}: {own[1]} may not know {other[1]} "
+                                       "(docs/architecture.md, layers true to their names)")
+                            continue
                         if other is None or other[1] == own[1] or other[0] < own[0]:
                             continue
                         how = "a peer of" if other[0] == own[0] else "above"
@@ -94,10 +109,34 @@ def read_list(path):
         return [x for x in f.read().strip().split(";") if x]
 
 
+def forbidden_library(lib, names):
+    """Whether a link item is one of `names`: a target, or a library such as embree, assimp::assimp, dl."""
+    base = lib.split("::")[-1]
+    return any(base == n or base.startswith(n + ".") or lib == n for n in names)
+
+
+def closure(target, links):
+    """Every library `target` links, directly or through the layer targets it links."""
+    seen, todo = [], list(links.get(target, []))
+    while todo:
+        lib = todo.pop()
+        if lib in seen:
+            continue
+        seen.append(lib)
+        todo += links.get(lib, [])
+    return seen
+
+
 def link_violations(layers_dir):
     out = []
     if not os.path.isdir(layers_dir):
         return [f"{layers_dir}: no link records (configure the project with CMake first)"]
+    links = {t: read_list(os.path.join(layers_dir, t + ".txt")) for t in RANK
+             if os.path.exists(os.path.join(layers_dir, t + ".txt"))}
+    for target, names in NOT_LINKED.items():
+        for lib in closure(target, links):
+            if forbidden_library(lib, names):
+                out.append(f"{target} links {lib} (directly or through a layer): {FOLDER[target]} may not need it")
     for target, rank in RANK.items():
         path = os.path.join(layers_dir, target + ".txt")
         if not os.path.exists(path):
@@ -149,8 +188,12 @@ def self_test():
         plant(tmp, "harness/io/sideways.cpp", '#include "harness/core/pose.hpp"\n#include "harness/method/method.hpp"\n')
         plant(tmp, "algorithms/blocks/x.cpp", '#include "algorithms/blocks/meshing/poisson.hpp"\n')
         plant(tmp, "algorithms/bar/bar.cpp", '#include "harness/runner/runner.hpp"\n')  # below by rank, still out
+        plant(tmp, "harness/results/synthetic.cpp", '#include "harness/synth/config/sequence_config.hpp"\n'
+                                                   '#include "harness/synth/generator.hpp"\n')  # the data, not the renderer
         for target in RANK:
-            links = {"rgbd_runner": "rgbd_report;rgbd_methods;Open3D::Open3D", "rgbd_baselines": "rgbd_blocks;rgbd_results"}
+            links = {"rgbd_runner": "rgbd_report;rgbd_methods;Open3D::Open3D", "rgbd_baselines": "rgbd_blocks;rgbd_results",
+                     "rgbd_report": "rgbd_results", "rgbd_results": "rgbd_metrics;rgbd_synth_config",
+                     "rgbd_metrics": "rgbd_io;rgbd_registry", "rgbd_registry": "rgbd_method;dl"}
             plant(tmp, f"build/layers/{target}.txt", links.get(target, "Eigen3::Eigen") + "\n")
             sources = {"rgbd_report": "report.cpp;../runner/runner.cpp"}
             plant(tmp, f"build/layers/{target}.sources.txt", os.path.join(tmp, FOLDER[target]) + "\n" + sources.get(target, "") + "\n")
@@ -163,7 +206,12 @@ def self_test():
             any("algorithms/blocks/x.cpp:1: includes algorithms/blocks/meshing/poisson.hpp, which is a peer" in v
                 for v in inc),
             any("algorithms/bar/bar.cpp:1: includes harness/runner/runner.hpp: a method knows" in v for v in inc),
-            len(inc) == 4,
+            any("harness/results/synthetic.cpp:2: includes harness/synth/generator.hpp: harness/results may not know "
+                "harness/synth" in v for v in inc),
+            len(inc) == 5,
+            any("rgbd_report links rgbd_registry (directly or through a layer)" in v for v in links),
+            any("rgbd_report links dl (directly or through a layer)" in v for v in links),
+            any("rgbd_results links rgbd_registry (directly or through a layer)" in v for v in links),
             any("rgbd_baselines links rgbd_results: a method knows" in v for v in links),
             any("rgbd_runner links rgbd_methods, which is not below it" in v for v in links),
             any("rgbd_runner links Open3D::Open3D" in v for v in links),
