@@ -6,6 +6,7 @@
 #include "harness/core/error.hpp"
 #include "harness/results/experiment.hpp"
 #include "harness/results/splits.hpp"
+#include "test_support.hpp"
 
 using namespace rgbd;
 
@@ -264,4 +265,30 @@ TEST(Experiment, ALongSyntheticDescriptionGetsAShortUniqueFolder) {
   EXPECT_EQ(a.substr(0, 160), b.substr(0, 160));
   EXPECT_NE(plain.find("_distortion_true_generator_"), std::string::npos);
   EXPECT_LT(plain.size(), 160u);
+}
+
+// `run --method` builds its experiment in memory; the YAML it records as config.yaml is the same experiment.
+TEST(Experiment, ASingleRunIsBuiltInMemoryAndRecordsItselfAsYaml) {
+  const Experiment ex = single_run_experiment({"exec:python3 my method.py", "/data/tum_fr1_xyz", "10:40",
+                                               {"voxel=0.05", "mode=fast"}, 2, 7});
+  EXPECT_EQ(ex.name, "method_adhoc");
+  EXPECT_EQ(ex.seed, 7u);
+  ASSERT_EQ(ex.datasets.size(), 1u);
+  EXPECT_EQ(ex.datasets[0].name, "tum_fr1_xyz");
+  EXPECT_EQ(ex.datasets[0].options.first, 10u);
+  EXPECT_EQ(ex.datasets[0].options.last, 40u);
+  ASSERT_EQ(ex.methods.size(), 1u);
+  EXPECT_EQ(ex.methods[0].params.at("voxel"), "0.05");
+  const Experiment back = parse_experiment(ex.source_text, "config.yaml", "", "");
+  EXPECT_EQ(back.name, ex.name);
+  EXPECT_EQ(back.seed, ex.seed);
+  EXPECT_EQ(back.datasets[0].path, ex.datasets[0].path);
+  EXPECT_EQ(back.datasets[0].options.stride, 2u);
+  EXPECT_EQ(back.datasets[0].options.first, 10u);
+  EXPECT_EQ(back.methods[0].key, ex.methods[0].key);
+  EXPECT_EQ(back.methods[0].label, ex.methods[0].label);
+  EXPECT_EQ(back.methods[0].params, ex.methods[0].params);
+  EXPECT_NE(test::config_error_message([] { single_run_experiment({"micp", "/d", "", {"voxel"}, 1, 1}); })
+                .find("--param 'voxel': expected NAME=VALUE"),
+            std::string::npos);
 }

@@ -1,5 +1,6 @@
 // One declaration per parameter (harness/method/params.hpp): the table gives the specs, builds the
-// Setting from a config's strings, and checks bounds both there and for a Setting built in code.
+// Setting from a config's text (each value parsed once, each bound and rule checked once, defaults taken
+// from the Setting itself), and checks bounds for a Setting built in code.
 #include <gtest/gtest.h>
 
 #include "harness/core/error.hpp"
@@ -61,9 +62,8 @@ TEST(ParamTable, SpecsCarryDefaultsTypesChoicesBoundsAndProvenance) {
 
 TEST(ParamTable, BuildsTheSettingFromConfigStrings) {
   const auto& t = toy_table();
-  const Toy s = t.build(resolve_params("toy", t.specs(),
-                                       {{"radius", "0.2"}, {"mode", "fast"}, {"iterations", "7"}, {"verbose", "yes"},
-                                        {"path", "/x/landmarks.txt"}, {"levels", "3,2"}}));
+  const Toy s = t.build({{"radius", "0.2"}, {"mode", "fast"}, {"iterations", "7"}, {"verbose", "yes"},
+                         {"path", "/x/landmarks.txt"}, {"levels", "3,2"}});
   EXPECT_DOUBLE_EQ(s.inner.radius, 0.2);
   EXPECT_EQ(s.mode, Toy::Mode::Fast);
   EXPECT_EQ(s.iterations, 7);
@@ -72,25 +72,65 @@ TEST(ParamTable, BuildsTheSettingFromConfigStrings) {
   EXPECT_EQ(s.levels, (std::vector<int>{3, 2}));
   EXPECT_EQ(t.values(s).at("mode"), "fast");
   // Defaults where the config is silent.
-  const Toy d = t.build(resolve_params("toy", t.specs(), {}));
+  const Toy d = t.build({});
   EXPECT_EQ(d.mode, Toy::Mode::Exact);
   EXPECT_EQ(d.levels, (std::vector<int>{20, 10, 5}));
 }
 
 TEST(ParamTable, ConfigValuesOutOfRangeOrOfTheWrongTypeAreRefusedByName) {
-  const auto specs = toy_table().specs();
-  EXPECT_NE(config_error([&] { resolve_params("toy", specs, {{"radius", "0"}}); }).find("'radius' = '0' is out of range (> 0)"),
-            std::string::npos);
-  EXPECT_NE(config_error([&] { resolve_params("toy", specs, {{"iterations", "0"}}); }).find("out of range (>= 1)"),
-            std::string::npos);
-  EXPECT_NE(config_error([&] { resolve_params("toy", specs, {{"mode", "slow"}}); }).find("(one of: fast, exact)"),
-            std::string::npos);
-  EXPECT_NE(config_error([&] { resolve_params("toy", specs, {{"levels", "3,x"}}); }).find("comma-separated list"),
-            std::string::npos);
-  EXPECT_NE(config_error([&] { resolve_params("toy", specs, {{"levels", "3,-1"}}); }).find("item out of range"),
-            std::string::npos);
-  EXPECT_NE(config_error([&] { resolve_params("toy", specs, {{"iterations", "2.5"}}); }).find("is not a valid int"),
-            std::string::npos);
+  // The same messages from the table (in-tree methods) and from the specs alone (plug-ins, subprocesses).
+  const auto& t = toy_table();
+  const auto specs = t.specs();
+  for (const bool from_specs : {false, true}) {
+    auto error = [&](const RawParams& given) {
+      return config_error([&] { from_specs ? void(resolve_params("toy", specs, given)) : void(t.build(given)); });
+    };
+    EXPECT_NE(error({{"radius", "0"}}).find("method 'toy': parameter 'radius' = '0' is out of range (> 0)"),
+              std::string::npos);
+    EXPECT_NE(error({{"iterations", "0"}}).find("out of range (>= 1)"), std::string::npos);
+    EXPECT_NE(error({{"mode", "slow"}}).find("(one of: fast, exact)"), std::string::npos);
+    EXPECT_NE(error({{"levels", "3,x"}}).find("comma-separated list"), std::string::npos);
+    EXPECT_NE(error({{"levels", "3,-1"}}).find("item out of range"), std::string::npos);
+    EXPECT_NE(error({{"iterations", "2.5"}}).find("is not a valid int"), std::string::npos);
+    EXPECT_NE(error({{"radius", "0.1x"}}).find("is not a valid double"), std::string::npos);
+    EXPECT_NE(error({{"verbose", "maybe"}}).find("is not a valid bool"), std::string::npos);
+    EXPECT_NE(error({{"radios", "1"}}).find("unknown parameter 'radios'; accepted: radius, mode, iterations"),
+              std::string::npos);
+  }
+}
+
+// A default is the Setting's own value, not its text: one with more digits than the text shows builds
+// exactly, and its text (for `rgbd-bench methods`) reads back as the value.
+TEST(ParamTable, DefaultsNeverPassThroughText) {
+  struct Fine {
+    double tolerance = 0.123456789012;
+    float gain = 1.0f / 3.0f;
+  };
+  const auto t = ParamTable<Fine>("fine")
+                     .add("tolerance", RGBD_FIELD(tolerance), "", tuned::kDesign, Range::above(0))
+                     .add("gain", RGBD_FIELD(gain), "", tuned::kDesign);
+  const Fine f = t.build({});
+  EXPECT_EQ(f.tolerance, 0.123456789012);
+  EXPECT_EQ(f.gain, 1.0f / 3.0f);
+  EXPECT_EQ(std::stod(t.specs()[0].default_value), 0.123456789012);
+  EXPECT_EQ(t.specs()[0].default_value, "0.123456789012");
+  EXPECT_EQ(default_string(0.05), "0.05");  // six digits where they suffice, as every default so far
+}
+
+// build() checks each rule once, however many values were given.
+TEST(ParamTable, EveryRuleIsCheckedOncePerBuild) {
+  struct Two {
+    int a = 1, b = 2;
+  };
+  static int checks = 0;
+  const auto t = ParamTable<Two>("two")
+                     .add("a", RGBD_FIELD(a), "", tuned::kDesign, Range::at_least(0))
+                     .add("b", RGBD_FIELD(b), "", tuned::kDesign, Range::at_least(0))
+                     .rule([](const Two& s) { return ++checks, s.a < s.b ? std::string() : "a < b"; });
+  checks = 0;
+  EXPECT_EQ(t.build({{"a", "0"}, {"b", "5"}}).b, 5);
+  EXPECT_EQ(checks, 1);
+  EXPECT_NE(config_error([&] { t.build({{"a", "7"}}); }).find("method 'two': a < b"), std::string::npos);
 }
 
 TEST(ParamTable, ASettingBuiltInCodeIsCheckedByTheSameTable) {

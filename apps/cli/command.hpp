@@ -37,8 +37,9 @@ struct Command {
   std::function<int()> run;
 };
 
-/// results/<name> of an experiment when no --output is given.
-std::string default_output(const std::string& output, const std::string& experiment_path, const std::string& data_root);
+/// Parses the experiment file once; an empty `output` becomes results/<its name>, and its synthetic datasets
+/// are generated under `output`/data, so the results folder is self-contained.
+Experiment load_experiment_for(const std::string& experiment_path, std::string& output, const std::string& data_root);
 
 Command add_generate(CLI::App& app, Context& ctx);
 Command add_run(CLI::App& app, Context& ctx);

@@ -42,9 +42,11 @@ ExperimentFlags Context::experiment_flags() const {
   return flags;
 }
 
-std::string default_output(const std::string& output, const std::string& experiment_path, const std::string& data_root) {
-  if (!output.empty()) return output;
-  return (std::filesystem::path("results") / load_experiment(experiment_path, data_root, "").name).string();
+Experiment load_experiment_for(const std::string& experiment_path, std::string& output, const std::string& data_root) {
+  Experiment ex = load_experiment(experiment_path, data_root, "");
+  if (output.empty()) output = (std::filesystem::path("results") / ex.name).string();
+  place_synthetic_data(ex, (std::filesystem::path(output) / "data").string());
+  return ex;
 }
 
 }  // namespace rgbd::cli

@@ -1,10 +1,10 @@
 #include "harness/method/params.hpp"
 
 #include <algorithm>
+#include <iomanip>
 #include <sstream>
 
 namespace rgbd {
-namespace {
 
 bool is_number(const std::string& v, bool integer) {
   size_t used = 0;
@@ -16,6 +16,8 @@ bool is_number(const std::string& v, bool integer) {
   }
   return used == v.size();
 }
+
+namespace {
 
 std::string join(const std::vector<std::string>& v) {
   std::string s;
@@ -72,6 +74,12 @@ std::string default_flag(bool value) { return value ? "true" : "false"; }
 std::string default_string(double value) {
   std::ostringstream s;
   s << value;
+  // Six digits where they read back as the value (every default so far), else up to 17, so that what
+  // `rgbd-bench methods` prints is the default itself.
+  for (int digits = 7; digits <= 17 && std::isfinite(value) && std::stod(s.str()) != value; ++digits) {
+    s.str("");
+    s << std::setprecision(digits) << value;
+  }
   return s.str();
 }
 
@@ -111,31 +119,31 @@ std::optional<ParamSpec::Type> type_from_name(const std::string& name) {
   return std::nullopt;
 }
 
-Params resolve_params(const std::string& method, const std::vector<ParamSpec>& specs,
-                      const std::map<std::string, std::string>& given) {
+std::string unknown_parameter_message(const std::string& method, const std::string& name,
+                                      const std::vector<std::string>& accepted) {
+  return "method '" + method + "': unknown parameter '" + name + "'; accepted: " + join(accepted);
+}
+
+std::string invalid_parameter_message(const std::string& method, const std::string& name, const std::string& value,
+                                      const std::string& why) {
+  return "method '" + method + "': parameter '" + name + "' = '" + value + "' " + why;
+}
+
+RawParams resolve_params(const std::string& method, const std::vector<ParamSpec>& specs, const RawParams& given) {
   std::vector<std::string> names;
   for (const auto& s : specs) names.push_back(s.name);
-  for (const auto& entry : given) {
-    const std::string& name = entry.first;
-    const std::string& value = entry.second;
+  for (const auto& [name, value] : given) {
     auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == name; });
-    if (it == specs.end())
-      throw ConfigError("method '" + method + "': unknown parameter '" + name + "'; accepted: " + join(names));
+    if (it == specs.end()) throw ConfigError(unknown_parameter_message(method, name, names));
     if (const std::string why = invalid_because(*it, value); !why.empty())
-      throw ConfigError("method '" + method + "': parameter '" + name + "' = '" + value + "' " + why);
+      throw ConfigError(invalid_parameter_message(method, name, value, why));
   }
-  std::map<std::string, std::string> values;
+  RawParams values;
   for (const auto& s : specs) {
     auto g = given.find(s.name);
     values[s.name] = g != given.end() ? g->second : s.default_value;
   }
-  return Params(std::move(values));
-}
-
-const std::string& Params::raw(const std::string& name) const {
-  auto it = values_.find(name);
-  if (it == values_.end()) throw ConfigError("parameter '" + name + "' was not declared by its method");
-  return it->second;
+  return values;
 }
 
 }  // namespace rgbd

@@ -11,9 +11,10 @@
 //     return table;
 //   }
 //
-// Everything else reads that table: the registry's specs (`rgbd-bench methods`, config validation), the
-// Setting a config's strings build, and validate(), which also guards a Setting built in code
-// (`SurfNdt(Setting)`). Options are enums, parsed once here, never strings compared per pair.
+// Everything else reads that table: the registry's specs (`rgbd-bench methods`), the Setting a config's
+// text builds (build(): each value parsed once into its field, each bound and rule checked once, defaults
+// from Setting{} itself), and validated(), which guards a Setting built in code (`SurfNdt(Setting)`).
+// Options are enums, parsed once here, never strings compared per pair.
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -68,7 +69,11 @@ const char* type_name(ParamSpec::Type t);
 /// text); nullopt for an unknown name.
 std::optional<ParamSpec::Type> type_from_name(const std::string& name);
 
-/// A default value as a ParamSpec string ("0.05", "12").
+/// A parameter's values by name as a config or a command line gives them, before parsing.
+using RawParams = std::map<std::string, std::string>;
+
+/// A default as ParamSpec text, for display ("0.05", "12"): six significant digits, or as many more as the
+/// value needs to read back as itself.
 std::string default_string(double value);
 /// "true" / "false", as a Bool ParamSpec default.
 std::string default_flag(bool value);
@@ -77,24 +82,21 @@ std::string list_string(const std::vector<double>& values);
 /// Parses a List parameter; ConfigError naming `what` when an item is not a number or the list is empty.
 std::vector<double> parse_list(const std::string& text, const std::string& what);
 bool parse_bool(const std::string& text, bool& out);
+/// Whether `text` is an integer (`integer`) or a number in full, nothing left over.
+bool is_number(const std::string& text, bool integer);
 
-/// Validated parameter values of one method instance (name -> text).
-class Params {
- public:
-  Params() = default;
-  explicit Params(std::map<std::string, std::string> values) : values_(std::move(values)) {}
-  const std::string& raw(const std::string& name) const;
-  const std::map<std::string, std::string>& values() const { return values_; }
+/// For a method known only by its specs (a plug-in, a subprocess): checks every given name against them
+/// and every value against its type, choices and range, and fills in the specs' defaults; ConfigError
+/// names the method, the parameter and the accepted names or values. In-tree methods parse their values
+/// in ParamTable::build instead.
+RawParams resolve_params(const std::string& method, const std::vector<ParamSpec>& specs, const RawParams& given);
 
- private:
-  std::map<std::string, std::string> values_;
-};
-
-/// Checks every given name against the specs and every value against its type, choices and range;
-/// ConfigError names the method, the parameter and the accepted names or values. Missing names take
-/// defaults.
-Params resolve_params(const std::string& method, const std::vector<ParamSpec>& specs,
-                      const std::map<std::string, std::string>& given);
+/// "method 'M': unknown parameter 'N'; accepted: A, B" and "method 'M': parameter 'N' = 'V' WHY": the
+/// messages a bad parameter gets, from ParamTable::build and resolve_params alike.
+std::string unknown_parameter_message(const std::string& method, const std::string& name,
+                                      const std::vector<std::string>& accepted);
+std::string invalid_parameter_message(const std::string& method, const std::string& name, const std::string& value,
+                                      const std::string& why);
 
 /// `RGBD_FIELD(surf.hessian_threshold)`: the accessor a ParamTable entry binds, a field of the Setting
 /// (nested fields included).
@@ -119,21 +121,36 @@ class ParamTable {
     if constexpr (std::is_same_v<T, bool>) {
       e.spec.type = ParamSpec::Type::Bool;
       e.format = [field](const Setting& s) { return default_flag(field(s)); };
-      e.set = [field](Setting& s, const std::string& v) { parse_bool(v, field(s)); };
+      e.parse = [field](Setting& s, const std::string& v) {
+        return parse_bool(v, field(s)) ? std::string() : std::string("is not a valid bool");
+      };
     } else if constexpr (std::is_integral_v<T>) {
       e.spec.type = ParamSpec::Type::Int;
       e.format = [field](const Setting& s) { return std::to_string(field(s)); };
-      e.set = [field](Setting& s, const std::string& v) { field(s) = T(std::stoll(v)); };
+      e.parse = [field](Setting& s, const std::string& v) {
+        if (!is_number(v, true)) return std::string("is not a valid int");
+        const long long x = std::stoll(v);
+        if (std::is_unsigned_v<T> && x < 0) return std::string("is out of range (>= 0)");
+        field(s) = T(x);
+        return std::string();
+      };
       e.numbers = [field](const Setting& s) { return std::vector<double>{double(field(s))}; };
     } else if constexpr (std::is_floating_point_v<T>) {
       e.spec.type = ParamSpec::Type::Double;
       e.format = [field](const Setting& s) { return default_string(double(field(s))); };
-      e.set = [field](Setting& s, const std::string& v) { field(s) = T(std::stod(v)); };
+      e.parse = [field](Setting& s, const std::string& v) {
+        if (!is_number(v, false)) return std::string("is not a valid double");
+        field(s) = T(std::stod(v));
+        return std::string();
+      };
       e.numbers = [field](const Setting& s) { return std::vector<double>{double(field(s))}; };
     } else if constexpr (std::is_same_v<T, std::string>) {
       e.spec.type = ParamSpec::Type::String;
       e.format = [field](const Setting& s) { return field(s); };
-      e.set = [field](Setting& s, const std::string& v) { field(s) = v; };
+      e.parse = [field](Setting& s, const std::string& v) {
+        field(s) = v;
+        return std::string();
+      };
     } else {
       static_assert(std::is_same_v<T, std::vector<typename T::value_type>> &&
                         std::is_arithmetic_v<typename T::value_type>,
@@ -144,10 +161,15 @@ class ParamTable {
         const auto& v = field(s);
         return list_string(std::vector<double>(v.begin(), v.end()));
       };
-      e.set = [field, label](Setting& s, const std::string& v) {
+      e.parse = [field, label](Setting& s, const std::string& v) {
         T out;
-        for (double x : parse_list(v, label)) out.push_back(V(x));
+        try {
+          for (double x : parse_list(v, label)) out.push_back(V(x));
+        } catch (const ConfigError&) {
+          return std::string("is not a comma-separated list of numbers");
+        }
         field(s) = out;
+        return std::string();
       };
       e.numbers = [field](const Setting& s) {
         const auto& v = field(s);
@@ -178,9 +200,16 @@ class ParamTable {
         if (o.second == field(s)) return o.first;
       return std::string("?");
     };
-    e.set = [field, options](Setting& s, const std::string& v) {
-      for (const auto& o : options)
-        if (o.first == v) field(s) = o.second;
+    e.parse = [field, options](Setting& s, const std::string& v) {
+      std::string names;
+      for (const auto& o : options) {
+        if (o.first == v) {
+          field(s) = o.second;
+          return std::string();
+        }
+        names += (names.empty() ? "" : ", ") + o.first;
+      }
+      return "is not a valid string (one of: " + names + ")";
     };
     entries_.push_back(std::move(e));
     return *this;
@@ -207,27 +236,24 @@ class ParamTable {
     return out;
   }
 
-  /// The Setting a validated set of values gives (resolve_params checked types, choices and ranges).
-  Setting build(const Params& p) const {
+  /// The Setting a config's values give: each given name must be declared, each value is parsed once into
+  /// its field's type (a choice into its enum), every other field keeps Setting{}'s default (never through
+  /// text), and every bound and rule is checked once. ConfigError names the method, the parameter, the value
+  /// as given and what is accepted.
+  Setting build(const RawParams& given) const {
     Setting s{};
-    for (const auto& e : entries_) e.set(s, p.raw(e.spec.name));
-    return validated(std::move(s));
+    for (const auto& [name, value] : given) {
+      const Entry* e = find(name);
+      if (!e) throw ConfigError(unknown_parameter_message(method_, name, names()));
+      if (const std::string why = e->parse(s, value); !why.empty())
+        throw ConfigError(invalid_parameter_message(method_, name, value, why));
+    }
+    return checked(std::move(s), &given);
   }
 
   /// `s` unchanged if every bound field is in range and every rule holds; else ConfigError naming the
-  /// method, the parameter, its value and its range.
-  Setting validated(Setting s) const {
-    for (const auto& e : entries_) {
-      if (!e.numbers || !e.spec.range.bounded()) continue;
-      for (double v : e.numbers(s))
-        if (!e.spec.range.contains(v))
-          throw ConfigError("method '" + method_ + "': parameter '" + e.spec.name + "' = " + e.format(s) +
-                            " is out of range (" + e.spec.range.describe() + ")");
-    }
-    for (const auto& r : rules_)
-      if (const std::string why = r(s); !why.empty()) throw ConfigError("method '" + method_ + "': " + why);
-    return s;
-  }
+  /// method, the parameter, its value and its range. Guards a Setting built in code.
+  Setting validated(Setting s) const { return checked(std::move(s), nullptr); }
 
   /// Current values of a Setting by name, as configs spell them (meta and messages).
   std::map<std::string, std::string> values(const Setting& s) const {
@@ -240,9 +266,41 @@ class ParamTable {
   struct Entry {
     ParamSpec spec;
     std::function<std::string(const Setting&)> format;
-    std::function<void(Setting&, const std::string&)> set;
+    /// Parses a config's text into the field: "" or why the text is not a value of the field's type.
+    std::function<std::string(Setting&, const std::string&)> parse;
     std::function<std::vector<double>(const Setting&)> numbers;  ///< for range checks; empty for non-numbers
   };
+
+  const Entry* find(const std::string& name) const {
+    for (const auto& e : entries_)
+      if (e.spec.name == name) return &e;
+    return nullptr;
+  }
+  std::vector<std::string> names() const {
+    std::vector<std::string> out;
+    for (const auto& e : entries_) out.push_back(e.spec.name);
+    return out;
+  }
+  /// The bounds and rules, each checked once; a value a config gave is quoted as given.
+  Setting checked(Setting s, const RawParams* given) const {
+    for (const auto& e : entries_) {
+      if (!e.numbers || !e.spec.range.bounded()) continue;
+      for (double v : e.numbers(s)) {
+        if (e.spec.range.contains(v)) continue;
+        const auto it = given ? given->find(e.spec.name) : RawParams::const_iterator();
+        if (given && it != given->end())
+          throw ConfigError(invalid_parameter_message(
+              method_, e.spec.name, it->second,
+              std::string(e.spec.type == ParamSpec::Type::List ? "has an item out of range (" : "is out of range (") +
+                  e.spec.range.describe() + ")"));
+        throw ConfigError("method '" + method_ + "': parameter '" + e.spec.name + "' = " + e.format(s) +
+                          " is out of range (" + e.spec.range.describe() + ")");
+      }
+    }
+    for (const auto& r : rules_)
+      if (const std::string why = r(s); !why.empty()) throw ConfigError("method '" + method_ + "': " + why);
+    return s;
+  }
   std::string method_;
   std::vector<Entry> entries_;
   std::vector<std::function<std::string(const Setting&)>> rules_;

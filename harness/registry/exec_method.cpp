@@ -375,8 +375,8 @@ MethodInfo exec_method_info(const std::string& command) {
   timeout.range = Range::above(0);
   timeout.tuned_on = tuned::kDesign;
   info.params.push_back(timeout);
-  info.make = [argv](const Params& p) {
-    std::map<std::string, std::string> child = p.values();
+  info.make = [argv, key = info.key, specs = info.params](const RawParams& given) {
+    RawParams child = resolve_params(key, specs, given);
     const double timeout_s = std::stod(child.at(kTimeoutParam));
     child.erase(kTimeoutParam);
     return std::make_unique<ExecMethod>(argv, child, timeout_s);

@@ -93,9 +93,10 @@ rgbd_image image_view(const cv::Mat& m, rgbd_image_type type) {
 
 class PluginMethod final : public RegistrationMethod {
  public:
-  PluginMethod(std::shared_ptr<const PluginLibrary> lib, const Params& params) : lib_(std::move(lib)) {
+  /// `params`: every declared name with its value as text (the plug-in ABI sends text; its table parses it).
+  PluginMethod(std::shared_ptr<const PluginLibrary> lib, const RawParams& params) : lib_(std::move(lib)) {
     std::vector<const char*> names, values;
-    for (const auto& [k, v] : params.values()) names.push_back(k.c_str()), values.push_back(v.c_str());
+    for (const auto& [k, v] : params) names.push_back(k.c_str()), values.push_back(v.c_str());
     const char* error = nullptr;
     if (lib_->api->create(names.size(), names.data(), values.data(), &handle_, &error) != 0 || !handle_)
       throw ConfigError(message(*lib_, "create", error));
@@ -210,7 +211,9 @@ MethodInfo load_plugin_method(const std::string& path) {
   info.summary = std::string(d.summary ? d.summary : "") + " (plug-in " + d.name + ")";
   info.paper = d.paper ? d.paper : "";
   for (size_t i = 0; i < d.n_params; ++i) info.params.push_back(plugin::spec_from_c(d.params[i], d.name));
-  info.make = [lib](const Params& p) { return std::make_unique<PluginMethod>(lib, p); };
+  info.make = [lib, key = info.key, specs = info.params](const RawParams& p) {
+    return std::make_unique<PluginMethod>(lib, resolve_params(key, specs, p));
+  };
   return info;
 }
 

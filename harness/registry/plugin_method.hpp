@@ -3,7 +3,8 @@
 // the C ABI of harness/method/plugin/rgbd_bench_plugin.h, loaded in this process) and `exec:COMMAND` (a
 // child process speaking the line protocol of docs/external-methods.md; harness/registry/exec_method.hpp).
 // Registry::find resolves both prefixes through these, so every command and experiment accepts them
-// wherever it accepts a built-in key, and their parameters are validated by the same resolve_params.
+// wherever it accepts a built-in key; their parameters are checked against the specs they describe
+// (resolve_params) before the values cross to them as text.
 #include <string>
 #include <vector>
 

@@ -33,10 +33,8 @@ const MethodInfo& Registry::find(const std::string& key) const {
   return it->second;
 }
 
-std::unique_ptr<RegistrationMethod> Registry::create(const std::string& key,
-                                                     const std::map<std::string, std::string>& params) const {
-  const MethodInfo& info = find(key);
-  return info.make(resolve_params(key, info.params, params));
+std::unique_ptr<RegistrationMethod> Registry::create(const std::string& key, const RawParams& params) const {
+  return find(key).make(params);
 }
 
 std::vector<std::string> Registry::keys() const {

@@ -19,7 +19,8 @@ struct MethodInfo {
   std::string summary;  ///< one line: what it is
   std::string paper;    ///< what it implements (paper, section)
   std::vector<ParamSpec> params;
-  std::function<std::unique_ptr<RegistrationMethod>(const Params&)> make;
+  /// Builds the method from a config's values by name (unknown names, bad values: ConfigError).
+  std::function<std::unique_ptr<RegistrationMethod>(const RawParams&)> make;
 };
 
 class Registry {
@@ -32,16 +33,15 @@ class Registry {
   template <class M>
   void add() {
     add(MethodInfo{M::kKey, M::kSummary, M::kPaper, M::parameters().specs(),
-                   [](const Params& p) { return std::make_unique<M>(M::parameters().build(p)); }});
+                   [](const RawParams& p) { return std::make_unique<M>(M::parameters().build(p)); }});
   }
 
   /// ConfigError naming the key and the registered ones if unknown. A key `plugin:PATH.so` loads that
   /// library, `exec:COMMAND` asks that program to describe itself (harness/registry/plugin_method.hpp);
   /// each is resolved once and kept.
   const MethodInfo& find(const std::string& key) const;
-  /// Validates `params` against the method's specs (ConfigError) and builds the method.
-  std::unique_ptr<RegistrationMethod> create(const std::string& key,
-                                             const std::map<std::string, std::string>& params) const;
+  /// Builds the method from `params` (ConfigError naming a bad one).
+  std::unique_ptr<RegistrationMethod> create(const std::string& key, const RawParams& params) const;
   std::vector<std::string> keys() const;
 
  private:

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "harness/core/error.hpp"
@@ -328,6 +329,49 @@ void apply_profile(Experiment& ex, const std::string& name) {
   if (!q.threads.empty()) ex.threads = q.threads;
   if (q.max_frames > 0)
     for (auto& d : ex.datasets) d.options.last = std::min(d.options.last, d.options.first + q.max_frames * d.options.stride);
+}
+
+void place_synthetic_data(Experiment& ex, const std::string& synthetic_dir) {
+  for (auto& d : ex.datasets)
+    if (d.synthetic) d.path = (std::filesystem::path(synthetic_dir) / synth::synthetic_folder_name(*d.synthetic)).string();
+}
+
+namespace {
+
+/// A YAML double-quoted scalar (JSON's string syntax is YAML's).
+std::string quoted(const std::string& text) { return nlohmann::json(text).dump(); }
+
+}  // namespace
+
+Experiment single_run_experiment(const SingleRun& run) {
+  Experiment ex;
+  ex.origin = "command line";
+  ex.seed = run.seed;
+  MethodSpec m;
+  m.key = run.method;
+  m.label = default_method_label(run.method);
+  ex.name = m.label + "_adhoc";
+  for (const auto& p : run.params) {
+    const auto eq = p.find('=');
+    if (eq == std::string::npos) throw ConfigError("--param '" + p + "': expected NAME=VALUE");
+    m.params[p.substr(0, eq)] = p.substr(eq + 1);
+  }
+  DatasetSpec d;
+  d.path = run.dataset;
+  d.name = std::filesystem::path(run.dataset).filename().string();
+  if (run.stride == 0) throw ConfigError("command line: 'stride' must be >= 1");
+  d.options.stride = run.stride;
+  if (!run.frames.empty()) parse_frame_range(run.frames, d.options);
+  std::string yaml = "name: " + ex.name + "\nseed: " + std::to_string(run.seed) + "\ndatasets:\n  - path: " +
+                     quoted(run.dataset) + "\n    stride: " + std::to_string(run.stride) + "\n";
+  if (!run.frames.empty()) yaml += "    frames: " + quoted(run.frames) + "\n";
+  yaml += "methods:\n  - method: " + quoted(run.method) + "\n";
+  if (!m.params.empty()) yaml += "    params:\n";
+  for (const auto& [k, v] : m.params) yaml += "      " + k + ": " + quoted(v) + "\n";
+  ex.source_text = yaml;
+  ex.datasets.push_back(std::move(d));
+  ex.methods.push_back(std::move(m));
+  return ex;
 }
 
 const std::vector<std::string>& cell_step_sections() {

@@ -102,6 +102,21 @@ Experiment parse_experiment(const std::string& yaml_text, const std::string& ori
                             const std::string& synthetic_dir);
 Experiment load_experiment(const std::string& path, const std::string& data_root, const std::string& synthetic_dir);
 
+/// Puts every synthetic dataset's generated folder under `synthetic_dir` (a command that learns its results
+/// folder from the experiment's name parses once, then says where the data goes).
+void place_synthetic_data(Experiment& ex, const std::string& synthetic_dir);
+
+/// The experiment of `rgbd-bench run --method KEY --dataset DIR`: one method with its parameters (NAME=VALUE
+/// each, ConfigError otherwise) on one dataset folder, built in memory. Its source_text is the same
+/// experiment as YAML, for the results folder's config.yaml.
+struct SingleRun {
+  std::string method, dataset, frames;  ///< frames: "A:B" or "" for all
+  std::vector<std::string> params;
+  size_t stride = 1;
+  uint64_t seed = 1;
+};
+Experiment single_run_experiment(const SingleRun& run);
+
 /// Applies the profile `name` of the experiment's `profiles:` section; ConfigError if it has no such
 /// profile or the profile names an unknown dataset or method.
 void apply_profile(Experiment& ex, const std::string& name);

@@ -41,9 +41,7 @@ std::vector<Command> add_cluster(CLI::App& app, Context& ctx) {
 
   // As `run` does: synthetic data is generated inside the results folder.
   auto setup = [o, &ctx] {
-    const std::string data_root = ctx.data_root();
-    o->out = default_output(o->out, o->experiment, data_root);
-    auto ex = load_experiment(o->experiment, data_root, (std::filesystem::path(o->out) / "data").string());
+    auto ex = load_experiment_for(o->experiment, o->out, ctx.data_root());
     ExperimentFlags flags = ctx.experiment_flags();
     if (o->threads > 0) flags.threads = o->threads;
     flags.progress = !o->quiet;

@@ -22,9 +22,8 @@ Command add_pairwise(CLI::App& app, Context& ctx) {
   c->add_option("--profile", o->profile, "apply this entry of the experiment's profiles: section");
   c->add_flag_callback("--quick", [o] { o->profile = "quick"; }, "the same as --profile quick");
   return {c, [o, &ctx] {
-            const std::string data_root = ctx.data_root();
-            const std::string out = default_output(o->out, o->experiment, data_root);
-            auto ex = load_experiment(o->experiment, data_root, (std::filesystem::path(out) / "data").string());
+            std::string out = o->out;
+            auto ex = load_experiment_for(o->experiment, out, ctx.data_root());
             if (!o->profile.empty()) apply_profile(ex, o->profile);
             ExperimentFlags flags = ctx.experiment_flags();
             if (o->threads > 0) flags.threads = o->threads;

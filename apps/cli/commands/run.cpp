@@ -2,38 +2,14 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
-#include <nlohmann/json.hpp>
 
 #include "apps/cli/command.hpp"
 #include "harness/core/error.hpp"
-#include "harness/registry/plugin_method.hpp"
+#include "harness/method/method_key.hpp"
 #include "harness/results/experiment.hpp"
 
 namespace rgbd::cli {
-namespace {
-
-/// The YAML of a one-off experiment built from `run --method ... --dataset ...`.
-std::string adhoc_experiment(const std::string& method, const std::vector<std::string>& params,
-                             const std::string& dataset, size_t stride, const std::string& frames, uint64_t seed) {
-  std::ostringstream y;
-  y << "name: " << default_method_label(method) << "_adhoc\nseed: " << seed << "\ndatasets:\n  - path: \"" << dataset << "\"\n"
-    << "    stride: " << stride << "\n";
-  if (!frames.empty()) y << "    frames: \"" << frames << "\"\n";
-  y << "methods:\n  - method: " << nlohmann::json(method).dump() << "\n";  // quoted: exec: commands hold anything
-  if (!params.empty()) {
-    y << "    params:\n";
-    for (const auto& p : params) {
-      const auto eq = p.find('=');
-      if (eq == std::string::npos) throw ConfigError("--param '" + p + "': expected NAME=VALUE");
-      y << "      " << p.substr(0, eq) << ": \"" << p.substr(eq + 1) << "\"\n";
-    }
-  }
-  return y.str();
-}
-
-}  // namespace
 
 Command add_run(CLI::App& app, Context& ctx) {
   struct Options {
@@ -69,22 +45,14 @@ Command add_run(CLI::App& app, Context& ctx) {
   return {c, [o, &ctx] {
             if (o->experiment.empty() == o->method.empty())
               throw ConfigError("run: give an experiment YAML, or --method with --dataset");
-            const std::string data_root = ctx.data_root();
-            std::string yaml;
             if (o->method.rfind(kPluginPrefix, 0) == 0)  // one spelling of a library in keys and results
               o->method = plugin_key(o->method.substr(std::string(kPluginPrefix).size()));
-            if (!o->method.empty()) {
-              if (o->dataset.empty()) throw ConfigError("run --method: --dataset is required");
-              yaml = adhoc_experiment(o->method, o->params, o->dataset, o->stride, o->frames, o->seed);
-            }
-            // Synthetic datasets are generated into the results folder, so it is self-contained.
-            auto load = [&](const std::string& synth_dir) {
-              return o->method.empty() ? load_experiment(o->experiment, data_root, synth_dir)
-                                       : parse_experiment(yaml, "command line", data_root, synth_dir);
-            };
+            if (!o->method.empty() && o->dataset.empty()) throw ConfigError("run --method: --dataset is required");
             std::string out = o->out;
-            if (out.empty()) out = (std::filesystem::path("results") / load("").name).string();
-            auto ex = load((std::filesystem::path(out) / "data").string());
+            auto ex = o->method.empty()
+                          ? load_experiment_for(o->experiment, out, ctx.data_root())
+                          : single_run_experiment({o->method, o->dataset, o->frames, o->params, o->stride, o->seed});
+            if (out.empty()) out = (std::filesystem::path("results") / ex.name).string();
             if (!o->profile.empty()) apply_profile(ex, o->profile);
             if (o->isolate)
               for (auto& m : ex.methods)

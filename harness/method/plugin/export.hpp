@@ -72,10 +72,10 @@ struct Export {
                     const char** error) {
     return guarded(error, [&] {
       pin_eigen_cache_sizes();  // this library's Eigen too, if its blocking state is not the host's
-      std::map<std::string, std::string> given;
+      RawParams given;
       for (size_t i = 0; i < n; ++i) given[names[i]] = values[i];
       auto m = std::make_unique<Method>();
-      m->method = std::make_unique<M>(M::parameters().build(Params(given)));
+      m->method = std::make_unique<M>(M::parameters().build(given));
       *out = reinterpret_cast<rgbd_method*>(m.release());
     });
   }
