@@ -73,19 +73,6 @@ Pose pose_of(const Eigen::Matrix4d& m) {
   return p;
 }
 
-struct RgbdFrameO3d : PreparedFrame {
-  o3g::RGBDImage rgbd;
-};
-
-struct IcpFrame : PreparedFrame {
-  std::vector<std::shared_ptr<o3g::PointCloud>> scales;  ///< one cloud per scale, with normals
-};
-
-struct GlobalFrame : PreparedFrame {
-  std::shared_ptr<o3g::PointCloud> coarse, fine;
-  std::shared_ptr<o3r::Feature> fpfh;
-};
-
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------- odometry
@@ -112,17 +99,15 @@ Open3dRgbdOdometry::Open3dRgbdOdometry(Setting setting) : setting_(parameters().
 
 std::unique_ptr<PreparedFrame> Open3dRgbdOdometry::prepare(const RgbdFrame& frame, const Intrinsics&,
                                                            StageTimes& times) const {
-  auto out = std::make_unique<RgbdFrameO3d>();
+  auto out = std::make_unique<Open3dRgbdFrame>();
   ScopedStage stage(times, "convert");
-  out->rgbd = to_open3d(frame, setting_.max_depth);
-  out->keypoints = size_t(cv::countNonZero(cv::Mat(frame.depth.rows, frame.depth.cols, CV_32FC1, out->rgbd.depth_.data_.data())));
+  out->rgbd = std::make_shared<o3g::RGBDImage>(to_open3d(frame, setting_.max_depth));
+  const cv::Mat depth(frame.depth.rows, frame.depth.cols, CV_32FC1, out->rgbd->depth_.data_.data());
+  out->keypoints = size_t(cv::countNonZero(depth));
   return out;
 }
 
-PairResult Open3dRgbdOdometry::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
-                                             const PairContext& ctx) const {
-  const auto& target = static_cast<const RgbdFrameO3d&>(target_base);
-  const auto& source = static_cast<const RgbdFrameO3d&>(source_base);
+PairResult Open3dRgbdOdometry::register_frames(const Frame& target, const Frame& source, const PairContext& ctx) const {
   PairResult r;
   const open3d::pipelines::odometry::OdometryOption option(setting_.iterations, setting_.depth_diff_max,
                                                            setting_.min_depth, setting_.max_depth);
@@ -134,11 +119,11 @@ PairResult Open3dRgbdOdometry::register_pair(const PreparedFrame& target_base, c
   // Open3D returns the transform that moves the source frame's points onto the target: T_target_source.
   if (setting_.jacobian == Setting::Jacobian::Color)
     std::tie(success, T, information) = open3d::pipelines::odometry::ComputeRGBDOdometry(
-        source.rgbd, target.rgbd, to_open3d(*ctx.intrinsics), init,
+        *source.rgbd, *target.rgbd, to_open3d(*ctx.intrinsics), init,
         open3d::pipelines::odometry::RGBDOdometryJacobianFromColorTerm(), option);
   else
     std::tie(success, T, information) = open3d::pipelines::odometry::ComputeRGBDOdometry(
-        source.rgbd, target.rgbd, to_open3d(*ctx.intrinsics), init,
+        *source.rgbd, *target.rgbd, to_open3d(*ctx.intrinsics), init,
         open3d::pipelines::odometry::RGBDOdometryJacobianFromHybridTerm(), option);
   // Open3D's success flag is kept as the method's own verdict; the harness still judges against ground
   // truth (it reported success on pairs 5 cm off here).
@@ -157,7 +142,7 @@ PairResult Open3dRgbdOdometry::register_pair(const PreparedFrame& target_base, c
 Open3dIcp::Open3dIcp(Config config) : config_(std::move(config)) { quiet_open3d(); }
 
 std::unique_ptr<PreparedFrame> Open3dIcp::prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const {
-  auto out = std::make_unique<IcpFrame>();
+  auto out = std::make_unique<Open3dIcpFrame>();
   o3g::RGBDImage rgbd;
   {
     ScopedStage stage(times, "convert");
@@ -170,10 +155,7 @@ std::unique_ptr<PreparedFrame> Open3dIcp::prepare(const RgbdFrame& frame, const 
   return out;
 }
 
-PairResult Open3dIcp::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
-                                    const PairContext& ctx) const {
-  const auto& target = static_cast<const IcpFrame&>(target_base);
-  const auto& source = static_cast<const IcpFrame&>(source_base);
+PairResult Open3dIcp::register_frames(const Frame& target, const Frame& source, const PairContext& ctx) const {
   PairResult r;
   Eigen::Matrix4d T = baselines::starting_pose(ctx, config_.prior).matrix();
   ScopedStage stage(r.times, config_.colored ? "colored_icp" : "icp");
@@ -268,7 +250,7 @@ Open3dColoredIcp::Open3dColoredIcp(Setting setting) : Open3dIcp(colored_config(p
 Open3dGlobal::Open3dGlobal(Config config) : config_(std::move(config)) { quiet_open3d(); }
 
 std::unique_ptr<PreparedFrame> Open3dGlobal::prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const {
-  auto out = std::make_unique<GlobalFrame>();
+  auto out = std::make_unique<Open3dGlobalFrame>();
   o3g::RGBDImage rgbd;
   {
     ScopedStage stage(times, "convert");
@@ -287,10 +269,7 @@ std::unique_ptr<PreparedFrame> Open3dGlobal::prepare(const RgbdFrame& frame, con
   return out;
 }
 
-PairResult Open3dGlobal::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
-                                       const PairContext& ctx) const {
-  const auto& target = static_cast<const GlobalFrame&>(target_base);
-  const auto& source = static_cast<const GlobalFrame&>(source_base);
+PairResult Open3dGlobal::register_frames(const Frame& target, const Frame& source, const PairContext& ctx) const {
   PairResult r;
   if (source.coarse->points_.size() < 3 || target.coarse->points_.size() < 3) {
     r.failure = "too few points with valid depth";

@@ -15,16 +15,36 @@
 // concurrent pairs would interleave their draws. The two global methods therefore run their pairs in
 // order on one thread, reseeding that generator from the pair's seed: the same config gives the same
 // numbers for any thread count (their per-frame step still runs in parallel).
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "algorithms/baselines/starting_pose.hpp"
-#include "harness/method/method.hpp"
-#include "harness/method/params.hpp"
+#include "harness/method/method_base.hpp"
+
+namespace open3d::geometry {
+class PointCloud;
+class RGBDImage;
+}  // namespace open3d::geometry
+namespace open3d::pipelines::registration {
+class Feature;
+}  // namespace open3d::pipelines::registration
 
 namespace rgbd {
 
-class Open3dRgbdOdometry final : public RegistrationMethod {
+/// What each variant keeps of a frame; Open3D's types stay declared only, its headers in the .cpp.
+struct Open3dRgbdFrame : PreparedFrame {
+  std::shared_ptr<open3d::geometry::RGBDImage> rgbd;
+};
+struct Open3dIcpFrame : PreparedFrame {
+  std::vector<std::shared_ptr<open3d::geometry::PointCloud>> scales;  ///< one cloud per scale, with normals
+};
+struct Open3dGlobalFrame : PreparedFrame {
+  std::shared_ptr<open3d::geometry::PointCloud> coarse, fine;
+  std::shared_ptr<open3d::pipelines::registration::Feature> fpfh;
+};
+
+class Open3dRgbdOdometry final : public MethodBase<Open3dRgbdFrame> {
  public:
   static constexpr const char* kKey = "open3d_rgbd_odometry";
   static constexpr const char* kSummary = "baseline: Open3D RGB-D odometry (hybrid or colour Jacobian), frame to frame";
@@ -41,7 +61,7 @@ class Open3dRgbdOdometry final : public RegistrationMethod {
   Open3dRgbdOdometry() : Open3dRgbdOdometry(Setting{}) {}
   explicit Open3dRgbdOdometry(Setting setting);
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
-  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source, const PairContext& ctx) const override;
+  PairResult register_frames(const Frame& target, const Frame& source, const PairContext& ctx) const override;
   bool sequential() const override { return setting_.prior == baselines::Prior::ConstantVelocity; }
 
  private:
@@ -50,7 +70,7 @@ class Open3dRgbdOdometry final : public RegistrationMethod {
 
 /// Point-to-plane and coloured ICP share one implementation: a list of scales, each a voxel size, a
 /// correspondence distance and an iteration budget.
-class Open3dIcp : public RegistrationMethod {
+class Open3dIcp : public MethodBase<Open3dIcpFrame> {
  public:
   struct Scale {
     double voxel, max_distance;
@@ -67,7 +87,7 @@ class Open3dIcp : public RegistrationMethod {
   };
   explicit Open3dIcp(Config config);
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
-  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source, const PairContext& ctx) const override;
+  PairResult register_frames(const Frame& target, const Frame& source, const PairContext& ctx) const override;
   bool sequential() const override { return config_.prior == baselines::Prior::ConstantVelocity; }
 
  protected:
@@ -107,7 +127,7 @@ struct Open3dColoredIcp final : Open3dIcp {
 };
 
 /// FPFH + RANSAC + ICP, or FPFH + FGR: global registration, no prior needed.
-class Open3dGlobal : public RegistrationMethod {
+class Open3dGlobal : public MethodBase<Open3dGlobalFrame> {
  public:
   /// What the two variants' Settings come down to.
   struct Config {
@@ -127,7 +147,7 @@ class Open3dGlobal : public RegistrationMethod {
   };
   explicit Open3dGlobal(Config config);
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
-  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source, const PairContext& ctx) const override;
+  PairResult register_frames(const Frame& target, const Frame& source, const PairContext& ctx) const override;
   bool sequential() const override { return true; }  // see the file comment: one shared random generator
 
  protected:

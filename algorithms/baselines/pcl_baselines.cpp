@@ -12,14 +12,6 @@ namespace {
 
 using Algorithm = PclLocalRegistration::Algorithm;
 
-/// One frame as the chosen PCL block wants it; the kd-trees are built here, once per frame.
-struct PclFrame : PreparedFrame {
-  std::vector<Eigen::Vector3f> points;             ///< NDT
-  std::unique_ptr<blocks::IcpCloud> cloud;          ///< point-to-point ICP, GICP
-  std::unique_ptr<blocks::OrientedCloud> oriented;  ///< point-to-plane ICP
-  size_t size() const { return cloud ? cloud->size() : oriented ? oriented->size() : points.size(); }
-};
-
 const char* key_of(Algorithm a) {
   switch (a) {
     case Algorithm::IcpPointToPoint: return PclIcpPointToPoint::kKey;
@@ -108,10 +100,8 @@ std::unique_ptr<PreparedFrame> PclLocalRegistration::prepare(const RgbdFrame& fr
   return out;
 }
 
-PairResult PclLocalRegistration::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
-                                               const PairContext& ctx) const {
-  const auto& target = static_cast<const PclFrame&>(target_base);
-  const auto& source = static_cast<const PclFrame&>(source_base);
+PairResult PclLocalRegistration::register_frames(const Frame& target, const Frame& source,
+                                                 const PairContext& ctx) const {
   PairResult r;
   if (source.size() < 3 || target.size() < 3) {
     r.failure = "too few points with valid depth (" + std::to_string(source.size()) + " source, " +

@@ -17,12 +17,19 @@
 #include "algorithms/blocks/refine/icp_point_to_plane.hpp"
 #include "algorithms/blocks/refine/icp_point_to_point.hpp"
 #include "algorithms/blocks/refine/ndt.hpp"
-#include "harness/method/method.hpp"
-#include "harness/method/params.hpp"
+#include "harness/method/method_base.hpp"
 
 namespace rgbd {
 
-class PclLocalRegistration : public RegistrationMethod {
+/// One frame as the chosen PCL block wants it; the kd-trees are built here, once per frame.
+struct PclFrame : PreparedFrame {
+  std::vector<Eigen::Vector3f> points;             ///< NDT
+  std::unique_ptr<blocks::IcpCloud> cloud;          ///< point-to-point ICP, GICP
+  std::unique_ptr<blocks::OrientedCloud> oriented;  ///< point-to-plane ICP
+  size_t size() const { return cloud ? cloud->size() : oriented ? oriented->size() : points.size(); }
+};
+
+class PclLocalRegistration : public MethodBase<PclFrame> {
  public:
   enum class Algorithm { IcpPointToPoint, IcpPointToPlane, Gicp, Ndt };
   struct Setting {
@@ -47,8 +54,7 @@ class PclLocalRegistration : public RegistrationMethod {
   static const ParamTable<Setting>& parameters_of(Algorithm algorithm);
 
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
-  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,
-                           const PairContext& ctx) const override;
+  PairResult register_frames(const Frame& target, const Frame& source, const PairContext& ctx) const override;
   bool sequential() const override { return setting_.prior == baselines::Prior::ConstantVelocity; }
 
  private:

@@ -13,13 +13,6 @@
 namespace rgbd {
 namespace {
 
-struct HarrisSurfFrame : PreparedFrame {
-  std::vector<cv::KeyPoint> keys;
-  cv::Mat descriptors;
-  std::vector<Eigen::Vector3d> points;  ///< per corner, NaN without depth
-  std::vector<float> depth;             ///< per corner, metres, 0 = none
-  double focal = 525.0;                 ///< px, for the noise-weighted fit
-};
 
 }  // namespace
 
@@ -29,7 +22,11 @@ const ParamTable<HarrisSurfConstrained::Setting>& HarrisSurfConstrained::paramet
   using N = blocks::ConstrainedMatcher::Setting::NeighbourTest;
   using S = blocks::RansacRigid::Score;
   static const auto table =
-      ParamTable<Setting>(kKey)
+      ParamTable<Setting>({"harris_surf_constrained",
+                           "Harris corners + SURF descriptors, locality- and depth-constrained matching, RANSAC, "
+                           "pose graph",
+                           "paper 004 (3D indoor reconstruction using Kinect sensor with locality constraint), "
+                           "secs. 4-6"})
           .add("max_corners", RGBD_FIELD(harris.max_corners), "Harris corners per frame, strongest first (sec. 7: 500)",
                tuned::kPaper, Range::at_least(1))
           .add("harris_quality", RGBD_FIELD(harris.quality), "corner response relative to the strongest (see Setting)",
@@ -113,10 +110,7 @@ std::unique_ptr<PreparedFrame> HarrisSurfConstrained::prepare(const RgbdFrame& f
   return out;
 }
 
-void HarrisSurfConstrained::match(const PreparedFrame& target_base, const PreparedFrame& source_base, uint64_t seed,
-                                  PairResult& r) const {
-  const auto& target = static_cast<const HarrisSurfFrame&>(target_base);
-  const auto& source = static_cast<const HarrisSurfFrame&>(source_base);
+void HarrisSurfConstrained::match(const Frame& target, const Frame& source, uint64_t seed, PairResult& r) const {
   std::vector<cv::DMatch> matches;
   {
     // Eq 6: the best descriptor match in both directions (C and C^-1).
@@ -182,8 +176,8 @@ void HarrisSurfConstrained::match(const PreparedFrame& target_base, const Prepar
   r.ok = true;
 }
 
-PairResult HarrisSurfConstrained::register_pair(const PreparedFrame& target, const PreparedFrame& source,
-                                                const PairContext& ctx) const {
+PairResult HarrisSurfConstrained::register_frames(const Frame& target, const Frame& source,
+                                                  const PairContext& ctx) const {
   PairResult r;
   match(target, source, ctx.seed, r);
   return r;
@@ -204,7 +198,7 @@ blocks::Information HarrisSurfConstrained::edge_information(const PairResult& p,
 std::optional<GlobalResult> HarrisSurfConstrained::optimise(const SequenceContext& sc) const {
   if (!setting_.graph || sc.frames.size() < 2) return std::nullopt;
   GlobalResult g;
-  const double focal = static_cast<const HarrisSurfFrame&>(*sc.frames.front()).focal;
+  const double focal = frame_of(*sc.frames.front()).focal;
   std::vector<blocks::PoseGraphEdge> edges;
   // Odometry edges; a failed pair keeps the chain's "no motion" with a weak information so the graph
   // stays connected.
@@ -232,7 +226,7 @@ std::optional<GlobalResult> HarrisSurfConstrained::optimise(const SequenceContex
       for (long i = long(j) - long(2 * step); i >= 0 && candidates < setting_.loop_candidates; i -= long(step), ++candidates) {
         PairResult r;
         ++tried;
-        match(*sc.frames[size_t(i)], *sc.frames[j], mix_seed(sc.seed, uint64_t(i) * 100003 + j), r);
+        match(frame_of(*sc.frames[size_t(i)]), frame_of(*sc.frames[j]), mix_seed(sc.seed, uint64_t(i) * 100003 + j), r);
         if (!r.ok || r.inliers < setting_.loop_min_inliers) continue;
         ++found;
         blocks::PoseGraphEdge e;

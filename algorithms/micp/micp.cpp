@@ -18,14 +18,6 @@
 namespace rgbd {
 namespace {
 
-struct MicpFrame : PreparedFrame {
-  std::vector<Eigen::Vector3f> points;       ///< the filtered cloud, camera frame
-  std::shared_ptr<blocks::IcpCloud> cloud;   ///< with its kd-tree
-  std::vector<LandmarkRange> landmarks;
-  bool library = false;                      ///< a landmark library was available
-  blocks::Features2D surf;                   ///< the frame's SURF features (landmarks and pair matching)
-  std::vector<Eigen::Vector3d> surf_points;  ///< their 3D positions, NaN without depth
-};
 
 /// What the global step needs of a pair: its heading change (eq 9), accumulated by eq 10.
 struct MicpPair : PairPayload {
@@ -62,7 +54,11 @@ blocks::ColorCloud::Ptr filter_chain(blocks::ColorCloud::Ptr cloud, const Micp::
 
 const ParamTable<Micp::Setting>& Micp::parameters() {
   static const auto table =
-      ParamTable<Setting>(kKey)
+      ParamTable<Setting>({"micp",
+                           "filter chain, SURF landmark trilateration + SVD heading, ICP against the map with a "
+                           "fitness gate",
+                           "paper 001 (An MICP Algorithm for 3D Map Reconstruction Based on 3D Cloud Information of "
+                           "Landmarks), secs. II-III"})
           .add("pass_through_m", RGBD_FIELD(pass_through_m), "sec. II.B: drop depth beyond this (m)", tuned::kPaper,
                Range::above(0))
           .add("voxel", RGBD_FIELD(voxel), "sec. II.B: voxel grid leaf (m)", tuned::kPaper, Range::above(0))
@@ -198,10 +194,7 @@ std::unique_ptr<PreparedFrame> Micp::prepare(const RgbdFrame& frame, const Intri
   return out;
 }
 
-PairResult Micp::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
-                               const PairContext& ctx) const {
-  const auto& target = static_cast<const MicpFrame&>(target_base);
-  const auto& source = static_cast<const MicpFrame&>(source_base);
+PairResult Micp::register_frames(const Frame& target, const Frame& source, const PairContext& ctx) const {
   PairResult r;
   if (source.points.empty() || target.points.empty()) {
     r.failure = "empty cloud after filtering";
@@ -263,7 +256,7 @@ std::optional<GlobalResult> Micp::optimise(const SequenceContext& sc) const {
   if (sc.frames.empty()) return std::nullopt;
   GlobalResult g;
   const Pose K2R = kinect_to_robot();
-  auto frame = [&](size_t k) -> const MicpFrame& { return static_cast<const MicpFrame&>(*sc.frames[k]); };
+  auto frame = [&](size_t k) -> const MicpFrame& { return frame_of(*sc.frames[k]); };
   size_t by_landmarks = 0, fallback = 0, accepted = 0, retried = 0, forced = 0, rejected = 0;
 
   auto locate = [&](const MicpFrame& f) { return this->locate(f.landmarks); };

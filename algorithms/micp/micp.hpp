@@ -28,58 +28,58 @@
 #include "algorithms/blocks/refine/icp_point_to_point.hpp"
 #include "algorithms/blocks/robust/ransac.hpp"
 #include "harness/method/landmark_localiser.hpp"
-#include "harness/method/method.hpp"
-#include "harness/method/params.hpp"
+#include "harness/method/method_base.hpp"
 
 namespace rgbd {
 
-class Micp final : public RegistrationMethod, public LandmarkLocaliser {
+struct MicpSetting {
+  double pass_through_m = 6.0;      ///< sec. II.B
+  double voxel = 0.05;              ///< sec. II.B
+  int sor_neighbours = 50;          ///< sec. II.B
+  double sor_std = 1.0;             ///< sec. II.B
+  bool mls = true;                  ///< sec. II.B, "surface reconstruction"
+  double mls_radius = 0.15;         ///< not in the paper: 3 voxels, enough neighbours for a quadratic fit
+  int mls_order = 2;
+  size_t second_pass_above = 50000; ///< sec. III.B
+  std::string landmarks = "auto";   ///< auto: the dataset's landmarks.txt if present; off; or a path
+  double camera_height = 0.5;       ///< sec. III.A: the Kinect 50 cm above the floor (z of T_K^R)
+  blocks::Surf::Setting surf;
+  blocks::LandmarkRecogniser::Setting recognition;
+  blocks::RansacRigid::Setting ransac;  ///< on the pairs' matched SURF points
+  blocks::IcpPointToPoint::Setting icp;
+  bool normalise_contrast = true;   ///< min-max stretch of the grey image before SURF
+  bool pair_icp = false;            ///< ICP-refine the pairs' feature motion (ICP still runs where features fail)
+  double fitness_threshold = 0.01;  ///< sec. II.C.3, PCL fitness score (m^2)
+  bool fitness_gate = true;         ///< off: every cloud inserted with its ICP pose (the gate's ablation)
+  int force_after = 3;              ///< sec. II.C.3: consecutive rejections before a cloud is inserted anyway
+  double map_voxel = 0.02;          ///< sec. II.C.3
+  MicpSetting() {
+    icp.max_correspondence_distance = 0.10;  // two 5 cm voxels
+    icp.max_iterations = 30;
+  }
+};
+
+struct MicpFrame : PreparedFrame {
+  std::vector<Eigen::Vector3f> points;       ///< the filtered cloud, camera frame
+  std::shared_ptr<blocks::IcpCloud> cloud;   ///< with its kd-tree
+  std::vector<LandmarkRange> landmarks;
+  bool library = false;                      ///< a landmark library was available
+  blocks::Features2D surf;                   ///< the frame's SURF features (landmarks and pair matching)
+  std::vector<Eigen::Vector3d> surf_points;  ///< their 3D positions, NaN without depth
+};
+
+class Micp final : public ConfiguredMethod<Micp, MicpSetting, MicpFrame>, public LandmarkLocaliser {
  public:
-  static constexpr const char* kKey = "micp";
-  static constexpr const char* kSummary =
-      "filter chain, SURF landmark trilateration + SVD heading, ICP against the map with a fitness gate";
-  static constexpr const char* kPaper = "paper 001 (An MICP Algorithm for 3D Map Reconstruction Based on 3D Cloud Information of Landmarks), secs. II-III";
-
-  struct Setting {
-    double pass_through_m = 6.0;      ///< sec. II.B
-    double voxel = 0.05;              ///< sec. II.B
-    int sor_neighbours = 50;          ///< sec. II.B
-    double sor_std = 1.0;             ///< sec. II.B
-    bool mls = true;                  ///< sec. II.B, "surface reconstruction"
-    double mls_radius = 0.15;         ///< not in the paper: 3 voxels, enough neighbours for a quadratic fit
-    int mls_order = 2;
-    size_t second_pass_above = 50000; ///< sec. III.B
-    std::string landmarks = "auto";   ///< auto: the dataset's landmarks.txt if present; off; or a path
-    double camera_height = 0.5;       ///< sec. III.A: the Kinect 50 cm above the floor (z of T_K^R)
-    blocks::Surf::Setting surf;
-    blocks::LandmarkRecogniser::Setting recognition;
-    blocks::RansacRigid::Setting ransac;  ///< on the pairs' matched SURF points
-    blocks::IcpPointToPoint::Setting icp;
-    bool normalise_contrast = true;   ///< min-max stretch of the grey image before SURF
-    bool pair_icp = false;            ///< ICP-refine the pairs' feature motion (ICP still runs where features fail)
-    double fitness_threshold = 0.01;  ///< sec. II.C.3, PCL fitness score (m^2)
-    bool fitness_gate = true;         ///< off: every cloud inserted with its ICP pose (the gate's ablation)
-    int force_after = 3;              ///< sec. II.C.3: consecutive rejections before a cloud is inserted anyway
-    double map_voxel = 0.02;          ///< sec. II.C.3
-    Setting() {
-      icp.max_correspondence_distance = 0.10;  // two 5 cm voxels
-      icp.max_iterations = 30;
-    }
-  };
-
-  static const ParamTable<Setting>& parameters();
-  Micp() : Micp(Setting{}) {}
-  explicit Micp(Setting setting) : setting_(parameters().validated(std::move(setting))) {}
+  static const ParamTable<Setting>& parameters();  ///< what the method is and every parameter
+  using ConfiguredMethod::ConfiguredMethod;
 
   /// Loads the sequence's landmark library (`landmarks`: auto = the dataset's landmarks.txt if it ships
   /// one; off; or a path), cached per file across sequences.
   void begin_sequence(const SequenceInfo& sequence) override;
 
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
-  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,
-                           const PairContext& ctx) const override;
+  PairResult register_frames(const Frame& target, const Frame& source, const PairContext& ctx) const override;
   std::optional<GlobalResult> optimise(const SequenceContext& sequence) const override;
-  bool has_global_step() const override { return true; }
 
   /// The frame's SURF features (landmark recognition and the pairs' matched points).
   blocks::Features2D surf_features(const RgbdFrame& frame) const;
@@ -98,7 +98,6 @@ class Micp final : public RegistrationMethod, public LandmarkLocaliser {
   Pose kinect_to_robot() const;
 
  private:
-  Setting setting_;
   std::shared_ptr<const blocks::LandmarkLibrary> library_;  ///< this sequence's; null in landmark-free mode
   std::map<std::string, std::shared_ptr<const blocks::LandmarkLibrary>> libraries_;  ///< loaded, by path
 };

@@ -18,13 +18,6 @@
 namespace rgbd {
 namespace {
 
-struct FeatureFrame : PreparedFrame {
-  double normal_spread = 0;  ///< middle eigenvalue of the normals' scatter: ~0 when the view is one plane
-  blocks::ColorCloud::Ptr keypoint_cloud;
-  blocks::FpfhCloud::Ptr descriptors;
-  std::unique_ptr<blocks::IcpCloud> surface;  ///< filtered cloud with its kd-tree, the ICP target
-  std::unique_ptr<blocks::IcpCloud> moving;   ///< the same thinned to icp_source_voxel, the ICP source
-};
 
 /// Sec. IV-B's 2D SIFT keypoints of the colour image (OpenCV's defaults), each at the 3D point its depth
 /// gives: the "normal key points" sec. VII compares the surface SIFT points with.
@@ -44,7 +37,7 @@ blocks::ColorCloud::Ptr image_keypoints(const RgbdFrame& frame, const Intrinsics
 
 /// Modules 5-6's initial guess: keypoint correspondences (FPFH, or keypoint xyz), RANSAC over them; false
 /// (r.failure says why) when too few survive.
-bool ransac_guess(const SiftFpfhIcp::Setting& setting, const FeatureFrame& target, const FeatureFrame& source,
+bool ransac_guess(const SiftFpfhIcp::Setting& setting, const SiftFpfhIcpFrame& target, const SiftFpfhIcpFrame& source,
                   const PairContext& ctx, PairResult& r, Pose& transform) {
   std::vector<blocks::Correspondence> corr;
   {
@@ -91,7 +84,9 @@ const ParamTable<SiftFpfhIcp::Setting>& SiftFpfhIcp::parameters() {
   using G = Setting::InitialGuess;
   using KP = Setting::Keypoints;
   static const auto table =
-      ParamTable<Setting>(kKey)
+      ParamTable<Setting>({"sift_fpfh_icp",
+                           "3D SIFT keypoints + FPFH, RANSAC initial guess, point-to-point ICP",
+                           "paper 000 (Parallel Implementation of 3D Modelling of Indoor Environment), sec. III-V"})
           .add("pixel_stride", RGBD_FIELD(pixel_stride), "cloud from every n-th pixel (paper: all, ~300k points)",
                tuned::kDesign, Range::at_least(1))
           .add("max_depth", RGBD_FIELD(max_depth), "drop depth beyond this (m)", tuned::kDesign, Range::above(0))
@@ -148,7 +143,7 @@ const ParamTable<SiftFpfhIcp::Setting>& SiftFpfhIcp::parameters() {
 
 std::unique_ptr<PreparedFrame> SiftFpfhIcp::prepare(const RgbdFrame& frame, const Intrinsics& K,
                                                     StageTimes& times) const {
-  auto out = std::make_unique<FeatureFrame>();
+  auto out = std::make_unique<SiftFpfhIcpFrame>();
   blocks::ColorCloud::Ptr filtered;
   {
     ScopedStage stage(times, "filter");  // module 1
@@ -195,10 +190,7 @@ std::unique_ptr<PreparedFrame> SiftFpfhIcp::prepare(const RgbdFrame& frame, cons
   return out;
 }
 
-PairResult SiftFpfhIcp::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
-                                      const PairContext& ctx) const {
-  const auto& target = static_cast<const FeatureFrame&>(target_base);
-  const auto& source = static_cast<const FeatureFrame&>(source_base);
+PairResult SiftFpfhIcp::register_frames(const Frame& target, const Frame& source, const PairContext& ctx) const {
   PairResult r;
   // One plane in view leaves ICP two free translations and a free rotation: refuse rather than return
   // an arbitrary slide along the wall.

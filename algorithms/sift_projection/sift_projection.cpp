@@ -11,17 +11,15 @@
 namespace rgbd {
 namespace {
 
-struct SiftFrame : PreparedFrame {
-  blocks::Features2D features;
-  std::vector<Eigen::Vector3d> points;  ///< per keypoint, camera frame; NaN without valid depth
-};
 
 }  // namespace
 
 const ParamTable<SiftProjection::Setting>& SiftProjection::parameters() {
   using E = Setting::Estimator;
   static const auto table =
-      ParamTable<Setting>(kKey)
+      ParamTable<Setting>({"sift_projection",
+                           "2D SIFT matches back-projected to 3D, least-squares transform (no RANSAC)",
+                           "paper 002 (3D Indoor Mapping Using a RGB-D Camera System), sec. 2-3"})
           .add("delta", RGBD_FIELD(delta),
                "max Euclidean distance between matched 128-d SIFT descriptors (paper eq 6 gives no value; OpenCV's "
                "SIFT descriptors have norm 512). The paper's estimator has no outlier rejection, so the threshold is "
@@ -61,7 +59,7 @@ const ParamTable<SiftProjection::Setting>& SiftProjection::parameters() {
 
 std::unique_ptr<PreparedFrame> SiftProjection::prepare(const RgbdFrame& frame, const Intrinsics& K,
                                                        StageTimes& times) const {
-  auto out = std::make_unique<SiftFrame>();
+  auto out = std::make_unique<SiftProjectionFrame>();
   {
     ScopedStage stage(times, "sift");
     cv::Mat grey;
@@ -76,10 +74,7 @@ std::unique_ptr<PreparedFrame> SiftProjection::prepare(const RgbdFrame& frame, c
   return out;
 }
 
-PairResult SiftProjection::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
-                                         const PairContext& ctx) const {
-  const auto& target = static_cast<const SiftFrame&>(target_base);
-  const auto& source = static_cast<const SiftFrame&>(source_base);
+PairResult SiftProjection::register_frames(const Frame& target, const Frame& source, const PairContext& ctx) const {
   PairResult r;
 
   // Sec. 3.3: each keypoint of the second image (source) is matched to the first image (target).

@@ -18,49 +18,46 @@
 #include "algorithms/blocks/features/sift_features.hpp"
 #include "algorithms/blocks/matching/descriptor_matching.hpp"
 #include "algorithms/blocks/robust/ransac.hpp"
-#include "harness/method/method.hpp"
-#include "harness/method/params.hpp"
+#include "harness/method/method_base.hpp"
 
 namespace rgbd {
 
-class SiftProjection final : public RegistrationMethod {
+struct SiftProjectionSetting {
+  blocks::SiftDetector::Setting sift;
+  double delta = 100.0;            ///< descriptor distance threshold (eq 6); chosen on the tune split (parameters())
+  bool mutual = false;             ///< not in the paper: require mutual nearest neighbours
+  enum class Estimator { Affine, Rigid };
+  Estimator estimator = Estimator::Affine;  ///< "affine": the paper's 12-unknown least squares; "rigid": Umeyama
+  int min_pairs = 12;              ///< sec. 3.4: "at least 12 pairs"
+  bool undistort = false;          ///< undistort keypoints before back-projection (paper: no)
+  double inlier_threshold_m = 0.05;  ///< only for reporting inliers / fitness; the estimate uses all pairs
+  bool ransac = false;             ///< not in the paper: keep only RANSAC inliers before the estimate
+  blocks::RansacRigid::Setting ransac_setting;
+  SiftProjectionSetting() {
+    // The inlier test grows with the depth noise at 3 sigma (a priori; on the tune split's synthetic
+    // hand-held sequence rigid + RANSAC goes 1.10 -> 0.55 cm ATE with the iterated refit, 2.10 before
+    // it; on fr1/xyz 0-119, 2.30 -> 2.38 cm).
+    ransac_setting.noise_sigmas = 3;
+  }
+};
+
+struct SiftProjectionFrame : PreparedFrame {
+  blocks::Features2D features;
+  std::vector<Eigen::Vector3d> points;  ///< per keypoint, camera frame; NaN without valid depth
+};
+
+class SiftProjection final : public ConfiguredMethod<SiftProjection, SiftProjectionSetting, SiftProjectionFrame> {
  public:
-  static constexpr const char* kKey = "sift_projection";
-  static constexpr const char* kSummary = "2D SIFT matches back-projected to 3D, least-squares transform (no RANSAC)";
-  static constexpr const char* kPaper = "paper 002 (3D Indoor Mapping Using a RGB-D Camera System), sec. 2-3";
-
-  struct Setting {
-    blocks::SiftDetector::Setting sift;
-    double delta = 100.0;            ///< descriptor distance threshold (eq 6); chosen on the tune split (parameters())
-    bool mutual = false;             ///< not in the paper: require mutual nearest neighbours
-    enum class Estimator { Affine, Rigid };
-    Estimator estimator = Estimator::Affine;  ///< "affine": the paper's 12-unknown least squares; "rigid": Umeyama
-    int min_pairs = 12;              ///< sec. 3.4: "at least 12 pairs"
-    bool undistort = false;          ///< undistort keypoints before back-projection (paper: no)
-    double inlier_threshold_m = 0.05;  ///< only for reporting inliers / fitness; the estimate uses all pairs
-    bool ransac = false;             ///< not in the paper: keep only RANSAC inliers before the estimate
-    blocks::RansacRigid::Setting ransac_setting;
-    Setting() {
-      // The inlier test grows with the depth noise at 3 sigma (a priori; on the tune split's synthetic
-      // hand-held sequence rigid + RANSAC goes 1.10 -> 0.55 cm ATE with the iterated refit, 2.10 before
-      // it; on fr1/xyz 0-119, 2.30 -> 2.38 cm).
-      ransac_setting.noise_sigmas = 3;
-    }
-  };
-
-  static const ParamTable<Setting>& parameters();
-  SiftProjection() : SiftProjection(Setting{}) {}
-  explicit SiftProjection(Setting setting) : setting_(parameters().validated(std::move(setting))) {}
+  static const ParamTable<Setting>& parameters();  ///< what the method is and every parameter
+  using ConfiguredMethod::ConfiguredMethod;
 
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
-  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,
-                           const PairContext& ctx) const override;
+  PairResult register_frames(const Frame& target, const Frame& source, const PairContext& ctx) const override;
 
  private:
   /// The transform from 3D pairs with the configured estimator (paper eq 12 or Umeyama); false and
   /// r.failure set when there are too few pairs or they are degenerate.
   bool estimate(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst, PairResult& r) const;
-  Setting setting_;
 };
 
 }  // namespace rgbd

@@ -12,23 +12,14 @@
 #include "harness/core/error.hpp"
 
 namespace rgbd {
-namespace {
-
-struct SurfFrame : PreparedFrame {
-  blocks::Features2D features;
-  std::vector<Eigen::Vector3d> points;     ///< per keypoint, from the depth image; NaN without depth
-  std::vector<Eigen::Vector3f> ndt_source; ///< this frame as NDT's moving cloud (source_voxel)
-  std::vector<Eigen::Vector3f> ndt_target; ///< this frame as NDT's fixed cloud (target_voxel)
-  std::unique_ptr<blocks::IcpCloud> icp_source, icp_target;  ///< refine = icp: the same clouds with kd-trees
-};
-
-}  // namespace
 
 const ParamTable<SurfNdt::Setting>& SurfNdt::parameters() {
   using MF = Setting::MatchFilter;
   using IG = Setting::InitialGuess;
   static const auto table =
-      ParamTable<Setting>(kKey)
+      ParamTable<Setting>({"surf_ndt",
+                           "2D SURF matches, RANSAC homography filter, least-squares 3D guess, NDT refinement",
+                           "paper 003 (CPSC601.58 Project: 3D Reconstruction), sec. 3.2"})
           .choice("features", RGBD_FIELD(features), {{"surf", Setting::Features::Surf}, {"sift", Setting::Features::Sift}},
                   "surf: the paper's 2D features; sift: OpenCV's 2D SIFT instead (sec. 3.2 found SURF more effective)",
                   tuned::kPaper)
@@ -90,7 +81,7 @@ const ParamTable<SurfNdt::Setting>& SurfNdt::parameters() {
 }
 
 std::unique_ptr<PreparedFrame> SurfNdt::prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const {
-  auto out = std::make_unique<SurfFrame>();
+  auto out = std::make_unique<SurfNdtFrame>();
   if (setting_.initial_guess == Setting::InitialGuess::Features) {  // NDT from identity uses no features: skip their cost
     const bool sift = setting_.features == Setting::Features::Sift;
     ScopedStage stage(times, sift ? "sift" : "surf");
@@ -119,10 +110,8 @@ std::unique_ptr<PreparedFrame> SurfNdt::prepare(const RgbdFrame& frame, const In
   return out;
 }
 
-bool SurfNdt::feature_guess(const PreparedFrame& target_base, const PreparedFrame& source_base, const PairContext& ctx,
+bool SurfNdt::feature_guess(const Frame& target, const Frame& source, const PairContext& ctx,
                             PairResult& r, std::vector<Eigen::Vector3d>& src, std::vector<Eigen::Vector3d>& dst) const {
-  const auto& target = static_cast<const SurfFrame&>(target_base);
-  const auto& source = static_cast<const SurfFrame&>(source_base);
   std::vector<cv::DMatch> matches;
   {
     ScopedStage stage(r.times, "match");
@@ -199,11 +188,9 @@ void SurfNdt::count_inliers(const std::vector<Eigen::Vector3d>& src, const std::
   r.fitness = r.inliers ? std::sqrt(sq / r.inliers) : refine_rmse;
 }
 
-PairResult& SurfNdt::refine_by_icp(const PreparedFrame& source_base, const PreparedFrame& target_base, const Pose& guess,
+PairResult& SurfNdt::refine_by_icp(const Frame& source, const Frame& target, const Pose& guess,
                                    const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst,
                                    PairResult& r) const {
-  const auto& target = static_cast<const SurfFrame&>(target_base);
-  const auto& source = static_cast<const SurfFrame&>(source_base);
   blocks::LocalRegistrationResult icp;
   {
     ScopedStage stage(r.times, "icp");
@@ -218,14 +205,11 @@ PairResult& SurfNdt::refine_by_icp(const PreparedFrame& source_base, const Prepa
   return r;
 }
 
-PairResult SurfNdt::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
-                                  const PairContext& ctx) const {
-  const auto& target = static_cast<const SurfFrame&>(target_base);
-  const auto& source = static_cast<const SurfFrame&>(source_base);
+PairResult SurfNdt::register_frames(const Frame& target, const Frame& source, const PairContext& ctx) const {
   PairResult r;
   r.counts = {{"keypoints_source", double(source.keypoints)}, {"keypoints_target", double(target.keypoints)}};
   std::vector<Eigen::Vector3d> src, dst;
-  if (setting_.initial_guess == Setting::InitialGuess::Features && !feature_guess(target_base, source_base, ctx, r, src, dst)) return r;
+  if (setting_.initial_guess == Setting::InitialGuess::Features && !feature_guess(target, source, ctx, r, src, dst)) return r;
   if (source.ndt_source.empty() || target.ndt_target.empty()) {
     r.failure = "no valid depth for NDT (" + std::to_string(source.ndt_source.size()) + " source, " +
                 std::to_string(target.ndt_target.size()) + " target points)";

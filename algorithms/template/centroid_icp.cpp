@@ -6,19 +6,12 @@
 #include "harness/core/error.hpp"
 
 namespace rgbd {
-namespace {
-
-// What the per-frame step keeps: the cloud (with its kd-tree) and its centroid.
-struct CloudFrame : PreparedFrame {
-  std::unique_ptr<blocks::IcpCloud> cloud;
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-};
-
-}  // namespace
 
 const ParamTable<CentroidIcp::Setting>& CentroidIcp::parameters() {
   static const auto table =
-      ParamTable<Setting>(kKey)
+      ParamTable<Setting>({"template_centroid_icp",
+                           "template method: centroid alignment, then one point-to-point ICP",
+                           "Besl & McKay, PAMI 1992 (ICP); the template of docs/adding-a-method.md"})
           .add("pixel_stride", RGBD_FIELD(pixel_stride), "use every n-th depth pixel in both directions", tuned::kDesign,
                Range::at_least(1))
           .add("max_depth", RGBD_FIELD(max_depth), "ignore depth beyond this (metres)", tuned::kDesign, Range::above(0))
@@ -30,7 +23,7 @@ const ParamTable<CentroidIcp::Setting>& CentroidIcp::parameters() {
 
 std::unique_ptr<PreparedFrame> CentroidIcp::prepare(const RgbdFrame& frame, const Intrinsics& K,
                                                     StageTimes& times) const {
-  auto out = std::make_unique<CloudFrame>();
+  auto out = std::make_unique<CentroidIcpFrame>();
   std::vector<Eigen::Vector3f> points;
   {
     ScopedStage stage(times, "cloud");
@@ -46,10 +39,7 @@ std::unique_ptr<PreparedFrame> CentroidIcp::prepare(const RgbdFrame& frame, cons
   return out;
 }
 
-PairResult CentroidIcp::register_pair(const PreparedFrame& target_base, const PreparedFrame& source_base,
-                                      const PairContext&) const {
-  const auto& target = static_cast<const CloudFrame&>(target_base);
-  const auto& source = static_cast<const CloudFrame&>(source_base);
+PairResult CentroidIcp::register_frames(const Frame& target, const Frame& source, const PairContext&) const {
   PairResult r;
   if (source.cloud->size() < 3 || target.cloud->size() < 3) {
     r.failure = "too few points with valid depth (" + std::to_string(source.cloud->size()) + ", " +

@@ -5,34 +5,32 @@
 #include <vector>
 
 #include "algorithms/blocks/refine/icp_point_to_point.hpp"
-#include "harness/method/method.hpp"
-#include "harness/method/params.hpp"
+#include "harness/method/method_base.hpp"
 
 namespace rgbd {
 
-class CentroidIcp final : public RegistrationMethod {
+/// What the method runs with: plain fields, each bound to a name in parameters().
+struct CentroidIcpSetting {
+  int pixel_stride = 8;   ///< use every n-th pixel in both directions (4800 points at 640x480)
+  double max_depth = 4.0; ///< metres; farther depth is noisier (sigma grows with z^2)
+  blocks::IcpPointToPoint::Setting icp;
+};
+
+/// What the per-frame step keeps: the cloud (with its kd-tree) and its centroid.
+struct CentroidIcpFrame : PreparedFrame {
+  std::unique_ptr<blocks::IcpCloud> cloud;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+};
+
+class CentroidIcp final : public ConfiguredMethod<CentroidIcp, CentroidIcpSetting, CentroidIcpFrame> {
  public:
-  static constexpr const char* kKey = "template_centroid_icp";
-  static constexpr const char* kSummary = "template method: centroid alignment, then one point-to-point ICP";
-  static constexpr const char* kPaper = "Besl & McKay, PAMI 1992 (ICP); the template of docs/adding-a-method.md";
-
-  struct Setting {
-    int pixel_stride = 8;   ///< use every n-th pixel in both directions (4800 points at 640x480)
-    double max_depth = 4.0; ///< metres; farther depth is noisier (sigma grows with z^2)
-    blocks::IcpPointToPoint::Setting icp;
-  };
-
-  /// One line per parameter: name, field, documentation, where the default comes from, bounds.
+  /// What the method is, then one line per parameter: name, field, documentation, where the default comes
+  /// from, bounds.
   static const ParamTable<Setting>& parameters();
-  CentroidIcp() : CentroidIcp(Setting{}) {}
-  explicit CentroidIcp(Setting setting) : setting_(parameters().validated(std::move(setting))) {}
+  using ConfiguredMethod::ConfiguredMethod;
 
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override;
-  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,
-                           const PairContext& ctx) const override;
-
- private:
-  Setting setting_;
+  PairResult register_frames(const Frame& target, const Frame& source, const PairContext& ctx) const override;
 };
 
 }  // namespace rgbd

@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -110,27 +111,18 @@ class RegistrationMethod {
   /// True if register_pair must see pairs in order on one thread.
   virtual bool sequential() const { return false; }
 
-  /// True if the runner should give each thread one contiguous run of frames and of pairs
-  /// (contiguous_chunk) instead of handing out indices one at a time: for a method whose state is split
-  /// by frame index, such as the subprocess method's worker processes. Changes scheduling, never results.
-  virtual bool contiguous_chunks() const { return false; }
-
   /// Optional global step after all pairs (pose-graph optimisation, loop closure): nullopt keeps the
-  /// chained poses. The runner reports the ATE of both.
+  /// chained poses. The runner reports the ATE of both. A method has a global step exactly when it
+  /// overrides this (implements_global_step below); nothing else declares it.
   virtual std::optional<GlobalResult> optimise(const SequenceContext&) const { return std::nullopt; }
-
-  /// Resources of the child processes the method ran for the current sequence (subprocess methods):
-  /// nullopt for a method that runs in the harness's process.
-  struct ChildUsage {
-    double peak_rss_mib = 0;  ///< per worker, the largest peak of its successive children; summed over workers
-    double cpu_s = 0;         ///< user + system CPU time of every child, summed
-    size_t processes = 0;     ///< children started (restarts included)
-  };
-  virtual std::optional<ChildUsage> child_usage() const { return std::nullopt; }
-
-  /// True if optimise() is implemented: a method run as a subprocess then gets one worker process, since
-  /// its global step needs the state of every pair.
-  virtual bool has_global_step() const { return false; }
 };
+
+/// Whether method type M overrides optimise(): what the registry records, and what the plug-in ABI and the
+/// subprocess protocol report as a global step (a method run as a subprocess then gets one worker process,
+/// since its global step needs the state of every pair).
+template <class M>
+constexpr bool implements_global_step() {
+  return !std::is_same_v<decltype(&M::optimise), decltype(&RegistrationMethod::optimise)>;
+}
 
 }  // namespace rgbd

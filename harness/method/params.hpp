@@ -38,6 +38,12 @@ inline constexpr const char* kDesign = "design";               ///< chosen by re
 inline constexpr const char* kTuneSplit = "tune";              ///< measured on the tune split (experiments/tuning/)
 }  // namespace tuned
 
+/// What a method is: its key in configs and results, one line on what it is, and what it implements (paper,
+/// section). A method's parameter table carries it, so that one declaration says all of it.
+struct MethodAbout {
+  std::string key, summary, paper;
+};
+
 /// Closed or half-open numeric bounds of a parameter.
 struct Range {
   double lo = -std::numeric_limits<double>::infinity();
@@ -105,7 +111,8 @@ std::string invalid_parameter_message(const std::string& method, const std::stri
 template <class Setting>
 class ParamTable {
  public:
-  explicit ParamTable(std::string method) : method_(std::move(method)) {}
+  explicit ParamTable(MethodAbout about) : about_(std::move(about)), method_(about_.key) {}
+  explicit ParamTable(std::string method) : ParamTable(MethodAbout{std::move(method), "", ""}) {}
 
   /// A number, flag or free string (int / size_t / double / float / bool / std::string, or a
   /// std::vector<int|double> as a comma-separated List).
@@ -223,6 +230,7 @@ class ParamTable {
   }
 
   const std::string& method() const { return method_; }
+  const MethodAbout& about() const { return about_; }
 
   /// The specs with their defaults taken from `Setting{}`.
   std::vector<ParamSpec> specs() const {
@@ -240,7 +248,11 @@ class ParamTable {
   /// its field's type (a choice into its enum), every other field keeps Setting{}'s default (never through
   /// text), and every bound and rule is checked once. ConfigError names the method, the parameter, the value
   /// as given and what is accepted.
-  Setting build(const RawParams& given) const {
+  Setting build(const RawParams& given) const { return checked(parse(given), &given); }
+
+  /// The first half of build(): names and types only, for a method whose constructor checks its Setting's
+  /// bounds and rules itself (validated()), so that they are checked once.
+  Setting parse(const RawParams& given) const {
     Setting s{};
     for (const auto& [name, value] : given) {
       const Entry* e = find(name);
@@ -248,7 +260,7 @@ class ParamTable {
       if (const std::string why = e->parse(s, value); !why.empty())
         throw ConfigError(invalid_parameter_message(method_, name, value, why));
     }
-    return checked(std::move(s), &given);
+    return s;
   }
 
   /// `s` unchanged if every bound field is in range and every rule holds; else ConfigError naming the
@@ -301,9 +313,22 @@ class ParamTable {
       if (const std::string why = r(s); !why.empty()) throw ConfigError("method '" + method_ + "': " + why);
     return s;
   }
+  MethodAbout about_;
   std::string method_;
   std::vector<Entry> entries_;
   std::vector<std::function<std::string(const Setting&)>> rules_;
 };
+
+/// What method type M is: its parameter table's MethodAbout, or its static kKey, kSummary and kPaper (the
+/// spelling a method from outside the tree may still use).
+template <class M, class = void>
+struct HasKeyConstant : std::false_type {};
+template <class M>
+struct HasKeyConstant<M, std::void_t<decltype(M::kKey)>> : std::true_type {};
+template <class M>
+MethodAbout method_about() {
+  if constexpr (HasKeyConstant<M>::value) return {M::kKey, M::kSummary, M::kPaper};
+  else return M::parameters().about();
+}
 
 }  // namespace rgbd

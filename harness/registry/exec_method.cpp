@@ -14,6 +14,7 @@
 #include "harness/core/partition.hpp"
 #include "harness/registry/child_process.hpp"
 #include "harness/registry/exec_protocol.hpp"
+#include "harness/registry/external_method.hpp"
 #include "harness/registry/plugin_method.hpp"
 
 namespace rgbd {
@@ -85,7 +86,7 @@ std::string error_of(const json& answer, const std::string& op) {
   return answer.value("error", op + " failed without a message");
 }
 
-class ExecMethod final : public RegistrationMethod {
+class ExecMethod final : public ExternalMethod {
  public:
   ExecMethod(std::vector<std::string> argv, std::map<std::string, std::string> params, double timeout_s)
       : argv_(std::move(argv)), params_(std::move(params)), timeout_s_(timeout_s), name_(join_command(argv_)) {

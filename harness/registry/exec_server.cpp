@@ -11,6 +11,7 @@
 
 #include "harness/core/error.hpp"
 #include "harness/registry/exec_protocol.hpp"
+#include "harness/registry/external_method.hpp"
 
 namespace rgbd {
 namespace {
@@ -41,7 +42,8 @@ struct Session {
       given[it.key()] = it.value().is_string() ? it.value().get<std::string>() : it.value().dump();
     method = registry.create(key, given);
     // A method with a global step needs every pair: say so, and the harness runs it in one worker.
-    return json{{"ok", true}, {"sequential", method->sequential()}, {"global", method->has_global_step()}};
+    const bool global = has_global_step(registry.find(key), *method);
+    return json{{"ok", true}, {"sequential", method->sequential()}, {"global", global}};
   }
 
   json begin_sequence(const json& req) {

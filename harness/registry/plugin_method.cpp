@@ -10,6 +10,7 @@
 
 #include "harness/core/error.hpp"
 #include "harness/method/plugin/convert.hpp"
+#include "harness/registry/external_method.hpp"
 
 namespace rgbd {
 namespace {
@@ -91,7 +92,7 @@ rgbd_image image_view(const cv::Mat& m, rgbd_image_type type) {
   return im;
 }
 
-class PluginMethod final : public RegistrationMethod {
+class PluginMethod final : public ExternalMethod {
  public:
   /// `params`: every declared name with its value as text (the plug-in ABI sends text; its table parses it).
   PluginMethod(std::shared_ptr<const PluginLibrary> lib, const RawParams& params) : lib_(std::move(lib)) {

@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "harness/method/method.hpp"
@@ -19,6 +20,9 @@ struct MethodInfo {
   std::string summary;  ///< one line: what it is
   std::string paper;    ///< what it implements (paper, section)
   std::vector<ParamSpec> params;
+  /// The method overrides optimise() (implements_global_step): what `exec:` serving reports. A method from
+  /// outside the tree answers for itself (ExternalMethod::has_global_step).
+  bool global_step = false;
   /// Builds the method from a config's values by name (unknown names, bad values: ConfigError).
   std::function<std::unique_ptr<RegistrationMethod>(const RawParams&)> make;
 };
@@ -27,13 +31,20 @@ class Registry {
  public:
   void add(MethodInfo info);
 
-  /// Registers a method type M that provides static kKey, kSummary, kPaper, its parameter table
-  /// `static const ParamTable<Setting>& parameters()` and a constructor from its Setting:
+  /// Registers a method type M that provides its parameter table `static const ParamTable<Setting>&
+  /// parameters()`, which says what the method is (MethodAbout; or static kKey, kSummary and kPaper), and a
+  /// constructor from a config's values
+  /// (ConfiguredMethod's), or else from its Setting, which it checks (validated()):
   /// `registry.add<MyMethod>();` is the one line a method needs.
   template <class M>
   void add() {
-    add(MethodInfo{M::kKey, M::kSummary, M::kPaper, M::parameters().specs(),
-                   [](const RawParams& p) { return std::make_unique<M>(M::parameters().build(p)); }});
+    const MethodAbout about = method_about<M>();
+    MethodInfo info{about.key, about.summary, about.paper, M::parameters().specs(), implements_global_step<M>(), {}};
+    if constexpr (std::is_constructible_v<M, const RawParams&>)
+      info.make = [](const RawParams& p) { return std::make_unique<M>(p); };
+    else
+      info.make = [](const RawParams& p) { return std::make_unique<M>(M::parameters().parse(p)); };
+    add(std::move(info));
   }
 
   /// ConfigError naming the key and the registered ones if unknown. A key `plugin:PATH.so` loads that

@@ -151,6 +151,8 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
                        std::to_string(of) + " " + phase);
   };
 
+  const auto* external = dynamic_cast<const ExternalMethod*>(&method);
+  const bool contiguous = external && external->contiguous_chunks();
   {  // Per-frame step: load + prepare, frames independent.
     ProgressBar bar(opt.label + " frames", n, opt.progress);
     parallel_for(n, threads, [&](size_t i) {
@@ -158,7 +160,7 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
       prepared[i] = prepare_and_record(method, seq, i, r.frames[i]);
       ++frames_done;
       bar.tick();
-    }, method.contiguous_chunks());
+    }, contiguous);
   }
   if (frames_done < n) throw timed_out("frames", frames_done, n);
   r.frame_phase_s = total.elapsed_ms() / 1000.0;
@@ -186,7 +188,7 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
       judge_against_truth(seq, opt.success, p);
       ++pairs_done;
       bar.tick();
-    }, method.contiguous_chunks());
+    }, contiguous);
   }
   if (pairs_done < pairs) throw timed_out("pairs", pairs_done, pairs);
   r.pair_phase_s = pair_watch.elapsed_ms() / 1000.0;
@@ -202,7 +204,7 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
   r.total_s = total.elapsed_ms() / 1000.0;
   r.peak_rss_mib = memory.peak_rss_mib();
   r.heap_peak_mib = heap.stop();
-  r.children = method.child_usage();
+  if (external) r.children = external->child_usage();
   compute_metrics(seq, r);
   compute_intervals(opt.seed, r);
   return r;

@@ -9,6 +9,7 @@
 
 #include "harness/io/dataset.hpp"
 #include "harness/method/method.hpp"
+#include "harness/registry/external_method.hpp"
 #include "harness/metrics/ate.hpp"
 #include "harness/metrics/pair_error.hpp"
 #include "harness/metrics/rpe.hpp"
@@ -73,7 +74,7 @@ struct CellResult {
   std::optional<double> peak_rss_mib;      ///< high-water mark during the cell (see harness/core/memory.hpp)
   bool peak_is_cell_only = false;          ///< false: the mark could not be reset, it is the process's peak
   double heap_peak_mib = 0;                ///< peak live heap above its start (HeapPeakSampler)
-  std::optional<RegistrationMethod::ChildUsage> children;  ///< a subprocess method's child processes
+  std::optional<ExternalMethod::ChildUsage> children;  ///< a subprocess method's child processes
 };
 
 /// Never throws for bad frames or pairs: they are recorded as failed with the reason, and the rest run.

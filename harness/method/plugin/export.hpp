@@ -1,7 +1,8 @@
 #pragma once
 // The plug-in side of rgbd_bench_plugin.h for a C++ author: a method written against the same
-// RegistrationMethod interface as an in-tree one (harness/method/method.hpp, with the static kKey,
-// kSummary, kPaper and parameters() that `Registry::add<M>()` needs) is exported from a shared library
+// RegistrationMethod interface as an in-tree one (harness/method/method.hpp, with the parameters() and
+// the MethodAbout, or static kKey, kSummary and kPaper, that `Registry::add<M>()` needs) is exported
+// from a shared library
 // with one line in one of its .cpp files:
 //
 //   RGBD_BENCH_PLUGIN(MyMethod)
@@ -64,7 +65,9 @@ struct Export {
 
   static const rgbd_method_description* describe() {
     static const ParamArray params(M::parameters().specs());
-    static const rgbd_method_description d{M::kKey, M::kSummary, M::kPaper, params.items.size(), params.items.data()};
+    static const MethodAbout about = method_about<M>();
+    static const rgbd_method_description d{about.key.c_str(), about.summary.c_str(), about.paper.c_str(),
+                                           params.items.size(), params.items.data()};
     return &d;
   }
 
@@ -81,7 +84,7 @@ struct Export {
   }
   static void destroy(rgbd_method* m) { delete reinterpret_cast<Method*>(m); }
   static int32_t sequential(const rgbd_method* m) { return of(m).sequential() ? 1 : 0; }
-  static int32_t has_global_step(const rgbd_method* m) { return of(m).has_global_step() ? 1 : 0; }
+  static int32_t has_global_step(const rgbd_method*) { return implements_global_step<M>() ? 1 : 0; }
   static const RegistrationMethod& of(const rgbd_method* m) { return *reinterpret_cast<const Method*>(m)->method; }
 
   static int begin_sequence(rgbd_method* m, const rgbd_sequence_info* c, const char** error) {
