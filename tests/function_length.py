@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Functions that read top to bottom: none over 80 lines in the runner, the reports, the analyses and the
-command line (harness/results, harness/report, harness/runner, apps/analysis, apps/cli), from the opening brace to the closing one.
+"""Functions that read top to bottom: none over 80 lines in any folder under harness/, algorithms/ and apps/
+(every layer: the harness, the blocks, the baselines, the methods, the analyses and the command line), from
+the opening brace to the closing one.
 
 The functions that were longer when the limit came in are listed in LONGER_WHEN_LIMITED with their
 length then: each may shrink but not grow, and one that drops to the limit must leave the list (so the
@@ -19,7 +20,7 @@ import sys
 import tempfile
 
 LIMIT = 80
-FOLDERS = ["harness/results", "harness/report", "harness/runner", "apps/analysis", "apps/cli"]
+FOLDERS = ["harness", "algorithms", "apps"]
 LONGER_WHEN_LIMITED = {
 }
 
@@ -84,7 +85,7 @@ def violations(root, longer=None):
 
 def self_test():
     with tempfile.TemporaryDirectory() as root:
-        for folder in FOLDERS:
+        for folder in FOLDERS + ["harness/runner"]:
             os.makedirs(os.path.join(root, folder), exist_ok=True)
         def body(n):
             return "".join("  x += 1;\n" for _ in range(n - 2))

@@ -252,51 +252,17 @@ PairResult Micp::register_frames(const Frame& target, const Frame& source, const
   return r;
 }
 
-std::optional<GlobalResult> Micp::optimise(const SequenceContext& sc) const {
-  if (sc.frames.empty()) return std::nullopt;
-  GlobalResult g;
-  const Pose K2R = kinect_to_robot();
-  auto frame = [&](size_t k) -> const MicpFrame& { return frame_of(*sc.frames[k]); };
-  size_t by_landmarks = 0, fallback = 0, accepted = 0, retried = 0, forced = 0, rejected = 0;
+namespace {
 
-  auto locate = [&](const MicpFrame& f) { return this->locate(f.landmarks); };
+/// Sec. II.C.3's map: the clouds inserted so far, re-sampled to map_voxel, and its kd-tree for the ICP.
+struct MicpMap {
+  double voxel = 0.02;
+  std::vector<Eigen::Vector3f> points;
+  std::unique_ptr<blocks::IcpCloud> cloud;
 
-  // Map initialisation (sec. II.C.1). In landmark mode the poses live in the landmark map's frame: the
-  // paper localises the robot before it starts; here the first frame with >= 3 landmarks is localised,
-  // its position by trilateration and its heading from the landmarks' bearings (the mean of world
-  // bearing minus robot-frame bearing), and the frames before it are placed by the pairwise chain.
-  // A sequence in which no frame sees 3 landmarks has no landmark map frame to live in, even where a
-  // library exists (a hand-held camera that never faces them): it runs landmark-free. Predicting such
-  // frames by eqs 2 and 11 (a level Kinect at camera_height, turned by theta) while frame 0 stays at the
-  // identity put the prediction 0.7 m and 120 deg off on the `scan` sequences, and the forced inserts
-  // of sec. II.C.3 then built the map, and the trajectory, on it (ATE 19 cm against the chain's 0.5 cm).
-  std::vector<Pose> poses(sc.frames.size(), Pose::Identity());
-  double theta = 0;
-  bool landmark_mode = false;
-  if (frame(0).library) {
-    Pose chain = Pose::Identity();  // frame k in frame 0's coordinates
-    for (size_t k = 0; k < sc.frames.size(); ++k) {
-      if (k > 0 && sc.pairs[k - 1]->ok) chain = chain * sc.pairs[k - 1]->T_target_source;
-      const auto xy = locate(frame(k));
-      if (!xy) continue;
-      double s = 0, c = 0;
-      for (const auto& l : frame(k).landmarks) {
-        const Eigen::Vector3d pr = K2R * l.camera_point;
-        const double a = std::atan2(l.landmark_xy.y() - xy->y(), l.landmark_xy.x() - xy->x()) - std::atan2(pr.y(), pr.x());
-        s += std::sin(a), c += std::cos(a);
-      }
-      poses[0] = robot_to_global(xy->x(), xy->y(), std::atan2(s, c)) * K2R * chain.inverse();
-      const Eigen::Matrix3d R0 = (poses[0] * K2R.inverse()).linear();
-      theta = std::atan2(R0(1, 0), R0(0, 0));
-      landmark_mode = true;
-      break;
-    }
-  }
-  if (landmark_mode && locate(frame(0))) ++by_landmarks; else ++fallback;
-  std::vector<Eigen::Vector3f> map;
-  auto insert = [&](const MicpFrame& f, const Pose& T) {
+  void insert(const MicpFrame& f, const Pose& T) {
     blocks::ColorCloud::Ptr c(new blocks::ColorCloud);
-    for (const auto& p : map) {
+    for (const auto& p : points) {
       pcl::PointXYZRGB q;
       q.getVector3fMap() = p;
       c->push_back(q);
@@ -306,81 +272,149 @@ std::optional<GlobalResult> Micp::optimise(const SequenceContext& sc) const {
       q.getVector3fMap() = (T.cast<float>() * p);
       c->push_back(q);
     }
-    map = blocks::xyz_of(*blocks::voxel_downsample(c, setting_.map_voxel));  // sec. II.C.3: 2 cm re-sampling
-  };
-  insert(frame(0), poses[0]);
+    points = blocks::xyz_of(*blocks::voxel_downsample(c, voxel));  // sec. II.C.3: 2 cm re-sampling
+  }
+  void index() { cloud = std::make_unique<blocks::IcpCloud>(points); }
+};
+
+/// What the global step counted (runs.csv global.*).
+struct MicpCounts {
+  size_t by_landmarks = 0, fallback = 0, accepted = 0, retried = 0, forced = 0, rejected = 0;
+};
+
+/// Map initialisation (sec. II.C.1). In landmark mode the poses live in the landmark map's frame: the
+/// paper localises the robot before it starts; here the first frame with >= 3 landmarks is localised,
+/// its position by trilateration and its heading from the landmarks' bearings (the mean of world
+/// bearing minus robot-frame bearing), and the frames before it are placed by the pairwise chain.
+/// A sequence in which no frame sees 3 landmarks has no landmark map frame to live in, even where a
+/// library exists (a hand-held camera that never faces them): it runs landmark-free, frame 0 at the
+/// identity. Predicting such frames by eqs 2 and 11 (a level Kinect at camera_height, turned by theta)
+/// while frame 0 stays at the identity put the prediction far off on the `scan` sequences, and the forced
+/// inserts of sec. II.C.3 then built the map, and the trajectory, on it. True in landmark mode, with the
+/// first frame's pose and the robot's heading there.
+bool localise_first_frame(const Micp& m, const SequenceContext& sc, Pose& pose0, double& theta) {
+  const Pose K2R = m.kinect_to_robot();
+  if (!Micp::frame_of(*sc.frames[0]).library) return false;
+  Pose chain = Pose::Identity();  // frame k in frame 0's coordinates
+  for (size_t k = 0; k < sc.frames.size(); ++k) {
+    if (k > 0 && sc.pairs[k - 1]->ok) chain = chain * sc.pairs[k - 1]->T_target_source;
+    const MicpFrame& f = Micp::frame_of(*sc.frames[k]);
+    const auto xy = m.locate(f.landmarks);
+    if (!xy) continue;
+    double s = 0, c = 0;
+    for (const auto& l : f.landmarks) {
+      const Eigen::Vector3d pr = K2R * l.camera_point;
+      const double world = std::atan2(l.landmark_xy.y() - xy->y(), l.landmark_xy.x() - xy->x());
+      const double a = world - std::atan2(pr.y(), pr.x());
+      s += std::sin(a), c += std::cos(a);
+    }
+    pose0 = robot_to_global(xy->x(), xy->y(), std::atan2(s, c)) * K2R * chain.inverse();
+    const Eigen::Matrix3d R0 = (pose0 * K2R.inverse()).linear();
+    theta = std::atan2(R0(1, 0), R0(0, 0));
+    return true;
+  }
+  return false;
+}
+
+/// Frame k's predicted pose: the previous pose and the pair's motion (`from_previous`), or in landmark mode
+/// eq 10's heading (the pairs' SVD angles accumulated in `theta`) at the landmarks' position (eq 2 + eq 11
+/// give T_K^G), the chain's position where the frame sees too few landmarks.
+Pose predict(const Micp& m, const MicpFrame& f, const PairResult& pair, const Pose& from_previous, bool landmark_mode,
+             double& theta, MicpCounts& n) {
+  if (!landmark_mode) {
+    ++n.fallback;
+    return from_previous;
+  }
+  const Pose K2R = m.kinect_to_robot();
+  if (pair.ok) theta += static_cast<const MicpPair&>(*pair.payload).theta_deg * M_PI / 180.0;
+  const Eigen::Vector3d fallback_xyz = (from_previous * K2R.inverse()).translation();
+  const auto xy = m.locate(f.landmarks);
+  xy ? ++n.by_landmarks : ++n.fallback;
+  const Eigen::Vector2d p = xy ? *xy : Eigen::Vector2d(fallback_xyz.head<2>());
+  return robot_to_global(p.x(), p.y(), theta) * K2R;
+}
+
+/// The MICP step of one frame (sec. II.C.3, Fig. 2): ICP against the map from the prediction, a second
+/// pass from the other prediction when the fitness gate refuses the first, and after force_after
+/// consecutive refusals the cloud inserted anyway. Returns the frame's pose and whether it joins the map.
+std::pair<Pose, bool> align_to_map(const MicpSetting& setting, const MicpFrame& f, const MicpMap& map,
+                                   const Pose& prediction, const Pose& from_previous, bool landmark_mode,
+                                   int& consecutive_rejections, MicpCounts& n) {
+  const blocks::IcpPointToPoint icp{setting.icp};
+  auto best = icp.align(*f.cloud, *map.cloud, prediction);
+  bool accept = !setting.fitness_gate || best.fitness_score < setting.fitness_threshold;
+  if (!accept) {
+    // Second MICP pass (Fig. 2) from the other prediction: the pairwise chain when the first came
+    // from the landmarks, otherwise from where the first pass ended.
+    ++n.retried;
+    const auto second = icp.align(*f.cloud, *map.cloud, landmark_mode ? from_previous : best.transform);
+    if (second.fitness_score < best.fitness_score) best = second;
+    accept = best.fitness_score < setting.fitness_threshold;
+  }
+  if (accept) {
+    ++n.accepted;
+    consecutive_rejections = 0;
+    return {best.transform, true};
+  }
+  if (consecutive_rejections >= setting.force_after) {
+    // Sec. II.C.3: the last clouds all failed, so this one goes in anyway, and "instead of using the
+    // cloud transformed by using the MICP": placed by the prediction (T_K^G, eq 11), not by the ICP
+    // alignment that failed the gate. Its pose in the trajectory is that prediction too.
+    ++n.forced;
+    consecutive_rejections = 0;
+    return {prediction, true};
+  }
+  ++n.rejected;
+  ++consecutive_rejections;
+  return {best.transform, false};
+}
+
+}  // namespace
+
+std::optional<GlobalResult> Micp::optimise(const SequenceContext& sc) const {
+  if (sc.frames.empty()) return std::nullopt;
+  GlobalResult g;
+  MicpCounts n;
+  std::vector<Pose> poses(sc.frames.size(), Pose::Identity());
+  double theta = 0;
+  const bool landmark_mode = localise_first_frame(*this, sc, poses[0], theta);
+  if (landmark_mode && locate(frame_of(*sc.frames[0]).landmarks)) ++n.by_landmarks; else ++n.fallback;
+  MicpMap map;
+  map.voxel = setting_.map_voxel;
+  map.insert(frame_of(*sc.frames[0]), poses[0]);
 
   ScopedStage stage(g.times, "map_building");
-  std::unique_ptr<blocks::IcpCloud> map_cloud = std::make_unique<blocks::IcpCloud>(map);
-  const blocks::IcpPointToPoint icp{setting_.icp};
+  map.index();
   int consecutive_rejections = 0;
   for (size_t k = 1; k < sc.frames.size(); ++k) {
-    const MicpFrame& f = frame(k);
+    const MicpFrame& f = frame_of(*sc.frames[k]);
     const PairResult& pair = *sc.pairs[k - 1];
-    const Pose motion = pair.ok ? pair.T_target_source : Pose::Identity();
-    const Pose from_previous = poses[k - 1] * motion;  // previous pose + the pair's motion
-    Pose prediction = from_previous;
-    if (landmark_mode) {
-      // Eq 10: the heading accumulates the pairs' SVD angles; eq 2 + eq 11 give T_K^G.
-      if (pair.ok) theta += static_cast<const MicpPair&>(*pair.payload).theta_deg * M_PI / 180.0;
-      const Eigen::Vector3d fallback_xyz = (from_previous * K2R.inverse()).translation();
-      const auto xy = locate(f);
-      xy ? ++by_landmarks : ++fallback;
-      const Eigen::Vector2d p = xy ? *xy : Eigen::Vector2d(fallback_xyz.head<2>());
-      prediction = robot_to_global(p.x(), p.y(), theta) * K2R;
-    } else {
-      ++fallback;
-    }
+    const Pose from_previous = poses[k - 1] * (pair.ok ? pair.T_target_source : Pose::Identity());
+    const Pose prediction = predict(*this, f, pair, from_previous, landmark_mode, theta, n);
+    bool insert = false;
     if (f.points.empty()) {
       poses[k] = prediction;
-      ++rejected;
-      continue;
-    }
-    if (map.empty()) {  // the clouds before were all empty (no depth): this one starts the map
+      ++n.rejected;
+    } else if (map.points.empty()) {  // the clouds before were all empty (no depth): this one starts the map
       poses[k] = prediction;
-      ++accepted;
-      insert(f, poses[k]);
-      map_cloud = std::make_unique<blocks::IcpCloud>(map);
-      continue;
-    }
-    auto best = icp.align(*f.cloud, *map_cloud, prediction);
-    bool accept = !setting_.fitness_gate || best.fitness_score < setting_.fitness_threshold;
-    if (!accept) {
-      // Second MICP pass (Fig. 2) from the other prediction: the pairwise chain when the first came
-      // from the landmarks, otherwise from where the first pass ended.
-      ++retried;
-      const auto second = icp.align(*f.cloud, *map_cloud, landmark_mode ? from_previous : best.transform);
-      if (second.fitness_score < best.fitness_score) best = second;
-      accept = best.fitness_score < setting_.fitness_threshold;
-    }
-    poses[k] = best.transform;
-    if (accept) {
-      ++accepted;
-      consecutive_rejections = 0;
-    } else if (consecutive_rejections >= setting_.force_after) {
-      // Sec. II.C.3: the last clouds all failed, so this one goes in anyway, and "instead of using the
-      // cloud transformed by using the MICP": placed by the prediction (T_K^G, eq 11), not by the ICP
-      // alignment that failed the gate. Its pose in the trajectory is that prediction too.
-      ++forced;
-      consecutive_rejections = 0;
-      poses[k] = prediction;
-      accept = true;
+      ++n.accepted;
+      insert = true;
     } else {
-      ++rejected;
-      ++consecutive_rejections;
+      std::tie(poses[k], insert) =
+          align_to_map(setting_, f, map, prediction, from_previous, landmark_mode, consecutive_rejections, n);
     }
-    if (accept) {
-      insert(f, poses[k]);
-      map_cloud = std::make_unique<blocks::IcpCloud>(map);
+    if (insert) {
+      map.insert(f, poses[k]);
+      map.index();
     }
   }
   // The runner wants poses relative to the first frame, as the chain is.
   const Pose first_inv = poses.front().inverse();
   for (const Pose& p : poses) g.poses.push_back(first_inv * p);
-  g.counts = {{"frames_by_landmarks", double(by_landmarks)}, {"frames_fallback", double(fallback)},
-              {"clouds_accepted", double(accepted)}, {"clouds_retried", double(retried)},
-              {"clouds_forced", double(forced)}, {"clouds_rejected", double(rejected)},
-              {"map_points", double(map.size())}};
+  g.counts = {{"frames_by_landmarks", double(n.by_landmarks)}, {"frames_fallback", double(n.fallback)},
+              {"clouds_accepted", double(n.accepted)}, {"clouds_retried", double(n.retried)},
+              {"clouds_forced", double(n.forced)}, {"clouds_rejected", double(n.rejected)},
+              {"map_points", double(map.points.size())}};
   return g;
 }
 

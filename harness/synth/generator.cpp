@@ -128,17 +128,128 @@ SceneConfig scene_config(const SequenceConfig& c) {
   return sc;
 }
 
+namespace {
+
+/// What renders a sequence's frames, and what it renders them with: the camera, the landmarks, the path.
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  /// Frame i: its colour exposed at t_colour, its depth measured at t_depth, noise drawn from `seed`.
+  virtual void render(size_t i, double t_depth, double t_colour, uint64_t seed, cv::Mat& bgr, cv::Mat& depth) const = 0;
+
+  Intrinsics K;
+  std::vector<Landmark> landmarks;
+  PoseAt pose_at;           ///< the camera path at any time
+  std::vector<Pose> poses;  ///< each frame's pose where the source renders frame by frame (else empty)
+};
+
+/// Sensor gaussian: the box room analytically, with Gaussian axial noise only (renderer.hpp), frame i at
+/// the path's pose i.
+class BoxRoomFrames final : public FrameSource {
+ public:
+  BoxRoomFrames(const SequenceConfig& c, const SceneConfig& room) : scene_(build_scene(room)) {
+    K = synthetic_intrinsics();
+    landmarks = scene_.landmarks;
+    pose_at = [c, room](double t) { return camera_pose_at(c.trajectory, room, t, c.frames, c.fps, c.seed); };
+    poses = make_camera_path(c.trajectory, room, c.frames, c.fps, c.seed);
+    options_.noise = c.noise;
+    options_.lighting = c.lighting;
+  }
+  void render(size_t i, double, double, uint64_t seed, cv::Mat& bgr, cv::Mat& depth) const override {
+    render_view(scene_, K, poses[i], options_, seed, bgr, depth);
+  }
+
+ private:
+  Scene scene_;
+  RenderOptions options_;
+};
+
+/// Sensor kinect: any mesh scene by Embree ray casting through the Kinect v1 model (kinect_renderer.hpp),
+/// depth and colour each at its own stamp on the path.
+class KinectFrames final : public FrameSource {
+ public:
+  KinectFrames(const SequenceConfig& c, const SceneConfig& room)
+      : mesh_(build_mesh_scene(c.scene, room)), renderer_(mesh_, synthetic_intrinsics(), c.kinect), noise_(c.noise),
+        lighting_(c.lighting) {
+    K = renderer_.intrinsics();
+    landmarks = mesh_.landmarks;
+    pose_at = [c, path_room = mesh_.room](double t) {
+      return camera_pose_at(c.trajectory, path_room, t, c.frames, c.fps, c.seed);
+    };
+  }
+  void render(size_t, double t_depth, double t_colour, uint64_t seed, cv::Mat& bgr, cv::Mat& depth) const override {
+    renderer_.render_depth(pose_at, t_depth, noise_, seed, depth);
+    renderer_.render_colour(pose_at, t_colour, lighting_, noise_, seed, bgr);
+  }
+
+ private:
+  MeshScene mesh_;  ///< before renderer_, which keeps a reference to it
+  KinectRenderer renderer_;
+  bool noise_;
+  double lighting_;
+};
+
+/// Whether `dir` already holds the sequence `description` names (its scene.txt's line).
+bool holds_sequence(const fs::path& dir, const std::string& description) {
+  std::ifstream existing(dir / "scene.txt");
+  std::string line;
+  return existing && std::getline(existing, line) && line == description;
+}
+
+/// rgb.txt and depth.txt: each frame's stamp and image, under a header naming the description.
+void write_frame_lists(const fs::path& dir, const std::string& description, const std::vector<double>& t_colour,
+                       const std::vector<double>& t_depth) {
+  std::string rgb_txt = "# color images\n# synthetic: " + description + "\n# timestamp filename\n";
+  std::string depth_txt = "# depth maps\n# synthetic: " + description + "\n# timestamp filename\n";
+  for (size_t i = 0; i < t_colour.size(); ++i) {
+    rgb_txt += stamp_text(t_colour[i]) + " rgb/" + stamp_text(t_colour[i]) + ".png\n";
+    depth_txt += stamp_text(t_depth[i]) + " depth/" + stamp_text(t_depth[i]) + ".png\n";
+  }
+  write_file_atomic((dir / "rgb.txt").string(), rgb_txt);
+  write_file_atomic((dir / "depth.txt").string(), depth_txt);
+}
+
+/// Renders every frame into tmp/rgb and tmp/depth, frames in parallel (the renderers' own loops then run on
+/// the calling thread: no nested teams); the render time per frame.
+double render_frames(const SequenceConfig& c, const FrameSource& source, const std::vector<double>& t_depth,
+                     const std::vector<double>& t_colour, const fs::path& tmp) {
+  double render_ms = 0;
+  const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, 1};
+#pragma omp parallel for schedule(dynamic) reduction(+ : render_ms)
+  for (long i = 0; i < long(c.frames); ++i) {
+    cv::Mat bgr, depth;
+    Stopwatch w;
+    source.render(size_t(i), t_depth[i], t_colour[i], c.seed * 1000003ULL + uint64_t(i), bgr, depth);
+    render_ms += w.elapsed_ms();
+    cv::imwrite((tmp / "rgb" / (stamp_text(t_colour[i]) + ".png")).string(), bgr, png);
+    cv::imwrite((tmp / "depth" / (stamp_text(t_depth[i]) + ".png")).string(), depth_to_raw16(depth, source.K.depth_scale),
+                png);
+  }
+  return render_ms / double(c.frames);
+}
+
+/// Moves the finished temporary folder to out_dir; false when another process generated the same sequence
+/// there meanwhile (its copy is kept). InputError when out_dir cannot be replaced.
+bool replace_folder(const fs::path& tmp, const std::string& out_dir, const std::string& description) {
+  if (fs::path(out_dir).has_parent_path()) fs::create_directories(fs::path(out_dir).parent_path());
+  std::error_code ec;
+  fs::remove_all(out_dir, ec);
+  fs::rename(tmp, out_dir, ec);
+  if (!ec) return true;
+  fs::remove_all(tmp);
+  if (holds_sequence(out_dir, description)) return false;
+  throw InputError(out_dir + ": cannot replace it with the generated sequence: " + ec.message());
+}
+
+}  // namespace
+
 GenerateStats generate_sequence(const SequenceConfig& c, const std::string& out_dir) {
   GenerateStats stats;
   Stopwatch total;
   const std::string description = describe(c);
-  {
-    std::ifstream existing(fs::path(out_dir) / "scene.txt");
-    std::string line;
-    if (existing && std::getline(existing, line) && line == description) {
-      stats.reused = true;
-      return stats;
-    }
+  if (holds_sequence(out_dir, description)) {
+    stats.reused = true;
+    return stats;
   }
   const SceneConfig sc = scene_config(c);
   if (!is_camera_path(c.trajectory))
@@ -147,81 +258,24 @@ GenerateStats generate_sequence(const SequenceConfig& c, const std::string& out_
   // The room's own scenes only: a mesh file's extent is whatever the file holds (an object, a scan).
   if (c.scene.rfind("mesh:", 0) != 0) require_path_inside_room(c.trajectory, sc, c.frames, c.fps, c.seed);
   const bool kinect = resolved_sensor(c) == "kinect";
-  // The scene: the box room analytically (sensor gaussian) or any mesh scene through Embree (kinect).
-  std::optional<Scene> box;
-  std::optional<MeshScene> mesh;
-  std::unique_ptr<KinectRenderer> renderer;
-  if (kinect) {
-    mesh = build_mesh_scene(c.scene, sc);
-    renderer = std::make_unique<KinectRenderer>(*mesh, synthetic_intrinsics(), c.kinect);
-  } else {
-    box = build_scene(sc);
-  }
-  const SceneConfig& room = kinect ? mesh->room : sc;
-  const Intrinsics K = kinect ? renderer->intrinsics() : synthetic_intrinsics();
-  const std::vector<Landmark>& landmarks = kinect ? mesh->landmarks : box->landmarks;
-  const PoseAt pose_at = [&](double t) { return camera_pose_at(c.trajectory, room, t, c.frames, c.fps, c.seed); };
-  // The original renderer's poses, frame by frame (the Kinect path is sampled at each stamp instead).
-  const auto poses = kinect ? std::vector<Pose>{} : make_camera_path(c.trajectory, room, c.frames, c.fps, c.seed);
-  RenderOptions ro;
-  ro.noise = c.noise;
-  ro.lighting = c.lighting;
+  const std::unique_ptr<FrameSource> source =
+      kinect ? std::unique_ptr<FrameSource>(std::make_unique<KinectFrames>(c, sc))
+             : std::unique_ptr<FrameSource>(std::make_unique<BoxRoomFrames>(c, sc));
 
   const fs::path tmp = fs::path(out_dir).string() + ".tmp." + std::to_string(::getpid());
   fs::remove_all(tmp);
-  fs::create_directories(tmp / "rgb");
-  fs::create_directories(tmp / "depth");
-  fs::create_directories(tmp / "landmarks");
-
+  for (const char* sub : {"rgb", "depth", "landmarks"}) fs::create_directories(tmp / sub);
   std::vector<double> t_depth, t_colour;
   frame_times(c, kinect, t_depth, t_colour);
-  double render_ms = 0;
-  const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, 1};
-  // Frames in parallel; the renderers' own loops then run on the calling thread (no nested teams).
-#pragma omp parallel for schedule(dynamic) reduction(+ : render_ms)
-  for (long i = 0; i < long(c.frames); ++i) {
-    cv::Mat bgr, depth;
-    Stopwatch w;
-    const uint64_t seed = c.seed * 1000003ULL + uint64_t(i);
-    if (kinect) {
-      renderer->render_depth(pose_at, t_depth[i], c.noise, seed, depth);
-      renderer->render_colour(pose_at, t_colour[i], c.lighting, c.noise, seed, bgr);
-    } else {
-      render_view(*box, K, poses[i], ro, seed, bgr, depth);
-    }
-    render_ms += w.elapsed_ms();
-    cv::imwrite((tmp / "rgb" / (stamp_text(t_colour[i]) + ".png")).string(), bgr, png);
-    cv::imwrite((tmp / "depth" / (stamp_text(t_depth[i]) + ".png")).string(), depth_to_raw16(depth, K.depth_scale), png);
-  }
-  stats.render_ms_per_frame = render_ms / double(c.frames);
-
-  std::string rgb_txt = "# color images\n# synthetic: " + description + "\n# timestamp filename\n";
-  std::string depth_txt = "# depth maps\n# synthetic: " + description + "\n# timestamp filename\n";
-  for (size_t i = 0; i < c.frames; ++i) {
-    rgb_txt += stamp_text(t_colour[i]) + " rgb/" + stamp_text(t_colour[i]) + ".png\n";
-    depth_txt += stamp_text(t_depth[i]) + " depth/" + stamp_text(t_depth[i]) + ".png\n";
-  }
-  write_file_atomic((tmp / "rgb.txt").string(), rgb_txt);
-  write_file_atomic((tmp / "depth.txt").string(), depth_txt);
-  write_ground_truth_file(c, kinect, t_colour, pose_at, poses, (tmp / "groundtruth.txt").string());
-  write_intrinsics_file(K, (tmp / "intrinsics.txt").string());
-  write_landmark_files(landmarks, tmp);
+  stats.render_ms_per_frame = render_frames(c, *source, t_depth, t_colour, tmp);
+  write_frame_lists(tmp, description, t_colour, t_depth);
+  write_ground_truth_file(c, kinect, t_colour, source->pose_at, source->poses, (tmp / "groundtruth.txt").string());
+  write_intrinsics_file(source->K, (tmp / "intrinsics.txt").string());
+  write_landmark_files(source->landmarks, tmp);
   write_file_atomic((tmp / "scene.txt").string(), description + "\n");
-
-  if (fs::path(out_dir).has_parent_path()) fs::create_directories(fs::path(out_dir).parent_path());
-  std::error_code ec;
-  fs::remove_all(out_dir, ec);
-  fs::rename(tmp, out_dir, ec);
-  if (ec) {
-    // Another process generated the same folder meanwhile: keep its copy if it is this config.
-    std::ifstream other(fs::path(out_dir) / "scene.txt");
-    std::string line;
-    fs::remove_all(tmp);
-    if (other && std::getline(other, line) && line == description) {
-      stats.reused = true;
-      return stats;
-    }
-    throw InputError(out_dir + ": cannot replace it with the generated sequence: " + ec.message());
+  if (!replace_folder(tmp, out_dir, description)) {
+    stats.reused = true;
+    return stats;
   }
   stats.total_s = total.elapsed_ms() / 1000.0;
   return stats;

@@ -246,51 +246,26 @@ MeshScene box_room_mesh(const Scene& s) {
   return out;
 }
 
-MeshScene build_mesh_scene(const std::string& name, const SceneConfig& config) {
-  if (name.rfind("mesh:", 0) == 0) {
-    MeshScene out;
-    out.mesh = load_mesh_file(name.substr(5));
-    Vector3f lo = Vector3f::Constant(1e30f), hi = Vector3f::Constant(-1e30f);
-    for (const auto& v : out.mesh.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
-    for (auto& v : out.mesh.vertices) v -= lo;
-    out.room = config;
-    out.room.width = hi.x() - lo.x(), out.room.length = hi.y() - lo.y(), out.room.height = hi.z() - lo.z();
-    return out;
-  }
-  const bool desk = name.rfind("desk-", 0) == 0, clutter = desk || name.rfind("clutter-", 0) == 0;
-  SceneConfig c = config;
-  if (!parse_scene_name(clutter ? "room-" + name.substr(desk ? 5 : 8) : name, c))
-    throw ConfigError("synthetic scene '" + name + "': expected room-WxL[xH], clutter-WxL[xH], desk-WxL[xH] or mesh:FILE");
-  if (!clutter) return box_room_mesh(build_scene(c));
+namespace {
 
-  // Clutter: the room's walls, posters and (fewer) furniture boxes, then the objects below, each near a wall
-  // (within `band` of it, clear of the centre where the hand-held and robot paths run), at a random turn.
-  c.boxes = std::min(c.boxes, 4);
-  MeshScene out = box_room_mesh(build_scene(c));
-  TriangleMesh& m = out.mesh;
-  // Paint: two of the four walls and the ceiling are made nearly plain, as in most real rooms.
-  for (int face : {0, 3, 5}) {
-    Material& wall = m.materials[face];
-    wall.texture = make_plain_texture(wall.texture.cols, wall.texture.rows, wall.texel_m, cv::Scalar(200, 205, 210), 8.0,
-                                      c.seed * 31 + uint64_t(face));
-  }
-  MaterialMaker mk(m, c.seed * 0x9E3779B97F4A7C15ULL + 5);
-  cv::RNG& rng = mk.rng();
-  const float W = float(c.width), L = float(c.length), H = float(c.height);
-  const float band = std::min(1.2f, 0.25f * float(std::min(c.width, c.length)));
-  // A place `inset` from wall `wall` (0: x = 0, 1: x = W, 2: y = 0, 3: y = L) at fraction `s` along it,
-  // facing into the room (the object's +y axis towards the wall) turned by up to `turn` radians.
-  auto at_wall = [&](int wall, float s, float inset, float turn) {
-    const float jitter = float(rng.uniform(-turn, turn));
-    switch (wall) {
-      case 0: return placed(inset, 0.5f + s * (L - 1.f), 0, float(M_PI / 2) + jitter);
-      case 1: return placed(W - inset, 0.5f + s * (L - 1.f), 0, float(-M_PI / 2) + jitter);
-      case 2: return placed(0.5f + s * (W - 1.f), inset, 0, float(M_PI) + jitter);
-      default: return placed(0.5f + s * (W - 1.f), L - inset, 0, jitter);
-    }
-  };
-  auto in_band = [&](float margin) { return float(rng.uniform(double(margin), double(std::max(margin, band - margin)))); };
+/// A mesh file as the scene: moved so that its bounding box starts at the origin, which is the room the
+/// camera paths move in.
+MeshScene loaded_mesh_scene(const std::string& file, const SceneConfig& config) {
+  MeshScene out;
+  out.mesh = load_mesh_file(file);
+  Vector3f lo = Vector3f::Constant(1e30f), hi = Vector3f::Constant(-1e30f);
+  for (const auto& v : out.mesh.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  for (auto& v : out.mesh.vertices) v -= lo;
+  out.room = config;
+  out.room.width = hi.x() - lo.x(), out.room.length = hi.y() - lo.y(), out.room.height = hi.z() - lo.z();
+  return out;
+}
 
+/// The clutter scenes' objects, each placed by `at_wall` (a wall, a fraction along it, an inset and a turn)
+/// at a depth `in_band` draws; every draw comes from `rng` in this order, so a seed gives one room.
+template <class AtWall, class InBand>
+void add_clutter_objects(TriangleMesh& m, MaterialMaker& mk, cv::RNG& rng, float H, const AtWall& at_wall,
+                         const InBand& in_band) {
   for (int k = 0; k < 2; ++k) {  // tables, with things on them
     const Eigen::Isometry3f T = at_wall(rng.uniform(0, 4), float(rng.uniform(0.1, 0.9)), in_band(0.45f), 0.6f);
     add_table(m, mk, T, 1.2f, 0.7f, 0.74f);
@@ -330,6 +305,47 @@ MeshScene build_mesh_scene(const std::string& name, const SceneConfig& config) {
     const Eigen::Isometry3f T = at_wall(rng.uniform(0, 4), rng.uniform(0, 2) ? 0.02f : 0.98f, 0.45f, 0.f);
     add_cylinder(m, T, 0.2f, H, 96, mk.random(H));
   }
+}
+
+}  // namespace
+
+MeshScene build_mesh_scene(const std::string& name, const SceneConfig& config) {
+  if (name.rfind("mesh:", 0) == 0) return loaded_mesh_scene(name.substr(5), config);
+  const bool desk = name.rfind("desk-", 0) == 0, clutter = desk || name.rfind("clutter-", 0) == 0;
+  SceneConfig c = config;
+  if (!parse_scene_name(clutter ? "room-" + name.substr(desk ? 5 : 8) : name, c))
+    throw ConfigError("synthetic scene '" + name + "': expected room-WxL[xH], clutter-WxL[xH], desk-WxL[xH] or mesh:FILE");
+  if (!clutter) return box_room_mesh(build_scene(c));
+
+  // Clutter: the room's walls, posters and (fewer) furniture boxes, then the objects below, each near a wall
+  // (within `band` of it, clear of the centre where the hand-held and robot paths run), at a random turn.
+  c.boxes = std::min(c.boxes, 4);
+  MeshScene out = box_room_mesh(build_scene(c));
+  TriangleMesh& m = out.mesh;
+  // Paint: two of the four walls and the ceiling are made nearly plain, as in most real rooms.
+  for (int face : {0, 3, 5}) {
+    Material& wall = m.materials[face];
+    wall.texture = make_plain_texture(wall.texture.cols, wall.texture.rows, wall.texel_m, cv::Scalar(200, 205, 210), 8.0,
+                                      c.seed * 31 + uint64_t(face));
+  }
+  MaterialMaker mk(m, c.seed * 0x9E3779B97F4A7C15ULL + 5);
+  cv::RNG& rng = mk.rng();
+  const float W = float(c.width), L = float(c.length), H = float(c.height);
+  const float band = std::min(1.2f, 0.25f * float(std::min(c.width, c.length)));
+  // A place `inset` from wall `wall` (0: x = 0, 1: x = W, 2: y = 0, 3: y = L) at fraction `s` along it,
+  // facing into the room (the object's +y axis towards the wall) turned by up to `turn` radians.
+  auto at_wall = [&](int wall, float s, float inset, float turn) {
+    const float jitter = float(rng.uniform(-turn, turn));
+    switch (wall) {
+      case 0: return placed(inset, 0.5f + s * (L - 1.f), 0, float(M_PI / 2) + jitter);
+      case 1: return placed(W - inset, 0.5f + s * (L - 1.f), 0, float(-M_PI / 2) + jitter);
+      case 2: return placed(0.5f + s * (W - 1.f), inset, 0, float(M_PI) + jitter);
+      default: return placed(0.5f + s * (W - 1.f), L - inset, 0, jitter);
+    }
+  };
+  auto in_band = [&](float margin) { return float(rng.uniform(double(margin), double(std::max(margin, band - margin)))); };
+
+  add_clutter_objects(m, mk, rng, H, at_wall, in_band);
   if (desk) {  // an office's carpet: nearly plain, as on fr1's recordings
     Material& floor = m.materials[4];
     floor.texture = make_plain_texture(floor.texture.cols, floor.texture.rows, floor.texel_m, cv::Scalar(95, 100, 105), 10.0,
