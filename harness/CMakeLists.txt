@@ -44,7 +44,7 @@ target_link_libraries(rgbd_registry PUBLIC rgbd_method nlohmann_json::nlohmann_j
 rgbd_folder_library(rgbd_synth synth)
 target_link_libraries(rgbd_synth PUBLIC rgbd_io rgbd_synth_config PRIVATE embree assimp::assimp)
 
-# Rank 2, metrics: ATE, RPE, per-pair errors, statistics and intervals (../shared/METRICS.md).
+# Rank 2, metrics: ATE, RPE, per-pair errors, statistics and intervals (docs/metrics.md).
 rgbd_folder_library(rgbd_metrics metrics)
 target_link_libraries(rgbd_metrics PUBLIC rgbd_io)
 

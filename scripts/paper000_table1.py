@@ -14,7 +14,6 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import markdown  # noqa: E402
 from atomic import write_atomic  # noqa: E402
-import splits  # noqa: E402
 
 # Paper 000, Table I (8-core i7): frames -> (serial s, parallel s, speedup, efficiency %).
 PAPER = {2: (16, 18, 0.89, 11.11), 3: (53, 29, 1.83, 22.84), 4: (73, 31, 2.35, 29.44), 5: (112, 38, 2.95, 36.84),
@@ -59,19 +58,18 @@ def main(results):
            "parallel ratio (the CI gate's definition), so it need not equal the ratio of the two medians. Paper: "
            "8-core i7 (its Table I).", ""]
     tables, marked = table(results)
+    summary = markdown.summary(results)
     for seq, by_n in sorted(tables.items()):
         # Each row marked by its own split: the first 24 frames (every 5th) of fr1/xyz lie in its tune half,
         # 32 and 40 frames reach into the test half (mixed).
-        rows = [[splits.mark("%d" % n, split), "%.2f" % s, "%.2f" % p, "%.2f" % speedup, "%.1f" % eff,
+        rows = [[markdown.marked("%d" % n, split, summary), "%.2f" % s, "%.2f" % p, "%.2f" % speedup, "%.1f" % eff,
                  *PAPER.get(n, ("–",) * 4)] for n, s, p, speedup, eff, _, split in by_n]
         out += ["## " + seq, ""]
         out += markdown.table(["# frames", "serial [s]", "parallel [s]", "speedup", "efficiency [%]", "paper serial [s]",
                                "paper parallel [s]", "paper speedup", "paper efficiency [%]"], "r" * 9, rows)
         out.append("")
-    if "tune" in marked:
-        out += [splits.NOTE, ""]
-    if "mixed" in marked:
-        out += [splits.MIXED_NOTE, ""]
+    for note in markdown.notes(marked, summary):
+        out += [note, ""]
     write_atomic(os.path.join(results, "table1.md"), "\n".join(out) + "\n")
     print("\n".join(out))
     try:

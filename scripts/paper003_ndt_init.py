@@ -15,7 +15,6 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import markdown  # noqa: E402
 from atomic import write_atomic  # noqa: E402
-import splits  # noqa: E402
 
 
 def variants(results):
@@ -24,11 +23,12 @@ def variants(results):
     truth), the pairs' median errors (cm, deg), ATE (m; None when not computed) and the median NDT thread time
     per pair (ms; None without an NDT stage). The reproduction report reads these, not the Markdown."""
     out = []
+    marked = {d["dataset"]: d["marked"] for d in markdown.summary(results).get("datasets", [])}
     for r in csv.DictReader(open(os.path.join(results, "runs.csv"))):
         if r["status"] != "ok":
             continue
         ok, gt = int(r["pairs_gt_ok"]), int(r["pairs_with_gt"])
-        out.append({"dataset": splits.mark(r["dataset"], r.get("split")), "split": r.get("split"), "variant": r["method"],
+        out.append({"dataset": marked.get(r["dataset"], r["dataset"]), "split": r.get("split"), "variant": r["method"],
                     "ok": ok, "gt": gt, "success": ok / gt if gt else None,
                     "trans_cm": float(r["pair_trans_err_median_cm"]), "rot_deg": float(r["pair_rot_err_median_deg"]),
                     "ate_m": float(r["ate_rmse_m"]) if r["ate_rmse_m"] else None,
@@ -50,10 +50,8 @@ def main(results):
                      f"{v['rot_deg']:.2f}", f"{ate:.2f}", "-" if v["ndt_ms"] is None else f"{v['ndt_ms']:.1f}"])
     out += markdown.table(["dataset", "variant", "pairs ok / with GT", "success [%]", "median trans err [cm]",
                            "median rot err [deg]", "ATE RMSE [cm]", "NDT ms / pair"], "llrrrrrr", rows)
-    if any(v["split"] == "tune" for v in table):
-        out += ["", splits.NOTE]
-    if any(v["split"] == "mixed" for v in table):
-        out += ["", splits.MIXED_NOTE]
+    for note in markdown.notes({v["split"] for v in table}, markdown.summary(results)):
+        out += ["", note]
     path = os.path.join(results, "ndt_init.md")
     write_atomic(path, "\n".join(out) + "\n")
     print("wrote " + path)

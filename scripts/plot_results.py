@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
-"""Plots of one results folder, drawn by `rgbd-bench report RESULTS` (which first writes
-plots/trajectory_errors.csv: the ATE's aligned positions, computed in C++ with the TUM tools' rules).
+"""Plots of one results folder, drawn by `rgbd-bench report RESULTS` as its last step. The harness first
+writes every number the figures show that is not a column of its tables: plots/trajectory_errors.csv (the
+ATE's aligned positions, with the TUM tools' rules), plots/trajectory_ate.csv (each run's ATE RMSE),
+plots/pair_error_medians.csv (the per-pair ranking) and summary.json (speedups, stage medians, frames).
+This script computes no statistic: it selects, sorts and draws.
 
 Each figure is written as PNG and SVG under RESULTS/plots/, only from numbers in the folder's files:
   trajectory_<dataset>   top-down view, ground truth and each method's aligned estimate
@@ -36,7 +39,6 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import harness_stats as hs  # noqa: E402
 import plot_pairwise  # noqa: E402
 
 WRITTEN = []
@@ -137,7 +139,9 @@ def ranked(methods, score):
     return sorted(methods, key=lambda m: (score(m) is None, score(m) if score(m) is not None else 0))
 
 
-def trajectories(rows, out, keys=None):
+def trajectories(rows, out, keys=None, ates=None):
+    """`ates`: {(method, dataset): ATE RMSE [m]} of the runs drawn (plots/trajectory_ate.csv)."""
+    ates = ates or {}
     by_dataset = defaultdict(lambda: defaultdict(list))
     for r in rows:
         by_dataset[r["dataset"]][r["method"]].append(r)
@@ -154,7 +158,7 @@ def trajectories(rows, out, keys=None):
         names = "xyz"
         st = styles(list(methods), keys)
         lim = trajectory_limits([p[ax_a] for p in gt], [p[ax_b] for p in gt])
-        rms = {m: hs.rmse(float(r["err_m"]) for r in rs) for m, rs in methods.items()}
+        rms = {m: ates.get((m, dataset)) for m in methods}
         order = ranked(list(methods), lambda m: rms[m])
         est = {m: ([float(r[f"est_{names[ax_a]}"]) for r in rs], [float(r[f"est_{names[ax_b]}"]) for r in rs])
                for m, rs in methods.items()}
@@ -225,7 +229,9 @@ def serial_first(rows):
     return [r for r in rows if int(r["threads"]) == lowest[(r["method"], r["dataset"])] and r["repeat"] == "0"]
 
 
-def pair_errors(rows, out, keys=None):
+def pair_errors(rows, out, keys=None, medians=None):
+    """`medians`: {(dataset, method): the error the harness ranks the method by} (plots/pair_error_medians.csv)."""
+    medians = medians or {}
     rows = [r for r in serial_first(rows) if r.get("has_gt") == "1"]
     counts = defaultdict(int)
     for r in rows:
@@ -239,12 +245,7 @@ def pair_errors(rows, out, keys=None):
         if len(mine) < 2:
             continue
 
-        def median_error(m):
-            v = sorted(num(r["trans_err_cm"]) if r["method_ok"] == "1" and num(r["trans_err_cm"]) is not None
-                       else math.inf for r in mine if r["method"] == m)
-            return v[len(v) // 2] if v else None
-
-        order = ranked(methods, median_error)
+        order = ranked(methods, lambda m: medians.get((dataset, m)))
         best = order[:MAX_LINES]
         st = styles(methods, keys)
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
@@ -269,13 +270,13 @@ def pair_errors(rows, out, keys=None):
         save(fig, out, f"pair_error_{dataset}")
 
 
-def median_of(rows, key):
-    values = [num(r.get(key)) for r in rows]
-    values = [v for v in values if v is not None]
-    return hs.median(values) if values else None
+def summary_cells(summary):
+    """{(method, dataset, threads): summary.json's cell}."""
+    return {(c["method"], c["dataset"], c["threads"]): c for c in (summary or {}).get("cells", [])}
 
 
-def stage_times(runs, out):
+def stage_times(runs, out, summary):
+    cells = summary_cells(summary)
     ok = [r for r in runs if r["status"] == "ok"]
     stages = [k for k in (ok[0].keys() if ok else []) if k.startswith(("ms_per_frame.", "ms_per_pair."))]
     shown = shown_datasets({r["dataset"]: num(r["frames"]) or 0 for r in ok})
@@ -286,14 +287,17 @@ def stage_times(runs, out):
         lowest = min(int(r["threads"]) for r in mine)
         mine = [r for r in mine if int(r["threads"]) == lowest]
         methods = list(dict.fromkeys(r["method"] for r in mine))
-        used = [s for s in stages if any(median_of([r for r in mine if r["method"] == m], s) for m in methods)]
+        def median_of(m, s):  # the stage's median over the repeats, summary.json's
+            return cells.get((m, dataset, lowest), {}).get("stage_ms", {}).get(s)
+
+        used = [s for s in stages if any(median_of(m, s) for m in methods)]
         if not used:
             continue
         cmap = plt.get_cmap("tab20")
         fig, ax = plt.subplots(figsize=(max(6, 0.55 * len(methods) + 3) + 2.5, 4.8))
         bottom = [0.0] * len(methods)
         for i, s in enumerate(used):
-            h = [median_of([r for r in mine if r["method"] == m], s) or 0.0 for m in methods]
+            h = [median_of(m, s) or 0.0 for m in methods]
             kind, name = s.split(".", 1)
             ax.bar(range(len(methods)), h, bottom=bottom, color=cmap(i % 20),
                    label=f"{name} (per {'frame' if kind == 'ms_per_frame' else 'pair'})")
@@ -312,7 +316,8 @@ def speedups(runs, out, summary):
     groups = defaultdict(list)
     for r in ok:
         groups[(r["method"], r["dataset"], int(r["threads"]))].append(r)
-    frames = {(m, d): median_of(v, "frames") for (m, d, _), v in groups.items()}
+    cells = summary_cells(summary)
+    frames = {(m, d): cells.get((m, d, t), {}).get("accuracy", {}).get("frames") for (m, d, t) in groups}
     # The speedup as summary.json gives it (the harness's one definition: the median of each repeat's own
     # serial / parallel ratio), never recomputed here.
     series = defaultdict(dict)  # (method, dataset) -> threads -> speedup
@@ -413,11 +418,15 @@ def main(results):
     os.makedirs(out, exist_ok=True)
     runs = read(os.path.join(results, "runs.csv"))
     keys = {r["method"]: r.get("method_key", r["method"]) for r in runs}
-    trajectories(read(os.path.join(out, "trajectory_errors.csv")), out, keys)
-    pair_errors(read(os.path.join(results, "pairs.csv")), out, keys)
-    stage_times(runs, out)
     summary_path = os.path.join(results, "summary.json")
-    speedups(runs, out, json.load(open(summary_path)) if os.path.exists(summary_path) else None)
+    summary = json.load(open(summary_path)) if os.path.exists(summary_path) else None
+    ates = {(r["method"], r["dataset"]): num(r["ate_rmse_m"]) for r in read(os.path.join(out, "trajectory_ate.csv"))}
+    trajectories(read(os.path.join(out, "trajectory_errors.csv")), out, keys, ates)
+    medians = {(r["dataset"], r["method"]): float(r["median_trans_err_cm"])
+               for r in read(os.path.join(out, "pair_error_medians.csv"))}
+    pair_errors(read(os.path.join(results, "pairs.csv")), out, keys, medians)
+    stage_times(runs, out, summary)
+    speedups(runs, out, summary)
     pairwise = read(os.path.join(results, "pairwise.csv"))
     outliers(pairwise, out)
     if any(r.get("magnitude") for r in pairwise) and len({r["magnitude"] for r in pairwise}) > 1:

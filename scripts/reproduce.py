@@ -31,14 +31,13 @@ usage: /usr/bin/python3 scripts/reproduce.py [--quick] [--only NAME[,NAME]] [--j
 """
 import argparse
 import csv
+import json
 import os
 import subprocess
 import sys
 import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
-
-import yaml
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(REPO, "scripts"))
@@ -101,19 +100,23 @@ def first_command(step, root, bench, quick):
     return out, first
 
 
-def one_thread(step, quick):
-    """Whether every cell of a `run` step runs on one thread: its experiment's `threads` (its profile's where
-    that sets one; the harness's default is 1) is 1. Such steps may share the machine with each other."""
+def plan(bench, name, profile=None):
+    """The experiment's expansion as the harness reads it (`rgbd-bench plan --json`): threads, datasets with
+    their splits, methods, cells. The experiment file itself is the harness's to read."""
+    command = [os.path.join(REPO, bench), "plan", os.path.join("experiments", name + ".yaml"), "--json"]
+    done = subprocess.run(command + (["--profile", profile] if profile else []), cwd=REPO, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise SystemExit(f"{' '.join(command)}: {done.stderr.strip() or 'exit %d' % done.returncode}")
+    return json.loads(done.stdout)
+
+
+def one_thread(step, quick, bench):
+    """Whether every cell of a `run` step runs on one thread: the thread counts its plan gives (its profile's
+    where that sets them) are [1]. Such steps may share the machine with each other."""
     name, kind, _, full_profile = step
     if kind != "run":
         return False
-    with open(os.path.join(REPO, "experiments", name + ".yaml")) as f:
-        config = yaml.safe_load(f) or {}
-    threads = config.get("threads", 1)
-    profile = "quick" if quick else full_profile
-    if profile:
-        threads = ((config.get("profiles") or {}).get(profile) or {}).get("threads", threads)
-    return [int(t) for t in (threads if isinstance(threads, list) else [threads])] == [1]
+    return plan(bench, name, "quick" if quick else full_profile)["threads"] == [1]
 
 
 def reusable(step, root, bench, quick, times, repo=REPO):
@@ -250,7 +253,7 @@ def main():
                 reason = None if args.force else reusable(step, root, args.bench, args.quick, times)
                 return (reason,) + run_step(step, root, args.bench, args.quick, step_log, reason)
 
-            shared = [s for s in steps if args.jobs > 1 and one_thread(s, args.quick)]
+            shared = [s for s in steps if args.jobs > 1 and one_thread(s, args.quick, args.bench)]
             # Side by side, each into a log of its own (the commands write to it directly), appended in step order.
             logs = {s[0]: tempfile.TemporaryFile("w+") for s in shared}
             with ThreadPoolExecutor(max_workers=args.jobs) as pool:

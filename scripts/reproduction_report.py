@@ -14,11 +14,9 @@ import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import harness_stats as hs  # noqa: E402
 import markdown  # noqa: E402
 import paper000_table1  # noqa: E402
 import paper003_ndt_init  # noqa: E402
-import splits  # noqa: E402
 
 HEADER = """# Reproducing the five papers
 
@@ -245,7 +243,9 @@ def paper000(rep):
     tables, _ = (paper000_table1.table(table1) if os.path.exists(os.path.join(table1, "summary.json"))
                  else ({}, set()))
     # Each sequence's 40-frame row (frames, serial s, parallel s, speedup, efficiency %, threads, split).
-    last = [(splits.mark(seq, row[6]), row) for seq, rows in sorted(tables.items()) for row in rows if row[0] == 40]
+    summary = markdown.summary(table1)
+    last = [(markdown.marked(seq, row[6], summary), row) for seq, rows in sorted(tables.items()) for row in rows
+            if row[0] == 40]
     rep.add("## Paper 000: parallel 3D modelling with a Kinect (`sift_fpfh_icp`)\n")
     claims_section(rep, "000")
     rep.add("**Claim.** Running the seven per-frame modules (filtering, normals, 3D SIFT, FPFH, matching, RANSAC, "
@@ -344,10 +344,11 @@ def paper002(rep):
     if pairs:
         rep.add("Matches before and after the depth check (medians over the frame pairs, `pairs.csv`):\n")
         rows = []
+        # The harness's medians over each method's pairs (summary.json `pairs`, from pairs.csv).
+        counts = {m["method"]: m["counts"] for m in markdown.summary(f).get("pairs", [])}
         for method in dict.fromkeys(p["method"] for p in pairs):
-            mine = [p for p in pairs if p["method"] == method]
-            med = lambda k: num(hs.median(float(p[k]) for p in mine if p.get(k)), digits=0) if any(
-                p.get(k) for p in mine) else "n/a"
+            mine = counts.get(method, {})
+            med = lambda k: num(mine[k]["median"], digits=0) if k in mine else "n/a"
             rows.append([method, med('count.matches_descriptor'), med('count.matches_with_depth')])
         rep.add("\n".join(markdown.table(["method", "descriptor matches", "with valid depth"], "lrr", rows)))
         rep.add("")

@@ -19,6 +19,7 @@ TESTS=(
   clang libclang-rt-14-dev libomp-14-dev   # libFuzzer and the sanitizers of scripts/fuzz.sh (libomp: clang's OpenMP)
   slurm-wlm munge   # the single-node Slurm cluster of tests/slurm_array.sh
   chromium   # report.html in a real browser (CTest web.review_page_in_chromium; Node and npm are the machine's own)
+  clang-format-14   # the style check of scripts/format_check.sh (CTest format.clang_format)
 )
 case "${1:-all}" in
   main) PACKAGES=("${MAIN[@]}") ;;

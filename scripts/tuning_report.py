@@ -15,7 +15,9 @@ declared rule chooses:
   pairs within the thresholds.
 
 Every run must be on the tune split (runs.csv `split`, from experiments/splits.yaml): a sweep that touches
-other data is refused, so no default is chosen on the numbers that are then published.
+other data is refused, so no default is chosen on the numbers that are then published. Every number comes
+from summary.json's `sweeps` (the harness's ATE per column, score and pairs per value); this script applies
+the tie rule and lays the table out.
 Writes RESULTS/tuning.md and, with matplotlib, RESULTS/plots/tuning_<key>_<param>.png.
 usage: /usr/bin/python3 scripts/tuning_report.py RESULTS_DIR [--rgbd-bench build/rgbd-bench]
 """
@@ -27,7 +29,6 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import harness_stats as hs  # noqa: E402
 import markdown  # noqa: E402
 
 TIE = 0.02  # relative ATE difference below which two values are tied
@@ -46,18 +47,17 @@ def defaults(binary):
     return {(m["key"], p["name"]): p["default"] for m in json.loads(out) for p in m["parameters"]}
 
 
-def accuracy(results):
-    """{(method label, dataset): ATE RMSE [m]} from summary.json (the harness's per-cell accuracy, the same for
-    every repeat and thread count: it is deterministic), NaN where the cell has none."""
+def sweeps(results):
+    """summary.json's `sweeps` (the harness writes it with the tables: `rgbd-bench report` rebuilds it)."""
     path = os.path.join(results, "summary.json")
     if not os.path.exists(path):
         raise SystemExit(f"{path}: missing (the harness writes it with the tables: rebuild them with `rgbd-bench report "
                          f"{results}`)")
-    out = {}
-    for c in json.load(open(path))["cells"]:
-        ate = (c.get("accuracy") or {}).get("ate_rmse_m")
-        out[(c["method"], c["dataset"])] = math.nan if ate is None else float(ate)
-    return out
+    return json.load(open(path)).get("sweeps", [])
+
+
+def finite(x):
+    return math.nan if x is None else float(x)
 
 
 def choose(points, default):
@@ -94,17 +94,8 @@ def main(argv):
             print(f"refused: {m} ran on {d} (split '{s or 'unlisted'}'), not on the tune split", file=sys.stderr)
         return 1
     known = defaults(binary)
-    hs.use(binary)
-    ate = accuracy(results)
-    sweeps = {}  # (key, param) -> {value: [rows]}
-    for r in runs:
-        if not r.get("sweep_parameter"):
-            continue
-        # A column per (entry, dataset): the entry's own label when it is not the bare key (a variant).
-        variant = r["sweep_of"] + " " if r["sweep_of"] != r["method_key"] else ""
-        r = dict(r, column=variant + r["dataset"])
-        sweeps.setdefault((r["method_key"], r["sweep_parameter"]), {}).setdefault(r["sweep_value"], []).append(r)
-    if not sweeps:
+    found = sweeps(results)
+    if not found:
         print(f"{results}: runs.csv has no sweep columns (no `sweep:` entry, or a folder written before experiments "
               "could declare one: re-run its experiment)", file=sys.stderr)
         return 1
@@ -114,27 +105,15 @@ def main(argv):
           f"lowest score wins, scores within {100 * TIE:.0f}% of it are tied, and a tie keeps the current default "
           "(else the value with more pairs within the thresholds).", ""]
     changes = []
-    for (key, param), values in sweeps.items():
+    for sweep in found:
+        key, param, datasets = sweep["method_key"], sweep["parameter"], sweep["columns"]
         default = known.get((key, param), "?")
-        datasets = list(dict.fromkeys(r["column"] for rs in values.values() for r in rs))
-        points = []
-        ordered = sorted(values.items(), key=lambda kv: (number(kv[0]), kv[0]))
-        per_value = {}
-        for value, rs in ordered:
-            cells = {r["column"]: (r["method"], r["dataset"]) for r in rs if r["status"] == "ok"}
-            per_value[value] = [ate.get(cells[d], math.nan) if d in cells else math.nan for d in datasets]
-        best = [min((per_value[v][i] for v, _ in ordered if math.isfinite(per_value[v][i])), default=float("nan"))
-                for i in range(len(datasets))]
-        rows = []
-        for value, rs in ordered:
-            per = per_value[value]
-            rel = [x / b for x, b in zip(per, best) if math.isfinite(x) and math.isfinite(b) and b > 0]
-            score = hs.median(rel) if len(rel) == len(per) and rel else float("nan")
-            ok = sum(number(r["pairs_gt_ok"]) for r in rs if r["status"] == "ok")
-            with_gt = sum(number(r["pairs_with_gt"]) for r in rs if r["status"] == "ok")
-            success = ok / with_gt if with_gt else float("nan")
-            points.append((value, score, success))
-            rows.append((value, per, score, ok, with_gt))
+        points, rows = [], []
+        for v in sweep["values"]:
+            per, score = [finite(x) for x in v["ate_rmse_m"]], finite(v["score"])
+            ok, with_gt = finite(v["pairs_gt_ok"]), finite(v["pairs_with_gt"])
+            points.append((v["value"], score, ok / with_gt if with_gt else float("nan")))
+            rows.append((v["value"], per, score, ok, with_gt))
         chosen = choose(points, default)
         md += [f"## {key}: {param} (default {default})", ""]
         lines = []

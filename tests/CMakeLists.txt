@@ -76,6 +76,11 @@ set_tests_properties(layering.architecture_document PROPERTIES PASS_REGULAR_EXPR
 add_test(NAME layering.function_length
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/function_length.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(layering.function_length PROPERTIES PASS_REGULAR_EXPRESSION "function length: PASS")
+# The C++ sources against .clang-format (Debian's clang-format 14). Registered and reporting; it fails on an
+# unformatted file once scripts/format_check.sh's STRICT default is 1, after the tree's formatting commit.
+add_test(NAME format.clang_format COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/format_check.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(format.clang_format PROPERTIES PASS_REGULAR_EXPRESSION "format check: (PASS|REPORTED)"
+                     SKIP_RETURN_CODE 77)
 add_test(NAME layering.function_length_catches_a_long_one COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/function_length.py --self-test)
 set_tests_properties(layering.function_length_catches_a_long_one PROPERTIES PASS_REGULAR_EXPRESSION "self-test: PASS")
 
@@ -119,7 +124,7 @@ add_test(NAME cli.generate_and_run COMMAND sh -c
    $<TARGET_FILE:rgbd-bench> report ${CMAKE_BINARY_DIR}/cli_run")
 set_tests_properties(cli.generate_and_run PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*report.md")
 
-# ATE / RPE digit for digit against an independent numpy implementation of ../shared/METRICS.md.
+# ATE / RPE digit for digit against an independent numpy implementation of the rules in docs/metrics.md.
 add_test(NAME metrics.cross_check_numpy
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reference/cross_check.sh $<TARGET_FILE:rgbd-bench> ${CMAKE_BINARY_DIR}/cross_check)
 set_tests_properties(metrics.cross_check_numpy PROPERTIES SKIP_RETURN_CODE 77)

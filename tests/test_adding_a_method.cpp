@@ -80,7 +80,7 @@ methods:
 )", "add_a_method.yaml", resolve_data_root(), out + "/data");
   ExperimentFlags flags;
   flags.progress = false;
-  flags.report = write_report;  // report.md, as the command line writes it after the tables
+  flags.report = write_run_report;  // report.md, as the command line writes it after the tables
   EXPECT_EQ(run_experiment(ex, registry, out, flags), 0u);
 
   const CsvTable runs = read_csv(out + "/runs.csv");

@@ -1,4 +1,4 @@
-// associate.py semantics (../shared/METRICS.md, "Association") and TUM list parsing.
+// associate.py semantics (docs/metrics.md, "Matching stamps") and TUM list parsing.
 #include <fstream>
 
 #include <gtest/gtest.h>

@@ -42,7 +42,7 @@ Experiment experiment(const std::string& out) {
 ExperimentFlags quiet() {
   ExperimentFlags f;
   f.progress = false;
-  f.report = write_report;  // report.md, as the command line writes it after the tables
+  f.report = write_run_report;  // report.md, as the command line writes it after the tables
   return f;
 }
 

@@ -1,4 +1,4 @@
-// ATE / RPE with the TUM scripts' semantics (../shared/METRICS.md) on hand-computed cases.
+// ATE / RPE with the TUM scripts' semantics (docs/metrics.md) on hand-computed cases.
 #include <cmath>
 
 #include <gtest/gtest.h>

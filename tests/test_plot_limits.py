@@ -18,14 +18,20 @@ def write_folder(root, methods):
         f.write("method,method_key,dataset,threads,repeat,status,frames,total_s\n")
         for m, key, _ in methods:
             f.write(f"{m},{key},room,1,0,ok,40,1.0\n")
-    with open(os.path.join(root, "plots", "trajectory_errors.csv"), "w") as f:
+    # What the harness writes for the plots: the aligned positions and each run's ATE RMSE (here the test's own).
+    with open(os.path.join(root, "plots", "trajectory_errors.csv"), "w") as f, \
+            open(os.path.join(root, "plots", "trajectory_ate.csv"), "w") as ates:
         f.write("method,dataset,stamp,t_s,gt_x,gt_y,gt_z,est_x,est_y,est_z,err_m\n")
+        ates.write("method,dataset,ate_rmse_m\n")
         for m, _, offset in methods:
+            errors = []
             for k in range(40):  # the truth: a 1 m x 0.5 m ellipse in x-z
                 g = (0.5 * math.cos(k / 40 * 2 * math.pi), 0.0, 0.25 * math.sin(k / 40 * 2 * math.pi))
                 e = (g[0] + offset(k), g[1], g[2] + 0.5 * offset(k))
                 err = math.dist(g, e)
+                errors.append(err)
                 f.write(f"{m},room,{k / 30:.6f},{k / 30:.4f},{g[0]},{g[1]},{g[2]},{e[0]},{e[1]},{e[2]},{err}\n")
+            ates.write(f"{m},room,{math.sqrt(sum(x * x for x in errors) / len(errors))}\n")
 
 
 def check(methods, diverged):

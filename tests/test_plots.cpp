@@ -13,6 +13,7 @@
 #include "harness/metrics/ate.hpp"
 #include "harness/io/csv.hpp"
 #include "harness/report/plots.hpp"
+#include "harness/results/result_maps.hpp"
 #include "test_support.hpp"
 
 namespace rgbd {
@@ -50,7 +51,7 @@ std::string results_folder(Trajectory& truth) {
 TEST(Plots, PerFrameErrorsAreTheAtesResiduals) {
   Trajectory truth;
   const std::string dir = results_folder(truth);
-  EXPECT_EQ(write_trajectory_errors(dir, ""), 2u);
+  EXPECT_EQ(write_trajectory_errors(dir, results_datasets(dir, "")), 2u);
   const CsvTable t = read_csv(dir + "/plots/trajectory_errors.csv");
   ASSERT_EQ(t.rows.size(), 18u);
   double sq = 0;
@@ -70,6 +71,29 @@ TEST(Plots, PerFrameErrorsAreTheAtesResiduals) {
   EXPECT_GT(ate.error.rmse, 0.005);
   EXPECT_NEAR(std::sqrt(sq / n), ate.error.rmse, 1e-6);
   EXPECT_NEAR(std::stod(t.rows.back()[t.column("t_s")]), truth.back().stamp - truth.front().stamp, 1e-4);
+  // The ATE the plots rank and label the runs by is the harness's, not recomputed from the rounded rows.
+  const CsvTable ates = read_csv(dir + "/plots/trajectory_ate.csv");
+  ASSERT_EQ(ates.rows.size(), 2u);
+  for (const auto& r : ates.rows)
+    if (r[ates.column("method")] == "noisy") EXPECT_EQ(std::stod(r[ates.column("ate_rmse_m")]), ate.error.rmse);
+}
+
+// The per-pair plots rank methods by the middle pair's error of the serial first repeat, a failed pair
+// counting as infinite: written by the harness beside the plots, so the script only sorts and draws.
+TEST(Plots, PairErrorMediansRankBySerialFirstRepeatsWithFailuresLast) {
+  const std::string dir = test::scratch_dir("pair_medians");
+  std::ofstream(dir + "/pairs.csv")
+      << "method,dataset,threads,repeat,has_gt,method_ok,trans_err_cm\n"
+         "a,d,1,0,1,1,3.0\na,d,1,0,1,1,1.0\na,d,1,0,1,0,0.5\na,d,1,0,1,1,2.0\n"  // failed 0.5 counts as inf
+         "a,d,2,0,1,1,9.0\na,d,1,1,1,1,9.0\na,d,1,0,0,1,9.0\n"                  // other threads, repeat, no truth
+         "b,d,1,0,1,1,4.5\n";
+  write_pair_error_medians(dir);
+  const CsvTable t = read_csv(dir + "/plots/pair_error_medians.csv");
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0][t.column("method")], "a");
+  EXPECT_EQ(t.rows[0][t.column("pairs")], "4");
+  EXPECT_EQ(t.rows[0][t.column("median_trans_err_cm")], "3.0");  // sorted 1, 2, 3, inf: the upper middle one
+  EXPECT_EQ(t.rows[1][t.column("median_trans_err_cm")], "4.5");
 }
 
 TEST(Plots, AFailingPlotterIsReportedAndLosesNothing) {
@@ -77,7 +101,7 @@ TEST(Plots, AFailingPlotterIsReportedAndLosesNothing) {
   const std::string dir = results_folder(truth);
   const std::string runs_before = test::read_text(dir + "/runs.csv");
   setenv("RGBD_BENCH_PLOT_SCRIPT", (dir + "/no_such_script.py").c_str(), 1);
-  const PlotOutcome o = draw_plots(dir, "");
+  const PlotOutcome o = draw_plots(dir, results_datasets(dir, ""));
   unsetenv("RGBD_BENCH_PLOT_SCRIPT");
   EXPECT_FALSE(o.ok);
   EXPECT_NE(o.message.find("no_such_script.py"), std::string::npos) << o.message;
@@ -94,7 +118,7 @@ TEST(Plots, TheScriptDrawsTheTrajectoryAndErrorFigures) {
   }
   Trajectory truth;
   const std::string dir = results_folder(truth);
-  const PlotOutcome o = draw_plots(dir, "");
+  const PlotOutcome o = draw_plots(dir, results_datasets(dir, ""));
   ASSERT_TRUE(o.ok) << o.message;
   for (const char* f : {"trajectory_tiny", "ate_time_tiny"}) {
     EXPECT_TRUE(fs::exists(dir + "/plots/" + f + ".png")) << f;

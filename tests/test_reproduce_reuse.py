@@ -72,19 +72,25 @@ with tempfile.TemporaryDirectory() as repo:
     meta["git"]["dirty"] = True
     write(repo, out + "/meta.json", json.dumps(meta))
     checks["runs when made from a dirty tree"] = not reused()
+# The thread counts come from the harness's own reading of the experiment (`rgbd-bench plan --json`).
+BENCH = os.path.abspath(os.environ.get("RGBD_BENCH") or os.path.join(reproduce.REPO, "build", "rgbd-bench"))
+if not os.access(BENCH, os.X_OK):
+    print(f"FAIL: {BENCH} is not built (the one-thread checks ask its plan)")
+    sys.exit(1)
 by_name = {s[0]: s for s in reproduce.STEPS}
 checks["--jobs shares only the one-thread steps"] = (
-    [s[0] for s in reproduce.STEPS if reproduce.one_thread(s, False)] == ["paper002_table1", "claims_paper002"])
-checks["a pairwise step never shares"] = not reproduce.one_thread(by_name["paper004_outliers"], False)
+    [s[0] for s in reproduce.STEPS if reproduce.one_thread(s, False, BENCH)] == ["paper002_table1", "claims_paper002"])
+checks["a pairwise step never shares"] = not reproduce.one_thread(by_name["paper004_outliers"], False, BENCH)
 with tempfile.TemporaryDirectory() as scratch:
     saved = reproduce.REPO
     reproduce.REPO = scratch
-    write(scratch, "experiments/x.yaml", "name: x\nthreads: 1\nprofiles: {quick: {threads: [1, 2]}, solo: {max_frames: 3}}\n")
-    checks["a profile's threads decide for it"] = (reproduce.one_thread(("x", "run", [], None), False) and
-                                                   not reproduce.one_thread(("x", "run", [], None), True) and
-                                                   reproduce.one_thread(("x", "run", [], "solo"), False))
-    write(scratch, "experiments/x.yaml", "name: x\nprofiles: {quick: {max_frames: 3}}\n")
-    checks["no threads key is the harness's default, one"] = reproduce.one_thread(("x", "run", [], None), True)
+    body = "datasets: [{path: /nowhere}]\nmethods: [{method: m}]\n"
+    write(scratch, "experiments/x.yaml", "name: x\nthreads: 1\nprofiles: {quick: {threads: [1, 2]}, solo: {max_frames: 3}}\n" + body)
+    checks["a profile's threads decide for it"] = (reproduce.one_thread(("x", "run", [], None), False, BENCH) and
+                                                   not reproduce.one_thread(("x", "run", [], None), True, BENCH) and
+                                                   reproduce.one_thread(("x", "run", [], "solo"), False, BENCH))
+    write(scratch, "experiments/x.yaml", "name: x\nprofiles: {quick: {max_frames: 3}}\n" + body)
+    checks["no threads key is the harness's default, one"] = reproduce.one_thread(("x", "run", [], None), True, BENCH)
     reproduce.REPO = saved
 failed = [k for k, ok in checks.items() if not ok]
 for k in failed:

@@ -41,7 +41,7 @@ size_t run(const std::string& yaml, const std::string& out, bool force = false) 
   register_builtin_methods(reg);
   ExperimentFlags flags;
   flags.progress = false;
-  flags.report = write_report;  // report.md, as the command line writes it after the tables
+  flags.report = write_run_report;  // report.md, as the command line writes it after the tables
   flags.force = force;
   return run_experiment(ex, reg, out, flags);
 }

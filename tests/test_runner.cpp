@@ -148,7 +148,7 @@ methods:
   register_builtin_methods(reg);
   ExperimentFlags flags;
   flags.progress = false;
-  flags.report = write_report;  // report.md, as the command line writes it after the tables
+  flags.report = write_run_report;  // report.md, as the command line writes it after the tables
   EXPECT_EQ(run_experiment(ex, reg, out, flags), 0u);
   for (const char* file : {"runs.csv", "pairs.csv", "frames.csv"}) {
     test::expect_sweep_columns(read_csv(out + "/" + file), file, "sp", "delta", {"40", "80"});
@@ -175,7 +175,7 @@ methods:
   register_builtin_methods(reg);
   ExperimentFlags flags;
   flags.progress = false;
-  flags.report = write_report;  // report.md, as the command line writes it after the tables
+  flags.report = write_run_report;  // report.md, as the command line writes it after the tables
   const size_t failed = run_experiment(ex, reg, out, flags);
   EXPECT_EQ(failed, 2u);  // the missing dataset, at 1 and 2 threads
   for (const char* f : {"runs.csv", "pairs.csv", "frames.csv", "meta.json", "config.yaml", "report.md",

@@ -203,10 +203,9 @@ PairResult Micp::register_frames(const Frame& target, const Frame& source, const
   // Eqs 6-9: the rotation between consecutive clouds from the SVD of the cross-covariance of matched
   // points, here the frames' SURF features in 3D (FLANN, ratio test) with RANSAC against bad matches,
   // fitted by Umeyama's SVD. That is also the pair's motion. Point-to-point ICP of the filtered clouds
-  // runs only when the features give no estimate, or when pair_icp asks for it: measured on the
-  // synthetic robot sequence (0.54 deg and 1 cm per frame), the SVD of matched features gives a median
-  // yaw of 0.543 deg and 0.75 cm pair error, ICP of the 5 cm clouds from identity 0.38 deg and 1.5 cm
-  // (it trades the turn for sideways motion), and ICP started from the features drifts back to that.
+  // runs only when the features give no estimate, or when pair_icp asks for it: on the synthetic robot
+  // sequence ICP of the voxel-filtered clouds from identity trades the turn for sideways motion, and ICP
+  // started from the features drifts back to that (pair_icp keeps the comparison runnable).
   bool have_features = false;
   {
     ScopedStage stage(r.times, "svd_features");

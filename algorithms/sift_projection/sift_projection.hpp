@@ -34,9 +34,7 @@ struct SiftProjectionSetting {
   bool ransac = false;             ///< not in the paper: keep only RANSAC inliers before the estimate
   blocks::RansacRigid::Setting ransac_setting;
   SiftProjectionSetting() {
-    // The inlier test grows with the depth noise at 3 sigma (a priori; on the tune split's synthetic
-    // hand-held sequence rigid + RANSAC goes 1.10 -> 0.55 cm ATE with the iterated refit, 2.10 before
-    // it; on fr1/xyz 0-119, 2.30 -> 2.38 cm).
+    // The inlier test grows with the depth noise at 3 sigma: chosen a priori, not by measuring.
     ransac_setting.noise_sigmas = 3;
   }
 };

@@ -55,9 +55,8 @@ struct SurfNdtSetting {
   blocks::IcpPointToPoint::Setting icp;  ///< refine = icp: PCL's point-to-point ICP on the same two clouds
   SurfNdtSetting() {
     // Chosen on the tune split (experiments/tuning/surf_ndt.yaml, fr1/xyz frames 0-119 every 5th frame and a
-    // synthetic tune sequence): 15 cm cells, short line-search steps and a tight convergence test. PCL's
-    // defaults-like 10 cm / 0.1 m / 1e-4 stop after one iteration. (Before the tuning protocol: 20 cm and
-    // 1e-5, measured on all of fr1/xyz, whose second half is now the test split.)
+    // synthetic tune sequence; results/tuning/surf_ndt): 15 cm cells, short line-search steps and a tight
+    // convergence test. PCL's defaults-like 10 cm / 0.1 m / 1e-4 stop after one iteration.
     ndt.resolution = 0.15;
     ndt.step_size = 0.02;
     ndt.transformation_epsilon = 1e-6;

@@ -38,7 +38,7 @@ ExperimentFlags Context::experiment_flags() const {
   flags.command_line = command_line;
   flags.data_root = data_root();
   flags.steps = &analysis_steps();
-  flags.report = [](const std::string& dir) { write_report(dir); };  // after the runner's tables
+  flags.report = write_run_report;  // after the runner's tables
   return flags;
 }
 
@@ -52,10 +52,10 @@ Experiment load_experiment_for(const std::string& experiment_path, std::string& 
 }  // namespace rgbd::cli
 
 int main(int argc, char** argv) {
-  // libgomp's idle workers spin after a parallel region by default; on this 2-core machine a spinning
-  // worker left by a 2-thread run slowed the next serial run by ~35% (5.7 s vs 4.2 s, sift_projection,
-  // 40 frames), which would inflate every speedup. The policy is read when libgomp loads, before main,
-  // so the program re-executes itself once with OMP_WAIT_POLICY=PASSIVE unless the user chose a policy.
+  // libgomp's idle workers spin after a parallel region by default; on a machine with few cores a spinning
+  // worker left by a parallel run slows the next serial run, which would inflate every speedup. The policy is
+  // read when libgomp loads, before main, so the program re-executes itself once with OMP_WAIT_POLICY=PASSIVE
+  // unless the user chose a policy.
   if (!std::getenv("OMP_WAIT_POLICY")) {
     ::setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
     ::execv("/proc/self/exe", argv);  // only returns on failure: then carry on with the default policy

@@ -1,5 +1,5 @@
 #pragma once
-// Absolute trajectory error with the semantics of TUM's evaluate_ate.py (../shared/METRICS.md).
+// Absolute trajectory error with the semantics of TUM's evaluate_ate.py (docs/metrics.md).
 #include <utility>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Relative pose error with the semantics of TUM's evaluate_rpe.py --fixed_delta (../shared/METRICS.md).
+// Relative pose error with the semantics of TUM's evaluate_rpe.py --fixed_delta (docs/metrics.md).
 #include <string>
 #include <vector>
 

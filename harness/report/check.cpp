@@ -79,10 +79,9 @@ YAML::Node load(const std::string& path) {
 
 /// Serial over 2-thread wall time: the median over the repeats of each repeat's own ratio. The plan runs a
 /// repeat's serial and 2-thread cells back to back (run_experiment.cpp), so each ratio compares two runs under
-/// the same load; a burst of load on a shared machine spoils one or two ratios, which the median drops. The
-/// ratio of the two medians let one burst decide it: CI measured serial 8.3, 9.5, 13.3 s against 4.4, 7.1, 6.7 s,
-/// 1.42x by the medians, while the repeats' own ratios were 1.91, 1.34 and 1.99. Without a repeat column (or no
-/// repeat run at both thread counts) the ratio of the medians.
+/// the same load; a burst of load on a shared machine spoils one or two ratios, which the median drops, where
+/// the ratio of the two medians lets one burst decide it. Without a repeat column (or no repeat run at both
+/// thread counts) the ratio of the medians.
 double gate_speedup(const CsvTable& runs, const std::vector<const std::vector<std::string>*>& serial,
                     const std::vector<const std::vector<std::string>*>& parallel) {
   const int rep = runs.column("repeat"), total = runs.column("total_s");

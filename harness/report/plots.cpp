@@ -1,6 +1,8 @@
 #include "harness/report/plots.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +42,13 @@ std::string read_text(const fs::path& p) {
   return ss.str();
 }
 
+/// A number as text that reads back as itself.
+std::string round_trip(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 std::vector<std::string> pngs(const fs::path& dir) {
   std::vector<std::string> out;
   if (!fs::is_directory(dir)) return out;
@@ -51,11 +60,12 @@ std::vector<std::string> pngs(const fs::path& dir) {
 
 }  // namespace
 
-size_t write_trajectory_errors(const std::string& results_dir, const std::string& data_root) {
+size_t write_trajectory_errors(const std::string& results_dir, const std::map<std::string, DatasetSpec>& datasets) {
   std::string csv = "method,dataset,stamp,t_s,gt_x,gt_y,gt_z,est_x,est_y,est_z,err_m\n";
+  std::string ates = "method,dataset,ate_rmse_m\n";
   size_t written = 0;
   for_each_run_with_truth(
-      results_dir, data_root,
+      results_dir, datasets,
       [&](const MapFile& run, const Sequence& seq, const Trajectory& estimate) {
         if (estimate.size() < 2) return;  // a failed run: nothing to draw
         const AteResult ate = compute_ate(seq.groundtruth, estimate);
@@ -74,6 +84,7 @@ size_t write_trajectory_errors(const std::string& results_dir, const std::string
             for (int k = 0; k < 3; ++k) csv += "," + format_fixed((*v)[k], 5);
           csv += "," + format_fixed(ate.errors[i], 6) + "\n";
         }
+        ates += run.method + "," + run.dataset + "," + round_trip(ate.error.rmse) + "\n";
         ++written;
       },
       [](const MapFile& run, const std::string& why) {
@@ -81,15 +92,53 @@ size_t write_trajectory_errors(const std::string& results_dir, const std::string
       });
   fs::create_directories(fs::path(results_dir) / "plots");
   write_file_atomic((fs::path(results_dir) / "plots" / "trajectory_errors.csv").string(), csv);
+  write_file_atomic((fs::path(results_dir) / "plots" / "trajectory_ate.csv").string(), ates);
   return written;
 }
 
-PlotOutcome draw_plots(const std::string& results_dir, const std::string& data_root) {
+void write_pair_error_medians(const std::string& results_dir) {
+  const fs::path path = fs::path(results_dir) / "pairs.csv";
+  if (!fs::exists(path)) return;
+  const CsvTable pairs = read_csv(path.string());
+  auto col = [&](const std::vector<std::string>& r, const std::string& name) {
+    const int c = pairs.column(name);
+    return c < 0 ? std::string() : r[c];
+  };
+  // The serial first repeat of each (method, dataset): its lowest thread count, repeat 0.
+  std::map<std::pair<std::string, std::string>, int> lowest;
+  for (const auto& r : pairs.rows) {
+    const auto key = std::make_pair(col(r, "method"), col(r, "dataset"));
+    const int t = std::atoi(col(r, "threads").c_str());
+    if (!lowest.count(key) || t < lowest[key]) lowest[key] = t;
+  }
+  std::vector<std::pair<std::string, std::string>> order;  // (dataset, method) as the rows first give them
+  std::map<std::pair<std::string, std::string>, std::vector<std::pair<double, std::string>>> errors;
+  for (const auto& r : pairs.rows) {
+    const std::string m = col(r, "method"), d = col(r, "dataset"), e = col(r, "trans_err_cm");
+    if (std::atoi(col(r, "threads").c_str()) != lowest[{m, d}] || col(r, "repeat") != "0" || col(r, "has_gt") != "1")
+      continue;
+    if (!errors.count({d, m})) order.push_back({d, m});
+    const double v = parse_number(e);
+    const bool estimated = col(r, "method_ok") == "1" && std::isfinite(v);
+    errors[{d, m}].push_back(estimated ? std::make_pair(v, e) : std::make_pair(double(INFINITY), std::string("inf")));
+  }
+  std::string csv = "dataset,method,pairs,median_trans_err_cm\n";
+  for (const auto& key : order) {
+    auto v = errors[key];
+    std::stable_sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    csv += key.first + "," + key.second + "," + std::to_string(v.size()) + "," + v[v.size() / 2].second + "\n";
+  }
+  fs::create_directories(fs::path(results_dir) / "plots");
+  write_file_atomic((fs::path(results_dir) / "plots" / "pair_error_medians.csv").string(), csv);
+}
+
+PlotOutcome draw_plots(const std::string& results_dir, const std::map<std::string, DatasetSpec>& datasets) {
   PlotOutcome out;
   const fs::path plots = fs::path(results_dir) / "plots";
   const fs::path failed = plots / "failed.txt";
   try {
-    write_trajectory_errors(results_dir, data_root);
+    write_trajectory_errors(results_dir, datasets);
+    write_pair_error_medians(results_dir);
     const std::string python = env_or("RGBD_BENCH_PYTHON", "/usr/bin/python3");
     const std::string script = env_or("RGBD_BENCH_PLOT_SCRIPT", std::string(RGBD_BENCH_SOURCE_DIR) + "/scripts/plot_results.py");
     if (!fs::exists(script)) throw InputError(script + ": plotting script not found (set RGBD_BENCH_PLOT_SCRIPT)");

@@ -17,6 +17,7 @@
 #include "harness/report/mesh_report.hpp"
 #include "harness/report/plots.hpp"
 #include "harness/results/published.hpp"
+#include "harness/results/result_maps.hpp"
 #include "harness/results/splits.hpp"
 #include "harness/report/comparison.hpp"
 
@@ -47,8 +48,7 @@ struct ReportData {
   /// generalisation, and says so with a dagger (a double one where only some of its frames were).
   std::string ds_cell(const std::string& d) const {
     const auto it = split.find(d);
-    const std::string mark = it == split.end() ? "" : split_mark(it->second);
-    return mark.empty() ? d : d + " " + mark;
+    return marked_dataset(d, it == split.end() ? "" : it->second);
   }
   /// The median of `name` over the group's repeats.
   double med(const Group& g, const std::string& name) const {
@@ -255,21 +255,28 @@ std::string optional_section(const std::string& text) { return text.empty() ? te
 
 }  // namespace
 
-std::string make_report(const std::string& dir) {
+std::string make_report(const std::string& dir, const std::vector<PublishedFigure>& published) {
   const ReportData d = read_report_data(dir);
   std::string md = header_section(dir, d) + accuracy_section(d);
   md += optional_section(comparison_summary(d.runs));
   md += optional_section(split_summary(d.runs));
-  md += optional_section(published_comparison(dir, d.runs));
+  md += optional_section(published_comparison(published, d.runs));
   md += stage_section(d) + global_step_section(d) + speedup_section(d);
   md += plots_report_section(dir);
   md += mesh_report_section(dir);
   return md + failures_section(d) + kDefinitions;
 }
 
-void write_report(const std::string& dir) {
-  write_file_atomic((std::filesystem::path(dir) / "report.md").string(), make_report(dir));
+void write_report(const std::string& dir, const std::vector<PublishedFigure>& published) {
+  write_file_atomic((std::filesystem::path(dir) / "report.md").string(), make_report(dir, published));
   write_mesh_page(dir);
+}
+
+void write_run_report(const std::string& dir, const Experiment& experiment) { write_report(dir, experiment.published); }
+
+void write_report(const std::string& dir) {
+  const auto ex = folder_experiment(dir, "", /*quiet=*/true);
+  write_report(dir, ex ? ex->published : std::vector<PublishedFigure>{});
 }
 
 }  // namespace rgbd

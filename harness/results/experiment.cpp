@@ -148,16 +148,20 @@ std::vector<MethodSpec> parse_method_entry(const YAML::Node& m, const std::strin
   return points;
 }
 
-/// Read by the report (harness/results/published.cpp); validated here.
-void check_published(const YAML::Node& pub, const std::string& origin) {
+/// The report prints them (harness/results/published.hpp).
+std::vector<PublishedFigure> parse_published(const YAML::Node& pub, const std::string& origin) {
   if (!pub.IsSequence()) throw ConfigError(origin + ".published: expected a list");
+  std::vector<PublishedFigure> out;
   for (size_t i = 0; i < pub.size(); ++i) {
     const std::string w = origin + ".published[" + std::to_string(i) + "]";
     check_keys(pub[i], w, {"method", "dataset", "metric", "value", "source"});
     for (const char* k : {"method", "dataset", "metric", "value", "source"})
       if (!pub[i][k]) throw ConfigError(w + ": '" + k + "' is required");
-    get<double>(pub[i], "value", w, 0.0);
+    out.push_back({get<std::string>(pub[i], "method", w, ""), get<std::string>(pub[i], "dataset", w, ""),
+                   get<std::string>(pub[i], "metric", w, ""), get<double>(pub[i], "value", w, 0.0),
+                   get<std::string>(pub[i], "source", w, "")});
   }
+  return out;
 }
 
 PairwiseSettings parse_pairwise(const YAML::Node& pw, const std::string& w) {
@@ -258,7 +262,7 @@ Experiment parse_experiment_node(const std::string& yaml_text, const std::string
   }
   for (const std::string& step : cell_step_sections())  // the step parses its section (cell_step.hpp)
     if (root[step]) ex.step_sections.push_back({step, YAML::Dump(root[step])});
-  if (root["published"]) check_published(root["published"], origin);
+  if (root["published"]) ex.published = parse_published(root["published"], origin);
   if (root["pairwise"]) ex.pairwise = parse_pairwise(root["pairwise"], origin + ".pairwise");
   if (root["profiles"]) ex.profiles = parse_profiles(root["profiles"], origin);
   if (!root["datasets"] || !root["datasets"].IsSequence() || root["datasets"].size() == 0)

@@ -72,6 +72,13 @@ struct Profile {
   std::vector<std::string> methods;   ///< labels kept
   size_t max_frames = 0;              ///< per dataset, after stride; 0: unchanged
 };
+/// One entry of the `published:` list: a figure a paper printed, shown beside ours in report.md.
+struct PublishedFigure {
+  std::string method, dataset, metric;  ///< a method label, a dataset name, a runs.csv column
+  double value = 0;                     ///< in that column's unit
+  std::string source;
+};
+
 struct Experiment {
   std::string name;
   std::string origin;  ///< where the config was read from (its file), the prefix of every message about it
@@ -84,6 +91,7 @@ struct Experiment {
   std::vector<StepSection> step_sections;  ///< in cell_step_sections() order
   std::optional<PairwiseSettings> pairwise;
   std::map<std::string, Profile> profiles;
+  std::vector<PublishedFigure> published;
   std::vector<DatasetSpec> datasets;
   std::vector<MethodSpec> methods;
   std::string source_text;  ///< the config as given, copied into the results

@@ -4,11 +4,14 @@
 // where it comes from; the report shows each with our median over repeats.
 #include <string>
 
+#include <vector>
+
 #include "harness/io/csv.hpp"
+#include "harness/results/experiment.hpp"
 
 namespace rgbd {
 
-/// Markdown table from results_dir/config.yaml's `published:` list; empty if there is none.
-std::string published_comparison(const std::string& results_dir, const CsvTable& runs);
+/// Markdown table of the experiment's `published:` list beside our medians; empty if there is none.
+std::string published_comparison(const std::vector<PublishedFigure>& published, const CsvTable& runs);
 
 }  // namespace rgbd

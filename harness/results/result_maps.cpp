@@ -53,24 +53,38 @@ std::vector<MapFile> find_trajectories(const std::string& dir) {
   return out;
 }
 
-std::map<std::string, DatasetSpec> results_datasets(const std::string& results_dir, const std::string& data_root) {
-  std::map<std::string, DatasetSpec> datasets;
+std::optional<Experiment> folder_experiment(const std::string& results_dir, const std::string& data_root, bool quiet) {
   const fs::path config = fs::path(results_dir) / "config.yaml";
-  if (!fs::exists(config)) return datasets;
+  if (!fs::exists(config)) return std::nullopt;
   try {
-    for (const auto& d : load_experiment(config.string(), data_root, (fs::path(results_dir) / "data").string()).datasets)
-      datasets[d.name] = d;
+    return load_experiment(config.string(), data_root, (fs::path(results_dir) / "data").string());
   } catch (const std::exception& e) {
-    std::cerr << "warning: " << config.string() << ": " << plain_message(e.what()) << " (no ground truth)\n";
+    if (!quiet) std::cerr << "warning: " << config.string() << ": " << plain_message(e.what()) << " (no ground truth)\n";
   }
+  return std::nullopt;
+}
+
+std::map<std::string, DatasetSpec> datasets_by_name(const std::optional<Experiment>& experiment) {
+  std::map<std::string, DatasetSpec> datasets;
+  if (experiment)
+    for (const auto& d : experiment->datasets) datasets[d.name] = d;
   return datasets;
+}
+
+std::map<std::string, DatasetSpec> results_datasets(const std::string& results_dir, const std::string& data_root) {
+  return datasets_by_name(folder_experiment(results_dir, data_root));
 }
 
 void for_each_run_with_truth(const std::string& results_dir, const std::string& data_root,
                              const std::function<void(const MapFile&, const Sequence&, const Trajectory&)>& measure,
                              const std::function<void(const MapFile&, const std::string&)>& failed) {
+  for_each_run_with_truth(results_dir, results_datasets(results_dir, data_root), measure, failed);
+}
+
+void for_each_run_with_truth(const std::string& results_dir, const std::map<std::string, DatasetSpec>& datasets,
+                             const std::function<void(const MapFile&, const Sequence&, const Trajectory&)>& measure,
+                             const std::function<void(const MapFile&, const std::string&)>& failed) {
   const auto runs = find_trajectories(results_dir);
-  const auto datasets = results_datasets(results_dir, data_root);
   for (const auto& run : runs) {
     const auto ds = datasets.find(run.dataset);
     if (ds == datasets.end()) continue;

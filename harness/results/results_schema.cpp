@@ -55,7 +55,7 @@ const TableSchema& runs_schema() {
                  {"success_rate_lo", "real", "", kSame, "lower end of the success rate's 95% Wilson interval", kRun},
                  {"success_rate_hi", "real", "", kSame, "upper end of the success rate's 95% Wilson interval", kRun},
                  {"ate_pairs", "int", "", kSame, "poses associated with ground truth for the ATE (|dt| < 0.02 s)", kRun},
-                 {"ate_rmse_m", "real", "m", kSame, "ATE RMSE after Horn alignment without scale, as evaluate_ate.py (../shared/METRICS.md)", kRun},
+                 {"ate_rmse_m", "real", "m", kSame, "ATE RMSE after Horn alignment without scale, as evaluate_ate.py (docs/metrics.md)", kRun},
                  {"ate_rmse_lo_m", "real", "m", kSame, "lower end of the ATE RMSE's 95% moving-block bootstrap interval (seeded)", kRun},
                  {"ate_rmse_hi_m", "real", "m", kSame, "upper end of the same interval", kRun},
                  {"ate_mean_m", "real", "m", kSame, "mean ATE residual", kRun},

@@ -134,4 +134,9 @@ const char* split_mark(const std::string& split) {
   return "";
 }
 
+std::string marked_dataset(const std::string& name, const std::string& split) {
+  const std::string mark = split_mark(split);
+  return mark.empty() ? name : name + " " + mark;
+}
+
 }  // namespace rgbd

@@ -45,6 +45,9 @@ bool unit_on_test_split(const std::string& unit, const Splits& splits = project_
 /// under such a table.
 const char* split_mark(const std::string& split);
 
+/// A dataset's name as a table prints it: followed by split_mark(split) where that is not empty.
+std::string marked_dataset(const std::string& name, const std::string& split);
+
 /// The line under a table with numbers measured on the tune split (they carry a dagger).
 inline const char* tune_split_note() {
   return "† measured on the tune split (experiments/splits.yaml): defaults were chosen on these frames, so these "

@@ -12,6 +12,7 @@
 #include "harness/core/error.hpp"
 #include "harness/io/command.hpp"
 #include "harness/io/atomic_file.hpp"
+#include "harness/results/splits.hpp"
 
 namespace rgbd {
 namespace {
@@ -32,6 +33,41 @@ std::string time_limit_for(const Experiment& ex, const SlurmOptions& o) {
 }
 
 }  // namespace
+
+nlohmann::json plan_description(const Experiment& ex, const ExperimentFlags& flags) {
+  nlohmann::json datasets = nlohmann::json::array(), methods = nlohmann::json::array(), cells = nlohmann::json::array();
+  for (const auto& d : ex.datasets) {
+    const bool to_end = d.options.last == static_cast<size_t>(-1);
+    datasets.push_back({{"name", d.name}, {"path", d.path}, {"synthetic", bool(d.synthetic)},
+                        {"first", d.options.first}, {"last", to_end ? nlohmann::json(nullptr) : nlohmann::json(d.options.last)},
+                        {"stride", d.options.stride}, {"split", dataset_split(d)}});
+  }
+  for (const auto& m : ex.methods) {
+    nlohmann::json sweep = m.sweep.parameter.empty() ? nlohmann::json(nullptr)
+                                                     : nlohmann::json{{"of", m.sweep.of}, {"parameter", m.sweep.parameter},
+                                                                      {"value", m.sweep.value}};
+    methods.push_back({{"label", m.label}, {"key", m.key}, {"params", m.params}, {"sweep", sweep}});
+  }
+  const auto threads = effective_threads(ex, flags);
+  for (const auto& c : plan_cells(ex, threads))
+    cells.push_back({{"index", c.index}, {"id", c.id()}, {"method", c.key.method}, {"dataset", c.key.dataset},
+                     {"threads", c.key.threads}, {"repeat", c.key.repeat}, {"split", c.key.split}});
+  nlohmann::json profiles = nlohmann::json::array();
+  for (const auto& [name, _] : ex.profiles) profiles.push_back(name);
+  return {{"name", ex.name},
+          {"origin", ex.origin},
+          {"seed", ex.seed},
+          {"repeats", ex.repeats},
+          {"threads", threads},
+          {"cell_timeout_s", ex.cell_timeout_s},
+          {"success", {{"max_trans_cm", ex.success.max_trans_cm}, {"max_rot_deg", ex.success.max_rot_deg},
+                       {"outlier_cm", ex.success.outlier_cm}}},
+          {"pairwise", bool(ex.pairwise)},
+          {"profiles", profiles},
+          {"datasets", datasets},
+          {"methods", methods},
+          {"cells", cells}};
+}
 
 std::vector<CellStatus> cell_states(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags) {
   ExperimentFlags quiet = flags;
@@ -81,7 +117,7 @@ MergeOutcome merge_cells(const Experiment& ex, const std::string& out_dir, const
                                        std::to_string(c.index) + " runs it");
   }
   results.write_tables();
-  write_summary_and_report(out_dir, flags);
+  write_summary_and_report(out_dir, ex, flags);
   return outcome;
 }
 
@@ -109,6 +145,7 @@ SlurmJob write_slurm_job(const Experiment& ex, const std::string& out_dir_arg, c
   const std::string exp = fs::absolute(o.experiment_path).string();
   std::string args = shell_quoted(exp) + " --output " + shell_quoted(out_dir.string());
   if (flags.threads) args += " --threads " + std::to_string(*flags.threads);
+  if (!o.profile.empty()) args += " --profile " + shell_quoted(o.profile);
 
   const fs::path slurm_dir = out_dir / "slurm";
   fs::create_directories(slurm_dir / "logs");

@@ -4,11 +4,14 @@
 // results folder already keeps (cells/<cell>.json, written atomically, restored by the same build).
 //
 //   rgbd-bench plan  EXP --output DIR           K, cell id and state (finished / failed / missing)
+//   rgbd-bench plan  EXP --json [--profile P]   the experiment's expansion as JSON (plan_description)
 //   rgbd-bench run-cell EXP --output DIR --cell K
 //   rgbd-bench merge EXP --output DIR           tables and report from the cells present; names the missing
 //   rgbd-bench slurm EXP --output DIR [--submit] job array of the missing cells + a dependent merge job
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "harness/runner/run_experiment.hpp"
 
@@ -18,6 +21,12 @@ struct CellStatus {
   PlannedCell cell;
   CellState state = CellState::Missing;
 };
+
+/// What a script needs of an experiment without reading its YAML or experiments/splits.yaml: its name,
+/// seed, repeats, thread counts (after --threads), success bounds, profile names, its datasets (folder,
+/// frame range, stride, split and mark: tune, test or mixed), its methods (label, key, parameters as given,
+/// sweep point) and the cells in run order. Touches no results folder.
+nlohmann::json plan_description(const Experiment& ex, const ExperimentFlags& flags);
 
 /// The plan with each cell's state in out_dir (a record of this build counts; one of another build is missing).
 std::vector<CellStatus> cell_states(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags);
@@ -38,6 +47,7 @@ MergeOutcome merge_cells(const Experiment& ex, const std::string& out_dir, const
 
 struct SlurmOptions {
   std::string experiment_path;  ///< the YAML the tasks load
+  std::string profile;          ///< the profile the tasks apply ("" = none)
   std::string partition;        ///< "" = the cluster's default
   std::string time_limit;       ///< sbatch --time; "" = from cell_timeout_s, else the partition's default
   bool submit = false;          ///< run sbatch (the array, then the merge job depending on it)

@@ -16,6 +16,7 @@
 #include "harness/io/markdown_table.hpp"
 #include "harness/results/metadata.hpp"
 #include "harness/results/results_schema.hpp"
+#include "harness/results/results_summary.hpp"
 #include "harness/runner/execution.hpp"
 #include "harness/runner/runner.hpp"
 #include "harness/results/splits.hpp"
@@ -204,8 +205,7 @@ void write_pairwise_summary(const Experiment& ex, const std::vector<PairRow>& ro
       rq += (rq.empty() ? "" : " / ") + cell_or_fail(rv, 2);
     }
     summary.push_back(s);
-    const std::string mark = split.count(k.dataset) ? split_mark(split.at(k.dataset)) : "";
-    t.row({k.method, k.dataset + (mark.empty() ? "" : " " + mark),
+    t.row({k.method, marked_dataset(k.dataset, split.count(k.dataset) ? split.at(k.dataset) : ""),
            format_fixed(100 * mag.trans_m, 0) + " / " + format_fixed(mag.rot_deg, 0), std::to_string(g.size()),
            format_fixed(100.0 * double(ok) / double(g.size()), 1), tq, rq, format_fixed(quantile(ms, 0.5), 1, "–")});
   }
@@ -292,6 +292,7 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
     }
   }
   write_pairwise_summary(ex, rows, out_dir);
+  write_results_summary(out_dir);  // summary.json: the per-method figures over every drawn pair
   return failed;
 }
 

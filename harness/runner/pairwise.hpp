@@ -19,7 +19,7 @@
 namespace rgbd {
 
 /// The perturbation applied to the ground truth: guess = Delta * T_gt, so that the start's error in the
-/// harness's composition (E = estimate * truth^-1, METRICS.md) is Delta itself: a rotation of exactly
+/// harness's composition (E = estimate * truth^-1, docs/metrics.md) is Delta itself: a rotation of exactly
 /// rot_deg and a translation of exactly trans_m, directions from `seed`.
 Pose perturbation(double trans_m, double rot_deg, uint64_t seed);
 

@@ -168,7 +168,7 @@ void put_pair_counts(Row& row, const CellResult& c) {
   if (outliers_counted) row["gt_outliers_total"] = std::to_string(outliers);
 }
 
-/// ATE and RPE (TUM tools' semantics, ../shared/METRICS.md) with their bootstrap intervals, and the ATE
+/// ATE and RPE (TUM tools' semantics, docs/metrics.md) with their bootstrap intervals, and the ATE
 /// of the chained pairs before a global step.
 void put_trajectory_metrics(Row& row, const CellResult& c) {
   auto put_interval = [&](const std::string& name, const std::optional<Interval>& i) {

@@ -35,9 +35,8 @@ std::vector<PlannedCell> plan_cells(const Experiment& ex, const std::vector<int>
   // Repeats are the outer loop: every cell's first repeat, then every cell's second, and so on, with the thread
   // counts of one repeat side by side (t1 t2), never t1 t1 t1 t2 t2 t2. On a shared machine the load comes
   // and goes over minutes; run back to back, the repeats of one cell share one slow phase, and the median over
-  // them cannot outvote it (a fresh-clone CI measured 2.23, 2.23, 2.21 s on 2 threads against 2.76 s serial
-  // for three consecutive repeats, 1.24x, for a cell that measured 1.79x before and after). Spread over the
-  // whole run, a phase shorter than one round of all cells reaches at most one repeat of each.
+  // them cannot outvote it. Spread over the whole run, a phase shorter than one round of all cells reaches at
+  // most one repeat of each.
   for (int rep = 0; rep < ex.repeats; ++rep)
     for (size_t di = 0; di < ex.datasets.size(); ++di)
       for (size_t mi = 0; mi < ex.methods.size(); ++mi)
@@ -81,9 +80,9 @@ std::string prepare_results_folder(const Experiment& ex, const std::string& out_
   return meta["git"].value("revision", std::string()) + " " + executable_fingerprint();
 }
 
-void write_summary_and_report(const std::string& out_dir, const ExperimentFlags& flags) {
+void write_summary_and_report(const std::string& out_dir, const Experiment& ex, const ExperimentFlags& flags) {
   write_results_summary(out_dir);
-  if (flags.report) flags.report(out_dir);
+  if (flags.report) flags.report(out_dir, ex);
 }
 
 std::vector<int> effective_threads(const Experiment& ex, const ExperimentFlags& flags) {
@@ -155,7 +154,7 @@ size_t run_experiment(const Experiment& ex, const Registry& registry, const std:
       continue;
     }
     run_planned_cell(ex, c, *methods[c.method], seq, failure, flags, steps, results);
-    if (i + 1 == plan.size() || plan[i + 1].dataset != c.dataset) write_summary_and_report(out_dir, flags);
+    if (i + 1 == plan.size() || plan[i + 1].dataset != c.dataset) write_summary_and_report(out_dir, ex, flags);
   }
   return results.failed_runs();
 }

@@ -26,7 +26,7 @@ struct ExperimentFlags {
   const CellStepRegistry* steps = nullptr;
   /// Writes a results folder's report once its tables and summary.json are written (after each dataset and
   /// at the end). The runner writes results only; the command line passes report.md's writer. Unset: none.
-  std::function<void(const std::string& results_dir)> report;
+  std::function<void(const std::string& results_dir, const Experiment& experiment)> report;
 };
 
 /// One cell of an experiment's grid: one method on one dataset at one thread count, one repeat.
@@ -53,7 +53,7 @@ nlohmann::json run_metadata(const Experiment& effective, const nlohmann::json& a
 std::string prepare_results_folder(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags,
                                    bool write_meta);
 /// summary.json of out_dir's tables, then flags.report.
-void write_summary_and_report(const std::string& out_dir, const ExperimentFlags& flags);
+void write_summary_and_report(const std::string& out_dir, const Experiment& ex, const ExperimentFlags& flags);
 /// Generates a synthetic dataset if needed and opens it; "" or why it cannot be opened.
 std::string open_experiment_dataset(const DatasetSpec& ds, Sequence& seq);
 /// Runs one cell and then the experiment's steps into `results` (a failed dataset, method or step records a

@@ -3,8 +3,8 @@
 // scene, then rays traced in packets of 8 (rtcIntersect8 / rtcOccluded8), the form Embree traces fastest
 // for the coherent rays of one image row. Chosen over Open3D's t::geometry::RaycastingScene (Embree
 // underneath too) because it measures faster (tests/benchmarks/bench_renderer, one thread, a VGA frame of
-// the 114k-triangle clutter room: 8.1 ms here against 27.0 ms for CastRays) and keeps the harness layer
-// free of Open3D (tests/layering). Thread-safe: any number of threads may trace at once.
+// the clutter room, the two side by side) and keeps the harness layer free of Open3D (tests/layering).
+// Thread-safe: any number of threads may trace at once.
 //
 // Embree picks its kernels by the CPU's instruction set, and they round differently: the same scene rendered
 // here with `isa=sse4.2` or `max_isa=avx` gives other depth and colour PNGs than with AVX2, and the CI gate's

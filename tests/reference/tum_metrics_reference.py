@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Independent numpy re-implementation of the TUM benchmark metrics as ../shared/METRICS.md states them
+"""Independent numpy re-implementation of the TUM benchmark metrics as docs/metrics.md states them
 (associate.py, evaluate_ate.py, evaluate_rpe.py --fixed_delta). Prints the same lines as
 `rgbd-bench evaluate GT EST`, so the C++ implementation (Eigen) can be checked digit for digit.
 Usage: tum_metrics_reference.py GROUNDTRUTH ESTIMATE"""

@@ -11,10 +11,10 @@ namespace rgbd::cli {
 namespace {
 
 struct Options {
-  std::string experiment, out, partition, time;
+  std::string experiment, out, partition, time, profile;
   int threads = 0;
   size_t cell = 0;
-  bool submit = false, quiet = false;
+  bool submit = false, quiet = false, json = false;
 };
 
 CLI::App* cluster_command(CLI::App& app, const std::string& name, const std::string& help, Options& o) {
@@ -22,6 +22,7 @@ CLI::App* cluster_command(CLI::App& app, const std::string& name, const std::str
   c->add_option("experiment", o.experiment, "experiment YAML")->required();
   c->add_option("--output", o.out, "results folder (default: results/<experiment name>)");
   c->add_option("--threads", o.threads, "override the config's thread counts with this one");
+  c->add_option("--profile", o.profile, "apply this entry of the experiment's profiles: section");
   return c;
 }
 
@@ -30,6 +31,9 @@ CLI::App* cluster_command(CLI::App& app, const std::string& name, const std::str
 std::vector<Command> add_cluster(CLI::App& app, Context& ctx) {
   auto o = std::make_shared<Options>();
   auto* plan = cluster_command(app, "plan", "list an experiment's cells: index, id, finished / failed / missing", *o);
+  plan->add_flag("--json", o->json,
+                 "the experiment's expansion as JSON (datasets with their splits, methods, threads, cells); "
+                 "touches no results folder");
   auto* cell = cluster_command(app, "run-cell", "run one cell of an experiment (its index in `plan`) into the results folder", *o);
   cell->add_option("--cell", o->cell, "cell index")->required();
   cell->add_flag("--quiet", o->quiet, "no progress bar");
@@ -42,6 +46,7 @@ std::vector<Command> add_cluster(CLI::App& app, Context& ctx) {
   // As `run` does: synthetic data is generated inside the results folder.
   auto setup = [o, &ctx] {
     auto ex = load_experiment_for(o->experiment, o->out, ctx.data_root());
+    if (!o->profile.empty()) apply_profile(ex, o->profile);
     ExperimentFlags flags = ctx.experiment_flags();
     if (o->threads > 0) flags.threads = o->threads;
     flags.progress = !o->quiet;
@@ -51,6 +56,10 @@ std::vector<Command> add_cluster(CLI::App& app, Context& ctx) {
       {plan,
        [o, setup] {
          const auto [ex, flags] = setup();
+         if (o->json) {
+           std::cout << plan_description(ex, flags).dump(1) << "\n";
+           return int(kOk);
+         }
          for (const auto& s : cell_states(ex, o->out, flags))
            std::cout << s.cell.index << "\t" << s.cell.id() << "\t" << cell_state_name(s.state) << "\n";
          return int(kOk);
@@ -72,7 +81,7 @@ std::vector<Command> add_cluster(CLI::App& app, Context& ctx) {
       {slurm,
        [o, setup] {
          const auto [ex, flags] = setup();
-         const SlurmOptions so{o->experiment, o->partition, o->time, o->submit};
+         const SlurmOptions so{o->experiment, o->profile, o->partition, o->time, o->submit};
          const auto job = write_slurm_job(ex, o->out, so, flags);
          std::cout << "wrote " << job.array_script << " (" << job.tasks.size() << " task(s)) and " << job.merge_script << "\n";
          if (o->submit)

@@ -10,6 +10,7 @@
 #include "harness/report/html_report.hpp"
 #include "harness/report/plots.hpp"
 #include "harness/report/report.hpp"
+#include "harness/results/result_maps.hpp"
 #include "harness/results/results_schema.hpp"
 #include "harness/results/results_summary.hpp"
 
@@ -55,16 +56,18 @@ Command add_report(CLI::App& app, Context& ctx) {
             if (!fs::is_directory(o->dir)) throw InputError(o->dir + ": not a results folder");
             if (const auto why = results_schema_problem(o->dir); !why.empty()) throw InputError(why);
             o->review.data_root = ctx.data_root();
+            // The folder's experiment, read once: the plots' ground truth, the published figures.
+            const auto ex = folder_experiment(o->dir, ctx.data_root());
             write_results_summary(o->dir);  // the plots read the speedups from it
             if (!o->no_plots) {
-              const auto plots = draw_plots(o->dir, ctx.data_root());
+              const auto plots = draw_plots(o->dir, datasets_by_name(ex));
               if (plots.ok) std::cout << "plots: " << plots.files.size() << " in " << (fs::path(o->dir) / "plots").string() << "\n";
               else std::cerr << "warning: plots not drawn: " << plots.message << "\n";
             }
             if (!fs::exists(fs::path(o->dir) / "runs.csv")) {
               std::cout << "no runs.csv (a pairwise results folder): no report.md\n";
             } else {
-              write_report(o->dir);
+              write_report(o->dir, ex ? ex->published : std::vector<PublishedFigure>{});
               std::cout << "wrote " << (fs::path(o->dir) / "report.md").string() << "\n";
             }
             if (!o->no_html) write_page(o->dir, o->review);
