@@ -3,19 +3,20 @@
 declares before its run: per sequence (the stride offsets pooled) and method, the median per-pair rotation error
 (pairs with ground truth, repeat 0: the pairs `rgbd-bench agreement` reads); the floor of a kind is the mean of
 its two methods' medians. An effect is adopted when it brings the synthetic depth-only floor nearer the real one
-by at least MARGIN and moves the colour floor away from the real one by no more than MARGIN.
+by at least MARGIN and moves the colour floor away from the real one by no more than MARGIN. The medians, floors
+and their spreads over the offsets are the harness's (`rgbd-bench floors`); this script applies the rule.
 
     scripts/kinect_effects_tuning.py results/tuning/kinect_depth_effects   # writes effects.md there
 """
 import csv
 import gzip
-import math
+import json
 import os
 import re
+import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import harness_stats as hs  # noqa: E402
 import markdown  # noqa: E402
 from atomic import write_atomic  # noqa: E402
 
@@ -33,55 +34,45 @@ def read_pairs(folder):
         return list(csv.DictReader(f))
 
 
-def number(text):
-    try:
-        x = float(text)
-    except (TypeError, ValueError):
-        return math.nan
-    return x
+def bench():
+    return os.environ.get("RGBD_BENCH") or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build",
+                                                        "rgbd-bench")
 
 
-def medians(rows, pooled=True):
-    """{(sequence, method): median rotation error [deg]}, the offsets (_oN) of a sequence pooled (or, with
-    pooled False, each offset its own sequence)."""
-    errors = {}
-    for r in rows:
-        rot, trans = number(r.get("rot_err_deg")), number(r.get("trans_err_cm"))
-        if r.get("repeat") != "0" or not (math.isfinite(rot) and math.isfinite(trans)):
-            continue
-        sequence = re.sub(r"_o\d+$", "", r["dataset"]) if pooled else r["dataset"]
-        errors.setdefault((sequence, r["method"]), []).append(rot)
-    return {k: hs.median(v) for k, v in errors.items()}
+def sequence_of(dataset):
+    """A dataset's sequence: its name without the stride offset (_oN) the experiments append."""
+    return re.sub(r"_o\d+$", "", dataset)
 
 
-def offset_spread(rows, sequence, methods):
-    """The largest difference between the kind's floor on one stride offset and on another."""
-    med = medians(rows, pooled=False)
-    offsets = sorted({s for s, _ in med if re.sub(r"_o\d+$", "", s) == sequence})
-    floors = [floor(med, o, methods) for o in offsets]
-    return max(floors) - min(floors) if floors and None not in floors else math.nan
-
-
-def floor(med, sequence, methods):
-    values = [med.get((sequence, m)) for m in methods]
-    return None if None in values else hs.mean(values)
+def floors(folder, sequences):
+    """{sequence: `rgbd-bench floors`' entry (medians per method, floors per kind, its offsets' spread)} and the
+    spreads' median and maximum per kind, for the sequences' stride offsets pooled (datasets from pairs.csv)."""
+    datasets = {}
+    for r in read_pairs(folder):
+        if sequence_of(r["dataset"]) in sequences:
+            datasets.setdefault(sequence_of(r["dataset"]), []).append(r["dataset"])
+    command = [bench(), "floors", folder, "--kind", "depth=" + ",".join(DEPTH_ONLY), "--kind", "colour=" + ",".join(COLOUR)]
+    for s in sequences:
+        command += ["--sequence", f"{s}=" + ",".join(dict.fromkeys(datasets.get(s, [s])))]
+    done = subprocess.run(command, capture_output=True, text=True)
+    if done.returncode != 0:
+        sys.exit(f"{folder}: {done.stderr.strip() or 'rgbd-bench floors exited %d' % done.returncode}")
+    out = json.loads(done.stdout)
+    return {e["name"]: e for e in out["sequences"]}, out
 
 
 def report(folder):
-    pairs = read_pairs(folder)
-    med = medians(pairs)
-    sequences = sorted({s for s, _ in med if s.startswith("synthetic_")}, key=lambda s: (s != "synthetic_base", s))
-    if REAL not in {s for s, _ in med} or "synthetic_base" not in sequences:
+    named = {sequence_of(r["dataset"]) for r in read_pairs(folder)}
+    sequences = sorted({s for s in named if s.startswith("synthetic_")}, key=lambda s: (s != "synthetic_base", s))
+    if REAL not in named or "synthetic_base" not in sequences:
         sys.exit(f"{folder}: pairs.csv lacks the real tune sequence '{REAL}' or 'synthetic_base'")
-    missing = [f"{m} on {s}" for s in [REAL] + sequences for m in DEPTH_ONLY + COLOUR if (s, m) not in med]
-    if missing:
-        sys.exit(f"{folder}: no pairs with ground truth for " + ", ".join(missing))
-    real_depth, real_colour = floor(med, REAL, DEPTH_ONLY), floor(med, REAL, COLOUR)
-    base_depth, base_colour = floor(med, "synthetic_base", DEPTH_ONLY), floor(med, "synthetic_base", COLOUR)
+    by, spreads = floors(folder, [REAL] + sequences)
+    real_depth, real_colour = by[REAL]["floors"]["depth"], by[REAL]["floors"]["colour"]
+    base_depth, base_colour = by["synthetic_base"]["floors"]["depth"], by["synthetic_base"]["floors"]["colour"]
     methods = DEPTH_ONLY + COLOUR
-    rows, adopted, spreads = [], [], []
+    rows, adopted = [], []
     for s in [REAL] + sequences:
-        d, c = floor(med, s, DEPTH_ONLY), floor(med, s, COLOUR)
+        d, c = by[s]["floors"]["depth"], by[s]["floors"]["colour"]
         verdict = ""
         if s.startswith("synthetic_") and s != "synthetic_base":
             nearer = abs(base_depth - real_depth) - abs(d - real_depth)
@@ -94,9 +85,9 @@ def report(folder):
                 verdict = f"{'adopted' if ok else 'not adopted'} ({moved})"
                 if ok:
                     adopted.append(s.replace("synthetic_", ""))
-        spread = offset_spread(pairs, s, DEPTH_ONLY)
-        spreads.append(spread)
-        rows.append([f"`{s}`"] + [f"{med[(s, m)]:.3f}" for m in methods] + [f"{d:.3f}", f"{spread:.3f}", f"{c:.3f}", verdict])
+        spread = by[s]["spread"]["depth"]
+        rows.append([f"`{s}`"] + [f"{by[s]['medians'][m]:.3f}" for m in methods] + [f"{d:.3f}", f"{spread:.3f}", f"{c:.3f}", verdict])
+    most, middle = spreads["spread_max"]["depth"], spreads["spread_median"]["depth"]
     text = ["# The synthetic Kinect's new effects on the tune split\n",
             f"Written by `scripts/kinect_effects_tuning.py` from `{folder}/pairs.csv` (the rule and each effect's "
             "magnitude: experiments/tuning/kinect_depth_effects.yaml, fixed before the run). Median per-pair rotation "
@@ -108,8 +99,8 @@ def report(folder):
             f"\nReal depth-only floor {real_depth:.3f} deg against {base_depth:.3f} on the synthetic sequence before the "
             f"effects ({real_depth / base_depth:.2f}x); colour {real_colour:.3f} against {base_colour:.3f}. Adopted: "
             f"{', '.join(adopted) if adopted else 'none'}. A point rule: on one sequence the depth-only floors of its "
-            f"two offsets differ by up to {max(spreads):.3f} deg (median {hs.median(spreads):.3f}), "
-            f"{'more' if max(spreads) > MARGIN else 'less'} than the {MARGIN} deg margin.\n"]
+            f"two offsets differ by up to {most:.3f} deg (median {middle:.3f}), "
+            f"{'more' if most > MARGIN else 'less'} than the {MARGIN} deg margin.\n"]
     write_atomic(os.path.join(folder, "effects.md"), "\n".join(text))
     return adopted
 

@@ -7,8 +7,10 @@
           (kinect_desk_print's score) wins; the lens blur is adopted only if a sigma beats 0.
 
 Beside them, where the default sequence's valid depth lies against the tune half's (the share beyond 2.5 m and
-the histogram intersection): a figure, no choice. Floors as scripts/kinect_effects_tuning.py computes them
-(median per-pair rotation error, offsets pooled, the mean of a kind's two methods). The image statistics come from `rgbd-bench realism` of each synthetic sequence
+the histogram intersection): a figure, no choice. Floors as scripts/kinect_effects_tuning.py asks the harness
+for them (`rgbd-bench floors`: median per-pair rotation error, offsets pooled, the mean of a kind's two
+methods). The optics score's mean over the nine rows is still asked of `rgbd-bench stats` (harness_stats.py).
+The image statistics come from `rgbd-bench realism` of each synthetic sequence
 against fr1/xyz frames 0-119, run here unless FOLDER/realism/<sequence>/realism.md exists (--force reruns it).
 
     scripts/kinect_speed_optics.py results/tuning/kinect_speed_optics [--real DIR] [--force]   # writes choices.md
@@ -71,7 +73,7 @@ def realism_rows(folder, data, sequence, real, force):
     out = os.path.join(folder, "realism", sequence)
     md = os.path.join(out, "realism.md")
     if force or not os.path.exists(md):
-        r = subprocess.run([hs.binary(), "realism", data[sequence], real, "--real-frames", "0:120",
+        r = subprocess.run([effects.bench(), "realism", data[sequence], real, "--real-frames", "0:120",
                             "--output", out], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         if r.returncode != 0:
             sys.exit(f"rgbd-bench realism of {sequence} against {real} failed: {r.stderr.strip()}")
@@ -98,21 +100,21 @@ def value(rows, label):
     return hits[0]
 
 
-def speed_section(stats, med, pairs):
+def speed_section(stats, by):
+    """`by`: the harness's floors per sequence (kinect_effects_tuning.floors)."""
     real_motion = value(stats["synthetic_base"], MOTION_ROW)[1]
-    real_depth, real_colour = effects.floor(med, effects.REAL, effects.DEPTH_ONLY), effects.floor(med, effects.REAL, effects.COLOUR)
+    real_depth, real_colour = by[effects.REAL]["floors"]["depth"], by[effects.REAL]["floors"]["colour"]
     rows, gaps = [], {}
     for s, fps in SPEEDS.items():
         motion = value(stats[s], MOTION_ROW)[0]
         gaps[s] = abs(motion - real_motion)
-        d, c = effects.floor(med, s, effects.DEPTH_ONLY), effects.floor(med, s, effects.COLOUR)
-        rows.append([f"`{s}`", f"{fps:g}", f"{motion:.1f}", f"{d:.3f}", f"{effects.offset_spread(pairs, s, effects.DEPTH_ONLY):.3f}",
-                     f"{c:.3f}"])
+        d, c = by[s]["floors"]["depth"], by[s]["floors"]["colour"]
+        rows.append([f"`{s}`", f"{fps:g}", f"{motion:.1f}", f"{d:.3f}", f"{by[s]['spread']['depth']:.3f}", f"{c:.3f}"])
     rows.append([f"`{effects.REAL}`", "30", f"{real_motion:.1f}", f"{real_depth:.3f}",
-                 f"{effects.offset_spread(pairs, effects.REAL, effects.DEPTH_ONLY):.3f}", f"{real_colour:.3f}"])
+                 f"{by[effects.REAL]['spread']['depth']:.3f}", f"{real_colour:.3f}"])
     chosen = min(gaps, key=gaps.get)
-    base_d, fast = effects.floor(med, "synthetic_base", effects.DEPTH_ONLY), "synthetic_fps21"
-    fast_d = effects.floor(med, fast, effects.DEPTH_ONLY)
+    base_d, fast = by["synthetic_base"]["floors"]["depth"], "synthetic_fps21"
+    fast_d = by[fast]["floors"]["depth"]
     share = (fast_d - base_d) / (real_depth - base_d)
     return ["## Speed\n",
             "\n".join(markdown.table(["sequence", "fps", "image motion per stride-5 pair [px]", "depth-only floor [deg]",
@@ -154,12 +156,8 @@ def optics_section(stats):
 
 
 def report(folder, real, force):
-    pairs = effects.read_pairs(folder)
-    med = effects.medians(pairs)
     needed = sorted(set(SPEEDS) | set(OPTICS))
-    missing = [f"{m} on {s}" for s in [effects.REAL] + needed for m in effects.DEPTH_ONLY + effects.COLOUR if (s, m) not in med]
-    if missing:
-        sys.exit(f"{folder}: no pairs with ground truth for " + ", ".join(missing))
+    by, _ = effects.floors(folder, [effects.REAL] + needed)  # exits naming a method without pairs on a sequence
     data = generated(folder)
     absent = [s for s in needed if s not in data]
     if absent:
@@ -171,7 +169,7 @@ def report(folder, real, force):
             "experiments/tuning/kinect_speed_optics.yaml, fixed before the run. Floors: the median per-pair rotation "
             "error, two stride-5 offsets pooled, the mean of two depth-only methods "
             f"({', '.join(effects.DEPTH_ONLY)}) and of two colour ones ({', '.join(effects.COLOUR)}).\n"]
-    text += speed_section(stats, med, pairs) + depth_section(stats) + optics_section(stats)
+    text += speed_section(stats, by) + depth_section(stats) + optics_section(stats)
     write_atomic(os.path.join(folder, "choices.md"), "\n".join(text))
     return "\n".join(text)
 

@@ -4,20 +4,21 @@
 Per variant and T (pairwise.csv's sweep columns: sweep_of names the variant, sweep_value is T, the
 swept inlier_threshold_m): outliers left among the kept correspondences, the outlier rate, pairs estimated
 and within the thresholds. The declared rule: the largest T, up to the outlier distance (the experiment's
-success.outlier_cm, read from the folder's config.yaml) that defines an outlier, at which the variant
-constrained_ransac (constrained matching + RANSAC) keeps at most 1% outliers. Refuses rows off the tune
+success.outlier_cm of the folder's config.yaml, as `rgbd-bench plan --json` reads it) that defines an
+outlier, at which the variant constrained_ransac (constrained matching + RANSAC) keeps at most 1% outliers. Refuses rows off the tune
 split (pairwise.csv `split`) and a folder written before the sweep columns existed.
 Writes RESULTS/threshold.md.
 usage: /usr/bin/python3 scripts/paper004_threshold.py results/tuning/paper004_threshold
 """
 import csv
+import json
 import os
+import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import markdown  # noqa: E402
 from atomic import write_atomic  # noqa: E402
-import yaml  # noqa: E402
 
 MAX_RATE = 0.01
 RULED = "constrained_ransac"  # the variant the rule chooses T for (experiments/tuning/paper004_threshold.yaml)
@@ -35,13 +36,15 @@ def main(results):
         print(f"{results}: pairwise.csv has no sweep columns (written before experiments could declare a sweep): "
               "re-run experiments/tuning/paper004_threshold.yaml", file=sys.stderr)
         return 1
-    try:
-        config = yaml.safe_load(open(os.path.join(results, "config.yaml"))) or {}
-        outlier_m = float(config["success"]["outlier_cm"]) / 100  # a T above it would call outliers inliers
-    except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as e:
-        print(f"{results}/config.yaml: no readable success.outlier_cm, which defines an outlier ({type(e).__name__}: {e})",
-              file=sys.stderr)
+    # The folder's experiment as the harness reads it (`rgbd-bench plan --json`), not its YAML.
+    bench = os.environ.get("RGBD_BENCH") or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build",
+                                                         "rgbd-bench")
+    plan = subprocess.run([bench, "plan", os.path.join(results, "config.yaml"), "--json"], capture_output=True, text=True)
+    if plan.returncode != 0:
+        print(f"{results}/config.yaml: no readable success.outlier_cm, which defines an outlier "
+              f"({plan.stderr.strip() or bench + ' exited ' + str(plan.returncode)})", file=sys.stderr)
         return 1
+    outlier_m = json.loads(plan.stdout)["success"]["outlier_cm"] / 100  # a T above it would call outliers inliers
     table = []
     for label in dict.fromkeys(r["method"] for r in rows if r.get("sweep_parameter") == THRESHOLD):
         mine = [r for r in rows if r["method"] == label]

@@ -283,7 +283,7 @@ add_test(NAME external.installed_package_builds_a_plugin
                  ${CMAKE_BINARY_DIR}/installed_package)
 set_tests_properties(external.installed_package_builds_a_plugin PROPERTIES PASS_REGULAR_EXPRESSION "PASS" TIMEOUT 600)
 
-# The scripts ask this build's rgbd-bench for every statistic (scripts/harness_stats.py), not whichever
-# binary sits in build/.
+# The scripts ask this build's rgbd-bench (its plan, floors and statistics), not whichever binary sits in
+# build/.
 get_property(script_tests DIRECTORY PROPERTY TESTS)
 set_property(TEST ${script_tests} APPEND PROPERTY ENVIRONMENT "RGBD_BENCH=$<TARGET_FILE:rgbd-bench>")

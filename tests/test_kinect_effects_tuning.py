@@ -17,14 +17,14 @@ PLANTED = [("fr1_xyz_tune", 1.0, 0.6), ("synthetic_base", 0.3, 0.4), ("synthetic
 with tempfile.TemporaryDirectory() as folder:
     with open(os.path.join(folder, "pairs.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["method", "dataset", "repeat", "rot_err_deg", "trans_err_cm"])
+        w.writerow(["method", "dataset", "repeat", "target_stamp", "rot_err_deg", "trans_err_cm", "gt_ok"])
         for sequence, depth, colour in PLANTED:
             for offset in ("o0", "o2"):
                 for m in k.DEPTH_ONLY + k.COLOUR:
                     error = depth if m in k.DEPTH_ONLY else colour
-                    for spread in (-0.01, 0.0, 0.01):  # a median of error
-                        w.writerow([m, f"{sequence}_{offset}", "0", error + spread, 1.0])
-                w.writerow([k.DEPTH_ONLY[0], f"{sequence}_{offset}", "0", "", ""])  # no ground truth: not counted
+                    for i, spread in enumerate((-0.01, 0.0, 0.01)):  # a median of error
+                        w.writerow([m, f"{sequence}_{offset}", "0", 1.0 + i, error + spread, 1.0, "1"])
+                w.writerow([k.DEPTH_ONLY[0], f"{sequence}_{offset}", "0", 4.0, "", "", "0"])  # no ground truth: not counted
     adopted = k.report(folder)
     text = open(os.path.join(folder, "effects.md")).read()
 ok = adopted == ["good"]

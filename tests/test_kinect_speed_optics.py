@@ -25,12 +25,12 @@ REAL_MOTION, REAL_DEPTH, REAL_COLOUR = 27.3, 1.0, 0.6
 def plant(folder, planted, real_motion):
     with open(os.path.join(folder, "pairs.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["method", "dataset", "repeat", "rot_err_deg", "trans_err_cm"])
+        w.writerow(["method", "dataset", "repeat", "target_stamp", "rot_err_deg", "trans_err_cm", "gt_ok"])
         rows = [("fr1_xyz_tune", REAL_DEPTH, REAL_COLOUR)] + [(s, v[2], v[3]) for s, v in planted.items()]
         for sequence, depth, colour in rows:
             for offset in ("o0", "o2"):
                 for m in k.DEPTH_ONLY + k.COLOUR:
-                    w.writerow([m, f"{sequence}_{offset}", "0", depth if m in k.DEPTH_ONLY else colour, 1.0])
+                    w.writerow([m, f"{sequence}_{offset}", "0", 1.0, depth if m in k.DEPTH_ONLY else colour, 1.0, "1"])
     for sequence, (fps, blur, _, _, motion, ratio) in planted.items():
         data = os.path.join(folder, "data", sequence.replace("synthetic_", "gen_"))
         os.makedirs(data)

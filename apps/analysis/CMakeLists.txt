@@ -11,6 +11,7 @@ add_library(rgbd_analysis STATIC
   realism.cpp
   realism_ranking.cpp
   realism_agreement.cpp
+  realism_floors.cpp
   realism_motion.cpp
 )
 target_link_libraries(rgbd_analysis PUBLIC rgbd_runner rgbd_report rgbd_methods rgbd_meshing)

@@ -198,6 +198,17 @@ std::vector<StatisticAgreement> agreements(const SequenceSample& S, const Sequen
   return out;
 }
 
+std::vector<std::string> datasets_matching(const std::string& runs_dir, const std::string& names) {
+  const CsvTable t = read_pairs(runs_dir);
+  const int c_dataset = need(t, "dataset", runs_dir);
+  std::vector<std::string> out;
+  for (const auto& row : t.rows)
+    if (name_matches(row[size_t(c_dataset)], names) &&
+        std::find(out.begin(), out.end(), row[size_t(c_dataset)]) == out.end())
+      out.push_back(row[size_t(c_dataset)]);
+  return out;
+}
+
 std::vector<std::string> common_methods(const std::string& runs_dir, const std::vector<std::string>& name_lists) {
   const CsvTable t = read_pairs(runs_dir);
   const int c_method = need(t, "method", runs_dir), c_dataset = need(t, "dataset", runs_dir);

@@ -86,6 +86,8 @@ std::vector<StatisticAgreement> agreements(const SequenceSample& S, const Sequen
 /// that order). InputError naming what is missing.
 SequenceSample read_sequence_sample(const std::string& runs_dir, const std::string& names,
                                     const std::vector<std::string>& methods, double block_s);
+/// The datasets of pairs.csv (or pairs.csv.gz) the name list matches, in the order they first appear.
+std::vector<std::string> datasets_matching(const std::string& runs_dir, const std::string& names);
 /// Methods with pairs on every one of the name lists, in pairs.csv order.
 std::vector<std::string> common_methods(const std::string& runs_dir, const std::vector<std::string>& name_lists);
 

@@ -60,6 +60,7 @@ Command add_report(CLI::App& app, Context& ctx);
 Command add_schema(CLI::App& app, Context& ctx);
 Command add_serve(CLI::App& app, Context& ctx);
 Command add_agreement(CLI::App& app, Context& ctx);
+Command add_floors(CLI::App& app, Context& ctx);
 Command add_stats(CLI::App& app, Context& ctx);
 Command add_claims(CLI::App& app, Context& ctx);
 
