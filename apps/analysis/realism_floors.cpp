@@ -20,8 +20,8 @@ std::vector<std::string> methods_of(const std::vector<FloorKind>& kinds) {
 }
 
 /// Each method's median rotation error on the datasets `names` matches, and each kind's floor.
-nlohmann::json medians_and_floors(const std::string& runs_dir, const std::string& names, const std::vector<FloorKind>& kinds,
-                                  std::vector<double>* floors) {
+nlohmann::json medians_and_floors(const std::string& runs_dir, const std::string& names,
+                                  const std::vector<FloorKind>& kinds, std::vector<double>* floors) {
   const std::vector<std::string> methods = methods_of(kinds);
   const SequenceSample s = read_sequence_sample(runs_dir, names, methods, 1.0);
   nlohmann::json medians = nlohmann::json::object(), out_floors = nlohmann::json::object();
@@ -34,7 +34,8 @@ nlohmann::json medians_and_floors(const std::string& runs_dir, const std::string
   }
   for (const auto& k : kinds) {
     std::vector<double> v;
-    for (const auto& m : k.methods) v.push_back(median_of[size_t(std::find(methods.begin(), methods.end(), m) - methods.begin())]);
+    for (const auto& m : k.methods)
+      v.push_back(median_of[size_t(std::find(methods.begin(), methods.end(), m) - methods.begin())]);
     out_floors[k.name] = exact_mean(v);
     if (floors) floors->push_back(exact_mean(v));
   }

@@ -51,8 +51,7 @@ std::string isolated_plugin_key(const std::string& path) {
     const fs::path self = fs::read_symlink("/proc/self/exe", ec);
     if (!ec && self.filename() == "rgbd-bench") exe = self.string();
   }
-  if (exe.empty())
-    throw ConfigError("isolate: cannot tell where the rgbd-bench executable is (set RGBD_BENCH_EXE)");
+  if (exe.empty()) throw ConfigError("isolate: cannot tell where the rgbd-bench executable is (set RGBD_BENCH_EXE)");
   return kExecPrefix + join_command({exe, "serve", plugin_key(path)});
 }
 
@@ -64,9 +63,12 @@ std::vector<std::string> split_command(const std::string& command) {
   for (size_t i = 0; i < command.size(); ++i) {
     const char c = command[i];
     if (quote) {
-      if (c == quote) quote = 0;
-      else if (c == '\\' && quote == '"' && i + 1 < command.size()) word += command[++i];
-      else word += c;
+      if (c == quote)
+        quote = 0;
+      else if (c == '\\' && quote == '"' && i + 1 < command.size())
+        word += command[++i];
+      else
+        word += c;
     } else if (c == '\'' || c == '"') {
       quote = c, in_word = true;
     } else if (c == '\\' && i + 1 < command.size()) {

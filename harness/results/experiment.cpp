@@ -337,7 +337,8 @@ void apply_profile(Experiment& ex, const std::string& name) {
 
 void place_synthetic_data(Experiment& ex, const std::string& synthetic_dir) {
   for (auto& d : ex.datasets)
-    if (d.synthetic) d.path = (std::filesystem::path(synthetic_dir) / synth::synthetic_folder_name(*d.synthetic)).string();
+    if (d.synthetic)
+      d.path = (std::filesystem::path(synthetic_dir) / synth::synthetic_folder_name(*d.synthetic)).string();
 }
 
 namespace {

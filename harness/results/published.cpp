@@ -16,8 +16,8 @@ std::string published_comparison(const std::vector<PublishedFigure>& published, 
     for (const auto& row : runs.rows)
       if (col(row, "method") == p.method && col(row, "dataset") == p.dataset && col(row, "status") == "ok")
         ours.push_back(parse_number(col(row, p.metric)));
-    t.row({p.method, p.dataset, p.metric, format_fixed(p.value, 4), format_fixed(median_of_finite(ours), 4, "n/a (not run)"),
-           p.source});
+    t.row({p.method, p.dataset, p.metric, format_fixed(p.value, 4),
+           format_fixed(median_of_finite(ours), 4, "n/a (not run)"), p.source});
   }
   return "## Published figures beside ours\n\n" + t.str();
 }

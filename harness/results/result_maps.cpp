@@ -59,7 +59,8 @@ std::optional<Experiment> folder_experiment(const std::string& results_dir, cons
   try {
     return load_experiment(config.string(), data_root, (fs::path(results_dir) / "data").string());
   } catch (const std::exception& e) {
-    if (!quiet) std::cerr << "warning: " << config.string() << ": " << plain_message(e.what()) << " (no ground truth)\n";
+    if (!quiet)
+      std::cerr << "warning: " << config.string() << ": " << plain_message(e.what()) << " (no ground truth)\n";
   }
   return std::nullopt;
 }

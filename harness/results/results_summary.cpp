@@ -30,8 +30,8 @@ const std::vector<std::array<const char*, 3>> kWithInterval = {
     {"rpe_s_trans_rmse_m", "rpe_s_trans_rmse_lo_m", "rpe_s_trans_rmse_hi_m"}};
 
 /// The measured columns summarised per cell (median over the repeats, with their range).
-const char* const kMeasured[] = {"total_s",       "frames_per_s",   "frame_ms_median", "pair_ms_median",
-                                 "peak_rss_mib",  "frame_phase_s",  "pair_phase_s",    "global_phase_s"};
+const char* const kMeasured[] = {"total_s",      "frames_per_s",  "frame_ms_median", "pair_ms_median",
+                                 "peak_rss_mib", "frame_phase_s", "pair_phase_s",    "global_phase_s"};
 
 /// The marks tables put after a dataset of a split, and the footnote each mark carries.
 nlohmann::json split_marks() { return {{"tune", split_mark("tune")}, {"mixed", split_mark("mixed")}}; }
@@ -64,8 +64,10 @@ RunGroups group_runs(const Table& runs) {
     if (!g.ok.count(key)) g.order.push_back(key), g.ok[key];
     g.split[key] = runs.col(r, "split");
     const int threads = std::atoi(runs.col(r, "threads").c_str());
-    if (runs.col(r, "status") == "ok") g.ok[key][threads].push_back(&r);
-    else ++g.failed[{key.first, key.second, threads}];
+    if (runs.col(r, "status") == "ok")
+      g.ok[key][threads].push_back(&r);
+    else
+      ++g.failed[{key.first, key.second, threads}];
   }
   return g;
 }
@@ -83,11 +85,13 @@ void add_accuracy(const Table& runs, const std::vector<const Row*>& rows, nlohma
     bool same = true;
     for (const auto* r : rows)
       same = same && (runs.value(*r, h) == v || (!std::isfinite(runs.value(*r, h)) && !std::isfinite(v)));
-    c["accuracy"][h] = same ? nlohmann::json(v) : nlohmann::json{{"first_repeat", v}, {"differs_between_repeats", true}};
+    c["accuracy"][h] =
+        same ? nlohmann::json(v) : nlohmann::json{{"first_repeat", v}, {"differs_between_repeats", true}};
   }
   for (const auto& [name, lo, hi] : kWithInterval)
     if (c.contains("accuracy") && c["accuracy"].contains(name))
-      c["interval"][name] = {number_or_null(runs.value(*rows.front(), lo)), number_or_null(runs.value(*rows.front(), hi))};
+      c["interval"][name] = {number_or_null(runs.value(*rows.front(), lo)),
+                             number_or_null(runs.value(*rows.front(), hi))};
 }
 
 /// Measurements: the median over the repeats with their range; stages: each ms_per_frame.* and
@@ -98,8 +102,10 @@ void add_measured(const Table& runs, const std::vector<const Row*>& rows, nlohma
     for (const auto* r : rows)
       if (std::isfinite(runs.value(*r, m))) v.push_back(runs.value(*r, m));
     if (v.empty()) continue;
-    c["measured"][m] = {{"median", median(v)}, {"min", *std::min_element(v.begin(), v.end())},
-                        {"max", *std::max_element(v.begin(), v.end())}, {"repeats", v.size()}};
+    c["measured"][m] = {{"median", median(v)},
+                        {"min", *std::min_element(v.begin(), v.end())},
+                        {"max", *std::max_element(v.begin(), v.end())},
+                        {"repeats", v.size()}};
   }
   for (const auto& h : runs.t.header) {
     if (h.rfind("ms_per_frame.", 0) != 0 && h.rfind("ms_per_pair.", 0) != 0) continue;
@@ -121,9 +127,14 @@ nlohmann::json speedup_entries(const Table& runs, const RunGroups& g, const Key&
         if (runs.col(*s, "repeat") == runs.col(*p, "repeat"))
           serial.push_back(runs.value(*s, "total_s")), parallel.push_back(runs.value(*p, "total_s"));
     const PairedSpeedup sp = paired_speedup(serial, parallel, seed);
-    out.push_back({{"method", key.first}, {"dataset", key.second}, {"split", g.split.at(key)}, {"threads", threads},
-                   {"speedup", number_or_null(sp.value)}, {"lo", number_or_null(sp.interval.lo)},
-                   {"hi", number_or_null(sp.interval.hi)}, {"paired_repeats", sp.repeats}});
+    out.push_back({{"method", key.first},
+                   {"dataset", key.second},
+                   {"split", g.split.at(key)},
+                   {"threads", threads},
+                   {"speedup", number_or_null(sp.value)},
+                   {"lo", number_or_null(sp.interval.lo)},
+                   {"hi", number_or_null(sp.interval.hi)},
+                   {"paired_repeats", sp.repeats}});
   }
   return out;
 }
@@ -170,7 +181,8 @@ nlohmann::json sweep_entries(const Table& runs) {
   for (const auto& r : runs.t.rows) {
     if (runs.col(r, "sweep_parameter").empty()) continue;
     const std::string key = runs.col(r, "method_key"), parameter = runs.col(r, "sweep_parameter");
-    auto s = std::find_if(sweeps.begin(), sweeps.end(), [&](const Sweep& x) { return x.key == key && x.parameter == parameter; });
+    auto s = std::find_if(sweeps.begin(), sweeps.end(),
+                          [&](const Sweep& x) { return x.key == key && x.parameter == parameter; });
     if (s == sweeps.end()) s = sweeps.insert(sweeps.end(), Sweep{key, parameter, {}});
     const std::string value = runs.col(r, "sweep_value");
     auto v = std::find_if(s->values.begin(), s->values.end(), [&](const SweepValue& x) { return x.value == value; });
@@ -206,12 +218,16 @@ nlohmann::json sweep_entries(const Table& runs) {
         if (std::isfinite(ate[i][k]) && std::isfinite(best[k]) && best[k] > 0) relative.push_back(ate[i][k] / best[k]);
       double ok = 0, with_gt = 0;
       for (const auto* r : s.values[i].rows)
-        if (runs.col(*r, "status") == "ok") ok += runs.value(*r, "pairs_gt_ok"), with_gt += runs.value(*r, "pairs_with_gt");
+        if (runs.col(*r, "status") == "ok")
+          ok += runs.value(*r, "pairs_gt_ok"), with_gt += runs.value(*r, "pairs_with_gt");
       nlohmann::json a = nlohmann::json::array();
       for (double x : ate[i]) a.push_back(number_or_null(x));
       const bool complete = relative.size() == columns.size() && !relative.empty();
-      values.push_back({{"value", s.values[i].value}, {"ate_rmse_m", a}, {"score", number_or_null(complete ? median(relative) : NAN)},
-                        {"pairs_gt_ok", number_or_null(ok)}, {"pairs_with_gt", number_or_null(with_gt)}});
+      values.push_back({{"value", s.values[i].value},
+                        {"ate_rmse_m", a},
+                        {"score", number_or_null(complete ? median(relative) : NAN)},
+                        {"pairs_gt_ok", number_or_null(ok)},
+                        {"pairs_with_gt", number_or_null(with_gt)}});
     }
     out.push_back({{"method_key", s.key}, {"parameter", s.parameter}, {"columns", columns}, {"values", values}});
   }
@@ -223,7 +239,8 @@ nlohmann::json pair_count_entries(const Table& pairs) {
   nlohmann::json out = nlohmann::json::array();
   std::vector<std::string> methods;
   for (const auto& r : pairs.t.rows)
-    if (std::find(methods.begin(), methods.end(), pairs.col(r, "method")) == methods.end()) methods.push_back(pairs.col(r, "method"));
+    if (std::find(methods.begin(), methods.end(), pairs.col(r, "method")) == methods.end())
+      methods.push_back(pairs.col(r, "method"));
   for (const auto& m : methods) {
     nlohmann::json counts = nlohmann::json::object();
     for (const auto& h : pairs.t.header) {
@@ -246,8 +263,10 @@ nlohmann::json pairwise_entries(const Table& pw) {
   std::vector<std::string> methods, datasets;
   for (const auto& r : pw.t.rows) {
     if (pw.col(r, "magnitude").empty()) continue;
-    if (std::find(methods.begin(), methods.end(), pw.col(r, "method")) == methods.end()) methods.push_back(pw.col(r, "method"));
-    if (std::find(datasets.begin(), datasets.end(), pw.col(r, "dataset")) == datasets.end()) datasets.push_back(pw.col(r, "dataset"));
+    if (std::find(methods.begin(), methods.end(), pw.col(r, "method")) == methods.end())
+      methods.push_back(pw.col(r, "method"));
+    if (std::find(datasets.begin(), datasets.end(), pw.col(r, "dataset")) == datasets.end())
+      datasets.push_back(pw.col(r, "dataset"));
   }
   std::sort(datasets.begin(), datasets.end());
   auto sum_of = [&](const std::string& m, const std::string* d, const char* col) {  // counts: integers
@@ -270,10 +289,14 @@ nlohmann::json pairwise_entries(const Table& pw) {
     }
     nlohmann::json per_dataset = nlohmann::json::array();
     for (const auto& d : datasets)
-      per_dataset.push_back({{"dataset", d}, {"outliers", sum_of(m, &d, "gt_outliers")}, {"kept", sum_of(m, &d, "kept")}});
-    nlohmann::json entry{{"method", m},           {"pairs", n},
-                         {"ok", ok},              {"success", success},
-                         {"outliers", sum_of(m, nullptr, "gt_outliers")}, {"kept", sum_of(m, nullptr, "kept")},
+      per_dataset.push_back(
+          {{"dataset", d}, {"outliers", sum_of(m, &d, "gt_outliers")}, {"kept", sum_of(m, &d, "kept")}});
+    nlohmann::json entry{{"method", m},
+                         {"pairs", n},
+                         {"ok", ok},
+                         {"success", success},
+                         {"outliers", sum_of(m, nullptr, "gt_outliers")},
+                         {"kept", sum_of(m, nullptr, "kept")},
                          {"datasets", per_dataset}};
     for (const char* c : {"trans_err_cm", "rot_err_deg", "ms"})
       entry[std::string(c) + "_median"] = number_or_null(given[c].empty() ? NAN : median(given[c]));
@@ -290,9 +313,14 @@ nlohmann::json results_summary(const CsvTable& runs_table, uint64_t seed) {
   nlohmann::json cells = nlohmann::json::array(), speedups = nlohmann::json::array();
   for (const auto& key : g.order) {
     for (const auto& [threads, rows] : g.ok.at(key)) {
-      nlohmann::json c{{"method", key.first}, {"dataset", key.second}, {"split", g.split.at(key)}, {"threads", threads},
-                       {"repeats_ok", rows.size()}, {"repeats_failed", g.failed.count({key.first, key.second, threads})
-                                                                            ? g.failed.at({key.first, key.second, threads}) : 0}};
+      nlohmann::json c{
+          {"method", key.first},
+          {"dataset", key.second},
+          {"split", g.split.at(key)},
+          {"threads", threads},
+          {"repeats_ok", rows.size()},
+          {"repeats_failed",
+           g.failed.count({key.first, key.second, threads}) ? g.failed.at({key.first, key.second, threads}) : 0}};
       add_accuracy(runs, rows, c);
       add_measured(runs, rows, c);
       cells.push_back(c);
@@ -300,8 +328,9 @@ nlohmann::json results_summary(const CsvTable& runs_table, uint64_t seed) {
     for (auto& s : speedup_entries(runs, g, key, seed)) speedups.push_back(std::move(s));
   }
   nlohmann::json out{{"results_schema_version", kResultsSchemaVersion},
-                     {"speedup_definition", "median over the repeats of each repeat's own serial / parallel total_s ratio; "
-                                            "95% percentile bootstrap over the repeats (null with fewer than 3 paired)"},
+                     {"speedup_definition",
+                      "median over the repeats of each repeat's own serial / parallel total_s ratio; "
+                      "95% percentile bootstrap over the repeats (null with fewer than 3 paired)"},
                      {"cells", cells},
                      {"speedups", speedups},
                      {"datasets", dataset_entries(runs)},
@@ -326,8 +355,10 @@ void write_results_summary(const std::string& dir) {
     }
   } else {
     const CsvTable table = read_csv(pairwise.string());
-    out = {{"results_schema_version", kResultsSchemaVersion}, {"datasets", dataset_entries(Table{table})},
-           {"split_marks", split_marks()}, {"split_notes", split_note_texts()},
+    out = {{"results_schema_version", kResultsSchemaVersion},
+           {"datasets", dataset_entries(Table{table})},
+           {"split_marks", split_marks()},
+           {"split_notes", split_note_texts()},
            {"pairwise", pairwise_entries(Table{table})}};
   }
   write_file_atomic((fs::path(dir) / "summary.json").string(), out.dump(1) + "\n");

@@ -26,8 +26,9 @@ Command add_floors(CLI::App& app, Context&) {
     std::vector<std::string> sequences, kinds;
   };
   auto o = std::make_shared<Options>();
-  auto* c = app.add_subcommand("floors", "median per-pair rotation error per method and sequence, and each kind's "
-                                         "floor (the mean of its methods' medians), as JSON");
+  auto* c = app.add_subcommand("floors",
+                               "median per-pair rotation error per method and sequence, and each kind's "
+                               "floor (the mean of its methods' medians), as JSON");
   c->add_option("runs", o->runs, "results folder with pairs.csv (or pairs.csv.gz)")->required();
   c->add_option("--sequence", o->sequences,
                 "NAME=DATASETS: a sequence's dataset names (comma-separated, '*' ends a prefix), repeatable")

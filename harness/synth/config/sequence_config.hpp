@@ -16,13 +16,13 @@ struct SequenceConfig {
   /// room-* scenes only; "auto" (the default): gaussian for room-* (so every config recorded before the
   /// Kinect model means what it meant), kinect for clutter-* and mesh:FILE.
   std::string sensor = "auto";
-  KinectSetting kinect;  ///< the Kinect model's options (sensor kinect)
+  KinectSetting kinect;                 ///< the Kinect model's options (sensor kinect)
   std::string trajectory = "handheld";  ///< handheld | robot | rotate
   size_t frames = 120;
   double fps = 30.0;
   uint64_t seed = 1;
   double lighting = 1.0;  ///< 1 standard, < 1 low light
-  bool noise = true;  ///< false: exact depth and colour (no sensor effects, colour and depth at one instant)
+  bool noise = true;      ///< false: exact depth and colour (no sensor effects, colour and depth at one instant)
   int boxes = 8;
   int free_boxes = 4;
   int landmarks = 6;
