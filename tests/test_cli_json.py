@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
-"""`rgbd-bench methods --json`, `rgbd-bench schema --json` and `rgbd-bench stats`: what the scripts read
-instead of scraping text or computing a statistic of their own. Every registered method with its parameters
-(a known default among them), the schema's three tables with their columns, and the statistics protocol
-(one answer line per request line, a bad request answered with its error and the next one still read).
+"""`rgbd-bench methods --json`, `rgbd-bench schema --json`, `rgbd-bench plan --json` and `rgbd-bench stats`:
+what the scripts read instead of scraping text, reading an experiment's YAML or computing a statistic of
+their own. Every registered method with its parameters (a known default among them), the schema's three
+tables with their columns, an experiment's expansion (a profile's threads, each dataset's split with the
+mixed mark, the cells in run order), and the statistics protocol (one answer line per request line, a bad
+request answered with its error and the next one still read).
 usage: test_cli_json.py RGBD_BENCH_BINARY. Prints PASS."""
 import json
+import os
 import subprocess
 import sys
 
@@ -13,6 +16,12 @@ methods = json.loads(subprocess.run([binary, "methods", "--json"], capture_outpu
 schema = json.loads(subprocess.run([binary, "schema", "--json"], capture_output=True, text=True, check=True).stdout)
 text = subprocess.run([binary, "methods"], capture_output=True, text=True, check=True).stdout
 by_key = {m["key"]: m for m in methods}
+repo = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+plan = json.loads(subprocess.run([binary, "plan", "experiments/paper000_table1.yaml", "--json"], cwd=repo,
+                                 capture_output=True, text=True, check=True).stdout)
+quick = json.loads(subprocess.run([binary, "plan", "experiments/paper000_table1.yaml", "--json", "--profile", "quick"],
+                                  cwd=repo, capture_output=True, text=True, check=True).stdout)
+split = {d["name"]: d["split"] for d in plan["datasets"]}
 requests = [{"statistic": "median", "values": [3, 1, 2, 4]},
             {"statistic": "statistic that does not exist"},
             {"statistic": "mean", "values": [0.1, 0.2, 0.3]},
@@ -31,6 +40,11 @@ checks = {
     "the schema has its three tables": [t["file"] for t in schema["tables"]] == ["runs.csv", "pairs.csv", "frames.csv"],
     "the ATE column is declared in metres and deterministic": any(
         c["name"] == "ate_rmse_m" and c["unit"] == "m" and c["deterministic"] for c in schema["tables"][0]["columns"]),
+    "plan: the thread counts and the cells in run order": plan["threads"] == [1, 2] and [c["index"] for c in plan["cells"]]
+        == list(range(len(plan["cells"]))) and len(plan["cells"]) == plan["repeats"] * len(plan["datasets"]) * 2,
+    "plan: fr1/xyz's first 24 frames are tune, 40 frames reach into the test half": split.get("fr1_xyz_n24") == "tune"
+        and split.get("fr1_xyz_n40") == "mixed",
+    "plan: a profile keeps fewer datasets": 0 < len(quick["datasets"]) < len(plan["datasets"]) and "quick" in plan["profiles"],
     "stats answers every line, in order": len(answers) == len(requests) + 1,
     "stats: the median of an even count": answers[0] == {"value": 2.5},
     "stats: an unknown statistic is an error line, not the end": "unknown statistic" in answers[1].get("error", "")

@@ -24,7 +24,7 @@ struct CellStatus {
 
 /// What a script needs of an experiment without reading its YAML or experiments/splits.yaml: its name,
 /// seed, repeats, thread counts (after --threads), success bounds, profile names, its datasets (folder,
-/// frame range, stride, split and mark: tune, test or mixed), its methods (label, key, parameters as given,
+/// frame range, stride, split: tune, test, mixed or unlisted), its methods (label, key, parameters as given,
 /// sweep point) and the cells in run order. Touches no results folder.
 nlohmann::json plan_description(const Experiment& ex, const ExperimentFlags& flags);
 
