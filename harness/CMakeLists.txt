@@ -27,7 +27,11 @@ add_library(RgbdBench::method ALIAS rgbd_method)
 
 # Rank 1, io: dataset readers (TUM, Redwood), images, trajectories, CSV, Markdown tables, atomic files.
 rgbd_folder_library(rgbd_io io)
-target_link_libraries(rgbd_io PUBLIC rgbd_core PRIVATE ZLIB::ZLIB)  # gzipped per-pair and per-frame files
+# xxHash (Debian libxxhash-dev): the frame cache's content hash (io/frame_cache.hpp). Linked by name, so the
+# installed package's export names no machine's path.
+find_path(RGBD_XXHASH_INCLUDE xxhash.h REQUIRED)
+find_library(RGBD_XXHASH_LIBRARY xxhash REQUIRED)
+target_link_libraries(rgbd_io PUBLIC rgbd_core PRIVATE ZLIB::ZLIB xxhash)  # zlib: gzipped per-pair and per-frame files
 # Where ../shared/datasets is found unless RGBD_BENCH_DATA or --data-root says otherwise (io/data_root.cpp).
 target_compile_definitions(rgbd_io PUBLIC RGBD_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -10,6 +10,7 @@ MAIN=(
   libeigen3-dev libopencv-dev libopencv-contrib-dev libpcl-dev libcgal-dev libopen3d-dev libceres-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libembree-dev libassimp-dev zlib1g-dev
   libmeshoptimizer-dev libmd4c-dev libmd4c-html0-dev   # report.html: display meshes, Markdown to HTML
+  libxxhash-dev   # the frame cache's content hash (harness/io/frame_cache.hpp)
   libgtest-dev libgmock-dev libbenchmark-dev   # found at configure time, so one build folder serves both scripts
   python3 python3-numpy python3-matplotlib python3-yaml   # python3-yaml: the claims registry (scripts/verdicts.py)
   python3-open3d   # examples/python_open3d: a method outside the tree, through the subprocess protocol
@@ -19,6 +20,7 @@ TESTS=(
   clang libclang-rt-14-dev libomp-14-dev   # libFuzzer and the sanitizers of scripts/fuzz.sh (libomp: clang's OpenMP)
   slurm-wlm munge   # the single-node Slurm cluster of tests/slurm_array.sh
   chromium   # report.html in a real browser (CTest web.review_page_in_chromium; Node and npm are the machine's own)
+  libspng-dev   # bench_frame_decode's second decoder, beside OpenCV's and the frame cache
 )
 case "${1:-all}" in
   main) PACKAGES=("${MAIN[@]}") ;;

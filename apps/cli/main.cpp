@@ -12,11 +12,14 @@
 #include "harness/core/eigen_kernels.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/data_root.hpp"
+#include "harness/io/frame_cache.hpp"
 #include "harness/results/experiment.hpp"
 
 namespace rgbd::cli {
 
 std::string Context::data_root() const { return resolve_data_root(data_root_flag); }
+
+std::string Context::cache_folder() const { return no_cache ? "" : cache_flag.empty() ? default_cache_folder() : cache_flag; }
 
 namespace {
 
@@ -37,6 +40,10 @@ ExperimentFlags Context::experiment_flags() const {
   flags.command_line = command_line;
   flags.data_root = data_root();
   flags.steps = &analysis_steps();
+  flags.cache_folder = cache_folder();
+  if (!flags.cache_folder.empty())
+    flags.frame_cache = std::make_shared<FrameCache>((std::filesystem::path(flags.cache_folder) / "frames").string(),
+                                                     uint64_t(cache_limit_mib * 1024 * 1024));
   return flags;
 }
 
@@ -63,6 +70,12 @@ int main(int argc, char** argv) {
   Context ctx;
   app.add_option("--data-root", ctx.data_root_flag,
                  "folder of the shared real datasets (default: $RGBD_BENCH_DATA, else ../shared/datasets)");
+  app.add_option("--cache", ctx.cache_flag,
+                 "cache folder: decoded frames (frames/) and synthetic sequences (synthetic/), shared by runs "
+                 "(default: $RGBD_BENCH_CACHE, else $XDG_CACHE_HOME/rgbd-bench, else ~/.cache/rgbd-bench)");
+  app.add_option("--cache-limit", ctx.cache_limit_mib, "size limit of the cached decoded frames in MiB (default 16384)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--no-cache", ctx.no_cache, "decode every frame and render synthetic sequences into the results folder");
   for (int i = 0; i < argc; ++i) ctx.command_line += (i ? " " : "") + std::string(argv[i]);
 
   std::vector<Command> commands = {add_generate(app, ctx), add_run(app, ctx),         add_pairwise(app, ctx),

@@ -39,8 +39,8 @@ RgbdFrame load_frame(const Sequence& seq, size_t i) {
   RgbdFrame f;
   f.stamp = src.stamp;
   f.index = i;
-  f.bgr = read_color_image(src.rgb_path, seq.intrinsics);
-  f.depth = read_depth_image(src.depth_path, seq.intrinsics, seq.depth_invalid_raw);
+  f.bgr = read_color_image(src.rgb_path, seq.intrinsics, seq.frame_cache.get());
+  f.depth = read_depth_image(src.depth_path, seq.intrinsics, seq.depth_invalid_raw, seq.frame_cache.get());
   return f;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // A sequence of RGB-D frames on disk, whatever the folder layout: the runner sees only this.
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "harness/core/intrinsics.hpp"
 #include "harness/core/trajectory.hpp"
 #include "harness/core/sequence_info.hpp"
+#include "harness/io/frame_cache.hpp"
 
 namespace rgbd {
 
@@ -26,6 +28,8 @@ struct Sequence {
   int depth_invalid_raw = 0;  ///< raw value meaning "no depth" besides 0 (7-Scenes: 65535)
   std::vector<FrameSource> frames;
   Trajectory groundtruth;  ///< the complete ground truth, as the TUM tools read it; may be empty
+  /// Where load_frame finds frames decoded before (harness/io/frame_cache.hpp); null: every load decodes.
+  std::shared_ptr<FrameCache> frame_cache;
 };
 
 struct DatasetOptions {

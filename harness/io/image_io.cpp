@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -31,7 +32,11 @@ bool jpeg_cut_short(const std::string& path) {
   return in.get() != 0xFF;
 }
 
-cv::Mat read_checked(const std::string& path, int flags, const char* what) {
+/// The decoded image (from `cache` when it holds this file's decode); the checks below decide what is stored.
+cv::Mat read_checked(const std::string& path, int flags, const char* what, FrameCache* cache) {
+  std::optional<FrameCacheKey> key;
+  if (cache && (key = FrameCache::key_of(path, flags)))
+    if (auto stored = cache->load(*key)) return *std::move(stored);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(std::string(what) + " image " + path + ": file not found");
@@ -41,6 +46,7 @@ cv::Mat read_checked(const std::string& path, int flags, const char* what) {
                      ": cannot be decoded (corrupt, truncated or not an image)");
   if (jpeg_cut_short(path))
     throw InputError(std::string(what) + " image " + path + ": truncated JPEG (no end-of-image marker)");
+  if (key) cache->store(*key, img);
   return img;
 }
 
@@ -53,14 +59,14 @@ void check_size(const cv::Mat& img, const std::string& path, const Intrinsics& K
 
 }  // namespace
 
-cv::Mat read_color_image(const std::string& path, const Intrinsics& K) {
-  cv::Mat img = read_checked(path, cv::IMREAD_COLOR, "colour");
+cv::Mat read_color_image(const std::string& path, const Intrinsics& K, FrameCache* cache) {
+  cv::Mat img = read_checked(path, cv::IMREAD_COLOR, "colour", cache);
   check_size(img, path, K, "colour");
   return img;
 }
 
-cv::Mat read_depth_image(const std::string& path, const Intrinsics& K, int invalid_raw) {
-  cv::Mat raw = read_checked(path, cv::IMREAD_UNCHANGED, "depth");
+cv::Mat read_depth_image(const std::string& path, const Intrinsics& K, int invalid_raw, FrameCache* cache) {
+  cv::Mat raw = read_checked(path, cv::IMREAD_UNCHANGED, "depth", cache);
   if (raw.type() != CV_16UC1)
     throw InputError("depth image " + path + ": " +
                      (raw.depth() == CV_8U ? std::string("8-bit") : std::string("not 16-bit")) + " with " +

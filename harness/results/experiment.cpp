@@ -238,8 +238,8 @@ Experiment parse_experiment_node(const std::string& yaml_text, const std::string
   } catch (const YAML::Exception& e) {
     throw ConfigError(origin + ": not valid YAML: " + e.what());
   }
-  std::vector<std::string> sections = {"name", "seed", "cell_timeout_s", "threads", "repeats", "success", "allocator",
-                                       "pairwise", "published", "profiles", "datasets", "methods"};
+  std::vector<std::string> sections = {"name", "seed", "cell_timeout_s", "frame_cache", "threads", "repeats", "success",
+                                       "allocator", "pairwise", "published", "profiles", "datasets", "methods"};
   sections.insert(sections.end(), cell_step_sections().begin(), cell_step_sections().end());
   check_keys(root, origin, sections);
   Experiment ex;
@@ -249,6 +249,7 @@ Experiment parse_experiment_node(const std::string& yaml_text, const std::string
   ex.seed = get<uint64_t>(root, "seed", origin, 1);
   ex.cell_timeout_s = get<double>(root, "cell_timeout_s", origin, 0.0);
   if (ex.cell_timeout_s < 0) throw ConfigError(origin + ": 'cell_timeout_s' must be >= 0 (0: no limit)");
+  ex.frame_cache = get<bool>(root, "frame_cache", origin, true);
   ex.repeats = get<int>(root, "repeats", origin, 1);
   if (ex.repeats < 1) throw ConfigError(origin + ": 'repeats' must be >= 1");
   if (root["threads"]) {

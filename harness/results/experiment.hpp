@@ -77,6 +77,9 @@ struct Experiment {
   std::string origin;  ///< where the config was read from (its file), the prefix of every message about it
   uint64_t seed = 1;
   double cell_timeout_s = 0;  ///< wall-time limit per (method, dataset, threads, repeat) cell; 0 = none
+  /// Frames read from the command line's frame cache (harness/io/frame_cache.hpp), decoded once for every cell;
+  /// false keeps decoding inside each cell's timed work (the runs whose speedup includes the parallel decode).
+  bool frame_cache = true;
   std::vector<int> threads{1};
   int repeats = 1;
   SuccessThresholds success;

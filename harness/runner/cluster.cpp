@@ -59,7 +59,7 @@ bool run_one_cell(const Experiment& ex, const Registry& registry, const std::str
   const std::string revision = prepare_results_folder(ex, out_dir, no_force, false);
   ResultsFolder results(out_dir, revision, /*write_tables=*/false);
   Sequence seq;
-  const std::string failure = open_experiment_dataset(ex.datasets[c.dataset], seq);
+  const std::string failure = open_experiment_dataset(ex, ex.datasets[c.dataset], flags, seq);
   std::cerr << "cell " << index << " (" << c.id() << ")\n";
   return run_planned_cell(ex, c, *method, seq, failure, flags, steps, results);
 }
@@ -92,7 +92,7 @@ SlurmJob write_slurm_job(const Experiment& ex, const std::string& out_dir_arg, c
   // Datasets first: a synthetic one is generated here once, not by every task at the same moment.
   for (const auto& ds : ex.datasets) {
     Sequence seq;
-    const std::string failure = open_experiment_dataset(ds, seq);
+    const std::string failure = open_experiment_dataset(ex, ds, flags, seq);
     if (!failure.empty()) std::cerr << "warning: dataset " << ds.name << ": " << failure << " (its cells will fail)\n";
   }
   ExperimentFlags no_force = flags;

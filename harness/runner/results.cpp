@@ -233,6 +233,7 @@ void put_times(Row& row, const CellResult& c) {
   row["pair_phase_s"] = num(c.pair_phase_s, 4);
   row["total_s"] = num(c.total_s, 4);
   row["frames_per_s"] = c.total_s > 0 ? num(double(c.frames.size()) / c.total_s, 3) : "";
+  row["load_cached_fraction"] = num(c.load_cached_fraction, 3);
 }
 
 void put_memory(Row& row, const CellResult& c) {

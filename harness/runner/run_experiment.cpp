@@ -1,5 +1,8 @@
 #include "harness/runner/run_experiment.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -10,6 +13,7 @@
 #include "harness/io/atomic_file.hpp"
 #include "harness/results/metadata.hpp"
 #include "harness/report/report.hpp"
+#include "harness/runner/execution.hpp"
 #include "harness/runner/results.hpp"
 #include "harness/runner/runner.hpp"
 #include "harness/results/splits.hpp"
@@ -77,15 +81,59 @@ std::vector<int> effective_threads(const Experiment& ex, const ExperimentFlags& 
   return flags.threads ? std::vector<int>{*flags.threads} : ex.threads;
 }
 
-std::string open_experiment_dataset(const DatasetSpec& ds, Sequence& seq) {
+namespace {
+
+/// Renders a synthetic dataset where it belongs: into the cache's synthetic/ (once for every results folder that
+/// asks for the same config: the folder's name is the generator's description, its version included) and linked
+/// from ds.path; into ds.path itself without a cache, or where ds.path is a folder of its own already.
+synth::GenerateStats render_synthetic(const DatasetSpec& ds, const std::string& cache_folder) {
+  namespace fs = std::filesystem;
+  const fs::path target(ds.path);
+  std::error_code ec;
+  if (cache_folder.empty() || (fs::is_directory(fs::symlink_status(target, ec)) && !fs::is_symlink(target, ec)))
+    return synth::generate_sequence(*ds.synthetic, ds.path);
+  const fs::path cached = fs::path(cache_folder) / "synthetic" / target.filename();
+  const auto stats = synth::generate_sequence(*ds.synthetic, cached.string());
+  if (fs::is_symlink(target, ec) && fs::read_symlink(target, ec) == cached) return stats;
+  fs::create_directories(target.parent_path());
+  const fs::path link = target.string() + ".link." + std::to_string(::getpid());
+  fs::remove(link, ec);
+  fs::create_directory_symlink(fs::absolute(cached), link);
+  fs::rename(link, target);  // atomic: a reader sees the old link or the new one
+  return stats;
+}
+
+/// Every frame of `seq` through its frame cache once, on `threads` threads, before the first cell: each cell then
+/// reads the same stored decode, so serial and parallel cells of one repeat load alike. Bad frames are left to the
+/// cells, which report them.
+void warm_frame_cache(const Sequence& seq, int threads) {
+  if (!seq.frame_cache) return;
+  const size_t misses = seq.frame_cache->misses();
+  Stopwatch watch;
+  parallel_for(seq.frames.size(), threads, [&](size_t i) {
+    try {
+      (void)load_frame(seq, i);
+    } catch (const std::exception&) {
+    }
+  });
+  if (seq.frame_cache->misses() > misses)
+    std::cerr << "frame cache: decoded " << seq.name << " into " << seq.frame_cache->folder() << " in "
+              << watch.elapsed_ms() / 1000.0 << " s\n";
+}
+
+}  // namespace
+
+std::string open_experiment_dataset(const Experiment& ex, const DatasetSpec& ds, const ExperimentFlags& flags,
+                                    Sequence& seq) {
   try {
     if (ds.synthetic) {
-      const auto st = synth::generate_sequence(*ds.synthetic, ds.path);
+      const auto st = render_synthetic(ds, flags.cache_folder);
       if (!st.reused)
         std::cerr << "generated " << ds.name << " (" << ds.synthetic->frames << " frames, "
                   << st.render_ms_per_frame << " ms/frame rendering) in " << ds.path << "\n";
     }
     seq = open_dataset(ds.path, ds.options);
+    if (ex.frame_cache) seq.frame_cache = flags.frame_cache;
     return "";
   } catch (const std::exception& e) {
     std::cerr << "error: dataset " << ds.name << ": " << e.what() << "\n";
@@ -135,7 +183,11 @@ size_t run_experiment(const Experiment& ex, const Registry& registry, const std:
   std::string failure;
   for (size_t i = 0; i < plan.size(); ++i) {
     const PlannedCell& c = plan[i];
-    if (i == 0 || c.dataset != plan[i - 1].dataset) failure = open_experiment_dataset(ex.datasets[c.dataset], seq);
+    if (i == 0 || c.dataset != plan[i - 1].dataset) {
+      failure = open_experiment_dataset(ex, ex.datasets[c.dataset], flags, seq);
+      const auto threads = effective_threads(ex, flags);
+      if (failure.empty()) warm_frame_cache(seq, *std::max_element(threads.begin(), threads.end()));
+    }
     if (failure.empty() && results.restore(c.key, step_outputs(steps, c.key))) {
       std::cerr << c.key.method << " @ " << c.key.dataset << " t" << c.key.threads << " r" << c.key.repeat
                 << ": finished by an earlier run, restored (--force runs it again)\n";

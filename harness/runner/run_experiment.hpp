@@ -1,5 +1,6 @@
 #pragma once
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -22,6 +23,12 @@ struct ExperimentFlags {
   /// that runs them (the CLI passes apps/analysis's). Unset: an experiment with a step section is a
   /// ConfigError.
   const CellStepRegistry* steps = nullptr;
+  /// The cache folder (harness/io/frame_cache.hpp): synthetic sequences are rendered once into its synthetic/
+  /// and linked from the results folder; "" renders them into the results folder.
+  std::string cache_folder;
+  /// Decoded frames (the cache folder's frames/), for the experiments whose config keeps `frame_cache` on;
+  /// null decodes every frame inside its cell.
+  std::shared_ptr<FrameCache> frame_cache;
 };
 
 /// One cell of an experiment's grid: one method on one dataset at one thread count, one repeat.
@@ -44,8 +51,9 @@ std::vector<int> effective_threads(const Experiment& ex, const ExperimentFlags& 
 /// (git revision and a hash of this binary).
 std::string prepare_results_folder(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags,
                                    bool write_meta);
-/// Generates a synthetic dataset if needed and opens it; "" or why it cannot be opened.
-std::string open_experiment_dataset(const DatasetSpec& ds, Sequence& seq);
+/// Generates a synthetic dataset if needed (once into flags.cache_folder when set) and opens it, with the
+/// flags' frame cache where the experiment keeps it on; "" or why it cannot be opened.
+std::string open_experiment_dataset(const Experiment& ex, const DatasetSpec& ds, const ExperimentFlags& flags, Sequence& seq);
 /// Runs one cell and then the experiment's steps into `results` (a failed dataset, method or step records a
 /// failed run); true if it finished.
 bool run_planned_cell(const Experiment& ex, const PlannedCell& cell, RegistrationMethod& method, const Sequence& seq,

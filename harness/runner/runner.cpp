@@ -140,6 +140,7 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
   r.start_rss_mib = memory.start_rss_mib;
   r.peak_is_cell_only = memory.peak_reset;
   r.frames.resize(n);
+  const size_t cache_hits = seq.frame_cache ? seq.frame_cache->hits() : 0;
   std::vector<std::unique_ptr<PreparedFrame>> prepared(n);
   Stopwatch total;
   auto past_deadline = [&] { return opt.timeout_s > 0 && total.elapsed_ms() > opt.timeout_s * 1000.0; };
@@ -162,6 +163,7 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
   }
   if (frames_done < n) throw timed_out("frames", frames_done, n);
   r.frame_phase_s = total.elapsed_ms() / 1000.0;
+  if (seq.frame_cache && n > 0) r.load_cached_fraction = double(seq.frame_cache->hits() - cache_hits) / double(2 * n);
 
   // Pairs join consecutive frames that prepared: a missing or corrupt frame is skipped, not fatal.
   std::vector<size_t> valid;

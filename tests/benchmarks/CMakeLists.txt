@@ -20,3 +20,12 @@ add_dependencies(bench_method_boundary rgbd_noop_plugin rgbd-bench)
 target_link_libraries(bench_method_boundary PRIVATE rgbd_registry benchmark::benchmark)
 target_compile_definitions(bench_method_boundary PRIVATE RGBD_NOOP_PLUGIN="$<TARGET_FILE:rgbd_noop_plugin>"
                                                          RGBD_BENCH_EXE="$<TARGET_FILE:rgbd-bench>")
+# Frame decoding: OpenCV, libspng (Debian libspng-dev, when found) and the frame cache warm and cold.
+add_executable(bench_frame_decode EXCLUDE_FROM_ALL bench_frame_decode.cpp)
+add_dependencies(benchmarks bench_frame_decode)
+target_link_libraries(bench_frame_decode PRIVATE rgbd_io benchmark::benchmark)
+find_library(RGBD_SPNG_LIBRARY spng)
+if(RGBD_SPNG_LIBRARY)
+  target_link_libraries(bench_frame_decode PRIVATE ${RGBD_SPNG_LIBRARY})
+  target_compile_definitions(bench_frame_decode PRIVATE RGBD_BENCH_HAVE_SPNG=1)
+endif()
