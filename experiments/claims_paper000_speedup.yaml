@@ -6,6 +6,9 @@ name: claims_paper000_speedup
 seed: 1
 threads: [1, 2]
 repeats: 3
+# The frames are decoded inside the timed cells, in parallel like the rest of the pipeline, as the paper times
+# its whole pipeline (harness/io/frame_cache.hpp serves the other experiments).
+frame_cache: false
 allocator: {trim_threshold: 1073741824, mmap_threshold: 33554432}
 datasets:
   - {name: synthetic_s105__n02, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 105}, stride: 5, frames: "0:10"}

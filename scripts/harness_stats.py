@@ -2,6 +2,7 @@
 own: one `rgbd-bench stats` process per script, asked one JSON line per question (apps/cli/commands/stats.cpp).
 
   median(values), mean(values), rmse(values), quantile(values, q)   -> float, or None where it has no value
+  growth_exponent(x, y)                                     -> b of y = a x^b (least squares in logs), or None
   mean_interval(values, seed=1, resamples=10000)            -> (mean, lo, hi): the percentile bootstrap over units
   wilson(k, n), rate_difference(k1, n1, k2, n2), poisson(events, exposure)   -> (value, lo, hi)
 
@@ -79,6 +80,10 @@ def rmse(values):
 
 def quantile(values, q):
     return _ask({"statistic": "quantile", "values": _finite(values), "q": q})["value"]
+
+
+def growth_exponent(x, y):
+    return _ask({"statistic": "growth_exponent", "x": _finite(x), "y": _finite(y)})["value"]
 
 
 def _triple(answer):

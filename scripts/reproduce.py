@@ -25,13 +25,24 @@ only with each other, before the rest; every other step still has the machine to
 such a step records are then taken beside another step (no claim or table reads them). Default 1.
 
 Step wall times go to <root>/reproduce_times.csv (a reused step keeps the time it took when made); the
-total there is their sum, and the run prints its elapsed time beside it. A failing step is reported and the
+total there is their sum, and the run prints its elapsed time beside it. Beside each wall time: the seconds its
+cells took (runs.csv's total_s, or pairwise.csv's ms) and the rest, the time outside cells (rendering, the
+analyses, the tables, the report), and the share of the whole the rest is. A failing step is reported and the
 others still run; the exit status is 1 if any step failed.
+
+--slurm [--partition P] submits each `run` step's cells as a job array (`rgbd-bench slurm --submit`: the cells,
+then the merge), its table scripts and report as a job depending on the merge, and the reproduction report as a
+job depending on every step; the steps `slurm` cannot run (the pairwise ones) run here, in order, first. Called
+again after a lost node, it submits only what is missing: a step whose cells all finished and whose tables job
+completed (slurm/tables.done) is left alone, and `rgbd-bench slurm` puts only the missing cells in an array.
 usage: /usr/bin/python3 scripts/reproduce.py [--quick] [--only NAME[,NAME]] [--jobs N] [--force] [--dry-run] [--report-only] [--bench PATH]
+       [--slurm [--partition P]]
 """
 import argparse
 import csv
 import os
+import re
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -196,6 +207,106 @@ def html_page(bench, report):
     return os.path.splitext(report)[0] + ".html"
 
 
+def cells_seconds(out):
+    """Seconds the step's cells took: runs.csv's total_s summed (pairwise.csv's per-task ms for a pairwise step);
+    None without either file."""
+    runs, pairwise = os.path.join(REPO, out, "runs.csv"), os.path.join(REPO, out, "pairwise.csv")
+    if os.path.exists(runs):
+        with open(runs) as f:
+            return sum(float(r["total_s"]) for r in csv.DictReader(f) if r.get("total_s") not in (None, ""))
+    if os.path.exists(pairwise):
+        with open(pairwise) as f:
+            return sum(float(r["ms"]) for r in csv.DictReader(f) if r.get("ms") not in (None, "")) / 1000.0
+    return None
+
+
+def outside_cells(times, steps):
+    """Per step (wall s, cells s, outside s) from reproduce_times.csv's rows, and the totals' line."""
+    lines, wall, cells = [], 0.0, 0.0
+    for name in steps:
+        r = times.get(name)
+        if not r or r.get("cells_s") in (None, ""):
+            continue
+        w, c = float(r["wall_s"]), float(r["cells_s"])
+        wall, cells = wall + w, cells + c
+        lines.append(f"    {name}: {w:.0f} s, cells {c:.0f} s, outside cells {w - c:.0f} s")
+    if wall > 0:
+        lines.append(f"  time outside cells: {wall - cells:.0f} s of {wall:.0f} s ({100 * (wall - cells) / wall:.1f}%)")
+    return lines
+
+
+def slurm_step(step, root, bench, quick, partition, log):
+    """Submits one `run` step: its cells and merge (rgbd-bench slurm), then its table scripts and report as a job
+    after the merge; returns that job's id, or None when nothing was missing (or the submission failed: logged)."""
+    name, _, post, _ = step
+    out, first = first_command(step, root, bench, quick)
+    done = os.path.join(REPO, out, "slurm", "tables.done")
+    plan_cmd = [bench, "plan"] + first[2:3] + ["--output", out] + [a for a in first[5:] if a not in ("--quiet", "--force")]
+    plan = subprocess.run(plan_cmd, cwd=REPO, capture_output=True, text=True)
+    states = [line.split("\t")[-1] for line in plan.stdout.splitlines() if line.strip()]
+    if os.path.exists(done) and plan.returncode == 0 and states and all(s == "finished" for s in states):
+        log.write(f"step {name}: every cell finished and its tables made on the cluster; nothing submitted\n")
+        return None
+    submit = [bench, "slurm"] + first[2:3] + ["--output", out, "--submit"] + (["--partition", partition] if partition else [])
+    submit += [a for a in first[5:] if a not in ("--quiet", "--force")]
+    log.write("$ " + " ".join(submit) + "\n")
+    log.flush()
+    r = subprocess.run(submit, cwd=REPO, capture_output=True, text=True)
+    log.write(r.stdout + r.stderr)
+    merge = re.findall(r"merge (\d+)", r.stdout)
+    if r.returncode != 0 or not merge:
+        log.write(f"step {name}: rgbd-bench slurm failed (exit {r.returncode})\n")
+        return None
+    if os.path.exists(done):
+        os.remove(done)
+    commands = [[a.format(out=out, bench=bench) for a in c] for c in post] + [[bench, "report", out]]
+    script = " && ".join(" ".join(shlex.quote(a) for a in c) for c in commands) + " && touch " + shlex.quote(done)
+    return sbatch(["--dependency=afterany:" + merge[-1], "--job-name=rgbd-" + name + "-tables",
+                   "--output=" + os.path.join(REPO, out, "slurm", "logs", "tables.log")], script, partition, log)
+
+
+def sbatch(options, script, partition, log):
+    """sbatch --parsable --wrap SCRIPT (run in the repository); the job id, or None (logged)."""
+    cmd = ["sbatch", "--parsable", "--chdir=" + REPO] + (["--partition=" + partition] if partition else []) + options
+    cmd += ["--wrap", script]
+    log.write("$ " + " ".join(shlex.quote(a) for a in cmd) + "\n")
+    r = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True)
+    log.write(r.stdout + r.stderr)
+    return r.stdout.strip().split(";")[0] if r.returncode == 0 and r.stdout.strip() else None
+
+
+def reproduce_on_slurm(steps, args, root, report, times, log):
+    """--slurm: the pairwise steps here, in order; every `run` step on the cluster; the report after them all.
+    Returns the names of the steps that failed."""
+    failed, jobs = [], []
+    local = [s for s in steps if s[1] != "run"]
+    if local:
+        print("run here (rgbd-bench slurm runs `run` experiments only): " + ", ".join(s[0] for s in local), flush=True)
+    for step in local:
+        reason = None if args.force else reusable(step, root, args.bench, args.quick, times)
+        out, seconds, ok = run_step(step, root, args.bench, args.quick, log, reason)
+        print(f"    {step[0]}: {'reused' if reason else f'{seconds:.0f} s'}{'' if ok else ' FAILED'}", flush=True)
+        if not ok:
+            failed.append(step[0])
+    for step in (s for s in steps if s[1] == "run"):
+        reason = None if args.force else reusable(step, root, args.bench, args.quick, times)
+        if reason:
+            print(f"    {step[0]}: {reason}", flush=True)
+            continue
+        job = slurm_step(step, root, args.bench, args.quick, args.partition, log)
+        print(f"    {step[0]}: " + (f"submitted, tables job {job}" if job else "nothing submitted (see the log)"), flush=True)
+        if job:
+            jobs.append(job)
+    if jobs:
+        rerun = [PY, os.path.join(REPO, "scripts", "reproduce.py"), "--report-only", "--root", root, "--output", report]
+        rerun += ["--quick"] if args.quick else []
+        job = sbatch(["--dependency=afterany:" + ":".join(jobs), "--job-name=rgbd-reproduction-report",
+                      "--output=" + os.path.join(REPO, root, "reproduce_report.log")],
+                     " ".join(shlex.quote(a) for a in rerun), args.partition, log)
+        print(f"submitted the reproduction report as job {job}, after {len(jobs)} step job(s)", flush=True)
+    return failed
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="each experiment's quick profile, into results/quick/")
@@ -208,6 +319,8 @@ def main():
     ap.add_argument("--bench", default=os.path.join("build", "rgbd-bench"))
     ap.add_argument("--root", help="results root (default: results/, or results/quick/ with --quick)")
     ap.add_argument("--output", help="the report (default: paper/REPRODUCTION.md, or ROOT/REPRODUCTION.md with --quick)")
+    ap.add_argument("--slurm", action="store_true", help="submit each run step's cells as a Slurm job array (rgbd-bench slurm)")
+    ap.add_argument("--partition", default="", help="Slurm partition for --slurm (default: the cluster's)")
     args = ap.parse_args()
     root = args.root or (os.path.join("results", "quick") if args.quick else "results")
     report = args.output or (os.path.join(root, "REPRODUCTION.md") if args.quick else os.path.join("paper", "REPRODUCTION.md"))
@@ -233,6 +346,11 @@ def main():
         print(f"steps to run: {due:.0f} s by their last wall times")
         return 0
     failed = []
+    if args.slurm and not args.report_only:
+        with open(os.path.join(REPO, root, "reproduce.log"), "a") as log:
+            failed = reproduce_on_slurm(steps, args, root, report, times, log)
+        print("the report is written by its job when the steps' jobs end" + (f"; failed here: {', '.join(failed)}" if failed else ""))
+        return 1 if failed else 0
     if not args.report_only:
         started = time.monotonic()
         with open(os.path.join(REPO, root, "reproduce.log"), "a") as log:
@@ -240,7 +358,9 @@ def main():
                 if reason and ok:
                     print(f"    {step[0]}: {reason} ({seconds:.0f} s for its scripts)", flush=True)
                     return
-                times[step[0]] = {"step": step[0], "results": out, "wall_s": f"{seconds:.1f}", "ok": "1" if ok else "0"}
+                cells = cells_seconds(out) if ok else None
+                times[step[0]] = {"step": step[0], "results": out, "wall_s": f"{seconds:.1f}",
+                                  "cells_s": "" if cells is None else f"{cells:.1f}", "ok": "1" if ok else "0"}
                 print(f"    {step[0]}: {seconds:.0f} s{'' if ok else ' FAILED (see ' + root + '/reproduce.log)'}", flush=True)
                 if not ok:
                     failed.append(step[0])
@@ -263,14 +383,17 @@ def main():
             for step in (s for s in steps if s not in shared):
                 record(step, *run(step, log))
         print(f"elapsed {time.monotonic() - started:.0f} s" + (f" ({len(shared)} one-thread steps side by side)" if shared else ""))
+        print("\n".join(outside_cells(times, [s[0] for s in steps])))
         # The total is the sum of every step's latest wall time, so that a run of some steps (--only)
         # leaves it true for the results it describes.
         listed = [times[k] for k in [s[0] for s in STEPS] if k in times]
+        cells_known = [float(r["cells_s"]) for r in listed if r.get("cells_s") not in (None, "")]
         times["total"] = {"step": "total", "results": root, "wall_s": f"{sum(float(r['wall_s']) for r in listed):.1f}",
+                          "cells_s": f"{sum(cells_known):.1f}" if len(cells_known) == len(listed) else "",
                           "ok": "1" if all(r["ok"] == "1" for r in listed) else "0"}
         rows = [times[k] for k in [s[0] for s in STEPS] + ["total"] if k in times]
-        write_atomic(times_path, "step,results,wall_s,ok\n" +
-                     "".join(f"{r['step']},{r['results']},{r['wall_s']},{r['ok']}\n" for r in rows))
+        write_atomic(times_path, "step,results,wall_s,cells_s,ok\n" +
+                     "".join(f"{r['step']},{r['results']},{r['wall_s']},{r.get('cells_s', '')},{r['ok']}\n" for r in rows))
     import reproduction_report  # noqa: E402
 
     os.chdir(REPO)

@@ -280,5 +280,7 @@ set_tests_properties(external.installed_package_builds_a_plugin PROPERTIES PASS_
 
 # The scripts ask this build's rgbd-bench for every statistic (scripts/harness_stats.py), not whichever
 # binary sits in build/.
+# Their decoded frames and synthetic sequences go to a cache in the build folder, never the user's own.
 get_property(script_tests DIRECTORY PROPERTY TESTS)
-set_property(TEST ${script_tests} APPEND PROPERTY ENVIRONMENT "RGBD_BENCH=$<TARGET_FILE:rgbd-bench>")
+set_property(TEST ${script_tests} APPEND PROPERTY ENVIRONMENT "RGBD_BENCH=$<TARGET_FILE:rgbd-bench>"
+             "RGBD_BENCH_CACHE=${CMAKE_BINARY_DIR}/cache")

@@ -1,5 +1,6 @@
 // The CI regression gate can fail: a deliberately corrupted method is caught, as are thread-dependent
-// accuracy, a missing run, a run without expectations and a speedup below the minimum.
+// accuracy, a missing run, a run without expectations, a speedup below the minimum and a method that became
+// slower against the time reference.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -29,19 +30,30 @@ class MaybeCorrupted final : public RegistrationMethod {
   static constexpr const char* kPaper = "test";
   struct Setting {
     bool corrupt = false;
+    double slow = 0;  ///< a busy-wait worth this share of each frame's time so far (load and prepare)
   };
   static const ParamTable<Setting>& parameters() {
-    static const auto t = ParamTable<Setting>(kKey).add("corrupt", RGBD_FIELD(corrupt), "add 2 cm", tuned::kDesign);
+    static const auto t = ParamTable<Setting>(kKey)
+                              .add("corrupt", RGBD_FIELD(corrupt), "add 2 cm", tuned::kDesign)
+                              .add("slow", RGBD_FIELD(slow), "planted busy-wait per frame", tuned::kDesign);
     return t;
   }
   MaybeCorrupted() : MaybeCorrupted(Setting{}) {}
-  explicit MaybeCorrupted(Setting s) : corrupt_(s.corrupt) {
+  explicit MaybeCorrupted(Setting s) : corrupt_(s.corrupt), slow_(s.slow) {
     Registry r;
     register_builtin_methods(r);
     inner_ = r.create("sift_projection", {{"estimator", "rigid"}});
   }
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& f, const Intrinsics& K, StageTimes& t) const override {
-    return inner_->prepare(f, K, t);
+    auto p = inner_->prepare(f, K, t);
+    if (slow_ > 0) {  // spins (no sleep: the thread stays busy, as slower code would keep it)
+      const double wait_ms = slow_ * t.total();
+      Stopwatch w;
+      while (w.elapsed_ms() < wait_ms) {
+      }
+      t.add("planted_wait", w.elapsed_ms());
+    }
+    return p;
   }
   PairResult register_pair(const PreparedFrame& a, const PreparedFrame& b, const PairContext& c) const override {
     PairResult r = inner_->register_pair(a, b, c);
@@ -51,6 +63,7 @@ class MaybeCorrupted final : public RegistrationMethod {
 
  private:
   bool corrupt_;
+  double slow_;
   std::unique_ptr<RegistrationMethod> inner_;
 };
 
@@ -67,6 +80,28 @@ methods:
   - method: gated
     params: {corrupt: )") + (corrupt ? "true" : "false") + "}\n",
                                          "gate_test.yaml", "", out + "/data");
+  ExperimentFlags flags;
+  flags.progress = false;
+  run_experiment(ex, reg, out, flags);
+  return out;
+}
+
+/// The gated method (slowed by `slow`) beside the time reference, 3 repeats on one thread.
+std::string run_timed(const std::string& out, double slow) {
+  Registry reg;
+  register_builtin_methods(reg);
+  reg.add<MaybeCorrupted>();
+  const Experiment ex = parse_experiment(std::string(R"(
+name: gate_time_test
+repeats: 3
+datasets:
+  - name: tiny
+    synthetic: {scene: room-4x5, frames: 8, seed: 31}
+methods:
+  - method: template_centroid_icp
+  - method: gated
+    params: {slow: )") + std::to_string(slow) + "}\n",
+                                         "gate_time_test.yaml", "", out + "/data");
   ExperimentFlags flags;
   flags.progress = false;
   run_experiment(ex, reg, out, flags);
@@ -166,4 +201,31 @@ TEST(CiGate, TheSpeedupIsTheMedianOfEachRepeatsOwnRatioSoOneBurstOfLoadDoesNotDe
     EXPECT_NE(o.table.find("| " + method + " | d | speedup (2 threads) | 1.600000 | " + format_fixed(from_summary, 6) + " |"),
               std::string::npos) << method << "\n" << o.table;
   }
+}
+
+// The gate's time check, at the tolerance results/baseline/ci.yaml states: a busy-wait worth 30% of the method's
+// per-frame time fails it, measured against the time reference in the same run.
+TEST(CiGate, APlantedSlowdownOfThirtyPercentPerFrameFails) {
+  const YAML::Node ci = YAML::LoadFile(std::string(RGBD_BENCH_SOURCE_DIR) + "/results/baseline/ci.yaml");
+  ASSERT_TRUE(ci["time"]) << "results/baseline/ci.yaml names no time reference";
+  const std::string dir = test::scratch_dir("time"), expect = dir + "/expect.yaml";
+  const std::string good = run_timed(dir + "/good", 0.0);
+  {  // the CI gate's time section (its tolerance) with this test's reference, then the ratios recorded under it
+    std::ofstream(expect) << "time:\n  reference: template_centroid_icp\n  tolerance: " << ci["time"]["tolerance"].as<double>()
+                          << "\ncells: []\n";
+  }
+  update_expectations(good, expect);
+  YAML::Node y = YAML::LoadFile(expect);
+  EXPECT_EQ(y["time"]["tolerance"].as<double>(), ci["time"]["tolerance"].as<double>()) << "re-recording lost the tolerance";
+  for (auto cell : y["cells"]) cell["min_speedup"] = YAML::Node();  // one thread count: no speedup to check
+  std::ofstream(expect) << y;
+  const CheckOutcome self = check_results(good, expect);
+  EXPECT_EQ(self.failures, 0u) << self.table;
+  EXPECT_NE(self.table.find("| gated | tiny | frame_time_ratio |"), std::string::npos) << self.table;
+
+  const std::string slow = run_timed(dir + "/slow", 0.3);
+  const CheckOutcome caught = check_results(slow, expect);
+  std::cout << caught.table;
+  EXPECT_NE(caught.table.find("FAIL: slower against template_centroid_icp"), std::string::npos) << caught.table;
+  EXPECT_EQ(caught.failures, 1u) << "only the frame time regressed: " << caught.table;
 }

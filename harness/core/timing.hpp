@@ -1,6 +1,8 @@
 #pragma once
 // Per-stage wall-clock timing. A StageTimes is filled by one thread (one frame or one pair) and merged
 // by the runner, so no locking is needed.
+#include <time.h>
+
 #include <chrono>
 #include <string>
 #include <utility>
@@ -41,6 +43,14 @@ class Stopwatch {
  private:
   std::chrono::steady_clock::time_point start_;
 };
+
+/// CPU seconds (user + system) the whole process has used: unlike a wall clock it does not grow while other
+/// processes hold the cores, so the CI gate compares methods by it on a shared machine.
+inline double process_cpu_s() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + double(ts.tv_nsec) * 1e-9;
+}
 
 /// Adds the scope's duration to `times` under `stage` when it ends.
 class ScopedStage {

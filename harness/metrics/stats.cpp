@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rgbd {
 
@@ -71,6 +72,19 @@ double quantile(std::vector<double> v, double q) {
   const size_t lo = size_t(std::floor(pos));
   const size_t hi = std::min(lo + 1, v.size() - 1);
   return v[lo] + (pos - double(lo)) * (v[hi] - v[lo]);
+}
+
+double growth_exponent(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.size() != y.size() || x.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> lx, ly;
+  for (size_t i = 0; i < x.size(); ++i) {
+    if (!(x[i] > 0) || !(y[i] > 0)) return std::numeric_limits<double>::quiet_NaN();
+    lx.push_back(std::log(x[i])), ly.push_back(std::log(y[i]));
+  }
+  const double mx = exact_mean(lx), my = exact_mean(ly);
+  double sxx = 0, sxy = 0;
+  for (size_t i = 0; i < lx.size(); ++i) sxx += (lx[i] - mx) * (lx[i] - mx), sxy += (lx[i] - mx) * (ly[i] - my);
+  return sxx > 0 ? sxy / sxx : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace rgbd

@@ -24,4 +24,8 @@ double exact_mean(const std::vector<double>& values);
 /// statistics at position q (n - 1)); NaN for an empty input.
 double quantile(std::vector<double> values, double q);
 
+/// The exponent b of a power law y = a x^b through the points: the least-squares slope of log y on log x (how a
+/// cost grows with the sequence length). NaN with fewer than two distinct x or any x or y that is not positive.
+double growth_exponent(const std::vector<double>& x, const std::vector<double>& y);
+
 }  // namespace rgbd

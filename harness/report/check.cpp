@@ -31,7 +31,20 @@ struct Tolerance {
                                             {"rpe_f_rot_mean_deg", 0.02}, {"rpe_s_trans_rmse_m", 0.001},
                                             {"success_rate", 0.02}};
   double min_speedup = 1.25;  // a lost parallel loop (~1.0x) fails; load noise on 2 vCPUs (down to 1.36x) does not
+  /// Time per frame and per pair as a ratio to the reference method's on the same dataset, in the same run:
+  /// a ratio may grow by at most this share (the expectations file states the value and its measurement).
+  std::string time_reference;
+  double time_ratio = 0.15;
+  std::string time_why;  ///< the measurement that justifies time_ratio, kept when re-recording
 };
+
+/// The gated times: the process's CPU time per frame (load included) and per pair, each over the reference's CPU
+/// time per pair. CPU time, because on a shared machine other processes stretch wall time by far more than the
+/// slowdowns to catch; the reference's pairs (compute alone) as the yardstick, because its per-frame step is
+/// little more than loading, whose time follows the disk and the page cache rather than the CPU.
+const std::vector<std::pair<std::string, std::string>> kTimes = {{"frame_time_ratio", "frame_cpu_ms"},
+                                                                  {"pair_time_ratio", "pair_cpu_ms"}};
+const char* const kYardstick = "pair_cpu_ms";
 
 
 
@@ -66,6 +79,11 @@ Tolerance read_tolerance(const YAML::Node& root) {
       for (const auto& kv : tol["absolute"]) t.absolute[kv.first.as<std::string>()] = kv.second.as<double>();
   }
   if (root["min_speedup"]) t.min_speedup = root["min_speedup"].as<double>();
+  if (const auto time = root["time"]) {
+    if (time["reference"]) t.time_reference = time["reference"].as<std::string>();
+    if (time["tolerance"]) t.time_ratio = time["tolerance"].as<double>();
+    if (time["tolerance_why"]) t.time_why = time["tolerance_why"].as<std::string>();
+  }
   return t;
 }
 
@@ -93,6 +111,28 @@ double gate_speedup(const CsvTable& runs, const std::vector<const std::vector<st
         if ((*s)[rep] == (*p)[rep]) s_times.push_back(parse_number((*s)[total])), p_times.push_back(parse_number((*p)[total]));
   if (s_times.empty()) return median_of(runs, serial, "total_s") / median_of(runs, parallel, "total_s");
   return paired_speedup(s_times, p_times, 1, 0).value;  // no resampling: the gate reads the value alone
+}
+
+/// `column` of the cell over the reference's yardstick, per run both made at the same thread count and repeat (so the two
+/// ran minutes apart in one process, under much the same load), and the median of those ratios; NaN without a
+/// common run.
+double time_ratio(const CsvTable& runs, const Cell& cell, const Cell& reference, const std::string& column) {
+  const int rep = runs.column("repeat"), c = runs.column(column), y = runs.column(kYardstick);
+  if (c < 0 || y < 0) return NAN;
+  std::vector<double> ratios;
+  for (const auto& [threads, rows] : cell.by_threads) {
+    const auto ref = reference.by_threads.find(threads);
+    if (ref == reference.by_threads.end()) continue;
+    for (const auto* a : rows)
+      for (const auto* b : ref->second)
+        if (rep < 0 || (*a)[rep] == (*b)[rep]) ratios.push_back(parse_number((*a)[c]) / parse_number((*b)[y]));
+  }
+  return median_of_finite(ratios);
+}
+
+const Cell* find_cell(const std::vector<Cell>& cells, const std::string& method, const std::string& dataset) {
+  auto it = std::find_if(cells.begin(), cells.end(), [&](const Cell& c) { return c.method == method && c.dataset == dataset; });
+  return it == cells.end() ? nullptr : &*it;
 }
 
 }  // namespace
@@ -148,6 +188,18 @@ CheckOutcome check_results(const std::string& results_dir, const std::string& ex
         row(m, d, "speedup (2 threads)", min_speedup, s, NAN, s >= min_speedup ? "ok (minimum)" : "FAIL: below the minimum");
       }
     }
+    const Cell* reference = find_cell(cells, tol.time_reference, d);
+    for (const auto& [key, column] : kTimes) {
+      if (!cell[key]) continue;
+      const double e = cell[key].as<double>(), allowed = e * tol.time_ratio;
+      const double v = reference ? time_ratio(runs, *it, *reference, column) : NAN;
+      std::string verdict = "ok";
+      if (!reference) verdict = "FAIL: no run of the time reference " + tol.time_reference;
+      else if (!std::isfinite(v)) verdict = "FAIL: not measured";
+      else if (v - e > allowed) verdict = "FAIL: slower against " + tol.time_reference;
+      else if (e - v > allowed) verdict = "ok (faster: record with --update)";
+      row(m, d, key, e, v, allowed, verdict);
+    }
   }
   for (const auto& c : cells)
     if (!expected_cells.count({c.method, c.dataset}))
@@ -178,13 +230,23 @@ void update_expectations(const std::string& results_dir, const std::string& expe
   for (const auto& [k, v] : tol.absolute) y << YAML::Key << k << YAML::Value << v;
   y << YAML::EndMap << YAML::EndMap;
   y << YAML::Key << "min_speedup" << YAML::Value << tol.min_speedup;
+  if (!tol.time_reference.empty())
+    y << YAML::Key << "time" << YAML::Value << YAML::BeginMap << YAML::Key << "reference" << YAML::Value << tol.time_reference
+      << YAML::Key << "tolerance" << YAML::Value << tol.time_ratio << YAML::Key << "tolerance_why" << YAML::Value
+      << tol.time_why << YAML::EndMap;
   y << YAML::Key << "cells" << YAML::Value << YAML::BeginSeq;
-  for (const auto& c : cells_of(runs)) {
+  const auto cells = cells_of(runs);
+  for (const auto& c : cells) {
     if (!c.by_threads.count(1)) throw InputError(results_dir + ": " + c.method + " on " + c.dataset + " has no successful serial run to record");
     y << YAML::BeginMap << YAML::Key << "method" << YAML::Value << c.method << YAML::Key << "dataset" << YAML::Value << c.dataset;
     for (const auto& metric : kMetrics) {
       const double v = median_of(runs, c.by_threads.at(1), metric);
       if (std::isfinite(v)) y << YAML::Key << metric << YAML::Value << format_cell(v);
+    }
+    const Cell* reference = find_cell(cells, tol.time_reference, c.dataset);
+    for (const auto& [key, column] : kTimes) {
+      const double v = reference && reference != &c ? time_ratio(runs, c, *reference, column) : NAN;
+      if (std::isfinite(v)) y << YAML::Key << key << YAML::Value << format_cell(v);
     }
     const auto own = own_speedup.find({c.method, c.dataset});
     if (own == own_speedup.end()) {
@@ -203,7 +265,11 @@ void update_expectations(const std::string& results_dir, const std::string& expe
                     "# (frame-parallel methods); a cell's own bound, given with min_speedup_why, is kept when re-recording.\n"
                     "# The floor guards against a lost parallel loop (about 1.0x), not against slow code: on a shared 2-vCPU runner load\n"
                     "# noise alone drove cells to 1.36x, 1.42x and 1.54x in three CI runs whose code scales 1.5-2.2x when quiet, so a\n"
-                    "# floor above 1.3 fails on noise. Speed regressions are judged by the benchmark targets and the timing tables.\n" +
+                    "# floor above 1.3 fails on noise, so the floor cannot see a method that became slower at every thread count.\n"
+                    "# time: that slowdown. frame_time_ratio / pair_time_ratio: the cell's CPU time per frame (load included) and\n"
+                    "# per pair (runs.csv frame_cpu_ms, pair_cpu_ms) over the time reference's CPU time per pair on the same\n"
+                    "# dataset, per thread count and repeat of one run, their median; a ratio may grow by `tolerance` of its\n"
+                    "# recorded value, justified by the gate's own repeat spread (tolerance_why).\n" +
                         std::string(y.c_str()) + "\n");
 }
 

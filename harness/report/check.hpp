@@ -13,7 +13,9 @@ struct CheckOutcome {
 /// Accuracy from the serial (threads = 1) run; every thread count must give the same accuracy
 /// (determinism); speedup = serial / 2-thread wall time of the same run, checked where the cell has
 /// min_speedup (skipped, with the reason printed, on a one-core machine). A run in the results without
-/// expectations fails too ("no expectation recorded"), so a new method cannot slip in unchecked.
+/// expectations fails too ("no expectation recorded"), so a new method cannot slip in unchecked. Where the
+/// file names a time reference, each cell's time per frame and per pair as a ratio to that method's in the same
+/// run may grow by at most the file's time tolerance.
 CheckOutcome check_results(const std::string& results_dir, const std::string& expectations_path);
 
 /// Rewrites the expectations from the results, keeping the file's tolerances (or defaults).

@@ -22,12 +22,14 @@ std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
             c_fps = col("frames_per_s"), c_total = col("total_s");
   const int c_lo = runs.column("ate_rmse_lo_m"), c_hi = runs.column("ate_rmse_hi_m"), c_rep = runs.column("repeat");
   const int c_heap = runs.column("heap_peak_mib"), c_child = runs.column("child_peak_rss_mib");  // older folders: none
+  const int c_cached = runs.column("load_cached_fraction");
   struct Acc {
     LeaderboardRow row;
     int lowest_threads = 1 << 30;
     std::map<int, std::vector<double>> fps;
     std::map<int, std::map<std::string, double>> total;  ///< threads -> repeat -> total_s
     std::map<int, std::vector<double>> heap, child;       ///< threads -> per repeat
+    std::vector<double> cached;
   };
   std::map<std::pair<std::string, std::string>, Acc> by;
   std::vector<std::pair<std::string, std::string>> order;
@@ -39,6 +41,7 @@ std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
     a.fps[threads].push_back(parse_number(r[c_fps]));
     a.heap[threads].push_back(c_heap >= 0 ? parse_number(r[c_heap]) : NAN);
     a.child[threads].push_back(c_child >= 0 ? parse_number(r[c_child]) : NAN);
+    if (c_cached >= 0) a.cached.push_back(parse_number(r[c_cached]));
     a.total[threads][c_rep >= 0 ? r[c_rep] : std::to_string(a.total[threads].size())] = parse_number(r[c_total]);
     if (threads < a.lowest_threads) {  // accuracy from the serial run: deterministic for any thread count
       a.lowest_threads = threads;
@@ -58,6 +61,7 @@ std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
     for (auto& [t, v] : a.fps) a.row.frames_per_s[t] = median_of_finite(v);
     a.row.heap_mib = median_of_finite(a.heap[a.lowest_threads]);
     a.row.child_rss_mib = median_of_finite(a.child[a.lowest_threads]);
+    a.row.load_cached = median_of_finite(a.cached);
     a.row.speedup = a.row.speedup_lo = a.row.speedup_hi = NAN;
     if (a.total.size() > 1 && a.total.begin()->first == 1) {
       const auto& [tmax, totals] = *a.total.rbegin();
@@ -93,6 +97,16 @@ size_t display_width(const std::string& s) {
 }
 
 }  // namespace
+
+/// What fps counts: always the load stage; whether that stage decoded the images or read them back.
+static std::string fps_footnote(const std::vector<LeaderboardRow>& rows) {
+  size_t cached = 0, decoded = 0;
+  for (const auto& r : rows) cached += r.load_cached > 0.5, decoded += !(r.load_cached > 0.5);
+  return std::string("* fps: frames / wall time, the load stage included; its frames ") +
+         (decoded == 0 ? "read from the frame cache (decoded once before the cells)"
+          : cached == 0 ? "decoded inside the cells"
+                        : "read from the frame cache where runs.csv's load_cached_fraction says so");
+}
 
 LeaderboardTable leaderboard_table(const std::vector<LeaderboardRow>& rows) {
   std::set<int> threads, speedup_threads;
@@ -141,6 +155,7 @@ LeaderboardTable leaderboard_table(const std::vector<LeaderboardRow>& rows) {
     t.footnotes.push_back("* speedup without an interval: fewer than 3 repeats paired at 1 and " +
                           std::string(one_count ? std::to_string(*speedup_threads.begin()) : "N") +
                           " threads (the value is the median of their own ratios)");
+  t.footnotes.push_back(fps_footnote(rows));
   return t;
 }
 

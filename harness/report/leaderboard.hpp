@@ -27,6 +27,7 @@ struct LeaderboardRow {
   /// peak live heap of the harness's process above the cell's start, and a subprocess method's children's
   /// peak resident set.
   double heap_mib = 0, child_rss_mib = 0;
+  double load_cached = NAN;  ///< share of image loads read from the frame cache (runs.csv load_cached_fraction)
 };
 
 /// Rows from runs.csv (InputError naming a missing column).

@@ -89,6 +89,8 @@ const TableSchema& runs_schema() {
                  {"pair_phase_s", "real", "s", kTimed, "wall time of the pair phase", kRun},
                  {"total_s", "real", "s", kTimed, "wall time of the cell, loading included (speedup = serial total_s / parallel total_s, per repeat)", kRun},
                  {"frames_per_s", "real", "1/s", kTimed, "frames / total_s", kRun},
+                 {"frame_cpu_ms", "real", "ms", kTimed, "the process's CPU time (user + system, every thread) in the frame phase, per frame: what the CI gate compares, since other processes on the cores do not inflate it", kRun},
+                 {"pair_cpu_ms", "real", "ms", kTimed, "the same in the pair phase, per pair", kRun},
                  {"load_cached_fraction", "real", "", kTimed, "share of the cell's image loads read back from the frame cache instead of decoded (0: every image decoded inside the cell; the load stage stays in total_s either way)", kRun},
                  {"start_rss_mib", "real", "MiB", kTimed, "the process's resident set when the cell started", kRun},
                  {"peak_rss_mib", "real", "MiB", kTimed, "peak resident set during the cell (reset per cell where the kernel allows)", kRun},

@@ -110,6 +110,12 @@ SlurmJob write_slurm_job(const Experiment& ex, const std::string& out_dir_arg, c
   const std::string exp = fs::absolute(o.experiment_path).string();
   std::string args = shell_quoted(exp) + " --output " + shell_quoted(out_dir.string());
   if (flags.threads) args += " --threads " + std::to_string(*flags.threads);
+  if (!o.profile.empty()) args += " --profile " + shell_quoted(o.profile);
+  // The tasks read decoded frames from the same cache as this command (a shared folder serves every node).
+  std::string cache = " --no-cache";
+  if (flags.frame_cache)
+    cache = " --cache " + shell_quoted(fs::path(flags.frame_cache->folder()).parent_path().string()) +
+            " --cache-limit " + std::to_string(flags.frame_cache->limit_bytes() >> 20);
 
   const fs::path slurm_dir = out_dir / "slurm";
   fs::create_directories(slurm_dir / "logs");
@@ -130,10 +136,10 @@ SlurmJob write_slurm_job(const Experiment& ex, const std::string& out_dir_arg, c
   if (!job.tasks.empty()) cells += "#SBATCH --array=" + tasks.str() + "\n";
   if (exclusive) cells += "#SBATCH --exclusive\n";
   cells += "# One task per cell still missing; the task id is the cell's index in `rgbd-bench plan`.\n";
-  cells += "exec " + shell_quoted(exe) + " --data-root " + shell_quoted(flags.data_root) + " run-cell " + args +
+  cells += "exec " + shell_quoted(exe) + " --data-root " + shell_quoted(flags.data_root) + cache + " run-cell " + args +
            " --quiet --cell \"$SLURM_ARRAY_TASK_ID\"\n";
   std::string merge = header("rgbd-" + ex.name + "-merge", 1, "merge.log");
-  merge += "exec " + shell_quoted(exe) + " --data-root " + shell_quoted(flags.data_root) + " merge " + args + "\n";
+  merge += "exec " + shell_quoted(exe) + " --data-root " + shell_quoted(flags.data_root) + cache + " merge " + args + "\n";
   write_file_atomic(job.array_script, cells);
   write_file_atomic(job.merge_script, merge);
   fs::permissions(job.array_script, fs::perms::owner_exec, fs::perm_options::add);

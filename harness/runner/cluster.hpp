@@ -41,6 +41,7 @@ struct SlurmOptions {
   std::string partition;        ///< "" = the cluster's default
   std::string time_limit;       ///< sbatch --time; "" = from cell_timeout_s, else the partition's default
   bool submit = false;          ///< run sbatch (the array, then the merge job depending on it)
+  std::string profile;          ///< the experiment's profile the tasks and the merge apply ("" = none)
 };
 
 struct SlurmJob {

@@ -234,6 +234,8 @@ void put_times(Row& row, const CellResult& c) {
   row["total_s"] = num(c.total_s, 4);
   row["frames_per_s"] = c.total_s > 0 ? num(double(c.frames.size()) / c.total_s, 3) : "";
   row["load_cached_fraction"] = num(c.load_cached_fraction, 3);
+  if (!c.frames.empty()) row["frame_cpu_ms"] = num(c.frame_cpu_s * 1000 / double(c.frames.size()), 3);
+  if (!c.pairs.empty()) row["pair_cpu_ms"] = num(c.pair_cpu_s * 1000 / double(c.pairs.size()), 3);
 }
 
 void put_memory(Row& row, const CellResult& c) {

@@ -152,6 +152,7 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
                        std::to_string(of) + " " + phase);
   };
 
+  const double cpu_start = process_cpu_s();
   {  // Per-frame step: load + prepare, frames independent.
     ProgressBar bar(opt.label + " frames", n, opt.progress);
     parallel_for(n, threads, [&](size_t i) {
@@ -163,6 +164,7 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
   }
   if (frames_done < n) throw timed_out("frames", frames_done, n);
   r.frame_phase_s = total.elapsed_ms() / 1000.0;
+  r.frame_cpu_s = process_cpu_s() - cpu_start;
   if (seq.frame_cache && n > 0) r.load_cached_fraction = double(seq.frame_cache->hits() - cache_hits) / double(2 * n);
 
   // Pairs join consecutive frames that prepared: a missing or corrupt frame is skipped, not fatal.
@@ -192,6 +194,7 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
   }
   if (pairs_done < pairs) throw timed_out("pairs", pairs_done, pairs);
   r.pair_phase_s = pair_watch.elapsed_ms() / 1000.0;
+  r.pair_cpu_s = process_cpu_s() - cpu_start - r.frame_cpu_s;
 
   const Trajectory chained = chain(seq, valid, r);
   r.trajectory = as_written(chained);

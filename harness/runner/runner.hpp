@@ -67,6 +67,7 @@ struct CellResult {
   std::optional<Interval> ate_rmse_ci, rpe_f_trans_rmse_ci, rpe_s_trans_rmse_ci;
   std::string metrics_note;                        ///< why a metric is missing
   double frame_phase_s = 0, pair_phase_s = 0, total_s = 0;  ///< wall clock
+  double frame_cpu_s = 0, pair_cpu_s = 0;  ///< the process's CPU time during the frame and the pair phase
   double load_cached_fraction = 0;  ///< image loads answered by the sequence's frame cache, of all the cell made
   size_t map_points = 0, map_frames = 0;  ///< fused map, when the experiment asks for one
   size_t map_triangles = 0;               ///< its mesh, when the experiment asks for one

@@ -16,6 +16,10 @@ tolerance:
     rpe_s_trans_rmse_m: 0.001
     success_rate: 0.02
 min_speedup: 1.25
+time:
+  reference: template_centroid_icp
+  tolerance: 0.2
+  tolerance_why: provisional, before the five repeated gate runs
 cells:
   - method: sift_projection
     dataset: synthetic_room

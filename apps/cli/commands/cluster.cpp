@@ -11,7 +11,7 @@ namespace rgbd::cli {
 namespace {
 
 struct Options {
-  std::string experiment, out, partition, time;
+  std::string experiment, out, partition, time, profile;
   int threads = 0;
   size_t cell = 0;
   bool submit = false, quiet = false;
@@ -22,6 +22,7 @@ CLI::App* cluster_command(CLI::App& app, const std::string& name, const std::str
   c->add_option("experiment", o.experiment, "experiment YAML")->required();
   c->add_option("--output", o.out, "results folder (default: results/<experiment name>)");
   c->add_option("--threads", o.threads, "override the config's thread counts with this one");
+  c->add_option("--profile", o.profile, "apply this entry of the experiment's profiles: section, as run does");
   return c;
 }
 
@@ -39,12 +40,14 @@ std::vector<Command> add_cluster(CLI::App& app, Context& ctx) {
   slurm->add_option("--time", o->time, "sbatch --time per task (default: from cell_timeout_s)");
   slurm->add_flag("--submit", o->submit, "submit both jobs with sbatch");
 
-  // As `run` does: synthetic data is generated inside the results folder.
+  // Synthetic data is generated inside the results folder, never into a cache another node may not see.
   auto setup = [o, &ctx] {
     const std::string data_root = ctx.data_root();
     o->out = default_output(o->out, o->experiment, data_root);
     auto ex = load_experiment(o->experiment, data_root, (std::filesystem::path(o->out) / "data").string());
+    if (!o->profile.empty()) apply_profile(ex, o->profile);
     ExperimentFlags flags = ctx.experiment_flags();
+    flags.cache_folder.clear();
     if (o->threads > 0) flags.threads = o->threads;
     flags.progress = !o->quiet;
     return std::make_pair(std::move(ex), std::move(flags));
@@ -74,7 +77,7 @@ std::vector<Command> add_cluster(CLI::App& app, Context& ctx) {
       {slurm,
        [o, setup] {
          const auto [ex, flags] = setup();
-         const SlurmOptions so{o->experiment, o->partition, o->time, o->submit};
+         const SlurmOptions so{o->experiment, o->partition, o->time, o->submit, o->profile};
          const auto job = write_slurm_job(ex, o->out, so, flags);
          std::cout << "wrote " << job.array_script << " (" << job.tasks.size() << " task(s)) and " << job.merge_script << "\n";
          if (o->submit)

@@ -4,6 +4,7 @@
 //   {"statistic": "median" | "mean" | "rmse" | "quantile", "values": [...], "q": 0.9}   -> {"value"}
 //   {"statistic": "mean_interval", "values": [...], "seed": 1, "resamples": 10000}
 //                                                     -> {"value", "lo", "hi", "units"}  (bootstrap_mean)
+//   {"statistic": "growth_exponent", "x": [...], "y": [...]}  -> {"value"}  (y = a x^b: b by least squares in logs)
 //   {"statistic": "wilson", "k": 8, "n": 10}          -> {"value", "lo", "hi"}
 //   {"statistic": "rate_difference", "k1", "n1", "k2", "n2"}  -> {"value", "lo", "hi"}  (Newcombe)
 //   {"statistic": "poisson", "events": 3, "exposure": 2.0}    -> {"value", "lo", "hi"}  (Garwood)
@@ -47,6 +48,9 @@ nlohmann::json answer(const nlohmann::json& request) {
     return {{"value", v.empty() ? nlohmann::json(nullptr) : number(summarize(v).rmse)}};
   }
   if (statistic == "quantile") return {{"value", number(quantile(values(), request.at("q").get<double>()))}};
+  if (statistic == "growth_exponent")
+    return {{"value", number(growth_exponent(request.at("x").get<std::vector<double>>(),
+                                             request.at("y").get<std::vector<double>>()))}};
   if (statistic == "mean_interval") {
     // Both are counts: a negative or fractional seed would otherwise be converted silently to another seed.
     const size_t seed = request.contains("seed") ? count(request, "seed") : 1;
