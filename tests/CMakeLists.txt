@@ -183,6 +183,8 @@ set_tests_properties(scripts.markdown_tables PROPERTIES PASS_REGULAR_EXPRESSION 
 # scripts/reproduce.py reruns a step only when its results are no longer what the code gives.
 add_test(NAME reproduce.reuses_only_current_steps COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce_reuse.py)
 set_tests_properties(reproduce.reuses_only_current_steps PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+add_test(NAME reproduce.time_outside_cells COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce_outside.py)
+set_tests_properties(reproduce.time_outside_cells PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
 
 # Every committed reference run was made at a clean revision (tuning records: history, read by no report).
 add_test(NAME reproduce.reference_runs_are_clean COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_results_clean.py)
@@ -248,7 +250,7 @@ set_tests_properties(
   schema.document_is_current cli.room_width_needs_maps cli.cloud_error_needs_trajectories
   cli.time_offset_rejects_a_bad_range cli.time_offset_needs_trajectories reproduce.report_from_partial_results
   claims.registry_and_sources claims.decisions_recompute reproduce.prose_has_no_literal_measurement
-  reproduce.staleness_follows_the_sources reproduce.reuses_only_current_steps scripts.markdown_tables reproduce.reference_runs_are_clean scripts.trajectory_diff
+  reproduce.staleness_follows_the_sources reproduce.reuses_only_current_steps reproduce.time_outside_cells scripts.markdown_tables reproduce.reference_runs_are_clean scripts.trajectory_diff
   scripts.motion_scale_known_shrink plots.axis_limits_with_a_diverged_method
   cli.leaderboard_without_runs_is_one_line
   PROPERTIES LABELS quick)

@@ -5,6 +5,7 @@ set(RGBD_HARNESS_TESTS
   ${CMAKE_CURRENT_LIST_DIR}/test_intrinsics.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_image_io.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_frame_cache.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_bad_input_scale.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_metrics.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_experiment.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_readers.cpp

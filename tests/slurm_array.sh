@@ -3,7 +3,10 @@
 # slurmctld, slurmd; config, state, spool, pid and log files in the scratch folder), an experiment
 # submitted as an array by `rgbd-bench slurm --submit`, and the merged tables compared with a plain local
 # run of the same experiment (timings aside). Then a lost cell: `plan` names it, `merge` reports it, and
-# a new `slurm` script asks for that cell alone. The daemons this script started are stopped by their pid
+# a new `slurm` script asks for that cell alone. Last, a cut-down reproduction step through
+# `scripts/reproduce.py --slurm` (its cells as an array, its table script and report as a job after the merge,
+# the reproduction report after that), whose merged tables equal a local run's deterministic columns, and a second
+# call after a lost cell that submits that cell alone. The daemons this script started are stopped by their pid
 # files on exit. Needs root and Debian's slurm-wlm + munge (scripts/setup.sh); elsewhere it says why and
 # is skipped (exit 77), except under CI=true, where that is a failure.
 # Usage: slurm_array.sh RGBD_BENCH SCRATCH_DIR
@@ -119,5 +122,40 @@ if "$bin" merge "$dir/exp.yaml" --output "$dir/cluster" > "$dir/merge2.log"; the
 grep -qP "^missing: 3\tsift_projection__room__t2_r1$" "$dir/merge2.log" || { echo "FAIL: merge did not name the missing cell"; exit 1; }
 "$bin" slurm "$dir/exp.yaml" --output "$dir/cluster" > /dev/null
 grep -q -- "--array=3$" "$dir/cluster/slurm/cells.sbatch" || { echo "FAIL: resubmission should ask for cell 3 alone"; exit 1; }
+echo "lost cell resubmitted alone after $(( $(date +%s) - started )) s"
+
+# reproduce.py --slurm on paper 004's sequences at their quick profile (4 cells), against the same step run here.
+repo=$(cd "$(dirname "$0")/.." && pwd)
+step=paper004_sequences
+wait_for_queue() {
+  for _ in $(seq 600); do
+    [ -z "$(squeue -h 2>/dev/null)" ] && return 0
+    sleep 0.5
+  done
+  echo "FAIL: jobs still queued after 300 s"; squeue; exit 1
+}
+/usr/bin/python3 "$repo/scripts/reproduce.py" --quick --only $step --root "$dir/repro_local" --bench "$bin" > "$dir/repro_local.log" 2>&1 \
+  || { echo "FAIL: local reproduction step"; cat "$dir/repro_local.log"; exit 1; }
+/usr/bin/python3 "$repo/scripts/reproduce.py" --quick --only $step --root "$dir/repro_slurm" --bench "$bin" --slurm \
+  > "$dir/repro_slurm.log" 2>&1 || { echo "FAIL: reproduce.py --slurm"; cat "$dir/repro_slurm.log"; exit 1; }
+grep -q "$step: submitted, tables job" "$dir/repro_slurm.log" || { echo "FAIL: no tables job"; cat "$dir/repro_slurm.log"; exit 1; }
+wait_for_queue
+cluster_step="$dir/repro_slurm/$step"
+[ -f "$cluster_step/slurm/tables.done" ] || { echo "FAIL: the tables job did not finish"; cat "$cluster_step/slurm/logs/"*.log; exit 1; }
+[ -s "$dir/repro_slurm/REPRODUCTION.md" ] || { echo "FAIL: no reproduction report"; cat "$dir/repro_slurm/reproduce_report.log"; exit 1; }
+/usr/bin/python3 "$(dirname "$0")/compare_tables.py" "$bin" "$dir/repro_local/$step" "$cluster_step"
+diff "$dir/repro_local/$step/cloud_error.csv" "$cluster_step/cloud_error.csv" \
+  || { echo "FAIL: the table script's output differs"; exit 1; }
+# Nothing missing: nothing submitted. A lost cell: that cell alone.
+/usr/bin/python3 "$repo/scripts/reproduce.py" --quick --only $step --root "$dir/repro_slurm" --bench "$bin" --slurm > "$dir/repro_again.log" 2>&1
+grep -q "$step: nothing submitted" "$dir/repro_again.log" || { echo "FAIL: a finished step was submitted again"; cat "$dir/repro_again.log"; exit 1; }
+lost=$(ls "$cluster_step/cells/"*.json | sort | sed -n 2p)
+rm "$lost"
+/usr/bin/python3 "$repo/scripts/reproduce.py" --quick --only $step --root "$dir/repro_slurm" --bench "$bin" --slurm > "$dir/repro_lost.log" 2>&1
+grep -qP -- "^#SBATCH --array=\d+$" "$cluster_step/slurm/cells.sbatch" \
+  || { echo "FAIL: the lost cell was not submitted alone"; cat "$cluster_step/slurm/cells.sbatch"; exit 1; }
+wait_for_queue
+[ -f "$lost" ] || { echo "FAIL: the lost cell was not run again"; exit 1; }
+echo "reproduce.py --slurm step and its resubmission done after $(( $(date +%s) - started )) s"
 echo "Slurm test wall time: $(( $(date +%s) - started )) s"
 echo "PASS"

@@ -251,12 +251,8 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
   for (size_t di = 0; di < ex.datasets.size(); ++di) {
     const DatasetSpec& ds = ex.datasets[di];
     Sequence seq;
-    try {
-      if (ds.synthetic) synth::generate_sequence(*ds.synthetic, ds.path);
-      seq = open_dataset(ds.path, ds.options);
-    } catch (const std::exception& e) {
-      std::cerr << "error: dataset " << ds.name << ": " << e.what() << " (skipped)\n";
-      rows.push_back({{"dataset", ds.name}, {"failure", std::string("dataset: ") + e.what()}, {"ok", "0"}});
+    if (const std::string failure = open_experiment_dataset(ex, ds, flags, seq); !failure.empty()) {
+      rows.push_back({{"dataset", ds.name}, {"failure", "dataset: " + failure}, {"ok", "0"}});
       ++failed;
       continue;
     }
