@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "algorithms/methods.hpp"
+#include "harness/io/trajectory_io.hpp"
 #include "harness/registry/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "test_support.hpp"
@@ -69,30 +70,59 @@ TEST(SiftProjection, PaperAffineVariantRunsAndReportsItsConditioning) {
   EXPECT_LT(e[e.size() / 2], 3.0);
 }
 
-TEST(SiftProjection, TumFr1XyzAllFramesWithRansacUnderFiveCentimetres) {
-  REQUIRE_SHARED_DATASET(dir, "tum_fr1_xyz");
-  const CellResult r = run(dir, {{"estimator", "rigid"}, {"ransac", "true"}});
-  print("fr1/xyz 240 frames, rigid + RANSAC", r);
-  ASSERT_TRUE(r.ate) << r.metrics_note;
-  EXPECT_EQ(r.frames.size(), 234u);
-  EXPECT_GE(r.ate->error.count, 232u);
-  EXPECT_LT(r.ate->error.rmse, 0.05);
-  size_t ok = 0;
-  for (const auto& p : r.pairs) ok += p.gt_success;
-  EXPECT_GT(double(ok) / r.pairs.size(), 0.97);
-}
+/// The published pipeline, and beside it the rigid + RANSAC variant on the same prepared frames: the two variants
+/// differ only in their pair step, so the fr1/xyz test detects each frame's SIFT features once, not twice.
+class PaperAndRansac final : public RegistrationMethod {
+ public:
+  PaperAndRansac(std::unique_ptr<RegistrationMethod> paper, std::unique_ptr<RegistrationMethod> ransac, size_t pairs)
+      : paper_(std::move(paper)), ransac_(std::move(ransac)), ransac_results_(pairs) {}
+  std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& f, const Intrinsics& K, StageTimes& t) const override {
+    return paper_->prepare(f, K, t);
+  }
+  PairResult register_pair(const PreparedFrame& a, const PreparedFrame& b, const PairContext& c) const override {
+    ransac_results_.at(c.target_index) = ransac_->register_pair(a, b, c);  // every frame prepares: pair k is (k, k + 1)
+    return paper_->register_pair(a, b, c);
+  }
+  std::vector<PairResult> ransac_results() const { return ransac_results_; }
 
-TEST(SiftProjection, TumFr1XyzAllFramesPaperPipelineEndToEnd) {
-  // The published pipeline (no outlier rejection, affine least squares) on all 240 frames: every
-  // frame prepares, every pair produces an estimate, and the metrics are computed. Its accuracy is
-  // reported (closing note, experiments/fr1_xyz.yaml), not bounded here.
+ private:
+  std::unique_ptr<RegistrationMethod> paper_, ransac_;
+  mutable std::vector<PairResult> ransac_results_;  ///< one slot per pair: threads never write the same one
+};
+
+TEST(SiftProjection, TumFr1XyzAllFramesPaperPipelineEndToEndAndWithRansacUnderFiveCentimetres) {
   REQUIRE_SHARED_DATASET(dir, "tum_fr1_xyz");
-  const CellResult r = run(dir, {});
+  Registry reg;
+  register_builtin_methods(reg);
+  const Sequence seq = open_dataset(dir);
+  PaperAndRansac both(reg.create("sift_projection", {}), reg.create("sift_projection", {{"estimator", "rigid"}, {"ransac", "true"}}),
+                      seq.frames.size() - 1);
+  RunOptions opt;
+  opt.threads = 2;
+  const CellResult r = run_cell(both, seq, opt);
+  // The published pipeline (no outlier rejection, affine least squares) on all 240 frames: every frame prepares,
+  // every pair produces an estimate, and the metrics are computed. Its accuracy is reported (closing note,
+  // experiments/fr1_xyz.yaml), not bounded here.
   print("fr1/xyz 240 frames, paper (affine, no RANSAC)", r);
   ASSERT_TRUE(r.ate) << r.metrics_note;
   ASSERT_TRUE(r.rpe_frame && r.rpe_second);
-  EXPECT_EQ(r.frames.size(), 234u);
-  for (const auto& f : r.frames) EXPECT_TRUE(f.ok) << f.failure;
+  ASSERT_EQ(r.frames.size(), 234u);
+  for (const auto& f : r.frames) ASSERT_TRUE(f.ok) << f.failure;
   for (const auto& p : r.pairs) EXPECT_TRUE(p.result.ok) << p.result.failure;
   EXPECT_EQ(r.trajectory.size(), 234u);
+  // Rigid + RANSAC: chained as the runner chains (a failed pair adds no motion), judged against the truth.
+  const auto ransac = both.ransac_results();
+  Trajectory chained{{seq.frames[0].stamp, Pose::Identity()}};
+  size_t ok = 0;
+  for (size_t k = 0; k < ransac.size(); ++k) {
+    const Pose motion = ransac[k].ok ? ransac[k].T_target_source : Pose::Identity();
+    chained.push_back({seq.frames[k + 1].stamp, chained.back().pose * motion});
+    const Pose truth = seq.frames[k].gt_pose->inverse() * *seq.frames[k + 1].gt_pose;
+    ok += ransac[k].ok && pair_succeeded(pair_error(ransac[k].T_target_source, truth), SuccessThresholds{});
+  }
+  const AteResult ate = compute_ate(seq.groundtruth, as_written(chained));
+  std::cout << "fr1/xyz 240 frames, rigid + RANSAC: ATE RMSE " << ate.error.rmse * 100 << " cm\n";
+  EXPECT_GE(ate.error.count, 232u);
+  EXPECT_LT(ate.error.rmse, 0.05);
+  EXPECT_GT(double(ok) / double(ransac.size()), 0.97);
 }

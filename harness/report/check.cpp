@@ -113,20 +113,19 @@ double gate_speedup(const CsvTable& runs, const std::vector<const std::vector<st
   return paired_speedup(s_times, p_times, 1, 0).value;  // no resampling: the gate reads the value alone
 }
 
-/// `column` of the cell over the reference's yardstick, per run both made at the same thread count and repeat (so the two
-/// ran minutes apart in one process, under much the same load), and the median of those ratios; NaN without a
-/// common run.
+/// `column` of the cell's serial runs over the reference's yardstick in the serial run of the same repeat (the two ran
+/// minutes apart in one process), and the median of those ratios; NaN without a common repeat. Serial runs only: on
+/// 2 threads the same work costs some 10% more CPU time (measured in the gate), and a median over both thread counts
+/// would flip between the two levels.
 double time_ratio(const CsvTable& runs, const Cell& cell, const Cell& reference, const std::string& column) {
   const int rep = runs.column("repeat"), c = runs.column(column), y = runs.column(kYardstick);
   if (c < 0 || y < 0) return NAN;
+  const auto serial = cell.by_threads.find(1), ref = reference.by_threads.find(1);
+  if (serial == cell.by_threads.end() || ref == reference.by_threads.end()) return NAN;
   std::vector<double> ratios;
-  for (const auto& [threads, rows] : cell.by_threads) {
-    const auto ref = reference.by_threads.find(threads);
-    if (ref == reference.by_threads.end()) continue;
-    for (const auto* a : rows)
-      for (const auto* b : ref->second)
-        if (rep < 0 || (*a)[rep] == (*b)[rep]) ratios.push_back(parse_number((*a)[c]) / parse_number((*b)[y]));
-  }
+  for (const auto* a : serial->second)
+    for (const auto* b : ref->second)
+      if (rep < 0 || (*a)[rep] == (*b)[rep]) ratios.push_back(parse_number((*a)[c]) / parse_number((*b)[y]));
   return median_of_finite(ratios);
 }
 
@@ -232,7 +231,7 @@ void update_expectations(const std::string& results_dir, const std::string& expe
   y << YAML::Key << "min_speedup" << YAML::Value << tol.min_speedup;
   if (!tol.time_reference.empty())
     y << YAML::Key << "time" << YAML::Value << YAML::BeginMap << YAML::Key << "reference" << YAML::Value << tol.time_reference
-      << YAML::Key << "tolerance" << YAML::Value << tol.time_ratio << YAML::Key << "tolerance_why" << YAML::Value
+      << YAML::Key << "tolerance" << YAML::Value << format_cell(tol.time_ratio, 3) << YAML::Key << "tolerance_why" << YAML::Value
       << tol.time_why << YAML::EndMap;
   y << YAML::Key << "cells" << YAML::Value << YAML::BeginSeq;
   const auto cells = cells_of(runs);
@@ -268,7 +267,7 @@ void update_expectations(const std::string& results_dir, const std::string& expe
                     "# floor above 1.3 fails on noise, so the floor cannot see a method that became slower at every thread count.\n"
                     "# time: that slowdown. frame_time_ratio / pair_time_ratio: the cell's CPU time per frame (load included) and\n"
                     "# per pair (runs.csv frame_cpu_ms, pair_cpu_ms) over the time reference's CPU time per pair on the same\n"
-                    "# dataset, per thread count and repeat of one run, their median; a ratio may grow by `tolerance` of its\n"
+                    "# dataset, per repeat of the serial runs of one run, their median; a ratio may grow by `tolerance` of its\n"
                     "# recorded value, justified by the gate's own repeat spread (tolerance_why).\n" +
                         std::string(y.c_str()) + "\n");
 }
