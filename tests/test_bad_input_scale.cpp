@@ -1,7 +1,7 @@
 // Bad input at scale: a 2,000-frame sequence with 1% unreadable frames (missing, garbage, cut short) completes
 // through the runner and the results writer, every failed frame named with its file in frames.csv and the rest
 // chained across the gaps, with the frame cache on (bad frames are never stored). Tiny 64 x 48 images of a still
-// camera and a method that does no work keep it to seconds.
+// camera and a method that does no work (NoopMethod) keep it to seconds.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,34 +13,12 @@
 #include "harness/io/csv.hpp"
 #include "harness/registry/registry.hpp"
 #include "harness/runner/run_experiment.hpp"
+#include "tests/external/noop_method.hpp"
 #include "test_support.hpp"
 
 namespace rgbd {
 namespace {
 namespace fs = std::filesystem;
-
-/// The camera never moves: every pair is the identity.
-class StillCamera final : public RegistrationMethod {
- public:
-  static constexpr const char* kKey = "still_camera";
-  static constexpr const char* kSummary = "identity for every pair (a test of the runner at scale)";
-  static constexpr const char* kPaper = "test";
-  struct Setting {};
-  static const ParamTable<Setting>& parameters() {
-    static const ParamTable<Setting> t(kKey);
-    return t;
-  }
-  StillCamera() = default;
-  explicit StillCamera(Setting) {}
-  std::unique_ptr<PreparedFrame> prepare(const RgbdFrame&, const Intrinsics&, StageTimes&) const override {
-    return std::make_unique<PreparedFrame>();
-  }
-  PairResult register_pair(const PreparedFrame&, const PreparedFrame&, const PairContext&) const override {
-    PairResult r;
-    r.ok = true;
-    return r;
-  }
-};
 
 constexpr size_t kFrames = 2000;
 
@@ -80,9 +58,9 @@ TEST(BadInputAtScale, TwoThousandFramesWithOnePercentUnreadableCompleteNamingEac
   const auto bad = write_sequence(seq);
   ASSERT_EQ(bad.size(), kFrames / 100);
   Registry reg;
-  reg.add<StillCamera>();
+  reg.add<NoopMethod>();  // the camera never moves: the identity is every pair's truth
   const Experiment ex = parse_experiment("name: bad_input_scale\nthreads: [2]\ndatasets:\n  - {name: big, path: " + seq +
-                                             "}\nmethods:\n  - method: still_camera\n",
+                                             "}\nmethods:\n  - method: noop\n",
                                          "bad_input_scale.yaml", "", out + "/data");
   ExperimentFlags flags;
   flags.progress = false;

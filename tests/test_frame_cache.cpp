@@ -38,6 +38,17 @@ Intrinsics small_camera() {
   return K;
 }
 
+/// Depth PNGs of the given values read through `cache` (each decodes right, cache or not); what was printed.
+std::string read_through(FrameCache& cache, const std::string& dir, std::initializer_list<uint16_t> values) {
+  testing::internal::CaptureStderr();
+  for (uint16_t v : values) {
+    const std::string png = dir + "/d" + std::to_string(v) + ".png";
+    write_depth_png(png, v);
+    EXPECT_FLOAT_EQ(read_depth_image(png, small_camera(), 0, &cache).at<float>(0, 0), float(v) / 5000.f);
+  }
+  return testing::internal::GetCapturedStderr();
+}
+
 // Every frame of fr1/xyz: the stored decode of each colour and depth image reads back equal, byte for byte, to
 // cv::imread's decode (the decode the readers used before the cache), and the readers give the same frame
 // through the cache as without it.
@@ -104,13 +115,7 @@ TEST(FrameCache, ADamagedEntryIsDecodedAgain) {
 TEST(FrameCache, AFullCacheFallsBackToDecodingWithOneWarning) {
   const std::string dir = test::scratch_dir("data");
   auto cache = std::make_shared<FrameCache>(dir + "/cache", 1000);  // smaller than one entry
-  testing::internal::CaptureStderr();
-  for (uint16_t v : {100, 200, 300}) {
-    const std::string png = dir + "/d" + std::to_string(v) + ".png";
-    write_depth_png(png, v);
-    EXPECT_FLOAT_EQ(read_depth_image(png, small_camera(), 0, cache.get()).at<float>(0, 0), float(v) / 5000.f);
-  }
-  const std::string err = testing::internal::GetCapturedStderr();
+  const std::string err = read_through(*cache, dir, {100, 200, 300});
   EXPECT_NE(err.find("frame cache " + dir + "/cache: full"), std::string::npos) << err;
   EXPECT_EQ(err.find("warning"), err.rfind("warning")) << "more than one warning: " << err;
   EXPECT_TRUE(cache->warned());
@@ -130,14 +135,8 @@ TEST(FrameCache, AnUnwritableFolderFallsBackToDecodingWithOneWarning) {
     folders.push_back(dir + "/read_only");
   }
   for (const auto& folder : folders) {
-    auto cache = std::make_shared<FrameCache>(folder, uint64_t(1) << 30);
-    testing::internal::CaptureStderr();
-    for (uint16_t v : {100, 200}) {
-      const std::string png = dir + "/d" + std::to_string(v) + ".png";
-      write_depth_png(png, v);
-      EXPECT_FLOAT_EQ(read_depth_image(png, small_camera(), 0, cache.get()).at<float>(0, 0), float(v) / 5000.f);
-    }
-    const std::string err = testing::internal::GetCapturedStderr();
+    FrameCache cache(folder, uint64_t(1) << 30);
+    const std::string err = read_through(cache, dir, {100, 200});
     EXPECT_NE(err.find("frame cache " + folder + ": cannot write"), std::string::npos) << err;
     EXPECT_EQ(err.find("warning"), err.rfind("warning")) << "more than one warning: " << err;
   }

@@ -127,6 +127,13 @@ void judge_against_truth(const Sequence& seq, const SuccessThresholds& success, 
   p.gt_outliers = count_gt_outliers(p.result, truth, success.outlier_cm);
 }
 
+CellTimeout timeout(const RunOptions& opt, const std::string& phase, size_t done, size_t of) {
+  std::ostringstream limit;
+  limit << opt.timeout_s;
+  return CellTimeout("exceeded the per-cell timeout of " + limit.str() + " s after " + std::to_string(done) + " of " +
+                     std::to_string(of) + " " + phase);
+}
+
 }  // namespace
 
 CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOptions& opt) {
@@ -145,12 +152,7 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
   Stopwatch total;
   auto past_deadline = [&] { return opt.timeout_s > 0 && total.elapsed_ms() > opt.timeout_s * 1000.0; };
   std::atomic<size_t> frames_done{0}, pairs_done{0};
-  auto timed_out = [&](const std::string& phase, size_t done, size_t of) {
-    std::ostringstream limit;
-    limit << opt.timeout_s;
-    return CellTimeout("exceeded the per-cell timeout of " + limit.str() + " s after " + std::to_string(done) + " of " +
-                       std::to_string(of) + " " + phase);
-  };
+  auto timed_out = [&](const std::string& phase, size_t done, size_t of) { return timeout(opt, phase, done, of); };
 
   const double cpu_start = process_cpu_s();
   {  // Per-frame step: load + prepare, frames independent.
