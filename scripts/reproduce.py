@@ -239,6 +239,7 @@ def slurm_step(step, root, bench, quick, partition, log):
     """Submits one `run` step: its cells and merge (rgbd-bench slurm), then its table scripts and report as a job
     after the merge; returns that job's id, or None when nothing was missing (or the submission failed: logged)."""
     name, _, post, _ = step
+    post = post(quick) if callable(post) else post
     out, first = first_command(step, root, bench, quick)
     done = os.path.join(REPO, out, "slurm", "tables.done")
     plan_cmd = [bench, "plan"] + first[2:3] + ["--output", out] + [a for a in first[5:] if a not in ("--quiet", "--force")]
@@ -260,7 +261,11 @@ def slurm_step(step, root, bench, quick, partition, log):
     if os.path.exists(done):
         os.remove(done)
     commands = [[a.format(out=out, bench=bench) for a in c] for c in post] + [[bench, "report", out]]
-    script = " && ".join(" ".join(shlex.quote(a) for a in c) for c in commands) + " && touch " + shlex.quote(done)
+    gzip = [PY, "-c", f"import sys; sys.path.insert(0, 'scripts'); import reproduce; reproduce.gzip_tables({out!r})"]
+    # As run_step: exit 2 of mesh (some meshes failed, listed in the results) lets the step go on.
+    script = " && ".join(("({} || [ $? -eq 2 ])" if c[1] == "mesh" else "{}").format(" ".join(shlex.quote(a) for a in c))
+                         for c in commands + ([gzip] if name.startswith(("claims_", "paper")) else []))
+    script += " && touch " + shlex.quote(done)
     return sbatch(["--dependency=afterany:" + merge[-1], "--job-name=rgbd-" + name + "-tables",
                    "--output=" + os.path.join(REPO, out, "slurm", "logs", "tables.log")], script, partition, log)
 
@@ -298,7 +303,8 @@ def reproduce_on_slurm(steps, args, root, report, times, log):
         if job:
             jobs.append(job)
     if jobs:
-        rerun = [PY, os.path.join(REPO, "scripts", "reproduce.py"), "--report-only", "--root", root, "--output", report]
+        rerun = [PY, os.path.join(REPO, "scripts", "reproduce.py"), "--report-only", "--root", root, "--output", report,
+                 "--bench", args.bench]
         rerun += ["--quick"] if args.quick else []
         job = sbatch(["--dependency=afterany:" + ":".join(jobs), "--job-name=rgbd-reproduction-report",
                       "--output=" + os.path.join(REPO, root, "reproduce_report.log")],

@@ -5,14 +5,14 @@
 # per phase and peak heap per run with each one's fitted growth exponent against the frames. A benchmark, not a
 # test: about 60 minutes on 2 vCPUs.
 # Usage: bash scripts/scale.sh [OUT]   (default build/scale)
-#   SCALE_FRAMES="300 1000 2000"  SCALE_TIMEOUT_S=900  SCALE_METHODS="sift_projection ..."  RGBD_BENCH=build/rgbd-bench
+#   SCALE_FRAMES="300 1000 2000"  SCALE_TIMEOUT_S=300  SCALE_METHODS="sift_projection ..."  RGBD_BENCH=build/rgbd-bench
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-build/scale}
 bench=${RGBD_BENCH:-build/rgbd-bench}
 read -r -a sizes <<< "${SCALE_FRAMES:-300 1000 2000}"
 read -r -a methods <<< "${SCALE_METHODS:-sift_projection sift_fpfh_icp surf_ndt harris_surf_constrained micp open3d_rgbd_odometry open3d_icp_point_to_plane}"
-timeout_s=${SCALE_TIMEOUT_S:-900}
+timeout_s=${SCALE_TIMEOUT_S:-300}
 largest=$(printf '%s\n' "${sizes[@]}" | sort -n | tail -1)
 [ -x "$bench" ] || { echo "scale: $bench not built (bash scripts/build.sh)"; exit 1; }
 mkdir -p "$out"
