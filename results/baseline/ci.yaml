@@ -22,8 +22,8 @@ tolerance:
 min_speedup: 1.25
 time:
   reference: template_centroid_icp
-  tolerance: 0.200
-  tolerance_why: provisional, before the five repeated gate runs
+  tolerance: 0.150
+  tolerance_why: "five gate runs of the unchanged tree at bf1d869 (before its rebase onto 3fe6677, which changed none of the gated methods; one run at 1 and 2 threads, four serial; 2-vCPU machine shared with other jobs, load 4.7-6.4): the largest deviation of a ratio from its recorded value was 7.2% (sift_projection_rigid_ransac on fr1_xyz_0_45, per frame), the widest range over the runs 10.1% of the median; 15% is twice the former and half the 30% slowdown CiGate.APlantedSlowdownOfThirtyPercentPerFrameFails plants"
 cells:
   - method: sift_projection
     dataset: synthetic_room
