@@ -13,6 +13,7 @@
 #include "harness/io/dataset.hpp"
 #include "harness/io/frame_cache.hpp"
 #include "harness/io/image_io.hpp"
+#include "harness/report/leaderboard.hpp"
 #include "test_support.hpp"
 
 namespace rgbd {
@@ -141,6 +142,26 @@ TEST(FrameCache, AnUnwritableFolderFallsBackToDecodingWithOneWarning) {
     EXPECT_EQ(err.find("warning"), err.rfind("warning")) << "more than one warning: " << err;
   }
   if (::geteuid() != 0) fs::permissions(dir + "/read_only", fs::perms::owner_all);
+}
+
+// The leaderboard's fps always include the load stage; its footnote says whether that stage decoded the images or
+// read them back from the cache (runs.csv load_cached_fraction), and says nothing for runs that do not record it.
+TEST(FrameCache, TheLeaderboardSaysWhetherItsFpsDecoded) {
+  auto board = [](std::initializer_list<double> cached) {
+    std::vector<LeaderboardRow> rows;
+    for (double c : cached) {
+      LeaderboardRow r;
+      r.method = "m" + std::to_string(rows.size()), r.dataset = "d", r.ate_m = 0.01, r.frames_per_s = {{1, 2.0}};
+      r.speedup = r.speedup_lo = r.speedup_hi = NAN, r.heap_mib = 1, r.child_rss_mib = NAN, r.load_cached = c;
+      rows.push_back(r);
+    }
+    return format_leaderboard(rows);
+  };
+  EXPECT_NE(board({1.0, 1.0}).find("* fps: frames / wall time, the load stage included; its frames read from the frame cache"),
+            std::string::npos) << board({1.0, 1.0});
+  EXPECT_NE(board({0.0}).find("its frames decoded inside the cells"), std::string::npos) << board({0.0});
+  EXPECT_NE(board({0.0, 1.0}).find("where runs.csv's load_cached_fraction says so"), std::string::npos);
+  EXPECT_EQ(board({NAN}).find("* fps"), std::string::npos) << board({NAN});
 }
 
 }  // namespace

@@ -98,10 +98,13 @@ size_t display_width(const std::string& s) {
 
 }  // namespace
 
-/// What fps counts: always the load stage; whether that stage decoded the images or read them back.
+/// What fps counts: always the load stage; whether that stage decoded the images or read them back ("" for runs
+/// that do not say).
 static std::string fps_footnote(const std::vector<LeaderboardRow>& rows) {
   size_t cached = 0, decoded = 0;
-  for (const auto& r : rows) cached += r.load_cached > 0.5, decoded += !(r.load_cached > 0.5);
+  for (const auto& r : rows)
+    if (std::isfinite(r.load_cached)) cached += r.load_cached > 0.5, decoded += !(r.load_cached > 0.5);
+  if (cached + decoded == 0) return "";  // a folder from before runs.csv said
   return std::string("* fps: frames / wall time, the load stage included; its frames ") +
          (decoded == 0 ? "read from the frame cache (decoded once before the cells)"
           : cached == 0 ? "decoded inside the cells"
@@ -155,7 +158,7 @@ LeaderboardTable leaderboard_table(const std::vector<LeaderboardRow>& rows) {
     t.footnotes.push_back("* speedup without an interval: fewer than 3 repeats paired at 1 and " +
                           std::string(one_count ? std::to_string(*speedup_threads.begin()) : "N") +
                           " threads (the value is the median of their own ratios)");
-  t.footnotes.push_back(fps_footnote(rows));
+  if (const std::string fps = fps_footnote(rows); !fps.empty()) t.footnotes.push_back(fps);
   return t;
 }
 
