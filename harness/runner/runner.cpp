@@ -127,6 +127,13 @@ void judge_against_truth(const Sequence& seq, const SuccessThresholds& success, 
   p.gt_outliers = count_gt_outliers(p.result, truth, success.outlier_cm);
 }
 
+CellTimeout timeout(const RunOptions& opt, const std::string& phase, size_t done, size_t of) {
+  std::ostringstream limit;
+  limit << opt.timeout_s;
+  return CellTimeout("exceeded the per-cell timeout of " + limit.str() + " s after " + std::to_string(done) + " of " +
+                     std::to_string(of) + " " + phase);
+}
+
 }  // namespace
 
 CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOptions& opt) {
@@ -140,19 +147,16 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
   r.start_rss_mib = memory.start_rss_mib;
   r.peak_is_cell_only = memory.peak_reset;
   r.frames.resize(n);
+  const size_t cache_hits = seq.frame_cache ? seq.frame_cache->hits() : 0;
   std::vector<std::unique_ptr<PreparedFrame>> prepared(n);
   Stopwatch total;
   auto past_deadline = [&] { return opt.timeout_s > 0 && total.elapsed_ms() > opt.timeout_s * 1000.0; };
   std::atomic<size_t> frames_done{0}, pairs_done{0};
-  auto timed_out = [&](const std::string& phase, size_t done, size_t of) {
-    std::ostringstream limit;
-    limit << opt.timeout_s;
-    return CellTimeout("exceeded the per-cell timeout of " + limit.str() + " s after " + std::to_string(done) + " of " +
-                       std::to_string(of) + " " + phase);
-  };
+  auto timed_out = [&](const std::string& phase, size_t done, size_t of) { return timeout(opt, phase, done, of); };
 
   const auto* external = dynamic_cast<const ExternalMethod*>(&method);
   const bool contiguous = external && external->contiguous_chunks();
+  const double cpu_start = process_cpu_s();
   {  // Per-frame step: load + prepare, frames independent.
     ProgressBar bar(opt.label + " frames", n, opt.progress);
     parallel_for(n, threads, [&](size_t i) {
@@ -164,6 +168,8 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
   }
   if (frames_done < n) throw timed_out("frames", frames_done, n);
   r.frame_phase_s = total.elapsed_ms() / 1000.0;
+  r.frame_cpu_s = process_cpu_s() - cpu_start;
+  if (seq.frame_cache && n > 0) r.load_cached_fraction = double(seq.frame_cache->hits() - cache_hits) / double(2 * n);
 
   // Pairs join consecutive frames that prepared: a missing or corrupt frame is skipped, not fatal.
   std::vector<size_t> valid;
@@ -192,6 +198,7 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
   }
   if (pairs_done < pairs) throw timed_out("pairs", pairs_done, pairs);
   r.pair_phase_s = pair_watch.elapsed_ms() / 1000.0;
+  r.pair_cpu_s = process_cpu_s() - cpu_start - r.frame_cpu_s;
 
   const Trajectory chained = chain(seq, valid, r);
   r.trajectory = as_written(chained);

@@ -22,7 +22,7 @@ CLI::App* cluster_command(CLI::App& app, const std::string& name, const std::str
   c->add_option("experiment", o.experiment, "experiment YAML")->required();
   c->add_option("--output", o.out, "results folder (default: results/<experiment name>)");
   c->add_option("--threads", o.threads, "override the config's thread counts with this one");
-  c->add_option("--profile", o.profile, "apply this entry of the experiment's profiles: section");
+  c->add_option("--profile", o.profile, "apply this entry of the experiment's profiles: section, as run does");
   return c;
 }
 
@@ -43,11 +43,12 @@ std::vector<Command> add_cluster(CLI::App& app, Context& ctx) {
   slurm->add_option("--time", o->time, "sbatch --time per task (default: from cell_timeout_s)");
   slurm->add_flag("--submit", o->submit, "submit both jobs with sbatch");
 
-  // As `run` does: synthetic data is generated inside the results folder.
+  // Synthetic data is generated inside the results folder, never into a cache another node may not see.
   auto setup = [o, &ctx] {
     auto ex = load_experiment_for(o->experiment, o->out, ctx.data_root());
     if (!o->profile.empty()) apply_profile(ex, o->profile);
     ExperimentFlags flags = ctx.experiment_flags();
+    flags.cache_folder.clear();
     if (o->threads > 0) flags.threads = o->threads;
     flags.progress = !o->quiet;
     return std::make_pair(std::move(ex), std::move(flags));
