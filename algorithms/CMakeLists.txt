@@ -48,6 +48,9 @@ add_library(rgbd_meshing STATIC
   blocks/meshing/poisson.cpp
   blocks/meshing/mesh_stats.cpp
   blocks/meshing/mesh_preview.cpp
+  blocks/meshing/mesh_render.cpp
+  blocks/meshing/nearest_distance.cpp
+  blocks/meshing/tsdf.cpp
 )
 target_link_libraries(rgbd_meshing PUBLIC rgbd_metrics PRIVATE CGAL::CGAL CGAL::Eigen3_support Open3D::Open3D)
 

@@ -7,6 +7,13 @@ add_library(rgbd_analysis STATIC
   cloud_error.cpp
   time_offset.cpp
   mesh_results.cpp
+  mesh_review_settings.cpp
+  mesh_truth.cpp
+  visible_surface.cpp
+  mesh_scoring.cpp
+  mesh_pictures.cpp
+  mesh_jobs.cpp
+  mesh_index.cpp
   landmark_localisation.cpp
   realism.cpp
   realism_ranking.cpp

@@ -30,7 +30,8 @@ MapSettings parse_map_settings(const std::string& yaml, const std::string& w) {
   } catch (const YAML::Exception& e) {
     throw ConfigError(w + ": not valid YAML: " + e.what());
   }
-  yaml_fields::check_keys(node, w, {"min_translation", "voxel", "pixel_stride", "max_depth", "mesh", "mesh_radius"});
+  yaml_fields::check_keys(node, w,
+                          {"min_translation", "voxel", "pixel_stride", "max_depth", "mesh", "mesh_radius", "tsdf", "review"});
   MapSettings m;
   m.min_translation = get<double>(node, "min_translation", w, m.min_translation);
   m.voxel = get<double>(node, "voxel", w, m.voxel);
@@ -38,6 +39,8 @@ MapSettings parse_map_settings(const std::string& yaml, const std::string& w) {
   m.max_depth = get<double>(node, "max_depth", w, m.max_depth);
   m.mesh = get<std::string>(node, "mesh", w, m.mesh);
   m.mesh_radius = get<double>(node, "mesh_radius", w, m.mesh_radius);
+  if (node["tsdf"]) m.tsdf = parse_tsdf_settings(node["tsdf"], w + ".tsdf");
+  if (node["review"]) m.review = parse_review_settings(node["review"], w + ".review");
   if (m.voxel <= 0 || m.pixel_stride < 1) throw ConfigError(w + ": need voxel > 0 and pixel_stride >= 1");
   if (!m.mesh.empty() && m.mesh != "greedy_projection")
     throw ConfigError(w + ".mesh: unknown mesher '" + m.mesh + "'; known: greedy_projection");

@@ -1,30 +1,23 @@
 #include "apps/analysis/mesh_results.hpp"
 
-#include "harness/report/mesh_report.hpp"
-
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <optional>
-#include <regex>
-#include <set>
 
-#include "algorithms/blocks/meshing/advancing_front.hpp"
 #include "algorithms/blocks/meshing/cloud_io.hpp"
 #include "algorithms/blocks/meshing/mesh_preview.hpp"
-#include "algorithms/blocks/meshing/mesh_stats.hpp"
-#include "algorithms/blocks/meshing/oriented_normals.hpp"
-#include "algorithms/blocks/meshing/poisson.hpp"
-#include "algorithms/blocks/meshing/scale_space.hpp"
+#include "apps/analysis/map_fusion.hpp"
+#include "apps/analysis/mesh_index.hpp"
+#include "apps/analysis/mesh_jobs.hpp"
+#include "apps/analysis/mesh_pictures.hpp"
+#include "apps/analysis/mesh_truth.hpp"
 #include "harness/core/error.hpp"
-#include "harness/core/memory.hpp"
-#include "harness/core/timing.hpp"
 #include "harness/io/atomic_file.hpp"
-#include "harness/io/dataset.hpp"
-#include "harness/io/trajectory_io.hpp"
-#include "harness/metrics/ate.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/io/trajectory_io.hpp"
 #include "harness/results/experiment.hpp"
+#include "harness/results/mesh_schema.hpp"
 #include "harness/results/result_maps.hpp"
 #include "harness/synth/generator.hpp"
 
@@ -33,110 +26,279 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::vector<std::string> kAlgorithms = {"advancing_front", "scale_space", "poisson"};
-const std::vector<std::string> kColumns = {"method", "dataset", "algorithm", "status", "note", "map", "mesh", "preview",
-                                           "points", "vertices", "faces", "boundary_edges", "non_manifold_edges",
-                                           "components", "area_m2", "normals_s", "mesh_s", "peak_rss_mib",
-                                           "gt_samples", "gt_mean_m", "gt_rms_m", "gt_p95_m", "map_gt_mean_m",
-                                           "map_gt_rms_m", "map_gt_p95_m"};
 
-/// One cloud to mesh, with what orients its normals and, on synthetic data, its true surface.
-struct MeshJob {
-  std::string method, dataset, cloud_path;
-  std::vector<Pose> cameras;  ///< in the cloud's frame; empty: orient towards `viewpoint`
-  Eigen::Vector3f viewpoint = Eigen::Vector3f::Zero();
-  std::optional<synth::Scene> scene;
-  Eigen::Isometry3d cloud_to_scene = Eigen::Isometry3d::Identity();
+/// Everything the review of one folder writes besides the meshes themselves.
+struct ReviewOutputs {
+  std::vector<MeshRow> rows, comparisons;
+  nlohmann::json settings, datasets = nlohmann::json::array();
+  MeshSummary summary;
 };
 
-std::string num(double v, int digits = 4) { return format_fixed(v, digits); }
-
-blocks::SurfaceMesh reconstruct(const std::string& algorithm, const std::vector<ColoredPoint>& points, const MeshJob& job,
-                                const MeshOptions& o, double& normals_s) {
-  // Every mesher turns its surface towards the cameras that saw it; Poisson also orients its normals by them.
-  const auto viewpoints = job.cameras.empty() ? std::vector<Eigen::Vector3f>(points.size(), job.viewpoint)
-                                              : blocks::viewpoints_for(points, job.cameras);
-  if (algorithm == "advancing_front") {
-    blocks::AdvancingFront afsr;
-    afsr.setting.max_edge = o.max_edge;
-    return afsr.reconstruct(points, viewpoints);
-  }
-  if (algorithm == "scale_space") {
-    blocks::ScaleSpace ss;
-    ss.setting.max_edge = o.max_edge;
-    ss.setting.seed = o.seed;
-    return ss.reconstruct(points, viewpoints);
-  }
-  Stopwatch w;
-  const auto normals = blocks::JetNormals{}.estimate(points, viewpoints);
-  normals_s = w.elapsed_ms() / 1000.0;
-  blocks::PoissonReconstruction poisson;
-  poisson.setting.seed = o.seed;
-  return poisson.reconstruct(points, normals);
+void count(const MeshedGroup& g, ReviewOutputs& out) {
+  for (const auto& r : g.rows) (r.at("status") == "ok" ? out.summary.meshed : out.summary.failed)++;
+  out.rows.insert(out.rows.end(), g.rows.begin(), g.rows.end());
+  out.comparisons.insert(out.comparisons.end(), g.comparisons.begin(), g.comparisons.end());
 }
 
-/// Meshes one job with every algorithm; one stats row each (failed rows keep the reason).
-void mesh_job(const MeshJob& job, const MeshOptions& o, const std::string& out_dir,
-              std::vector<std::map<std::string, std::string>>& rows, MeshSummary& summary) {
-  for (const auto& algorithm : o.algorithms) {
-    std::map<std::string, std::string> row{{"method", job.method}, {"dataset", job.dataset}, {"algorithm", algorithm},
-                                           {"map", job.cloud_path}};
-    const std::string stem = job.method + "__" + job.dataset + "__" + algorithm;
-    try {
-      const MemoryProbe memory = MemoryProbe::start();
-      const auto points = blocks::read_colored_cloud(job.cloud_path);
-      Stopwatch watch;
-      double normals_s = 0;
-      const blocks::SurfaceMesh mesh = reconstruct(algorithm, points, job, o, normals_s);
-      const double mesh_s = watch.elapsed_ms() / 1000.0;
-      const auto peak = memory.peak_rss_mib();
-      write_ply_mesh((fs::path(out_dir) / (stem + ".ply")).string(), mesh.vertices, mesh.faces);
-      const blocks::MeshStats s = blocks::mesh_stats(mesh);
-      row.insert({{"status", "ok"}, {"mesh", stem + ".ply"}, {"points", std::to_string(points.size())},
-                  {"vertices", std::to_string(s.vertices)}, {"faces", std::to_string(s.faces)},
-                  {"boundary_edges", std::to_string(s.boundary_edges)},
-                  {"non_manifold_edges", std::to_string(s.non_manifold_edges)},
-                  {"components", std::to_string(s.components)}, {"area_m2", num(s.area_m2, 3)},
-                  {"normals_s", num(normals_s, 3)}, {"mesh_s", num(mesh_s, 3)},
-                  {"peak_rss_mib", peak ? num(*peak, 1) : ""}});
-      if (job.scene) {
-        auto samples = blocks::sample_surface(mesh, o.distance_samples, o.seed);
-        for (auto& p : samples) p = job.cloud_to_scene * p;
-        const auto d = blocks::surface_distance(samples, [&](const Eigen::Vector3d& p) {
-          return synth::distance_to_surface(*job.scene, p);
-        });
-        // The map's own points against the same surface: what the registration left, before meshing.
-        std::vector<Eigen::Vector3d> map_points;
-        for (const auto& p : points) map_points.push_back(job.cloud_to_scene * p.xyz.cast<double>());
-        const auto dm = blocks::surface_distance(map_points, [&](const Eigen::Vector3d& p) {
-          return synth::distance_to_surface(*job.scene, p);
-        });
-        row.insert({{"gt_samples", std::to_string(d.samples)}, {"gt_mean_m", num(d.mean_m, 5)},
-                    {"gt_rms_m", num(d.rms_m, 5)}, {"gt_p95_m", num(d.p95_m, 5)}, {"map_gt_mean_m", num(dm.mean_m, 5)},
-                    {"map_gt_rms_m", num(dm.rms_m, 5)}, {"map_gt_p95_m", num(dm.p95_m, 5)}});
-      }
-      if (o.preview) {
-        blocks::MeshPreview preview;
-        const std::string why = preview.render(mesh, blocks::views_from_cameras(job.cameras),
-                                               (fs::path(out_dir) / (stem + ".png")).string());
-        if (why.empty()) row["preview"] = stem + ".png";
-        else row["note"] = "no preview: " + why;
-      }
-      std::cerr << stem << ": " << s.vertices << " vertices, " << s.faces << " faces, " << s.components
-                << " component(s), " << mesh_s << " s\n";
-      ++summary.meshed;
-    } catch (const std::exception& e) {
-      row["status"] = "failed";
-      row["note"] = plain_message(e.what());
-      std::cerr << "error: " << stem << ": " << row["note"] << "\n";
-      ++summary.failed;
-    }
-    rows.push_back(row);
-  }
+void write_table(const std::string& path, const TableSchema& schema, const std::vector<MeshRow>& rows) {
+  std::vector<std::string> columns;
+  for (const auto& c : schema.columns) columns.push_back(c.name);
+  for (const auto& r : rows) check_row(schema, r);
+  write_file_atomic(path, to_csv(table_from_rows(rows, columns)));
 }
 
-void write_outputs(const std::string& out_dir, const std::vector<std::map<std::string, std::string>>& rows) {
-  write_file_atomic((fs::path(out_dir) / "mesh_stats.csv").string(), to_csv(table_from_rows(rows, kColumns)));
+void write_outputs(const std::string& out_dir, const ReviewOutputs& out) {
+  write_table((fs::path(out_dir) / "mesh_stats.csv").string(), mesh_stats_schema(), out.rows);
+  write_table((fs::path(out_dir) / "mesher_comparison.csv").string(), mesher_comparison_schema(), out.comparisons);
+  if (!out.datasets.empty()) write_mesh_index(out_dir, out.settings, out.datasets);
   write_mesh_page(fs::path(out_dir).parent_path().string());
+}
+
+/// The folder's map: section (its tsdf and review settings); the defaults when there is none.
+MapSettings folder_map_settings(const std::string& dir, const std::string& data_root) {
+  const fs::path config = fs::path(dir) / "config.yaml";
+  if (!fs::exists(config)) return {};
+  const Experiment ex = load_experiment(config.string(), data_root, (fs::path(dir) / "data").string());
+  for (const auto& s : ex.step_sections)
+    if (s.name == "map") return parse_map_settings(s.yaml, config.string() + ".map");
+  return {};
+}
+
+/// The exact surface of a room-* scene (the gt_* columns), or none.
+std::optional<synth::Scene> box_room_of(const DatasetSpec& spec) {
+  if (!spec.synthetic || spec.synthetic->scene.rfind("room-", 0) != 0) return std::nullopt;
+  return synth::build_scene(synth::scene_config(*spec.synthetic));
+}
+
+std::vector<ColoredPoint> grey_points(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<ColoredPoint> out;
+  for (const auto& p : points) out.push_back({p.cast<float>(), 160, 160, 160});
+  return out;
+}
+
+/// The algorithms a map is meshed with: the ones asked for, and the TSDF where the experiment declares it.
+std::vector<std::string> algorithms_for(const MeshContext& c, bool frames) {
+  std::vector<std::string> a = c.options->algorithms;
+  if (c.tsdf && frames) a.push_back("tsdf");
+  return a;
+}
+
+/// What the review declared, as index.json's `settings` (the report states them from here).
+nlohmann::json settings_json(const MeshContext& c, const MapSettings& m) {
+  const ReviewSettings& r = c.review;
+  nlohmann::json tsdf = nullptr;
+  if (c.tsdf) tsdf = {{"voxel_m", c.tsdf->voxel}, {"sdf_trunc_m", c.tsdf->sdf_trunc}, {"max_depth_m", c.tsdf->max_depth}};
+  return {{"algorithms", c.options->algorithms}, {"max_edge_m", c.options->max_edge}, {"seed", c.options->seed},
+          {"sheet_mesher", r.sheet_mesher}, {"samples_per_m2", r.samples_per_m2},
+          {"accuracy_samples_per_m2", r.accuracy_samples_per_m2}, {"block_m", r.block_m},
+          {"resamples", r.resamples}, {"thresholds_m", reconstruction_thresholds_m()}, {"heatmap_max_m", r.heatmap_max_m},
+          {"poisson_repeats", r.poisson_repeats}, {"tsdf", tsdf},
+          {"map", {{"min_translation_m", m.min_translation}, {"voxel_m", m.voxel}, {"pixel_stride", m.pixel_stride},
+                   {"max_depth_m", m.max_depth}}}};
+}
+
+/// One dataset's pictures: the sheet rows and slice panels, collected as its maps are meshed.
+struct DatasetPictures {
+  std::optional<ReviewViews> views;
+  std::vector<SheetRow> rows;
+  std::vector<SlicePanel> slices;
+  std::vector<Pose> cameras;
+};
+
+void add_sheet_row(const MeshedGroup& g, const std::string& label, const MeshContext& c, DatasetPictures& pictures) {
+  if (!c.options->preview || !pictures.views) return;
+  std::vector<std::string> lines = {label, c.review.sheet_mesher};
+  if (std::isfinite(g.sheet_fscore_2cm)) lines.push_back("F-score 2 cm: " + format_fixed(g.sheet_fscore_2cm, 3));
+  if (!g.sheet_mesh) {
+    SheetRow row;
+    row.label = lines;
+    row.why = g.sheet_why.empty() ? "no " + c.review.sheet_mesher + " mesh" : g.sheet_why;
+    pictures.rows.push_back(row);
+    return;
+  }
+  pictures.rows.push_back(render_row(lines, *g.sheet_mesh, g.sheet_error_m, *pictures.views, c.review.heatmap_max_m));
+}
+
+void write_pictures(const std::string& dataset, const DatasetPictures& p, const MeshContext& c, nlohmann::json& entry) {
+  if (!c.options->preview || !p.views || p.rows.empty()) return;
+  fs::create_directories(fs::path(c.out_dir) / "pictures");
+  const std::string stem = "pictures/" + dataset + "__" + c.review.sheet_mesher;
+  const std::string title = dataset + ": " + c.review.sheet_mesher + " meshes, the every-frame reference first";
+  write_picture((fs::path(c.out_dir) / (stem + "__shaded.png")).string(),
+                contact_sheet(title + " (shaded)", p.rows, *p.views, false, c.review.heatmap_max_m));
+  write_picture((fs::path(c.out_dir) / (stem + "__error.png")).string(),
+                contact_sheet(title + " (distance to each row's reference)", p.rows, *p.views, true, c.review.heatmap_max_m));
+  entry["pictures"] = {{"shaded", stem + "__shaded.png"}, {"error", stem + "__error.png"}};
+  const auto slice = c.review.slice_m.find(dataset);
+  if (slice == c.review.slice_m.end() || p.slices.empty()) return;
+  const std::string path = "pictures/" + dataset + "__slice.png";
+  write_picture((fs::path(c.out_dir) / path).string(),
+                slice_overlay(dataset + ": top-down slice through each map and its reference", p.slices, c.review.up,
+                              horizontal_forward(p.cameras, c.review.up), slice->second, 0.04));
+  entry["pictures"]["slice"] = path;
+  entry["slice"] = {{"height_m", slice->second}, {"thickness_m", 0.04}};
+}
+
+}  // namespace
+
+namespace {
+
+/// What every map of one dataset is judged against besides its own reference.
+struct DatasetReferences {
+  DatasetTruth truth;
+  JudgeReference all;
+  std::optional<JudgeReference> true_surface;
+  std::optional<synth::Scene> box_room;
+};
+
+std::vector<JudgeReference> references_with(const JudgeReference& own, const DatasetReferences& d) {
+  std::vector<JudgeReference> refs = {own, d.all};
+  if (d.true_surface) refs.push_back(*d.true_surface);
+  return refs;
+}
+
+void write_points(const std::string& out_dir, const std::string& name, const std::vector<ColoredPoint>& points) {
+  fs::create_directories(fs::path(out_dir) / "points");
+  write_ply((fs::path(out_dir) / "points" / name).string(), points);
+}
+
+/// The every-frame reference meshed by every mesher, judged against itself (the floor of each mesher).
+nlohmann::json review_reference(const DatasetReferences& d, const MeshContext& c, DatasetPictures& pictures,
+                                ReviewOutputs& out) {
+  const std::string name = d.truth.spec.name, points = "points/reference__" + name + ".ply";
+  write_points(c.out_dir, "reference__" + name + ".ply", d.truth.reference);
+  MeshInput in{"reference", name, "true", points, "reference__" + name};
+  in.points = d.truth.reference;
+  in.cameras = d.truth.cameras;
+  in.seq = &d.truth.seq;
+  in.frames = d.truth.frames;
+  in.frame_poses = d.truth.cameras;
+  in.box_room = d.box_room ? &*d.box_room : nullptr;
+  const JudgeReference own{"ref", d.all.points, d.all.tree, true};
+  const MeshedGroup g = mesh_group(in, algorithms_for(c, true), references_with(own, d), c);
+  count(g, out);
+  add_sheet_row(g, "reference (every frame)", c, pictures);
+  pictures.slices.push_back({"reference (every frame)", d.all.points, {}});
+  return {{"points", points}, {"frames", d.truth.frames.size()}, {"meshes", meshes_json({}, g.files)}};
+}
+
+void write_trajectories(const std::string& out_dir, const std::string& stem, const MethodFrames& m,
+                        nlohmann::json& entry) {
+  fs::create_directories(fs::path(out_dir) / "trajectories");
+  const std::string est = "trajectories/" + stem + "__estimated.txt", gt = "trajectories/" + stem + "__groundtruth.txt";
+  write_file_atomic((fs::path(out_dir) / est).string(), format_tum_trajectory(m.placed));
+  write_file_atomic((fs::path(out_dir) / gt).string(), format_tum_trajectory(m.truth_at_stamps));
+  entry["trajectory"] = {{"estimated", est}, {"ground_truth", gt}, {"format", "tum"}};
+}
+
+/// One method's map: placed, meshed by every mesher, its reference meshed by the sheet's mesher and the TSDF.
+nlohmann::json review_method(const MapFile& map, const DatasetReferences& d, const MapSettings& settings,
+                             const MeshContext& c, DatasetPictures& pictures, ReviewOutputs& out) {
+  const std::string stem = map.method + "__" + map.dataset;
+  const MethodFrames m = method_frames(map, d.truth, settings);
+  if (!m.note.empty()) std::cerr << "warning: " << stem << ": " << m.note << "\n";
+  write_points(c.out_dir, stem + "__map.ply", m.map);
+  write_points(c.out_dir, stem + "__reference.ply", m.reference);
+  nlohmann::json entry = {{"method", map.method}, {"map", "points/" + stem + "__map.ply"},
+                          {"reference_points", "points/" + stem + "__reference.ply"}, {"frames", m.frames.size()},
+                          {"anchor", matrix_json(m.anchor)}, {"note", m.note}};
+  write_trajectories(c.out_dir, stem, m, entry);
+  const auto refs = references_with(judge_reference("ref", positions(m.reference)), d);
+  MeshInput in{map.method, map.dataset, "estimated", map.map, stem};
+  in.points = m.map;
+  for (const auto& p : m.placed) in.cameras.push_back(p.pose);
+  in.seq = &d.truth.seq;
+  in.frames = m.frames;
+  in.frame_poses = m.estimated;
+  in.box_room = d.box_room ? &*d.box_room : nullptr;
+  MeshedGroup g = mesh_group(in, algorithms_for(c, true), refs, c);
+  for (auto& r : g.rows) r["note"] += (r["note"].empty() || m.note.empty() ? "" : "; ") + m.note;
+  count(g, out);
+  add_sheet_row(g, map.method, c, pictures);
+  pictures.slices.push_back({map.method, refs[0].points, positions(m.map)});
+  // Its reference through the sheet's mesher and the TSDF: what the same frames give with the true poses.
+  MeshInput truth_in = in;
+  truth_in.poses = "true";
+  truth_in.stem = stem + "__true";
+  truth_in.map_path = "points/" + stem + "__reference.ply";
+  truth_in.points = m.reference;
+  truth_in.cameras = m.truth;
+  truth_in.frame_poses = m.truth;
+  std::vector<std::string> truth_algorithms = {c.review.sheet_mesher};
+  if (c.tsdf && c.review.sheet_mesher != "tsdf") truth_algorithms.push_back("tsdf");
+  const MeshedGroup t = m.truth.size() == m.frames.size() ? mesh_group(truth_in, truth_algorithms, refs, c) : MeshedGroup{};
+  count(t, out);
+  entry["meshes"] = meshes_json(g.files, t.files);
+  return entry;
+}
+
+}  // namespace
+
+namespace {
+
+/// A dataset without ground truth: its maps meshed as they are (in the estimate's frame), without references.
+void mesh_without_truth(const std::vector<MapFile>& maps, const std::string& why, const MeshContext& c,
+                        ReviewOutputs& out) {
+  for (const auto& map : maps) {
+    MeshInput in{map.method, map.dataset, "estimated", map.map, map.method + "__" + map.dataset};
+    try {
+      in.points = blocks::read_colored_cloud(map.map);
+      for (const auto& p : read_tum_trajectory(map.trajectory)) in.cameras.push_back(p.pose);
+    } catch (const std::exception& e) {
+      if (in.points.empty()) {
+        out.rows.push_back({{"method", map.method}, {"dataset", map.dataset}, {"algorithm", ""}, {"status", "failed"},
+                            {"note", plain_message(e.what())}});
+        ++out.summary.failed;
+        continue;
+      }
+      std::cerr << "warning: " << map.trajectory << ": " << plain_message(e.what()) << "; normals face the origin\n";
+    }
+    MeshedGroup g = mesh_group(in, c.options->algorithms, {}, c);
+    for (auto& r : g.rows) r["note"] += (r["note"].empty() ? "" : "; ") + ("no reference: " + why);
+    count(g, out);
+  }
+}
+
+void review_dataset(const DatasetSpec& spec, const std::vector<MapFile>& maps, const MapSettings& settings,
+                    const MeshContext& c, ReviewOutputs& out) {
+  DatasetReferences d;
+  try {
+    d.truth = dataset_truth(spec, settings, c.review.samples_per_m2, c.options->seed, c.threads);
+  } catch (const std::exception& e) {
+    std::cerr << "warning: " << spec.name << ": " << plain_message(e.what()) << " (meshed without references)\n";
+    return mesh_without_truth(maps, plain_message(e.what()), c, out);
+  }
+  std::cerr << spec.name << ": every-frame reference of " << d.truth.frames.size() << " frames, " << d.truth.reference.size()
+            << " points (" << d.truth.reference_s << " s); true surface " << d.truth.visible_surface.size()
+            << " samples (" << d.truth.surface_s << " s)\n";
+  d.all = judge_reference("all", positions(d.truth.reference), false);
+  nlohmann::json entry = {{"name", spec.name}, {"heatmap_range_m", {0.0, c.review.heatmap_max_m}}, {"colormap", "turbo"},
+                          {"timing", {{"reference_s", d.truth.reference_s}, {"true_surface_s", d.truth.surface_s}}},
+                          {"true_surface", nullptr}, {"true_surface_note", d.truth.surface_note}};
+  if (!d.truth.visible_surface.empty()) {
+    d.true_surface = judge_reference("true", d.truth.visible_surface);
+    write_points(c.out_dir, "true_surface__" + spec.name + ".ply", grey_points(d.truth.visible_surface));
+    entry["true_surface"] = {{"points", "points/true_surface__" + spec.name + ".ply"}};
+  }
+  d.box_room = box_room_of(spec);
+  DatasetPictures pictures;
+  pictures.cameras = d.truth.cameras;
+  pictures.views = review_views(d.truth.cameras, d.all.points, c.review.up, c.review.panel_width, c.review.panel_height);
+  entry["views"] = views_json(*pictures.views);
+  entry["reference"] = review_reference(d, c, pictures, out);
+  entry["methods"] = nlohmann::json::array();
+  for (const auto& map : maps) {
+    try {
+      entry["methods"].push_back(review_method(map, d, settings, c, pictures, out));
+    } catch (const std::exception& e) {
+      out.rows.push_back({{"method", map.method}, {"dataset", map.dataset}, {"algorithm", ""}, {"status", "failed"},
+                          {"note", plain_message(e.what())}});
+      ++out.summary.failed;
+      std::cerr << "error: " << map.method << " on " << map.dataset << ": " << plain_message(e.what()) << "\n";
+    }
+  }
+  write_pictures(spec.name, pictures, c, entry);
+  out.datasets.push_back(entry);
 }
 
 }  // namespace
@@ -154,55 +316,57 @@ MeshSummary mesh_results(const std::string& results_dir, const MeshOptions& o, c
   const auto maps = find_maps(results_dir);
   if (maps.empty())
     throw InputError(results_dir + ": no fused maps (maps/*.ply); run the experiment with a `map:` section");
-  const auto datasets = results_datasets(results_dir, data_root);  // for ground truth
-  MeshSummary summary;
-  summary.out_dir = (fs::path(results_dir) / "meshes").string();
-  fs::create_directories(summary.out_dir);
-  std::vector<std::map<std::string, std::string>> rows;
-  for (const auto& map : maps) {
-    MeshJob job;
-    job.method = map.method;
-    job.dataset = map.dataset;
-    job.cloud_path = map.map;
-    Trajectory estimate;
-    try {
-      estimate = read_tum_trajectory(map.trajectory);
-      for (const auto& p : estimate) job.cameras.push_back(p.pose);
-    } catch (const std::exception& e) {
-      std::cerr << "warning: " << map.trajectory << ": " << plain_message(e.what()) << "; normals face the origin\n";
-    }
-    const auto ds = datasets.find(map.dataset);
-    if (ds != datasets.end() && ds->second.synthetic && !estimate.empty()) {
-      try {
-        job.cloud_to_scene = map_to_scene(ds->second, estimate);
-        if (ds->second.synthetic->scene.rfind("room-", 0) != 0)  // clutter, desk and mesh: scenes have more surfaces
-          throw InputError("scene " + ds->second.synthetic->scene + ": the exact distance to the surface is known for the box room (room-*) only");
-        job.scene = synth::build_scene(synth::scene_config(*ds->second.synthetic));
-      } catch (const std::exception& e) {
-        std::cerr << "warning: " << map.dataset << ": " << plain_message(e.what()) << " (no ground-truth distance)\n";
-      }
-    }
-    mesh_job(job, o, summary.out_dir, rows, summary);
-    write_outputs(summary.out_dir, rows);  // after every map: an interrupted run keeps what it did
+  for (const auto& m : maps)
+    if (m.method == "reference") throw InputError(results_dir + ": a method is labelled 'reference', the name the review gives its references");
+  const MapSettings settings = folder_map_settings(results_dir, data_root);
+  const auto datasets = results_datasets(results_dir, data_root);
+  MeshContext c{&o, settings.tsdf, settings.review, (fs::path(results_dir) / "meshes").string(), o.threads};
+  fs::create_directories(c.out_dir);
+  ReviewOutputs out;
+  out.summary.out_dir = c.out_dir;
+  out.settings = settings_json(c, settings);
+  std::map<std::string, std::vector<MapFile>> by_dataset;
+  for (const auto& m : maps) by_dataset[m.dataset].push_back(m);
+  for (const auto& [name, of] : by_dataset) {
+    const auto ds = datasets.find(name);
+    if (ds == datasets.end()) mesh_without_truth(of, "dataset " + name + " is not in the folder's config.yaml", c, out);
+    else review_dataset(ds->second, of, settings, c, out);
+    write_outputs(c.out_dir, out);  // after every dataset: an interrupted run keeps what it did
   }
-  return summary;
+  return out.summary;
 }
 
 MeshSummary mesh_cloud(const std::string& cloud_path, const std::string& out_dir, const MeshOptions& o) {
   check_mesh_algorithms(o.algorithms);
   if (o.viewpoint.size() != 3) throw ConfigError("mesh --viewpoint: expected three numbers x,y,z");
-  MeshJob job;
-  job.method = fs::path(cloud_path).stem().string();
-  job.dataset = "cloud";
-  job.cloud_path = cloud_path;
-  job.viewpoint = Eigen::Vector3f(float(o.viewpoint[0]), float(o.viewpoint[1]), float(o.viewpoint[2]));
-  MeshSummary summary;
-  summary.out_dir = (fs::path(out_dir) / "meshes").string();
-  fs::create_directories(summary.out_dir);
-  std::vector<std::map<std::string, std::string>> rows;
-  mesh_job(job, o, summary.out_dir, rows, summary);
-  write_outputs(summary.out_dir, rows);
-  return summary;
+  MeshContext c{&o, std::nullopt, ReviewSettings{}, (fs::path(out_dir) / "meshes").string(), o.threads};
+  c.review.sheet_mesher = o.algorithms.front();  // the preview's mesh
+  fs::create_directories(c.out_dir);
+  const std::string name = fs::path(cloud_path).stem().string();
+  MeshInput in{name, "cloud", "estimated", cloud_path, name + "__cloud"};
+  in.viewpoint = Eigen::Vector3f(float(o.viewpoint[0]), float(o.viewpoint[1]), float(o.viewpoint[2]));
+  ReviewOutputs out;
+  out.summary.out_dir = c.out_dir;
+  try {
+    in.points = blocks::read_colored_cloud(cloud_path);
+  } catch (const std::exception& e) {
+    out.rows.push_back({{"method", name}, {"dataset", "cloud"}, {"algorithm", o.algorithms.front()},
+                        {"status", "failed"}, {"note", plain_message(e.what())}, {"map", cloud_path}});
+    ++out.summary.failed;
+    write_outputs(c.out_dir, out);
+    return out.summary;
+  }
+  MeshedGroup g = mesh_group(in, o.algorithms, {}, c);
+  if (o.preview && g.sheet_mesh) {
+    const std::string png = in.stem + "__" + c.review.sheet_mesher + ".png";
+    const std::string why = blocks::MeshPreview{}.render(*g.sheet_mesh, blocks::views_from_cameras({}),
+                                                         (fs::path(c.out_dir) / png).string());
+    for (auto& r : g.rows)
+      if (r["algorithm"] == c.review.sheet_mesher) (why.empty() ? r["preview"] : r["note"]) = why.empty() ? png : "no preview: " + why;
+  }
+  count(g, out);
+  write_outputs(c.out_dir, out);
+  return out.summary;
 }
 
 }  // namespace rgbd

@@ -23,7 +23,15 @@ struct Triangle {
 /// Atomic (temporary file + rename).
 void write_ply(const std::string& path, const std::vector<ColoredPoint>& points);
 
-/// A coloured triangle mesh (vertex list + face list), atomic as above.
-void write_ply_mesh(const std::string& path, const std::vector<ColoredPoint>& vertices, const std::vector<Triangle>& faces);
+/// A float per vertex, written as a PLY vertex property of that name after the colours (e.g. `error_m`).
+struct VertexProperty {
+  std::string name;
+  std::vector<float> values;  ///< one per vertex
+};
+
+/// A coloured triangle mesh (vertex list + face list), atomic as above; `properties` add float vertex
+/// properties (std::invalid_argument when one has another count than the vertices).
+void write_ply_mesh(const std::string& path, const std::vector<ColoredPoint>& vertices, const std::vector<Triangle>& faces,
+                    const std::vector<VertexProperty>& properties = {});
 
 }  // namespace rgbd

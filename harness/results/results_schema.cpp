@@ -8,6 +8,7 @@
 
 #include "harness/io/csv.hpp"
 #include "harness/io/markdown_table.hpp"
+#include "harness/results/mesh_schema.hpp"
 
 namespace rgbd {
 namespace {
@@ -158,7 +159,8 @@ const TableSchema& frames_schema() {
 }
 
 const std::vector<const TableSchema*>& results_schemas() {
-  static const std::vector<const TableSchema*> all = {&runs_schema(), &pairs_schema(), &frames_schema()};
+  static const std::vector<const TableSchema*> all = {&runs_schema(), &pairs_schema(), &frames_schema(),
+                                                      &mesh_stats_schema(), &mesher_comparison_schema()};
   return all;
 }
 
@@ -192,6 +194,7 @@ std::string schema_markdown() {
                  c.definition, c.filled_by});
     md += ".\n\n" + table.str();
   }
+  md += mesh_index_markdown();
   return md;
 }
 

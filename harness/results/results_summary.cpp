@@ -12,6 +12,7 @@
 #include "harness/io/atomic_file.hpp"
 #include "harness/metrics/stats.hpp"
 #include "harness/metrics/uncertainty.hpp"
+#include "harness/results/mesh_summary.hpp"
 #include "harness/results/results_schema.hpp"
 
 namespace rgbd {
@@ -104,7 +105,9 @@ nlohmann::json results_summary(const CsvTable& runs, uint64_t seed) {
 void write_results_summary(const std::string& dir) {
   const auto runs = std::filesystem::path(dir) / "runs.csv";
   if (!std::filesystem::exists(runs)) return;
-  write_file_atomic((std::filesystem::path(dir) / "summary.json").string(), results_summary(read_csv(runs.string())).dump(1) + "\n");
+  nlohmann::json summary = results_summary(read_csv(runs.string()));
+  if (auto meshes = mesh_summary(dir); !meshes.is_null()) summary["meshes"] = std::move(meshes);
+  write_file_atomic((std::filesystem::path(dir) / "summary.json").string(), summary.dump(1) + "\n");
 }
 
 }  // namespace rgbd

@@ -28,6 +28,7 @@ MapFusion::Result MapFusion::fuse(const std::vector<Pose>& poses, const std::fun
     last = poses[i].translation();
     any = true;
     ++r.frames_fused;
+    r.fused.push_back(i);
   }
   const ColorCloud::Ptr down = voxel_downsample(model, setting.voxel);
   r.points.reserve(down->size());

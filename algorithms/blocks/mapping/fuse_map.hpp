@@ -23,6 +23,7 @@ struct MapFusion {
   struct Result {
     std::vector<ColoredPoint> points;
     size_t frames_fused = 0;
+    std::vector<size_t> fused;  ///< indices into `poses` of the frames inserted, in order
   };
   Setting setting;
 

@@ -4,9 +4,10 @@
 #include <cstdlib>
 #include <memory>
 
-#include <open3d/geometry/TriangleMesh.h>
-#include <open3d/visualization/visualizer/Visualizer.h>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+
+#include "algorithms/blocks/meshing/mesh_render.hpp"
 
 #include "harness/io/atomic_file.hpp"
 
@@ -29,42 +30,19 @@ std::vector<MeshPreview::View> views_from_cameras(const std::vector<Pose>& camer
 
 std::string MeshPreview::render(const SurfaceMesh& mesh, const std::vector<View>& views, const std::string& png_path) const {
   if (mesh.faces.empty()) return "empty mesh";
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) return "no X display (run under xvfb-run for previews)";
-  auto o3d = std::make_shared<open3d::geometry::TriangleMesh>();
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector3d> colours;
   for (const auto& v : mesh.vertices) {
-    o3d->vertices_.push_back(v.xyz.cast<double>());
-    o3d->vertex_colors_.emplace_back(v.r / 255.0, v.g / 255.0, v.b / 255.0);
+    points.push_back(v.xyz.cast<double>());
+    colours.emplace_back(v.r / 255.0, v.g / 255.0, v.b / 255.0);
   }
-  for (const auto& f : mesh.faces) o3d->triangles_.emplace_back(int(f.v[0]), int(f.v[1]), int(f.v[2]));
-  o3d->ComputeVertexNormals();
-
-  open3d::visualization::Visualizer vis;
-  if (!vis.CreateVisualizerWindow("rgbd-bench preview", setting.width, setting.height, 0, 0, false))
-    return "Open3D could not open an OpenGL window on display " + std::string(display);
-  vis.AddGeometry(o3d);
-  vis.GetRenderOption().mesh_show_back_face_ = true;  // a room seen from outside shows its walls' backs
-  cv::Mat strip(setting.height, setting.width * int(views.size()), CV_8UC3, cv::Scalar(255, 255, 255));
-  for (size_t i = 0; i < views.size(); ++i) {
-    auto& view = vis.GetViewControl();
-    view.SetLookat(o3d->GetCenter());
-    view.SetFront(views[i].front);
-    view.SetUp(views[i].up);
-    view.SetZoom(0.7);
-    vis.PollEvents();
-    vis.UpdateRender();
-    const auto image = vis.CaptureScreenFloatBuffer(true);  // RGB float in [0, 1]
-    if (!image || image->num_of_channels_ != 3) continue;
-    const float* rgb = reinterpret_cast<const float*>(image->data_.data());
-    const int w = std::min(image->width_, setting.width), h = std::min(image->height_, setting.height);
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        const float* px = rgb + 3 * (size_t(y) * image->width_ + x);
-        auto& out = strip.at<cv::Vec3b>(y, int(i) * setting.width + x);
-        for (int c = 0; c < 3; ++c) out[2 - c] = uchar(std::clamp(px[c], 0.f, 1.f) * 255.f + 0.5f);  // BGR
-      }
-  }
-  vis.DestroyVisualizerWindow();
+  std::vector<RenderCamera> cameras;
+  for (const auto& view : views) cameras.push_back(fit_camera(points, view.front, view.up, setting.width, setting.height));
+  std::string why;
+  const auto images = render_mesh(mesh, {colours}, cameras, why);
+  if (images.empty()) return why.empty() ? "no view" : why;
+  cv::Mat strip;
+  cv::hconcat(images[0], strip);
   std::vector<uchar> png;
   cv::imencode(".png", strip, png);
   write_file_atomic(png_path, std::string(png.begin(), png.end()));
