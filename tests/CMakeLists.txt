@@ -41,6 +41,7 @@ add_executable(rgbd_tests_analysis
   test_time_offset.cpp
   test_micp.cpp
   test_map_fusion.cpp
+  test_mesh_review.cpp
   test_realism.cpp
 )
 target_link_libraries(rgbd_tests_analysis PRIVATE rgbd_analysis GTest::gtest_main)

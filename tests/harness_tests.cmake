@@ -12,6 +12,7 @@ set(RGBD_HARNESS_TESTS
   ${CMAKE_CURRENT_LIST_DIR}/test_fair_inputs.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_execution.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_uncertainty.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_reconstruction_metrics.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_kinect_synth.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_kinect_effects.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_results_schema.cpp

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """`rgbd-bench methods --json`, `rgbd-bench schema --json` and `rgbd-bench stats`: what the scripts read
 instead of scraping text or computing a statistic of their own. Every registered method with its parameters
-(a known default among them), the schema's three tables with their columns, and the statistics protocol
+(a known default among them), the schema's five tables with their columns, and the statistics protocol
 (one answer line per request line, a bad request answered with its error and the next one still read).
 usage: test_cli_json.py RGBD_BENCH_BINARY. Prints PASS."""
 import json
@@ -28,7 +28,8 @@ checks = {
     "every method of the text listing is in the JSON": all(k in text for k in by_key) and len(by_key) >= 10,
     "a known default": any(p["name"] == "voxel_leaf" and p["default"] == "0.02" for p in by_key["sift_fpfh_icp"]["parameters"]),
     "bounds and provenance": all({"lo", "hi", "tuned_on", "doc", "type"} <= set(p) for m in methods for p in m["parameters"]),
-    "the schema has its three tables": [t["file"] for t in schema["tables"]] == ["runs.csv", "pairs.csv", "frames.csv"],
+    "the schema has its five tables": [t["file"] for t in schema["tables"]] == [
+        "runs.csv", "pairs.csv", "frames.csv", "meshes/mesh_stats.csv", "meshes/mesher_comparison.csv"],
     "the ATE column is declared in metres and deterministic": any(
         c["name"] == "ate_rmse_m" and c["unit"] == "m" and c["deterministic"] for c in schema["tables"][0]["columns"]),
     "stats answers every line, in order": len(answers) == len(requests) + 1,

@@ -30,8 +30,8 @@ MapSettings parse_map_settings(const std::string& yaml, const std::string& w) {
   } catch (const YAML::Exception& e) {
     throw ConfigError(w + ": not valid YAML: " + e.what());
   }
-  yaml_fields::check_keys(node, w,
-                          {"min_translation", "voxel", "pixel_stride", "max_depth", "mesh", "mesh_radius", "tsdf", "review"});
+  yaml_fields::check_keys(
+      node, w, {"min_translation", "voxel", "pixel_stride", "max_depth", "mesh", "mesh_radius", "tsdf", "review"});
   MapSettings m;
   m.min_translation = get<double>(node, "min_translation", w, m.min_translation);
   m.voxel = get<double>(node, "voxel", w, m.voxel);

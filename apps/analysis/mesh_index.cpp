@@ -12,8 +12,13 @@ nlohmann::json views_json(const ReviewViews& views) {
   auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json{v.x(), v.y(), v.z()}; };
   for (size_t i = 0; i < views.cameras.size(); ++i) {
     const auto& c = views.cameras[i];
-    out.push_back({{"name", views.names.at(i)}, {"eye", vec(c.eye)}, {"lookat", vec(c.lookat)}, {"up", vec(c.up)},
-                   {"fov_y_deg", c.fov_y_deg}, {"width", c.width}, {"height", c.height},
+    out.push_back({{"name", views.names.at(i)},
+                   {"eye", vec(c.eye)},
+                   {"target", vec(c.lookat)},
+                   {"up", vec(c.up)},
+                   {"fov_y_deg", c.fov_y_deg},
+                   {"width", c.width},
+                   {"height", c.height},
                    {"z_near", c.z_near}});
   }
   return out;
@@ -25,15 +30,17 @@ nlohmann::json matrix_json(const Eigen::Isometry3d& T) {
   return m;
 }
 
-nlohmann::json meshes_json(const MeshFiles& estimated, const MeshFiles& truth) {
+std::string indexed(const std::string& path_in_meshes) {
+  return path_in_meshes.empty() ? "" : "meshes/" + path_in_meshes;
+}
+
+nlohmann::json meshes_json(const MeshFiles& files) {
   nlohmann::json out = nlohmann::json::object();
-  auto add = [&](const MeshFiles& files, const char* side) {
-    for (const auto& [algorithm, f] : files)
-      out[algorithm][side] = {{"ply", f.at("ply")}, {"error", f.at("error") == "true"}, {"status", f.at("status")},
-                              {"note", f.at("note")}};
-  };
-  add(estimated, "estimated");
-  add(truth, "true");
+  for (const auto& [algorithm, f] : files)
+    out[algorithm] = {{"ply", indexed(f.at("ply"))},
+                      {"error", f.at("error") == "true" ? nlohmann::json{{"property", "error_m"}} : nlohmann::json()},
+                      {"status", f.at("status")},
+                      {"note", f.at("note")}};
   return out;
 }
 
@@ -41,10 +48,15 @@ void write_mesh_index(const std::string& out_dir, const nlohmann::json& settings
   const nlohmann::json index = {
       {"format", kMeshIndexFormat},
       {"version", kMeshIndexVersion},
-      {"frame", "every mesh, point map and trajectory is in its dataset's ground-truth world frame; a method's "
-                "estimate is placed by GT_0 EST_0^-1 (anchor)"},
-      {"error", {{"storage", "ply_vertex_property"}, {"property", "error_m"}, {"type", "float32"},
-                 {"definition", "distance (m) of each vertex to the nearest point of the mesh's reference"}}},
+      {"frame",
+       "every mesh, point map and trajectory is in its dataset's ground-truth world frame; a method's "
+       "estimate is placed by GT_0 EST_0^-1 (anchor)"},
+      {"paths", "from the results folder (the folder that holds meshes/)"},
+      {"error",
+       {{"storage", "ply_vertex_property"},
+        {"property", "error_m"},
+        {"type", "float32"},
+        {"definition", "distance (m) of each vertex to the nearest point of the mesh's reference"}}},
       {"settings", settings},
       {"datasets", datasets}};
   write_file_atomic((std::filesystem::path(out_dir) / "index.json").string(), index.dump(1) + "\n");

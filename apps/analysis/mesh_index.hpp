@@ -14,10 +14,14 @@ nlohmann::json views_json(const ReviewViews& views);
 nlohmann::json matrix_json(const Eigen::Isometry3d& T);
 using MeshFiles = std::map<std::string, std::map<std::string, std::string>>;  ///< algorithm -> ply, error, status, note
 
-/// index.json's `meshes`: {ALGORITHM: {"estimated": MESH, "true": MESH}}, each side only where it was meshed.
-nlohmann::json meshes_json(const MeshFiles& estimated, const MeshFiles& truth);
-/// The index of one folder from the review's settings and its datasets' entries (written atomically to
-/// out_dir/index.json).
+/// index.json's `meshes`: {ALGORITHM: MESH}, MESH = {"ply", "error": {"property": "error_m"} or null, "status",
+/// "note"}, paths from the results folder.
+nlohmann::json meshes_json(const MeshFiles& files);
+
+/// A path under meshes/ as the index writes it: from the results folder.
+std::string indexed(const std::string& path_in_meshes);
+/// The index of one folder from the review's settings and its datasets' entries, {NAME: DATASET} (written
+/// atomically to out_dir/index.json).
 void write_mesh_index(const std::string& out_dir, const nlohmann::json& settings, const nlohmann::json& datasets);
 
 }  // namespace rgbd

@@ -35,12 +35,15 @@ blocks::SurfaceMesh reconstruct(const std::string& algorithm, const MeshInput& i
                                 double& normals_s, double& load_s) {
   if (algorithm == "tsdf") {
     blocks::TsdfIntegration tsdf{*c.tsdf};
-    return tsdf.integrate(in.frame_poses, [&](size_t i) {
-      Stopwatch read;  // reading a frame is the input's cost, as reading the cloud is for CGAL's meshers
-      auto frame = load_frame(*in.seq, in.frames.at(i));
-      load_s += read.elapsed_ms() / 1000;
-      return frame;
-    }, in.seq->intrinsics);
+    return tsdf.integrate(
+        in.frame_poses,
+        [&](size_t i) {
+          Stopwatch read;  // reading a frame is the input's cost, as reading the cloud is for CGAL's meshers
+          auto frame = load_frame(*in.seq, in.frames.at(i));
+          load_s += read.elapsed_ms() / 1000;
+          return frame;
+        },
+        in.seq->intrinsics);
   }
   // Every CGAL mesher turns its surface towards the cameras that saw it; Poisson also orients its normals by them.
   const auto viewpoints = in.cameras.empty() ? std::vector<Eigen::Vector3f>(in.points.size(), in.viewpoint)
@@ -71,9 +74,13 @@ void box_room_distances(const blocks::SurfaceMesh& mesh, const MeshInput& in, co
   std::vector<Eigen::Vector3d> map_points;
   for (const auto& p : in.points) map_points.push_back(p.xyz.cast<double>());
   const auto dm = blocks::surface_distance(map_points, to_room);
-  row.insert({{"gt_samples", std::to_string(d.samples)}, {"gt_mean_m", fixed(d.mean_m, 5)},
-              {"gt_rms_m", fixed(d.rms_m, 5)}, {"gt_p95_m", fixed(d.p95_m, 5)}, {"map_gt_mean_m", fixed(dm.mean_m, 5)},
-              {"map_gt_rms_m", fixed(dm.rms_m, 5)}, {"map_gt_p95_m", fixed(dm.p95_m, 5)}});
+  row.insert({{"gt_samples", std::to_string(d.samples)},
+              {"gt_mean_m", fixed(d.mean_m, 5)},
+              {"gt_rms_m", fixed(d.rms_m, 5)},
+              {"gt_p95_m", fixed(d.p95_m, 5)},
+              {"map_gt_mean_m", fixed(dm.mean_m, 5)},
+              {"map_gt_rms_m", fixed(dm.rms_m, 5)},
+              {"map_gt_p95_m", fixed(dm.p95_m, 5)}});
 }
 
 Meshed mesh_once(const std::string& algorithm, const MeshInput& in, const std::vector<JudgeReference>& refs,
@@ -87,14 +94,20 @@ Meshed mesh_once(const std::string& algorithm, const MeshInput& in, const std::v
   const double mesh_s = watch.elapsed_ms() / 1000.0 - load_s;
   const auto peak = memory.peak_rss_mib();
   const blocks::MeshStats s = blocks::mesh_stats(m.mesh);
-  m.row = {{"status", "ok"}, {"points", std::to_string(in.points.size())}, {"vertices", std::to_string(s.vertices)},
-           {"faces", std::to_string(s.faces)}, {"boundary_edges", std::to_string(s.boundary_edges)},
-           {"non_manifold_edges", std::to_string(s.non_manifold_edges)}, {"components", std::to_string(s.components)},
-           {"area_m2", fixed(s.area_m2, 3)}, {"normals_s", fixed(normals_s, 3)}, {"mesh_s", fixed(mesh_s, 3)},
+  m.row = {{"status", "ok"},
+           {"points", std::to_string(in.points.size())},
+           {"vertices", std::to_string(s.vertices)},
+           {"faces", std::to_string(s.faces)},
+           {"boundary_edges", std::to_string(s.boundary_edges)},
+           {"non_manifold_edges", std::to_string(s.non_manifold_edges)},
+           {"components", std::to_string(s.components)},
+           {"area_m2", fixed(s.area_m2, 3)},
+           {"normals_s", fixed(normals_s, 3)},
+           {"mesh_s", fixed(mesh_s, 3)},
            {"peak_rss_mib", peak ? fixed(*peak, 1) : ""}};
   if (!refs.empty()) {
-    m.judged = judge_mesh(m.mesh, refs, {c.review.samples_per_m2, c.review.accuracy_samples_per_m2, c.options->seed,
-                                         c.threads});
+    m.judged = judge_mesh(m.mesh, refs,
+                          {c.review.samples_per_m2, c.review.accuracy_samples_per_m2, c.options->seed, c.threads});
     m.row["samples"] = std::to_string(m.judged->samples.size());
     m.row["accuracy_samples"] = std::to_string(m.judged->accuracy_samples.size());
   }
@@ -120,8 +133,10 @@ void record_repeats(Meshed& first, const MeshInput& in, const std::vector<JudgeR
       smax = std::max(smax, again.judged->scores[0].fscore[f2]);
     }
   }
-  first.row.insert({{"repeat_faces_min", std::to_string(fmin)}, {"repeat_faces_max", std::to_string(fmax)},
-                    {"repeat_ref_fscore_2cm_min", format_fixed(smin, 4)}, {"repeat_ref_fscore_2cm_max", format_fixed(smax, 4)}});
+  first.row.insert({{"repeat_faces_min", std::to_string(fmin)},
+                    {"repeat_faces_max", std::to_string(fmax)},
+                    {"repeat_ref_fscore_2cm_min", format_fixed(smin, 4)},
+                    {"repeat_ref_fscore_2cm_max", format_fixed(smax, 4)}});
 }
 
 Meshed mesh_algorithm(const std::string& algorithm, const MeshInput& in, const std::vector<JudgeReference>& refs,
@@ -143,8 +158,12 @@ Meshed mesh_algorithm(const std::string& algorithm, const MeshInput& in, const s
     m.row = {{"status", "failed"}, {"note", plain_message(e.what())}};
     std::cerr << "error: " << stem << ": " << m.row["note"] << "\n";
   }
-  m.row.insert({{"method", in.method}, {"dataset", in.dataset}, {"algorithm", algorithm}, {"poses", in.poses},
-                {"map", in.map_path}, {"frames", in.seq ? std::to_string(in.frames.size()) : ""}});
+  m.row.insert({{"method", in.method},
+                {"dataset", in.dataset},
+                {"algorithm", algorithm},
+                {"poses", in.poses},
+                {"map", in.map_path},
+                {"frames", in.seq ? std::to_string(in.frames.size()) : ""}});
   return m;
 }
 
@@ -178,9 +197,15 @@ void compare_pair(const Meshed& a, const Meshed& b, const std::vector<JudgeRefer
       if (d.lo > 0) closer = lower_better ? "b" : "a";
       if (d.hi < 0) closer = lower_better ? "a" : "b";
       MeshRow row = base;
-      row.insert({{"reference", refs[r].prefix}, {"a", a.algorithm}, {"b", b.algorithm}, {"metric", metric},
-                  {"a_value", format_fixed(va, 5)}, {"b_value", format_fixed(vb, 5)},
-                  {"difference", format_fixed(va - vb, 5)}, {"lo", format_fixed(d.lo, 5)}, {"hi", format_fixed(d.hi, 5)},
+      row.insert({{"reference", refs[r].prefix},
+                  {"a", a.algorithm},
+                  {"b", b.algorithm},
+                  {"metric", metric},
+                  {"a_value", format_fixed(va, 5)},
+                  {"b_value", format_fixed(vb, 5)},
+                  {"difference", format_fixed(va - vb, 5)},
+                  {"lo", format_fixed(d.lo, 5)},
+                  {"hi", format_fixed(d.hi, 5)},
                   {"closer", closer}});
       out.push_back(row);
     }
@@ -200,7 +225,8 @@ MeshedGroup mesh_group(const MeshInput& input, const std::vector<std::string>& a
   for (size_t b = 0; b < of.size(); ++b)
     if (meshed[of[b]].algorithm == "tsdf")
       for (size_t a = 0; a < of.size(); ++a)
-        if (meshed[of[a]].algorithm == "advancing_front" || meshed[of[a]].algorithm == "scale_space") pairs.push_back({a, b});
+        if (meshed[of[a]].algorithm == "advancing_front" || meshed[of[a]].algorithm == "scale_space")
+          pairs.push_back({a, b});
   MeshedGroup out;
   const GroupIntervals g = judged.empty() ? GroupIntervals{}
                                           : group_intervals(judged, references, pairs, c.review.block_m,
@@ -215,11 +241,16 @@ MeshedGroup mesh_group(const MeshInput& input, const std::vector<std::string>& a
     compare_pair(meshed[of[p.first]], meshed[of[p.second]], references, g, p,
                  {{"dataset", input.dataset}, {"method", input.method}, {"poses", input.poses}}, out.comparisons);
   for (auto& m : meshed) {
-    out.files[m.algorithm] = {{"ply", m.row.count("mesh") ? m.row["mesh"] : ""}, {"error", m.judged ? "true" : "false"},
-                              {"status", m.row["status"]}, {"note", m.row.count("note") ? m.row["note"] : ""}};
+    out.files[m.algorithm] = {{"ply", m.row.count("mesh") ? m.row["mesh"] : ""},
+                              {"error", m.judged ? "true" : "false"},
+                              {"status", m.row["status"]},
+                              {"note", m.row.count("note") ? m.row["note"] : ""}};
     if (m.algorithm == c.review.sheet_mesher) {
-      if (m.ok) out.sheet_mesh = std::move(m.mesh), out.sheet_error_m = m.judged ? m.judged->vertex_error_m : std::vector<float>{};
-      else out.sheet_why = m.row["note"];
+      if (m.ok)
+        out.sheet_mesh = std::move(m.mesh),
+        out.sheet_error_m = m.judged ? m.judged->vertex_error_m : std::vector<float>{};
+      else
+        out.sheet_why = m.row["note"];
       if (m.ok && m.judged) out.sheet_fscore_2cm = m.judged->scores[0].fscore[1];
     }
     out.rows.push_back(std::move(m.row));

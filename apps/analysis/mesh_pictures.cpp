@@ -52,7 +52,9 @@ void draw_legend(cv::Mat& img, int x, int y, int width, double max_m) {
     cv::line(img, {px, y + bar}, {px, y + bar + 5}, kInk, 1);
     text(img, format_fixed(cm, 0), px - 4, y + bar + 18);
   }
-  text(img, "distance of each vertex to its row's reference [cm]; " + format_fixed(max_cm, 0) + " cm and beyond in the top colour",
+  text(img,
+       "distance of each vertex to its row's reference [cm]; " + format_fixed(max_cm, 0) +
+           " cm and beyond in the top colour",
        x, y + bar + 38);
 }
 
@@ -106,12 +108,14 @@ SheetRow render_row(const std::vector<std::string>& label, const blocks::Surface
   style.normals = blocks::smoothed_vertex_normals(mesh);
   style.lit = false;  // shaded here: one light per view, from the eye and a little above
   for (const auto& camera : views.cameras) {
-    const Eigen::Vector3d light = ((camera.eye - camera.lookat).normalized() + 0.5 * camera.up.normalized()).normalized();
+    const Eigen::Vector3d light =
+        ((camera.eye - camera.lookat).normalized() + 0.5 * camera.up.normalized()).normalized();
     std::vector<Eigen::Vector3d> grey, heat;
     for (size_t i = 0; i < mesh.vertices.size(); ++i) {
       const double lambert = std::abs(style.normals[i].dot(light));
       grey.push_back(Eigen::Vector3d::Constant(0.18 + 0.77 * lambert));
-      heat.push_back(heat_colour(i < vertex_error_m.size() ? vertex_error_m[i] : NAN, heat_max_m) * (0.5 + 0.5 * lambert));
+      heat.push_back(heat_colour(i < vertex_error_m.size() ? vertex_error_m[i] : NAN, heat_max_m) *
+                     (0.5 + 0.5 * lambert));
     }
     auto images = blocks::render_mesh(mesh, {grey, heat}, {camera}, row.why, style);
     if (images.size() != 2) {
@@ -135,7 +139,8 @@ cv::Mat contact_sheet(const std::string& title, const std::vector<SheetRow>& row
   for (size_t r = 0; r < rows.size(); ++r) {
     const int y = kTitle + kHeader + int(r) * ph;
     cv::line(sheet, {0, y}, {width - 1, y}, kRule, 1);
-    for (size_t l = 0; l < rows[r].label.size(); ++l) text(sheet, fitted(rows[r].label[l], kLabelWidth - 12), 8, y + 22 + 18 * int(l));
+    for (size_t l = 0; l < rows[r].label.size(); ++l)
+      text(sheet, fitted(rows[r].label[l], kLabelWidth - 12), 8, y + 22 + 18 * int(l));
     const auto& images = heatmap ? rows[r].error : rows[r].shaded;
     if (images.empty()) text(sheet, "no picture: " + rows[r].why, kLabelWidth + 8, y + ph / 2);
     for (size_t v = 0; v < images.size() && int(v) < n; ++v)
@@ -159,8 +164,10 @@ cv::Mat slice_overlay(const std::string& title, const std::vector<SlicePanel>& p
   const int cols = std::min<int>(4, int(panels.size())), rows = (int(panels.size()) + cols - 1) / cols;
   cv::Mat out(kTitle + 40 + rows * (h + 8), cols * (w + 8), CV_8UC3, cv::Scalar::all(255));
   text(out, title, 8, 23, 0.6);
-  text(out, "blue: the reference (true poses); red: the method's map; slice " + format_fixed(height, 2) + " +- " +
-                format_fixed(thickness / 2, 2) + " m, seen from above; bar: 1 m", 8, kTitle + 22);
+  text(out,
+       "blue: the reference (true poses); red: the method's map; slice " + format_fixed(height, 2) + " +- " +
+           format_fixed(thickness / 2, 2) + " m, seen from above; bar: 1 m",
+       8, kTitle + 22);
   auto draw = [&](cv::Mat& panel, const std::vector<Eigen::Vector3d>& points, const cv::Scalar& colour) {
     for (const auto& p : points) {
       if (!in_band(p)) continue;
@@ -182,7 +189,9 @@ cv::Mat slice_overlay(const std::string& title, const std::vector<SlicePanel>& p
 void write_picture(const std::string& path, const cv::Mat& image) {
   std::vector<uchar> bytes;
   const bool jpeg = path.size() > 4 && path.substr(path.size() - 4) == ".jpg";
-  cv::imencode(jpeg ? ".jpg" : ".png", image, bytes, jpeg ? std::vector<int>{cv::IMWRITE_JPEG_QUALITY, 90} : std::vector<int>{cv::IMWRITE_PNG_COMPRESSION, 9});
+  cv::imencode(
+      jpeg ? ".jpg" : ".png", image, bytes,
+      jpeg ? std::vector<int>{cv::IMWRITE_JPEG_QUALITY, 90} : std::vector<int>{cv::IMWRITE_PNG_COMPRESSION, 9});
   write_file_atomic(path, std::string(bytes.begin(), bytes.end()));
 }
 

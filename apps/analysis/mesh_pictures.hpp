@@ -31,9 +31,9 @@ ReviewViews review_views(const std::vector<Pose>& cameras, const std::vector<Eig
 Eigen::Vector3d heat_colour(double distance_m, double max_m);
 
 struct SheetRow {
-  std::vector<std::string> label;  ///< lines of text left of the views
+  std::vector<std::string> label;      ///< lines of text left of the views
   std::vector<cv::Mat> shaded, error;  ///< one image per view
-  std::string why;  ///< why there are no images ("" when there are)
+  std::string why;                     ///< why there are no images ("" when there are)
 };
 
 /// The row of one mesh: its views shaded and as a heatmap of vertex_error_m (one per vertex).

@@ -30,7 +30,7 @@ const std::vector<std::string> kAlgorithms = {"advancing_front", "scale_space", 
 /// Everything the review of one folder writes besides the meshes themselves.
 struct ReviewOutputs {
   std::vector<MeshRow> rows, comparisons;
-  nlohmann::json settings, datasets = nlohmann::json::array();
+  nlohmann::json settings, datasets = nlohmann::json::object();
   MeshSummary summary;
 };
 
@@ -87,14 +87,25 @@ std::vector<std::string> algorithms_for(const MeshContext& c, bool frames) {
 nlohmann::json settings_json(const MeshContext& c, const MapSettings& m) {
   const ReviewSettings& r = c.review;
   nlohmann::json tsdf = nullptr;
-  if (c.tsdf) tsdf = {{"voxel_m", c.tsdf->voxel}, {"sdf_trunc_m", c.tsdf->sdf_trunc}, {"max_depth_m", c.tsdf->max_depth}};
-  return {{"algorithms", c.options->algorithms}, {"max_edge_m", c.options->max_edge}, {"seed", c.options->seed},
-          {"sheet_mesher", r.sheet_mesher}, {"samples_per_m2", r.samples_per_m2},
-          {"accuracy_samples_per_m2", r.accuracy_samples_per_m2}, {"block_m", r.block_m},
-          {"resamples", r.resamples}, {"thresholds_m", reconstruction_thresholds_m()}, {"heatmap_max_m", r.heatmap_max_m},
-          {"poisson_repeats", r.poisson_repeats}, {"tsdf", tsdf},
-          {"map", {{"min_translation_m", m.min_translation}, {"voxel_m", m.voxel}, {"pixel_stride", m.pixel_stride},
-                   {"max_depth_m", m.max_depth}}}};
+  if (c.tsdf)
+    tsdf = {{"voxel_m", c.tsdf->voxel}, {"sdf_trunc_m", c.tsdf->sdf_trunc}, {"max_depth_m", c.tsdf->max_depth}};
+  return {{"algorithms", c.options->algorithms},
+          {"max_edge_m", c.options->max_edge},
+          {"seed", c.options->seed},
+          {"sheet_mesher", r.sheet_mesher},
+          {"samples_per_m2", r.samples_per_m2},
+          {"accuracy_samples_per_m2", r.accuracy_samples_per_m2},
+          {"block_m", r.block_m},
+          {"resamples", r.resamples},
+          {"thresholds_m", reconstruction_thresholds_m()},
+          {"heatmap_max_m", r.heatmap_max_m},
+          {"poisson_repeats", r.poisson_repeats},
+          {"tsdf", tsdf},
+          {"map",
+           {{"min_translation_m", m.min_translation},
+            {"voxel_m", m.voxel},
+            {"pixel_stride", m.pixel_stride},
+            {"max_depth_m", m.max_depth}}}};
 }
 
 /// One dataset's pictures: the sheet rows and slice panels, collected as its maps are meshed.
@@ -126,16 +137,17 @@ void write_pictures(const std::string& dataset, const DatasetPictures& p, const 
   const std::string title = dataset + ": " + c.review.sheet_mesher + " meshes, the every-frame reference first";
   write_picture((fs::path(c.out_dir) / (stem + "__shaded.png")).string(),
                 contact_sheet(title + " (shaded)", p.rows, *p.views, false, c.review.heatmap_max_m));
-  write_picture((fs::path(c.out_dir) / (stem + "__error.png")).string(),
-                contact_sheet(title + " (distance to each row's reference)", p.rows, *p.views, true, c.review.heatmap_max_m));
-  entry["pictures"] = {{"shaded", stem + "__shaded.png"}, {"error", stem + "__error.png"}};
+  write_picture(
+      (fs::path(c.out_dir) / (stem + "__error.png")).string(),
+      contact_sheet(title + " (distance to each row's reference)", p.rows, *p.views, true, c.review.heatmap_max_m));
+  entry["pictures"] = {{"shaded", indexed(stem + "__shaded.png")}, {"error", indexed(stem + "__error.png")}};
   const auto slice = c.review.slice_m.find(dataset);
   if (slice == c.review.slice_m.end() || p.slices.empty()) return;
   const std::string path = "pictures/" + dataset + "__slice.png";
   write_picture((fs::path(c.out_dir) / path).string(),
                 slice_overlay(dataset + ": top-down slice through each map and its reference", p.slices, c.review.up,
                               horizontal_forward(p.cameras, c.review.up), slice->second, 0.04));
-  entry["pictures"]["slice"] = path;
+  entry["pictures"]["slice"] = indexed(path);
   entry["slice"] = {{"height_m", slice->second}, {"thickness_m", 0.04}};
 }
 
@@ -179,7 +191,17 @@ nlohmann::json review_reference(const DatasetReferences& d, const MeshContext& c
   count(g, out);
   add_sheet_row(g, "reference (every frame)", c, pictures);
   pictures.slices.push_back({"reference (every frame)", d.all.points, {}});
-  return {{"points", points}, {"frames", d.truth.frames.size()}, {"meshes", meshes_json({}, g.files)}};
+  Trajectory truth;
+  for (size_t i = 0; i < d.truth.frames.size(); ++i)
+    truth.push_back({d.truth.seq.frames[d.truth.frames[i]].stamp, d.truth.cameras[i]});
+  const std::string gt = "trajectories/" + name + "__groundtruth.txt";
+  fs::create_directories(fs::path(c.out_dir) / "trajectories");
+  write_file_atomic((fs::path(c.out_dir) / gt).string(), format_tum_trajectory(truth));
+  return {{"label", "reference (every frame)"},
+          {"points", indexed(points)},
+          {"frames", d.truth.frames.size()},
+          {"meshes", meshes_json(g.files)},
+          {"trajectory", indexed(gt)}};
 }
 
 void write_trajectories(const std::string& out_dir, const std::string& stem, const MethodFrames& m,
@@ -188,7 +210,8 @@ void write_trajectories(const std::string& out_dir, const std::string& stem, con
   const std::string est = "trajectories/" + stem + "__estimated.txt", gt = "trajectories/" + stem + "__groundtruth.txt";
   write_file_atomic((fs::path(out_dir) / est).string(), format_tum_trajectory(m.placed));
   write_file_atomic((fs::path(out_dir) / gt).string(), format_tum_trajectory(m.truth_at_stamps));
-  entry["trajectory"] = {{"estimated", est}, {"ground_truth", gt}, {"format", "tum"}};
+  entry["trajectory"] = indexed(est);  // TUM, placed like the meshes
+  entry["groundtruth"] = indexed(gt);  // the true pose at each of its stamps
 }
 
 /// One method's map: placed, meshed by every mesher, its reference meshed by the sheet's mesher and the TSDF.
@@ -199,9 +222,11 @@ nlohmann::json review_method(const MapFile& map, const DatasetReferences& d, con
   if (!m.note.empty()) std::cerr << "warning: " << stem << ": " << m.note << "\n";
   write_points(c.out_dir, stem + "__map.ply", m.map);
   write_points(c.out_dir, stem + "__reference.ply", m.reference);
-  nlohmann::json entry = {{"method", map.method}, {"map", "points/" + stem + "__map.ply"},
-                          {"reference_points", "points/" + stem + "__reference.ply"}, {"frames", m.frames.size()},
-                          {"anchor", matrix_json(m.anchor)}, {"note", m.note}};
+  nlohmann::json entry = {{"map", indexed("points/" + stem + "__map.ply")},
+                          {"reference_points", indexed("points/" + stem + "__reference.ply")},
+                          {"frames", m.frames.size()},
+                          {"anchor", matrix_json(m.anchor)},
+                          {"note", m.note}};
   write_trajectories(c.out_dir, stem, m, entry);
   const auto refs = references_with(judge_reference("ref", positions(m.reference)), d);
   MeshInput in{map.method, map.dataset, "estimated", map.map, stem};
@@ -226,9 +251,11 @@ nlohmann::json review_method(const MapFile& map, const DatasetReferences& d, con
   truth_in.frame_poses = m.truth;
   std::vector<std::string> truth_algorithms = {c.review.sheet_mesher};
   if (c.tsdf && c.review.sheet_mesher != "tsdf") truth_algorithms.push_back("tsdf");
-  const MeshedGroup t = m.truth.size() == m.frames.size() ? mesh_group(truth_in, truth_algorithms, refs, c) : MeshedGroup{};
+  const MeshedGroup t =
+      m.truth.size() == m.frames.size() ? mesh_group(truth_in, truth_algorithms, refs, c) : MeshedGroup{};
   count(t, out);
-  entry["meshes"] = meshes_json(g.files, t.files);
+  entry["meshes"] = meshes_json(g.files);
+  entry["reference_meshes"] = meshes_json(t.files);  // its frames with their true poses
   return entry;
 }
 
@@ -246,7 +273,10 @@ void mesh_without_truth(const std::vector<MapFile>& maps, const std::string& why
       for (const auto& p : read_tum_trajectory(map.trajectory)) in.cameras.push_back(p.pose);
     } catch (const std::exception& e) {
       if (in.points.empty()) {
-        out.rows.push_back({{"method", map.method}, {"dataset", map.dataset}, {"algorithm", ""}, {"status", "failed"},
+        out.rows.push_back({{"method", map.method},
+                            {"dataset", map.dataset},
+                            {"algorithm", ""},
+                            {"status", "failed"},
                             {"note", plain_message(e.what())}});
         ++out.summary.failed;
         continue;
@@ -268,37 +298,42 @@ void review_dataset(const DatasetSpec& spec, const std::vector<MapFile>& maps, c
     std::cerr << "warning: " << spec.name << ": " << plain_message(e.what()) << " (meshed without references)\n";
     return mesh_without_truth(maps, plain_message(e.what()), c, out);
   }
-  std::cerr << spec.name << ": every-frame reference of " << d.truth.frames.size() << " frames, " << d.truth.reference.size()
-            << " points (" << d.truth.reference_s << " s); true surface " << d.truth.visible_surface.size()
-            << " samples (" << d.truth.surface_s << " s)\n";
+  std::cerr << spec.name << ": every-frame reference of " << d.truth.frames.size() << " frames, "
+            << d.truth.reference.size() << " points (" << d.truth.reference_s << " s); true surface "
+            << d.truth.visible_surface.size() << " samples (" << d.truth.surface_s << " s)\n";
   d.all = judge_reference("all", positions(d.truth.reference), false);
-  nlohmann::json entry = {{"name", spec.name}, {"heatmap_range_m", {0.0, c.review.heatmap_max_m}}, {"colormap", "turbo"},
+  nlohmann::json entry = {{"heatmap", {{"lo_m", 0.0}, {"hi_m", c.review.heatmap_max_m}, {"colormap", "turbo"}}},
                           {"timing", {{"reference_s", d.truth.reference_s}, {"true_surface_s", d.truth.surface_s}}},
-                          {"true_surface", nullptr}, {"true_surface_note", d.truth.surface_note}};
+                          {"true_surface", nullptr},
+                          {"true_surface_note", d.truth.surface_note}};
   if (!d.truth.visible_surface.empty()) {
     d.true_surface = judge_reference("true", d.truth.visible_surface);
     write_points(c.out_dir, "true_surface__" + spec.name + ".ply", grey_points(d.truth.visible_surface));
-    entry["true_surface"] = {{"points", "points/true_surface__" + spec.name + ".ply"}};
+    entry["true_surface"] = {{"points", indexed("points/true_surface__" + spec.name + ".ply")}};
   }
   d.box_room = box_room_of(spec);
   DatasetPictures pictures;
   pictures.cameras = d.truth.cameras;
-  pictures.views = review_views(d.truth.cameras, d.all.points, c.review.up, c.review.panel_width, c.review.panel_height);
+  pictures.views =
+      review_views(d.truth.cameras, d.all.points, c.review.up, c.review.panel_width, c.review.panel_height);
   entry["views"] = views_json(*pictures.views);
-  entry["reference"] = review_reference(d, c, pictures, out);
-  entry["methods"] = nlohmann::json::array();
+  entry["references"] = nlohmann::json::array({review_reference(d, c, pictures, out)});
+  entry["methods"] = nlohmann::json::object();
   for (const auto& map : maps) {
     try {
-      entry["methods"].push_back(review_method(map, d, settings, c, pictures, out));
+      entry["methods"][map.method] = review_method(map, d, settings, c, pictures, out);
     } catch (const std::exception& e) {
-      out.rows.push_back({{"method", map.method}, {"dataset", map.dataset}, {"algorithm", ""}, {"status", "failed"},
+      out.rows.push_back({{"method", map.method},
+                          {"dataset", map.dataset},
+                          {"algorithm", ""},
+                          {"status", "failed"},
                           {"note", plain_message(e.what())}});
       ++out.summary.failed;
       std::cerr << "error: " << map.method << " on " << map.dataset << ": " << plain_message(e.what()) << "\n";
     }
   }
   write_pictures(spec.name, pictures, c, entry);
-  out.datasets.push_back(entry);
+  out.datasets[spec.name] = entry;
 }
 
 }  // namespace
@@ -317,7 +352,8 @@ MeshSummary mesh_results(const std::string& results_dir, const MeshOptions& o, c
   if (maps.empty())
     throw InputError(results_dir + ": no fused maps (maps/*.ply); run the experiment with a `map:` section");
   for (const auto& m : maps)
-    if (m.method == "reference") throw InputError(results_dir + ": a method is labelled 'reference', the name the review gives its references");
+    if (m.method == "reference")
+      throw InputError(results_dir + ": a method is labelled 'reference', the name the review gives its references");
   const MapSettings settings = folder_map_settings(results_dir, data_root);
   const auto datasets = results_datasets(results_dir, data_root);
   MeshContext c{&o, settings.tsdf, settings.review, (fs::path(results_dir) / "meshes").string(), o.threads};
@@ -329,8 +365,10 @@ MeshSummary mesh_results(const std::string& results_dir, const MeshOptions& o, c
   for (const auto& m : maps) by_dataset[m.dataset].push_back(m);
   for (const auto& [name, of] : by_dataset) {
     const auto ds = datasets.find(name);
-    if (ds == datasets.end()) mesh_without_truth(of, "dataset " + name + " is not in the folder's config.yaml", c, out);
-    else review_dataset(ds->second, of, settings, c, out);
+    if (ds == datasets.end())
+      mesh_without_truth(of, "dataset " + name + " is not in the folder's config.yaml", c, out);
+    else
+      review_dataset(ds->second, of, settings, c, out);
     write_outputs(c.out_dir, out);  // after every dataset: an interrupted run keeps what it did
   }
   return out.summary;
@@ -350,8 +388,12 @@ MeshSummary mesh_cloud(const std::string& cloud_path, const std::string& out_dir
   try {
     in.points = blocks::read_colored_cloud(cloud_path);
   } catch (const std::exception& e) {
-    out.rows.push_back({{"method", name}, {"dataset", "cloud"}, {"algorithm", o.algorithms.front()},
-                        {"status", "failed"}, {"note", plain_message(e.what())}, {"map", cloud_path}});
+    out.rows.push_back({{"method", name},
+                        {"dataset", "cloud"},
+                        {"algorithm", o.algorithms.front()},
+                        {"status", "failed"},
+                        {"note", plain_message(e.what())},
+                        {"map", cloud_path}});
     ++out.summary.failed;
     write_outputs(c.out_dir, out);
     return out.summary;
@@ -362,7 +404,8 @@ MeshSummary mesh_cloud(const std::string& cloud_path, const std::string& out_dir
     const std::string why = blocks::MeshPreview{}.render(*g.sheet_mesh, blocks::views_from_cameras({}),
                                                          (fs::path(c.out_dir) / png).string());
     for (auto& r : g.rows)
-      if (r["algorithm"] == c.review.sheet_mesher) (why.empty() ? r["preview"] : r["note"]) = why.empty() ? png : "no preview: " + why;
+      if (r["algorithm"] == c.review.sheet_mesher)
+        (why.empty() ? r["preview"] : r["note"]) = why.empty() ? png : "no preview: " + why;
   }
   count(g, out);
   write_outputs(c.out_dir, out);

@@ -22,11 +22,11 @@ namespace rgbd {
 
 struct MeshOptions {
   std::vector<std::string> algorithms = {"advancing_front"};  ///< advancing_front | scale_space | poisson
-  double max_edge = 0.10;                ///< m, longest triangle edge (advancing front, scale space)
-  bool preview = true;                   ///< pictures (need an X display: xvfb-run)
-  size_t distance_samples = 200000;      ///< surface samples for the exact distance to a box room (gt_*)
-  uint64_t seed = 1;                     ///< surface sampling, the bootstrap and CGAL's generator
-  int threads = 2;                       ///< nearest-neighbour queries and visibility (same numbers for any count)
+  double max_edge = 0.10;                     ///< m, longest triangle edge (advancing front, scale space)
+  bool preview = true;                        ///< pictures (need an X display: xvfb-run)
+  size_t distance_samples = 200000;           ///< surface samples for the exact distance to a box room (gt_*)
+  uint64_t seed = 1;                          ///< surface sampling, the bootstrap and CGAL's generator
+  int threads = 2;                            ///< nearest-neighbour queries and visibility (same numbers for any count)
   std::vector<double> viewpoint = {0, 0, 0};  ///< a single cloud's sensor position (normal orientation)
 };
 

@@ -21,8 +21,9 @@ std::map<std::string, double> heights_by_dataset(const YAML::Node& node, const s
 
 ReviewSettings parse_review_settings(const YAML::Node& node, const std::string& w) {
   using yaml_fields::get;
-  yaml_fields::check_keys(node, w, {"sheet_mesher", "samples_per_m2", "accuracy_samples_per_m2", "block_m", "resamples", "heatmap_max_cm",
-                                    "poisson_repeats", "up", "slice_m", "panel"});
+  yaml_fields::check_keys(node, w,
+                          {"sheet_mesher", "samples_per_m2", "accuracy_samples_per_m2", "block_m", "resamples",
+                           "heatmap_max_cm", "poisson_repeats", "up", "slice_m", "panel"});
   ReviewSettings r;
   r.sheet_mesher = get<std::string>(node, "sheet_mesher", w, r.sheet_mesher);
   r.samples_per_m2 = get<double>(node, "samples_per_m2", w, r.samples_per_m2);
@@ -44,9 +45,11 @@ ReviewSettings parse_review_settings(const YAML::Node& node, const std::string& 
   r.panel_width = panel[0], r.panel_height = panel[1];
   if (r.sheet_mesher != "advancing_front" && r.sheet_mesher != "scale_space" && r.sheet_mesher != "poisson" &&
       r.sheet_mesher != "tsdf")
-    throw ConfigError(w + ".sheet_mesher: '" + r.sheet_mesher + "'; known: advancing_front, scale_space, poisson, tsdf");
+    throw ConfigError(w + ".sheet_mesher: '" + r.sheet_mesher +
+                      "'; known: advancing_front, scale_space, poisson, tsdf");
   if (!(r.samples_per_m2 > 0) || !(r.block_m > 0) || r.resamples < 0 || !(r.heatmap_max_m > 0) || r.poisson_repeats < 1)
-    throw ConfigError(w + ": need samples_per_m2 > 0, block_m > 0, resamples >= 0, heatmap_max_cm > 0, poisson_repeats >= 1");
+    throw ConfigError(
+        w + ": need samples_per_m2 > 0, block_m > 0, resamples >= 0, heatmap_max_cm > 0, poisson_repeats >= 1");
   return r;
 }
 

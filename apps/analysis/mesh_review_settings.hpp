@@ -19,14 +19,14 @@ namespace rgbd {
 struct ReviewSettings {
   std::string sheet_mesher = "advancing_front";  ///< the contact sheets' mesher (the others stay in the tables)
   double samples_per_m2 = 20000;  ///< surface samples per square metre (mean spacing 1 / (2 sqrt(density)) = 3.5 mm)
-  double accuracy_samples_per_m2 = 5000;  ///< of them, the ones accuracy starts from (mesh_scoring.hpp)
-  double block_m = 0.5;           ///< edge of the bootstrap's spatial blocks
-  int resamples = 1000;           ///< bootstrap resamples
-  double heatmap_max_m = 0.05;    ///< top of the heatmaps' colour scale (farther saturates)
-  int poisson_repeats = 2;        ///< Poisson meshes each map this many times and records the spread
+  double accuracy_samples_per_m2 = 5000;          ///< of them, the ones accuracy starts from (mesh_scoring.hpp)
+  double block_m = 0.5;                           ///< edge of the bootstrap's spatial blocks
+  int resamples = 1000;                           ///< bootstrap resamples
+  double heatmap_max_m = 0.05;                    ///< top of the heatmaps' colour scale (farther saturates)
+  int poisson_repeats = 2;                        ///< Poisson meshes each map this many times and records the spread
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  ///< the world's up (TUM's motion capture and the synthetic room: z)
-  std::map<std::string, double> slice_m;    ///< dataset -> height of the top-down slice (world, along `up`)
-  int panel_width = 320, panel_height = 240;  ///< one view of a contact sheet, pixels
+  std::map<std::string, double> slice_m;          ///< dataset -> height of the top-down slice (world, along `up`)
+  int panel_width = 320, panel_height = 240;      ///< one view of a contact sheet, pixels
 };
 
 /// map.review; ConfigError naming `where` and the key for an unknown key or a bad value.

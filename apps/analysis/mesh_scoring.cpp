@@ -47,7 +47,8 @@ JudgedMesh judge_mesh(const blocks::SurfaceMesh& mesh, const std::vector<JudgeRe
   double area = 0;
   for (const auto& f : mesh.faces) {
     const Eigen::Vector3d a = mesh.vertices[f.v[0]].xyz.cast<double>();
-    area += 0.5 * (mesh.vertices[f.v[1]].xyz.cast<double>() - a).cross(mesh.vertices[f.v[2]].xyz.cast<double>() - a).norm();
+    area +=
+        0.5 * (mesh.vertices[f.v[1]].xyz.cast<double>() - a).cross(mesh.vertices[f.v[2]].xyz.cast<double>() - a).norm();
   }
   j.samples = blocks::sample_surface(mesh, size_t(std::llround(area * setting.samples_per_m2)), setting.seed);
   // The samples are independent draws, so their first share is itself a uniform sample.
@@ -57,9 +58,11 @@ JudgedMesh judge_mesh(const blocks::SurfaceMesh& mesh, const std::vector<JudgeRe
   blocks::sort_spatially(j.accuracy_samples);
   const blocks::NearestPoints samples(j.samples);
   for (const auto& ref : references) {
-    j.accuracy_m.push_back(ref.accuracy ? ref.tree->distances(j.accuracy_samples, setting.threads) : std::vector<double>{});
+    j.accuracy_m.push_back(ref.accuracy ? ref.tree->distances(j.accuracy_samples, setting.threads)
+                                        : std::vector<double>{});
     j.completion_m.push_back(samples.distances(ref.points, setting.threads));
-    j.scores.push_back(reconstruction_scores(j.accuracy_m.back(), j.completion_m.back(), reconstruction_thresholds_m()));
+    j.scores.push_back(
+        reconstruction_scores(j.accuracy_m.back(), j.completion_m.back(), reconstruction_thresholds_m()));
   }
   if (!references.empty()) {
     const auto vertex = references.front().tree->distances(positions(mesh.vertices), setting.threads);
@@ -69,7 +72,8 @@ JudgedMesh judge_mesh(const blocks::SurfaceMesh& mesh, const std::vector<JudgeRe
   return j;
 }
 
-GroupIntervals group_intervals(const std::vector<const JudgedMesh*>& meshes, const std::vector<JudgeReference>& references,
+GroupIntervals group_intervals(const std::vector<const JudgedMesh*>& meshes,
+                               const std::vector<JudgeReference>& references,
                                const std::vector<std::pair<size_t, size_t>>& pairs, double block_m, int resamples,
                                uint64_t seed) {
   Stopwatch watch;
@@ -81,7 +85,8 @@ GroupIntervals group_intervals(const std::vector<const JudgedMesh*>& meshes, con
     std::vector<BlockedScores> inputs;
     for (const JudgedMesh* m : meshes)
       inputs.push_back({m->accuracy_m[r], m->completion_m[r],
-                        references[r].accuracy ? grid.ids(m->accuracy_samples) : std::vector<uint32_t>{}, reference_blocks});
+                        references[r].accuracy ? grid.ids(m->accuracy_samples) : std::vector<uint32_t>{},
+                        reference_blocks});
     BootstrapSetting setting;
     setting.blocks = grid.size();
     setting.resamples = resamples;

@@ -59,7 +59,8 @@ struct GroupIntervals {
 };
 
 /// The block bootstrap of every reference's scores over the meshes of one group, with the pairs' differences.
-GroupIntervals group_intervals(const std::vector<const JudgedMesh*>& meshes, const std::vector<JudgeReference>& references,
+GroupIntervals group_intervals(const std::vector<const JudgedMesh*>& meshes,
+                               const std::vector<JudgeReference>& references,
                                const std::vector<std::pair<size_t, size_t>>& pairs, double block_m, int resamples,
                                uint64_t seed);
 

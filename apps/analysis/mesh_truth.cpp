@@ -61,8 +61,10 @@ DatasetTruth dataset_truth(const DatasetSpec& spec, const MapSettings& map, doub
     }
   if (t.frames.empty()) throw InputError(spec.name + ": no frame has a true pose, so there is no reference");
   Stopwatch watch;
-  t.reference = fusion_with(map, -1).fuse(t.cameras, [&](size_t i) { return load_frame(t.seq, t.frames[i]); },
-                                          t.seq.intrinsics).points;
+  t.reference = fusion_with(map, -1)
+                    .fuse(
+                        t.cameras, [&](size_t i) { return load_frame(t.seq, t.frames[i]); }, t.seq.intrinsics)
+                    .points;
   t.reference_s = watch.elapsed_ms() / 1000;
   if (!spec.synthetic) {
     t.surface_note = "a recording: its true surface is unknown";
@@ -112,7 +114,12 @@ MethodFrames method_frames(const MapFile& map, const DatasetTruth& truth, const 
   if (with_truth.size() < m.frames.size())
     m.note += std::string(m.note.empty() ? "" : "; ") + std::to_string(m.frames.size() - with_truth.size()) +
               " fused frame(s) without a true pose are not in the reference";
-  m.reference = fusion_with(settings, -1).fuse(m.truth, load(with_truth), truth.seq.intrinsics).points;
+  // Fused in the estimate's frame, then placed: its voxel grid is the map's, so with perfect poses the two
+  // would be the same points.
+  std::vector<Pose> truth_in_map;
+  for (const auto& gt : m.truth) truth_in_map.push_back(m.anchor.inverse() * gt);
+  m.reference =
+      placed(fusion_with(settings, -1).fuse(truth_in_map, load(with_truth), truth.seq.intrinsics).points, m.anchor);
   return m;
 }
 

@@ -3,7 +3,8 @@
 // frames with their true poses, and the references built from them.
 //   A method's reference: the frames its map fused (paper 000's rule replayed on its estimated trajectory,
 //   the same MapFusion as the `map:` step), placed with their true poses, fused with the same settings. It
-//   differs from the method's map by the poses alone, so a mesh's distance to it is registration error.
+//   differs from the method's map by the poses alone (fused in the estimate's frame, so even the voxel grid
+//   is the map's), so a mesh's distance to it is registration error.
 //   The every-frame reference: every frame with a true pose, the same way: what completion is judged on.
 //   The visible true surface (synthetic scenes): visible_surface.hpp.
 // Every reference, and every map and trajectory placed beside it, is in the ground truth's world frame. A
@@ -24,12 +25,12 @@ namespace rgbd {
 struct DatasetTruth {
   DatasetSpec spec;
   Sequence seq;
-  std::vector<size_t> frames;          ///< sequence indices of the frames with a true pose
-  std::vector<Pose> cameras;           ///< their true poses
-  std::vector<ColoredPoint> reference; ///< the every-frame reference map
+  std::vector<size_t> frames;                    ///< sequence indices of the frames with a true pose
+  std::vector<Pose> cameras;                     ///< their true poses
+  std::vector<ColoredPoint> reference;           ///< the every-frame reference map
   std::vector<Eigen::Vector3d> visible_surface;  ///< synthetic scenes: seen true-surface samples; else empty
-  std::string surface_note;  ///< why there is no true surface, "" when there is one
-  double reference_s = 0, surface_s = 0;  ///< time to fuse the reference and to find the visible surface
+  std::string surface_note;                      ///< why there is no true surface, "" when there is one
+  double reference_s = 0, surface_s = 0;         ///< time to fuse the reference and to find the visible surface
 };
 
 /// Opens (a synthetic one: generates, or reuses) the dataset and builds its every-frame reference and, for a
@@ -44,8 +45,8 @@ struct MethodFrames {
   Trajectory placed;            ///< the whole estimate, placed
   Trajectory truth_at_stamps;   ///< the true pose at each of its stamps that has one
   Eigen::Isometry3d anchor = Eigen::Isometry3d::Identity();  ///< GT_0 EST_0^-1
-  std::vector<ColoredPoint> map;        ///< the method's map (maps/*.ply), placed
-  std::vector<ColoredPoint> reference;  ///< the same frames with their true poses, the same fusion
+  std::vector<ColoredPoint> map;                             ///< the method's map (maps/*.ply), placed
+  std::vector<ColoredPoint> reference;  ///< the same frames with their true poses, the same fusion and voxel grid
   std::string note;                     ///< what weakens the comparison ("" when nothing does)
 };
 

@@ -17,7 +17,8 @@ blocks::SurfaceMesh as_surface(const synth::TriangleMesh& scene) {
 }
 
 /// Whether camera `pose` has p inside its image and depth range (before occlusion).
-bool in_view(const Eigen::Isometry3d& world_to_camera, const Intrinsics& K, double max_depth, const Eigen::Vector3d& p) {
+bool in_view(const Eigen::Isometry3d& world_to_camera, const Intrinsics& K, double max_depth,
+             const Eigen::Vector3d& p) {
   const Eigen::Vector3d q = world_to_camera * p;
   if (q.z() <= 0 || q.z() > max_depth) return false;
   const double u = K.fx * q.x() / q.z() + K.cx, v = K.fy * q.y() / q.z() + K.cy;

@@ -45,8 +45,8 @@ void write_ply(const std::string& path, const std::vector<ColoredPoint>& points)
   write_file_atomic(path, ply_with_vertices(points, "rgbd-bench fused map", 0));
 }
 
-void write_ply_mesh(const std::string& path, const std::vector<ColoredPoint>& vertices, const std::vector<Triangle>& faces,
-                    const std::vector<VertexProperty>& properties) {
+void write_ply_mesh(const std::string& path, const std::vector<ColoredPoint>& vertices,
+                    const std::vector<Triangle>& faces, const std::vector<VertexProperty>& properties) {
   std::string out = ply_with_vertices(vertices, "rgbd-bench mesh", faces.size(), properties);
   const size_t start = out.size(), stride = 1 + 3 * sizeof(uint32_t);
   out.resize(start + stride * faces.size());

@@ -31,7 +31,7 @@ struct VertexProperty {
 
 /// A coloured triangle mesh (vertex list + face list), atomic as above; `properties` add float vertex
 /// properties (std::invalid_argument when one has another count than the vertices).
-void write_ply_mesh(const std::string& path, const std::vector<ColoredPoint>& vertices, const std::vector<Triangle>& faces,
-                    const std::vector<VertexProperty>& properties = {});
+void write_ply_mesh(const std::string& path, const std::vector<ColoredPoint>& vertices,
+                    const std::vector<Triangle>& faces, const std::vector<VertexProperty>& properties = {});
 
 }  // namespace rgbd

@@ -30,7 +30,9 @@ struct MedianBins {
   double fine, coarse;
   size_t fine_bins, coarse_bins;
   explicit MedianBins(double width)
-      : fine(width), coarse(10 * width), fine_bins(size_t(std::ceil(0.10 / width))),
+      : fine(width),
+        coarse(10 * width),
+        fine_bins(size_t(std::ceil(0.10 / width))),
         coarse_bins(size_t(std::ceil(0.90 / (10 * width)))) {}
   size_t count() const { return fine_bins + coarse_bins + 1; }
   size_t bin(double d) const {
@@ -49,13 +51,14 @@ struct MedianBins {
 struct DirectionBlocks {
   std::vector<double> sum;
   std::vector<double> count;
-  std::vector<std::vector<double>> below;  ///< [threshold][block]
+  std::vector<std::vector<double>> below;         ///< [threshold][block]
   std::vector<std::vector<uint32_t>> cumulative;  ///< [block][bin]: samples up to that bin; empty without samples
 
   DirectionBlocks(const std::vector<double>& d, const std::vector<uint32_t>& block, size_t blocks,
                   const std::vector<double>& thresholds, const MedianBins& bins)
       : sum(blocks, 0), count(blocks, 0), below(thresholds.size(), std::vector<double>(blocks, 0)), cumulative(blocks) {
-    if (block.size() != d.size()) throw std::invalid_argument("bootstrap_reconstruction: one block per sample expected");
+    if (block.size() != d.size())
+      throw std::invalid_argument("bootstrap_reconstruction: one block per sample expected");
     for (size_t i = 0; i < d.size(); ++i) {
       const uint32_t b = block[i];
       if (b >= blocks) throw std::invalid_argument("bootstrap_reconstruction: a block id beyond the grid");
@@ -93,8 +96,10 @@ struct DirectionBlocks {
       size_t lo = 0, hi = bins.count() - 1;
       while (lo < hi) {
         const size_t mid = (lo + hi) / 2;
-        if (up_to(mid) >= 0.5 * n) hi = mid;
-        else lo = mid + 1;
+        if (up_to(mid) >= 0.5 * n)
+          hi = mid;
+        else
+          lo = mid + 1;
       }
       // Within the bin, linearly (the samples taken as spread evenly across it).
       const double before = lo ? up_to(lo - 1) : 0, inside = up_to(lo) - before;
@@ -117,9 +122,12 @@ std::vector<double> flat_scores(const std::vector<double>& accuracy, const std::
 ScoreIntervals intervals_of(std::vector<std::vector<double>> replicates, size_t k) {
   std::vector<Interval> flat;
   for (auto& values : replicates) {
-    values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }), values.end());
-    if (values.size() < 2) flat.push_back({NAN, NAN});
-    else flat.push_back({quantile(values, 0.025), quantile(values, 0.975)});
+    values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+                 values.end());
+    if (values.size() < 2)
+      flat.push_back({NAN, NAN});
+    else
+      flat.push_back({quantile(values, 0.025), quantile(values, 0.975)});
   }
   ScoreIntervals out{flat[0], flat[1], flat[2], flat[3], {}, {}, {}};
   for (size_t i = 0; i < k; ++i) {
@@ -132,7 +140,12 @@ ScoreIntervals intervals_of(std::vector<std::vector<double>> replicates, size_t 
 
 ScoreIntervals no_intervals(size_t k) {
   const Interval none{NAN, NAN};
-  return {none, none, none, none, std::vector<Interval>(k, none), std::vector<Interval>(k, none),
+  return {none,
+          none,
+          none,
+          none,
+          std::vector<Interval>(k, none),
+          std::vector<Interval>(k, none),
           std::vector<Interval>(k, none)};
 }
 
@@ -149,7 +162,8 @@ double fscore(double precision, double recall) {
   return precision + recall > 0 ? 2 * precision * recall / (precision + recall) : 0.0;
 }
 
-ReconstructionScores reconstruction_scores(const std::vector<double>& accuracy_m, const std::vector<double>& completion_m,
+ReconstructionScores reconstruction_scores(const std::vector<double>& accuracy_m,
+                                           const std::vector<double>& completion_m,
                                            const std::vector<double>& thresholds_m) {
   ReconstructionScores s;
   s.accuracy_samples = accuracy_m.size();
@@ -185,7 +199,8 @@ std::vector<uint32_t> SpatialBlocks::ids(const std::vector<Eigen::Vector3d>& poi
 }
 
 ReconstructionBootstrap bootstrap_reconstruction(const std::vector<BlockedScores>& inputs,
-                                                 const std::vector<double>& thresholds_m, const BootstrapSetting& setting,
+                                                 const std::vector<double>& thresholds_m,
+                                                 const BootstrapSetting& setting,
                                                  const std::vector<std::pair<size_t, size_t>>& pairs) {
   const size_t k = thresholds_m.size(), blocks = setting.blocks;
   ReconstructionBootstrap out;

@@ -32,7 +32,7 @@ namespace rgbd {
 struct ReconstructionScores {
   size_t accuracy_samples = 0, completion_samples = 0;
   double accuracy_mean_m = 0, accuracy_median_m = 0, completion_mean_m = 0, completion_median_m = 0;
-  std::vector<double> thresholds_m;  ///< tau, ascending
+  std::vector<double> thresholds_m;               ///< tau, ascending
   std::vector<double> precision, recall, fscore;  ///< one per threshold
 };
 
@@ -48,7 +48,8 @@ double fscore(double precision, double recall);
 
 /// Scores from the two directions' distances (metres). NaN means and medians for an empty direction, and
 /// precision / recall 0 there.
-ReconstructionScores reconstruction_scores(const std::vector<double>& accuracy_m, const std::vector<double>& completion_m,
+ReconstructionScores reconstruction_scores(const std::vector<double>& accuracy_m,
+                                           const std::vector<double>& completion_m,
                                            const std::vector<double>& thresholds_m);
 
 /// A cubic grid of `size` metres: each point's block as a dense id in order of first appearance, the same
@@ -84,7 +85,7 @@ struct ReconstructionBootstrap {
 };
 
 struct BootstrapSetting {
-  size_t blocks = 0;    ///< the grid's block count (SpatialBlocks::size()): every resample draws this many
+  size_t blocks = 0;  ///< the grid's block count (SpatialBlocks::size()): every resample draws this many
   int resamples = 1000;
   uint64_t seed = 1;
   /// Resampled medians are read from histograms of this bin width (m) up to 10 cm and 10 x wider beyond,
@@ -95,7 +96,8 @@ struct BootstrapSetting {
 /// The 95% intervals of every score of each input, and of the differences of the given pairs, over the same
 /// block resamples (see the top of this file). NaN bounds with fewer than 2 blocks. Deterministic for a seed.
 ReconstructionBootstrap bootstrap_reconstruction(const std::vector<BlockedScores>& inputs,
-                                                 const std::vector<double>& thresholds_m, const BootstrapSetting& setting,
+                                                 const std::vector<double>& thresholds_m,
+                                                 const BootstrapSetting& setting,
                                                  const std::vector<std::pair<size_t, size_t>>& pairs = {});
 
 }  // namespace rgbd

@@ -33,7 +33,8 @@ std::string cm(double metres) { return std::isfinite(metres) ? format_fixed(metr
 std::string share(double v) { return std::isfinite(v) ? format_fixed(v, 3) : "–"; }
 
 std::string label(const MeshFiles& f, const Row& r) {
-  return f.cell(r, "method") + (f.cell(r, "poses") == "true" && f.cell(r, "method") != "reference" ? " (true poses)" : "");
+  return f.cell(r, "method") +
+         (f.cell(r, "poses") == "true" && f.cell(r, "method") != "reference" ? " (true poses)" : "");
 }
 
 bool ok(const MeshFiles& f, const Row& r) { return f.cell(r, "status") == "ok"; }
@@ -53,7 +54,8 @@ MeshFiles read_mesh_files(const std::string& dir) {
   MeshFiles f;
   const fs::path meshes = fs::path(dir) / "meshes";
   f.stats = read_csv((meshes / "mesh_stats.csv").string());
-  if (fs::exists(meshes / "mesher_comparison.csv")) f.comparisons = read_csv((meshes / "mesher_comparison.csv").string());
+  if (fs::exists(meshes / "mesher_comparison.csv"))
+    f.comparisons = read_csv((meshes / "mesher_comparison.csv").string());
   if (fs::exists(fs::path(dir) / "runs.csv")) f.runs = read_csv((fs::path(dir) / "runs.csv").string());
   if (std::ifstream in(meshes / "index.json"); in) {
     try {
@@ -81,8 +83,8 @@ std::string cm_with_interval(const MeshFiles& f, const Row& r, const std::string
 }
 
 std::string scores_table(const MeshFiles& f, const std::string& dataset, const std::string& p) {
-  std::vector<std::string> header = {"map", "mesher", "accuracy mean [cm]", "acc. median", "completion mean [cm]",
-                                     "comp. median"};
+  std::vector<std::string> header = {
+      "map", "mesher", "accuracy mean [cm]", "acc. median", "completion mean [cm]", "comp. median"};
   for (double tau : reconstruction_thresholds_m()) {
     const std::string t = format_fixed(tau * 100, 0) + " cm";
     header.insert(header.end(), {"P " + t, "R " + t, "F " + t});
@@ -90,8 +92,11 @@ std::string scores_table(const MeshFiles& f, const std::string& dataset, const s
   MarkdownTable table(header, "ll" + std::string(header.size() - 2, 'r'));
   for (const Row* r : f.rows_of(dataset)) {
     if (!ok(f, *r) || f.cell(*r, p + "_acc_mean_m").empty()) continue;
-    std::vector<std::string> cells = {label(f, *r), f.cell(*r, "algorithm"), cm_with_interval(f, *r, p + "_acc_mean"),
-                                      cm(number(f, *r, p + "_acc_median_m")), cm_with_interval(f, *r, p + "_comp_mean"),
+    std::vector<std::string> cells = {label(f, *r),
+                                      f.cell(*r, "algorithm"),
+                                      cm_with_interval(f, *r, p + "_acc_mean"),
+                                      cm(number(f, *r, p + "_acc_median_m")),
+                                      cm_with_interval(f, *r, p + "_comp_mean"),
                                       cm(number(f, *r, p + "_comp_median_m"))};
     for (double tau : reconstruction_thresholds_m()) {
       const std::string t = threshold_name(tau);
@@ -112,7 +117,8 @@ std::string completion_table(const MeshFiles& f, const std::string& dataset) {
     if (!ok(f, *r) || f.cell(*r, "all_comp_mean_m").empty()) continue;
     std::vector<std::string> cells = {label(f, *r), f.cell(*r, "algorithm"), cm_with_interval(f, *r, "all_comp_mean"),
                                       cm(number(f, *r, "all_comp_median_m"))};
-    for (double tau : reconstruction_thresholds_m()) cells.push_back(share_with_interval(f, *r, "all_recall_" + threshold_name(tau)));
+    for (double tau : reconstruction_thresholds_m())
+      cells.push_back(share_with_interval(f, *r, "all_recall_" + threshold_name(tau)));
     table.row(cells);
   }
   return table.rows() ? table.str() : "";
@@ -130,19 +136,22 @@ std::string at(const CsvTable& table, const std::vector<std::string>& row, const
 std::string mesher_comparison_text(const MeshFiles& f, const std::string& dataset) {
   const CsvTable& c = f.comparisons;
   // (map, a, b) -> (reference, metric) -> row; the estimated maps and the every-frame reference
-  std::map<std::tuple<std::string, std::string, std::string>, std::map<std::pair<std::string, std::string>, const Row*>> pairs;
+  std::map<std::tuple<std::string, std::string, std::string>, std::map<std::pair<std::string, std::string>, const Row*>>
+      pairs;
   for (const auto& r : c.rows)
     if (at(c, r, "dataset") == dataset && (at(c, r, "poses") == "estimated" || at(c, r, "method") == "reference"))
       pairs[{at(c, r, "method"), at(c, r, "a"), at(c, r, "b")}][{at(c, r, "reference"), at(c, r, "metric")}] = &r;
   if (pairs.empty()) return "";
   MarkdownTable table({"map", "a", "b", "own reference: F 2 cm, a - b [95%]", "accuracy mean, a - b [cm]", "closer",
-                       "true surface: F 2 cm, a - b [95%]", "accuracy mean, a - b [cm]", "closer"}, "lllrrlrrl");
+                       "true surface: F 2 cm, a - b [95%]", "accuracy mean, a - b [cm]", "closer"},
+                      "lllrrlrrl");
   // (a, b, reference) -> who -> maps
   std::map<std::tuple<std::string, std::string, std::string>, std::map<std::string, std::vector<std::string>>> tally;
   auto diff = [&](const Row* r, double scale, int digits) {
     if (!r) return std::string("–");
     return format_fixed(number_at(c, *r, "difference") * scale, digits) + " [" +
-           format_fixed(number_at(c, *r, "lo") * scale, digits) + ", " + format_fixed(number_at(c, *r, "hi") * scale, digits) + "]";
+           format_fixed(number_at(c, *r, "lo") * scale, digits) + ", " +
+           format_fixed(number_at(c, *r, "hi") * scale, digits) + "]";
   };
   for (const auto& [key, metrics] : pairs) {
     const auto& [method, a, b] = key;
@@ -162,8 +171,9 @@ std::string mesher_comparison_text(const MeshFiles& f, const std::string& datase
     const auto& [a, b, reference] = key;
     size_t n = 0;
     for (const auto& [who, maps] : by) n += maps.size();
-    md += "By F-score at 2 cm against " + std::string(reference == "ref" ? "each map's own reference" : "the true surface") +
-          ", " + a + " vs " + b + " over " + std::to_string(n) + " maps:";
+    md += "By F-score at 2 cm against " +
+          std::string(reference == "ref" ? "each map's own reference" : "the true surface") + ", " + a + " vs " + b +
+          " over " + std::to_string(n) + " maps:";
     for (const auto& [who, maps] : by) {
       md += " " + (who == "neither" ? std::string("neither separates (the interval holds 0)") : who + " lies closer") +
             " for " + std::to_string(maps.size()) + " (";
@@ -190,20 +200,23 @@ struct MethodOrder {
 std::vector<MethodOrder> method_orders(const MeshFiles& f, const std::string& dataset, const std::string& mesher) {
   std::vector<MethodOrder> out;
   for (const Row* r : f.rows_of(dataset)) {
-    if (f.cell(*r, "method") == "reference" || f.cell(*r, "poses") != "estimated" || f.cell(*r, "algorithm") != mesher ||
-        !ok(f, *r))
+    if (f.cell(*r, "method") == "reference" || f.cell(*r, "poses") != "estimated" ||
+        f.cell(*r, "algorithm") != mesher || !ok(f, *r))
       continue;
     MethodOrder m{f.cell(*r, "method")};
-    m.f = number(f, *r, "ref_fscore_2cm"), m.f_lo = number(f, *r, "ref_fscore_2cm_lo"), m.f_hi = number(f, *r, "ref_fscore_2cm_hi");
+    m.f = number(f, *r, "ref_fscore_2cm"), m.f_lo = number(f, *r, "ref_fscore_2cm_lo"),
+    m.f_hi = number(f, *r, "ref_fscore_2cm_hi");
     int best_threads = 1 << 30;
     for (const auto& run : f.runs.rows) {
-      if (at(f.runs, run, "method") != m.method || at(f.runs, run, "dataset") != dataset || at(f.runs, run, "repeat") != "0")
+      if (at(f.runs, run, "method") != m.method || at(f.runs, run, "dataset") != dataset ||
+          at(f.runs, run, "repeat") != "0")
         continue;
       const int threads = std::atoi(at(f.runs, run, "threads").c_str());
       if (threads >= best_threads) continue;
       best_threads = threads;
       m.ate = number_at(f.runs, run, "ate_rmse_m"), m.ate_lo = number_at(f.runs, run, "ate_rmse_lo_m");
-      m.ate_hi = number_at(f.runs, run, "ate_rmse_hi_m"), m.pair_cm = number_at(f.runs, run, "pair_trans_err_median_cm");
+      m.ate_hi = number_at(f.runs, run, "ate_rmse_hi_m"),
+      m.pair_cm = number_at(f.runs, run, "pair_trans_err_median_cm");
     }
     out.push_back(m);
   }
@@ -227,8 +240,10 @@ std::string ordering_text(const MeshFiles& f, const std::string& dataset, const 
       if (!(lo->ate_hi < hi->ate_lo)) std::swap(lo, hi);
       if (!(lo->ate_hi < hi->ate_lo)) continue;  // the trajectories' intervals overlap
       ++separated;
-      if (lo->f > hi->f) ++(lo->f_lo > hi->f_hi ? same_apart : same_overlap);
-      else reversed += (reversed.empty() ? "" : ", ") + lo->method + " < " + hi->method;
+      if (lo->f > hi->f)
+        ++(lo->f_lo > hi->f_hi ? same_apart : same_overlap);
+      else
+        reversed += (reversed.empty() ? "" : ", ") + lo->method + " < " + hi->method;
     }
   std::string md = table.str() + "\nOf " + std::to_string(separated) +
                    " pairs of maps whose trajectories' ATE RMSE intervals do not overlap, F-score at 2 cm (" + mesher +
@@ -251,10 +266,10 @@ std::string statistics_table(const MeshFiles& f, const std::string& dataset) {
       continue;
     }
     const double secs = number(f, *r, "normals_s") + number(f, *r, "mesh_s");
-    table.row({label(f, *r), f.cell(*r, "algorithm"), f.cell(*r, "frames"), f.cell(*r, "points"), f.cell(*r, "vertices"),
-               f.cell(*r, "faces"), f.cell(*r, "boundary_edges"), f.cell(*r, "non_manifold_edges"), f.cell(*r, "components"),
-               f.cell(*r, "area_m2"), format_fixed(secs, 2), f.cell(*r, "metrics_s"), f.cell(*r, "peak_rss_mib"),
-               f.cell(*r, "note")});
+    table.row({label(f, *r), f.cell(*r, "algorithm"), f.cell(*r, "frames"), f.cell(*r, "points"),
+               f.cell(*r, "vertices"), f.cell(*r, "faces"), f.cell(*r, "boundary_edges"),
+               f.cell(*r, "non_manifold_edges"), f.cell(*r, "components"), f.cell(*r, "area_m2"), format_fixed(secs, 2),
+               f.cell(*r, "metrics_s"), f.cell(*r, "peak_rss_mib"), f.cell(*r, "note")});
   }
   return table.str();
 }
@@ -273,30 +288,33 @@ std::string cost_text(const MeshFiles& f) {
       ++repeated;
       repeats = f.cell(r, "repeats");
       faces_spread = std::max(faces_spread, number(f, r, "repeat_faces_max") / number(f, r, "repeat_faces_min") - 1);
-      f2_spread = std::max(f2_spread, number(f, r, "repeat_ref_fscore_2cm_max") - number(f, r, "repeat_ref_fscore_2cm_min"));
+      f2_spread =
+          std::max(f2_spread, number(f, r, "repeat_ref_fscore_2cm_max") - number(f, r, "repeat_ref_fscore_2cm_min"));
     }
   }
   if (mesh_s.empty()) return "";
   MarkdownTable table({"mesher", "meshes", "meshing, median [s]", "metrics, median [s]", "metrics / meshing, median",
-                       "metrics / meshing, largest"}, "lrrrrr");
+                       "metrics / meshing, largest"},
+                      "lrrrrr");
   for (const auto& [a, m] : mesh_s)
-    table.row({a, std::to_string(m.size()), format_fixed(quantile(m, 0.5), 2), format_fixed(quantile(metrics_s[a], 0.5), 2),
-               format_fixed(quantile(ratio[a], 0.5), 2), format_fixed(*std::max_element(ratio[a].begin(), ratio[a].end()), 2)});
+    table.row({a, std::to_string(m.size()), format_fixed(quantile(m, 0.5), 2),
+               format_fixed(quantile(metrics_s[a], 0.5), 2), format_fixed(quantile(ratio[a], 0.5), 2),
+               format_fixed(*std::max_element(ratio[a].begin(), ratio[a].end()), 2)});
   std::string md = table.str();
-  if (f.index.is_object() && f.index.contains("datasets"))
-    for (const auto& d : f.index["datasets"])
+  if (f.index.is_object() && f.index.contains("datasets") && f.index["datasets"].is_object())
+    for (const auto& [name, d] : f.index["datasets"].items())
       if (d.contains("timing"))
-        md += "\n" + d.value("name", "") + ": the every-frame reference fused in " +
+        md += "\n" + name + ": the every-frame reference fused in " +
               format_fixed(d["timing"].value("reference_s", 0.0), 2) + " s" +
               (d.value("true_surface", nlohmann::json()).is_null()
                    ? std::string()
-                   : ", the seen true surface sampled and ray-cast in " + format_fixed(d["timing"].value("true_surface_s", 0.0), 2) + " s") +
+                   : ", the seen true surface sampled and ray-cast in " +
+                         format_fixed(d["timing"].value("true_surface_s", 0.0), 2) + " s") +
               " (once per dataset).\n";
   if (repeated)
     md += "\nPoisson is not reproducible (algorithms/blocks/meshing/poisson.hpp): each map was meshed " + repeats +
-          " times in one process; over " + std::to_string(repeated) +
-          " maps its face count varied by up to " + format_fixed(faces_spread * 100, 1) +
-          "% and its F-score at 2 cm by up to " + format_fixed(f2_spread, 4) +
+          " times in one process; over " + std::to_string(repeated) + " maps its face count varied by up to " +
+          format_fixed(faces_spread * 100, 1) + "% and its F-score at 2 cm by up to " + format_fixed(f2_spread, 4) +
           ". It is left out of the mesher comparison, which takes the deterministic CGAL meshers only.\n";
   return md;
 }

@@ -35,8 +35,8 @@ nlohmann::json mesh_summary(const std::string& dir) {
   const fs::path stats = fs::path(dir) / "meshes" / "mesh_stats.csv";
   if (!fs::exists(stats)) return nullptr;
   return {{"meshes", typed_rows(stats.string(), mesh_stats_schema())},
-          {"mesher_comparisons", typed_rows((fs::path(dir) / "meshes" / "mesher_comparison.csv").string(),
-                                            mesher_comparison_schema())}};
+          {"mesher_comparisons",
+           typed_rows((fs::path(dir) / "meshes" / "mesher_comparison.csv").string(), mesher_comparison_schema())}};
 }
 
 }  // namespace rgbd

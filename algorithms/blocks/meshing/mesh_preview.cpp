@@ -37,7 +37,8 @@ std::string MeshPreview::render(const SurfaceMesh& mesh, const std::vector<View>
     colours.emplace_back(v.r / 255.0, v.g / 255.0, v.b / 255.0);
   }
   std::vector<RenderCamera> cameras;
-  for (const auto& view : views) cameras.push_back(fit_camera(points, view.front, view.up, setting.width, setting.height));
+  for (const auto& view : views)
+    cameras.push_back(fit_camera(points, view.front, view.up, setting.width, setting.height));
   std::string why;
   const auto images = render_mesh(mesh, {colours}, cameras, why);
   if (images.empty()) return why.empty() ? "no view" : why;

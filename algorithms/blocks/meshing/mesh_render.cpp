@@ -19,7 +19,8 @@ namespace {
 Eigen::Matrix3d camera_axes(const Eigen::Vector3d& forward, const Eigen::Vector3d& up) {
   const Eigen::Vector3d f = forward.normalized();
   Eigen::Vector3d u = up - up.dot(f) * f;
-  if (u.norm() < 1e-9) u = std::abs(f.z()) < 0.9 ? Eigen::Vector3d::UnitZ() - f.z() * f : Eigen::Vector3d::UnitY() - f.y() * f;
+  if (u.norm() < 1e-9)
+    u = std::abs(f.z()) < 0.9 ? Eigen::Vector3d::UnitZ() - f.z() * f : Eigen::Vector3d::UnitY() - f.y() * f;
   const Eigen::Vector3d down = -u.normalized(), right = down.cross(f);
   Eigen::Matrix3d R;
   R.row(0) = right.transpose();
@@ -58,8 +59,8 @@ cv::Mat to_bgr(const open3d::geometry::Image& image, int width, int height) {
 
 }  // namespace
 
-RenderCamera fit_camera(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& front, const Eigen::Vector3d& up,
-                        int width, int height, double fov_y_deg, double margin) {
+RenderCamera fit_camera(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& front,
+                        const Eigen::Vector3d& up, int width, int height, double fov_y_deg, double margin) {
   if (points.empty()) throw std::invalid_argument("fit_camera: no points to frame");
   Eigen::AlignedBox3d box;
   for (const auto& p : points) box.extend(p);
@@ -113,19 +114,22 @@ Eigen::Vector3d project(const RenderCamera& c, const Eigen::Vector3d& world) {
   return {f * q.x() / q.z() + c.width / 2.0 - 0.5, f * q.y() / q.z() + c.height / 2.0 - 0.5, q.z()};
 }
 
-std::vector<std::vector<cv::Mat>> render_mesh(const SurfaceMesh& mesh, const std::vector<std::vector<Eigen::Vector3d>>& colourings,
+std::vector<std::vector<cv::Mat>> render_mesh(const SurfaceMesh& mesh,
+                                              const std::vector<std::vector<Eigen::Vector3d>>& colourings,
                                               const std::vector<RenderCamera>& cameras, std::string& why,
                                               const RenderStyle& style) {
   why.clear();
   if (mesh.faces.empty()) return why = "empty mesh", std::vector<std::vector<cv::Mat>>{};
   const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) return why = "no X display (run under xvfb-run for pictures)", std::vector<std::vector<cv::Mat>>{};
+  if (!display || !*display)
+    return why = "no X display (run under xvfb-run for pictures)", std::vector<std::vector<cv::Mat>>{};
   if (cameras.empty()) return {};
   auto o3d = std::make_shared<open3d::geometry::TriangleMesh>();
   for (const auto& v : mesh.vertices) o3d->vertices_.push_back(v.xyz.cast<double>());
   for (const auto& f : mesh.faces) o3d->triangles_.emplace_back(int(f.v[0]), int(f.v[1]), int(f.v[2]));
   if (!style.normals.empty()) {
-    if (style.normals.size() != mesh.vertices.size()) throw std::invalid_argument("render_mesh: one normal per vertex expected");
+    if (style.normals.size() != mesh.vertices.size())
+      throw std::invalid_argument("render_mesh: one normal per vertex expected");
     o3d->vertex_normals_ = style.normals;
     for (auto& t : o3d->triangles_) {
       const auto& v = o3d->vertices_;
@@ -138,28 +142,34 @@ std::vector<std::vector<cv::Mat>> render_mesh(const SurfaceMesh& mesh, const std
   open3d::visualization::Visualizer vis;
   // One window size for every camera: Open3D takes a camera only for a window of its size.
   if (!vis.CreateVisualizerWindow("rgbd-bench", cameras[0].width, cameras[0].height, 0, 0, false))
-    return why = "Open3D could not open an OpenGL window on display " + std::string(display), std::vector<std::vector<cv::Mat>>{};
+    return why = "Open3D could not open an OpenGL window on display " + std::string(display),
+           std::vector<std::vector<cv::Mat>>{};
   vis.GetRenderOption().mesh_show_back_face_ = !style.cull_back_faces;
   vis.GetRenderOption().light_on_ = style.lit;
   std::vector<std::vector<cv::Mat>> out;
   for (const auto& colours : colourings) {
-    if (colours.size() != mesh.vertices.size()) throw std::invalid_argument("render_mesh: one colour per vertex expected");
+    if (colours.size() != mesh.vertices.size())
+      throw std::invalid_argument("render_mesh: one colour per vertex expected");
     o3d->vertex_colors_ = colours;
-    if (out.empty()) vis.AddGeometry(o3d);
-    else vis.UpdateGeometry(o3d);
+    if (out.empty())
+      vis.AddGeometry(o3d);
+    else
+      vis.UpdateGeometry(o3d);
     out.emplace_back();
     for (const auto& camera : cameras) {
       vis.GetViewControl().SetConstantZNear(camera.z_near > 0 ? camera.z_near : -1);
       if (!vis.GetViewControl().ConvertFromPinholeCameraParameters(pinhole(camera))) {
-        why = "Open3D refused the camera (window " + std::to_string(camera.width) + "x" + std::to_string(camera.height) + ")";
+        why = "Open3D refused the camera (window " + std::to_string(camera.width) + "x" +
+              std::to_string(camera.height) + ")";
         vis.DestroyVisualizerWindow();
         return {};
       }
       vis.PollEvents();
       vis.UpdateRender();
       const auto image = vis.CaptureScreenFloatBuffer(true);
-      out.back().push_back(image && image->num_of_channels_ == 3 ? to_bgr(*image, camera.width, camera.height)
-                                                                 : cv::Mat(camera.height, camera.width, CV_8UC3, cv::Scalar::all(255)));
+      out.back().push_back(image && image->num_of_channels_ == 3
+                               ? to_bgr(*image, camera.width, camera.height)
+                               : cv::Mat(camera.height, camera.width, CV_8UC3, cv::Scalar::all(255)));
     }
   }
   vis.DestroyVisualizerWindow();

@@ -25,8 +25,8 @@ struct RenderCamera {
 /// A camera looking at the centre of `points`' bounding box from direction `front` (from the centre towards
 /// the eye), `up` the image's up, as close as it can be with every point inside the image (`margin`: the
 /// share of the half-width kept free at each edge). `points` must not be empty (std::invalid_argument).
-RenderCamera fit_camera(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& front, const Eigen::Vector3d& up,
-                        int width, int height, double fov_y_deg = 40, double margin = 0.03);
+RenderCamera fit_camera(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& front,
+                        const Eigen::Vector3d& up, int width, int height, double fov_y_deg = 40, double margin = 0.03);
 
 /// Pixel position of a world point in `camera`'s image (x right, y down); z: depth along the view.
 Eigen::Vector3d project(const RenderCamera& camera, const Eigen::Vector3d& world);
@@ -50,7 +50,8 @@ struct RenderStyle {
 /// Renders `mesh` once per colouring (one RGB in [0, 1] per vertex) and camera: images[colouring][camera],
 /// CV_8UC3 BGR, white background. Returns an empty list with `why` set when nothing could be rendered (no X
 /// display, an OpenGL window refused, an empty mesh).
-std::vector<std::vector<cv::Mat>> render_mesh(const SurfaceMesh& mesh, const std::vector<std::vector<Eigen::Vector3d>>& colourings,
+std::vector<std::vector<cv::Mat>> render_mesh(const SurfaceMesh& mesh,
+                                              const std::vector<std::vector<Eigen::Vector3d>>& colourings,
                                               const std::vector<RenderCamera>& cameras, std::string& why,
                                               const RenderStyle& style = {});
 

@@ -25,7 +25,8 @@ Command add_mesh(CLI::App& app, Context& ctx) {
   c->add_option("--max-edge", o->mesh.max_edge, "longest triangle edge in metres (advancing front, scale space)")
       ->capture_default_str();
   c->add_option("--samples", o->mesh.distance_samples, "surface samples for the ground-truth distance")->capture_default_str();
-  c->add_option("--seed", o->mesh.seed, "seed of the surface sampling, the bootstrap and CGAL's meshers")->capture_default_str();
+  c->add_option("--seed", o->mesh.seed, "seed of the surface sampling, the bootstrap and CGAL's meshers")
+      ->capture_default_str();
   c->add_option("--threads", o->mesh.threads, "threads of the distance queries (the same numbers for any count)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -40,8 +41,8 @@ Command add_mesh(CLI::App& app, Context& ctx) {
                 folder ? mesh_results(o->input, o->mesh, ctx.data_root())
                        : mesh_cloud(o->input, o->out.empty() ? fs::path(o->input).parent_path().string() : o->out, o->mesh);
             if (folder && fs::exists(fs::path(o->input) / "runs.csv")) write_report(o->input);
-            std::cout << "meshes: " << summary.out_dir << " (mesh_stats.csv, meshes.md, index.json, *.ply, pictures/); " << summary.meshed
-                      << " meshed, " << summary.failed << " failed\n";
+            std::cout << "meshes: " << summary.out_dir << " (mesh_stats.csv, meshes.md, index.json, *.ply, pictures/); "
+                      << summary.meshed << " meshed, " << summary.failed << " failed\n";
             return int(summary.failed ? kSomeFailed : kOk);
           }};
 }
