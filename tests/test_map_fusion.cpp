@@ -9,6 +9,7 @@
 #include "apps/analysis/map_fusion.hpp"
 #include "harness/io/csv.hpp"
 #include "harness/runner/run_experiment.hpp"
+#include "analysis_support.hpp"
 #include "test_support.hpp"
 
 using namespace rgbd;
@@ -31,14 +32,7 @@ methods:
 
 /// Runs the experiment into a fresh folder, with or without the analysis layer's steps; failed runs.
 size_t run_map_experiment(const std::string& out, bool with_steps, const Experiment& ex) {
-  Registry reg;
-  register_builtin_methods(reg);
-  CellStepRegistry steps;
-  register_analysis_steps(steps);
-  ExperimentFlags flags;
-  flags.progress = false;
-  if (with_steps) flags.steps = &steps;
-  return run_experiment(ex, reg, out, flags);
+  return test::run_with_analysis_steps(ex, out, with_steps);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -27,6 +28,7 @@
 #include "harness/io/trajectory_io.hpp"
 #include "harness/results/results_summary.hpp"
 #include "harness/runner/run_experiment.hpp"
+#include "tests/analysis_support.hpp"
 #include "tests/test_support.hpp"
 
 #include <nlohmann/json.hpp>
@@ -233,14 +235,7 @@ methods:
   - {method: sift_projection, label: sp_rigid, params: {estimator: rigid}}
 )",
                                          "mesh_review_test.yaml", resolve_data_root(), out + "/data");
-  Registry reg;
-  register_builtin_methods(reg);
-  CellStepRegistry steps;
-  register_analysis_steps(steps);
-  ExperimentFlags flags;
-  flags.progress = false;
-  flags.steps = &steps;
-  EXPECT_EQ(run_experiment(ex, reg, out, flags), 0u);
+  EXPECT_EQ(test::run_with_analysis_steps(ex, out), 0u);
   return out;
 }
 
@@ -287,6 +282,14 @@ TEST(MeshReview, AResultsFolderGetsReferencesScoresErrorPlysAndAnIndex) {
   std::ifstream summary_json(dir + "/summary.json");
   EXPECT_EQ(nlohmann::json::parse(summary_json)["meshes"]["meshes"].size(), t.rows.size());
   EXPECT_GT(read_csv(dir + "/meshes/mesher_comparison.csv").rows.size(), 0u);
+  // A folder whose config no longer names the dataset: its maps meshed as they are, each row saying why
+  // there is no reference.
+  std::filesystem::remove(dir + "/config.yaml");
+  EXPECT_EQ(mesh_results(dir, o, resolve_data_root()).failed, 0u);
+  const CsvTable plain = read_csv(dir + "/meshes/mesh_stats.csv");
+  ASSERT_EQ(plain.rows.size(), 1u);
+  EXPECT_NE(plain.rows[0][plain.column("note")].find("no reference: dataset tiny is not in the folder's config.yaml"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -34,6 +34,13 @@ struct ReviewOutputs {
   MeshSummary summary;
 };
 
+/// A map that could not be reviewed at all: one failed row with the reason.
+void record_failure(const MapFile& map, const std::string& why, ReviewOutputs& out) {
+  out.rows.push_back(
+      {{"method", map.method}, {"dataset", map.dataset}, {"algorithm", ""}, {"status", "failed"}, {"note", why}});
+  ++out.summary.failed;
+}
+
 void count(const MeshedGroup& g, ReviewOutputs& out) {
   for (const auto& r : g.rows) (r.at("status") == "ok" ? out.summary.meshed : out.summary.failed)++;
   out.rows.insert(out.rows.end(), g.rows.begin(), g.rows.end());
@@ -273,12 +280,7 @@ void mesh_without_truth(const std::vector<MapFile>& maps, const std::string& why
       for (const auto& p : read_tum_trajectory(map.trajectory)) in.cameras.push_back(p.pose);
     } catch (const std::exception& e) {
       if (in.points.empty()) {
-        out.rows.push_back({{"method", map.method},
-                            {"dataset", map.dataset},
-                            {"algorithm", ""},
-                            {"status", "failed"},
-                            {"note", plain_message(e.what())}});
-        ++out.summary.failed;
+        record_failure(map, plain_message(e.what()), out);
         continue;
       }
       std::cerr << "warning: " << map.trajectory << ": " << plain_message(e.what()) << "; normals face the origin\n";
@@ -323,12 +325,7 @@ void review_dataset(const DatasetSpec& spec, const std::vector<MapFile>& maps, c
     try {
       entry["methods"][map.method] = review_method(map, d, settings, c, pictures, out);
     } catch (const std::exception& e) {
-      out.rows.push_back({{"method", map.method},
-                          {"dataset", map.dataset},
-                          {"algorithm", ""},
-                          {"status", "failed"},
-                          {"note", plain_message(e.what())}});
-      ++out.summary.failed;
+      record_failure(map, plain_message(e.what()), out);
       std::cerr << "error: " << map.method << " on " << map.dataset << ": " << plain_message(e.what()) << "\n";
     }
   }

@@ -40,6 +40,9 @@ std::string pictures(const std::string& dir, const nlohmann::json* entry, bool f
 }
 
 std::string method_text(const MeshFiles& f) {
+  if (!f.index.is_object())
+    return "Meshed without references (no meshes/index.json: a folder meshed before issue 53's review, or a "
+           "single cloud): sizes, times and, on box rooms, the exact distance to the true surface only.\n";
   const nlohmann::json s =
       f.index.is_object() ? f.index.value("settings", nlohmann::json::object()) : nlohmann::json::object();
   auto num = [&](const char* k, double scale, int digits) {
@@ -115,6 +118,7 @@ std::string mesh_report_section(const std::string& results_dir, const std::strin
     if (f.cell(r, "status") != "ok" || f.cell(r, "poses") == "true" || f.cell(r, "method") == "reference")
       continue;
     auto with = [&](const std::string& c) {
+      if (f.cell(r, c).empty()) return std::string("–");
       return f.cell(r, c) +
              (f.cell(r, c + "_lo").empty() ? "" : " [" + f.cell(r, c + "_lo") + ", " + f.cell(r, c + "_hi") + "]");
     };
