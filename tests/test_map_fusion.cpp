@@ -37,14 +37,9 @@ size_t run_map_experiment(const std::string& out, bool with_steps, const Experim
 
 }  // namespace
 
-TEST(MapFusion, TheRunnerWritesEachRunsMapThroughTheStep) {
-  const std::string out = test::scratch_dir("maps");
-  EXPECT_EQ(run_map_experiment(out, true, map_experiment(out)), 0u);
-  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out) / "maps/sp_rigid__tiny__t1_r0.ply"));
-  const CsvTable runs = read_csv(out + "/runs.csv");
-  ASSERT_EQ(runs.rows.size(), 1u);
-  EXPECT_GT(std::stoi(runs.rows[0][runs.column("map_points")]), 1000);
-}
+// The runner writing each run's map through the step is checked where the maps are then meshed
+// (MeshReview.AResultsFolderGetsReferencesScoresErrorPlysAndAnIndex, tests/test_mesh_review.cpp): one run
+// of the same tiny experiment serves both.
 
 TEST(MapFusion, WithoutTheStepTheExperimentIsRefusedBeforeAnyCellRuns) {
   const std::string out = test::scratch_dir("no_step");

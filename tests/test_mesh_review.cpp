@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -103,12 +104,19 @@ TEST(NearestPoints, DistancesEqualABruteForceSearchForAnyThreadCount) {
   EXPECT_TRUE(std::isinf(blocks::NearestPoints({}).distances({{0, 0, 0}})[0]));
 }
 
-/// A frame looking along +z at a flat wall `depth` metres ahead (VGA, 525 px focal length).
-RgbdFrame wall_frame(double depth) {
+/// A frame looking along +z at a flat wall `depth` metres ahead, of `K`'s size.
+RgbdFrame wall_frame(double depth, const Intrinsics& K = {}) {
   RgbdFrame f;
-  f.bgr = cv::Mat(480, 640, CV_8UC3, cv::Scalar(120, 140, 160));
-  f.depth = cv::Mat(480, 640, CV_32FC1, cv::Scalar(float(depth)));
+  f.bgr = cv::Mat(K.height, K.width, CV_8UC3, cv::Scalar(120, 140, 160));
+  f.depth = cv::Mat(K.height, K.width, CV_32FC1, cv::Scalar(float(depth)));
   return f;
+}
+
+/// The default Kinect's field of view (58 x 45 degrees) at a quarter of its resolution: a quick frame.
+Intrinsics quarter_vga() {
+  Intrinsics K;
+  K.width = 160, K.height = 120, K.fx = K.fy = 131.25, K.cx = 79.5, K.cy = 59.5;
+  return K;
 }
 
 Pose camera_at(double x) {
@@ -118,13 +126,13 @@ Pose camera_at(double x) {
 }
 
 TEST(ErrorHeatmap, OnePosePerturbedBy5cmRaisesTheErrorOnlyWhereItsFramePointsLie) {
-  // Three frames of a wall 2 m ahead, 1.5 m apart: each sees +-1.22 m about its centre, so only the middle
-  // frame sees x in [1.22, 1.78] m, and only the outer ones x < 0.28 or x > 2.72 m.
-  const std::vector<Pose> truth = {camera_at(0), camera_at(1.5), camera_at(3.0)};
+  // Three frames of a wall 1 m ahead, 0.75 m apart: each sees +-0.61 m about its centre, so only the middle
+  // frame sees x in [0.61, 0.89] m, and only the outer ones x < 0.14 or x > 1.36 m.
+  const std::vector<Pose> truth = {camera_at(0), camera_at(0.75), camera_at(1.5)};
   std::vector<Pose> perturbed = truth;
   perturbed[1].translation().z() += 0.05;  // the middle frame's points land 5 cm behind the wall
-  const blocks::MapFusion fusion{{-1, 0.02, 4, 4.0}};
-  const auto load = [](size_t) { return wall_frame(2.0); };
+  const blocks::MapFusion fusion{{-1, 0.02, 4, 4.0}};  // every frame, 2 cm voxels, every 4th pixel (0.8 cm apart)
+  const auto load = [](size_t) { return wall_frame(1.0); };
   const auto reference = fusion.fuse(truth, load, Intrinsics{}).points;
   const auto map = fusion.fuse(perturbed, load, Intrinsics{}).points;
   const SurfaceMesh mesh = blocks::AdvancingFront{}.reconstruct(map, blocks::viewpoints_for(map, perturbed));
@@ -133,20 +141,20 @@ TEST(ErrorHeatmap, OnePosePerturbedBy5cmRaisesTheErrorOnlyWhereItsFramePointsLie
   size_t only_middle = 0, outside = 0;
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
     const double x = mesh.vertices[i].xyz.x(), e = judged.vertex_error_m[i];
-    if (x > 1.3 && x < 1.7) {
+    if (x > 0.65 && x < 0.85) {
       ++only_middle;
       EXPECT_NEAR(e, 0.05, 0.012) << "x " << x;  // 5 cm, give or take a 2 cm voxel's offset along the wall
       EXPECT_GT(heat_colour(e, 0.05).x(), 0.45) << "x " << x;  // the top of the scale: dark red
     }
-    if (x < 0.2 || x > 2.8) {
+    if (x < 0.1 || x > 1.4) {
       ++outside;
       EXPECT_LT(e, 0.012) << "x " << x;  // the same points as the reference's, up to a voxel's centroid
       EXPECT_LT(heat_colour(e, 0.05).x(), 0.3) << "x " << x;  // the bottom of the scale: blue
     }
     EXPECT_LT(e, 0.062);  // nowhere more than the perturbation (and a voxel's offset)
   }
-  EXPECT_GT(only_middle, 300u);
-  EXPECT_GT(outside, 1000u);
+  EXPECT_GT(only_middle, 200u);
+  EXPECT_GT(outside, 200u);
 }
 
 TEST(Tsdf, AWallAtAKnownDepthMeshesWithinAVoxelOfIt) {
@@ -218,8 +226,51 @@ TEST(ReviewSettings, BadValuesAreRefusedByKey) {
   EXPECT_EQ(m.review.panel_width, 256);
 }
 
+TEST(MeshPictures, TheSliceDrawsTheMapInRedOverItsReferenceInBlue) {
+  // A wall along y at x = 1 (the reference) and the map's copy 10 cm off it, both 0 to 2 m high.
+  std::vector<Eigen::Vector3d> reference, map;
+  for (int i = 0; i <= 200; ++i)
+    for (double z : {0.99, 1.0, 1.01}) reference.push_back({1.0, 0.01 * i, z}), map.push_back({1.1, 0.01 * i, z});
+  const cv::Mat img = slice_overlay("t", {{"reference", reference, {}}, {"m", reference, map}}, Eigen::Vector3d::UnitZ(),
+                                    Eigen::Vector3d::UnitY(), 1.0, 0.04);
+  size_t red = 0, blue = 0;
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      const cv::Vec3b c = img.at<cv::Vec3b>(y, x);
+      red += c == cv::Vec3b(30, 30, 220);
+      blue += c == cv::Vec3b(200, 120, 20);
+    }
+  EXPECT_GT(red, 200u);   // the map's wall, in the second panel only
+  EXPECT_GT(blue, 400u);  // the reference's, in both
+}
+
+TEST(MeshPictures, ASheetRowShowsTheMeshShadedAndInItsErrorColour) {
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) {
+    const std::string why = "no X display (scripts/test.sh runs the tests under xvfb-run)";
+    if (test::running_in_ci()) FAIL() << why << "; CI=true requires it";
+    GTEST_SKIP() << why;
+  }
+  SurfaceMesh floor = square(1, 0);  // seen from a camera above it, facing down
+  const Pose camera = Pose(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())) * Pose::Identity();
+  Pose above = camera;
+  above.translation() = Eigen::Vector3d(0.5, 0.5, 2.0);
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& v : floor.vertices) points.push_back(v.xyz.cast<double>());
+  const ReviewViews views = review_views({above}, points, Eigen::Vector3d::UnitZ(), 160, 120);
+  const SheetRow row = render_row({"floor"}, floor, std::vector<float>(4, 0.05f), views, 0.05);
+  ASSERT_EQ(row.shaded.size(), 3u) << row.why;
+  const cv::Vec3b shaded = row.shaded[2].at<cv::Vec3b>(60, 80), heat = row.error[2].at<cv::Vec3b>(60, 80);
+  EXPECT_EQ(shaded[0], shaded[1]);  // grey
+  EXPECT_LT(shaded[0], 250);        // not the background
+  EXPECT_GT(heat[2], heat[0] + 40);  // the top of the scale: red over blue
+  const cv::Mat sheet = contact_sheet("t", {row, row}, views, true, 0.05);
+  EXPECT_EQ(sheet.cols, 200 + 3 * 160);
+  EXPECT_EQ(sheet.rows, 34 + 22 + 2 * 120 + 64);  // title, view names, two rows, the legend
+}
+
 /// A results folder of one method on six frames of the synthetic room, with TSDF and review settings made
-/// small enough for a test (4 cm voxels, 2000 samples per m2, 50 resamples).
+/// small enough for a test (4 cm voxels, 1000 samples per m2, 50 resamples).
 std::string tiny_review_folder() {
   const std::string out = test::scratch_dir("mesh_review");
   const Experiment ex = parse_experiment(R"(
@@ -227,7 +278,7 @@ name: mesh_review_test
 seed: 3
 threads: [1]
 map: {min_translation: 0.02, voxel: 0.04, tsdf: {voxel: 0.03, sdf_trunc: 0.09},
-      review: {samples_per_m2: 2000, accuracy_samples_per_m2: 500, resamples: 50, poisson_repeats: 1}}
+      review: {samples_per_m2: 1000, accuracy_samples_per_m2: 250, resamples: 50, poisson_repeats: 1}}
 datasets:
   - name: tiny
     synthetic: {scene: room-4x5, trajectory: handheld, frames: 6, seed: 2}
@@ -241,6 +292,11 @@ methods:
 
 TEST(MeshReview, AResultsFolderGetsReferencesScoresErrorPlysAndAnIndex) {
   const std::string dir = tiny_review_folder();
+  // The runner wrote the run's map through the analysis layer's step.
+  EXPECT_TRUE(std::filesystem::exists(dir + "/maps/sp_rigid__tiny__t1_r0.ply"));
+  const CsvTable runs = read_csv(dir + "/runs.csv");
+  ASSERT_EQ(runs.rows.size(), 1u);
+  EXPECT_GT(std::stoi(runs.rows[0][runs.column("map_points")]), 1000);
   MeshOptions o;
   o.preview = false;
   o.distance_samples = 2000;
@@ -265,7 +321,6 @@ TEST(MeshReview, AResultsFolderGetsReferencesScoresErrorPlysAndAnIndex) {
   EXPECT_EQ(d["heatmap"]["hi_m"].get<double>(), 0.05);
   const auto& m = d["methods"]["sp_rigid"];
   EXPECT_EQ(m["note"], "");  // the replayed map is the run's
-  const CsvTable runs = read_csv(dir + "/runs.csv");
   EXPECT_EQ(std::to_string(m["frames"].get<int>()), runs.rows[0][runs.column("map_frames")]);
   for (const auto& mesh : {m["meshes"]["advancing_front"], m["reference_meshes"]["tsdf"],
                            d["references"][0]["meshes"]["advancing_front"]}) {
