@@ -130,7 +130,7 @@ TEST(ErrorHeatmap, OnePosePerturbedBy5cmRaisesTheErrorOnlyWhereItsFramePointsLie
   // frame sees x in [0.61, 0.89] m, and only the outer ones x < 0.14 or x > 1.36 m.
   const std::vector<Pose> truth = {camera_at(0), camera_at(0.75), camera_at(1.5)};
   std::vector<Pose> perturbed = truth;
-  perturbed[1].translation().z() += 0.05;  // the middle frame's points land 5 cm behind the wall
+  perturbed[1].translation().z() += 0.05;              // the middle frame's points land 5 cm behind the wall
   const blocks::MapFusion fusion{{-1, 0.02, 4, 4.0}};  // every frame, 2 cm voxels, every 4th pixel (0.8 cm apart)
   const auto load = [](size_t) { return wall_frame(1.0); };
   const auto reference = fusion.fuse(truth, load, Intrinsics{}).points;
@@ -231,8 +231,8 @@ TEST(MeshPictures, TheSliceDrawsTheMapInRedOverItsReferenceInBlue) {
   std::vector<Eigen::Vector3d> reference, map;
   for (int i = 0; i <= 200; ++i)
     for (double z : {0.99, 1.0, 1.01}) reference.push_back({1.0, 0.01 * i, z}), map.push_back({1.1, 0.01 * i, z});
-  const cv::Mat img = slice_overlay("t", {{"reference", reference, {}}, {"m", reference, map}}, Eigen::Vector3d::UnitZ(),
-                                    Eigen::Vector3d::UnitY(), 1.0, 0.04);
+  const cv::Mat img = slice_overlay("t", {{"reference", reference, {}}, {"m", reference, map}},
+                                    Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(), 1.0, 0.04);
   size_t red = 0, blue = 0;
   for (int y = 0; y < img.rows; ++y)
     for (int x = 0; x < img.cols; ++x) {
@@ -261,8 +261,8 @@ TEST(MeshPictures, ASheetRowShowsTheMeshShadedAndInItsErrorColour) {
   const SheetRow row = render_row({"floor"}, floor, std::vector<float>(4, 0.05f), views, 0.05);
   ASSERT_EQ(row.shaded.size(), 3u) << row.why;
   const cv::Vec3b shaded = row.shaded[2].at<cv::Vec3b>(60, 80), heat = row.error[2].at<cv::Vec3b>(60, 80);
-  EXPECT_EQ(shaded[0], shaded[1]);  // grey
-  EXPECT_LT(shaded[0], 250);        // not the background
+  EXPECT_EQ(shaded[0], shaded[1]);   // grey
+  EXPECT_LT(shaded[0], 250);         // not the background
   EXPECT_GT(heat[2], heat[0] + 40);  // the top of the scale: red over blue
   const cv::Mat sheet = contact_sheet("t", {row, row}, views, true, 0.05);
   EXPECT_EQ(sheet.cols, 200 + 3 * 160);

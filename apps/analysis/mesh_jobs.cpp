@@ -117,7 +117,7 @@ Meshed mesh_once(const std::string& algorithm, const MeshInput& in, const std::v
 }
 
 /// Poisson is not reproducible (poisson.hpp): it meshes the map poisson_repeats times and records the spread
-/// of faces and ref_fscore_2cm; the first repeat is the row's.
+/// of faces and ref_fscore_2cm (and, in the note, a repeat that failed); the first repeat is the row's.
 void record_repeats(Meshed& first, const MeshInput& in, const std::vector<JudgeReference>& refs, const MeshContext& c) {
   const int repeats = first.algorithm == "poisson" ? c.review.poisson_repeats : 1;
   first.row["repeats"] = std::to_string(repeats);
@@ -126,7 +126,14 @@ void record_repeats(Meshed& first, const MeshInput& in, const std::vector<JudgeR
   const size_t f2 = 1;  // index of 2 cm in reconstruction_thresholds_m()
   double smin = first.judged ? first.judged->scores[0].fscore[f2] : NAN, smax = smin;
   for (int r = 1; r < repeats; ++r) {
-    const Meshed again = mesh_once(first.algorithm, in, refs.empty() ? refs : std::vector<JudgeReference>{refs[0]}, c);
+    Meshed again;
+    try {
+      again = mesh_once(first.algorithm, in, refs.empty() ? refs : std::vector<JudgeReference>{refs[0]}, c);
+    } catch (const std::exception& e) {  // a repeat that fails is part of the spread, not the row's failure
+      first.row["note"] += (first.row["note"].empty() ? "" : "; ") +
+                           ("repeat " + std::to_string(r + 1) + " failed: " + plain_message(e.what()));
+      continue;
+    }
     fmin = std::min(fmin, again.mesh.faces.size()), fmax = std::max(fmax, again.mesh.faces.size());
     if (again.judged) {
       smin = std::min(smin, again.judged->scores[0].fscore[f2]);

@@ -38,6 +38,19 @@ const cv::Mat& turbo() {
   return lut;
 }
 
+/// 32 levels per channel (the white background kept white): the pictures compress to a third, and a step
+/// of the heatmap's colour is still under 2 mm of its 5 cm scale.
+cv::Mat posterized(const cv::Mat& image) {
+  static const cv::Mat table = [] {
+    cv::Mat t(1, 256, CV_8UC1);
+    for (int v = 0; v < 256; ++v) t.at<uchar>(0, v) = uchar(v == 255 ? 255 : (v / 8) * 8 + 4);
+    return t;
+  }();
+  cv::Mat out;
+  cv::LUT(image, table, out);
+  return out;
+}
+
 cv::Vec3b heat_bgr(double t) { return turbo().at<cv::Vec3b>(0, std::clamp(int(std::lround(t * 255)), 0, 255)); }
 
 /// The colour bar under a heatmap sheet: 0 to max in cm, a tick per cm (per 2 or 5 cm for wider scales).
@@ -105,7 +118,9 @@ SheetRow render_row(const std::vector<std::string>& label, const blocks::Surface
   row.label = label;
   if (mesh.faces.empty()) return row.why = "empty mesh", row;
   blocks::RenderStyle style;
-  style.normals = blocks::smoothed_vertex_normals(mesh);
+  // Normals averaged over 32 neighbours (a few centimetres on a 2 cm map): the shape reads, not the sensor's
+  // noise, which the heatmap and the tables show.
+  style.normals = blocks::smoothed_vertex_normals(mesh, 32);
   style.lit = false;  // shaded here: one light per view, from the eye and a little above
   for (const auto& camera : views.cameras) {
     const Eigen::Vector3d light =
@@ -115,7 +130,7 @@ SheetRow render_row(const std::vector<std::string>& label, const blocks::Surface
       const double lambert = std::abs(style.normals[i].dot(light));
       grey.push_back(Eigen::Vector3d::Constant(0.18 + 0.77 * lambert));
       heat.push_back(heat_colour(i < vertex_error_m.size() ? vertex_error_m[i] : NAN, heat_max_m) *
-                     (0.5 + 0.5 * lambert));
+                     (0.65 + 0.35 * lambert));
     }
     auto images = blocks::render_mesh(mesh, {grey, heat}, {camera}, row.why, style);
     if (images.size() != 2) {
@@ -123,8 +138,8 @@ SheetRow render_row(const std::vector<std::string>& label, const blocks::Surface
       row.shaded.clear(), row.error.clear();
       return row;
     }
-    row.shaded.push_back(images[0][0]);
-    row.error.push_back(images[1][0]);
+    row.shaded.push_back(posterized(images[0][0]));
+    row.error.push_back(posterized(images[1][0]));
   }
   return row;
 }

@@ -54,9 +54,17 @@ std::string method_text(const MeshFiles& f) {
            format_fixed(s["tsdf"].value("voxel_m", 0.0) * 1000, 2) + " mm, truncation " +
            format_fixed(s["tsdf"].value("sdf_trunc_m", 0.0) * 100, 1) + " cm, depth cut " +
            format_fixed(s["tsdf"].value("max_depth_m", 0.0), 1) + " m: Open3D's reconstruction system), marching cubes";
-  return "Each map is meshed by CGAL and by " + tsdf +
-         ". A map's reference is the same frames placed with their "
-         "true poses and fused by the same `map:` step, so the two differ by registration alone; the every-frame "
+  std::string cut;
+  if (s.contains("tsdf") && s["tsdf"].is_object() && s.contains("map") && s["map"].is_object() &&
+      s["tsdf"].value("max_depth_m", 0.0) < s["map"].value("max_depth_m", 0.0))
+    cut = " The TSDF integrates depth to " + format_fixed(s["tsdf"].value("max_depth_m", 0.0), 1) +
+          " m, the map step to " + format_fixed(s["map"].value("max_depth_m", 0.0), 1) +
+          " m: surfaces between are in the references and the CGAL meshes but never in a TSDF mesh, which lowers "
+          "its completion, recall and F-score, not its accuracy.";
+  return "Each map is meshed by CGAL and by " + tsdf + "." + cut +
+         " A map's reference is the same frames placed with their "
+         "true poses and fused by the same `map:` step in the map's own voxel grid, so the two differ by registration "
+         "alone; the every-frame "
          "reference fuses every frame with a true pose, and on synthetic scenes the true surface any frame saw "
          "(inside an image, within the depth cut, unoccluded) is a third reference. Everything is placed in the "
          "ground truth's frame by the first frame's true pose (GT_0 EST_0^-1). A mesh is sampled uniformly (" +
@@ -115,8 +123,7 @@ std::string mesh_report_section(const std::string& results_dir, const std::strin
                       "lllrrrr");
   for (const auto& r : f.stats.rows) {
     // Every map's own mesh: also those of a folder meshed before the references (no poses column, no scores).
-    if (f.cell(r, "status") != "ok" || f.cell(r, "poses") == "true" || f.cell(r, "method") == "reference")
-      continue;
+    if (f.cell(r, "status") != "ok" || f.cell(r, "poses") == "true" || f.cell(r, "method") == "reference") continue;
     auto with = [&](const std::string& c) {
       if (f.cell(r, c).empty()) return std::string("–");
       return f.cell(r, c) +

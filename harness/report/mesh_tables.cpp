@@ -133,56 +133,78 @@ std::string at(const CsvTable& table, const std::vector<std::string>& row, const
   return i < 0 || size_t(i) >= row.size() ? std::string() : row[size_t(i)];
 }
 
+namespace {
+
+using ComparisonRows = std::map<std::pair<std::string, std::string>, const Row*>;  ///< (reference, metric) -> row
+
+/// "difference [lo, hi]" of a comparison row, scaled (100: metres as cm).
+std::string difference(const CsvTable& c, const Row* r, double scale, int digits) {
+  if (!r) return "–";
+  return format_fixed(number_at(c, *r, "difference") * scale, digits) + " [" +
+         format_fixed(number_at(c, *r, "lo") * scale, digits) + ", " +
+         format_fixed(number_at(c, *r, "hi") * scale, digits) + "]";
+}
+
+/// Which of a and b the row's interval favours, "neither" when it holds 0, "–" without a row.
+std::string favoured(const CsvTable& c, const Row* r, const std::string& a, const std::string& b) {
+  if (!r) return "–";
+  const std::string closer = at(c, *r, "closer");
+  return closer == "a" ? a : closer == "b" ? b : "neither";
+}
+
+/// The count sentence of one reference and metric over every map: who the intervals favour, for which maps.
+std::string tally_sentence(const std::string& what, const std::map<std::string, std::vector<std::string>>& by) {
+  size_t n = 0;
+  for (const auto& [who, maps] : by) n += maps.size();
+  std::string md = "- " + what + ", over " + std::to_string(n) + " maps:";
+  for (const auto& [who, maps] : by) {
+    md += " " + (who == "neither" ? std::string("neither (the interval holds 0)") : who) + " for " +
+          std::to_string(maps.size()) + " (";
+    for (size_t i = 0; i < maps.size(); ++i) md += (i ? ", " : "") + maps[i];
+    md += ");";
+  }
+  md.back() = '.';
+  return md + "\n";
+}
+
+}  // namespace
+
 std::string mesher_comparison_text(const MeshFiles& f, const std::string& dataset) {
   const CsvTable& c = f.comparisons;
-  // (map, a, b) -> (reference, metric) -> row; the estimated maps and the every-frame reference
-  std::map<std::tuple<std::string, std::string, std::string>, std::map<std::pair<std::string, std::string>, const Row*>>
-      pairs;
+  std::map<std::tuple<std::string, std::string, std::string>, ComparisonRows> pairs;  // (map, a, b)
   for (const auto& r : c.rows)
     if (at(c, r, "dataset") == dataset && (at(c, r, "poses") == "estimated" || at(c, r, "method") == "reference"))
       pairs[{at(c, r, "method"), at(c, r, "a"), at(c, r, "b")}][{at(c, r, "reference"), at(c, r, "metric")}] = &r;
   if (pairs.empty()) return "";
-  MarkdownTable table({"map", "a", "b", "own reference: F 2 cm, a - b [95%]", "accuracy mean, a - b [cm]", "closer",
-                       "true surface: F 2 cm, a - b [95%]", "accuracy mean, a - b [cm]", "closer"},
-                      "lllrrlrrl");
-  // (a, b, reference) -> who -> maps
-  std::map<std::tuple<std::string, std::string, std::string>, std::map<std::string, std::vector<std::string>>> tally;
-  auto diff = [&](const Row* r, double scale, int digits) {
-    if (!r) return std::string("–");
-    return format_fixed(number_at(c, *r, "difference") * scale, digits) + " [" +
-           format_fixed(number_at(c, *r, "lo") * scale, digits) + ", " +
-           format_fixed(number_at(c, *r, "hi") * scale, digits) + "]";
-  };
-  for (const auto& [key, metrics] : pairs) {
+  const bool truth = std::any_of(c.rows.begin(), c.rows.end(), [&](const Row& r) {
+    return at(c, r, "dataset") == dataset && at(c, r, "reference") == "true";
+  });
+  std::vector<std::string> header = {
+      "map", "a", "b", "accuracy mean, a - b [cm, 95%]", "closer", "F 2 cm, a - b [95%]", "higher F"};
+  if (truth)
+    header.insert(header.end(), {"true surface: accuracy mean, a - b [cm]", "closer", "F 2 cm, a - b", "higher F"});
+  MarkdownTable table(header, "lllrlrl" + std::string(truth ? "rlrl" : ""));
+  std::map<std::string, std::map<std::string, std::vector<std::string>>> tally;  // sentence -> who -> maps
+  for (const auto& [key, rows] : pairs) {
     const auto& [method, a, b] = key;
     std::vector<std::string> cells = {method, a, b};
     for (const std::string reference : {"ref", "true"}) {
-      auto get = [&](const char* m) { return metrics.count({reference, m}) ? metrics.at({reference, m}) : nullptr; };
-      const Row* f2 = get("fscore_2cm");
-      const std::string closer = f2 ? at(c, *f2, "closer") : "";
-      const std::string who = !f2 ? "–" : closer == "a" ? a : closer == "b" ? b : "neither";
-      if (f2) tally[{a, b, reference}][who].push_back(method);
-      cells.insert(cells.end(), {diff(f2, 1, 3), diff(get("acc_mean_m"), 100, 2), who});
+      if (reference == "true" && !truth) continue;
+      auto get = [&](const char* m) { return rows.count({reference, m}) ? rows.at({reference, m}) : nullptr; };
+      const Row *acc = get("acc_mean_m"), *f2 = get("fscore_2cm");
+      cells.insert(cells.end(), {difference(c, acc, 100, 2), favoured(c, acc, a, b), difference(c, f2, 1, 3),
+                                 favoured(c, f2, a, b)});
+      const std::string against = reference == "ref" ? "each map's own reference" : "the true surface";
+      if (acc)
+        tally[a + " vs " + b + ": closer (accuracy mean) to " + against][favoured(c, acc, a, b)].push_back(method);
+      if (f2)
+        tally[a + " vs " + b + ": the higher F-score at 2 cm against " + against][favoured(c, f2, a, b)].push_back(
+            method);
     }
     table.row(cells);
   }
   std::string md = table.str() + "\n";
-  for (const auto& [key, by] : tally) {
-    const auto& [a, b, reference] = key;
-    size_t n = 0;
-    for (const auto& [who, maps] : by) n += maps.size();
-    md += "By F-score at 2 cm against " +
-          std::string(reference == "ref" ? "each map's own reference" : "the true surface") + ", " + a + " vs " + b +
-          " over " + std::to_string(n) + " maps:";
-    for (const auto& [who, maps] : by) {
-      md += " " + (who == "neither" ? std::string("neither separates (the interval holds 0)") : who + " lies closer") +
-            " for " + std::to_string(maps.size()) + " (";
-      for (size_t i = 0; i < maps.size(); ++i) md += (i ? ", " : "") + maps[i];
-      md += ");";
-    }
-    md.back() = '.';
-    md += "\n";
-  }
+  for (const auto& [what, by] : tally) md += tally_sentence(what, by);
   return md;
 }
 
@@ -243,7 +265,8 @@ std::string ordering_text(const MeshFiles& f, const std::string& dataset, const 
       if (lo->f > hi->f)
         ++(lo->f_lo > hi->f_hi ? same_apart : same_overlap);
       else
-        reversed += (reversed.empty() ? "" : ", ") + lo->method + " < " + hi->method;
+        reversed += std::string(reversed.empty() ? "" : ", ") + lo->method + " < " + hi->method +
+                    (hi->f_lo > lo->f_hi ? " (intervals separate)" : " (intervals overlap)");
     }
   std::string md = table.str() + "\nOf " + std::to_string(separated) +
                    " pairs of maps whose trajectories' ATE RMSE intervals do not overlap, F-score at 2 cm (" + mesher +
@@ -294,12 +317,16 @@ std::string cost_text(const MeshFiles& f) {
   }
   if (mesh_s.empty()) return "";
   MarkdownTable table({"mesher", "meshes", "meshing, median [s]", "metrics, median [s]", "metrics / meshing, median",
-                       "metrics / meshing, largest"},
-                      "lrrrrr");
-  for (const auto& [a, m] : mesh_s)
+                       "metrics / meshing, largest", "metrics / meshing, all meshes"},
+                      "lrrrrrr");
+  for (const auto& [a, m] : mesh_s) {
+    double total_mesh = 0, total_metrics = 0;
+    for (size_t k = 0; k < m.size(); ++k) total_mesh += m[k], total_metrics += metrics_s[a][k];
     table.row({a, std::to_string(m.size()), format_fixed(quantile(m, 0.5), 2),
                format_fixed(quantile(metrics_s[a], 0.5), 2), format_fixed(quantile(ratio[a], 0.5), 2),
-               format_fixed(*std::max_element(ratio[a].begin(), ratio[a].end()), 2)});
+               format_fixed(*std::max_element(ratio[a].begin(), ratio[a].end()), 2),
+               format_fixed(total_metrics / total_mesh, 2)});
+  }
   std::string md = table.str();
   if (f.index.is_object() && f.index.contains("datasets") && f.index["datasets"].is_object())
     for (const auto& [name, d] : f.index["datasets"].items())
