@@ -31,7 +31,7 @@ map:
     poisson_repeats: 2
     up: [0, 0, 1]
     slice_m: {synthetic_room: 1.5, fr1_xyz: 1.0}
-    panel: [320, 240]
+    panel: [256, 192]  # pixels per view: the committed sheets stay near 2 MB together
 datasets:
   - name: synthetic_room
     synthetic: {scene: room-4x5, trajectory: handheld, frames: 60, seed: 21}

@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <open3d/camera/PinholeCameraParameters.h>
 #include <open3d/geometry/KDTreeFlann.h>
@@ -101,9 +102,17 @@ std::vector<Eigen::Vector3d> smoothed_vertex_normals(const SurfaceMesh& mesh, in
     std::vector<int> index;
     std::vector<double> squared;
     tree.SearchKNN(Eigen::Vector3d(points.col(i)), neighbours, index, squared);
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (int j : index) sum += own[size_t(j)].normalized();  // a zero normal stays zero
-    if (sum.norm() > 0) out[size_t(i)] = sum.normalized();
+    // The plane of the neighbours (least spread): folds cancel in a sum of face normals but not in it.
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero(), faces = Eigen::Vector3d::Zero();
+    for (int j : index) mean += points.col(j), faces += own[size_t(j)];
+    mean /= double(std::max<size_t>(index.size(), 1));
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (int j : index) covariance += (points.col(j) - mean) * (points.col(j) - mean).transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+    Eigen::Vector3d normal = solver.eigenvectors().col(0);  // eigenvalues ascending
+    if (index.size() < 3 || !normal.allFinite())
+      normal = faces.norm() > 0 ? faces.normalized() : Eigen::Vector3d::UnitZ();
+    out[size_t(i)] = normal.dot(faces) < 0 ? -normal : normal;  // the side the faces' windings vote for
   }
   return out;
 }

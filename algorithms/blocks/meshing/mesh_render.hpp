@@ -31,9 +31,10 @@ RenderCamera fit_camera(const std::vector<Eigen::Vector3d>& points, const Eigen:
 /// Pixel position of a world point in `camera`'s image (x right, y down); z: depth along the view.
 Eigen::Vector3d project(const RenderCamera& camera, const Eigen::Vector3d& world);
 
-/// Unit normals of each vertex: the area-weighted normals of its faces (by their winding), averaged over its
-/// `neighbours` nearest vertices (Open3D's kd-tree). A noisy fused map meshes into a crumpled sheet whose
-/// small folds face every way; the average over a few centimetres is the side the surface faces.
+/// Unit normals of each vertex: the normal of the plane fitted to its `neighbours` nearest vertices (Open3D's
+/// kd-tree; the least-spread direction of their covariance), turned to the side the area-weighted normals
+/// of their faces vote for. A noisy fused map meshes into a crumpled sheet whose small folds face every way,
+/// so the faces' own normals speckle a picture; the neighbours' plane is the surface's.
 std::vector<Eigen::Vector3d> smoothed_vertex_normals(const SurfaceMesh& mesh, int neighbours = 16);
 
 struct RenderStyle {
