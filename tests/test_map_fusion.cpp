@@ -9,6 +9,7 @@
 #include "apps/analysis/map_fusion.hpp"
 #include "harness/io/csv.hpp"
 #include "harness/runner/run_experiment.hpp"
+#include "analysis_support.hpp"
 #include "test_support.hpp"
 
 using namespace rgbd;
@@ -31,26 +32,14 @@ methods:
 
 /// Runs the experiment into a fresh folder, with or without the analysis layer's steps; failed runs.
 size_t run_map_experiment(const std::string& out, bool with_steps, const Experiment& ex) {
-  Registry reg;
-  register_builtin_methods(reg);
-  CellStepRegistry steps;
-  register_analysis_steps(steps);
-  ExperimentFlags flags;
-  flags.progress = false;
-  if (with_steps) flags.steps = &steps;
-  return run_experiment(ex, reg, out, flags);
+  return test::run_with_analysis_steps(ex, out, with_steps);
 }
 
 }  // namespace
 
-TEST(MapFusion, TheRunnerWritesEachRunsMapThroughTheStep) {
-  const std::string out = test::scratch_dir("maps");
-  EXPECT_EQ(run_map_experiment(out, true, map_experiment(out)), 0u);
-  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out) / "maps/sp_rigid__tiny__t1_r0.ply"));
-  const CsvTable runs = read_csv(out + "/runs.csv");
-  ASSERT_EQ(runs.rows.size(), 1u);
-  EXPECT_GT(std::stoi(runs.rows[0][runs.column("map_points")]), 1000);
-}
+// The runner writing each run's map through the step is checked where the maps are then meshed
+// (MeshReview.AResultsFolderGetsReferencesScoresErrorPlysAndAnIndex, tests/test_mesh_review.cpp): one run
+// of the same tiny experiment serves both.
 
 TEST(MapFusion, WithoutTheStepTheExperimentIsRefusedBeforeAnyCellRuns) {
   const std::string out = test::scratch_dir("no_step");

@@ -13,6 +13,7 @@
 #include "harness/io/atomic_file.hpp"
 #include "harness/metrics/stats.hpp"
 #include "harness/metrics/uncertainty.hpp"
+#include "harness/results/mesh_summary.hpp"
 #include "harness/results/results_schema.hpp"
 #include "harness/results/splits.hpp"
 
@@ -361,6 +362,7 @@ void write_results_summary(const std::string& dir) {
            {"split_notes", split_note_texts()},
            {"pairwise", pairwise_entries(Table{table})}};
   }
+  if (auto meshes = mesh_summary(dir); !meshes.is_null()) out["meshes"] = std::move(meshes);
   write_file_atomic((fs::path(dir) / "summary.json").string(), out.dump(1) + "\n");
 }
 
