@@ -9,22 +9,20 @@
 Beside them, where the default sequence's valid depth lies against the tune half's (the share beyond 2.5 m and
 the histogram intersection): a figure, no choice. Floors as scripts/kinect_effects_tuning.py asks the harness
 for them (`rgbd-bench floors`: median per-pair rotation error, offsets pooled, the mean of a kind's two
-methods). The optics score's mean over the nine rows is still asked of `rgbd-bench stats` (harness_stats.py).
-The image statistics come from `rgbd-bench realism` of each synthetic sequence
+methods). Each row's ratio and the print score (the mean |log ratio| over the nine rows) are
+`rgbd-bench realism`'s own, read from its realism.md. The image statistics come from `rgbd-bench realism` of each synthetic sequence
 against fr1/xyz frames 0-119, run here unless FOLDER/realism/<sequence>/realism.md exists (--force reruns it).
 
     scripts/kinect_speed_optics.py results/tuning/kinect_speed_optics [--real DIR] [--force]   # writes choices.md
 """
 import argparse
 import glob
-import math
 import os
 import re
 import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import harness_stats as hs  # noqa: E402
 import kinect_effects_tuning as effects  # noqa: E402
 import markdown  # noqa: E402
 from atomic import write_atomic  # noqa: E402
@@ -32,6 +30,7 @@ from atomic import write_atomic  # noqa: E402
 SPEEDS = {"synthetic_base": 30.0, "synthetic_fps24": 24.0, "synthetic_fps21": 21.0}
 OPTICS = {"synthetic_base": 0.0, "synthetic_blur0.5": 0.5, "synthetic_blur0.8": 0.8}
 DEPTH_BIN = re.compile(r"^(\d+\.\d)-(\d+\.\d)$|^>= (\d+\.\d)$")
+PRINT_SCORE = re.compile(r"^Print score: (\d+\.\d+),")
 DEPTH_INTERSECTION = re.compile(r"Where the depth lies.*Histogram intersection (\d\.\d+)")
 FAR_M = 2.5  # the depth the realism comparison found over-represented on the synthetic desk
 MOTION_ROW = "image motion between frames 5 apart (a stride-5 pair): median px"
@@ -84,9 +83,13 @@ def realism_rows(folder, data, sequence, real, force):
             depth_bin = len(cells) == 3 and DEPTH_BIN.match(cells[0])  # "Where the depth lies": bin, syn, real
             if len(cells) == 4 or depth_bin:
                 try:
-                    rows[("bin " if depth_bin else "") + cells[0]] = (float(cells[1]), float(cells[2]))
+                    ratio = float(cells[3]) if len(cells) == 4 else None
+                    rows[("bin " if depth_bin else "") + cells[0]] = (float(cells[1]), float(cells[2]), ratio)
                 except ValueError:
                     pass
+            score = PRINT_SCORE.match(line)
+            if score:
+                rows["print score"] = (float(score.group(1)), None, None)
             hit = DEPTH_INTERSECTION.search(line)
             if hit:
                 rows["depth intersection"] = (float(hit.group(1)), 1.0)
@@ -144,8 +147,10 @@ def optics_section(stats):
     names = list(SCORE_ROWS)
     rows, scores = [], {}
     for s, sigma in OPTICS.items():
-        ratios = [value(stats[s], SCORE_ROWS[n])[0] / value(stats[s], SCORE_ROWS[n])[1] for n in names]
-        scores[s] = hs.mean([abs(math.log(r)) for r in ratios])
+        ratios = [value(stats[s], SCORE_ROWS[n])[2] for n in names]
+        if "print score" not in stats[s]:
+            sys.exit(f"{s}: its realism.md has no print score (made before rgbd-bench realism wrote one; rerun with --force)")
+        scores[s] = stats[s]["print score"][0]
         rows.append([f"`{s}`", f"{sigma:g}", f"{scores[s]:.3f}"] + [f"{r:.2f}" for r in ratios])
     best = min(scores, key=scores.get)
     return ["## Optics\n",

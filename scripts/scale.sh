@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Each method's cost against the sequence length (issue 55): the five seed methods and two baselines on one
 # synthetic sequence rendered once (the desk scene, the hand-held walk around it) and read at 300, 1,000 and
-# 2,000 frames, on 2 threads, each cell limited by cell_timeout_s; then scripts/scale_table.py prints wall time
+# 2,000 frames, on 2 threads, each cell limited by cell_timeout_s; then `rgbd-bench scale-table` prints wall time
 # per phase and peak heap per run with each one's fitted growth exponent against the frames. A benchmark, not a
 # test: about 60 minutes on 2 vCPUs.
 # Usage: bash scripts/scale.sh [OUT]   (default build/scale)
@@ -35,4 +35,4 @@ status=0
 "$bench" run "$out/scale.yaml" --output "$out" --quiet --force || status=$?
 [ "$status" -le 2 ] || exit "$status"   # 2: some cells failed or timed out; the table says which
 echo "scale: $(( SECONDS - started )) s in all (rendering and the frame cache's first decode included)"
-/usr/bin/python3 scripts/scale_table.py "$out"
+"$bench" scale-table "$out"

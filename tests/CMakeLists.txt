@@ -5,7 +5,7 @@ include(GoogleTest)
 include(${CMAKE_CURRENT_SOURCE_DIR}/harness_tests.cmake)
 # The claims engine's tests and the coverage simulation run in the Release binary only (not under the sanitizers:
 # the simulation's two million draws would take minutes there).
-add_executable(rgbd_tests_harness ${RGBD_HARNESS_TESTS} test_claim_coverage.cpp test_claims_engine.cpp)
+add_executable(rgbd_tests_harness ${RGBD_HARNESS_TESTS} test_claim_coverage.cpp test_claims_engine.cpp test_scale_table.cpp)
 target_link_libraries(rgbd_tests_harness PRIVATE rgbd_runner rgbd_report GTest::gtest_main)
 
 add_executable(rgbd_tests_blocks

@@ -5,6 +5,7 @@ planted `rgbd-bench realism` tables, the speed whose stride-5 image motion lies 
 mean |log ratio| wins and none wins when no sigma beats 0; a generated folder that is not one of the
 experiment's sequences is refused. Prints PASS."""
 import csv
+import math
 import os
 import subprocess
 import sys
@@ -42,6 +43,7 @@ def plant(folder, planted, real_motion):
         lines = ["| statistic | synthetic | real | ratio |", "|---|---:|---:|---:|",
                  f"| {kso.MOTION_ROW} | {motion} | {real_motion} | {motion / real_motion:.2f} |"]
         lines += [f"| {label} (planted) | {100 * ratio:.4f} | 100 | {ratio:.2f} |" for label in kso.SCORE_ROWS.values()]
+        lines += ["", f"Print score: {abs(math.log(ratio)):.3f}, the mean |log(ratio)| over the 9 rows marked *."]
         lines += ["", "Where the depth lies: of the valid pixels, the fraction in each 0.5 m of depth. Histogram "
                   "intersection 0.900 (1 = identical).", "", "| depth [m] | synthetic | real |", "|---|---:|---:|",
                   "| 2.0-2.5 | 0.100 | 0.100 |", "| 2.5-3.0 | 0.050 | 0.020 |", "| >= 4.5 | 0.010 | 0.000 |"]

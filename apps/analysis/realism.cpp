@@ -334,29 +334,38 @@ std::string comma_list(const std::vector<std::string>& v) {
 /// Missing depth, edges, keypoints, gradients, colour noise and image motion, synthetic beside real.
 std::string image_statistics_table(const SequenceStats& a, const SequenceStats& b, const MotionStats& ma, const MotionStats& mb) {
   MarkdownTable t({"statistic", "synthetic", "real", "ratio"}, "lrrr");
-  auto row = [&](const std::string& what, double x, double y, int digits) {
-    t.row({what, format_cell(x, digits), format_cell(y, digits), format_cell(ratio(x, y), 2)});
+  // The print score (experiments/tuning/kinect_speed_optics.yaml's optics rule): the mean |log(ratio)| over
+  // the keypoint and image rows marked *, 0 when the synthetic sequence matches the real one on all of them.
+  double log_sum = 0;
+  int scored_rows = 0;
+  auto row = [&](const std::string& what, double x, double y, int digits, bool scored = false) {
+    t.row({what + (scored ? " *" : ""), format_cell(x, digits), format_cell(y, digits), format_cell(ratio(x, y), 2)});
+    if (scored) {
+      log_sum += std::abs(std::log(ratio(x, y)));
+      ++scored_rows;
+    }
   };
   row("missing depth, all pixels", a.invalid_fraction, b.invalid_fraction, 4);
   row("missing depth, within 5 px of a depth edge", a.invalid_near_edges, b.invalid_near_edges, 4);
   row("depth edges on colour edges: gradient at the best shift over the 5-6 px ring", a.edge_alignment, b.edge_alignment, 2);
-  row("SIFT keypoints / frame", a.sift, b.sift, 0);
+  row("SIFT keypoints / frame", a.sift, b.sift, 0, true);
   row("SIFT keypoints within 5 px of a depth edge (fraction)", a.sift_near_edges, b.sift_near_edges, 3);
   row("SIFT keypoints without depth (fraction)", a.sift_without_depth, b.sift_without_depth, 3);
-  row("SIFT keypoints at the finest scale, size < 3 px (fraction)", a.sift_finest, b.sift_finest, 3);
-  row("same SIFT keypoint one frame later (ground truth): median descriptor distance", a.sift_repeat_distance, b.sift_repeat_distance, 0);
-  row("same SIFT keypoint one frame later: fraction with distance < 100 (paper 002's delta)", a.sift_repeat_below_delta, b.sift_repeat_below_delta, 3);
-  row("SIFT matches below delta 100 to the next frame more than 4 px off the ground truth (fraction)", a.sift_wrong_matches, b.sift_wrong_matches, 3);
-  row("SURF keypoints / frame (own SURF, Hessian 100)", a.surf, b.surf, 0);
-  row("Harris corners / frame (max 500)", a.harris, b.harris, 0);
-  row("mean gradient [grey levels / px]", a.gradient_mean, b.gradient_mean, 2);
-  row("colour noise, flat regions [grey levels] (Immerkaer)", a.colour_noise, b.colour_noise, 2);
+  row("SIFT keypoints at the finest scale, size < 3 px (fraction)", a.sift_finest, b.sift_finest, 3, true);
+  row("same SIFT keypoint one frame later (ground truth): median descriptor distance", a.sift_repeat_distance, b.sift_repeat_distance, 0, true);
+  row("same SIFT keypoint one frame later: fraction with distance < 100 (paper 002's delta)", a.sift_repeat_below_delta, b.sift_repeat_below_delta, 3, true);
+  row("SIFT matches below delta 100 to the next frame more than 4 px off the ground truth (fraction)", a.sift_wrong_matches, b.sift_wrong_matches, 3, true);
+  row("SURF keypoints / frame (own SURF, Hessian 100)", a.surf, b.surf, 0, true);
+  row("Harris corners / frame (max 500)", a.harris, b.harris, 0, true);
+  row("mean gradient [grey levels / px]", a.gradient_mean, b.gradient_mean, 2, true);
+  row("colour noise, flat regions [grey levels] (Immerkaer)", a.colour_noise, b.colour_noise, 2, true);
   // Over every frame with ground truth, not the sample: apps/analysis/realism_motion.hpp.
   row("image motion per frame (ground truth, pixels with depth): median px", ma.motion_1_px, mb.motion_1_px, 2);
   row("image motion between frames 5 apart (a stride-5 pair): median px", ma.motion_5_px, mb.motion_5_px, 1);
   row("sharpness (Laplacian variance) of the fastest third of frames over the slowest third",
       ma.sharpness_fast_over_slow, mb.sharpness_fast_over_slow, 2);
-  return t.str();
+  return t.str() + "\nPrint score: " + format_cell(log_sum / scored_rows, 3) + ", the mean |log(ratio)| over the " +
+         std::to_string(scored_rows) + " rows marked *.\n";
 }
 
 /// The intensity and gradient histograms with their intersections, and where colour meets depth edges.

@@ -66,7 +66,7 @@ Command add_schema(CLI::App& app, Context& ctx);
 Command add_serve(CLI::App& app, Context& ctx);
 Command add_agreement(CLI::App& app, Context& ctx);
 Command add_floors(CLI::App& app, Context& ctx);
-Command add_stats(CLI::App& app, Context& ctx);
+Command add_scale_table(CLI::App& app, Context& ctx);
 Command add_claims(CLI::App& app, Context& ctx);
 
 }  // namespace rgbd::cli

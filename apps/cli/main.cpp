@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
                                    add_time_offset(app, ctx), add_localise(app, ctx), add_report(app, ctx),
                                    add_leaderboard(app, ctx), add_compare(app, ctx), add_realism(app, ctx),
                                    add_schema(app, ctx), add_serve(app, ctx),
-                                   add_agreement(app, ctx), add_floors(app, ctx), add_stats(app, ctx), add_claims(app, ctx)};
+                                   add_agreement(app, ctx), add_floors(app, ctx), add_scale_table(app, ctx), add_claims(app, ctx)};
   for (auto& c : add_cluster(app, ctx)) commands.push_back(std::move(c));
   CLI11_PARSE(app, argc, argv);
 
