@@ -34,7 +34,7 @@ target_link_libraries(rgbd_blocks PUBLIC rgbd_metrics)
 # PCL only where a block wraps it (one algorithm per translation unit).
 target_include_directories(rgbd_blocks PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(rgbd_blocks PUBLIC ${PCL_DEFINITIONS})
-target_link_libraries(rgbd_blocks PRIVATE ${PCL_LIBRARIES} Open3D::Open3D)  # Open3D: pose graph only
+target_link_libraries(rgbd_blocks PRIVATE ${PCL_LIBRARIES})
 
 # Surface meshing. CGAL's templates compile slowly (30-40 s a file), so one reconstruction
 # algorithm per translation unit, and CGAL stays private to this library.

@@ -14,8 +14,10 @@ add_executable(rgbd_tests_blocks
   test_icp.cpp
   test_fuse_map.cpp
   test_surf.cpp
+  test_pose_graph.cpp
 )
-target_link_libraries(rgbd_tests_blocks PRIVATE rgbd_blocks rgbd_synth GTest::gtest_main)  # synth: test textures
+# synth: test textures; Open3D: the pose graph's reference (its GlobalOptimization)
+target_link_libraries(rgbd_tests_blocks PRIVATE rgbd_blocks rgbd_synth Open3D::Open3D GTest::gtest_main)
 
 add_executable(rgbd_tests_methods
   test_adding_a_method.cpp
@@ -31,6 +33,7 @@ add_executable(rgbd_tests_methods
   test_resume.cpp
   test_cluster.cpp
   test_bad_input_matrix.cpp
+  test_streamed_frames.cpp
 )
 target_link_libraries(rgbd_tests_methods PRIVATE rgbd_methods rgbd_meshing rgbd_runner rgbd_report GTest::gtest_main)
 

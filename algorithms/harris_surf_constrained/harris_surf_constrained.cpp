@@ -73,7 +73,7 @@ const ParamTable<HarrisSurfConstrained::Setting>& HarrisSurfConstrained::paramet
           .add("ransac_iterations", RGBD_FIELD(ransac.max_iterations), "iteration cap (adaptive stopping at p = 0.999)",
                tuned::kDesign, Range::at_least(1))
           .add("min_inliers", RGBD_FIELD(min_inliers), "inliers needed for a pose", tuned::kDesign, Range::at_least(3))
-          .add("graph", RGBD_FIELD(graph), "sec. 6: optimise all poses in a pose graph (Open3D GlobalOptimization)",
+          .add("graph", RGBD_FIELD(graph), "sec. 6: optimise all poses in a pose graph (blocks/mapping/pose_graph.hpp)",
                tuned::kPaper)
           .add("keyframe_interval", RGBD_FIELD(keyframe_interval), "frames between keyframes tried for loop closure",
                tuned::kDesign, Range::at_least(1))

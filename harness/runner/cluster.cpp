@@ -96,7 +96,8 @@ bool run_one_cell(const Experiment& ex, const Registry& registry, const std::str
   Sequence seq;
   const std::string failure = open_experiment_dataset(ex, ex.datasets[c.dataset], flags, seq);
   std::cerr << "cell " << index << " (" << c.id() << ")\n";
-  return run_planned_cell(ex, c, *method, seq, failure, flags, steps, results);
+  return run_planned_cell(ex, c, *method, seq, failure, flags, steps, results,
+                          frame_window(registry, ex.methods[c.method].key, *method));
 }
 
 MergeOutcome merge_cells(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags) {

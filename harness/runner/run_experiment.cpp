@@ -153,9 +153,14 @@ std::string open_experiment_dataset(const Experiment& ex, const DatasetSpec& ds,
   }
 }
 
+size_t frame_window(const Registry& registry, const std::string& key, const RegistrationMethod& method) {
+  if (dynamic_cast<const ExternalMethod*>(&method)) return 0;
+  return registry.find(key).global_step ? 0 : kStreamedFrameWindow;
+}
+
 bool run_planned_cell(const Experiment& ex, const PlannedCell& c, RegistrationMethod& method, const Sequence& seq,
                       const std::string& dataset_failure, const ExperimentFlags& flags, const CellSteps& steps,
-                      ResultsFolder& results) {
+                      ResultsFolder& results, size_t frame_window) {
   const CellKey& key = c.key;
   if (!dataset_failure.empty()) {
     results.add_failed_run(key, "dataset: " + dataset_failure);
@@ -168,6 +173,7 @@ bool run_planned_cell(const Experiment& ex, const PlannedCell& c, RegistrationMe
   opt.success = ex.success;
   opt.progress = flags.progress;
   opt.label = key.method + " @ " + key.dataset + " t" + std::to_string(key.threads);
+  opt.frame_window = frame_window;
   try {
     CellResult cell = run_cell(method, seq, opt);
     for (const auto& step : steps) step->run(seq, cell, results.dir() + "/" + step->output(key));
@@ -205,7 +211,8 @@ size_t run_experiment(const Experiment& ex, const Registry& registry, const std:
                 << ": finished by an earlier run, restored (--force runs it again)\n";
       continue;
     }
-    run_planned_cell(ex, c, *methods[c.method], seq, failure, flags, steps, results);
+    run_planned_cell(ex, c, *methods[c.method], seq, failure, flags, steps, results,
+                     frame_window(registry, ex.methods[c.method].key, *methods[c.method]));
     if (i + 1 == plan.size() || plan[i + 1].dataset != c.dataset) write_summary_and_report(out_dir, ex, flags);
   }
   return results.failed_runs();

@@ -68,7 +68,12 @@ std::string open_experiment_dataset(const Experiment& ex, const DatasetSpec& ds,
 /// failed run); true if it finished.
 bool run_planned_cell(const Experiment& ex, const PlannedCell& cell, RegistrationMethod& method, const Sequence& seq,
                       const std::string& dataset_failure, const ExperimentFlags& flags, const CellSteps& steps,
-                      ResultsFolder& results);
+                      ResultsFolder& results, size_t frame_window);
+/// Frames per window of a streamed cell (RunOptions::frame_window): at most this many prepared frames live.
+inline constexpr size_t kStreamedFrameWindow = 64;
+/// kStreamedFrameWindow for an in-tree method without a global step; 0 (every frame kept) for one with a global
+/// step, and for a method from outside the tree, whose worker processes split the frames by index.
+size_t frame_window(const Registry& registry, const std::string& key, const RegistrationMethod& method);
 
 /// Runs every (dataset, method, threads, repeat) cell into out_dir, its tables and summary.json, and calls
 /// flags.report. A dataset

@@ -1,7 +1,9 @@
 #include "harness/runner/runner.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <sstream>
 
@@ -134,84 +136,131 @@ CellTimeout timeout(const RunOptions& opt, const std::string& phase, size_t done
                      std::to_string(of) + " " + phase);
 }
 
+/// A cell's per-frame and per-pair steps, window by window (RunOptions::frame_window): each window's frames
+/// are prepared in parallel, then the pairs they complete are registered. A streamed window's prepared frames
+/// are released once their pairs are registered, all but the last that prepared, which the next window's
+/// first pair needs; one window of every frame keeps them all for the global step.
+class FramesAndPairs {
+ public:
+  FramesAndPairs(const RegistrationMethod& method, const Sequence& seq, const RunOptions& opt, CellResult& r)
+      : method_(method), seq_(seq), opt_(opt), r_(r), n_(seq.frames.size()), prepared_(n_) {
+    const auto* external = dynamic_cast<const ExternalMethod*>(&method);
+    contiguous_ = external && external->contiguous_chunks();
+    window_ = opt.frame_window > 0 ? opt.frame_window : std::max<size_t>(n_, 1);
+    streamed = window_ < n_;
+    r.frames.resize(n_);
+  }
+
+  /// Every window; CellTimeout once past opt.timeout_s (measured from `total`'s start).
+  void run(const Stopwatch& total) {
+    past_deadline_ = [&] { return opt_.timeout_s > 0 && total.elapsed_ms() > opt_.timeout_s * 1000.0; };
+    ProgressBar bar(opt_.label + " frames and pairs", n_, opt_.progress && streamed);
+    for (size_t begin = 0; begin < n_; begin += window_) {
+      const size_t end = std::min(n_, begin + window_);
+      prepare(begin, end);
+      for (size_t i = begin; i < end; ++i)
+        if (prepared_[i]) valid.push_back(i);
+      const size_t first = r_.pairs.size();
+      register_pairs();
+      if (streamed)
+        for (size_t k = first; k < r_.pairs.size(); ++k) prepared_[valid[k]].reset();
+      for (size_t i = begin; i < end; ++i) bar.tick();
+    }
+  }
+
+  /// The frames that prepared, in order (pairs join consecutive ones), and theirs for the global step.
+  std::vector<size_t> valid;
+  std::vector<const PreparedFrame*> valid_frames() const {
+    std::vector<const PreparedFrame*> out;
+    for (size_t i : valid) out.push_back(prepared_[i].get());
+    return out;
+  }
+  bool streamed = false;
+
+ private:
+  void prepare(size_t begin, size_t end) {
+    Stopwatch watch;
+    const double cpu = process_cpu_s();
+    {
+      ProgressBar bar(opt_.label + " frames", n_, opt_.progress && !streamed);
+      parallel_for(end - begin, std::max(1, opt_.threads), [&](size_t j) {
+        if (past_deadline_()) return;  // the rest of the loop drains without work; reported below
+        prepared_[begin + j] = prepare_and_record(method_, seq_, begin + j, r_.frames[begin + j]);
+        ++frames_done_;
+        bar.tick();
+      }, contiguous_);
+    }
+    r_.frame_phase_s += watch.elapsed_ms() / 1000.0;
+    r_.frame_cpu_s += process_cpu_s() - cpu;
+    if (frames_done_ < end) throw timeout(opt_, "frames", frames_done_, n_);
+  }
+
+  /// The pairs between the valid frames not yet paired: a missing or corrupt frame is skipped, not fatal.
+  void register_pairs() {
+    const size_t first = r_.pairs.size(), last = valid.size() > 1 ? valid.size() - 1 : 0;
+    r_.pairs.resize(last);
+    Stopwatch watch;
+    const double cpu = process_cpu_s();
+    ProgressBar bar(opt_.label + " pairs", last - first, opt_.progress && !streamed);
+    const int threads = method_.sequential() ? 1 : std::max(1, opt_.threads);
+    parallel_for(last - first, threads, [&](size_t j) {
+      if (past_deadline_()) return;
+      const size_t k = first + j;
+      PairRecord& p = r_.pairs[k];
+      p.target = valid[k];
+      p.source = valid[k + 1];
+      p.target_stamp = seq_.frames[p.target].stamp;
+      p.source_stamp = seq_.frames[p.source].stamp;
+      PairContext ctx = pair_context(seq_, p.target, p.source, pair_seed(opt_.seed, p.source));
+      if (method_.sequential() && k > 0) ctx.previous = &r_.pairs[k - 1].result;
+      p.result = register_pair(method_, *prepared_[p.target], *prepared_[p.source], ctx);
+      judge_against_truth(seq_, opt_.success, p);
+      if (streamed) p.result.correspondences = {};  // counted; no global step reads them
+      ++pairs_done_;
+      bar.tick();
+    }, contiguous_);
+    r_.pair_phase_s += watch.elapsed_ms() / 1000.0;
+    r_.pair_cpu_s += process_cpu_s() - cpu;
+    if (pairs_done_ < last) throw timeout(opt_, "pairs", pairs_done_, last);
+  }
+
+  const RegistrationMethod& method_;
+  const Sequence& seq_;
+  const RunOptions& opt_;
+  CellResult& r_;
+  size_t n_, window_ = 1;
+  bool contiguous_ = false;
+  std::vector<std::unique_ptr<PreparedFrame>> prepared_;
+  std::function<bool()> past_deadline_;
+  std::atomic<size_t> frames_done_{0}, pairs_done_{0};
+};
+
 }  // namespace
 
 CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOptions& opt) {
   // The execution policy (harness/runner/execution.hpp): `threads` is the only parallelism.
-  const int threads = std::max(1, opt.threads);
-  begin_sequence(method, seq, threads);
-  const size_t n = seq.frames.size();
+  begin_sequence(method, seq, std::max(1, opt.threads));
   const MemoryProbe memory = MemoryProbe::start();
   HeapPeakSampler heap;
   CellResult r;
   r.start_rss_mib = memory.start_rss_mib;
   r.peak_is_cell_only = memory.peak_reset;
-  r.frames.resize(n);
+  const size_t n = seq.frames.size();
   const size_t cache_hits = seq.frame_cache ? seq.frame_cache->hits() : 0;
-  std::vector<std::unique_ptr<PreparedFrame>> prepared(n);
   Stopwatch total;
-  auto past_deadline = [&] { return opt.timeout_s > 0 && total.elapsed_ms() > opt.timeout_s * 1000.0; };
-  std::atomic<size_t> frames_done{0}, pairs_done{0};
-  auto timed_out = [&](const std::string& phase, size_t done, size_t of) { return timeout(opt, phase, done, of); };
-
-  const auto* external = dynamic_cast<const ExternalMethod*>(&method);
-  const bool contiguous = external && external->contiguous_chunks();
-  const double cpu_start = process_cpu_s();
-  {  // Per-frame step: load + prepare, frames independent.
-    ProgressBar bar(opt.label + " frames", n, opt.progress);
-    parallel_for(n, threads, [&](size_t i) {
-      if (past_deadline()) return;  // the rest of the loop drains without work; reported below
-      prepared[i] = prepare_and_record(method, seq, i, r.frames[i]);
-      ++frames_done;
-      bar.tick();
-    }, contiguous);
-  }
-  if (frames_done < n) throw timed_out("frames", frames_done, n);
-  r.frame_phase_s = total.elapsed_ms() / 1000.0;
-  r.frame_cpu_s = process_cpu_s() - cpu_start;
+  FramesAndPairs steps(method, seq, opt, r);
+  steps.run(total);
   if (seq.frame_cache && n > 0) r.load_cached_fraction = double(seq.frame_cache->hits() - cache_hits) / double(2 * n);
 
-  // Pairs join consecutive frames that prepared: a missing or corrupt frame is skipped, not fatal.
-  std::vector<size_t> valid;
-  for (size_t i = 0; i < n; ++i)
-    if (prepared[i]) valid.push_back(i);
-  const size_t pairs = valid.size() > 1 ? valid.size() - 1 : 0;
-  r.pairs.resize(pairs);
-  Stopwatch pair_watch;
-  {
-    ProgressBar bar(opt.label + " pairs", pairs, opt.progress);
-    const int pair_threads = method.sequential() ? 1 : threads;
-    parallel_for(pairs, pair_threads, [&](size_t k) {
-      if (past_deadline()) return;
-      PairRecord& p = r.pairs[k];
-      p.target = valid[k];
-      p.source = valid[k + 1];
-      p.target_stamp = seq.frames[p.target].stamp;
-      p.source_stamp = seq.frames[p.source].stamp;
-      PairContext ctx = pair_context(seq, p.target, p.source, pair_seed(opt.seed, p.source));
-      if (method.sequential() && k > 0) ctx.previous = &r.pairs[k - 1].result;
-      p.result = register_pair(method, *prepared[p.target], *prepared[p.source], ctx);
-      judge_against_truth(seq, opt.success, p);
-      ++pairs_done;
-      bar.tick();
-    }, contiguous);
-  }
-  if (pairs_done < pairs) throw timed_out("pairs", pairs_done, pairs);
-  r.pair_phase_s = pair_watch.elapsed_ms() / 1000.0;
-  r.pair_cpu_s = process_cpu_s() - cpu_start - r.frame_cpu_s;
-
-  const Trajectory chained = chain(seq, valid, r);
+  const Trajectory chained = chain(seq, steps.valid, r);
   r.trajectory = as_written(chained);
-  if (!valid.empty()) {
-    std::vector<const PreparedFrame*> frames;
-    for (size_t i : valid) frames.push_back(prepared[i].get());
-    global_step(method, seq, opt, frames, chained, r);
-  }
+  // A streamed cell's method has no global step (RunOptions::frame_window), and its frames are gone.
+  if (!steps.valid.empty() && !steps.streamed) global_step(method, seq, opt, steps.valid_frames(), chained, r);
   for (auto& p : r.pairs) p.result.correspondences = {};  // counted above, used by optimise(); not kept
   r.total_s = total.elapsed_ms() / 1000.0;
   r.peak_rss_mib = memory.peak_rss_mib();
   r.heap_peak_mib = heap.stop();
-  if (external) r.children = external->child_usage();
+  if (const auto* external = dynamic_cast<const ExternalMethod*>(&method)) r.children = external->child_usage();
   compute_metrics(seq, r);
   compute_intervals(opt.seed, r);
   return r;

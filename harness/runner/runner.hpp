@@ -25,6 +25,10 @@ struct RunOptions {
   bool progress = false;  ///< progress bar on stderr
   std::string label;      ///< shown in the progress bar
   double timeout_s = 0;   ///< per-cell wall-time limit; 0 = none (experiment key cell_timeout_s)
+  /// Frames prepared and paired per window, their prepared data released once paired, so that a cell's heap
+  /// does not grow with the sequence; 0 = one window of every frame, kept to the end (what a global step,
+  /// which reads every frame, needs). Changes memory and scheduling, never results.
+  size_t frame_window = 0;
 };
 
 /// A cell that ran past RunOptions::timeout_s. The limit is checked before each frame and each pair, so

@@ -29,3 +29,7 @@ if(RGBD_SPNG_LIBRARY)
   target_link_libraries(bench_frame_decode PRIVATE ${RGBD_SPNG_LIBRARY})
   target_compile_definitions(bench_frame_decode PRIVATE RGBD_BENCH_HAVE_SPNG=1)
 endif()
+# harris_surf_constrained's pose graph: the sparse solver and Open3D's dense one on the same planted graphs.
+add_executable(bench_pose_graph EXCLUDE_FROM_ALL bench_pose_graph.cpp)
+add_dependencies(benchmarks bench_pose_graph)
+target_link_libraries(bench_pose_graph PRIVATE rgbd_blocks benchmark::benchmark Open3D::Open3D)
