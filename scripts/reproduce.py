@@ -71,6 +71,10 @@ def localise_robot_sequences(quick):
 # from the repository: the claims' folders and the protocol runs their findings measure.
 GZIPPED = ("pairs.csv", "frames.csv", "pairwise.csv")
 
+# The analyses whose exit 2 means "ran; some items failed, and the results say which": a mesh that failed,
+# a sequence of which no frame recognised three landmarks (localise). The step goes on.
+PARTIAL_OK = ("mesh", "localise")
+
 # name, experiment, kind ("run" or "pairwise"), commands after it ({out}: results folder, {bench}: binary),
 # full-run profile (None: the whole experiment). --quick always uses the experiment's `quick` profile.
 STEPS = [
@@ -178,9 +182,9 @@ def run_step(step, root, bench, quick, log, reuse_reason=None):
     if reuse_reason:
         log.write(f"step {name}: {reuse_reason}\n")
         post = [c for c in post if c[0] == PY]
-    # Exit 2 of run / pairwise / mesh: some runs or meshes failed; they are in the results, the step goes on.
+    # Exit 2 of run / pairwise / PARTIAL_OK: some runs or items failed; they are in the results, the step goes on.
     commands = [] if reuse_reason else [(first, (0, 2))]
-    commands += [(c, (0, 2) if c[1] == "mesh" else (0,)) for c in post]
+    commands += [(c, (0, 2) if c[1] in PARTIAL_OK else (0,)) for c in post]
     if not reuse_reason:
         commands.append(([bench, "report", out], (0,)))
     start = time.monotonic()
@@ -266,7 +270,7 @@ def slurm_step(step, root, bench, quick, partition, log):
     commands = [[a.format(out=out, bench=bench) for a in c] for c in post] + [[bench, "report", out]]
     gzip = [PY, "-c", f"import sys; sys.path.insert(0, 'scripts'); import reproduce; reproduce.gzip_tables({out!r})"]
     # As run_step: exit 2 of mesh (some meshes failed, listed in the results) lets the step go on.
-    script = " && ".join(("({} || [ $? -eq 2 ])" if c[1] == "mesh" else "{}").format(" ".join(shlex.quote(a) for a in c))
+    script = " && ".join(("({} || [ $? -eq 2 ])" if c[1] in PARTIAL_OK else "{}").format(" ".join(shlex.quote(a) for a in c))
                          for c in commands + ([gzip] if name.startswith(("claims_", "paper")) else []))
     script += " && touch " + shlex.quote(done)
     return sbatch(["--dependency=afterany:" + merge[-1], "--job-name=rgbd-" + name + "-tables",
