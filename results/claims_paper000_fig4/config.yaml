@@ -1,20 +1,27 @@
-# Paper 000 Fig. 4 on the test split (paper/claims/000.yaml: fpfh_more_accurate): FPFH correspondences vs
-# SIFT keypoint positions, the same pairs, every 5th frame, on five test units: fr1/xyz frames 120-239,
-# tum_fr1_xyz_240_339 and synthetic test seeds 100-102 (the Table I scene and path). The third method is ICP
-# alone from the identity on the same pairs (sec. VII, ransac_guess_helps: the RANSAC guess improves ICP).
+# Paper 000's accuracy claims on the test split (paper/claims/000.yaml): FPFH correspondences against SIFT
+# keypoint positions (Fig. 4, fpfh_more_accurate), ICP from the RANSAC guess against ICP from the identity
+# (sec. VII, ransac_guess_helps) and surface SIFT keypoints against the colour image's 2D SIFT keypoints
+# (sec. VII, surface_sift_keypoints_better), on the same pairs of the Table I scene and path, every 5th
+# frame, ten fresh synthetic test seeds (105-114).
 name: claims_paper000_fig4
 seed: 1
 threads: [2]
 allocator: {trim_threshold: 1073741824, mmap_threshold: 33554432}
 datasets:
-  - {name: fr1_xyz_120_240, data: tum_fr1_xyz, stride: 5, frames: "120:240"}
-  - {name: fr1_xyz_240_339, data: tum_fr1_xyz_240_339, stride: 5}
-  - {name: synthetic_s100, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 100}, stride: 5}
-  - {name: synthetic_s101, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 101}, stride: 5}
-  - {name: synthetic_s102, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 102}, stride: 5}
+  - {name: synthetic_s105, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 105}, stride: 5}
+  - {name: synthetic_s106, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 106}, stride: 5}
+  - {name: synthetic_s107, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 107}, stride: 5}
+  - {name: synthetic_s108, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 108}, stride: 5}
+  - {name: synthetic_s109, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 109}, stride: 5}
+  - {name: synthetic_s110, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 110}, stride: 5}
+  - {name: synthetic_s111, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 111}, stride: 5}
+  - {name: synthetic_s112, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 112}, stride: 5}
+  - {name: synthetic_s113, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 113}, stride: 5}
+  - {name: synthetic_s114, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 114}, stride: 5}
 methods:
   - {method: sift_fpfh_icp, label: sift_fpfh_icp_fpfh}
   - {method: sift_fpfh_icp, label: sift_fpfh_icp_sift_xyz, params: {correspondences: sift_xyz}}
   - {method: sift_fpfh_icp, label: sift_fpfh_icp_identity, params: {initial_guess: identity}}
+  - {method: sift_fpfh_icp, label: sift_fpfh_icp_image_keypoints, params: {keypoints: image_sift}}
 profiles:   # scripts/reproduce.py --quick
-  quick: {datasets: [fr1_xyz_240_339], max_frames: 8}
+  quick: {datasets: [synthetic_s105], max_frames: 8}

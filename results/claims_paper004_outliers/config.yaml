@@ -1,22 +1,28 @@
-# Paper 004 sec. 7.1 on the test split (paper/claims/004.yaml: constrained_no_outliers,
-# constraints_cut_outliers, faster_than_ransac): `rgbd-bench pairwise` over seeded consecutive pairs, plain vs
-# constrained matching x RANSAC / MSAC / MLESAC, as experiments/paper004_outliers.yaml, on test data only.
+# Paper 004's outlier claims on the test split (paper/claims/004.yaml): the pairwise benchmark (rgbd-bench
+# pairwise) on 20 consecutive pairs of the synthetic scene of experiments/paper004_outliers.yaml, ten fresh
+# synthetic test seeds (105-114), every estimator with plain and with constrained matches, from the true
+# relative pose (unperturbed: the matcher and the estimator find their own); a kept match is an outlier when
+# its two points lie more than outlier_cm apart under the true motion.
 name: claims_paper004_outliers
 seed: 4
 threads: [2]
 success: {max_trans_cm: 5, max_rot_deg: 2, outlier_cm: 3}
 pairwise:
-  pairs: 40
+  pairs: 20
   gap: 1
   draws: 1
   magnitudes: [{trans_m: 0, rot_deg: 0}]
 datasets:
-  - {name: fr1_xyz_120_240, data: tum_fr1_xyz, frames: "120:240", stride: 5}
-  - {name: fr1_xyz_240_339, data: tum_fr1_xyz_240_339, stride: 5}
-  - {name: fr3_cabinet_keyframes, data: tum_fr3_cabinet_keyframes, frames: "0:21"}
-  - {name: synthetic_s100, synthetic: {scene: room-4x5, trajectory: handheld, frames: 21, seed: 100}}
-  - {name: synthetic_s101, synthetic: {scene: room-4x5, trajectory: handheld, frames: 21, seed: 101}}
-  - {name: synthetic_s102, synthetic: {scene: room-4x5, trajectory: handheld, frames: 21, seed: 102}}
+  - {name: synthetic_s105, synthetic: {scene: room-4x5, trajectory: handheld, frames: 21, seed: 105}}
+  - {name: synthetic_s106, synthetic: {scene: room-4x5, trajectory: handheld, frames: 21, seed: 106}}
+  - {name: synthetic_s107, synthetic: {scene: room-4x5, trajectory: handheld, frames: 21, seed: 107}}
+  - {name: synthetic_s108, synthetic: {scene: room-4x5, trajectory: handheld, frames: 21, seed: 108}}
+  - {name: synthetic_s109, synthetic: {scene: room-4x5, trajectory: handheld, frames: 21, seed: 109}}
+  - {name: synthetic_s110, synthetic: {scene: room-4x5, trajectory: handheld, frames: 21, seed: 110}}
+  - {name: synthetic_s111, synthetic: {scene: room-4x5, trajectory: handheld, frames: 21, seed: 111}}
+  - {name: synthetic_s112, synthetic: {scene: room-4x5, trajectory: handheld, frames: 21, seed: 112}}
+  - {name: synthetic_s113, synthetic: {scene: room-4x5, trajectory: handheld, frames: 21, seed: 113}}
+  - {name: synthetic_s114, synthetic: {scene: room-4x5, trajectory: handheld, frames: 21, seed: 114}}
 methods:
   - {method: harris_surf_constrained, label: plain_ransac, params: {matcher: plain, estimator: ransac}}
   - {method: harris_surf_constrained, label: plain_msac, params: {matcher: plain, estimator: msac}}
@@ -25,4 +31,4 @@ methods:
   - {method: harris_surf_constrained, label: constrained_msac, params: {matcher: constrained, estimator: msac}}
   - {method: harris_surf_constrained, label: constrained_mlesac, params: {matcher: constrained, estimator: mlesac}}
 profiles:   # scripts/reproduce.py --quick
-  quick: {max_frames: 8}
+  quick: {datasets: [synthetic_s105], max_frames: 8}

@@ -55,15 +55,9 @@ methods:
   - method: pcl_ndt
     label: pcl_ndt_constant_velocity
     params: {prior: constant_velocity}
-published:
-  - method: open3d_icp_point_to_plane
-    dataset: fr1_xyz
-    metric: ate_rmse_m
-    value: 0.0589
-    source: "third-party report quoted in the comparison's specification (not a paper): Open3D point-to-plane ICP, frame to frame, full fr1/xyz"
 profiles:
-  # scripts/reproduce.py: the share of this comparison that fits its 30 minutes on 2 cores (every method,
-  # parallel only); the full run (both thread counts, every dataset) takes about 75 minutes.
+  # scripts/reproduce.py: the share of this comparison it runs (every method, parallel only, the shorter
+  # datasets); the full run is both thread counts on every dataset.
   reproduce: {threads: [2], datasets: [fr1_xyz_stride5, fr1_desk_9frames, redwood_5frames]}
   quick: {threads: [2], datasets: [fr1_desk_9frames, redwood_5frames]}
   # Tune vs test split, every method (the tune/test table of the fair-inputs work): the fr1/xyz halves, about 9 minutes on 2

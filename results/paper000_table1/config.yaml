@@ -9,6 +9,9 @@ name: paper000_table1
 seed: 1
 threads: [1, 2]
 repeats: 3
+# The frames are decoded inside the timed cells, in parallel like the rest of the pipeline, as the paper times
+# its whole pipeline (harness/io/frame_cache.hpp serves the other experiments).
+frame_cache: false
 allocator: {trim_threshold: 1073741824, mmap_threshold: 33554432}
 datasets:
   - {name: fr1_xyz_n02, data: tum_fr1_xyz, stride: 5, frames: "0:10"}
