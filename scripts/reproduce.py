@@ -8,7 +8,7 @@ the numbers differ. Every number in the report is read from a results file; the 
 
   full:    results/<experiment>/ (the committed reference runs, overwritten) and paper/REPRODUCTION.md, with
            paper/REPRODUCTION.html beside it (the same text as a page: sortable tables, no network);
-           about 50 minutes on 2 vCPUs (results/reproduce_times.csv has each step's)
+           about 2 hours on 2 vCPUs (results/reproduce_times.csv has each step's)
   --quick: each experiment's `quick` profile into results/quick/<experiment>/ and
            results/quick/REPRODUCTION.md; a few minutes
 
