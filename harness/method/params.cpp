@@ -133,7 +133,8 @@ RawParams resolve_params(const std::string& method, const std::vector<ParamSpec>
   std::vector<std::string> names;
   for (const auto& s : specs) names.push_back(s.name);
   for (const auto& [name, value] : given) {
-    auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == name; });
+    const std::string& key = name;  // C++17 lambdas cannot capture a structured binding (clang refuses it)
+    auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
     if (it == specs.end()) throw ConfigError(unknown_parameter_message(method, name, names));
     if (const std::string why = invalid_because(*it, value); !why.empty())
       throw ConfigError(invalid_parameter_message(method, name, value, why));

@@ -190,7 +190,8 @@ std::string mesher_comparison_text(const MeshFiles& f, const std::string& datase
     std::vector<std::string> cells = {method, a, b};
     for (const std::string reference : {"ref", "true"}) {
       if (reference == "true" && !truth) continue;
-      auto get = [&](const char* m) { return rows.count({reference, m}) ? rows.at({reference, m}) : nullptr; };
+      const auto& of_map = rows;  // C++17 lambdas cannot capture a structured binding (clang refuses it)
+      auto get = [&](const char* m) { return of_map.count({reference, m}) ? of_map.at({reference, m}) : nullptr; };
       const Row *acc = get("acc_mean_m"), *f2 = get("fscore_2cm");
       cells.insert(cells.end(), {difference(c, acc, 100, 2), favoured(c, acc, a, b), difference(c, f2, 1, 3),
                                  favoured(c, f2, a, b)});
