@@ -35,9 +35,9 @@ inline WarpedPair warp(const cv::Mat& a, double angle_deg, double scale, double 
 }
 
 struct FeatureScores {
-  double repeatability = 0;  ///< keypoints re-detected within 2.5 px / min(count A, count B), common region
-  double matching_score = 0; ///< correct mutual ratio-test matches / min(count A, count B)
-  double precision = 0;      ///< correct / all ratio-test matches
+  double repeatability = 0;   ///< keypoints re-detected within 2.5 px / min(count A, count B), common region
+  double matching_score = 0;  ///< correct mutual ratio-test matches / min(count A, count B)
+  double precision = 0;       ///< correct / all ratio-test matches
   int keypoints_a = 0, keypoints_b = 0, matches = 0, correct = 0;
 };
 

@@ -25,7 +25,7 @@ inline Pose motion(const Eigen::Vector3d& axis_angle, const Eigen::Vector3d& t) 
 
 /// Open3D's answer for the same graph and settings (reference node 0).
 inline PoseGraphOptimiser::Result open3d_answer(const PoseGraphOptimiser& opt, const std::vector<Pose>& initial,
-                                         const std::vector<PoseGraphEdge>& edges) {
+                                                const std::vector<PoseGraphEdge>& edges) {
   namespace o3r = open3d::pipelines::registration;
   open3d::utility::SetVerbosityLevel(open3d::utility::VerbosityLevel::Error);
   o3r::PoseGraph graph;
@@ -35,8 +35,8 @@ inline PoseGraphOptimiser::Result open3d_answer(const PoseGraphOptimiser& opt, c
                               1.0);
   const o3r::GlobalOptimizationOption option(opt.setting.max_correspondence_distance, opt.setting.edge_prune_threshold,
                                              opt.setting.preference_loop_closure, 0);
-  o3r::GlobalOptimization(graph, o3r::GlobalOptimizationLevenbergMarquardt(), o3r::GlobalOptimizationConvergenceCriteria(),
-                          option);
+  o3r::GlobalOptimization(graph, o3r::GlobalOptimizationLevenbergMarquardt(),
+                          o3r::GlobalOptimizationConvergenceCriteria(), option);
   PoseGraphOptimiser::Result r;
   for (const auto& n : graph.nodes_) {
     Pose p;

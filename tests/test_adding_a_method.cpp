@@ -6,11 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include "algorithms/methods.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/csv.hpp"
-#include "harness/report/report.hpp"
-#include "algorithms/methods.hpp"
 #include "harness/registry/registry.hpp"
+#include "harness/report/report.hpp"
 #include "harness/runner/run_experiment.hpp"
 #include "test_support.hpp"
 
@@ -29,9 +29,9 @@ class IdentityMotion final : public RegistrationMethod {
     double min_valid_depth = 0.5;
   };
   static const ParamTable<Setting>& parameters() {  // one line per parameter
-    static const auto t = ParamTable<Setting>(kKey).add("min_valid_depth", RGBD_FIELD(min_valid_depth),
-                                                        "fraction of valid depth pixels required", tuned::kDesign,
-                                                        Range::in(0, 1));
+    static const auto t =
+        ParamTable<Setting>(kKey).add("min_valid_depth", RGBD_FIELD(min_valid_depth),
+                                      "fraction of valid depth pixels required", tuned::kDesign, Range::in(0, 1));
     return t;
   }
   IdentityMotion() : IdentityMotion(Setting{}) {}
@@ -77,7 +77,8 @@ methods:
     params: {min_valid_depth: 0.2}
   - method: template_centroid_icp
     params: {pixel_stride: 8}
-)", "add_a_method.yaml", resolve_data_root(), out + "/data");
+)",
+                                         "add_a_method.yaml", resolve_data_root(), out + "/data");
   ExperimentFlags flags;
   flags.progress = false;
   flags.report = write_run_report;  // report.md, as the command line writes it after the tables
@@ -112,8 +113,11 @@ TEST(AddingAMethod, ConfigParameterErrorsNameMethodParameterAndAcceptedOnes) {
   registry.add<IdentityMotion>();
   const std::string out = test::scratch_dir("results");
   auto run = [&](const std::string& params) -> std::string {
-    const Experiment ex = parse_experiment("datasets: [{path: /nonexistent}]\nmethods:\n  - method: test_identity_motion\n"
-                                           "    params: " + params + "\n", "bad.yaml", "", out);
+    const Experiment ex = parse_experiment(
+        "datasets: [{path: /nonexistent}]\nmethods:\n  - method: test_identity_motion\n"
+        "    params: " +
+            params + "\n",
+        "bad.yaml", "", out);
     try {
       run_experiment(ex, registry, out, ExperimentFlags{});
     } catch (const ConfigError& e) {

@@ -80,6 +80,4 @@ TEST(TumList, TooFewFieldsIsAnError) {
   EXPECT_THROW(read_tum_list(path, 7), InputError);
 }
 
-TEST(TumList, MissingFileIsAnError) {
-  EXPECT_THROW(read_tum_list("/nonexistent/rgb.txt", 1), InputError);
-}
+TEST(TumList, MissingFileIsAnError) { EXPECT_THROW(read_tum_list("/nonexistent/rgb.txt", 1), InputError); }

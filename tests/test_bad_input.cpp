@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include "algorithms/methods.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/dataset.hpp"
-#include "algorithms/methods.hpp"
 #include "harness/registry/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "test_support.hpp"
@@ -92,7 +92,8 @@ TEST(BadInput, AllZeroDepthFailsThePairWithAReason) {
   const CellResult r = run_sift(dir);
   ASSERT_EQ(r.pairs.size(), 5u);
   EXPECT_FALSE(r.pairs[1].result.ok);  // (1, 2)
-  EXPECT_NE(r.pairs[1].result.failure.find("only 0 matches with depth"), std::string::npos) << r.pairs[1].result.failure;
+  EXPECT_NE(r.pairs[1].result.failure.find("only 0 matches with depth"), std::string::npos)
+      << r.pairs[1].result.failure;
   EXPECT_FALSE(r.pairs[2].result.ok);  // (2, 3)
   EXPECT_TRUE(r.pairs[0].result.ok);
   EXPECT_TRUE(r.pairs[3].result.ok);

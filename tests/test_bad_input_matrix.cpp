@@ -11,12 +11,12 @@
 
 #include "algorithms/blocks/estimate/rigid_transform.hpp"
 #include "algorithms/blocks/meshing/cloud_io.hpp"
+#include "algorithms/methods.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/dataset.hpp"
 #include "harness/io/image_io.hpp"
 #include "harness/io/ply_writer.hpp"
 #include "harness/io/trajectory_io.hpp"
-#include "algorithms/methods.hpp"
 #include "harness/registry/registry.hpp"
 #include "harness/synth/generator.hpp"
 #include "test_support.hpp"
@@ -100,13 +100,18 @@ TEST(BadInputMatrix, TrajectoryLinesAreReadAsTheTumToolsReadThem) {
 TEST(BadInputMatrix, NonFinitePointsInACloudAreDroppedAndAnAllNanCloudIsNamed) {
   const std::string dir = test::scratch_dir("cloud");
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
-  write_ply(dir + "/mixed.ply", {{Eigen::Vector3f(0, 0, 1)}, {Eigen::Vector3f(nan, 0, 1)}, {Eigen::Vector3f(0, inf, 1)}});
+  write_ply(dir + "/mixed.ply",
+            {{Eigen::Vector3f(0, 0, 1)}, {Eigen::Vector3f(nan, 0, 1)}, {Eigen::Vector3f(0, inf, 1)}});
   EXPECT_EQ(blocks::read_colored_cloud(dir + "/mixed.ply").size(), 1u);
   write_ply(dir + "/nan.ply", {{Eigen::Vector3f(nan, nan, nan)}});
-  EXPECT_NE(input_error([&] { blocks::read_colored_cloud(dir + "/nan.ply"); }).find("nan.ply: the cloud holds no finite point"),
+  EXPECT_NE(input_error([&] {
+              blocks::read_colored_cloud(dir + "/nan.ply");
+            }).find("nan.ply: the cloud holds no finite point"),
             std::string::npos);
   write(dir + "/words.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\nhello\n");
-  EXPECT_NE(input_error([&] { blocks::read_colored_cloud(dir + "/words.ply"); }).find("words.ply: not a readable point cloud"),
+  EXPECT_NE(input_error([&] {
+              blocks::read_colored_cloud(dir + "/words.ply");
+            }).find("words.ply: not a readable point cloud"),
             std::string::npos);
 }
 

@@ -13,8 +13,8 @@
 #include "harness/io/csv.hpp"
 #include "harness/registry/registry.hpp"
 #include "harness/runner/run_experiment.hpp"
-#include "tests/external/noop_method.hpp"
 #include "test_support.hpp"
+#include "tests/external/noop_method.hpp"
 
 namespace rgbd {
 namespace {
@@ -59,9 +59,10 @@ TEST(BadInputAtScale, TwoThousandFramesWithOnePercentUnreadableCompleteNamingEac
   ASSERT_EQ(bad.size(), kFrames / 100);
   Registry reg;
   reg.add<NoopMethod>();  // the camera never moves: the identity is every pair's truth
-  const Experiment ex = parse_experiment("name: bad_input_scale\nthreads: [2]\ndatasets:\n  - {name: big, path: " + seq +
-                                             "}\nmethods:\n  - method: noop\n",
-                                         "bad_input_scale.yaml", "", out + "/data");
+  const Experiment ex =
+      parse_experiment("name: bad_input_scale\nthreads: [2]\ndatasets:\n  - {name: big, path: " + seq +
+                           "}\nmethods:\n  - method: noop\n",
+                       "bad_input_scale.yaml", "", out + "/data");
   ExperimentFlags flags;
   flags.progress = false;
   flags.frame_cache = std::make_shared<FrameCache>(dir + "/cache", uint64_t(1) << 30);

@@ -10,15 +10,15 @@
 
 #include <gtest/gtest.h>
 
+#include "algorithms/methods.hpp"
 #include "harness/core/error.hpp"
-#include "harness/io/dataset.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/io/dataset.hpp"
+#include "harness/registry/registry.hpp"
+#include "harness/report/comparison.hpp"
 #include "harness/results/experiment.hpp"
 #include "harness/runner/pairwise.hpp"
-#include "algorithms/methods.hpp"
-#include "harness/registry/registry.hpp"
 #include "harness/runner/runner.hpp"
-#include "harness/report/comparison.hpp"
 #include "test_support.hpp"
 
 using namespace rgbd;
@@ -28,9 +28,9 @@ namespace {
 struct Baseline {
   std::string key;
   std::map<std::string, std::string> params;
-  double max_ate_m;            ///< measured on all 8 frames (when the baselines were added) plus ~30%; the first 5 frames
-                               ///< measure below every bound (0.08-6.9 cm here, e.g. fpfh_ransac_icp 1.64 cm, fgr 6.91 cm)
-  double min_success = 1.0;    ///< fraction of pairs within 5 cm / 2 deg of ground truth
+  double max_ate_m;  ///< measured on all 8 frames (when the baselines were added) plus ~30%; the first 5 frames
+                     ///< measure below every bound (0.08-6.9 cm here, e.g. fpfh_ransac_icp 1.64 cm, fgr 6.91 cm)
+  double min_success = 1.0;  ///< fraction of pairs within 5 cm / 2 deg of ground truth
 };
 
 void PrintTo(const Baseline& b, std::ostream* os) { *os << b.key; }
@@ -67,11 +67,13 @@ TEST_P(BaselineOnSynthetic, IsAccurateAndThreadIndependent) {
   const CellResult serial = run(b, 1), parallel = run(b, 2);
   ASSERT_TRUE(parallel.ate) << parallel.metrics_note;
   ASSERT_EQ(parallel.trajectory.size(), kBaselineFrames);
-  std::cout << b.key << " synthetic " << kBaselineFrames << " frames: ATE RMSE " << parallel.ate->error.rmse * 100 << " cm\n";
+  std::cout << b.key << " synthetic " << kBaselineFrames << " frames: ATE RMSE " << parallel.ate->error.rmse * 100
+            << " cm\n";
   EXPECT_LT(parallel.ate->error.rmse, b.max_ate_m);
   size_t ok = 0;
   for (const auto& p : parallel.pairs) ok += p.gt_success;
-  EXPECT_GE(double(ok), b.min_success * double(parallel.pairs.size())) << ok << " of " << parallel.pairs.size() << " pairs";
+  EXPECT_GE(double(ok), b.min_success * double(parallel.pairs.size()))
+      << ok << " of " << parallel.pairs.size() << " pairs";
   ASSERT_EQ(serial.trajectory.size(), parallel.trajectory.size());
   for (size_t i = 0; i < serial.trajectory.size(); ++i)
     EXPECT_EQ(serial.trajectory[i].pose.matrix(), parallel.trajectory[i].pose.matrix()) << "frame " << i;
@@ -82,7 +84,8 @@ INSTANTIATE_TEST_SUITE_P(
     Libraries, BaselineOnSynthetic,
     // The purely geometric ICPs drift on this noisy synthetic room (2-4.5 cm per pair, measured), far
     // more than on fr1/xyz; the photometric ones and GICP stay under 1 cm per pair.
-    ::testing::Values(Baseline{"open3d_rgbd_odometry", {}, 0.02}, Baseline{"open3d_rgbd_odometry", {{"jacobian", "color"}}, 0.02},
+    ::testing::Values(Baseline{"open3d_rgbd_odometry", {}, 0.02},
+                      Baseline{"open3d_rgbd_odometry", {{"jacobian", "color"}}, 0.02},
                       Baseline{"open3d_icp_point_to_plane", {}, 0.075}, Baseline{"open3d_colored_icp", {}, 0.02},
                       Baseline{"open3d_fpfh_ransac_icp", {}, 0.02}, Baseline{"open3d_fgr", {}, 0.08, 0.5},
                       Baseline{"pcl_icp_point_to_point", {}, 0.045}, Baseline{"pcl_icp_point_to_plane", {}, 0.065},
@@ -102,10 +105,12 @@ TEST(Baselines, LocalMethodsStartFromTheGivenGuess) {
   Pose guess = Pose::Identity();
   guess.translation() = Eigen::Vector3d(0.3, -0.2, 0.1);
   guess.linear() = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  for (const char* key : {"pcl_icp_point_to_point", "pcl_icp_point_to_plane", "pcl_gicp", "open3d_icp_point_to_plane"}) {
+  for (const char* key :
+       {"pcl_icp_point_to_point", "pcl_icp_point_to_plane", "pcl_gicp", "open3d_icp_point_to_plane"}) {
     const auto m = reg.create(key, {{"max_correspondence_distance", "1e-6"}});
     StageTimes t;
-    const auto a = m->prepare(load_frame(seq, 0), seq.intrinsics, t), b = m->prepare(load_frame(seq, 1), seq.intrinsics, t);
+    const auto a = m->prepare(load_frame(seq, 0), seq.intrinsics, t),
+               b = m->prepare(load_frame(seq, 1), seq.intrinsics, t);
     PairContext ctx{0, 1, 1, &seq.intrinsics};
     ctx.initial_guess = guess;
     const PairResult r = m->register_pair(*a, *b, ctx);
@@ -118,12 +123,14 @@ TEST(Baselines, ConstantVelocityPriorIsSequentialAndUsesThePreviousPair) {
   Registry reg;
   register_builtin_methods(reg);
   EXPECT_FALSE(reg.create("pcl_icp_point_to_point", {})->sequential());
-  const auto m = reg.create("pcl_icp_point_to_point", {{"prior", "constant_velocity"}, {"max_correspondence_distance", "1e-6"}});
+  const auto m =
+      reg.create("pcl_icp_point_to_point", {{"prior", "constant_velocity"}, {"max_correspondence_distance", "1e-6"}});
   EXPECT_TRUE(m->sequential());
   EXPECT_TRUE(reg.create("open3d_fgr", {})->sequential()) << "one process-wide generator: pairs in order";
   const Sequence seq = open_dataset(synthetic8());
   StageTimes t;
-  const auto a = m->prepare(load_frame(seq, 0), seq.intrinsics, t), b = m->prepare(load_frame(seq, 1), seq.intrinsics, t);
+  const auto a = m->prepare(load_frame(seq, 0), seq.intrinsics, t),
+             b = m->prepare(load_frame(seq, 1), seq.intrinsics, t);
   PairResult previous;
   previous.ok = true;
   previous.T_target_source.translation() = Eigen::Vector3d(0.01, 0.02, 0.03);
@@ -164,10 +171,13 @@ TEST(Pairwise, PerturbationHasTheRequestedMagnitudeAndFollowsTheSeed) {
 }
 
 TEST(Pairwise, BenchmarkRowsQuantilesAndThreadIndependence) {
-  const std::string yaml = "name: pw\nseed: 3\npairwise: {pairs: 2, gap: 2, draws: 2, magnitudes: "
-                           "[{trans_m: 0, rot_deg: 0}, {trans_m: 0.02, rot_deg: 1}]}\n"
-                           "datasets:\n  - {name: syn, path: \"" + synthetic8() + "\"}\n"
-                           "methods:\n  - method: pcl_gicp\n  - method: open3d_fgr\n";
+  const std::string yaml =
+      "name: pw\nseed: 3\npairwise: {pairs: 2, gap: 2, draws: 2, magnitudes: "
+      "[{trans_m: 0, rot_deg: 0}, {trans_m: 0.02, rot_deg: 1}]}\n"
+      "datasets:\n  - {name: syn, path: \"" +
+      synthetic8() +
+      "\"}\n"
+      "methods:\n  - method: pcl_gicp\n  - method: open3d_fgr\n";
   const Experiment ex = parse_experiment(yaml, "test", "", "");
   Registry reg;
   register_builtin_methods(reg);
@@ -194,7 +204,8 @@ TEST(Pairwise, BenchmarkRowsQuantilesAndThreadIndependence) {
     if (a.rows[i][method] == "pcl_gicp")  // a local method: back to ground truth from 2 cm / 1 deg away
       EXPECT_LT(parse_number(a.rows[i][err]), 5.0) << "row " << i << " (the success threshold)";
   }
-  const Experiment none = parse_experiment("name: x\ndatasets: [{path: /x}]\nmethods: [{method: pcl_gicp}]\n", "t", "", "");
+  const Experiment none =
+      parse_experiment("name: x\ndatasets: [{path: /x}]\nmethods: [{method: pcl_gicp}]\n", "t", "", "");
   EXPECT_THROW(run_pairwise(none, reg, test::scratch_dir("none"), {}), ConfigError);
   // A cell step's section (a fused map) is refused with one line, not ignored.
   const Experiment mapped = parse_experiment(yaml + "map: {voxel: 0.01}\n", "test", "", "");
@@ -202,16 +213,20 @@ TEST(Pairwise, BenchmarkRowsQuantilesAndThreadIndependence) {
     run_pairwise(mapped, reg, test::scratch_dir("mapped"), {});
     ADD_FAILURE() << "pairwise ran an experiment with a map section";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("test.map: `rgbd-bench pairwise` runs no cell step"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("test.map: `rgbd-bench pairwise` runs no cell step"), std::string::npos)
+        << e.what();
   }
 }
 
 TEST(Pairwise, ASweepPutsItsParameterAndValueInBothTables) {
-  const std::string yaml = "name: pw_sweep\nseed: 3\npairwise: {pairs: 2, gap: 2, draws: 1, magnitudes: "
-                           "[{trans_m: 0.02, rot_deg: 1}]}\n"
-                           "datasets:\n  - {name: syn, path: \"" + synthetic8() + "\"}\n"
-                           "methods:\n  - {method: template_centroid_icp, label: t}\n"
-                           "  - {method: template_centroid_icp, label: t, sweep: {parameter: max_iterations, values: [5, 10]}}\n";
+  const std::string yaml =
+      "name: pw_sweep\nseed: 3\npairwise: {pairs: 2, gap: 2, draws: 1, magnitudes: "
+      "[{trans_m: 0.02, rot_deg: 1}]}\n"
+      "datasets:\n  - {name: syn, path: \"" +
+      synthetic8() +
+      "\"}\n"
+      "methods:\n  - {method: template_centroid_icp, label: t}\n"
+      "  - {method: template_centroid_icp, label: t, sweep: {parameter: max_iterations, values: [5, 10]}}\n";
   const Experiment ex = parse_experiment(yaml, "test", "", "");
   Registry reg;
   register_builtin_methods(reg);

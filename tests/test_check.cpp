@@ -7,14 +7,14 @@
 #include <thread>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
+#include "algorithms/methods.hpp"
+#include "harness/registry/registry.hpp"
 #include "harness/report/check.hpp"
 #include "harness/report/leaderboard.hpp"
 #include "harness/results/results_summary.hpp"
-#include "algorithms/methods.hpp"
-#include "harness/registry/registry.hpp"
 #include "harness/runner/run_experiment.hpp"
 #include "test_support.hpp"
 
@@ -78,7 +78,8 @@ datasets:
     synthetic: {scene: room-4x5, frames: 8, seed: 31}
 methods:
   - method: gated
-    params: {corrupt: )") + (corrupt ? "true" : "false") + "}\n",
+    params: {corrupt: )") + (corrupt ? "true" : "false") +
+                                             "}\n",
                                          "gate_test.yaml", "", out + "/data");
   ExperimentFlags flags;
   flags.progress = false;
@@ -158,10 +159,11 @@ TEST(CiGate, ThreadDependenceMissingRunsUnrecordedRunsAndSlowParallelRunsFail) {
                                       "a,d,1,0,ok,0.010000,1.0,12.0\n"
                                       "a,d,2,0,ok,0.010100,1.0,10.0\n"
                                       "c,d,1,0,ok,0.5,0.5,1.0\n";
-  std::ofstream(dir + "/expect.yaml") << "tolerance: {relative: 0.5, absolute: {ate_rmse_m: 0.1}}\n"
-                                         "cells:\n"
-                                         "  - {method: a, dataset: d, ate_rmse_m: 0.01, success_rate: 1.0, min_speedup: 1.6}\n"
-                                         "  - {method: b, dataset: d, ate_rmse_m: 0.01}\n";
+  std::ofstream(dir + "/expect.yaml")
+      << "tolerance: {relative: 0.5, absolute: {ate_rmse_m: 0.1}}\n"
+         "cells:\n"
+         "  - {method: a, dataset: d, ate_rmse_m: 0.01, success_rate: 1.0, min_speedup: 1.6}\n"
+         "  - {method: b, dataset: d, ate_rmse_m: 0.01}\n";
   const CheckOutcome o = check_results(dir, dir + "/expect.yaml");
   EXPECT_NE(o.table.find("| a | d | ate_rmse_m @ 2 threads |"), std::string::npos) << o.table;
   EXPECT_NE(o.table.find("FAIL: differs from the serial run"), std::string::npos);
@@ -178,19 +180,20 @@ TEST(CiGate, TheSpeedupIsTheMedianOfEachRepeatsOwnRatioSoOneBurstOfLoadDoesNotDe
   const std::string dir = test::scratch_dir("paired");
   // CI's times for one cell: a burst of load hit repeat 1's 2-thread run and repeat 2's serial run. By the
   // medians 9.49 / 6.69 = 1.42x (below 1.6); the repeats' own ratios are 1.91, 1.34 and 1.99 (median 1.91).
-  std::ofstream(dir + "/runs.csv") << "method,dataset,threads,repeat,status,ate_rmse_m,pairs_gt_ok,pairs_with_gt,frames_per_s,total_s\n"
-                                      "a,d,1,0,ok,0.01,9,9,1.2,8.30118\n"
-                                      "a,d,2,0,ok,0.01,9,9,2.3,4.35146\n"
-                                      "a,d,1,1,ok,0.01,9,9,1.1,9.48869\n"
-                                      "a,d,2,1,ok,0.01,9,9,1.4,7.07864\n"
-                                      "a,d,1,2,ok,0.01,9,9,0.8,13.311\n"
-                                      "a,d,2,2,ok,0.01,9,9,1.5,6.6949\n"
-                                      "b,d,1,0,ok,0.01,9,9,1.0,10.0\n"
-                                      "b,d,2,0,ok,0.01,9,9,1.1,9.0\n"
-                                      "b,d,1,1,ok,0.01,9,9,1.0,10.0\n"
-                                      "b,d,2,1,ok,0.01,9,9,2.5,4.0\n"
-                                      "b,d,1,2,ok,0.01,9,9,1.0,10.0\n"
-                                      "b,d,2,2,ok,0.01,9,9,1.1,9.5\n";
+  std::ofstream(dir + "/runs.csv")
+      << "method,dataset,threads,repeat,status,ate_rmse_m,pairs_gt_ok,pairs_with_gt,frames_per_s,total_s\n"
+         "a,d,1,0,ok,0.01,9,9,1.2,8.30118\n"
+         "a,d,2,0,ok,0.01,9,9,2.3,4.35146\n"
+         "a,d,1,1,ok,0.01,9,9,1.1,9.48869\n"
+         "a,d,2,1,ok,0.01,9,9,1.4,7.07864\n"
+         "a,d,1,2,ok,0.01,9,9,0.8,13.311\n"
+         "a,d,2,2,ok,0.01,9,9,1.5,6.6949\n"
+         "b,d,1,0,ok,0.01,9,9,1.0,10.0\n"
+         "b,d,2,0,ok,0.01,9,9,1.1,9.0\n"
+         "b,d,1,1,ok,0.01,9,9,1.0,10.0\n"
+         "b,d,2,1,ok,0.01,9,9,2.5,4.0\n"
+         "b,d,1,2,ok,0.01,9,9,1.0,10.0\n"
+         "b,d,2,2,ok,0.01,9,9,1.1,9.5\n";
   std::ofstream(dir + "/expect.yaml") << "cells:\n"
                                          "  - {method: a, dataset: d, ate_rmse_m: 0.01, min_speedup: 1.6}\n"
                                          "  - {method: b, dataset: d, ate_rmse_m: 0.01, min_speedup: 1.6}\n";
@@ -210,11 +213,15 @@ TEST(CiGate, TheSpeedupIsTheMedianOfEachRepeatsOwnRatioSoOneBurstOfLoadDoesNotDe
   for (size_t i = 0; i < 2; ++i) {
     const double from_summary = summary["speedups"][i]["speedup"].get<double>();
     const std::string& method = summary["speedups"][i]["method"].get_ref<const std::string&>();
-    const auto row = std::find_if(board.begin(), board.end(), [&](const LeaderboardRow& r) { return r.method == method; });
+    const auto row =
+        std::find_if(board.begin(), board.end(), [&](const LeaderboardRow& r) { return r.method == method; });
     ASSERT_NE(row, board.end()) << method;
     EXPECT_EQ(row->speedup, from_summary) << method;
-    EXPECT_NE(o.table.find("| " + method + " | d | speedup (2 threads) | 1.600000 | " + format_fixed(from_summary, 6) + " |"),
-              std::string::npos) << method << "\n" << o.table;
+    EXPECT_NE(
+        o.table.find("| " + method + " | d | speedup (2 threads) | 1.600000 | " + format_fixed(from_summary, 6) + " |"),
+        std::string::npos)
+        << method << "\n"
+        << o.table;
   }
 }
 
@@ -227,12 +234,13 @@ TEST(CiGate, APlantedSlowdownOfThirtyPercentPerFrameFails) {
   run_timed(dir);
   const std::string good = dir + "/good", slow = dir + "/slow";
   {  // the CI gate's time section (its tolerance) with this test's reference, then the ratios recorded under it
-    std::ofstream(expect) << "time:\n  reference: template_centroid_icp\n  tolerance: " << ci["time"]["tolerance"].as<double>()
-                          << "\ncells: []\n";
+    std::ofstream(expect) << "time:\n  reference: template_centroid_icp\n  tolerance: "
+                          << ci["time"]["tolerance"].as<double>() << "\ncells: []\n";
   }
   update_expectations(good, expect);
   YAML::Node y = YAML::LoadFile(expect);
-  EXPECT_EQ(y["time"]["tolerance"].as<double>(), ci["time"]["tolerance"].as<double>()) << "re-recording lost the tolerance";
+  EXPECT_EQ(y["time"]["tolerance"].as<double>(), ci["time"]["tolerance"].as<double>())
+      << "re-recording lost the tolerance";
   for (auto cell : y["cells"]) cell["min_speedup"] = YAML::Node();  // one thread count: no speedup to check
   std::ofstream(expect) << y;
   const CheckOutcome self = check_results(good, expect);

@@ -39,7 +39,7 @@ double beta(Rng& r, double mean, double concentration) {
 }
 
 struct Shape {
-  std::string name, model;  ///< the registry's shape, and what the model draws
+  std::string name, model;           ///< the registry's shape, and what the model draws
   std::function<double(Rng&)> unit;  ///< one unit's value, computed from its simulated items
 };
 
@@ -56,7 +56,8 @@ std::vector<Shape> shapes() {
          for (int i = 0; i < 10; ++i) sum += std::abs(normal(r, 0, s));
          return sum / 10;
        }},
-      {"paired_difference", "39 pairs, each arm failing 30%, effect skewed (gamma 2) + t(3) noise; median over both estimated",
+      {"paired_difference",
+       "39 pairs, each arm failing 30%, effect skewed (gamma 2) + t(3) noise; median over both estimated",
        [](Rng& r) {
          const double effect = -2 + 3 * (gamma(r, 2, 1) - 2) / std::sqrt(2.0);
          std::vector<double> d;
@@ -101,7 +102,8 @@ std::vector<Shape> shapes() {
        [](Rng& r) {
          const double ratio = normal(r, 1.95, 0.03);
          std::vector<double> reps;
-         for (int k = 0; k < 3; ++k) reps.push_back(ratio * std::exp(normal(r, 0, 0.04)) * (uniform(r) < 0.1 ? 0.7 : 1));
+         for (int k = 0; k < 3; ++k)
+           reps.push_back(ratio * std::exp(normal(r, 0, 0.04)) * (uniform(r) < 0.1 ? 0.7 : 1));
          return median(reps);
        }},
   };
@@ -189,8 +191,8 @@ TEST(ClaimCoverage, TheDeclaredIntervalCoversAtLeast93PercentAtTheRegistrysUnitC
     for (size_t n : it->second) {
       const Row row = simulate(shape, n, seed += 10);
       const std::string declared = n >= kMinClaimUnits ? percent(row.declared) : "no interval";
-      table += "| " + row.shape + " | " + row.model + " | " + std::to_string(n) + " | " + declared +
-               " | " + percent(row.t_mean) + " | " + percent(row.bootstrap3) + " |\n";
+      table += "| " + row.shape + " | " + row.model + " | " + std::to_string(n) + " | " + declared + " | " +
+               percent(row.t_mean) + " | " + percent(row.bootstrap3) + " |\n";
       if (n >= kMinClaimUnits)
         EXPECT_GE(row.declared, 0.93) << shape.name << " (" << shape.model << ") at " << n << " units";
       else

@@ -29,13 +29,14 @@ void write(const fs::path& path, const std::string& text) {
 void planted_config(const fs::path& dir, const std::vector<int>& seeds) {
   std::string yaml = "name: planted\ndatasets:\n";
   for (int s : seeds)
-    yaml += "  - {name: synthetic_s" + std::to_string(s) + ", synthetic: {scene: room-4x5, frames: 10, seed: " +
-            std::to_string(s) + "}}\n";
+    yaml += "  - {name: synthetic_s" + std::to_string(s) +
+            ", synthetic: {scene: room-4x5, frames: 10, seed: " + std::to_string(s) + "}}\n";
   yaml += "methods: [{method: a}, {method: b}]\n";
   write(dir / "config.yaml", yaml);
 }
 
-const char* kPairsHeader = "method,dataset,threads,repeat,target,source,method_ok,has_gt,trans_err_cm,gt_ok,matches,gt_outliers\n";
+const char* kPairsHeader =
+    "method,dataset,threads,repeat,target,source,method_ok,has_gt,trans_err_cm,gt_ok,matches,gt_outliers\n";
 
 std::string pair_line(const std::string& method, int seed, int pair, bool ok, double err, bool in_bounds) {
   return method + ",synthetic_s" + std::to_string(seed) + ",1,0," + std::to_string(pair) + "," +
@@ -98,10 +99,12 @@ TEST(ClaimsRegistry, MalformedEntriesAreRefusedWithTheirName) {
   const auto problems = validate_claims({registry_with(unknown)}, [](const std::string&) { return true; });
   ASSERT_FALSE(problems.empty());
   EXPECT_NE(problems[0].find("no_such_measure"), std::string::npos);
-  const auto off_split = validate_claims({registry_with(kCentral)}, [](const std::string& u) { return u != "synthetic:107"; });
+  const auto off_split =
+      validate_claims({registry_with(kCentral)}, [](const std::string& u) { return u != "synthetic:107"; });
   ASSERT_EQ(off_split.size(), 1u);
   EXPECT_NE(off_split[0].find("synthetic:107"), std::string::npos);
-  EXPECT_EQ(expand_units("synthetic:105:108"), (std::vector<std::string>{"synthetic:105", "synthetic:106", "synthetic:107"}));
+  EXPECT_EQ(expand_units("synthetic:105:108"),
+            (std::vector<std::string>{"synthetic:105", "synthetic:106", "synthetic:107"}));
 }
 
 TEST(ClaimsDecide, AnIntervalTouchingTheBoundIsInconclusive) {
@@ -131,17 +134,21 @@ TEST(ClaimsDecide, AVerdictCannotGainFromMissingData) {
   EXPECT_EQ(paper_verdict({outcome("a", true, Decision::Holds), outcome("b", true, Decision::Holds)}, false).first,
             "reproduced");
   // A central claim with no data caps the verdict, and the verdict names it.
-  const auto capped = paper_verdict({outcome("a", true, Decision::Holds), outcome("b", true, Decision::Untestable)}, false);
+  const auto capped =
+      paper_verdict({outcome("a", true, Decision::Holds), outcome("b", true, Decision::Untestable)}, false);
   EXPECT_EQ(capped.first, "reproduced in part");
   EXPECT_NE(capped.second.find("b (untestable)"), std::string::npos);
   // Post hoc: decided, not counted, so it caps too.
-  EXPECT_EQ(paper_verdict({outcome("a", true, Decision::Holds), outcome("b", true, Decision::Holds, false)}, false).first,
-            "reproduced in part");
+  EXPECT_EQ(
+      paper_verdict({outcome("a", true, Decision::Holds), outcome("b", true, Decision::Holds, false)}, false).first,
+      "reproduced in part");
   EXPECT_EQ(paper_verdict({outcome("a", true, Decision::Fails), outcome("b", true, Decision::Untestable)}, false).first,
             "not reproduced");
-  EXPECT_EQ(paper_verdict({outcome("a", true, Decision::Untestable), outcome("s", false, Decision::Holds)}, false).first,
-            "not testable here");
-  EXPECT_EQ(paper_verdict({outcome("a", true, Decision::Holds)}, true).first, "cut-down run (a quick profile), reproduced");
+  EXPECT_EQ(
+      paper_verdict({outcome("a", true, Decision::Untestable), outcome("s", false, Decision::Holds)}, false).first,
+      "not testable here");
+  EXPECT_EQ(paper_verdict({outcome("a", true, Decision::Holds)}, true).first,
+            "cut-down run (a quick profile), reproduced");
 }
 
 TEST(ClaimsMeasures, AFailedPairChangesNoErrorStatisticOnlyTheFailureCounts) {
@@ -151,7 +158,8 @@ TEST(ClaimsMeasures, AFailedPairChangesNoErrorStatisticOnlyTheFailureCounts) {
   const auto reg = registry_with(kCentral);
   const auto before = measure(reg.claims[0].measure, dir.string(), reg.claims[0].units);
   // Plant a failure: arm a fails a fifth pair of seed 107, which arm b estimated.
-  write(dir / "pairs.csv", planted_pairs() + pair_line("a", 107, 4, false, 0, false) + pair_line("b", 107, 4, true, 9, false));
+  write(dir / "pairs.csv",
+        planted_pairs() + pair_line("a", 107, 4, false, 0, false) + pair_line("b", 107, 4, true, 9, false));
   const auto after = measure(reg.claims[0].measure, dir.string(), reg.claims[0].units);
   ASSERT_EQ(before.values.size(), 5u);
   ASSERT_EQ(after.values.size(), 5u);
@@ -209,14 +217,18 @@ TEST(ClaimsDecide, PlantedPairsDecideTheClaimAndItsFailures) {
 
 /// git in `dir` with a fixed author and the given commit time.
 void git(const fs::path& dir, const std::string& args, const std::string& when = "2026-12-01T00:00:00Z") {
-  const std::string env = "GIT_AUTHOR_NAME=t GIT_AUTHOR_EMAIL=t@t GIT_COMMITTER_NAME=t GIT_COMMITTER_EMAIL=t@t "
-                          "GIT_AUTHOR_DATE=" + when + " GIT_COMMITTER_DATE=" + when + " ";
-  ASSERT_EQ(run_command(env + "git -C " + shell_quoted(dir.string()) + " " + args + " >/dev/null 2>&1").status, 0) << args;
+  const std::string env =
+      "GIT_AUTHOR_NAME=t GIT_AUTHOR_EMAIL=t@t GIT_COMMITTER_NAME=t GIT_COMMITTER_EMAIL=t@t "
+      "GIT_AUTHOR_DATE=" +
+      when + " GIT_COMMITTER_DATE=" + when + " ";
+  ASSERT_EQ(run_command(env + "git -C " + shell_quoted(dir.string()) + " " + args + " >/dev/null 2>&1").status, 0)
+      << args;
 }
 
 std::string meta_json(const std::string& started, int seed) {
-  return "{\"started_utc\": \"" + started + "\", \"config\": \"datasets:\\n  - {name: s, synthetic: {seed: " +
-         std::to_string(seed) + "}}\\nmethods: [{method: a}]\\n\"}";
+  return "{\"started_utc\": \"" + started +
+         "\", \"config\": \"datasets:\\n  - {name: s, synthetic: {seed: " + std::to_string(seed) +
+         "}}\\nmethods: [{method: a}]\\n\"}";
 }
 
 TEST(ClaimsHistory, AClaimRegisteredAfterARunOnItsUnitsIsPostHoc) {

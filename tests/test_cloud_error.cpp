@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/io/dataset.hpp"
 #include "apps/analysis/cloud_error.hpp"
+#include "harness/io/dataset.hpp"
 #include "harness/synth/generator.hpp"
 #include "test_support.hpp"
 

@@ -7,12 +7,12 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/core/error.hpp"
-#include "harness/runner/cluster.hpp"
-#include "harness/io/csv.hpp"
-#include "harness/report/report.hpp"
 #include "algorithms/methods.hpp"
+#include "harness/core/error.hpp"
+#include "harness/io/csv.hpp"
 #include "harness/registry/registry.hpp"
+#include "harness/report/report.hpp"
+#include "harness/runner/cluster.hpp"
 #include "test_support.hpp"
 
 using namespace rgbd;
@@ -66,7 +66,7 @@ TEST(Cluster, CellsRunAloneAndMergeIntoTheTablesOfALocalRun) {
   EXPECT_EQ(run_experiment(experiment(local), reg, local, quiet()), 4u);  // the 4 cells of "gone" fail
   const Experiment ex = experiment(cells);
   for (size_t k : {5u, 0u, 4u, 3u}) run_one_cell(ex, reg, cells, k, quiet());  // any order, one at a time
-  EXPECT_FALSE(std::filesystem::exists(cells + "/runs.csv"));  // tables are merge's job
+  EXPECT_FALSE(std::filesystem::exists(cells + "/runs.csv"));                  // tables are merge's job
   auto states = cell_states(ex, cells, quiet());
   EXPECT_EQ(states[0].state, CellState::Finished);
   EXPECT_EQ(states[1].state, CellState::Missing);
@@ -83,7 +83,8 @@ TEST(Cluster, CellsRunAloneAndMergeIntoTheTablesOfALocalRun) {
   EXPECT_EQ(m.failed, 1u);
   ASSERT_EQ(m.missing.size(), 4u);
   EXPECT_EQ(m.missing[0].id(), "sp_rigid__tiny__t2_r0");
-  EXPECT_NE(test::read_text(cells + "/report.md").find("sp_rigid on tiny (t2 r0) missing: no record"), std::string::npos);
+  EXPECT_NE(test::read_text(cells + "/report.md").find("sp_rigid on tiny (t2 r0) missing: no record"),
+            std::string::npos);
 
   for (size_t k : {1u, 2u, 6u, 7u}) run_one_cell(ex, reg, cells, k, quiet());
   m = merge_cells(ex, cells, quiet());
@@ -93,8 +94,10 @@ TEST(Cluster, CellsRunAloneAndMergeIntoTheTablesOfALocalRun) {
   // Row for row the local run's table, except for what is measured (times, memory).
   const CsvTable a = read_csv(local + "/runs.csv"), b = read_csv(cells + "/runs.csv");
   ASSERT_EQ(a.rows.size(), b.rows.size());
-  for (const std::string col : {"method", "dataset", "threads", "repeat", "status", "pairs_gt_ok", "ate_rmse_m", "note"})
-    for (size_t r = 0; r < a.rows.size(); ++r) EXPECT_EQ(a.rows[r][a.column(col)], b.rows[r][b.column(col)]) << col << " " << r;
+  for (const std::string col :
+       {"method", "dataset", "threads", "repeat", "status", "pairs_gt_ok", "ate_rmse_m", "note"})
+    for (size_t r = 0; r < a.rows.size(); ++r)
+      EXPECT_EQ(a.rows[r][a.column(col)], b.rows[r][b.column(col)]) << col << " " << r;
   const CsvTable pa = read_csv(local + "/pairs.csv"), pb = read_csv(cells + "/pairs.csv");
   ASSERT_EQ(pa.header, pb.header);
   ASSERT_EQ(pa.rows.size(), pb.rows.size());

@@ -3,8 +3,8 @@
 #include <limits>
 #include <random>
 
-#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
+#include <Eigen/Cholesky>
 
 #include "algorithms/blocks/estimate/noise_weighted_rigid.hpp"
 #include "algorithms/blocks/estimate/rigid_transform.hpp"
@@ -132,7 +132,7 @@ TEST(DepthNoise, CovarianceIsAxialAlongTheRayAndLateralAcrossIt) {
   const Eigen::Vector3d ray = p.normalized();
   EXPECT_NEAR(ray.dot(C * ray), std::pow(0.0012 + 0.0019 * 2.6 * 2.6, 2), 1e-12);  // Nguyen et al. at 3 m
   const Eigen::Vector3d across = ray.cross(Eigen::Vector3d::UnitX()).normalized();
-  EXPECT_NEAR(across.dot(C * across), std::pow(3.0 / 525.0, 2), 1e-12);           // 1 px at 3 m
+  EXPECT_NEAR(across.dot(C * across), std::pow(3.0 / 525.0, 2), 1e-12);  // 1 px at 3 m
 }
 
 TEST(NoiseWeightedRigid, ConvergesToAKnownTransformFromAnOffStart) {
@@ -181,12 +181,13 @@ TEST(NoiseWeightedRigid, BeatsUmeyamaUnderDepthDependentNoiseAndItsInformationIs
     delta << aa.angle() * aa.axis(), D.translation();
     scatter += delta * delta.transpose();
   }
-  EXPECT_LT(err_weighted, 0.7 * err_umeyama) << "weighted " << err_weighted / trials << " m, Umeyama "
-                                             << err_umeyama / trials << " m";
+  EXPECT_LT(err_weighted, 0.7 * err_umeyama)
+      << "weighted " << err_weighted / trials << " m, Umeyama " << err_umeyama / trials << " m";
   const Eigen::Matrix<double, 6, 6> predicted = fit.information(src, dst_exact, T).inverse();
   const Eigen::Matrix<double, 6, 6> measured = scatter / trials;
   for (int k = 0; k < 6; ++k)
-    EXPECT_NEAR(std::sqrt(measured(k, k)), std::sqrt(predicted(k, k)), 0.15 * std::sqrt(predicted(k, k))) << "axis " << k;
+    EXPECT_NEAR(std::sqrt(measured(k, k)), std::sqrt(predicted(k, k)), 0.15 * std::sqrt(predicted(k, k)))
+        << "axis " << k;
 }
 
 // ---- Matches to 3D pairs (blocks/matching/matched_points.hpp) ----

@@ -60,8 +60,8 @@ TEST(Execution, OutliersAreCountedUnderTheTrueMotionAndUnknownWithoutCorresponde
   EXPECT_EQ(count_gt_outliers(r, Pose::Identity(), 3), -1);
   Pose truth = Pose::Identity();
   truth.translation() = Eigen::Vector3d(0.1, 0, 0);
-  r.correspondences = {{Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0.1, 0, 1)},    // exact
-                       {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0.12, 0, 1)},   // 2 cm off: inlier at 3 cm
+  r.correspondences = {{Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0.1, 0, 1)},      // exact
+                       {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0.12, 0, 1)},     // 2 cm off: inlier at 3 cm
                        {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0.1, 0.05, 1)}};  // 5 cm off: outlier
   EXPECT_EQ(count_gt_outliers(r, truth, 3), 1);
 }

@@ -42,7 +42,8 @@ methods:
   - method: sift_projection
     label: sift_projection_rigid
     params: {estimator: rigid, delta: 90}
-)", "demo.yaml", "/data", "/synth");
+)",
+                                         "demo.yaml", "/data", "/synth");
   EXPECT_EQ(ex.name, "demo");
   EXPECT_EQ(ex.seed, 7u);
   EXPECT_EQ(ex.threads, (std::vector<int>{1, 2}));
@@ -58,7 +59,8 @@ methods:
   ASSERT_TRUE(ex.datasets[1].synthetic);
   EXPECT_EQ(ex.datasets[1].synthetic->trajectory, "rotate");
   EXPECT_FALSE(ex.datasets[1].synthetic->noise);
-  EXPECT_EQ(ex.datasets[1].path.rfind("/synth/scene_room-7x10_trajectory_rotate_frames_30", 0), 0u) << ex.datasets[1].path;
+  EXPECT_EQ(ex.datasets[1].path.rfind("/synth/scene_room-7x10_trajectory_rotate_frames_30", 0), 0u)
+      << ex.datasets[1].path;
   EXPECT_EQ(ex.datasets[2].options.intrinsics->name, "fr3");
   ASSERT_EQ(ex.methods.size(), 2u);
   EXPECT_EQ(ex.methods[1].label, "sift_projection_rigid");
@@ -78,17 +80,21 @@ TEST(Experiment, UnknownKeysNameWhereAndWhatIsAccepted) {
 }
 
 TEST(Experiment, InvalidValuesAreErrors) {
-  EXPECT_NE(config_error("datasets: [{data: a, path: b}]\nmethods: [{method: m}]\n").find("exactly one"), std::string::npos);
-  EXPECT_NE(config_error("datasets: [{data: a, frames: '9:3'}]\nmethods: [{method: m}]\n").find("empty"), std::string::npos);
+  EXPECT_NE(config_error("datasets: [{data: a, path: b}]\nmethods: [{method: m}]\n").find("exactly one"),
+            std::string::npos);
+  EXPECT_NE(config_error("datasets: [{data: a, frames: '9:3'}]\nmethods: [{method: m}]\n").find("empty"),
+            std::string::npos);
   EXPECT_NE(config_error("datasets: [{data: a, intrinsics: fr7}]\nmethods: [{method: m}]\n").find("unknown intrinsics"),
             std::string::npos);
   EXPECT_NE(config_error("datasets: [{data: a}]\nmethods: [{method: m}, {method: m}]\n").find("labelled 'm'"),
             std::string::npos);
-  EXPECT_NE(config_error("threads: [0]\ndatasets: [{data: a}]\nmethods: [{method: m}]\n").find(">= 1"), std::string::npos);
+  EXPECT_NE(config_error("threads: [0]\ndatasets: [{data: a}]\nmethods: [{method: m}]\n").find(">= 1"),
+            std::string::npos);
   EXPECT_NE(config_error("datasets: []\nmethods: [{method: m}]\n").find("non-empty"), std::string::npos);
   EXPECT_NE(config_error("seed: [1\n").find("not valid YAML"), std::string::npos);
-  EXPECT_NE(config_error("seed: abc\ndatasets: [{data: a}]\nmethods: [{method: m}]\n").find("'seed' has the wrong type"),
-            std::string::npos);
+  EXPECT_NE(
+      config_error("seed: abc\ndatasets: [{data: a}]\nmethods: [{method: m}]\n").find("'seed' has the wrong type"),
+      std::string::npos);
 }
 
 TEST(Experiment, ASweepExpandsIntoOneEntryPerValue) {
@@ -100,7 +106,8 @@ methods:
     label: "sift_projection[rigid]"
     params: {estimator: rigid}
     sweep: {parameter: delta, values: [30, 1e-05]}
-)", "sweep.yaml", "/data", "/synth");
+)",
+                                         "sweep.yaml", "/data", "/synth");
   ASSERT_EQ(ex.methods.size(), 3u);
   EXPECT_TRUE(ex.methods[0].sweep.parameter.empty());
   EXPECT_EQ(ex.methods[1].label, "sift_projection[rigid]@delta=30");
@@ -125,7 +132,8 @@ TEST(Experiment, AMalformedSweepIsAConfigError) {
   EXPECT_NE(config_error(head + "sweep: {parameter: d, value: [1]}}\n").find("unknown key 'value'"), std::string::npos);
   EXPECT_NE(config_error(head + "sweep: [d]}\n").find("methods[0].sweep: expected"), std::string::npos);
   // Two sweeps of one label that share a value expand to the same label.
-  EXPECT_NE(config_error(head + "sweep: {parameter: d, values: [1, 1]}}\n").find("labelled 'm@d=1'"), std::string::npos);
+  EXPECT_NE(config_error(head + "sweep: {parameter: d, values: [1, 1]}}\n").find("labelled 'm@d=1'"),
+            std::string::npos);
 }
 
 // Found by fuzz/fuzz_experiment.cpp: a mapping key that is not a plain word (a list or a map) escaped as
@@ -171,10 +179,12 @@ methods:
   EXPECT_EQ(ex.repeats, 1);
   EXPECT_EQ(ex.threads, std::vector<int>{2});
 
-  Experiment none = parse_experiment("name: n\ndatasets: [{name: a, data: x}]\nmethods: [{method: m}]\n", "n.yaml", "", "");
+  Experiment none =
+      parse_experiment("name: n\ndatasets: [{name: a, data: x}]\nmethods: [{method: m}]\n", "n.yaml", "", "");
   EXPECT_THROW(apply_profile(none, "quick"), ConfigError);
   Experiment wrong = parse_experiment(
-      "name: w\nprofiles: {quick: {datasets: [zz]}}\ndatasets: [{name: a, data: x}]\nmethods: [{method: m}]\n", "w.yaml", "", "");
+      "name: w\nprofiles: {quick: {datasets: [zz]}}\ndatasets: [{name: a, data: x}]\nmethods: [{method: m}]\n",
+      "w.yaml", "", "");
   try {
     apply_profile(wrong, "quick");
     FAIL() << "an unknown dataset in a profile must be an error";
@@ -202,10 +212,12 @@ datasets:
   - {name: synth_test, synthetic: {scene: room-6x8, seed: 104}}
   - {name: synth_other, synthetic: {scene: room-6x8, seed: 21}}
 methods: [{method: m}]
-)", "splits.yaml", "/data", "/synth");
+)",
+                                         "splits.yaml", "/data", "/synth");
   Splits s;
   s.tune = {{"tum_fr1_xyz", 0, 120, std::nullopt}, {"", 0, size_t(-1), std::make_pair(uint64_t(1), uint64_t(10))}};
-  s.test = {{"tum_fr1_xyz", 120, 240, std::nullopt}, {"tum_fr1_desk_9frames", 0, size_t(-1), std::nullopt},
+  s.test = {{"tum_fr1_xyz", 120, 240, std::nullopt},
+            {"tum_fr1_desk_9frames", 0, size_t(-1), std::nullopt},
             {"", 0, size_t(-1), std::make_pair(uint64_t(100), uint64_t(110))}};
   const std::vector<std::string> expected = {"mixed", "tune", "test", "mixed", "test", "", "tune", "test", ""};
   ASSERT_EQ(ex.datasets.size(), expected.size());
@@ -228,14 +240,16 @@ datasets:
   - {name: d, synthetic: {scene: room-4x5, seed: 105}}
   - {name: e, data: somewhere/else}
 methods: [{method: m}]
-)", "units.yaml", "/data", "/synth");
+)",
+                                         "units.yaml", "/data", "/synth");
   Splits s;
   s.tune = {{"tum_fr1_xyz", 0, 120, std::nullopt, "fr1_xyz"}};
-  s.test = {{"tum_fr1_xyz", 120, 240, std::nullopt, "fr1_xyz"}, {"tum_fr1_xyz_240_339", 0, size_t(-1), std::nullopt, "fr1_xyz"},
+  s.test = {{"tum_fr1_xyz", 120, 240, std::nullopt, "fr1_xyz"},
+            {"tum_fr1_xyz_240_339", 0, size_t(-1), std::nullopt, "fr1_xyz"},
             {"tum_fr3_cabinet_keyframes", 0, size_t(-1), std::nullopt, ""},
             {"", 0, size_t(-1), std::make_pair(uint64_t(100), uint64_t(110))}};
-  const std::vector<std::string> units = {"recording:fr1_xyz", "recording:fr1_xyz", "recording:tum_fr3_cabinet_keyframes",
-                                          "synthetic:105", "recording:else"};
+  const std::vector<std::string> units = {"recording:fr1_xyz", "recording:fr1_xyz",
+                                          "recording:tum_fr3_cabinet_keyframes", "synthetic:105", "recording:else"};
   for (size_t i = 0; i < units.size(); ++i) EXPECT_EQ(dataset_unit(ex.datasets[i], s), units[i]) << ex.datasets[i].name;
   EXPECT_TRUE(unit_on_test_split("recording:fr1_xyz", s));
   EXPECT_TRUE(unit_on_test_split("synthetic:109", s));
@@ -249,16 +263,20 @@ methods: [{method: m}]
 TEST(Experiment, ALongSyntheticDescriptionGetsAShortUniqueFolder) {
   // Many Kinect options make a description longer than a file name may be: the folder keeps its first 160
   // characters and a hash of the whole, distinct for distinct configs; a short description is unchanged.
-  const std::string many = "distortion: true, rolling_shutter: true, groundtruth_offset_s: -0.03, groundtruth_rate_hz: 100, "
-                           "ir_offset_m: 0.025, registration_dx_px: -4, registration_dy_px: 4, depth_rolling_shutter: true, "
-                           "depth_scale_error: 0.003, depth_radial_error: 0.01, correlated_noise_fraction: 0.8";
+  const std::string many =
+      "distortion: true, rolling_shutter: true, groundtruth_offset_s: -0.03, groundtruth_rate_hz: 100, "
+      "ir_offset_m: 0.025, registration_dx_px: -4, registration_dy_px: 4, depth_rolling_shutter: true, "
+      "depth_scale_error: 0.003, depth_radial_error: 0.01, correlated_noise_fraction: 0.8";
   auto folder = [](const std::string& kinect) {
-    const Experiment ex = parse_experiment("datasets:\n  - synthetic: {scene: desk-7x6.5, sensor: kinect, trajectory: desk, "
-                                           "frames: 20, kinect: {" + kinect + "}}\nmethods: [{method: m}]\n",
-                                           "long.yaml", "/data", "/synth");
+    const Experiment ex = parse_experiment(
+        "datasets:\n  - synthetic: {scene: desk-7x6.5, sensor: kinect, trajectory: desk, "
+        "frames: 20, kinect: {" +
+            kinect + "}}\nmethods: [{method: m}]\n",
+        "long.yaml", "/data", "/synth");
     return std::filesystem::path(ex.datasets.at(0).path).filename().string();
   };
-  const std::string a = folder(many), b = folder(many + ", noise_correlation_px: 3"), plain = folder("distortion: true");
+  const std::string a = folder(many), b = folder(many + ", noise_correlation_px: 3"),
+                    plain = folder("distortion: true");
   EXPECT_LE(a.size(), 200u);
   EXPECT_EQ(a.size(), 177u);
   EXPECT_NE(a, b);
@@ -269,8 +287,8 @@ TEST(Experiment, ALongSyntheticDescriptionGetsAShortUniqueFolder) {
 
 // `run --method` builds its experiment in memory; the YAML it records as config.yaml is the same experiment.
 TEST(Experiment, ASingleRunIsBuiltInMemoryAndRecordsItselfAsYaml) {
-  const Experiment ex = single_run_experiment({"exec:python3 my method.py", "/data/tum_fr1_xyz", "10:40",
-                                               {"voxel=0.05", "mode=fast"}, 2, 7});
+  const Experiment ex = single_run_experiment(
+      {"exec:python3 my method.py", "/data/tum_fr1_xyz", "10:40", {"voxel=0.05", "mode=fast"}, 2, 7});
   EXPECT_EQ(ex.name, "method_adhoc");
   EXPECT_EQ(ex.seed, 7u);
   ASSERT_EQ(ex.datasets.size(), 1u);
@@ -288,7 +306,8 @@ TEST(Experiment, ASingleRunIsBuiltInMemoryAndRecordsItselfAsYaml) {
   EXPECT_EQ(back.methods[0].key, ex.methods[0].key);
   EXPECT_EQ(back.methods[0].label, ex.methods[0].label);
   EXPECT_EQ(back.methods[0].params, ex.methods[0].params);
-  EXPECT_NE(test::config_error_message([] { single_run_experiment({"micp", "/d", "", {"voxel"}, 1, 1}); })
-                .find("--param 'voxel': expected NAME=VALUE"),
+  EXPECT_NE(test::config_error_message([] {
+              single_run_experiment({"micp", "/d", "", {"voxel"}, 1, 1});
+            }).find("--param 'voxel': expected NAME=VALUE"),
             std::string::npos);
 }

@@ -21,7 +21,8 @@ TEST(ExternalCommand, SplitsLikeAShellAndJoinsBackToTheSameWords) {
   EXPECT_EQ(split_command("python3 my method.py"), (std::vector<std::string>{"python3", "my", "method.py"}));
   EXPECT_EQ(split_command("a 'b c' \"d \\\"e\\\"\" f\\ g"), (std::vector<std::string>{"a", "b c", "d \"e\"", "f g"}));
   EXPECT_EQ(split_command("  x\t''  "), (std::vector<std::string>{"x", ""}));
-  for (const auto& words : std::vector<std::vector<std::string>>{{"a"}, {"it's", "two words", ""}, {"back\\slash", "q\"uote"}})
+  for (const auto& words :
+       std::vector<std::vector<std::string>>{{"a"}, {"it's", "two words", ""}, {"back\\slash", "q\"uote"}})
     EXPECT_EQ(split_command(join_command(words)), words);
   EXPECT_THROW(split_command("a 'open"), ConfigError);
   EXPECT_THROW(split_command("   "), ConfigError);
@@ -97,7 +98,8 @@ TEST(ExternalChild, AnswersALineMeetsItsDeadlineAndReportsHowItDied) {
   EXPECT_EQ(echo.request("one", 5), "got one");
   EXPECT_EQ(echo.request("two", 5), "got two");
 
-  ChildProcess hang({"sh", "-c", "read x; exec sleep 30"});  // exec: the kill reaches the sleep, no orphan holds the output
+  ChildProcess hang(
+      {"sh", "-c", "read x; exec sleep 30"});  // exec: the kill reaches the sleep, no orphan holds the output
   Stopwatch w;
   try {
     hang.request("x", 0.3);

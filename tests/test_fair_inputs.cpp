@@ -18,20 +18,29 @@ using namespace rgbd;
 namespace {
 
 // Detection idiom: does T have a member named gt_pose / groundtruth / truth / rgb_path?
-template <class T, class = void> struct has_gt_pose : std::false_type {};
-template <class T> struct has_gt_pose<T, std::void_t<decltype(std::declval<T>().gt_pose)>> : std::true_type {};
-template <class T, class = void> struct has_groundtruth : std::false_type {};
-template <class T> struct has_groundtruth<T, std::void_t<decltype(std::declval<T>().groundtruth)>> : std::true_type {};
-template <class T, class = void> struct has_truth : std::false_type {};
-template <class T> struct has_truth<T, std::void_t<decltype(std::declval<T>().truth)>> : std::true_type {};
-template <class T, class = void> struct has_rgb_path : std::false_type {};
-template <class T> struct has_rgb_path<T, std::void_t<decltype(std::declval<T>().rgb_path)>> : std::true_type {};
+template <class T, class = void>
+struct has_gt_pose : std::false_type {};
+template <class T>
+struct has_gt_pose<T, std::void_t<decltype(std::declval<T>().gt_pose)>> : std::true_type {};
+template <class T, class = void>
+struct has_groundtruth : std::false_type {};
+template <class T>
+struct has_groundtruth<T, std::void_t<decltype(std::declval<T>().groundtruth)>> : std::true_type {};
+template <class T, class = void>
+struct has_truth : std::false_type {};
+template <class T>
+struct has_truth<T, std::void_t<decltype(std::declval<T>().truth)>> : std::true_type {};
+template <class T, class = void>
+struct has_rgb_path : std::false_type {};
+template <class T>
+struct has_rgb_path<T, std::void_t<decltype(std::declval<T>().rgb_path)>> : std::true_type {};
 
 template <class T>
 constexpr bool truth_free = !has_gt_pose<T>::value && !has_groundtruth<T>::value && !has_truth<T>::value;
 
 static_assert(truth_free<RgbdFrame>, "the method-facing frame must not carry ground truth");
-static_assert(!has_rgb_path<RgbdFrame>::value, "file paths are no side channel into a method (landmarks: SequenceInfo)");
+static_assert(!has_rgb_path<RgbdFrame>::value,
+              "file paths are no side channel into a method (landmarks: SequenceInfo)");
 static_assert(truth_free<SequenceInfo>, "what begin_sequence() gets must not carry ground truth");
 static_assert(truth_free<PairContext>, "a pair's context must not carry ground truth");
 static_assert(truth_free<SequenceContext>, "the global step's context must not carry ground truth");

@@ -59,7 +59,8 @@ TEST(FrameCache, EveryFrameOfFr1XyzReadsBackBitIdentical) {
   FrameCache cache(test::scratch_dir("cache"), uint64_t(4) << 30);
   ASSERT_GT(seq.frames.size(), 200u);
   for (const auto& f : seq.frames) {
-    for (const auto& [path, flags] : {std::pair{f.rgb_path, int(cv::IMREAD_COLOR)}, {f.depth_path, int(cv::IMREAD_UNCHANGED)}}) {
+    for (const auto& [path, flags] :
+         {std::pair{f.rgb_path, int(cv::IMREAD_COLOR)}, {f.depth_path, int(cv::IMREAD_UNCHANGED)}}) {
       const cv::Mat decoded = cv::imread(path, flags);
       const auto key = FrameCache::key_of(path, flags);
       ASSERT_TRUE(key) << path;
@@ -157,8 +158,10 @@ TEST(FrameCache, TheLeaderboardSaysWhetherItsFpsDecoded) {
     }
     return format_leaderboard(rows);
   };
-  EXPECT_NE(board({1.0, 1.0}).find("* fps: frames / wall time, the load stage included; its frames read from the frame cache"),
-            std::string::npos) << board({1.0, 1.0});
+  EXPECT_NE(board({1.0, 1.0})
+                .find("* fps: frames / wall time, the load stage included; its frames read from the frame cache"),
+            std::string::npos)
+      << board({1.0, 1.0});
   EXPECT_NE(board({0.0}).find("its frames decoded inside the cells"), std::string::npos) << board({0.0});
   EXPECT_NE(board({0.0, 1.0}).find("where runs.csv's load_cached_fraction says so"), std::string::npos);
   EXPECT_EQ(board({NAN}).find("* fps"), std::string::npos) << board({NAN});

@@ -23,7 +23,13 @@ TEST(MapFusion, InsertsAFrameOnlyAfterTenCentimetresAndDownsamples) {
   }
   std::vector<size_t> loaded;
   blocks::MapFusion fusion;
-  const auto r = fusion.fuse(poses, [&](size_t i) { loaded.push_back(i); return wall; }, K);
+  const auto r = fusion.fuse(
+      poses,
+      [&](size_t i) {
+        loaded.push_back(i);
+        return wall;
+      },
+      K);
   EXPECT_EQ(loaded, (std::vector<size_t>{0, 2, 4}));  // 0.05 and 0.15 are within 10 cm of the last insert
   EXPECT_EQ(r.frames_fused, 3u);
   // The wall spans x in [-1.22, 1.22] + 0.30 at z = 2; a 2 cm grid keeps about one point per 4 cm^2.

@@ -22,7 +22,10 @@ namespace {
 const Scene& room() {
   static const Scene scene = [] {
     SceneConfig c;
-    c.width = 4; c.length = 5; c.height = 3; c.seed = 3;
+    c.width = 4;
+    c.length = 5;
+    c.height = 3;
+    c.seed = 3;
     return build_scene(c);
   }();
   return scene;
@@ -44,7 +47,10 @@ TEST(Generator, KnownScenePointLandsAtTheRightPixelAndDepth) {
 
   const Eigen::Vector3d c = T.inverse() * L.center;  // the poster centre in the camera frame
   const double u = K.fx * c.x() / c.z() + K.cx, v = K.fy * c.y() / c.z() + K.cy;
-  ASSERT_GT(u, 0); ASSERT_LT(u, K.width); ASSERT_GT(v, 0); ASSERT_LT(v, K.height);
+  ASSERT_GT(u, 0);
+  ASSERT_LT(u, K.width);
+  ASSERT_GT(v, 0);
+  ASSERT_LT(v, K.height);
   const int ui = int(std::lround(u)), vi = int(std::lround(v));
   // Depth at that pixel: the ray through the pixel centre meets the poster plane (1 mm off the wall).
   const Eigen::Vector3d ray = T.linear() * Eigen::Vector3d((ui - K.cx) / K.fx, (vi - K.cy) / K.fy, 1.0);
@@ -73,7 +79,9 @@ TEST(Generator, DepthNoiseFollowsTheKinectModelAndRangeLimits) {
     for (int u = 280; u < 360; ++u) {
       if (std::abs(d0.at<float>(v, u) - 3.0f) > 1e-4f || d1.at<float>(v, u) == 0.f) continue;
       const double e = d1.at<float>(v, u) - d0.at<float>(v, u);
-      sum += e; sq += e * e; ++n;
+      sum += e;
+      sq += e * e;
+      ++n;
     }
   ASSERT_GT(n, 5000);
   const double sigma = std::sqrt(sq / n - (sum / n) * (sum / n));
@@ -83,7 +91,10 @@ TEST(Generator, DepthNoiseFollowsTheKinectModelAndRangeLimits) {
 
   // Nothing outside 0.5-6 m: a camera at one end of a 12 m room sees the far wall as invalid.
   SceneConfig big;
-  big.width = 4; big.length = 12; big.boxes = 0; big.landmarks = 0;
+  big.width = 4;
+  big.length = 12;
+  big.boxes = 0;
+  big.landmarks = 0;
   const Scene far = build_scene(big);
   cv::Mat cf, df;
   render_view(far, K, look_along({2.0, 0.3, 1.5}, {0, 1, 0}), exact, 1, cf, df);

@@ -8,10 +8,10 @@
 
 #include "algorithms/blocks/features/harris.hpp"
 #include "algorithms/blocks/mapping/pose_graph.hpp"
-#include "algorithms/blocks/robust/ransac.hpp"
 #include "algorithms/blocks/matching/constrained_matching.hpp"
-#include "harness/io/dataset.hpp"
+#include "algorithms/blocks/robust/ransac.hpp"
 #include "algorithms/methods.hpp"
+#include "harness/io/dataset.hpp"
 #include "harness/registry/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "test_support.hpp"
@@ -36,7 +36,8 @@ CellResult run_harris(const std::map<std::string, std::string>& params, int thre
   register_builtin_methods(reg);
   RunOptions opt;
   opt.threads = threads;
-  return run_cell(*reg.create("harris_surf_constrained", params), open_dataset(test::synthetic_sequence(c, "hsc_24")), opt);
+  return run_cell(*reg.create("harris_surf_constrained", params), open_dataset(test::synthetic_sequence(c, "hsc_24")),
+                  opt);
 }
 
 }  // namespace
@@ -70,7 +71,7 @@ TEST(ConstrainedMatcher, KeepsConsistentMatchesAndDropsNeighbourAndDepthViolatio
     dk1.push_back(dk.back() + 0.02f);
   }
   std::vector<cv::DMatch> matches;
-  for (int i = 0; i < 30; ++i) matches.emplace_back(i, i, 0.f);  // query = k+1, train = k
+  for (int i = 0; i < 30; ++i) matches.emplace_back(i, i, 0.f);                  // query = k+1, train = k
   matches[3].trainIdx = 29, matches[17].trainIdx = 0, matches[25].trainIdx = 5;  // wrong: 70-140 px off
   dk1[10] = dk[10] + 0.5f;
   const auto r = blocks::ConstrainedMatcher{}.filter(matches, k1, k, dk1, dk);
@@ -201,9 +202,10 @@ TEST_P(ConstrainedVsPlain, InjectedOutliersLeftAfterTheEstimatorAreKnown) {
   // Replaces an end-to-end comparison on synthetic pairs where both matchers left ~0 outliers and
   // "constrained <= plain" could not fail.
   const InjectedPair p = injected_pair();
-  EXPECT_EQ(outliers_left(p, p.matches, GetParam()), InjectedPair::kNearMiss) << "plain: the estimator keeps the 2 cm ones";
-  const auto constrained = blocks::ConstrainedMatcher{}.filter(p.matches, p.source_kp, p.target_kp, p.source_depth,
-                                                               p.target_depth);
+  EXPECT_EQ(outliers_left(p, p.matches, GetParam()), InjectedPair::kNearMiss)
+      << "plain: the estimator keeps the 2 cm ones";
+  const auto constrained =
+      blocks::ConstrainedMatcher{}.filter(p.matches, p.source_kp, p.target_kp, p.source_depth, p.target_depth);
   ASSERT_GE(constrained.kept.size(), 50u);
   EXPECT_EQ(outliers_left(p, constrained.kept, GetParam()), 0) << "eqs 7-9 drop every injected outlier";
   for (const auto& m : constrained.kept) EXPECT_EQ(m.queryIdx, m.trainIdx);

@@ -106,7 +106,8 @@ TEST(ParallelCorrespondences, ThePairsAndOrderOfPclsSearchOnAnyThreadCount) {
   // the same order, with the distance cut dropping some, on 1 and on 3 threads.
   std::mt19937 rng(11);
   std::uniform_real_distribution<float> u(0.f, 1.f);
-  pcl::PointCloud<pcl::PointXYZ>::Ptr source(new pcl::PointCloud<pcl::PointXYZ>), target(new pcl::PointCloud<pcl::PointXYZ>);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr source(new pcl::PointCloud<pcl::PointXYZ>),
+      target(new pcl::PointCloud<pcl::PointXYZ>);
   for (int i = 0; i < 4000; ++i) source->push_back(pcl::PointXYZ(u(rng), u(rng), u(rng)));
   for (int i = 0; i < 3000; ++i) target->push_back(pcl::PointXYZ(u(rng), u(rng), 0.5f * u(rng)));
   pcl::registration::CorrespondenceEstimation<pcl::PointXYZ, pcl::PointXYZ, float> serial;

@@ -17,7 +17,9 @@ std::string message_of(const std::function<void()>& f) { return test::input_erro
 TEST(DepthIo, DecodesTumScaleAndZeroIsInvalid) {
   const std::string dir = test::scratch_dir("depth");
   Intrinsics K;
-  K.width = 4; K.height = 2; K.depth_scale = 5000;
+  K.width = 4;
+  K.height = 2;
+  K.depth_scale = 5000;
   cv::Mat raw = (cv::Mat_<uint16_t>(2, 4) << 0, 5000, 10000, 65535, 1, 2500, 12345, 7);
   cv::imwrite(dir + "/d.png", raw);
   const cv::Mat d = read_depth_image(dir + "/d.png", K);
@@ -35,7 +37,10 @@ TEST(DepthIo, DecodesTumScaleAndZeroIsInvalid) {
 
 TEST(DepthIo, RoundTripThroughRaw16) {
   cv::Mat m(2, 2, CV_32F);
-  m.at<float>(0, 0) = 1.23456f; m.at<float>(0, 1) = 0.f; m.at<float>(1, 0) = 20.f; m.at<float>(1, 1) = NAN;
+  m.at<float>(0, 0) = 1.23456f;
+  m.at<float>(0, 1) = 0.f;
+  m.at<float>(1, 0) = 20.f;
+  m.at<float>(1, 1) = NAN;
   const cv::Mat raw = depth_to_raw16(m, 5000);
   EXPECT_EQ(raw.at<uint16_t>(0, 0), 6173);  // round(1.23456 * 5000)
   EXPECT_EQ(raw.at<uint16_t>(0, 1), 0);

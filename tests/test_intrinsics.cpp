@@ -33,7 +33,10 @@ TEST(Intrinsics, DetectedFromSequenceName) {
 
 TEST(Backproject, PinholeHandComputed) {
   Intrinsics K;
-  K.fx = 500; K.fy = 400; K.cx = 320; K.cy = 240;
+  K.fx = 500;
+  K.fy = 400;
+  K.cx = 320;
+  K.cy = 240;
   // pixel (420, 140) at 2 m: X = (420-320)*2/500 = 0.4, Y = (140-240)*2/400 = -0.5.
   const Eigen::Vector3d p = backproject(K, 420, 140, 2.0);
   EXPECT_NEAR(p.x(), 0.4, 1e-12);
@@ -58,7 +61,8 @@ TEST(Backproject, UndistortInvertsOpenCvDistortion) {
   std::vector<cv::Point3d> obj{{X.x(), X.y(), X.z()}};
   std::vector<cv::Point2d> img;
   const cv::Matx33d Km(K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1);
-  cv::projectPoints(obj, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), Km, std::vector<double>(K.distortion.begin(), K.distortion.end()), img);
+  cv::projectPoints(obj, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), Km,
+                    std::vector<double>(K.distortion.begin(), K.distortion.end()), img);
   cv::Mat depth(480, 640, CV_32F, cv::Scalar(float(X.z())));
   const auto pts = backproject_pixels(K, depth, {cv::Point2f(float(img[0].x), float(img[0].y))}, true);
   EXPECT_NEAR(pts[0].x(), X.x(), 2e-3);

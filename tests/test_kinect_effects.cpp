@@ -40,7 +40,8 @@ MeshScene wall_scene(float wall, bool box) {
   return scene;
 }
 
-cv::Mat render(const MeshScene& scene, const KinectSetting& s, const PoseAt& pose_at = [](double) { return Pose::Identity(); }) {
+cv::Mat render(
+    const MeshScene& scene, const KinectSetting& s, const PoseAt& pose_at = [](double) { return Pose::Identity(); }) {
   cv::Mat depth;
   KinectRenderer(scene, synthetic_intrinsics(), s).render_depth(pose_at, 0.0, true, 7, depth);
   return depth;
@@ -150,7 +151,8 @@ TEST(KinectRenderer, DepthRollingShutterExposesEachRowAtItsOwnTime) {
   const cv::Mat d = render(scene, s, [](double t) { return Pose(Eigen::Translation3d(0, 0, t)); });
   for (int v : {60, 240, 420}) EXPECT_NEAR(d.at<float>(v, 320), 3.0 - 0.03 * (v / 480.0 - 0.5), 1e-5) << v;
   s.depth_rolling_shutter = false;
-  EXPECT_NEAR(render(scene, s, [](double t) { return Pose(Eigen::Translation3d(0, 0, t)); }).at<float>(60, 320), 3.0, 1e-5);
+  EXPECT_NEAR(render(scene, s, [](double t) { return Pose(Eigen::Translation3d(0, 0, t)); }).at<float>(60, 320), 3.0,
+              1e-5);
 }
 
 TEST(GroundTruthError, CalibrationRotationShowsInTheRpeByTheChordOfItsAngle) {
@@ -208,7 +210,8 @@ TEST(GroundTruthError, NoiseHasItsSigmaAndTheCalibrationItsMagnitudes) {
 TEST(Generator, GroundTruthErrorReachesOnlyTheWrittenGroundTruth) {
   SequenceConfig c;
   c.scene = "room-4x5", c.sensor = "kinect", c.frames = 2;
-  c.noise = false;  // the images do not matter here, and noise-free ones render fastest (this test also runs under ASan)
+  c.noise =
+      false;  // the images do not matter here, and noise-free ones render fastest (this test also runs under ASan)
   const auto dir = std::filesystem::temp_directory_path() / "rgbd_gt_error_test";
   auto ground_truth = [&](const SequenceConfig& cfg) {
     std::filesystem::remove_all(dir);

@@ -1,11 +1,11 @@
 // The ray-traced synthetic Kinect: Embree ray casting, the box room as a mesh against the
 // original analytic renderer, the sensor model's known answers (disparity steps, projector shadow, shot
 // noise), mesh files, and determinism over thread counts.
-#include <iostream>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -44,14 +44,14 @@ KinectSetting only_geometry() {
 TEST(RayCaster, HitsAKnownMeshWhereExpected) {
   TriangleMesh m;
   const int mat = m.add_material(Material{});
-  add_wall(m, 3.f, 2.f, mat);                                             // triangles 0, 1
+  add_wall(m, 3.f, 2.f, mat);                                                                       // triangles 0, 1
   add_box(m, Eigen::Isometry3f(Eigen::Translation3f(1.f, 0.f, 1.5f)), {0.25f, 0.25f, 0.25f}, mat);  // 2-13
   const RayCaster rc(m);
   const Ray rays[4] = {
-      {{0, 0, 0}, {0, 0, 1}},               // straight at the wall: t = 3
-      {{0, 0, 0}, {1.f / 1.25f, 0, 1}},     // at the box's front face z = 1.25, x = 1: t = 1.25 (unit z)
-      {{0, 0, 0}, {0, 0, -1}},              // away from everything
-      {{0, 0, 0}, {0.5f, 0.5f, 1}},         // the wall at (1.5, 1.5, 3): t = 3
+      {{0, 0, 0}, {0, 0, 1}},            // straight at the wall: t = 3
+      {{0, 0, 0}, {1.f / 1.25f, 0, 1}},  // at the box's front face z = 1.25, x = 1: t = 1.25 (unit z)
+      {{0, 0, 0}, {0, 0, -1}},           // away from everything
+      {{0, 0, 0}, {0.5f, 0.5f, 1}},      // the wall at (1.5, 1.5, 3): t = 3
   };
   RayHit hits[4];
   rc.intersect(rays, hits, 4);
@@ -63,7 +63,8 @@ TEST(RayCaster, HitsAKnownMeshWhereExpected) {
   EXPECT_NEAR(hits[3].t, 3.f, 1e-5f);
   // Barycentrics reproduce the hit point.
   const Eigen::Vector3i t = m.triangles[hits[3].triangle];
-  const Eigen::Vector3f p = (1 - hits[3].b1 - hits[3].b2) * m.vertices[t[0]] + hits[3].b1 * m.vertices[t[1]] + hits[3].b2 * m.vertices[t[2]];
+  const Eigen::Vector3f p =
+      (1 - hits[3].b1 - hits[3].b2) * m.vertices[t[0]] + hits[3].b1 * m.vertices[t[1]] + hits[3].b2 * m.vertices[t[2]];
   EXPECT_NEAR((p - Eigen::Vector3f(1.5f, 1.5f, 3.f)).norm(), 0.f, 1e-5f);
   // Occlusion: the box lies between the origin and the wall along ray 1, nothing along ray 0 before t = 2.
   Ray shadow[2] = {{{0, 0, 0}, {1.f / 1.25f * 3, 0, 3}, 0.f, 0.99f}, {{0, 0, 0}, {0, 0, 1}, 0.f, 2.f}};
@@ -165,8 +166,10 @@ TEST(KinectRenderer, LateralNoiseMovesDepthEdgesButNotTheDepthOfATiltedSurface) 
   KinectSetting still = jitter;
   jitter.lateral_px = 0.8;
   cv::Mat exact, jittered;
-  KinectRenderer(scene, synthetic_intrinsics(), still).render_depth([](double) { return Pose::Identity(); }, 0.0, true, 3, exact);
-  KinectRenderer(scene, synthetic_intrinsics(), jitter).render_depth([](double) { return Pose::Identity(); }, 0.0, true, 3, jittered);
+  KinectRenderer(scene, synthetic_intrinsics(), still)
+      .render_depth([](double) { return Pose::Identity(); }, 0.0, true, 3, exact);
+  KinectRenderer(scene, synthetic_intrinsics(), jitter)
+      .render_depth([](double) { return Pose::Identity(); }, 0.0, true, 3, jittered);
   int wall = 0, wall_moved = 0, edge_changed = 0;
   for (int v = 2; v < exact.rows - 2; ++v)
     for (int u = 2; u < exact.cols - 2; ++u) {
@@ -175,13 +178,16 @@ TEST(KinectRenderer, LateralNoiseMovesDepthEdgesButNotTheDepthOfATiltedSurface) 
       bool near_box = false, near_border = false;  // within 4 px of the box (depth 1.45 m), of the wall's end
       for (int dv = -4; dv <= 4; ++dv)
         for (int du = -4; du <= 4; ++du) {
-          const float zn = exact.at<float>(std::clamp(v + dv, 0, exact.rows - 1), std::clamp(u + du, 0, exact.cols - 1));
+          const float zn =
+              exact.at<float>(std::clamp(v + dv, 0, exact.rows - 1), std::clamp(u + du, 0, exact.cols - 1));
           near_box |= std::abs(zn - 1.45f) < 1e-3f;
           near_border |= zn <= 0;
         }
       if (std::abs(z - 1.45f) < 1e-3f || near_border) continue;  // the box's own face is frontal: nothing to tell
-      if (!near_box) wall += 1, wall_moved += std::abs(zj - z) > 1e-4f * z;
-      else edge_changed += std::abs(zj - z) > 0.1f;
+      if (!near_box)
+        wall += 1, wall_moved += std::abs(zj - z) > 1e-4f * z;
+      else
+        edge_changed += std::abs(zj - z) > 0.1f;
     }
   EXPECT_GT(wall, 100000);
   EXPECT_LE(wall_moved, wall / 1000);  // at most a few pixels on the image border or the triangles' seam
@@ -199,8 +205,10 @@ TEST(KinectRenderer, ForegroundFatteningSpreadsTheNearerDepthByItsRadiusOnBothSi
   KinectSetting fat = only_geometry();
   fat.fattening_px = 4;
   cv::Mat sharp, fattened;
-  KinectRenderer(scene, synthetic_intrinsics(), only_geometry()).render_depth([](double) { return Pose::Identity(); }, 0.0, true, 1, sharp);
-  KinectRenderer(scene, synthetic_intrinsics(), fat).render_depth([](double) { return Pose::Identity(); }, 0.0, true, 1, fattened);
+  KinectRenderer(scene, synthetic_intrinsics(), only_geometry())
+      .render_depth([](double) { return Pose::Identity(); }, 0.0, true, 1, sharp);
+  KinectRenderer(scene, synthetic_intrinsics(), fat)
+      .render_depth([](double) { return Pose::Identity(); }, 0.0, true, 1, fattened);
   auto count = [](const cv::Mat& d, auto&& pred) {
     int n = 0;
     for (int u = 0; u < d.cols; ++u) n += pred(d.at<float>(240, u));
@@ -361,7 +369,8 @@ TEST(MeshScene, PrintOnAnObjectsSidesReadsUprightAndUnmirrored) {
     const Eigen::Vector3f right = Eigen::Vector3f::UnitZ().cross(n), c = pose.translation() + 0.05f * n;
     const auto grey = [&](const Eigen::Vector3f& p) { return surface_colour(m, tri, p, n, 0.3f, 0.3f)[0]; };
     EXPECT_NEAR(grey(c + 0.02f * right) - grey(c - 0.02f * right), 40.f, 1.f) << "side " << side;
-    EXPECT_NEAR(grey(c + Eigen::Vector3f(0, 0, 0.02f)) - grey(c - Eigen::Vector3f(0, 0, 0.02f)), 10.f, 1.f) << "side " << side;
+    EXPECT_NEAR(grey(c + Eigen::Vector3f(0, 0, 0.02f)) - grey(c - Eigen::Vector3f(0, 0, 0.02f)), 10.f, 1.f)
+        << "side " << side;
   }
 }
 
@@ -369,15 +378,16 @@ TEST(MeshScene, LoadsAPlyFileWithVertexColoursAndRendersIt) {
   const auto dir = std::filesystem::temp_directory_path() / "rgbd_mesh_file_test";
   std::filesystem::create_directories(dir);
   const std::string ply = (dir / "quad.ply").string();
-  std::ofstream(ply) << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-                        "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 2\n"
-                        "property list uchar int vertex_indices\nend_header\n"
-                        "-2 -2 3 255 0 0\n2 -2 3 255 0 0\n2 2 3 255 0 0\n-2 2 3 255 0 0\n3 0 1 2\n3 0 2 3\n";
+  std::ofstream(ply)
+      << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+         "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 2\n"
+         "property list uchar int vertex_indices\nend_header\n"
+         "-2 -2 3 255 0 0\n2 -2 3 255 0 0\n2 2 3 255 0 0\n-2 2 3 255 0 0\n3 0 1 2\n3 0 2 3\n";
   const TriangleMesh m = load_mesh_file(ply);
   ASSERT_EQ(m.triangles.size(), 2u);
   ASSERT_EQ(m.vertex_colours.size(), 4u);
   EXPECT_NEAR(m.vertex_colours[0][2], 255.f, 1e-3f);  // red, stored BGR
-  EXPECT_NEAR(m.vertices[0].z(), 3.f, 1e-6f);           // PLY is taken as z up: unchanged
+  EXPECT_NEAR(m.vertices[0].z(), 3.f, 1e-6f);         // PLY is taken as z up: unchanged
   MeshScene scene;
   scene.mesh = m;
   const KinectRenderer r(scene, synthetic_intrinsics(), KinectSetting{});
@@ -439,7 +449,7 @@ TEST(KinectModel, OptionsOutsideTheirMeaningAreConfigErrors) {
   rejects("dark_dropout", "1.5");
   rejects("grazing_end_deg", "60");  // below the default start, 70
   rejects("ir_focal_px", "0");
-  rejects("max_depth", "0.3");       // below min_depth
+  rejects("max_depth", "0.3");  // below min_depth
   rejects("border_top_px", "-1");
   rejects("max_gain", "0.5");
   rejects("optical_blur_px", "-0.5");

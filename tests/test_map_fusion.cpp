@@ -6,10 +6,10 @@
 #include <gtest/gtest.h>
 
 #include "algorithms/methods.hpp"
+#include "analysis_support.hpp"
 #include "apps/analysis/map_fusion.hpp"
 #include "harness/io/csv.hpp"
 #include "harness/runner/run_experiment.hpp"
-#include "analysis_support.hpp"
 #include "test_support.hpp"
 
 using namespace rgbd;
@@ -27,7 +27,8 @@ datasets:
     synthetic: {scene: room-4x5, trajectory: handheld, frames: 6, seed: 2}
 methods:
   - {method: sift_projection, label: sp_rigid, params: {estimator: rigid}}
-)", "map_test.yaml", resolve_data_root(), out + "/data");
+)",
+                          "map_test.yaml", resolve_data_root(), out + "/data");
 }
 
 /// Runs the experiment into a fresh folder, with or without the analysis layer's steps; failed runs.

@@ -20,9 +20,7 @@ TEST(MarkdownTable, WritesHeaderRuleAndRows) {
             "| ndt | – | |\n");
 }
 
-TEST(MarkdownTable, AHeaderAloneIsATableWithoutRows) {
-  EXPECT_EQ(MarkdownTable({"a"}, "r").str(), "| a |\n|---:|\n");
-}
+TEST(MarkdownTable, AHeaderAloneIsATableWithoutRows) { EXPECT_EQ(MarkdownTable({"a"}, "r").str(), "| a |\n|---:|\n"); }
 
 TEST(MarkdownTable, AMismatchIsAProgrammingError) {
   EXPECT_THROW(MarkdownTable({"a", "b"}, "l"), std::logic_error);

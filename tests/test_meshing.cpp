@@ -19,9 +19,9 @@
 #include "algorithms/blocks/meshing/oriented_normals.hpp"
 #include "algorithms/blocks/meshing/poisson.hpp"
 #include "algorithms/blocks/meshing/scale_space.hpp"
+#include "apps/analysis/mesh_results.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/csv.hpp"
-#include "apps/analysis/mesh_results.hpp"
 #include "harness/synth/scene.hpp"
 #include "tests/test_support.hpp"
 
@@ -36,7 +36,8 @@ std::vector<ColoredPoint> sphere(size_t n, double r) {
   const double golden = M_PI * (3.0 - std::sqrt(5.0));
   for (size_t i = 0; i < n; ++i) {
     const double z = 1.0 - 2.0 * (i + 0.5) / n, rho = std::sqrt(1.0 - z * z), phi = golden * i;
-    pts.push_back({Eigen::Vector3f(float(r * rho * std::cos(phi)), float(r * rho * std::sin(phi)), float(r * z)), 200, 100, 50});
+    pts.push_back(
+        {Eigen::Vector3f(float(r * rho * std::cos(phi)), float(r * rho * std::sin(phi)), float(r * z)), 200, 100, 50});
   }
   return pts;
 }
@@ -92,8 +93,8 @@ TEST(Meshing, AdvancingFrontClosesASampledSphere) {
   EXPECT_EQ(s.boundary_edges, 0u);
   EXPECT_EQ(s.non_manifold_edges, 0u);
   EXPECT_EQ(s.components, 1u);
-  EXPECT_EQ(s.vertices, pts.size());        // interpolates every point
-  EXPECT_EQ(s.faces, 2 * pts.size() - 4);   // Euler: a closed genus-0 triangle mesh has F = 2V - 4
+  EXPECT_EQ(s.vertices, pts.size());       // interpolates every point
+  EXPECT_EQ(s.faces, 2 * pts.size() - 4);  // Euler: a closed genus-0 triangle mesh has F = 2V - 4
   EXPECT_NEAR(s.area_m2, 4 * M_PI * 0.25, 0.02);
   // 3000 points on a 0.5 m sphere are ~3.2 cm apart: triangles of circumradius rho ~1.9 cm, whose
   // planes sag rho^2 / 2r ~0.4 mm below the sphere at most.
@@ -194,7 +195,8 @@ TEST(FaceOrientation, TurnsAnInconsistentPatchTowardsItsCameraAndKeepsTheTriangl
   EXPECT_EQ(triangles, (std::set<std::array<uint32_t, 3>>{{0, 1, 2}, {0, 2, 3}, {4, 5, 6}}));
   // Without cameras, a closed tetrahedron given with every face inwards comes out facing outwards.
   SurfaceMesh tet;
-  for (auto p : {Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 0, 0), Eigen::Vector3f(0, 1, 0), Eigen::Vector3f(0, 0, 1)})
+  for (auto p :
+       {Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 0, 0), Eigen::Vector3f(0, 1, 0), Eigen::Vector3f(0, 0, 1)})
     tet.vertices.push_back({p, 0, 0, 0});
   tet.faces = {{{0, 1, 2}}, {{0, 3, 1}}, {{0, 2, 3}}, {{1, 3, 2}}};  // outward would be 0 2 1, 0 1 3, ...
   EXPECT_LT(signed_volume6(tet), 0);
@@ -247,7 +249,8 @@ TEST(MeshStats, CountsBoundariesComponentsAndNonManifoldEdgesByHand) {
 
 TEST(MeshStats, SamplesAreUniformOnTheSurfaceAndReproducible) {
   SurfaceMesh square;  // the unit square z = 0 as two triangles of equal area
-  for (auto v : {Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 0, 0), Eigen::Vector3f(1, 1, 0), Eigen::Vector3f(0, 1, 0)})
+  for (auto v :
+       {Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 0, 0), Eigen::Vector3f(1, 1, 0), Eigen::Vector3f(0, 1, 0)})
     square.vertices.push_back({v});
   square.faces = {{{0, 1, 2}}, {{0, 2, 3}}};
   const auto a = blocks::sample_surface(square, 40000, 3), b = blocks::sample_surface(square, 40000, 3);
@@ -274,16 +277,16 @@ TEST(SceneSurface, DistanceToAnAxisAlignedRectangleByHand) {
   floor.coord = 0;
   floor.u0 = 0, floor.u1 = 1, floor.v0 = 0, floor.v1 = 2;
   scene.faces.push_back(floor);
-  EXPECT_DOUBLE_EQ(synth::distance_to_surface(scene, {0.5, 1.0, 2.0}), 2.0);   // above the face
-  EXPECT_DOUBLE_EQ(synth::distance_to_surface(scene, {0.5, 1.0, -0.3}), 0.3);  // below
-  EXPECT_DOUBLE_EQ(synth::distance_to_surface(scene, {3.0, 1.0, 0.0}), 2.0);   // beside, in its plane
+  EXPECT_DOUBLE_EQ(synth::distance_to_surface(scene, {0.5, 1.0, 2.0}), 2.0);             // above the face
+  EXPECT_DOUBLE_EQ(synth::distance_to_surface(scene, {0.5, 1.0, -0.3}), 0.3);            // below
+  EXPECT_DOUBLE_EQ(synth::distance_to_surface(scene, {3.0, 1.0, 0.0}), 2.0);             // beside, in its plane
   EXPECT_DOUBLE_EQ(synth::distance_to_surface(scene, {2.0, 3.0, 1.0}), std::sqrt(3.0));  // off a corner
   synth::Face wall;  // x = 1, y in [0, 2], z in [0, 3]
   wall.axis = 0;
   wall.coord = 1;
   wall.u0 = 0, wall.u1 = 2, wall.v0 = 0, wall.v1 = 3;
   scene.faces.push_back(wall);
-  EXPECT_NEAR(synth::distance_to_surface(scene, {0.9, 1.0, 2.0}), 0.1, 1e-12);  // nearer the wall than the floor
+  EXPECT_NEAR(synth::distance_to_surface(scene, {0.9, 1.0, 2.0}), 0.1, 1e-12);    // nearer the wall than the floor
   EXPECT_NEAR(synth::distance_to_surface(scene, {0.9, 1.0, 0.05}), 0.05, 1e-12);  // nearer the floor
 }
 

@@ -67,8 +67,9 @@ TEST(Stats, FollowNumpyConventions) {
 TEST(Stats, GrowthExponentOfKnownPowerLaws) {
   // y = 3 x^1.5 exactly; y = x^2 with the middle point 10% high, which leaves the slope (numpy.polyfit(log x, log y, 1)
   // gives 2.000000000000001): the middle point moves the intercept only.
-  EXPECT_NEAR(growth_exponent({300, 1000, 2000}, {3 * std::pow(300, 1.5), 3 * std::pow(1000, 1.5), 3 * std::pow(2000, 1.5)}),
-              1.5, 1e-12);
+  EXPECT_NEAR(
+      growth_exponent({300, 1000, 2000}, {3 * std::pow(300, 1.5), 3 * std::pow(1000, 1.5), 3 * std::pow(2000, 1.5)}),
+      1.5, 1e-12);
   EXPECT_NEAR(growth_exponent({1, 2, 4}, {1, 4.4, 16}), 2.0, 1e-12);
   EXPECT_NEAR(growth_exponent({300, 2000}, {10, 10}), 0.0, 1e-12);  // flat memory
   EXPECT_TRUE(std::isnan(growth_exponent({300}, {1})));

@@ -11,9 +11,9 @@
 
 #include "algorithms/blocks/estimate/trilateration.hpp"
 #include "algorithms/blocks/filters/outlier_removal.hpp"
-#include "apps/analysis/landmark_localisation.hpp"
 #include "algorithms/methods.hpp"
 #include "algorithms/micp/micp.hpp"
+#include "apps/analysis/landmark_localisation.hpp"
 #include "harness/registry/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "harness/synth/generator.hpp"
@@ -103,7 +103,8 @@ TEST(Micp, LandmarksAreRangedAndTheRobotLocalisedWithinFiveCentimetres) {
   const auto rows = localise_frames(micp, seq);
   size_t fixes = 0, ranged = 0;
   for (const auto& r : rows) {
-    for (size_t i = 0; i < r.landmarks.size(); ++i, ++ranged) EXPECT_NEAR(r.landmarks[i].distance, r.true_distances[i], 0.05);
+    for (size_t i = 0; i < r.landmarks.size(); ++i, ++ranged)
+      EXPECT_NEAR(r.landmarks[i].distance, r.true_distances[i], 0.05);
     if (!r.calculated) continue;
     ++fixes;
     EXPECT_LT((*r.calculated - r.truth).norm(), 0.05) << "frame " << r.frame;
@@ -230,10 +231,13 @@ TEST(Micp, RunsInLandmarkAndLandmarkFreeModeAndSaysWhich) {
     ASSERT_TRUE(r.ate.has_value()) << mode;
     ASSERT_TRUE(r.ate_chained.has_value()) << mode;
     auto g = global_counts(r);
-    if (mode == "off") EXPECT_EQ(g["frames_by_landmarks"], 0) << "landmark-free mode must not localise";
-    else EXPECT_GT(g["frames_by_landmarks"], 0) << "landmark mode must use the landmarks";
+    if (mode == "off")
+      EXPECT_EQ(g["frames_by_landmarks"], 0) << "landmark-free mode must not localise";
+    else
+      EXPECT_GT(g["frames_by_landmarks"], 0) << "landmark mode must use the landmarks";
     EXPECT_EQ(g["clouds_accepted"] + g["clouds_forced"] + g["clouds_rejected"], 29);
-    std::cout << "micp landmarks=" << mode << ": ATE " << r.ate->error.rmse * 100 << " cm, chain " << r.ate_chained->error.rmse * 100 << " cm\n";
+    std::cout << "micp landmarks=" << mode << ": ATE " << r.ate->error.rmse * 100 << " cm, chain "
+              << r.ate_chained->error.rmse * 100 << " cm\n";
     // Measured: 1.56 cm (landmarks) and 2.52 cm (landmark-free) against 0.19 cm for the pairs' chain
     // alone: ICP of the 5 cm voxel clouds against the map costs accuracy on this clean sequence (stated in
     // the review that set this bound). The bound catches a pipeline that breaks (the old bound, 15 cm, did not).

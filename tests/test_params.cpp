@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "harness/core/error.hpp"
-#include "test_support.hpp"
 #include "harness/method/params.hpp"
+#include "test_support.hpp"
 
 using namespace rgbd;
 
@@ -24,17 +24,16 @@ struct Toy {
 };
 
 const ParamTable<Toy>& toy_table() {
-  static const auto t = ParamTable<Toy>("toy")
-                            .add("radius", RGBD_FIELD(inner.radius), "a nested field", tuned::kDesign, Range::above(0))
-                            .choice("mode", RGBD_FIELD(mode), {{"fast", Toy::Mode::Fast}, {"exact", Toy::Mode::Exact}},
-                                    "an option", tuned::kPaper)
-                            .add("iterations", RGBD_FIELD(iterations), "an int", tuned::kLibrary, Range::at_least(1))
-                            .add("verbose", RGBD_FIELD(verbose), "a flag", tuned::kDesign)
-                            .add("path", RGBD_FIELD(path), "a free string", tuned::kDesign)
-                            .add("levels", RGBD_FIELD(levels), "a list", tuned::kLibrary, Range::at_least(0))
-                            .rule([](const Toy& s) {
-                              return s.levels.size() <= 4 ? std::string() : "at most 4 levels";
-                            });
+  static const auto t =
+      ParamTable<Toy>("toy")
+          .add("radius", RGBD_FIELD(inner.radius), "a nested field", tuned::kDesign, Range::above(0))
+          .choice("mode", RGBD_FIELD(mode), {{"fast", Toy::Mode::Fast}, {"exact", Toy::Mode::Exact}}, "an option",
+                  tuned::kPaper)
+          .add("iterations", RGBD_FIELD(iterations), "an int", tuned::kLibrary, Range::at_least(1))
+          .add("verbose", RGBD_FIELD(verbose), "a flag", tuned::kDesign)
+          .add("path", RGBD_FIELD(path), "a free string", tuned::kDesign)
+          .add("levels", RGBD_FIELD(levels), "a list", tuned::kLibrary, Range::at_least(0))
+          .rule([](const Toy& s) { return s.levels.size() <= 4 ? std::string() : "at most 4 levels"; });
   return t;
 }
 
@@ -62,8 +61,12 @@ TEST(ParamTable, SpecsCarryDefaultsTypesChoicesBoundsAndProvenance) {
 
 TEST(ParamTable, BuildsTheSettingFromConfigStrings) {
   const auto& t = toy_table();
-  const Toy s = t.build({{"radius", "0.2"}, {"mode", "fast"}, {"iterations", "7"}, {"verbose", "yes"},
-                         {"path", "/x/landmarks.txt"}, {"levels", "3,2"}});
+  const Toy s = t.build({{"radius", "0.2"},
+                         {"mode", "fast"},
+                         {"iterations", "7"},
+                         {"verbose", "yes"},
+                         {"path", "/x/landmarks.txt"},
+                         {"levels", "3,2"}});
   EXPECT_DOUBLE_EQ(s.inner.radius, 0.2);
   EXPECT_EQ(s.mode, Toy::Mode::Fast);
   EXPECT_EQ(s.iterations, 7);
@@ -137,8 +140,9 @@ TEST(ParamTable, ASettingBuiltInCodeIsCheckedByTheSameTable) {
   Toy s;
   EXPECT_EQ(config_error([&] { toy_table().validated(s); }), "");
   s.inner.radius = -1;
-  EXPECT_NE(config_error([&] { toy_table().validated(s); }).find("method 'toy': parameter 'radius' = -1 is out of range"),
-            std::string::npos);
+  EXPECT_NE(
+      config_error([&] { toy_table().validated(s); }).find("method 'toy': parameter 'radius' = -1 is out of range"),
+      std::string::npos);
   s.inner.radius = 1;
   s.levels = {1, 2, 3, 4, 5};
   EXPECT_NE(config_error([&] { toy_table().validated(s); }).find("at most 4 levels"), std::string::npos);

@@ -8,10 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include "harness/io/csv.hpp"
 #include "harness/io/dataset.hpp"
 #include "harness/io/trajectory_io.hpp"
 #include "harness/metrics/ate.hpp"
-#include "harness/io/csv.hpp"
 #include "harness/report/plots.hpp"
 #include "harness/results/result_maps.hpp"
 #include "test_support.hpp"
@@ -58,8 +58,10 @@ TEST(Plots, PerFrameErrorsAreTheAtesResiduals) {
   size_t n = 0;
   for (const auto& r : t.rows) {
     const double err = std::stod(r[t.column("err_m")]);
-    const Eigen::Vector3d gt(std::stod(r[t.column("gt_x")]), std::stod(r[t.column("gt_y")]), std::stod(r[t.column("gt_z")]));
-    const Eigen::Vector3d est(std::stod(r[t.column("est_x")]), std::stod(r[t.column("est_y")]), std::stod(r[t.column("est_z")]));
+    const Eigen::Vector3d gt(std::stod(r[t.column("gt_x")]), std::stod(r[t.column("gt_y")]),
+                             std::stod(r[t.column("gt_z")]));
+    const Eigen::Vector3d est(std::stod(r[t.column("est_x")]), std::stod(r[t.column("est_y")]),
+                              std::stod(r[t.column("est_z")]));
     EXPECT_NEAR((gt - est).norm(), err, 2e-5);  // the plotted positions give the plotted error
     if (r[t.column("method")] == "moved") {
       EXPECT_LT(err, 1e-5);  // a rigid motion of the truth is undone by the alignment
@@ -85,7 +87,7 @@ TEST(Plots, PairErrorMediansRankBySerialFirstRepeatsWithFailuresLast) {
   std::ofstream(dir + "/pairs.csv")
       << "method,dataset,threads,repeat,has_gt,method_ok,trans_err_cm\n"
          "a,d,1,0,1,1,3.0\na,d,1,0,1,1,1.0\na,d,1,0,1,0,0.5\na,d,1,0,1,1,2.0\n"  // failed 0.5 counts as inf
-         "a,d,2,0,1,1,9.0\na,d,1,1,1,1,9.0\na,d,1,0,0,1,9.0\n"                  // other threads, repeat, no truth
+         "a,d,2,0,1,1,9.0\na,d,1,1,1,1,9.0\na,d,1,0,0,1,9.0\n"                   // other threads, repeat, no truth
          "b,d,1,0,1,1,4.5\n";
   write_pair_error_medians(dir);
   const CsvTable t = read_csv(dir + "/plots/pair_error_medians.csv");

@@ -115,7 +115,9 @@ Problem kinect_noise_problem(size_t n, unsigned seed) {
   p.truth = Pose::Identity();
   p.truth.linear() = Eigen::AngleAxisd(0.05, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix();
   p.truth.translation() = Eigen::Vector3d(0.04, -0.01, 0.03);
-  auto noisy = [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(x * (1 + g(rng) * kinect_axial_sigma(x.z()) / x.z())); };
+  auto noisy = [&](const Eigen::Vector3d& x) {
+    return Eigen::Vector3d(x * (1 + g(rng) * kinect_axial_sigma(x.z()) / x.z()));
+  };
   for (size_t i = 0; i < n; ++i) {
     const double z = depth(rng);
     const Eigen::Vector3d x(0.5 * z * u(rng), 0.4 * z * u(rng), z);  // in the source camera's view
@@ -154,10 +156,10 @@ TEST(Ransac, WithOnlySensorNoiseKeepsTheTrueMatchesAndMatchesAPlainFit) {
     fixed_err += pose_error(f.transform, p.truth);
     kept_fixed += f.inliers.size();
   }
-  std::cout << "mean pose error (m + rad) over 30 problems: RANSAC k=3 " << ransac_err / 30 << " keeping " << kept << " / "
-            << total << ", fixed 3 cm " << fixed_err / 30 << " keeping " << kept_fixed << ", Umeyama on all "
+  std::cout << "mean pose error (m + rad) over 30 problems: RANSAC k=3 " << ransac_err / 30 << " keeping " << kept
+            << " / " << total << ", fixed 3 cm " << fixed_err / 30 << " keeping " << kept_fixed << ", Umeyama on all "
             << plain_err / 30 << "\n";
-  EXPECT_GT(double(kept) / double(total), 0.98);  // 3 sigma keeps ~99.7% of true matches
+  EXPECT_GT(double(kept) / double(total), 0.98);       // 3 sigma keeps ~99.7% of true matches
   EXPECT_LT(double(kept_fixed) / double(total), 0.8);  // what the fixed threshold throws away
   EXPECT_LT(ransac_err, 1.1 * plain_err);
 }

@@ -22,9 +22,9 @@ TEST(Realism, SpearmanRhoUsesAverageRanksForTies) {
   EXPECT_NEAR(spearman_rho({1, 2, 3, 4, 5}, {5, 6, 7, 8, 7}), 0.8207826816681233, 1e-12);
   EXPECT_NEAR(spearman_rho({1, 2, 3, 4}, {40, 30, 20, 10}), -1.0, 1e-12);
   EXPECT_NEAR(spearman_rho({0.1, 5, 7, 1e9}, {1, 2, 3, 4}), 1.0, 1e-12);  // ranks, not values
-  EXPECT_TRUE(std::isnan(spearman_rho({1, 2}, {1, 2})));                 // too few
-  EXPECT_TRUE(std::isnan(spearman_rho({3, 3, 3}, {1, 2, 3})));           // constant
-  EXPECT_TRUE(std::isnan(spearman_rho({1, 2, 3}, {1, 2})));              // lengths differ
+  EXPECT_TRUE(std::isnan(spearman_rho({1, 2}, {1, 2})));                  // too few
+  EXPECT_TRUE(std::isnan(spearman_rho({3, 3, 3}, {1, 2, 3})));            // constant
+  EXPECT_TRUE(std::isnan(spearman_rho({1, 2, 3}, {1, 2})));               // lengths differ
 }
 
 TEST(Realism, SpearmanIntervalIsFishersZWithTheFiellerVariance) {
@@ -46,7 +46,7 @@ TEST(Realism, DepthResidualIsAlongTheRayWhateverTheSurfacesTilt) {
     std::vector<int> all;
     for (int k = 0; k < 40; ++k) {
       const double x = -0.2 + 0.01 * k, y = 0.1 * (k % 3);
-      const Eigen::Vector3d ray(x, y, 1.0);                       // direction with unit z
+      const Eigen::Vector3d ray(x, y, 1.0);                              // direction with unit z
       const double z = -offset / n.dot(ray) + (k % 2 ? 0.003 : -0.003);  // plane depth along the ray +- 3 mm
       pts.push_back(z * ray), all.push_back(k);
     }
@@ -86,7 +86,7 @@ TEST(Realism, TheSameKeypointOneFrameLaterIsFoundWhereTheGroundTruthMovesIt) {
   const Sequence moved = open_dataset(two_frame_sequence(dir + "/moved", 10, 10.0 / 525.0), o);
   const SequenceStats st = measure_sequence(moved, 1);
   EXPECT_GT(st.sift, 100);
-  EXPECT_LT(st.sift_repeat_distance, 5.0);       // the same pixels, so the same descriptors
+  EXPECT_LT(st.sift_repeat_distance, 5.0);  // the same pixels, so the same descriptors
   EXPECT_GT(st.sift_repeat_below_delta, 0.95);
   EXPECT_LT(st.sift_wrong_matches, 0.05);
   EXPECT_GE(st.sift_finest, 0.0);
@@ -107,30 +107,39 @@ TEST(Realism, ReportsHowWellTwoRealRankingsAgreeBesideTheSyntheticOne) {
   const std::string dir = rgbd::test::scratch_dir("reference_ranking");
   std::filesystem::create_directories(dir + "/few");
   const Sequence seq = open_dataset(two_frame_sequence(dir + "/seq", 10, 10.0 / 525.0), o);
-  const std::vector<std::array<double, 3>> success = {{0.9, 0.9, 0.8}, {0.8, 0.8, 0.9}, {0.6, 0.6, 0.4}, {0.4, 0.4, 0.6}, {0.1, 0.1, 0.1}};
+  const std::vector<std::array<double, 3>> success = {
+      {0.9, 0.9, 0.8}, {0.8, 0.8, 0.9}, {0.6, 0.6, 0.4}, {0.4, 0.4, 0.6}, {0.1, 0.1, 0.1}};
   {
     std::ofstream runs(dir + "/runs.csv");
     runs << "method,dataset,repeat,success_rate,ate_rmse_m\n";
     const char* names[3] = {"syn", "real", "ref"};
     for (size_t m = 0; m < success.size(); ++m)
-      for (int k = 0; k < 3; ++k) runs << "m" << m << "," << names[k] << ",0," << success[m][k] << "," << 1.0 - success[m][k] << "\n";
+      for (int k = 0; k < 3; ++k)
+        runs << "m" << m << "," << names[k] << ",0," << success[m][k] << "," << 1.0 - success[m][k] << "\n";
   }
   RealismSetting s;
   s.sample_frames = 1, s.runs_dir = dir, s.synthetic_name = "syn", s.real_name = "real", s.reference_name = "ref";
   const std::string md = realism_report(seq, seq, s, dir + "/out");
-  EXPECT_NE(md.find("synthetic against real, over 5 methods (95% interval, Fisher z with variance 1.06 / (n - 3)): success rate 1.000"),
-            std::string::npos) << md;
-  EXPECT_NE(md.find("between the two real datasets (the same sensor and room, other frames), over 5 methods (95% interval, Fisher z "
+  EXPECT_NE(md.find("synthetic against real, over 5 methods (95% interval, Fisher z with variance 1.06 / (n - 3)): "
+                    "success rate 1.000"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("between the two real datasets (the same sensor and room, other frames), over 5 methods (95% "
+                    "interval, Fisher z "
                     "with variance 1.06 / (n - 3)): success rate 0.800 [-0.32, 0.99], ATE 0.800 [-0.32, 0.99]"),
-            std::string::npos) << md;
-  EXPECT_NE(md.find("The synthetic rho lies above this interval for the success rates and above it for the ATEs."), std::string::npos);
-  EXPECT_NE(md.find("| (for scale) Spearman rho between the two real datasets: success rate, ATE | 0.800, 0.800 |"), std::string::npos);
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("The synthetic rho lies above this interval for the success rates and above it for the ATEs."),
+            std::string::npos);
+  EXPECT_NE(md.find("| (for scale) Spearman rho between the two real datasets: success rate, ATE | 0.800, 0.800 |"),
+            std::string::npos);
   // With 4 methods there is no interval to place the synthetic rho in, and the report says so.
   {
     std::ofstream runs(dir + "/few/runs.csv");
     runs << "method,dataset,repeat,success_rate,ate_rmse_m\n";
     for (int m = 0; m < 4; ++m)
-      for (const char* d : {"syn", "real", "ref"}) runs << "m" << m << "," << d << ",0," << 0.2 * m << "," << 1 - 0.2 * m << "\n";
+      for (const char* d : {"syn", "real", "ref"})
+        runs << "m" << m << "," << d << ",0," << 0.2 * m << "," << 1 - 0.2 * m << "\n";
   }
   RealismSetting few = s;
   few.runs_dir = dir + "/few";
@@ -152,7 +161,8 @@ TEST(Realism, ARoleOfSeveralDatasetsRanksEachMethodByItsMeanOverThem) {
   {
     std::ofstream runs(dir + "/runs.csv");
     runs << "method,dataset,repeat,success_rate,ate_rmse_m\n";
-    const double s1[6] = {0.9, 0.8, 0.6, 0.4, 0.1, 0.5}, s2[5] = {0.5, 1.0, 0.6, 0.4, 0.1}, real[6] = {0.9, 0.8, 0.6, 0.4, 0.1, 0.3};
+    const double s1[6] = {0.9, 0.8, 0.6, 0.4, 0.1, 0.5}, s2[5] = {0.5, 1.0, 0.6, 0.4, 0.1},
+                 real[6] = {0.9, 0.8, 0.6, 0.4, 0.1, 0.3};
     for (int m = 0; m < 6; ++m) {
       runs << "m" << m << ",s1,0," << s1[m] << "," << 1 - s1[m] << "\n";
       if (m < 5) runs << "m" << m << ",s2,0," << s2[m] << "," << 1 - s2[m] << "\n";
@@ -165,7 +175,8 @@ TEST(Realism, ARoleOfSeveralDatasetsRanksEachMethodByItsMeanOverThem) {
   const std::string md = realism_report(seq, seq, s, dir + "/out");
   EXPECT_NE(md.find("| m0 | 0.700 | 0.900 | 30.00 | 10.00 |"), std::string::npos) << md;
   EXPECT_EQ(md.find("| m5 |"), std::string::npos);
-  EXPECT_NE(md.find("over 5 methods (95% interval, Fisher z with variance 1.06 / (n - 3)): success rate 0.900"), std::string::npos);
+  EXPECT_NE(md.find("over 5 methods (95% interval, Fisher z with variance 1.06 / (n - 3)): success rate 0.900"),
+            std::string::npos);
   s.synthetic_name = "s*";  // a prefix stands for s1 and s2
   const std::string by_prefix = realism_report(seq, seq, s, dir + "/out");
   EXPECT_NE(by_prefix.find("| m0 | 0.700 | 0.900 | 30.00 | 10.00 |"), std::string::npos) << by_prefix;
@@ -236,9 +247,9 @@ TEST(RealismMotion, MeasuresASequencesImageMotionFromItsGroundTruthAndDepth) {
 // 2, 2, 3, 1 x 5 (a failed run's infinite ATE left out) have median 1. The intervals hold the point
 // estimates; equal differences give a zero-width one; fewer than 8 methods give none.
 TEST(Realism, LevelsBesideTheRanksCompareSuccessAndAteMethodByMethod) {
-  const LevelAgreement lv = compare_levels({1, 1, 0.5, 0.2, 0.6, 0.6, 0.6, 0.6, 0.6}, {0.8, 0.9, 0.5, 0.2, 0.6, 0.6, 0.6, 0.6, 0.6},
-                                           {0.02, 0.04, 0.09, INFINITY, 0.1, 0.1, 0.1, 0.1, 0.1},
-                                           {0.01, 0.02, 0.03, 0.5, 0.1, 0.1, 0.1, 0.1, 0.1});
+  const LevelAgreement lv = compare_levels(
+      {1, 1, 0.5, 0.2, 0.6, 0.6, 0.6, 0.6, 0.6}, {0.8, 0.9, 0.5, 0.2, 0.6, 0.6, 0.6, 0.6, 0.6},
+      {0.02, 0.04, 0.09, INFINITY, 0.1, 0.1, 0.1, 0.1, 0.1}, {0.01, 0.02, 0.03, 0.5, 0.1, 0.1, 0.1, 0.1, 0.1});
   EXPECT_EQ(lv.methods, 9u);
   EXPECT_NEAR(lv.mean_success_difference, 0.3 / 9, 1e-12);
   EXPECT_EQ(lv.perfect_a, 2u);
@@ -249,8 +260,8 @@ TEST(Realism, LevelsBesideTheRanksCompareSuccessAndAteMethodByMethod) {
   EXPECT_LE(lv.ate_ratio_interval[0], 1.0);
   EXPECT_GE(lv.ate_ratio_interval[1], 1.0);
   const std::vector<double> ones(8, 1.0);
-  const LevelAgreement even = compare_levels({0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2}, {0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1},
-                                             ones, ones);
+  const LevelAgreement even =
+      compare_levels({0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2}, {0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1}, ones, ones);
   EXPECT_NEAR(even.success_difference_interval[0], 0.1, 1e-12);
   EXPECT_NEAR(even.success_difference_interval[1], 0.1, 1e-12);
   EXPECT_DOUBLE_EQ(even.median_ate_ratio, 1.0);
@@ -334,7 +345,8 @@ TEST(Agreement, TheBlockBootstrapCoversTheRealVsRealAgreementAtItsNominalLevel) 
   for (int i = 0; i < truth_draws; ++i) {
     const auto a = simulated(rng, blocks, per_block, mu), b = simulated(rng, blocks, per_block, mu);
     truth += kendall_tau_b(per_method(a, AgreementStatistic::MedianRotation, all),
-                           per_method(b, AgreementStatistic::MedianRotation, all)) / truth_draws;
+                           per_method(b, AgreementStatistic::MedianRotation, all)) /
+             truth_draws;
   }
   AgreementSetting setting;
   setting.resamples = 400;

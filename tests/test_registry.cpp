@@ -4,11 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include "algorithms/methods.hpp"
 #include "algorithms/surf_ndt/surf_ndt.hpp"
 #include "harness/core/error.hpp"
-#include "test_support.hpp"
-#include "algorithms/methods.hpp"
 #include "harness/registry/registry.hpp"
+#include "test_support.hpp"
 
 using namespace rgbd;
 
@@ -24,12 +24,13 @@ struct NullMethod : RegistrationMethod {
     bool verbose = false;
   };
   static const ParamTable<Setting>& parameters() {
-    static const auto t = ParamTable<Setting>(kKey)
-                              .add("iterations", RGBD_FIELD(iterations), "how many", tuned::kDesign)
-                              .choice("mode", RGBD_FIELD(mode), {{"fast", Setting::Mode::Fast}, {"slow", Setting::Mode::Slow}},
-                                      "which", tuned::kDesign)
-                              .add("scale", RGBD_FIELD(scale), "how much", tuned::kDesign)
-                              .add("verbose", RGBD_FIELD(verbose), "talk", tuned::kDesign);
+    static const auto t =
+        ParamTable<Setting>(kKey)
+            .add("iterations", RGBD_FIELD(iterations), "how many", tuned::kDesign)
+            .choice("mode", RGBD_FIELD(mode), {{"fast", Setting::Mode::Fast}, {"slow", Setting::Mode::Slow}}, "which",
+                    tuned::kDesign)
+            .add("scale", RGBD_FIELD(scale), "how much", tuned::kDesign)
+            .add("verbose", RGBD_FIELD(verbose), "talk", tuned::kDesign);
     return t;
   }
   NullMethod() : NullMethod(Setting{}) {}
@@ -78,7 +79,8 @@ TEST(Params, UnknownNameAndWrongTypesAreNamed) {
   r.add<NullMethod>();
   std::string msg = config_error([&] { r.create("null_method", {{"iteration", "3"}}); });
   EXPECT_NE(msg.find("method 'null_method': unknown parameter 'iteration'; accepted: iterations, mode, scale, verbose"),
-            std::string::npos) << msg;
+            std::string::npos)
+      << msg;
   msg = config_error([&] { r.create("null_method", {{"iterations", "3.5"}}); });
   EXPECT_NE(msg.find("'iterations' = '3.5' is not a valid int"), std::string::npos) << msg;
   msg = config_error([&] { r.create("null_method", {{"scale", "half"}}); });
@@ -112,10 +114,17 @@ TEST(Registry, EveryDefaultRecordsItsProvenanceAndNoneNamesATestSplit) {
 TEST(Registry, OutOfRangeValuesAreRefusedFromConfigsAndFromCode) {
   Registry r;
   register_builtin_methods(r);
-  EXPECT_NE(config_error([&] { r.create("surf_ndt", {{"min_pairs", "2"}}); }).find("out of range (>= 3)"), std::string::npos);
-  EXPECT_NE(config_error([&] { r.create("open3d_colored_icp", {{"voxels", "0.04,0.02"}}); }).find("one entry per scale"),
+  EXPECT_NE(config_error([&] {
+              r.create("surf_ndt", {{"min_pairs", "2"}});
+            }).find("out of range (>= 3)"),
             std::string::npos);
-  EXPECT_NE(config_error([&] { r.create("sift_fpfh_icp", {{"fpfh_radius", "0.01"}}); }).find("fpfh_radius > normal_radius"),
+  EXPECT_NE(config_error([&] {
+              r.create("open3d_colored_icp", {{"voxels", "0.04,0.02"}});
+            }).find("one entry per scale"),
+            std::string::npos);
+  EXPECT_NE(config_error([&] {
+              r.create("sift_fpfh_icp", {{"fpfh_radius", "0.01"}});
+            }).find("fpfh_radius > normal_radius"),
             std::string::npos);
 }
 

@@ -15,8 +15,8 @@ namespace rgbd {
 namespace {
 
 std::map<std::string, std::string> a_run_row() {
-  return {{"method", "m"}, {"method_key", "m"}, {"dataset", "d"}, {"split", "test"}, {"threads", "2"}, {"repeat", "0"},
-          {"status", "ok"}, {"ate_rmse_m", "0.01"}, {"ms_per_frame.load", "3.0"}};
+  return {{"method", "m"}, {"method_key", "m"}, {"dataset", "d"},       {"split", "test"},           {"threads", "2"},
+          {"repeat", "0"}, {"status", "ok"},    {"ate_rmse_m", "0.01"}, {"ms_per_frame.load", "3.0"}};
 }
 
 TEST(ResultsSchema, ADeclaredRowPassesAndFamiliesMatchByPrefix) {
@@ -79,8 +79,10 @@ TEST(ResultsSchema, EveryColumnOfTheCommittedReferenceRunsIsDeclared) {
     const std::string name = e.path().filename().string();
     const std::string rel = fs::relative(e.path(), results).string();
     if (rel.rfind("tuning", 0) == 0) continue;  // history, not a current results format (results/tuning/README.md)
-    const TableSchema* table = name == "runs.csv" ? &runs_schema() : name == "pairs.csv" ? &pairs_schema()
-                               : name == "frames.csv" ? &frames_schema() : nullptr;
+    const TableSchema* table = name == "runs.csv"     ? &runs_schema()
+                               : name == "pairs.csv"  ? &pairs_schema()
+                               : name == "frames.csv" ? &frames_schema()
+                                                      : nullptr;
     if (!table || e.path().parent_path().filename() == "data") continue;
     ++files;
     for (const auto& column : read_csv(e.path().string()).header)
@@ -107,13 +109,14 @@ TEST(ResultsSchema, TheJsonAndTheMarkdownListTheSameColumns) {
 // 1.42 of the ratio of medians), the accuracy copied once with its interval, a repeat that disagrees flagged.
 TEST(ResultsSummary, OneSpeedupDefinitionAndTheAccuracyWithItsInterval) {
   CsvTable runs;
-  runs.header = {"method", "method_key", "dataset", "split", "threads", "repeat", "status", "ate_rmse_m", "ate_rmse_lo_m",
-                 "ate_rmse_hi_m", "pairs_gt_ok", "total_s"};
+  runs.header = {"method", "method_key", "dataset",       "split",         "threads",     "repeat",
+                 "status", "ate_rmse_m", "ate_rmse_lo_m", "ate_rmse_hi_m", "pairs_gt_ok", "total_s"};
   const double serial[] = {8.3, 9.5, 13.3}, parallel[] = {4.4, 7.1, 6.7};
   for (int r = 0; r < 3; ++r) {
-    runs.rows.push_back({"m", "m", "d", "test", "1", std::to_string(r), "ok", "0.02", "0.015", "0.025", "9", std::to_string(serial[r])});
-    runs.rows.push_back({"m", "m", "d", "test", "2", std::to_string(r), "ok", "0.02", "0.015", "0.025", r == 2 ? "8" : "9",
-                         std::to_string(parallel[r])});
+    runs.rows.push_back({"m", "m", "d", "test", "1", std::to_string(r), "ok", "0.02", "0.015", "0.025", "9",
+                         std::to_string(serial[r])});
+    runs.rows.push_back({"m", "m", "d", "test", "2", std::to_string(r), "ok", "0.02", "0.015", "0.025",
+                         r == 2 ? "8" : "9", std::to_string(parallel[r])});
   }
   const auto j = results_summary(runs);
   ASSERT_EQ(j["speedups"].size(), 1u);

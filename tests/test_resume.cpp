@@ -8,11 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include "algorithms/methods.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/csv.hpp"
-#include "harness/report/report.hpp"
-#include "algorithms/methods.hpp"
 #include "harness/registry/registry.hpp"
+#include "harness/report/report.hpp"
 #include "harness/runner/run_experiment.hpp"
 #include "harness/runner/runner.hpp"
 #include "test_support.hpp"
@@ -69,7 +69,8 @@ TEST(Resume, ARerunRestoresFinishedCellsAndReproducesTheTables) {
   const CsvTable b = read_csv(out + "/first_runs.csv");
   ASSERT_EQ(a.rows.size(), b.rows.size());
   for (size_t r = 0; r < a.rows.size(); ++r)
-    for (const char* col : {"method", "threads", "repeat", "status", "ate_rmse_m", "rpe_f_trans_mean_m", "success_rate"})
+    for (const char* col :
+         {"method", "threads", "repeat", "status", "ate_rmse_m", "rpe_f_trans_mean_m", "success_rate"})
       EXPECT_EQ(a.rows[r][a.column(col)], b.rows[r][b.column(col)]) << "row " << r << " " << col;
   for (size_t r = 0; r + 1 < a.rows.size(); ++r) EXPECT_EQ(a.rows[r], b.rows[r]) << "restored row " << r;
   // pairs.csv: the same rows, every field but the stage times (ms.*) equal. Its size alone was compared
@@ -81,7 +82,8 @@ TEST(Resume, ARerunRestoresFinishedCellsAndReproducesTheTables) {
   ASSERT_EQ(pa.rows.size(), pb.rows.size());
   for (size_t r = 0; r < pa.rows.size(); ++r)
     for (size_t c = 0; c < pa.header.size(); ++c)
-      if (pa.header[c].rfind("ms.", 0) != 0) EXPECT_EQ(pa.rows[r][c], pb.rows[r][c]) << "pair row " << r << " " << pa.header[c];
+      if (pa.header[c].rfind("ms.", 0) != 0)
+        EXPECT_EQ(pa.rows[r][c], pb.rows[r][c]) << "pair row " << r << " " << pa.header[c];
 }
 
 TEST(Resume, ADifferentConfigIsRefusedAndForceRunsEverything) {
@@ -93,7 +95,8 @@ TEST(Resume, ADifferentConfigIsRefusedAndForceRunsEverything) {
     run(changed, out);
     FAIL() << "a different config resumed";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("different experiment config; rerun with --force"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("different experiment config; rerun with --force"), std::string::npos)
+        << e.what();
   }
   testing::internal::CaptureStderr();
   ASSERT_EQ(run(changed, out, /*force=*/true), 0u);

@@ -15,8 +15,9 @@ namespace rgbd {
 namespace {
 
 /// Points on the four walls of `scene`, 2 cm apart, with Gaussian noise; wall +x moved by shift(y).
-std::vector<Eigen::Vector3d> sample_walls(const synth::Scene& scene, double sigma,
-                                          const std::function<double(double)>& shift_plus_x = [](double) { return 0.0; }) {
+std::vector<Eigen::Vector3d> sample_walls(
+    const synth::Scene& scene, double sigma,
+    const std::function<double(double)>& shift_plus_x = [](double) { return 0.0; }) {
   std::mt19937 rng(4);
   std::normal_distribution<double> noise(0, sigma);
   std::vector<Eigen::Vector3d> pts;

@@ -7,12 +7,12 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/core/error.hpp"
-#include "harness/io/trajectory_io.hpp"
-#include "harness/io/csv.hpp"
-#include "harness/report/report.hpp"
 #include "algorithms/methods.hpp"
+#include "harness/core/error.hpp"
+#include "harness/io/csv.hpp"
+#include "harness/io/trajectory_io.hpp"
 #include "harness/registry/registry.hpp"
+#include "harness/report/report.hpp"
 #include "harness/runner/results.hpp"
 #include "harness/runner/run_experiment.hpp"
 #include "harness/runner/runner.hpp"
@@ -143,7 +143,8 @@ datasets:
 methods:
   - {method: sift_projection, label: sp, params: {estimator: rigid}}
   - {method: sift_projection, label: sp, params: {estimator: rigid}, sweep: {parameter: delta, values: [40, 80]}}
-)", "sweep_test.yaml", resolve_data_root(), out + "/data");
+)",
+                                         "sweep_test.yaml", resolve_data_root(), out + "/data");
   Registry reg;
   register_builtin_methods(reg);
   ExperimentFlags flags;
@@ -170,7 +171,8 @@ methods:
   - method: sift_projection
     label: sp_rigid
     params: {estimator: rigid}
-)", "runner_test.yaml", resolve_data_root(), out + "/data");
+)",
+                                         "runner_test.yaml", resolve_data_root(), out + "/data");
   Registry reg;
   register_builtin_methods(reg);
   ExperimentFlags flags;
@@ -192,8 +194,10 @@ methods:
   const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("| sp_rigid | tiny † | 1 |"), std::string::npos) << text;  // seed 2: the tune split
   EXPECT_NE(text.find("Parallel speedup"), std::string::npos);
-  EXPECT_NE(text.find("run sp_rigid on missing (t1 r0) failed: dataset: dataset folder /nonexistent/dataset: not found"),
-            std::string::npos) << text;
+  EXPECT_NE(
+      text.find("run sp_rigid on missing (t1 r0) failed: dataset: dataset folder /nonexistent/dataset: not found"),
+      std::string::npos)
+      << text;
   // No temporary files are left behind by the atomic writes.
   for (const auto& e : std::filesystem::recursive_directory_iterator(out))
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();

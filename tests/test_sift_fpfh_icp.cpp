@@ -9,8 +9,8 @@
 #include "algorithms/blocks/matching/nearest_neighbour.hpp"
 #include "algorithms/blocks/refine/icp_point_to_point.hpp"
 #include "algorithms/blocks/robust/ransac.hpp"
-#include "harness/io/trajectory_io.hpp"
 #include "algorithms/methods.hpp"
+#include "harness/io/trajectory_io.hpp"
 #include "harness/registry/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "harness/synth/camera_paths.hpp"
@@ -37,7 +37,9 @@ std::unique_ptr<RegistrationMethod> method(const std::map<std::string, std::stri
 
 TEST(SiftFpfhIcp, BlockChainRecoversAKnownTransformOfACloud) {
   synth::SceneConfig sc;
-  sc.width = 4; sc.length = 5; sc.seed = 3;
+  sc.width = 4;
+  sc.length = 5;
+  sc.seed = 3;
   const RgbdFrame f = render(sc, synth::look_along({2.0, 2.5, 1.4}, {0.6, 1, -0.25}));
   const auto target = blocks::voxel_downsample(blocks::rgbd_to_cloud(f, synth::synthetic_intrinsics(), 4, 4.0), 0.03);
   Pose truth = Pose::Identity();  // target = truth * source
@@ -64,7 +66,8 @@ TEST(SiftFpfhIcp, BlockChainRecoversAKnownTransformOfACloud) {
   ASSERT_TRUE(guess.ok);
   blocks::IcpPointToPoint icp;
   icp.setting.max_iterations = 50;
-  const auto r = icp.align(blocks::IcpCloud(blocks::xyz_of(*source)), blocks::IcpCloud(blocks::xyz_of(*target)), guess.transform);
+  const auto r =
+      icp.align(blocks::IcpCloud(blocks::xyz_of(*source)), blocks::IcpCloud(blocks::xyz_of(*target)), guess.transform);
   EXPECT_LT((r.transform.translation() - truth.translation()).norm(), 0.001);
   EXPECT_LT(rotation_angle(r.transform.inverse() * truth) * 180 / M_PI, 0.1);
 }
@@ -96,7 +99,11 @@ TEST(SiftFpfhIcp, NoKeypointsAndASinglePlaneFailWithAReason) {
   const Intrinsics K = synth::synthetic_intrinsics();
   StageTimes t;
   synth::SceneConfig wall;
-  wall.width = 4; wall.length = 5; wall.boxes = 0; wall.free_boxes = 0; wall.landmarks = 0;
+  wall.width = 4;
+  wall.length = 5;
+  wall.boxes = 0;
+  wall.free_boxes = 0;
+  wall.landmarks = 0;
   // Facing the x = 0 wall straight on from 1.5 m: only the wall is in view.
   const RgbdFrame a = render(wall, synth::look_along({1.5, 2.5, 1.6}, {-1, 0, 0}));
   const RgbdFrame b = render(wall, synth::look_along({1.5, 2.55, 1.6}, {-1, 0, 0}));
@@ -119,7 +126,9 @@ TEST(SiftFpfhIcp, TheIdentityGuessRunsIcpAloneWithoutMatching) {
   // Sec. VII's comparison (ransac_guess_helps): initial_guess identity skips modules 5's matching and
   // RANSAC and starts ICP at the identity; under a 2 cm motion ICP alone still finds it.
   synth::SceneConfig sc;
-  sc.width = 4; sc.length = 5; sc.seed = 3;
+  sc.width = 4;
+  sc.length = 5;
+  sc.seed = 3;
   const Pose a = synth::look_along({2.0, 2.5, 1.4}, {0.6, 1, -0.25});
   Pose b = a;
   b.translation() += Eigen::Vector3d(0.02, 0.0, -0.01);

@@ -95,7 +95,8 @@ TEST(SiftProjection, TumFr1XyzAllFramesPaperPipelineEndToEndAndWithRansacUnderFi
   Registry reg;
   register_builtin_methods(reg);
   const Sequence seq = open_dataset(dir);
-  PaperAndRansac both(reg.create("sift_projection", {}), reg.create("sift_projection", {{"estimator", "rigid"}, {"ransac", "true"}}),
+  PaperAndRansac both(reg.create("sift_projection", {}),
+                      reg.create("sift_projection", {{"estimator", "rigid"}, {"ransac", "true"}}),
                       seq.frames.size() - 1);
   RunOptions opt;
   opt.threads = 2;

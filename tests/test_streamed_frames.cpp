@@ -80,9 +80,13 @@ TEST(StreamedFrames, TheHeapPeakOfSixHundredFramesIsBelowOnePointThreeTimesThatO
   register_builtin_methods(reg);
   const Experiment ex = parse_experiment(
       "name: streamed_heap\nthreads: [2]\nframe_cache: false\ndatasets:\n"
-      "  - {name: n300, path: " + dir + "/seq, frames: \"0:300\"}\n"
-      "  - {name: n600, path: " + dir + "/seq}\nmethods:\n"
-      "  - {method: open3d_icp_point_to_plane, params: {voxel: 0.05}}\n",  // 5 cm: about 2,000 points a frame
+      "  - {name: n300, path: " +
+          dir +
+          "/seq, frames: \"0:300\"}\n"
+          "  - {name: n600, path: " +
+          dir +
+          "/seq}\nmethods:\n"
+          "  - {method: open3d_icp_point_to_plane, params: {voxel: 0.05}}\n",  // 5 cm: about 2,000 points a frame
       "streamed_heap.yaml", "", dir + "/data");
   ExperimentFlags flags;
   flags.progress = false;

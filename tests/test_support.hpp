@@ -43,7 +43,8 @@ inline std::string scratch_dir(const std::string& name) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   // The process id keeps two test runs on one machine (two checkouts, CI beside a developer) apart.
   const auto dir = std::filesystem::temp_directory_path() / "rgbd_bench_tests" /
-                   (std::string(info->test_suite_name()) + "." + info->name() + "." + std::to_string(::getpid())) / name;
+                   (std::string(info->test_suite_name()) + "." + info->name() + "." + std::to_string(::getpid())) /
+                   name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
@@ -124,11 +125,11 @@ inline void expect_sweep_columns(const CsvTable& t, const std::string& file, con
 }  // namespace rgbd::test
 
 /// Skips the test (with the reason) when the dataset is missing, unless CI=true, where it fails.
-#define REQUIRE_SHARED_DATASET(var, name)                                                              \
-  const std::string var = ::rgbd::test::shared_dataset(name);                                          \
-  if (var.empty()) {                                                                                   \
-    const std::string why = std::string("shared dataset '") + name + "' not found under " +            \
-                            ::rgbd::resolve_data_root() + " (set RGBD_BENCH_DATA)";                     \
-    if (::rgbd::test::running_in_ci()) FAIL() << why << "; CI=true requires it";                       \
-    GTEST_SKIP() << why;                                                                               \
+#define REQUIRE_SHARED_DATASET(var, name)                                                   \
+  const std::string var = ::rgbd::test::shared_dataset(name);                               \
+  if (var.empty()) {                                                                        \
+    const std::string why = std::string("shared dataset '") + name + "' not found under " + \
+                            ::rgbd::resolve_data_root() + " (set RGBD_BENCH_DATA)";         \
+    if (::rgbd::test::running_in_ci()) FAIL() << why << "; CI=true requires it";            \
+    GTEST_SKIP() << why;                                                                    \
   }

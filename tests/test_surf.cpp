@@ -90,10 +90,13 @@ TEST(Surf, GaussianBlobIsFoundAtItsCentreWithScaleProportionalToItsSize) {
 
 TEST(Surf, ScoresUnderKnownTransforms) {
   const cv::Mat img = rgbd::testing::textured_grey();
-  struct Case { const char* name; double angle, scale, gain, bias; };
-  for (const Case c : {Case{"rotation 30 deg", 30, 1, 1, 0}, Case{"rotation 90 deg", 90, 1, 1, 0},
-                       Case{"scale 1.5", 0, 1.5, 1, 0}, Case{"scale 0.7", 0, 0.7, 1, 0},
-                       Case{"brightness x0.6 + 40", 0, 1, 0.6, 40}}) {
+  struct Case {
+    const char* name;
+    double angle, scale, gain, bias;
+  };
+  for (const Case c :
+       {Case{"rotation 30 deg", 30, 1, 1, 0}, Case{"rotation 90 deg", 90, 1, 1, 0}, Case{"scale 1.5", 0, 1.5, 1, 0},
+        Case{"scale 0.7", 0, 0.7, 1, 0}, Case{"brightness x0.6 + 40", 0, 1, 0.6, 40}}) {
     const auto pair = warp(img, c.angle, c.scale, c.gain, c.bias);
     const auto surf = score_features(pair, surf_features);
     const auto sift = score_features(pair, sift_features);

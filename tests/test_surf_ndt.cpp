@@ -9,8 +9,8 @@
 #include "algorithms/blocks/matching/flann_matching.hpp"
 #include "algorithms/blocks/refine/ndt.hpp"
 #include "algorithms/blocks/robust/homography_filter.hpp"
-#include "algorithms/surf_ndt/surf_ndt.hpp"
 #include "algorithms/methods.hpp"
+#include "algorithms/surf_ndt/surf_ndt.hpp"
 #include "harness/registry/registry.hpp"
 #include "harness/runner/runner.hpp"
 #include "test_support.hpp"
@@ -25,9 +25,9 @@ std::vector<Eigen::Vector3f> room_corner() {
   for (float a = 0; a < 1.5f; a += 0.02f)
     for (float b = 0; b < 1.5f; b += 0.02f) {
       const float bump = 0.03f * std::sin(6 * a) * std::cos(5 * b);
-      pts.emplace_back(a, b, bump);   // floor
-      pts.emplace_back(a, bump, b);   // wall
-      pts.emplace_back(bump, a, b);   // wall
+      pts.emplace_back(a, b, bump);  // floor
+      pts.emplace_back(a, bump, b);  // wall
+      pts.emplace_back(bump, a, b);  // wall
     }
   return pts;
 }
@@ -122,7 +122,8 @@ TEST(SurfNdt, IdentityStartIsWorseThanTheFeatureGuessOnWideBaselines) {
   // Paper 003, Figs. 6 vs 7, on every 4th synthetic frame.
   DatasetOptions o;
   o.stride = 4;
-  const CellResult guess = run(synthetic20(), {}, 2, o), identity = run(synthetic20(), {{"initial_guess", "identity"}}, 2, o);
+  const CellResult guess = run(synthetic20(), {}, 2, o),
+                   identity = run(synthetic20(), {{"initial_guess", "identity"}}, 2, o);
   ASSERT_TRUE(guess.ate && identity.ate);
   EXPECT_LT(guess.ate->error.rmse, identity.ate->error.rmse);
 }

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "harness/core/error.hpp"
 #include "apps/analysis/time_offset.hpp"
+#include "harness/core/error.hpp"
 #include "harness/io/trajectory_io.hpp"
 #include "harness/synth/generator.hpp"
 

@@ -43,7 +43,8 @@ TEST(BlockBootstrap, CoversAKnownRmsAtAboutTheNominalRate) {
 TEST(BlockBootstrap, TheSameSeedGivesTheSameIntervalAndBlocksFollowTheStamps) {
   std::mt19937_64 rng(3);
   const auto e = ar1(200, 0.3, rng);
-  const Interval a = block_bootstrap_rmse(e, 30, 7), b = block_bootstrap_rmse(e, 30, 7), c = block_bootstrap_rmse(e, 30, 8);
+  const Interval a = block_bootstrap_rmse(e, 30, 7), b = block_bootstrap_rmse(e, 30, 7),
+                 c = block_bootstrap_rmse(e, 30, 8);
   EXPECT_EQ(a.lo, b.lo);
   EXPECT_EQ(a.hi, b.hi);
   EXPECT_NE(a.lo, c.lo);
@@ -85,8 +86,8 @@ TEST(SignedRank, ExactCaseByHand) {
 TEST(SignedRank, NormalApproximationWithTiesAsScipy) {
   // 30 differences with tied magnitudes: scipy.stats.wilcoxon(d, method='approx', correction=False)
   // gives statistic 73.5 and p = 0.0010691663112040019.
-  const std::vector<double> d = {0.5, -0.5, 1, 1, 1, -2, 3, 3, -3, 4, 5, 5, 5, -6, 7,
-                                 8, 8, 9, -10, 11, 12, 12, 13, 14, -15, 16, 17, 18, 19, 20};
+  const std::vector<double> d = {0.5, -0.5, 1, 1,   1,  -2, 3,  3,  -3, 4,   5,  5,  5,  -6, 7,
+                                 8,   8,    9, -10, 11, 12, 12, 13, 14, -15, 16, 17, 18, 19, 20};
   const SignedRank r = wilcoxon_signed_rank(d);
   EXPECT_FALSE(r.exact);
   EXPECT_DOUBLE_EQ(std::min(r.w_plus, r.w_minus), 73.5);

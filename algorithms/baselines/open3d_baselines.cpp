@@ -83,8 +83,9 @@ const ParamTable<Open3dRgbdOdometry::Setting>& Open3dRgbdOdometry::parameters() 
     ParamTable<Setting> t(kKey);
     t.choice("jacobian", RGBD_FIELD(jacobian), {{"hybrid", J::Hybrid}, {"color", J::Color}},
              "RGBDOdometryJacobianFromHybridTerm or ...FromColorTerm", tuned::kLibrary)
-        .add("iterations", RGBD_FIELD(iterations), "iterations per pyramid level, coarse to fine (OdometryOption's default)",
-             tuned::kLibrary, Range::at_least(0))
+        .add("iterations", RGBD_FIELD(iterations),
+             "iterations per pyramid level, coarse to fine (OdometryOption's default)", tuned::kLibrary,
+             Range::at_least(0))
         .add("depth_diff_max", RGBD_FIELD(depth_diff_max), "m; larger depth jumps are not correspondences (default)",
              tuned::kLibrary, Range::above(0))
         .add("max_depth", RGBD_FIELD(max_depth), "m (OdometryOption's default)", tuned::kLibrary, Range::above(0));
@@ -141,7 +142,8 @@ PairResult Open3dRgbdOdometry::register_frames(const Frame& target, const Frame&
 // The variants' parameter tables check their Settings; a Config is built only from a checked Setting.
 Open3dIcp::Open3dIcp(Config config) : config_(std::move(config)) { quiet_open3d(); }
 
-std::unique_ptr<PreparedFrame> Open3dIcp::prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const {
+std::unique_ptr<PreparedFrame> Open3dIcp::prepare(const RgbdFrame& frame, const Intrinsics& K,
+                                                  StageTimes& times) const {
   auto out = std::make_unique<Open3dIcpFrame>();
   o3g::RGBDImage rgbd;
   {
@@ -169,10 +171,12 @@ PairResult Open3dIcp::register_frames(const Frame& target, const Frame& source, 
       return r;
     }
     const o3r::ICPConvergenceCriteria criteria(1e-6, 1e-6, s.iterations);
-    res = config_.colored
-              ? o3r::RegistrationColoredICP(src, dst, s.max_distance, T,
-                                            o3r::TransformationEstimationForColoredICP(config_.lambda_geometric), criteria)
-              : o3r::RegistrationICP(src, dst, s.max_distance, T, o3r::TransformationEstimationPointToPlane(), criteria);
+    res =
+        config_.colored
+            ? o3r::RegistrationColoredICP(src, dst, s.max_distance, T,
+                                          o3r::TransformationEstimationForColoredICP(config_.lambda_geometric),
+                                          criteria)
+            : o3r::RegistrationICP(src, dst, s.max_distance, T, o3r::TransformationEstimationPointToPlane(), criteria);
     T = res.transformation_;
   }
   r.T_target_source = pose_of(T);
@@ -231,25 +235,27 @@ const ParamTable<Open3dColoredIcp::Setting>& Open3dColoredIcp::parameters() {
           tuned::kLibrary, Range::above(0))
         .add("iterations", RGBD_FIELD(iterations), "iterations per scale (the tutorial's)", tuned::kLibrary,
              Range::at_least(1))
-        .add("lambda_geometric", RGBD_FIELD(lambda_geometric), "weight of the geometric term (Park 2017; Open3D's default)",
-             tuned::kLibrary, Range::in(0, 1))
+        .add("lambda_geometric", RGBD_FIELD(lambda_geometric),
+             "weight of the geometric term (Park 2017; Open3D's default)", tuned::kLibrary, Range::in(0, 1))
         .add("max_depth", RGBD_FIELD(max_depth), "drop depth beyond this (m)", tuned::kLibrary, Range::above(0))
         .rule([](const Setting& s) {
           return s.voxels.size() == s.iterations.size() ? std::string()
-                                                         : "voxels and iterations need one entry per scale";
+                                                        : "voxels and iterations need one entry per scale";
         });
     return baselines::add_prior(t);
   }();
   return table;
 }
 
-Open3dColoredIcp::Open3dColoredIcp(Setting setting) : Open3dIcp(colored_config(parameters().validated(std::move(setting)))) {}
+Open3dColoredIcp::Open3dColoredIcp(Setting setting)
+    : Open3dIcp(colored_config(parameters().validated(std::move(setting)))) {}
 
 // ----------------------------------------------------------------------------------------------- global
 
 Open3dGlobal::Open3dGlobal(Config config) : config_(std::move(config)) { quiet_open3d(); }
 
-std::unique_ptr<PreparedFrame> Open3dGlobal::prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const {
+std::unique_ptr<PreparedFrame> Open3dGlobal::prepare(const RgbdFrame& frame, const Intrinsics& K,
+                                                     StageTimes& times) const {
   auto out = std::make_unique<Open3dGlobalFrame>();
   o3g::RGBDImage rgbd;
   {
@@ -283,7 +289,8 @@ PairResult Open3dGlobal::register_frames(const Frame& target, const Frame& sourc
     ScopedStage stage(r.times, "fgr");
     o3r::FastGlobalRegistrationOption option;
     option.maximum_correspondence_distance_ = config_.fgr_distance;
-    res = o3r::FastGlobalRegistrationBasedOnFeatureMatching(*source.coarse, *target.coarse, *source.fpfh, *target.fpfh, option);
+    res = o3r::FastGlobalRegistrationBasedOnFeatureMatching(*source.coarse, *target.coarse, *source.fpfh, *target.fpfh,
+                                                            option);
     // FGR reports no inliers of its own: count them at its correspondence distance, as RANSAC does.
     res = o3r::EvaluateRegistration(*source.coarse, *target.coarse, config_.fgr_distance, res.transformation_);
   } else {
@@ -318,10 +325,10 @@ const ParamTable<Open3dFpfhRansacIcp::Setting>& Open3dFpfhRansacIcp::parameters(
                "(global_registration tutorial)",
                tuned::kLibrary, Range::above(0))
           .add("max_depth", RGBD_FIELD(max_depth), "drop depth beyond this (m)", tuned::kLibrary, Range::above(0))
-          .add("ransac_iterations", RGBD_FIELD(ransac_iterations), "RANSACConvergenceCriteria (tutorial)", tuned::kLibrary,
-               Range::at_least(1))
-          .add("ransac_confidence", RGBD_FIELD(ransac_confidence), "RANSACConvergenceCriteria (tutorial)", tuned::kLibrary,
-               Range::in(0, 1))
+          .add("ransac_iterations", RGBD_FIELD(ransac_iterations), "RANSACConvergenceCriteria (tutorial)",
+               tuned::kLibrary, Range::at_least(1))
+          .add("ransac_confidence", RGBD_FIELD(ransac_confidence), "RANSACConvergenceCriteria (tutorial)",
+               tuned::kLibrary, Range::in(0, 1))
           .add("refine_voxel", RGBD_FIELD(refine_voxel), "voxel of the ICP refinement cloud (m)", tuned::kDesign,
                Range::above(0));
   return table;
@@ -354,13 +361,15 @@ Open3dGlobal::Config fgr_config(const Open3dFgr::Setting& s) {
 }
 }  // namespace
 
-Open3dFpfhRansacIcp::Open3dFpfhRansacIcp(Setting setting) : Open3dGlobal(ransac_config(parameters().validated(std::move(setting)))) {}
+Open3dFpfhRansacIcp::Open3dFpfhRansacIcp(Setting setting)
+    : Open3dGlobal(ransac_config(parameters().validated(std::move(setting)))) {}
 
 const ParamTable<Open3dFgr::Setting>& Open3dFgr::parameters() {
   static const auto table =
       ParamTable<Setting>(kKey)
-          .add("voxel", RGBD_FIELD(voxel), "voxel of the FPFH cloud (m); normals 2x, FPFH 5x, FGR distance 0.5x it (tutorial)",
-               tuned::kLibrary, Range::above(0))
+          .add("voxel", RGBD_FIELD(voxel),
+               "voxel of the FPFH cloud (m); normals 2x, FPFH 5x, FGR distance 0.5x it (tutorial)", tuned::kLibrary,
+               Range::above(0))
           .add("max_depth", RGBD_FIELD(max_depth), "drop depth beyond this (m)", tuned::kLibrary, Range::above(0));
   return table;
 }

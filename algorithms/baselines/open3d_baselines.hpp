@@ -48,12 +48,13 @@ class Open3dRgbdOdometry final : public MethodBase<Open3dRgbdFrame> {
  public:
   static constexpr const char* kKey = "open3d_rgbd_odometry";
   static constexpr const char* kSummary = "baseline: Open3D RGB-D odometry (hybrid or colour Jacobian), frame to frame";
-  static constexpr const char* kPaper = "Steinbruecker et al. 2011 / Kerl et al. 2013; open3d::pipelines::odometry (0.16)";
+  static constexpr const char* kPaper =
+      "Steinbruecker et al. 2011 / Kerl et al. 2013; open3d::pipelines::odometry (0.16)";
   struct Setting {
     enum class Jacobian { Hybrid, Color };
-    Jacobian jacobian = Jacobian::Hybrid;   ///< Open3D's default, or the photometric term alone
-    std::vector<int> iterations{20, 10, 5}; ///< per pyramid level, coarse to fine (OdometryOption default)
-    double depth_diff_max = 0.03;           ///< m, OdometryOption default
+    Jacobian jacobian = Jacobian::Hybrid;    ///< Open3D's default, or the photometric term alone
+    std::vector<int> iterations{20, 10, 5};  ///< per pyramid level, coarse to fine (OdometryOption default)
+    double depth_diff_max = 0.03;            ///< m, OdometryOption default
     double min_depth = 0.0, max_depth = 4.0;
     baselines::Prior prior = baselines::Prior::Identity;
   };
@@ -81,7 +82,8 @@ class Open3dIcp : public MethodBase<Open3dIcpFrame> {
     bool colored = false;
     std::vector<Scale> scales;
     double normal_radius_factor = 2.0;  ///< normals over radius = factor x voxel, at most 30 neighbours (tutorials)
-    double lambda_geometric = 0.968;    ///< coloured ICP: weight of the geometric term (Park 2017 eq. 16; Open3D's default)
+    double lambda_geometric =
+        0.968;  ///< coloured ICP: weight of the geometric term (Park 2017 eq. 16; Open3D's default)
     double max_depth = 4.0;
     baselines::Prior prior = baselines::Prior::Identity;
   };
@@ -97,7 +99,8 @@ class Open3dIcp : public MethodBase<Open3dIcpFrame> {
 struct Open3dIcpPointToPlane final : Open3dIcp {
   static constexpr const char* kKey = "open3d_icp_point_to_plane";
   static constexpr const char* kSummary = "baseline: Open3D point-to-plane ICP, frame to frame";
-  static constexpr const char* kPaper = "Chen & Medioni, IVC 1992; open3d::pipelines::registration::RegistrationICP (0.16)";
+  static constexpr const char* kPaper =
+      "Chen & Medioni, IVC 1992; open3d::pipelines::registration::RegistrationICP (0.16)";
   struct Setting {
     double voxel = 0.02;                        ///< m, as the PCL baselines
     double max_correspondence_distance = 0.05;  ///< m, as the PCL baselines
@@ -115,8 +118,9 @@ struct Open3dColoredIcp final : Open3dIcp {
   static constexpr const char* kSummary = "baseline: Open3D coloured ICP, 3 scales (4/2/1 cm), frame to frame";
   static constexpr const char* kPaper = "Park, Zhou & Koltun, ICCV 2017; RegistrationColoredICP (Open3D 0.16)";
   struct Setting {
-    std::vector<double> voxels{0.04, 0.02, 0.01};  ///< m per scale, coarse to fine; the correspondence distance equals it
-    std::vector<int> iterations{50, 30, 14};       ///< per scale (the tutorial's)
+    std::vector<double> voxels{0.04, 0.02,
+                               0.01};         ///< m per scale, coarse to fine; the correspondence distance equals it
+    std::vector<int> iterations{50, 30, 14};  ///< per scale (the tutorial's)
     double lambda_geometric = 0.968;
     double max_depth = 4.0;
     baselines::Prior prior = baselines::Prior::Identity;
@@ -132,17 +136,17 @@ class Open3dGlobal : public MethodBase<Open3dGlobalFrame> {
   /// What the two variants' Settings come down to.
   struct Config {
     bool fgr = false;
-    double voxel = 0.05;               ///< m, global_registration tutorial
-    double normal_radius = 0.10;       ///< 2 x voxel, 30 neighbours
-    double fpfh_radius = 0.25;         ///< 5 x voxel, 100 neighbours
-    double ransac_distance = 0.075;    ///< 1.5 x voxel
-    double edge_length_ratio = 0.9;    ///< CorrespondenceCheckerBasedOnEdgeLength
+    double voxel = 0.05;             ///< m, global_registration tutorial
+    double normal_radius = 0.10;     ///< 2 x voxel, 30 neighbours
+    double fpfh_radius = 0.25;       ///< 5 x voxel, 100 neighbours
+    double ransac_distance = 0.075;  ///< 1.5 x voxel
+    double edge_length_ratio = 0.9;  ///< CorrespondenceCheckerBasedOnEdgeLength
     bool mutual_filter = true;
-    int ransac_iterations = 100000;    ///< RANSACConvergenceCriteria(100000, 0.999)
+    int ransac_iterations = 100000;  ///< RANSACConvergenceCriteria(100000, 0.999)
     double ransac_confidence = 0.999;
-    double refine_voxel = 0.02;        ///< ICP refinement on the 2 cm cloud (the tutorial refines on the full one)
-    double refine_distance = 0.02;     ///< 0.4 x voxel
-    double fgr_distance = 0.025;       ///< 0.5 x voxel, FGR tutorial
+    double refine_voxel = 0.02;     ///< ICP refinement on the 2 cm cloud (the tutorial refines on the full one)
+    double refine_distance = 0.02;  ///< 0.4 x voxel
+    double fgr_distance = 0.025;    ///< 0.5 x voxel, FGR tutorial
     double max_depth = 4.0;
   };
   explicit Open3dGlobal(Config config);
@@ -156,14 +160,16 @@ class Open3dGlobal : public MethodBase<Open3dGlobalFrame> {
 
 struct Open3dFpfhRansacIcp final : Open3dGlobal {
   static constexpr const char* kKey = "open3d_fpfh_ransac_icp";
-  static constexpr const char* kSummary = "baseline: Open3D FPFH + RANSAC global registration, point-to-plane ICP refinement";
-  static constexpr const char* kPaper = "Rusu et al., ICRA 2009 (FPFH); RegistrationRANSACBasedOnFeatureMatching (Open3D 0.16)";
+  static constexpr const char* kSummary =
+      "baseline: Open3D FPFH + RANSAC global registration, point-to-plane ICP refinement";
+  static constexpr const char* kPaper =
+      "Rusu et al., ICRA 2009 (FPFH); RegistrationRANSACBasedOnFeatureMatching (Open3D 0.16)";
   struct Setting {
     double voxel = 0.05;  ///< FPFH cloud; normals 2x, FPFH 5x, RANSAC distance 1.5x, ICP distance 0.4x it (tutorial)
     double max_depth = 4.0;
-    int ransac_iterations = 100000;   ///< RANSACConvergenceCriteria (tutorial)
+    int ransac_iterations = 100000;  ///< RANSACConvergenceCriteria (tutorial)
     double ransac_confidence = 0.999;
-    double refine_voxel = 0.02;       ///< ICP refinement cloud
+    double refine_voxel = 0.02;  ///< ICP refinement cloud
   };
   static const ParamTable<Setting>& parameters();
   Open3dFpfhRansacIcp() : Open3dFpfhRansacIcp(Setting{}) {}
@@ -173,7 +179,8 @@ struct Open3dFpfhRansacIcp final : Open3dGlobal {
 struct Open3dFgr final : Open3dGlobal {
   static constexpr const char* kKey = "open3d_fgr";
   static constexpr const char* kSummary = "baseline: Open3D Fast Global Registration on FPFH matches";
-  static constexpr const char* kPaper = "Zhou, Park & Koltun, ECCV 2016; FastGlobalRegistrationBasedOnFeatureMatching (Open3D 0.16)";
+  static constexpr const char* kPaper =
+      "Zhou, Park & Koltun, ECCV 2016; FastGlobalRegistrationBasedOnFeatureMatching (Open3D 0.16)";
   struct Setting {
     double voxel = 0.05;  ///< FPFH cloud; normals 2x, FPFH 5x, FGR distance 0.5x it (tutorial)
     double max_depth = 4.0;

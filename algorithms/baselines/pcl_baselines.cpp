@@ -14,10 +14,14 @@ using Algorithm = PclLocalRegistration::Algorithm;
 
 const char* key_of(Algorithm a) {
   switch (a) {
-    case Algorithm::IcpPointToPoint: return PclIcpPointToPoint::kKey;
-    case Algorithm::IcpPointToPlane: return PclIcpPointToPlane::kKey;
-    case Algorithm::Gicp: return PclGicp::kKey;
-    case Algorithm::Ndt: return PclNdt::kKey;
+    case Algorithm::IcpPointToPoint:
+      return PclIcpPointToPoint::kKey;
+    case Algorithm::IcpPointToPlane:
+      return PclIcpPointToPlane::kKey;
+    case Algorithm::Gicp:
+      return PclGicp::kKey;
+    case Algorithm::Ndt:
+      return PclNdt::kKey;
   }
   return "?";
 }

@@ -23,7 +23,7 @@ namespace rgbd {
 
 /// One frame as the chosen PCL block wants it; the kd-trees are built here, once per frame.
 struct PclFrame : PreparedFrame {
-  std::vector<Eigen::Vector3f> points;             ///< NDT
+  std::vector<Eigen::Vector3f> points;              ///< NDT
   std::unique_ptr<blocks::IcpCloud> cloud;          ///< point-to-point ICP, GICP
   std::unique_ptr<blocks::OrientedCloud> oriented;  ///< point-to-plane ICP
   size_t size() const { return cloud ? cloud->size() : oriented ? oriented->size() : points.size(); }
@@ -33,10 +33,10 @@ class PclLocalRegistration : public MethodBase<PclFrame> {
  public:
   enum class Algorithm { IcpPointToPoint, IcpPointToPlane, Gicp, Ndt };
   struct Setting {
-    int pixel_stride = 2;        ///< every n-th pixel in both directions before the voxel grid
-    double max_depth = 4.0;      ///< m
-    double voxel = 0.02;         ///< m, pcl::VoxelGrid leaf
-    double normal_radius = 0.05; ///< m, point-to-plane only: PCA normals over this radius (2.5 voxels)
+    int pixel_stride = 2;         ///< every n-th pixel in both directions before the voxel grid
+    double max_depth = 4.0;       ///< m
+    double voxel = 0.02;          ///< m, pcl::VoxelGrid leaf
+    double normal_radius = 0.05;  ///< m, point-to-plane only: PCA normals over this radius (2.5 voxels)
     baselines::Prior prior = baselines::Prior::Identity;
     double max_correspondence_distance = 0.05;  ///< m (ICP variants)
     int max_iterations = 30;
@@ -74,7 +74,8 @@ struct PclIcpPointToPoint final : PclLocalRegistration {
 struct PclIcpPointToPlane final : PclLocalRegistration {
   static constexpr const char* kKey = "pcl_icp_point_to_plane";
   static constexpr const char* kSummary = "baseline: PCL point-to-plane ICP (linearised least squares), frame to frame";
-  static constexpr const char* kPaper = "Chen & Medioni, IVC 1992; Low 2004; pcl::IterativeClosestPointWithNormals (PCL 1.13)";
+  static constexpr const char* kPaper =
+      "Chen & Medioni, IVC 1992; Low 2004; pcl::IterativeClosestPointWithNormals (PCL 1.13)";
   static const ParamTable<Setting>& parameters() { return parameters_of(Algorithm::IcpPointToPlane); }
   PclIcpPointToPlane() : PclIcpPointToPlane(Setting{}) {}
   explicit PclIcpPointToPlane(Setting s) : PclLocalRegistration(Algorithm::IcpPointToPlane, std::move(s)) {}
@@ -83,7 +84,8 @@ struct PclIcpPointToPlane final : PclLocalRegistration {
 struct PclGicp final : PclLocalRegistration {
   static constexpr const char* kKey = "pcl_gicp";
   static constexpr const char* kSummary = "baseline: PCL Generalized-ICP, frame to frame";
-  static constexpr const char* kPaper = "Segal, Haehnel & Thrun, RSS 2009; pcl::GeneralizedIterativeClosestPoint (PCL 1.13)";
+  static constexpr const char* kPaper =
+      "Segal, Haehnel & Thrun, RSS 2009; pcl::GeneralizedIterativeClosestPoint (PCL 1.13)";
   static const ParamTable<Setting>& parameters() { return parameters_of(Algorithm::Gicp); }
   PclGicp() : PclGicp(Setting{}) {}
   explicit PclGicp(Setting s) : PclLocalRegistration(Algorithm::Gicp, std::move(s)) {}

@@ -22,7 +22,8 @@ inline Pose starting_pose(const PairContext& ctx, Prior prior) {
 /// The `prior` parameter every local baseline declares.
 template <class Setting>
 ParamTable<Setting>& add_prior(ParamTable<Setting>& table) {
-  return table.choice("prior", RGBD_FIELD(prior), {{"identity", Prior::Identity}, {"constant_velocity", Prior::ConstantVelocity}},
+  return table.choice("prior", RGBD_FIELD(prior),
+                      {{"identity", Prior::Identity}, {"constant_velocity", Prior::ConstantVelocity}},
                       "start of the local search between consecutive frames: identity, or constant_velocity (the "
                       "previous pair's motion; makes the method sequential)",
                       tuned::kDesign);

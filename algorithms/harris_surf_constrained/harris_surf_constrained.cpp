@@ -11,10 +11,7 @@
 #include "harness/core/seed.hpp"
 
 namespace rgbd {
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 const ParamTable<HarrisSurfConstrained::Setting>& HarrisSurfConstrained::parameters() {
   using M = Setting::Matcher;
@@ -51,15 +48,18 @@ const ParamTable<HarrisSurfConstrained::Setting>& HarrisSurfConstrained::paramet
                tuned::kDesign, Range::above(0))
           .choice("neighbour_test", RGBD_FIELD(constraints.neighbour_test),
                   {{"position", N::Position}, {"displacement", N::Displacement}},
-                  "position: eqs 7-8 as written; displacement: compare the neighbour's displacement instead", tuned::kPaper)
+                  "position: eqs 7-8 as written; displacement: compare the neighbour's displacement instead",
+                  tuned::kPaper)
           .add("depth_threshold_m", RGBD_FIELD(constraints.depth_threshold_m),
                "delta_D of eq 9 (m). The paper gives none: a hand-held Kinect moves < 5 cm in depth between frames "
                "at 30 Hz (fr1/xyz every 5th frame: < 6 cm), so 10 cm keeps true matches",
                tuned::kDesign, Range::above(0))
-          .choice("estimator", RGBD_FIELD(ransac.score), {{"ransac", S::Ransac}, {"msac", S::Msac}, {"mlesac", S::Mlesac}},
+          .choice("estimator", RGBD_FIELD(ransac.score),
+                  {{"ransac", S::Ransac}, {"msac", S::Msac}, {"mlesac", S::Mlesac}},
                   "robust estimator on the 3D pairs (T&Z 2000): ransac (the paper), msac, mlesac", tuned::kPaper)
           .add("inlier_threshold_m", RGBD_FIELD(ransac.inlier_threshold),
-               "estimator threshold T (m): the largest, up to the sec. 7.1 table's 3 cm outlier definition, that keeps at "
+               "estimator threshold T (m): the largest, up to the sec. 7.1 table's 3 cm outlier definition, that keeps "
+               "at "
                "most 1% outliers on tune-split pairs (experiments/tuning/paper004_threshold.yaml)",
                tuned::kTuneSplit, Range::above(0))
           .choice("pose_fit", RGBD_FIELD(pose_fit), {{"umeyama", F::Umeyama}, {"noise_weighted", F::NoiseWeighted}},
@@ -77,12 +77,13 @@ const ParamTable<HarrisSurfConstrained::Setting>& HarrisSurfConstrained::paramet
                tuned::kPaper)
           .add("keyframe_interval", RGBD_FIELD(keyframe_interval), "frames between keyframes tried for loop closure",
                tuned::kDesign, Range::at_least(1))
-          .add("loop_candidates", RGBD_FIELD(loop_candidates), "earlier keyframes (>= 2 keyframes back) tried per keyframe",
-               tuned::kTuneSplit, Range::at_least(0))
+          .add("loop_candidates", RGBD_FIELD(loop_candidates),
+               "earlier keyframes (>= 2 keyframes back) tried per keyframe", tuned::kTuneSplit, Range::at_least(0))
           .add("loop_min_inliers", RGBD_FIELD(loop_min_inliers), "inliers a loop closure needs", tuned::kTuneSplit,
                Range::at_least(3))
           .add("edge_prune_threshold", RGBD_FIELD(pose_graph.edge_prune_threshold),
-               "loop closures whose line-process weight falls below this are pruned (Choi et al. 2015; Open3D's default)",
+               "loop closures whose line-process weight falls below this are pruned (Choi et al. 2015; Open3D's "
+               "default)",
                tuned::kLibrary, Range::in(0, 1));
   return table;
 }
@@ -133,8 +134,8 @@ void HarrisSurfConstrained::match(const Frame& target, const Frame& source, uint
   blocks::matched_points(matches, source.points, target.points, src, dst);
   r.matches = int(src.size());
   if (int(src.size()) < setting_.min_inliers) {
-    r.failure = std::to_string(src.size()) + " 3D matches after " + parameters().values(setting_).at("matcher") + " matching, need " +
-                std::to_string(setting_.min_inliers);
+    r.failure = std::to_string(src.size()) + " 3D matches after " + parameters().values(setting_).at("matcher") +
+                " matching, need " + std::to_string(setting_.min_inliers);
     return;
   }
   ScopedStage stage(r.times, blocks::robust_score_name(setting_.ransac.score));
@@ -223,7 +224,8 @@ std::optional<GlobalResult> HarrisSurfConstrained::optimise(const SequenceContex
     const size_t step = size_t(setting_.keyframe_interval);
     for (size_t j = 2 * step; j < sc.frames.size(); j += step) {
       int candidates = 0;
-      for (long i = long(j) - long(2 * step); i >= 0 && candidates < setting_.loop_candidates; i -= long(step), ++candidates) {
+      for (long i = long(j) - long(2 * step); i >= 0 && candidates < setting_.loop_candidates;
+           i -= long(step), ++candidates) {
         PairResult r;
         ++tried;
         match(frame_of(*sc.frames[size_t(i)]), frame_of(*sc.frames[j]), mix_seed(sc.seed, uint64_t(i) * 100003 + j), r);
@@ -244,7 +246,8 @@ std::optional<GlobalResult> HarrisSurfConstrained::optimise(const SequenceContex
   // Express the result relative to the first frame, as the chain is.
   const Pose first_inv = res.poses.front().inverse();
   for (const Pose& p : res.poses) g.poses.push_back(first_inv * p);
-  g.counts = {{"loop_candidates", double(tried)}, {"loop_closures_found", double(found)},
+  g.counts = {{"loop_candidates", double(tried)},
+              {"loop_closures_found", double(found)},
               {"loop_closures_kept", double(res.loop_closures_kept)}};
   return g;
 }

@@ -27,7 +27,7 @@ namespace rgbd {
 struct HarrisSurfSetting {
   blocks::HarrisDetector::Setting harris;
   blocks::Surf::Setting surf;
-  bool undistort = true;         ///< undistort corner pixels before back-projection
+  bool undistort = true;  ///< undistort corner pixels before back-projection
   enum class Matcher { Constrained, Plain };
   Matcher matcher = Matcher::Constrained;  ///< eqs 7-9, or the mutual best descriptor match only
   blocks::ConstrainedMatcher::Setting constraints;
@@ -39,13 +39,13 @@ struct HarrisSurfSetting {
   blocks::NoiseWeightedRigid::Setting noise_fit;
   double information_sigma = 0.01;  ///< m: noise_weighted graph edges count a point of this noise as 1
   int min_inliers = 6;
-  bool graph = true;             ///< sec. 6: pose-graph optimisation of all poses
-  int keyframe_interval = 10;    ///< frames between keyframes tried for loop closure
-  int loop_candidates = 50;      ///< earlier keyframes tried per keyframe (at least 2 keyframes back)
-  int loop_min_inliers = 25;     ///< a closure needs this many inliers (tune split, experiments/tuning/)
+  bool graph = true;           ///< sec. 6: pose-graph optimisation of all poses
+  int keyframe_interval = 10;  ///< frames between keyframes tried for loop closure
+  int loop_candidates = 50;    ///< earlier keyframes tried per keyframe (at least 2 keyframes back)
+  int loop_min_inliers = 25;   ///< a closure needs this many inliers (tune split, experiments/tuning/)
   blocks::PoseGraphOptimiser::Setting pose_graph;
   HarrisSurfSetting() {
-    surf.upright = false;                        // the paper relies on SURF's orientation invariance
+    surf.upright = false;  // the paper relies on SURF's orientation invariance
     // The paper gives no Harris threshold. OpenCV's customary 0.01 of the strongest response left a
     // median of 298 corners on fr1/xyz frames (127 on the synthetic room), fewer than the 500 asked for;
     // 0.001 fills the 500 and lowered fr1/xyz odometry ATE from 4.8 to 3.8 cm, synthetic from 4.9 to 1.4 cm.
@@ -81,8 +81,7 @@ struct HarrisSurfFrame : PreparedFrame {
   double focal = 525.0;                 ///< px, for the noise-weighted fit
 };
 
-class HarrisSurfConstrained final
-    : public ConfiguredMethod<HarrisSurfConstrained, HarrisSurfSetting, HarrisSurfFrame> {
+class HarrisSurfConstrained final : public ConfiguredMethod<HarrisSurfConstrained, HarrisSurfSetting, HarrisSurfFrame> {
  public:
   static const ParamTable<Setting>& parameters();  ///< what the method is and every parameter
   using ConfiguredMethod::ConfiguredMethod;

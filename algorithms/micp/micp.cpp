@@ -18,7 +18,6 @@
 namespace rgbd {
 namespace {
 
-
 /// What the global step needs of a pair: its heading change (eq 9), accumulated by eq 10.
 struct MicpPair : PairPayload {
   double theta_deg = 0;
@@ -64,8 +63,8 @@ const ParamTable<Micp::Setting>& Micp::parameters() {
           .add("voxel", RGBD_FIELD(voxel), "sec. II.B: voxel grid leaf (m)", tuned::kPaper, Range::above(0))
           .add("sor_neighbours", RGBD_FIELD(sor_neighbours), "sec. II.B: statistical outlier removal, neighbours",
                tuned::kPaper, Range::at_least(1))
-          .add("sor_std", RGBD_FIELD(sor_std), "sec. II.B: statistical outlier removal, standard deviations", tuned::kPaper,
-               Range::above(0))
+          .add("sor_std", RGBD_FIELD(sor_std), "sec. II.B: statistical outlier removal, standard deviations",
+               tuned::kPaper, Range::above(0))
           .add("mls", RGBD_FIELD(mls), "sec. II.B: MLS surface smoothing", tuned::kPaper)
           .add("mls_radius", RGBD_FIELD(mls_radius), "MLS search radius (m); the paper gives none: 3 voxels",
                tuned::kDesign, Range::above(0))
@@ -73,12 +72,14 @@ const ParamTable<Micp::Setting>& Micp::parameters() {
                "landmark library: auto (the dataset's landmarks.txt if it has one), off (landmark-free), or a "
                "landmarks.txt path",
                tuned::kDesign)
-          .add("camera_height", RGBD_FIELD(camera_height), "sec. III.A: Kinect height above the floor (m)", tuned::kPaper)
+          .add("camera_height", RGBD_FIELD(camera_height), "sec. III.A: Kinect height above the floor (m)",
+               tuned::kPaper)
           .add("min_landmark_inliers", RGBD_FIELD(recognition.min_inliers),
                "homography inliers for a landmark to count as recognised; the paper gives none", tuned::kDesign,
                Range::at_least(4))
           .add("icp_max_distance", RGBD_FIELD(icp.max_correspondence_distance),
-               "ICP correspondence distance (m); the paper gives none: two 5 cm voxels", tuned::kDesign, Range::above(0))
+               "ICP correspondence distance (m); the paper gives none: two 5 cm voxels", tuned::kDesign,
+               Range::above(0))
           .add("icp_iterations", RGBD_FIELD(icp.max_iterations), "ICP iterations", tuned::kDesign, Range::at_least(0))
           .add("normalise_contrast", RGBD_FIELD(normalise_contrast),
                "stretch each frame to the full grey range before SURF (low light); not in the paper", tuned::kDesign)
@@ -86,8 +87,8 @@ const ParamTable<Micp::Setting>& Micp::parameters() {
                "refine each pair's SURF motion by point-to-point ICP of the filtered clouds (measured: worse, see "
                "micp.cpp)",
                tuned::kDesign)
-          .add("fitness_threshold", RGBD_FIELD(fitness_threshold), "sec. II.C.3: PCL fitness score accepting a cloud (m^2)",
-               tuned::kPaper, Range::above(0))
+          .add("fitness_threshold", RGBD_FIELD(fitness_threshold),
+               "sec. II.C.3: PCL fitness score accepting a cloud (m^2)", tuned::kPaper, Range::above(0))
           .add("fitness_gate", RGBD_FIELD(fitness_gate), "sec. II.C: the acceptance test; false inserts every cloud",
                tuned::kPaper)
           .add("force_after", RGBD_FIELD(force_after),
@@ -110,7 +111,8 @@ void Micp::begin_sequence(const SequenceInfo& sequence) {
   const std::string path = setting_.landmarks == "auto" ? sequence.landmark_library : setting_.landmarks;
   if (path.empty()) return;  // auto, and the dataset ships no landmarks.txt: landmark-free
   auto& lib = libraries_[path];
-  if (!lib) lib = std::make_shared<blocks::LandmarkLibrary>(blocks::load_landmark_library(path, blocks::Surf{setting_.surf}));
+  if (!lib)
+    lib = std::make_shared<blocks::LandmarkLibrary>(blocks::load_landmark_library(path, blocks::Surf{setting_.surf}));
   library_ = lib;
 }
 
@@ -134,14 +136,17 @@ std::vector<LandmarkRange> Micp::range_landmarks(const RgbdFrame& frame, const I
   if (!library) return {};
   ScopedStage stage(times, "landmarks");
   std::vector<LandmarkRange> out;
-  for (const auto& s : blocks::LandmarkRecogniser{setting_.recognition}.recognise(*library, features, frame.bgr.size())) {
+  for (const auto& s :
+       blocks::LandmarkRecogniser{setting_.recognition}.recognise(*library, features, frame.bgr.size())) {
     const float z = median_depth(frame.depth, s.centre_px, 2);
     if (z <= 0.f) continue;  // no depth at the centre: cannot range it
-    const auto& e = *std::find_if(library->entries.begin(), library->entries.end(), [&](const auto& x) { return x.id == s.id; });
+    const auto& e =
+        *std::find_if(library->entries.begin(), library->entries.end(), [&](const auto& x) { return x.id == s.id; });
     // Something in front of the poster (furniture) gives the centre pixel its depth, not the poster's:
     // the poster's vertical edges (upright poster, level camera: not foreshortened by the view angle)
     // say how far it is, and a depth more than 15% off that is not the landmark's.
-    const double edge_px = 0.5 * (cv::norm(s.corners_px[3] - s.corners_px[0]) + cv::norm(s.corners_px[2] - s.corners_px[1]));
+    const double edge_px =
+        0.5 * (cv::norm(s.corners_px[3] - s.corners_px[0]) + cv::norm(s.corners_px[2] - s.corners_px[1]));
     const double z_from_size = K.fy * e.size / std::max(edge_px, 1.0);
     if (std::abs(z - z_from_size) > 0.15 * z_from_size) continue;
     LandmarkRange r;
@@ -210,7 +215,7 @@ PairResult Micp::register_frames(const Frame& target, const Frame& source, const
   {
     ScopedStage stage(r.times, "svd_features");
     const auto matches = blocks::FlannRatioMatcher{}.match(source.surf.descriptors, source.surf.keypoints,
-                                                          target.surf.descriptors, target.surf.keypoints);
+                                                           target.surf.descriptors, target.surf.keypoints);
     std::vector<Eigen::Vector3d> src, dst;
     blocks::matched_points(matches, source.surf_points, target.surf_points, src, dst);
     r.counts.emplace_back("feature_matches", double(src.size()));
@@ -241,7 +246,8 @@ PairResult Micp::register_frames(const Frame& target, const Frame& source, const
   }
   r.counts.emplace_back("motion_from_features", have_features && !setting_.pair_icp ? 1 : 0);
   // Eq 9 in the robot frame: theta = atan2(R21, R11) of the rotation about the vertical.
-  const Eigen::Matrix3d R = kinect_to_robot().linear() * r.T_target_source.linear() * kinect_to_robot().linear().transpose();
+  const Eigen::Matrix3d R =
+      kinect_to_robot().linear() * r.T_target_source.linear() * kinect_to_robot().linear().transpose();
   const double theta_deg = std::atan2(R(1, 0), R(0, 0)) * 180.0 / M_PI;
   r.counts.emplace_back("theta_deg", theta_deg);
   auto payload = std::make_shared<MicpPair>();
@@ -377,7 +383,10 @@ std::optional<GlobalResult> Micp::optimise(const SequenceContext& sc) const {
   std::vector<Pose> poses(sc.frames.size(), Pose::Identity());
   double theta = 0;
   const bool landmark_mode = localise_first_frame(*this, sc, poses[0], theta);
-  if (landmark_mode && locate(frame_of(*sc.frames[0]).landmarks)) ++n.by_landmarks; else ++n.fallback;
+  if (landmark_mode && locate(frame_of(*sc.frames[0]).landmarks))
+    ++n.by_landmarks;
+  else
+    ++n.fallback;
   MicpMap map;
   map.voxel = setting_.map_voxel;
   map.insert(frame_of(*sc.frames[0]), poses[0]);
@@ -410,9 +419,12 @@ std::optional<GlobalResult> Micp::optimise(const SequenceContext& sc) const {
   // The runner wants poses relative to the first frame, as the chain is.
   const Pose first_inv = poses.front().inverse();
   for (const Pose& p : poses) g.poses.push_back(first_inv * p);
-  g.counts = {{"frames_by_landmarks", double(n.by_landmarks)}, {"frames_fallback", double(n.fallback)},
-              {"clouds_accepted", double(n.accepted)}, {"clouds_retried", double(n.retried)},
-              {"clouds_forced", double(n.forced)}, {"clouds_rejected", double(n.rejected)},
+  g.counts = {{"frames_by_landmarks", double(n.by_landmarks)},
+              {"frames_fallback", double(n.fallback)},
+              {"clouds_accepted", double(n.accepted)},
+              {"clouds_retried", double(n.retried)},
+              {"clouds_forced", double(n.forced)},
+              {"clouds_rejected", double(n.rejected)},
               {"map_points", double(map.points.size())}};
   return g;
 }

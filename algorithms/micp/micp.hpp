@@ -33,16 +33,16 @@
 namespace rgbd {
 
 struct MicpSetting {
-  double pass_through_m = 6.0;      ///< sec. II.B
-  double voxel = 0.05;              ///< sec. II.B
-  int sor_neighbours = 50;          ///< sec. II.B
-  double sor_std = 1.0;             ///< sec. II.B
-  bool mls = true;                  ///< sec. II.B, "surface reconstruction"
-  double mls_radius = 0.15;         ///< not in the paper: 3 voxels, enough neighbours for a quadratic fit
+  double pass_through_m = 6.0;  ///< sec. II.B
+  double voxel = 0.05;          ///< sec. II.B
+  int sor_neighbours = 50;      ///< sec. II.B
+  double sor_std = 1.0;         ///< sec. II.B
+  bool mls = true;              ///< sec. II.B, "surface reconstruction"
+  double mls_radius = 0.15;     ///< not in the paper: 3 voxels, enough neighbours for a quadratic fit
   int mls_order = 2;
-  size_t second_pass_above = 50000; ///< sec. III.B
-  std::string landmarks = "auto";   ///< auto: the dataset's landmarks.txt if present; off; or a path
-  double camera_height = 0.5;       ///< sec. III.A: the Kinect 50 cm above the floor (z of T_K^R)
+  size_t second_pass_above = 50000;  ///< sec. III.B
+  std::string landmarks = "auto";    ///< auto: the dataset's landmarks.txt if present; off; or a path
+  double camera_height = 0.5;        ///< sec. III.A: the Kinect 50 cm above the floor (z of T_K^R)
   blocks::Surf::Setting surf;
   blocks::LandmarkRecogniser::Setting recognition;
   blocks::RansacRigid::Setting ransac;  ///< on the pairs' matched SURF points
@@ -60,8 +60,8 @@ struct MicpSetting {
 };
 
 struct MicpFrame : PreparedFrame {
-  std::vector<Eigen::Vector3f> points;       ///< the filtered cloud, camera frame
-  std::shared_ptr<blocks::IcpCloud> cloud;   ///< with its kd-tree
+  std::vector<Eigen::Vector3f> points;      ///< the filtered cloud, camera frame
+  std::shared_ptr<blocks::IcpCloud> cloud;  ///< with its kd-tree
   std::vector<LandmarkRange> landmarks;
   bool library = false;                      ///< a landmark library was available
   blocks::Features2D surf;                   ///< the frame's SURF features (landmarks and pair matching)

@@ -7,8 +7,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "algorithms/blocks/features/fpfh.hpp"
-#include "algorithms/blocks/features/sift_features.hpp"
 #include "algorithms/blocks/features/normals.hpp"
+#include "algorithms/blocks/features/sift_features.hpp"
 #include "algorithms/blocks/filters/voxel_grid.hpp"
 #include "algorithms/blocks/matching/nearest_neighbour.hpp"
 #include "algorithms/blocks/points/pcl_cloud.hpp"
@@ -17,7 +17,6 @@
 
 namespace rgbd {
 namespace {
-
 
 /// Sec. IV-B's 2D SIFT keypoints of the colour image (OpenCV's defaults), each at the 3D point its depth
 /// gives: the "normal key points" sec. VII compares the surface SIFT points with.
@@ -50,8 +49,9 @@ bool ransac_guess(const SiftFpfhIcp::Setting& setting, const SiftFpfhIcpFrame& t
   r.counts = {{"keypoints_source", double(source.keypoint_cloud->size())},
               {"keypoints_target", double(target.keypoint_cloud->size())}};
   if (corr.size() < 3) {
-    r.failure = "only " + std::to_string(corr.size()) + " correspondences (" + std::to_string(source.keypoint_cloud->size()) +
-                " and " + std::to_string(target.keypoint_cloud->size()) + " keypoints)";
+    r.failure = "only " + std::to_string(corr.size()) + " correspondences (" +
+                std::to_string(source.keypoint_cloud->size()) + " and " +
+                std::to_string(target.keypoint_cloud->size()) + " keypoints)";
     return false;
   }
   blocks::RansacRigid::Result guess;
@@ -84,8 +84,7 @@ const ParamTable<SiftFpfhIcp::Setting>& SiftFpfhIcp::parameters() {
   using G = Setting::InitialGuess;
   using KP = Setting::Keypoints;
   static const auto table =
-      ParamTable<Setting>({"sift_fpfh_icp",
-                           "3D SIFT keypoints + FPFH, RANSAC initial guess, point-to-point ICP",
+      ParamTable<Setting>({"sift_fpfh_icp", "3D SIFT keypoints + FPFH, RANSAC initial guess, point-to-point ICP",
                            "paper 000 (Parallel Implementation of 3D Modelling of Indoor Environment), sec. III-V"})
           .add("pixel_stride", RGBD_FIELD(pixel_stride), "cloud from every n-th pixel (paper: all, ~300k points)",
                tuned::kDesign, Range::at_least(1))
@@ -129,10 +128,11 @@ const ParamTable<SiftFpfhIcp::Setting>& SiftFpfhIcp::parameters() {
                tuned::kDesign, Range::above(0))
           .add("icp_iterations", RGBD_FIELD(icp.max_iterations), "module 6: ICP iterations", tuned::kDesign,
                Range::at_least(0))
-          .add("icp_source_voxel", RGBD_FIELD(icp_source_voxel),
-               "module 6: the ICP source cloud thinned to this voxel (m; <= voxel_leaf: the filtered cloud itself); not "
-               "in the paper",
-               tuned::kTuneSplit, Range::above(0))
+          .add(
+              "icp_source_voxel", RGBD_FIELD(icp_source_voxel),
+              "module 6: the ICP source cloud thinned to this voxel (m; <= voxel_leaf: the filtered cloud itself); not "
+              "in the paper",
+              tuned::kTuneSplit, Range::above(0))
           .add("min_inliers", RGBD_FIELD(min_inliers), "fewer RANSAC inliers fail the pair", tuned::kDesign,
                Range::at_least(3))
           .rule([](const Setting& s) {
@@ -184,7 +184,8 @@ std::unique_ptr<PreparedFrame> SiftFpfhIcp::prepare(const RgbdFrame& frame, cons
     // ICP's cost is one nearest-neighbour query per source point per iteration: a sparser source
     // (the target keeps every filtered point) buys speed at little accuracy.
     if (setting_.icp_source_voxel > setting_.voxel_leaf)
-      out->moving = std::make_unique<blocks::IcpCloud>(blocks::xyz_of(*blocks::voxel_downsample(filtered, setting_.icp_source_voxel)));
+      out->moving = std::make_unique<blocks::IcpCloud>(
+          blocks::xyz_of(*blocks::voxel_downsample(filtered, setting_.icp_source_voxel)));
   }
   out->keypoints = out->keypoint_cloud->size();
   return out;
@@ -201,7 +202,8 @@ PairResult SiftFpfhIcp::register_frames(const Frame& target, const Frame& source
     return r;
   }
   Pose guess = Pose::Identity();
-  if (setting_.initial_guess == Setting::InitialGuess::Ransac && !ransac_guess(setting_, target, source, ctx, r, guess)) return r;
+  if (setting_.initial_guess == Setting::InitialGuess::Ransac && !ransac_guess(setting_, target, source, ctx, r, guess))
+    return r;
   ScopedStage stage(r.times, "icp");  // module 6
   const blocks::IcpCloud& moving = source.moving ? *source.moving : *source.surface;
   const auto icp = blocks::IcpPointToPoint{setting_.icp}.align(moving, *target.surface, guess);

@@ -6,8 +6,9 @@
 // RANSAC inliers -> initial guess -> point-to-point ICP (kd-tree) -> local transform; the runner chains
 // local to global (module 7's transforms). The paper gives no numeric parameters except the 10 cm fusion
 // rule and every 5th frame: the values below are Kinect-scale choices, recorded in parameters(), tuned on
-// fr1/xyz's tune split (every 5th frame; experiments/tuning/sift_fpfh_icp.yaml) so that 40 frames run serially in <= 10 s here (a target of 100x the
-// paper's 1009 s) at ATE < 5 cm; the trade-off is measured in results/tuning/sift_fpfh_icp.
+// fr1/xyz's tune split (every 5th frame; experiments/tuning/sift_fpfh_icp.yaml) so that 40 frames run serially in <= 10
+// s here (a target of 100x the paper's 1009 s) at ATE < 5 cm; the trade-off is measured in
+// results/tuning/sift_fpfh_icp.
 #include <vector>
 
 #include "algorithms/blocks/features/sift3d.hpp"
@@ -29,22 +30,22 @@ struct SiftFpfhIcpSetting {
   /// SIFT keypoints of the colour image (sec. IV-B) back-projected through the depth image.
   enum class Keypoints { Sift3d, ImageSift };
   Keypoints keypoints = Keypoints::Sift3d;
-  double fpfh_radius = 0.10;     ///< module 4 (m); larger than the normal radius (Rusu 2009)
+  double fpfh_radius = 0.10;                     ///< module 4 (m); larger than the normal radius (Rusu 2009)
   enum class Correspondences { Fpfh, SiftXyz };  ///< Fig. 4's two variants
   Correspondences correspondences = Correspondences::Fpfh;
   bool mutual = false;  ///< FPFH matches kept only if mutual nearest neighbours (RANSAC copes better with more)
-  double xyz_max_distance = 0.1; ///< sift_xyz: keypoints farther apart are not paired (m)
-  blocks::RansacRigid::Setting ransac;   ///< module 5: inliers and initial guess
+  double xyz_max_distance = 0.1;                 ///< sift_xyz: keypoints farther apart are not paired (m)
+  blocks::RansacRigid::Setting ransac;           ///< module 5: inliers and initial guess
   enum class InitialGuess { Ransac, Identity };  ///< sec. VII: ICP from RANSAC's guess (the method) or from identity
   InitialGuess initial_guess = InitialGuess::Ransac;
   blocks::IcpPointToPoint::Setting icp;  ///< module 6
   double icp_source_voxel = 0.04;        ///< thin the ICP source to this voxel (m); <= voxel_leaf = the filtered cloud
   int min_inliers = 6;
   SiftFpfhIcpSetting() {
-    sift.octaves = 3;            // 0.03-0.24 m: keypoint scales from one voxel to a hand's width
+    sift.octaves = 3;  // 0.03-0.24 m: keypoint scales from one voxel to a hand's width
     sift.scales_per_octave = 4;
     sift.min_scale = 0.03;
-    icp.max_iterations = 20;     // from RANSAC's guess ICP converges in a few; 20 bounds the bad cases
+    icp.max_iterations = 20;         // from RANSAC's guess ICP converges in a few; 20 bounds the bad cases
     ransac.inlier_threshold = 0.05;  // keypoints sit on a 3 cm voxel grid: 3 cm lost true matches
     // icp_source_voxel: a sparser ICP source buys speed at little accuracy; the trade-off measured on the
     // tune split is in results/tuning/sift_fpfh_icp.

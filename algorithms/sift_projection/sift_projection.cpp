@@ -9,10 +9,7 @@
 #include "harness/core/error.hpp"
 
 namespace rgbd {
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 const ParamTable<SiftProjection::Setting>& SiftProjection::parameters() {
   using E = Setting::Estimator;
@@ -35,22 +32,24 @@ const ParamTable<SiftProjection::Setting>& SiftProjection::parameters() {
                tuned::kPaper, Range::at_least(3))
           .add("mutual", RGBD_FIELD(mutual), "require mutual nearest neighbours (not in the paper)", tuned::kDesign)
           .add("undistort", RGBD_FIELD(undistort),
-               "undistort keypoints with the camera's distortion before back-projection (the paper does not)", tuned::kPaper)
+               "undistort keypoints with the camera's distortion before back-projection (the paper does not)",
+               tuned::kPaper)
           .add("max_features", RGBD_FIELD(sift.max_features),
-               "keep the strongest N SIFT keypoints per frame; 0 = all (OpenCV default)", tuned::kLibrary, Range::at_least(0))
+               "keep the strongest N SIFT keypoints per frame; 0 = all (OpenCV default)", tuned::kLibrary,
+               Range::at_least(0))
           .add("contrast_threshold", RGBD_FIELD(sift.contrast_threshold),
                "SIFT contrast threshold (OpenCV default, Lowe 2004 sec. 4)", tuned::kLibrary, Range::above(0))
           .add("ransac", RGBD_FIELD(ransac),
                "not in the paper: reject outlier matches with RANSAC (rigid, 3-point samples) before the estimate",
                tuned::kPaper)
-          .add("ransac_threshold_m", RGBD_FIELD(ransac_setting.inlier_threshold), "RANSAC inlier distance", tuned::kDesign,
-               Range::above(0))
+          .add("ransac_threshold_m", RGBD_FIELD(ransac_setting.inlier_threshold), "RANSAC inlier distance",
+               tuned::kDesign, Range::above(0))
           .add("ransac_noise_sigmas", RGBD_FIELD(ransac_setting.noise_sigmas),
                "k: a pair is a RANSAC inlier within max(T, k x its two points' Kinect depth noise); 0: T only "
                "(blocks/robust/ransac.hpp)",
                tuned::kTuneSplit, Range::at_least(0))
-          .add("ransac_iterations", RGBD_FIELD(ransac_setting.max_iterations), "RANSAC iteration cap (adaptive below it)",
-               tuned::kDesign, Range::at_least(1))
+          .add("ransac_iterations", RGBD_FIELD(ransac_setting.max_iterations),
+               "RANSAC iteration cap (adaptive below it)", tuned::kDesign, Range::at_least(1))
           .add("inlier_threshold_m", RGBD_FIELD(inlier_threshold_m),
                "residual below which a pair counts as an inlier in the results (reporting only)", tuned::kDesign,
                Range::above(0));

@@ -24,14 +24,14 @@ namespace rgbd {
 
 struct SiftProjectionSetting {
   blocks::SiftDetector::Setting sift;
-  double delta = 100.0;            ///< descriptor distance threshold (eq 6); chosen on the tune split (parameters())
-  bool mutual = false;             ///< not in the paper: require mutual nearest neighbours
+  double delta = 100.0;  ///< descriptor distance threshold (eq 6); chosen on the tune split (parameters())
+  bool mutual = false;   ///< not in the paper: require mutual nearest neighbours
   enum class Estimator { Affine, Rigid };
   Estimator estimator = Estimator::Affine;  ///< "affine": the paper's 12-unknown least squares; "rigid": Umeyama
-  int min_pairs = 12;              ///< sec. 3.4: "at least 12 pairs"
-  bool undistort = false;          ///< undistort keypoints before back-projection (paper: no)
-  double inlier_threshold_m = 0.05;  ///< only for reporting inliers / fitness; the estimate uses all pairs
-  bool ransac = false;             ///< not in the paper: keep only RANSAC inliers before the estimate
+  int min_pairs = 12;                       ///< sec. 3.4: "at least 12 pairs"
+  bool undistort = false;                   ///< undistort keypoints before back-projection (paper: no)
+  double inlier_threshold_m = 0.05;         ///< only for reporting inliers / fitness; the estimate uses all pairs
+  bool ransac = false;                      ///< not in the paper: keep only RANSAC inliers before the estimate
   blocks::RansacRigid::Setting ransac_setting;
   SiftProjectionSetting() {
     // The inlier test grows with the depth noise at 3 sigma: chosen a priori, not by measuring.

@@ -20,25 +20,31 @@ const ParamTable<SurfNdt::Setting>& SurfNdt::parameters() {
       ParamTable<Setting>({"surf_ndt",
                            "2D SURF matches, RANSAC homography filter, least-squares 3D guess, NDT refinement",
                            "paper 003 (CPSC601.58 Project: 3D Reconstruction), sec. 3.2"})
-          .choice("features", RGBD_FIELD(features), {{"surf", Setting::Features::Surf}, {"sift", Setting::Features::Sift}},
+          .choice("features", RGBD_FIELD(features),
+                  {{"surf", Setting::Features::Surf}, {"sift", Setting::Features::Sift}},
                   "surf: the paper's 2D features; sift: OpenCV's 2D SIFT instead (sec. 3.2 found SURF more effective)",
                   tuned::kPaper)
           .choice("refine", RGBD_FIELD(refine), {{"ndt", Setting::Refine::Ndt}, {"icp", Setting::Refine::Icp}},
-                  "ndt: the paper's refinement; icp: point-to-point ICP instead (sec. 3.2: needs a strong initial estimate)",
+                  "ndt: the paper's refinement; icp: point-to-point ICP instead (sec. 3.2: needs a strong initial "
+                  "estimate)",
                   tuned::kPaper)
           .add("hessian_threshold", RGBD_FIELD(surf.hessian_threshold),
-               "SURF det(H) threshold on 0-255 grey (OpenCV's scale); the paper gives none", tuned::kLibrary, Range::above(0))
-          .add("upright", RGBD_FIELD(surf.upright), "U-SURF: no orientation (handheld Kinect frames rotate little)", tuned::kDesign)
+               "SURF det(H) threshold on 0-255 grey (OpenCV's scale); the paper gives none", tuned::kLibrary,
+               Range::above(0))
+          .add("upright", RGBD_FIELD(surf.upright), "U-SURF: no orientation (handheld Kinect frames rotate little)",
+               tuned::kDesign)
           .add("ratio", RGBD_FIELD(matching.ratio),
-               "Lowe's ratio test on FLANN's two nearest neighbours (the paper does not say how FLANN matches were kept); 1 = off. 0.8 is Lowe's (IJCV 2004, sec. 7.1)",
+               "Lowe's ratio test on FLANN's two nearest neighbours (the paper does not say how FLANN matches were "
+               "kept); 1 = off. 0.8 is Lowe's (IJCV 2004, sec. 7.1)",
                tuned::kPaper, Range::in(0, 1))
           .add("same_laplacian", RGBD_FIELD(matching.same_laplacian),
                "match only keypoints with the same Laplacian sign (SURF sec. 4.3)", tuned::kPaper)
-          .choice("match_filter", RGBD_FIELD(match_filter),
-                  {{"homography", MF::Homography}, {"rigid3d", MF::Rigid3d}, {"none", MF::None}},
-                  "homography: RANSAC homography inliers (the paper's filter); rigid3d: RANSAC on a rigid 3D model (the "
-                  "paper's sec. 5 suggestion); none",
-                  tuned::kPaper)
+          .choice(
+              "match_filter", RGBD_FIELD(match_filter),
+              {{"homography", MF::Homography}, {"rigid3d", MF::Rigid3d}, {"none", MF::None}},
+              "homography: RANSAC homography inliers (the paper's filter); rigid3d: RANSAC on a rigid 3D model (the "
+              "paper's sec. 5 suggestion); none",
+              tuned::kPaper)
           .add("homography_threshold_px", RGBD_FIELD(homography.reprojection_threshold_px),
                "RANSAC homography reprojection threshold (OpenCV's default)", tuned::kLibrary, Range::above(0))
           .add("ransac3d_threshold_m", RGBD_FIELD(ransac3d.inlier_threshold), "rigid3d: RANSAC inlier distance (m)",
@@ -53,14 +59,17 @@ const ParamTable<SurfNdt::Setting>& SurfNdt::parameters() {
           .choice("initial_guess", RGBD_FIELD(initial_guess), {{"features", IG::Features}, {"identity", IG::Identity}},
                   "features: NDT starts from the least-squares guess (paper Fig. 6); identity: NDT alone (Fig. 7)",
                   tuned::kPaper)
-          .add("pixel_stride", RGBD_FIELD(pixel_stride), "NDT clouds from every n-th pixel", tuned::kDesign, Range::at_least(1))
+          .add("pixel_stride", RGBD_FIELD(pixel_stride), "NDT clouds from every n-th pixel", tuned::kDesign,
+               Range::at_least(1))
           .add("max_depth", RGBD_FIELD(max_depth), "drop depth beyond this (m)", tuned::kDesign, Range::above(0))
           .add("undistort", RGBD_FIELD(undistort),
                "undistort keypoints and the NDT clouds' pixels with the camera's lens distortion (the paper does not "
                "say; TUM fr1 images are distorted)",
                tuned::kDesign)
-          .add("source_voxel", RGBD_FIELD(source_voxel), "voxel leaf of NDT's moving cloud (m)", tuned::kDesign, Range::above(0))
-          .add("target_voxel", RGBD_FIELD(target_voxel), "voxel leaf of NDT's fixed cloud (m)", tuned::kDesign, Range::above(0))
+          .add("source_voxel", RGBD_FIELD(source_voxel), "voxel leaf of NDT's moving cloud (m)", tuned::kDesign,
+               Range::above(0))
+          .add("target_voxel", RGBD_FIELD(target_voxel), "voxel leaf of NDT's fixed cloud (m)", tuned::kDesign,
+               Range::above(0))
           .add("ndt_resolution", RGBD_FIELD(ndt.resolution), "NDT cell side (m); Magnusson 2009 ch. 6",
                tuned::kTuneSplit, Range::above(0))
           .add("ndt_step_size", RGBD_FIELD(ndt.step_size), "NDT More-Thuente maximum step (m)", tuned::kTuneSplit,
@@ -82,7 +91,8 @@ const ParamTable<SurfNdt::Setting>& SurfNdt::parameters() {
 
 std::unique_ptr<PreparedFrame> SurfNdt::prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const {
   auto out = std::make_unique<SurfNdtFrame>();
-  if (setting_.initial_guess == Setting::InitialGuess::Features) {  // NDT from identity uses no features: skip their cost
+  if (setting_.initial_guess ==
+      Setting::InitialGuess::Features) {  // NDT from identity uses no features: skip their cost
     const bool sift = setting_.features == Setting::Features::Sift;
     ScopedStage stage(times, sift ? "sift" : "surf");
     cv::Mat grey;
@@ -110,8 +120,8 @@ std::unique_ptr<PreparedFrame> SurfNdt::prepare(const RgbdFrame& frame, const In
   return out;
 }
 
-bool SurfNdt::feature_guess(const Frame& target, const Frame& source, const PairContext& ctx,
-                            PairResult& r, std::vector<Eigen::Vector3d>& src, std::vector<Eigen::Vector3d>& dst) const {
+bool SurfNdt::feature_guess(const Frame& target, const Frame& source, const PairContext& ctx, PairResult& r,
+                            std::vector<Eigen::Vector3d>& src, std::vector<Eigen::Vector3d>& dst) const {
   std::vector<cv::DMatch> matches;
   {
     ScopedStage stage(r.times, "match");
@@ -152,7 +162,8 @@ bool SurfNdt::feature_guess(const Frame& target, const Frame& source, const Pair
   for (size_t i = 0; i < src.size(); ++i) r.correspondences.emplace_back(src[i], dst[i]);
   if (int(src.size()) < setting_.min_pairs) {
     r.failure = "only " + std::to_string(src.size()) + " 3D pairs after FLANN (" + std::to_string(matches.size()) +
-                " matches) and the " + parameters().values(setting_).at("match_filter") + " filter, need " + std::to_string(setting_.min_pairs);
+                " matches) and the " + parameters().values(setting_).at("match_filter") + " filter, need " +
+                std::to_string(setting_.min_pairs);
     return false;
   }
   ScopedStage stage(r.times, "estimate");  // sec. 3.2: least squares over the surviving pairs
@@ -181,7 +192,7 @@ bool SurfNdt::feature_guess(const Frame& target, const Frame& source, const Pair
 }
 
 void SurfNdt::count_inliers(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst,
-                           double refine_rmse, PairResult& r) const {
+                            double refine_rmse, PairResult& r) const {
   double sq = 0;
   for (double e : blocks::residuals(r.T_target_source.matrix().topRows<3>(), src, dst))
     if (e < setting_.inlier_threshold_m) ++r.inliers, sq += e * e;
@@ -209,7 +220,8 @@ PairResult SurfNdt::register_frames(const Frame& target, const Frame& source, co
   PairResult r;
   r.counts = {{"keypoints_source", double(source.keypoints)}, {"keypoints_target", double(target.keypoints)}};
   std::vector<Eigen::Vector3d> src, dst;
-  if (setting_.initial_guess == Setting::InitialGuess::Features && !feature_guess(target, source, ctx, r, src, dst)) return r;
+  if (setting_.initial_guess == Setting::InitialGuess::Features && !feature_guess(target, source, ctx, r, src, dst))
+    return r;
   if (source.ndt_source.empty() || target.ndt_target.empty()) {
     r.failure = "no valid depth for NDT (" + std::to_string(source.ndt_source.size()) + " source, " +
                 std::to_string(target.ndt_target.size()) + " target points)";

@@ -38,19 +38,19 @@ struct SurfNdtSetting {
   enum class MatchFilter { Homography, Rigid3d, None };
   MatchFilter match_filter = MatchFilter::Homography;  ///< the paper's, its sec. 5 suggestion, or none
   blocks::HomographyFilter::Setting homography;
-  blocks::RansacRigid::Setting ransac3d;     ///< only for match_filter = rigid3d
-  int min_pairs = 6;                ///< 3D pairs needed for the least-squares guess
-  double trim_m = 0.05;             ///< not in the paper: refit without pairs farther than this; 0 = off
+  blocks::RansacRigid::Setting ransac3d;  ///< only for match_filter = rigid3d
+  int min_pairs = 6;                      ///< 3D pairs needed for the least-squares guess
+  double trim_m = 0.05;                   ///< not in the paper: refit without pairs farther than this; 0 = off
   int trim_rounds = 3;
   enum class InitialGuess { Features, Identity };
   InitialGuess initial_guess = InitialGuess::Features;  ///< Fig. 6, or Fig. 7's NDT alone
-  int pixel_stride = 2;             ///< NDT clouds from every 2nd pixel
-  bool undistort = false;           ///< undistort keypoints and cloud pixels with the camera's distortion
-  double max_depth = 4.0;           ///< m; Kinect depth beyond is too noisy
-  double source_voxel = 0.05;       ///< m; the moving cloud, thinned for speed
-  double target_voxel = 0.02;       ///< m; the fixed cloud, dense enough for >= 6 points per NDT cell
+  int pixel_stride = 2;                                 ///< NDT clouds from every 2nd pixel
+  bool undistort = false;      ///< undistort keypoints and cloud pixels with the camera's distortion
+  double max_depth = 4.0;      ///< m; Kinect depth beyond is too noisy
+  double source_voxel = 0.05;  ///< m; the moving cloud, thinned for speed
+  double target_voxel = 0.02;  ///< m; the fixed cloud, dense enough for >= 6 points per NDT cell
   enum class Refine { Ndt, Icp };
-  Refine refine = Refine::Ndt;      ///< sec. 3.2: NDT, chosen over ICP, which needs a strong initial estimate
+  Refine refine = Refine::Ndt;  ///< sec. 3.2: NDT, chosen over ICP, which needs a strong initial estimate
   blocks::NdtRefine::Setting ndt;
   blocks::IcpPointToPoint::Setting icp;  ///< refine = icp: PCL's point-to-point ICP on the same two clouds
   SurfNdtSetting() {
@@ -61,14 +61,14 @@ struct SurfNdtSetting {
     ndt.step_size = 0.02;
     ndt.transformation_epsilon = 1e-6;
   }
-  double inlier_threshold_m = 0.05; ///< reporting: 3D pairs within this after NDT count as inliers
+  double inlier_threshold_m = 0.05;  ///< reporting: 3D pairs within this after NDT count as inliers
 };
 
 struct SurfNdtFrame : PreparedFrame {
   blocks::Features2D features;
-  std::vector<Eigen::Vector3d> points;     ///< per keypoint, from the depth image; NaN without depth
-  std::vector<Eigen::Vector3f> ndt_source; ///< this frame as NDT's moving cloud (source_voxel)
-  std::vector<Eigen::Vector3f> ndt_target; ///< this frame as NDT's fixed cloud (target_voxel)
+  std::vector<Eigen::Vector3d> points;                       ///< per keypoint, from the depth image; NaN without depth
+  std::vector<Eigen::Vector3f> ndt_source;                   ///< this frame as NDT's moving cloud (source_voxel)
+  std::vector<Eigen::Vector3f> ndt_target;                   ///< this frame as NDT's fixed cloud (target_voxel)
   std::unique_ptr<blocks::IcpCloud> icp_source, icp_target;  ///< refine = icp: the same clouds with kd-trees
 };
 
@@ -82,8 +82,8 @@ class SurfNdt final : public ConfiguredMethod<SurfNdt, SurfNdtSetting, SurfNdtFr
 
  private:
   /// FLANN matches -> filter -> 3D pairs -> least squares; false with r.failure set when it cannot.
-  bool feature_guess(const Frame& target, const Frame& source, const PairContext& ctx,
-                     PairResult& r, std::vector<Eigen::Vector3d>& src, std::vector<Eigen::Vector3d>& dst) const;
+  bool feature_guess(const Frame& target, const Frame& source, const PairContext& ctx, PairResult& r,
+                     std::vector<Eigen::Vector3d>& src, std::vector<Eigen::Vector3d>& dst) const;
   /// The feature pairs within inlier_threshold_m of the final pose: r.inliers, and r.fitness as their RMSE
   /// (refine_rmse, the refinement's own, when there are none).
   void count_inliers(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst,

@@ -9,11 +9,10 @@ namespace rgbd {
 
 const ParamTable<CentroidIcp::Setting>& CentroidIcp::parameters() {
   static const auto table =
-      ParamTable<Setting>({"template_centroid_icp",
-                           "template method: centroid alignment, then one point-to-point ICP",
+      ParamTable<Setting>({"template_centroid_icp", "template method: centroid alignment, then one point-to-point ICP",
                            "Besl & McKay, PAMI 1992 (ICP); the template of docs/adding-a-method.md"})
-          .add("pixel_stride", RGBD_FIELD(pixel_stride), "use every n-th depth pixel in both directions", tuned::kDesign,
-               Range::at_least(1))
+          .add("pixel_stride", RGBD_FIELD(pixel_stride), "use every n-th depth pixel in both directions",
+               tuned::kDesign, Range::at_least(1))
           .add("max_depth", RGBD_FIELD(max_depth), "ignore depth beyond this (metres)", tuned::kDesign, Range::above(0))
           .add("max_correspondence_distance", RGBD_FIELD(icp.max_correspondence_distance), "ICP pairing distance (m)",
                tuned::kDesign, Range::above(0))

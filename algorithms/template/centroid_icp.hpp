@@ -11,8 +11,8 @@ namespace rgbd {
 
 /// What the method runs with: plain fields, each bound to a name in parameters().
 struct CentroidIcpSetting {
-  int pixel_stride = 8;   ///< use every n-th pixel in both directions (4800 points at 640x480)
-  double max_depth = 4.0; ///< metres; farther depth is noisier (sigma grows with z^2)
+  int pixel_stride = 8;    ///< use every n-th pixel in both directions (4800 points at 640x480)
+  double max_depth = 4.0;  ///< metres; farther depth is noisier (sigma grows with z^2)
   blocks::IcpPointToPoint::Setting icp;
 };
 

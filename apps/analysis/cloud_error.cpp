@@ -8,10 +8,10 @@
 #include "harness/core/backproject.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
-#include "harness/io/trajectory_io.hpp"
-#include "harness/metrics/ate.hpp"
 #include "harness/io/csv.hpp"
 #include "harness/io/markdown_table.hpp"
+#include "harness/io/trajectory_io.hpp"
+#include "harness/metrics/ate.hpp"
 #include "harness/results/result_maps.hpp"
 
 namespace rgbd {
@@ -67,13 +67,15 @@ size_t cloud_error_report(const std::string& results_dir, const std::string& dat
   std::vector<std::map<std::string, std::string>> rows;
   std::string md =
       "# Paper 004, sec. 7.2: error of the reconstructed cloud\n\n"
-      "Every " + std::to_string(o.pixel_stride) + "th pixel (both directions) of every frame, depth up to " +
-      format_cell(o.max_depth, 1) + " m, placed once with the estimated pose and once with the true pose, both anchored at "
+      "Every " +
+      std::to_string(o.pixel_stride) + "th pixel (both directions) of every frame, depth up to " +
+      format_cell(o.max_depth, 1) +
+      " m, placed once with the estimated pose and once with the true pose, both anchored at "
       "the first frame; the error is the displacement between the two placements, in the first camera's axes "
       "(x right, y down, z along the view). The paper reports the average error in X and Y; how it measured "
       "it is not stated.\n\n";
-  MarkdownTable table({"method", "dataset", "frames", "points", "mean abs dx [cm]", "mean abs dy [cm]", "mean abs dz [cm]",
-                       "mean displacement [cm]", "RMS [cm]", "ATE RMSE [cm]"},
+  MarkdownTable table({"method", "dataset", "frames", "points", "mean abs dx [cm]", "mean abs dy [cm]",
+                       "mean abs dz [cm]", "mean displacement [cm]", "RMS [cm]", "ATE RMSE [cm]"},
                       "llrrrrrrrr");
   size_t measured = 0;
   for_each_run_with_truth(
@@ -81,13 +83,20 @@ size_t cloud_error_report(const std::string& results_dir, const std::string& dat
       [&](const MapFile& run, const Sequence& seq, const Trajectory& estimate) {
         const CloudError e = cloud_error(seq, estimate, o);
         const double ate = compute_ate(seq.groundtruth, estimate).error.rmse;
-        rows.push_back({{"method", run.method}, {"dataset", run.dataset}, {"frames", std::to_string(e.frames)},
-                        {"points", std::to_string(e.points)}, {"mean_abs_dx_m", format_cell(e.mean_abs.x(), 5)},
-                        {"mean_abs_dy_m", format_cell(e.mean_abs.y(), 5)}, {"mean_abs_dz_m", format_cell(e.mean_abs.z(), 5)},
-                        {"mean_norm_m", format_cell(e.mean_norm, 5)}, {"rms_norm_m", format_cell(e.rms_norm, 5)}, {"ate_rmse_m", format_cell(ate, 5)}});
+        rows.push_back({{"method", run.method},
+                        {"dataset", run.dataset},
+                        {"frames", std::to_string(e.frames)},
+                        {"points", std::to_string(e.points)},
+                        {"mean_abs_dx_m", format_cell(e.mean_abs.x(), 5)},
+                        {"mean_abs_dy_m", format_cell(e.mean_abs.y(), 5)},
+                        {"mean_abs_dz_m", format_cell(e.mean_abs.z(), 5)},
+                        {"mean_norm_m", format_cell(e.mean_norm, 5)},
+                        {"rms_norm_m", format_cell(e.rms_norm, 5)},
+                        {"ate_rmse_m", format_cell(ate, 5)}});
         table.row({run.method, run.dataset, std::to_string(e.frames), std::to_string(e.points),
-                   format_cell(e.mean_abs.x() * 100, 2), format_cell(e.mean_abs.y() * 100, 2), format_cell(e.mean_abs.z() * 100, 2),
-                   format_cell(e.mean_norm * 100, 2), format_cell(e.rms_norm * 100, 2), format_cell(ate * 100, 2)});
+                   format_cell(e.mean_abs.x() * 100, 2), format_cell(e.mean_abs.y() * 100, 2),
+                   format_cell(e.mean_abs.z() * 100, 2), format_cell(e.mean_norm * 100, 2),
+                   format_cell(e.rms_norm * 100, 2), format_cell(ate * 100, 2)});
         ++measured;
       },
       [&](const MapFile& run, const std::string& why) {
@@ -97,9 +106,10 @@ size_t cloud_error_report(const std::string& results_dir, const std::string& dat
   table.row({"paper 004 (published, hand-held Kinect)", "own room", "", "", "3.75", "2.77", "", "", "", ""});
   table.row({"paper 004 (published, around a car)", "own scene", "", "", "2.13", "1.85", "", "", "", ""});
   md += table.str();
-  write_file_atomic((fs::path(results_dir) / "cloud_error.csv").string(),
-                    to_csv(table_from_rows(rows, {"method", "dataset", "frames", "points", "mean_abs_dx_m", "mean_abs_dy_m",
-                                                  "mean_abs_dz_m", "mean_norm_m", "rms_norm_m", "ate_rmse_m"})));
+  write_file_atomic(
+      (fs::path(results_dir) / "cloud_error.csv").string(),
+      to_csv(table_from_rows(rows, {"method", "dataset", "frames", "points", "mean_abs_dx_m", "mean_abs_dy_m",
+                                    "mean_abs_dz_m", "mean_norm_m", "rms_norm_m", "ate_rmse_m"})));
   write_file_atomic((fs::path(results_dir) / "cloud_error.md").string(), md);
   return measured;
 }

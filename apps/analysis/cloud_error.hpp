@@ -24,11 +24,11 @@ struct CloudErrorSetting {
 };
 
 struct CloudError {
-  size_t frames = 0;                                  ///< frames with both an estimated and a true pose
+  size_t frames = 0;  ///< frames with both an estimated and a true pose
   size_t points = 0;
   Eigen::Vector3d mean_abs = Eigen::Vector3d::Zero();  ///< m, mean |dx|, |dy|, |dz|, first camera's axes
-  double mean_norm = 0;                               ///< m, mean displacement length
-  double rms_norm = 0;                                ///< m
+  double mean_norm = 0;                                ///< m, mean displacement length
+  double rms_norm = 0;                                 ///< m
 };
 
 /// The displacement of every sampled depth point between its estimated and true placement. InputError

@@ -31,7 +31,8 @@ std::vector<LocalisationRow> localise_frames(RegistrationMethod& method, const S
   const LandmarkLocaliser& localiser = landmark_step(method, "");  // the caller holds no registry key
   const SequenceInfo info = sequence_info(seq);
   if (info.landmark_library.empty())
-    throw InputError(seq.root + ": no landmarks.txt, so no landmark to localise by (the synthetic generator writes one)");
+    throw InputError(seq.root +
+                     ": no landmarks.txt, so no landmark to localise by (the synthetic generator writes one)");
   method.begin_sequence(info);
   std::vector<LocalisationRow> rows;
   for (size_t i = 0; i < seq.frames.size(); ++i) {
@@ -93,37 +94,42 @@ std::string localisation_table(const std::vector<LocalisationRow>& rows, size_t 
   std::vector<const LocalisationRow*> shown = fixed;
   if (places > 0 && fixed.size() > places) {
     shown.clear();
-    for (size_t i = 0; i < places; ++i) shown.push_back(fixed[i * (fixed.size() - 1) / std::max<size_t>(1, places - 1)]);
+    for (size_t i = 0; i < places; ++i)
+      shown.push_back(fixed[i * (fixed.size() - 1) / std::max<size_t>(1, places - 1)]);
   }
   auto m = [](double v) { return format_fixed(v, 3); };
-  MarkdownTable ours({"frame", "landmark (x, y) [m]: measured / true distance [m]", "calculated (x, y) [m]", "true (x, y) [m]",
-                      "error [cm]"},
+  MarkdownTable ours({"frame", "landmark (x, y) [m]: measured / true distance [m]", "calculated (x, y) [m]",
+                      "true (x, y) [m]", "error [cm]"},
                      "rlllr");
   double sum = 0;
   for (const auto* r : shown) {
     std::string cells;
     for (size_t i = 0; i < r->landmarks.size(); ++i)
-      cells += (i ? "; " : "") + std::string("L") + std::to_string(r->landmarks[i].id) + " (" + m(r->landmarks[i].landmark_xy.x()) +
-               ", " + m(r->landmarks[i].landmark_xy.y()) + "): " + m(r->landmarks[i].distance) + " / " + m(r->true_distances[i]);
+      cells += (i ? "; " : "") + std::string("L") + std::to_string(r->landmarks[i].id) + " (" +
+               m(r->landmarks[i].landmark_xy.x()) + ", " + m(r->landmarks[i].landmark_xy.y()) +
+               "): " + m(r->landmarks[i].distance) + " / " + m(r->true_distances[i]);
     const double err = (*r->calculated - r->truth).norm();
     sum += err;
     ours.row({std::to_string(r->frame), cells, "(" + m(r->calculated->x()) + ", " + m(r->calculated->y()) + ")",
               "(" + m(r->truth.x()) + ", " + m(r->truth.y()) + ")", format_fixed(100 * err, 1)});
   }
-  std::string md = ours.str() + "\n" + std::to_string(fixed.size()) + " of " + std::to_string(rows.size()) +
-        " frames recognised >= 3 landmarks. Mean position error: " +
-        format_fixed(shown.empty() ? NAN : 100 * sum / double(shown.size()), 1) + " cm over the rows shown, " +
-        format_fixed(100 * summarise_localisation(rows).mean_error_m, 1) + " cm over all localised frames.\n\n"
-        "Published (paper 001 Tables I and II print the same rows; coordinates and distances as printed, units not "
-        "stated). The last column is not the paper's: it is our distance between its calculated and standard "
-        "positions, in its unstated units:\n\n";
+  std::string md =
+      ours.str() + "\n" + std::to_string(fixed.size()) + " of " + std::to_string(rows.size()) +
+      " frames recognised >= 3 landmarks. Mean position error: " +
+      format_fixed(shown.empty() ? NAN : 100 * sum / double(shown.size()), 1) + " cm over the rows shown, " +
+      format_fixed(100 * summarise_localisation(rows).mean_error_m, 1) +
+      " cm over all localised frames.\n\n"
+      "Published (paper 001 Tables I and II print the same rows; coordinates and distances as printed, units not "
+      "stated). The last column is not the paper's: it is our distance between its calculated and standard "
+      "positions, in its unstated units:\n\n";
   MarkdownTable paper({"case", "landmarks (x, y)", "measured distances", "calculated position", "standard distances",
                        "standard position", "distance between them (ours, from the printed positions)"},
                       "rlllllr");
   int n = 0;
   for (const auto& c : kPaper)
-    paper.row({std::to_string(++n), c.landmarks, c.measured, "(" + format_fixed(c.calc_x, 3) + ", " + format_fixed(c.calc_y, 3) + ")",
-               c.standard, "(" + format_fixed(c.std_x, 3) + ", " + format_fixed(c.std_y, 3) + ")",
+    paper.row({std::to_string(++n), c.landmarks, c.measured,
+               "(" + format_fixed(c.calc_x, 3) + ", " + format_fixed(c.calc_y, 3) + ")", c.standard,
+               "(" + format_fixed(c.std_x, 3) + ", " + format_fixed(c.std_y, 3) + ")",
                format_fixed(std::hypot(c.calc_x - c.std_x, c.calc_y - c.std_y), 1)});
   return md + paper.str();
 }
@@ -132,7 +138,8 @@ std::string localisation_csv(const std::vector<LocalisationRow>& rows) {
   std::string csv = "frame,landmarks,localised,calculated_x_m,calculated_y_m,true_x_m,true_y_m,error_m\n";
   for (const auto& r : rows) {
     csv += std::to_string(r.frame) + "," + std::to_string(r.landmarks.size()) + "," + (r.calculated ? "1" : "0") + ",";
-    csv += r.calculated ? format_fixed(r.calculated->x(), 6) + "," + format_fixed(r.calculated->y(), 6) : std::string(",");
+    csv +=
+        r.calculated ? format_fixed(r.calculated->x(), 6) + "," + format_fixed(r.calculated->y(), 6) : std::string(",");
     csv += "," + format_fixed(r.truth.x(), 6) + "," + format_fixed(r.truth.y(), 6) + ",";
     if (r.calculated) csv += format_fixed((*r.calculated - r.truth).norm(), 6);
     csv += "\n";

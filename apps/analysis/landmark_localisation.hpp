@@ -21,8 +21,8 @@ namespace rgbd {
 struct LocalisationRow {
   size_t frame = 0;
   std::vector<LandmarkRange> landmarks;
-  std::vector<double> true_distances;                ///< m, per landmark
-  std::optional<Eigen::Vector2d> calculated;         ///< nullopt: fewer than 3 landmarks or no fix
+  std::vector<double> true_distances;               ///< m, per landmark
+  std::optional<Eigen::Vector2d> calculated;        ///< nullopt: fewer than 3 landmarks or no fix
   Eigen::Vector2d truth = Eigen::Vector2d::Zero();  ///< ground-truth camera position on the floor
 };
 

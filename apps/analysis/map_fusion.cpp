@@ -54,7 +54,8 @@ void write_fused_map(const MapSettings& m, const Sequence& seq, CellResult& cell
   std::vector<Pose> poses;
   for (const auto& p : cell.trajectory) poses.push_back(p.pose);
   blocks::MapFusion fusion{{m.min_translation, m.voxel, m.pixel_stride, m.max_depth}};
-  const auto r = fusion.fuse(poses, [&](size_t i) { return load_frame(seq, frame_of_pose.at(i)); }, seq.intrinsics);
+  const auto r = fusion.fuse(
+      poses, [&](size_t i) { return load_frame(seq, frame_of_pose.at(i)); }, seq.intrinsics);
   write_ply(path, r.points);
   cell.map_points = r.points.size();
   cell.map_frames = r.frames_fused;

@@ -63,7 +63,8 @@ void accumulate_edge_alignment(const cv::Mat& depth, const cv::Mat& gradient, st
       if (!jump(zr) && !jump(zd)) continue;
       count += 1;
       for (int dv = -R; dv <= R; ++dv)
-        for (int du = -R; du <= R; ++du) sum[size_t((dv + R) * (2 * R + 1) + du + R)] += gradient.at<float>(v + dv, u + du);
+        for (int du = -R; du <= R; ++du)
+          sum[size_t((dv + R) * (2 * R + 1) + du + R)] += gradient.at<float>(v + dv, u + du);
     }
 }
 
@@ -120,7 +121,8 @@ void accumulate_sift_repeat(const blocks::Features2D& from, const cv::Mat& from_
     if (std::isfinite(best)) out.repeat_distances.push_back(best);
   }
   // Threshold matches as sift_projection makes them (paper 002 eq 6, delta = 100), both ends with depth.
-  for (const cv::DMatch& mt : blocks::ThresholdMatcher{{100.0, false, cv::NORM_L2}}.match(from.descriptors, to.descriptors)) {
+  for (const cv::DMatch& mt :
+       blocks::ThresholdMatcher{{100.0, false, cv::NORM_L2}}.match(from.descriptors, to.descriptors)) {
     const cv::Point2f m = moved[size_t(mt.queryIdx)];
     const cv::Point2f& t = to.keypoints[size_t(mt.trainIdx)].pt;
     if (m.x < -1e5f || !(depth_at(to_depth, t.x, t.y) > 0)) continue;
@@ -159,7 +161,8 @@ struct FrameSums {
   std::array<std::set<float>, kRealismDepthBins> levels;         ///< per depth bin, the distinct depth values
   std::vector<double> align_sum = std::vector<double>(size_t((2 * kAlignRadius + 1) * (2 * kAlignRadius + 1)), 0.0);
   double align_count = 0;
-  double invalid = 0, pixels = 0, edge_invalid = 0, edge_pixels = 0, grad_sum = 0, sift_near_edge = 0, sift_no_depth = 0;
+  double invalid = 0, pixels = 0, edge_invalid = 0, edge_pixels = 0, grad_sum = 0, sift_near_edge = 0,
+         sift_no_depth = 0;
   double sift_finest = 0;
   SiftRepeat repeat;
 };
@@ -222,7 +225,8 @@ void accumulate_sift(const Sequence& seq, size_t i, const RgbdFrame& fr, const c
   }
   for (const cv::KeyPoint& kp : keys) {
     sums.sift_finest += kp.size < 3.f ? 1 : 0;
-    const int u = std::clamp(int(std::lround(kp.pt.x)), 0, d.cols - 1), v = std::clamp(int(std::lround(kp.pt.y)), 0, d.rows - 1);
+    const int u = std::clamp(int(std::lround(kp.pt.x)), 0, d.cols - 1),
+              v = std::clamp(int(std::lround(kp.pt.y)), 0, d.rows - 1);
     sums.sift_near_edge += edges.at<uchar>(v, u) ? 1 : 0;
     sums.sift_no_depth += d.at<float>(v, u) > 0 ? 0 : 1;
   }
@@ -269,7 +273,8 @@ void finish_stats(const FrameSums& sums, const Intrinsics& K, SequenceStats& st)
   if (!repeat.repeat_distances.empty()) {
     st.sift_repeat_distance = median_of_finite(repeat.repeat_distances);
     st.sift_repeat_below_delta = double(std::count_if(repeat.repeat_distances.begin(), repeat.repeat_distances.end(),
-                                                      [](double x) { return x < 100.0; })) / double(repeat.repeat_distances.size());
+                                                      [](double x) { return x < 100.0; })) /
+                                 double(repeat.repeat_distances.size());
   }
   if (repeat.matches > 0) st.sift_wrong_matches = repeat.wrong / repeat.matches;
   st.sift /= frames, st.surf /= frames, st.harris /= frames, st.colour_noise /= frames;
@@ -332,7 +337,8 @@ std::string comma_list(const std::vector<std::string>& v) {
 }
 
 /// Missing depth, edges, keypoints, gradients, colour noise and image motion, synthetic beside real.
-std::string image_statistics_table(const SequenceStats& a, const SequenceStats& b, const MotionStats& ma, const MotionStats& mb) {
+std::string image_statistics_table(const SequenceStats& a, const SequenceStats& b, const MotionStats& ma,
+                                   const MotionStats& mb) {
   MarkdownTable t({"statistic", "synthetic", "real", "ratio"}, "lrrr");
   // The print score (experiments/tuning/kinect_speed_optics.yaml's optics rule): the mean |log(ratio)| over
   // the keypoint and image rows marked *, 0 when the synthetic sequence matches the real one on all of them.
@@ -347,14 +353,18 @@ std::string image_statistics_table(const SequenceStats& a, const SequenceStats& 
   };
   row("missing depth, all pixels", a.invalid_fraction, b.invalid_fraction, 4);
   row("missing depth, within 5 px of a depth edge", a.invalid_near_edges, b.invalid_near_edges, 4);
-  row("depth edges on colour edges: gradient at the best shift over the 5-6 px ring", a.edge_alignment, b.edge_alignment, 2);
+  row("depth edges on colour edges: gradient at the best shift over the 5-6 px ring", a.edge_alignment,
+      b.edge_alignment, 2);
   row("SIFT keypoints / frame", a.sift, b.sift, 0, true);
   row("SIFT keypoints within 5 px of a depth edge (fraction)", a.sift_near_edges, b.sift_near_edges, 3);
   row("SIFT keypoints without depth (fraction)", a.sift_without_depth, b.sift_without_depth, 3);
   row("SIFT keypoints at the finest scale, size < 3 px (fraction)", a.sift_finest, b.sift_finest, 3, true);
-  row("same SIFT keypoint one frame later (ground truth): median descriptor distance", a.sift_repeat_distance, b.sift_repeat_distance, 0, true);
-  row("same SIFT keypoint one frame later: fraction with distance < 100 (paper 002's delta)", a.sift_repeat_below_delta, b.sift_repeat_below_delta, 3, true);
-  row("SIFT matches below delta 100 to the next frame more than 4 px off the ground truth (fraction)", a.sift_wrong_matches, b.sift_wrong_matches, 3, true);
+  row("same SIFT keypoint one frame later (ground truth): median descriptor distance", a.sift_repeat_distance,
+      b.sift_repeat_distance, 0, true);
+  row("same SIFT keypoint one frame later: fraction with distance < 100 (paper 002's delta)", a.sift_repeat_below_delta,
+      b.sift_repeat_below_delta, 3, true);
+  row("SIFT matches below delta 100 to the next frame more than 4 px off the ground truth (fraction)",
+      a.sift_wrong_matches, b.sift_wrong_matches, 3, true);
   row("SURF keypoints / frame (own SURF, Hessian 100)", a.surf, b.surf, 0, true);
   row("Harris corners / frame (max 500)", a.harris, b.harris, 0, true);
   row("mean gradient [grey levels / px]", a.gradient_mean, b.gradient_mean, 2, true);
@@ -370,18 +380,22 @@ std::string image_statistics_table(const SequenceStats& a, const SequenceStats& 
 
 /// The intensity and gradient histograms with their intersections, and where colour meets depth edges.
 std::string histogram_section(const SequenceStats& a, const SequenceStats& b) {
-  std::string md = "\nHistogram intersection (1 = identical): intensity " + format_cell(intersection(a.intensity_hist, b.intensity_hist), 3) +
-                   ", gradient magnitude " + format_cell(intersection(a.gradient_hist, b.gradient_hist), 3) + ".\n";
+  std::string md = "\nHistogram intersection (1 = identical): intensity " +
+                   format_cell(intersection(a.intensity_hist, b.intensity_hist), 3) + ", gradient magnitude " +
+                   format_cell(intersection(a.gradient_hist, b.gradient_hist), 3) + ".\n";
   auto shift = [](const SequenceStats& x) {
     return "(" + std::to_string(x.edge_alignment_shift[0]) + ", " + std::to_string(x.edge_alignment_shift[1]) + ") px";
   };
-  md += "The colour gradient on depth edges peaks with colour moved by " + shift(a) + " from depth in the synthetic sequence, " +
-        shift(b) + " in the real one.\n\n";
-  MarkdownTable t({"bin", "intensity syn", "intensity real", "gradient bin [levels/px]", "gradient syn", "gradient real"}, "lrrlrr");
+  md += "The colour gradient on depth edges peaks with colour moved by " + shift(a) +
+        " from depth in the synthetic sequence, " + shift(b) + " in the real one.\n\n";
+  MarkdownTable t(
+      {"bin", "intensity syn", "intensity real", "gradient bin [levels/px]", "gradient syn", "gradient real"},
+      "lrrlrr");
   const char* gb[8] = {"0-2", "2-4", "4-8", "8-16", "16-32", "32-64", "64-128", ">128"};
   for (int k = 0; k < 8; ++k)
     t.row({std::to_string(32 * k) + "-" + std::to_string(32 * k + 31), format_cell(a.intensity_hist[k], 3),
-           format_cell(b.intensity_hist[k], 3), gb[k], format_cell(a.gradient_hist[k], 3), format_cell(b.gradient_hist[k], 3)});
+           format_cell(b.intensity_hist[k], 3), gb[k], format_cell(a.gradient_hist[k], 3),
+           format_cell(b.gradient_hist[k], 3)});
   return md + t.str();
 }
 
@@ -395,8 +409,8 @@ struct NoiseCurve {
 
 NoiseCurve noise_section(const SequenceStats& a, const SequenceStats& b) {
   NoiseCurve c;
-  MarkdownTable t({"depth [m]", "noise syn [mm]", "noise real [mm]", "ratio", "ratio 95% interval", "patches syn / real",
-                   "step syn [mm]", "step real [mm]"},
+  MarkdownTable t({"depth [m]", "noise syn [mm]", "noise real [mm]", "ratio", "ratio 95% interval",
+                   "patches syn / real", "step syn [mm]", "step real [mm]"},
                   "lrrrllrr");
   for (int k = 0; k < kRealismDepthBins; ++k) {
     const double r = ratio(a.noise_m[k], b.noise_m[k]);
@@ -408,25 +422,30 @@ NoiseCurve noise_section(const SequenceStats& a, const SequenceStats& b) {
       if (ci.lo > 1.3 || ci.hi < 0.7) c.surely_outside.push_back(bin);
       if (ci.lo >= 0.7 && ci.hi <= 1.3) c.surely_inside.push_back(bin);
     }
-    t.row({format_cell(realism_bin_centre(k), 2), format_cell(a.noise_m[k] * 1000, 2), format_cell(b.noise_m[k] * 1000, 2),
-           format_cell(r, 2), std::isfinite(ci.lo) ? "[" + format_cell(ci.lo, 2) + ", " + format_cell(ci.hi, 2) + "]" : std::string("–"),
-           std::to_string(a.noise_patches[k]) + " / " + std::to_string(b.noise_patches[k]), format_cell(a.step_m[k] * 1000, 2),
-           format_cell(b.step_m[k] * 1000, 2)});
+    t.row({format_cell(realism_bin_centre(k), 2), format_cell(a.noise_m[k] * 1000, 2),
+           format_cell(b.noise_m[k] * 1000, 2), format_cell(r, 2),
+           std::isfinite(ci.lo) ? "[" + format_cell(ci.lo, 2) + ", " + format_cell(ci.hi, 2) + "]" : std::string("–"),
+           std::to_string(a.noise_patches[k]) + " / " + std::to_string(b.noise_patches[k]),
+           format_cell(a.step_m[k] * 1000, 2), format_cell(b.step_m[k] * 1000, 2)});
   }
-  c.markdown = "\n## Depth noise and depth steps against depth\n\nNoise: median over 24 x 24 px planar patches (a RANSAC "
-               "plane holding >= 90% of the patch, facing the camera within 60 deg) of the RMS depth residual to the "
-               "plane (along each pixel's ray, so a tilted surface does not shrink it); "
-               "steps: median gap between distinct depth values in the bin. The ratio's interval: 95% percentile "
-               "bootstrap over each side's patches (2000 resamples, seed 1).\n\n" + t.str();
-  c.markdown += "\nBins whose whole 95% interval lies within 0.7-1.3: " + comma_list(c.surely_inside) + "; wholly outside it: " +
-                comma_list(c.surely_outside) + "; the rest cannot be placed on either side with these patches.\n";
+  c.markdown =
+      "\n## Depth noise and depth steps against depth\n\nNoise: median over 24 x 24 px planar patches (a RANSAC "
+      "plane holding >= 90% of the patch, facing the camera within 60 deg) of the RMS depth residual to the "
+      "plane (along each pixel's ray, so a tilted surface does not shrink it); "
+      "steps: median gap between distinct depth values in the bin. The ratio's interval: 95% percentile "
+      "bootstrap over each side's patches (2000 resamples, seed 1).\n\n" +
+      t.str();
+  c.markdown += "\nBins whose whole 95% interval lies within 0.7-1.3: " + comma_list(c.surely_inside) +
+                "; wholly outside it: " + comma_list(c.surely_outside) +
+                "; the rest cannot be placed on either side with these patches.\n";
   return c;
 }
 
 std::string depth_share_section(const SequenceStats& a, const SequenceStats& b) {
   MarkdownTable t({"depth [m]", "synthetic", "real"}, "lrr");
   for (int k = 0; k < kDepthShareBins; ++k)
-    t.row({k + 1 < kDepthShareBins ? format_cell(0.5 * k, 1) + "-" + format_cell(0.5 * (k + 1), 1) : ">= " + format_cell(0.5 * k, 1),
+    t.row({k + 1 < kDepthShareBins ? format_cell(0.5 * k, 1) + "-" + format_cell(0.5 * (k + 1), 1)
+                                   : ">= " + format_cell(0.5 * k, 1),
            format_cell(a.depth_share[size_t(k)], 3), format_cell(b.depth_share[size_t(k)], 3)});
   return "\nWhere the depth lies: of the valid pixels, the fraction in each 0.5 m of depth. Histogram intersection " +
          format_cell(intersection(a.depth_share, b.depth_share), 3) + " (1 = identical).\n\n" + t.str();
@@ -450,13 +469,17 @@ MarkdownTable targets_without_runs(const SequenceStats& a, const SequenceStats& 
 
 }  // namespace
 
-std::string realism_report(const Sequence& syn, const Sequence& real, const RealismSetting& s, const std::string& out_dir) {
+std::string realism_report(const Sequence& syn, const Sequence& real, const RealismSetting& s,
+                           const std::string& out_dir) {
   const SequenceStats a = measure_sequence(syn, s.sample_frames), b = measure_sequence(real, s.sample_frames);
   const MotionStats ma = measure_motion(syn), mb = measure_motion(real);
-  std::string md = "# Realism: " + a.name + " (synthetic) vs " + b.name + " (real)\n\n"
-                   "Written by `rgbd-bench realism` (apps/analysis/realism.cpp) over " + std::to_string(a.frames) + " and " +
-                   std::to_string(b.frames) + " frames spread evenly over the two sequences.\n\n"
-                   "## Depth, images and keypoints\n\n" + image_statistics_table(a, b, ma, mb);
+  std::string md = "# Realism: " + a.name + " (synthetic) vs " + b.name +
+                   " (real)\n\n"
+                   "Written by `rgbd-bench realism` (apps/analysis/realism.cpp) over " +
+                   std::to_string(a.frames) + " and " + std::to_string(b.frames) +
+                   " frames spread evenly over the two sequences.\n\n"
+                   "## Depth, images and keypoints\n\n" +
+                   image_statistics_table(a, b, ma, mb);
   md += histogram_section(a, b);
   const NoiseCurve noise = noise_section(a, b);
   md += noise.markdown + depth_share_section(a, b);

@@ -26,20 +26,21 @@ constexpr int kDepthShareBins = 10;
 
 struct SequenceStats {
   std::string name;
-  size_t frames = 0;                 ///< frames measured
-  double invalid_fraction = 0;       ///< of all pixels, no depth
-  double invalid_near_edges = 0;     ///< of the pixels within 5 px of a depth edge, no depth
-  std::array<double, kRealismDepthBins> noise_m{};   ///< median over planar patches of the residual RMS (NaN: < 5 patches)
+  size_t frames = 0;              ///< frames measured
+  double invalid_fraction = 0;    ///< of all pixels, no depth
+  double invalid_near_edges = 0;  ///< of the pixels within 5 px of a depth edge, no depth
+  std::array<double, kRealismDepthBins>
+      noise_m{};  ///< median over planar patches of the residual RMS (NaN: < 5 patches)
   std::array<size_t, kRealismDepthBins> noise_patches{};
   /// The patches' residual RMS, per bin: the noise ratio's interval (median_ratio_interval of
   /// harness/metrics/uncertainty.hpp) rests on them, so 7 patches give a wide one and 700 a narrow one.
   std::array<std::vector<double>, kRealismDepthBins> noise_patch_rms_m;
-  std::array<double, kRealismDepthBins> step_m{};    ///< median gap between distinct depth values (NaN: too few)
+  std::array<double, kRealismDepthBins> step_m{};  ///< median gap between distinct depth values (NaN: too few)
   /// Of the valid pixels, the fraction in each 0.5 m of depth (kDepthShareBins): how far away the scene is.
   /// The noise grows with z^2, and a method's far points carry it, so two sequences that agree bin by bin on
   /// the noise can still hand the methods very different clouds.
   std::array<double, kDepthShareBins> depth_share{};
-  double sift = 0, surf = 0, harris = 0;              ///< keypoints per frame (means)
+  double sift = 0, surf = 0, harris = 0;               ///< keypoints per frame (means)
   double sift_near_edges = 0, sift_without_depth = 0;  ///< fractions of the SIFT keypoints
   double sift_finest = 0;  ///< fraction of the SIFT keypoints at the finest scale (size < 3 px: print, cables, noise)
   /// The same SIFT keypoint in consecutive frames (a keypoint of the next frame within 2.5 px of where the
@@ -54,10 +55,10 @@ struct SequenceStats {
   /// ~1 when depth edges do not follow colour edges, larger the sharper and better registered they are.
   double edge_alignment = 0;
   std::array<int, 2> edge_alignment_shift{};  ///< (du, dv) of that best shift (colour relative to depth)
-  std::array<double, 8> intensity_hist{};            ///< grey levels in 8 bins of 32, fractions
-  std::array<double, 8> gradient_hist{};             ///< Sobel magnitude (grey levels / px): 0,2,4,8,16,32,64,128,inf
+  std::array<double, 8> intensity_hist{};     ///< grey levels in 8 bins of 32, fractions
+  std::array<double, 8> gradient_hist{};      ///< Sobel magnitude (grey levels / px): 0,2,4,8,16,32,64,128,inf
   double gradient_mean = 0;
-  double colour_noise = 0;                            ///< grey levels, Immerkaer's estimate over flat pixels
+  double colour_noise = 0;  ///< grey levels, Immerkaer's estimate over flat pixels
 };
 
 /// RMS depth residual of camera-frame points to the plane normal . x + offset = 0 (unit normal), over

@@ -14,7 +14,6 @@
 #include "harness/io/markdown_table.hpp"
 #include "harness/metrics/stats.hpp"
 
-
 namespace rgbd {
 namespace {
 
@@ -100,8 +99,10 @@ double kendall_tau_b(const std::vector<double>& a, const std::vector<double>& b)
       pairs += 1;
       if (da == 0) ties_a += 1;
       if (db == 0) ties_b += 1;
-      if (da * db > 0) concordant += 1;
-      else if (da * db < 0) discordant += 1;
+      if (da * db > 0)
+        concordant += 1;
+      else if (da * db < 0)
+        discordant += 1;
     }
   const double denominator = std::sqrt((pairs - ties_a) * (pairs - ties_b));
   return denominator > 0 ? (concordant - discordant) / denominator : NAN;
@@ -109,9 +110,12 @@ double kendall_tau_b(const std::vector<double>& a, const std::vector<double>& b)
 
 const char* statistic_name(AgreementStatistic s) {
   switch (s) {
-    case AgreementStatistic::MedianRotation: return "median per-pair rotation error";
-    case AgreementStatistic::MedianTranslation: return "median per-pair translation error";
-    case AgreementStatistic::Success: return "success at the bounds";
+    case AgreementStatistic::MedianRotation:
+      return "median per-pair rotation error";
+    case AgreementStatistic::MedianTranslation:
+      return "median per-pair translation error";
+    case AgreementStatistic::Success:
+      return "success at the bounds";
   }
   return "?";
 }
@@ -132,17 +136,22 @@ std::vector<double> per_method(const SequenceSample& s, AgreementStatistic stat,
 
 const char* decision_text(AgreementDecision d) {
   switch (d) {
-    case AgreementDecision::Underpowered: return "underpowered";
-    case AgreementDecision::Indistinguishable: return "indistinguishable from a second real recording";
-    case AgreementDecision::Worse: return "worse than a second real recording";
-    case AgreementDecision::Inconclusive: return "inconclusive";
+    case AgreementDecision::Underpowered:
+      return "underpowered";
+    case AgreementDecision::Indistinguishable:
+      return "indistinguishable from a second real recording";
+    case AgreementDecision::Worse:
+      return "worse than a second real recording";
+    case AgreementDecision::Inconclusive:
+      return "inconclusive";
   }
   return "?";
 }
 
 AgreementDecision decide(const AgreementValue& real_real, const AgreementValue& difference, const AgreementSetting& s) {
   const double width = real_real.interval.hi - real_real.interval.lo;
-  if (!(real_real.value >= s.reference_min) || !(width <= s.reference_max_width)) return AgreementDecision::Underpowered;
+  if (!(real_real.value >= s.reference_min) || !(width <= s.reference_max_width))
+    return AgreementDecision::Underpowered;
   if (difference.interval.lo > s.margin) return AgreementDecision::Indistinguishable;
   if (difference.interval.hi < s.margin) return AgreementDecision::Worse;
   return AgreementDecision::Inconclusive;
@@ -189,9 +198,10 @@ std::vector<StatisticAgreement> agreements(const SequenceSample& S, const Sequen
     const auto points = compute(ones(S), ones(S2), ones(R1), ones(R2), a.statistic);
     for (int c = 0; c < 2; ++c) {
       const auto& point = points[size_t(c)];
-      std::array<AgreementValue*, 4> q = {&a.synthetic_real[size_t(c)], &a.real_real[size_t(c)], &a.difference[size_t(c)],
-                                          &a.synthetic_synthetic[size_t(c)]};
-      for (int i = 0; i < 4; ++i) q[size_t(i)]->value = point[size_t(i)], q[size_t(i)]->interval = percentile(draws[k][size_t(c)][size_t(i)]);
+      std::array<AgreementValue*, 4> q = {&a.synthetic_real[size_t(c)], &a.real_real[size_t(c)],
+                                          &a.difference[size_t(c)], &a.synthetic_synthetic[size_t(c)]};
+      for (int i = 0; i < 4; ++i)
+        q[size_t(i)]->value = point[size_t(i)], q[size_t(i)]->interval = percentile(draws[k][size_t(c)][size_t(i)]);
     }
     out.push_back(a);
   }
@@ -254,7 +264,8 @@ SequenceSample read_sequence_sample(const std::string& runs_dir, const std::stri
     s.pairs[size_t(m - methods.begin())].push_back(p);
   }
   for (size_t i = 0; i < methods.size(); ++i)
-    if (s.pairs[i].empty()) throw InputError(runs_dir + ": method '" + methods[i] + "' has no pairs on '" + names + "'");
+    if (s.pairs[i].empty())
+      throw InputError(runs_dir + ": method '" + methods[i] + "' has no pairs on '" + names + "'");
   return s;
 }
 
@@ -262,36 +273,44 @@ std::string agreement_report(const AgreementInputs& in, const AgreementSetting& 
   const auto methods = common_methods(in.runs_dir, {in.synthetic, in.synthetic_repeat, in.real_a, in.real_b});
   if (methods.size() < 3) throw InputError(in.runs_dir + ": fewer than 3 methods ran on every sequence");
   const SequenceSample S = read_sequence_sample(in.runs_dir, in.synthetic, methods, setting.block_s);
-  const SequenceSample S2 = in.synthetic_repeat.empty() ? SequenceSample{}
-                                                        : read_sequence_sample(in.runs_dir, in.synthetic_repeat, methods, setting.block_s);
+  const SequenceSample S2 = in.synthetic_repeat.empty()
+                                ? SequenceSample{}
+                                : read_sequence_sample(in.runs_dir, in.synthetic_repeat, methods, setting.block_s);
   const SequenceSample R1 = read_sequence_sample(in.runs_dir, in.real_a, methods, setting.block_s);
   const SequenceSample R2 = read_sequence_sample(in.runs_dir, in.real_b, methods, setting.block_s);
   const auto all = agreements(S, S2, R1, R2, setting);
   std::ostringstream md;
   md << "## Ranking agreement (the declared statistic: docs/realism-agreement.md)\n\n"
      << methods.size() << " methods; sequences: synthetic S = `" << in.synthetic << "` (" << S.blocks << " blocks)"
-     << (in.synthetic_repeat.empty() ? "" : ", its second seed S2 = `" + in.synthetic_repeat + "` (" + std::to_string(S2.blocks) + " blocks)")
+     << (in.synthetic_repeat.empty()
+             ? ""
+             : ", its second seed S2 = `" + in.synthetic_repeat + "` (" + std::to_string(S2.blocks) + " blocks)")
      << ", real R1 = `" << in.real_a << "` (" << R1.blocks << " blocks), real R2 = `" << in.real_b << "` (" << R2.blocks
-     << " blocks). Blocks of " << format_fixed(setting.block_s, 1) << " s of target time; 95% percentile intervals of a joint "
-     << "moving-block bootstrap over the pairs (" << setting.resamples << " resamples, seed " << setting.seed << ").\n\n";
-  MarkdownTable agreement({"statistic", "correlation", "synthetic-vs-real (S with R1, R2)", "real-vs-real (R1, R2)", "difference",
-                           "synthetic-vs-synthetic (S, S2)"},
+     << " blocks). Blocks of " << format_fixed(setting.block_s, 1)
+     << " s of target time; 95% percentile intervals of a joint "
+     << "moving-block bootstrap over the pairs (" << setting.resamples << " resamples, seed " << setting.seed
+     << ").\n\n";
+  MarkdownTable agreement({"statistic", "correlation", "synthetic-vs-real (S with R1, R2)", "real-vs-real (R1, R2)",
+                           "difference", "synthetic-vs-synthetic (S, S2)"},
                           "llrrrr");
   for (const auto& a : all)
     for (int c = 0; c < 2; ++c)
-      agreement.row({statistic_name(a.statistic), c == 0 ? "Kendall tau-b" : "Spearman rho", cell(a.synthetic_real[size_t(c)]),
-                     cell(a.real_real[size_t(c)]), cell(a.difference[size_t(c)]),
+      agreement.row({statistic_name(a.statistic), c == 0 ? "Kendall tau-b" : "Spearman rho",
+                     cell(a.synthetic_real[size_t(c)]), cell(a.real_real[size_t(c)]), cell(a.difference[size_t(c)]),
                      in.synthetic_repeat.empty() ? std::string("–") : cell(a.synthetic_synthetic[size_t(c)])});
   MarkdownTable decisions({"statistic", "decision"}, "ll");
   for (const auto& a : all)
-    decisions.row({std::string(statistic_name(a.statistic)) + (a.statistic == AgreementStatistic::MedianRotation ? " (primary)" : ""),
+    decisions.row({std::string(statistic_name(a.statistic)) +
+                       (a.statistic == AgreementStatistic::MedianRotation ? " (primary)" : ""),
                    decision_text(decide(a.real_real[0], a.difference[0], setting))});
   md << agreement.str()
-     << "\n**Decision** (Kendall tau-b; rule checked in order: underpowered, indistinguishable, worse, inconclusive):\n\n"
+     << "\n**Decision** (Kendall tau-b; rule checked in order: underpowered, indistinguishable, worse, "
+        "inconclusive):\n\n"
      << decisions.str();
   // Ranks side by side, and the rotation-error floor per method.
   const std::vector<int> w_s(size_t(S.blocks), 1), w_1(size_t(R1.blocks), 1), w_2(size_t(R2.blocks), 1);
-  const auto rs = per_method(S, AgreementStatistic::MedianRotation, w_s), r1 = per_method(R1, AgreementStatistic::MedianRotation, w_1),
+  const auto rs = per_method(S, AgreementStatistic::MedianRotation, w_s),
+             r1 = per_method(R1, AgreementStatistic::MedianRotation, w_1),
              r2 = per_method(R2, AgreementStatistic::MedianRotation, w_2);
   const auto ks = ranks_of(rs), k1 = ranks_of(r1), k2 = ranks_of(r2);
   md << "\nPer method: median per-pair rotation error [deg] (its rank among the " << methods.size()

@@ -58,7 +58,8 @@ MotionStats measure_motion(const Sequence& seq, size_t max_frames) {
     cv::Mat grey;
     cv::cvtColor(fr.bgr, grey, cv::COLOR_BGR2GRAY);
     per_frame.push_back(speed), sharpness.push_back(laplacian_variance(grey));
-    if (const auto five = truth(i + 5)) per_five.push_back(image_motion_px(fr.depth, five->inverse() * *here, seq.intrinsics));
+    if (const auto five = truth(i + 5))
+      per_five.push_back(image_motion_px(fr.depth, five->inverse() * *here, seq.intrinsics));
   }
   st.frames = per_frame.size();
   st.motion_1_px = median_of_finite(per_frame);

@@ -30,9 +30,9 @@ double laplacian_variance(const cv::Mat& grey);
 double fast_over_slow(const std::vector<double>& speed, const std::vector<double>& sharpness);
 
 struct MotionStats {
-  size_t frames = 0;            ///< frames with ground truth both sides
-  double motion_5_px = NAN;     ///< median image motion between frames 5 apart (a stride-5 pair)
-  double motion_1_px = NAN;     ///< median image motion per frame interval (over frames i-1 to i+1, halved)
+  size_t frames = 0;                      ///< frames with ground truth both sides
+  double motion_5_px = NAN;               ///< median image motion between frames 5 apart (a stride-5 pair)
+  double motion_1_px = NAN;               ///< median image motion per frame interval (over frames i-1 to i+1, halved)
   double sharpness_fast_over_slow = NAN;  ///< fast_over_slow(motion per frame, Laplacian variance)
 };
 

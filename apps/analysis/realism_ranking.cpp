@@ -85,7 +85,8 @@ LevelAgreement compare_levels(const std::vector<double>& success_a, const std::v
   out.success_difference_interval = as_array(block_bootstrap(diff, 1, 1, mean, 2000));
   if (!ratio.empty()) {
     out.median_ate_ratio = median(ratio);
-    out.ate_ratio_interval = as_array(block_bootstrap(ratio, 1, 1, [](const std::vector<double>& v) { return median(v); }, 2000));
+    out.ate_ratio_interval = as_array(block_bootstrap(
+        ratio, 1, 1, [](const std::vector<double>& v) { return median(v); }, 2000));
   }
   return out;
 }
@@ -102,10 +103,13 @@ using ByMethod = std::map<std::string, Ranked>;
 /// Per method: success rate and ATE on each role, each the mean over that role's datasets (NaN: not run on
 /// all of them; an ATE of a failed run is infinite and ranks last). A name ending in '*' stands for every
 /// dataset that starts with the rest (synthetic_kinect* = the sequence at each of its offsets).
-ByMethod aggregate_roles(const CsvTable& runs, const RankingSetting& s, const std::array<std::vector<std::string>, 3>& roles) {
-  const int cm = runs.column("method"), cd = runs.column("dataset"), cs = runs.column("success_rate"), ca = runs.column("ate_rmse_m");
+ByMethod aggregate_roles(const CsvTable& runs, const RankingSetting& s,
+                         const std::array<std::vector<std::string>, 3>& roles) {
+  const int cm = runs.column("method"), cd = runs.column("dataset"), cs = runs.column("success_rate"),
+            ca = runs.column("ate_rmse_m");
   const int cr = runs.column("repeat");
-  if (cm < 0 || cd < 0 || cs < 0 || ca < 0) throw InputError(s.runs_dir + "/runs.csv: missing method, dataset, success_rate or ate_rmse_m");
+  if (cm < 0 || cd < 0 || cs < 0 || ca < 0)
+    throw InputError(s.runs_dir + "/runs.csv: missing method, dataset, success_rate or ate_rmse_m");
   const auto matches = [](const std::string& name, const std::string& dataset) {
     return !name.empty() && name.back() == '*' ? dataset.compare(0, name.size() - 1, name, 0, name.size() - 1) == 0
                                                : dataset == name;
@@ -149,7 +153,8 @@ struct Paired {
 Paired paired(const ByMethod& by_method, size_t a, size_t b) {
   Paired p;
   for (const auto& [name, m] : by_method)
-    if (ran(m, a, b)) p.sa.push_back(m.success[a]), p.sb.push_back(m.success[b]), p.aa.push_back(m.ate[a]), p.ab.push_back(m.ate[b]);
+    if (ran(m, a, b))
+      p.sa.push_back(m.success[a]), p.sb.push_back(m.success[b]), p.aa.push_back(m.ate[a]), p.ab.push_back(m.ate[b]);
   return p;
 }
 
@@ -159,9 +164,11 @@ std::tuple<double, double, std::string> correlate(const ByMethod& by_method, siz
   const auto [sa, sb, aa, ab] = paired(by_method, a, b);
   const double rs = spearman_rho(sa, sb), ra = spearman_rho(aa, ab);
   const auto is = spearman_interval(rs, sa.size()), ia = spearman_interval(ra, aa.size());
-  return std::make_tuple(rs, ra, std::to_string(sa.size()) + " methods (95% interval, Fisher z with variance 1.06 / (n - 3)): success rate " +
-                                     format_cell(rs, 3) + " [" + format_cell(is[0], 2) + ", " + format_cell(is[1], 2) + "], ATE " + format_cell(ra, 3) + " [" + format_cell(ia[0], 2) + ", " +
-                                     format_cell(ia[1], 2) + "]");
+  return std::make_tuple(
+      rs, ra,
+      std::to_string(sa.size()) + " methods (95% interval, Fisher z with variance 1.06 / (n - 3)): success rate " +
+          format_cell(rs, 3) + " [" + format_cell(is[0], 2) + ", " + format_cell(is[1], 2) + "], ATE " +
+          format_cell(ra, 3) + " [" + format_cell(ia[0], 2) + ", " + format_cell(ia[1], 2) + "]");
 }
 
 std::string ranking_table(const ByMethod& by_method, bool with_ref) {
@@ -184,12 +191,16 @@ std::string levels_sentence(const ByMethod& by_method) {
   const LevelAgreement lv = compare_levels(p.sa, p.sb, p.aa, p.ab);
   const double d = lv.mean_success_difference;
   return "\nLevels beside the ranks (95% paired bootstrap over the " + std::to_string(lv.methods) +
-         " methods): the synthetic success rate is " + (d > 0 ? "higher" : d < 0 ? "lower" : "no different") +
-         " than the real one by a mean of " + format_cell(std::abs(d), 3) + " [" + format_cell(lv.success_difference_interval[0], 3) + ", " +
-         format_cell(lv.success_difference_interval[1], 3) + "] (synthetic minus real); " + std::to_string(lv.perfect_a) +
-         " methods succeed on every synthetic pair, " + std::to_string(lv.perfect_b) +
-         " on every real pair; the synthetic ATE is a median " + format_cell(lv.median_ate_ratio, 2) + " [" +
-         format_cell(lv.ate_ratio_interval[0], 2) + ", " + format_cell(lv.ate_ratio_interval[1], 2) + "] times the real one.\n";
+         " methods): the synthetic success rate is " +
+         (d > 0   ? "higher"
+          : d < 0 ? "lower"
+                  : "no different") +
+         " than the real one by a mean of " + format_cell(std::abs(d), 3) + " [" +
+         format_cell(lv.success_difference_interval[0], 3) + ", " + format_cell(lv.success_difference_interval[1], 3) +
+         "] (synthetic minus real); " + std::to_string(lv.perfect_a) + " methods succeed on every synthetic pair, " +
+         std::to_string(lv.perfect_b) + " on every real pair; the synthetic ATE is a median " +
+         format_cell(lv.median_ate_ratio, 2) + " [" + format_cell(lv.ate_ratio_interval[0], 2) + ", " +
+         format_cell(lv.ate_ratio_interval[1], 2) + "] times the real one.\n";
 }
 
 /// Where the synthetic rho lies against the two real datasets' own agreement; sets `ceiling` to the
@@ -201,7 +212,8 @@ std::string reference_sentence(const ByMethod& by_method, size_t with_reference,
   const auto where = [](double rho, const std::array<double, 2>& ci) {
     return rho < ci[0] ? std::string("below") : rho > ci[1] ? std::string("above") : std::string("inside");
   };
-  const bool comparable = std::isfinite(rho_s) && std::isfinite(rho_a) && std::isfinite(ci_s[0]) && std::isfinite(ci_a[0]);
+  const bool comparable =
+      std::isfinite(rho_s) && std::isfinite(rho_a) && std::isfinite(ci_s[0]) && std::isfinite(ci_a[0]);
   ceiling = {"(for scale) Spearman rho between the two real datasets: success rate, ATE",
              format_cell(ref_s, 3) + ", " + format_cell(ref_a, 3), "–"};
   return "\nThe same between the two real datasets (the same sensor and room, other frames), over " + ref_line +
@@ -233,17 +245,21 @@ RankingSection rank_methods(const RankingSetting& s) {
                       " (a ranking needs 3); its datasets are: " + listed);
   };
   if (both < 3) throw none_found("'" + s.synthetic_name + "' and '" + s.real_name + "'", both);
-  if (with_ref && with_reference < 3) throw none_found("'" + s.real_name + "' and '" + s.reference_name + "'", with_reference);
-  out.markdown += "\n## Ranking of methods\n\nFrom " + s.runs_dir + "/runs.csv: datasets `" + s.synthetic_name + "` (syn), `" + s.real_name +
-        "` (real)" + (with_ref ? ", `" + s.reference_name + "` (ref)" : std::string()) +
-        " (repeat 0; where a role names several datasets, each figure is the mean over them). A run without an ATE "
-        "ranks last.\n\n" + ranking_table(by_method, with_ref);
+  if (with_ref && with_reference < 3)
+    throw none_found("'" + s.real_name + "' and '" + s.reference_name + "'", with_reference);
+  out.markdown +=
+      "\n## Ranking of methods\n\nFrom " + s.runs_dir + "/runs.csv: datasets `" + s.synthetic_name + "` (syn), `" +
+      s.real_name + "` (real)" + (with_ref ? ", `" + s.reference_name + "` (ref)" : std::string()) +
+      " (repeat 0; where a role names several datasets, each figure is the mean over them). A run without an ATE "
+      "ranks last.\n\n" +
+      ranking_table(by_method, with_ref);
   const auto [rho_s, rho_a, syn_line] = correlate(by_method, 0, 1);
   std::vector<std::string> ceiling;
   out.markdown += "\nSpearman's rho, synthetic against real, over " + syn_line + ".\n";
   out.markdown += levels_sentence(by_method);
   if (with_ref) out.markdown += reference_sentence(by_method, with_reference, rho_s, rho_a, ceiling);
-  out.target_rows.push_back({"Spearman rho of the success-rate rankings >= 0.8", format_cell(rho_s, 3), met(rho_s >= 0.8)});
+  out.target_rows.push_back(
+      {"Spearman rho of the success-rate rankings >= 0.8", format_cell(rho_s, 3), met(rho_s >= 0.8)});
   out.target_rows.push_back({"Spearman rho of the ATE rankings >= 0.8", format_cell(rho_a, 3), met(rho_a >= 0.8)});
   if (!ceiling.empty()) out.target_rows.push_back(ceiling);
   if (auto it = by_method.find("sift_fpfh_icp"); it != by_method.end())

@@ -46,7 +46,7 @@ struct RankingSetting {
 };
 
 struct RankingSection {
-  std::string markdown;     ///< "## Ranking of methods": the table, the rhos, the reference's rho
+  std::string markdown;  ///< "## Ranking of methods": the table, the rhos, the reference's rho
   /// The targets table's rows it measures (rho >= 0.8, sift_fpfh_icp >= 70%): target, measured, met.
   std::vector<std::vector<std::string>> target_rows;
 };

@@ -25,29 +25,29 @@
 namespace rgbd {
 
 struct RoomWidthSetting {
-  int places = 10;                  ///< measurements per wall pair (paper 002 Table 1: 10)
-  double margin = 0.50;             ///< m, left out next to floor, ceiling and the side walls
-  double slice = 0.40;              ///< m, width of the slice around each place
-  int max_planes = 12;              ///< planes segmented per map (four walls, floor, ceiling, furniture)
-  double min_plane_fraction = 0.01; ///< a plane holds at least this share of the map's points (and 200)
-  double max_wall_tilt_deg = 10;    ///< labelling: normal within this of the real wall's
-  double max_wall_offset = 1.0;     ///< m, labelling: inlier centroid within this of the real wall
+  int places = 10;                   ///< measurements per wall pair (paper 002 Table 1: 10)
+  double margin = 0.50;              ///< m, left out next to floor, ceiling and the side walls
+  double slice = 0.40;               ///< m, width of the slice around each place
+  int max_planes = 12;               ///< planes segmented per map (four walls, floor, ceiling, furniture)
+  double min_plane_fraction = 0.01;  ///< a plane holds at least this share of the map's points (and 200)
+  double max_wall_tilt_deg = 10;     ///< labelling: normal within this of the real wall's
+  double max_wall_offset = 1.0;      ///< m, labelling: inlier centroid within this of the real wall
 };
 
 struct WidthMeasurement {
   std::string walls;  ///< "x" (the walls at x min / max: the room's width) or "y" (its length)
   double real_m = 0;
-  int place = 0;               ///< 1..places
-  double along_m = 0;          ///< position of the place along the wall, scene frame
-  double measured_m = 0;       ///< NaN where unmeasured (`why`)
+  int place = 0;          ///< 1..places
+  double along_m = 0;     ///< position of the place along the wall, scene frame
+  double measured_m = 0;  ///< NaN where unmeasured (`why`)
   size_t points_a = 0, points_b = 0;
-  std::string why;             ///< why unmeasured; empty when measured
+  std::string why;  ///< why unmeasured; empty when measured
 };
 
 /// The measurements for the room's two wall pairs, from map points placed in the scene frame by the first
 /// true pose (the scene is used to label planes and place the slices, never to select wall points).
-std::vector<WidthMeasurement> measure_room_widths(const std::vector<Eigen::Vector3d>& points,
-                                                  const synth::Scene& scene, const RoomWidthSetting& setting = {});
+std::vector<WidthMeasurement> measure_room_widths(const std::vector<Eigen::Vector3d>& points, const synth::Scene& scene,
+                                                  const RoomWidthSetting& setting = {});
 
 /// Every method's map of every synthetic room in the results folder; writes room_width.csv and
 /// room_width.md there. Returns the number of maps measured.

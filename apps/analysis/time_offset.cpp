@@ -10,12 +10,12 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
+#include "harness/io/csv.hpp"
 #include "harness/io/markdown_table.hpp"
 #include "harness/io/tum_lists.hpp"
 #include "harness/metrics/ate.hpp"
 #include "harness/metrics/stats.hpp"
 #include "harness/metrics/uncertainty.hpp"
-#include "harness/io/csv.hpp"
 #include "harness/results/experiment.hpp"
 #include "harness/results/result_maps.hpp"
 
@@ -109,17 +109,21 @@ std::string offset_intro(const TimeOffsetSetting& s, const SuccessThresholds& su
   return "# Accuracy against the ground truth's clock offset\n\n"
          "A diagnostic, not a result: every other table of this folder evaluates at offset 0, as the TUM tools do "
          "by default. Here each trajectory is re-evaluated with the ground truth associated at stamp + offset, "
-         "for offsets from " + format_cell(s.from * 1000, 0) + " to " + format_cell(s.to * 1000, 0) + " ms in steps of " +
-         format_cell(s.step * 1000, 1) + " ms. ATE: TUM rules at that offset. Pairs: consecutive poses of the trajectory "
-         "with ground truth at both ends, ok within " + format_cell(success.max_trans_cm, 1) + " cm and " +
-         format_cell(success.max_rot_deg, 1) + " deg. The consensus offset of a dataset is the median over its runs of "
+         "for offsets from " +
+         format_cell(s.from * 1000, 0) + " to " + format_cell(s.to * 1000, 0) + " ms in steps of " +
+         format_cell(s.step * 1000, 1) +
+         " ms. ATE: TUM rules at that offset. Pairs: consecutive poses of the trajectory "
+         "with ground truth at both ends, ok within " +
+         format_cell(success.max_trans_cm, 1) + " cm and " + format_cell(success.max_rot_deg, 1) +
+         " deg. The consensus offset of a dataset is the median over its runs of "
          "each run's ATE-minimising offset, so no run is judged at an offset chosen for it alone.\n";
 }
 
 /// One dataset's table (each run at 0, at its own best, at the consensus) and its curves' rows for
 /// time_offset.csv.
 std::string dataset_offset_table(const std::string& dataset, const std::vector<OffsetRun>& runs,
-                                 const SuccessThresholds& success, std::vector<std::map<std::string, std::string>>& rows) {
+                                 const SuccessThresholds& success,
+                                 std::vector<std::map<std::string, std::string>>& rows) {
   std::vector<double> bests;
   for (const auto& r : runs)
     if (const OffsetPoint* b = best_of(r.curve)) bests.push_back(b->offset);
@@ -137,13 +141,18 @@ std::string dataset_offset_table(const std::string& dataset, const std::vector<O
     if (std::isfinite(consensus)) cons = evaluate_offset(r.groundtruth, r.estimate, success, consensus);
     auto ok = [](const OffsetPoint& p) { return std::to_string(p.pairs_ok) + " / " + std::to_string(p.pairs); };
     t.row({r.run.method, format_cell(zero.ate_rmse * 100, 2), best ? format_cell(best->offset * 1000, 1) : "–",
-           best ? format_cell(best->ate_rmse * 100, 2) : "–", cons ? format_cell(cons->ate_rmse * 100, 2) : "–", ok(zero),
-           cons ? ok(*cons) : "–", format_cell(zero.rot_median_deg, 3), cons ? format_cell(cons->rot_median_deg, 3) : "–"});
+           best ? format_cell(best->ate_rmse * 100, 2) : "–", cons ? format_cell(cons->ate_rmse * 100, 2) : "–",
+           ok(zero), cons ? ok(*cons) : "–", format_cell(zero.rot_median_deg, 3),
+           cons ? format_cell(cons->rot_median_deg, 3) : "–"});
     for (const auto& p : r.curve)
-      rows.push_back({{"method", r.run.method}, {"dataset", dataset}, {"consensus_offset_s", format_cell(consensus, 5)},
+      rows.push_back({{"method", r.run.method},
+                      {"dataset", dataset},
+                      {"consensus_offset_s", format_cell(consensus, 5)},
                       {"offset_s", format_cell(p.offset, 4)},
-                      {"ate_rmse_m", format_cell(p.ate_rmse, 6)}, {"pairs", std::to_string(p.pairs)},
-                      {"pairs_ok", std::to_string(p.pairs_ok)}, {"rot_median_deg", format_cell(p.rot_median_deg, 4)},
+                      {"ate_rmse_m", format_cell(p.ate_rmse, 6)},
+                      {"pairs", std::to_string(p.pairs)},
+                      {"pairs_ok", std::to_string(p.pairs_ok)},
+                      {"rot_median_deg", format_cell(p.rot_median_deg, 4)},
                       {"trans_median_cm", format_cell(p.trans_median_cm, 4)}});
   }
   return md + t.str();
@@ -153,8 +162,9 @@ std::string dataset_offset_table(const std::string& dataset, const std::vector<O
 std::string not_measured_sections(const std::set<std::string>& skipped, const std::vector<std::string>& failures) {
   std::string md;
   if (!skipped.empty()) {
-    md += "\n## Not measured: ground truth per frame\n\n"
-          "No clock of its own to be offset against (a pose per frame, e.g. synthetic, Redwood, keyframes):";
+    md +=
+        "\n## Not measured: ground truth per frame\n\n"
+        "No clock of its own to be offset against (a pose per frame, e.g. synthetic, Redwood, keyframes):";
     for (const auto& d : skipped) md += " " + d;
     md += ".\n";
   }
@@ -187,7 +197,8 @@ size_t time_offset_report(const std::string& results_dir, const std::string& dat
           skipped.insert(run.dataset);
           return;
         }
-        by_dataset[run.dataset].push_back({run, seq.groundtruth, estimate, offset_curve(seq.groundtruth, estimate, success, s)});
+        by_dataset[run.dataset].push_back(
+            {run, seq.groundtruth, estimate, offset_curve(seq.groundtruth, estimate, success, s)});
       },
       [&](const MapFile& run, const std::string& why) {
         std::cerr << "warning: " << run.trajectory << ": " << why << " (not measured)\n";
@@ -203,8 +214,8 @@ size_t time_offset_report(const std::string& results_dir, const std::string& dat
   }
   md += not_measured_sections(skipped, failures);
   write_file_atomic((fs::path(results_dir) / "time_offset.csv").string(),
-                    to_csv(table_from_rows(rows, {"method", "dataset", "consensus_offset_s", "offset_s", "ate_rmse_m", "pairs",
-                                                  "pairs_ok", "rot_median_deg", "trans_median_cm"})));
+                    to_csv(table_from_rows(rows, {"method", "dataset", "consensus_offset_s", "offset_s", "ate_rmse_m",
+                                                  "pairs", "pairs_ok", "rot_median_deg", "trans_median_cm"})));
   write_file_atomic((fs::path(results_dir) / "time_offset.md").string(), md);
   return measured;
 }

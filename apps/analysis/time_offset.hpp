@@ -4,8 +4,8 @@
 // estimate's stamps before association) and default it to 0; so does the harness, in every number it
 // reports. On TUM fr1/xyz the Kinect's stamps lag the motion capture: every accurate method's trajectory
 // agrees best with the ground truth taken tens of milliseconds before the stamp, and at 0 a pair 5 frames
-// apart carries about a degree of rotation error that no registration of the depth images can remove. This diagnostic re-evaluates each run
-// over a range of offsets; it changes no result.
+// apart carries about a degree of rotation error that no registration of the depth images can remove. This diagnostic
+// re-evaluates each run over a range of offsets; it changes no result.
 //
 // Per run: the ATE (TUM rules, compute_ate with that offset) and, over consecutive poses of the
 // trajectory, the relative pose error against the ground truth associated at stamp + offset and the pairs
@@ -29,8 +29,8 @@ struct TimeOffsetSetting {
 };
 
 struct OffsetPoint {
-  double offset = 0;            ///< s, added to the estimate's stamps
-  double ate_rmse = NAN;        ///< m; NaN where fewer than 2 stamps associate
+  double offset = 0;               ///< s, added to the estimate's stamps
+  double ate_rmse = NAN;           ///< m; NaN where fewer than 2 stamps associate
   size_t pairs = 0, pairs_ok = 0;  ///< consecutive poses with ground truth at both ends, and within the thresholds
   double rot_median_deg = NAN, trans_median_cm = NAN;
 };

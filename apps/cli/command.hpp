@@ -25,9 +25,9 @@ enum ExitCode : int {
 /// What every subcommand shares: the data root (--data-root), the command line, the registry.
 struct Context {
   std::string data_root_flag;
-  std::string cache_flag;         ///< --cache: the cache folder (decoded frames, synthetic sequences)
+  std::string cache_flag;          ///< --cache: the cache folder (decoded frames, synthetic sequences)
   double cache_limit_mib = 16384;  ///< --cache-limit: the decoded frames' size limit
-  bool no_cache = false;          ///< --no-cache: decode every frame, render synthetic data into the results
+  bool no_cache = false;           ///< --no-cache: decode every frame, render synthetic data into the results
   std::string command_line;
   Registry registry;
   std::string data_root() const;  ///< --data-root, else $RGBD_BENCH_DATA, else ../shared/datasets

@@ -12,15 +12,17 @@
 #include "harness/core/eigen_kernels.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/data_root.hpp"
-#include "harness/report/report.hpp"
 #include "harness/io/frame_cache.hpp"
+#include "harness/report/report.hpp"
 #include "harness/results/experiment.hpp"
 
 namespace rgbd::cli {
 
 std::string Context::data_root() const { return resolve_data_root(data_root_flag); }
 
-std::string Context::cache_folder() const { return no_cache ? "" : cache_flag.empty() ? default_cache_folder() : cache_flag; }
+std::string Context::cache_folder() const {
+  return no_cache ? "" : cache_flag.empty() ? default_cache_folder() : cache_flag;
+}
 
 namespace {
 
@@ -82,13 +84,13 @@ int main(int argc, char** argv) {
   app.add_flag("--no-cache", ctx.no_cache, "decode every frame and render synthetic sequences into the results folder");
   for (int i = 0; i < argc; ++i) ctx.command_line += (i ? " " : "") + std::string(argv[i]);
 
-  std::vector<Command> commands = {add_generate(app, ctx), add_run(app, ctx),         add_pairwise(app, ctx),
-                                   add_methods(app, ctx),  add_evaluate(app, ctx),    add_check(app, ctx),
-                                   add_mesh(app, ctx),     add_room_width(app, ctx),  add_cloud_error(app, ctx),
-                                   add_time_offset(app, ctx), add_localise(app, ctx), add_report(app, ctx),
-                                   add_leaderboard(app, ctx), add_compare(app, ctx), add_realism(app, ctx),
-                                   add_schema(app, ctx), add_serve(app, ctx),
-                                   add_agreement(app, ctx), add_floors(app, ctx), add_scale_table(app, ctx), add_claims(app, ctx)};
+  std::vector<Command> commands = {add_generate(app, ctx),    add_run(app, ctx),         add_pairwise(app, ctx),
+                                   add_methods(app, ctx),     add_evaluate(app, ctx),    add_check(app, ctx),
+                                   add_mesh(app, ctx),        add_room_width(app, ctx),  add_cloud_error(app, ctx),
+                                   add_time_offset(app, ctx), add_localise(app, ctx),    add_report(app, ctx),
+                                   add_leaderboard(app, ctx), add_compare(app, ctx),     add_realism(app, ctx),
+                                   add_schema(app, ctx),      add_serve(app, ctx),       add_agreement(app, ctx),
+                                   add_floors(app, ctx),      add_scale_table(app, ctx), add_claims(app, ctx)};
   for (auto& c : add_cluster(app, ctx)) commands.push_back(std::move(c));
   CLI11_PARSE(app, argc, argv);
 

@@ -4,11 +4,11 @@
 // blocks, and exported with one macro.
 #include <cmath>
 
-#include <harness/method/plugin/export.hpp>
 #include <algorithms/blocks/features/normals.hpp>
 #include <algorithms/blocks/filters/voxel_grid.hpp>
 #include <algorithms/blocks/points/pcl_cloud.hpp>
 #include <algorithms/blocks/refine/icp_point_to_plane.hpp>
+#include <harness/method/plugin/export.hpp>
 
 namespace {
 
@@ -33,17 +33,20 @@ class PluginPointToPlaneIcp final : public RegistrationMethod {
         ParamTable<Setting>(kKey)
             .add("pixel_stride", RGBD_FIELD(pixel_stride), "use every n-th pixel", tuned::kDesign, Range::at_least(1))
             .add("voxel", RGBD_FIELD(voxel), "voxel grid leaf (m)", tuned::kDesign, Range::above(0))
-            .add("normal_radius", RGBD_FIELD(normal_radius), "normal estimation radius (m)", tuned::kDesign, Range::above(0))
+            .add("normal_radius", RGBD_FIELD(normal_radius), "normal estimation radius (m)", tuned::kDesign,
+                 Range::above(0))
             .add("max_depth", RGBD_FIELD(max_depth), "ignore depth beyond this (m)", tuned::kDesign, Range::above(0))
             .add("max_correspondence_distance", RGBD_FIELD(icp.max_correspondence_distance), "ICP pairing distance (m)",
                  tuned::kDesign, Range::above(0))
-            .add("max_iterations", RGBD_FIELD(icp.max_iterations), "ICP iterations", tuned::kDesign, Range::at_least(1));
+            .add("max_iterations", RGBD_FIELD(icp.max_iterations), "ICP iterations", tuned::kDesign,
+                 Range::at_least(1));
     return table;
   }
   PluginPointToPlaneIcp() : PluginPointToPlaneIcp(Setting{}) {}
   explicit PluginPointToPlaneIcp(Setting s) : setting_(parameters().validated(std::move(s))) {}
 
-  std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override {
+  std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K,
+                                         StageTimes& times) const override {
     ScopedStage stage(times, "cloud_normals");
     const auto cloud = blocks::voxel_downsample(
         blocks::rgbd_to_cloud(frame, K, setting_.pixel_stride, setting_.max_depth), setting_.voxel);

@@ -40,7 +40,8 @@ std::vector<Eigen::Vector3d> backproject_keypoints(const Intrinsics& K, const cv
   return backproject_pixels(K, depth_m, pixels, undistort);
 }
 
-std::vector<Eigen::Vector3f> depth_to_points(const Intrinsics& K, const cv::Mat& depth_m, int stride, double max_depth) {
+std::vector<Eigen::Vector3f> depth_to_points(const Intrinsics& K, const cv::Mat& depth_m, int stride,
+                                             double max_depth) {
   std::vector<Eigen::Vector3f> pts;
   stride = std::max(1, stride);
   pts.reserve(size_t(depth_m.rows / stride + 1) * size_t(depth_m.cols / stride + 1));

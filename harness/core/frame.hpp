@@ -11,8 +11,8 @@ namespace rgbd {
 struct RgbdFrame {
   double stamp = 0.0;
   size_t index = 0;  ///< position in the sequence being run (a sensor's frame counter): which frame this is
-  cv::Mat bgr;    ///< CV_8UC3
-  cv::Mat depth;  ///< CV_32FC1, metres
+  cv::Mat bgr;       ///< CV_8UC3
+  cv::Mat depth;     ///< CV_32FC1, metres
 };
 
 }  // namespace rgbd

@@ -30,8 +30,7 @@ void attach_groundtruth(std::vector<FrameSource>& frames, const Trajectory& gt, 
   std::vector<double> frame_stamps, gt_stamps;
   for (const auto& f : frames) frame_stamps.push_back(f.stamp);
   for (const auto& p : gt) gt_stamps.push_back(p.stamp);
-  for (auto [i, j] : associate(frame_stamps, gt_stamps, o.offset, o.max_difference))
-    frames[i].gt_pose = gt[j].pose;
+  for (auto [i, j] : associate(frame_stamps, gt_stamps, o.offset, o.max_difference)) frames[i].gt_pose = gt[j].pose;
 }
 
 RgbdFrame load_frame(const Sequence& seq, size_t i) {

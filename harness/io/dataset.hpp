@@ -8,8 +8,8 @@
 
 #include "harness/core/frame.hpp"
 #include "harness/core/intrinsics.hpp"
-#include "harness/core/trajectory.hpp"
 #include "harness/core/sequence_info.hpp"
+#include "harness/core/trajectory.hpp"
 #include "harness/io/frame_cache.hpp"
 
 namespace rgbd {
@@ -33,11 +33,11 @@ struct Sequence {
 };
 
 struct DatasetOptions {
-  size_t stride = 1;                    ///< every stride-th associated frame (paper 000 uses 5)
-  size_t first = 0;                     ///< frame range [first, last) over the associated frames
+  size_t stride = 1;  ///< every stride-th associated frame (paper 000 uses 5)
+  size_t first = 0;   ///< frame range [first, last) over the associated frames
   size_t last = static_cast<size_t>(-1);
   std::optional<Intrinsics> intrinsics;  ///< overrides what the folder / its name implies
-  double max_difference = 0.02;         ///< associate.py defaults
+  double max_difference = 0.02;          ///< associate.py defaults
   double offset = 0.0;
 };
 

@@ -63,7 +63,8 @@ std::string FrameCacheKey::file_name() const {
   return name;
 }
 
-FrameCache::FrameCache(std::string folder, uint64_t limit_bytes) : folder_(std::move(folder)), limit_bytes_(limit_bytes) {}
+FrameCache::FrameCache(std::string folder, uint64_t limit_bytes)
+    : folder_(std::move(folder)), limit_bytes_(limit_bytes) {}
 
 std::optional<FrameCacheKey> FrameCache::key_of(const std::string& path, int flags) {
   Fd f{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
@@ -134,7 +135,8 @@ void FrameCache::store(const FrameCacheKey& key, const cv::Mat& image) {
   int error = 0;
   {
     Fd f{::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644)};
-    if (f.fd < 0 || !write_fully(f.fd, &h, sizeof h) || !write_fully(f.fd, dense.data, bytes)) error = errno ? errno : EIO;
+    if (f.fd < 0 || !write_fully(f.fd, &h, sizeof h) || !write_fully(f.fd, dense.data, bytes))
+      error = errno ? errno : EIO;
   }
   if (!error && ::rename(tmp.c_str(), final_path.c_str()) != 0) error = errno;
   if (error) {

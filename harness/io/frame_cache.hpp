@@ -23,11 +23,11 @@
 namespace rgbd {
 
 struct FrameCacheKey {
-  uint64_t size = 0;      ///< the source file's bytes
-  int64_t mtime_ns = 0;   ///< its modification time
+  uint64_t size = 0;                  ///< the source file's bytes
+  int64_t mtime_ns = 0;               ///< its modification time
   uint64_t hash_hi = 0, hash_lo = 0;  ///< XXH3-128 of its bytes
-  int flags = 0;          ///< the cv::imread flags the entry was decoded with
-  std::string file_name() const;  ///< the entry's name in the folder
+  int flags = 0;                      ///< the cv::imread flags the entry was decoded with
+  std::string file_name() const;      ///< the entry's name in the folder
 };
 
 class FrameCache {

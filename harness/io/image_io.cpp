@@ -42,8 +42,7 @@ cv::Mat read_checked(const std::string& path, int flags, const char* what, Frame
     throw InputError(std::string(what) + " image " + path + ": file not found");
   cv::Mat img = cv::imread(path, flags);
   if (img.empty())
-    throw InputError(std::string(what) + " image " + path +
-                     ": cannot be decoded (corrupt, truncated or not an image)");
+    throw InputError(std::string(what) + " image " + path + ": cannot be decoded (corrupt, truncated or not an image)");
   if (jpeg_cut_short(path))
     throw InputError(std::string(what) + " image " + path + ": truncated JPEG (no end-of-image marker)");
   if (key) cache->store(*key, img);
@@ -70,8 +69,7 @@ cv::Mat read_depth_image(const std::string& path, const Intrinsics& K, int inval
   if (raw.type() != CV_16UC1)
     throw InputError("depth image " + path + ": " +
                      (raw.depth() == CV_8U ? std::string("8-bit") : std::string("not 16-bit")) + " with " +
-                     std::to_string(raw.channels()) +
-                     " channel(s); expected a 16-bit single-channel depth PNG");
+                     std::to_string(raw.channels()) + " channel(s); expected a 16-bit single-channel depth PNG");
   check_size(raw, path, K, "depth");
   cv::Mat depth(raw.size(), CV_32FC1);
   const float inv_scale = static_cast<float>(1.0 / K.depth_scale);

@@ -69,14 +69,22 @@ class Body {
     pos_ += n;
     if (format_ == Format::big) std::reverse(b, b + n);  // this reader runs on little-endian x86-64
     switch (s) {
-      case Scalar::i8: return as<int8_t>(b);
-      case Scalar::u8: return as<uint8_t>(b);
-      case Scalar::i16: return as<int16_t>(b);
-      case Scalar::u16: return as<uint16_t>(b);
-      case Scalar::i32: return as<int32_t>(b);
-      case Scalar::u32: return as<uint32_t>(b);
-      case Scalar::f32: return as<float>(b);
-      case Scalar::f64: return as<double>(b);
+      case Scalar::i8:
+        return as<int8_t>(b);
+      case Scalar::u8:
+        return as<uint8_t>(b);
+      case Scalar::i16:
+        return as<int16_t>(b);
+      case Scalar::u16:
+        return as<uint16_t>(b);
+      case Scalar::i32:
+        return as<int32_t>(b);
+      case Scalar::u32:
+        return as<uint32_t>(b);
+      case Scalar::f32:
+        return as<float>(b);
+      case Scalar::f64:
+        return as<double>(b);
     }
     return 0;
   }

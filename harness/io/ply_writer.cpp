@@ -32,7 +32,9 @@ std::string ply_with_vertices(const std::vector<ColoredPoint>& points, const cha
   for (size_t i = 0; i < points.size(); ++i) {
     const auto& q = points[i];
     std::memcpy(p, q.xyz.data(), 3 * sizeof(float));
-    p[12] = char(q.r); p[13] = char(q.g); p[14] = char(q.b);
+    p[12] = char(q.r);
+    p[13] = char(q.g);
+    p[14] = char(q.b);
     for (size_t k = 0; k < properties.size(); ++k) std::memcpy(p + 15 + 4 * k, &properties[k].values[i], sizeof(float));
     p += stride;
   }

@@ -1,6 +1,6 @@
 #pragma once
-// Binary little-endian PLY of coloured points and triangle meshes (readable by MeshLab, Open3D, CloudCompare, PCL). Written
-// by hand because PCL's PLY writer lives in pcl_io, which drags VTK into the build for 30 lines of format.
+// Binary little-endian PLY of coloured points and triangle meshes (readable by MeshLab, Open3D, CloudCompare, PCL).
+// Written by hand because PCL's PLY writer lives in pcl_io, which drags VTK into the build for 30 lines of format.
 #include <array>
 #include <cstdint>
 #include <string>

@@ -89,7 +89,10 @@ std::optional<Intrinsics> read_open3d_camera_json(const fs::path& path) {
   for (double& v : m) s >> v;
   if (!s) return std::nullopt;
   Intrinsics K = *intrinsics_preset("primesense");
-  K.fx = m[0]; K.fy = m[4]; K.cx = m[6]; K.cy = m[7];
+  K.fx = m[0];
+  K.fy = m[4];
+  K.cx = m[6];
+  K.cy = m[7];
   K.name = path.string();
   auto read_int = [&](const char* name, int& out) {
     auto k = text.find(name);

@@ -16,8 +16,8 @@ std::string format_tum_pose(double stamp, const Pose& pose) {
   if (q.w() < 0) q.coeffs() *= -1.0;  // one canonical sign, so files diff cleanly
   const Eigen::Vector3d t = pose.translation();
   char buf[200];
-  std::snprintf(buf, sizeof buf, "%.6f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", stamp, t.x(), t.y(), t.z(),
-                q.x(), q.y(), q.z(), q.w());
+  std::snprintf(buf, sizeof buf, "%.6f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", stamp, t.x(), t.y(), t.z(), q.x(), q.y(),
+                q.z(), q.w());
   return buf;
 }
 

@@ -36,8 +36,7 @@ std::vector<ListEntry> read_tum_list(const std::string& path, size_t min_fields)
       used = 0;
     }
     if (used != values[0].size() || !std::isfinite(e.stamp))
-      throw InputError(path + ":" + std::to_string(number) + ": timestamp '" + values[0] +
-                       "' is not a number");
+      throw InputError(path + ":" + std::to_string(number) + ": timestamp '" + values[0] + "' is not a number");
     if (values.size() - 1 < min_fields)
       throw InputError(path + ":" + std::to_string(number) + ": expected " + std::to_string(min_fields) +
                        " values after the timestamp, found " + std::to_string(values.size() - 1));
@@ -50,9 +49,8 @@ std::vector<ListEntry> read_tum_list(const std::string& path, size_t min_fields)
   return out;
 }
 
-std::vector<std::pair<size_t, size_t>> associate(const std::vector<double>& first,
-                                                 const std::vector<double>& second, double offset,
-                                                 double max_difference) {
+std::vector<std::pair<size_t, size_t>> associate(const std::vector<double>& first, const std::vector<double>& second,
+                                                 double offset, double max_difference) {
   // Candidates: for each b only the a inside (b + offset) +- max_difference can qualify; the exact
   // test below is the script's, so the window only prunes.
   std::vector<std::tuple<double, size_t, size_t>> candidates;

@@ -21,8 +21,7 @@ std::vector<ListEntry> read_tum_list(const std::string& path, size_t min_fields)
 /// associate.py: every (a, b) with |a - (b + offset)| < max_difference is a candidate; candidates are
 /// accepted greedily by ascending difference (ties by a, then b), each stamp at most once; the result
 /// is sorted by a. Inputs must be sorted ascending. Returns index pairs (into first, into second).
-std::vector<std::pair<size_t, size_t>> associate(const std::vector<double>& first,
-                                                 const std::vector<double>& second, double offset,
-                                                 double max_difference);
+std::vector<std::pair<size_t, size_t>> associate(const std::vector<double>& first, const std::vector<double>& second,
+                                                 double offset, double max_difference);
 
 }  // namespace rgbd

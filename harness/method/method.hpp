@@ -31,7 +31,7 @@ namespace rgbd {
 /// Whatever a method keeps of a frame after prepare(): keypoints, descriptors, clouds.
 struct PreparedFrame {
   virtual ~PreparedFrame() = default;
-  size_t keypoints = 0;  ///< reported in the per-frame results
+  size_t keypoints = 0;                                ///< reported in the per-frame results
   std::vector<std::pair<std::string, double>> counts;  ///< method-specific per-frame diagnostics (frames.csv count.*)
 };
 
@@ -60,12 +60,12 @@ struct PairContext {
 struct PairResult {
   /// Maps points of the source (later) frame into the target (earlier) frame: paper 002's M_10.
   Pose T_target_source = Pose::Identity();
-  bool ok = false;             ///< the method produced an estimate (judged against ground truth separately)
-  std::string failure;         ///< why not, when !ok
-  int matches = 0;             ///< correspondences entering estimation
-  int inliers = 0;             ///< correspondences the final estimate explains
+  bool ok = false;      ///< the method produced an estimate (judged against ground truth separately)
+  std::string failure;  ///< why not, when !ok
+  int matches = 0;      ///< correspondences entering estimation
+  int inliers = 0;      ///< correspondences the final estimate explains
   double fitness = std::numeric_limits<double>::quiet_NaN();  ///< inlier RMSE in metres
-  std::vector<std::pair<std::string, double>> counts;  ///< method-specific diagnostics, e.g. raw matches
+  std::vector<std::pair<std::string, double>> counts;         ///< method-specific diagnostics, e.g. raw matches
   StageTimes times;
   /// Optional: the 3D correspondences the estimate kept (source point, target point), so the harness can
   /// count how many are outliers under the ground-truth motion (pairs.csv gt_outliers); cleared after.

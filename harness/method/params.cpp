@@ -9,8 +9,10 @@ namespace rgbd {
 bool is_number(const std::string& v, bool integer) {
   size_t used = 0;
   try {
-    if (integer) std::stoll(v, &used);
-    else std::stod(v, &used);
+    if (integer)
+      std::stoll(v, &used);
+    else
+      std::stod(v, &used);
   } catch (const std::exception&) {
     return false;
   }
@@ -39,7 +41,8 @@ std::string invalid_because(const ParamSpec& spec, const std::string& v) {
       return parse_bool(v, b) ? "" : not_a;
     }
     case ParamSpec::Type::String:
-      if (spec.choices.empty() || std::find(spec.choices.begin(), spec.choices.end(), v) != spec.choices.end()) return "";
+      if (spec.choices.empty() || std::find(spec.choices.begin(), spec.choices.end(), v) != spec.choices.end())
+        return "";
       return not_a + " (one of: " + join(spec.choices) + ")";
     case ParamSpec::Type::List:
       try {
@@ -57,9 +60,12 @@ std::string invalid_because(const ParamSpec& spec, const std::string& v) {
 
 std::string Range::describe() const {
   std::ostringstream s;
-  if (std::isfinite(lo) && std::isfinite(hi)) s << "in [" << lo << ", " << hi << "]";
-  else if (std::isfinite(lo)) s << (lo_open ? "> " : ">= ") << lo;
-  else if (std::isfinite(hi)) s << "<= " << hi;
+  if (std::isfinite(lo) && std::isfinite(hi))
+    s << "in [" << lo << ", " << hi << "]";
+  else if (std::isfinite(lo))
+    s << (lo_open ? "> " : ">= ") << lo;
+  else if (std::isfinite(hi))
+    s << "<= " << hi;
   return s.str();
 }
 
@@ -103,11 +109,16 @@ std::vector<double> parse_list(const std::string& text, const std::string& what)
 
 const char* type_name(ParamSpec::Type t) {
   switch (t) {
-    case ParamSpec::Type::Int: return "int";
-    case ParamSpec::Type::Double: return "double";
-    case ParamSpec::Type::Bool: return "bool";
-    case ParamSpec::Type::String: return "string";
-    case ParamSpec::Type::List: return "list";
+    case ParamSpec::Type::Int:
+      return "int";
+    case ParamSpec::Type::Double:
+      return "double";
+    case ParamSpec::Type::Bool:
+      return "bool";
+    case ParamSpec::Type::String:
+      return "string";
+    case ParamSpec::Type::List:
+      return "list";
   }
   return "?";
 }

@@ -32,10 +32,10 @@ namespace rgbd {
 /// Where a default comes from (ParamSpec::tuned_on). A measured default names the split of
 /// experiments/splits.yaml it was measured on; never a test split (tests/test_registry.cpp checks).
 namespace tuned {
-inline constexpr const char* kPaper = "paper";                 ///< the paper states the value
-inline constexpr const char* kLibrary = "library default";     ///< the wrapped library's own default
-inline constexpr const char* kDesign = "design";               ///< chosen by reasoning (units, sensor limits), not by measuring
-inline constexpr const char* kTuneSplit = "tune";              ///< measured on the tune split (experiments/tuning/)
+inline constexpr const char* kPaper = "paper";              ///< the paper states the value
+inline constexpr const char* kLibrary = "library default";  ///< the wrapped library's own default
+inline constexpr const char* kDesign = "design";   ///< chosen by reasoning (units, sensor limits), not by measuring
+inline constexpr const char* kTuneSplit = "tune";  ///< measured on the tune split (experiments/tuning/)
 }  // namespace tuned
 
 /// What a method is: its key in configs and results, one line on what it is, and what it implements (paper,
@@ -106,7 +106,8 @@ std::string invalid_parameter_message(const std::string& method, const std::stri
 
 /// `RGBD_FIELD(surf.hessian_threshold)`: the accessor a ParamTable entry binds, a field of the Setting
 /// (nested fields included).
-#define RGBD_FIELD(member) [](auto& setting_) -> auto& { return setting_.member; }
+#define RGBD_FIELD(member) \
+  [](auto& setting_) -> auto& { return setting_.member; }
 
 template <class Setting>
 class ParamTable {
@@ -159,9 +160,9 @@ class ParamTable {
         return std::string();
       };
     } else {
-      static_assert(std::is_same_v<T, std::vector<typename T::value_type>> &&
-                        std::is_arithmetic_v<typename T::value_type>,
-                    "a ParamTable field is a number, bool, std::string, enum (choice) or vector of numbers");
+      static_assert(
+          std::is_same_v<T, std::vector<typename T::value_type>> && std::is_arithmetic_v<typename T::value_type>,
+          "a ParamTable field is a number, bool, std::string, enum (choice) or vector of numbers");
       using V = typename T::value_type;
       e.spec.type = ParamSpec::Type::List;
       e.format = [field](const Setting& s) {
@@ -189,7 +190,8 @@ class ParamTable {
 
   /// The type of the Setting field an accessor binds.
   template <class Field>
-  using field_type = std::remove_cv_t<std::remove_reference_t<decltype(std::declval<Field>()(std::declval<Setting&>()))>>;
+  using field_type =
+      std::remove_cv_t<std::remove_reference_t<decltype(std::declval<Field>()(std::declval<Setting&>()))>>;
 
   /// An option: one of `options`' names in configs, the enum value in the Setting.
   template <class Field>
@@ -327,8 +329,10 @@ template <class M>
 struct HasKeyConstant<M, std::void_t<decltype(M::kKey)>> : std::true_type {};
 template <class M>
 MethodAbout method_about() {
-  if constexpr (HasKeyConstant<M>::value) return {M::kKey, M::kSummary, M::kPaper};
-  else return M::parameters().about();
+  if constexpr (HasKeyConstant<M>::value)
+    return {M::kKey, M::kSummary, M::kPaper};
+  else
+    return M::parameters().about();
 }
 
 }  // namespace rgbd

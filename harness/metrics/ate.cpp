@@ -36,8 +36,8 @@ AteResult compute_ate(const Trajectory& gt, const Trajectory& est, double max_di
   const auto matches = associate(gt_stamps, est_stamps, offset, max_difference);
   if (matches.size() < 2)
     throw InputError("ATE: only " + std::to_string(matches.size()) +
-                     " estimate stamps associate with ground truth (max difference " +
-                     std::to_string(max_difference) + " s)");
+                     " estimate stamps associate with ground truth (max difference " + std::to_string(max_difference) +
+                     " s)");
   std::vector<Eigen::Vector3d> p_gt, p_est;
   AteResult r;
   for (auto [i, j] : matches) {

@@ -9,7 +9,7 @@
 namespace rgbd {
 
 struct AteResult {
-  ErrorStats error;                       ///< metres; error.rmse is the script's default output
+  ErrorStats error;                                        ///< metres; error.rmse is the script's default output
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< aligns estimate onto ground truth
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
   std::vector<std::pair<double, double>> matches;  ///< (gt stamp, estimate stamp), by time
@@ -23,7 +23,6 @@ void align_positions_horn(const std::vector<Eigen::Vector3d>& est, const std::ve
 
 /// Associates by stamp (associate.py, max 0.02 s, offset 0), aligns, and summarises the residuals.
 /// InputError if fewer than 2 stamps associate.
-AteResult compute_ate(const Trajectory& gt, const Trajectory& est, double max_difference = 0.02,
-                      double offset = 0.0);
+AteResult compute_ate(const Trajectory& gt, const Trajectory& est, double max_difference = 0.02, double offset = 0.0);
 
 }  // namespace rgbd

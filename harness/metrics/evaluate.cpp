@@ -33,7 +33,8 @@ std::string evaluate_files(const std::string& groundtruth_path, const std::strin
   const AteResult ate = compute_ate(gt, est);
   out += "ate.pairs " + std::to_string(ate.error.count) + "\n";
   stats(out, "ate", ate.error, 1.0, "m");
-  for (const auto& [name, unit] : {std::pair{"rpe_frame", DeltaUnit::Frames}, std::pair{"rpe_second", DeltaUnit::Seconds}}) {
+  for (const auto& [name, unit] :
+       {std::pair{"rpe_frame", DeltaUnit::Frames}, std::pair{"rpe_second", DeltaUnit::Seconds}}) {
     const RpeResult r = compute_rpe(gt, est, 1.0, unit);
     out += std::string(name) + ".pairs " + std::to_string(r.trans.count) + "\n";
     stats(out, std::string(name) + ".trans", r.trans, 1.0, "m");

@@ -27,8 +27,8 @@ size_t find_closest_index(const std::vector<double>& L, double t) {
 
 RpeResult compute_rpe(const Trajectory& gt, const Trajectory& est, double delta, DeltaUnit unit, double offset) {
   if (gt.size() < 2 || est.size() < 2)
-    throw InputError("RPE: need at least 2 poses in ground truth and estimate (have " +
-                     std::to_string(gt.size()) + " and " + std::to_string(est.size()) + ")");
+    throw InputError("RPE: need at least 2 poses in ground truth and estimate (have " + std::to_string(gt.size()) +
+                     " and " + std::to_string(est.size()) + ")");
   std::vector<double> stamps_gt, stamps_est;
   for (const auto& p : gt) stamps_gt.push_back(p.stamp);
   for (const auto& p : est) stamps_est.push_back(p.stamp);
@@ -63,8 +63,7 @@ RpeResult compute_rpe(const Trajectory& gt, const Trajectory& est, double delta,
     const Pose Pe = est[i].pose.inverse() * est[j].pose;
     const Pose Q = gt[gi].pose.inverse() * gt[gj].pose;
     const Pose E = Pe * Q.inverse();
-    RpePair p{stamps_est[i], stamps_est[j], stamps_gt[gi], stamps_gt[gj], E.translation().norm(),
-              rotation_angle(E)};
+    RpePair p{stamps_est[i], stamps_est[j], stamps_gt[gi], stamps_gt[gj], E.translation().norm(), rotation_angle(E)};
     trans.push_back(p.trans_error);
     rot.push_back(p.rot_error);
     r.pairs.push_back(p);

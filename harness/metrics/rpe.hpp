@@ -30,7 +30,6 @@ size_t find_closest_index(const std::vector<double>& L, double t);
 /// E = (P_i^-1 P_j)(Q_i^-1 Q_j)^-1. InputError with fewer than 2 pairs. The script samples 10 000 pairs
 /// at random above that count; this implementation refuses (InputError) instead of sampling
 /// differently, which no sequence in this project reaches (one pair per frame).
-RpeResult compute_rpe(const Trajectory& gt, const Trajectory& est, double delta, DeltaUnit unit,
-                      double offset = 0.0);
+RpeResult compute_rpe(const Trajectory& gt, const Trajectory& est, double delta, DeltaUnit unit, double offset = 0.0);
 
 }  // namespace rgbd

@@ -39,7 +39,8 @@ Interval block_bootstrap(const std::vector<double>& series, size_t block, uint64
 
 Interval median_ratio_interval(const std::vector<double>& x, const std::vector<double>& y, uint64_t seed,
                                size_t min_size, int resamples) {
-  if (x.size() < std::max<size_t>(min_size, 1) || y.size() < std::max<size_t>(min_size, 1) || resamples < 2) return {NAN, NAN};
+  if (x.size() < std::max<size_t>(min_size, 1) || y.size() < std::max<size_t>(min_size, 1) || resamples < 2)
+    return {NAN, NAN};
   std::mt19937_64 rng(seed);
   auto resampled_median = [&](const std::vector<double>& v) {
     std::uniform_int_distribution<size_t> pick(0, v.size() - 1);
@@ -81,11 +82,14 @@ PairedSpeedup paired_speedup(const std::vector<double>& serial_s, const std::vec
 }
 
 Interval block_bootstrap_rmse(const std::vector<double>& series, size_t block, uint64_t seed, int resamples) {
-  return block_bootstrap(series, block, seed, [](const std::vector<double>& v) {
-    double sq = 0;
-    for (double x : v) sq += x * x;
-    return std::sqrt(sq / double(v.size()));
-  }, resamples);
+  return block_bootstrap(
+      series, block, seed,
+      [](const std::vector<double>& v) {
+        double sq = 0;
+        for (double x : v) sq += x * x;
+        return std::sqrt(sq / double(v.size()));
+      },
+      resamples);
 }
 
 size_t block_for(const std::vector<double>& stamps, double seconds) {

@@ -44,9 +44,9 @@ Interval median_ratio_interval(const std::vector<double>& x, const std::vector<d
 /// of load spoils one ratio, which the median drops), with the 95% percentile-bootstrap interval of that
 /// median over the repeats (seeded; NaN bounds with fewer than 3 paired repeats).
 struct PairedSpeedup {
-  double value = 0;        ///< NaN without a paired repeat
+  double value = 0;  ///< NaN without a paired repeat
   Interval interval;
-  size_t repeats = 0;      ///< repeats with both a serial and a parallel time
+  size_t repeats = 0;  ///< repeats with both a serial and a parallel time
 };
 PairedSpeedup paired_speedup(const std::vector<double>& serial_s, const std::vector<double>& parallel_s, uint64_t seed,
                              int resamples = 2000);
@@ -75,17 +75,17 @@ Interval poisson_interval(size_t events, double exposure);
 /// (genrand_res53): the same stream, and so the same intervals, as Python's random.Random(seed).choices,
 /// which computed these intervals before they moved here. NaN bounds for fewer than 2 units.
 struct MeanInterval {
-  double mean = 0;    ///< NaN without a value
+  double mean = 0;  ///< NaN without a value
   Interval interval;
   size_t units = 0;
 };
 MeanInterval bootstrap_mean(const std::vector<double>& values, uint32_t seed, int resamples = 10000);
 
 struct SignedRank {
-  size_t n = 0;           ///< non-zero differences
+  size_t n = 0;  ///< non-zero differences
   double w_plus = 0, w_minus = 0;
   double p_two_sided = 1;
-  bool exact = false;     ///< exact null distribution (n <= 25, no ties) or the normal approximation
+  bool exact = false;  ///< exact null distribution (n <= 25, no ties) or the normal approximation
 };
 SignedRank wilcoxon_signed_rank(const std::vector<double>& differences);
 

@@ -25,8 +25,8 @@ struct UnitInterval {
   double median = 0;  ///< NaN without a value
   Interval interval;  ///< NaN bounds below kMinClaimUnits units
   size_t units = 0;
-  size_t rank = 0;        ///< k: the interval is the k-th smallest and k-th largest value (0: none)
-  double coverage = 0;    ///< its guaranteed coverage, 1 - 2 P(Bin(n, 1/2) <= k - 1)
+  size_t rank = 0;      ///< k: the interval is the k-th smallest and k-th largest value (0: none)
+  double coverage = 0;  ///< its guaranteed coverage, 1 - 2 P(Bin(n, 1/2) <= k - 1)
 };
 
 /// The guaranteed coverage of [x(k), x(n + 1 - k)] for the median of n values.

@@ -32,9 +32,7 @@ void ignore_sigpipe() {
   std::call_once(once, [] { signal(SIGPIPE, SIG_IGN); });
 }
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 }  // namespace
 
@@ -83,8 +81,10 @@ ChildProcess::~ChildProcess() {
   for (int i = 0; i < 100 && pid_ > 0; ++i) {
     int status = 0;
     rusage usage{};
-    if (wait4(pid_, &status, WNOHANG, &usage) == pid_) reaped(usage), pid_ = -1;
-    else usleep(10000);
+    if (wait4(pid_, &status, WNOHANG, &usage) == pid_)
+      reaped(usage), pid_ = -1;
+    else
+      usleep(10000);
   }
   kill();
   if (out_fd_ >= 0) close(out_fd_);
@@ -113,7 +113,8 @@ std::string ChildProcess::exit_description() {
   pid_ = -1;
   reaped(usage);
   if (in_fd_ >= 0) close(in_fd_), in_fd_ = -1;
-  if (WIFSIGNALED(status)) return "was killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+  if (WIFSIGNALED(status))
+    return "was killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
   return "exited with status " + std::to_string(WEXITSTATUS(status));
 }
 

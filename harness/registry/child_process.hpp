@@ -43,7 +43,7 @@ class ChildProcess {
   double peak_rss_mib() const;
 
  private:
-  std::string exit_description();  ///< reaps an exited child: "exited with status 3", "killed by signal 11"
+  std::string exit_description();      ///< reaps an exited child: "exited with status 3", "killed by signal 11"
   void reaped(const ::rusage& usage);  ///< keeps the final peak and CPU time of a reaped child
 
   pid_t pid_ = -1;

@@ -103,8 +103,8 @@ class ExecMethod final : public ExternalMethod {
     workers_.clear();
     for (size_t w = 0; w < n_workers; ++w) workers_.push_back(std::make_unique<Worker>());
     static std::atomic<unsigned> sequence_counter{0};
-    folder_ = std::make_shared<FrameFolder>(handover_root() / ("rgbd-bench-exec-" + std::to_string(getpid()) + "-" +
-                                                               std::to_string(sequence_counter++)));
+    folder_ = std::make_shared<FrameFolder>(
+        handover_root() / ("rgbd-bench-exec-" + std::to_string(getpid()) + "-" + std::to_string(sequence_counter++)));
     for (size_t w = 0; w < n_workers; ++w) {
       std::lock_guard<std::mutex> lock(workers_[w]->mutex);
       start(w);  // errors here fail the cell: the method cannot run this sequence at all
@@ -140,7 +140,8 @@ class ExecMethod final : public ExternalMethod {
     return f;
   }
 
-  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source, const PairContext& ctx) const override {
+  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,
+                           const PairContext& ctx) const override {
     const auto& t = frame_of(target);
     const auto& s = frame_of(source);
     const size_t w = worker_of(ctx.target_index);
@@ -157,9 +158,9 @@ class ExecMethod final : public ExternalMethod {
         }
       json request{{"op", "register_pair"}, {"target", t.index}, {"source", s.index}, {"seed", ctx.seed}};
       request["initial_guess"] = ctx.initial_guess ? protocol::to_json(*ctx.initial_guess) : json(nullptr);
-      request["previous"] = ctx.previous ? json{{"T", protocol::to_json(ctx.previous->T_target_source)},
-                                                {"ok", ctx.previous->ok}}
-                                         : json(nullptr);
+      request["previous"] =
+          ctx.previous ? json{{"T", protocol::to_json(ctx.previous->T_target_source)}, {"ok", ctx.previous->ok}}
+                       : json(nullptr);
       const Exchange e = exchange(*worker.child, request, timeout_s_);
       read_pair_answer(e, r);
     } catch (const ChildError& e) {
@@ -196,8 +197,9 @@ class ExecMethod final : public ExternalMethod {
     Worker& worker = *workers_.at(0);
     std::lock_guard<std::mutex> lock(worker.mutex);
     if (!worker.child || worker.restarted)
-      throw InputError("exec method: the worker was restarted during the sequence, so its pair state for the "
-                       "global step is lost");
+      throw InputError(
+          "exec method: the worker was restarted during the sequence, so its pair state for the "
+          "global step is lost");
     json request{{"op", "optimise"}, {"seed", sc.seed}, {"frames", json::array()}, {"chained", json::array()}};
     for (const auto* f : sc.frames) request["frames"].push_back(frame_of(*f).index);
     for (const auto& T : sc.chained) request["chained"].push_back(protocol::to_json(T));
@@ -222,8 +224,8 @@ class ExecMethod final : public ExternalMethod {
     std::unique_ptr<ChildProcess> child;
     std::set<size_t> frames;  ///< frame indices this child has prepared
     bool restarted = false;
-    size_t started = 0;                                 ///< children this worker started for the sequence
-    double retired_peak_mib = 0, retired_cpu_ms = 0;    ///< of its children that are gone
+    size_t started = 0;                               ///< children this worker started for the sequence
+    double retired_peak_mib = 0, retired_cpu_ms = 0;  ///< of its children that are gone
   };
 
   static const ExecFrame& frame_of(const PreparedFrame& f) {
@@ -236,25 +238,33 @@ class ExecMethod final : public ExternalMethod {
     json params = json::object();
     for (const auto& [k, v] : params_) params[k] = v;
     const Exchange e = exchange(child, json{{"op", "create"}, {"params", params}}, timeout_s_);
-    if (!e.answer.value("ok", false)) throw ConfigError("exec method '" + name_ + "': create: " + error_of(e.answer, "create"));
+    if (!e.answer.value("ok", false))
+      throw ConfigError("exec method '" + name_ + "': create: " + error_of(e.answer, "create"));
     return e.answer;
   }
 
   /// A fresh child for worker w: create, then begin_sequence. Caller holds the worker's lock.
   void start(size_t w) const {
     Worker& worker = *workers_[w];
-    if (!worker.child && spare_ && w == 0) worker.child = std::move(spare_);
+    if (!worker.child && spare_ && w == 0)
+      worker.child = std::move(spare_);
     else if (!worker.child) {
       worker.child = std::make_unique<ChildProcess>(argv_);
       create(*worker.child);
     }
     ++worker.started;
     worker.frames.clear();
-    json request{{"op", "begin_sequence"}, {"name", info_.name}, {"root", info_.root}, {"frames", info_.frames},
-                 {"landmark_library", info_.landmark_library}, {"intrinsics", protocol::to_json(info_.intrinsics)},
-                 {"worker", w}, {"workers", workers_.size()}};
+    json request{{"op", "begin_sequence"},
+                 {"name", info_.name},
+                 {"root", info_.root},
+                 {"frames", info_.frames},
+                 {"landmark_library", info_.landmark_library},
+                 {"intrinsics", protocol::to_json(info_.intrinsics)},
+                 {"worker", w},
+                 {"workers", workers_.size()}};
     const Exchange e = exchange(*worker.child, request, timeout_s_);
-    if (!e.answer.value("ok", false)) throw InputError("exec method '" + name_ + "': begin_sequence: " + error_of(e.answer, "begin_sequence"));
+    if (!e.answer.value("ok", false))
+      throw InputError("exec method '" + name_ + "': begin_sequence: " + error_of(e.answer, "begin_sequence"));
   }
 
   static void drop(Worker& worker) {
@@ -359,8 +369,9 @@ MethodInfo exec_method_info(const std::string& command) {
   }
   if (!d.value("ok", false)) throw ConfigError("exec method '" + command + "': describe: " + error_of(d, "describe"));
   if (d.value("protocol", 0) != protocol::kVersion)
-    throw ConfigError("exec method '" + command + "' speaks protocol version " + std::to_string(d.value("protocol", 0)) +
-                      "; this rgbd-bench speaks version " + std::to_string(protocol::kVersion));
+    throw ConfigError("exec method '" + command + "' speaks protocol version " +
+                      std::to_string(d.value("protocol", 0)) + "; this rgbd-bench speaks version " +
+                      std::to_string(protocol::kVersion));
   MethodInfo info;
   info.key = kExecPrefix + command;
   const std::string name = d.value("name", argv.front());
@@ -371,8 +382,9 @@ MethodInfo exec_method_info(const std::string& command) {
   timeout.name = kTimeoutParam;
   timeout.type = ParamSpec::Type::Double;
   timeout.default_value = default_string(kDefaultTimeout);
-  timeout.help = "the harness's limit per request (s): a child that takes longer is killed, that frame or pair fails, "
-                 "and a fresh child takes over";
+  timeout.help =
+      "the harness's limit per request (s): a child that takes longer is killed, that frame or pair fails, "
+      "and a fresh child takes over";
   timeout.range = Range::above(0);
   timeout.tuned_on = tuned::kDesign;
   info.params.push_back(timeout);

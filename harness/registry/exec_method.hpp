@@ -10,9 +10,9 @@
 // pairwise benchmark's gaps) has them prepared there first ("exec.late_prepare").
 //
 // The harness times every request itself: the stages the child reports, plus "exec.protocol" (wall time
-// not covered by them) and "exec.handover" (writing the frame). A child that dies, hangs past `exec.timeout_s`, or answers with garbage
-// or a non-rigid matrix fails that request with the reason; it is killed and a fresh one takes over at
-// the next request, so the other frames, pairs and cells go on.
+// not covered by them) and "exec.handover" (writing the frame). A child that dies, hangs past `exec.timeout_s`, or
+// answers with garbage or a non-rigid matrix fails that request with the reason; it is killed and a fresh one takes
+// over at the next request, so the other frames, pairs and cells go on.
 #include <string>
 
 #include "harness/registry/registry.hpp"

@@ -12,9 +12,15 @@ namespace rgbd::protocol {
 using nlohmann::json;
 
 json to_json(const Intrinsics& K) {
-  return json{{"fx", K.fx}, {"fy", K.fy}, {"cx", K.cx}, {"cy", K.cy}, {"width", K.width}, {"height", K.height},
+  return json{{"fx", K.fx},
+              {"fy", K.fy},
+              {"cx", K.cx},
+              {"cy", K.cy},
+              {"width", K.width},
+              {"height", K.height},
               {"distortion", std::vector<double>(K.distortion.begin(), K.distortion.end())},
-              {"depth_scale", K.depth_scale}, {"name", K.name}};
+              {"depth_scale", K.depth_scale},
+              {"name", K.name}};
 }
 
 Intrinsics intrinsics_from_json(const json& j) {
@@ -56,17 +62,20 @@ std::string rigidity_error(const Pose& T) {
   const double last = (m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff();
   std::ostringstream s;
   s.precision(3);
-  if (orth > kRigidTolerance) s << "not a rigid transform: |R^T R - I| = " << orth;
-  else if (R.determinant() < 0) s << "not a rigid transform: a reflection (det R = " << R.determinant() << ")";
-  else if (last > kRigidTolerance) s << "not a rigid transform: last row is not 0 0 0 1";
+  if (orth > kRigidTolerance)
+    s << "not a rigid transform: |R^T R - I| = " << orth;
+  else if (R.determinant() < 0)
+    s << "not a rigid transform: a reflection (det R = " << R.determinant() << ")";
+  else if (last > kRigidTolerance)
+    s << "not a rigid transform: last row is not 0 0 0 1";
   return s.str();
 }
 
 json to_json(const ParamSpec& p) {
   auto bound = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
-  return json{{"name", p.name},           {"type", type_name(p.type)}, {"default", p.default_value},
-              {"help", p.help},           {"choices", p.choices},      {"lo", bound(p.range.lo)},
-              {"hi", bound(p.range.hi)},  {"lo_open", p.range.lo_open}, {"tuned_on", p.tuned_on}};
+  return json{{"name", p.name},          {"type", type_name(p.type)},  {"default", p.default_value},
+              {"help", p.help},          {"choices", p.choices},       {"lo", bound(p.range.lo)},
+              {"hi", bound(p.range.hi)}, {"lo_open", p.range.lo_open}, {"tuned_on", p.tuned_on}};
 }
 
 ParamSpec param_from_json(const json& j, const std::string& method) {
@@ -103,7 +112,10 @@ std::vector<std::pair<std::string, double>> named_from_json(const json& j) {
 
 json write_image(const cv::Mat& image, const std::string& path) {
   const bool colour = image.type() == CV_8UC3;
-  json j{{"path", path}, {"width", image.cols}, {"height", image.rows}, {"type", colour ? "bgr8" : "depth_f32"},
+  json j{{"path", path},
+         {"width", image.cols},
+         {"height", image.rows},
+         {"type", colour ? "bgr8" : "depth_f32"},
          {"stride", image.cols * int(image.elemSize())}};
   std::ofstream out(path, std::ios::binary);
   for (int r = 0; r < image.rows; ++r)

@@ -31,7 +31,8 @@ struct Session {
     const MethodInfo& m = registry.find(key);
     json params = json::array();
     for (const auto& p : m.params) params.push_back(protocol::to_json(p));
-    return json{{"ok", true}, {"protocol", protocol::kVersion}, {"name", m.key}, {"summary", m.summary},
+    return json{{"ok", true},       {"protocol", protocol::kVersion},
+                {"name", m.key},    {"summary", m.summary},
                 {"paper", m.paper}, {"params", params}};
   }
 
@@ -69,7 +70,9 @@ struct Session {
     StageTimes times;
     auto p = need().prepare(f, info.intrinsics, times);
     if (!p) throw InputError("method returned no prepared frame");
-    json out{{"ok", true}, {"keypoints", p->keypoints}, {"counts", protocol::to_json(p->counts)},
+    json out{{"ok", true},
+             {"keypoints", p->keypoints},
+             {"counts", protocol::to_json(p->counts)},
              {"times", protocol::to_json(times.ms)}};
     frames[f.index] = std::move(p);
     return out;
@@ -124,7 +127,9 @@ struct Session {
     for (size_t i : idx) sc.frames.push_back(&frame(i));
     for (size_t k = 0; k + 1 < idx.size(); ++k) {
       auto it = pairs.find({idx[k], idx[k + 1]});
-      if (it == pairs.end()) throw InputError("optimise: pair " + std::to_string(idx[k]) + "-" + std::to_string(idx[k + 1]) + " was not registered here");
+      if (it == pairs.end())
+        throw InputError("optimise: pair " + std::to_string(idx[k]) + "-" + std::to_string(idx[k + 1]) +
+                         " was not registered here");
       sc.pairs.push_back(&it->second);
     }
     for (const auto& p : req.at("chained")) sc.chained.push_back(protocol::pose_from_json(p, "chained"));
@@ -132,7 +137,10 @@ struct Session {
     if (!g) return json{{"ok", true}, {"poses", nullptr}};
     json poses = json::array();
     for (const auto& T : g->poses) poses.push_back(protocol::to_json(T));
-    return json{{"ok", true}, {"poses", poses}, {"counts", protocol::to_json(g->counts)}, {"times", protocol::to_json(g->times.ms)}};
+    return json{{"ok", true},
+                {"poses", poses},
+                {"counts", protocol::to_json(g->counts)},
+                {"times", protocol::to_json(g->times.ms)}};
   }
 
   RegistrationMethod& need() {
@@ -159,13 +167,20 @@ int serve_method(const Registry& registry, const std::string& key) {
     try {
       const json req = json::parse(line);
       const std::string op = req.value("op", "");
-      if (op == "describe") reply = session.describe();
-      else if (op == "create") reply = session.create(req);
-      else if (op == "begin_sequence") reply = session.begin_sequence(req);
-      else if (op == "prepare") reply = session.prepare(req);
-      else if (op == "register_pair") reply = session.register_pair(req);
-      else if (op == "optimise") reply = session.optimise(req);
-      else reply = json{{"ok", false}, {"error", "unknown op '" + op + "'"}};
+      if (op == "describe")
+        reply = session.describe();
+      else if (op == "create")
+        reply = session.create(req);
+      else if (op == "begin_sequence")
+        reply = session.begin_sequence(req);
+      else if (op == "prepare")
+        reply = session.prepare(req);
+      else if (op == "register_pair")
+        reply = session.register_pair(req);
+      else if (op == "optimise")
+        reply = session.optimise(req);
+      else
+        reply = json{{"ok", false}, {"error", "unknown op '" + op + "'"}};
     } catch (const std::exception& e) {
       reply = json{{"ok", false}, {"error", plain_message(e.what())}};
     }

@@ -49,7 +49,8 @@ std::shared_ptr<const PluginLibrary> open_library(const std::string& path) {
   const unsigned v = lib->api->abi_version;
   if (std::find(std::begin(kSupportedPluginAbi), std::end(kSupportedPluginAbi), v) == std::end(kSupportedPluginAbi))
     throw ConfigError("plug-in '" + path + "' has plug-in ABI version " + std::to_string(v) +
-                      "; this rgbd-bench supports version " + supported_versions() + ": rebuild it against this release");
+                      "; this rgbd-bench supports version " + supported_versions() +
+                      ": rebuild it against this release");
   if (lib->api->struct_size < sizeof(rgbd_plugin_api))
     throw ConfigError("plug-in '" + path + "': its function table is shorter than ABI version " + std::to_string(v) +
                       " defines");
@@ -113,23 +114,27 @@ class PluginMethod final : public ExternalMethod {
     if (lib_->api->begin_sequence(handle_, &c, &error) != 0) throw InputError(message(*lib_, "begin_sequence", error));
   }
 
-  std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K, StageTimes& times) const override {
+  std::unique_ptr<PreparedFrame> prepare(const RgbdFrame& frame, const Intrinsics& K,
+                                         StageTimes& times) const override {
     const cv::Mat bgr = frame.bgr.type() == CV_8UC3 || frame.bgr.empty() ? frame.bgr : cv::Mat();
     const cv::Mat depth = frame.depth.type() == CV_32FC1 || frame.depth.empty() ? frame.depth : cv::Mat();
-    const rgbd_frame f{frame.stamp, frame.index, image_view(bgr, RGBD_IMAGE_BGR8), image_view(depth, RGBD_IMAGE_DEPTH_F32)};
+    const rgbd_frame f{frame.stamp, frame.index, image_view(bgr, RGBD_IMAGE_BGR8),
+                       image_view(depth, RGBD_IMAGE_DEPTH_F32)};
     const rgbd_intrinsics cK = to_c(K);
     auto out = std::make_unique<PluginFrame>();
     out->lib = lib_;
     rgbd_frame_summary s{};
     const char* error = nullptr;
-    if (lib_->api->prepare(handle_, &f, &cK, &out->handle, &s, &error) != 0) throw InputError(message(*lib_, "prepare", error));
+    if (lib_->api->prepare(handle_, &f, &cK, &out->handle, &s, &error) != 0)
+      throw InputError(message(*lib_, "prepare", error));
     out->keypoints = s.keypoints;
     out->counts = plugin::counts_from_c(s.n_counts, s.counts);
     times.merge(plugin::times_from_c(s.n_times, s.times));
     return out;
   }
 
-  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source, const PairContext& ctx) const override {
+  PairResult register_pair(const PreparedFrame& target, const PreparedFrame& source,
+                           const PairContext& ctx) const override {
     const rgbd_intrinsics cK = to_c(*ctx.intrinsics);
     rgbd_pair_context c{};
     c.target_index = ctx.target_index, c.source_index = ctx.source_index, c.seed = ctx.seed;
@@ -175,7 +180,8 @@ class PluginMethod final : public ExternalMethod {
     std::vector<double> chained(16 * sc.chained.size());
     for (size_t i = 0; i < sc.chained.size(); ++i) to_c(sc.chained[i], chained.data() + 16 * i);
     const rgbd_intrinsics cK = to_c(*sc.intrinsics);
-    const rgbd_sequence_context c{frames.size(), frames.data(), pairs.size(), pairs.data(), chained.data(), sc.seed, &cK};
+    const rgbd_sequence_context c{frames.size(),  frames.data(), pairs.size(), pairs.data(),
+                                  chained.data(), sc.seed,       &cK};
     rgbd_global* handle = nullptr;
     rgbd_global_summary s{};
     const char* error = nullptr;

@@ -33,8 +33,9 @@ void decide_measured(const Claim& c, ClaimOutcome& o) {
   for (const auto& v : o.measurement.values) values.push_back(v.value);
   o.interval = claim_interval(values);
   const std::string missing = o.measurement.missing.empty() ? "" : "; no data for " + joined(o.measurement.missing);
-  const std::string counted = c.units.empty() ? std::to_string(values.size()) + " datasets"
-                                              : std::to_string(values.size()) + " of " + std::to_string(c.units.size()) + " units";
+  const std::string counted = c.units.empty()
+                                  ? std::to_string(values.size()) + " datasets"
+                                  : std::to_string(values.size()) + " of " + std::to_string(c.units.size()) + " units";
   if (values.empty()) {  // rule M: no data is untestable, never inconclusive or failed
     o.decision = Decision::Untestable;
     o.reason = "no measurement: " + counted + " measured" + missing;
@@ -51,8 +52,8 @@ void decide_measured(const Claim& c, ClaimOutcome& o) {
   if (c.criterion.basis != CriterionBasis::Harness) return;
   for (const auto& [factor, name] : {std::pair<double, const char*>{0.5, "half"}, {2.0, "twice"}}) {
     const Criterion k = scaled_band(c.criterion, factor);
-    o.sensitivity.push_back(std::string("at ") + name + " the harness's band (" + bound_text(k) + "): " +
-                            decision_name(decide_interval(k, o.interval.interval).first));
+    o.sensitivity.push_back(std::string("at ") + name + " the harness's band (" + bound_text(k) +
+                            "): " + decision_name(decide_interval(k, o.interval.interval).first));
   }
 }
 
@@ -97,14 +98,17 @@ ClaimOutcome judge(const ClaimsRegistry& r, const Claim& c, const std::string& r
 
 }  // namespace claims_decide_detail
 
-
 const char* decision_name(Decision d) {
   using namespace claims_decide_detail;
   switch (d) {
-    case Decision::Holds: return "holds";
-    case Decision::Fails: return "fails";
-    case Decision::Inconclusive: return "inconclusive";
-    case Decision::Untestable: return "untestable";
+    case Decision::Holds:
+      return "holds";
+    case Decision::Fails:
+      return "fails";
+    case Decision::Inconclusive:
+      return "inconclusive";
+    case Decision::Untestable:
+      return "untestable";
   }
   return "?";
 }
@@ -138,7 +142,8 @@ Criterion scaled_band(const Criterion& c, double factor) {
   return k;
 }
 
-PaperOutcome decide_paper(const ClaimsRegistry& r, const std::string& root, const RegistrationHistory& h, bool cut_down) {
+PaperOutcome decide_paper(const ClaimsRegistry& r, const std::string& root, const RegistrationHistory& h,
+                          bool cut_down) {
   using namespace claims_decide_detail;
   PaperOutcome p;
   p.registry = &r;
@@ -176,8 +181,8 @@ std::pair<std::string, std::string> paper_verdict(const std::vector<ClaimOutcome
   if (!fails.empty()) return {prefix + "not reproduced", why};
   if (untested.size() == central) return {prefix + "not testable here", why};
   if (holds == central) return {prefix + "reproduced", "all " + std::to_string(central) + " central claims hold"};
-  return {prefix + "reproduced in part", std::to_string(holds) + " of " + std::to_string(central) +
-                                            " central claims hold; " + why};
+  return {prefix + "reproduced in part",
+          std::to_string(holds) + " of " + std::to_string(central) + " central claims hold; " + why};
 }
 
 }  // namespace rgbd

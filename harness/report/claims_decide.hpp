@@ -18,9 +18,9 @@ enum class Decision { Holds, Fails, Inconclusive, Untestable };
 const char* decision_name(Decision d);
 
 struct ClaimOutcome {
-  std::string id;        ///< the claim's id; a derived failure claim's is "<id>__failures"
+  std::string id;                ///< the claim's id; a derived failure claim's is "<id>__failures"
   const Claim* claim = nullptr;  ///< its registry entry (a derived claim's: its parent's)
-  bool derived = false;  ///< the failure difference of a BothEstimated claim (secondary)
+  bool derived = false;          ///< the failure difference of a BothEstimated claim (secondary)
   bool central = false;
   Measurement measurement;
   UnitInterval interval;

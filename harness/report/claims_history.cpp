@@ -1,16 +1,16 @@
 #include "harness/report/claims_history.hpp"
 
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <unistd.h>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #include "harness/io/command.hpp"
 #include "harness/results/experiment.hpp"
@@ -75,7 +75,8 @@ std::vector<std::string> git_objects(const std::string& repo, const std::vector<
 void registration_times(const std::string& repo, const ClaimsRegistry& current, RegistrationHistory& h) {
   const std::string path = tree_path(repo, current.path);
   std::vector<std::pair<std::string, std::string>> commits;  // (revision, commit time), newest first
-  std::istringstream log(git(repo, "log --format='%H %cd' --date=format-local:%Y-%m-%dT%H:%M:%SZ -- " + shell_quoted(path)));
+  std::istringstream log(
+      git(repo, "log --format='%H %cd' --date=format-local:%Y-%m-%dT%H:%M:%SZ -- " + shell_quoted(path)));
   for (std::string rev, when; log >> rev >> when;) commits.emplace_back(rev, when);
   std::vector<std::string> names;
   for (const auto& [rev, _] : commits) names.push_back(rev + ":" + path);
@@ -123,8 +124,10 @@ void first_runs(const std::string& repo, const std::string& results_root, Regist
   std::vector<std::string> names;
   std::string rev;
   for (std::string line; std::getline(log, line);) {
-    if (line.rfind("commit:", 0) == 0) rev = line.substr(7);
-    else if (fs::path(line).filename() == "meta.json") names.push_back(rev + ":" + line);
+    if (line.rfind("commit:", 0) == 0)
+      rev = line.substr(7);
+    else if (fs::path(line).filename() == "meta.json")
+      names.push_back(rev + ":" + line);
   }
   const auto texts = git_objects(repo, names);
   for (size_t i = 0; i < names.size(); ++i) note_run(h, texts[i], names[i]);
@@ -139,7 +142,6 @@ void first_runs(const std::string& repo, const std::string& results_root, Regist
 }
 
 }  // namespace claims_history_detail
-
 
 std::vector<std::string> test_units_of_config(const std::string& config_yaml) {
   using namespace claims_history_detail;

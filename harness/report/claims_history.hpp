@@ -19,14 +19,15 @@ struct FirstRun {
 };
 
 struct RegistrationHistory {
-  bool known = false;  ///< false without git history: then no claim is counted (rule P)
-  std::string note;    ///< why not known
+  bool known = false;                                 ///< false without git history: then no claim is counted (rule P)
+  std::string note;                                   ///< why not known
   std::map<std::string, std::string> registered_utc;  ///< "paper/id" -> when it took its current content
   std::map<std::string, FirstRun> first_run;          ///< test-split unit -> its first run
 };
 
 /// Reads the history of the git work tree `repo` lies in; `results_root` and each registry's path (absolute,
-/// or relative to the current folder) are where the meta.json files and the registry files are. `registries` are the current ones (their content digests are matched against each version).
+/// or relative to the current folder) are where the meta.json files and the registry files are. `registries` are the
+/// current ones (their content digests are matched against each version).
 RegistrationHistory registration_history(const std::string& repo, const std::string& results_root,
                                          const std::vector<ClaimsRegistry>& registries);
 

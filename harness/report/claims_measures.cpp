@@ -117,9 +117,7 @@ double median_of(const Acc& a) { return a.values.empty() ? NAN : median(a.values
 
 /// The rows of one run per (method, dataset): the lowest thread count and the first repeat (the accuracy
 /// columns are the same in every repeat: summary.json flags a repeat where they differ).
-bool first_run(const Rows& r, size_t row) {
-  return (!r.has("repeat") || r.at(row, "repeat") == "0");
-}
+bool first_run(const Rows& r, size_t row) { return (!r.has("repeat") || r.at(row, "repeat") == "0"); }
 
 std::string pair_key(const Rows& r, size_t row) {
   return r.at(row, "dataset") + "|" + r.at(row, "target") + "|" + r.at(row, "source");
@@ -201,11 +199,14 @@ Measurement pair_value_difference(const MeasureSpec& s, Folder& f) {
     acc.failed_b += !ok_b;
     ++acc.paired;
     const double va = ok_a ? pair_value(r, ij.first, value) : NAN, vb = ok_b ? pair_value(r, ij.second, value) : NAN;
-    if (std::isfinite(va) && std::isfinite(vb)) acc.values.push_back(va - vb);
-    else acc.unmeasured += ok_a && ok_b;
+    if (std::isfinite(va) && std::isfinite(vb))
+      acc.values.push_back(va - vb);
+    else
+      acc.unmeasured += ok_a && ok_b;
   }
-  return collect(f, g, median_of, "pairs.csv " + value + ", " + s.param("a") + " minus " + s.param("b") +
-                                      ", median over the pairs both estimated");
+  return collect(
+      f, g, median_of,
+      "pairs.csv " + value + ", " + s.param("a") + " minus " + s.param("b") + ", median over the pairs both estimated");
 }
 
 /// The median over a method's pairs of num / den (pairs where den is not positive leave the denominator).
@@ -218,8 +219,10 @@ Measurement pair_ratio_median(const MeasureSpec& s, Folder& f) {
     const std::string group = f.group(r.at(i, "dataset"));
     if (group.empty()) continue;
     const double a = r.num(i, num), b = r.num(i, den);
-    if (b > 0 && std::isfinite(a)) g[group].values.push_back(a / b);
-    else ++g[group].unmeasured;
+    if (b > 0 && std::isfinite(a))
+      g[group].values.push_back(a / b);
+    else
+      ++g[group].unmeasured;
   }
   return collect(f, g, median_of, "pairs.csv " + num + " / " + den + ", median over pairs");
 }
@@ -227,7 +230,8 @@ Measurement pair_ratio_median(const MeasureSpec& s, Folder& f) {
 // --- Per-run measures (runs.csv, summary.json) --------------------------------------------------------------
 
 /// The value of a runs.csv column per (method, dataset): the lowest thread count, first repeat.
-std::map<std::pair<std::string, std::string>, double> run_values(const Rows& r, const std::function<double(size_t)>& v) {
+std::map<std::pair<std::string, std::string>, double> run_values(const Rows& r,
+                                                                 const std::function<double(size_t)>& v) {
   std::map<std::pair<std::string, std::string>, std::pair<int, double>> best;
   for (size_t i = 0; i < r.t.rows.size(); ++i) {
     if (!first_run(r, i) || (r.has("status") && r.at(i, "status") != "ok")) continue;
@@ -253,8 +257,10 @@ Measurement run_difference(const MeasureSpec& s, Folder& f, const std::string& c
     const std::string group = f.group(key.second);
     const auto vb = v.find({b, key.second});
     if (group.empty() || vb == v.end()) continue;
-    if (std::isfinite(va) && std::isfinite(vb->second)) g[group].values.push_back(va - vb->second);
-    else ++g[group].unmeasured;
+    if (std::isfinite(va) && std::isfinite(vb->second))
+      g[group].values.push_back(va - vb->second);
+    else
+      ++g[group].unmeasured;
   }
   return collect(f, g, mean_of, "runs.csv " + what + ", " + a + " minus " + b);
 }
@@ -299,7 +305,8 @@ Measurement stage_ratio(const MeasureSpec& s, Folder& f) {
     double other = 0;
     for (size_t c = 0; c < r.t.header.size(); ++c) {
       const auto& h = r.t.header[c];
-      if ((h.rfind("ms_per_pair.", 0) == 0 || h.rfind("ms_per_frame.", 0) == 0) && h != stage && h != "ms_per_frame.load")
+      if ((h.rfind("ms_per_pair.", 0) == 0 || h.rfind("ms_per_frame.", 0) == 0) && h != stage &&
+          h != "ms_per_frame.load")
         other = std::max(other, parse_number(r.t.rows[i][c]));
     }
     return other > 0 ? r.num(i, stage) / other : NAN;
@@ -335,8 +342,9 @@ Measurement speedup(const MeasureSpec& s, Folder& f) {
     g[group].values.push_back(curve.rbegin()->second - (growth ? curve.begin()->second : 0.0));
     g[group].paired = size_t(curve.rbegin()->first);
   }
-  return collect(f, g, mean_of, std::string("summary.json speedups") +
-                                    (growth ? ", most frames minus fewest" : ", the most frames of each unit"));
+  return collect(f, g, mean_of,
+                 std::string("summary.json speedups") +
+                     (growth ? ", most frames minus fewest" : ", the most frames of each unit"));
 }
 
 // --- Per-frame and analysis files ---------------------------------------------------------------------------
@@ -370,7 +378,7 @@ Measurement localised_share_difference(const MeasureSpec& s, Folder& f) {
     const std::string dataset = name.substr(prefix.size(), name.size() - prefix.size() - 4);
     const std::string arm = dataset.find(s.param("a")) != std::string::npos   ? "a"
                             : dataset.find(s.param("b")) != std::string::npos ? "b"
-                                                                               : "";
+                                                                              : "";
     const std::string group = f.group(dataset);
     if (arm.empty() || group.empty()) continue;
     const Rows r{f.table(name), f.name() + "/" + name};
@@ -409,8 +417,9 @@ Measurement room_width_error(const MeasureSpec& s, Folder& f) {
   for (const auto& [group, es] : errors)
     g[group].values.push_back(pooled ? 100 * std::abs(exact_sum(es.first)) / es.second
                                      : 100 * exact_mean(es.first) / real);
-  return collect(f, g, mean_of, std::string("room_width.csv error_m, ") +
-                                    (pooled ? "|sum of errors| / sum of real widths (%)" : "mean |error| / real width (%)"));
+  return collect(f, g, mean_of,
+                 std::string("room_width.csv error_m, ") +
+                     (pooled ? "|sum of errors| / sum of real widths (%)" : "mean |error| / real width (%)"));
 }
 
 /// cloud_error.csv (`rgbd-bench cloud-error`): a column per dataset, in cm.
@@ -422,8 +431,10 @@ Measurement cloud_error(const MeasureSpec& s, Folder& f) {
     const std::string group = f.group(r.at(i, "dataset"));
     if (group.empty() || (!method.empty() && r.at(i, "method") != method)) continue;
     const double v = 100 * r.num(i, column);
-    if (std::isfinite(v)) g[group].values.push_back(v);
-    else ++g[group].unmeasured;
+    if (std::isfinite(v))
+      g[group].values.push_back(v);
+    else
+      ++g[group].unmeasured;
   }
   return collect(f, g, mean_of, "cloud_error.csv " + column + " (cm)");
 }
@@ -440,8 +451,10 @@ Measurement pairwise_outliers_per_pair(const MeasureSpec& s, Folder& f) {
     const std::string group = f.group(r.at(i, "dataset"));
     if (group.empty()) continue;
     const double n = r.num(i, "gt_outliers");
-    if (std::isfinite(n) && r.at(i, "ok") == "1") g[group].values.push_back(n);
-    else ++g[group].unmeasured;
+    if (std::isfinite(n) && r.at(i, "ok") == "1")
+      g[group].values.push_back(n);
+    else
+      ++g[group].unmeasured;
   }
   return collect(f, g, mean_of, "pairwise.csv gt_outliers per estimated pair, " + method);
 }
@@ -464,8 +477,10 @@ Groups pairwise_differences(Folder& f, const std::string& a, const std::string& 
     acc.failed_a += r.at(i, "ok") != "1";
     acc.failed_b += r.at(j->second, "ok") != "1";
     const double va = value(r, i), vb = value(r, j->second);
-    if (std::isfinite(va) && std::isfinite(vb)) acc.values.push_back(va - vb);
-    else ++acc.unmeasured;
+    if (std::isfinite(va) && std::isfinite(vb))
+      acc.values.push_back(va - vb);
+    else
+      ++acc.unmeasured;
   }
   return g;
 }
@@ -498,9 +513,10 @@ Measurement pairwise_rate_difference(const MeasureSpec& s, Folder& f) {
 
 Measurement pairwise_value_difference(const MeasureSpec& s, Folder& f) {
   const std::string value = s.param("value");
-  auto g = pairwise_differences(f, s.param("a"), s.param("b"), [&](const Rows& r, size_t i) { return r.num(i, value); });
-  return collect(f, g, median_of, "pairwise.csv " + value + ", " + s.param("a") + " minus " + s.param("b") +
-                                      ", median over pairs");
+  auto g =
+      pairwise_differences(f, s.param("a"), s.param("b"), [&](const Rows& r, size_t i) { return r.num(i, value); });
+  return collect(f, g, median_of,
+                 "pairwise.csv " + value + ", " + s.param("a") + " minus " + s.param("b") + ", median over pairs");
 }
 
 struct Kind {
@@ -537,7 +553,6 @@ const Kind* find_kind(const std::string& name) {
 }
 
 }  // namespace claims_measure_detail
-
 
 const std::vector<std::string>& measure_kinds() {
   using namespace claims_measure_detail;

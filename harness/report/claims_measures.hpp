@@ -15,17 +15,17 @@ namespace rgbd {
 struct UnitValue {
   std::string unit;
   double value = 0;
-  size_t items = 0;       ///< pairs, frames or places that entered the value
-  size_t unmeasured = 0;  ///< items with no measurement, left out of the denominator
+  size_t items = 0;                   ///< pairs, frames or places that entered the value
+  size_t unmeasured = 0;              ///< items with no measurement, left out of the denominator
   size_t failed_a = 0, failed_b = 0;  ///< pairs each arm did not estimate
 };
 
 struct Measurement {
-  std::vector<UnitValue> values;        ///< units with a value, in the order they were asked for
-  std::vector<std::string> missing;     ///< units asked for without data in the folder
+  std::vector<UnitValue> values;     ///< units with a value, in the order they were asked for
+  std::vector<std::string> missing;  ///< units asked for without data in the folder
   /// BothEstimated: per unit, the share of pairs arm a failed minus arm b's (decided as its own claim).
   std::vector<UnitValue> failure_difference;
-  std::string source;                   ///< the file and columns the values come from
+  std::string source;  ///< the file and columns the values come from
 };
 
 /// The measure kinds and the parameters each accepts (documented in docs/claims.md).

@@ -22,16 +22,19 @@ namespace claims_registry_detail {
 namespace yf = yaml_fields;
 
 const std::vector<std::pair<std::string, CriterionBasis>>& bases() {
-  static const std::vector<std::pair<std::string, CriterionBasis>> b = {
-      {"sign", CriterionBasis::Sign}, {"published", CriterionBasis::Published},
-      {"harness", CriterionBasis::Harness}, {"zero", CriterionBasis::Zero}};
+  static const std::vector<std::pair<std::string, CriterionBasis>> b = {{"sign", CriterionBasis::Sign},
+                                                                        {"published", CriterionBasis::Published},
+                                                                        {"harness", CriterionBasis::Harness},
+                                                                        {"zero", CriterionBasis::Zero}};
   return b;
 }
 
 const std::vector<std::pair<std::string, FailureRule>>& failure_rules() {
   static const std::vector<std::pair<std::string, FailureRule>> f = {
-      {"timed", FailureRule::Timed}, {"not_in_bounds", FailureRule::NotInBounds},
-      {"both_estimated", FailureRule::BothEstimated}, {"chained", FailureRule::Chained},
+      {"timed", FailureRule::Timed},
+      {"not_in_bounds", FailureRule::NotInBounds},
+      {"both_estimated", FailureRule::BothEstimated},
+      {"chained", FailureRule::Chained},
       {"unmeasured_leave", FailureRule::UnmeasuredLeave}};
   return f;
 }
@@ -98,9 +101,12 @@ MeasureSpec parse_measure(const YAML::Node& node, const std::string& where) {
       for (const auto& w : kv.second) words.push_back(w.as<std::string>());
     else
       words.push_back(kv.second.as<std::string>());
-    if (key == "kind") m.kind = words.at(0);
-    else if (key == "folder") m.folder = words.at(0);
-    else m.params[key] = words;
+    if (key == "kind")
+      m.kind = words.at(0);
+    else if (key == "folder")
+      m.folder = words.at(0);
+    else
+      m.params[key] = words;
   }
   if (m.kind.empty() || m.folder.empty()) throw ConfigError(where + ": needs a kind and a folder");
   return m;
@@ -147,14 +153,16 @@ std::string content_digest(const Claim& c) {
 Claim parse_claim(const YAML::Node& node, const std::string& where_file) {
   const std::string id = yf::get<std::string>(node, "id", where_file, "?");
   const std::string where = where_file + ": claim " + id;
-  yf::check_keys(node, where, {"id", "central", "where", "source", "claim", "quantity", "untestable", "shape",
-                               "measure", "failures", "criterion", "units", "protocol"});
+  yf::check_keys(node, where,
+                 {"id", "central", "where", "source", "claim", "quantity", "untestable", "shape", "measure", "failures",
+                  "criterion", "units", "protocol"});
   Claim c;
   c.id = id;
   c.central = yf::get<bool>(node, "central", where, false);
   c.where = yf::get<std::string>(node, "where", where, "");
   c.claim = yf::get<std::string>(node, "claim", where, "");
-  if (c.where.empty() || c.claim.empty() || !node["central"]) throw ConfigError(where + ": needs where, claim, central");
+  if (c.where.empty() || c.claim.empty() || !node["central"])
+    throw ConfigError(where + ": needs where, claim, central");
   if (!node["source"]) throw ConfigError(where + ": needs a source (line and sentence of the paper's text)");
   c.source = parse_source(node["source"], where);
   c.untestable = yf::get<std::string>(node, "untestable", where, "");
@@ -181,7 +189,6 @@ Claim parse_claim(const YAML::Node& node, const std::string& where_file) {
 
 }  // namespace claims_registry_detail
 
-
 const std::string& MeasureSpec::param(const std::string& key) const {
   using namespace claims_registry_detail;
   const auto it = params.find(key);
@@ -191,8 +198,8 @@ const std::string& MeasureSpec::param(const std::string& key) const {
 
 const std::vector<std::string>& claim_shapes() {
   using namespace claims_registry_detail;
-  static const std::vector<std::string> s = {"mean", "paired_difference", "rate", "rate_difference", "count_rate",
-                                             "timing_ratio"};
+  static const std::vector<std::string> s = {"mean",       "paired_difference", "rate", "rate_difference",
+                                             "count_rate", "timing_ratio"};
   return s;
 }
 
@@ -204,14 +211,17 @@ const char* failure_rule_name(FailureRule f) {
 const char* failure_rule_text(FailureRule f) {
   using namespace claims_registry_detail;
   switch (f) {
-    case FailureRule::Timed: return "a timing: every pair is timed, estimated or not";
-    case FailureRule::NotInBounds: return "a pair the method did not estimate counts as not within the success bounds";
+    case FailureRule::Timed:
+      return "a timing: every pair is timed, estimated or not";
+    case FailureRule::NotInBounds:
+      return "a pair the method did not estimate counts as not within the success bounds";
     case FailureRule::BothEstimated:
       return "values on the pairs both arms estimated; each arm's failures are counted beside, and their difference "
              "is decided as a claim of its own";
     case FailureRule::Chained:
       return "a trajectory statistic: a failed pair is chained as no motion, by the statistic's definition";
-    case FailureRule::UnmeasuredLeave: return "an item without a measurement leaves the denominator and is counted";
+    case FailureRule::UnmeasuredLeave:
+      return "an item without a measurement leaves the denominator and is counted";
   }
   return "?";
 }
@@ -289,7 +299,8 @@ std::vector<std::string> validate_claims(const std::vector<ClaimsRegistry>& regi
       if (!c.untestable.empty()) continue;
       for (const auto& p : measure_problems(c.measure)) problems.push_back(where + ": " + p);
       for (const auto& u : c.units)
-        if (!on_test_split(u)) problems.push_back(where + ": unit " + u + " is not on the test split (experiments/splits.yaml)");
+        if (!on_test_split(u))
+          problems.push_back(where + ": unit " + u + " is not on the test split (experiments/splits.yaml)");
       if (c.units.empty()) problems.push_back(where + ": no units");
     }
   }
@@ -300,8 +311,8 @@ std::vector<std::string> validate_claims(const std::vector<ClaimsRegistry>& regi
 
 std::vector<std::string> split_sentences(const std::string& p) {
   using namespace claims_registry_detail;
-  static const std::set<std::string> abbreviations = {"fig", "figs", "eq", "eqs", "sec", "al", "i.e", "e.g", "no",
-                                                      "vs", "etc", "ref", "refs"};
+  static const std::set<std::string> abbreviations = {"fig", "figs", "eq", "eqs", "sec", "al",  "i.e",
+                                                      "e.g", "no",   "vs", "etc", "ref", "refs"};
   std::vector<std::string> out;
   size_t start = 0;
   for (size_t i = 0; i + 2 < p.size(); ++i) {
@@ -313,7 +324,8 @@ std::vector<std::string> split_sentences(const std::string& p) {
     while (w > start && p[w - 1] != ' ') --w;
     std::string word = p.substr(w, i - w);
     std::transform(word.begin(), word.end(), word.begin(), [](unsigned char ch) { return std::tolower(ch); });
-    if (c == '.' && (abbreviations.count(word) || (word.size() == 1 && std::isalpha(static_cast<unsigned char>(word[0])))))
+    if (c == '.' &&
+        (abbreviations.count(word) || (word.size() == 1 && std::isalpha(static_cast<unsigned char>(word[0])))))
       continue;
     out.push_back(p.substr(start, i + 1 - start));
     start = i + 2;
@@ -358,7 +370,8 @@ std::string source_text(const ClaimSource& s) {
 std::string cited_text(const std::vector<std::string>& lines, const ClaimSource& s, const std::string& where) {
   using namespace claims_registry_detail;
   if (s.line < 1 || size_t(s.last_line) > lines.size())
-    throw InputError(where + ": line " + std::to_string(s.line) + " is past the text's " + std::to_string(lines.size()));
+    throw InputError(where + ": line " + std::to_string(s.line) + " is past the text's " +
+                     std::to_string(lines.size()));
   if (s.sentence == 0) {
     std::string text;
     for (int l = s.line; l <= s.last_line; ++l) text += lines[size_t(l - 1)] + "\n";
@@ -371,7 +384,8 @@ std::string cited_text(const std::vector<std::string>& lines, const ClaimSource&
   return sentences[size_t(s.sentence - 1)];
 }
 
-std::vector<std::string> check_claim_sources(const std::vector<ClaimsRegistry>& registries, const std::string& papers_dir) {
+std::vector<std::string> check_claim_sources(const std::vector<ClaimsRegistry>& registries,
+                                             const std::string& papers_dir) {
   using namespace claims_registry_detail;
   std::vector<std::string> problems;
   for (const auto& r : registries) {

@@ -104,7 +104,8 @@ std::string source_text(const ClaimSource& source);
 std::string cited_text(const std::vector<std::string>& lines, const ClaimSource& source, const std::string& where);
 
 /// Problems of every claim's source against the paper texts in `papers_dir` (empty: every digest matches).
-std::vector<std::string> check_claim_sources(const std::vector<ClaimsRegistry>& registries, const std::string& papers_dir);
+std::vector<std::string> check_claim_sources(const std::vector<ClaimsRegistry>& registries,
+                                             const std::string& papers_dir);
 
 const char* basis_name(CriterionBasis b);
 const char* failure_rule_name(FailureRule f);

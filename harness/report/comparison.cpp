@@ -50,8 +50,10 @@ Comparison group_runs(const CsvTable& runs) {
     remember(g.methods, m);
     remember(g.datasets, d);
     g.split[d] = g.col(row, "split");
-    if (g.col(row, "status") == "ok") g.ok[{m, d}].push_back(&row);
-    else g.why[{m, d}] = g.col(row, "note");
+    if (g.col(row, "status") == "ok")
+      g.ok[{m, d}].push_back(&row);
+    else
+      g.why[{m, d}] = g.col(row, "note");
     // Per-frame and per-pair times are thread time, so nearly independent of the thread count: shown at
     // the lowest count run (1 where the experiment has a serial run).
     const int t = int(parse_number(g.col(row, "threads")));
@@ -79,7 +81,8 @@ std::vector<Column> comparison_columns(const Comparison& g) {
       {"ATE RMSE [cm]", 2, false, med("ate_rmse_m", 100), "ate_rmse_lo_m", "ate_rmse_hi_m", 100},
       {"RPE 1 frame trans mean [cm]", 2, false, med("rpe_f_trans_mean_m", 100)},
       {"RPE 1 frame rot mean [deg]", 3, false, med("rpe_f_rot_mean_deg")},
-      {"RPE 1 s trans RMSE [cm]", 2, false, med("rpe_s_trans_rmse_m", 100), "rpe_s_trans_rmse_lo_m", "rpe_s_trans_rmse_hi_m", 100},
+      {"RPE 1 s trans RMSE [cm]", 2, false, med("rpe_s_trans_rmse_m", 100), "rpe_s_trans_rmse_lo_m",
+       "rpe_s_trans_rmse_hi_m", 100},
       {"RPE 1 s rot RMSE [deg]", 3, false, med("rpe_s_rot_rmse_deg")},
       {"pairs ok [%]", 1, true, med("success_rate", 100), "success_rate_lo", "success_rate_hi", 100},
       {"ms / frame median", 1, false, at_threads("frame_ms_median", lowest)},
@@ -130,8 +133,10 @@ std::pair<int, bool> best_of_column(const DatasetValues& v, const Column& column
   int best = -1, runner_up = -1;
   for (size_t i = 0; i < v.values.size(); ++i) {
     if (!std::isfinite(v.values[i][c])) continue;
-    if (best < 0 || better(i, size_t(best))) runner_up = best, best = int(i);
-    else if (runner_up < 0 || better(i, size_t(runner_up))) runner_up = int(i);
+    if (best < 0 || better(i, size_t(best)))
+      runner_up = best, best = int(i);
+    else if (runner_up < 0 || better(i, size_t(runner_up)))
+      runner_up = int(i);
   }
   bool separated = true;
   if (best >= 0 && runner_up >= 0 && !column.lo.empty()) {
@@ -149,8 +154,9 @@ std::string comparison_cell(const DatasetValues& v, const Column& column, size_t
   std::string cell = format_fixed(v.values[i][c], column.digits, "–");
   if (std::isfinite(v.values[i][c]) && std::isfinite(v.los[i][c]))
     cell += " [" + format_fixed(v.los[i][c], column.digits) + ", " + format_fixed(v.his[i][c], column.digits) + "]";
-  const bool is_best = b >= 0 && v.values.size() > 1 &&
-                       format_fixed(v.values[i][c], column.digits) == format_fixed(v.values[size_t(b)][c], column.digits);
+  const bool is_best =
+      b >= 0 && v.values.size() > 1 &&
+      format_fixed(v.values[i][c], column.digits) == format_fixed(v.values[size_t(b)][c], column.digits);
   if (column.lo.empty()) return is_best ? "**" + cell + "**" : cell;
   const bool tied = b >= 0 && v.values.size() > 1 && !separated && std::isfinite(v.los[i][c]) &&
                     std::isfinite(v.los[size_t(b)][c]) &&
@@ -160,7 +166,7 @@ std::string comparison_cell(const DatasetValues& v, const Column& column, size_t
 
 std::string dataset_table(const Comparison& g, const std::vector<Column>& columns, const std::string& d) {
   const std::string& split = g.split.at(d);
-  const std::string note = split == "tune"    ? " † (tune split: defaults were chosen on these frames; fitted numbers)"
+  const std::string note = split == "tune" ? " † (tune split: defaults were chosen on these frames; fitted numbers)"
                            : split == "mixed" ? " ‡ (mixed: frames from both splits; partly fitted numbers)"
                                               : "";
   std::string md = "\n### " + d + note + "\n\n";
@@ -196,7 +202,8 @@ std::string comparison_summary(const CsvTable& runs) {
   if (g.methods.size() < 2) return "";
   const std::vector<Column> columns = comparison_columns(g);
   std::string md = "## Comparison summary (medians over repeats; ms: thread time at " + std::to_string(g.lowest) +
-                   (g.lowest == 1 ? " thread" : " threads") + "; best in bold)\n\n"
+                   (g.lowest == 1 ? " thread" : " threads") +
+                   "; best in bold)\n\n"
                    "Columns with [95% interval] (ATE and RPE 1 s: moving-block bootstrap over the trajectory; pairs "
                    "ok: Wilson): the best is bold only when its interval does not overlap the runner-up's; otherwise "
                    "≈ marks every method whose interval overlaps the best's (a tie at this sample size). The other "
@@ -242,7 +249,8 @@ std::string split_summary(const CsvTable& runs) {
     const double sa = a.with_gt > 0 ? a.ok / a.with_gt : NAN, sb = b.with_gt > 0 ? b.ok / b.with_gt : NAN;
     t.row({m, std::to_string(a.ate_by_dataset.size()) + " / " + std::to_string(b.ate_by_dataset.size()),
            format_fixed(100 * ta, 2, "–"), format_fixed(100 * tb, 2, "–"), format_fixed(tb / ta, 2, "–"),
-           format_fixed(100 * sa, 1, "–") + "%", format_fixed(100 * sb, 1, "–") + "%", format_fixed(100 * (sb - sa), 1, "–")});
+           format_fixed(100 * sa, 1, "–") + "%", format_fixed(100 * sb, 1, "–") + "%",
+           format_fixed(100 * (sb - sa), 1, "–")});
   }
   if (!t.rows()) return "";
   return "## Tune split vs test split (experiments/splits.yaml)\n\n"
@@ -250,7 +258,8 @@ std::string split_summary(const CsvTable& runs) {
          "recordings and other scenes. ATE: the median over the split's datasets of each dataset's median RMSE over "
          "repeats and thread counts; success: pairs within the thresholds over all of the split's pairs. A ratio above "
          "1 is the generalisation gap: the method does worse on data its defaults never saw (datasets differ in "
-         "difficulty too, so read it beside the per-dataset tables).\n\n" + t.str();
+         "difficulty too, so read it beside the per-dataset tables).\n\n" +
+         t.str();
 }
 
 }  // namespace rgbd

@@ -62,9 +62,9 @@ std::string html_document(const std::string& title, const std::string& body, Pag
          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
          // No request leaves the page: images, styles and scripts come from the page itself or beside it.
          "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'self' 'unsafe-inline' data: blob:; "
-         "script-src 'self' 'unsafe-inline' 'wasm-unsafe-eval'; img-src 'self' data: blob:\">\n" + head + "<title>" +
-         html_escape(title) + "</title>\n<style>\n" + kPageCss + "\n</style>\n</head>\n<body>\n" + body +
-         "\n<script>\n" + script_text(script == PageScript::review ? kReviewJs : kTablesJs) +
+         "script-src 'self' 'unsafe-inline' 'wasm-unsafe-eval'; img-src 'self' data: blob:\">\n" +
+         head + "<title>" + html_escape(title) + "</title>\n<style>\n" + kPageCss + "\n</style>\n</head>\n<body>\n" +
+         body + "\n<script>\n" + script_text(script == PageScript::review ? kReviewJs : kTablesJs) +
          "\n</script>\n</body>\n</html>\n";
 }
 

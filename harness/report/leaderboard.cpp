@@ -28,7 +28,7 @@ std::vector<LeaderboardRow> leaderboard(const CsvTable& runs) {
     int lowest_threads = 1 << 30;
     std::map<int, std::vector<double>> fps;
     std::map<int, std::map<std::string, double>> total;  ///< threads -> repeat -> total_s
-    std::map<int, std::vector<double>> heap, child;       ///< threads -> per repeat
+    std::map<int, std::vector<double>> heap, child;      ///< threads -> per repeat
     std::vector<double> cached;
   };
   std::map<std::pair<std::string, std::string>, Acc> by;
@@ -106,7 +106,7 @@ static std::string fps_footnote(const std::vector<LeaderboardRow>& rows) {
     if (std::isfinite(r.load_cached)) cached += r.load_cached > 0.5, decoded += !(r.load_cached > 0.5);
   if (cached + decoded == 0) return "";  // a folder from before runs.csv said
   return std::string("* fps: frames / wall time, the load stage included; its frames ") +
-         (decoded == 0 ? "read from the frame cache (decoded once before the cells)"
+         (decoded == 0  ? "read from the frame cache (decoded once before the cells)"
           : cached == 0 ? "decoded inside the cells"
                         : "read from the frame cache where runs.csv's load_cached_fraction says so");
 }

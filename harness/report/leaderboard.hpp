@@ -1,8 +1,8 @@
 #pragma once
 // The main job's leaderboard: one line per method and dataset of a results folder, from
-// runs.csv alone, by dataset (runs.csv's order) and within it by ATE (best first; runs without an ATE last): ATE RMSE (with its 95% interval
-// where runs.csv has one), pairs within the success bounds, frames/s at each thread count, and the
-// speedup of the largest thread count over one thread by the CI gate's definition (paired_speedup,
+// runs.csv alone, by dataset (runs.csv's order) and within it by ATE (best first; runs without an ATE last): ATE RMSE
+// (with its 95% interval where runs.csv has one), pairs within the success bounds, frames/s at each thread count, and
+// the speedup of the largest thread count over one thread by the CI gate's definition (paired_speedup,
 // harness/metrics/uncertainty.hpp: the median of each repeat's own ratio, its 95% interval over the repeats
 // where at least 3 are paired; fixed seed).
 #include <map>
@@ -19,8 +19,8 @@ struct LeaderboardRow {
   double ate_m = 0;                   ///< NaN without an ATE
   double ate_lo_m = 0, ate_hi_m = 0;  ///< NaN without an interval
   int pairs_gt_ok = 0, pairs_with_gt = 0;
-  std::map<int, double> frames_per_s;  ///< by thread count, median over repeats
-  double speedup = 0;                  ///< NaN with one thread count only
+  std::map<int, double> frames_per_s;     ///< by thread count, median over repeats
+  double speedup = 0;                     ///< NaN with one thread count only
   double speedup_lo = 0, speedup_hi = 0;  ///< NaN with fewer than 3 paired repeats
   int speedup_threads = 0;
   /// Memory per method at the lowest thread count, medians over repeats (NaN where not recorded): the

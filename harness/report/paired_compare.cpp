@@ -15,9 +15,9 @@
 namespace rgbd {
 
 std::string paired_verdict(const std::string& a, const std::string& b, const PairedComparison& c) {
-  const std::string ci = "median difference " + format_fixed(c.median_difference, 3) + " " + c.unit + ", 95% interval [" +
-                         format_fixed(c.difference_ci.lo, 3) + ", " + format_fixed(c.difference_ci.hi, 3) + "], p = " +
-                         format_fixed(c.test.p_two_sided, 4);
+  const std::string ci = "median difference " + format_fixed(c.median_difference, 3) + " " + c.unit +
+                         ", 95% interval [" + format_fixed(c.difference_ci.lo, 3) + ", " +
+                         format_fixed(c.difference_ci.hi, 3) + "], p = " + format_fixed(c.test.p_two_sided, 4);
   if (!std::isfinite(c.difference_ci.lo)) return "too few pairs to compare (" + std::to_string(c.pairs) + ")";
   if (c.difference_ci.hi < 0) return a + "'s " + c.error + " error is lower than " + b + "'s (" + ci + ")";
   if (c.difference_ci.lo > 0) return b + "'s " + c.error + " error is lower than " + a + "'s (" + ci + ")";
@@ -100,14 +100,17 @@ std::vector<PairedComparison> compare_methods(const std::string& results_dir, co
 }
 
 std::string paired_markdown(const std::string& a, const std::string& b, const std::vector<PairedComparison>& cs) {
-  std::string md = "# " + a + " vs " + b + ": paired per-pair errors\n\n"
+  std::string md = "# " + a + " vs " + b +
+                   ": paired per-pair errors\n\n"
                    "The same frame pairs of both methods (serial run, first repeat), judged against ground truth. "
-                   "Difference = " + a + " - " + b + " per pair; its median's 95% interval is a moving-block "
+                   "Difference = " +
+                   a + " - " + b +
+                   " per pair; its median's 95% interval is a moving-block "
                    "bootstrap over the sequence (blocks of about 1 s of pairs); p is the two-sided Wilcoxon "
                    "signed-rank test (exact below 26 pairs without ties). Pairs that one method failed are "
                    "counted, not compared.\n\n";
-  MarkdownTable t({"dataset", "error", "pairs", "median " + a, "median " + b, "median difference", "95% interval", "W+ / W-",
-                   "p", "failed: only " + a + " / only " + b + " / both"},
+  MarkdownTable t({"dataset", "error", "pairs", "median " + a, "median " + b, "median difference", "95% interval",
+                   "W+ / W-", "p", "failed: only " + a + " / only " + b + " / both"},
                   "llrrrrllrl");
   for (const auto& c : cs)
     t.row({c.dataset, c.error + " [" + c.unit + "]", std::to_string(c.pairs), format_fixed(c.median_a, 3, "–"),
@@ -115,7 +118,8 @@ std::string paired_markdown(const std::string& a, const std::string& b, const st
            "[" + format_fixed(c.difference_ci.lo, 3, "–") + ", " + format_fixed(c.difference_ci.hi, 3, "–") + "]",
            format_fixed(c.test.w_plus, 1) + " / " + format_fixed(c.test.w_minus, 1),
            format_fixed(c.test.p_two_sided, 4) + (c.test.exact ? " (exact)" : ""),
-           std::to_string(c.only_a_failed) + " / " + std::to_string(c.only_b_failed) + " / " + std::to_string(c.both_failed)});
+           std::to_string(c.only_a_failed) + " / " + std::to_string(c.only_b_failed) + " / " +
+               std::to_string(c.both_failed)});
   md += t.str() + "\n";
   for (const auto& c : cs) md += "- " + c.dataset + ": " + c.verdict + ".\n";
   return md;

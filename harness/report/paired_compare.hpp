@@ -14,7 +14,7 @@ namespace rgbd {
 struct PairedComparison {
   std::string dataset, error;  ///< error: "translation" or "rotation"
   std::string unit;
-  size_t pairs = 0;            ///< compared: both methods estimated it and it has ground truth
+  size_t pairs = 0;  ///< compared: both methods estimated it and it has ground truth
   size_t only_a_failed = 0, only_b_failed = 0, both_failed = 0;
   double median_a = 0, median_b = 0, median_difference = 0;
   Interval difference_ci;

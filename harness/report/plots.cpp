@@ -11,8 +11,8 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
-#include "harness/metrics/ate.hpp"
 #include "harness/io/csv.hpp"
+#include "harness/metrics/ate.hpp"
 #include "harness/results/result_maps.hpp"
 
 #ifndef RGBD_BENCH_SOURCE_DIR
@@ -70,8 +70,8 @@ size_t write_trajectory_errors(const std::string& results_dir, const std::map<st
         if (estimate.size() < 2) return;  // a failed run: nothing to draw
         const AteResult ate = compute_ate(seq.groundtruth, estimate);
         auto position_at = [](const Trajectory& t, double stamp) {
-          const auto it = std::lower_bound(t.begin(), t.end(), stamp,
-                                           [](const StampedPose& p, double s) { return p.stamp < s; });
+          const auto it =
+              std::lower_bound(t.begin(), t.end(), stamp, [](const StampedPose& p, double s) { return p.stamp < s; });
           return Eigen::Vector3d(it->pose.translation());
         };
         const double t0 = ate.matches.front().second;
@@ -79,7 +79,8 @@ size_t write_trajectory_errors(const std::string& results_dir, const std::map<st
           const auto [gt_stamp, est_stamp] = ate.matches[i];
           const Eigen::Vector3d g = position_at(seq.groundtruth, gt_stamp);
           const Eigen::Vector3d e = ate.rotation * position_at(estimate, est_stamp) + ate.translation;
-          csv += run.method + "," + run.dataset + "," + format_fixed(est_stamp, 6) + "," + format_fixed(est_stamp - t0, 4);
+          csv +=
+              run.method + "," + run.dataset + "," + format_fixed(est_stamp, 6) + "," + format_fixed(est_stamp - t0, 4);
           for (const auto* v : {&g, &e})
             for (int k = 0; k < 3; ++k) csv += "," + format_fixed((*v)[k], 5);
           csv += "," + format_fixed(ate.errors[i], 6) + "\n";
@@ -140,7 +141,8 @@ PlotOutcome draw_plots(const std::string& results_dir, const std::map<std::strin
     write_trajectory_errors(results_dir, datasets);
     write_pair_error_medians(results_dir);
     const std::string python = env_or("RGBD_BENCH_PYTHON", "/usr/bin/python3");
-    const std::string script = env_or("RGBD_BENCH_PLOT_SCRIPT", std::string(RGBD_BENCH_SOURCE_DIR) + "/scripts/plot_results.py");
+    const std::string script =
+        env_or("RGBD_BENCH_PLOT_SCRIPT", std::string(RGBD_BENCH_SOURCE_DIR) + "/scripts/plot_results.py");
     if (!fs::exists(script)) throw InputError(script + ": plotting script not found (set RGBD_BENCH_PLOT_SCRIPT)");
     const fs::path log = plots / "plot.log";
     const std::string cmd = shell_quote(python) + " " + shell_quote(script) + " " + shell_quote(results_dir) + " > " +

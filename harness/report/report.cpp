@@ -14,12 +14,12 @@
 #include "harness/io/csv.hpp"
 #include "harness/io/markdown_table.hpp"
 #include "harness/metrics/uncertainty.hpp"
+#include "harness/report/comparison.hpp"
 #include "harness/report/mesh_report.hpp"
 #include "harness/report/plots.hpp"
 #include "harness/results/published.hpp"
 #include "harness/results/result_maps.hpp"
 #include "harness/results/splits.hpp"
-#include "harness/report/comparison.hpp"
 
 namespace rgbd {
 namespace {
@@ -38,7 +38,7 @@ struct ReportData {
   std::vector<Group> groups;
   std::vector<const std::vector<std::string>*> failed;
   std::map<std::string, std::string> split;  ///< dataset -> "tune" / "mixed" / "test" (experiments/splits.yaml)
-  std::string tune_note;  ///< the marks' footnotes, "" when no dataset is (partly) tuned on
+  std::string tune_note;                     ///< the marks' footnotes, "" when no dataset is (partly) tuned on
 
   std::string col(const std::vector<std::string>& row, const std::string& name) const {
     const int c = runs.column(name);
@@ -62,7 +62,8 @@ struct ReportData {
     std::vector<double> s, p;
     for (auto* a : serial.rows)
       for (auto* b : parallel.rows)
-        if (col(*a, "repeat") == col(*b, "repeat")) s.push_back(parse_number(col(*a, name))), p.push_back(parse_number(col(*b, name)));
+        if (col(*a, "repeat") == col(*b, "repeat"))
+          s.push_back(parse_number(col(*a, name))), p.push_back(parse_number(col(*b, name)));
     return paired_speedup(s, p, 1);
   }
   /// The median over repeats of the sum of the columns starting with `prefix` (stage times).
@@ -187,7 +188,8 @@ std::string global_step_section(const ReportData& d) {
   return "\n## Global step (ATE of the chained pairs before, of the method's final poses after)\n\n"
          "The global step (`optimise()`: a pose graph, or frame-to-map building) runs once per sequence on one "
          "thread, after the per-frame and per-pair steps that run in parallel; its time is in total [s] and "
-         "below, not in ms / frame or ms / pair.\n\n" + t.str() + d.tune_note;
+         "below, not in ms / frame or ms / pair.\n\n" +
+         t.str() + d.tune_note;
 }
 
 /// Speedup = serial wall time / parallel wall time of the same method and dataset, same process; ""
@@ -204,15 +206,19 @@ std::string speedup_section(const ReportData& d) {
     if (serial == d.groups.end()) continue;
     const double t1 = d.med(*serial, "total_s"), tn = d.med(g, "total_s");
     const PairedSpeedup s = d.paired(*serial, g, "total_s");
-    const std::string interval = std::isfinite(s.interval.lo) ? " [" + format_cell(s.interval.lo, 2) + ", " + format_cell(s.interval.hi, 2) + "]" : "";
+    const std::string interval = std::isfinite(s.interval.lo)
+                                     ? " [" + format_cell(s.interval.lo, 2) + ", " + format_cell(s.interval.hi, 2) + "]"
+                                     : "";
     t.row({g.method, g.dataset, std::to_string(g.threads), format_cell(t1, 2), format_cell(tn, 2),
            format_cell(s.value, 2) + interval, format_cell(100 * s.value / g.threads, 0) + "%",
-           format_cell(d.paired(*serial, g, "frame_phase_s").value, 2), format_cell(d.paired(*serial, g, "pair_phase_s").value, 2)});
+           format_cell(d.paired(*serial, g, "frame_phase_s").value, 2),
+           format_cell(d.paired(*serial, g, "pair_phase_s").value, 2)});
   }
   if (!t.rows()) return "";
   return "\n## Parallel speedup (serial / parallel wall time, same process)\n\nSpeedup: the median over the repeats of "
          "each repeat's own serial / parallel ratio (the CI gate's definition), with its 95% interval over the repeats "
-         "where at least 3 are paired; serial and parallel [s]: medians of the repeats.\n\n" + t.str();
+         "where at least 3 are paired; serial and parallel [s]: medians of the repeats.\n\n" +
+         t.str();
 }
 
 /// Failed runs, failed frames and pairs, and the notes of runs that finished.
@@ -220,16 +226,18 @@ std::string failures_section(const ReportData& d) {
   std::string md = "\n## Failures\n\n";
   size_t failures = 0;
   for (auto* r : d.failed) {
-    md += "- run " + d.col(*r, "method") + " on " + d.col(*r, "dataset") + " (t" + d.col(*r, "threads") + " r" + d.col(*r, "repeat") +
-          ") " + d.col(*r, "status") + ": " + d.col(*r, "note") + "\n";
+    md += "- run " + d.col(*r, "method") + " on " + d.col(*r, "dataset") + " (t" + d.col(*r, "threads") + " r" +
+          d.col(*r, "repeat") + ") " + d.col(*r, "status") + ": " + d.col(*r, "note") + "\n";
     ++failures;
   }
   for (const auto& g : d.groups) {
     const double bad = d.med(g, "frames_failed");
-    if (bad > 0) md += "- " + g.method + " on " + g.dataset + ": " + format_cell(bad, 0) + " frame(s) failed (see frames.csv)\n";
+    if (bad > 0)
+      md += "- " + g.method + " on " + g.dataset + ": " + format_cell(bad, 0) + " frame(s) failed (see frames.csv)\n";
     const double pairs = d.med(g, "pairs"), ok = d.med(g, "pairs_method_ok");
     if (pairs > ok)
-      md += "- " + g.method + " on " + g.dataset + ": " + format_cell(pairs - ok, 0) + " pair(s) failed in the method (see pairs.csv)\n";
+      md += "- " + g.method + " on " + g.dataset + ": " + format_cell(pairs - ok, 0) +
+            " pair(s) failed in the method (see pairs.csv)\n";
     failures += (bad > 0) + (pairs > ok);
   }
   for (const auto& row : d.runs.rows)

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #include "harness/core/error.hpp"
 #include "harness/method/method_key.hpp"
@@ -42,8 +42,9 @@ DatasetSpec parse_dataset(const YAML::Node& d, const std::string& where, const s
   } else {
     const YAML::Node s = d["synthetic"];
     const std::string sw = where + ".synthetic";
-    check_keys(s, sw, {"scene", "sensor", "kinect", "trajectory", "frames", "fps", "seed", "lighting", "noise", "boxes",
-                       "free_boxes", "landmarks", "landmark_height"});
+    check_keys(s, sw,
+               {"scene", "sensor", "kinect", "trajectory", "frames", "fps", "seed", "lighting", "noise", "boxes",
+                "free_boxes", "landmarks", "landmark_height"});
     synth::SequenceConfig c;
     c.scene = get<std::string>(s, "scene", sw, c.scene);
     c.sensor = get<std::string>(s, "sensor", sw, c.sensor);
@@ -177,8 +178,8 @@ PairwiseSettings parse_pairwise(const YAML::Node& pw, const std::string& w) {
     for (size_t i = 0; i < pw["magnitudes"].size(); ++i) {
       const std::string mw = w + ".magnitudes[" + std::to_string(i) + "]";
       check_keys(pw["magnitudes"][i], mw, {"trans_m", "rot_deg"});
-      s.magnitudes.push_back({get<double>(pw["magnitudes"][i], "trans_m", mw, 0.0),
-                              get<double>(pw["magnitudes"][i], "rot_deg", mw, 0.0)});
+      s.magnitudes.push_back(
+          {get<double>(pw["magnitudes"][i], "trans_m", mw, 0.0), get<double>(pw["magnitudes"][i], "rot_deg", mw, 0.0)});
       if (s.magnitudes.back().trans_m < 0 || s.magnitudes.back().rot_deg < 0)
         throw ConfigError(mw + ": magnitudes must be >= 0");
     }
@@ -228,8 +229,9 @@ Experiment parse_experiment_node(const std::string& yaml_text, const std::string
   } catch (const YAML::Exception& e) {
     throw ConfigError(origin + ": not valid YAML: " + e.what());
   }
-  std::vector<std::string> sections = {"name", "seed", "cell_timeout_s", "frame_cache", "threads", "repeats", "success",
-                                       "allocator", "pairwise", "published", "profiles", "datasets", "methods"};
+  std::vector<std::string> sections = {"name",     "seed",     "cell_timeout_s", "frame_cache", "threads",
+                                       "repeats",  "success",  "allocator",      "pairwise",    "published",
+                                       "profiles", "datasets", "methods"};
   sections.insert(sections.end(), cell_step_sections().begin(), cell_step_sections().end());
   check_keys(root, origin, sections);
   Experiment ex;
@@ -244,7 +246,7 @@ Experiment parse_experiment_node(const std::string& yaml_text, const std::string
   if (ex.repeats < 1) throw ConfigError(origin + ": 'repeats' must be >= 1");
   if (root["threads"]) {
     ex.threads = root["threads"].IsSequence() ? get<std::vector<int>>(root, "threads", origin, {})
-                                               : std::vector<int>{get<int>(root, "threads", origin, 1)};
+                                              : std::vector<int>{get<int>(root, "threads", origin, 1)};
     for (int t : ex.threads)
       if (t < 1) throw ConfigError(origin + ": thread counts must be >= 1");
   }
@@ -258,8 +260,10 @@ Experiment parse_experiment_node(const std::string& yaml_text, const std::string
   if (root["allocator"]) {
     const std::string w = origin + ".allocator";
     check_keys(root["allocator"], w, {"trim_threshold", "mmap_threshold"});
-    if (root["allocator"]["trim_threshold"]) ex.allocator.trim_threshold = get<long>(root["allocator"], "trim_threshold", w, 0);
-    if (root["allocator"]["mmap_threshold"]) ex.allocator.mmap_threshold = get<long>(root["allocator"], "mmap_threshold", w, 0);
+    if (root["allocator"]["trim_threshold"])
+      ex.allocator.trim_threshold = get<long>(root["allocator"], "trim_threshold", w, 0);
+    if (root["allocator"]["mmap_threshold"])
+      ex.allocator.mmap_threshold = get<long>(root["allocator"], "mmap_threshold", w, 0);
   }
   for (const std::string& step : cell_step_sections())  // the step parses its section (cell_step.hpp)
     if (root[step]) ex.step_sections.push_back({step, YAML::Dump(root[step])});
@@ -271,8 +275,8 @@ Experiment parse_experiment_node(const std::string& yaml_text, const std::string
   if (!root["methods"] || !root["methods"].IsSequence() || root["methods"].size() == 0)
     throw ConfigError(origin + ": 'methods' must be a non-empty list");
   for (size_t i = 0; i < root["datasets"].size(); ++i)
-    ex.datasets.push_back(parse_dataset(root["datasets"][i], origin + ".datasets[" + std::to_string(i) + "]",
-                                        data_root, synthetic_dir));
+    ex.datasets.push_back(
+        parse_dataset(root["datasets"][i], origin + ".datasets[" + std::to_string(i) + "]", data_root, synthetic_dir));
   for (size_t i = 0; i < root["methods"].size(); ++i)
     for (MethodSpec& spec : parse_method_entry(root["methods"][i], origin + ".methods[" + std::to_string(i) + "]"))
       ex.methods.push_back(std::move(spec));
@@ -324,16 +328,20 @@ void apply_profile(Experiment& ex, const std::string& name) {
     for (const auto& n : names)
       if (std::none_of(items.begin(), items.end(), [&](const auto& i) { return name_of(i) == n; }))
         throw ConfigError(ex.name + ".profiles." + name + ": no " + what + " named '" + n + "'");
-    items.erase(std::remove_if(items.begin(), items.end(),
-                               [&](const auto& i) { return std::find(names.begin(), names.end(), name_of(i)) == names.end(); }),
-                items.end());
+    items.erase(
+        std::remove_if(items.begin(), items.end(),
+                       [&](const auto& i) { return std::find(names.begin(), names.end(), name_of(i)) == names.end(); }),
+        items.end());
   };
-  keep(ex.datasets, q.datasets, [](const DatasetSpec& d) { return d.name; }, "dataset");
-  keep(ex.methods, q.methods, [](const MethodSpec& m) { return m.label; }, "method (label)");
+  keep(
+      ex.datasets, q.datasets, [](const DatasetSpec& d) { return d.name; }, "dataset");
+  keep(
+      ex.methods, q.methods, [](const MethodSpec& m) { return m.label; }, "method (label)");
   if (q.repeats > 0) ex.repeats = q.repeats;
   if (!q.threads.empty()) ex.threads = q.threads;
   if (q.max_frames > 0)
-    for (auto& d : ex.datasets) d.options.last = std::min(d.options.last, d.options.first + q.max_frames * d.options.stride);
+    for (auto& d : ex.datasets)
+      d.options.last = std::min(d.options.last, d.options.first + q.max_frames * d.options.stride);
 }
 
 void place_synthetic_data(Experiment& ex, const std::string& synthetic_dir) {
@@ -368,8 +376,9 @@ Experiment single_run_experiment(const SingleRun& run) {
   if (run.stride == 0) throw ConfigError("command line: 'stride' must be >= 1");
   d.options.stride = run.stride;
   if (!run.frames.empty()) parse_frame_range(run.frames, d.options);
-  std::string yaml = "name: " + ex.name + "\nseed: " + std::to_string(run.seed) + "\ndatasets:\n  - path: " +
-                     quoted(run.dataset) + "\n    stride: " + std::to_string(run.stride) + "\n";
+  std::string yaml = "name: " + ex.name + "\nseed: " + std::to_string(run.seed) +
+                     "\ndatasets:\n  - path: " + quoted(run.dataset) + "\n    stride: " + std::to_string(run.stride) +
+                     "\n";
   if (!run.frames.empty()) yaml += "    frames: " + quoted(run.frames) + "\n";
   yaml += "methods:\n  - method: " + quoted(run.method) + "\n";
   if (!m.params.empty()) yaml += "    params:\n";

@@ -56,9 +56,9 @@ struct PairwiseSettings {
   struct Magnitude {
     double trans_m = 0, rot_deg = 0;
   };
-  size_t pairs = 20;   ///< per dataset
-  size_t gap = 1;      ///< source = target + gap (dataset frames, after stride)
-  int draws = 3;       ///< perturbations per pair and magnitude
+  size_t pairs = 20;  ///< per dataset
+  size_t gap = 1;     ///< source = target + gap (dataset frames, after stride)
+  int draws = 3;      ///< perturbations per pair and magnitude
   std::vector<Magnitude> magnitudes{{0, 0}, {0.05, 2}, {0.10, 5}, {0.20, 10}};
 };
 
@@ -66,7 +66,7 @@ struct PairwiseSettings {
 /// few minutes, `--quick`) or `reproduce` (the share `scripts/reproduce.py` runs within its 30 minutes).
 /// Empty fields keep the full experiment's value.
 struct Profile {
-  int repeats = 0;                    ///< 0: unchanged
+  int repeats = 0;  ///< 0: unchanged
   std::vector<int> threads;
   std::vector<std::string> datasets;  ///< names kept
   std::vector<std::string> methods;   ///< labels kept

@@ -134,29 +134,36 @@ const TableSchema& mesher_comparison_schema() {
 std::string mesh_index_markdown() {
   MarkdownTable t({"key", "holds"}, "ll");
   t.row({"`format`, `version`", "`" + std::string(kMeshIndexFormat) + "`, " + std::to_string(kMeshIndexVersion)});
-  t.row({"`frame`", "every mesh, point map and trajectory is in its dataset's ground-truth world frame; a method's "
-                    "estimate is placed by GT_0 EST_0^-1 (its `anchor`, 4 x 4, rows)"});
+  t.row({"`frame`",
+         "every mesh, point map and trajectory is in its dataset's ground-truth world frame; a method's "
+         "estimate is placed by GT_0 EST_0^-1 (its `anchor`, 4 x 4, rows)"});
   t.row({"`paths`", "every path is from the results folder (the folder that holds meshes/)"});
-  t.row({"`error`", "how per-vertex errors are stored: a float32 PLY vertex property `error_m`, each vertex's "
-                    "distance (m) to the nearest point of its mesh's reference"});
-  t.row({"`settings`", "what the review declared: meshers, sampling densities, bootstrap blocks and resamples, "
-                       "thresholds, the heatmap's top, the TSDF's voxel, truncation and depth cut, the map step's"});
+  t.row({"`error`",
+         "how per-vertex errors are stored: a float32 PLY vertex property `error_m`, each vertex's "
+         "distance (m) to the nearest point of its mesh's reference"});
+  t.row({"`settings`",
+         "what the review declared: meshers, sampling densities, bootstrap blocks and resamples, "
+         "thresholds, the heatmap's top, the TSDF's voxel, truncation and depth cut, the map step's"});
   t.row({"`datasets`", "{NAME: DATASET}"});
-  t.row({"DATASET", "`heatmap` {`lo_m`, `hi_m`, `colormap`}: one colour scale per dataset, OpenCV's turbo, farther "
-                    "saturates; `views` [{`name`, `eye`, `target`, `up`, `fov_y_deg`, `width`, `height`, "
-                    "`z_near`}]: the shared cameras (pinhole, principal point at the centre; geometry nearer than "
-                    "`z_near` along the view is clipped); `references` [REFERENCE]; `methods` {METHOD: MAP}; "
-                    "`true_surface` {`points`} (synthetic scenes) or null, `true_surface_note`; `pictures` "
-                    "{`shaded`, `error`, `slice`}; `slice` {`height_m`, `thickness_m`}; `timing` {`reference_s`, "
-                    "`true_surface_s`}"});
-  t.row({"REFERENCE", "`label`; `points` (the every-frame reference's point map, PLY); `frames`; `meshes` {ALGORITHM: "
-                      "MESH}; `trajectory` (the true poses of its frames, TUM)"});
-  t.row({"MAP", "`map` (the method's map, placed, PLY); `reference_points` (its frames with their true poses, PLY); "
-                "`frames`; `anchor`; `note`; `meshes` {ALGORITHM: MESH}; `reference_meshes` {ALGORITHM: MESH} (its "
-                "reference meshed); `trajectory` (the estimate, placed, TUM); `groundtruth` (the true pose at each "
-                "of its stamps, TUM)"});
-  t.row({"MESH", "`{\"ply\": PATH, \"error\": {\"property\": \"error_m\"} or null, \"status\": \"ok\" or \"failed\", "
-                 "\"note\": TEXT}`"});
+  t.row({"DATASET",
+         "`heatmap` {`lo_m`, `hi_m`, `colormap`}: one colour scale per dataset, OpenCV's turbo, farther "
+         "saturates; `views` [{`name`, `eye`, `target`, `up`, `fov_y_deg`, `width`, `height`, "
+         "`z_near`}]: the shared cameras (pinhole, principal point at the centre; geometry nearer than "
+         "`z_near` along the view is clipped); `references` [REFERENCE]; `methods` {METHOD: MAP}; "
+         "`true_surface` {`points`} (synthetic scenes) or null, `true_surface_note`; `pictures` "
+         "{`shaded`, `error`, `slice`}; `slice` {`height_m`, `thickness_m`}; `timing` {`reference_s`, "
+         "`true_surface_s`}"});
+  t.row({"REFERENCE",
+         "`label`; `points` (the every-frame reference's point map, PLY); `frames`; `meshes` {ALGORITHM: "
+         "MESH}; `trajectory` (the true poses of its frames, TUM)"});
+  t.row({"MAP",
+         "`map` (the method's map, placed, PLY); `reference_points` (its frames with their true poses, PLY); "
+         "`frames`; `anchor`; `note`; `meshes` {ALGORITHM: MESH}; `reference_meshes` {ALGORITHM: MESH} (its "
+         "reference meshed); `trajectory` (the estimate, placed, TUM); `groundtruth` (the true pose at each "
+         "of its stamps, TUM)"});
+  t.row({"MESH",
+         "`{\"ply\": PATH, \"error\": {\"property\": \"error_m\"} or null, \"status\": \"ok\" or \"failed\", "
+         "\"note\": TEXT}`"});
   return "\n## meshes/index.json\n\nWritten by `rgbd-bench mesh` beside mesh_stats.csv (apps/analysis/mesh_index.cpp). "
          "The PLYs and trajectories are written where the command runs and are not committed: a committed "
          "results/meshes holds the index, the tables and the pictures.\n\n" +

@@ -16,10 +16,10 @@
 #include <fstream>
 #include <thread>
 
+#include <yaml-cpp/yaml.h>
 #include <Eigen/Core>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/core/version.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "harness/core/eigen_kernels.hpp"
 #include "harness/io/command.hpp"
@@ -45,14 +45,18 @@ nlohmann::json cpu_description() {
   auto value = [&] { return line.substr(line.find(':') + 2); };
   while (std::getline(in, line)) {
     if (line.empty()) break;  // the end of the first processor's block
-    if (line.rfind("model name", 0) == 0) j["model"] = value();
-    else if (line.rfind("cpu family", 0) == 0) j["family"] = value();
-    else if (line.rfind("model\t", 0) == 0) j["model_number"] = value();
+    if (line.rfind("model name", 0) == 0)
+      j["model"] = value();
+    else if (line.rfind("cpu family", 0) == 0)
+      j["family"] = value();
+    else if (line.rfind("model\t", 0) == 0)
+      j["model_number"] = value();
     else if (line.rfind("flags", 0) == 0) {
       std::string simd;
       const std::string flags = " " + value() + " ";
       for (const char* f : {"sse4_2", "avx", "avx2", "fma", "avx512f", "avx512bw", "avx512vl"})
-        if (flags.find(std::string(" ") + f + " ") != std::string::npos) simd += (simd.empty() ? "" : " ") + std::string(f);
+        if (flags.find(std::string(" ") + f + " ") != std::string::npos)
+          simd += (simd.empty() ? "" : " ") + std::string(f);
       j["simd"] = simd;
       j["flags"] = value();  // all of them: two parts with the same SIMD list still differ in their extensions
     }
@@ -98,9 +102,12 @@ nlohmann::json apply_allocator_settings(const AllocatorSettings& s) {
   if (s.trim_threshold) mallopt(M_TRIM_THRESHOLD, int(*s.trim_threshold));
   if (s.mmap_threshold) mallopt(M_MMAP_THRESHOLD, int(*s.mmap_threshold));
   j["allocator"] = "glibc malloc";
-  j["trim_threshold"] = s.trim_threshold ? nlohmann::json(*s.trim_threshold) : nlohmann::json("glibc default (dynamic)");
-  j["mmap_threshold"] = s.mmap_threshold ? nlohmann::json(*s.mmap_threshold) : nlohmann::json("glibc default (dynamic)");
-  for (const char* e : {"MALLOC_TRIM_THRESHOLD_", "MALLOC_MMAP_THRESHOLD_", "MALLOC_ARENA_MAX", "GLIBC_TUNABLES", "LD_PRELOAD"})
+  j["trim_threshold"] =
+      s.trim_threshold ? nlohmann::json(*s.trim_threshold) : nlohmann::json("glibc default (dynamic)");
+  j["mmap_threshold"] =
+      s.mmap_threshold ? nlohmann::json(*s.mmap_threshold) : nlohmann::json("glibc default (dynamic)");
+  for (const char* e :
+       {"MALLOC_TRIM_THRESHOLD_", "MALLOC_MMAP_THRESHOLD_", "MALLOC_ARENA_MAX", "GLIBC_TUNABLES", "LD_PRELOAD"})
     j["env"][e] = env_or_empty(e);
   j["note"] = "every method of an experiment runs in the same process under these settings";
   return j;
@@ -115,8 +122,10 @@ nlohmann::json build_metadata(const Experiment& ex, const nlohmann::json& alloca
   m["git"]["revision"] = command_line_output("git -C '" + src + "' rev-parse HEAD 2>/dev/null");
   // Uncommitted changes outside the committed reference results: a reproduction run rewrites results/ and
   // paper/REPRODUCTION.md as it goes, which says nothing about the code that ran.
-  m["git"]["dirty"] = !command_line_output("git -C '" + src + "' status --porcelain --untracked-files=no -- . ':(exclude)results' "
-                                   "':(exclude)paper/REPRODUCTION.md' 2>/dev/null").empty();
+  m["git"]["dirty"] = !command_line_output("git -C '" + src +
+                                           "' status --porcelain --untracked-files=no -- . ':(exclude)results' "
+                                           "':(exclude)paper/REPRODUCTION.md' 2>/dev/null")
+                           .empty();
   m["git"]["dirty_ignores"] = "results/, paper/REPRODUCTION.md";
   m["compiler"] = std::string(__VERSION__);
 #ifdef NDEBUG
@@ -131,9 +140,10 @@ nlohmann::json build_metadata(const Experiment& ex, const nlohmann::json& alloca
   m["libraries"]["nlohmann_json"] = std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
                                     std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
                                     std::to_string(NLOHMANN_JSON_VERSION_PATCH);
-  m["libraries"]["debian_packages"] =
-      command_line_output("dpkg-query -W -f='${Package}=${Version} ' libopencv-dev libpcl-dev libopen3d-dev libcgal-dev libembree-dev libassimp-dev "
-                  "libeigen3-dev libyaml-cpp-dev 2>/dev/null");
+  m["libraries"]["debian_packages"] = command_line_output(
+      "dpkg-query -W -f='${Package}=${Version} ' libopencv-dev libpcl-dev libopen3d-dev libcgal-dev libembree-dev "
+      "libassimp-dev "
+      "libeigen3-dev libyaml-cpp-dev 2>/dev/null");
   m["cpu"] = cpu_description();
   m["cpu"]["hardware_threads"] = std::thread::hardware_concurrency();
   m["numeric_environment"] = numeric_environment();

@@ -18,7 +18,7 @@ namespace {
 /// run name "METHOD__DATASET__tT_rR" + ext in dir/sub: the first repeat with the fewest threads per
 /// method and dataset, by dataset then method.
 std::vector<std::pair<std::pair<std::string, std::string>, std::string>> first_serial_runs(const fs::path& folder,
-                                                                                          const std::string& ext) {
+                                                                                           const std::string& ext) {
   const std::regex name(R"((.+)__(.+)__t(\d+)_r(\d+))");
   std::map<std::pair<std::string, std::string>, std::pair<std::pair<int, int>, std::string>> best;  // -> order, stem
   if (!fs::is_directory(folder)) return {};

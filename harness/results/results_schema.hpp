@@ -22,18 +22,18 @@ namespace rgbd {
 inline constexpr int kResultsSchemaVersion = 2;
 
 struct ColumnSpec {
-  std::string name;        ///< exact name, or a family prefix ending in '.' (count.NAME: one column per name)
-  std::string type;        ///< text, int, real, flag (0/1)
-  std::string unit;        ///< "" when it has none
-  bool deterministic;      ///< true: the same config gives the same value on any machine (accuracy, counts)
+  std::string name;    ///< exact name, or a family prefix ending in '.' (count.NAME: one column per name)
+  std::string type;    ///< text, int, real, flag (0/1)
+  std::string unit;    ///< "" when it has none
+  bool deterministic;  ///< true: the same config gives the same value on any machine (accuracy, counts)
   std::string definition;
-  std::string filled_by;   ///< the code that writes it
+  std::string filled_by;  ///< the code that writes it
 };
 
 struct TableSchema {
-  std::string file;                    ///< runs.csv, pairs.csv, frames.csv
+  std::string file;  ///< runs.csv, pairs.csv, frames.csv
   std::vector<ColumnSpec> columns;
-  std::vector<std::string> required;   ///< in every row, a failed run's included
+  std::vector<std::string> required;  ///< in every row, a failed run's included
 };
 
 const TableSchema& runs_schema();

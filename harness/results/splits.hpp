@@ -13,10 +13,10 @@
 namespace rgbd {
 
 struct SplitEntry {
-  std::string data;                                      ///< data-root-relative folder; "" for synthetic seeds
-  size_t first = 0, last = static_cast<size_t>(-1);      ///< frame range [first, last)
-  std::optional<std::pair<uint64_t, uint64_t>> seeds;    ///< synthetic seeds [from, to)
-  std::string recording;                                 ///< the recording the folder is cut from ("": data)
+  std::string data;                                    ///< data-root-relative folder; "" for synthetic seeds
+  size_t first = 0, last = static_cast<size_t>(-1);    ///< frame range [first, last)
+  std::optional<std::pair<uint64_t, uint64_t>> seeds;  ///< synthetic seeds [from, to)
+  std::string recording;                               ///< the recording the folder is cut from ("": data)
 };
 
 struct Splits {

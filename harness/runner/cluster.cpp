@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "harness/core/error.hpp"
-#include "harness/io/command.hpp"
 #include "harness/io/atomic_file.hpp"
+#include "harness/io/command.hpp"
 #include "harness/results/splits.hpp"
 
 namespace rgbd {
@@ -38,20 +38,30 @@ nlohmann::json plan_description(const Experiment& ex, const ExperimentFlags& fla
   nlohmann::json datasets = nlohmann::json::array(), methods = nlohmann::json::array(), cells = nlohmann::json::array();
   for (const auto& d : ex.datasets) {
     const bool to_end = d.options.last == static_cast<size_t>(-1);
-    datasets.push_back({{"name", d.name}, {"path", d.path}, {"synthetic", bool(d.synthetic)},
-                        {"first", d.options.first}, {"last", to_end ? nlohmann::json(nullptr) : nlohmann::json(d.options.last)},
-                        {"stride", d.options.stride}, {"split", dataset_split(d)}});
+    datasets.push_back({{"name", d.name},
+                        {"path", d.path},
+                        {"synthetic", bool(d.synthetic)},
+                        {"first", d.options.first},
+                        {"last", to_end ? nlohmann::json(nullptr) : nlohmann::json(d.options.last)},
+                        {"stride", d.options.stride},
+                        {"split", dataset_split(d)}});
   }
   for (const auto& m : ex.methods) {
-    nlohmann::json sweep = m.sweep.parameter.empty() ? nlohmann::json(nullptr)
-                                                     : nlohmann::json{{"of", m.sweep.of}, {"parameter", m.sweep.parameter},
-                                                                      {"value", m.sweep.value}};
+    nlohmann::json sweep =
+        m.sweep.parameter.empty()
+            ? nlohmann::json(nullptr)
+            : nlohmann::json{{"of", m.sweep.of}, {"parameter", m.sweep.parameter}, {"value", m.sweep.value}};
     methods.push_back({{"label", m.label}, {"key", m.key}, {"params", m.params}, {"sweep", sweep}});
   }
   const auto threads = effective_threads(ex, flags);
   for (const auto& c : plan_cells(ex, threads))
-    cells.push_back({{"index", c.index}, {"id", c.id()}, {"method", c.key.method}, {"dataset", c.key.dataset},
-                     {"threads", c.key.threads}, {"repeat", c.key.repeat}, {"split", c.key.split}});
+    cells.push_back({{"index", c.index},
+                     {"id", c.id()},
+                     {"method", c.key.method},
+                     {"dataset", c.key.dataset},
+                     {"threads", c.key.threads},
+                     {"repeat", c.key.repeat},
+                     {"split", c.key.split}});
   nlohmann::json profiles = nlohmann::json::array();
   for (const auto& [name, _] : ex.profiles) profiles.push_back(name);
   return {{"name", ex.name},
@@ -60,8 +70,10 @@ nlohmann::json plan_description(const Experiment& ex, const ExperimentFlags& fla
           {"repeats", ex.repeats},
           {"threads", threads},
           {"cell_timeout_s", ex.cell_timeout_s},
-          {"success", {{"max_trans_cm", ex.success.max_trans_cm}, {"max_rot_deg", ex.success.max_rot_deg},
-                       {"outlier_cm", ex.success.outlier_cm}}},
+          {"success",
+           {{"max_trans_cm", ex.success.max_trans_cm},
+            {"max_rot_deg", ex.success.max_rot_deg},
+            {"outlier_cm", ex.success.outlier_cm}}},
           {"pairwise", bool(ex.pairwise)},
           {"profiles", profiles},
           {"datasets", datasets},
@@ -114,8 +126,9 @@ MergeOutcome merge_cells(const Experiment& ex, const std::string& out_dir, const
       continue;
     }
     outcome.missing.push_back(c);
-    results.add_missing_run(c.key, "no record of this build in cells/ (not run yet, or its task died); rgbd-bench run-cell --cell " +
-                                       std::to_string(c.index) + " runs it");
+    results.add_missing_run(
+        c.key, "no record of this build in cells/ (not run yet, or its task died); rgbd-bench run-cell --cell " +
+                   std::to_string(c.index) + " runs it");
   }
   results.write_tables();
   write_summary_and_report(out_dir, ex, flags);
@@ -175,7 +188,8 @@ SlurmJob write_slurm_job(const Experiment& ex, const std::string& out_dir_arg, c
   cells += "exec " + shell_quoted(exe) + " --data-root " + shell_quoted(flags.data_root) + cache + " run-cell " + args +
            " --quiet --cell \"$SLURM_ARRAY_TASK_ID\"\n";
   std::string merge = header("rgbd-" + ex.name + "-merge", 1, "merge.log");
-  merge += "exec " + shell_quoted(exe) + " --data-root " + shell_quoted(flags.data_root) + cache + " merge " + args + "\n";
+  merge +=
+      "exec " + shell_quoted(exe) + " --data-root " + shell_quoted(flags.data_root) + cache + " merge " + args + "\n";
   write_file_atomic(job.array_script, cells);
   write_file_atomic(job.merge_script, merge);
   fs::permissions(job.array_script, fs::perms::owner_exec, fs::perm_options::add);

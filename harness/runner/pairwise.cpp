@@ -10,16 +10,16 @@
 
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
-#include "harness/metrics/pair_error.hpp"
-#include "harness/metrics/stats.hpp"
 #include "harness/io/csv.hpp"
 #include "harness/io/markdown_table.hpp"
+#include "harness/metrics/pair_error.hpp"
+#include "harness/metrics/stats.hpp"
 #include "harness/results/metadata.hpp"
 #include "harness/results/results_schema.hpp"
 #include "harness/results/results_summary.hpp"
+#include "harness/results/splits.hpp"
 #include "harness/runner/execution.hpp"
 #include "harness/runner/runner.hpp"
-#include "harness/results/splits.hpp"
 #include "harness/synth/generator.hpp"
 
 namespace rgbd {
@@ -95,9 +95,12 @@ PairRow pairwise_row(const Experiment& ex, size_t mi, const DatasetSpec& ds, con
   PairContext ctx = pair_context(seq, task.target, s, task_seed);
   ctx.initial_guess = perturbation(mag.trans_m, mag.rot_deg, task_seed) * truth;
   PairRow row = entry_columns(ex.methods[mi], ds.name, split);
-  row.insert({{"target", std::to_string(task.target)}, {"source", std::to_string(s)},
-              {"magnitude", std::to_string(task.magnitude)}, {"trans_m", format_fixed(mag.trans_m, 3)},
-              {"rot_deg", format_fixed(mag.rot_deg, 2)}, {"draw", std::to_string(task.draw)}});
+  row.insert({{"target", std::to_string(task.target)},
+              {"source", std::to_string(s)},
+              {"magnitude", std::to_string(task.magnitude)},
+              {"trans_m", format_fixed(mag.trans_m, 3)},
+              {"rot_deg", format_fixed(mag.rot_deg, 2)},
+              {"draw", std::to_string(task.draw)}});
   const PairError start = pair_error(*ctx.initial_guess, truth);
   row["start_trans_cm"] = format_fixed(start.trans_cm, 4);
   row["start_rot_deg"] = format_fixed(start.rot_deg, 4);
@@ -156,7 +159,8 @@ void write_pairwise_summary(const Experiment& ex, const std::vector<PairRow>& ro
   };
   std::map<Key, std::vector<const PairRow*>> groups;
   std::vector<Key> order;
-  std::map<std::string, std::string> split;  // dataset -> its split (experiments/splits.yaml): tune and mixed are marked
+  std::map<std::string, std::string>
+      split;  // dataset -> its split (experiments/splits.yaml): tune and mixed are marked
   std::set<std::string> marked;
   for (const auto& r : rows) {
     if (!r.count("magnitude")) continue;
@@ -166,15 +170,15 @@ void write_pairwise_summary(const Experiment& ex, const std::vector<PairRow>& ro
     groups[k].push_back(&r);
   }
   std::vector<PairRow> summary;
-  std::string md = "# Pairwise perturbation benchmark: " + ex.name + "\n\n" + std::to_string(pw.pairs) +
-                   " pairs per dataset (source = target + " + std::to_string(pw.gap) + " frames), " +
-                   std::to_string(pw.draws) + " random perturbation directions per pair and magnitude, seed " +
-                   std::to_string(ex.seed) + ". Error of the estimate against ground truth; a failed estimate "
-                   "counts as an infinite error (\"fail\"). Success: within " +
-                   format_fixed(ex.success.max_trans_cm, 1) + " cm and " + format_fixed(ex.success.max_rot_deg, 1) +
-                   " deg.\n\n";
-  MarkdownTable t({"method", "dataset", "start: trans [cm] / rot [deg]", "n", "success [%]", "trans err 50 / 75 / 95% [cm]",
-                   "rot err 50 / 75 / 95% [deg]", "ms median"},
+  std::string md =
+      "# Pairwise perturbation benchmark: " + ex.name + "\n\n" + std::to_string(pw.pairs) +
+      " pairs per dataset (source = target + " + std::to_string(pw.gap) + " frames), " + std::to_string(pw.draws) +
+      " random perturbation directions per pair and magnitude, seed " + std::to_string(ex.seed) +
+      ". Error of the estimate against ground truth; a failed estimate "
+      "counts as an infinite error (\"fail\"). Success: within " +
+      format_fixed(ex.success.max_trans_cm, 1) + " cm and " + format_fixed(ex.success.max_rot_deg, 1) + " deg.\n\n";
+  MarkdownTable t({"method", "dataset", "start: trans [cm] / rot [deg]", "n", "success [%]",
+                   "trans err 50 / 75 / 95% [cm]", "rot err 50 / 75 / 95% [deg]", "ms median"},
                   "lllrrllr");
   for (const Key& k : order) {
     const auto& g = groups[k];
@@ -188,11 +192,13 @@ void write_pairwise_summary(const Experiment& ex, const std::vector<PairRow>& ro
       if (r->count("ms")) ms.push_back(parse_number(r->at("ms")));
     }
     const auto& mag = pw.magnitudes[k.magnitude];
-    PairRow s{{"method", k.method}, {"dataset", k.dataset},
-                                         {"trans_m", format_fixed(mag.trans_m, 3)}, {"rot_deg", format_fixed(mag.rot_deg, 2)},
-                                         {"n", std::to_string(g.size())},
-                                         {"success_rate", format_fixed(double(ok) / double(g.size()), 4)},
-                                         {"ms_median", format_fixed(quantile(ms, 0.5), 3)}};
+    PairRow s{{"method", k.method},
+              {"dataset", k.dataset},
+              {"trans_m", format_fixed(mag.trans_m, 3)},
+              {"rot_deg", format_fixed(mag.rot_deg, 2)},
+              {"n", std::to_string(g.size())},
+              {"success_rate", format_fixed(double(ok) / double(g.size()), 4)},
+              {"ms_median", format_fixed(quantile(ms, 0.5), 3)}};
     for (const MethodSpec& m : ex.methods)  // a sweep's rows say which entry and value, as in pairwise.csv
       if (m.label == k.method) s.merge(sweep_columns(m.sweep));
     std::string tq, rq;
@@ -234,7 +240,8 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
   if (!ex.pairwise) throw ConfigError(ex.name + ": no 'pairwise' section; `rgbd-bench pairwise` needs one");
   // The cell steps (a fused map, ...) follow a sequence's registrations; pairwise registers single pairs.
   for (const StepSection& s : ex.step_sections)
-    throw ConfigError(ex.where() + "." + s.name + ": `rgbd-bench pairwise` runs no cell step; remove the section or use `rgbd-bench run`");
+    throw ConfigError(ex.where() + "." + s.name +
+                      ": `rgbd-bench pairwise` runs no cell step; remove the section or use `rgbd-bench run`");
   const PairwiseSettings& pw = *ex.pairwise;
   std::vector<std::unique_ptr<RegistrationMethod>> methods;
   for (const auto& m : ex.methods) methods.push_back(registry.create(m.key, m.params));
@@ -277,20 +284,18 @@ size_t run_pairwise(const Experiment& ex, const Registry& registry, const std::s
       begin_sequence(method, seq, threads);  // the execution policy of run_cell (harness/runner/execution.hpp)
       const PreparedFrames prepared = prepare_needed(method, seq, needed, threads);
       std::vector<PairRow> out(tasks.size());
-      parallel_for(tasks.size(), method.sequential() ? 1 : threads, [&](size_t k) {
-        out[k] = pairwise_row(ex, mi, ds, split, seq, method, prepared, tasks[k]);
-      });
+      parallel_for(tasks.size(), method.sequential() ? 1 : threads,
+                   [&](size_t k) { out[k] = pairwise_row(ex, mi, ds, split, seq, method, prepared, tasks[k]); });
       for (auto& row : out) failed += row["ok"] != "1", rows.push_back(std::move(row));
       std::cerr << ex.methods[mi].label << " @ " << ds.name << ": " << tasks.size() << " perturbed pairs\n";
       write_file_atomic((fs::path(out_dir) / "pairwise.csv").string(),
-                        to_csv(table_from_rows(rows, {"method", "method_key", "dataset", "split", "target", "source", "magnitude",
-                                                      "trans_m", "rot_deg", "draw", "ok", "success"})));
+                        to_csv(table_from_rows(rows, {"method", "method_key", "dataset", "split", "target", "source",
+                                                      "magnitude", "trans_m", "rot_deg", "draw", "ok", "success"})));
     }
   }
   write_pairwise_summary(ex, rows, out_dir);
   write_results_summary(out_dir);  // summary.json: the per-method figures over every drawn pair
   return failed;
 }
-
 
 }  // namespace rgbd

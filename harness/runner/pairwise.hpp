@@ -12,8 +12,8 @@
 // quantiles instead of vanishing from them.
 #include <string>
 
-#include "harness/results/experiment.hpp"
 #include "harness/registry/registry.hpp"
+#include "harness/results/experiment.hpp"
 #include "harness/runner/run_experiment.hpp"
 
 namespace rgbd {

@@ -1,7 +1,7 @@
 #include "harness/runner/progress.hpp"
 
-#include <cstdio>
 #include <unistd.h>
+#include <cstdio>
 
 namespace rgbd {
 

@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/io/atomic_file.hpp"
+#include "harness/io/csv.hpp"
 #include "harness/io/trajectory_io.hpp"
 #include "harness/metrics/stats.hpp"
-#include "harness/io/csv.hpp"
 #include "harness/results/results_schema.hpp"
 
 namespace rgbd {
@@ -55,15 +55,62 @@ void put_stats(std::map<std::string, std::string>& row, const std::string& prefi
 }  // namespace
 
 const std::vector<std::string>& run_columns() {
-  static const std::vector<std::string> cols = {
-      "method", "method_key", "dataset", "split", "threads", "repeat", "status", "frames", "frames_failed", "pairs",
-      "pairs_method_ok", "pairs_with_gt", "pairs_gt_ok", "success_rate", "success_rate_lo", "success_rate_hi",
-      "ate_pairs", "ate_rmse_m", "ate_rmse_lo_m", "ate_rmse_hi_m", "ate_mean_m", "ate_median_m", "ate_std_m", "ate_min_m", "ate_max_m",
-      "rpe_f_pairs", "rpe_f_trans_rmse_m", "rpe_f_trans_rmse_lo_m", "rpe_f_trans_rmse_hi_m", "rpe_f_trans_mean_m", "rpe_f_rot_rmse_deg", "rpe_f_rot_mean_deg",
-      "rpe_s_pairs", "rpe_s_trans_rmse_m", "rpe_s_trans_rmse_lo_m", "rpe_s_trans_rmse_hi_m", "rpe_s_trans_mean_m", "rpe_s_rot_rmse_deg", "rpe_s_rot_mean_deg",
-      "pair_trans_err_median_cm", "pair_rot_err_median_deg", "matches_mean", "inliers_mean",
-      "frame_ms_median", "frame_ms_p90", "pair_ms_median", "pair_ms_p90", "frame_phase_s", "pair_phase_s",
-      "total_s", "frames_per_s", "start_rss_mib", "peak_rss_mib", "trajectory", "node", "note"};
+  static const std::vector<std::string> cols = {"method",
+                                                "method_key",
+                                                "dataset",
+                                                "split",
+                                                "threads",
+                                                "repeat",
+                                                "status",
+                                                "frames",
+                                                "frames_failed",
+                                                "pairs",
+                                                "pairs_method_ok",
+                                                "pairs_with_gt",
+                                                "pairs_gt_ok",
+                                                "success_rate",
+                                                "success_rate_lo",
+                                                "success_rate_hi",
+                                                "ate_pairs",
+                                                "ate_rmse_m",
+                                                "ate_rmse_lo_m",
+                                                "ate_rmse_hi_m",
+                                                "ate_mean_m",
+                                                "ate_median_m",
+                                                "ate_std_m",
+                                                "ate_min_m",
+                                                "ate_max_m",
+                                                "rpe_f_pairs",
+                                                "rpe_f_trans_rmse_m",
+                                                "rpe_f_trans_rmse_lo_m",
+                                                "rpe_f_trans_rmse_hi_m",
+                                                "rpe_f_trans_mean_m",
+                                                "rpe_f_rot_rmse_deg",
+                                                "rpe_f_rot_mean_deg",
+                                                "rpe_s_pairs",
+                                                "rpe_s_trans_rmse_m",
+                                                "rpe_s_trans_rmse_lo_m",
+                                                "rpe_s_trans_rmse_hi_m",
+                                                "rpe_s_trans_mean_m",
+                                                "rpe_s_rot_rmse_deg",
+                                                "rpe_s_rot_mean_deg",
+                                                "pair_trans_err_median_cm",
+                                                "pair_rot_err_median_deg",
+                                                "matches_mean",
+                                                "inliers_mean",
+                                                "frame_ms_median",
+                                                "frame_ms_p90",
+                                                "pair_ms_median",
+                                                "pair_ms_p90",
+                                                "frame_phase_s",
+                                                "pair_phase_s",
+                                                "total_s",
+                                                "frames_per_s",
+                                                "start_rss_mib",
+                                                "peak_rss_mib",
+                                                "trajectory",
+                                                "node",
+                                                "note"};
   return cols;
 }
 
@@ -78,9 +125,12 @@ std::string CellKey::id() const {
 
 const char* cell_state_name(CellState s) {
   switch (s) {
-    case CellState::Missing: return "missing";
-    case CellState::Failed: return "failed";
-    case CellState::Finished: return "finished";
+    case CellState::Missing:
+      return "missing";
+    case CellState::Failed:
+      return "failed";
+    case CellState::Finished:
+      return "finished";
   }
   return "?";
 }
@@ -313,7 +363,10 @@ CellState ResultsFolder::record_state(const CellKey& key, const std::vector<std:
     auto cell = nlohmann::json::parse(in);
     if (cell.at("revision").get<std::string>() != revision_) return CellState::Missing;
     const auto run = cell.at("run").get<std::map<std::string, std::string>>();
-    auto at = [&](const char* k) { const auto it = run.find(k); return it == run.end() ? std::string() : it->second; };
+    auto at = [&](const char* k) {
+      const auto it = run.find(k);
+      return it == run.end() ? std::string() : it->second;
+    };
     if (at("method") != key.method || at("dataset") != key.dataset || at("threads") != std::to_string(key.threads) ||
         at("repeat") != std::to_string(key.repeat))
       return CellState::Missing;
@@ -359,8 +412,8 @@ void ResultsFolder::add_failed_run(const CellKey& key, const std::string& reason
   check_row(runs_schema(), row);
   runs_.push_back(row);
   ++failed_runs_;
-  const nlohmann::json cell{{"revision", revision_}, {"run", row}, {"pairs", nlohmann::json::array()},
-                            {"frames", nlohmann::json::array()}};
+  const nlohmann::json cell{
+      {"revision", revision_}, {"run", row}, {"pairs", nlohmann::json::array()}, {"frames", nlohmann::json::array()}};
   std::filesystem::create_directories(std::filesystem::path(dir_) / "cells");
   write_file_atomic((std::filesystem::path(dir_) / cell_name(key)).string(), cell.dump() + "\n");
   flush();
@@ -387,10 +440,11 @@ void ResultsFolder::write_tables() const {
     cols.insert(cols.end(), extra.begin(), extra.end());
     return cols;
   };
-  write_file_atomic((d / "pairs.csv").string(),
-                    to_csv(table_from_rows(pairs_, with({"target", "source", "target_stamp", "source_stamp", "method_ok",
-                                                         "failure", "matches", "inliers", "fitness_m", "has_gt",
-                                                         "trans_err_cm", "rot_err_deg", "gt_ok", "gt_outliers"}))));
+  write_file_atomic(
+      (d / "pairs.csv").string(),
+      to_csv(table_from_rows(
+          pairs_, with({"target", "source", "target_stamp", "source_stamp", "method_ok", "failure", "matches",
+                        "inliers", "fitness_m", "has_gt", "trans_err_cm", "rot_err_deg", "gt_ok", "gt_outliers"}))));
   write_file_atomic((d / "frames.csv").string(),
                     to_csv(table_from_rows(frames_, with({"frame", "stamp", "ok", "failure", "keypoints"}))));
 }

@@ -21,8 +21,8 @@ struct CellKey {
   std::string dataset;
   int threads = 1;
   int repeat = 0;
-  std::string split;       ///< "tune" / "test" / "" (experiments/splits.yaml): runs.csv `split`, the report's dagger
-  SweepPoint sweep;        ///< the swept parameter and value of the method entry, if any
+  std::string split;  ///< "tune" / "test" / "" (experiments/splits.yaml): runs.csv `split`, the report's dagger
+  SweepPoint sweep;   ///< the swept parameter and value of the method entry, if any
   /// METHOD__DATASET__tT_rR: the one name of a cell, in cells/, trajectories/, maps/, `plan` and Slurm.
   std::string id() const;
 };

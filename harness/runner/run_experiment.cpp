@@ -6,17 +6,17 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <iterator>
 #include <iostream>
+#include <iterator>
 
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
 #include "harness/results/metadata.hpp"
 #include "harness/results/results_summary.hpp"
+#include "harness/results/splits.hpp"
 #include "harness/runner/execution.hpp"
 #include "harness/runner/results.hpp"
 #include "harness/runner/runner.hpp"
-#include "harness/results/splits.hpp"
 #include "harness/synth/generator.hpp"
 #include "harness/synth/raycaster.hpp"
 
@@ -46,15 +46,17 @@ std::vector<PlannedCell> plan_cells(const Experiment& ex, const std::vector<int>
       for (size_t mi = 0; mi < ex.methods.size(); ++mi)
         for (int t : threads)
           plan.push_back({plan.size(),
-                          {ex.methods[mi].label, ex.methods[mi].key, ex.datasets[di].name, t, rep, dataset_split(ex.datasets[di]),
-                           ex.methods[mi].sweep},
-                          di, mi});
+                          {ex.methods[mi].label, ex.methods[mi].key, ex.datasets[di].name, t, rep,
+                           dataset_split(ex.datasets[di]), ex.methods[mi].sweep},
+                          di,
+                          mi});
   return plan;
 }
 
 std::string PlannedCell::id() const { return key.id(); }
 
-nlohmann::json run_metadata(const Experiment& effective, const nlohmann::json& allocator, const ExperimentFlags& flags) {
+nlohmann::json run_metadata(const Experiment& effective, const nlohmann::json& allocator,
+                            const ExperimentFlags& flags) {
   nlohmann::json meta = build_metadata(effective, allocator, flags.command_line, flags.data_root);
   meta["libraries"]["embree_device"] = synth::kEmbreeDeviceConfig;  // the synthetic data's ray caster
   return meta;
@@ -73,8 +75,9 @@ std::string prepare_results_folder(const Experiment& ex, const std::string& out_
     std::ifstream in(fs::path(out_dir) / "config.yaml");
     const std::string previous((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (previous != ex.source_text)
-      throw ConfigError(out_dir + " holds finished cells of a different experiment config; rerun with --force to "
-                                  "replace them, or choose another --output");
+      throw ConfigError(out_dir +
+                        " holds finished cells of a different experiment config; rerun with --force to "
+                        "replace them, or choose another --output");
   }
   const auto meta = run_metadata(effective, allocator, flags);
   // Cells are checked against config.yaml; tasks that share the folder write the same text, atomically.
@@ -141,8 +144,8 @@ std::string open_experiment_dataset(const Experiment& ex, const DatasetSpec& ds,
     if (ds.synthetic) {
       const auto st = render_synthetic(ds, flags.cache_folder);
       if (!st.reused)
-        std::cerr << "generated " << ds.name << " (" << ds.synthetic->frames << " frames, "
-                  << st.render_ms_per_frame << " ms/frame rendering) in " << ds.path << "\n";
+        std::cerr << "generated " << ds.name << " (" << ds.synthetic->frames << " frames, " << st.render_ms_per_frame
+                  << " ms/frame rendering) in " << ds.path << "\n";
     }
     seq = open_dataset(ds.path, ds.options);
     if (ex.frame_cache) seq.frame_cache = flags.frame_cache;

@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "harness/results/experiment.hpp"
 #include "harness/registry/registry.hpp"
+#include "harness/results/experiment.hpp"
 #include "harness/runner/cell_step.hpp"
 #include "harness/runner/results.hpp"
 #include "harness/runner/runner.hpp"
@@ -55,15 +55,16 @@ std::vector<int> effective_threads(const Experiment& ex, const ExperimentFlags& 
 /// settings of the synthetic data.
 nlohmann::json run_metadata(const Experiment& effective, const nlohmann::json& allocator, const ExperimentFlags& flags);
 /// Sets the allocator, checks that out_dir holds no cells of another config (ConfigError; --force clears
-/// them), writes config.yaml (if write_meta or absent) and meta.json (if write_meta), and returns the revision that cell records carry
-/// (git revision and a hash of this binary).
+/// them), writes config.yaml (if write_meta or absent) and meta.json (if write_meta), and returns the revision that
+/// cell records carry (git revision and a hash of this binary).
 std::string prepare_results_folder(const Experiment& ex, const std::string& out_dir, const ExperimentFlags& flags,
                                    bool write_meta);
 /// summary.json of out_dir's tables, then flags.report.
 void write_summary_and_report(const std::string& out_dir, const Experiment& ex, const ExperimentFlags& flags);
 /// Generates a synthetic dataset if needed (once into flags.cache_folder when set) and opens it, with the
 /// flags' frame cache where the experiment keeps it on; "" or why it cannot be opened.
-std::string open_experiment_dataset(const Experiment& ex, const DatasetSpec& ds, const ExperimentFlags& flags, Sequence& seq);
+std::string open_experiment_dataset(const Experiment& ex, const DatasetSpec& ds, const ExperimentFlags& flags,
+                                    Sequence& seq);
 /// Runs one cell and then the experiment's steps into `results` (a failed dataset, method or step records a
 /// failed run); true if it finished.
 bool run_planned_cell(const Experiment& ex, const PlannedCell& cell, RegistrationMethod& method, const Sequence& seq,

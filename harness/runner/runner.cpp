@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "harness/core/error.hpp"
-#include "harness/core/seed.hpp"
 #include "harness/core/memory.hpp"
+#include "harness/core/seed.hpp"
 #include "harness/io/trajectory_io.hpp"
 #include "harness/runner/execution.hpp"
 #include "harness/runner/progress.hpp"
@@ -183,12 +183,15 @@ class FramesAndPairs {
     const double cpu = process_cpu_s();
     {
       ProgressBar bar(opt_.label + " frames", n_, opt_.progress && !streamed);
-      parallel_for(end - begin, std::max(1, opt_.threads), [&](size_t j) {
-        if (past_deadline_()) return;  // the rest of the loop drains without work; reported below
-        prepared_[begin + j] = prepare_and_record(method_, seq_, begin + j, r_.frames[begin + j]);
-        ++frames_done_;
-        bar.tick();
-      }, contiguous_);
+      parallel_for(
+          end - begin, std::max(1, opt_.threads),
+          [&](size_t j) {
+            if (past_deadline_()) return;  // the rest of the loop drains without work; reported below
+            prepared_[begin + j] = prepare_and_record(method_, seq_, begin + j, r_.frames[begin + j]);
+            ++frames_done_;
+            bar.tick();
+          },
+          contiguous_);
     }
     r_.frame_phase_s += watch.elapsed_ms() / 1000.0;
     r_.frame_cpu_s += process_cpu_s() - cpu;
@@ -203,22 +206,25 @@ class FramesAndPairs {
     const double cpu = process_cpu_s();
     ProgressBar bar(opt_.label + " pairs", last - first, opt_.progress && !streamed);
     const int threads = method_.sequential() ? 1 : std::max(1, opt_.threads);
-    parallel_for(last - first, threads, [&](size_t j) {
-      if (past_deadline_()) return;
-      const size_t k = first + j;
-      PairRecord& p = r_.pairs[k];
-      p.target = valid[k];
-      p.source = valid[k + 1];
-      p.target_stamp = seq_.frames[p.target].stamp;
-      p.source_stamp = seq_.frames[p.source].stamp;
-      PairContext ctx = pair_context(seq_, p.target, p.source, pair_seed(opt_.seed, p.source));
-      if (method_.sequential() && k > 0) ctx.previous = &r_.pairs[k - 1].result;
-      p.result = register_pair(method_, *prepared_[p.target], *prepared_[p.source], ctx);
-      judge_against_truth(seq_, opt_.success, p);
-      if (streamed) p.result.correspondences = {};  // counted; no global step reads them
-      ++pairs_done_;
-      bar.tick();
-    }, contiguous_);
+    parallel_for(
+        last - first, threads,
+        [&](size_t j) {
+          if (past_deadline_()) return;
+          const size_t k = first + j;
+          PairRecord& p = r_.pairs[k];
+          p.target = valid[k];
+          p.source = valid[k + 1];
+          p.target_stamp = seq_.frames[p.target].stamp;
+          p.source_stamp = seq_.frames[p.source].stamp;
+          PairContext ctx = pair_context(seq_, p.target, p.source, pair_seed(opt_.seed, p.source));
+          if (method_.sequential() && k > 0) ctx.previous = &r_.pairs[k - 1].result;
+          p.result = register_pair(method_, *prepared_[p.target], *prepared_[p.source], ctx);
+          judge_against_truth(seq_, opt_.success, p);
+          if (streamed) p.result.correspondences = {};  // counted; no global step reads them
+          ++pairs_done_;
+          bar.tick();
+        },
+        contiguous_);
     r_.pair_phase_s += watch.elapsed_ms() / 1000.0;
     r_.pair_cpu_s += process_cpu_s() - cpu;
     if (pairs_done_ < last) throw timeout(opt_, "pairs", pairs_done_, last);

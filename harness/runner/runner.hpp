@@ -9,11 +9,11 @@
 
 #include "harness/io/dataset.hpp"
 #include "harness/method/method.hpp"
-#include "harness/registry/external_method.hpp"
 #include "harness/metrics/ate.hpp"
 #include "harness/metrics/pair_error.hpp"
 #include "harness/metrics/rpe.hpp"
 #include "harness/metrics/uncertainty.hpp"
+#include "harness/registry/external_method.hpp"
 #include "harness/runner/execution.hpp"  // pair_seed
 
 namespace rgbd {
@@ -44,7 +44,7 @@ struct FrameRecord {
   std::string failure;
   size_t keypoints = 0;
   std::vector<std::pair<std::string, double>> counts;  ///< the prepared frame's own diagnostics
-  StageTimes times;  ///< includes "load"
+  StageTimes times;                                    ///< includes "load"
 };
 
 struct PairRecord {
@@ -52,9 +52,9 @@ struct PairRecord {
   double target_stamp = 0, source_stamp = 0;
   PairResult result;
   bool has_gt = false;
-  PairError error;         ///< vs ground truth, when has_gt and the method estimated the pair
-  int gt_outliers = -1;    ///< of result.correspondences, those off by more than the outlier threshold under
-                           ///< the ground-truth motion; -1 when unknown (no ground truth or none reported)
+  PairError error;          ///< vs ground truth, when has_gt and the method estimated the pair
+  int gt_outliers = -1;     ///< of result.correspondences, those off by more than the outlier threshold under
+                            ///< the ground-truth motion; -1 when unknown (no ground truth or none reported)
   bool gt_success = false;  ///< has_gt and error within the thresholds
 };
 
@@ -70,12 +70,12 @@ struct CellResult {
   /// 95% moving-block bootstrap intervals (blocks of ~1 s, seeded from the run's seed) of the ATE RMSE
   /// and the RPEs' translational RMSE (harness/metrics/uncertainty.hpp).
   std::optional<Interval> ate_rmse_ci, rpe_f_trans_rmse_ci, rpe_s_trans_rmse_ci;
-  std::string metrics_note;                        ///< why a metric is missing
+  std::string metrics_note;                                 ///< why a metric is missing
   double frame_phase_s = 0, pair_phase_s = 0, total_s = 0;  ///< wall clock
   double frame_cpu_s = 0, pair_cpu_s = 0;  ///< the process's CPU time during the frame and the pair phase
-  double load_cached_fraction = 0;  ///< image loads answered by the sequence's frame cache, of all the cell made
-  size_t map_points = 0, map_frames = 0;  ///< fused map, when the experiment asks for one
-  size_t map_triangles = 0;               ///< its mesh, when the experiment asks for one
+  double load_cached_fraction = 0;         ///< image loads answered by the sequence's frame cache, of all the cell made
+  size_t map_points = 0, map_frames = 0;   ///< fused map, when the experiment asks for one
+  size_t map_triangles = 0;                ///< its mesh, when the experiment asks for one
   double start_rss_mib = 0;                ///< resident memory when the cell started (after malloc_trim)
   std::optional<double> peak_rss_mib;      ///< high-water mark during the cell (see harness/core/memory.hpp)
   bool peak_is_cell_only = false;          ///< false: the mark could not be reset, it is the process's peak

@@ -110,16 +110,19 @@ std::vector<Pose> make_camera_path(const std::string& name, const SceneConfig& r
                                    uint64_t seed) {
   if (!is_camera_path(name)) throw std::invalid_argument("unknown camera path '" + name + "'");
   std::vector<Pose> poses;
-  for (size_t i = 0; i < frames; ++i) poses.push_back(pose_on_path(name, room, i / fps, double(i) / double(frames), seed));
+  for (size_t i = 0; i < frames; ++i)
+    poses.push_back(pose_on_path(name, room, i / fps, double(i) / double(frames), seed));
   return poses;
 }
 
-Pose camera_pose_at(const std::string& name, const SceneConfig& room, double t, size_t frames, double fps, uint64_t seed) {
+Pose camera_pose_at(const std::string& name, const SceneConfig& room, double t, size_t frames, double fps,
+                    uint64_t seed) {
   if (!is_camera_path(name)) throw std::invalid_argument("unknown camera path '" + name + "'");
   return pose_on_path(name, room, t, t * fps / double(frames), seed);
 }
 
-void require_path_inside_room(const std::string& name, const SceneConfig& room, size_t frames, double fps, uint64_t seed) {
+void require_path_inside_room(const std::string& name, const SceneConfig& room, size_t frames, double fps,
+                              uint64_t seed) {
   const double margin = 0.1;
   const Eigen::Vector3d size(room.width, room.length, room.height);
   const auto poses = make_camera_path(name, room, frames, fps, seed);
@@ -127,7 +130,9 @@ void require_path_inside_room(const std::string& name, const SceneConfig& room, 
     const Eigen::Vector3d eye = poses[i].translation();
     if ((eye.array() >= margin).all() && (eye.array() <= size.array() - margin).all()) continue;
     char buf[200];
-    std::snprintf(buf, sizeof buf, "camera path '%s' leaves the %.2f x %.2f x %.2f m room at frame %zu (camera at %.2f, %.2f, %.2f m): use a larger room",
+    std::snprintf(buf, sizeof buf,
+                  "camera path '%s' leaves the %.2f x %.2f x %.2f m room at frame %zu (camera at %.2f, %.2f, %.2f m): "
+                  "use a larger room",
                   name.c_str(), room.width, room.length, room.height, i, eye.x(), eye.y(), eye.z());
     throw ConfigError(buf);
   }

@@ -30,12 +30,14 @@ std::vector<Pose> make_camera_path(const std::string& name, const SceneConfig& r
 
 /// The pose of the same path at any time t (s; frame i of make_camera_path is t = i / fps), for
 /// colour and depth exposed at their own stamps and for motion blur.
-Pose camera_pose_at(const std::string& name, const SceneConfig& room, double t, size_t frames, double fps, uint64_t seed);
+Pose camera_pose_at(const std::string& name, const SceneConfig& room, double t, size_t frames, double fps,
+                    uint64_t seed);
 
 /// ConfigError naming the first frame whose camera stands outside `room` or within 0.1 m of a wall, floor
 /// or ceiling (the desk and scan paths are fixed in metres, so a small room puts the camera through a
 /// wall: images of the outside of the room, not an error anyone would see in the numbers).
-void require_path_inside_room(const std::string& name, const SceneConfig& room, size_t frames, double fps, uint64_t seed);
+void require_path_inside_room(const std::string& name, const SceneConfig& room, size_t frames, double fps,
+                              uint64_t seed);
 
 /// Camera looking along `forward` (world), level with the floor apart from `roll` about forward.
 Pose look_along(const Eigen::Vector3d& eye, const Eigen::Vector3d& forward, double roll = 0.0);

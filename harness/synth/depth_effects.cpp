@@ -15,7 +15,8 @@ cv::Mat correlated_normal_field(int width, int height, double length_px, uint64_
     float* row = white.ptr<float>(v);
     for (int u = 0; u < width; u += 2) {
       double g0, g1;
-      gaussian_pair(splitmix64(seed ^ 0x6a09e667f3bcc909ULL) ^ (uint64_t(v) * width + u) * 0x9E3779B97F4A7C15ULL, g0, g1);
+      gaussian_pair(splitmix64(seed ^ 0x6a09e667f3bcc909ULL) ^ (uint64_t(v) * width + u) * 0x9E3779B97F4A7C15ULL, g0,
+                    g1);
       row[u] = float(g0);
       if (u + 1 < width) row[u + 1] = float(g1);
     }

@@ -1,15 +1,15 @@
 #include "harness/synth/generator.hpp"
 
+#include <unistd.h>
 #include <algorithm>
 #include <cmath>
-#include <memory>
-#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -68,26 +68,32 @@ void write_ground_truth_file(const SequenceConfig& c, bool kinect, const std::ve
     for (size_t i = 0; i < c.frames; ++i)
       gt.push_back({std::stod(stamp_text(t_colour[i] + gt_offset)), kinect ? pose_at(t_colour[i]) : poses[i]});
   } else {  // a motion-capture clock of its own
-    for (long k = long(std::floor((t_colour.front() - 0.1) * gt_rate)); double(k) / gt_rate <= t_colour.back() + 0.1; ++k)
+    for (long k = long(std::floor((t_colour.front() - 0.1) * gt_rate)); double(k) / gt_rate <= t_colour.back() + 0.1;
+         ++k)
       gt.push_back({std::stod(stamp_text(double(k) / gt_rate + gt_offset)), pose_at(double(k) / gt_rate)});
   }
   // A motion capture's own errors (KinectSetting::groundtruth_noise_m, calibration_error_m, ...).
   const KinectSetting& k = c.kinect;
-  const bool gt_error = kinect && (k.groundtruth_noise_m > 0 || k.groundtruth_noise_deg > 0 || k.calibration_error_m > 0 ||
-                                   k.calibration_error_deg > 0);
+  const bool gt_error = kinect && (k.groundtruth_noise_m > 0 || k.groundtruth_noise_deg > 0 ||
+                                   k.calibration_error_m > 0 || k.calibration_error_deg > 0);
   if (gt_error)
-    gt = with_groundtruth_error(gt, {calibration_error(k.calibration_error_m, k.calibration_error_deg, c.seed),
-                                     k.groundtruth_noise_m, k.groundtruth_noise_deg}, c.seed);
-  write_file_atomic(path, std::string(gt_error ? "# ground truth trajectory (synthetic, with a motion capture's errors)\n"
-                                               : "# ground truth trajectory (exact, synthetic)\n") +
-                              format_tum_trajectory(gt));
+    gt = with_groundtruth_error(gt,
+                                {calibration_error(k.calibration_error_m, k.calibration_error_deg, c.seed),
+                                 k.groundtruth_noise_m, k.groundtruth_noise_deg},
+                                c.seed);
+  write_file_atomic(path,
+                    std::string(gt_error ? "# ground truth trajectory (synthetic, with a motion capture's errors)\n"
+                                         : "# ground truth trajectory (exact, synthetic)\n") +
+                        format_tum_trajectory(gt));
 }
 
 void write_intrinsics_file(const Intrinsics& K, const std::string& path) {
   char intr[320];
-  std::snprintf(intr, sizeof intr, "# fx fy cx cy k1 k2 p1 p2 k3 depth_scale width height\n%.3f %.3f %.3f %.3f %.4f %.4f %.4f %.4f %.4f %.1f %d %d\n",
-                K.fx, K.fy, K.cx, K.cy, K.distortion[0], K.distortion[1], K.distortion[2], K.distortion[3], K.distortion[4],
-                K.depth_scale, K.width, K.height);
+  std::snprintf(intr, sizeof intr,
+                "# fx fy cx cy k1 k2 p1 p2 k3 depth_scale width height\n%.3f %.3f %.3f %.3f %.4f %.4f %.4f %.4f %.4f "
+                "%.1f %d %d\n",
+                K.fx, K.fy, K.cx, K.cy, K.distortion[0], K.distortion[1], K.distortion[2], K.distortion[3],
+                K.distortion[4], K.depth_scale, K.width, K.height);
   write_file_atomic(path, intr);
 }
 
@@ -112,7 +118,8 @@ SceneConfig scene_config(const SequenceConfig& c) {
   if (sensor != "kinect" && sensor != "gaussian")
     throw ConfigError("synthetic sensor '" + c.sensor + "': expected auto, kinect or gaussian");
   if (!is_mesh_scene_name(c.scene))
-    throw ConfigError("synthetic scene '" + c.scene + "': expected room-WxL[xH], clutter-WxL[xH], desk-WxL[xH] (metres) or mesh:FILE");
+    throw ConfigError("synthetic scene '" + c.scene +
+                      "': expected room-WxL[xH], clutter-WxL[xH], desk-WxL[xH] (metres) or mesh:FILE");
   if (sensor == "kinect") validate_kinect(c.kinect);
   if (sensor == "gaussian" && !parse_scene_name(c.scene, sc))
     throw ConfigError("synthetic scene '" + c.scene + "': sensor gaussian renders the box room only (room-WxL[xH])");
@@ -169,7 +176,9 @@ class BoxRoomFrames final : public FrameSource {
 class KinectFrames final : public FrameSource {
  public:
   KinectFrames(const SequenceConfig& c, const SceneConfig& room)
-      : mesh_(build_mesh_scene(c.scene, room)), renderer_(mesh_, synthetic_intrinsics(), c.kinect), noise_(c.noise),
+      : mesh_(build_mesh_scene(c.scene, room)),
+        renderer_(mesh_, synthetic_intrinsics(), c.kinect),
+        noise_(c.noise),
         lighting_(c.lighting) {
     K = renderer_.intrinsics();
     landmarks = mesh_.landmarks;
@@ -222,8 +231,8 @@ double render_frames(const SequenceConfig& c, const FrameSource& source, const s
     source.render(size_t(i), t_depth[i], t_colour[i], c.seed * 1000003ULL + uint64_t(i), bgr, depth);
     render_ms += w.elapsed_ms();
     cv::imwrite((tmp / "rgb" / (stamp_text(t_colour[i]) + ".png")).string(), bgr, png);
-    cv::imwrite((tmp / "depth" / (stamp_text(t_depth[i]) + ".png")).string(), depth_to_raw16(depth, source.K.depth_scale),
-                png);
+    cv::imwrite((tmp / "depth" / (stamp_text(t_depth[i]) + ".png")).string(),
+                depth_to_raw16(depth, source.K.depth_scale), png);
   }
   return render_ms / double(c.frames);
 }

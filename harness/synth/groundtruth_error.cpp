@@ -23,7 +23,8 @@ Eigen::Vector3d unit3(uint64_t key) {
 
 Pose small_rotation_and_shift(const Eigen::Vector3d& rotation_rad, const Eigen::Vector3d& shift) {
   Pose p = Pose::Identity();
-  if (rotation_rad.norm() > 0) p.linear() = Eigen::AngleAxisd(rotation_rad.norm(), rotation_rad.normalized()).toRotationMatrix();
+  if (rotation_rad.norm() > 0)
+    p.linear() = Eigen::AngleAxisd(rotation_rad.norm(), rotation_rad.normalized()).toRotationMatrix();
   p.translation() = shift;
   return p;
 }

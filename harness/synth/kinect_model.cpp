@@ -31,7 +31,9 @@ Exposure auto_exposure(double lighting, const KinectSetting& s) {
   return e;
 }
 
-double to_linear(double value, const KinectSetting& s) { return std::pow(std::clamp(value / 255.0, 0.0, 1.0), s.gamma); }
+double to_linear(double value, const KinectSetting& s) {
+  return std::pow(std::clamp(value / 255.0, 0.0, 1.0), s.gamma);
+}
 
 double sensor_value(double radiance, double lighting, const Exposure& e, const KinectSetting& s, double shot_draw,
                     double read_draw) {

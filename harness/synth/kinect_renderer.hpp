@@ -63,7 +63,7 @@ class KinectRenderer {
   RayCaster caster_;
   Intrinsics K_;
   KinectSetting s_;
-  std::vector<Eigen::Vector2f> rays_;  ///< per pixel: the undistorted normalised image point (x, y, 1)
+  std::vector<Eigen::Vector2f> rays_;     ///< per pixel: the undistorted normalised image point (x, y, 1)
   std::vector<Eigen::Vector2f> ir_rays_;  ///< the IR camera's (KinectSetting::ir_offset_m > 0): no distortion
 };
 

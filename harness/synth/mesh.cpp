@@ -41,7 +41,9 @@ void add_quad(TriangleMesh& m, const Eigen::Vector3f& a, const Eigen::Vector3f& 
 }
 
 void add_box(TriangleMesh& m, const Eigen::Isometry3f& T, const Eigen::Vector3f& h, int mat) {
-  auto p = [&](float sx, float sy, float sz) { return Eigen::Vector3f(T * Eigen::Vector3f(sx * h.x(), sy * h.y(), sz * h.z())); };
+  auto p = [&](float sx, float sy, float sz) {
+    return Eigen::Vector3f(T * Eigen::Vector3f(sx * h.x(), sy * h.y(), sz * h.z()));
+  };
   add_quad(m, p(-1, -1, -1), p(-1, 1, -1), p(1, 1, -1), p(1, -1, -1), mat);  // -z
   add_quad(m, p(-1, -1, 1), p(1, -1, 1), p(1, 1, 1), p(-1, 1, 1), mat);      // +z
   add_quad(m, p(-1, -1, -1), p(1, -1, -1), p(1, -1, 1), p(-1, -1, 1), mat);  // -y
@@ -51,7 +53,8 @@ void add_box(TriangleMesh& m, const Eigen::Isometry3f& T, const Eigen::Vector3f&
 }
 
 void add_cylinder(TriangleMesh& m, const Eigen::Isometry3f& T, float r, float height, int segments, int mat) {
-  const int bottom = push_vertex(m, T * Eigen::Vector3f(0, 0, 0)), top = push_vertex(m, T * Eigen::Vector3f(0, 0, height));
+  const int bottom = push_vertex(m, T * Eigen::Vector3f(0, 0, 0)),
+            top = push_vertex(m, T * Eigen::Vector3f(0, 0, height));
   const int first = int(m.vertices.size());
   for (int k = 0; k < segments; ++k) {
     const float a = float(2 * M_PI * k / segments);
@@ -73,14 +76,15 @@ void add_sphere(TriangleMesh& m, const Eigen::Vector3f& c, float r, int rings, i
     const float theta = float(M_PI * i / rings);
     for (int k = 0; k < segments; ++k) {
       const float phi = float(2 * M_PI * k / segments);
-      push_vertex(m, c + r * Eigen::Vector3f(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)));
+      push_vertex(m, c + r * Eigen::Vector3f(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                                             std::cos(theta)));
     }
   }
   for (int i = 0; i < rings; ++i)
     for (int k = 0; k < segments; ++k) {
       const int a = first + i * segments + k, b = first + i * segments + (k + 1) % segments;
       const int c2 = b + segments, d = a + segments;
-      if (i > 0) push_triangle(m, a, d, b, mat);             // skip the degenerate ones at the poles
+      if (i > 0) push_triangle(m, a, d, b, mat);  // skip the degenerate ones at the poles
       if (i < rings - 1) push_triangle(m, b, d, c2, mat);
     }
 }

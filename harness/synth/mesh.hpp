@@ -15,18 +15,18 @@ namespace rgbd::synth {
 /// `uv_mapped`, else planar world mapping: the hit point projected on the plane of its normal's dominant
 /// axis, offset by u0, v0, repeated), the mesh's vertex colours, `colour`.
 struct Material {
-  cv::Mat texture;                     ///< CV_8UC3 BGR, or empty
-  bool uv_mapped = false;              ///< texture coordinates from TriangleMesh::uvs (a loaded model)
-  double texel_m = 0.008;              ///< planar mapping: metres per texel
-  double u0 = 0, v0 = 0;               ///< planar mapping: world coordinate of texel 0 along the two axes
-  double turn = 0;                     ///< planar mapping: texture axes turned by this angle (rad) about texel 0
+  cv::Mat texture;         ///< CV_8UC3 BGR, or empty
+  bool uv_mapped = false;  ///< texture coordinates from TriangleMesh::uvs (a loaded model)
+  double texel_m = 0.008;  ///< planar mapping: metres per texel
+  double u0 = 0, v0 = 0;   ///< planar mapping: world coordinate of texel 0 along the two axes
+  double turn = 0;         ///< planar mapping: texture axes turned by this angle (rad) about texel 0
   /// Planar mapping of an object's print: faces whose normal is mostly horizontal (the sides of a book, a
   /// carton, a keyboard) carry the texture upright, u to the right as seen from outside the face and v up,
   /// where the dominant-axis mapping would smear it on the sides the turn does not align and mirror it on
   /// half of them (SIFT and SURF are not mirror invariant). Faces mostly up or down keep the turned mapping.
   bool sides_upright = false;
-  cv::Vec3f colour{170, 170, 170};     ///< BGR 0-255, without texture or vertex colours
-  float shade = 1.f;                   ///< fixed albedo factor (the box room's per-face shades)
+  cv::Vec3f colour{170, 170, 170};  ///< BGR 0-255, without texture or vertex colours
+  float shade = 1.f;                ///< fixed albedo factor (the box room's per-face shades)
   /// Low infrared albedo (black plastic, dark fabric, a monitor): the projector's speckle returns too weakly
   /// to correlate, so the Kinect reports no depth on most of it (Khoshelham & Oude Elberink 2012, sec. 4).
   bool ir_dark = false;
@@ -38,9 +38,9 @@ struct Material {
 struct TriangleMesh {
   std::vector<Eigen::Vector3f> vertices;
   std::vector<Eigen::Vector3i> triangles;
-  std::vector<int> material;               ///< per triangle, into `materials`
-  std::vector<cv::Vec3f> vertex_colours;   ///< BGR 0-255 per vertex, or empty
-  std::vector<Eigen::Vector2f> uvs;        ///< texture coordinates per vertex (0-1, v up), or empty
+  std::vector<int> material;              ///< per triangle, into `materials`
+  std::vector<cv::Vec3f> vertex_colours;  ///< BGR 0-255 per vertex, or empty
+  std::vector<Eigen::Vector2f> uvs;       ///< texture coordinates per vertex (0-1, v up), or empty
   std::vector<Material> materials;
 
   size_t size() const { return triangles.size(); }

@@ -4,9 +4,9 @@
 #include <cctype>
 #include <filesystem>
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "harness/core/error.hpp"
@@ -42,7 +42,8 @@ TriangleMesh load_mesh_file(const std::string& path) {
   }
   if (out.materials.empty()) out.add_material(Material{});
   bool any_colours = false, any_uvs = false;
-  for (unsigned k = 0; k < sc->mNumMeshes; ++k) any_colours |= sc->mMeshes[k]->HasVertexColors(0), any_uvs |= sc->mMeshes[k]->HasTextureCoords(0);
+  for (unsigned k = 0; k < sc->mNumMeshes; ++k)
+    any_colours |= sc->mMeshes[k]->HasVertexColors(0), any_uvs |= sc->mMeshes[k]->HasTextureCoords(0);
   for (unsigned k = 0; k < sc->mNumMeshes; ++k) {
     const aiMesh* mesh = sc->mMeshes[k];
     if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;  // points and lines
@@ -68,7 +69,8 @@ TriangleMesh load_mesh_file(const std::string& path) {
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;
-      out.triangles.emplace_back(base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2]));
+      out.triangles.emplace_back(base + int(face.mIndices[0]), base + int(face.mIndices[1]),
+                                 base + int(face.mIndices[2]));
       out.material.push_back(mat);
     }
   }

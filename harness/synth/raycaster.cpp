@@ -73,7 +73,8 @@ void RayCaster::intersect(const Ray* rays, RayHit* hits, size_t n) const {
     alignas(32) RTCRayHit8 rh;
     alignas(32) int valid[8];
     fill_ray8(rh.ray, rays + first, m, valid);
-    for (int i = 0; i < 8; ++i) rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID, rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    for (int i = 0; i < 8; ++i)
+      rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID, rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect8(valid, impl_->scene, &ctx, &rh);
     for (size_t i = 0; i < m; ++i) {
       RayHit& h = hits[first + i];

@@ -9,8 +9,9 @@
 // Embree picks its kernels by the CPU's instruction set, and they round differently: the same scene rendered
 // here with `isa=sse4.2` or `max_isa=avx` gives other depth and colour PNGs than with AVX2, and the CI gate's
 // synthetic cells (one pair of sift_fpfh_icp's 29 flipped) differed between this AVX2 machine and a faster one
-// with the same code (most likely AVX-512 kernels there; not confirmed). The device is therefore capped at AVX2 (kEmbreeDeviceConfig):
-// every machine with AVX2 (x86-64 servers since 2013) renders the same frames; an older one renders its own.
+// with the same code (most likely AVX-512 kernels there; not confirmed). The device is therefore capped at AVX2
+// (kEmbreeDeviceConfig): every machine with AVX2 (x86-64 servers since 2013) renders the same frames; an older one
+// renders its own.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -21,7 +22,8 @@
 
 namespace rgbd::synth {
 
-/// Embree's device configuration (rtcNewDevice): the kernels capped at AVX2, so every AVX2 machine renders the same frames.
+/// Embree's device configuration (rtcNewDevice): the kernels capped at AVX2, so every AVX2 machine renders the same
+/// frames.
 inline constexpr const char* kEmbreeDeviceConfig = "max_isa=avx2";
 
 struct Ray {
@@ -30,8 +32,8 @@ struct Ray {
 };
 
 struct RayHit {
-  float t = 0.f;     ///< hit distance in units of the direction
-  int triangle = -1; ///< -1: no hit
+  float t = 0.f;         ///< hit distance in units of the direction
+  int triangle = -1;     ///< -1: no hit
   float b1 = 0, b2 = 0;  ///< barycentric weights of the triangle's 2nd and 3rd vertices
 };
 

@@ -9,7 +9,6 @@
 namespace rgbd::synth {
 namespace {
 
-
 inline cv::Vec3f sample_bilinear(const cv::Mat& tex, double x, double y) {
   x = std::min(std::max(x - 0.5, 0.0), double(tex.cols - 1));
   y = std::min(std::max(y - 0.5, 0.0), double(tex.rows - 1));

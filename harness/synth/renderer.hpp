@@ -12,9 +12,9 @@
 namespace rgbd::synth {
 
 struct RenderOptions {
-  bool noise = true;        ///< depth and colour noise; false gives exact depth (tests)
-  double lighting = 1.0;    ///< colour gain: 1 = standard light; paper 001's low light ~0.35
-  double colour_noise = 2.0;  ///< sensor noise, grey levels (std)
+  bool noise = true;                        ///< depth and colour noise; false gives exact depth (tests)
+  double lighting = 1.0;                    ///< colour gain: 1 = standard light; paper 001's low light ~0.35
+  double colour_noise = 2.0;                ///< sensor noise, grey levels (std)
   double min_depth = 0.5, max_depth = 6.0;  ///< Kinect v1 valid range; outside is 0 (invalid)
 };
 

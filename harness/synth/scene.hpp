@@ -42,7 +42,7 @@ struct Landmark {
 
 struct SceneConfig {
   double width = 7.0, length = 10.0, height = 3.0;  ///< paper 002's rooms are 7 m and 10 m wide
-  int boxes = 8;       ///< furniture against the walls
+  int boxes = 8;                                    ///< furniture against the walls
   int free_boxes = 4;  ///< free-standing furniture between the camera area and the corners: without it
                        ///< a view of one wall and the floor leaves geometric registration (ICP) a free
                        ///< direction along their intersection

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -115,7 +115,8 @@ cv::Mat make_keyboard_texture(int w, int h, double texel_m, uint64_t seed) {
   for (int row = 0; (row + 1) * pitch <= h; ++row)
     for (int col = 0; (col + 1) * pitch + (row % 3) * 0.3 * pitch <= w; ++col) {  // staggered rows
       const double x = col * pitch + (row % 3) * 0.3 * pitch + (pitch - cap) / 2, y = row * pitch + (pitch - cap) / 2;
-      cv::rectangle(img, cv::Point2d(x, y), cv::Point2d(x + cap, y + cap), cv::Scalar(215, 218, 220), cv::FILLED, cv::LINE_AA);
+      cv::rectangle(img, cv::Point2d(x, y), cv::Point2d(x + cap, y + cap), cv::Scalar(215, 218, 220), cv::FILLED,
+                    cv::LINE_AA);
       const std::string g(1, char(rng.uniform(0, 3) ? 'A' + rng.uniform(0, 26) : '0' + rng.uniform(0, 10)));
       cv::putText(img, g, cv::Point2d(x + cap * 0.2, y + cap * 0.2 + glyph), font, scale, cv::Scalar(60, 60, 60),
                   std::max(1, int(glyph / 6)), cv::LINE_AA);
@@ -180,7 +181,8 @@ cv::Mat make_grain_texture(int w, int h, double texel_m, const cv::Scalar& base,
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const float wave = 6.f * std::sin(float(x) * 0.05f + float(y) * 0.3f + tone[size_t(y)]);
-      for (int c = 0; c < 3; ++c) img.at<cv::Vec3b>(y, x)[c] = cv::saturate_cast<uchar>(base[c] + tone[size_t(y)] + wave);
+      for (int c = 0; c < 3; ++c)
+        img.at<cv::Vec3b>(y, x)[c] = cv::saturate_cast<uchar>(base[c] + tone[size_t(y)] + wave);
     }
   return img;
 }

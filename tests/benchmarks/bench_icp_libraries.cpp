@@ -58,7 +58,8 @@ void to_pcl(const open3d::geometry::PointCloud& in, pcl::PointCloud<pcl::PointNo
   for (size_t k = 0; k < in.points_.size(); ++k) {
     pcl::PointNormal q;
     q.x = float(in.points_[k].x()), q.y = float(in.points_[k].y()), q.z = float(in.points_[k].z());
-    q.normal_x = float(in.normals_[k].x()), q.normal_y = float(in.normals_[k].y()), q.normal_z = float(in.normals_[k].z());
+    q.normal_x = float(in.normals_[k].x()), q.normal_y = float(in.normals_[k].y()),
+    q.normal_z = float(in.normals_[k].z());
     out.push_back(q);
   }
 }
@@ -92,7 +93,7 @@ void run_pcl(benchmark::State& state, Icp& icp) {
   const Pair& p = pair();
   icp.setMaxCorrespondenceDistance(kMaxDistance);
   icp.setMaximumIterations(kIterations);
-  icp.setTransformationEpsilon(0);     // never converged early: exactly kIterations
+  icp.setTransformationEpsilon(0);  // never converged early: exactly kIterations
   icp.setEuclideanFitnessEpsilon(-1);
   pcl::PointCloud<pcl::PointNormal> aligned;
   for (auto _ : state) {
@@ -119,8 +120,8 @@ void run_open3d(benchmark::State& state) {
   const Pair& p = pair();
   const open3d::pipelines::registration::ICPConvergenceCriteria never(0.0, 0.0, kIterations);
   for (auto _ : state) {
-    auto r = open3d::pipelines::registration::RegistrationICP(p.source, p.target, kMaxDistance, Eigen::Matrix4d::Identity(),
-                                                              Estimation(), never);
+    auto r = open3d::pipelines::registration::RegistrationICP(p.source, p.target, kMaxDistance,
+                                                              Eigen::Matrix4d::Identity(), Estimation(), never);
     benchmark::DoNotOptimize(r.transformation_);
   }
   state.SetItemsProcessed(state.iterations() * kIterations);

@@ -37,13 +37,15 @@ struct Fixture {
       K = seq.intrinsics;
       for (int i = 0; i < 2; ++i) {
         frames[i] = load_frame(seq, size_t(5 * i));
-        filtered[i] = blocks::voxel_downsample(blocks::rgbd_to_cloud(frames[i], K, s.pixel_stride, s.max_depth), s.voxel_leaf);
+        filtered[i] =
+            blocks::voxel_downsample(blocks::rgbd_to_cloud(frames[i], K, s.pixel_stride, s.max_depth), s.voxel_leaf);
         normals[i] = blocks::estimate_normals(filtered[i], s.normal_radius);
         keypoints[i] = blocks::Sift3D{s.sift}.detect(filtered[i]);
         fpfh[i] = blocks::compute_fpfh(keypoints[i], filtered[i], normals[i], s.fpfh_radius);
         surface[i] = std::make_unique<blocks::IcpCloud>(blocks::xyz_of(*filtered[i]));
       }
-      moving = std::make_unique<blocks::IcpCloud>(blocks::xyz_of(*blocks::voxel_downsample(filtered[1], s.icp_source_voxel)));
+      moving = std::make_unique<blocks::IcpCloud>(
+          blocks::xyz_of(*blocks::voxel_downsample(filtered[1], s.icp_source_voxel)));
       for (const auto& c : blocks::match_fpfh(*fpfh[1], *fpfh[0], s.mutual)) {
         src.push_back((*keypoints[1])[c.source].getVector3fMap().cast<double>());
         dst.push_back((*keypoints[0])[c.target].getVector3fMap().cast<double>());
@@ -61,17 +63,18 @@ const Fixture& fixture() {
   return f;
 }
 
-#define REQUIRE_FIXTURE(state)                                                           \
-  const Fixture& f = fixture();                                                          \
-  if (!f.ok) {                                                                           \
+#define REQUIRE_FIXTURE(state)                                                              \
+  const Fixture& f = fixture();                                                             \
+  if (!f.ok) {                                                                              \
     state.SkipWithError("tum_fr1_xyz not found or the pair did not register (see stderr)"); \
-    return;                                                                              \
+    return;                                                                                 \
   }
 
 void BM_Filter(benchmark::State& state) {
   REQUIRE_FIXTURE(state);
   for (auto _ : state)
-    benchmark::DoNotOptimize(blocks::voxel_downsample(blocks::rgbd_to_cloud(f.frames[0], f.K, f.s.pixel_stride, f.s.max_depth), f.s.voxel_leaf));
+    benchmark::DoNotOptimize(blocks::voxel_downsample(
+        blocks::rgbd_to_cloud(f.frames[0], f.K, f.s.pixel_stride, f.s.max_depth), f.s.voxel_leaf));
 }
 void BM_Normals(benchmark::State& state) {
   REQUIRE_FIXTURE(state);
@@ -96,7 +99,8 @@ void BM_Ransac(benchmark::State& state) {
 }
 void BM_Icp(benchmark::State& state) {
   REQUIRE_FIXTURE(state);
-  for (auto _ : state) benchmark::DoNotOptimize(blocks::IcpPointToPoint{f.s.icp}.align(*f.moving, *f.surface[0], f.guess.transform));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(blocks::IcpPointToPoint{f.s.icp}.align(*f.moving, *f.surface[0], f.guess.transform));
 }
 
 }  // namespace

@@ -19,19 +19,19 @@ using namespace rgbd;
 namespace {
 
 const cv::Mat& image(int which) {
-  static const cv::Mat images[2] = {
-      [] {
-        try {
-          const RgbdFrame f = load_frame(open_dataset(resolve_data_root() + "/tum_fr1_xyz"), 0);
-          cv::Mat g;
-          cv::cvtColor(f.bgr, g, cv::COLOR_BGR2GRAY);
-          return g;
-        } catch (const std::exception& e) {
-          std::cerr << "bench_surf: " << e.what() << "\n";
-          return cv::Mat();
-        }
-      }(),
-      rgbd::testing::textured_grey()};
+  static const cv::Mat images[2] = {[] {
+                                      try {
+                                        const RgbdFrame f =
+                                            load_frame(open_dataset(resolve_data_root() + "/tum_fr1_xyz"), 0);
+                                        cv::Mat g;
+                                        cv::cvtColor(f.bgr, g, cv::COLOR_BGR2GRAY);
+                                        return g;
+                                      } catch (const std::exception& e) {
+                                        std::cerr << "bench_surf: " << e.what() << "\n";
+                                        return cv::Mat();
+                                      }
+                                    }(),
+                                    rgbd::testing::textured_grey()};
   return images[which];
 }
 

@@ -16,16 +16,17 @@ namespace rgbd::blocks {
 
 struct NoiseWeightedRigid {
   struct Setting {
-    double focal_px = 525.0;    ///< focal length for the lateral noise (px)
-    double pixel_sigma = 1.0;   ///< feature location noise (px)
+    double focal_px = 525.0;   ///< focal length for the lateral noise (px)
+    double pixel_sigma = 1.0;  ///< feature location noise (px)
     int max_iterations = 10;
-    double tolerance = 1e-9;    ///< stop when the increment's norm falls below this
+    double tolerance = 1e-9;  ///< stop when the increment's norm falls below this
   };
   Setting setting;
 
   /// dst ~ T src. Starts from `initial` (typically the robust estimator's refit); returns it unchanged
   /// for fewer than 3 pairs or a singular system.
-  Pose refine(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst, const Pose& initial) const;
+  Pose refine(const std::vector<Eigen::Vector3d>& src, const std::vector<Eigen::Vector3d>& dst,
+              const Pose& initial) const;
 
   /// sum J^T W J at T: the cost's Gauss-Newton Hessian, i.e. the inverse covariance of T's left se(3)
   /// increment (rotation first, then translation, as blocks::information_from_points), in 1/m^2.

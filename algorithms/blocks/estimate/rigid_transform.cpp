@@ -1,7 +1,7 @@
 #include "algorithms/blocks/estimate/rigid_transform.hpp"
 
-#include <Eigen/Geometry>
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 
 namespace rgbd::blocks {
@@ -46,8 +46,9 @@ std::optional<Eigen::Matrix<double, 3, 4>> estimate_affine(const std::vector<Eig
                                                            std::string* why) {
   const size_t n = src.size();
   if (n < std::max<size_t>(min_pairs, 4) || n != dst.size()) {
-    if (why) *why = "affine estimate needs >= " + std::to_string(std::max<size_t>(min_pairs, 4)) +
-                    " point pairs, have " + std::to_string(n);
+    if (why)
+      *why = "affine estimate needs >= " + std::to_string(std::max<size_t>(min_pairs, 4)) + " point pairs, have " +
+             std::to_string(n);
     return std::nullopt;
   }
   // Rows [x y z 1] (eq 12 written per point); the three output coordinates share the design matrix.
@@ -59,7 +60,8 @@ std::optional<Eigen::Matrix<double, 3, 4>> estimate_affine(const std::vector<Eig
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
   qr.setThreshold(1e-6);
   if (qr.rank() < 4) {
-    if (why) *why = "degenerate point set for the affine model (coplanar points; rank " + std::to_string(qr.rank()) + ")";
+    if (why)
+      *why = "degenerate point set for the affine model (coplanar points; rank " + std::to_string(qr.rank()) + ")";
     return std::nullopt;
   }
   const Eigen::Matrix<double, 4, 3> X = qr.solve(B);

@@ -12,11 +12,11 @@ namespace rgbd::blocks {
 struct HarrisDetector {
   struct Setting {
     int max_corners = 500;
-    double quality = 0.01;      ///< relative to the strongest response (OpenCV's qualityLevel)
-    double min_distance = 7;    ///< px between corners
-    int block_size = 3;         ///< the window omega of eq 5
-    double k = 0.04;            ///< Harris' k
-    float size = 15;            ///< SURF box-filter side given to each corner: scale s = 1.2 * 15 / 9 = 2
+    double quality = 0.01;    ///< relative to the strongest response (OpenCV's qualityLevel)
+    double min_distance = 7;  ///< px between corners
+    int block_size = 3;       ///< the window omega of eq 5
+    double k = 0.04;          ///< Harris' k
+    float size = 15;          ///< SURF box-filter side given to each corner: scale s = 1.2 * 15 / 9 = 2
     /// Half side of cv::cornerSubPix's search window (px); 0 keeps goodFeaturesToTrack's whole pixels.
     /// The paper (eq 5) stops at the response's maxima, which are integer pixels.
     int subpixel_half_window = 0;

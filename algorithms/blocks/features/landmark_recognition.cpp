@@ -23,7 +23,8 @@ LandmarkLibrary load_landmark_library(const std::string& path, const Surf& surf)
     std::istringstream s(line);
     LandmarkLibrary::Entry e;
     std::string image;
-    if (!(s >> e.id >> e.center.x() >> e.center.y() >> e.center.z() >> e.normal.x() >> e.normal.y() >> e.normal.z() >> e.size >> image))
+    if (!(s >> e.id >> e.center.x() >> e.center.y() >> e.center.z() >> e.normal.x() >> e.normal.y() >> e.normal.z() >>
+          e.size >> image))
       throw InputError(path + ":" + std::to_string(n) + ": expected 'id cx cy cz nx ny nz size image'");
     const std::string image_path = (std::filesystem::path(path).parent_path() / image).string();
     const cv::Mat grey = cv::imread(image_path, cv::IMREAD_GRAYSCALE);
@@ -43,7 +44,8 @@ std::vector<LandmarkSighting> LandmarkRecogniser::recognise(const LandmarkLibrar
   FlannRatioMatcher matcher;
   matcher.setting.ratio = setting.ratio;
   for (const auto& e : library.entries) {
-    const auto matches = matcher.match(e.features.descriptors, e.features.keypoints, frame.descriptors, frame.keypoints);
+    const auto matches =
+        matcher.match(e.features.descriptors, e.features.keypoints, frame.descriptors, frame.keypoints);
     if (int(matches.size()) < setting.min_inliers) continue;
     std::vector<cv::Point2f> from, to;
     for (const auto& m : matches) {

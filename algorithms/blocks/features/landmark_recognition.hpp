@@ -25,7 +25,7 @@ struct LandmarkLibrary {
     Eigen::Vector3d normal;  ///< into the room
     double size = 0;         ///< printed side (m)
     cv::Size image_size;
-    Features2D features;     ///< SURF of the landmark image
+    Features2D features;  ///< SURF of the landmark image
   };
   std::vector<Entry> entries;
 };
@@ -36,17 +36,17 @@ LandmarkLibrary load_landmark_library(const std::string& landmarks_txt, const Su
 
 struct LandmarkSighting {
   int id = 0;
-  cv::Point2f centre_px;  ///< the landmark image's centre in the frame
+  cv::Point2f centre_px;                ///< the landmark image's centre in the frame
   std::vector<cv::Point2f> corners_px;  ///< its corners (top left, top right, bottom right, bottom left)
-  int matches = 0;        ///< ratio-test matches
-  int inliers = 0;        ///< consistent with the homography
+  int matches = 0;                      ///< ratio-test matches
+  int inliers = 0;                      ///< consistent with the homography
 };
 
 struct LandmarkRecogniser {
   struct Setting {
-    double ratio = 0.75;          ///< Lowe's ratio test
-    int min_inliers = 12;         ///< homography inliers needed to call a landmark recognised
-    double reprojection_px = 4.0; ///< RANSAC homography threshold
+    double ratio = 0.75;           ///< Lowe's ratio test
+    int min_inliers = 12;          ///< homography inliers needed to call a landmark recognised
+    double reprojection_px = 4.0;  ///< RANSAC homography threshold
   };
   Setting setting;
 

@@ -18,7 +18,9 @@ ColorCloud::Ptr Sift3D::detect(const ColorCloud::ConstPtr& cloud) const {
   out->reserve(found.size());
   for (const auto& k : found) {
     pcl::PointXYZRGB p;
-    p.x = k.x; p.y = k.y; p.z = k.z;
+    p.x = k.x;
+    p.y = k.y;
+    p.z = k.z;
     out->push_back(p);
   }
   return out;

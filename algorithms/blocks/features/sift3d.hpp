@@ -8,7 +8,7 @@ namespace rgbd::blocks {
 
 struct Sift3D {
   struct Setting {
-    double min_scale = 0.02;    ///< metres; the smallest scale (>= the voxel leaf, or it sees nothing)
+    double min_scale = 0.02;  ///< metres; the smallest scale (>= the voxel leaf, or it sees nothing)
     int octaves = 4;
     int scales_per_octave = 5;
     double min_contrast = 0.25;  ///< on PCL's intensity (0.299 r + 0.587 g + 0.114 b, 0-255)

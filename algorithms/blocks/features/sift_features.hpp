@@ -13,11 +13,11 @@ struct Features2D {
 
 struct SiftDetector {
   struct Setting {
-    int max_features = 0;             ///< 0 = keep all (OpenCV's default)
-    int octave_layers = 3;            ///< Lowe 2004, section 3: 3 scales per octave
-    double contrast_threshold = 0.04; ///< Lowe's 0.03 on [0,1] images, OpenCV's scaling
-    double edge_threshold = 10.0;     ///< Lowe 2004, section 4.1: r = 10
-    double sigma = 1.6;               ///< Lowe 2004, section 3.3
+    int max_features = 0;              ///< 0 = keep all (OpenCV's default)
+    int octave_layers = 3;             ///< Lowe 2004, section 3: 3 scales per octave
+    double contrast_threshold = 0.04;  ///< Lowe's 0.03 on [0,1] images, OpenCV's scaling
+    double edge_threshold = 10.0;      ///< Lowe 2004, section 4.1: r = 10
+    double sigma = 1.6;                ///< Lowe 2004, section 3.3
   };
   Setting setting;
 

@@ -27,11 +27,11 @@ class Surf : public cv::Feature2D {
     /// Keep blobs whose normalised det(H_approx) exceeds this, on 0..255 grey values (OpenCV's
     /// hessianThreshold scale). 100: ~630 blobs on an fr1/xyz frame, ~520 on the synthetic texture.
     double hessian_threshold = 100.0;
-    int octaves = 4;             ///< sec. 4.1: four octaves
-    int intervals = 4;           ///< filter sizes per octave (9, 15, 21, 27 in the first): 2 scales searched
-    int initial_step = 1;        ///< sampling step of the first octave in pixels, doubled every octave (sec. 4.1)
-    bool upright = false;        ///< U-SURF (sec. 4.2, last paragraph): skip orientation assignment
-    int max_features = 0;        ///< keep the N strongest responses; 0 = all
+    int octaves = 4;       ///< sec. 4.1: four octaves
+    int intervals = 4;     ///< filter sizes per octave (9, 15, 21, 27 in the first): 2 scales searched
+    int initial_step = 1;  ///< sampling step of the first octave in pixels, doubled every octave (sec. 4.1)
+    bool upright = false;  ///< U-SURF (sec. 4.2, last paragraph): skip orientation assignment
+    int max_features = 0;  ///< keep the N strongest responses; 0 = all
   };
 
   Surf() = default;

@@ -118,8 +118,8 @@ std::vector<cv::KeyPoint> Surf::detect_blobs(const cv::Mat& grey) const {
           // Sec. 4.3: the sign of the Laplacian (trace of H) at the detection, kept for matching.
           float dxx, dyy, dxy;
           surf_detail::second_derivatives(ii, r * step, c * step, mid.filter, dxx, dyy, dxy);
-          keypoints.emplace_back(float((c + off.x()) * step), float((r + off.y()) * step), size,
-                                 s.upright ? 0.f : -1.f, v, o, dxx + dyy >= 0 ? 1 : -1);
+          keypoints.emplace_back(float((c + off.x()) * step), float((r + off.y()) * step), size, s.upright ? 0.f : -1.f,
+                                 v, o, dxx + dyy >= 0 ? 1 : -1);
         }
     }
   }

@@ -71,11 +71,19 @@ class IntegralImage {
 class HessianRow {
  public:
   HessianRow(const IntegralImage& ii, int L, int y)
-      : lobe_(L / 3), half_(L / 2), norm_(1.0f / float(L * L)),
-        xx_top_(ii.row(y - lobe_ + 1)), xx_bottom_(ii.row(y + lobe_)),
-        yy_top_(ii.row(y - half_)), yy_bottom_(ii.row(y + half_ + 1)),
-        yy_mid_top_(ii.row(y - lobe_ / 2)), yy_mid_bottom_(ii.row(y + lobe_ / 2 + 1)),
-        xy_top_(ii.row(y - lobe_)), xy_centre_(ii.row(y)), xy_below_(ii.row(y + 1)), xy_bottom_(ii.row(y + lobe_ + 1)) {}
+      : lobe_(L / 3),
+        half_(L / 2),
+        norm_(1.0f / float(L * L)),
+        xx_top_(ii.row(y - lobe_ + 1)),
+        xx_bottom_(ii.row(y + lobe_)),
+        yy_top_(ii.row(y - half_)),
+        yy_bottom_(ii.row(y + half_ + 1)),
+        yy_mid_top_(ii.row(y - lobe_ / 2)),
+        yy_mid_bottom_(ii.row(y + lobe_ / 2 + 1)),
+        xy_top_(ii.row(y - lobe_)),
+        xy_centre_(ii.row(y)),
+        xy_below_(ii.row(y + 1)),
+        xy_bottom_(ii.row(y + lobe_ + 1)) {}
 
   void at(int x, float& dxx, float& dyy, float& dxy) const {
     const int l = lobe_, m = lobe_ / 2;
@@ -95,7 +103,9 @@ class HessianRow {
 
  private:
   /// Sum between two integral rows over columns [c0, c1).
-  static int box(const int* top, const int* bottom, int c0, int c1) { return bottom[c1] - bottom[c0] - top[c1] + top[c0]; }
+  static int box(const int* top, const int* bottom, int c0, int c1) {
+    return bottom[c1] - bottom[c0] - top[c1] + top[c0];
+  }
   int lobe_, half_;
   float norm_;
   const int *xx_top_, *xx_bottom_, *yy_top_, *yy_bottom_, *yy_mid_top_, *yy_mid_bottom_;

@@ -14,9 +14,7 @@ Information information_from_points(const std::vector<Eigen::Vector3d>& pts) {
   Information I = Information::Zero();
   for (const auto& p : pts) {
     Eigen::Matrix<double, 3, 6> G;
-    G << 0, p.z(), -p.y(), 1, 0, 0,
-         -p.z(), 0, p.x(), 0, 1, 0,
-         p.y(), -p.x(), 0, 0, 0, 1;
+    G << 0, p.z(), -p.y(), 1, 0, 0, -p.z(), 0, p.x(), 0, 1, 0, p.y(), -p.x(), 0, 0, 0, 1;
     I += G.transpose() * G;
   }
   return I;
@@ -55,10 +53,20 @@ Vector6 small_motion(const Eigen::Matrix4d& m) {
 Eigen::Matrix4d generator(int k) {
   Eigen::Matrix4d g = Eigen::Matrix4d::Zero();
   switch (k) {
-    case 0: g(1, 2) = -1; g(2, 1) = 1; break;
-    case 1: g(0, 2) = 1; g(2, 0) = -1; break;
-    case 2: g(0, 1) = -1; g(1, 0) = 1; break;
-    default: g(k - 3, 3) = 1;
+    case 0:
+      g(1, 2) = -1;
+      g(2, 1) = 1;
+      break;
+    case 1:
+      g(0, 2) = 1;
+      g(2, 0) = -1;
+      break;
+    case 2:
+      g(0, 1) = -1;
+      g(1, 0) = 1;
+      break;
+    default:
+      g(k - 3, 3) = 1;
   }
   return g;
 }
@@ -66,10 +74,10 @@ Eigen::Matrix4d generator(int k) {
 /// A pose update: rotation Rz(v2) Ry(v1) Rx(v0) and translation v3..5, applied on the left.
 Eigen::Matrix4d update_matrix(const Vector6& v) {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.block<3, 3>(0, 0) = (Eigen::AngleAxisd(v(2), Eigen::Vector3d::UnitZ()) *
-                         Eigen::AngleAxisd(v(1), Eigen::Vector3d::UnitY()) *
-                         Eigen::AngleAxisd(v(0), Eigen::Vector3d::UnitX()))
-                            .matrix();
+  m.block<3, 3>(0, 0) =
+      (Eigen::AngleAxisd(v(2), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(v(1), Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(v(0), Eigen::Vector3d::UnitX()))
+          .matrix();
   m.block<3, 1>(0, 3) = v.tail<3>();
   return m;
 }
@@ -194,7 +202,8 @@ Eigen::VectorXd solve_damped(const LinearSystem& sys, double lambda) {
 
 Graph moved(const Graph& g, const Eigen::VectorXd& delta) {
   Graph out = g;
-  for (size_t i = 0; i < out.poses.size(); ++i) out.poses[i] = update_matrix(delta.segment<6>(6 * long(i))) * out.poses[i];
+  for (size_t i = 0; i < out.poses.size(); ++i)
+    out.poses[i] = update_matrix(delta.segment<6>(6 * long(i))) * out.poses[i];
   return out;
 }
 

@@ -46,7 +46,7 @@ struct PoseGraphOptimiser {
     double lower_scale_factor = 1. / 3.;
   };
   struct Result {
-    std::vector<Pose> poses;       ///< world poses, node 0 fixed
+    std::vector<Pose> poses;  ///< world poses, node 0 fixed
     size_t loop_closures_kept = 0;
   };
   Setting setting;

@@ -34,7 +34,7 @@ ConstrainedMatcher::Result ConstrainedMatcher::filter(const std::vector<cv::DMat
                                                       const std::vector<float>& target_depth) const {
   Result r;
   const int n = int(matches.size());
-  if (n < setting.neighbours + 1) return r;  // no neighbourhood to check against
+  if (n < setting.neighbours + 1) return r;    // no neighbourhood to check against
   std::vector<cv::Point2f> in_k(n), in_k1(n);  // the matched features in image k and k+1
   for (int m = 0; m < n; ++m) {
     in_k[m] = target_kp[matches[m].trainIdx].pt;

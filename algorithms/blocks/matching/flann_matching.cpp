@@ -6,7 +6,8 @@
 namespace rgbd::blocks {
 
 std::vector<cv::DMatch> FlannRatioMatcher::match(const cv::Mat& query, const std::vector<cv::KeyPoint>& query_keypoints,
-                                                 const cv::Mat& train, const std::vector<cv::KeyPoint>& train_keypoints) const {
+                                                 const cv::Mat& train,
+                                                 const std::vector<cv::KeyPoint>& train_keypoints) const {
   std::vector<cv::DMatch> kept;
   if (query.empty() || train.empty()) return kept;
   cv::FlannBasedMatcher matcher(cv::makePtr<cv::flann::LinearIndexParams>());
@@ -19,9 +20,12 @@ std::vector<cv::DMatch> FlannRatioMatcher::match(const cv::Mat& query, const std
     const cv::DMatch* first = nullptr;
     const cv::DMatch* second = nullptr;
     for (const auto& m : candidates) {
-      if (setting.same_laplacian && query_keypoints[m.queryIdx].class_id != train_keypoints[m.trainIdx].class_id) continue;
-      if (!first) first = &m;
-      else if (!second) second = &m;
+      if (setting.same_laplacian && query_keypoints[m.queryIdx].class_id != train_keypoints[m.trainIdx].class_id)
+        continue;
+      if (!first)
+        first = &m;
+      else if (!second)
+        second = &m;
     }
     if (!first) continue;
     if (setting.ratio < 1.0 && second && !(first->distance < setting.ratio * second->distance)) continue;

@@ -14,8 +14,8 @@ namespace rgbd::blocks {
 
 struct FlannRatioMatcher {
   struct Setting {
-    double ratio = 0.8;        ///< keep a match when nearest < ratio x second nearest; >= 1 disables
-    bool same_laplacian = true; ///< SURF: only keypoints whose class_id (Laplacian sign) agree can match
+    double ratio = 0.8;          ///< keep a match when nearest < ratio x second nearest; >= 1 disables
+    bool same_laplacian = true;  ///< SURF: only keypoints whose class_id (Laplacian sign) agree can match
   };
   Setting setting;
 

@@ -9,7 +9,7 @@
 namespace rgbd::blocks {
 
 SurfaceMesh AdvancingFront::reconstruct(const std::vector<ColoredPoint>& points,
-                                    const std::vector<Eigen::Vector3f>& viewpoints) const {
+                                        const std::vector<Eigen::Vector3f>& viewpoints) const {
   if (points.size() < 3)
     throw std::invalid_argument("advancing front: " + std::to_string(points.size()) + " point(s), need at least 3");
   std::vector<afsr::Kernel::Point_3> pts;

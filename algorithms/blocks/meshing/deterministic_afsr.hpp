@@ -25,8 +25,8 @@
 #include <CGAL/Advancing_front_surface_reconstruction.h>
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_data_structure_3.h>
 #include <CGAL/Triangulation_cell_base_3.h>
+#include <CGAL/Triangulation_data_structure_3.h>
 #include <CGAL/Triangulation_vertex_base_3.h>
 
 namespace rgbd::blocks::afsr {
@@ -52,10 +52,13 @@ struct TimeStamped : Base {
 };
 
 using VertexBase =
-    CGAL::Advancing_front_surface_reconstruction_vertex_base_3<Kernel, TimeStamped<CGAL::Triangulation_vertex_base_3<Kernel>>>;
+    CGAL::Advancing_front_surface_reconstruction_vertex_base_3<Kernel,
+                                                               TimeStamped<CGAL::Triangulation_vertex_base_3<Kernel>>>;
 using CellBase =
-    CGAL::Advancing_front_surface_reconstruction_cell_base_3<Kernel, TimeStamped<CGAL::Triangulation_cell_base_3<Kernel>>>;
-using Triangulation = CGAL::Delaunay_triangulation_3<Kernel, CGAL::Triangulation_data_structure_3<VertexBase, CellBase>>;
+    CGAL::Advancing_front_surface_reconstruction_cell_base_3<Kernel,
+                                                             TimeStamped<CGAL::Triangulation_cell_base_3<Kernel>>>;
+using Triangulation =
+    CGAL::Delaunay_triangulation_3<Kernel, CGAL::Triangulation_data_structure_3<VertexBase, CellBase>>;
 using IOEdge = Triangulation::Vertex::IO_edge_type;
 
 /// Input indices of the three vertices of a front edge's in-facet: its two edge vertices, then the third.
@@ -63,8 +66,7 @@ inline std::array<std::size_t, 3> in_facet_ids(const IOEdge& e) {
   const auto& edge = e.first.first;  // (cell, i1, i2)
   const int facet = e.first.second;  // the facet opposite this vertex index of the cell
   const int third = 6 - facet - edge.second - edge.third;
-  return {edge.first->vertex(edge.second)->id(), edge.first->vertex(edge.third)->id(),
-          edge.first->vertex(third)->id()};
+  return {edge.first->vertex(edge.second)->id(), edge.first->vertex(edge.third)->id(), edge.first->vertex(third)->id()};
 }
 
 /// CGAL's default plausibility (smallest empty Delaunay sphere radius, paper sec. 4.1) for triangles whose
@@ -107,7 +109,7 @@ namespace rgbd::blocks::afsr {
 
 /// Facets of the advancing front surface over `points`, as triples of indices into `points`.
 inline std::vector<std::array<std::size_t, 3>> facets(const std::vector<Kernel::Point_3>& points, double max_edge,
-                                                       double radius_ratio_bound, double beta) {
+                                                      double radius_ratio_bound, double beta) {
   std::vector<std::pair<Kernel::Point_3, std::size_t>> indexed;
   indexed.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) indexed.emplace_back(points[i], i);

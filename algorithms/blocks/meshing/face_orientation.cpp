@@ -78,7 +78,9 @@ void orient_faces(SurfaceMesh& mesh, const std::vector<Eigen::Vector3f>& viewpoi
       Eigen::Vector3d towards = c - centroid;
       if (!viewpoints.empty())
         towards = (viewpoints[f.v[0]].cast<double>() + viewpoints[f.v[1]].cast<double>() +
-                   viewpoints[f.v[2]].cast<double>()) / 3.0 - c;
+                   viewpoints[f.v[2]].cast<double>()) /
+                      3.0 -
+                  c;
       if (towards.norm() > 0) vote += n.dot(towards.normalized());
     }
     if (vote < 0)

@@ -23,12 +23,13 @@ std::vector<MeshPreview::View> views_from_cameras(const std::vector<Pose>& camer
   forward.normalize();
   Eigen::Vector3d up = -(down - down.dot(forward) * forward).normalized();  // orthogonal to forward
   const Eigen::Vector3d left = up.cross(forward);
-  return {{-forward, up},                                        // behind the cameras
-          {up, forward},                                         // from above, the cameras' forward pointing up
-          {(-forward + up + left).normalized(), up}};            // oblique
+  return {{-forward, up},                              // behind the cameras
+          {up, forward},                               // from above, the cameras' forward pointing up
+          {(-forward + up + left).normalized(), up}};  // oblique
 }
 
-std::string MeshPreview::render(const SurfaceMesh& mesh, const std::vector<View>& views, const std::string& png_path) const {
+std::string MeshPreview::render(const SurfaceMesh& mesh, const std::vector<View>& views,
+                                const std::string& png_path) const {
   if (mesh.faces.empty()) return "empty mesh";
   std::vector<Eigen::Vector3d> points;
   std::vector<Eigen::Vector3d> colours;

@@ -6,12 +6,12 @@
 #include <memory>
 #include <stdexcept>
 
-#include <Eigen/Eigenvalues>
-#include <Eigen/Geometry>
 #include <open3d/camera/PinholeCameraParameters.h>
 #include <open3d/geometry/KDTreeFlann.h>
 #include <open3d/geometry/TriangleMesh.h>
 #include <open3d/visualization/visualizer/Visualizer.h>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 namespace rgbd::blocks {
 namespace {

@@ -28,8 +28,8 @@ std::vector<Eigen::Vector3f> viewpoints_for(const std::vector<ColoredPoint>& poi
       const float d = (p - centre).squaredNorm();
       if (d < best_any) best_any = d, any = centre;
       const Eigen::Vector3f q = (world_to_camera[c] * p.homogeneous()).head<3>();
-      const bool inside = q.z() > 0 && q.z() <= frustum.max_depth && std::abs(q.x()) <= tx * q.z() &&
-                          std::abs(q.y()) <= ty * q.z();
+      const bool inside =
+          q.z() > 0 && q.z() <= frustum.max_depth && std::abs(q.x()) <= tx * q.z() && std::abs(q.y()) <= ty * q.z();
       if (inside && d < best_seen) best_seen = d, seen = centre;
     }
     out[i] = std::isfinite(best_seen) ? seen : any;
@@ -47,7 +47,8 @@ std::vector<Eigen::Vector3f> JetNormals::estimate(const std::vector<ColoredPoint
   if (viewpoints.size() != points.size()) throw std::invalid_argument("jet normals: one viewpoint per point expected");
   std::vector<PointNormal> pn;
   pn.reserve(points.size());
-  for (const auto& p : points) pn.emplace_back(Kernel::Point_3(p.xyz.x(), p.xyz.y(), p.xyz.z()), Kernel::Vector_3(0, 0, 0));
+  for (const auto& p : points)
+    pn.emplace_back(Kernel::Point_3(p.xyz.x(), p.xyz.y(), p.xyz.z()), Kernel::Vector_3(0, 0, 0));
   // Sequential: the runner owns the parallelism, and the result must not depend on the thread count.
   CGAL::jet_estimate_normals<CGAL::Sequential_tag>(
       pn, setting.neighbours,

@@ -18,7 +18,7 @@ namespace rgbd::blocks {
 struct ViewFrustum {
   double half_fov_x_deg = 29.0;  ///< Kinect v1 / Xtion: 58 x 45 degrees
   double half_fov_y_deg = 22.5;
-  double max_depth = 4.0;        ///< m, as the map fusion's depth cut
+  double max_depth = 4.0;  ///< m, as the map fusion's depth cut
 };
 
 /// For each point, the centre of the nearest camera (camera-to-world poses, optical axis +z) whose

@@ -64,7 +64,8 @@ SurfaceMesh PoissonReconstruction::reconstruct(const std::vector<ColoredPoint>& 
   const double spacing = CGAL::compute_average_spacing<CGAL::Sequential_tag>(pts, setting.spacing_neighbours);
   CGAL::get_default_random() = CGAL::Random(static_cast<unsigned>(setting.seed));  // same mesh on every call
   CGAL::Surface_mesh<Point> out;
-  if (!CGAL::poisson_surface_reconstruction_delaunay(pn.begin(), pn.end(), CGAL::First_of_pair_property_map<PointNormal>(),
+  if (!CGAL::poisson_surface_reconstruction_delaunay(pn.begin(), pn.end(),
+                                                     CGAL::First_of_pair_property_map<PointNormal>(),
                                                      CGAL::Second_of_pair_property_map<PointNormal>(), out, spacing,
                                                      setting.sm_angle, setting.sm_radius, setting.sm_distance))
     throw std::runtime_error("poisson: the implicit function could not be solved or its surface is empty");
@@ -76,7 +77,8 @@ SurfaceMesh PoissonReconstruction::reconstruct(const std::vector<ColoredPoint>& 
   for (auto v : out.vertices()) {
     const auto [i, d2] = nearest(out.point(v));
     const auto& p = out.point(v);
-    mesh.vertices.push_back({Eigen::Vector3f(float(p.x()), float(p.y()), float(p.z())), points[i].r, points[i].g, points[i].b});
+    mesh.vertices.push_back(
+        {Eigen::Vector3f(float(p.x()), float(p.y()), float(p.z())), points[i].r, points[i].g, points[i].b});
     near_data.push_back(d2 <= keep_sq);
   }
   for (auto f : out.faces()) {

@@ -21,12 +21,12 @@ namespace rgbd::blocks {
 
 struct PoissonReconstruction {
   struct Setting {
-    double sm_angle = 20.0;     ///< deg, minimum facet angle (CGAL default)
-    double sm_radius = 30.0;    ///< Delaunay ball radius bound, x average spacing (CGAL default)
-    double sm_distance = 0.375; ///< centre-centre distance bound, x average spacing (CGAL default)
+    double sm_angle = 20.0;           ///< deg, minimum facet angle (CGAL default)
+    double sm_radius = 30.0;          ///< Delaunay ball radius bound, x average spacing (CGAL default)
+    double sm_distance = 0.375;       ///< centre-centre distance bound, x average spacing (CGAL default)
     unsigned spacing_neighbours = 6;  ///< k for the average spacing (CGAL's Poisson example)
-    double trim = 3.0;          ///< drop faces with a vertex farther than trim x spacing from every input point
-    uint64_t seed = 1;          ///< CGAL's surface mesher seeds its initial points from CGAL's default generator
+    double trim = 3.0;                ///< drop faces with a vertex farther than trim x spacing from every input point
+    uint64_t seed = 1;                ///< CGAL's surface mesher seeds its initial points from CGAL's default generator
   };
   Setting setting;
 

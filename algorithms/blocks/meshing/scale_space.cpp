@@ -41,8 +41,9 @@ SurfaceMesh ScaleSpace::reconstruct(const std::vector<ColoredPoint>& points,
   CGAL::get_default_random() = CGAL::Random(static_cast<unsigned>(setting.seed));
   Reconstruction reconstruction(pts.begin(), pts.end());
   // Sequential smoothing: the result must not depend on the thread count.
-  reconstruction.increase_scale(setting.iterations,
-                                CGAL::Scale_space_reconstruction_3::Jet_smoother<Kernel, CGAL::Sequential_tag>(setting.neighbours));
+  reconstruction.increase_scale(
+      setting.iterations,
+      CGAL::Scale_space_reconstruction_3::Jet_smoother<Kernel, CGAL::Sequential_tag>(setting.neighbours));
   reconstruction.reconstruct_surface(DeterministicAdvancingFrontMesher{setting.max_edge});
   SurfaceMesh mesh{points, {}};  // facets index the input order, so the original points serve as vertices
   for (auto it = reconstruction.facets_begin(); it != reconstruction.facets_end(); ++it)

@@ -18,7 +18,7 @@ struct ScaleSpace {
     unsigned iterations = 4;   ///< smoothing steps (CGAL's scale-space example: 4)
     unsigned neighbours = 12;  ///< k of each jet fit (CGAL's Jet_smoother default)
     double max_edge = 0.10;    ///< m, longest facet edge of the advancing-front mesher (as AdvancingFront)
-    uint64_t seed = 1;  ///< CGAL's default generator, reseeded per call
+    uint64_t seed = 1;         ///< CGAL's default generator, reseeded per call
   };
   Setting setting;
 

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <tuple>
-#include <limits>
 
 namespace rgbd::blocks {
 

@@ -1,7 +1,7 @@
 #include "algorithms/blocks/points/pcl_cloud.hpp"
 
-#include <opencv2/calib3d.hpp>
 #include <pcl/console/print.h>
+#include <opencv2/calib3d.hpp>
 
 #include <cmath>
 
@@ -14,7 +14,8 @@ namespace rgbd::blocks {
 // the methods' counts), so PCL's console is kept to messages it always prints.
 [[maybe_unused]] static const bool kPclQuiet = (pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS), true);
 
-ColorCloud::Ptr rgbd_to_cloud(const RgbdFrame& frame, const Intrinsics& K, int stride, double max_depth, bool undistort) {
+ColorCloud::Ptr rgbd_to_cloud(const RgbdFrame& frame, const Intrinsics& K, int stride, double max_depth,
+                              bool undistort) {
   ColorCloud::Ptr cloud(new ColorCloud);
   stride = std::max(1, stride);
   cloud->reserve(size_t(frame.depth.total() / (stride * stride)));
@@ -43,7 +44,9 @@ ColorCloud::Ptr rgbd_to_cloud(const RgbdFrame& frame, const Intrinsics& K, int s
   for (size_t i = 0; i < pixels.size(); ++i) {
     const Eigen::Vector3d p = backproject(K, ideal[i].x, ideal[i].y, depths[i]);
     pcl::PointXYZRGB q(colours[i][2], colours[i][1], colours[i][0]);
-    q.x = float(p.x()); q.y = float(p.y()); q.z = float(p.z());
+    q.x = float(p.x());
+    q.y = float(p.y());
+    q.z = float(p.z());
     cloud->push_back(q);
   }
   return cloud;

@@ -3,9 +3,9 @@
 // algorithm templates stay in each block's .cpp (one algorithm per translation unit).
 #include <vector>
 
-#include <Eigen/Core>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+#include <Eigen/Core>
 
 #include "harness/core/frame.hpp"
 #include "harness/core/intrinsics.hpp"

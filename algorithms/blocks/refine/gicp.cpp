@@ -16,7 +16,8 @@ Gicp::Result Gicp::align(const IcpCloud& source, const IcpCloud& target, const P
   if (source.size() == 0 || target.size() == 0) throw std::invalid_argument("GICP: empty source or target cloud");
   pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> gicp;
   gicp.setCorrespondenceRandomness(setting.covariance_neighbours);
-  return align_local(gicp, source.impl().cloud, source.impl().tree, target.impl().cloud, target.impl().tree, setting, guess);
+  return align_local(gicp, source.impl().cloud, source.impl().tree, target.impl().cloud, target.impl().tree, setting,
+                     guess);
 }
 
 }  // namespace rgbd::blocks

@@ -21,8 +21,12 @@ OrientedCloud::OrientedCloud(const std::vector<Eigen::Vector3f>& points, const s
   impl_->cloud->reserve(points.size());
   for (size_t i = 0; i < points.size(); ++i) {
     pcl::PointNormal q;
-    q.x = points[i].x(); q.y = points[i].y(); q.z = points[i].z();
-    q.normal_x = normals[i].x(); q.normal_y = normals[i].y(); q.normal_z = normals[i].z();
+    q.x = points[i].x();
+    q.y = points[i].y();
+    q.z = points[i].z();
+    q.normal_x = normals[i].x();
+    q.normal_y = normals[i].y();
+    q.normal_z = normals[i].z();
     impl_->cloud->push_back(q);
   }
   if (!points.empty()) impl_->tree->setInputCloud(impl_->cloud);
@@ -32,9 +36,11 @@ size_t OrientedCloud::size() const { return impl_->cloud->size(); }
 
 IcpPointToPlane::Result IcpPointToPlane::align(const OrientedCloud& source, const OrientedCloud& target,
                                                const Pose& guess) const {
-  if (source.size() == 0 || target.size() == 0) throw std::invalid_argument("point-to-plane ICP: empty source or target cloud");
+  if (source.size() == 0 || target.size() == 0)
+    throw std::invalid_argument("point-to-plane ICP: empty source or target cloud");
   pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::PointNormal> icp;  // point-to-plane LLS
-  return align_local(icp, source.impl().cloud, source.impl().tree, target.impl().cloud, target.impl().tree, setting, guess);
+  return align_local(icp, source.impl().cloud, source.impl().tree, target.impl().cloud, target.impl().tree, setting,
+                     guess);
 }
 
 }  // namespace rgbd::blocks

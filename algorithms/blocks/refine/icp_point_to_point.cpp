@@ -21,10 +21,12 @@ IcpCloud::IcpCloud(const std::vector<Eigen::Vector3f>& points) : impl_(std::make
 IcpCloud::~IcpCloud() = default;
 size_t IcpCloud::size() const { return impl_->cloud->size(); }
 
-IcpPointToPoint::Result IcpPointToPoint::align(const IcpCloud& source, const IcpCloud& target, const Pose& guess) const {
+IcpPointToPoint::Result IcpPointToPoint::align(const IcpCloud& source, const IcpCloud& target,
+                                               const Pose& guess) const {
   if (source.size() == 0 || target.size() == 0) throw std::invalid_argument("ICP: empty source or target cloud");
   pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
-  return align_local(icp, source.impl().cloud, source.impl().tree, target.impl().cloud, target.impl().tree, setting, guess);
+  return align_local(icp, source.impl().cloud, source.impl().tree, target.impl().cloud, target.impl().tree, setting,
+                     guess);
 }
 
 }  // namespace rgbd::blocks

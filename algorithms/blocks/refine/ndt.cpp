@@ -18,8 +18,8 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const std::vector<Eigen::Vector3f>& p
 
 }  // namespace
 
-NdtRefine::Result NdtRefine::align(const std::vector<Eigen::Vector3f>& source, const std::vector<Eigen::Vector3f>& target,
-                                   const Pose& guess) const {
+NdtRefine::Result NdtRefine::align(const std::vector<Eigen::Vector3f>& source,
+                                   const std::vector<Eigen::Vector3f>& target, const Pose& guess) const {
   if (source.empty() || target.empty()) throw std::invalid_argument("NDT: empty source or target cloud");
   pcl::NormalDistributionsTransform<pcl::PointXYZ, pcl::PointXYZ> ndt;
   ndt.setResolution(float(setting.resolution));

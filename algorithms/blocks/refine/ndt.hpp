@@ -14,18 +14,18 @@ namespace rgbd::blocks {
 
 struct NdtRefine {
   struct Setting {
-    double resolution = 0.10;       ///< voxel cell side (m); Magnusson 2009 ch. 6: the cell size sets the basin
-    double step_size = 0.10;        ///< More-Thuente line search: maximum step length (m)
+    double resolution = 0.10;              ///< voxel cell side (m); Magnusson 2009 ch. 6: the cell size sets the basin
+    double step_size = 0.10;               ///< More-Thuente line search: maximum step length (m)
     double transformation_epsilon = 1e-4;  ///< stop when the transform changes less than this (m / rad)
-    int max_iterations = 35;        ///< PCL's default
-    double outlier_ratio = 0.55;    ///< PCL's default mixture weight of the uniform outlier term
+    int max_iterations = 35;               ///< PCL's default
+    double outlier_ratio = 0.55;           ///< PCL's default mixture weight of the uniform outlier term
   };
   struct Result {
     Pose transform = Pose::Identity();  ///< target ~ transform * source
     bool converged = false;
     int iterations = 0;
-    double fitness = 0;      ///< mean squared distance of source points to their nearest target point (m^2)
-    double likelihood = 0;   ///< PCL's transformation likelihood: the NDT score per source point
+    double fitness = 0;     ///< mean squared distance of source points to their nearest target point (m^2)
+    double likelihood = 0;  ///< PCL's transformation likelihood: the NDT score per source point
   };
   Setting setting;
 

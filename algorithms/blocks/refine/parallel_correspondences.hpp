@@ -50,8 +50,9 @@ class ParallelCorrespondenceEstimation : public pcl::registration::Correspondenc
     if (!this->initCompute()) return;
     const double max_dist_sqr = max_distance * max_distance;
     const pcl::Indices& indices = *this->indices_;
-    const auto nearest = nearest_neighbours(*this->tree_, long(indices.size()),
-                                            [&](long i) -> const PointT& { return (*this->input_)[indices[size_t(i)]]; });
+    const auto nearest = nearest_neighbours(*this->tree_, long(indices.size()), [&](long i) -> const PointT& {
+      return (*this->input_)[indices[size_t(i)]];
+    });
     correspondences.clear();
     correspondences.reserve(indices.size());
     for (size_t i = 0; i < nearest.size(); ++i)

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <pcl/point_cloud.h>
 #include <pcl/search/kdtree.h>
+#include <Eigen/Geometry>
 
 #include "algorithms/blocks/refine/local_registration.hpp"
 #include "algorithms/blocks/refine/parallel_correspondences.hpp"

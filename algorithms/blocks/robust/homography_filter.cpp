@@ -4,7 +4,8 @@
 
 namespace rgbd::blocks {
 
-std::vector<int> HomographyFilter::inliers(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to) const {
+std::vector<int> HomographyFilter::inliers(const std::vector<cv::Point2f>& from,
+                                           const std::vector<cv::Point2f>& to) const {
   std::vector<int> kept;
   if (from.size() < 4 || from.size() != to.size()) return kept;
   std::vector<uchar> mask;

@@ -121,8 +121,10 @@ RansacRigid::Result RansacRigid::estimate(const std::vector<Eigen::Vector3d>& sr
     best.iterations = it + 1;
     int idx[3];
     idx[0] = pick(rng);
-    do idx[1] = pick(rng); while (idx[1] == idx[0]);
-    do idx[2] = pick(rng); while (idx[2] == idx[0] || idx[2] == idx[1]);
+    do idx[1] = pick(rng);
+    while (idx[1] == idx[0]);
+    do idx[2] = pick(rng);
+    while (idx[2] == idx[0] || idx[2] == idx[1]);
     for (int k = 0; k < 3; ++k) s[k] = src[idx[k]], d[k] = dst[idx[k]];
     const auto T = estimate_rigid(s, d);
     if (!T) continue;  // collinear sample
@@ -136,8 +138,11 @@ RansacRigid::Result RansacRigid::estimate(const std::vector<Eigen::Vector3d>& sr
       best.ok = true;
       const double w = std::clamp(sc.ratio, 1e-6, 1.0);
       const double miss = 1.0 - w * w * w;
-      if (miss <= 0) needed = 0;
-      else needed = long(std::min(double(setting.max_iterations), std::ceil(std::log(1 - setting.confidence) / std::log(miss))));
+      if (miss <= 0)
+        needed = 0;
+      else
+        needed = long(
+            std::min(double(setting.max_iterations), std::ceil(std::log(1 - setting.confidence) / std::log(miss))));
     }
   }
   if (!best.ok) return Result{};

@@ -34,10 +34,10 @@ struct RansacRigid {
   struct Setting {
     double inlier_threshold = 0.03;  ///< T, metres
     int max_iterations = 1000;
-    double confidence = 0.999;       ///< p
+    double confidence = 0.999;  ///< p
     Score score = Score::Ransac;
-    int em_iterations = 5;           ///< MLESAC: EM steps for gamma per hypothesis (T&Z use a few)
-    double noise_sigmas = 0;         ///< k > 0: the threshold grows with depth noise (above); 0: T only
+    int em_iterations = 5;    ///< MLESAC: EM steps for gamma per hypothesis (T&Z use a few)
+    double noise_sigmas = 0;  ///< k > 0: the threshold grows with depth noise (above); 0: T only
   };
   struct Result {
     bool ok = false;

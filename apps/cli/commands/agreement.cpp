@@ -18,15 +18,17 @@ Command add_agreement(CLI::App& app, Context&) {
     std::string out, note;
   };
   auto o = std::make_shared<Options>();
-  auto* c = app.add_subcommand("agreement", "rank agreement of a synthetic sequence with two real chunks (Kendall tau-b, "
-                                            "block bootstrap, decision): agreement.md");
+  auto* c = app.add_subcommand("agreement",
+                               "rank agreement of a synthetic sequence with two real chunks (Kendall tau-b, "
+                               "block bootstrap, decision): agreement.md");
   c->add_option("runs", o->in.runs_dir, "results folder with pairs.csv (or pairs.csv.gz)")->required();
   // Dataset names: one, a comma-separated list, or a prefix ending in '*' (a sequence at its stride offsets).
   c->add_option("--synthetic", o->in.synthetic, "the synthetic sequence's dataset names")->required();
   c->add_option("--synthetic-repeat", o->in.synthetic_repeat, "the same scene and path with another seed (optional)");
   c->add_option("--real-a", o->in.real_a, "a real chunk's dataset names")->required();
   c->add_option("--real-b", o->in.real_b, "a disjoint real chunk of the same sensor")->required();
-  c->add_option("--block-s", o->setting.block_s, "bootstrap block length in seconds of target time")->capture_default_str();
+  c->add_option("--block-s", o->setting.block_s, "bootstrap block length in seconds of target time")
+      ->capture_default_str();
   c->add_option("--resamples", o->setting.resamples, "bootstrap resamples")->capture_default_str();
   c->add_option("--output", o->out, "where agreement.md goes (default: the results folder)");
   // A comparison that puts another sequence in a role (a second real recording as S) says so above its tables.

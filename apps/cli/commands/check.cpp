@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "apps/cli/command.hpp"
-#include "harness/io/atomic_file.hpp"
 #include "harness/core/error.hpp"
+#include "harness/io/atomic_file.hpp"
 #include "harness/report/check.hpp"
 #include "harness/results/results_schema.hpp"
 
@@ -31,7 +31,8 @@ Command add_check(CLI::App& app, Context&) {
             const auto outcome = check_results(o->results, o->expectations);
             write_file_atomic((std::filesystem::path(o->results) / "check.md").string(),
                               "# CI gate: " + o->results + " vs " + o->expectations + "\n\n" + outcome.table);
-            std::cout << outcome.table << "\n" << (outcome.failures ? "REGRESSION: " : "gate passed: ") << outcome.failures
+            std::cout << outcome.table << "\n"
+                      << (outcome.failures ? "REGRESSION: " : "gate passed: ") << outcome.failures
                       << " failing check(s)\n";
             return int(outcome.failures ? kInputOrConfig : kOk);
           }};

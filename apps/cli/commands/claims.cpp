@@ -54,7 +54,8 @@ int decide(const ClaimsOptions& o) {
     papers.push_back(decide_paper(r, o.results, history, o.cut_down));
     findings.push_back(protocol_findings(r, o.results));
   }
-  const std::filesystem::path out = o.output.empty() ? std::filesystem::path(o.results) / "claims" : std::filesystem::path(o.output);
+  const std::filesystem::path out =
+      o.output.empty() ? std::filesystem::path(o.results) / "claims" : std::filesystem::path(o.output);
   std::filesystem::create_directories(out);
   for (size_t i = 0; i < papers.size(); ++i) {
     const std::string& n = registries[i].paper;
@@ -71,8 +72,9 @@ int decide(const ClaimsOptions& o) {
 
 Command add_claims(CLI::App& app, Context&) {
   auto o = std::make_shared<ClaimsOptions>();
-  auto* c = app.add_subcommand("claims", "decide the registered claims of the papers (paper/claims/*.yaml) on the "
-                                         "results folders, or --check the registry");
+  auto* c = app.add_subcommand("claims",
+                               "decide the registered claims of the papers (paper/claims/*.yaml) on the "
+                               "results folders, or --check the registry");
   c->add_option("results", o->results, "the results root holding the claims' folders (default: results)");
   c->add_option("--registry", o->registry, "the registry folder (default: paper/claims)");
   c->add_option("--papers", o->papers, "the papers' texts, for --check (default: ../shared/papers)");

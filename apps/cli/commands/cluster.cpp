@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "apps/cli/command.hpp"
-#include "harness/runner/cluster.hpp"
 #include "harness/results/experiment.hpp"
+#include "harness/runner/cluster.hpp"
 
 namespace rgbd::cli {
 namespace {
@@ -34,11 +34,14 @@ std::vector<Command> add_cluster(CLI::App& app, Context& ctx) {
   plan->add_flag("--json", o->json,
                  "the experiment's expansion as JSON (datasets with their splits, methods, threads, cells); "
                  "touches no results folder");
-  auto* cell = cluster_command(app, "run-cell", "run one cell of an experiment (its index in `plan`) into the results folder", *o);
+  auto* cell = cluster_command(app, "run-cell",
+                               "run one cell of an experiment (its index in `plan`) into the results folder", *o);
   cell->add_option("--cell", o->cell, "cell index")->required();
   cell->add_flag("--quiet", o->quiet, "no progress bar");
-  auto* merge = cluster_command(app, "merge", "build the tables and report from the cells present; names the missing ones", *o);
-  auto* slurm = cluster_command(app, "slurm", "write an sbatch job array of the missing cells and a dependent merge job", *o);
+  auto* merge =
+      cluster_command(app, "merge", "build the tables and report from the cells present; names the missing ones", *o);
+  auto* slurm =
+      cluster_command(app, "slurm", "write an sbatch job array of the missing cells and a dependent merge job", *o);
   slurm->add_option("--partition", o->partition, "Slurm partition (default: the cluster's)");
   slurm->add_option("--time", o->time, "sbatch --time per task (default: from cell_timeout_s)");
   slurm->add_flag("--submit", o->submit, "submit both jobs with sbatch");
@@ -84,7 +87,8 @@ std::vector<Command> add_cluster(CLI::App& app, Context& ctx) {
          const auto [ex, flags] = setup();
          const SlurmOptions so{o->experiment, o->profile, o->partition, o->time, o->submit};
          const auto job = write_slurm_job(ex, o->out, so, flags);
-         std::cout << "wrote " << job.array_script << " (" << job.tasks.size() << " task(s)) and " << job.merge_script << "\n";
+         std::cout << "wrote " << job.array_script << " (" << job.tasks.size() << " task(s)) and " << job.merge_script
+                   << "\n";
          if (o->submit)
            std::cout << "submitted: cells " << (job.array_job_id.empty() ? "(none missing)" : job.array_job_id)
                      << ", merge " << job.merge_job_id << "\n";

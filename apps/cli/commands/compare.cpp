@@ -18,7 +18,8 @@ uint64_t experiment_seed(const std::string& dir) {
   std::ifstream in(std::filesystem::path(dir) / "meta.json");
   if (!in) return 1;
   const auto meta = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  return meta.is_object() && meta.contains("seed") && meta["seed"].is_number_unsigned() ? meta["seed"].get<uint64_t>() : 1;
+  return meta.is_object() && meta.contains("seed") && meta["seed"].is_number_unsigned() ? meta["seed"].get<uint64_t>()
+                                                                                        : 1;
 }
 }  // namespace
 
@@ -28,8 +29,9 @@ Command add_compare(CLI::App& app, Context&) {
     uint64_t seed = 0;
   };
   auto o = std::make_shared<Options>();
-  auto* c = app.add_subcommand("compare", "paired comparison of two methods on the same pairs: median difference "
-                                          "with its bootstrap interval, Wilcoxon signed-rank test");
+  auto* c = app.add_subcommand("compare",
+                               "paired comparison of two methods on the same pairs: median difference "
+                               "with its bootstrap interval, Wilcoxon signed-rank test");
   c->add_option("results", o->dir, "results folder")->required();
   c->add_option("method_a", o->a, "method label (runs.csv `method`)")->required();
   c->add_option("method_b", o->b, "method label")->required();

@@ -9,7 +9,8 @@ namespace rgbd::cli {
 
 Command add_evaluate(CLI::App& app, Context&) {
   auto files = std::make_shared<std::pair<std::string, std::string>>();
-  auto* c = app.add_subcommand("evaluate", "ATE and RPE (1 frame, 1 s) of a TUM trajectory, as the TUM scripts print them");
+  auto* c =
+      app.add_subcommand("evaluate", "ATE and RPE (1 frame, 1 s) of a TUM trajectory, as the TUM scripts print them");
   c->add_option("groundtruth", files->first, "ground-truth trajectory (TUM format)")->required();
   c->add_option("estimate", files->second, "estimated trajectory (TUM format)")->required();
   return {c, [files] {

@@ -13,8 +13,9 @@ namespace rgbd::cli {
 
 Command add_leaderboard(CLI::App& app, Context&) {
   auto dir = std::make_shared<std::string>();
-  auto* c = app.add_subcommand("leaderboard", "one line per method of a results folder, sorted by ATE: ATE, pairs "
-                                              "within bounds, frames/s per thread count, speedup");
+  auto* c = app.add_subcommand("leaderboard",
+                               "one line per method of a results folder, sorted by ATE: ATE, pairs "
+                               "within bounds, frames/s per thread count, speedup");
   c->add_option("results", *dir, "results folder")->required();
   return {c, [dir] {
             namespace fs = std::filesystem;

@@ -20,11 +20,18 @@ nlohmann::json methods_json(const Registry& registry, const std::vector<std::str
   nlohmann::json out = nlohmann::json::array();
   for (const auto& key : keys) {
     const auto& info = registry.find(key);
-    nlohmann::json m{{"key", key}, {"summary", info.summary}, {"paper", info.paper}, {"parameters", nlohmann::json::array()}};
+    nlohmann::json m{
+        {"key", key}, {"summary", info.summary}, {"paper", info.paper}, {"parameters", nlohmann::json::array()}};
     for (const auto& p : info.params)
-      m["parameters"].push_back({{"name", p.name}, {"type", type_name(p.type)}, {"default", p.default_value},
-                                 {"lo", bound(p.range.lo)}, {"hi", bound(p.range.hi)}, {"lo_open", p.range.lo_open},
-                                 {"choices", p.choices}, {"tuned_on", p.tuned_on}, {"doc", p.help}});
+      m["parameters"].push_back({{"name", p.name},
+                                 {"type", type_name(p.type)},
+                                 {"default", p.default_value},
+                                 {"lo", bound(p.range.lo)},
+                                 {"hi", bound(p.range.hi)},
+                                 {"lo_open", p.range.lo_open},
+                                 {"choices", p.choices},
+                                 {"tuned_on", p.tuned_on},
+                                 {"doc", p.help}});
     out.push_back(m);
   }
   return out;
@@ -37,8 +44,9 @@ Command add_methods(CLI::App& app, Context& ctx) {
   auto plugins = std::make_shared<std::vector<std::string>>();
   auto execs = std::make_shared<std::vector<std::string>>();
   auto* c = app.add_subcommand("methods", "list registered methods and their parameters (default, bounds, provenance)");
-  c->add_flag("--json", *json, "as JSON: key, summary, paper and per parameter name, type, default, bounds, choices, "
-                               "tuned_on, doc");
+  c->add_flag("--json", *json,
+              "as JSON: key, summary, paper and per parameter name, type, default, bounds, choices, "
+              "tuned_on, doc");
   c->add_option("--plugin", *plugins, "list only this plug-in library's method (PATH.so; repeatable)");
   c->add_option("--exec", *execs, "list only this subprocess method (a command line; repeatable)");
   return {c, [&ctx, json, plugins, execs] {

@@ -20,7 +20,8 @@ Command add_pairwise(CLI::App& app, Context& ctx) {
   c->add_option("--output", o->out, "results folder (default: results/<experiment name>)");
   c->add_option("--threads", o->threads, "threads (default: the config's largest)");
   c->add_option("--profile", o->profile, "apply this entry of the experiment's profiles: section");
-  c->add_flag_callback("--quick", [o] { o->profile = "quick"; }, "the same as --profile quick");
+  c->add_flag_callback(
+      "--quick", [o] { o->profile = "quick"; }, "the same as --profile quick");
   return {c, [o, &ctx] {
             std::string out = o->out;
             auto ex = load_experiment_for(o->experiment, out, ctx.data_root());

@@ -14,12 +14,16 @@ Command add_realism(CLI::App& app, Context&) {
     RealismSetting setting;
   };
   auto o = std::make_shared<Options>();
-  auto* c = app.add_subcommand("realism", "compare a synthetic sequence with a real one (depth, images, keypoints, method rankings): realism.md");
+  auto* c = app.add_subcommand(
+      "realism",
+      "compare a synthetic sequence with a real one (depth, images, keypoints, method rankings): realism.md");
   c->add_option("synthetic", o->synthetic, "synthetic sequence folder (rgbd-bench generate)")->required();
   c->add_option("real", o->real, "real sequence folder (TUM layout)")->required();
   c->add_option("--synthetic-frames", o->synthetic_frames, "frame range A:B of the synthetic sequence");
-  c->add_option("--real-frames", o->real_frames, "frame range A:B of the real sequence (e.g. 120:240, fr1/xyz's test half)");
-  c->add_option("--samples", o->setting.sample_frames, "frames measured per sequence, spread evenly")->capture_default_str();
+  c->add_option("--real-frames", o->real_frames,
+                "frame range A:B of the real sequence (e.g. 120:240, fr1/xyz's test half)");
+  c->add_option("--samples", o->setting.sample_frames, "frames measured per sequence, spread evenly")
+      ->capture_default_str();
   c->add_option("--runs", o->setting.runs_dir, "results folder that ran the same methods on both (for the rankings)");
   // Names: one dataset, a comma-separated list, or a prefix ending in '*' (a sequence at each stride-5 offset,
   // as experiments/realism.yaml runs it); a method is ranked by its mean over them.

@@ -40,8 +40,9 @@ Command add_report(CLI::App& app, Context& ctx) {
     ReviewOptions review;
   };
   auto o = std::make_shared<Options>();
-  auto* c = app.add_subcommand("report", "rebuild report.md, the plots and report.html of a results folder (or "
-                                         "FILE.md -> FILE.html)");
+  auto* c = app.add_subcommand("report",
+                               "rebuild report.md, the plots and report.html of a results folder (or "
+                               "FILE.md -> FILE.html)");
   c->add_option("results", o->dir, "results folder, or a Markdown file")->required();
   c->add_flag("--no-plots", o->no_plots, "skip the plots (plots/*.png, *.svg)");
   c->add_flag("--no-html", o->no_html, "skip report.html and its display meshes (review/)");
@@ -61,8 +62,10 @@ Command add_report(CLI::App& app, Context& ctx) {
             write_results_summary(o->dir);  // the plots read the speedups from it
             if (!o->no_plots) {
               const auto plots = draw_plots(o->dir, datasets_by_name(ex));
-              if (plots.ok) std::cout << "plots: " << plots.files.size() << " in " << (fs::path(o->dir) / "plots").string() << "\n";
-              else std::cerr << "warning: plots not drawn: " << plots.message << "\n";
+              if (plots.ok)
+                std::cout << "plots: " << plots.files.size() << " in " << (fs::path(o->dir) / "plots").string() << "\n";
+              else
+                std::cerr << "warning: plots not drawn: " << plots.message << "\n";
             }
             if (!fs::exists(fs::path(o->dir) / "runs.csv")) {
               std::cout << "no runs.csv (a pairwise results folder): no report.md\n";

@@ -14,15 +14,16 @@ Command add_room_width(CLI::App& app, Context& ctx) {
     int places = 10;
   };
   auto o = std::make_shared<Options>();
-  auto* c = app.add_subcommand("room-width", "paper 002 Table 1: wall-to-wall widths of the synthetic rooms' fused maps");
+  auto* c =
+      app.add_subcommand("room-width", "paper 002 Table 1: wall-to-wall widths of the synthetic rooms' fused maps");
   c->add_option("results", o->dir, "results folder with maps/ (experiments/paper002_table1.yaml)")->required();
   c->add_option("--places", o->places, "measurements per wall pair")->capture_default_str();
   return {c, [o, &ctx] {
             RoomWidthSetting ws;
             ws.places = o->places;
             const size_t n = room_width_report(o->dir, ctx.data_root(), ws);
-            std::cout << "room widths of " << n << " map(s): " << (std::filesystem::path(o->dir) / "room_width.md").string()
-                      << "\n";
+            std::cout << "room widths of " << n
+                      << " map(s): " << (std::filesystem::path(o->dir) / "room_width.md").string() << "\n";
             return int(n ? kOk : kSomeFailed);
           }};
 }

@@ -3,7 +3,6 @@
 #include <iostream>
 #include <memory>
 
-
 #include "apps/cli/command.hpp"
 #include "harness/core/error.hpp"
 #include "harness/method/method_key.hpp"
@@ -35,7 +34,8 @@ Command add_run(CLI::App& app, Context& ctx) {
   c->add_flag("--quiet", o->quiet, "no progress bar");
   c->add_option("--profile", o->profile,
                 "apply this entry of the experiment's profiles: section (fewer datasets, frames, repeats)");
-  c->add_flag_callback("--quick", [o] { o->profile = "quick"; }, "the same as --profile quick");
+  c->add_flag_callback(
+      "--quick", [o] { o->profile = "quick"; }, "the same as --profile quick");
   c->add_option("--cell-timeout", o->cell_timeout,
                 "wall-time limit per cell in seconds (0: none; default: the config's cell_timeout_s)");
   c->add_flag("--isolate", o->isolate,

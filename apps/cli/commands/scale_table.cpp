@@ -18,7 +18,8 @@ Command add_scale_table(CLI::App& app, Context&) {
                                "column's growth exponent, from a scale run's runs.csv (writes scale.md)");
   c->add_option("results", *dir, "results folder of scripts/scale.sh")->required();
   return {c, [dir] {
-            const std::string text = scale_table_markdown(read_csv((std::filesystem::path(*dir) / "runs.csv").string()));
+            const std::string text =
+                scale_table_markdown(read_csv((std::filesystem::path(*dir) / "runs.csv").string()));
             write_file_atomic((std::filesystem::path(*dir) / "scale.md").string(), text);
             std::cout << text;
             return int(kOk);

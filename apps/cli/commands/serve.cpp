@@ -9,8 +9,9 @@ namespace rgbd::cli {
 
 Command add_serve(CLI::App& app, Context& ctx) {
   auto key = std::make_shared<std::string>();
-  auto* c = app.add_subcommand("serve", "serve one method over the subprocess protocol on stdin/stdout "
-                                        "(docs/external-methods.md): `exec:\"rgbd-bench serve KEY\"` runs it isolated");
+  auto* c = app.add_subcommand("serve",
+                               "serve one method over the subprocess protocol on stdin/stdout "
+                               "(docs/external-methods.md): `exec:\"rgbd-bench serve KEY\"` runs it isolated");
   c->add_option("method", *key, "registry key: a built-in, or plugin:PATH.so")->required();
   return {c, [&ctx, key] { return serve_method(ctx.registry, *key); }};
 }

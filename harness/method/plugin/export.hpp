@@ -175,8 +175,13 @@ struct Export {
         for (size_t i = 0; i < r->poses.size(); ++i) to_c(r->poses[i], g->poses.data() + 16 * i);
         g->counts.assign(r->counts);
         g->times.assign(r->times.ms);
-        *s = rgbd_global_summary{1, r->poses.size(), g->poses.data(), g->counts.items.size(), g->counts.items.data(),
-                                 g->times.items.size(), g->times.items.data()};
+        *s = rgbd_global_summary{1,
+                                 r->poses.size(),
+                                 g->poses.data(),
+                                 g->counts.items.size(),
+                                 g->counts.items.data(),
+                                 g->times.items.size(),
+                                 g->times.items.data()};
       }
       *out = reinterpret_cast<rgbd_global*>(g.release());
     });
@@ -184,9 +189,20 @@ struct Export {
   static void release_global(rgbd_global* g) { delete reinterpret_cast<Global*>(g); }
 
   static const rgbd_plugin_api* api() {
-    static const rgbd_plugin_api table{RGBD_BENCH_PLUGIN_ABI_VERSION, sizeof(rgbd_plugin_api), &describe, &create,
-                                       &destroy, &sequential, &has_global_step, &begin_sequence, &prepare, &release_frame, &register_pair,
-                                       &release_pair, &optimise, &release_global};
+    static const rgbd_plugin_api table{RGBD_BENCH_PLUGIN_ABI_VERSION,
+                                       sizeof(rgbd_plugin_api),
+                                       &describe,
+                                       &create,
+                                       &destroy,
+                                       &sequential,
+                                       &has_global_step,
+                                       &begin_sequence,
+                                       &prepare,
+                                       &release_frame,
+                                       &register_pair,
+                                       &release_pair,
+                                       &optimise,
+                                       &release_global};
     return &table;
   }
 };
@@ -194,7 +210,7 @@ struct Export {
 }  // namespace rgbd::plugin
 
 /// Exports method class M as this shared library's rgbd-bench plug-in (one per library).
-#define RGBD_BENCH_PLUGIN(M)                                                                         \
+#define RGBD_BENCH_PLUGIN(M)                                                                           \
   extern "C" __attribute__((visibility("default"))) const rgbd_plugin_api* rgbd_bench_plugin_entry() { \
-    return ::rgbd::plugin::Export<M>::api();                                                         \
+    return ::rgbd::plugin::Export<M>::api();                                                           \
   }

@@ -50,10 +50,10 @@ typedef struct {
   const char* type;          /* "int", "double", "bool", "string", "list" (comma-separated numbers) */
   const char* default_value; /* as text */
   const char* help;
-  const char* choices;       /* a string parameter's allowed values, comma-separated; "" = any */
-  double lo, hi;             /* numeric bounds (-inf / +inf = none) */
-  int32_t lo_open;           /* 1: > lo, 0: >= lo */
-  const char* tuned_on;      /* provenance of the default: "paper", "library default", "design", "tune" */
+  const char* choices;  /* a string parameter's allowed values, comma-separated; "" = any */
+  double lo, hi;        /* numeric bounds (-inf / +inf = none) */
+  int32_t lo_open;      /* 1: > lo, 0: >= lo */
+  const char* tuned_on; /* provenance of the default: "paper", "library default", "design", "tune" */
 } rgbd_param_spec;
 
 typedef struct {
@@ -78,8 +78,14 @@ typedef struct {
   rgbd_image colour, depth;
 } rgbd_frame;
 
-typedef struct { const char* name; double value; } rgbd_count;    /* a diagnostic count */
-typedef struct { const char* stage; double ms; } rgbd_stage_time; /* milliseconds per named stage */
+typedef struct {
+  const char* name;
+  double value;
+} rgbd_count; /* a diagnostic count */
+typedef struct {
+  const char* stage;
+  double ms;
+} rgbd_stage_time; /* milliseconds per named stage */
 
 typedef struct rgbd_method rgbd_method;     /* the plug-in's method instance */
 typedef struct rgbd_prepared rgbd_prepared; /* a prepared frame */
