@@ -80,10 +80,12 @@ set_tests_properties(layering.architecture_document PROPERTIES PASS_REGULAR_EXPR
 add_test(NAME layering.function_length
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/function_length.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(layering.function_length PROPERTIES PASS_REGULAR_EXPRESSION "function length: PASS")
-# The C++ sources against .clang-format (Debian's clang-format 14). Registered and reporting; it fails on an
-# unformatted file once scripts/format_check.sh's STRICT default is 1, after the tree's formatting commit.
+# The C++ sources against .clang-format (Debian's clang-format 14): fails on any unformatted file; its
+# self-test plants one.
 add_test(NAME format.clang_format COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/format_check.sh ${CMAKE_SOURCE_DIR})
-set_tests_properties(format.clang_format PROPERTIES PASS_REGULAR_EXPRESSION "format check: (PASS|REPORTED)"
+set_tests_properties(format.clang_format PROPERTIES PASS_REGULAR_EXPRESSION "format check: PASS" SKIP_RETURN_CODE 77)
+add_test(NAME format.clang_format_catches_a_planted_file COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/format_check.sh --self-test)
+set_tests_properties(format.clang_format_catches_a_planted_file PROPERTIES PASS_REGULAR_EXPRESSION "format self-test: PASS"
                      SKIP_RETURN_CODE 77)
 add_test(NAME layering.function_length_catches_a_long_one COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/function_length.py --self-test)
 set_tests_properties(layering.function_length_catches_a_long_one PROPERTIES PASS_REGULAR_EXPRESSION "self-test: PASS")

@@ -10,9 +10,9 @@
 #include "algorithms/blocks/meshing/cloud_io.hpp"
 #include "harness/core/error.hpp"
 #include "harness/io/atomic_file.hpp"
-#include "harness/io/trajectory_io.hpp"
 #include "harness/io/csv.hpp"
 #include "harness/io/markdown_table.hpp"
+#include "harness/io/trajectory_io.hpp"
 #include "harness/results/result_maps.hpp"
 #include "harness/synth/generator.hpp"
 
@@ -73,7 +73,8 @@ std::vector<WidthMeasurement> measure_room_widths(const std::vector<Eigen::Vecto
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();
     if (wall[0] && wall[1])  // the mean normal, both turned to +axis
       normal = (wall[0]->normal * (wall[0]->normal[axis] < 0 ? -1 : 1) +
-                wall[1]->normal * (wall[1]->normal[axis] < 0 ? -1 : 1)).normalized();
+                wall[1]->normal * (wall[1]->normal[axis] < 0 ? -1 : 1))
+                   .normalized();
     const double first = lo[along] + o.margin, last = hi[along] - o.margin;
     for (int i = 0; i < o.places; ++i) {
       WidthMeasurement m;
@@ -98,89 +99,141 @@ std::vector<WidthMeasurement> measure_room_widths(const std::vector<Eigen::Vecto
         }
       m.points_a = count[0];
       m.points_b = count[1];
-      if (count[0] && count[1]) m.measured_m = std::abs(normal.dot(centroid[1] / count[1] - centroid[0] / count[0]));
-      else m.why = "no wall point in the slice on " + std::string(count[0] ? "the far" : "the near") + " wall";
+      if (count[0] && count[1])
+        m.measured_m = std::abs(normal.dot(centroid[1] / count[1] - centroid[0] / count[0]));
+      else
+        m.why = "no wall point in the slice on " + std::string(count[0] ? "the far" : "the near") + " wall";
       out.push_back(m);
     }
   }
   return out;
 }
 
+namespace {
+
+std::string room_width_intro(const RoomWidthSetting& o) {
+  return "# Paper 002, Table 1: room width, measured vs real\n\n"
+         "Each method's fused map of each synthetic room. Its planes are segmented by sequential RANSAC "
+         "(inliers within 3 cm) with no knowledge of the walls; the ground truth only labels which plane "
+         "is which wall (normal within " +
+         format_cell(o.max_wall_tilt_deg, 0) + " deg, centroid within " + format_cell(o.max_wall_offset, 1) +
+         " m, the map placed by the first frame's true pose) and spreads " + std::to_string(o.places) +
+         " places along the real walls. At each place: the distance between the two planes' inlier centroids in a " +
+         format_cell(o.slice * 100, 0) +
+         " cm slice, along the mean normal. A place without a plane or without points in its slice is unmeasured. "
+         "The paper measured one 7 m and one 10 m room; the synthetic 7 m x 10 m room gives both widths at once. "
+         "\"Error of the mean\" is (mean measured - real) / real (the paper's 0.023% is of this kind); "
+         "\"mean |error|\" averages each place's error.\n\n";
+}
+
+/// The table's cells for one set of widths: real, each place, mean, error of the mean, mean |error|, unmeasured.
+std::vector<std::string> width_cells(const std::vector<double>& values, double real, int digits) {
+  const Summary s = summarise(values, real);
+  std::string cells;
+  for (double v : values) cells += (cells.empty() ? "" : ", ") + format_cell(v, digits);
+  return {format_cell(real, 2),
+          cells,
+          format_cell(s.mean_measured, 3),
+          format_cell(s.error_of_mean_pct, 3) + "%",
+          format_cell(s.mean_abs_error_m * 100, 1) + " cm (" + format_cell(s.mean_abs_error_pct, 2) + "%)",
+          std::to_string(values.size() - s.n) + " of " + std::to_string(values.size())};
+}
+
+/// One map's widths at every place, as room_width.csv rows and one table row per pair of walls.
+struct MapWidths {
+  std::vector<std::map<std::string, std::string>> rows;  ///< room_width.csv's rows
+  std::vector<std::vector<std::string>> table_rows;      ///< room_width.md's rows
+  std::string error;                                     ///< why the map was not measured; empty if it was
+};
+
+void measure_map(const MapFile& map, const DatasetSpec& ds, const RoomWidthSetting& o, MapWidths& out) {
+  if (ds.synthetic->scene.rfind("mesh:", 0) == 0)  // a loaded mesh has no known walls
+    throw InputError("scene " + ds.synthetic->scene +
+                     ": room widths need a generated room (room-*, clutter-*, desk-*)");
+  const synth::Scene scene = synth::build_scene(synth::scene_config(*ds.synthetic));
+  const Eigen::Isometry3d to_scene = map_to_scene(ds, read_tum_trajectory(map.trajectory));
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& p : blocks::read_colored_cloud(map.map)) points.push_back(to_scene * p.xyz.cast<double>());
+  const auto widths = measure_room_widths(points, scene, o);
+  for (const std::string walls : {"x", "y"}) {
+    std::vector<double> values;
+    double real = 0;
+    for (const auto& w : widths) {
+      if (w.walls != walls) continue;
+      real = w.real_m;
+      values.push_back(w.measured_m);
+      out.rows.push_back({{"method", map.method},
+                          {"dataset", map.dataset},
+                          {"walls", walls},
+                          {"real_m", format_cell(real, 3)},
+                          {"place", std::to_string(w.place)},
+                          {"along_m", format_cell(w.along_m, 3)},
+                          {"measured_m", format_cell(w.measured_m, 4)},
+                          {"error_m", format_cell(w.measured_m - real, 4)},
+                          {"points_a", std::to_string(w.points_a)},
+                          {"points_b", std::to_string(w.points_b)},
+                          {"unmeasured_why", w.why}});
+    }
+    auto cells = width_cells(values, real, 3);
+    cells.insert(cells.begin(), {map.method, map.dataset});
+    out.table_rows.push_back(cells);
+  }
+}
+
+}  // namespace
+
 size_t room_width_report(const std::string& results_dir, const std::string& data_root, const RoomWidthSetting& o) {
   if (!fs::is_directory(results_dir)) throw InputError(results_dir + ": not a results folder");
   const auto maps = find_maps(results_dir);
   if (maps.empty())
-    throw InputError(results_dir + ": no fused maps (maps/*.ply); run an experiment with a `map:` section, "
-                                   "e.g. experiments/paper002_table1.yaml");
+    throw InputError(results_dir +
+                     ": no fused maps (maps/*.ply); run an experiment with a `map:` section, "
+                     "e.g. experiments/paper002_table1.yaml");
   const auto datasets = results_datasets(results_dir, data_root);
   std::vector<std::map<std::string, std::string>> rows;
-  std::string md = "# Paper 002, Table 1: room width, measured vs real\n\n"
-                   "Each method's fused map of each synthetic room. Its planes are segmented by sequential RANSAC "
-                   "(inliers within 3 cm) with no knowledge of the walls; the ground truth only labels which plane "
-                   "is which wall (normal within " + format_cell(o.max_wall_tilt_deg, 0) + " deg, centroid within " +
-                   format_cell(o.max_wall_offset, 1) + " m, the map placed by the first frame's true pose) and spreads " +
-                   std::to_string(o.places) + " places along the real walls. At each place: the distance between "
-                   "the two planes' inlier centroids in a " + format_cell(o.slice * 100, 0) + " cm slice, along the mean "
-                   "normal. A place without a plane or without points in its slice is unmeasured. The paper "
-                   "measured one 7 m and one 10 m room; the synthetic 7 m x 10 m room gives both widths at once. "
-                   "\"Error of the mean\" is (mean measured - real) / real (the paper's 0.023% is of this kind); "
-                   "\"mean |error|\" averages each place's error.\n\n";
   MarkdownTable table({"method", "dataset", "real [m]", "measured at each place [m]", "mean [m]", "error of the mean",
                        "mean abs error", "unmeasured"},
                       "llrlrrrr");
-  size_t measured_maps = 0;
-  for (const auto& map : maps) {
-    const auto ds = datasets.find(map.dataset);
-    if (ds == datasets.end() || !ds->second.synthetic) continue;
+  // Maps are measured in parallel, one map per thread (each map's RANSAC keeps its fixed seed, so the widths do not
+  // depend on the thread count), and written in the folder's order.
+  std::vector<const DatasetSpec*> spec(maps.size(), nullptr);
+  for (size_t i = 0; i < maps.size(); ++i) {
+    const auto ds = datasets.find(maps[i].dataset);
+    if (ds != datasets.end() && ds->second.synthetic) spec[i] = &ds->second;
+  }
+  std::vector<MapWidths> measured(maps.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int i = 0; i < int(maps.size()); ++i) {
+    if (!spec[i]) continue;
     try {
-      if (ds->second.synthetic->scene.rfind("mesh:", 0) == 0)  // a loaded mesh has no known walls
-        throw InputError("scene " + ds->second.synthetic->scene + ": room widths need a generated room (room-*, clutter-*, desk-*)");
-      const synth::Scene scene = synth::build_scene(synth::scene_config(*ds->second.synthetic));
-      const Eigen::Isometry3d to_scene = map_to_scene(ds->second, read_tum_trajectory(map.trajectory));
-      std::vector<Eigen::Vector3d> points;
-      for (const auto& p : blocks::read_colored_cloud(map.map)) points.push_back(to_scene * p.xyz.cast<double>());
-      const auto widths = measure_room_widths(points, scene, o);
-      for (const std::string walls : {"x", "y"}) {
-        std::vector<double> values;
-        std::string cells;
-        double real = 0;
-        for (const auto& w : widths) {
-          if (w.walls != walls) continue;
-          real = w.real_m;
-          values.push_back(w.measured_m);
-          cells += (cells.empty() ? "" : ", ") + format_cell(w.measured_m, 3);
-          rows.push_back({{"method", map.method}, {"dataset", map.dataset}, {"walls", walls}, {"real_m", format_cell(real, 3)},
-                          {"place", std::to_string(w.place)}, {"along_m", format_cell(w.along_m, 3)},
-                          {"measured_m", format_cell(w.measured_m, 4)}, {"error_m", format_cell(w.measured_m - real, 4)},
-                          {"points_a", std::to_string(w.points_a)}, {"points_b", std::to_string(w.points_b)},
-                          {"unmeasured_why", w.why}});
-        }
-        const Summary s = summarise(values, real);
-        table.row({map.method, map.dataset, format_cell(real, 2), cells, format_cell(s.mean_measured, 3),
-                   format_cell(s.error_of_mean_pct, 3) + "%",
-                   format_cell(s.mean_abs_error_m * 100, 1) + " cm (" + format_cell(s.mean_abs_error_pct, 2) + "%)",
-                   std::to_string(values.size() - s.n) + " of " + std::to_string(values.size())});
-      }
-      ++measured_maps;
+      measure_map(maps[i], *spec[i], o, measured[i]);
     } catch (const std::exception& e) {
-      std::cerr << "warning: " << map.map << ": " << plain_message(e.what()) << " (not measured)\n";
-      table.row({map.method, map.dataset, "–", "not measured: " + plain_message(e.what()), "", "", "", ""});
+      const std::string why = plain_message(e.what());
+      measured[i] = MapWidths{{}, {}, why.empty() ? "an error without a message" : why};
     }
   }
-  for (const auto& [real, values] : {std::make_pair(7.0, kPaper7m), std::make_pair(10.0, kPaper10m)}) {
-    const Summary s = summarise(values, real);
-    std::string cells;
-    for (double v : values) cells += (cells.empty() ? "" : ", ") + format_cell(v, 2);
-    table.row({"paper 002 (published, Kinect, real room)", "–", format_cell(real, 2), cells, format_cell(s.mean_measured, 3),
-               format_cell(s.error_of_mean_pct, 3) + "%",
-               format_cell(s.mean_abs_error_m * 100, 1) + " cm (" + format_cell(s.mean_abs_error_pct, 2) + "%)",
-               "0 of " + std::to_string(values.size())});
+  size_t measured_maps = 0;
+  for (size_t i = 0; i < maps.size(); ++i) {
+    if (!spec[i]) continue;
+    const MapWidths& m = measured[i];
+    if (!m.error.empty()) {
+      std::cerr << "warning: " << maps[i].map << ": " << m.error << " (not measured)\n";
+      table.row({maps[i].method, maps[i].dataset, "–", "not measured: " + m.error, "", "", "", ""});
+      continue;
+    }
+    rows.insert(rows.end(), m.rows.begin(), m.rows.end());
+    for (const auto& r : m.table_rows) table.row(r);
+    ++measured_maps;
   }
-  md += table.str();
+  for (const auto& [real, values] : {std::make_pair(7.0, kPaper7m), std::make_pair(10.0, kPaper10m)}) {
+    auto cells = width_cells(values, real, 2);
+    cells.insert(cells.begin(), {"paper 002 (published, Kinect, real room)", "–"});
+    table.row(cells);
+  }
   write_file_atomic((fs::path(results_dir) / "room_width.csv").string(),
-                    to_csv(table_from_rows(rows, {"method", "dataset", "walls", "real_m", "place", "along_m", "measured_m",
-                                                  "error_m", "points_a", "points_b", "unmeasured_why"})));
-  write_file_atomic((fs::path(results_dir) / "room_width.md").string(), md);
+                    to_csv(table_from_rows(rows, {"method", "dataset", "walls", "real_m", "place", "along_m",
+                                                  "measured_m", "error_m", "points_a", "points_b", "unmeasured_why"})));
+  write_file_atomic((fs::path(results_dir) / "room_width.md").string(), room_width_intro(o) + table.str());
   return measured_maps;
 }
 

@@ -27,8 +27,10 @@ bool higher_is_better(const std::string& m) { return m == "success_rate"; }
 
 struct Tolerance {
   double relative = 0.02;
-  std::map<std::string, double> absolute = {{"ate_rmse_m", 0.001},        {"rpe_f_trans_mean_m", 0.0005},
-                                            {"rpe_f_rot_mean_deg", 0.02}, {"rpe_s_trans_rmse_m", 0.001},
+  std::map<std::string, double> absolute = {{"ate_rmse_m", 0.001},
+                                            {"rpe_f_trans_mean_m", 0.0005},
+                                            {"rpe_f_rot_mean_deg", 0.02},
+                                            {"rpe_s_trans_rmse_m", 0.001},
                                             {"success_rate", 0.02}};
   double min_speedup = 1.25;  // a lost parallel loop (~1.0x) fails; load noise on 2 vCPUs (down to 1.36x) does not
   /// Time per frame and per pair as a ratio to the reference method's on the same dataset, in the same run:
@@ -43,10 +45,8 @@ struct Tolerance {
 /// slowdowns to catch; the reference's pairs (compute alone) as the yardstick, because its per-frame step is
 /// little more than loading, whose time follows the disk and the page cache rather than the CPU.
 const std::vector<std::pair<std::string, std::string>> kTimes = {{"frame_time_ratio", "frame_cpu_ms"},
-                                                                  {"pair_time_ratio", "pair_cpu_ms"}};
+                                                                 {"pair_time_ratio", "pair_cpu_ms"}};
 const char* const kYardstick = "pair_cpu_ms";
-
-
 
 struct Cell {
   std::string method, dataset;
@@ -55,7 +55,8 @@ struct Cell {
 
 std::vector<Cell> cells_of(const CsvTable& runs) {
   std::vector<Cell> cells;
-  const int m = runs.column("method"), d = runs.column("dataset"), t = runs.column("threads"), s = runs.column("status");
+  const int m = runs.column("method"), d = runs.column("dataset"), t = runs.column("threads"),
+            s = runs.column("status");
   for (const auto& row : runs.rows) {
     auto it = std::find_if(cells.begin(), cells.end(),
                            [&](const Cell& c) { return c.method == row[m] && c.dataset == row[d]; });
@@ -65,7 +66,8 @@ std::vector<Cell> cells_of(const CsvTable& runs) {
   return cells;
 }
 
-double median_of(const CsvTable& runs, const std::vector<const std::vector<std::string>*>& rows, const std::string& col) {
+double median_of(const CsvTable& runs, const std::vector<const std::vector<std::string>*>& rows,
+                 const std::string& col) {
   std::vector<double> v;
   for (auto* r : rows) v.push_back(parse_number((*r)[runs.column(col)]));
   return median_of_finite(v);
@@ -107,7 +109,8 @@ double gate_speedup(const CsvTable& runs, const std::vector<const std::vector<st
   if (rep >= 0)
     for (const auto* s : serial)
       for (const auto* p : parallel)
-        if ((*s)[rep] == (*p)[rep]) s_times.push_back(parse_number((*s)[total])), p_times.push_back(parse_number((*p)[total]));
+        if ((*s)[rep] == (*p)[rep])
+          s_times.push_back(parse_number((*s)[total])), p_times.push_back(parse_number((*p)[total]));
   if (s_times.empty()) return median_of(runs, serial, "total_s") / median_of(runs, parallel, "total_s");
   return paired_speedup(s_times, p_times, 1, 0).value;  // no resampling: the gate reads the value alone
 }
@@ -129,8 +132,92 @@ double time_ratio(const CsvTable& runs, const Cell& cell, const Cell& reference,
 }
 
 const Cell* find_cell(const std::vector<Cell>& cells, const std::string& method, const std::string& dataset) {
-  auto it = std::find_if(cells.begin(), cells.end(), [&](const Cell& c) { return c.method == method && c.dataset == dataset; });
+  auto it = std::find_if(cells.begin(), cells.end(),
+                         [&](const Cell& c) { return c.method == method && c.dataset == dataset; });
   return it == cells.end() ? nullptr : &*it;
+}
+
+}  // namespace
+
+namespace {
+
+/// The gate's table, and its count of failing rows.
+struct GateTable {
+  MarkdownTable table{{"method", "dataset", "metric", "expected", "measured", "delta", "allowed", "verdict"},
+                      "lllrrrrl"};
+  size_t failures = 0;
+
+  void row(const std::string& m, const std::string& d, const std::string& metric, double e, double v, double allowed,
+           const std::string& verdict) {
+    table.row({m, d, metric, format_cell(e), format_cell(v),
+               std::isfinite(e) && std::isfinite(v) ? format_cell(v - e) : "–", format_cell(allowed), verdict});
+    if (verdict.rfind("FAIL", 0) == 0) ++failures;
+  }
+};
+
+/// Each gated metric of the cell's serial runs against its expectation, and every other thread count against the
+/// serial value (determinism: they must agree exactly).
+void check_accuracy(GateTable& gate, const CsvTable& runs, const YAML::Node& cell, const Cell& c,
+                    const Tolerance& tol) {
+  const auto& serial = c.by_threads.at(1);
+  for (const auto& metric : kMetrics) {
+    if (!cell[metric]) continue;
+    const double e = cell[metric].as<double>(), v = median_of(runs, serial, metric);
+    const double allowed =
+        std::max(tol.absolute.count(metric) ? tol.absolute.at(metric) : 0.0, tol.relative * std::abs(e));
+    const double worse = higher_is_better(metric) ? e - v : v - e;
+    std::string verdict = "ok";
+    if (!std::isfinite(v))
+      verdict = "FAIL: not measured";
+    else if (worse > allowed)
+      verdict = "FAIL: regressed";
+    else if (-worse > allowed)
+      verdict = "ok (improved: record with --update)";
+    gate.row(c.method, c.dataset, metric, e, v, allowed, verdict);
+    for (const auto& [threads, rows] : c.by_threads) {
+      const double vt = median_of(runs, rows, metric);
+      if (threads != 1 && !(vt == v || (std::isnan(vt) && std::isnan(v))))
+        gate.row(c.method, c.dataset, metric + " @ " + std::to_string(threads) + " threads", v, vt, 0,
+                 "FAIL: differs from the serial run");
+    }
+  }
+}
+
+/// The serial / 2-thread speedup against the cell's minimum, where the expectation sets one.
+void check_speedup(GateTable& gate, const CsvTable& runs, const YAML::Node& cell, const Cell& c) {
+  const double min_speedup =
+      cell["min_speedup"] && !cell["min_speedup"].IsNull() ? cell["min_speedup"].as<double>() : NAN;
+  if (!std::isfinite(min_speedup)) return;
+  const std::string what = "speedup (2 threads)";
+  if (std::thread::hardware_concurrency() < 2) {
+    gate.row(c.method, c.dataset, what, min_speedup, NAN, NAN, "skipped: this machine has 1 core");
+  } else if (!c.by_threads.count(2)) {
+    gate.row(c.method, c.dataset, what, min_speedup, NAN, NAN, "FAIL: no 2-thread run in the results");
+  } else {
+    const double s = gate_speedup(runs, c.by_threads.at(1), c.by_threads.at(2));
+    gate.row(c.method, c.dataset, what, min_speedup, s, NAN,
+             s >= min_speedup ? "ok (minimum)" : "FAIL: below the minimum");
+  }
+}
+
+/// Time per frame and per pair as ratios to the time reference's on the same dataset, against the expectation.
+void check_times(GateTable& gate, const CsvTable& runs, const YAML::Node& cell, const Cell& c, const Cell* reference,
+                 const Tolerance& tol) {
+  for (const auto& [key, column] : kTimes) {
+    if (!cell[key]) continue;
+    const double e = cell[key].as<double>(), allowed = e * tol.time_ratio;
+    const double v = reference ? time_ratio(runs, c, *reference, column) : NAN;
+    std::string verdict = "ok";
+    if (!reference)
+      verdict = "FAIL: no run of the time reference " + tol.time_reference;
+    else if (!std::isfinite(v))
+      verdict = "FAIL: not measured";
+    else if (v - e > allowed)
+      verdict = "FAIL: slower against " + tol.time_reference;
+    else if (e - v > allowed)
+      verdict = "ok (faster: record with --update)";
+    gate.row(c.method, c.dataset, key, e, v, allowed, verdict);
+  }
 }
 
 }  // namespace
@@ -140,69 +227,26 @@ CheckOutcome check_results(const std::string& results_dir, const std::string& ex
   const YAML::Node root = load(expectations_path);
   const Tolerance tol = read_tolerance(root);
   const auto cells = cells_of(runs);
-  CheckOutcome out;
-  MarkdownTable table({"method", "dataset", "metric", "expected", "measured", "delta", "allowed", "verdict"}, "lllrrrrl");
-  auto row = [&](const std::string& m, const std::string& d, const std::string& metric, double e, double v,
-                 double allowed, const std::string& verdict) {
-    table.row({m, d, metric, format_cell(e), format_cell(v), std::isfinite(e) && std::isfinite(v) ? format_cell(v - e) : "–",
-               format_cell(allowed), verdict});
-    if (verdict.rfind("FAIL", 0) == 0) ++out.failures;
-  };
+  GateTable gate;
   std::set<std::pair<std::string, std::string>> expected_cells;
   for (const auto& cell : root["cells"]) {
     const std::string m = cell["method"].as<std::string>(), d = cell["dataset"].as<std::string>();
     expected_cells.insert({m, d});
-    auto it = std::find_if(cells.begin(), cells.end(), [&](const Cell& c) { return c.method == m && c.dataset == d; });
-    if (it == cells.end() || !it->by_threads.count(1)) {
-      row(m, d, "run", NAN, NAN, NAN, "FAIL: no successful serial run in the results");
+    const Cell* c = find_cell(cells, m, d);
+    if (!c || !c->by_threads.count(1)) {
+      gate.row(m, d, "run", NAN, NAN, NAN, "FAIL: no successful serial run in the results");
       continue;
     }
-    const auto& serial = it->by_threads.at(1);
-    for (const auto& metric : kMetrics) {
-      if (!cell[metric]) continue;
-      const double e = cell[metric].as<double>(), v = median_of(runs, serial, metric);
-      const double allowed = std::max(tol.absolute.count(metric) ? tol.absolute.at(metric) : 0.0, tol.relative * std::abs(e));
-      const double worse = higher_is_better(metric) ? e - v : v - e;
-      std::string verdict = "ok";
-      if (!std::isfinite(v)) verdict = "FAIL: not measured";
-      else if (worse > allowed) verdict = "FAIL: regressed";
-      else if (-worse > allowed) verdict = "ok (improved: record with --update)";
-      row(m, d, metric, e, v, allowed, verdict);
-      // Determinism: every thread count must reproduce the serial accuracy exactly.
-      for (const auto& [threads, rows] : it->by_threads) {
-        const double vt = median_of(runs, rows, metric);
-        if (threads != 1 && !(vt == v || (std::isnan(vt) && std::isnan(v))))
-          row(m, d, metric + " @ " + std::to_string(threads) + " threads", v, vt, 0, "FAIL: differs from the serial run");
-      }
-    }
-    const double min_speedup = cell["min_speedup"] && !cell["min_speedup"].IsNull() ? cell["min_speedup"].as<double>() : NAN;
-    if (std::isfinite(min_speedup)) {
-      if (std::thread::hardware_concurrency() < 2) {
-        row(m, d, "speedup (2 threads)", min_speedup, NAN, NAN, "skipped: this machine has 1 core");
-      } else if (!it->by_threads.count(2)) {
-        row(m, d, "speedup (2 threads)", min_speedup, NAN, NAN, "FAIL: no 2-thread run in the results");
-      } else {
-        const double s = gate_speedup(runs, serial, it->by_threads.at(2));
-        row(m, d, "speedup (2 threads)", min_speedup, s, NAN, s >= min_speedup ? "ok (minimum)" : "FAIL: below the minimum");
-      }
-    }
-    const Cell* reference = find_cell(cells, tol.time_reference, d);
-    for (const auto& [key, column] : kTimes) {
-      if (!cell[key]) continue;
-      const double e = cell[key].as<double>(), allowed = e * tol.time_ratio;
-      const double v = reference ? time_ratio(runs, *it, *reference, column) : NAN;
-      std::string verdict = "ok";
-      if (!reference) verdict = "FAIL: no run of the time reference " + tol.time_reference;
-      else if (!std::isfinite(v)) verdict = "FAIL: not measured";
-      else if (v - e > allowed) verdict = "FAIL: slower against " + tol.time_reference;
-      else if (e - v > allowed) verdict = "ok (faster: record with --update)";
-      row(m, d, key, e, v, allowed, verdict);
-    }
+    check_accuracy(gate, runs, cell, *c, tol);
+    check_speedup(gate, runs, cell, *c);
+    check_times(gate, runs, cell, *c, find_cell(cells, tol.time_reference, d), tol);
   }
   for (const auto& c : cells)
     if (!expected_cells.count({c.method, c.dataset}))
-      row(c.method, c.dataset, "run", NAN, NAN, NAN, "FAIL: no expectation recorded (run check --update)");
-  out.table = table.str();
+      gate.row(c.method, c.dataset, "run", NAN, NAN, NAN, "FAIL: no expectation recorded (run check --update)");
+  CheckOutcome out;
+  out.failures = gate.failures;
+  out.table = gate.table.str();
   return out;
 }
 
@@ -223,20 +267,22 @@ void update_expectations(const std::string& results_dir, const std::string& expe
   }
   YAML::Emitter y;
   y << YAML::BeginMap << YAML::Key << "experiment" << YAML::Value << experiment;
-  y << YAML::Key << "tolerance" << YAML::Value << YAML::BeginMap << YAML::Key << "relative" << YAML::Value << tol.relative
-    << YAML::Key << "absolute" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "tolerance" << YAML::Value << YAML::BeginMap << YAML::Key << "relative" << YAML::Value
+    << tol.relative << YAML::Key << "absolute" << YAML::Value << YAML::BeginMap;
   for (const auto& [k, v] : tol.absolute) y << YAML::Key << k << YAML::Value << v;
   y << YAML::EndMap << YAML::EndMap;
   y << YAML::Key << "min_speedup" << YAML::Value << tol.min_speedup;
   if (!tol.time_reference.empty())
-    y << YAML::Key << "time" << YAML::Value << YAML::BeginMap << YAML::Key << "reference" << YAML::Value << tol.time_reference
-      << YAML::Key << "tolerance" << YAML::Value << format_cell(tol.time_ratio, 3) << YAML::Key << "tolerance_why" << YAML::Value
-      << tol.time_why << YAML::EndMap;
+    y << YAML::Key << "time" << YAML::Value << YAML::BeginMap << YAML::Key << "reference" << YAML::Value
+      << tol.time_reference << YAML::Key << "tolerance" << YAML::Value << format_cell(tol.time_ratio, 3) << YAML::Key
+      << "tolerance_why" << YAML::Value << tol.time_why << YAML::EndMap;
   y << YAML::Key << "cells" << YAML::Value << YAML::BeginSeq;
   const auto cells = cells_of(runs);
   for (const auto& c : cells) {
-    if (!c.by_threads.count(1)) throw InputError(results_dir + ": " + c.method + " on " + c.dataset + " has no successful serial run to record");
-    y << YAML::BeginMap << YAML::Key << "method" << YAML::Value << c.method << YAML::Key << "dataset" << YAML::Value << c.dataset;
+    if (!c.by_threads.count(1))
+      throw InputError(results_dir + ": " + c.method + " on " + c.dataset + " has no successful serial run to record");
+    y << YAML::BeginMap << YAML::Key << "method" << YAML::Value << c.method << YAML::Key << "dataset" << YAML::Value
+      << c.dataset;
     for (const auto& metric : kMetrics) {
       const double v = median_of(runs, c.by_threads.at(1), metric);
       if (std::isfinite(v)) y << YAML::Key << metric << YAML::Value << format_cell(v);
@@ -255,20 +301,24 @@ void update_expectations(const std::string& results_dir, const std::string& expe
     }
   }
   y << YAML::EndSeq << YAML::EndMap;
-  write_file_atomic(expectations_path,
-                    "# Expectations of the CI regression gate, recorded with `rgbd-bench check RESULTS THIS_FILE --update`.\n"
-                    "# Runs are deterministic: accuracy reproduces exactly, on any machine with AVX2 (synthetic frames are rendered\n"
-                    "# with Embree's kernels capped at AVX2, harness/synth/raycaster.hpp); tolerances absorb library-version differences.\n"
-                    "# min_speedup: serial / 2-thread wall time, the median over the repeats of each repeat's own ratio\n"
-                    "# (frame-parallel methods); a cell's own bound, given with min_speedup_why, is kept when re-recording.\n"
-                    "# The floor guards against a lost parallel loop (about 1.0x), not against slow code: on a shared 2-vCPU runner load\n"
-                    "# noise alone drove cells to 1.36x, 1.42x and 1.54x in three CI runs whose code scales 1.5-2.2x when quiet, so a\n"
-                    "# floor above 1.3 fails on noise, so the floor cannot see a method that became slower at every thread count.\n"
-                    "# time: that slowdown. frame_time_ratio / pair_time_ratio: the cell's CPU time per frame (load included) and\n"
-                    "# per pair (runs.csv frame_cpu_ms, pair_cpu_ms) over the time reference's CPU time per pair on the same\n"
-                    "# dataset, per repeat of the serial runs of one run, their median; a ratio may grow by `tolerance` of its\n"
-                    "# recorded value, justified by the gate's own repeat spread (tolerance_why).\n" +
-                        std::string(y.c_str()) + "\n");
+  write_file_atomic(
+      expectations_path,
+      "# Expectations of the CI regression gate, recorded with `rgbd-bench check RESULTS THIS_FILE --update`.\n"
+      "# Runs are deterministic: accuracy reproduces exactly, on any machine with AVX2 (synthetic frames are rendered\n"
+      "# with Embree's kernels capped at AVX2, harness/synth/raycaster.hpp); tolerances absorb library-version "
+      "differences.\n"
+      "# min_speedup: serial / 2-thread wall time, the median over the repeats of each repeat's own ratio\n"
+      "# (frame-parallel methods); a cell's own bound, given with min_speedup_why, is kept when re-recording.\n"
+      "# The floor guards against a lost parallel loop (about 1.0x), not against slow code: on a shared 2-vCPU runner "
+      "load\n"
+      "# noise alone drove cells to 1.36x, 1.42x and 1.54x in three CI runs whose code scales 1.5-2.2x when quiet, so "
+      "a\n"
+      "# floor above 1.3 fails on noise, so the floor cannot see a method that became slower at every thread count.\n"
+      "# time: that slowdown. frame_time_ratio / pair_time_ratio: the cell's CPU time per frame (load included) and\n"
+      "# per pair (runs.csv frame_cpu_ms, pair_cpu_ms) over the time reference's CPU time per pair on the same\n"
+      "# dataset, per repeat of the serial runs of one run, their median; a ratio may grow by `tolerance` of its\n"
+      "# recorded value, justified by the gate's own repeat spread (tolerance_why).\n" +
+          std::string(y.c_str()) + "\n");
 }
 
 }  // namespace rgbd

@@ -21,6 +21,22 @@ inline uint64_t draw_key(uint64_t seed, uint64_t pixel, Draw what) {
   return splitmix64(seed * 0x100000001b3ULL + what) ^ (pixel * 0x9E3779B97F4A7C15ULL);
 }
 
+/// Chance that a return at incidence acos(cos_i) drops out: none below grazing_start_deg, rising linearly to
+/// certain at grazing_end_deg.
+double grazing_dropout(const KinectSetting& s, double cos_i) {
+  const double angle = std::acos(std::min(1.0, cos_i)) * 180 / M_PI;
+  return std::clamp((angle - s.grazing_start_deg) / (s.grazing_end_deg - s.grazing_start_deg), 0.0, 1.0);
+}
+
+/// Chance that the surface's material loses the return: IR-dark surfaces absorb the pattern; a specular one
+/// reflects it away, always within the highlight cone.
+double material_dropout(const KinectSetting& s, const Material& mat, double cos_i, double cos_highlight) {
+  double p = 0;
+  if (mat.ir_dark) p = s.dark_dropout;
+  if (mat.specular) p = cos_i > cos_highlight ? 1.0 : std::max(p, s.specular_dropout);
+  return p;
+}
+
 /// Fixed world light direction for the Lambertian term of the colour (two-sided: |n . l|).
 const Eigen::Vector3f kLight = Eigen::Vector3f(0.3f, 0.2f, 0.93f).normalized();
 
@@ -157,13 +173,9 @@ void KinectRenderer::cast_depth(const PoseAt& pose_at, double t_depth, bool effe
       if (std::abs(n_centre) > 1e-3f * centre[u].norm() && n_jit * n_centre > 0) z_row[u] = h.t * n_jit / n_centre;
       const Eigen::Vector3f d = centre[u], p = o + z_row[u] * d;
       const double cos_i = std::abs(double(n.dot(d)) / double(d.norm()));
-      const double angle = std::acos(std::min(1.0, cos_i)) * 180 / M_PI;
-      const double p_grazing = std::clamp((angle - s_.grazing_start_deg) / (s_.grazing_end_deg - s_.grazing_start_deg), 0.0, 1.0);
       const Material& mat = scene_.mesh.materials[scene_.mesh.material[h.triangle]];
-      double p_material = 0;
-      if (mat.ir_dark) p_material = s_.dark_dropout;
-      if (mat.specular) p_material = cos_i > cos_highlight ? 1.0 : std::max(p_material, s_.specular_dropout);
-      if (uniform01(draw_key(seed, pixel, kGrazing)) < p_grazing || uniform01(draw_key(seed, pixel, kMaterial)) < p_material) {
+      if (uniform01(draw_key(seed, pixel, kGrazing)) < grazing_dropout(s_, cos_i) ||
+          uniform01(draw_key(seed, pixel, kMaterial)) < material_dropout(s_, mat, cos_i, cos_highlight)) {
         drop_row[u] = 1;
         continue;
       }
@@ -193,7 +205,9 @@ void KinectRenderer::measure_depth(const cv::Mat& exact, const cv::Mat& dropped,
   const bool registering = registers(effects);
   const bool distorting = effects && (s_.depth_scale_error != 0 || s_.depth_radial_error != 0);
   const double correlated = effects && s_.axial_noise ? s_.correlated_noise_fraction : 0.0;
-  const cv::Mat field = correlated > 0 ? correlated_normal_field(W, H, s_.noise_correlation_px, draw_key(seed, 0, kCorrelated)) : cv::Mat();
+  const cv::Mat field = correlated > 0
+                            ? correlated_normal_field(W, H, s_.noise_correlation_px, draw_key(seed, 0, kCorrelated))
+                            : cv::Mat();
   const double white_share = std::sqrt(1.0 - correlated), field_share = std::sqrt(correlated);
 #pragma omp parallel for schedule(static)
   for (int v = 0; v < H; ++v) {
@@ -303,7 +317,8 @@ void KinectRenderer::render_colour(const PoseAt& pose_at, double t_colour, doubl
         const Eigen::Vector3f p = o + h.t * rays[u].direction;
         const Eigen::Vector3f n = triangle_normal(scene_.mesh, h.triangle);
         const cv::Vec3f c = surface_colour(scene_.mesh, h.triangle, p, n, h.b1, h.b2);
-        const float shade = scene_.mesh.materials[scene_.mesh.material[h.triangle]].shade * (0.55f + 0.45f * std::abs(n.dot(kLight)));
+        const float shade =
+            scene_.mesh.materials[scene_.mesh.material[h.triangle]].shade * (0.55f + 0.45f * std::abs(n.dot(kLight)));
         for (int k = 0; k < 3; ++k) acc[u][k] += shade * linear(c[k]) / float(samples);
       }
     }

@@ -32,11 +32,20 @@ class MaterialMaker {
     Material m;
     m.texel_m = texel;
     switch (kind) {
-      case 0: m.texture = make_plain_texture(px, px, texel, base, 6.0, next()); break;
-      case 1: m.texture = make_surface_texture(px, px, texel, next(), 15.0, 0.05, 0.3); break;   // sparse, large
-      case 2: m.texture = make_surface_texture(px, px, texel, next(), 120.0); break;             // busy print
-      case 3: m.texture = make_surface_texture(px, px, texel, next(), 900.0, 0.01, 0.05); break;  // fine
-      default: m.texture = make_grain_texture(px, px, texel, base, next());                       // wood
+      case 0:
+        m.texture = make_plain_texture(px, px, texel, base, 6.0, next());
+        break;
+      case 1:
+        m.texture = make_surface_texture(px, px, texel, next(), 15.0, 0.05, 0.3);
+        break;  // sparse, large
+      case 2:
+        m.texture = make_surface_texture(px, px, texel, next(), 120.0);
+        break;  // busy print
+      case 3:
+        m.texture = make_surface_texture(px, px, texel, next(), 900.0, 0.01, 0.05);
+        break;  // fine
+      default:
+        m.texture = make_grain_texture(px, px, texel, base, next());  // wood
     }
     return mesh_.add_material(std::move(m));
   }
@@ -61,7 +70,8 @@ class MaterialMaker {
   cv::RNG rng_;
 };
 
-void add_table(TriangleMesh& m, MaterialMaker& mk, const Eigen::Isometry3f& T, float w, float d, float h, int top = -1) {
+void add_table(TriangleMesh& m, MaterialMaker& mk, const Eigen::Isometry3f& T, float w, float d, float h,
+               int top = -1) {
   if (top < 0) top = mk.random(w);
   const int legs = mk.random(0.5);
   add_box(m, T * Eigen::Translation3f(0, 0, h - 0.02f), Vector3f(w / 2, d / 2, 0.02f), top);
@@ -76,7 +86,8 @@ void add_chair(TriangleMesh& m, MaterialMaker& mk, const Eigen::Isometry3f& T) {
   add_box(m, T * Eigen::Translation3f(0, 0, 0.45f), Vector3f(0.22f, 0.22f, 0.02f), seat);
   add_box(m, T * Eigen::Translation3f(0, 0.21f, 0.7f), Vector3f(0.22f, 0.015f, 0.22f), seat);
   for (int k = 0; k < 4; ++k)
-    add_cylinder(m, T * Eigen::Translation3f((k % 2 ? 0.19f : -0.19f), (k / 2 ? 0.19f : -0.19f), 0), 0.018f, 0.43f, 16, legs);
+    add_cylinder(m, T * Eigen::Translation3f((k % 2 ? 0.19f : -0.19f), (k / 2 ? 0.19f : -0.19f), 0), 0.018f, 0.43f, 16,
+                 legs);
 }
 
 void add_shelf(TriangleMesh& m, MaterialMaker& mk, const Eigen::Isometry3f& T, float w, float h) {
@@ -102,8 +113,10 @@ void add_shelf(TriangleMesh& m, MaterialMaker& mk, const Eigen::Isometry3f& T, f
         x += 0.12f;
       } else {
         const float tilt = kind == 2 ? 0.25f : 0.f;
-        add_box(m, T * Eigen::Translation3f(x + bw / 2, 0, z + 0.012f + bh / 2) * Eigen::AngleAxisf(tilt, Vector3f::UnitY()),
-                Vector3f(bw / 2, 0.1f, bh / 2), mk.random(0.3));
+        add_box(
+            m,
+            T * Eigen::Translation3f(x + bw / 2, 0, z + 0.012f + bh / 2) * Eigen::AngleAxisf(tilt, Vector3f::UnitY()),
+            Vector3f(bw / 2, 0.1f, bh / 2), mk.random(0.3));
         x += bw + 0.005f + (tilt > 0 ? 0.06f : 0.f);
       }
     }
@@ -114,7 +127,8 @@ void add_sofa(TriangleMesh& m, MaterialMaker& mk, const Eigen::Isometry3f& T) {
   const int fabric = mk.plain(cv::Scalar(70, 60, 90), 5.0, 2.0);
   add_box(m, T * Eigen::Translation3f(0, 0, 0.2f), Vector3f(0.9f, 0.4f, 0.2f), fabric);
   add_box(m, T * Eigen::Translation3f(0, 0.3f, 0.6f), Vector3f(0.9f, 0.1f, 0.22f), fabric);
-  for (float s : {-1.f, 1.f}) add_box(m, T * Eigen::Translation3f(s * 0.8f, 0, 0.5f), Vector3f(0.1f, 0.4f, 0.12f), fabric);
+  for (float s : {-1.f, 1.f})
+    add_box(m, T * Eigen::Translation3f(s * 0.8f, 0, 0.5f), Vector3f(0.1f, 0.4f, 0.12f), fabric);
   add_sphere(m, T * Vector3f(-0.45f, 0.1f, 0.52f), 0.13f, 32, 64, mk.random(0.5));  // a cushion
 }
 
@@ -124,11 +138,13 @@ void add_sofa(TriangleMesh& m, MaterialMaker& mk, const Eigen::Isometry3f& T) {
 int printed(TriangleMesh& m, cv::Mat texture, double texel_m, float x, float y, float yaw = 0.f) {
   Material mat;
   mat.texel_m = texel_m;
-  const double hu = 0.5 * texture.cols * texel_m, hv = 0.5 * texture.rows * texel_m, c = std::cos(yaw), s = std::sin(yaw);
+  const double hu = 0.5 * texture.cols * texel_m, hv = 0.5 * texture.rows * texel_m, c = std::cos(yaw),
+               s = std::sin(yaw);
   mat.u0 = x - (c * hu - s * hv), mat.v0 = y - (s * hu + c * hv);
   mat.turn = yaw;
   mat.sides_upright = true;  // a book's spine, a carton's sides: upright, not smeared or mirrored
-  cv::flip(texture, mat.texture, 0);  // texel rows run along +y, away from the desk's front: print reads upright from there
+  cv::flip(texture, mat.texture,
+           0);  // texel rows run along +y, away from the desk's front: print reads upright from there
   return m.add_material(std::move(mat));
 }
 
@@ -137,37 +153,7 @@ int printed(TriangleMesh& m, cv::Mat texture, double texel_m, float x, float y, 
 /// the floor plan), its front (the side the camera sees) towards -y. Papers, covers and keys carry text and
 /// a regular key grid (texture.hpp): on fr1/xyz 43% of SIFT keypoints are at the finest scale (size < 3 px),
 /// mostly on print, against 9% on the desk of random shapes alone.
-void add_office_desk(TriangleMesh& m, MaterialMaker& mk, const Eigen::Vector3f& c) {
-  const Eigen::Isometry3f T = placed(c.x(), c.y(), 0, 0);
-  const float h = 0.74f;
-  add_table(m, mk, T, 1.6f, 0.8f, h, mk.plain(cv::Scalar(218, 222, 224), 4.0, 1.6));
-  const int screen = mk.special(cv::Scalar(20, 20, 22), true, true);
-  add_cylinder(m, T * Eigen::Translation3f(0.15f, 0.25f, h), 0.1f, 0.02f, 48, mk.random(0.3));
-  add_box(m, T * Eigen::Translation3f(0.15f, 0.27f, h + 0.12f), Vector3f(0.03f, 0.02f, 0.1f), screen);
-  add_box(m, T * Eigen::Translation3f(0.15f, 0.25f, h + 0.38f), Vector3f(0.3f, 0.025f, 0.2f), screen);
-  const float kx = c.x() + 0.2f, ky = c.y() - 0.12f;
-  add_box(m, placed(kx, ky, h + 0.015f, 0), Vector3f(0.23f, 0.08f, 0.015f),
-          printed(m, make_keyboard_texture(460, 160, 0.001, mk.next()), 0.001, kx, ky));
-  for (int k = 0; k < 4; ++k) {  // a stack of books, each turned a little
-    const float bx = c.x() - 0.5f, by = c.y() - 0.05f;
-    const float yaw = 0.2f * float(k) - 0.3f;
-    add_box(m, placed(bx, by, h + 0.02f + 0.04f * k, yaw), Vector3f(0.12f, 0.09f, 0.02f),
-            printed(m, make_cover_texture(480, 360, 0.0005, mk.next()), 0.0005, bx, by, yaw));
-  }
-  for (int k = 0; k < 3; ++k) {  // printed papers (A5), nearly square to the desk
-    const float px = c.x() - 0.2f + 0.12f * k, py = c.y() - 0.2f;
-    const float yaw = 0.06f * float(k) - 0.06f;
-    add_box(m, placed(px, py, h + 0.002f + 0.003f * k, yaw), Vector3f(0.105f, 0.148f, 0.002f),
-            printed(m, make_print_texture(420, 592, 0.0005, cv::Scalar(238, 240, 240), cv::Scalar(40, 40, 45), 0.003, mk.next()),
-                    0.0005, px, py, yaw));
-  }
-  add_cylinder(m, T * Eigen::Translation3f(-0.3f, 0.15f, h), 0.04f, 0.1f, 48, mk.random(0.3));
-  add_cylinder(m, T * Eigen::Translation3f(-0.15f, 0.2f, h), 0.035f, 0.12f, 48, mk.random(0.3));
-  add_box(m, T * Eigen::Translation3f(0.55f, -0.15f, h + 0.01f) * Eigen::AngleAxisf(-0.5f, Vector3f::UnitZ()),
-          Vector3f(0.04f, 0.08f, 0.01f), mk.special(cv::Scalar(30, 30, 30), true, false));
-  add_sphere(m, T * Vector3f(0.62f, 0.2f, h + 0.12f), 0.1f, 64, 128, mk.random(0.7));
-  add_chair(m, mk, T * Eigen::Translation3f(0.1f, -0.75f, 0));
-
+void add_desk_clutter(TriangleMesh& m, MaterialMaker& mk, const Eigen::Vector3f& c, float h) {
   // What else a real desk holds (fr1/xyz's: cables, a pen holder, loose papers, a carton, a mouse), so that
   // clutter, not bare desk top, fills most of the view.
   cv::RNG& rng = mk.rng();
@@ -175,7 +161,9 @@ void add_office_desk(TriangleMesh& m, MaterialMaker& mk, const Eigen::Vector3f& 
     const float px = c.x() + float(rng.uniform(-0.7, 0.7)), py = c.y() + float(rng.uniform(-0.3, 0.3));
     const float yaw = float(rng.uniform(-0.5, 0.5));
     add_box(m, placed(px, py, h + 0.001f + 0.0015f * k, yaw), Vector3f(0.105f, 0.148f, 0.001f),
-            printed(m, make_print_texture(420, 592, 0.0005, cv::Scalar(236, 238, 238), cv::Scalar(45, 40, 40), 0.0025, mk.next()),
+            printed(m,
+                    make_print_texture(420, 592, 0.0005, cv::Scalar(236, 238, 238), cv::Scalar(45, 40, 40), 0.0025,
+                                       mk.next()),
                     0.0005, px, py, yaw));
   }
   for (int k = 0; k < 4; ++k) {  // cables: a random walk of thin segments over the desk top
@@ -202,8 +190,10 @@ void add_office_desk(TriangleMesh& m, MaterialMaker& mk, const Eigen::Vector3f& 
     add_cylinder(m, placed(x, y, h, 0), 0.04f, 0.1f, 32, mk.random(0.3));
     for (int k = 0; k < 6; ++k) {
       const float a = float(k) * 1.05f;
-      add_cylinder(m, placed(x + 0.015f * std::cos(a), y + 0.015f * std::sin(a), h + 0.01f, a, float(rng.uniform(0.1, 0.35))),
-                   0.004f, 0.15f, 8, mk.plain(cv::Scalar(rng.uniform(0, 255), rng.uniform(0, 255), rng.uniform(0, 255)), 2.0, 0.2));
+      add_cylinder(
+          m, placed(x + 0.015f * std::cos(a), y + 0.015f * std::sin(a), h + 0.01f, a, float(rng.uniform(0.1, 0.35))),
+          0.004f, 0.15f, 8,
+          mk.plain(cv::Scalar(rng.uniform(0, 255), rng.uniform(0, 255), rng.uniform(0, 255)), 2.0, 0.2));
     }
   }
   {  // a printed carton and a mouse
@@ -212,6 +202,41 @@ void add_office_desk(TriangleMesh& m, MaterialMaker& mk, const Eigen::Vector3f& 
             printed(m, make_cover_texture(160, 160, 0.0005, mk.next()), 0.0005, x, y, 0.3f));
     add_box(m, placed(c.x() + 0.5f, c.y() - 0.2f, h + 0.015f, 0.2f), Vector3f(0.03f, 0.05f, 0.015f), mk.random(0.1));
   }
+}
+
+void add_office_desk(TriangleMesh& m, MaterialMaker& mk, const Eigen::Vector3f& c) {
+  const Eigen::Isometry3f T = placed(c.x(), c.y(), 0, 0);
+  const float h = 0.74f;
+  add_table(m, mk, T, 1.6f, 0.8f, h, mk.plain(cv::Scalar(218, 222, 224), 4.0, 1.6));
+  const int screen = mk.special(cv::Scalar(20, 20, 22), true, true);
+  add_cylinder(m, T * Eigen::Translation3f(0.15f, 0.25f, h), 0.1f, 0.02f, 48, mk.random(0.3));
+  add_box(m, T * Eigen::Translation3f(0.15f, 0.27f, h + 0.12f), Vector3f(0.03f, 0.02f, 0.1f), screen);
+  add_box(m, T * Eigen::Translation3f(0.15f, 0.25f, h + 0.38f), Vector3f(0.3f, 0.025f, 0.2f), screen);
+  const float kx = c.x() + 0.2f, ky = c.y() - 0.12f;
+  add_box(m, placed(kx, ky, h + 0.015f, 0), Vector3f(0.23f, 0.08f, 0.015f),
+          printed(m, make_keyboard_texture(460, 160, 0.001, mk.next()), 0.001, kx, ky));
+  for (int k = 0; k < 4; ++k) {  // a stack of books, each turned a little
+    const float bx = c.x() - 0.5f, by = c.y() - 0.05f;
+    const float yaw = 0.2f * float(k) - 0.3f;
+    add_box(m, placed(bx, by, h + 0.02f + 0.04f * k, yaw), Vector3f(0.12f, 0.09f, 0.02f),
+            printed(m, make_cover_texture(480, 360, 0.0005, mk.next()), 0.0005, bx, by, yaw));
+  }
+  for (int k = 0; k < 3; ++k) {  // printed papers (A5), nearly square to the desk
+    const float px = c.x() - 0.2f + 0.12f * k, py = c.y() - 0.2f;
+    const float yaw = 0.06f * float(k) - 0.06f;
+    add_box(m, placed(px, py, h + 0.002f + 0.003f * k, yaw), Vector3f(0.105f, 0.148f, 0.002f),
+            printed(m,
+                    make_print_texture(420, 592, 0.0005, cv::Scalar(238, 240, 240), cv::Scalar(40, 40, 45), 0.003,
+                                       mk.next()),
+                    0.0005, px, py, yaw));
+  }
+  add_cylinder(m, T * Eigen::Translation3f(-0.3f, 0.15f, h), 0.04f, 0.1f, 48, mk.random(0.3));
+  add_cylinder(m, T * Eigen::Translation3f(-0.15f, 0.2f, h), 0.035f, 0.12f, 48, mk.random(0.3));
+  add_box(m, T * Eigen::Translation3f(0.55f, -0.15f, h + 0.01f) * Eigen::AngleAxisf(-0.5f, Vector3f::UnitZ()),
+          Vector3f(0.04f, 0.08f, 0.01f), mk.special(cv::Scalar(30, 30, 30), true, false));
+  add_sphere(m, T * Vector3f(0.62f, 0.2f, h + 0.12f), 0.1f, 64, 128, mk.random(0.7));
+  add_chair(m, mk, T * Eigen::Translation3f(0.1f, -0.75f, 0));
+  add_desk_clutter(m, mk, c, h);
 }
 
 }  // namespace
@@ -271,9 +296,13 @@ void add_clutter_objects(TriangleMesh& m, MaterialMaker& mk, cv::RNG& rng, float
     add_table(m, mk, T, 1.2f, 0.7f, 0.74f);
     add_sphere(m, T * Vector3f(0.3f, 0.05f, 0.74f + 0.1f), 0.1f, 64, 128, mk.random(0.6));
     add_cylinder(m, T * Eigen::Translation3f(-0.35f, -0.1f, 0.74f), 0.04f, 0.1f, 48, mk.random(0.3));
-    add_box(m, T * Eigen::Translation3f(0, 0.1f, 0.76f) * Eigen::AngleAxisf(float(rng.uniform(0.0, M_PI)), Vector3f::UnitZ()),
-            Vector3f(0.15f, 0.11f, 0.02f), mk.random(0.4));
-    add_chair(m, mk, T * Eigen::Translation3f(0, -0.55f, 0) * Eigen::AngleAxisf(float(M_PI + rng.uniform(-0.5, 0.5)), Vector3f::UnitZ()));
+    add_box(
+        m,
+        T * Eigen::Translation3f(0, 0.1f, 0.76f) * Eigen::AngleAxisf(float(rng.uniform(0.0, M_PI)), Vector3f::UnitZ()),
+        Vector3f(0.15f, 0.11f, 0.02f), mk.random(0.4));
+    add_chair(m, mk,
+              T * Eigen::Translation3f(0, -0.55f, 0) *
+                  Eigen::AngleAxisf(float(M_PI + rng.uniform(-0.5, 0.5)), Vector3f::UnitZ()));
   }
   for (int k = 0; k < 2; ++k)  // shelves against the walls
     add_shelf(m, mk, at_wall(k == 0 ? 0 : 1, float(rng.uniform(0.15, 0.85)), 0.18f, 0.05f), 0.9f, 1.8f);
@@ -283,7 +312,8 @@ void add_clutter_objects(TriangleMesh& m, MaterialMaker& mk, cv::RNG& rng, float
   }
   for (int k = 0; k < 3; ++k) {  // bins
     const Eigen::Isometry3f T = at_wall(rng.uniform(0, 4), float(rng.uniform(0.0, 1.0)), in_band(0.2f), 0.f);
-    add_cylinder(m, T, 0.15f, float(rng.uniform(0.3, 0.6)), 64, k == 0 ? mk.special(cv::Scalar(25, 25, 25), true, false) : mk.random(1.0));
+    add_cylinder(m, T, 0.15f, float(rng.uniform(0.3, 0.6)), 64,
+                 k == 0 ? mk.special(cv::Scalar(25, 25, 25), true, false) : mk.random(1.0));
   }
   {  // a large ball and a floor lamp
     const Eigen::Isometry3f B = at_wall(rng.uniform(0, 4), float(rng.uniform(0.1, 0.9)), in_band(0.35f), 0.f);
@@ -295,11 +325,12 @@ void add_clutter_objects(TriangleMesh& m, MaterialMaker& mk, cv::RNG& rng, float
   }
   {  // a board leaning on a wall (a sloped surface) and a TV on a low cabinet (dark, shiny screen)
     const Eigen::Isometry3f T = at_wall(rng.uniform(0, 4), float(rng.uniform(0.1, 0.9)), 0.35f, 0.f);
-    add_box(m, T * Eigen::Translation3f(0, 0, 0.6f) * Eigen::AngleAxisf(-0.5f, Vector3f::UnitX()), Vector3f(0.4f, 0.01f, 0.65f),
-            mk.random(1.3));
+    add_box(m, T * Eigen::Translation3f(0, 0, 0.6f) * Eigen::AngleAxisf(-0.5f, Vector3f::UnitX()),
+            Vector3f(0.4f, 0.01f, 0.65f), mk.random(1.3));
     const Eigen::Isometry3f C = at_wall(rng.uniform(0, 4), float(rng.uniform(0.1, 0.9)), 0.25f, 0.15f);
     add_box(m, C * Eigen::Translation3f(0, 0, 0.25f), Vector3f(0.6f, 0.2f, 0.25f), mk.random(1.2));
-    add_box(m, C * Eigen::Translation3f(0, 0.05f, 0.85f), Vector3f(0.5f, 0.02f, 0.3f), mk.special(cv::Scalar(15, 15, 15), true, true));
+    add_box(m, C * Eigen::Translation3f(0, 0.05f, 0.85f), Vector3f(0.5f, 0.02f, 0.3f),
+            mk.special(cv::Scalar(15, 15, 15), true, true));
   }
   {  // a pillar from floor to ceiling in one corner zone
     const Eigen::Isometry3f T = at_wall(rng.uniform(0, 4), rng.uniform(0, 2) ? 0.02f : 0.98f, 0.45f, 0.f);
@@ -314,7 +345,8 @@ MeshScene build_mesh_scene(const std::string& name, const SceneConfig& config) {
   const bool desk = name.rfind("desk-", 0) == 0, clutter = desk || name.rfind("clutter-", 0) == 0;
   SceneConfig c = config;
   if (!parse_scene_name(clutter ? "room-" + name.substr(desk ? 5 : 8) : name, c))
-    throw ConfigError("synthetic scene '" + name + "': expected room-WxL[xH], clutter-WxL[xH], desk-WxL[xH] or mesh:FILE");
+    throw ConfigError("synthetic scene '" + name +
+                      "': expected room-WxL[xH], clutter-WxL[xH], desk-WxL[xH] or mesh:FILE");
   if (!clutter) return box_room_mesh(build_scene(c));
 
   // Clutter: the room's walls, posters and (fewer) furniture boxes, then the objects below, each near a wall
@@ -325,8 +357,8 @@ MeshScene build_mesh_scene(const std::string& name, const SceneConfig& config) {
   // Paint: two of the four walls and the ceiling are made nearly plain, as in most real rooms.
   for (int face : {0, 3, 5}) {
     Material& wall = m.materials[face];
-    wall.texture = make_plain_texture(wall.texture.cols, wall.texture.rows, wall.texel_m, cv::Scalar(200, 205, 210), 8.0,
-                                      c.seed * 31 + uint64_t(face));
+    wall.texture = make_plain_texture(wall.texture.cols, wall.texture.rows, wall.texel_m, cv::Scalar(200, 205, 210),
+                                      8.0, c.seed * 31 + uint64_t(face));
   }
   MaterialMaker mk(m, c.seed * 0x9E3779B97F4A7C15ULL + 5);
   cv::RNG& rng = mk.rng();
@@ -337,19 +369,25 @@ MeshScene build_mesh_scene(const std::string& name, const SceneConfig& config) {
   auto at_wall = [&](int wall, float s, float inset, float turn) {
     const float jitter = float(rng.uniform(-turn, turn));
     switch (wall) {
-      case 0: return placed(inset, 0.5f + s * (L - 1.f), 0, float(M_PI / 2) + jitter);
-      case 1: return placed(W - inset, 0.5f + s * (L - 1.f), 0, float(-M_PI / 2) + jitter);
-      case 2: return placed(0.5f + s * (W - 1.f), inset, 0, float(M_PI) + jitter);
-      default: return placed(0.5f + s * (W - 1.f), L - inset, 0, jitter);
+      case 0:
+        return placed(inset, 0.5f + s * (L - 1.f), 0, float(M_PI / 2) + jitter);
+      case 1:
+        return placed(W - inset, 0.5f + s * (L - 1.f), 0, float(-M_PI / 2) + jitter);
+      case 2:
+        return placed(0.5f + s * (W - 1.f), inset, 0, float(M_PI) + jitter);
+      default:
+        return placed(0.5f + s * (W - 1.f), L - inset, 0, jitter);
     }
   };
-  auto in_band = [&](float margin) { return float(rng.uniform(double(margin), double(std::max(margin, band - margin)))); };
+  auto in_band = [&](float margin) {
+    return float(rng.uniform(double(margin), double(std::max(margin, band - margin))));
+  };
 
   add_clutter_objects(m, mk, rng, H, at_wall, in_band);
   if (desk) {  // an office's carpet: nearly plain, as on fr1's recordings
     Material& floor = m.materials[4];
-    floor.texture = make_plain_texture(floor.texture.cols, floor.texture.rows, floor.texel_m, cv::Scalar(95, 100, 105), 10.0,
-                                       c.seed * 31 + 4);
+    floor.texture = make_plain_texture(floor.texture.cols, floor.texture.rows, floor.texel_m, cv::Scalar(95, 100, 105),
+                                       10.0, c.seed * 31 + 4);
     add_office_desk(m, mk, desk_centre(c).cast<float>());
   }
   return out;
