@@ -9,6 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 . scripts/cmake_generator.sh
+. scripts/compiler_cache.sh
 # shellcheck disable=SC2046
 cmake --preset sanitize $(cmake_generator build-fuzz) >/dev/null
 cmake --build --preset sanitize -j"$(nproc)"

@@ -7,6 +7,7 @@
 set -euo pipefail
 MAIN=(
   build-essential cmake ninja-build git pkg-config ca-certificates   # ninja: scripts/cmake_generator.sh
+  ccache   # scripts/compiler_cache.sh: a rebuild, or a second clone, reuses the objects compiled before
   libeigen3-dev libopencv-dev libopencv-contrib-dev libpcl-dev libcgal-dev libopen3d-dev libceres-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libembree-dev libassimp-dev zlib1g-dev
   libmeshoptimizer-dev libmd4c-dev libmd4c-html0-dev   # report.html: display meshes, Markdown to HTML

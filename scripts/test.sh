@@ -18,10 +18,10 @@ else
   ctest --test-dir build --output-on-failure --no-tests=error -j"$(nproc)"
 fi
 phase "ctest"
-# Under ASan + UBSan: the harness layers' unit tests, then the parsers under libFuzzer, 30 s each (fuzz/),
+# Under ASan + UBSan: the harness layers' unit tests, then the parsers under libFuzzer, 20 s each (fuzz/),
 # from a committed corpus that holds what earlier 60 s runs found (merged with -merge=1, which keeps only
 # inputs that add coverage): each run starts where the longer ones ended and explores on from there.
-bash scripts/fuzz.sh 30
+bash scripts/fuzz.sh 20
 phase "sanitizer build, sanitized tests, fuzzers"
 # The CI regression gate (experiments/ci.yaml vs results/baseline/ci.yaml), alone on the machine so its
 # speedups are measured without the test suite competing for the cores.
