@@ -3,6 +3,8 @@
 #include <iostream>
 #include <random>
 
+#include <set>
+
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
@@ -142,6 +144,12 @@ TEST(HarrisSurfConstrained, SyntheticSequenceIsAccurateThreadIndependentAndTheGr
   ASSERT_EQ(serial.trajectory.size(), parallel.trajectory.size());
   for (size_t i = 0; i < serial.trajectory.size(); ++i)
     EXPECT_EQ(serial.trajectory[i].pose.matrix(), parallel.trajectory[i].pose.matrix()) << "frame " << i;
+  // Both stages of the global step are timed (runs.csv ms_global.*): the pose graph's timer once ended after
+  // the result had been moved out, and its time was lost.
+  ASSERT_TRUE(parallel.global.has_value());
+  std::set<std::string> stages;
+  for (const auto& [name, ms] : parallel.global->times.ms) stages.insert(name);
+  EXPECT_EQ(stages, (std::set<std::string>{"loop_closure", "pose_graph"}));
 }
 
 namespace {

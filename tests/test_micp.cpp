@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -186,6 +187,11 @@ TEST(Micp, AFirstFrameWithoutDepthDoesNotStopTheMap) {
   std::map<std::string, double> g(r.global->counts.begin(), r.global->counts.end());
   EXPECT_EQ(g["clouds_accepted"], 7);  // frame 1 starts the map, 2-7 register against it
   EXPECT_GT(g["map_points"], 1000);
+  // Both stages of the global step are timed (runs.csv ms_global.*); the step's one timer once ended after the
+  // result had been moved out, and its time was lost.
+  std::set<std::string> stages;
+  for (const auto& [name, ms] : r.global->times.ms) stages.insert(name);
+  EXPECT_EQ(stages, (std::set<std::string>{"map_align", "map_update"}));
 }
 
 TEST(Micp, TheFitnessGateRejectsRetriesAndForcesCorruptedClouds) {

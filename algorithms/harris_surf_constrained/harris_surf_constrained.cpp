@@ -241,14 +241,17 @@ std::optional<GlobalResult> HarrisSurfConstrained::optimise(const SequenceContex
       }
     }
   }
-  ScopedStage stage(g.times, "pose_graph");
-  const auto res = blocks::PoseGraphOptimiser{setting_.pose_graph}.optimise(sc.chained, edges);
-  // Express the result relative to the first frame, as the chain is.
-  const Pose first_inv = res.poses.front().inverse();
-  for (const Pose& p : res.poses) g.poses.push_back(first_inv * p);
-  g.counts = {{"loop_candidates", double(tried)},
-              {"loop_closures_found", double(found)},
-              {"loop_closures_kept", double(res.loop_closures_kept)}};
+  size_t kept = 0;
+  {  // a scope of its own, so the stage's time is added to g before g is returned (and moved out)
+    ScopedStage stage(g.times, "pose_graph");
+    const auto res = blocks::PoseGraphOptimiser{setting_.pose_graph}.optimise(sc.chained, edges);
+    // Express the result relative to the first frame, as the chain is.
+    const Pose first_inv = res.poses.front().inverse();
+    for (const Pose& p : res.poses) g.poses.push_back(first_inv * p);
+    kept = res.loop_closures_kept;
+  }
+  g.counts = {
+      {"loop_candidates", double(tried)}, {"loop_closures_found", double(found)}, {"loop_closures_kept", double(kept)}};
   return g;
 }
 

@@ -389,10 +389,14 @@ std::optional<GlobalResult> Micp::optimise(const SequenceContext& sc) const {
     ++n.fallback;
   MicpMap map;
   map.voxel = setting_.map_voxel;
-  map.insert(frame_of(*sc.frames[0]), poses[0]);
-
-  ScopedStage stage(g.times, "map_building");
-  map.index();
+  // Two stages, each timed in a scope that ends before g is returned (and moved out):
+  // "map_align", the ICP of each cloud against the map, and "map_update", re-sampling the map with the cloud
+  // and rebuilding its kd-tree (sec. II.C.3), whose cost per frame grows with the map.
+  {
+    ScopedStage stage(g.times, "map_update");
+    map.insert(frame_of(*sc.frames[0]), poses[0]);
+    map.index();
+  }
   int consecutive_rejections = 0;
   for (size_t k = 1; k < sc.frames.size(); ++k) {
     const MicpFrame& f = frame_of(*sc.frames[k]);
@@ -408,10 +412,12 @@ std::optional<GlobalResult> Micp::optimise(const SequenceContext& sc) const {
       ++n.accepted;
       insert = true;
     } else {
+      ScopedStage stage(g.times, "map_align");
       std::tie(poses[k], insert) =
           align_to_map(setting_, f, map, prediction, from_previous, landmark_mode, consecutive_rejections, n);
     }
     if (insert) {
+      ScopedStage stage(g.times, "map_update");
       map.insert(f, poses[k]);
       map.index();
     }
