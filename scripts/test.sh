@@ -11,9 +11,18 @@ bash scripts/setup.sh
 phase "packages"
 bash scripts/build.sh
 phase "build (every default target)"
-# Under a virtual X display where there is none, so the mesh preview test renders (Open3D needs OpenGL).
-if [ -z "${DISPLAY:-}" ] && command -v xvfb-run >/dev/null; then
-  xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build --output-on-failure --no-tests=error -j"$(nproc)"
+# Under a virtual X display unless $DISPLAY names one that opens, so the mesh preview test renders (Open3D
+# needs OpenGL). $DISPLAY alone is not trusted: a CI runner can set it to a server that is not running.
+display_opens() {
+  [ -n "${DISPLAY:-}" ] && python3 -c 'import ctypes, sys
+x11 = ctypes.CDLL("libX11.so.6")
+x11.XOpenDisplay.restype = ctypes.c_void_p
+sys.exit(0 if x11.XOpenDisplay(None) else 1)' 2>/dev/null
+}
+if ! display_opens && command -v xvfb-run >/dev/null; then
+  [ -n "${DISPLAY:-}" ] && echo "test.sh: display $DISPLAY does not open; running ctest under xvfb-run"
+  env -u DISPLAY xvfb-run -a -s "-screen 0 1280x1024x24" \
+    ctest --test-dir build --output-on-failure --no-tests=error -j"$(nproc)"
 else
   ctest --test-dir build --output-on-failure --no-tests=error -j"$(nproc)"
 fi
