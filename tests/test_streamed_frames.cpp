@@ -71,6 +71,39 @@ TEST(StreamedFrames, AStreamedCellGivesTheNumbersOfOneThatKeepsEveryFrame) {
   }
 }
 
+/// The identity for every pair, with 500 exact correspondences: the harness counts them, then frees them.
+class ManyCorrespondences final : public RegistrationMethod {
+ public:
+  std::unique_ptr<PreparedFrame> prepare(const RgbdFrame&, const Intrinsics&, StageTimes&) const override {
+    return std::make_unique<PreparedFrame>();
+  }
+  PairResult register_pair(const PreparedFrame&, const PreparedFrame&, const PairContext&) const override {
+    PairResult r;
+    r.ok = true;
+    for (int i = 0; i < 500; ++i) r.correspondences.emplace_back(Eigen::Vector3d(i, 1, 2), Eigen::Vector3d(i, 1, 2));
+    return r;
+  }
+};
+
+// A long cell keeps a record per pair, but not its correspondences: once counted (gt_outliers) their buffers are
+// freed, streamed or not. Clearing them without freeing kept about 7 KiB a pair for surf_ndt, which grew its heap
+// peak with the sequence.
+TEST(StreamedFrames, EveryPairsCorrespondencesAreCountedThenFreed) {
+  const Sequence seq = open_dataset(still_wall(test::scratch_dir("streamed_correspondences") + "/seq", 30));
+  ManyCorrespondences m;
+  for (size_t window : {size_t(0), size_t(8)}) {
+    RunOptions opt;
+    opt.threads = 2;
+    opt.frame_window = window;
+    const CellResult r = run_cell(m, seq, opt);
+    ASSERT_EQ(r.pairs.size(), 29u);
+    for (const auto& p : r.pairs) {
+      EXPECT_EQ(p.gt_outliers, 0) << "window " << window << ", pair to frame " << p.source;
+      EXPECT_EQ(p.result.correspondences.capacity(), 0u) << "window " << window << ", pair to frame " << p.source;
+    }
+  }
+}
+
 // Issue 55's check: at 600 frames, open3d_icp_point_to_plane's heap peak stays below 1.3x its peak at 300 (a
 // cell that kept every prepared frame doubled it).
 TEST(StreamedFrames, TheHeapPeakOfSixHundredFramesIsBelowOnePointThreeTimesThatOfThreeHundred) {

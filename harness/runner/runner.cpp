@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <sstream>
+#include <vector>
 
 #include "harness/core/error.hpp"
 #include "harness/core/memory.hpp"
@@ -17,6 +18,13 @@
 namespace rgbd {
 
 namespace {
+
+/// Frees a vector's buffer. `v = {}` would not: it picks the initializer-list assignment, which clears the
+/// elements and keeps the capacity, so every pair of a long cell would go on holding its correspondences' memory.
+template <class T>
+void release(std::vector<T>& v) {
+  std::vector<T>().swap(v);
+}
 
 /// The intervals of the ATE and RPE: moving blocks of about 1 s, one seed per metric.
 void compute_intervals(uint64_t seed, CellResult& r) {
@@ -220,7 +228,7 @@ class FramesAndPairs {
           if (method_.sequential() && k > 0) ctx.previous = &r_.pairs[k - 1].result;
           p.result = register_pair(method_, *prepared_[p.target], *prepared_[p.source], ctx);
           judge_against_truth(seq_, opt_.success, p);
-          if (streamed) p.result.correspondences = {};  // counted; no global step reads them
+          if (streamed) release(p.result.correspondences);  // counted; no global step reads them
           ++pairs_done_;
           bar.tick();
         },
@@ -262,7 +270,7 @@ CellResult run_cell(RegistrationMethod& method, const Sequence& seq, const RunOp
   r.trajectory = as_written(chained);
   // A streamed cell's method has no global step (RunOptions::frame_window), and its frames are gone.
   if (!steps.valid.empty() && !steps.streamed) global_step(method, seq, opt, steps.valid_frames(), chained, r);
-  for (auto& p : r.pairs) p.result.correspondences = {};  // counted above, used by optimise(); not kept
+  for (auto& p : r.pairs) release(p.result.correspondences);  // counted above, used by optimise(); not kept
   r.total_s = total.elapsed_ms() / 1000.0;
   r.peak_rss_mib = memory.peak_rss_mib();
   r.heap_peak_mib = heap.stop();
