@@ -7,6 +7,12 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <pcl/ModelCoefficients.h>
+#include <pcl/point_types.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/sample_consensus/sac_model_plane.h>
+#include <pcl/segmentation/sac_segmentation.h>
 
 #include "algorithms/blocks/mapping/plane_fit.hpp"
 #include "apps/analysis/room_width.hpp"
@@ -84,6 +90,99 @@ TEST(PlaneFit, SegmentsPlanesLargestFirstWithoutSharingPoints) {
   }
   EXPECT_NEAR(std::abs(planes[1].normal.x()), 1.0, 1e-9);
   EXPECT_EQ(blocks::PlaneFit{}.segment(pts, 2, 100).size(), 2u);
+}
+
+/// The reference PlaneFit::fit follows: PCL's SACSegmentation (plane, RANSAC, optimised coefficients) as is.
+blocks::PlaneFit::Result pcl_segmentation(const std::vector<Eigen::Vector3d>& points, const blocks::PlaneFit& fit) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const auto& p : points) cloud->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
+  pcl::SACSegmentation<pcl::PointXYZ> seg;
+  seg.setModelType(pcl::SACMODEL_PLANE);
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setDistanceThreshold(fit.setting.distance_threshold);
+  seg.setMaxIterations(fit.setting.max_iterations);
+  seg.setOptimizeCoefficients(true);
+  seg.setInputCloud(cloud);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients c;
+  seg.segment(inliers, c);
+  blocks::PlaneFit::Result r;
+  if (inliers.indices.size() < 3 || c.values.size() != 4) return r;
+  const Eigen::Vector3d n(c.values[0], c.values[1], c.values[2]);
+  r.ok = true;
+  r.normal = n.normalized();
+  r.offset = c.values[3] / n.norm();
+  r.inliers = inliers.indices;
+  return r;
+}
+
+// RANSAC's inlier count equals PCL's for random planes through a cloud, and for points within an ulp of the
+// threshold on either side (the band's edge: PCL compares the float distance with the double threshold).
+TEST(PlaneFit, CountsThePointsPclCountsToThePoint) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-3, 3);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  for (int i = 0; i < 20000; ++i) cloud->push_back(pcl::PointXYZ(u(rng), u(rng), 0.1f * u(rng)));
+  const float edge = float(0.03);
+  for (const float z : {std::nextafter(edge, 0.f), edge, std::nextafter(edge, 1.f), -edge, 0.03f * 1.0000001f})
+    for (int i = 0; i < 50; ++i) cloud->push_back(pcl::PointXYZ(u(rng), u(rng), z));
+  std::vector<Eigen::Vector4f> planes = {{0, 0, 1, 0}, {0, 0, -1, 0}};
+  std::uniform_real_distribution<double> ulps(-4e-9, 4e-9);
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::Vector3f n = Eigen::Vector3f(u(rng), u(rng), u(rng)).normalized();
+    planes.emplace_back(n.x(), n.y(), n.z(), 0.1f * u(rng));
+    // Points 3 cm (+- a few ulps) off this tilted plane: where the order of the float additions decides.
+    for (int i = 0; i < 100; ++i) {
+      const Eigen::Vector3d on = Eigen::Vector3d(u(rng), u(rng), u(rng)), nd = n.cast<double>();
+      const Eigen::Vector3d p = on - nd * (nd.dot(on) + planes.back()[3]) + nd * ((i % 2 ? 1 : -1) * 0.03 + ulps(rng));
+      cloud->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
+    }
+  }
+  std::vector<float> x, y, z;
+  for (const auto& p : *cloud) x.push_back(p.x), y.push_back(p.y), z.push_back(p.z);
+  const pcl::SampleConsensusModelPlane<pcl::PointXYZ> pcl_model(cloud);
+  for (const double threshold : {0.03, 0.05, double(edge)})
+    for (const auto& plane : planes) {
+      const Eigen::VectorXf c = plane;
+      ASSERT_EQ(blocks::count_plane_inliers(x.data(), y.data(), z.data(), x.size(), plane, threshold),
+                pcl_model.countWithinDistance(c, threshold))
+          << "plane " << plane.transpose() << ", threshold " << threshold;
+    }
+}
+
+// PlaneFit counts RANSAC's inliers itself (faster than PCL's count) with PCL's arithmetic: on a noisy room with
+// clutter and with points placed on the inlier band's edge, every plane of a sequential segmentation is PCL's to
+// the bit, inliers and coefficients.
+TEST(PlaneFit, GivesPclsSegmentationToTheBit) {
+  auto pts = sample_walls(room(4, 5), 0.01);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 4);
+  for (int i = 0; i < 3000; ++i) pts.emplace_back(u(rng), 1.25 * u(rng), 0.75 * u(rng));  // clutter
+  // Points at the band's edge of the floor plane z = 0: float distances within a few ulps of the threshold.
+  for (int k = -40; k <= 40; ++k) pts.emplace_back(0.05 * (k + 40), 2.0, k == 0 ? 0.03f : std::nextafter(0.03f, k < 0 ? 0.f : 1.f));
+  for (int k = 0; k < 2000; ++k) pts.emplace_back(0.002 * k, 0.003 * k, 0.0);  // the floor
+  const blocks::PlaneFit fit;
+  std::vector<int> rest(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) rest[i] = int(i);
+  const auto planes = fit.segment(pts, 6, 200);
+  ASSERT_GE(planes.size(), 4u);
+  for (size_t k = 0; k < planes.size(); ++k) {  // the reference, sequentially on what is left
+    std::vector<Eigen::Vector3d> remaining;
+    for (int i : rest) remaining.push_back(pts[size_t(i)]);
+    const auto ref = pcl_segmentation(remaining, fit);
+    ASSERT_TRUE(ref.ok) << "plane " << k;
+    std::vector<int> ref_inliers;
+    for (int i : ref.inliers) ref_inliers.push_back(rest[size_t(i)]);
+    EXPECT_EQ(planes[k].inliers, ref_inliers) << "plane " << k;
+    EXPECT_EQ(planes[k].normal, ref.normal) << "plane " << k;
+    EXPECT_EQ(planes[k].offset, ref.offset) << "plane " << k;
+    std::vector<char> taken(pts.size(), 0);
+    for (int i : ref_inliers) taken[size_t(i)] = 1;
+    std::vector<int> next;
+    for (int i : rest)
+      if (!taken[size_t(i)]) next.push_back(i);
+    rest.swap(next);
+  }
 }
 
 TEST(RoomWidth, ExactWallsGiveTheRealWidthAtEveryPlace) {

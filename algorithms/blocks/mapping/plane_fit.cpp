@@ -2,13 +2,58 @@
 
 #include <algorithm>
 
-#include <pcl/ModelCoefficients.h>
+#include <cmath>
+
 #include <pcl/point_types.h>
-#include <pcl/sample_consensus/method_types.h>
-#include <pcl/sample_consensus/model_types.h>
-#include <pcl/segmentation/sac_segmentation.h>
+#include <pcl/sample_consensus/ransac.h>
+#include <pcl/sample_consensus/sac_model_plane.h>
 
 namespace rgbd::blocks {
+namespace {
+
+/// PCL's plane model with a faster inlier count, the step RANSAC repeats for each of its up to 1,000
+/// hypotheses over every point. PCL's count (Debian's build has only countWithinDistanceStandard) reads each
+/// point through the index list into a Vector4f and takes a dynamic-size dot product one point at a time; this
+/// one reads contiguous x, y, z arrays in a loop the compiler vectorises. The arithmetic is PCL's, operation
+/// for operation, so every count and so every model RANSAC keeps are the same: the products (a x, b y, c z, d),
+/// summed as (a x + c z) + (b y + d) in float (Eigen's packet reduction in PCL's dot), the absolute value
+/// compared with the double threshold. All else (sampling, model from 3 points, refit, final inliers) is PCL's.
+class PlaneModelCountingFast final : public pcl::SampleConsensusModelPlane<pcl::PointXYZ> {
+ public:
+  explicit PlaneModelCountingFast(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud)
+      : pcl::SampleConsensusModelPlane<pcl::PointXYZ>(cloud) {
+    x_.reserve(indices_->size()), y_.reserve(indices_->size()), z_.reserve(indices_->size());
+    for (const int i : *indices_) {
+      const auto& p = (*input_)[size_t(i)];
+      x_.push_back(p.x), y_.push_back(p.y), z_.push_back(p.z);
+    }
+  }
+
+  std::size_t countWithinDistance(const Eigen::VectorXf& c, const double threshold) const override {
+    if (!isModelValid(c)) return 0;
+    return count_plane_inliers(x_.data(), y_.data(), z_.data(), x_.size(), c.head<4>(), threshold);
+  }
+
+ private:
+  std::vector<float> x_, y_, z_;
+};
+
+/// The largest float below `threshold`: for a float f, double(f) < threshold exactly when f <= below(threshold).
+float below(double threshold) {
+  const float f = float(threshold);
+  return double(f) < threshold ? f : std::nextafter(f, -INFINITY);
+}
+
+}  // namespace
+
+size_t count_plane_inliers(const float* x, const float* y, const float* z, size_t n, const Eigen::Vector4f& plane,
+                           double threshold) {
+  const float a = plane[0], b = plane[1], c = plane[2], d = plane[3], t = below(threshold);
+  size_t count = 0;
+#pragma omp simd reduction(+ : count)
+  for (size_t i = 0; i < n; ++i) count += std::fabs((a * x[i] + c * z[i]) + (b * y[i] + d)) <= t;
+  return count;
+}
 
 PlaneFit::Result PlaneFit::fit(const std::vector<Eigen::Vector3d>& points) const {
   Result r;
@@ -16,23 +61,26 @@ PlaneFit::Result PlaneFit::fit(const std::vector<Eigen::Vector3d>& points) const
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   cloud->reserve(points.size());
   for (const auto& p : points) cloud->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
-  pcl::SACSegmentation<pcl::PointXYZ> seg;  // random = false: PCL's fixed seed
-  seg.setModelType(pcl::SACMODEL_PLANE);
-  seg.setMethodType(pcl::SAC_RANSAC);
-  seg.setDistanceThreshold(setting.distance_threshold);
-  seg.setMaxIterations(setting.max_iterations);
-  seg.setOptimizeCoefficients(true);  // least-squares refit on the inliers
-  seg.setInputCloud(cloud);
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients coefficients;
-  seg.segment(inliers, coefficients);
-  if (inliers.indices.size() < 3 || coefficients.values.size() != 4) return r;
-  const Eigen::Vector3d n(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
+  // PCL's SACSegmentation::segment for SACMODEL_PLANE, SAC_RANSAC and optimised coefficients, step by step,
+  // with the model above: RANSAC (its default probability 0.99, PCL's fixed seed: random = false), a
+  // least-squares refit on the inliers, and the inliers of the refit plane.
+  const auto model = std::make_shared<PlaneModelCountingFast>(cloud);
+  pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, setting.distance_threshold);
+  ransac.setMaxIterations(setting.max_iterations);
+  if (!ransac.computeModel(0)) return r;
+  pcl::Indices inliers;
+  ransac.getInliers(inliers);
+  Eigen::VectorXf coefficients(4), refined(4);
+  ransac.getModelCoefficients(coefficients);
+  model->optimizeModelCoefficients(inliers, coefficients, refined);
+  model->selectWithinDistance(refined, setting.distance_threshold, inliers);
+  if (inliers.size() < 3) return r;
+  const Eigen::Vector3d n(refined[0], refined[1], refined[2]);
   if (!(n.norm() > 0)) return r;
   r.ok = true;
   r.normal = n.normalized();
-  r.offset = coefficients.values[3] / n.norm();
-  r.inliers = inliers.indices;
+  r.offset = refined[3] / n.norm();
+  r.inliers.assign(inliers.begin(), inliers.end());
   return r;
 }
 
