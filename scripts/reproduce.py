@@ -22,7 +22,8 @@ runs every step.
 --jobs N runs up to N steps side by side, but only steps whose every cell runs on one thread (the
 experiment's `threads`, or its profile's, is 1: they measure no speedup and each keeps one core busy), and
 only with each other, before the rest; every other step still has the machine to itself. The per-run times
-such a step records are then taken beside another step (no claim or table reads them). Default 1.
+such a step records are then taken beside another step (no claim or table reads them). Default 1. A step that
+has the machine to itself runs its one-thread analyses (SIDE_BY_SIDE: `localise`) side by side, one per core.
 
 Step wall times go to <root>/reproduce_times.csv (a reused step keeps the time it took when made); the
 total there is their sum, and the run prints its elapsed time beside it. Beside each wall time: the seconds its
@@ -173,9 +174,42 @@ def gzip_tables(out):
         write_atomic(path + ".gz", data)
 
 
-def run_step(step, root, bench, quick, log, reuse_reason=None):
-    """Runs one experiment and what follows it (with reuse_reason: only its Python scripts); returns
-    (results folder, seconds, ok)."""
+# The analyses that run on one thread and write only the files their command line names: consecutive ones in a
+# step run side by side, one per core, where the step has the machine to itself (claims_paper001's localisations).
+SIDE_BY_SIDE = ("localise",)
+
+
+def run_commands(commands, log, width, side_by_side=SIDE_BY_SIDE):
+    """Runs (command, accepted exit codes) in order, up to `width` consecutive side_by_side ones (by their first
+    argument) at a time, each of those into a log of its own, appended in order. Returns the first (command, exit
+    code) not accepted, or None."""
+    i = 0
+    while i < len(commands):
+        batch = [commands[i]]
+        while (width > 1 and len(batch) < width and i + len(batch) < len(commands) and batch[0][0][1] in side_by_side
+               and commands[i + len(batch)][0][1] in side_by_side):
+            batch.append(commands[i + len(batch)])
+        logs = [log] if len(batch) == 1 else [tempfile.TemporaryFile("w+") for _ in batch]
+        for (c, _), f in zip(batch, logs):
+            f.write("$ " + " ".join(c) + "\n")
+            f.flush()
+        running = [subprocess.Popen(c, cwd=REPO, stdout=f, stderr=subprocess.STDOUT) for (c, _), f in zip(batch, logs)]
+        codes = [p.wait() for p in running]
+        if len(batch) > 1:
+            for f in logs:
+                f.seek(0)
+                log.write(f.read())
+                f.close()
+        for (c, accepted), rc in zip(batch, codes):
+            if rc not in accepted:
+                return c, rc
+        i += len(batch)
+    return None
+
+
+def run_step(step, root, bench, quick, log, reuse_reason=None, width=1):
+    """Runs one experiment and what follows it (with reuse_reason: only its Python scripts), SIDE_BY_SIDE
+    analyses up to `width` at a time; returns (results folder, seconds, ok)."""
     name, _, post, _ = step
     post = post(quick) if callable(post) else post
     out, first = first_command(step, root, bench, quick)
@@ -188,14 +222,10 @@ def run_step(step, root, bench, quick, log, reuse_reason=None):
     if not reuse_reason:
         commands.append(([bench, "report", out], (0,)))
     start = time.monotonic()
-    for i, (c, accepted) in enumerate(commands):
-        c = [a.format(out=out, bench=bench) for a in c]
-        log.write("$ " + " ".join(c) + "\n")
-        log.flush()
-        rc = subprocess.call(c, cwd=REPO, stdout=log, stderr=subprocess.STDOUT)
-        if rc not in accepted:
-            log.write(f"step {name}: exit {rc} from {c[1] if c[0] == bench else c[1]}\n")
-            return out, time.monotonic() - start, False
+    failed = run_commands([([a.format(out=out, bench=bench) for a in c], ok) for c, ok in commands], log, width)
+    if failed:
+        log.write(f"step {name}: exit {failed[1]} from {failed[0][1]}\n")
+        return out, time.monotonic() - start, False
     if not reuse_reason and name.startswith(("claims_", "paper")):
         gzip_tables(out)
     return out, time.monotonic() - start, True
@@ -381,7 +411,9 @@ def main():
             def run(step, step_log):
                 print(f"[{time.strftime('%H:%M:%S')}] {step[0]} ...", flush=True)
                 reason = None if args.force else reusable(step, root, args.bench, args.quick, times)
-                return (reason,) + run_step(step, root, args.bench, args.quick, step_log, reason)
+                # A step beside another runs its analyses one at a time; a step alone, one per core.
+                width = 1 if step in shared else (os.cpu_count() or 1)
+                return (reason,) + run_step(step, root, args.bench, args.quick, step_log, reason, width)
 
             shared = [s for s in steps if args.jobs > 1 and one_thread(s, args.quick, args.bench)]
             # Side by side, each into a log of its own (the commands write to it directly), appended in step order.
