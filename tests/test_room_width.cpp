@@ -159,7 +159,8 @@ TEST(PlaneFit, GivesPclsSegmentationToTheBit) {
   std::uniform_real_distribution<double> u(0, 4);
   for (int i = 0; i < 3000; ++i) pts.emplace_back(u(rng), 1.25 * u(rng), 0.75 * u(rng));  // clutter
   // Points at the band's edge of the floor plane z = 0: float distances within a few ulps of the threshold.
-  for (int k = -40; k <= 40; ++k) pts.emplace_back(0.05 * (k + 40), 2.0, k == 0 ? 0.03f : std::nextafter(0.03f, k < 0 ? 0.f : 1.f));
+  for (int k = -40; k <= 40; ++k)
+    pts.emplace_back(0.05 * (k + 40), 2.0, k == 0 ? 0.03f : std::nextafter(0.03f, k < 0 ? 0.f : 1.f));
   for (int k = 0; k < 2000; ++k) pts.emplace_back(0.002 * k, 0.003 * k, 0.0);  // the floor
   const blocks::PlaneFit fit;
   std::vector<int> rest(pts.size());
