@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <map>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -71,18 +73,22 @@ TEST(StreamedFrames, AStreamedCellGivesTheNumbersOfOneThatKeepsEveryFrame) {
   }
 }
 
-/// The identity for every pair, with 500 exact correspondences: the harness counts them, then frees them.
+/// The identity for every pair, with `n` exact correspondences: the harness counts them, then frees them.
 class ManyCorrespondences final : public RegistrationMethod {
  public:
+  explicit ManyCorrespondences(int n = 500) : n_(n) {}
   std::unique_ptr<PreparedFrame> prepare(const RgbdFrame&, const Intrinsics&, StageTimes&) const override {
     return std::make_unique<PreparedFrame>();
   }
   PairResult register_pair(const PreparedFrame&, const PreparedFrame&, const PairContext&) const override {
     PairResult r;
     r.ok = true;
-    for (int i = 0; i < 500; ++i) r.correspondences.emplace_back(Eigen::Vector3d(i, 1, 2), Eigen::Vector3d(i, 1, 2));
+    for (int i = 0; i < n_; ++i) r.correspondences.emplace_back(Eigen::Vector3d(i, 1, 2), Eigen::Vector3d(i, 1, 2));
     return r;
   }
+
+ private:
+  int n_;
 };
 
 // A long cell keeps a record per pair, but not its correspondences: once counted (gt_outliers) their buffers are
@@ -102,6 +108,24 @@ TEST(StreamedFrames, EveryPairsCorrespondencesAreCountedThenFreed) {
       EXPECT_EQ(p.result.correspondences.capacity(), 0u) << "window " << window << ", pair to frame " << p.source;
     }
   }
+}
+
+// A streamed cell frees each pair's correspondences as it goes, not only when the cell ends: with 10,000 a pair
+// (about 0.5 MiB), a cell that kept them until then would peak at about 137 MiB over 300 frames; freed, the peak
+// is what the pairs in flight hold (a few MiB).
+TEST(StreamedFrames, AStreamedCellFreesEachPairsCorrespondencesAsItGoes) {
+  constexpr size_t kFrames = 300, kPerPair = 10000;
+  ManyCorrespondences m{int(kPerPair)};
+  RunOptions opt;
+  opt.threads = 2;
+  opt.frame_window = 16;
+  const Sequence seq = open_dataset(still_wall(test::scratch_dir("streamed_correspondence_heap") + "/seq", kFrames));
+  const double heap = run_cell(m, seq, opt).heap_peak_mib;
+  const double kept =
+      double((kFrames - 1) * kPerPair * sizeof(std::pair<Eigen::Vector3d, Eigen::Vector3d>)) / (1 << 20);
+  std::cout << "heap peak " << heap << " MiB; kept to the end, the correspondences would hold " << kept << " MiB\n";
+  EXPECT_GT(heap, 0.0);
+  EXPECT_LT(heap, kept / 4);
 }
 
 // Issue 55's check: at 600 frames, open3d_icp_point_to_plane's heap peak stays below 1.3x its peak at 300 (a

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <optional>
 #include <thread>
+#include <vector>
 
 namespace rgbd {
 
@@ -19,6 +20,13 @@ struct MemoryProbe {
   /// VmHWM in MiB; nullopt where /proc/self/status is unreadable.
   std::optional<double> peak_rss_mib() const;
 };
+
+/// Frees a vector's buffer. `v = {}` and `v.clear()` do not: the first is the initializer-list assignment, and both
+/// keep the capacity, so a record kept per pair would go on holding what its vectors once held.
+template <class T>
+void release(std::vector<T>& v) {
+  std::vector<T>().swap(v);
+}
 
 /// The peak of live heap bytes (glibc mallinfo2: in-use arena bytes + mmapped chunks) above their level
 /// at construction, sampled every 5 ms on a thread of its own until stop(): what a cell's method held

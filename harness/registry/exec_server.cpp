@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "harness/core/error.hpp"
+#include "harness/core/memory.hpp"
 #include "harness/registry/exec_protocol.hpp"
 #include "harness/registry/external_method.hpp"
 
@@ -114,7 +115,7 @@ struct Session {
     }
     auto& kept = pairs[{ctx.target_index, ctx.source_index}];
     kept = std::move(r);
-    kept.correspondences.clear();
+    release(kept.correspondences);  // sent; optimise() does not read them
     last_pair = &kept;
     return out;
   }

@@ -19,13 +19,6 @@ namespace rgbd {
 
 namespace {
 
-/// Frees a vector's buffer. `v = {}` would not: it picks the initializer-list assignment, which clears the
-/// elements and keeps the capacity, so every pair of a long cell would go on holding its correspondences' memory.
-template <class T>
-void release(std::vector<T>& v) {
-  std::vector<T>().swap(v);
-}
-
 /// The intervals of the ATE and RPE: moving blocks of about 1 s, one seed per metric.
 void compute_intervals(uint64_t seed, CellResult& r) {
   if (r.ate && r.ate->errors.size() >= 2) {
