@@ -35,6 +35,8 @@ target_link_libraries(rgbd_blocks PUBLIC rgbd_metrics)
 target_include_directories(rgbd_blocks PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(rgbd_blocks PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(rgbd_blocks PRIVATE ${PCL_LIBRARIES})
+# PlaneFit repeats PCL's inlier count operation for operation; a build for a CPU with FMA must not fuse them.
+set_source_files_properties(blocks/mapping/plane_fit.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # Surface meshing. CGAL's templates compile slowly (30-40 s a file), so one reconstruction
 # algorithm per translation unit, and CGAL stays private to this library.
