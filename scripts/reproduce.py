@@ -361,12 +361,14 @@ def main():
     # Relative to the repository (the steps run there), so meta.json's command line names no machine's path.
     ap.add_argument("--bench", default=os.path.join("build", "rgbd-bench"))
     ap.add_argument("--root", help="results root (default: results/, or results/quick/ with --quick)")
-    ap.add_argument("--output", help="the report (default: paper/REPRODUCTION.md, or ROOT/REPRODUCTION.md with --quick)")
+    ap.add_argument("--output", help="the report (default: paper/REPRODUCTION.md for results/, else ROOT/REPRODUCTION.md)")
     ap.add_argument("--slurm", action="store_true", help="submit each run step's cells as a Slurm job array (rgbd-bench slurm)")
     ap.add_argument("--partition", default="", help="Slurm partition for --slurm (default: the cluster's)")
     args = ap.parse_args()
     root = args.root or (os.path.join("results", "quick") if args.quick else "results")
-    report = args.output or (os.path.join(root, "REPRODUCTION.md") if args.quick else os.path.join("paper", "REPRODUCTION.md"))
+    # The committed report is the committed reference runs' alone: a run into any other root reports beside it.
+    report = args.output or (os.path.join("paper", "REPRODUCTION.md") if root == "results" and not args.quick
+                             else os.path.join(root, "REPRODUCTION.md"))
     if args.jobs < 1:
         sys.exit(f"--jobs {args.jobs}: at least 1 (1 runs every step alone)")
     only = set(filter(None, args.only.split(",")))
