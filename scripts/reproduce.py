@@ -180,22 +180,26 @@ SIDE_BY_SIDE = ("localise",)
 
 
 def run_commands(commands, log, width, side_by_side=SIDE_BY_SIDE):
-    """Runs (command, accepted exit codes) in order, up to `width` consecutive side_by_side ones (by their first
-    argument) at a time, each of those into a log of its own, appended in order. Returns the first (command, exit
-    code) not accepted, or None."""
+    """Runs (command, accepted exit codes) in order; a run of consecutive side_by_side ones (by their first argument)
+    goes to a pool of `width` workers, each command into a log of its own, appended in order. Returns the first
+    (command, exit code) not accepted, or None."""
+    def call(c, f):
+        f.write("$ " + " ".join(c) + "\n")
+        f.flush()
+        return subprocess.call(c, cwd=REPO, stdout=f, stderr=subprocess.STDOUT)
+
     i = 0
     while i < len(commands):
-        batch = [commands[i]]
-        while (width > 1 and len(batch) < width and i + len(batch) < len(commands) and batch[0][0][1] in side_by_side
-               and commands[i + len(batch)][0][1] in side_by_side):
-            batch.append(commands[i + len(batch)])
-        logs = [log] if len(batch) == 1 else [tempfile.TemporaryFile("w+") for _ in batch]
-        for (c, _), f in zip(batch, logs):
-            f.write("$ " + " ".join(c) + "\n")
-            f.flush()
-        running = [subprocess.Popen(c, cwd=REPO, stdout=f, stderr=subprocess.STDOUT) for (c, _), f in zip(batch, logs)]
-        codes = [p.wait() for p in running]
-        if len(batch) > 1:
+        j = i + 1
+        while width > 1 and commands[i][0][1] in side_by_side and j < len(commands) and commands[j][0][1] in side_by_side:
+            j += 1
+        batch = commands[i:j]
+        if len(batch) == 1:
+            codes = [call(batch[0][0], log)]
+        else:
+            logs = [tempfile.TemporaryFile("w+") for _ in batch]
+            with ThreadPoolExecutor(max_workers=width) as pool:
+                codes = list(pool.map(call, [c for c, _ in batch], logs))
             for f in logs:
                 f.seek(0)
                 log.write(f.read())
@@ -203,7 +207,7 @@ def run_commands(commands, log, width, side_by_side=SIDE_BY_SIDE):
         for (c, accepted), rc in zip(batch, codes):
             if rc not in accepted:
                 return c, rc
-        i += len(batch)
+        i = j
     return None
 
 
