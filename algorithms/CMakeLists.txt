@@ -18,6 +18,7 @@ add_library(rgbd_blocks STATIC
   blocks/mapping/plane_fit.cpp
   blocks/mapping/greedy_triangulation.cpp
   blocks/matching/flann_matching.cpp
+  blocks/matching/linear_knn.cpp
   blocks/robust/homography_filter.cpp
   blocks/refine/ndt.cpp
   blocks/refine/icp_point_to_plane.cpp
@@ -35,8 +36,10 @@ target_link_libraries(rgbd_blocks PUBLIC rgbd_metrics)
 target_include_directories(rgbd_blocks PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(rgbd_blocks PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(rgbd_blocks PRIVATE ${PCL_LIBRARIES})
-# PlaneFit repeats PCL's inlier count operation for operation; a build for a CPU with FMA must not fuse them.
-set_source_files_properties(blocks/mapping/plane_fit.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# PlaneFit and linear_knn_l2 repeat PCL's inlier count and FLANN's L2 distance operation for operation; a build for
+# a CPU with FMA must not fuse them.
+set_source_files_properties(blocks/mapping/plane_fit.cpp blocks/matching/linear_knn.cpp PROPERTIES COMPILE_OPTIONS
+                            -ffp-contract=off)
 
 # Surface meshing. CGAL's templates compile slowly (30-40 s a file), so one reconstruction
 # algorithm per translation unit, and CGAL stays private to this library.

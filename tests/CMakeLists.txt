@@ -15,6 +15,7 @@ add_executable(rgbd_tests_blocks
   test_fuse_map.cpp
   test_surf.cpp
   test_pose_graph.cpp
+  test_linear_knn.cpp
 )
 # synth: test textures; Open3D: the pose graph's reference (its GlobalOptimization)
 target_link_libraries(rgbd_tests_blocks PRIVATE rgbd_blocks rgbd_synth Open3D::Open3D GTest::gtest_main)

@@ -1,7 +1,6 @@
 #include "algorithms/blocks/matching/flann_matching.hpp"
 
-#include <opencv2/features2d.hpp>
-#include <opencv2/flann.hpp>
+#include "algorithms/blocks/matching/linear_knn.hpp"
 
 namespace rgbd::blocks {
 
@@ -10,12 +9,10 @@ std::vector<cv::DMatch> FlannRatioMatcher::match(const cv::Mat& query, const std
                                                  const std::vector<cv::KeyPoint>& train_keypoints) const {
   std::vector<cv::DMatch> kept;
   if (query.empty() || train.empty()) return kept;
-  cv::FlannBasedMatcher matcher(cv::makePtr<cv::flann::LinearIndexParams>());
-  std::vector<std::vector<cv::DMatch>> knn;
   // With the Laplacian check, the two nearest must be searched among same-sign candidates, so ask for
   // a few more neighbours and skip the other sign (a mask is not honoured by FLANN's matcher).
   const int k = setting.same_laplacian ? std::min(train.rows, 8) : std::min(train.rows, 2);
-  matcher.knnMatch(query, train, knn, k);
+  const auto knn = linear_knn_l2(query, train, k);
   for (const auto& candidates : knn) {
     const cv::DMatch* first = nullptr;
     const cv::DMatch* second = nullptr;

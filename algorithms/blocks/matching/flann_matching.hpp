@@ -5,7 +5,8 @@
 //
 // FLANN's index is its exact linear one: FLANN's randomised kd-trees draw their split dimensions from
 // the process-wide std::rand(), so their approximate answers would depend on which threads happened to
-// build indices at the same time, and rgbd-bench promises the same numbers for any thread count.
+// build indices at the same time, and rgbd-bench promises the same numbers for any thread count. Its answer
+// is computed by linear_knn_l2 (linear_knn.hpp), which gives the same neighbours and distances faster.
 #include <vector>
 
 #include <opencv2/core.hpp>
