@@ -19,9 +19,11 @@ void push_triangle(TriangleMesh& m, int a, int b, int c, int mat) {
 cv::Vec3f sample_wrapped(const cv::Mat& tex, double x, double y) {
   x -= 0.5, y -= 0.5;
   const double fx0 = std::floor(x), fy0 = std::floor(y);
-  auto wrap = [](long i, int n) { return int(((i % n) + n) % n); };
-  const int x0 = wrap(long(fx0), tex.cols), x1 = wrap(long(fx0) + 1, tex.cols);
-  const int y0 = wrap(long(fy0), tex.rows), y1 = wrap(long(fy0) + 1, tex.rows);
+  // i mod n in [0, n); most lookups fall inside one repeat, where no division is needed.
+  auto wrap = [](long i, int n) { return i >= 0 && i < n ? int(i) : int(((i % n) + n) % n); };
+  auto next = [](int i, int n) { return i + 1 == n ? 0 : i + 1; };  // (i + 1) mod n for i in [0, n)
+  const int x0 = wrap(long(fx0), tex.cols), x1 = next(x0, tex.cols);
+  const int y0 = wrap(long(fy0), tex.rows), y1 = next(y0, tex.rows);
   const float ax = float(x - fx0), ay = float(y - fy0);
   const cv::Vec3b* r0 = tex.ptr<cv::Vec3b>(y0);
   const cv::Vec3b* r1 = tex.ptr<cv::Vec3b>(y1);
