@@ -14,8 +14,9 @@
 namespace rgbd::blocks {
 
 /// For each row of `query` (CV_32F) its min(k, train.rows) nearest rows of `train` (CV_32F, same columns), nearest
-/// first, equal distances in train order: what cv::FlannBasedMatcher(LinearIndexParams).knnMatch gives. Inputs
-/// with a value that is not finite, or not CV_32F, go to that matcher itself.
+/// first, equal distances in train order: what cv::FlannBasedMatcher(LinearIndexParams).knnMatch gives. Inputs it
+/// does not cover go to that matcher itself, which answers or throws as before: a value that is not finite, a type
+/// other than CV_32F, differing column counts, k <= 0 or an empty train.
 std::vector<std::vector<cv::DMatch>> linear_knn_l2(const cv::Mat& query, const cv::Mat& train, int k);
 
 }  // namespace rgbd::blocks
