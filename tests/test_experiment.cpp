@@ -285,6 +285,29 @@ TEST(Experiment, ALongSyntheticDescriptionGetsAShortUniqueFolder) {
   EXPECT_LT(plain.size(), 160u);
 }
 
+// synthetic.render_every k renders every k-th frame only: a dataset that would read another frame is refused
+// when the file is read, and the folder's name says what it holds, so a full render is never taken for it.
+TEST(Experiment, RenderEveryIsRefusedWhereTheDatasetReadsAFrameItLeavesOut) {
+  const auto yaml = [](const std::string& dataset) {
+    return "datasets:\n  - {synthetic: {scene: room-4x5, frames: 40, render_every: 5}, " + dataset +
+           "}\nmethods: [{method: m}]\n";
+  };
+  EXPECT_NE(config_error(yaml("stride: 2")).find("render_every 5 leaves unrendered"), std::string::npos);
+  EXPECT_NE(config_error(yaml("stride: 5, frames: '3:40'")).find("multiples of 5"), std::string::npos);
+  EXPECT_NE(config_error(yaml("stride: 1")).find("leaves unrendered"), std::string::npos);
+  EXPECT_NE(config_error("datasets: [{synthetic: {render_every: 0}}]\nmethods: [{method: m}]\n").find(">= 1"),
+            std::string::npos);
+  EXPECT_EQ(config_error(yaml("stride: 10, frames: '5:40'")).find("leaves unrendered"), std::string::npos);  // 5 | 5
+  const Experiment ex = parse_experiment(yaml("stride: 5, frames: '10:40'"), "r.yaml", "/data", "/synth");
+  const Experiment full =
+      parse_experiment("datasets: [{synthetic: {scene: room-4x5, frames: 40}, stride: 5}]\nmethods: [{method: m}]\n",
+                       "f.yaml", "/data", "/synth");
+  EXPECT_EQ(ex.datasets.at(0).synthetic->render_every, 5u);
+  EXPECT_NE(ex.datasets.at(0).path, full.datasets.at(0).path);
+  EXPECT_NE(ex.datasets.at(0).path.find("_render_every_5_"), std::string::npos) << "the folder names the rendering";
+  EXPECT_EQ(full.datasets.at(0).path.find("render_every"), std::string::npos);
+}
+
 // `run --method` builds its experiment in memory; the YAML it records as config.yaml is the same experiment.
 TEST(Experiment, ASingleRunIsBuiltInMemoryAndRecordsItselfAsYaml) {
   const Experiment ex = single_run_experiment(

@@ -4,7 +4,10 @@
 #include <sys/wait.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -156,6 +159,47 @@ TEST(Generator, WritesATumFolderTheReaderOpens) {
   EXPECT_LT((truth->matrix() - path[2].matrix()).norm(), 1e-6);
 }
 
+// render_every k: the frames it renders are byte for byte those of a full render (each frame's image depends
+// on its index alone), the others have no image, and the lists and ground truth name every frame, as in full.
+TEST(Generator, RenderEveryWritesTheSameFramesAsAFullRenderAndNoOthers) {
+  const auto bytes = [](const std::filesystem::path& p) { return test::read_text(p.string()); };
+  const auto body = [&](const std::filesystem::path& p) {  // a list without its header (which names the config)
+    const std::string text = bytes(p);
+    return text.substr(text.find("# timestamp"));
+  };
+  for (const std::string sensor : {"gaussian", "kinect"}) {
+    SequenceConfig c;
+    c.scene = "room-4x5";
+    c.sensor = sensor;
+    c.frames = 7;
+    c.seed = 12;
+    const std::filesystem::path full = test::scratch_dir(sensor + "_full"), part = test::scratch_dir(sensor + "_part");
+    generate_sequence(c, full.string());
+    c.render_every = 3;
+    generate_sequence(c, part.string());
+    EXPECT_EQ(body(full / "rgb.txt"), body(part / "rgb.txt")) << sensor;
+    EXPECT_EQ(body(full / "depth.txt"), body(part / "depth.txt")) << sensor;
+    EXPECT_EQ(bytes(full / "groundtruth.txt"), bytes(part / "groundtruth.txt")) << sensor;
+    const Sequence all = open_dataset(full.string());
+    ASSERT_EQ(all.frames.size(), 7u);
+    for (size_t i = 0; i < all.frames.size(); ++i)
+      for (const auto& image : {all.frames[i].rgb_path, all.frames[i].depth_path}) {
+        const auto in_part = part / std::filesystem::relative(image, full);
+        if (i % 3 == 0) {
+          ASSERT_TRUE(std::filesystem::exists(in_part)) << sensor << " frame " << i;
+          EXPECT_EQ(bytes(image), bytes(in_part)) << sensor << " frame " << i << ": " << image;
+        } else {
+          EXPECT_FALSE(std::filesystem::exists(in_part)) << sensor << " frame " << i << " was rendered";
+        }
+      }
+    DatasetOptions every_third;
+    every_third.stride = 3;
+    const Sequence read = open_dataset(part.string(), every_third);
+    ASSERT_EQ(read.frames.size(), 3u);
+    EXPECT_EQ(load_frame(read, 2).depth.size(), cv::Size(640, 480));  // frame 6
+  }
+}
+
 // The tests' shared sequences (test_support.hpp): while one process holds a sequence's lock (it is
 // generating), another that asks for the same sequence waits instead of generating over it, then reuses
 // the folder the first one wrote (the same scene.txt inode, sent back through a pipe).
@@ -200,4 +244,29 @@ TEST(Generator, ATestSequenceBeingGeneratedIsWaitedForNotReplaced) {
   EXPECT_EQ(seen, written) << "the second process replaced the folder instead of reusing it";
   std::filesystem::remove_all(dir);
   std::filesystem::remove(dir.string() + ".lock");
+}
+
+// test_support.hpp's ScratchCleanup: a passed test's scratch folders are gone when it ends, a failed
+// test's are kept. This test runs itself again in a child process (RGBD_SCRATCH_CHILD names the role the
+// child plays) with its own temp dir, once passing and once failing, and looks at what each left.
+TEST(Scratch, APassedTestLeavesNoFolderAndAFailedOneKeepsIt) {
+  if (const char* role = std::getenv("RGBD_SCRATCH_CHILD")) {
+    std::ofstream(test::scratch_dir("out") + "/frame.png") << "written by the child";
+    if (std::string(role) == "fail") ADD_FAILURE() << "the failure the parent asked for";
+    return;
+  }
+  const auto self = std::filesystem::read_symlink("/proc/self/exe");
+  for (const std::string role : {"pass", "fail"}) {
+    const auto tmp = std::filesystem::path(test::scratch_dir(role));
+    const std::string command = "RGBD_SCRATCH_CHILD=" + role + " RGBD_BENCH_KEEP_SCRATCH= TMPDIR=" + tmp.string() +
+                                " " + self.string() +
+                                " --gtest_filter=Scratch.APassedTestLeavesNoFolderAndAFailedOneKeepsIt >/dev/null";
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), role == "pass" ? 0 : 1) << role;
+    int frames_left = 0;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(tmp))
+      frames_left += entry.path().filename() == "frame.png";
+    EXPECT_EQ(frames_left, role == "pass" ? 0 : 1) << "the child that was to " << role;
+  }
 }

@@ -7,6 +7,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -32,19 +33,43 @@ inline std::string shared_dataset(const std::string& name) {
   return std::filesystem::is_directory(path) ? path.string() : std::string();
 }
 
-/// A fresh, empty scratch folder under the temp dir, unique per test and process.
 /// A whole text file ("" if it cannot be read).
 inline std::string read_text(const std::string& path) {
   std::ifstream in(path);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+/// The folder that holds one test's scratch folders. The process id keeps two test runs on one machine
+/// (two checkouts, CI beside a developer) apart.
+inline std::filesystem::path test_scratch_root(const ::testing::TestInfo& info) {
+  return std::filesystem::temp_directory_path() / "rgbd_bench_tests" /
+         (std::string(info.test_suite_name()) + "." + info.name() + "." + std::to_string(::getpid()));
+}
+
+/// Removes a test's scratch folders when it ends without failing; a failed test's are kept, and named, to be
+/// inspected (RGBD_BENCH_KEEP_SCRATCH=1 keeps every test's). Without it every run of the suite left its
+/// frames, maps and results in the temp dir, and a machine that runs it often fills its disk.
+class ScratchCleanup : public ::testing::EmptyTestEventListener {
+  void OnTestEnd(const ::testing::TestInfo& info) override {
+    const auto root = test_scratch_root(info);
+    std::error_code ec;
+    if (!std::filesystem::exists(root, ec)) return;
+    const char* keep = std::getenv("RGBD_BENCH_KEEP_SCRATCH");
+    if (info.result()->Failed() || (keep && std::string(keep) == "1"))
+      std::printf("scratch kept: %s\n", root.string().c_str());
+    else
+      std::filesystem::remove_all(root, ec);
+  }
+};
+// Installed once per test binary, by whichever test file includes this header first.
+inline const bool scratch_cleanup_installed = [] {
+  ::testing::UnitTest::GetInstance()->listeners().Append(new ScratchCleanup);
+  return true;
+}();
+
+/// A fresh, empty scratch folder under the temp dir, unique per test and process; removed when the test passes.
 inline std::string scratch_dir(const std::string& name) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  // The process id keeps two test runs on one machine (two checkouts, CI beside a developer) apart.
-  const auto dir = std::filesystem::temp_directory_path() / "rgbd_bench_tests" /
-                   (std::string(info->test_suite_name()) + "." + info->name() + "." + std::to_string(::getpid())) /
-                   name;
+  const auto dir = test_scratch_root(*::testing::UnitTest::GetInstance()->current_test_info()) / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();

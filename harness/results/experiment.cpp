@@ -44,7 +44,7 @@ DatasetSpec parse_dataset(const YAML::Node& d, const std::string& where, const s
     const std::string sw = where + ".synthetic";
     check_keys(s, sw,
                {"scene", "sensor", "kinect", "trajectory", "frames", "fps", "seed", "lighting", "noise", "boxes",
-                "free_boxes", "landmarks", "landmark_height"});
+                "free_boxes", "landmarks", "landmark_height", "render_every"});
     synth::SequenceConfig c;
     c.scene = get<std::string>(s, "scene", sw, c.scene);
     c.sensor = get<std::string>(s, "sensor", sw, c.sensor);
@@ -73,6 +73,8 @@ DatasetSpec parse_dataset(const YAML::Node& d, const std::string& where, const s
     c.free_boxes = get<int>(s, "free_boxes", sw, c.free_boxes);
     c.landmarks = get<int>(s, "landmarks", sw, c.landmarks);
     c.landmark_height = get<double>(s, "landmark_height", sw, c.landmark_height);
+    c.render_every = get<size_t>(s, "render_every", sw, c.render_every);
+    if (c.render_every == 0) throw ConfigError(sw + ": 'render_every' must be >= 1");
     spec.synthetic = c;
     spec.name = get<std::string>(d, "name", where, "synthetic_" + c.trajectory);
     spec.path = (std::filesystem::path(synthetic_dir) / synth::synthetic_folder_name(c)).string();
@@ -80,6 +82,13 @@ DatasetSpec parse_dataset(const YAML::Node& d, const std::string& where, const s
   spec.options.stride = get<size_t>(d, "stride", where, 1);
   if (spec.options.stride == 0) throw ConfigError(where + ": 'stride' must be >= 1");
   if (d["frames"]) parse_frame_range(get<std::string>(d, "frames", where, ""), spec.options);
+  if (spec.synthetic && spec.synthetic->render_every > 1) {
+    const size_t every = spec.synthetic->render_every;
+    if (spec.options.stride % every != 0 || spec.options.first % every != 0)
+      throw ConfigError(where + ": reads frames that synthetic.render_every " + std::to_string(every) +
+                        " leaves unrendered (its stride and first frame must be multiples of " + std::to_string(every) +
+                        ")");
+  }
   if (d["intrinsics"]) {
     const auto name = get<std::string>(d, "intrinsics", where, "");
     spec.options.intrinsics = intrinsics_preset(name);

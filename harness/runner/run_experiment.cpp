@@ -144,8 +144,11 @@ std::string open_experiment_dataset(const Experiment& ex, const DatasetSpec& ds,
     if (ds.synthetic) {
       const auto st = render_synthetic(ds, flags.cache_folder);
       if (!st.reused)
-        std::cerr << "generated " << ds.name << " (" << ds.synthetic->frames << " frames, " << st.render_ms_per_frame
-                  << " ms/frame rendering) in " << ds.path << "\n";
+        std::cerr << "generated " << ds.name << " (" << ds.synthetic->frames << " frames"
+                  << (ds.synthetic->render_every > 1
+                          ? ", every " + std::to_string(ds.synthetic->render_every) + "th rendered"
+                          : std::string())
+                  << ", " << st.render_ms_per_frame << " ms/frame rendering) in " << ds.path << "\n";
     }
     seq = open_dataset(ds.path, ds.options);
     if (ex.frame_cache) seq.frame_cache = flags.frame_cache;

@@ -218,14 +218,19 @@ void write_frame_lists(const fs::path& dir, const std::string& description, cons
   write_file_atomic((dir / "depth.txt").string(), depth_txt);
 }
 
-/// Renders every frame into tmp/rgb and tmp/depth, frames in parallel (the renderers' own loops then run on
-/// the calling thread: no nested teams); the render time per frame.
+/// Renders frames 0, render_every, 2 render_every, ... (every frame by default) into tmp/rgb and tmp/depth,
+/// frames in parallel (the renderers' own loops then run on the calling thread: no nested teams); the render
+/// time per rendered frame. Frame i's image depends on i alone (its pose, stamps and noise seed), never on
+/// which other frames are rendered.
 double render_frames(const SequenceConfig& c, const FrameSource& source, const std::vector<double>& t_depth,
                      const std::vector<double>& t_colour, const fs::path& tmp) {
   double render_ms = 0;
   const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, 1};
+  const long every = long(std::max<size_t>(c.render_every, 1));
+  const long rendered = (long(c.frames) + every - 1) / every;
 #pragma omp parallel for schedule(dynamic) reduction(+ : render_ms)
-  for (long i = 0; i < long(c.frames); ++i) {
+  for (long r = 0; r < rendered; ++r) {
+    const long i = r * every;
     cv::Mat bgr, depth;
     Stopwatch w;
     source.render(size_t(i), t_depth[i], t_colour[i], c.seed * 1000003ULL + uint64_t(i), bgr, depth);
@@ -234,7 +239,7 @@ double render_frames(const SequenceConfig& c, const FrameSource& source, const s
     cv::imwrite((tmp / "depth" / (stamp_text(t_depth[i]) + ".png")).string(),
                 depth_to_raw16(depth, source.K.depth_scale), png);
   }
-  return render_ms / double(c.frames);
+  return render_ms / double(rendered);
 }
 
 /// Moves the finished temporary folder to out_dir; false when another process generated the same sequence

@@ -88,12 +88,19 @@ void BM_Spng(benchmark::State& state) {
 BENCHMARK(BM_Spng)->Unit(benchmark::kMillisecond);
 #endif
 
-/// A cache holding every frame's two entries, in a scratch folder.
+/// A cache holding every frame's two entries, in a scratch folder removed when the program ends.
 FrameCache& filled_cache() {
+  static const struct Scratch {
+    std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("bench_frame_decode." + std::to_string(::getpid()));
+    ~Scratch() {
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+    }
+  } scratch;  // constructed before the cache, so destroyed after it
   static FrameCache cache = [] {
-    const auto dir = std::filesystem::temp_directory_path() / ("bench_frame_decode." + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir);
-    return FrameCache(dir.string(), uint64_t(8) << 30);
+    std::filesystem::remove_all(scratch.dir);
+    return FrameCache(scratch.dir.string(), uint64_t(8) << 30);
   }();
   static bool filled = false;
   if (!filled) {

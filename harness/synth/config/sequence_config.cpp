@@ -37,6 +37,7 @@ std::string describe(const SequenceConfig& c) {
     << " seed=" << c.seed << " lighting=" << c.lighting << " noise=" << (c.noise ? 1 : 0) << " boxes=" << c.boxes
     << " landmarks=" << c.landmarks << " free_boxes=" << c.free_boxes;
   if (c.landmark_height != 1.6) s << " landmark_height=" << c.landmark_height;  // older folders keep their names
+  if (c.render_every != 1) s << " render_every=" << c.render_every;
   const std::string sensor = resolved_sensor(c);
   if (sensor == "gaussian") {  // the original generator's description, so its folders stay valid
     s << " generator=2";

@@ -27,6 +27,11 @@ struct SequenceConfig {
   int free_boxes = 4;
   int landmarks = 6;
   double landmark_height = 1.6;  ///< m
+  /// Renders frames 0, k, 2k, ... only; the lists still name every frame of the path, and a frame left out
+  /// has no image. For an experiment that reads every k-th frame (paper 000's stride 5): the frames it reads
+  /// are the ones a full render gives, bit for bit, at 1/k of the cost. Part of the description, so such a
+  /// folder is never taken for a full one.
+  size_t render_every = 1;
 };
 
 /// The sensor a config renders with: "kinect" or "gaussian" ("auto" resolved as above).
