@@ -73,8 +73,9 @@ def localise_robot_sequences(quick):
 GZIPPED = ("pairs.csv", "frames.csv", "pairwise.csv")
 
 # The analyses whose exit 2 means "ran; some items failed, and the results say which": a mesh that failed,
-# a sequence of which no frame recognised three landmarks (localise). The step goes on.
-PARTIAL_OK = ("mesh", "localise")
+# a sequence of which no frame recognised three landmarks (localise), a map room-width could not measure.
+# The step goes on.
+PARTIAL_OK = ("mesh", "localise", "room-width")
 
 # name, experiment, kind ("run" or "pairwise"), commands after it ({out}: results folder, {bench}: binary),
 # full-run profile (None: the whole experiment). --quick always uses the experiment's `quick` profile.

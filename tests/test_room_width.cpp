@@ -3,6 +3,8 @@
 // gives 5 cm more at every place, a bent wall shows along the wall, and places no point covers are NaN.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <random>
 
@@ -15,7 +17,11 @@
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include "algorithms/blocks/mapping/plane_fit.hpp"
+#include "analysis_support.hpp"
 #include "apps/analysis/room_width.hpp"
+#include "harness/io/data_root.hpp"
+#include "harness/results/experiment.hpp"
+#include "test_support.hpp"
 
 namespace rgbd {
 namespace {
@@ -242,6 +248,37 @@ TEST(RoomWidth, WallsAreFoundInTheMapNotNearWhereTheyShouldBe) {
       EXPECT_NE(w.why.find("no wall point in the slice on the far wall"), std::string::npos) << w.why;
     }
   EXPECT_EQ(unmeasured, 4);  // the places at 6.5, 7.5, 8.5 and 9.5 m (the one at 5.5 m still has points)
+}
+
+// A map that cannot be read is named in the table and counted apart, and the others are still measured, so
+// `rgbd-bench room-width` can exit 2 ("some items failed") rather than 0.
+TEST(RoomWidth, AnUnreadableMapIsNamedAndCountedAndTheOthersMeasured) {
+  const std::string out = test::scratch_dir("two_maps");
+  const Experiment ex = parse_experiment(R"(
+name: room_width_test
+seed: 3
+threads: [1]
+map: {min_translation: 0.02, voxel: 0.05}
+datasets:
+  - name: tiny
+    synthetic: {scene: room-4x5, trajectory: handheld, frames: 6, seed: 2}
+methods:
+  - {method: sift_projection, label: sp_a}
+  - {method: sift_projection, label: sp_b, params: {estimator: rigid}}
+)",
+                                         "room_width_test.yaml", resolve_data_root(), out + "/data");
+  ASSERT_EQ(test::run_with_analysis_steps(ex, out), 0u);
+  std::string broken;
+  for (const auto& f : std::filesystem::directory_iterator(std::filesystem::path(out) / "maps"))
+    if (f.path().filename().string().rfind("sp_b__", 0) == 0) broken = f.path().string();
+  ASSERT_FALSE(broken.empty());
+  std::ofstream(broken, std::ios::trunc) << "not a ply file\n";
+  const RoomWidthCounts n = room_width_report(out, resolve_data_root());
+  EXPECT_EQ(n.measured, 1u);
+  EXPECT_EQ(n.failed, 1u);
+  const std::string md = test::read_text(out + "/room_width.md");
+  EXPECT_NE(md.find("| sp_b | tiny | – | not measured: "), std::string::npos) << md;
+  EXPECT_NE(md.find("| sp_a | tiny |"), std::string::npos) << md;
 }
 
 }  // namespace

@@ -182,7 +182,8 @@ void measure_map(const MapFile& map, const DatasetSpec& ds, const RoomWidthSetti
 
 }  // namespace
 
-size_t room_width_report(const std::string& results_dir, const std::string& data_root, const RoomWidthSetting& o) {
+RoomWidthCounts room_width_report(const std::string& results_dir, const std::string& data_root,
+                                  const RoomWidthSetting& o) {
   if (!fs::is_directory(results_dir)) throw InputError(results_dir + ": not a results folder");
   const auto maps = find_maps(results_dir);
   if (maps.empty())
@@ -212,18 +213,19 @@ size_t room_width_report(const std::string& results_dir, const std::string& data
       measured[i] = MapWidths{{}, {}, why.empty() ? "an error without a message" : why};
     }
   }
-  size_t measured_maps = 0;
+  RoomWidthCounts counts;
   for (size_t i = 0; i < maps.size(); ++i) {
     if (!spec[i]) continue;
     const MapWidths& m = measured[i];
     if (!m.error.empty()) {
       std::cerr << "warning: " << maps[i].map << ": " << m.error << " (not measured)\n";
       table.row({maps[i].method, maps[i].dataset, "–", "not measured: " + m.error, "", "", "", ""});
+      ++counts.failed;
       continue;
     }
     rows.insert(rows.end(), m.rows.begin(), m.rows.end());
     for (const auto& r : m.table_rows) table.row(r);
-    ++measured_maps;
+    ++counts.measured;
   }
   for (const auto& [real, values] : {std::make_pair(7.0, kPaper7m), std::make_pair(10.0, kPaper10m)}) {
     auto cells = width_cells(values, real, 2);
@@ -234,7 +236,7 @@ size_t room_width_report(const std::string& results_dir, const std::string& data
                     to_csv(table_from_rows(rows, {"method", "dataset", "walls", "real_m", "place", "along_m",
                                                   "measured_m", "error_m", "points_a", "points_b", "unmeasured_why"})));
   write_file_atomic((fs::path(results_dir) / "room_width.md").string(), room_width_intro(o) + table.str());
-  return measured_maps;
+  return counts;
 }
 
 }  // namespace rgbd

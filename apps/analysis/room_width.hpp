@@ -49,9 +49,14 @@ struct WidthMeasurement {
 std::vector<WidthMeasurement> measure_room_widths(const std::vector<Eigen::Vector3d>& points, const synth::Scene& scene,
                                                   const RoomWidthSetting& setting = {});
 
+/// How many of a folder's synthetic-room maps were measured, and how many not (each named in room_width.md).
+struct RoomWidthCounts {
+  size_t measured = 0, failed = 0;
+};
+
 /// Every method's map of every synthetic room in the results folder; writes room_width.csv and
-/// room_width.md there. Returns the number of maps measured.
-size_t room_width_report(const std::string& results_dir, const std::string& data_root,
-                         const RoomWidthSetting& setting = {});
+/// room_width.md there.
+RoomWidthCounts room_width_report(const std::string& results_dir, const std::string& data_root,
+                                  const RoomWidthSetting& setting = {});
 
 }  // namespace rgbd

@@ -21,10 +21,12 @@ Command add_room_width(CLI::App& app, Context& ctx) {
   return {c, [o, &ctx] {
             RoomWidthSetting ws;
             ws.places = o->places;
-            const size_t n = room_width_report(o->dir, ctx.data_root(), ws);
-            std::cout << "room widths of " << n
-                      << " map(s): " << (std::filesystem::path(o->dir) / "room_width.md").string() << "\n";
-            return int(n ? kOk : kSomeFailed);
+            const RoomWidthCounts n = room_width_report(o->dir, ctx.data_root(), ws);
+            std::cout << "room widths of " << n.measured << " map(s)"
+                      << (n.failed ? ", " + std::to_string(n.failed) + " not measured" : std::string()) << ": "
+                      << (std::filesystem::path(o->dir) / "room_width.md").string() << "\n";
+            // Exit 2 when any map was not measured (each is named in the table), as mesh and localise do.
+            return int(n.failed || !n.measured ? kSomeFailed : kOk);
           }};
 }
 
