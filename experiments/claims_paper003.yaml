@@ -9,18 +9,17 @@ seed: 1
 threads: [2]
 allocator: {trim_threshold: 1073741824, mmap_threshold: 33554432}
 success: {max_trans_cm: 5, max_rot_deg: 2, outlier_cm: 3}
-# render_every 5: the generator renders only the frames stride 5 reads (the same images as a full render).
 datasets:
-  - {name: synthetic_s105__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 105, render_every: 5}, stride: 5}
-  - {name: synthetic_s106__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 106, render_every: 5}, stride: 5}
-  - {name: synthetic_s107__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 107, render_every: 5}, stride: 5}
-  - {name: synthetic_s108__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 108, render_every: 5}, stride: 5}
-  - {name: synthetic_s109__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 109, render_every: 5}, stride: 5}
-  - {name: synthetic_s110__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 110, render_every: 5}, stride: 5}
-  - {name: synthetic_s111__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 111, render_every: 5}, stride: 5}
-  - {name: synthetic_s112__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 112, render_every: 5}, stride: 5}
-  - {name: synthetic_s113__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 113, render_every: 5}, stride: 5}
-  - {name: synthetic_s114__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 114, render_every: 5}, stride: 5}
+  - {name: synthetic_s105__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 105}, stride: 5}
+  - {name: synthetic_s106__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 106}, stride: 5}
+  - {name: synthetic_s107__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 107}, stride: 5}
+  - {name: synthetic_s108__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 108}, stride: 5}
+  - {name: synthetic_s109__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 109}, stride: 5}
+  - {name: synthetic_s110__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 110}, stride: 5}
+  - {name: synthetic_s111__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 111}, stride: 5}
+  - {name: synthetic_s112__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 112}, stride: 5}
+  - {name: synthetic_s113__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 113}, stride: 5}
+  - {name: synthetic_s114__s5, synthetic: {scene: room-4x5, trajectory: handheld, frames: 100, seed: 114}, stride: 5}
 methods:
   - {method: surf_ndt, label: surf_ndt_feature_guess}
   - {method: surf_ndt, label: surf_ndt_identity, params: {initial_guess: identity}}
