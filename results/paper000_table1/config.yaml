@@ -13,6 +13,7 @@ repeats: 3
 # its whole pipeline (harness/io/frame_cache.hpp serves the other experiments).
 frame_cache: false
 allocator: {trim_threshold: 1073741824, mmap_threshold: 33554432}
+# render_every 5: the generator renders only the frames stride 5 reads (the same images as a full render).
 datasets:
   - {name: fr1_xyz_n02, data: tum_fr1_xyz, stride: 5, frames: "0:10"}
   - {name: fr1_xyz_n03, data: tum_fr1_xyz, stride: 5, frames: "0:15"}
@@ -27,19 +28,19 @@ datasets:
   - {name: fr1_xyz_n24, data: tum_fr1_xyz, stride: 5, frames: "0:120"}
   - {name: fr1_xyz_n32, data: tum_fr1_xyz, stride: 5, frames: "0:160"}
   - {name: fr1_xyz_n40, data: tum_fr1_xyz, stride: 5, frames: "0:200"}
-  - {name: synthetic_n02, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1}, stride: 5, frames: "0:10"}
-  - {name: synthetic_n03, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1}, stride: 5, frames: "0:15"}
-  - {name: synthetic_n04, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1}, stride: 5, frames: "0:20"}
-  - {name: synthetic_n05, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1}, stride: 5, frames: "0:25"}
-  - {name: synthetic_n06, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1}, stride: 5, frames: "0:30"}
-  - {name: synthetic_n07, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1}, stride: 5, frames: "0:35"}
-  - {name: synthetic_n08, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1}, stride: 5, frames: "0:40"}
-  - {name: synthetic_n09, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1}, stride: 5, frames: "0:45"}
-  - {name: synthetic_n10, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1}, stride: 5, frames: "0:50"}
-  - {name: synthetic_n16, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1}, stride: 5, frames: "0:80"}
-  - {name: synthetic_n24, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1}, stride: 5, frames: "0:120"}
-  - {name: synthetic_n32, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1}, stride: 5, frames: "0:160"}
-  - {name: synthetic_n40, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1}, stride: 5, frames: "0:200"}
+  - {name: synthetic_n02, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1, render_every: 5}, stride: 5, frames: "0:10"}
+  - {name: synthetic_n03, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1, render_every: 5}, stride: 5, frames: "0:15"}
+  - {name: synthetic_n04, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1, render_every: 5}, stride: 5, frames: "0:20"}
+  - {name: synthetic_n05, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1, render_every: 5}, stride: 5, frames: "0:25"}
+  - {name: synthetic_n06, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1, render_every: 5}, stride: 5, frames: "0:30"}
+  - {name: synthetic_n07, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1, render_every: 5}, stride: 5, frames: "0:35"}
+  - {name: synthetic_n08, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1, render_every: 5}, stride: 5, frames: "0:40"}
+  - {name: synthetic_n09, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1, render_every: 5}, stride: 5, frames: "0:45"}
+  - {name: synthetic_n10, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1, render_every: 5}, stride: 5, frames: "0:50"}
+  - {name: synthetic_n16, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1, render_every: 5}, stride: 5, frames: "0:80"}
+  - {name: synthetic_n24, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1, render_every: 5}, stride: 5, frames: "0:120"}
+  - {name: synthetic_n32, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1, render_every: 5}, stride: 5, frames: "0:160"}
+  - {name: synthetic_n40, synthetic: {scene: room-7x10, trajectory: handheld, frames: 200, seed: 1, render_every: 5}, stride: 5, frames: "0:200"}
 methods:
   - method: sift_fpfh_icp
 profiles:   # scripts/reproduce.py --quick
