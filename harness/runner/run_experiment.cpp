@@ -146,7 +146,7 @@ std::string open_experiment_dataset(const Experiment& ex, const DatasetSpec& ds,
       if (!st.reused)
         std::cerr << "generated " << ds.name << " (" << ds.synthetic->frames << " frames"
                   << (ds.synthetic->render_every > 1
-                          ? ", every " + std::to_string(ds.synthetic->render_every) + "th rendered"
+                          ? ", 1 in " + std::to_string(ds.synthetic->render_every) + " rendered"
                           : std::string())
                   << ", " << st.render_ms_per_frame << " ms/frame rendering) in " << ds.path << "\n";
     }
